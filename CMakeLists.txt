@@ -1,0 +1,29 @@
+cmake_minimum_required(VERSION 3.16)
+project(lib3dsc VERSION 0.1.0 LANGUAGES C)
+
+include(GNUInstallDirs)
+include(CMakeDependentOption)
+
+option(LIB3DSC_BUILD_TOOLS "Build the 3dsc command-line tool" ON)
+option(LIB3DSC_BUILD_TESTS "Build the tests (ctest)" ON)
+option(LIB3DSC_BUILD_VTK "Build vtk3DSReader against the system VTK 9" OFF)
+option(LIB3DSC_BUILD_PARAVIEW "Build the ParaView 5.11 plugin" OFF)
+option(LIB3DSC_BUILD_OPENMESH "Build the OpenMesh IO module" OFF)
+option(LIB3DSC_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
+option(LIB3DSC_BUILD_BENCH "Build the benchmark generator and peer harnesses" OFF)
+option(LIB3DSC_WITH_STDIO "Include the FILE*/path helpers (hosted builds)" ON)
+option(LIB3DSC_WERROR "Treat warnings as errors in the core" ON)
+
+if(LIB3DSC_BUILD_TESTS)
+  include(CTest)
+endif()
+
+add_subdirectory(lib3dsc)
+
+if(LIB3DSC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

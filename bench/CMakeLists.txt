@@ -1,0 +1,1 @@
+# benchmark targets: filled in by the bench work

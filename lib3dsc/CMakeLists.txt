@@ -1,0 +1,70 @@
+# The C99 core: freestanding sources, plus the optional stdio helpers.
+set(LIB3DSC_CORE_SOURCES
+  src/reader.c
+  src/table.c
+  src/error.c
+  src/pull.c)
+set(LIB3DSC_SOURCES ${LIB3DSC_CORE_SOURCES})
+if(LIB3DSC_WITH_STDIO)
+  list(APPEND LIB3DSC_SOURCES src/file_stdio.c)
+endif()
+
+add_library(lib3dsc_core ${LIB3DSC_SOURCES})
+add_library(lib3dsc::core ALIAS lib3dsc_core)
+set_target_properties(lib3dsc_core PROPERTIES
+  OUTPUT_NAME 3dsc
+  EXPORT_NAME core
+  C_VISIBILITY_PRESET hidden
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(lib3dsc_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(lib3dsc_core PUBLIC c_std_99)
+set_target_properties(lib3dsc_core PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+if(NOT BUILD_SHARED_LIBS)
+  target_compile_definitions(lib3dsc_core PUBLIC LIB3DSC_STATIC)
+endif()
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  set(LIB3DSC_CORE_WARNINGS -pedantic -Wall -Wextra -Wconversion)
+  if(LIB3DSC_WERROR)
+    list(APPEND LIB3DSC_CORE_WARNINGS -Werror)
+  endif()
+  target_compile_options(lib3dsc_core PRIVATE ${LIB3DSC_CORE_WARNINGS})
+  # The core proper must not depend on a hosted C library.
+  set_source_files_properties(${LIB3DSC_CORE_SOURCES} PROPERTIES COMPILE_OPTIONS -ffreestanding)
+endif()
+
+if(LIB3DSC_BUILD_TOOLS)
+  add_executable(3dsc tools/3dsc.c)
+  target_link_libraries(3dsc PRIVATE lib3dsc::core)
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(3dsc PRIVATE ${LIB3DSC_CORE_WARNINGS})
+  endif()
+  install(TARGETS 3dsc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+# ---- install: library, headers, CMake package, pkg-config ----
+include(CMakePackageConfigHelpers)
+install(TARGETS lib3dsc_core EXPORT lib3dscTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/lib3dsc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT lib3dscTargets NAMESPACE lib3dsc::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lib3dsc)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/lib3dscConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/lib3dscConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lib3dsc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lib3dscConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lib3dscConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/lib3dscConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lib3dsc)
+if(BUILD_SHARED_LIBS)
+  set(LIB3DSC_PC_CFLAGS_PRIVATE "")
+else()
+  set(LIB3DSC_PC_CFLAGS_PRIVATE "-DLIB3DSC_STATIC")
+endif()
+configure_file(${PROJECT_SOURCE_DIR}/cmake/lib3dsc.pc.in ${CMAKE_CURRENT_BINARY_DIR}/lib3dsc.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lib3dsc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,0 +1,416 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * lib3dsc: a streaming reader for Autodesk 3D Studio files (.3ds, .prj, .mli).
+ *
+ * The parser is a push parser.  The caller owns its state (a lib3dsc_parser,
+ * a plain struct of fixed size), feeds bytes in pieces of any size, and
+ * receives one stream of events through a single callback.  Feeding one byte
+ * at a time gives exactly the same events as feeding the whole file.  The
+ * library never allocates, never seeks, has no global state and needs no
+ * stdio; one parser per thread, as many parsers as you like.
+ *
+ * Quick start:
+ *
+ *     static lib3dsc_action on_event(void *user, const lib3dsc_event *ev) {
+ *         if (ev->type == LIB3DSC_EV_ARRAY && ev->chunk->id == LIB3DSC_CHUNK_POINT_ARRAY)
+ *             use_vertices(ev->u.array.first, ev->u.array.count, ev->u.array.data.f32);
+ *         return LIB3DSC_CONTINUE;
+ *     }
+ *     lib3dsc_parser p;
+ *     lib3dsc_init(&p, NULL, on_event, my_state);
+ *     while (have_bytes) lib3dsc_feed(&p, buf, n, NULL);   // check the status
+ *     status = lib3dsc_finish(&p);                          // LIB3DSC_OK or an error
+ *
+ * Event order for a chunk: BEGIN, then VALUE (the decoded fields, for layouts
+ * that have fields), then ARRAY batches (for array layouts), RAW pieces (for
+ * unknown and opaque payloads), the events of its sub-chunks, and END.
+ * WARNING events may come between any two events.  Every BEGIN gets its END,
+ * unless parsing fails with an error.
+ *
+ * Pointer lifetime: every pointer inside an event (the chunk, strings, array
+ * data, raw bytes, the error) points into the parser state or the fed buffer
+ * and is valid only until the callback returns.  Copy what you keep.
+ */
+#ifndef LIB3DSC_H
+#define LIB3DSC_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "lib3dsc/chunks.h"
+
+#define LIB3DSC_VERSION_MAJOR 0
+#define LIB3DSC_VERSION_MINOR 1
+#define LIB3DSC_VERSION_PATCH 0
+
+#if defined(_WIN32) && !defined(LIB3DSC_STATIC)
+#  ifdef LIB3DSC_BUILDING
+#    define LIB3DSC_API __declspec(dllexport)
+#  else
+#    define LIB3DSC_API __declspec(dllimport)
+#  endif
+#elif defined(__GNUC__) && __GNUC__ >= 4
+#  define LIB3DSC_API __attribute__((visibility("default")))
+#else
+#  define LIB3DSC_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Deepest nesting of open chunks, the root included.  Real files use 7. */
+#define LIB3DSC_MAX_DEPTH 12
+/* Bytes of the parser's own buffer: the longest string plus the fields of
+ * one chunk, and the default size of an array batch. */
+#define LIB3DSC_SCRATCH_SIZE 384
+
+/* ---- status codes ------------------------------------------------------ */
+
+/* Zero and positive: no failure.  Negative: failure.  Codes are only ever
+ * appended.  The same codes name warnings: a warning is a condition that
+ * strict mode reports as that error and lenient mode survives. */
+typedef enum lib3dsc_status {
+    LIB3DSC_OK = 0,           /* finish(): the file is complete              */
+    LIB3DSC_NEED_MORE = 1,    /* feed(): all input used, more expected       */
+    LIB3DSC_SUSPENDED = 2,    /* a callback asked to suspend; feed again     */
+    LIB3DSC_DONE = 3,         /* feed(): the root chunk is complete          */
+    LIB3DSC_E_ARG = -1,       /* bad argument (NULL parser, ...)             */
+    LIB3DSC_E_STATE = -2,     /* call out of order (feed after finish, ...)  */
+    LIB3DSC_E_NOT_3DS = -3,   /* first chunk is not 4D4D, C23D or 3DAA       */
+    LIB3DSC_E_HEADER = -4,    /* chunk length under 6, or no room for a header */
+    LIB3DSC_E_BOUNDS = -5,    /* chunk longer than what is left of its parent */
+    LIB3DSC_E_TRUNCATED = -6, /* input ended inside a chunk                  */
+    LIB3DSC_E_DEPTH = -7,     /* nesting deeper than the limit               */
+    LIB3DSC_E_COUNT = -8,     /* element count does not fit its chunk        */
+    LIB3DSC_E_STRING = -9,    /* string not terminated in its chunk, or too long */
+    LIB3DSC_E_INDEX = -10,    /* face or face-material index out of range    */
+    LIB3DSC_E_TRAILING = -11, /* bytes after the root chunk                  */
+    LIB3DSC_E_STOPPED = -12,  /* a callback returned LIB3DSC_STOP            */
+    LIB3DSC_E_LAYOUT = -13,   /* payload shorter or longer than its layout   */
+    LIB3DSC_E_PARENT = -14,   /* known chunk where it may not stand          */
+    LIB3DSC_E_IO = -15        /* read error in a convenience helper          */
+} lib3dsc_status;
+
+/* What a callback tells the parser. */
+typedef enum lib3dsc_action {
+    LIB3DSC_CONTINUE = 0,
+    LIB3DSC_SKIP = 1,     /* skip the rest of the current chunk (its END still comes);
+                             ignored on END and WARNING events */
+    LIB3DSC_STOP = 2,     /* stop: feed() returns LIB3DSC_E_STOPPED, for good */
+    LIB3DSC_SUSPEND = 3   /* return from feed() now with LIB3DSC_SUSPENDED;
+                             feed the unconsumed rest to resume */
+} lib3dsc_action;
+
+/* ---- the chunk table --------------------------------------------------- */
+
+typedef struct lib3dsc_chunk_info {
+    uint16_t id;
+    uint8_t layout;      /* lib3dsc_layout */
+    uint8_t parents;     /* lib3dsc_parents */
+    const char *name;    /* "POINT_ARRAY"; static */
+} lib3dsc_chunk_info;
+
+/* A chunk as the parser sees it. */
+typedef struct lib3dsc_chunk {
+    uint16_t id;
+    uint16_t parent_id;  /* 0 for the root */
+    uint32_t length;     /* as stored: header (6 bytes) + payload */
+    uint32_t offset;     /* absolute offset of its header */
+    uint32_t depth;      /* 0 for the root */
+    const lib3dsc_chunk_info *info; /* NULL for an unknown chunk, or a known
+                                       one that stands where it may not */
+} lib3dsc_chunk;
+
+/* ---- decoded values (LIB3DSC_EV_VALUE) ----------------------------------
+ * Raw values as stored; meaning as documented.  Field names follow the
+ * layouts in chunks.h.  Angles are in degrees except rotation keys (radians).
+ * Strings are NUL-terminated copies inside the parser state. */
+
+/* Percent chunks: INT_PERCENTAGE 0..100 in u16; FLOAT_PERCENTAGE as stored
+ * (writers disagree whether the range is 0..1 or 0..100); the assimp-only
+ * DOUBLE_PERCENTAGE in f64.  Colour chunks: COLOR_F/COLOR_24 are the colours
+ * as edited, LIN_COLOR_F/LIN_COLOR_24 the linear ("gamma corrected" in
+ * 3dsinfo.txt) forms; both are delivered when both are stored.
+ * MAT_MAP_USCALE (0xA354) is the U scale and 0xA356 the V scale (3dsinfo.txt
+ * swaps them); MAT_MAP_ANG (0xA35C) the rotation in degrees.
+ * MASTER_SCALE: size of one unit, as stored.  N_CAMERA lens: focal length in
+ * mm.  Rotation track keys are angle-axis rotations relative to the previous
+ * key, not absolute. */
+typedef union lib3dsc_value {
+    uint8_t u8;
+    uint16_t u16;
+    uint32_t u32;
+    float f32;
+    double f64;
+    const char *str;
+    float color_f[3];
+    uint8_t color_24[3];
+    float vec[3];
+    float range[2];                 /* CAM_RANGES: near, far */
+    float box[6];                   /* BOUNDBOX: min xyz, max xyz */
+    float matrix[12];               /* MESH_MATRIX: X axis, Y axis, Z axis, origin */
+    float gradient;                 /* V_GRADIENT: position of the middle colour */
+    struct { float near_plane, near_density, far_plane, far_density; } fog;
+    struct { float near_plane, near_dim, far_plane, far_dim; } dcue;
+    struct { float near_y, far_y, density; uint32_t flags; } layer_fog;
+    struct { float pos[3]; } light;
+    struct { float target[3]; float hotspot, falloff; } spot;
+    struct { float pos[3]; float target[3]; float roll, lens; } camera;
+    struct { float bias, filter; uint16_t size; } shadow;
+    uint16_t view_layout[7];        /* style, active, -, swap, -, swap prior, swap view */
+    struct { uint16_t x, y, w, h; } view_size;
+    struct {
+        uint16_t flags, axis_lock, x, y, w, h, type;
+        float zoom, center[3], horiz_angle, vert_angle;
+        const char *camera;         /* 11 stored bytes + an added NUL */
+    } view_data;
+    struct { float target[3]; float width; } view_std;
+    struct { float target[3]; float width, horiz_angle, vert_angle, roll_angle; } view_user;
+    struct {
+        uint16_t map_type;
+        float tile[2], pos[3], scale, matrix[12], planar_size[2], cylinder_height;
+    } texinfo;
+    const char *boxmap[6];          /* front, back, left, right, top, bottom */
+    struct { uint8_t shade, antialias; uint16_t flags; uint32_t size, frame_step; } acubic;
+    struct { uint16_t revision; const char *name; uint32_t anim_length; } kfhdr;
+    struct { uint32_t start, end; } kfseg;
+    struct { const char *name; uint16_t flags1, flags2, parent; } node_hdr;
+    uint32_t count;                 /* array layouts: elements that follow */
+    struct { const char *name; uint32_t count; } mat_group;
+    struct { uint16_t flags; uint32_t unknown[2]; uint32_t count; } track;
+} lib3dsc_value;
+
+/* One track key.  spline_flags bit 0..4 say which of tension, continuity,
+ * bias, ease_to, ease_from were stored (the others are 0).  value: position
+ * or scale xyz; rotation angle (rad) and axis xyz; FOV, roll, hotspot or
+ * falloff in value[0]; colour rgb; nothing for the hide track.  morph_name is
+ * set for MORPH_TRACK_TAG keys only. */
+typedef struct lib3dsc_key {
+    uint32_t frame;
+    uint16_t spline_flags;
+    float tension, continuity, bias, ease_to, ease_from;
+    float value[4];
+    const char *morph_name;
+} lib3dsc_key;
+
+#define LIB3DSC_KEY_TENSION    0x01u
+#define LIB3DSC_KEY_CONTINUITY 0x02u
+#define LIB3DSC_KEY_BIAS       0x04u
+#define LIB3DSC_KEY_EASE_TO    0x08u
+#define LIB3DSC_KEY_EASE_FROM  0x10u
+
+/* One batch of array elements (LIB3DSC_EV_ARRAY).  Batches of a chunk come
+ * in order, first = 0, 1*n, 2*n, ...; the batch size depends only on the
+ * options, never on how the input was split.
+ *   POINT_ARRAY   f32: x y z per vertex
+ *   TEX_VERTS     f32: u v per vertex
+ *   FACE_ARRAY    u16: a b c flags per face (flags bit 0 CA, 1 BC, 2 AB visible)
+ *   POINT_FLAG_ARRAY, MSH_MAT_GROUP (face numbers)   u16: one per element
+ *   SMOOTH_GROUP  u32: group bit mask per face
+ *   tracks        keys */
+typedef struct lib3dsc_array {
+    uint32_t first;      /* index of the batch's first element */
+    uint32_t count;      /* elements in this batch */
+    uint32_t total;      /* elements in the chunk */
+    union {
+        const float *f32;
+        const uint16_t *u16;
+        const uint32_t *u32;
+        const lib3dsc_key *keys;
+    } data;
+} lib3dsc_array;
+
+typedef enum lib3dsc_raw_kind {
+    LIB3DSC_RAW_UNKNOWN = 0, /* payload of an unknown (or misplaced) chunk */
+    LIB3DSC_RAW_OPAQUE = 1,  /* payload of a known chunk kept as bytes    */
+    LIB3DSC_RAW_EXCESS = 2   /* bytes after a known chunk's fields        */
+} lib3dsc_raw_kind;
+
+/* Payload bytes (LIB3DSC_EV_RAW), in pieces of at most LIB3DSC_SCRATCH_SIZE
+ * bytes cut at fixed positions from the payload start. */
+typedef struct lib3dsc_raw {
+    uint32_t offset;     /* absolute offset of bytes[0] */
+    uint32_t size;
+    const uint8_t *bytes;
+    uint32_t kind;       /* lib3dsc_raw_kind */
+} lib3dsc_raw;
+
+/* An error or warning.  offset is the byte at which the problem was
+ * detected (absolute, from the first byte fed); path holds the ids of the
+ * open chunks, root first, the chunk concerned last. */
+typedef struct lib3dsc_error {
+    lib3dsc_status code;
+    uint32_t offset;
+    uint32_t chunk_offset;   /* header of the chunk concerned (0 if none) */
+    uint16_t chunk_id;       /* the chunk concerned (0 if none) */
+    uint16_t depth;          /* entries used in path */
+    uint16_t path[LIB3DSC_MAX_DEPTH + 1];
+    uint32_t detail;         /* the offending count, index or length; 0 if none */
+    const char *message;     /* static text, never NULL */
+} lib3dsc_error;
+
+typedef enum lib3dsc_event_type {
+    LIB3DSC_EV_BEGIN = 1,
+    LIB3DSC_EV_END = 2,
+    LIB3DSC_EV_VALUE = 3,
+    LIB3DSC_EV_ARRAY = 4,
+    LIB3DSC_EV_RAW = 5,
+    LIB3DSC_EV_WARNING = 6
+} lib3dsc_event_type;
+
+typedef struct lib3dsc_event {
+    lib3dsc_event_type type;
+    const lib3dsc_chunk *chunk;   /* the chunk the event belongs to; NULL only
+                                     for a warning about bytes after the root */
+    union {
+        lib3dsc_value value;      /* LIB3DSC_EV_VALUE */
+        lib3dsc_array array;      /* LIB3DSC_EV_ARRAY */
+        lib3dsc_raw raw;          /* LIB3DSC_EV_RAW */
+        lib3dsc_error warning;    /* LIB3DSC_EV_WARNING */
+    } u;
+} lib3dsc_event;
+
+typedef lib3dsc_action (*lib3dsc_event_fn)(void *user, const lib3dsc_event *ev);
+
+/* ---- options ----------------------------------------------------------- */
+
+#define LIB3DSC_STRICT 0x1u  /* every warning is an error */
+
+/* Zero-initialised (or NULL) means defaults: lenient, LIB3DSC_MAX_DEPTH,
+ * batches in the parser's own buffer. */
+typedef struct lib3dsc_options {
+    uint32_t flags;             /* LIB3DSC_STRICT */
+    uint32_t max_depth;         /* 1..LIB3DSC_MAX_DEPTH; 0 = LIB3DSC_MAX_DEPTH */
+    /* Optional larger buffer for array batches, owned by the caller and
+     * untouched by it while the parser lives.  Fewer, larger batches are
+     * faster; the events are otherwise the same.  Must be aligned for
+     * float and pointers.  Used only if larger than LIB3DSC_SCRATCH_SIZE. */
+    void *batch_buffer;
+    size_t batch_buffer_size;
+} lib3dsc_options;
+
+/* ---- the parser state -------------------------------------------------- */
+
+typedef struct lib3dsc_frame_ {
+    uint32_t offset, end;
+    uint16_t id;
+    uint16_t info_index;        /* into the chunk table; 0xFFFF unknown */
+} lib3dsc_frame_;
+
+/* A complete type so that it can live on the stack, in a static or inside
+ * another struct.  Its members are private: do not touch them. */
+typedef struct lib3dsc_parser {
+    /* --- private bits follow --- */
+    lib3dsc_event_fn fn_;
+    void *user_;
+    uint8_t *batch_;            /* where array batches are built */
+    uint32_t batch_size_;
+    uint32_t flags_;
+    uint32_t max_depth_;
+    int32_t status_;            /* sticky once negative */
+    uint32_t pos_;              /* absolute offset of the next byte */
+    uint32_t skip_end_;         /* SKIP phase runs up to here */
+    uint32_t fill_;             /* bytes gathered in scratch_ */
+    uint32_t field_start_;      /* where the current field began in scratch_ */
+    uint32_t index_;            /* array elements decoded so far */
+    uint32_t total_;            /* array elements in the chunk */
+    uint32_t batch_fill_;       /* elements waiting in the batch */
+    uint32_t array_start_;      /* offset of element 0 */
+    uint32_t elem_fill_;        /* bytes of a split element in elem_ */
+    uint32_t elem_need_;
+    uint32_t mesh_vertices_;    /* counts of the open mesh; ~0 unknown */
+    uint32_t mesh_faces_;
+    uint16_t field_;            /* position in the layout's field list */
+    uint8_t phase_;
+    uint8_t depth_;
+    uint8_t halt_;
+    uint8_t note_;              /* one-shot warning bits */
+    uint8_t hdr_fill_;
+    uint8_t raw_kind_;
+    uint8_t key_stage_;
+    uint8_t hdr_[6];
+    lib3dsc_frame_ stack_[LIB3DSC_MAX_DEPTH];
+    lib3dsc_chunk chunk_;
+    lib3dsc_error error_;
+    lib3dsc_event event_;
+    uint8_t elem_[48];
+    union {
+        uint8_t b[LIB3DSC_SCRATCH_SIZE];
+        float f[LIB3DSC_SCRATCH_SIZE / 4];
+        void *align_;
+    } scratch_;
+} lib3dsc_parser;
+
+/* ---- functions --------------------------------------------------------- */
+
+/* Prepare p for a new parse.  opt may be NULL; fn must not be NULL; user is
+ * passed to every callback untouched.  Returns LIB3DSC_OK or LIB3DSC_E_ARG.
+ * Calling it again resets the parser (a failed parser is reused this way). */
+LIB3DSC_API lib3dsc_status lib3dsc_init(lib3dsc_parser *p, const lib3dsc_options *opt,
+                                        lib3dsc_event_fn fn, void *user);
+
+/* Feed len bytes.  Returns LIB3DSC_NEED_MORE when all were used and the root
+ * chunk is not complete, LIB3DSC_DONE when the root chunk has ended (any
+ * bytes after it are checked as trailing bytes), LIB3DSC_SUSPENDED when a
+ * callback asked to, or an error (negative; sticky: every later call returns
+ * it until lib3dsc_init).  If consumed is not NULL it receives the number of
+ * bytes used, which is len except after a suspension or an error. */
+LIB3DSC_API lib3dsc_status lib3dsc_feed(lib3dsc_parser *p, const void *data, size_t len,
+                                        size_t *consumed);
+
+/* Declare the end of input.  Returns LIB3DSC_OK when the root chunk was
+ * complete (lenient mode also accepts an input that ends between chunks
+ * before the root's stated end, with a LIB3DSC_E_TRUNCATED warning and END
+ * events for the chunks still open), else LIB3DSC_E_TRUNCATED or the sticky
+ * error. */
+LIB3DSC_API lib3dsc_status lib3dsc_finish(lib3dsc_parser *p);
+
+/* The error that stopped the parser (code LIB3DSC_OK if none). */
+LIB3DSC_API const lib3dsc_error *lib3dsc_last_error(const lib3dsc_parser *p);
+
+/* Bytes consumed so far. */
+LIB3DSC_API uint32_t lib3dsc_offset(const lib3dsc_parser *p);
+
+LIB3DSC_API void *lib3dsc_user(const lib3dsc_parser *p);
+
+/* Short static description of a status code. */
+LIB3DSC_API const char *lib3dsc_strerror(lib3dsc_status status);
+
+/* Write "offset N (0xHEX): 4D4D/3D3D/4000: message" into buf (always
+ * NUL-terminated when n > 0).  Returns the length it needed, as snprintf. */
+LIB3DSC_API size_t lib3dsc_format_error(const lib3dsc_error *e, char *buf, size_t n);
+
+/* Write a chunk path "4D4D/3D3D/4000" into buf, as above. */
+LIB3DSC_API size_t lib3dsc_format_path(const uint16_t *ids, size_t count, char *buf, size_t n);
+
+/* The table entry of a known id, or NULL. */
+LIB3DSC_API const lib3dsc_chunk_info *lib3dsc_chunk_lookup(uint16_t id);
+/* The whole table, count entries, in chunks.h order. */
+LIB3DSC_API const lib3dsc_chunk_info *lib3dsc_chunk_table(size_t *count);
+/* "POINT_ARRAY", or "UNKNOWN" for an unknown id. */
+LIB3DSC_API const char *lib3dsc_chunk_name(uint16_t id);
+/* Whether known chunk id may stand inside parent_id (0 = as the first chunk). */
+LIB3DSC_API int lib3dsc_chunk_allowed_in(uint16_t id, uint16_t parent_id);
+
+/* ---- conveniences on top of feed (no stdio; see lib3dsc_stdio.h) -------- */
+
+/* Feed a whole buffer and finish.  Returns LIB3DSC_OK, LIB3DSC_SUSPENDED (feed
+ * the rest yourself, then finish) or an error. */
+LIB3DSC_API lib3dsc_status lib3dsc_parse_buffer(lib3dsc_parser *p, const void *data, size_t len);
+
+/* Read callback: fill up to n bytes of buf; return the count, 0 at the end
+ * of input, or a negative number on a read error. */
+typedef long (*lib3dsc_read_fn)(void *ctx, void *buf, size_t n);
+
+/* Pull bytes through read into buf (caller's, any size > 0) and feed them,
+ * then finish.  A suspension is resumed at once (use feed directly to act
+ * on it).  Returns LIB3DSC_OK or an error (LIB3DSC_E_IO on a read error). */
+LIB3DSC_API lib3dsc_status lib3dsc_parse_reader(lib3dsc_parser *p, lib3dsc_read_fn read,
+                                                void *ctx, void *buf, size_t bufsize);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* LIB3DSC_H */

@@ -1,0 +1,1060 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * The push parser: framing, payload decoding and the event stream.
+ *
+ * Every step function below may be called with no input; it returns 1 when
+ * it made progress (consumed bytes or moved to another phase), 0 when it
+ * needs more input, and a negative status on failure.  State changes happen
+ * before an event is emitted, so a callback that suspends leaves the parser
+ * ready to go on from the next step.
+ */
+#include "internal.h"
+
+#include <float.h>
+#include <string.h> /* memcpy */
+
+typedef char lib3dsc__float_is_ieee32[(sizeof(float) == 4 && FLT_RADIX == 2) ? 1 : -1];
+typedef char lib3dsc__double_is_ieee64[(sizeof(double) == 8) ? 1 : -1];
+
+enum phase { PH_HEADER = 0, PH_FIELDS, PH_ARRAY, PH_RAW, PH_SKIP, PH_DONE, PH_FINISHED };
+enum array_kind { A_NONE = 0, A_POINT, A_UV, A_FACE, A_U16, A_U32, A_KEY };
+
+/* note_ bits: one-shot warnings */
+#define NOTE_TRUNC 0x01u
+#define NOTE_INDEX 0x02u
+#define NOTE_EXCESS 0x04u
+#define NOTE_TRAILING 0x80u
+
+#define UNKNOWN_COUNT 0xFFFFFFFFu
+/* Room kept after a string for the fixed fields that may follow it. */
+#define STRING_RESERVE 16u
+#define NO_CHILD (-1L)
+
+typedef struct layout_desc {
+    const char *fields; /* b u8, w u16, d u32, f float, D double, z strz, n char[11] */
+    uint8_t array;      /* enum array_kind */
+    uint8_t children;   /* sub-chunks follow the data */
+    uint8_t value;      /* a VALUE event is emitted */
+} layout_desc;
+
+static const layout_desc layouts[LIB3DSC_LAYOUT_COUNT_] = {
+    /* CONTAINER */ { "", A_NONE, 1, 0 },
+    /* FLAG */ { "", A_NONE, 0, 0 },
+    /* OPAQUE */ { "", A_NONE, 0, 0 },
+    /* U8 */ { "b", A_NONE, 0, 1 },
+    /* U16 */ { "w", A_NONE, 0, 1 },
+    /* U32 */ { "d", A_NONE, 0, 1 },
+    /* FLOAT */ { "f", A_NONE, 0, 1 },
+    /* DOUBLE */ { "D", A_NONE, 0, 1 },
+    /* STRZ */ { "z", A_NONE, 0, 1 },
+    /* NAMED */ { "z", A_NONE, 1, 1 },
+    /* COLOR_F */ { "fff", A_NONE, 0, 1 },
+    /* COLOR_24 */ { "bbb", A_NONE, 0, 1 },
+    /* VECTOR */ { "fff", A_NONE, 0, 1 },
+    /* RANGE */ { "ff", A_NONE, 0, 1 },
+    /* BOX */ { "ffffff", A_NONE, 0, 1 },
+    /* MATRIX */ { "ffffffffffff", A_NONE, 0, 1 },
+    /* GRADIENT */ { "f", A_NONE, 1, 1 },
+    /* FOG */ { "ffff", A_NONE, 1, 1 },
+    /* DCUE */ { "ffff", A_NONE, 1, 1 },
+    /* LAYER_FOG */ { "fffd", A_NONE, 1, 1 },
+    /* LIGHT */ { "fff", A_NONE, 1, 1 },
+    /* SPOTLIGHT */ { "fffff", A_NONE, 1, 1 },
+    /* CAMERA */ { "ffffffff", A_NONE, 1, 1 },
+    /* LOCAL_SHADOW */ { "ffw", A_NONE, 0, 1 },
+    /* VIEW_LAYOUT */ { "wwwwwww", A_NONE, 1, 1 },
+    /* VIEW_SIZE */ { "wwww", A_NONE, 0, 1 },
+    /* VIEW_DATA */ { "wwwwwwwffffffn", A_NONE, 0, 1 },
+    /* VIEW_STD */ { "ffff", A_NONE, 0, 1 },
+    /* VIEW_USER */ { "fffffff", A_NONE, 0, 1 },
+    /* TEXINFO */ { "wfffffffffffffffffffff", A_NONE, 0, 1 },
+    /* BOXMAP */ { "zzzzzz", A_NONE, 0, 1 },
+    /* ACUBIC */ { "bbwdd", A_NONE, 0, 1 },
+    /* KFHDR */ { "wzd", A_NONE, 0, 1 },
+    /* KFSEG */ { "dd", A_NONE, 0, 1 },
+    /* NODE_HDR */ { "zwww", A_NONE, 0, 1 },
+    /* POINT_ARRAY */ { "w", A_POINT, 0, 1 },
+    /* POINT_FLAGS */ { "w", A_U16, 0, 1 },
+    /* FACE_ARRAY */ { "w", A_FACE, 1, 1 },
+    /* MAT_GROUP */ { "zw", A_U16, 0, 1 },
+    /* TEX_VERTS */ { "w", A_UV, 0, 1 },
+    /* SMOOTH_GROUP */ { "", A_U32, 0, 1 },
+    /* TRACK */ { "wddd", A_KEY, 0, 1 },
+};
+
+/* bytes per element in the file and in a batch */
+static const uint8_t elem_file_size[] = { 0, 12, 8, 8, 2, 4, 0 };
+static const uint8_t elem_out_size[] = { 0, 12, 8, 8, 2, 4, sizeof(lib3dsc_key) };
+
+/* ---- little-endian decoding -------------------------------------------- */
+
+static uint16_t rd16(const uint8_t *b)
+{
+    return (uint16_t)(b[0] | (b[1] << 8));
+}
+
+static uint32_t rd32(const uint8_t *b)
+{
+    return (uint32_t)b[0] | ((uint32_t)b[1] << 8) | ((uint32_t)b[2] << 16) | ((uint32_t)b[3] << 24);
+}
+
+static float rdf(const uint8_t *b)
+{
+    uint32_t u = rd32(b);
+    float f;
+    memcpy(&f, &u, sizeof f);
+    return f;
+}
+
+static double rdd(const uint8_t *b)
+{
+    uint64_t u = (uint64_t)rd32(b) | ((uint64_t)rd32(b + 4) << 32);
+    double d;
+    memcpy(&d, &u, sizeof d);
+    return d;
+}
+
+static size_t min_size(size_t a, size_t b)
+{
+    return a < b ? a : b;
+}
+
+/* ---- small helpers ------------------------------------------------------ */
+
+typedef struct cursor {
+    const uint8_t *p;
+    size_t n;
+} cursor;
+
+static void advance(lib3dsc_parser *ps, cursor *c, size_t k)
+{
+    c->p += k;
+    c->n -= k;
+    ps->pos_ += (uint32_t)k;
+}
+
+static lib3dsc_frame_ *top(lib3dsc_parser *ps)
+{
+    return &ps->stack_[ps->depth_ - 1];
+}
+
+static uint32_t room(lib3dsc_parser *ps)
+{
+    return top(ps)->end - ps->pos_;
+}
+
+static unsigned layout_of(const lib3dsc_parser *ps)
+{
+    return ps->chunk_.info ? ps->chunk_.info->layout : LIB3DSC_LAYOUT_OPAQUE;
+}
+
+static void load_chunk(lib3dsc_parser *ps, unsigned level)
+{
+    const lib3dsc_frame_ *f = &ps->stack_[level];
+    ps->chunk_.id = f->id;
+    ps->chunk_.parent_id = level ? ps->stack_[level - 1].id : 0;
+    ps->chunk_.length = f->end - f->offset;
+    ps->chunk_.offset = f->offset;
+    ps->chunk_.depth = level;
+    ps->chunk_.info = lib3dsc__info_at(f->info_index);
+}
+
+static void fill_error(const lib3dsc_parser *ps, lib3dsc_error *e, lib3dsc_status code,
+                       const char *msg, uint32_t offset, uint32_t detail, long child)
+{
+    unsigned i;
+    e->code = code;
+    e->offset = offset;
+    e->detail = detail;
+    e->message = msg;
+    for (i = 0; i < ps->depth_; i++)
+        e->path[i] = ps->stack_[i].id;
+    e->depth = ps->depth_;
+    e->chunk_id = ps->depth_ ? ps->stack_[ps->depth_ - 1].id : 0;
+    e->chunk_offset = ps->depth_ ? ps->stack_[ps->depth_ - 1].offset : 0;
+    if (child >= 0) {
+        e->path[e->depth++] = (uint16_t)child;
+        e->chunk_id = (uint16_t)child;
+        e->chunk_offset = ps->pos_ - 6u;
+    }
+}
+
+static int fail(lib3dsc_parser *ps, lib3dsc_status code, const char *msg, uint32_t offset,
+                uint32_t detail, long child)
+{
+    fill_error(ps, &ps->error_, code, msg, offset, detail, child);
+    ps->status_ = code;
+    return code;
+}
+
+static lib3dsc_action emit(lib3dsc_parser *ps, lib3dsc_event_type type, const lib3dsc_chunk *ch)
+{
+    lib3dsc_action a;
+    ps->event_.type = type;
+    ps->event_.chunk = ch;
+    a = ps->fn_(ps->user_, &ps->event_);
+    if (a == LIB3DSC_SUSPEND) {
+        ps->halt_ = 1;
+        a = LIB3DSC_CONTINUE;
+    }
+    return a;
+}
+
+static int stopped(lib3dsc_parser *ps)
+{
+    return fail(ps, LIB3DSC_E_STOPPED, "stopped by the callback", ps->pos_, 0, NO_CHILD);
+}
+
+static void start_skip(lib3dsc_parser *ps, uint32_t end)
+{
+    ps->skip_end_ = end;
+    ps->phase_ = PH_SKIP;
+}
+
+/* Act on what a callback returned for BEGIN, VALUE, ARRAY or RAW. */
+static int after(lib3dsc_parser *ps, lib3dsc_action a)
+{
+    if (a == LIB3DSC_STOP)
+        return stopped(ps);
+    if (a == LIB3DSC_SKIP)
+        start_skip(ps, top(ps)->end);
+    return 1;
+}
+
+/* A condition strict mode fails on and lenient mode reports.  Returns 0 to
+ * go on, or the failure. */
+static int problem(lib3dsc_parser *ps, lib3dsc_status code, const char *msg, uint32_t offset,
+                   uint32_t detail, long child)
+{
+    if (ps->flags_ & LIB3DSC_STRICT)
+        return fail(ps, code, msg, offset, detail, child);
+    fill_error(ps, &ps->event_.u.warning, code, msg, offset, detail, child);
+    if (emit(ps, LIB3DSC_EV_WARNING, ps->depth_ ? &ps->chunk_ : NULL) == LIB3DSC_STOP)
+        return stopped(ps);
+    return 0;
+}
+
+/* ---- values ------------------------------------------------------------- */
+
+static const uint8_t *next_str(const uint8_t *s, const char **out)
+{
+    *out = (const char *)s;
+    while (*s)
+        s++;
+    return s + 1;
+}
+
+static void read_floats(const uint8_t *s, float *out, unsigned n)
+{
+    unsigned i;
+    for (i = 0; i < n; i++)
+        out[i] = rdf(s + 4 * i);
+}
+
+static void decode_value(lib3dsc_parser *ps, unsigned layout, lib3dsc_value *v)
+{
+    const uint8_t *s = ps->scratch_.b;
+    unsigned i;
+    switch (layout) {
+    case LIB3DSC_LAYOUT_U8: v->u8 = s[0]; break;
+    case LIB3DSC_LAYOUT_U16: v->u16 = rd16(s); break;
+    case LIB3DSC_LAYOUT_U32: v->u32 = rd32(s); break;
+    case LIB3DSC_LAYOUT_FLOAT: v->f32 = rdf(s); break;
+    case LIB3DSC_LAYOUT_DOUBLE: v->f64 = rdd(s); break;
+    case LIB3DSC_LAYOUT_STRZ:
+    case LIB3DSC_LAYOUT_NAMED: v->str = (const char *)s; break;
+    case LIB3DSC_LAYOUT_COLOR_F: read_floats(s, v->color_f, 3); break;
+    case LIB3DSC_LAYOUT_COLOR_24: v->color_24[0] = s[0]; v->color_24[1] = s[1]; v->color_24[2] = s[2]; break;
+    case LIB3DSC_LAYOUT_VECTOR: read_floats(s, v->vec, 3); break;
+    case LIB3DSC_LAYOUT_RANGE: read_floats(s, v->range, 2); break;
+    case LIB3DSC_LAYOUT_BOX: read_floats(s, v->box, 6); break;
+    case LIB3DSC_LAYOUT_MATRIX: read_floats(s, v->matrix, 12); break;
+    case LIB3DSC_LAYOUT_GRADIENT: v->gradient = rdf(s); break;
+    case LIB3DSC_LAYOUT_FOG:
+        v->fog.near_plane = rdf(s); v->fog.near_density = rdf(s + 4);
+        v->fog.far_plane = rdf(s + 8); v->fog.far_density = rdf(s + 12);
+        break;
+    case LIB3DSC_LAYOUT_DCUE:
+        v->dcue.near_plane = rdf(s); v->dcue.near_dim = rdf(s + 4);
+        v->dcue.far_plane = rdf(s + 8); v->dcue.far_dim = rdf(s + 12);
+        break;
+    case LIB3DSC_LAYOUT_LAYER_FOG:
+        v->layer_fog.near_y = rdf(s); v->layer_fog.far_y = rdf(s + 4);
+        v->layer_fog.density = rdf(s + 8); v->layer_fog.flags = rd32(s + 12);
+        break;
+    case LIB3DSC_LAYOUT_LIGHT: read_floats(s, v->light.pos, 3); break;
+    case LIB3DSC_LAYOUT_SPOTLIGHT:
+        read_floats(s, v->spot.target, 3);
+        v->spot.hotspot = rdf(s + 12); v->spot.falloff = rdf(s + 16);
+        break;
+    case LIB3DSC_LAYOUT_CAMERA:
+        read_floats(s, v->camera.pos, 3); read_floats(s + 12, v->camera.target, 3);
+        v->camera.roll = rdf(s + 24); v->camera.lens = rdf(s + 28);
+        break;
+    case LIB3DSC_LAYOUT_LOCAL_SHADOW:
+        v->shadow.bias = rdf(s); v->shadow.filter = rdf(s + 4); v->shadow.size = rd16(s + 8);
+        break;
+    case LIB3DSC_LAYOUT_VIEW_LAYOUT:
+        for (i = 0; i < 7; i++)
+            v->view_layout[i] = rd16(s + 2 * i);
+        break;
+    case LIB3DSC_LAYOUT_VIEW_SIZE:
+        v->view_size.x = rd16(s); v->view_size.y = rd16(s + 2);
+        v->view_size.w = rd16(s + 4); v->view_size.h = rd16(s + 6);
+        break;
+    case LIB3DSC_LAYOUT_VIEW_DATA:
+        v->view_data.flags = rd16(s); v->view_data.axis_lock = rd16(s + 2);
+        v->view_data.x = rd16(s + 4); v->view_data.y = rd16(s + 6);
+        v->view_data.w = rd16(s + 8); v->view_data.h = rd16(s + 10);
+        v->view_data.type = rd16(s + 12); v->view_data.zoom = rdf(s + 14);
+        read_floats(s + 18, v->view_data.center, 3);
+        v->view_data.horiz_angle = rdf(s + 30); v->view_data.vert_angle = rdf(s + 34);
+        v->view_data.camera = (const char *)(s + 38);
+        break;
+    case LIB3DSC_LAYOUT_VIEW_STD:
+        read_floats(s, v->view_std.target, 3); v->view_std.width = rdf(s + 12);
+        break;
+    case LIB3DSC_LAYOUT_VIEW_USER:
+        read_floats(s, v->view_user.target, 3); v->view_user.width = rdf(s + 12);
+        v->view_user.horiz_angle = rdf(s + 16); v->view_user.vert_angle = rdf(s + 20);
+        v->view_user.roll_angle = rdf(s + 24);
+        break;
+    case LIB3DSC_LAYOUT_TEXINFO:
+        v->texinfo.map_type = rd16(s);
+        read_floats(s + 2, v->texinfo.tile, 2);
+        read_floats(s + 10, v->texinfo.pos, 3);
+        v->texinfo.scale = rdf(s + 22);
+        read_floats(s + 26, v->texinfo.matrix, 12);
+        read_floats(s + 74, v->texinfo.planar_size, 2);
+        v->texinfo.cylinder_height = rdf(s + 82);
+        break;
+    case LIB3DSC_LAYOUT_BOXMAP:
+        for (i = 0; i < 6; i++)
+            s = next_str(s, &v->boxmap[i]);
+        break;
+    case LIB3DSC_LAYOUT_ACUBIC:
+        v->acubic.shade = s[0]; v->acubic.antialias = s[1]; v->acubic.flags = rd16(s + 2);
+        v->acubic.size = rd32(s + 4); v->acubic.frame_step = rd32(s + 8);
+        break;
+    case LIB3DSC_LAYOUT_KFHDR:
+        v->kfhdr.revision = rd16(s);
+        s = next_str(s + 2, &v->kfhdr.name);
+        v->kfhdr.anim_length = rd32(s);
+        break;
+    case LIB3DSC_LAYOUT_KFSEG: v->kfseg.start = rd32(s); v->kfseg.end = rd32(s + 4); break;
+    case LIB3DSC_LAYOUT_NODE_HDR:
+        s = next_str(s, &v->node_hdr.name);
+        v->node_hdr.flags1 = rd16(s); v->node_hdr.flags2 = rd16(s + 2); v->node_hdr.parent = rd16(s + 4);
+        break;
+    case LIB3DSC_LAYOUT_POINT_ARRAY:
+    case LIB3DSC_LAYOUT_POINT_FLAGS:
+    case LIB3DSC_LAYOUT_FACE_ARRAY:
+    case LIB3DSC_LAYOUT_TEX_VERTS: v->count = rd16(s); break;
+    case LIB3DSC_LAYOUT_MAT_GROUP:
+        s = next_str(s, &v->mat_group.name);
+        v->mat_group.count = rd16(s);
+        break;
+    case LIB3DSC_LAYOUT_SMOOTH_GROUP: v->count = 0; break; /* set by the caller */
+    case LIB3DSC_LAYOUT_TRACK:
+        v->track.flags = rd16(s); v->track.unknown[0] = rd32(s + 2);
+        v->track.unknown[1] = rd32(s + 6); v->track.count = rd32(s + 10);
+        break;
+    default: break;
+    }
+}
+
+/* Floats per key of a track, after the spline data. */
+static unsigned track_values(uint16_t id)
+{
+    switch (id) {
+    case LIB3DSC_CHUNK_POS_TRACK_TAG: case LIB3DSC_CHUNK_SCL_TRACK_TAG:
+    case LIB3DSC_CHUNK_COL_TRACK_TAG: return 3;
+    case LIB3DSC_CHUNK_ROT_TRACK_TAG: return 4;
+    case LIB3DSC_CHUNK_MORPH_TRACK_TAG: case LIB3DSC_CHUNK_HIDE_TRACK_TAG: return 0;
+    default: return 1;
+    }
+}
+
+static uint32_t batch_capacity(const lib3dsc_parser *ps, unsigned kind)
+{
+    if (kind == A_KEY && ps->chunk_.id == LIB3DSC_CHUNK_MORPH_TRACK_TAG)
+        return 1; /* the key's name follows it in the batch buffer */
+    return ps->batch_size_ / elem_out_size[kind];
+}
+
+/* What follows the data of the current chunk: its sub-chunks, or a check
+ * that nothing is left over. */
+static void after_data(lib3dsc_parser *ps)
+{
+    if (layouts[layout_of(ps)].children || room(ps) == 0) {
+        ps->phase_ = PH_HEADER;
+    } else {
+        ps->phase_ = PH_RAW;
+        ps->raw_kind_ = LIB3DSC_RAW_EXCESS;
+        ps->fill_ = 0;
+    }
+}
+
+static int fields_done(lib3dsc_parser *ps)
+{
+    unsigned layout = layout_of(ps);
+    const layout_desc *d = &layouts[layout];
+    lib3dsc_value *v = &ps->event_.u.value;
+    decode_value(ps, layout, v);
+    if (d->array) {
+        uint32_t left = room(ps);
+        uint32_t min_elem = elem_file_size[d->array];
+        uint32_t total;
+        if (d->array == A_KEY) {
+            total = v->track.count;
+            min_elem = 6u + 4u * track_values(ps->chunk_.id) + (ps->chunk_.id == LIB3DSC_CHUNK_MORPH_TRACK_TAG);
+        } else if (layout == LIB3DSC_LAYOUT_SMOOTH_GROUP) {
+            total = left / 4u;
+            v->count = total;
+        } else if (layout == LIB3DSC_LAYOUT_MAT_GROUP) {
+            total = v->mat_group.count;
+        } else {
+            total = v->count;
+        }
+        if (total > left / min_elem) {
+            int r = problem(ps, LIB3DSC_E_COUNT, "element count does not fit its chunk", ps->pos_, total, NO_CHILD);
+            if (r < 0)
+                return r;
+            start_skip(ps, top(ps)->end);
+            return 1;
+        }
+        if (layout == LIB3DSC_LAYOUT_POINT_ARRAY)
+            ps->mesh_vertices_ = total;
+        else if (layout == LIB3DSC_LAYOUT_FACE_ARRAY)
+            ps->mesh_faces_ = total;
+        ps->total_ = total;
+        ps->index_ = 0;
+        ps->batch_fill_ = 0;
+        ps->elem_fill_ = 0;
+        ps->key_stage_ = 0;
+        ps->fill_ = 0;
+        ps->array_start_ = ps->pos_;
+        ps->phase_ = PH_ARRAY;
+    } else {
+        after_data(ps);
+    }
+    if (!d->value)
+        return 1;
+    return after(ps, emit(ps, LIB3DSC_EV_VALUE, &ps->chunk_));
+}
+
+/* ---- phases ------------------------------------------------------------- */
+
+static int close_top(lib3dsc_parser *ps)
+{
+    lib3dsc_action a;
+    load_chunk(ps, ps->depth_ - 1u);
+    ps->depth_--;
+    if (ps->depth_ == 0)
+        ps->phase_ = PH_DONE;
+    a = emit(ps, LIB3DSC_EV_END, &ps->chunk_);
+    if (ps->depth_)
+        load_chunk(ps, ps->depth_ - 1u);
+    if (a == LIB3DSC_STOP)
+        return stopped(ps);
+    return 1;
+}
+
+static int push(lib3dsc_parser *ps, uint16_t id, uint32_t offset, uint32_t length, uint16_t index)
+{
+    lib3dsc_frame_ *f = &ps->stack_[ps->depth_];
+    const lib3dsc_chunk_info *info;
+    f->offset = offset;
+    f->end = offset + length;
+    f->id = id;
+    f->info_index = index;
+    ps->depth_++;
+    load_chunk(ps, ps->depth_ - 1u);
+    info = ps->chunk_.info;
+    ps->note_ &= NOTE_TRAILING;
+    ps->fill_ = 0;
+    ps->field_ = 0;
+    ps->field_start_ = 0;
+    ps->index_ = 0;
+    if (!info) {
+        ps->phase_ = PH_RAW;
+        ps->raw_kind_ = LIB3DSC_RAW_UNKNOWN;
+    } else if (info->layout == LIB3DSC_LAYOUT_OPAQUE) {
+        ps->phase_ = PH_RAW;
+        ps->raw_kind_ = LIB3DSC_RAW_OPAQUE;
+    } else if (info->layout == LIB3DSC_LAYOUT_CONTAINER) {
+        ps->phase_ = PH_HEADER;
+    } else {
+        ps->phase_ = PH_FIELDS;
+    }
+    if (id == LIB3DSC_CHUNK_N_TRI_OBJECT && info) {
+        ps->mesh_vertices_ = UNKNOWN_COUNT;
+        ps->mesh_faces_ = UNKNOWN_COUNT;
+    }
+    return after(ps, emit(ps, LIB3DSC_EV_BEGIN, &ps->chunk_));
+}
+
+static int step_header(lib3dsc_parser *ps, cursor *c)
+{
+    uint16_t id, index;
+    uint32_t length, offset;
+    size_t k;
+    lib3dsc_frame_ *parent = ps->depth_ ? top(ps) : NULL;
+    int r;
+    if (parent && ps->hdr_fill_ == 0) {
+        uint32_t left = room(ps);
+        if (left == 0)
+            return close_top(ps);
+        if (left < 6) {
+            r = problem(ps, LIB3DSC_E_HEADER, "no room for a chunk header before the parent's end",
+                        ps->pos_, left, NO_CHILD);
+            if (r < 0)
+                return r;
+            start_skip(ps, parent->end);
+            return 1;
+        }
+    }
+    if (c->n == 0)
+        return 0;
+    k = min_size(6u - ps->hdr_fill_, c->n);
+    memcpy(ps->hdr_ + ps->hdr_fill_, c->p, k);
+    advance(ps, c, k);
+    ps->hdr_fill_ = (uint8_t)(ps->hdr_fill_ + k);
+    if (ps->hdr_fill_ < 6)
+        return 1;
+    ps->hdr_fill_ = 0;
+    id = rd16(ps->hdr_);
+    length = rd32(ps->hdr_ + 2);
+    offset = ps->pos_ - 6u;
+    if (!parent) {
+        if (id != LIB3DSC_CHUNK_M3DMAGIC && id != LIB3DSC_CHUNK_CMAGIC && id != LIB3DSC_CHUNK_MLIBMAGIC)
+            return fail(ps, LIB3DSC_E_NOT_3DS, "first chunk is not a 3DS, .prj or .mli root", offset, id, id);
+        if (length < 6)
+            return fail(ps, LIB3DSC_E_HEADER, "chunk length under 6", offset, length, id);
+        return push(ps, id, offset, length, lib3dsc__lookup_index(id));
+    }
+    if (length < 6 || length - 6u > parent->end - ps->pos_) {
+        int short_len = length < 6;
+        r = problem(ps, short_len ? LIB3DSC_E_HEADER : LIB3DSC_E_BOUNDS,
+                    short_len ? "chunk length under 6" : "chunk longer than what is left of its parent",
+                    offset, length, id);
+        if (r < 0)
+            return r;
+        start_skip(ps, parent->end);
+        return 1;
+    }
+    if (ps->depth_ >= ps->max_depth_) {
+        r = problem(ps, LIB3DSC_E_DEPTH, "chunks nested deeper than the limit", offset, ps->depth_, id);
+        if (r < 0)
+            return r;
+        start_skip(ps, offset + length);
+        return 1;
+    }
+    index = lib3dsc__lookup_index(id);
+    if (index != LIB3DSC_NO_INFO && !lib3dsc__parent_ok(lib3dsc__info_at(index)->parents, parent->id)) {
+        r = problem(ps, LIB3DSC_E_PARENT, "known chunk where it may not stand; kept as unknown",
+                    offset, parent->id, id);
+        if (r < 0)
+            return r;
+        index = LIB3DSC_NO_INFO;
+    }
+    return push(ps, id, offset, length, index);
+}
+
+static unsigned field_size(char f)
+{
+    switch (f) {
+    case 'b': return 1;
+    case 'w': return 2;
+    case 'd': case 'f': return 4;
+    case 'D': return 8;
+    case 'n': return 11;
+    default: return 0;
+    }
+}
+
+static int step_fields(lib3dsc_parser *ps, cursor *c)
+{
+    const char f = layouts[layout_of(ps)].fields[ps->field_];
+    uint32_t left;
+    size_t k;
+    int r;
+    if (f == 0)
+        return fields_done(ps);
+    left = room(ps);
+    if (left == 0) {
+        r = f == 'z'
+            ? problem(ps, LIB3DSC_E_STRING, "string not terminated inside its chunk", ps->pos_, 0, NO_CHILD)
+            : problem(ps, LIB3DSC_E_LAYOUT, "chunk shorter than its layout", ps->pos_, ps->chunk_.length, NO_CHILD);
+        if (r < 0)
+            return r;
+        ps->phase_ = PH_HEADER; /* the chunk ends with no value */
+        return 1;
+    }
+    if (c->n == 0)
+        return 0;
+    if (f == 'z') {
+        size_t lim = min_size(c->n, left), i = 0, cap = LIB3DSC_SCRATCH_SIZE - STRING_RESERVE - 1u, keep;
+        while (i < lim && c->p[i] != 0)
+            i++;
+        keep = ps->fill_ < cap ? min_size(i, cap - ps->fill_) : 0;
+        if (keep < i)
+            ps->note_ |= NOTE_TRUNC;
+        memcpy(ps->scratch_.b + ps->fill_, c->p, keep);
+        ps->fill_ += (uint32_t)keep;
+        if (i == lim) {
+            advance(ps, c, i);
+            return 1;
+        }
+        ps->scratch_.b[ps->fill_++] = 0;
+        advance(ps, c, i + 1);
+        ps->field_++;
+        ps->field_start_ = ps->fill_;
+        if (ps->note_ & NOTE_TRUNC) {
+            ps->note_ &= (uint8_t)~NOTE_TRUNC;
+            r = problem(ps, LIB3DSC_E_STRING, "string longer than the parser's buffer; cut",
+                        ps->pos_ - 1u, 0, NO_CHILD);
+            if (r < 0)
+                return r;
+        }
+        return 1;
+    }
+    {
+        unsigned size = field_size(f);
+        k = min_size(min_size(size - (ps->fill_ - ps->field_start_), c->n), left);
+        memcpy(ps->scratch_.b + ps->fill_, c->p, k);
+        ps->fill_ += (uint32_t)k;
+        advance(ps, c, k);
+        if (ps->fill_ - ps->field_start_ == size) {
+            if (f == 'n')
+                ps->scratch_.b[ps->fill_++] = 0;
+            ps->field_++;
+            ps->field_start_ = ps->fill_;
+        }
+    }
+    return 1;
+}
+
+static void decode_elems(unsigned kind, const uint8_t *src, uint32_t n, uint8_t *dst)
+{
+    uint32_t i;
+    switch (kind) {
+    case A_POINT:
+        read_floats(src, (float *)(void *)dst, 3u * n);
+        break;
+    case A_UV:
+        read_floats(src, (float *)(void *)dst, 2u * n);
+        break;
+    case A_FACE:
+    case A_U16: {
+        uint16_t *o = (uint16_t *)(void *)dst;
+        uint32_t m = kind == A_FACE ? 4u * n : n;
+        for (i = 0; i < m; i++)
+            o[i] = rd16(src + 2 * i);
+        break;
+    }
+    case A_U32: {
+        uint32_t *o = (uint32_t *)(void *)dst;
+        for (i = 0; i < n; i++)
+            o[i] = rd32(src + 4 * i);
+        break;
+    }
+    default:
+        break;
+    }
+}
+
+/* Report out-of-range indices in the batch about to go out (once a chunk). */
+static int check_indices(lib3dsc_parser *ps, uint32_t first, uint32_t n)
+{
+    unsigned layout = layout_of(ps);
+    uint32_t i;
+    if (ps->note_ & NOTE_INDEX)
+        return 0;
+    if (layout == LIB3DSC_LAYOUT_FACE_ARRAY && ps->mesh_vertices_ != UNKNOWN_COUNT) {
+        const uint16_t *f = (const uint16_t *)(const void *)ps->batch_;
+        for (i = 0; i < n; i++) {
+            uint16_t a = f[4 * i], b = f[4 * i + 1], cc = f[4 * i + 2];
+            uint16_t m = a > b ? (a > cc ? a : cc) : (b > cc ? b : cc);
+            if (m >= ps->mesh_vertices_) {
+                ps->note_ |= NOTE_INDEX;
+                return problem(ps, LIB3DSC_E_INDEX, "face index beyond the vertex count",
+                               ps->array_start_ + (first + i) * 8u, m, NO_CHILD);
+            }
+        }
+    } else if (layout == LIB3DSC_LAYOUT_MAT_GROUP && ps->mesh_faces_ != UNKNOWN_COUNT) {
+        const uint16_t *e = (const uint16_t *)(const void *)ps->batch_;
+        for (i = 0; i < n; i++) {
+            if (e[i] >= ps->mesh_faces_) {
+                ps->note_ |= NOTE_INDEX;
+                return problem(ps, LIB3DSC_E_INDEX, "face-material entry beyond the face count",
+                               ps->array_start_ + (first + i) * 2u, e[i], NO_CHILD);
+            }
+        }
+    }
+    return 0;
+}
+
+static int flush_batch(lib3dsc_parser *ps)
+{
+    lib3dsc_array *a = &ps->event_.u.array;
+    uint32_t n = ps->batch_fill_, first = ps->index_ - n;
+    int r = check_indices(ps, first, n);
+    if (r < 0)
+        return r;
+    if (ps->halt_)
+        return 1; /* come back for the batch after the suspension */
+    a->first = first;
+    a->count = n;
+    a->total = ps->total_;
+    a->data.f32 = (const float *)(const void *)ps->batch_;
+    ps->batch_fill_ = 0;
+    if (ps->index_ == ps->total_)
+        after_data(ps);
+    return after(ps, emit(ps, LIB3DSC_EV_ARRAY, &ps->chunk_));
+}
+
+static void finish_key(lib3dsc_parser *ps)
+{
+    ps->batch_fill_++;
+    ps->index_++;
+    ps->elem_fill_ = 0;
+    ps->key_stage_ = 0;
+}
+
+static void decode_key(lib3dsc_parser *ps, lib3dsc_key *k)
+{
+    const uint8_t *s = ps->elem_ + 6;
+    float *tcb[5];
+    unsigned i, nv = track_values(ps->chunk_.id);
+    tcb[0] = &k->tension; tcb[1] = &k->continuity; tcb[2] = &k->bias;
+    tcb[3] = &k->ease_to; tcb[4] = &k->ease_from;
+    k->frame = rd32(ps->elem_);
+    k->spline_flags = rd16(ps->elem_ + 4);
+    for (i = 0; i < 5; i++) {
+        *tcb[i] = 0.0f;
+        if (k->spline_flags & (1u << i)) {
+            *tcb[i] = rdf(s);
+            s += 4;
+        }
+    }
+    for (i = 0; i < 4; i++)
+        k->value[i] = i < nv ? rdf(s + 4 * i) : 0.0f;
+    k->morph_name = NULL;
+}
+
+static unsigned popcount5(unsigned v)
+{
+    unsigned n = 0, i;
+    for (i = 0; i < 5; i++)
+        n += (v >> i) & 1u;
+    return n;
+}
+
+static int step_keys(lib3dsc_parser *ps, cursor *c)
+{
+    uint32_t left = room(ps);
+    lib3dsc_key *slot = (lib3dsc_key *)(void *)(ps->batch_ + ps->batch_fill_ * sizeof(lib3dsc_key));
+    size_t k;
+    if (left == 0) {
+        int r = problem(ps, LIB3DSC_E_COUNT, "track keys run past the end of their chunk", ps->pos_,
+                        ps->total_, NO_CHILD);
+        if (r < 0)
+            return r;
+        ps->phase_ = PH_HEADER;
+        return 1;
+    }
+    if (c->n == 0)
+        return 0;
+    if (ps->key_stage_ < 2) {
+        uint32_t need = ps->key_stage_ == 0 ? 6u : ps->elem_need_;
+        k = min_size(min_size(need - ps->elem_fill_, c->n), left);
+        memcpy(ps->elem_ + ps->elem_fill_, c->p, k);
+        advance(ps, c, k);
+        ps->elem_fill_ += (uint32_t)k;
+        if (ps->elem_fill_ < need)
+            return 1;
+        if (ps->key_stage_ == 0) {
+            ps->elem_need_ = 6u + 4u * (popcount5(rd16(ps->elem_ + 4)) + track_values(ps->chunk_.id));
+            ps->key_stage_ = 1;
+            if (ps->elem_need_ > 6u)
+                return 1;
+        }
+        decode_key(ps, slot);
+        if (ps->chunk_.id == LIB3DSC_CHUNK_MORPH_TRACK_TAG) {
+            ps->key_stage_ = 2;
+            ps->fill_ = 0;
+            return 1;
+        }
+        finish_key(ps);
+    } else {
+        /* morph target name, kept right after the key */
+        uint8_t *name = ps->batch_ + sizeof(lib3dsc_key);
+        size_t cap = ps->batch_size_ - sizeof(lib3dsc_key) - 1u, lim = min_size(c->n, left), i = 0, keep;
+        while (i < lim && c->p[i] != 0)
+            i++;
+        keep = ps->fill_ < cap ? min_size(i, cap - ps->fill_) : 0;
+        memcpy(name + ps->fill_, c->p, keep);
+        ps->fill_ += (uint32_t)keep;
+        if (i == lim) {
+            advance(ps, c, i);
+            return 1;
+        }
+        name[ps->fill_] = 0;
+        advance(ps, c, i + 1);
+        slot->morph_name = (const char *)name;
+        finish_key(ps);
+    }
+    if (ps->batch_fill_ == batch_capacity(ps, A_KEY) || ps->index_ == ps->total_)
+        return flush_batch(ps);
+    return 1;
+}
+
+static int step_array(lib3dsc_parser *ps, cursor *c)
+{
+    unsigned kind = layouts[layout_of(ps)].array;
+    uint32_t es, cap, n;
+    if (ps->batch_fill_ && (ps->index_ == ps->total_ || ps->batch_fill_ == batch_capacity(ps, kind)))
+        return flush_batch(ps); /* held back by a suspension */
+    if (ps->index_ == ps->total_) {
+        after_data(ps);
+        return 1;
+    }
+    if (kind == A_KEY)
+        return step_keys(ps, c);
+    if (c->n == 0)
+        return 0;
+    es = elem_file_size[kind];
+    cap = batch_capacity(ps, kind);
+    if (ps->elem_fill_ == 0 && c->n >= es) {
+        n = (uint32_t)min_size(c->n / es, cap - ps->batch_fill_);
+        if (n > ps->total_ - ps->index_)
+            n = ps->total_ - ps->index_;
+        decode_elems(kind, c->p, n, ps->batch_ + ps->batch_fill_ * elem_out_size[kind]);
+        advance(ps, c, (size_t)n * es);
+        ps->batch_fill_ += n;
+        ps->index_ += n;
+    } else {
+        size_t k = min_size(es - ps->elem_fill_, c->n);
+        memcpy(ps->elem_ + ps->elem_fill_, c->p, k);
+        advance(ps, c, k);
+        ps->elem_fill_ += (uint32_t)k;
+        if (ps->elem_fill_ < es)
+            return 1;
+        decode_elems(kind, ps->elem_, 1, ps->batch_ + ps->batch_fill_ * elem_out_size[kind]);
+        ps->elem_fill_ = 0;
+        ps->batch_fill_++;
+        ps->index_++;
+    }
+    if (ps->batch_fill_ == cap || ps->index_ == ps->total_)
+        return flush_batch(ps);
+    return 1;
+}
+
+static int flush_raw(lib3dsc_parser *ps)
+{
+    lib3dsc_raw *raw = &ps->event_.u.raw;
+    raw->offset = ps->pos_ - ps->fill_;
+    raw->size = ps->fill_;
+    raw->bytes = ps->scratch_.b;
+    raw->kind = ps->raw_kind_;
+    ps->fill_ = 0;
+    if (room(ps) == 0)
+        ps->phase_ = PH_HEADER;
+    return after(ps, emit(ps, LIB3DSC_EV_RAW, &ps->chunk_));
+}
+
+static int step_raw(lib3dsc_parser *ps, cursor *c)
+{
+    uint32_t left = room(ps);
+    size_t k;
+    if (ps->raw_kind_ == LIB3DSC_RAW_EXCESS && !(ps->note_ & NOTE_EXCESS)) {
+        int r;
+        ps->note_ |= NOTE_EXCESS;
+        r = problem(ps, LIB3DSC_E_LAYOUT, "chunk longer than its layout", ps->pos_, left, NO_CHILD);
+        return r < 0 ? r : 1;
+    }
+    if (left == 0) {
+        if (ps->fill_ > 0)
+            return flush_raw(ps);
+        ps->phase_ = PH_HEADER;
+        return 1;
+    }
+    if (c->n == 0)
+        return 0;
+    k = min_size(min_size(left, c->n), LIB3DSC_SCRATCH_SIZE - ps->fill_);
+    memcpy(ps->scratch_.b + ps->fill_, c->p, k);
+    ps->fill_ += (uint32_t)k;
+    advance(ps, c, k);
+    if (ps->fill_ == LIB3DSC_SCRATCH_SIZE || room(ps) == 0)
+        return flush_raw(ps);
+    return 1;
+}
+
+static int step_skip(lib3dsc_parser *ps, cursor *c)
+{
+    size_t k;
+    if (ps->pos_ >= ps->skip_end_) {
+        ps->phase_ = PH_HEADER;
+        return 1;
+    }
+    if (c->n == 0)
+        return 0;
+    k = min_size(ps->skip_end_ - ps->pos_, c->n);
+    advance(ps, c, k);
+    return 1;
+}
+
+static int step_done(lib3dsc_parser *ps, cursor *c)
+{
+    if (c->n == 0)
+        return 0;
+    if (ps->flags_ & LIB3DSC_STRICT)
+        return fail(ps, LIB3DSC_E_TRAILING, "bytes after the root chunk", ps->pos_, 0, NO_CHILD);
+    if (!(ps->note_ & NOTE_TRAILING)) {
+        int r;
+        ps->note_ |= NOTE_TRAILING;
+        r = problem(ps, LIB3DSC_E_TRAILING, "bytes after the root chunk; ignored", ps->pos_, 0, NO_CHILD);
+        return r < 0 ? r : 1;
+    }
+    /* offsets saturate past 4 GiB of trailing bytes */
+    if (c->n > 0xFFFFFFFFu - ps->pos_) {
+        ps->pos_ = 0xFFFFFFFFu;
+        c->p += c->n;
+        c->n = 0;
+    } else {
+        advance(ps, c, c->n);
+    }
+    return 1;
+}
+
+static int step(lib3dsc_parser *ps, cursor *c)
+{
+    switch (ps->phase_) {
+    case PH_HEADER: return step_header(ps, c);
+    case PH_FIELDS: return step_fields(ps, c);
+    case PH_ARRAY: return step_array(ps, c);
+    case PH_RAW: return step_raw(ps, c);
+    case PH_SKIP: return step_skip(ps, c);
+    case PH_DONE: return step_done(ps, c);
+    default: return fail(ps, LIB3DSC_E_STATE, "feed after finish", ps->pos_, 0, NO_CHILD);
+    }
+}
+
+/* ---- public functions --------------------------------------------------- */
+
+lib3dsc_status lib3dsc_init(lib3dsc_parser *p, const lib3dsc_options *opt, lib3dsc_event_fn fn,
+                            void *user)
+{
+    size_t i;
+    if (!p)
+        return LIB3DSC_E_ARG;
+    for (i = 0; i < sizeof *p; i++)
+        ((unsigned char *)p)[i] = 0;
+    p->fn_ = fn;
+    p->user_ = user;
+    p->batch_ = p->scratch_.b;
+    p->batch_size_ = LIB3DSC_SCRATCH_SIZE;
+    p->max_depth_ = LIB3DSC_MAX_DEPTH;
+    p->mesh_vertices_ = UNKNOWN_COUNT;
+    p->mesh_faces_ = UNKNOWN_COUNT;
+    p->error_.message = "no error";
+    if (opt) {
+        p->flags_ = opt->flags;
+        if (opt->max_depth > LIB3DSC_MAX_DEPTH)
+            return LIB3DSC_E_ARG;
+        if (opt->max_depth)
+            p->max_depth_ = opt->max_depth;
+        if (opt->batch_buffer && opt->batch_buffer_size > LIB3DSC_SCRATCH_SIZE) {
+            p->batch_ = (uint8_t *)opt->batch_buffer;
+            p->batch_size_ = opt->batch_buffer_size > 0x7FFFFFFFu ? 0x7FFFFFFFu
+                                                                  : (uint32_t)opt->batch_buffer_size;
+        }
+    }
+    if (!fn) {
+        p->status_ = LIB3DSC_E_ARG;
+        return LIB3DSC_E_ARG;
+    }
+    return LIB3DSC_OK;
+}
+
+lib3dsc_status lib3dsc_feed(lib3dsc_parser *p, const void *data, size_t len, size_t *consumed)
+{
+    cursor c;
+    int r = 1;
+    if (consumed)
+        *consumed = 0;
+    if (!p)
+        return LIB3DSC_E_ARG;
+    if (p->status_ < 0)
+        return (lib3dsc_status)p->status_;
+    if (!data && len)
+        return LIB3DSC_E_ARG;
+    if (p->phase_ == PH_FINISHED)
+        return (lib3dsc_status)fail(p, LIB3DSC_E_STATE, "feed after finish", p->pos_, 0, NO_CHILD);
+    c.p = (const uint8_t *)data;
+    c.n = len;
+    p->halt_ = 0;
+    while (!p->halt_ && (r = step(p, &c)) > 0) {
+    }
+    if (consumed)
+        *consumed = len - c.n;
+    if (r < 0)
+        return (lib3dsc_status)r;
+    if (p->halt_) {
+        p->halt_ = 0;
+        return LIB3DSC_SUSPENDED;
+    }
+    return p->phase_ == PH_DONE ? LIB3DSC_DONE : LIB3DSC_NEED_MORE;
+}
+
+lib3dsc_status lib3dsc_finish(lib3dsc_parser *p)
+{
+    if (!p)
+        return LIB3DSC_E_ARG;
+    if (p->status_ < 0)
+        return (lib3dsc_status)p->status_;
+    if (p->phase_ == PH_FINISHED)
+        return (lib3dsc_status)fail(p, LIB3DSC_E_STATE, "finish called twice", p->pos_, 0, NO_CHILD);
+    if (p->phase_ == PH_DONE) {
+        p->phase_ = PH_FINISHED;
+        return LIB3DSC_OK;
+    }
+    if (p->pos_ == 0)
+        return (lib3dsc_status)fail(p, LIB3DSC_E_TRUNCATED, "empty input", 0, 0, NO_CHILD);
+    if (p->depth_ == 0)
+        return (lib3dsc_status)fail(p, LIB3DSC_E_TRUNCATED, "input ends inside the first chunk header",
+                                    p->pos_, 0, NO_CHILD);
+    if (p->phase_ == PH_HEADER && p->hdr_fill_ == 0 && room(p) > 0) {
+        /* between two chunks: lenient mode accepts a root length that
+         * disagrees with the file size */
+        int r = problem(p, LIB3DSC_E_TRUNCATED, "input ends before the root chunk's stated end",
+                        p->pos_, top(p)->end, NO_CHILD);
+        if (r < 0)
+            return (lib3dsc_status)r;
+        while (p->depth_) {
+            r = close_top(p);
+            if (r < 0)
+                return (lib3dsc_status)r;
+        }
+        p->phase_ = PH_FINISHED;
+        return LIB3DSC_OK;
+    }
+    return (lib3dsc_status)fail(p, LIB3DSC_E_TRUNCATED, "input ends inside a chunk", p->pos_,
+                                top(p)->end, NO_CHILD);
+}
+
+const lib3dsc_error *lib3dsc_last_error(const lib3dsc_parser *p)
+{
+    return p ? &p->error_ : NULL;
+}
+
+uint32_t lib3dsc_offset(const lib3dsc_parser *p)
+{
+    return p ? p->pos_ : 0;
+}
+
+void *lib3dsc_user(const lib3dsc_parser *p)
+{
+    return p ? p->user_ : NULL;
+}

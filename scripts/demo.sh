@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Install what is needed, build, and run 3dsc on a bundled file.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/deps.sh core
+cmake -S . -B build/demo -G Ninja -DCMAKE_BUILD_TYPE=Release -DLIB3DSC_BUILD_TESTS=OFF
+cmake --build build/demo
+file=data/secondreality/3DS/PEILI.PRJ
+echo "== 3dsc info $file"
+build/demo/lib3dsc/3dsc info "$file"
+echo
+echo "== 3dsc info --json $file"
+build/demo/lib3dsc/3dsc info --json "$file"
+echo
+echo "== 3dsc dump $file (first 60 lines)"
+build/demo/lib3dsc/3dsc dump "$file" | head -n 60

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Install the Debian 12 packages a build needs, if any is missing.
+# Usage: scripts/deps.sh GROUP...   (groups: core, test, bench)
+set -euo pipefail
+
+pkgs=()
+for group in "$@"; do
+  case "$group" in
+    core)  pkgs+=(build-essential cmake ninja-build python3) ;;
+    test)  pkgs+=(build-essential cmake ninja-build python3 clang llvm binutils) ;;
+    bench) pkgs+=(lib3ds-dev libassimp-dev hyperfine time) ;;
+    *) echo "deps.sh: unknown group $group" >&2; exit 2 ;;
+  esac
+done
+
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "deps.sh: missing packages: ${missing[*]} (run as root, or install them)" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -q
+apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,69 @@
+# Tests of the core and the 3dsc tool.  Data files live in ${PROJECT_SOURCE_DIR}/data.
+set(LIB3DSC_DATA ${PROJECT_SOURCE_DIR}/data)
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+
+add_library(lib3dsc_testkit STATIC core/testkit.c)
+target_link_libraries(lib3dsc_testkit PUBLIC lib3dsc::core)
+target_include_directories(lib3dsc_testkit PUBLIC core)
+
+function(lib3dsc_core_test name)
+  add_executable(${name} core/${name}.c)
+  target_link_libraries(${name} PRIVATE lib3dsc_testkit)
+endfunction()
+
+# Every well-formed data file, and the damaged ones.
+file(GLOB_RECURSE LIB3DSC_ALL_DATA RELATIVE ${LIB3DSC_DATA}
+  ${LIB3DSC_DATA}/*.3ds ${LIB3DSC_DATA}/*.3DS ${LIB3DSC_DATA}/*.prj ${LIB3DSC_DATA}/*.PRJ)
+list(SORT LIB3DSC_ALL_DATA)
+set(LIB3DSC_GOOD_DATA ${LIB3DSC_ALL_DATA})
+list(FILTER LIB3DSC_GOOD_DATA EXCLUDE REGEX "^invalid/")
+set(LIB3DSC_BAD_DATA ${LIB3DSC_ALL_DATA})
+list(FILTER LIB3DSC_BAD_DATA INCLUDE REGEX "^invalid/")
+
+# Feed-size and suspend equivalence, one test per file.
+lib3dsc_core_test(test_feed)
+foreach(f ${LIB3DSC_ALL_DATA})
+  add_test(NAME feed:${f} COMMAND test_feed ${LIB3DSC_DATA}/${f})
+endforeach()
+
+foreach(t test_chunks test_malformed test_api)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/${t}.c)
+    lib3dsc_core_test(${t})
+    add_test(NAME core:${t} COMMAND ${t})
+  endif()
+endforeach()
+
+if(LIB3DSC_BUILD_TOOLS)
+  # 3dsc info --json equals the reference counts and bounds for every file.
+  add_test(NAME tool:reference
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_reference.py
+            $<TARGET_FILE:3dsc> ${LIB3DSC_DATA})
+  add_test(NAME tool:cli
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.py
+            $<TARGET_FILE:3dsc> ${LIB3DSC_DATA})
+endif()
+
+# The core's objects need nothing from a C library but memcpy, and hold no
+# writable globals.
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT BUILD_SHARED_LIBS)
+  find_program(LIB3DSC_NM NAMES nm llvm-nm)
+  if(LIB3DSC_NM)
+    add_test(NAME core:symbols
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.py
+              ${LIB3DSC_NM} $<TARGET_FILE:lib3dsc_core>)
+  endif()
+endif()
+
+# The public header compiles as C++.
+include(CheckLanguage)
+check_language(CXX)
+if(CMAKE_CXX_COMPILER)
+  enable_language(CXX)
+  add_executable(test_header_cxx core/test_header_cxx.cpp)
+  target_link_libraries(test_header_cxx PRIVATE lib3dsc::core)
+  set_target_properties(test_header_cxx PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(test_header_cxx PRIVATE -Wall -Wextra -pedantic -Werror)
+  endif()
+  add_test(NAME core:header_cxx COMMAND test_header_cxx ${LIB3DSC_DATA}/assimp/models/3DS/test1.3ds)
+endif()

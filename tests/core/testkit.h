@@ -1,0 +1,99 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/* Test helpers: a byte builder for hand-made chunks, an event log that
+ * records every event as text, and check macros that fail the test. */
+#ifndef LIB3DSC_TESTKIT_H
+#define LIB3DSC_TESTKIT_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "lib3dsc/lib3dsc.h"
+
+extern int tk_failures;
+
+#define CHECK(cond) \
+    do { \
+        if (!(cond)) { \
+            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
+            tk_failures++; \
+        } \
+    } while (0)
+#define CHECK_EQ_INT(a, b) \
+    do { \
+        long long tk_a = (long long)(a), tk_b = (long long)(b); \
+        if (tk_a != tk_b) { \
+            fprintf(stderr, "%s:%d: CHECK_EQ_INT failed: %s = %lld, expected %lld\n", __FILE__, \
+                    __LINE__, #a, tk_a, tk_b); \
+            tk_failures++; \
+        } \
+    } while (0)
+#define CHECK_EQ_FLOAT(a, b) \
+    do { \
+        double tk_a = (double)(a), tk_b = (double)(b); \
+        if (!(tk_a == tk_b)) { \
+            fprintf(stderr, "%s:%d: CHECK_EQ_FLOAT failed: %s = %.9g, expected %.9g\n", __FILE__, \
+                    __LINE__, #a, tk_a, tk_b); \
+            tk_failures++; \
+        } \
+    } while (0)
+#define CHECK_EQ_STR(a, b) \
+    do { \
+        const char *tk_a = (a), *tk_b = (b); \
+        if (!tk_a || !tk_b || strcmp(tk_a, tk_b) != 0) { \
+            fprintf(stderr, "%s:%d: CHECK_EQ_STR failed: %s = \"%s\", expected \"%s\"\n", \
+                    __FILE__, __LINE__, #a, tk_a ? tk_a : "(null)", tk_b ? tk_b : "(null)"); \
+            tk_failures++; \
+        } \
+    } while (0)
+
+/* Prints the tally and returns the process exit status. */
+int tk_finish(const char *suite);
+
+/* ---- byte builder: nested chunks with lengths patched on close ---- */
+typedef struct tk_buf {
+    uint8_t *data;
+    size_t len, cap;
+    size_t open[32];
+    int depth;
+} tk_buf;
+
+void tk_init(tk_buf *b);
+void tk_free(tk_buf *b);
+void tk_u8(tk_buf *b, unsigned v);
+void tk_u16(tk_buf *b, unsigned v);
+void tk_u32(tk_buf *b, uint32_t v);
+void tk_f32(tk_buf *b, float v);
+void tk_f64(tk_buf *b, double v);
+void tk_str(tk_buf *b, const char *s);       /* with its NUL */
+void tk_bytes(tk_buf *b, const void *p, size_t n);
+void tk_begin(tk_buf *b, unsigned id);       /* header, length patched by tk_end */
+void tk_end(tk_buf *b);
+void tk_flag(tk_buf *b, unsigned id);        /* a zero-length chunk */
+void tk_patch_u32(tk_buf *b, size_t at, uint32_t v);
+
+/* ---- event log: every event as one line of text ---- */
+typedef struct tk_log {
+    char *text;
+    size_t len, cap;
+    unsigned long events;
+    /* optional behaviour for tests */
+    unsigned long suspend_every;  /* SUSPEND on every n-th event (0: never) */
+    unsigned long stop_at;        /* STOP on event n (1-based; 0: never) */
+    unsigned long skip_at;        /* SKIP on event n */
+} tk_log;
+
+void tk_log_init(tk_log *l);
+void tk_log_free(tk_log *l);
+lib3dsc_action tk_log_event(void *user, const lib3dsc_event *ev);
+
+/* Parse data with the log, feeding pieces of `piece` bytes (0 = whole) and
+ * resuming after suspensions.  Returns the final status (finish's or the
+ * error) and fills *log. */
+lib3dsc_status tk_parse(const void *data, size_t len, size_t piece, uint32_t flags, tk_log *log,
+                        lib3dsc_parser *p);
+
+/* Read a whole file (tests only). Returns NULL on failure. */
+uint8_t *tk_read_file(const char *path, size_t *len);
+
+#endif
