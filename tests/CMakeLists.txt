@@ -44,8 +44,9 @@ if(LIB3DSC_BUILD_TOOLS)
 endif()
 
 # The core's objects need nothing from a C library but memcpy, and hold no
-# writable globals.
-if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT BUILD_SHARED_LIBS)
+# writable globals.  Sanitizer builds add runtime imports of their own.
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT BUILD_SHARED_LIBS
+   AND NOT CMAKE_C_FLAGS MATCHES "sanitize")
   find_program(LIB3DSC_NM NAMES nm llvm-nm)
   if(LIB3DSC_NM)
     add_test(NAME core:symbols

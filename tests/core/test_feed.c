@@ -14,7 +14,7 @@ static void compare(const char *path, const char *what, size_t n, const tk_log *
                     lib3dsc_status ref_st, const lib3dsc_error *ref_err, const tk_log *got,
                     lib3dsc_status st, const lib3dsc_error *err)
 {
-    if (st != ref_st || got->len != ref->len || memcmp(got->text, ref->text, ref->len) != 0) {
+    if (st != ref_st || got->len != ref->len || (ref->len && memcmp(got->text, ref->text, ref->len) != 0)) {
         size_t i = 0;
         while (i < got->len && i < ref->len && got->text[i] == ref->text[i])
             i++;
