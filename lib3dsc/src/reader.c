@@ -11,7 +11,6 @@
 #include "internal.h"
 
 #include <float.h>
-#include <string.h> /* memcpy */
 
 typedef char lib3dsc__float_is_ieee32[(sizeof(float) == 4 && FLT_RADIX == 2) ? 1 : -1];
 typedef char lib3dsc__double_is_ieee64[(sizeof(double) == 8) ? 1 : -1];
@@ -102,7 +101,7 @@ static float rdf(const uint8_t *b)
 {
     uint32_t u = rd32(b);
     float f;
-    memcpy(&f, &u, sizeof f);
+    LIB3DSC_MEMCPY(&f, &u, sizeof f);
     return f;
 }
 
@@ -110,7 +109,7 @@ static double rdd(const uint8_t *b)
 {
     uint64_t u = (uint64_t)rd32(b) | ((uint64_t)rd32(b + 4) << 32);
     double d;
-    memcpy(&d, &u, sizeof d);
+    LIB3DSC_MEMCPY(&d, &u, sizeof d);
     return d;
 }
 
@@ -244,11 +243,15 @@ static const uint8_t *next_str(const uint8_t *s, const char **out)
     return s + 1;
 }
 
-static void read_floats(const uint8_t *s, float *out, unsigned n)
+/* size_t indices and pointer steps let compilers turn these loops into
+ * plain vector copies on little-endian hosts. */
+static void read_floats(const uint8_t *s, float *out, size_t n)
 {
-    unsigned i;
-    for (i = 0; i < n; i++)
-        out[i] = rdf(s + 4 * i);
+    size_t i;
+    for (i = 0; i < n; i++, s += 4) {
+        uint32_t u = rd32(s);
+        LIB3DSC_MEMCPY(out + i, &u, sizeof u);
+    }
 }
 
 static void decode_value(lib3dsc_parser *ps, unsigned layout, lib3dsc_value *v)
@@ -517,7 +520,7 @@ static int step_header(lib3dsc_parser *ps, cursor *c)
     if (c->n == 0)
         return 0;
     k = min_size(6u - ps->hdr_fill_, c->n);
-    memcpy(ps->hdr_ + ps->hdr_fill_, c->p, k);
+    LIB3DSC_MEMCPY(ps->hdr_ + ps->hdr_fill_, c->p, k);
     advance(ps, c, k);
     ps->hdr_fill_ = (uint8_t)(ps->hdr_fill_ + k);
     if (ps->hdr_fill_ < 6)
@@ -600,7 +603,7 @@ static int step_fields(lib3dsc_parser *ps, cursor *c)
         keep = ps->fill_ < cap ? min_size(i, cap - ps->fill_) : 0;
         if (keep < i)
             ps->note_ |= NOTE_TRUNC;
-        memcpy(ps->scratch_.b + ps->fill_, c->p, keep);
+        LIB3DSC_MEMCPY(ps->scratch_.b + ps->fill_, c->p, keep);
         ps->fill_ += (uint32_t)keep;
         if (i == lim) {
             advance(ps, c, i);
@@ -622,7 +625,7 @@ static int step_fields(lib3dsc_parser *ps, cursor *c)
     {
         unsigned size = field_size(f);
         k = min_size(min_size(size - (ps->fill_ - ps->field_start_), c->n), left);
-        memcpy(ps->scratch_.b + ps->fill_, c->p, k);
+        LIB3DSC_MEMCPY(ps->scratch_.b + ps->fill_, c->p, k);
         ps->fill_ += (uint32_t)k;
         advance(ps, c, k);
         if (ps->fill_ - ps->field_start_ == size) {
@@ -637,26 +640,26 @@ static int step_fields(lib3dsc_parser *ps, cursor *c)
 
 static void decode_elems(unsigned kind, const uint8_t *src, uint32_t n, uint8_t *dst)
 {
-    uint32_t i;
+    size_t i, m;
     switch (kind) {
     case A_POINT:
-        read_floats(src, (float *)(void *)dst, 3u * n);
+        read_floats(src, (float *)(void *)dst, 3u * (size_t)n);
         break;
     case A_UV:
-        read_floats(src, (float *)(void *)dst, 2u * n);
+        read_floats(src, (float *)(void *)dst, 2u * (size_t)n);
         break;
     case A_FACE:
     case A_U16: {
         uint16_t *o = (uint16_t *)(void *)dst;
-        uint32_t m = kind == A_FACE ? 4u * n : n;
-        for (i = 0; i < m; i++)
-            o[i] = rd16(src + 2 * i);
+        m = kind == A_FACE ? 4u * (size_t)n : n;
+        for (i = 0; i < m; i++, src += 2)
+            o[i] = rd16(src);
         break;
     }
     case A_U32: {
         uint32_t *o = (uint32_t *)(void *)dst;
-        for (i = 0; i < n; i++)
-            o[i] = rd32(src + 4 * i);
+        for (i = 0; i < n; i++, src += 4)
+            o[i] = rd32(src);
         break;
     }
     default:
@@ -664,32 +667,49 @@ static void decode_elems(unsigned kind, const uint8_t *src, uint32_t n, uint8_t 
     }
 }
 
-/* Report out-of-range indices in the batch about to go out (once a chunk). */
+/* Report out-of-range indices in the batch about to go out (once a chunk).
+ * The maximum is taken first, branch-free, because valid files are the
+ * common case; the offender is searched only when there is one. */
 static int check_indices(lib3dsc_parser *ps, uint32_t first, uint32_t n)
 {
     unsigned layout = layout_of(ps);
-    uint32_t i;
+    const uint16_t *v = (const uint16_t *)(const void *)ps->batch_;
+    size_t i, count, step, limit;
+    unsigned max = 0;
+    const char *msg;
     if (ps->note_ & NOTE_INDEX)
         return 0;
     if (layout == LIB3DSC_LAYOUT_FACE_ARRAY && ps->mesh_vertices_ != UNKNOWN_COUNT) {
-        const uint16_t *f = (const uint16_t *)(const void *)ps->batch_;
-        for (i = 0; i < n; i++) {
-            uint16_t a = f[4 * i], b = f[4 * i + 1], cc = f[4 * i + 2];
-            uint16_t m = a > b ? (a > cc ? a : cc) : (b > cc ? b : cc);
-            if (m >= ps->mesh_vertices_) {
-                ps->note_ |= NOTE_INDEX;
-                return problem(ps, LIB3DSC_E_INDEX, "face index beyond the vertex count",
-                               ps->array_start_ + (first + i) * 8u, m, NO_CHILD);
-            }
-        }
+        limit = ps->mesh_vertices_;
+        step = 4;
+        msg = "face index beyond the vertex count";
     } else if (layout == LIB3DSC_LAYOUT_MAT_GROUP && ps->mesh_faces_ != UNKNOWN_COUNT) {
-        const uint16_t *e = (const uint16_t *)(const void *)ps->batch_;
-        for (i = 0; i < n; i++) {
-            if (e[i] >= ps->mesh_faces_) {
-                ps->note_ |= NOTE_INDEX;
-                return problem(ps, LIB3DSC_E_INDEX, "face-material entry beyond the face count",
-                               ps->array_start_ + (first + i) * 2u, e[i], NO_CHILD);
-            }
+        limit = ps->mesh_faces_;
+        step = 1;
+        msg = "face-material entry beyond the face count";
+    } else {
+        return 0;
+    }
+    count = (size_t)n * step;
+    if (step == 4) {
+        for (i = 0; i < count; i += 4) {
+            unsigned a = v[i], b = v[i + 1], c = v[i + 2];
+            unsigned m = a > b ? a : b;
+            m = m > c ? m : c;
+            max = m > max ? m : max;
+        }
+    } else {
+        for (i = 0; i < count; i++)
+            max = v[i] > max ? v[i] : max;
+    }
+    if (max < limit)
+        return 0;
+    for (i = 0; i < count; i++) {
+        if ((step == 1 || i % 4 != 3) && v[i] >= limit) {
+            ps->note_ |= NOTE_INDEX;
+            return problem(ps, LIB3DSC_E_INDEX, msg,
+                           ps->array_start_ + (uint32_t)((first + i / step) * (step == 4 ? 8u : 2u)),
+                           v[i], NO_CHILD);
         }
     }
     return 0;
@@ -769,7 +789,7 @@ static int step_keys(lib3dsc_parser *ps, cursor *c)
     if (ps->key_stage_ < 2) {
         uint32_t need = ps->key_stage_ == 0 ? 6u : ps->elem_need_;
         k = min_size(min_size(need - ps->elem_fill_, c->n), left);
-        memcpy(ps->elem_ + ps->elem_fill_, c->p, k);
+        LIB3DSC_MEMCPY(ps->elem_ + ps->elem_fill_, c->p, k);
         advance(ps, c, k);
         ps->elem_fill_ += (uint32_t)k;
         if (ps->elem_fill_ < need)
@@ -794,7 +814,7 @@ static int step_keys(lib3dsc_parser *ps, cursor *c)
         while (i < lim && c->p[i] != 0)
             i++;
         keep = ps->fill_ < cap ? min_size(i, cap - ps->fill_) : 0;
-        memcpy(name + ps->fill_, c->p, keep);
+        LIB3DSC_MEMCPY(name + ps->fill_, c->p, keep);
         ps->fill_ += (uint32_t)keep;
         if (i == lim) {
             advance(ps, c, i);
@@ -836,7 +856,7 @@ static int step_array(lib3dsc_parser *ps, cursor *c)
         ps->index_ += n;
     } else {
         size_t k = min_size(es - ps->elem_fill_, c->n);
-        memcpy(ps->elem_ + ps->elem_fill_, c->p, k);
+        LIB3DSC_MEMCPY(ps->elem_ + ps->elem_fill_, c->p, k);
         advance(ps, c, k);
         ps->elem_fill_ += (uint32_t)k;
         if (ps->elem_fill_ < es)
@@ -883,7 +903,7 @@ static int step_raw(lib3dsc_parser *ps, cursor *c)
     if (c->n == 0)
         return 0;
     k = min_size(min_size(left, c->n), LIB3DSC_SCRATCH_SIZE - ps->fill_);
-    memcpy(ps->scratch_.b + ps->fill_, c->p, k);
+    LIB3DSC_MEMCPY(ps->scratch_.b + ps->fill_, c->p, k);
     ps->fill_ += (uint32_t)k;
     advance(ps, c, k);
     if (ps->fill_ == LIB3DSC_SCRATCH_SIZE || room(ps) == 0)

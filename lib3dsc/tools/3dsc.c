@@ -186,13 +186,16 @@ static lib3dsc_action info_event(void *user, const lib3dsc_event *ev)
                 b[2] = b[5] = v[2];
                 in->has_bbox = 1;
             }
-            for (i = 0; i < n; i++, v += 3) {
-                if (v[0] < b[0]) b[0] = v[0];
-                if (v[0] > b[3]) b[3] = v[0];
-                if (v[1] < b[1]) b[1] = v[1];
-                if (v[1] > b[4]) b[4] = v[1];
-                if (v[2] < b[2]) b[2] = v[2];
-                if (v[2] > b[5]) b[5] = v[2];
+            {
+                /* branch-free min/max in locals: this is the tool's hot loop */
+                float lx = b[0], ly = b[1], lz = b[2], hx = b[3], hy = b[4], hz = b[5];
+                for (i = 0; i < n; i++, v += 3) {
+                    float x = v[0], y = v[1], z = v[2];
+                    lx = x < lx ? x : lx; hx = x > hx ? x : hx;
+                    ly = y < ly ? y : ly; hy = y > hy ? y : hy;
+                    lz = z < lz ? z : lz; hz = z > hz ? z : hz;
+                }
+                b[0] = lx; b[1] = ly; b[2] = lz; b[3] = hx; b[4] = hy; b[5] = hz;
             }
         }
         break;
