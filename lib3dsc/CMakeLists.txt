@@ -66,5 +66,7 @@ if(BUILD_SHARED_LIBS)
 else()
   set(LIB3DSC_PC_CFLAGS_PRIVATE "-DLIB3DSC_STATIC")
 endif()
+# from <prefix>/<libdir>/pkgconfig back up to <prefix>
+file(RELATIVE_PATH LIB3DSC_PC_UP /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/lib3dsc.pc.in ${CMAKE_CURRENT_BINARY_DIR}/lib3dsc.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lib3dsc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
