@@ -426,6 +426,18 @@ static int fields_done(lib3dsc_parser *ps)
             start_skip(ps, top(ps)->end);
             return 1;
         }
+        if (layout == LIB3DSC_LAYOUT_SMOOTH_GROUP && ps->mesh_faces_ != UNKNOWN_COUNT &&
+            total != ps->mesh_faces_ && !(ps->note_ & NOTE_INDEX)) {
+            /* warned once: a suspension in the warning re-enters here */
+            int r;
+            ps->note_ |= NOTE_INDEX;
+            r = problem(ps, LIB3DSC_E_COUNT, "smoothing groups do not match the face count",
+                        ps->pos_, total, NO_CHILD);
+            if (r < 0)
+                return r;
+            if (ps->halt_)
+                return 1;
+        }
         if (layout == LIB3DSC_LAYOUT_POINT_ARRAY)
             ps->mesh_vertices_ = total;
         else if (layout == LIB3DSC_LAYOUT_FACE_ARRAY)
