@@ -67,6 +67,11 @@ int lib3dsc__parent_ok(unsigned set, uint16_t parent)
 {
     switch (set) {
     case LIB3DSC_PARENTS_ROOT: return parent == 0;
+    case LIB3DSC_PARENTS_ANY: return parent != 0;
+    case LIB3DSC_PARENTS_PRJ: return parent == 0xC23D;
+    case LIB3DSC_PARENTS_SCALE: return parent == 0x3D3D || parent == 0x2D2D || parent == 0x2D3D;
+    case LIB3DSC_PARENTS_SHAPER: return parent == 0x2D2D;
+    case LIB3DSC_PARENTS_LOFTER: return parent == 0x2D3D;
     case LIB3DSC_PARENTS_MAIN: return parent == 0x4D4D;
     case LIB3DSC_PARENTS_MAIN_PRJ: return parent == 0x4D4D || parent == 0xC23D;
     case LIB3DSC_PARENTS_MDATA: return parent == 0x3D3D;
@@ -98,7 +103,9 @@ int lib3dsc__parent_ok(unsigned set, uint16_t parent)
     case LIB3DSC_PARENTS_LIGHT: return parent == 0x4600;
     case LIB3DSC_PARENTS_LIGHT_SPOT: return parent == 0x4600 || parent == 0x4610;
     case LIB3DSC_PARENTS_CAMERA: return parent == 0x4700;
-    case LIB3DSC_PARENTS_VIEWPORT: return parent == 0x3D3D || parent == 0xB000;
+    case LIB3DSC_PARENTS_VIEWPORT:
+        return parent == 0x3D3D || parent == 0xB000 || parent == 0x2D2D || parent == 0x2D3D;
+    case LIB3DSC_PARENTS_MATLIB: return parent == 0x3D3D || parent == 0x3DAA || parent == 0x3DFF;
     case LIB3DSC_PARENTS_LAYOUT: return parent == 0x7001;
     case LIB3DSC_PARENTS_MAT: return parent == 0xAFFF;
     case LIB3DSC_PARENTS_MAT_BUMP: return parent == 0xAFFF || parent == 0xA230;

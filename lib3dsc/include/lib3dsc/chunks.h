@@ -18,6 +18,11 @@
  * (see data/) put a chunk elsewhere. */
 typedef enum lib3dsc_parents {
     LIB3DSC_PARENTS_ROOT = 0,   /* first chunk of a file only */
+    LIB3DSC_PARENTS_ANY,        /* anywhere below the root */
+    LIB3DSC_PARENTS_PRJ,        /* C23D */
+    LIB3DSC_PARENTS_SCALE,      /* 3D3D, 2D2D, 2D3D */
+    LIB3DSC_PARENTS_SHAPER,     /* 2D2D */
+    LIB3DSC_PARENTS_LOFTER,     /* 2D3D */
     LIB3DSC_PARENTS_MAIN,       /* 4D4D */
     LIB3DSC_PARENTS_MAIN_PRJ,   /* 4D4D, C23D */
     LIB3DSC_PARENTS_MDATA,      /* 3D3D */
@@ -35,8 +40,9 @@ typedef enum lib3dsc_parents {
     LIB3DSC_PARENTS_LIGHT,      /* 4600 */
     LIB3DSC_PARENTS_LIGHT_SPOT, /* 4600, 4610 */
     LIB3DSC_PARENTS_CAMERA,     /* 4700 */
-    LIB3DSC_PARENTS_VIEWPORT,   /* 3D3D, B000 */
+    LIB3DSC_PARENTS_VIEWPORT,   /* 3D3D, B000, 2D2D, 2D3D */
     LIB3DSC_PARENTS_LAYOUT,     /* 7001 */
+    LIB3DSC_PARENTS_MATLIB,     /* 3D3D, 3DAA, 3DFF: material blocks */
     LIB3DSC_PARENTS_MAT,        /* AFFF */
     LIB3DSC_PARENTS_MAT_BUMP,   /* AFFF, A230 */
     LIB3DSC_PARENTS_MAT_MAP,    /* AFFF and the map chunks */
@@ -102,6 +108,35 @@ typedef enum lib3dsc_layout {
     X(CMAGIC,               0xC23D, CONTAINER,   ROOT) \
     X(MLIBMAGIC,            0x3DAA, CONTAINER,   ROOT) \
     X(M3D_VERSION,          0x0002, U32,         MAIN) \
+    X(M3D_KFVERSION,        0x0005, OPAQUE,      MAIN) \
+    X(NULL_CHUNK,           0x0000, OPAQUE,      ANY) \
+    /* the 2D shaper, lofter and material sections of a .prj */ \
+    X(SMAGIC,               0x2D2D, CONTAINER,   PRJ) \
+    X(LMAGIC,               0x2D3D, CONTAINER,   PRJ) \
+    X(MATMAGIC,             0x3DFF, CONTAINER,   PRJ) \
+    X(POLY_2D,              0x5000, OPAQUE,      SHAPER) \
+    X(SHAPE_OK,             0x5010, FLAG,        SHAPER) \
+    X(SHAPE_NOT_OK,         0x5011, FLAG,        SHAPER) \
+    X(SHAPE_HOOK,           0x5020, OPAQUE,      SHAPER) \
+    X(PATH_3D,              0x6000, OPAQUE,      LOFTER) \
+    X(PATH_MATRIX,          0x6005, OPAQUE,      LOFTER) \
+    X(SHAPE_2D,             0x6010, OPAQUE,      LOFTER) \
+    X(M_SCALE,              0x6020, OPAQUE,      LOFTER) \
+    X(M_TWIST,              0x6030, OPAQUE,      LOFTER) \
+    X(M_TEETER,             0x6040, OPAQUE,      LOFTER) \
+    X(M_FIT,                0x6050, OPAQUE,      LOFTER) \
+    X(M_BEVEL,              0x6060, OPAQUE,      LOFTER) \
+    X(XZ_CURVE,             0x6070, OPAQUE,      LOFTER) \
+    X(YZ_CURVE,             0x6080, OPAQUE,      LOFTER) \
+    X(INTERPCT,             0x6090, U16,         LOFTER) \
+    X(DEFORM_LIMIT,         0x60A0, OPAQUE,      LOFTER) \
+    X(USE_CONTOUR,          0x6100, FLAG,        LOFTER) \
+    X(USE_TWEEN,            0x6110, FLAG,        LOFTER) \
+    X(USE_SCALE,            0x6120, FLAG,        LOFTER) \
+    X(USE_TWIST,            0x6130, FLAG,        LOFTER) \
+    X(USE_TEETER,           0x6140, FLAG,        LOFTER) \
+    X(USE_FIT,              0x6150, FLAG,        LOFTER) \
+    X(USE_BEVEL,            0x6160, FLAG,        LOFTER) \
     /* global colour and percent chunks */ \
     X(COLOR_F,              0x0010, COLOR_F,     COLOR) \
     X(COLOR_24,             0x0011, COLOR_24,    COLOR) \
@@ -113,7 +148,7 @@ typedef enum lib3dsc_layout {
     /* editor */ \
     X(MDATA,                0x3D3D, CONTAINER,   MAIN_PRJ) \
     X(MESH_VERSION,         0x3D3E, U32,         MDATA_MLIB) \
-    X(MASTER_SCALE,         0x0100, FLOAT,       MDATA) \
+    X(MASTER_SCALE,         0x0100, FLOAT,       SCALE) \
     X(BIT_MAP,              0x1100, STRZ,        MDATA) \
     X(USE_BIT_MAP,          0x1101, FLAG,        MDATA) \
     X(SOLID_BGND,           0x1200, CONTAINER,   MDATA) \
@@ -207,7 +242,7 @@ typedef enum lib3dsc_layout {
     X(VIEWPORT_SIZE,        0x7020, VIEW_SIZE,   LAYOUT) \
     X(NETWORK_VIEW,         0x7030, OPAQUE,      VIEWPORT) \
     /* materials */ \
-    X(MAT_ENTRY,            0xAFFF, CONTAINER,   MDATA_MLIB) \
+    X(MAT_ENTRY,            0xAFFF, CONTAINER,   MATLIB) \
     X(MAT_NAME,             0xA000, STRZ,        MAT) \
     X(MAT_AMBIENT,          0xA010, CONTAINER,   MAT) \
     X(MAT_DIFFUSE,          0xA020, CONTAINER,   MAT) \
