@@ -826,6 +826,8 @@ static int step_keys(lib3dsc_parser *ps, cursor *c)
         while (i < lim && c->p[i] != 0)
             i++;
         keep = ps->fill_ < cap ? min_size(i, cap - ps->fill_) : 0;
+        if (keep < i)
+            ps->note_ |= NOTE_TRUNC;
         LIB3DSC_MEMCPY(name + ps->fill_, c->p, keep);
         ps->fill_ += (uint32_t)keep;
         if (i == lim) {
@@ -836,6 +838,16 @@ static int step_keys(lib3dsc_parser *ps, cursor *c)
         advance(ps, c, i + 1);
         slot->morph_name = (const char *)name;
         finish_key(ps);
+        if (ps->note_ & NOTE_TRUNC) {
+            int r;
+            ps->note_ &= (uint8_t)~NOTE_TRUNC;
+            r = problem(ps, LIB3DSC_E_STRING, "string longer than the parser's buffer; cut",
+                        ps->pos_ - 1u, 0, NO_CHILD);
+            if (r < 0)
+                return r;
+            if (ps->halt_)
+                return 1; /* the batch goes out after the suspension */
+        }
     }
     if (ps->batch_fill_ == batch_capacity(ps, A_KEY) || ps->index_ == ps->total_)
         return flush_batch(ps);
