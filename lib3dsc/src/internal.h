@@ -20,5 +20,7 @@
 uint16_t lib3dsc__lookup_index(uint16_t id);
 const lib3dsc_chunk_info *lib3dsc__info_at(uint16_t index);
 int lib3dsc__parent_ok(unsigned set, uint16_t parent);
+/* Records LIB3DSC_E_IO as the parser's sticky error. */
+void lib3dsc__fail_io(lib3dsc_parser *p);
 
 #endif

@@ -19,8 +19,10 @@ lib3dsc_status lib3dsc_parse_reader(lib3dsc_parser *p, lib3dsc_read_fn read, voi
     for (;;) {
         long got = read(ctx, buf, bufsize);
         size_t off = 0;
-        if (got < 0)
+        if (got < 0) {
+            lib3dsc__fail_io(p);
             return LIB3DSC_E_IO;
+        }
         if (got == 0)
             return lib3dsc_finish(p);
         while (off < (size_t)got) {

@@ -15,7 +15,7 @@
 typedef char lib3dsc__float_is_ieee32[(sizeof(float) == 4 && FLT_RADIX == 2) ? 1 : -1];
 typedef char lib3dsc__double_is_ieee64[(sizeof(double) == 8) ? 1 : -1];
 
-enum phase { PH_HEADER = 0, PH_FIELDS, PH_ARRAY, PH_RAW, PH_SKIP, PH_DONE, PH_FINISHED };
+enum phase { PH_HEADER = 0, PH_FIELDS, PH_ARRAY, PH_RAW, PH_SKIP, PH_DONE, PH_FINISHED, PH_PUSH };
 enum array_kind { A_NONE = 0, A_POINT, A_UV, A_FACE, A_U16, A_U32, A_KEY };
 
 /* note_ bits: one-shot warnings */
@@ -567,13 +567,20 @@ static int step_header(lib3dsc_parser *ps, cursor *c)
     }
     index = lib3dsc__lookup_index(id);
     if (index != LIB3DSC_NO_INFO && !lib3dsc__parent_ok(lib3dsc__info_at(index)->parents, parent->id)) {
+        /* the chunk is pushed by the next step, so that a callback that
+         * suspends on the warning sees nothing more in this feed */
+        ps->phase_ = PH_PUSH;
         r = problem(ps, LIB3DSC_E_PARENT, "known chunk where it may not stand; kept as unknown",
                     offset, parent->id, id);
-        if (r < 0)
-            return r;
-        index = LIB3DSC_NO_INFO;
+        return r < 0 ? r : 1;
     }
     return push(ps, id, offset, length, index);
+}
+
+/* Push the chunk whose header is still in hdr_, as unknown. */
+static int step_push(lib3dsc_parser *ps)
+{
+    return push(ps, rd16(ps->hdr_), ps->pos_ - 6u, rd32(ps->hdr_ + 2), LIB3DSC_NO_INFO);
 }
 
 static unsigned field_size(char f)
@@ -822,7 +829,7 @@ static int step_keys(lib3dsc_parser *ps, cursor *c)
     } else {
         /* morph target name, kept right after the key */
         uint8_t *name = ps->batch_ + sizeof(lib3dsc_key);
-        size_t cap = ps->batch_size_ - sizeof(lib3dsc_key) - 1u, lim = min_size(c->n, left), i = 0, keep;
+        size_t cap = LIB3DSC_MORPH_NAME_MAX, lim = min_size(c->n, left), i = 0, keep;
         while (i < lim && c->p[i] != 0)
             i++;
         keep = ps->fill_ < cap ? min_size(i, cap - ps->fill_) : 0;
@@ -981,6 +988,7 @@ static int step(lib3dsc_parser *ps, cursor *c)
     case PH_RAW: return step_raw(ps, c);
     case PH_SKIP: return step_skip(ps, c);
     case PH_DONE: return step_done(ps, c);
+    case PH_PUSH: return step_push(ps);
     default: return fail(ps, LIB3DSC_E_STATE, "feed after finish", ps->pos_, 0, NO_CHILD);
     }
 }
@@ -1005,8 +1013,10 @@ lib3dsc_status lib3dsc_init(lib3dsc_parser *p, const lib3dsc_options *opt, lib3d
     p->error_.message = "no error";
     if (opt) {
         p->flags_ = opt->flags;
-        if (opt->max_depth > LIB3DSC_MAX_DEPTH)
+        if (opt->max_depth > LIB3DSC_MAX_DEPTH) {
+            p->status_ = LIB3DSC_E_ARG;
             return LIB3DSC_E_ARG;
+        }
         if (opt->max_depth)
             p->max_depth_ = opt->max_depth;
         if (opt->batch_buffer && opt->batch_buffer_size > LIB3DSC_SCRATCH_SIZE) {
@@ -1033,7 +1043,7 @@ lib3dsc_status lib3dsc_feed(lib3dsc_parser *p, const void *data, size_t len, siz
     if (p->status_ < 0)
         return (lib3dsc_status)p->status_;
     if (!data && len)
-        return LIB3DSC_E_ARG;
+        return (lib3dsc_status)fail(p, LIB3DSC_E_ARG, "no data pointer for a non-empty feed", p->pos_, 0, NO_CHILD);
     if (p->phase_ == PH_FINISHED)
         return (lib3dsc_status)fail(p, LIB3DSC_E_STATE, "feed after finish", p->pos_, 0, NO_CHILD);
     c.p = (const uint8_t *)data;
@@ -1052,6 +1062,12 @@ lib3dsc_status lib3dsc_feed(lib3dsc_parser *p, const void *data, size_t len, siz
     return p->phase_ == PH_DONE ? LIB3DSC_DONE : LIB3DSC_NEED_MORE;
 }
 
+void lib3dsc__fail_io(lib3dsc_parser *p)
+{
+    if (p->status_ >= 0)
+        fail(p, LIB3DSC_E_IO, "read error", p->pos_, 0, NO_CHILD);
+}
+
 lib3dsc_status lib3dsc_finish(lib3dsc_parser *p)
 {
     if (!p)
@@ -1060,6 +1076,21 @@ lib3dsc_status lib3dsc_finish(lib3dsc_parser *p)
         return (lib3dsc_status)p->status_;
     if (p->phase_ == PH_FINISHED)
         return (lib3dsc_status)fail(p, LIB3DSC_E_STATE, "finish called twice", p->pos_, 0, NO_CHILD);
+    {
+        /* finish what needs no input (chunks ending right at the last byte,
+         * held back by a suspension); suspensions are not honoured here */
+        cursor none;
+        int r;
+        none.p = NULL;
+        none.n = 0;
+        do {
+            p->halt_ = 0;
+            r = step(p, &none);
+        } while (r > 0);
+        p->halt_ = 0;
+        if (r < 0)
+            return (lib3dsc_status)r;
+    }
     if (p->phase_ == PH_DONE) {
         p->phase_ = PH_FINISHED;
         return LIB3DSC_OK;

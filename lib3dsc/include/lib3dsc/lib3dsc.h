@@ -25,7 +25,9 @@
  * that have fields), then ARRAY batches (for array layouts), RAW pieces (for
  * unknown and opaque payloads), the events of its sub-chunks, and END.
  * WARNING events may come between any two events.  Every BEGIN gets its END,
- * unless parsing fails with an error.
+ * unless parsing fails with an error.  After a warning about a chunk's
+ * data, the rest of that chunk's data may be missing (lenient mode drops
+ * what it cannot trust, then goes on with the next chunk).
  *
  * Pointer lifetime: every pointer inside an event (the chunk, strings, array
  * data, raw bytes, the error) points into the parser state or the fed buffer
@@ -64,6 +66,10 @@ extern "C" {
 /* Bytes of the parser's own buffer: the longest string plus the fields of
  * one chunk, and the default size of an array batch. */
 #define LIB3DSC_SCRATCH_SIZE 384
+/* Longest string delivered whole: LIB3DSC_SCRATCH_SIZE - 17 characters in
+ * chunk fields, LIB3DSC_MORPH_NAME_MAX in morph keys.  Longer ones are cut
+ * with a LIB3DSC_E_STRING warning (an error in strict mode). */
+#define LIB3DSC_MORPH_NAME_MAX 255
 
 /* ---- status codes ------------------------------------------------------ */
 
@@ -359,7 +365,9 @@ LIB3DSC_API lib3dsc_status lib3dsc_init(lib3dsc_parser *p, const lib3dsc_options
 LIB3DSC_API lib3dsc_status lib3dsc_feed(lib3dsc_parser *p, const void *data, size_t len,
                                         size_t *consumed);
 
-/* Declare the end of input.  Returns LIB3DSC_OK when the root chunk was
+/* Declare the end of input.  Events still due (END of chunks that ended
+ * with the last byte) are delivered first; a SUSPEND returned during finish
+ * is ignored.  Returns LIB3DSC_OK when the root chunk was
  * complete (lenient mode also accepts an input that ends between chunks
  * before the root's stated end, with a LIB3DSC_E_TRUNCATED warning and END
  * events for the chunks still open), else LIB3DSC_E_TRUNCATED or the sticky
