@@ -11,17 +11,7 @@
 
 #include "testkit.h"
 
-static unsigned long n_checks;
-#define T_CHECK(c) do { n_checks++; CHECK(c); } while (0)
-#define T_EQ(a, b) do { n_checks++; CHECK_EQ_INT(a, b); } while (0)
-#define T_STR(a, b) do { n_checks++; CHECK_EQ_STR(a, b); } while (0)
 
-#define CASE_BEGIN int case_failures_ = tk_failures
-#define CASE_END(name) \
-    do { \
-        if (tk_failures != case_failures_) \
-            fprintf(stderr, "  ^ in case: %s\n", name); \
-    } while (0)
 
 /* ---- a small valid file with every kind of event ------------------------- */
 
@@ -221,49 +211,49 @@ static void test_init(void)
     size_t used = 7;
     CASE_BEGIN;
     build_small(&b);
-    T_EQ(lib3dsc_init(NULL, NULL, ignore_event, NULL), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(lib3dsc_init(NULL, NULL, ignore_event, NULL), LIB3DSC_E_ARG);
     /* NULL options: defaults */
-    T_EQ(lib3dsc_init(&p, NULL, ignore_event, &user), LIB3DSC_OK);
-    T_EQ(lib3dsc_last_error(&p)->code, LIB3DSC_OK);
-    T_CHECK(lib3dsc_last_error(&p)->message != NULL);
-    T_EQ(lib3dsc_offset(&p), 0);
-    T_CHECK(lib3dsc_user(&p) == &user);
-    T_EQ(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_init(&p, NULL, ignore_event, &user), LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_last_error(&p)->code, LIB3DSC_OK);
+    CHECK(lib3dsc_last_error(&p)->message != NULL);
+    CHECK_EQ_INT(lib3dsc_offset(&p), 0);
+    CHECK(lib3dsc_user(&p) == &user);
+    CHECK_EQ_INT(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
     /* zeroed options are the defaults too, and options are taken */
     memset(&o, 0, sizeof o);
-    T_EQ(lib3dsc_init(&p, &o, ignore_event, NULL), LIB3DSC_OK);
-    T_EQ(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_init(&p, &o, ignore_event, NULL), LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
     o.flags = LIB3DSC_STRICT;
     o.max_depth = 2; /* 4D4D/3D3D: the 3D3E inside is too deep */
-    T_EQ(lib3dsc_init(&p, &o, ignore_event, NULL), LIB3DSC_OK);
-    T_EQ(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_E_DEPTH);
+    CHECK_EQ_INT(lib3dsc_init(&p, &o, ignore_event, NULL), LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_E_DEPTH);
     o.max_depth = LIB3DSC_MAX_DEPTH;
-    T_EQ(lib3dsc_init(&p, &o, ignore_event, NULL), LIB3DSC_OK);
-    T_EQ(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_init(&p, &o, ignore_event, NULL), LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
     /* a NULL callback: E_ARG, and the parser refuses to run */
-    T_EQ(lib3dsc_init(&p, NULL, NULL, NULL), LIB3DSC_E_ARG);
-    T_EQ(lib3dsc_feed(&p, b.data, b.len, &used), LIB3DSC_E_ARG);
-    T_EQ(used, 0);
-    T_EQ(lib3dsc_finish(&p), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(lib3dsc_init(&p, NULL, NULL, NULL), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(lib3dsc_feed(&p, b.data, b.len, &used), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(used, 0);
+    CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_E_ARG);
     /* max_depth above LIB3DSC_MAX_DEPTH: E_ARG; like a NULL callback, the
      * parser must not then run with options other than those asked for */
     o.max_depth = LIB3DSC_MAX_DEPTH + 1;
-    T_EQ(lib3dsc_init(&p, &o, ignore_event, NULL), LIB3DSC_E_ARG);
-    T_EQ(lib3dsc_feed(&p, b.data, b.len, &used), LIB3DSC_E_ARG);
-    T_EQ(lib3dsc_finish(&p), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(lib3dsc_init(&p, &o, ignore_event, NULL), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(lib3dsc_feed(&p, b.data, b.len, &used), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_E_ARG);
     o.max_depth = 0xFFFFFFFFu;
-    T_EQ(lib3dsc_init(&p, &o, ignore_event, NULL), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(lib3dsc_init(&p, &o, ignore_event, NULL), LIB3DSC_E_ARG);
     /* init again resets a failed parser */
-    T_EQ(lib3dsc_init(&p, NULL, ignore_event, NULL), LIB3DSC_OK);
-    T_EQ(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_init(&p, NULL, ignore_event, NULL), LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
     /* NULL parser everywhere */
-    T_EQ(lib3dsc_feed(NULL, b.data, b.len, &used), LIB3DSC_E_ARG);
-    T_EQ(used, 0);
-    T_EQ(lib3dsc_finish(NULL), LIB3DSC_E_ARG);
-    T_CHECK(lib3dsc_last_error(NULL) == NULL);
-    T_EQ(lib3dsc_offset(NULL), 0);
-    T_CHECK(lib3dsc_user(NULL) == NULL);
-    T_EQ(lib3dsc_parse_buffer(NULL, b.data, b.len), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(lib3dsc_feed(NULL, b.data, b.len, &used), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(used, 0);
+    CHECK_EQ_INT(lib3dsc_finish(NULL), LIB3DSC_E_ARG);
+    CHECK(lib3dsc_last_error(NULL) == NULL);
+    CHECK_EQ_INT(lib3dsc_offset(NULL), 0);
+    CHECK(lib3dsc_user(NULL) == NULL);
+    CHECK_EQ_INT(lib3dsc_parse_buffer(NULL, b.data, b.len), LIB3DSC_E_ARG);
     tk_free(&b);
     CASE_END("init and options");
 }
@@ -280,40 +270,40 @@ static void test_states(void)
     build_small(&b);
     lib3dsc_init(&p, NULL, ignore_event, NULL);
     /* empty feeds are fine */
-    T_EQ(lib3dsc_feed(&p, NULL, 0, &used), LIB3DSC_NEED_MORE);
-    T_EQ(used, 0);
+    CHECK_EQ_INT(lib3dsc_feed(&p, NULL, 0, &used), LIB3DSC_NEED_MORE);
+    CHECK_EQ_INT(used, 0);
     /* NULL data with a length: E_ARG, nothing consumed, and sticky like
      * every error until init */
-    T_EQ(lib3dsc_feed(&p, NULL, 3, &used), LIB3DSC_E_ARG);
-    T_EQ(used, 0);
-    T_EQ(lib3dsc_offset(&p), 0);
-    T_EQ(lib3dsc_last_error(&p)->code, LIB3DSC_E_ARG);
-    T_EQ(lib3dsc_feed(&p, b.data, b.len, &used), LIB3DSC_E_ARG);
-    T_EQ(lib3dsc_finish(&p), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(lib3dsc_feed(&p, NULL, 3, &used), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(used, 0);
+    CHECK_EQ_INT(lib3dsc_offset(&p), 0);
+    CHECK_EQ_INT(lib3dsc_last_error(&p)->code, LIB3DSC_E_ARG);
+    CHECK_EQ_INT(lib3dsc_feed(&p, b.data, b.len, &used), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_E_ARG);
     lib3dsc_init(&p, NULL, ignore_event, NULL);
     /* NEED_MORE until the root is complete, then DONE */
-    T_EQ(lib3dsc_feed(&p, b.data, b.len - 1, &used), LIB3DSC_NEED_MORE);
-    T_EQ(used, b.len - 1);
-    T_EQ(lib3dsc_offset(&p), b.len - 1);
-    T_EQ(lib3dsc_feed(&p, b.data + b.len - 1, 1, &used), LIB3DSC_DONE);
-    T_EQ(used, 1);
-    T_EQ(lib3dsc_offset(&p), b.len);
-    T_EQ(lib3dsc_feed(&p, NULL, 0, NULL), LIB3DSC_DONE);
-    T_EQ(lib3dsc_finish(&p), LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_feed(&p, b.data, b.len - 1, &used), LIB3DSC_NEED_MORE);
+    CHECK_EQ_INT(used, b.len - 1);
+    CHECK_EQ_INT(lib3dsc_offset(&p), b.len - 1);
+    CHECK_EQ_INT(lib3dsc_feed(&p, b.data + b.len - 1, 1, &used), LIB3DSC_DONE);
+    CHECK_EQ_INT(used, 1);
+    CHECK_EQ_INT(lib3dsc_offset(&p), b.len);
+    CHECK_EQ_INT(lib3dsc_feed(&p, NULL, 0, NULL), LIB3DSC_DONE);
+    CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_OK);
     /* after finish: feed is out of order, and stays so */
     st = lib3dsc_feed(&p, b.data, 1, &used);
-    T_EQ(st, LIB3DSC_E_STATE);
-    T_EQ(used, 0);
-    T_EQ(lib3dsc_last_error(&p)->code, LIB3DSC_E_STATE);
-    T_EQ(lib3dsc_finish(&p), LIB3DSC_E_STATE);
-    T_EQ(lib3dsc_feed(&p, NULL, 0, NULL), LIB3DSC_E_STATE);
+    CHECK_EQ_INT(st, LIB3DSC_E_STATE);
+    CHECK_EQ_INT(used, 0);
+    CHECK_EQ_INT(lib3dsc_last_error(&p)->code, LIB3DSC_E_STATE);
+    CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_E_STATE);
+    CHECK_EQ_INT(lib3dsc_feed(&p, NULL, 0, NULL), LIB3DSC_E_STATE);
     /* finish twice */
     lib3dsc_init(&p, NULL, ignore_event, NULL);
-    T_EQ(lib3dsc_feed(&p, b.data, b.len, NULL), LIB3DSC_DONE);
-    T_EQ(lib3dsc_finish(&p), LIB3DSC_OK);
-    T_EQ(lib3dsc_finish(&p), LIB3DSC_E_STATE);
-    T_EQ(lib3dsc_last_error(&p)->code, LIB3DSC_E_STATE);
-    T_EQ(lib3dsc_finish(&p), LIB3DSC_E_STATE);
+    CHECK_EQ_INT(lib3dsc_feed(&p, b.data, b.len, NULL), LIB3DSC_DONE);
+    CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_E_STATE);
+    CHECK_EQ_INT(lib3dsc_last_error(&p)->code, LIB3DSC_E_STATE);
+    CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_E_STATE);
     /* byte by byte: NEED_MORE for every byte but the last */
     lib3dsc_init(&p, NULL, ignore_event, NULL);
     for (off = 0; off < b.len; off++) {
@@ -321,8 +311,8 @@ static void test_states(void)
         if (st != (off + 1 == b.len ? LIB3DSC_DONE : LIB3DSC_NEED_MORE))
             break;
     }
-    T_EQ(off, b.len);
-    T_EQ(lib3dsc_finish(&p), LIB3DSC_OK);
+    CHECK_EQ_INT(off, b.len);
+    CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_OK);
     tk_free(&b);
     CASE_END("feed and finish states");
 }
@@ -330,14 +320,14 @@ static void test_states(void)
 static void expect_sticky(lib3dsc_parser *p, const tk_buf *b, lib3dsc_status code, uint32_t offset)
 {
     size_t used = 99;
-    T_EQ(lib3dsc_last_error(p)->code, code);
-    T_EQ(lib3dsc_feed(p, b->data, b->len, &used), code);
-    T_EQ(used, 0);
-    T_EQ(lib3dsc_feed(p, NULL, 0, NULL), code);
-    T_EQ(lib3dsc_finish(p), code);
-    T_EQ(lib3dsc_finish(p), code);
-    T_EQ(lib3dsc_last_error(p)->code, code);
-    T_EQ(lib3dsc_last_error(p)->offset, offset);
+    CHECK_EQ_INT(lib3dsc_last_error(p)->code, code);
+    CHECK_EQ_INT(lib3dsc_feed(p, b->data, b->len, &used), code);
+    CHECK_EQ_INT(used, 0);
+    CHECK_EQ_INT(lib3dsc_feed(p, NULL, 0, NULL), code);
+    CHECK_EQ_INT(lib3dsc_finish(p), code);
+    CHECK_EQ_INT(lib3dsc_finish(p), code);
+    CHECK_EQ_INT(lib3dsc_last_error(p)->code, code);
+    CHECK_EQ_INT(lib3dsc_last_error(p)->offset, offset);
 }
 
 static void test_sticky(void)
@@ -354,13 +344,13 @@ static void test_sticky(void)
     tk_begin(&bad, 0x4D4E);
     tk_end(&bad);
     lib3dsc_init(&p, NULL, ignore_event, NULL);
-    T_EQ(lib3dsc_feed(&p, bad.data, bad.len, &used), LIB3DSC_E_NOT_3DS);
-    T_EQ(used, 6);
+    CHECK_EQ_INT(lib3dsc_feed(&p, bad.data, bad.len, &used), LIB3DSC_E_NOT_3DS);
+    CHECK_EQ_INT(used, 6);
     expect_sticky(&p, &b, LIB3DSC_E_NOT_3DS, 0);
     /* truncated: finish fails, then everything does */
     lib3dsc_init(&p, NULL, ignore_event, NULL);
-    T_EQ(lib3dsc_feed(&p, b.data, 20, NULL), LIB3DSC_NEED_MORE);
-    T_EQ(lib3dsc_finish(&p), LIB3DSC_E_TRUNCATED);
+    CHECK_EQ_INT(lib3dsc_feed(&p, b.data, 20, NULL), LIB3DSC_NEED_MORE);
+    CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_E_TRUNCATED);
     expect_sticky(&p, &b, LIB3DSC_E_TRUNCATED, 20);
     /* a strict-mode error in the middle */
     memset(&o, 0, sizeof o);
@@ -371,8 +361,8 @@ static void test_sticky(void)
         tk_init(&t);
         tk_bytes(&t, b.data, b.len);
         tk_u8(&t, 0);
-        T_EQ(lib3dsc_feed(&p, t.data, t.len, &used), LIB3DSC_E_TRAILING);
-        T_EQ(used, b.len);
+        CHECK_EQ_INT(lib3dsc_feed(&p, t.data, t.len, &used), LIB3DSC_E_TRAILING);
+        CHECK_EQ_INT(used, b.len);
         tk_free(&t);
     }
     expect_sticky(&p, &b, LIB3DSC_E_TRAILING, (uint32_t)b.len);
@@ -380,14 +370,14 @@ static void test_sticky(void)
     tk_log_init(&log);
     log.stop_at = 3;
     lib3dsc_init(&p, NULL, tk_log_event, &log);
-    T_EQ(lib3dsc_feed(&p, b.data, b.len, &used), LIB3DSC_E_STOPPED);
+    CHECK_EQ_INT(lib3dsc_feed(&p, b.data, b.len, &used), LIB3DSC_E_STOPPED);
     expect_sticky(&p, &b, LIB3DSC_E_STOPPED, lib3dsc_offset(&p));
-    T_EQ(log.events, 3);
+    CHECK_EQ_INT(log.events, 3);
     tk_log_free(&log);
     /* init clears it */
-    T_EQ(lib3dsc_init(&p, NULL, ignore_event, NULL), LIB3DSC_OK);
-    T_EQ(lib3dsc_last_error(&p)->code, LIB3DSC_OK);
-    T_EQ(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_init(&p, NULL, ignore_event, NULL), LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_last_error(&p)->code, LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
     tk_free(&bad);
     tk_free(&b);
     CASE_END("sticky errors");
@@ -404,19 +394,19 @@ static void expect_skip(const tk_buf *b, const tk_log *ref, unsigned long k, int
     char *want = NULL;
     size_t want_len = 0;
     int fails = tk_failures;
-    T_CHECK(k > 0);
+    CHECK(k > 0);
     if (k == 0)
         return;
     tk_log_init(&got);
     got.skip_at = k;
-    T_EQ(tk_parse(b->data, b->len, 0, 0, &got, &p), LIB3DSC_OK);
+    CHECK_EQ_INT(tk_parse(b->data, b->len, 0, 0, &got, &p), LIB3DSC_OK);
     if (ignored) {
-        T_CHECK(same_log(&got, ref));
+        CHECK(same_log(&got, ref));
     } else {
         skipped_log(ref, k, &want, &want_len);
-        T_CHECK(want != NULL);
-        T_CHECK(want && got.len == want_len && memcmp(got.text, want, want_len) == 0);
-        T_CHECK(got.events < ref->events);
+        CHECK(want != NULL);
+        CHECK(want && got.len == want_len && memcmp(got.text, want, want_len) == 0);
+        CHECK(got.events < ref->events);
         free(want);
     }
     /* the same whatever the piece size */
@@ -424,8 +414,8 @@ static void expect_skip(const tk_buf *b, const tk_log *ref, unsigned long k, int
         tk_log bytewise;
         tk_log_init(&bytewise);
         bytewise.skip_at = k;
-        T_EQ(tk_parse(b->data, b->len, 1, 0, &bytewise, &p), LIB3DSC_OK);
-        T_CHECK(same_log(&bytewise, &got));
+        CHECK_EQ_INT(tk_parse(b->data, b->len, 1, 0, &bytewise, &p), LIB3DSC_OK);
+        CHECK(same_log(&bytewise, &got));
         tk_log_free(&bytewise);
     }
     if (tk_failures != fails)
@@ -442,7 +432,7 @@ static void test_skip(void)
     CASE_BEGIN;
     build_file(&b, 100, 60, 20, 1000);
     tk_log_init(&ref);
-    T_EQ(tk_parse(b.data, b.len, 0, 0, &ref, &p), LIB3DSC_OK);
+    CHECK_EQ_INT(tk_parse(b.data, b.len, 0, 0, &ref, &p), LIB3DSC_OK);
     /* BEGIN of the object "box": its name, mesh and flag are skipped */
     k = find_event(&ref, "4000@", "> BEGIN");
     expect_skip(&b, &ref, k, 0, "BEGIN 4000");
@@ -451,10 +441,10 @@ static void test_skip(void)
         tk_log_init(&got);
         got.skip_at = k;
         tk_parse(b.data, b.len, 0, 0, &got, &p);
-        T_EQ(find_event(&got, "4110@", "> BEGIN"), 0);
-        T_CHECK(find_event(&got, "str=\"cam\"", "> VALUE") > 0); /* the next object still comes */
+        CHECK_EQ_INT(find_event(&got, "4110@", "> BEGIN"), 0);
+        CHECK(find_event(&got, "str=\"cam\"", "> VALUE") > 0); /* the next object still comes */
         /* the event right after the BEGIN is its END */
-        T_CHECK(find_event(&got, "4000@", "> END") == k + 1);
+        CHECK(find_event(&got, "4000@", "> END") == k + 1);
         tk_log_free(&got);
     }
     /* VALUE of the 4110: no vertex batches */
@@ -465,8 +455,8 @@ static void test_skip(void)
         tk_log_init(&got);
         got.skip_at = k;
         tk_parse(b.data, b.len, 0, 0, &got, &p);
-        T_EQ(find_event(&got, "4110@", "> ARRAY"), 0);
-        T_CHECK(find_event(&got, "4140@", "> ARRAY") > 0);
+        CHECK_EQ_INT(find_event(&got, "4110@", "> ARRAY"), 0);
+        CHECK(find_event(&got, "4140@", "> ARRAY") > 0);
         tk_log_free(&got);
     }
     /* first ARRAY batch of the 4110: the other batches are skipped */
@@ -481,8 +471,8 @@ static void test_skip(void)
         tk_log got;
         tk_log_init(&got);
         got.skip_at = 1;
-        T_EQ(tk_parse(b.data, b.len, 0, 0, &got, &p), LIB3DSC_OK);
-        T_EQ(got.events, 2);
+        CHECK_EQ_INT(tk_parse(b.data, b.len, 0, 0, &got, &p), LIB3DSC_OK);
+        CHECK_EQ_INT(got.events, 2);
         tk_log_free(&got);
     }
     /* ignored on END */
@@ -490,11 +480,7 @@ static void test_skip(void)
     expect_skip(&b, &ref, find_event(&ref, "4000@", "> END"), 1, "END 4000");
     /* ignored on WARNING: a flag chunk with two excess bytes still gives
      * its RAW piece */
-    tk_init(&w);
-    tk_begin(&w, 0x4D4D);
-    tk_begin(&w, 0x3D3D);
-    tk_begin(&w, 0x4000);
-    tk_str(&w, "a");
+    tk_open_object(&w, "a");
     tk_begin(&w, 0x4010);
     tk_u16(&w, 0x0102);
     tk_end(&w);
@@ -502,10 +488,10 @@ static void test_skip(void)
     tk_end(&w);
     tk_end(&w);
     tk_log_init(&wref);
-    T_EQ(tk_parse(w.data, w.len, 0, 0, &wref, &p), LIB3DSC_OK);
+    CHECK_EQ_INT(tk_parse(w.data, w.len, 0, 0, &wref, &p), LIB3DSC_OK);
     k = find_event(&wref, "4010@", "> WARNING");
     expect_skip(&w, &wref, k, 1, "> WARNING");
-    T_CHECK(find_event(&wref, "4010@", "RAW kind=2") == k + 1);
+    CHECK(find_event(&wref, "4010@", "RAW kind=2") == k + 1);
     tk_log_free(&wref);
     tk_free(&w);
     tk_log_free(&ref);
@@ -524,7 +510,7 @@ static void test_stop(void)
     CASE_BEGIN;
     build_small(&b);
     tk_log_init(&ref);
-    T_EQ(tk_parse(b.data, b.len, 0, 0, &ref, &p), LIB3DSC_OK);
+    CHECK_EQ_INT(tk_parse(b.data, b.len, 0, 0, &ref, &p), LIB3DSC_OK);
     /* STOP on every event in turn: E_STOPPED, exactly the events up to it */
     for (k = 1; k <= ref.events; k++) {
         tk_log got;
@@ -541,23 +527,23 @@ static void test_stop(void)
             if (bad++ == 0)
                 fprintf(stderr, "STOP on event %lu: status %d, %lu events\n", k, (int)st, got.events);
         }
-        n_checks++;
+        tk_checks++;
         tk_log_free(&got);
     }
-    T_EQ(bad, 0);
+    CHECK_EQ_INT(bad, 0);
     /* STOP on the warning finish() gives for a file cut between chunks:
      * the root and its version chunk only (16 bytes) */
     {
         tk_log got;
         tk_log_init(&got);
         lib3dsc_init(&p, NULL, tk_log_event, &got);
-        T_EQ(lib3dsc_feed(&p, b.data, 16, NULL), LIB3DSC_NEED_MORE);
-        T_EQ(got.events, 4); /* BEGIN 4D4D, BEGIN, VALUE, END 0002 */
+        CHECK_EQ_INT(lib3dsc_feed(&p, b.data, 16, NULL), LIB3DSC_NEED_MORE);
+        CHECK_EQ_INT(got.events, 4); /* BEGIN 4D4D, BEGIN, VALUE, END 0002 */
         got.stop_at = 5;
-        T_EQ(lib3dsc_finish(&p), LIB3DSC_E_STOPPED);
-        T_EQ(got.events, 5); /* the warning, and no END after it */
-        T_EQ(find_event(&got, "WARNING", ""), 5);
-        T_EQ(lib3dsc_finish(&p), LIB3DSC_E_STOPPED);
+        CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_E_STOPPED);
+        CHECK_EQ_INT(got.events, 5); /* the warning, and no END after it */
+        CHECK_EQ_INT(find_event(&got, "WARNING", ""), 5);
+        CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_E_STOPPED);
         tk_log_free(&got);
     }
     tk_log_free(&ref);
@@ -635,10 +621,10 @@ static void suspend_run(const tk_buf *b, uint32_t flags, unsigned long every, si
     }
     if (st >= 0)
         st = lib3dsc_finish(&p);
-    T_EQ(st, ref_st);
-    T_EQ(bad, 0);
-    T_CHECK(suspensions >= (every == 1 ? ref->events - 1 : ref->events / every - 1));
-    T_CHECK(same_log(&s.log, ref));
+    CHECK_EQ_INT(st, ref_st);
+    CHECK_EQ_INT(bad, 0);
+    CHECK(suspensions >= (every == 1 ? ref->events - 1 : ref->events / every - 1));
+    CHECK(same_log(&s.log, ref));
     tk_log_free(&s.log);
 }
 
@@ -653,7 +639,7 @@ static void test_suspend(void)
     CASE_BEGIN;
     build_file(&b, 100, 60, 20, 1000);
     tk_log_init(&ref);
-    T_EQ(tk_parse(b.data, b.len, 0, 0, &ref, &p), LIB3DSC_OK);
+    CHECK_EQ_INT(tk_parse(b.data, b.len, 0, 0, &ref, &p), LIB3DSC_OK);
     for (i = 0; i < 3; i++)
         for (j = 0; j < 4; j++)
             suspend_run(&b, 0, every[i], pieces[j], &ref, LIB3DSC_OK);
@@ -662,8 +648,8 @@ static void test_suspend(void)
         tk_log got;
         tk_log_init(&got);
         got.suspend_every = 1;
-        T_EQ(tk_parse(b.data, b.len, 3, LIB3DSC_STRICT, &got, &p), LIB3DSC_OK);
-        T_CHECK(same_log(&got, &ref));
+        CHECK_EQ_INT(tk_parse(b.data, b.len, 3, LIB3DSC_STRICT, &got, &p), LIB3DSC_OK);
+        CHECK(same_log(&got, &ref));
         tk_log_free(&got);
     }
     /* a file with warnings: a suspension on a WARNING also holds */
@@ -681,9 +667,9 @@ static void test_suspend(void)
         }
         tk_u8(&w, 0); /* and a trailing byte */
         tk_log_init(&wref);
-        T_EQ(tk_parse(w.data, w.len, 0, 0, &wref, &p), LIB3DSC_OK);
-        T_CHECK(find_event(&wref, "WARNING -10", "") > 0);
-        T_CHECK(find_event(&wref, "WARNING -11", "") > 0);
+        CHECK_EQ_INT(tk_parse(w.data, w.len, 0, 0, &wref, &p), LIB3DSC_OK);
+        CHECK(find_event(&wref, "WARNING -10", "") > 0);
+        CHECK(find_event(&wref, "WARNING -11", "") > 0);
         for (i = 0; i < 3; i++)
             suspend_run(&w, 0, every[i], 0, &wref, LIB3DSC_OK);
         suspend_run(&w, 0, 1, 1, &wref, LIB3DSC_OK);
@@ -699,11 +685,11 @@ static void test_suspend(void)
         s.p = &p;
         s.every = ref.events;
         lib3dsc_init(&p, NULL, susp_event, &s);
-        T_EQ(lib3dsc_feed(&p, b.data, b.len, NULL), LIB3DSC_SUSPENDED);
-        T_EQ(lib3dsc_offset(&p), b.len);
-        T_EQ(lib3dsc_feed(&p, NULL, 0, NULL), LIB3DSC_DONE);
-        T_EQ(lib3dsc_finish(&p), LIB3DSC_OK);
-        T_CHECK(same_log(&s.log, &ref));
+        CHECK_EQ_INT(lib3dsc_feed(&p, b.data, b.len, NULL), LIB3DSC_SUSPENDED);
+        CHECK_EQ_INT(lib3dsc_offset(&p), b.len);
+        CHECK_EQ_INT(lib3dsc_feed(&p, NULL, 0, NULL), LIB3DSC_DONE);
+        CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_OK);
+        CHECK(same_log(&s.log, &ref));
         tk_log_free(&s.log);
     }
     tk_log_free(&ref);
@@ -730,25 +716,25 @@ static void test_offset_user(void)
     CASE_BEGIN;
     build_small(&b);
     lib3dsc_init(&p, NULL, user_event, &calls);
-    T_CHECK(lib3dsc_user(&p) == &calls);
+    CHECK(lib3dsc_user(&p) == &calls);
     for (off = 0; off < b.len; off += 13) {
         size_t n = b.len - off < 13 ? b.len - off : 13;
         lib3dsc_feed(&p, b.data + off, n, NULL);
-        T_EQ(lib3dsc_offset(&p), off + n);
+        CHECK_EQ_INT(lib3dsc_offset(&p), off + n);
     }
-    T_EQ(lib3dsc_finish(&p), LIB3DSC_OK);
-    T_EQ(lib3dsc_offset(&p), b.len);
-    T_CHECK(calls > 10); /* the user pointer reached the callback */
-    T_CHECK(lib3dsc_user(&p) == &calls);
+    CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_offset(&p), b.len);
+    CHECK(calls > 10); /* the user pointer reached the callback */
+    CHECK(lib3dsc_user(&p) == &calls);
     lib3dsc_init(&p, NULL, user_event, NULL);
-    T_CHECK(lib3dsc_user(&p) == NULL);
-    T_EQ(lib3dsc_offset(&p), 0);
+    CHECK(lib3dsc_user(&p) == NULL);
+    CHECK_EQ_INT(lib3dsc_offset(&p), 0);
     /* after an error the offset stays where the error stopped the parser */
     {
         static const uint8_t text[] = "Turbo C Project File";
         lib3dsc_init(&p, NULL, ignore_event, NULL);
-        T_EQ(lib3dsc_feed(&p, text, sizeof text, NULL), LIB3DSC_E_NOT_3DS);
-        T_EQ(lib3dsc_offset(&p), 6);
+        CHECK_EQ_INT(lib3dsc_feed(&p, text, sizeof text, NULL), LIB3DSC_E_NOT_3DS);
+        CHECK_EQ_INT(lib3dsc_offset(&p), 6);
     }
     tk_free(&b);
     CASE_END("offset and user");
@@ -763,20 +749,20 @@ static void test_strerror(void)
     CASE_BEGIN;
     for (code = LIB3DSC_E_IO; code <= LIB3DSC_DONE; code++) {
         s[n] = lib3dsc_strerror((lib3dsc_status)code);
-        T_CHECK(s[n] != NULL && s[n][0] != 0);
+        CHECK(s[n] != NULL && s[n][0] != 0);
         n++;
     }
-    T_EQ(n, 19);
+    CHECK_EQ_INT(n, 19);
     for (i = 0; i < n; i++)
         for (j = i + 1; j < n; j++)
-            T_CHECK(strcmp(s[i], s[j]) != 0);
+            CHECK(strcmp(s[i], s[j]) != 0);
     /* an unknown code still gets a text, not one of the others */
     {
         const char *u = lib3dsc_strerror((lib3dsc_status)-99);
-        T_CHECK(u != NULL && u[0] != 0);
+        CHECK(u != NULL && u[0] != 0);
         for (i = 0; i < n; i++)
-            T_CHECK(strcmp(u, s[i]) != 0);
-        T_CHECK(lib3dsc_strerror((lib3dsc_status)99)[0] != 0);
+            CHECK(strcmp(u, s[i]) != 0);
+        CHECK(lib3dsc_strerror((lib3dsc_status)99)[0] != 0);
     }
     CASE_END("lib3dsc_strerror");
 }
@@ -799,12 +785,12 @@ static void check_bounded(const char *full, size_t (*fmt)(const void *arg, char 
             bad++;
         else if (buf[n] != '#' || buf[n + 1] != '#')
             bad++;
-        n_checks++;
+        tk_checks++;
     }
-    T_EQ(bad, 0);
+    CHECK_EQ_INT(bad, 0);
     /* and with no buffer at all */
-    T_EQ(fmt(arg, NULL, 0), len);
-    T_EQ(fmt(arg, NULL, 10), len);
+    CHECK_EQ_INT(fmt(arg, NULL, 0), len);
+    CHECK_EQ_INT(fmt(arg, NULL, 10), len);
 }
 
 typedef struct path_arg {
@@ -832,15 +818,15 @@ static void test_format(void)
     CASE_BEGIN;
     pa.ids = ids;
     pa.count = 7;
-    T_EQ(lib3dsc_format_path(ids, 7, buf, sizeof buf), 34);
-    T_STR(buf, "4D4D/3D3D/4000/4100/4120/0002/B00A");
+    CHECK_EQ_INT(lib3dsc_format_path(ids, 7, buf, sizeof buf), 34);
+    CHECK_EQ_STR(buf, "4D4D/3D3D/4000/4100/4120/0002/B00A");
     check_bounded("4D4D/3D3D/4000/4100/4120/0002/B00A", fmt_path, &pa);
     pa.count = 1;
     check_bounded("4D4D", fmt_path, &pa);
     pa.count = 0;
     buf[0] = 'x';
-    T_EQ(lib3dsc_format_path(ids, 0, buf, sizeof buf), 0);
-    T_STR(buf, "");
+    CHECK_EQ_INT(lib3dsc_format_path(ids, 0, buf, sizeof buf), 0);
+    CHECK_EQ_STR(buf, "");
     check_bounded("", fmt_path, &pa);
 
     memset(&e, 0, sizeof e);
@@ -849,8 +835,8 @@ static void test_format(void)
     e.depth = 5;
     memcpy(e.path, ids, 5 * sizeof ids[0]);
     e.message = "face index beyond the vertex count";
-    T_EQ(lib3dsc_format_error(&e, buf, sizeof buf), 78);
-    T_STR(buf, "offset 52 (0x34): 4D4D/3D3D/4000/4100/4120: face index beyond the vertex count");
+    CHECK_EQ_INT(lib3dsc_format_error(&e, buf, sizeof buf), 78);
+    CHECK_EQ_STR(buf, "offset 52 (0x34): 4D4D/3D3D/4000/4100/4120: face index beyond the vertex count");
     check_bounded("offset 52 (0x34): 4D4D/3D3D/4000/4100/4120: face index beyond the vertex count", fmt_error,
                   &e);
     /* no path; the largest offset */
@@ -858,7 +844,7 @@ static void test_format(void)
     e.offset = 0xFFFFFFFFu;
     e.message = "bytes after the root chunk";
     lib3dsc_format_error(&e, buf, sizeof buf);
-    T_STR(buf, "offset 4294967295 (0xFFFFFFFF): -: bytes after the root chunk");
+    CHECK_EQ_STR(buf, "offset 4294967295 (0xFFFFFFFF): -: bytes after the root chunk");
     check_bounded("offset 4294967295 (0xFFFFFFFF): -: bytes after the root chunk", fmt_error, &e);
     /* no message: the status text */
     e.offset = 0;
@@ -868,20 +854,20 @@ static void test_format(void)
     {
         char want[200];
         snprintf(want, sizeof want, "offset 0 (0x0): -: %s", lib3dsc_strerror(LIB3DSC_E_TRUNCATED));
-        T_STR(buf, want);
+        CHECK_EQ_STR(buf, want);
     }
     /* no error: an empty string */
     buf[0] = 'x';
-    T_EQ(lib3dsc_format_error(NULL, buf, sizeof buf), 0);
-    T_STR(buf, "");
+    CHECK_EQ_INT(lib3dsc_format_error(NULL, buf, sizeof buf), 0);
+    CHECK_EQ_STR(buf, "");
     /* a real one from the parser */
     {
         lib3dsc_parser p;
         static const uint8_t root0[] = { 0x4D, 0x4D, 0, 0, 0, 0 };
         lib3dsc_init(&p, NULL, ignore_event, NULL);
-        T_EQ(lib3dsc_parse_buffer(&p, root0, sizeof root0), LIB3DSC_E_HEADER);
+        CHECK_EQ_INT(lib3dsc_parse_buffer(&p, root0, sizeof root0), LIB3DSC_E_HEADER);
         lib3dsc_format_error(lib3dsc_last_error(&p), buf, sizeof buf);
-        T_STR(buf, "offset 0 (0x0): 4D4D: chunk length under 6");
+        CHECK_EQ_STR(buf, "offset 0 (0x0): 4D4D: chunk length under 6");
         check_bounded("offset 0 (0x0): 4D4D: chunk length under 6", fmt_error, lib3dsc_last_error(&p));
     }
     CASE_END("format_error and format_path");
@@ -1003,35 +989,35 @@ static void test_batch_buffer(void)
     size_t k;
     CASE_BEGIN;
     build_file(&b, 1000, 300, 100, 10);
-    T_EQ(flat_parse(&def, &b, NULL, 0, 0), LIB3DSC_OK);
-    T_EQ(flat_parse(&large, &b, big.b, sizeof big.b, 0), LIB3DSC_OK);
-    T_EQ(flat_parse(&bytewise, &b, big.b, sizeof big.b, 1), LIB3DSC_OK);
-    T_EQ(def.bad, 0);
-    T_EQ(large.bad, 0);
+    CHECK_EQ_INT(flat_parse(&def, &b, NULL, 0, 0), LIB3DSC_OK);
+    CHECK_EQ_INT(flat_parse(&large, &b, big.b, sizeof big.b, 0), LIB3DSC_OK);
+    CHECK_EQ_INT(flat_parse(&bytewise, &b, big.b, sizeof big.b, 1), LIB3DSC_OK);
+    CHECK_EQ_INT(def.bad, 0);
+    CHECK_EQ_INT(large.bad, 0);
     /* the same elements and other events, in fewer, larger batches */
-    T_CHECK(same_flat(&def, &large));
-    T_CHECK(same_flat(&large, &bytewise));
+    CHECK(same_flat(&def, &large));
+    CHECK(same_flat(&large, &bytewise));
     for (k = 0; k < N_ARRAYS; k++) {
         unsigned long cap = (unsigned long)(LIB3DSC_SCRATCH_SIZE / out_size[k]);
-        T_EQ(def.data[k].len, totals[k] * (k == 5 ? 42u : out_size[k]));
-        T_EQ(def.batches[k], (totals[k] + cap - 1) / cap);
-        T_EQ(def.max_count[k], cap < totals[k] ? cap : totals[k]);
-        T_EQ(large.batches[k], 1);
-        T_EQ(large.max_count[k], totals[k]);
-        T_EQ(bytewise.batches[k], 1);
+        CHECK_EQ_INT(def.data[k].len, totals[k] * (k == 5 ? 42u : out_size[k]));
+        CHECK_EQ_INT(def.batches[k], (totals[k] + cap - 1) / cap);
+        CHECK_EQ_INT(def.max_count[k], cap < totals[k] ? cap : totals[k]);
+        CHECK_EQ_INT(large.batches[k], 1);
+        CHECK_EQ_INT(large.max_count[k], totals[k]);
+        CHECK_EQ_INT(bytewise.batches[k], 1);
     }
     printf("batches for %u vertices: %lu by default, %lu with a 64 KiB buffer\n", totals[0], def.batches[0],
            large.batches[0]);
     /* a buffer of 1 KiB: batches of what fits */
-    T_EQ(flat_parse(&tiny, &b, small.b, 1024, 0), LIB3DSC_OK);
-    T_CHECK(same_flat(&def, &tiny));
-    T_EQ(tiny.max_count[0], 1024 / 12);
-    T_EQ(tiny.batches[0], (1000 + 1024 / 12 - 1) / (1024 / 12));
+    CHECK_EQ_INT(flat_parse(&tiny, &b, small.b, 1024, 0), LIB3DSC_OK);
+    CHECK(same_flat(&def, &tiny));
+    CHECK_EQ_INT(tiny.max_count[0], 1024 / 12);
+    CHECK_EQ_INT(tiny.batches[0], (1000 + 1024 / 12 - 1) / (1024 / 12));
     flat_free(&tiny);
     /* a buffer no larger than the parser's own, or NULL with a size: ignored,
      * the very same events */
     tk_log_init(&ref);
-    T_EQ(tk_parse(b.data, b.len, 0, 0, &ref, &p), LIB3DSC_OK);
+    CHECK_EQ_INT(tk_parse(b.data, b.len, 0, 0, &ref, &p), LIB3DSC_OK);
     {
         static const size_t sizes[] = { LIB3DSC_SCRATCH_SIZE, 100, 0 };
         for (k = 0; k < 4; k++) {
@@ -1040,9 +1026,9 @@ static void test_batch_buffer(void)
             o.batch_buffer = k < 3 ? (void *)small.b : NULL;
             o.batch_buffer_size = k < 3 ? sizes[k] : 65536;
             tk_log_init(&same);
-            T_EQ(lib3dsc_init(&p, &o, tk_log_event, &same), LIB3DSC_OK);
-            T_EQ(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
-            T_CHECK(same_log(&same, &ref));
+            CHECK_EQ_INT(lib3dsc_init(&p, &o, tk_log_event, &same), LIB3DSC_OK);
+            CHECK_EQ_INT(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
+            CHECK(same_log(&same, &ref));
             tk_log_free(&same);
         }
     }
@@ -1109,36 +1095,36 @@ static void test_parse_buffer(void)
     CASE_BEGIN;
     build_small(&b);
     tk_log_init(&ref);
-    T_EQ(tk_parse(b.data, b.len, 0, 0, &ref, &p), LIB3DSC_OK);
+    CHECK_EQ_INT(tk_parse(b.data, b.len, 0, 0, &ref, &p), LIB3DSC_OK);
     tk_log_init(&got);
     lib3dsc_init(&p, NULL, tk_log_event, &got);
-    T_EQ(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
-    T_CHECK(same_log(&got, &ref));
-    T_EQ(lib3dsc_feed(&p, b.data, 1, NULL), LIB3DSC_E_STATE); /* it finished */
+    CHECK_EQ_INT(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
+    CHECK(same_log(&got, &ref));
+    CHECK_EQ_INT(lib3dsc_feed(&p, b.data, 1, NULL), LIB3DSC_E_STATE); /* it finished */
     tk_log_free(&got);
     /* errors come back as they are */
     lib3dsc_init(&p, NULL, ignore_event, NULL);
-    T_EQ(lib3dsc_parse_buffer(&p, b.data, b.len - 1), LIB3DSC_E_TRUNCATED);
-    T_EQ(lib3dsc_last_error(&p)->offset, b.len - 1);
+    CHECK_EQ_INT(lib3dsc_parse_buffer(&p, b.data, b.len - 1), LIB3DSC_E_TRUNCATED);
+    CHECK_EQ_INT(lib3dsc_last_error(&p)->offset, b.len - 1);
     lib3dsc_init(&p, NULL, ignore_event, NULL);
-    T_EQ(lib3dsc_parse_buffer(&p, NULL, 0), LIB3DSC_E_TRUNCATED);
-    T_EQ(lib3dsc_parse_buffer(&p, "x", 1), LIB3DSC_E_TRUNCATED);
+    CHECK_EQ_INT(lib3dsc_parse_buffer(&p, NULL, 0), LIB3DSC_E_TRUNCATED);
+    CHECK_EQ_INT(lib3dsc_parse_buffer(&p, "x", 1), LIB3DSC_E_TRUNCATED);
     /* a suspension: SUSPENDED; the caller feeds the rest and finishes */
     tk_log_init(&got);
     got.suspend_every = 5;
     lib3dsc_init(&p, NULL, tk_log_event, &got);
-    T_EQ(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_SUSPENDED);
-    T_EQ(got.events, 5);
+    CHECK_EQ_INT(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_SUSPENDED);
+    CHECK_EQ_INT(got.events, 5);
     {
         lib3dsc_status st;
         do {
             uint32_t off = lib3dsc_offset(&p);
             st = lib3dsc_feed(&p, b.data + off, b.len - off, NULL);
         } while (st == LIB3DSC_SUSPENDED);
-        T_EQ(st, LIB3DSC_DONE);
-        T_EQ(lib3dsc_finish(&p), LIB3DSC_OK);
+        CHECK_EQ_INT(st, LIB3DSC_DONE);
+        CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_OK);
     }
-    T_CHECK(same_log(&got, &ref));
+    CHECK(same_log(&got, &ref));
     tk_log_free(&got);
     tk_log_free(&ref);
     tk_free(&b);
@@ -1155,41 +1141,41 @@ static void test_parse_reader(void)
     CASE_BEGIN;
     build_small(&b);
     tk_log_init(&ref);
-    T_EQ(tk_parse(b.data, b.len, 0, 0, &ref, &p), LIB3DSC_OK);
+    CHECK_EQ_INT(tk_parse(b.data, b.len, 0, 0, &ref, &p), LIB3DSC_OK);
     /* a reader that gives one byte a time, into buffers of several sizes */
-    T_EQ(reader_parse(&b, 1, NEVER, 4096, 0, 0, &got, &p), LIB3DSC_OK);
-    T_CHECK(same_log(&got, &ref));
+    CHECK_EQ_INT(reader_parse(&b, 1, NEVER, 4096, 0, 0, &got, &p), LIB3DSC_OK);
+    CHECK(same_log(&got, &ref));
     tk_log_free(&got);
-    T_EQ(reader_parse(&b, 1000000, NEVER, 1, 0, 0, &got, &p), LIB3DSC_OK);
-    T_CHECK(same_log(&got, &ref));
+    CHECK_EQ_INT(reader_parse(&b, 1000000, NEVER, 1, 0, 0, &got, &p), LIB3DSC_OK);
+    CHECK(same_log(&got, &ref));
     tk_log_free(&got);
-    T_EQ(reader_parse(&b, 7, NEVER, 4096, LIB3DSC_STRICT, 0, &got, &p), LIB3DSC_OK);
-    T_CHECK(same_log(&got, &ref));
+    CHECK_EQ_INT(reader_parse(&b, 7, NEVER, 4096, LIB3DSC_STRICT, 0, &got, &p), LIB3DSC_OK);
+    CHECK(same_log(&got, &ref));
     tk_log_free(&got);
-    T_EQ(reader_parse(&b, 1000000, NEVER, 8192, 0, 0, &got, &p), LIB3DSC_OK);
-    T_CHECK(same_log(&got, &ref));
+    CHECK_EQ_INT(reader_parse(&b, 1000000, NEVER, 8192, 0, 0, &got, &p), LIB3DSC_OK);
+    CHECK(same_log(&got, &ref));
     tk_log_free(&got);
     /* read errors: E_IO, on the first call or in the middle */
-    T_EQ(reader_parse(&b, 1, 0, 4096, 0, 0, &got, &p), LIB3DSC_E_IO);
-    T_EQ(got.events, 0);
+    CHECK_EQ_INT(reader_parse(&b, 1, 0, 4096, 0, 0, &got, &p), LIB3DSC_E_IO);
+    CHECK_EQ_INT(got.events, 0);
     tk_log_free(&got);
-    T_EQ(reader_parse(&b, 64, 100, 4096, 0, 0, &got, &p), LIB3DSC_E_IO);
-    T_CHECK(got.events > 0);
+    CHECK_EQ_INT(reader_parse(&b, 64, 100, 4096, 0, 0, &got, &p), LIB3DSC_E_IO);
+    CHECK(got.events > 0);
     /* recorded as the sticky error, at the offset reached */
-    T_EQ(lib3dsc_last_error(&p)->code, LIB3DSC_E_IO);
-    T_EQ(lib3dsc_last_error(&p)->offset, 128); /* two reads of 64 bytes got through */
-    T_EQ(lib3dsc_finish(&p), LIB3DSC_E_IO);
+    CHECK_EQ_INT(lib3dsc_last_error(&p)->code, LIB3DSC_E_IO);
+    CHECK_EQ_INT(lib3dsc_last_error(&p)->offset, 128); /* two reads of 64 bytes got through */
+    CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_E_IO);
     tk_log_free(&got);
     /* the parser's own errors come back */
     tk_init(&cut);
     tk_bytes(&cut, b.data, b.len - 3);
-    T_EQ(reader_parse(&cut, 5, NEVER, 4096, 0, 0, &got, &p), LIB3DSC_E_TRUNCATED);
-    T_EQ(lib3dsc_last_error(&p)->offset, b.len - 3);
+    CHECK_EQ_INT(reader_parse(&cut, 5, NEVER, 4096, 0, 0, &got, &p), LIB3DSC_E_TRUNCATED);
+    CHECK_EQ_INT(lib3dsc_last_error(&p)->offset, b.len - 3);
     tk_log_free(&got);
     tk_free(&cut);
     tk_init(&cut);
     tk_bytes(&cut, "Turbo C Project File", 20);
-    T_EQ(reader_parse(&cut, 3, NEVER, 4096, 0, 0, &got, &p), LIB3DSC_E_NOT_3DS);
+    CHECK_EQ_INT(reader_parse(&cut, 3, NEVER, 4096, 0, 0, &got, &p), LIB3DSC_E_NOT_3DS);
     tk_log_free(&got);
     tk_free(&cut);
     /* bad arguments */
@@ -1198,11 +1184,11 @@ static void test_parse_reader(void)
     r.data = b.data;
     r.len = b.len;
     r.step = 1;
-    T_EQ(lib3dsc_parse_reader(NULL, read_cb, &r, buf, sizeof buf), LIB3DSC_E_ARG);
-    T_EQ(lib3dsc_parse_reader(&p, NULL, &r, buf, sizeof buf), LIB3DSC_E_ARG);
-    T_EQ(lib3dsc_parse_reader(&p, read_cb, &r, NULL, sizeof buf), LIB3DSC_E_ARG);
-    T_EQ(lib3dsc_parse_reader(&p, read_cb, &r, buf, 0), LIB3DSC_E_ARG);
-    T_EQ(r.calls, 0);
+    CHECK_EQ_INT(lib3dsc_parse_reader(NULL, read_cb, &r, buf, sizeof buf), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(lib3dsc_parse_reader(&p, NULL, &r, buf, sizeof buf), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(lib3dsc_parse_reader(&p, read_cb, &r, NULL, sizeof buf), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(lib3dsc_parse_reader(&p, read_cb, &r, buf, 0), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(r.calls, 0);
     /* "A suspension is resumed at once": a callback that suspends must not
      * change the result, however the reader splits the input */
     {
@@ -1212,7 +1198,7 @@ static void test_parse_reader(void)
         for (i = 0; i < 3; i++)
             for (j = 0; j < 3; j++) {
                 lib3dsc_status st = reader_parse(&b, steps[j], NEVER, 4096, 0, every[i], &got, &p);
-                n_checks++;
+                tk_checks++;
                 if (st != LIB3DSC_OK || !same_log(&got, &ref)) {
                     bad++;
                     fprintf(stderr, "parse_reader, suspend every %lu, reads of %lu: status %d after %lu of %lu "
@@ -1220,7 +1206,7 @@ static void test_parse_reader(void)
                 }
                 tk_log_free(&got);
             }
-        T_EQ(bad, 0);
+        CHECK_EQ_INT(bad, 0);
     }
     tk_log_free(&ref);
     tk_free(&b);
@@ -1234,15 +1220,15 @@ static void test_table(void)
     size_t n = 0;
     const lib3dsc_chunk_info *t = lib3dsc_chunk_table(&n);
     CASE_BEGIN;
-    T_CHECK(t != NULL && n > 200);
-    T_STR(lib3dsc_chunk_name(0x4110), "POINT_ARRAY");
-    T_STR(lib3dsc_chunk_name(0x0999), "UNKNOWN");
-    T_CHECK(lib3dsc_chunk_lookup(0x0999) == NULL);
-    T_CHECK(lib3dsc_chunk_lookup(0x4D4D) != NULL && lib3dsc_chunk_lookup(0x4D4D)->id == 0x4D4D);
-    T_CHECK(lib3dsc_chunk_allowed_in(0x4D4D, 0));
-    T_CHECK(lib3dsc_chunk_allowed_in(0x4110, 0x4100));
-    T_CHECK(!lib3dsc_chunk_allowed_in(0x4110, 0x4000));
-    T_CHECK(!lib3dsc_chunk_allowed_in(0x0999, 0x4D4D));
+    CHECK(t != NULL && n > 200);
+    CHECK_EQ_STR(lib3dsc_chunk_name(0x4110), "POINT_ARRAY");
+    CHECK_EQ_STR(lib3dsc_chunk_name(0x0999), "UNKNOWN");
+    CHECK(lib3dsc_chunk_lookup(0x0999) == NULL);
+    CHECK(lib3dsc_chunk_lookup(0x4D4D) != NULL && lib3dsc_chunk_lookup(0x4D4D)->id == 0x4D4D);
+    CHECK(lib3dsc_chunk_allowed_in(0x4D4D, 0));
+    CHECK(lib3dsc_chunk_allowed_in(0x4110, 0x4100));
+    CHECK(!lib3dsc_chunk_allowed_in(0x4110, 0x4000));
+    CHECK(!lib3dsc_chunk_allowed_in(0x0999, 0x4D4D));
     CASE_END("chunk table");
 }
 
@@ -1252,7 +1238,7 @@ static void test_sizeof(void)
     printf("sizeof(lib3dsc_parser) = %lu bytes, sizeof(lib3dsc_key) = %lu, sizeof(lib3dsc_event) = %lu\n",
            (unsigned long)sizeof(lib3dsc_parser), (unsigned long)sizeof(lib3dsc_key),
            (unsigned long)sizeof(lib3dsc_event));
-    T_CHECK(sizeof(lib3dsc_parser) <= 2048);
+    CHECK(sizeof(lib3dsc_parser) <= 2048);
     CASE_END("sizeof");
 }
 
@@ -1272,6 +1258,5 @@ int main(void)
     test_parse_reader();
     test_table();
     test_sizeof();
-    printf("test_api: %lu checks\n", n_checks);
     return tk_finish("test_api");
 }

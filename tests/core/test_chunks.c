@@ -14,11 +14,6 @@
 
 /* ---- counted checks: the suite reports how many it made ---------------- */
 
-static unsigned long n_checks;
-#define C_TRUE(c) do { n_checks++; CHECK(c); } while (0)
-#define C_INT(a, b) do { n_checks++; CHECK_EQ_INT(a, b); } while (0)
-#define C_FLT(a, b) do { n_checks++; CHECK_EQ_FLOAT(a, b); } while (0)
-#define C_STR(a, b) do { n_checks++; CHECK_EQ_STR(a, b); } while (0)
 /* After a helper's checks: say where it was called from if one failed. */
 #define FROM(line, before) \
     do { \
@@ -148,7 +143,7 @@ static lib3dsc_action on_rec(void *user, const lib3dsc_event *ev)
     case LIB3DSC_EV_ARRAY: copy_array(r, &ev->u.array); break;
     case LIB3DSC_EV_RAW:
         r->raw = ev->u.raw;
-        C_TRUE(ev->u.raw.size <= LIB3DSC_SCRATCH_SIZE);
+        CHECK(ev->u.raw.size <= LIB3DSC_SCRATCH_SIZE);
         memcpy(r->bytes, ev->u.raw.bytes,
                ev->u.raw.size <= LIB3DSC_SCRATCH_SIZE ? ev->u.raw.size : LIB3DSC_SCRATCH_SIZE);
         r->raw.bytes = r->bytes;
@@ -221,7 +216,7 @@ static const rec *need(const recorder *R, lib3dsc_event_type t, unsigned id, uns
 {
     static rec none;
     const rec *r = find(R, t, id, parent, k);
-    n_checks++;
+    tk_checks++;
     if (!r) {
         fprintf(stderr, "%s:%d: no event %d #%u for chunk %04X under %04X\n", __FILE__, line,
                 (int)t, k, id, parent);
@@ -251,16 +246,16 @@ static void check_structure(const recorder *R, int line)
         const lib3dsc_chunk *c = &r->chunk;
         switch (r->type) {
         case LIB3DSC_EV_BEGIN:
-            C_TRUE(depth <= LIB3DSC_MAX_DEPTH);
+            CHECK(depth <= LIB3DSC_MAX_DEPTH);
             if (depth > LIB3DSC_MAX_DEPTH)
                 return;
-            C_INT(c->depth, depth);
-            C_INT(c->parent_id, depth ? stack[depth - 1]->id : 0);
-            C_TRUE(c->length >= 6);
+            CHECK_EQ_INT(c->depth, depth);
+            CHECK_EQ_INT(c->parent_id, depth ? stack[depth - 1]->id : 0);
+            CHECK(c->length >= 6);
             if (depth) {
                 const lib3dsc_chunk *p = stack[depth - 1];
-                C_TRUE(c->offset >= p->offset + 6);
-                C_TRUE(c->offset + c->length <= p->offset + p->length);
+                CHECK(c->offset >= p->offset + 6);
+                CHECK(c->offset + c->length <= p->offset + p->length);
                 stage[depth - 1] = 4;
             }
             stack[depth] = c;
@@ -268,32 +263,32 @@ static void check_structure(const recorder *R, int line)
             depth++;
             break;
         case LIB3DSC_EV_END:
-            C_TRUE(depth > 0);
+            CHECK(depth > 0);
             if (depth == 0)
                 return;
             depth--;
-            C_INT(c->id, stack[depth]->id);
-            C_INT(c->offset, stack[depth]->offset);
-            C_INT(c->length, stack[depth]->length);
+            CHECK_EQ_INT(c->id, stack[depth]->id);
+            CHECK_EQ_INT(c->offset, stack[depth]->offset);
+            CHECK_EQ_INT(c->length, stack[depth]->length);
             break;
         case LIB3DSC_EV_VALUE: case LIB3DSC_EV_ARRAY: case LIB3DSC_EV_RAW: {
             int s = r->type == LIB3DSC_EV_VALUE ? 1 : r->type == LIB3DSC_EV_ARRAY ? 2 : 3;
-            C_TRUE(depth > 0);
+            CHECK(depth > 0);
             if (depth == 0)
                 return;
-            C_INT(c->offset, stack[depth - 1]->offset);
-            C_TRUE(s > stage[depth - 1] || (s >= 2 && s == stage[depth - 1]));
+            CHECK_EQ_INT(c->offset, stack[depth - 1]->offset);
+            CHECK(s > stage[depth - 1] || (s >= 2 && s == stage[depth - 1]));
             stage[depth - 1] = s;
             if (r->type == LIB3DSC_EV_RAW) {
-                C_TRUE(r->raw.offset >= c->offset + 6);
-                C_TRUE(r->raw.offset + r->raw.size <= c->offset + c->length);
+                CHECK(r->raw.offset >= c->offset + 6);
+                CHECK(r->raw.offset + r->raw.size <= c->offset + c->length);
             }
             break;
         }
         default: break;
         }
     }
-    C_INT(depth, 0);
+    CHECK_EQ_INT(depth, 0);
     FROM(line, before);
 }
 
@@ -312,12 +307,12 @@ static void check_same_log(const tk_buf *b, uint32_t flags, int line)
     s0 = tk_parse(b->data, b->len, 0, flags, &whole, &p);
     s1 = tk_parse(b->data, b->len, 1, flags, &bytes, &p);
     s2 = tk_parse(b->data, b->len, 0, flags, &susp, &p);
-    C_INT(s1, s0);
-    C_INT(s2, s0);
-    C_INT(bytes.len, whole.len);
-    C_INT(susp.len, whole.len);
-    C_TRUE(whole.len == 0 || (bytes.len == whole.len && memcmp(bytes.text, whole.text, whole.len) == 0));
-    C_TRUE(whole.len == 0 || (susp.len == whole.len && memcmp(susp.text, whole.text, whole.len) == 0));
+    CHECK_EQ_INT(s1, s0);
+    CHECK_EQ_INT(s2, s0);
+    CHECK_EQ_INT(bytes.len, whole.len);
+    CHECK_EQ_INT(susp.len, whole.len);
+    CHECK(whole.len == 0 || (bytes.len == whole.len && memcmp(bytes.text, whole.text, whole.len) == 0));
+    CHECK(whole.len == 0 || (susp.len == whole.len && memcmp(susp.text, whole.text, whole.len) == 0));
     tk_log_free(&whole);
     tk_log_free(&bytes);
     tk_log_free(&susp);
@@ -332,7 +327,7 @@ static lib3dsc_status run_(recorder *R, const tk_buf *b, uint32_t flags, int lin
     memset(R, 0, sizeof *R);
     memset(&o, 0, sizeof o);
     o.flags = flags;
-    C_INT(lib3dsc_init(&p, &o, on_rec, R), LIB3DSC_OK);
+    CHECK_EQ_INT(lib3dsc_init(&p, &o, on_rec, R), LIB3DSC_OK);
     R->status = lib3dsc_parse_buffer(&p, b->data, b->len);
     R->err = *lib3dsc_last_error(&p);
     if (R->status == LIB3DSC_OK)
@@ -351,13 +346,13 @@ static void run_ok_(recorder *R, const tk_buf *b, int line)
     /* a file without problems reads the same in both modes */
     tk_log_init(&strict);
     tk_log_init(&lenient);
-    C_INT(tk_parse(b->data, b->len, 0, 0, &lenient, &p), LIB3DSC_OK);
-    C_INT(tk_parse(b->data, b->len, 0, LIB3DSC_STRICT, &strict, &p), LIB3DSC_OK);
-    C_TRUE(strict.len == lenient.len && (strict.len == 0 || memcmp(strict.text, lenient.text, strict.len) == 0));
+    CHECK_EQ_INT(tk_parse(b->data, b->len, 0, 0, &lenient, &p), LIB3DSC_OK);
+    CHECK_EQ_INT(tk_parse(b->data, b->len, 0, LIB3DSC_STRICT, &strict, &p), LIB3DSC_OK);
+    CHECK(strict.len == lenient.len && (strict.len == 0 || memcmp(strict.text, lenient.text, strict.len) == 0));
     tk_log_free(&strict);
     tk_log_free(&lenient);
-    C_INT(run_(R, b, LIB3DSC_STRICT, line), LIB3DSC_OK);
-    C_INT(count_type(R, LIB3DSC_EV_WARNING), 0);
+    CHECK_EQ_INT(run_(R, b, LIB3DSC_STRICT, line), LIB3DSC_OK);
+    CHECK_EQ_INT(count_type(R, LIB3DSC_EV_WARNING), 0);
     if (R->status != LIB3DSC_OK) {
         char msg[256];
         lib3dsc_format_error(&R->err, msg, sizeof msg);
@@ -378,7 +373,7 @@ static uint32_t gather_(const recorder *R, unsigned id, unsigned parent, unsigne
     unsigned nb = 0;
     size_t i;
     int before = tk_failures;
-    C_TRUE(b != NULL);
+    CHECK(b != NULL);
     if (!b) {
         FROM(line, before);
         return 0;
@@ -389,16 +384,16 @@ static uint32_t gather_(const recorder *R, unsigned id, unsigned parent, unsigne
         if (r->type != LIB3DSC_EV_ARRAY || r->chunk.offset != b->chunk.offset || r->chunk.id != id)
             continue;
         want = total - got < cap ? total - got : cap;
-        C_INT(r->a.first, got);
-        C_INT(r->a.count, want);
-        C_INT(r->a.total, total);
+        CHECK_EQ_INT(r->a.first, got);
+        CHECK_EQ_INT(r->a.count, want);
+        CHECK_EQ_INT(r->a.total, total);
         if (r->a.first != got || r->a.count > total - got)
             break;
         memcpy((uint8_t *)out + got * es, r->data, r->a.count * es);
         got += r->a.count;
         nb++;
     }
-    C_INT(got, total);
+    CHECK_EQ_INT(got, total);
     if (batches)
         *batches = nb;
     FROM(line, before);
@@ -414,15 +409,15 @@ static void check_flag_(const recorder *R, unsigned id, unsigned parent, unsigne
     const rec *b = find(R, LIB3DSC_EV_BEGIN, id, parent, k);
     size_t i;
     int before = tk_failures;
-    C_TRUE(b != NULL);
+    CHECK(b != NULL);
     if (b) {
         i = index_of(R, b);
-        C_INT(b->chunk.length, 6);
-        C_TRUE(b->chunk.info != NULL && b->chunk.info->id == id);
-        C_TRUE(i + 1 < R->n && R->r[i + 1]->type == LIB3DSC_EV_END &&
+        CHECK_EQ_INT(b->chunk.length, 6);
+        CHECK(b->chunk.info != NULL && b->chunk.info->id == id);
+        CHECK(i + 1 < R->n && R->r[i + 1]->type == LIB3DSC_EV_END &&
                R->r[i + 1]->chunk.offset == b->chunk.offset && R->r[i + 1]->chunk.id == id);
     }
-    C_INT(count(R, LIB3DSC_EV_VALUE, id), 0);
+    CHECK_EQ_INT(count(R, LIB3DSC_EV_VALUE, id), 0);
     FROM(line, before);
 }
 #define FLAG(R, id, parent) check_flag_(R, id, parent, 0, __LINE__)
@@ -435,7 +430,7 @@ static void check_raw_(const recorder *R, unsigned id, unsigned parent, unsigned
     const rec *b = find(R, LIB3DSC_EV_BEGIN, id, parent, k);
     size_t i, got = 0;
     int before = tk_failures;
-    C_TRUE(b != NULL);
+    CHECK(b != NULL);
     if (!b) {
         FROM(line, before);
         return;
@@ -444,15 +439,15 @@ static void check_raw_(const recorder *R, unsigned id, unsigned parent, unsigned
         const rec *r = R->r[i];
         if (r->type != LIB3DSC_EV_RAW || r->chunk.offset != b->chunk.offset)
             continue;
-        C_INT(r->raw.kind, kind);
-        C_INT(r->raw.offset, b->chunk.offset + 6 + got);
-        C_TRUE(r->raw.size > 0 && r->raw.size <= LIB3DSC_SCRATCH_SIZE);
+        CHECK_EQ_INT(r->raw.kind, kind);
+        CHECK_EQ_INT(r->raw.offset, b->chunk.offset + 6 + got);
+        CHECK(r->raw.size > 0 && r->raw.size <= LIB3DSC_SCRATCH_SIZE);
         /* fixed cut positions: every piece but the last is full */
-        C_TRUE(got + r->raw.size == n || r->raw.size == LIB3DSC_SCRATCH_SIZE);
-        C_TRUE(got + r->raw.size <= n && memcmp(r->bytes, want + got, r->raw.size) == 0);
+        CHECK(got + r->raw.size == n || r->raw.size == LIB3DSC_SCRATCH_SIZE);
+        CHECK(got + r->raw.size <= n && memcmp(r->bytes, want + got, r->raw.size) == 0);
         got += r->raw.size;
     }
-    C_INT(got, n);
+    CHECK_EQ_INT(got, n);
     FROM(line, before);
 }
 #define RAWCHK(R, id, parent, kind, want, n) check_raw_(R, id, parent, 0, kind, want, n, __LINE__)
@@ -496,21 +491,21 @@ static uint32_t len_at(const tk_buf *b, size_t off)
 
 static void check_rgbf(const lib3dsc_value *v, float r, float g, float b)
 {
-    C_FLT(v->color_f[0], r);
-    C_FLT(v->color_f[1], g);
-    C_FLT(v->color_f[2], b);
+    CHECK_EQ_FLOAT(v->color_f[0], r);
+    CHECK_EQ_FLOAT(v->color_f[1], g);
+    CHECK_EQ_FLOAT(v->color_f[2], b);
 }
 static void check_rgb24(const lib3dsc_value *v, unsigned r, unsigned g, unsigned b)
 {
-    C_INT(v->color_24[0], r);
-    C_INT(v->color_24[1], g);
-    C_INT(v->color_24[2], b);
+    CHECK_EQ_INT(v->color_24[0], r);
+    CHECK_EQ_INT(v->color_24[1], g);
+    CHECK_EQ_INT(v->color_24[2], b);
 }
 static void check_vec(const float *v, float x, float y, float z)
 {
-    C_FLT(v[0], x);
-    C_FLT(v[1], y);
-    C_FLT(v[2], z);
+    CHECK_EQ_FLOAT(v[0], x);
+    CHECK_EQ_FLOAT(v[1], y);
+    CHECK_EQ_FLOAT(v[2], z);
 }
 
 /* ---- colours and percents ----------------------------------------------- */
@@ -565,14 +560,14 @@ static void test_colours_percents(void)
     check_rgb24(VALIN(&R, 0x0012, 0xA020), 201, 101, 51);
     check_rgbf(VALIN(&R, 0x0010, 0xA020), 0.0625f, 0.5f, 0.875f);
     check_rgbf(VALIN(&R, 0x0013, 0xA020), -0.5f, 3.5f, 0.0f);
-    C_INT(VALIN(&R, 0x0030, 0xA040)->u16, 75);
-    C_FLT(VALIN(&R, 0x0031, 0xA041)->f32, 0.375f);
-    C_FLT(VALIN(&R, 0x0032, 0xA042)->f64, 62.5);
-    C_INT(VALIN(&R, 0x0030, 0xA050)->u16, 65535);
-    C_FLT(VALIN(&R, 0x0031, 0xA050)->f32, 100.0f);
-    C_FLT(VALIN(&R, 0x0032, 0xA050)->f64, -0.001953125);
-    C_INT(count(&R, LIB3DSC_EV_VALUE, 0x0010), 2);
-    C_INT(count(&R, LIB3DSC_EV_VALUE, 0x0032), 2);
+    CHECK_EQ_INT(VALIN(&R, 0x0030, 0xA040)->u16, 75);
+    CHECK_EQ_FLOAT(VALIN(&R, 0x0031, 0xA041)->f32, 0.375f);
+    CHECK_EQ_FLOAT(VALIN(&R, 0x0032, 0xA042)->f64, 62.5);
+    CHECK_EQ_INT(VALIN(&R, 0x0030, 0xA050)->u16, 65535);
+    CHECK_EQ_FLOAT(VALIN(&R, 0x0031, 0xA050)->f32, 100.0f);
+    CHECK_EQ_FLOAT(VALIN(&R, 0x0032, 0xA050)->f64, -0.001953125);
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_VALUE, 0x0010), 2);
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_VALUE, 0x0032), 2);
     rec_free(&R);
     tk_free(&b);
 }
@@ -669,77 +664,77 @@ static void test_editor(void)
     tk_end(&b);
     RUN_OK(&R, &b);
 
-    C_INT(VAL(&R, 0x0002)->u32, 3);
-    C_INT(VAL(&R, 0x3D3E)->u32, 0x00010003u);
-    C_FLT(VAL(&R, 0x0100)->f32, 0.0625f);
-    C_STR(VAL(&R, 0x1100)->str, "back.tga");
+    CHECK_EQ_INT(VAL(&R, 0x0002)->u32, 3);
+    CHECK_EQ_INT(VAL(&R, 0x3D3E)->u32, 0x00010003u);
+    CHECK_EQ_FLOAT(VAL(&R, 0x0100)->f32, 0.0625f);
+    CHECK_EQ_STR(VAL(&R, 0x1100)->str, "back.tga");
     FLAG(&R, 0x1101, 0x3D3D);
     check_rgbf(VALIN(&R, 0x0010, 0x1200), 0.5f, 0.25f, 0.125f);
     FLAG(&R, 0x1201, 0x3D3D);
-    C_FLT(VAL(&R, 0x1300)->gradient, 0.75f);
+    CHECK_EQ_FLOAT(VAL(&R, 0x1300)->gradient, 0.75f);
     check_rgbf(VALINK(&R, 0x0010, 0x1300, 0), 1.0f, 0.0f, 0.0f);
     check_rgbf(VALINK(&R, 0x0010, 0x1300, 1), 0.0f, 1.0f, 0.0f);
     check_rgbf(VALINK(&R, 0x0010, 0x1300, 2), 0.0f, 0.0f, 1.0f);
     check_rgbf(VALIN(&R, 0x0013, 0x1300), 0.5f, 0.5f, 0.5f);
     /* the gradient's VALUE comes before its colour sub-chunks */
-    C_TRUE(index_of(&R, need(&R, LIB3DSC_EV_VALUE, 0x1300, ANY, 0, __LINE__)) <
+    CHECK(index_of(&R, need(&R, LIB3DSC_EV_VALUE, 0x1300, ANY, 0, __LINE__)) <
            index_of(&R, need(&R, LIB3DSC_EV_BEGIN, 0x0010, 0x1300, 0, __LINE__)));
     FLAG(&R, 0x1301, 0x3D3D);
-    C_FLT(VAL(&R, 0x1400)->f32, 1.5f);
-    C_FLT(VAL(&R, 0x1410)->f32, 2.5f);
-    C_INT(VAL(&R, 0x1420)->u16, 512);
-    C_INT(VAL(&R, 0x1430)->u16, 4);
-    C_INT(VAL(&R, 0x1440)->u32, 0x12345678u);
-    C_FLT(VAL(&R, 0x1450)->f32, 3.25f);
-    C_FLT(VAL(&R, 0x1460)->f32, 0.5f);
+    CHECK_EQ_FLOAT(VAL(&R, 0x1400)->f32, 1.5f);
+    CHECK_EQ_FLOAT(VAL(&R, 0x1410)->f32, 2.5f);
+    CHECK_EQ_INT(VAL(&R, 0x1420)->u16, 512);
+    CHECK_EQ_INT(VAL(&R, 0x1430)->u16, 4);
+    CHECK_EQ_INT(VAL(&R, 0x1440)->u32, 0x12345678u);
+    CHECK_EQ_FLOAT(VAL(&R, 0x1450)->f32, 3.25f);
+    CHECK_EQ_FLOAT(VAL(&R, 0x1460)->f32, 0.5f);
     FLAG(&R, 0x1470, 0x3D3D);
     check_vec(VAL(&R, 0x1500)->vec, 1.5f, -2.5f, 3.75f);
     check_rgbf(VALIN(&R, 0x0010, 0x2100), 0.0625f, 0.125f, 0.25f);
     {
         const lib3dsc_value *v = VAL(&R, 0x2200);
-        C_FLT(v->fog.near_plane, 10.0f);
-        C_FLT(v->fog.near_density, 0.25f);
-        C_FLT(v->fog.far_plane, 1000.0f);
-        C_FLT(v->fog.far_density, 0.75f);
+        CHECK_EQ_FLOAT(v->fog.near_plane, 10.0f);
+        CHECK_EQ_FLOAT(v->fog.near_density, 0.25f);
+        CHECK_EQ_FLOAT(v->fog.far_plane, 1000.0f);
+        CHECK_EQ_FLOAT(v->fog.far_density, 0.75f);
     }
     check_rgbf(VALIN(&R, 0x0010, 0x2200), 0.5f, 0.5f, 0.5f);
     FLAG(&R, 0x2210, 0x2200);
     FLAG(&R, 0x2201, 0x3D3D);
     {
         const lib3dsc_value *v = VAL(&R, 0x2300);
-        C_FLT(v->dcue.near_plane, 5.0f);
-        C_FLT(v->dcue.near_dim, 0.125f);
-        C_FLT(v->dcue.far_plane, 500.0f);
-        C_FLT(v->dcue.far_dim, 0.875f);
+        CHECK_EQ_FLOAT(v->dcue.near_plane, 5.0f);
+        CHECK_EQ_FLOAT(v->dcue.near_dim, 0.125f);
+        CHECK_EQ_FLOAT(v->dcue.far_plane, 500.0f);
+        CHECK_EQ_FLOAT(v->dcue.far_dim, 0.875f);
     }
     FLAG(&R, 0x2310, 0x2300);
     FLAG(&R, 0x2301, 0x3D3D);
     {
         const lib3dsc_value *v = VAL(&R, 0x2302);
-        C_FLT(v->layer_fog.near_y, -10.0f);
-        C_FLT(v->layer_fog.far_y, 20.5f);
-        C_FLT(v->layer_fog.density, 0.5f);
-        C_INT(v->layer_fog.flags, 0x00100003u);
+        CHECK_EQ_FLOAT(v->layer_fog.near_y, -10.0f);
+        CHECK_EQ_FLOAT(v->layer_fog.far_y, 20.5f);
+        CHECK_EQ_FLOAT(v->layer_fog.density, 0.5f);
+        CHECK_EQ_INT(v->layer_fog.flags, 0x00100003u);
     }
     check_rgbf(VALIN(&R, 0x0010, 0x2302), 0.25f, 0.75f, 1.0f);
     check_flag_(&R, 0x2210, 0x2302, 0, __LINE__);
     FLAG(&R, 0x2303, 0x3D3D);
-    C_TRUE(BEGIN(&R, 0x3000, 0)->chunk.info != NULL);
+    CHECK(BEGIN(&R, 0x3000, 0)->chunk.info != NULL);
     for (i = 0; i < 6; i++) {
         const lib3dsc_value *v = VALIN(&R, views[i], 0x3000);
         float base = (float)(i + 1) * 8.0f;
         check_vec(v->view_std.target, base, base + 0.5f, base - 0.25f);
-        C_FLT(v->view_std.width, base * 2.0f);
+        CHECK_EQ_FLOAT(v->view_std.width, base * 2.0f);
     }
     {
         const lib3dsc_value *v = VALIN(&R, 0x3070, 0x3000);
         check_vec(v->view_user.target, 1.0f, 2.0f, 3.0f);
-        C_FLT(v->view_user.width, 400.0f);
-        C_FLT(v->view_user.horiz_angle, 30.0f);
-        C_FLT(v->view_user.vert_angle, -45.0f);
-        C_FLT(v->view_user.roll_angle, 12.5f);
+        CHECK_EQ_FLOAT(v->view_user.width, 400.0f);
+        CHECK_EQ_FLOAT(v->view_user.horiz_angle, 30.0f);
+        CHECK_EQ_FLOAT(v->view_user.vert_angle, -45.0f);
+        CHECK_EQ_FLOAT(v->view_user.roll_angle, 12.5f);
     }
-    C_STR(VALIN(&R, 0x3080, 0x3000)->str, "Camera01");
+    CHECK_EQ_STR(VALIN(&R, 0x3080, 0x3000)->str, "Camera01");
     RAWCHK(&R, 0x3090, 0x3000, LIB3DSC_RAW_OPAQUE, window, sizeof window);
     rec_free(&R);
     tk_free(&b);
@@ -871,137 +866,137 @@ static void test_objects_meshes(void)
     /* chunk fields on BEGIN for the nested path 4D4D/3D3D/4000/4100/4120/4130 */
     {
         const rec *r = BEGIN(&R, 0x4D4D, 0);
-        C_INT(r->chunk.id, 0x4D4D);
-        C_INT(r->chunk.parent_id, 0);
-        C_INT(r->chunk.offset, 0);
-        C_INT(r->chunk.length, b.len);
-        C_INT(r->chunk.depth, 0);
-        C_STR(r->chunk.info ? r->chunk.info->name : NULL, "M3DMAGIC");
+        CHECK_EQ_INT(r->chunk.id, 0x4D4D);
+        CHECK_EQ_INT(r->chunk.parent_id, 0);
+        CHECK_EQ_INT(r->chunk.offset, 0);
+        CHECK_EQ_INT(r->chunk.length, b.len);
+        CHECK_EQ_INT(r->chunk.depth, 0);
+        CHECK_EQ_STR(r->chunk.info ? r->chunk.info->name : NULL, "M3DMAGIC");
         r = BEGIN(&R, 0x3D3D, 0);
-        C_INT(r->chunk.parent_id, 0x4D4D);
-        C_INT(r->chunk.offset, o_mdata);
-        C_INT(r->chunk.offset, 6);
-        C_INT(r->chunk.length, b.len - 6);
-        C_INT(r->chunk.depth, 1);
+        CHECK_EQ_INT(r->chunk.parent_id, 0x4D4D);
+        CHECK_EQ_INT(r->chunk.offset, o_mdata);
+        CHECK_EQ_INT(r->chunk.offset, 6);
+        CHECK_EQ_INT(r->chunk.length, b.len - 6);
+        CHECK_EQ_INT(r->chunk.depth, 1);
         r = BEGIN(&R, 0x4000, 0);
-        C_INT(r->chunk.parent_id, 0x3D3D);
-        C_INT(r->chunk.offset, o_obj);
-        C_INT(r->chunk.length, b.len - 12);
-        C_INT(r->chunk.depth, 2);
+        CHECK_EQ_INT(r->chunk.parent_id, 0x3D3D);
+        CHECK_EQ_INT(r->chunk.offset, o_obj);
+        CHECK_EQ_INT(r->chunk.length, b.len - 12);
+        CHECK_EQ_INT(r->chunk.depth, 2);
         r = BEGIN(&R, 0x4100, 0);
-        C_INT(r->chunk.parent_id, 0x4000);
-        C_INT(r->chunk.offset, o_mesh);
-        C_INT(r->chunk.offset, 12 + 6 + 6 + 8 * 6 + 2 * 8);
-        C_INT(r->chunk.length, len_at(&b, o_mesh));
-        C_INT(r->chunk.depth, 3);
+        CHECK_EQ_INT(r->chunk.parent_id, 0x4000);
+        CHECK_EQ_INT(r->chunk.offset, o_mesh);
+        CHECK_EQ_INT(r->chunk.offset, 12 + 6 + 6 + 8 * 6 + 2 * 8);
+        CHECK_EQ_INT(r->chunk.length, len_at(&b, o_mesh));
+        CHECK_EQ_INT(r->chunk.depth, 3);
         r = BEGIN(&R, 0x4110, 0);
-        C_INT(r->chunk.parent_id, 0x4100);
-        C_INT(r->chunk.offset, o_pts);
-        C_INT(r->chunk.offset, o_mesh + 6);
-        C_INT(r->chunk.length, 6 + 2 + 12 * NV);
-        C_INT(r->chunk.depth, 4);
-        C_TRUE(r->chunk.info == lib3dsc_chunk_lookup(0x4110));
+        CHECK_EQ_INT(r->chunk.parent_id, 0x4100);
+        CHECK_EQ_INT(r->chunk.offset, o_pts);
+        CHECK_EQ_INT(r->chunk.offset, o_mesh + 6);
+        CHECK_EQ_INT(r->chunk.length, 6 + 2 + 12 * NV);
+        CHECK_EQ_INT(r->chunk.depth, 4);
+        CHECK(r->chunk.info == lib3dsc_chunk_lookup(0x4110));
         r = BEGIN(&R, 0x4120, 0);
-        C_INT(r->chunk.parent_id, 0x4100);
-        C_INT(r->chunk.offset, o_faces);
-        C_INT(r->chunk.offset, o_pts + 6 + 2 + 12 * NV + 6 + 2 + 2 * NV);
-        C_INT(r->chunk.length, len_at(&b, o_faces));
-        C_INT(r->chunk.depth, 4);
+        CHECK_EQ_INT(r->chunk.parent_id, 0x4100);
+        CHECK_EQ_INT(r->chunk.offset, o_faces);
+        CHECK_EQ_INT(r->chunk.offset, o_pts + 6 + 2 + 12 * NV + 6 + 2 + 2 * NV);
+        CHECK_EQ_INT(r->chunk.length, len_at(&b, o_faces));
+        CHECK_EQ_INT(r->chunk.depth, 4);
         r = BEGIN(&R, 0x4130, 0);
-        C_INT(r->chunk.parent_id, 0x4120);
-        C_INT(r->chunk.offset, o_grp);
-        C_INT(r->chunk.offset, o_faces + 6 + 2 + 8 * NF);
-        C_INT(r->chunk.length, 6 + 5 + 2 + 2 * NMA);
-        C_INT(r->chunk.depth, 5);
+        CHECK_EQ_INT(r->chunk.parent_id, 0x4120);
+        CHECK_EQ_INT(r->chunk.offset, o_grp);
+        CHECK_EQ_INT(r->chunk.offset, o_faces + 6 + 2 + 8 * NF);
+        CHECK_EQ_INT(r->chunk.length, 6 + 5 + 2 + 2 * NMA);
+        CHECK_EQ_INT(r->chunk.depth, 5);
     }
 
-    C_STR(VAL(&R, 0x4000)->str, "Box01");
+    CHECK_EQ_STR(VAL(&R, 0x4000)->str, "Box01");
     for (i = 0; i < 8; i++)
         check_flag_(&R, obj_flags[i], 0x4000, 0, __LINE__);
-    C_INT(VAL(&R, 0x4F00)->u16, 7);
-    C_INT(VAL(&R, 0x4F10)->u16, 0xFFFF);
-    C_INT(count(&R, LIB3DSC_EV_VALUE, 0x4100), 0);
+    CHECK_EQ_INT(VAL(&R, 0x4F00)->u16, 7);
+    CHECK_EQ_INT(VAL(&R, 0x4F10)->u16, 0xFFFF);
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_VALUE, 0x4100), 0);
 
-    C_INT(VAL(&R, 0x4110)->count, NV);
+    CHECK_EQ_INT(VAL(&R, 0x4110)->count, NV);
     GATHER(&R, 0x4110, ANY, 0, NV, LIB3DSC_SCRATCH_SIZE / 12, 12, pts, &nb);
-    C_INT(LIB3DSC_SCRATCH_SIZE / 12, 32);
-    C_INT(nb, 7);
+    CHECK_EQ_INT(LIB3DSC_SCRATCH_SIZE / 12, 32);
+    CHECK_EQ_INT(nb, 7);
     for (i = 0; i < NV; i++)
         check_vec(pts + 3 * i, vx(i), vy(i), vz(i));
 
-    C_INT(VAL(&R, 0x4111)->count, NV);
+    CHECK_EQ_INT(VAL(&R, 0x4111)->count, NV);
     GATHER(&R, 0x4111, ANY, 0, NV, LIB3DSC_SCRATCH_SIZE / 2, 2, flags, &nb);
-    C_INT(nb, 2);
+    CHECK_EQ_INT(nb, 2);
     for (i = 0; i < NV; i++)
-        C_INT(flags[i], (i * 3u) ^ 0x8000u);
+        CHECK_EQ_INT(flags[i], (i * 3u) ^ 0x8000u);
 
-    C_INT(VAL(&R, 0x4120)->count, NF);
+    CHECK_EQ_INT(VAL(&R, 0x4120)->count, NF);
     GATHER(&R, 0x4120, ANY, 0, NF, LIB3DSC_SCRATCH_SIZE / 8, 8, faces, &nb);
-    C_INT(nb, 6);
+    CHECK_EQ_INT(nb, 6);
     for (i = 0; i < NF; i++) {
-        C_INT(faces[4 * i], fa(i));
-        C_INT(faces[4 * i + 1], fb(i));
-        C_INT(faces[4 * i + 2], fc(i));
-        C_INT(faces[4 * i + 3], i & 7u);
+        CHECK_EQ_INT(faces[4 * i], fa(i));
+        CHECK_EQ_INT(faces[4 * i + 1], fb(i));
+        CHECK_EQ_INT(faces[4 * i + 2], fc(i));
+        CHECK_EQ_INT(faces[4 * i + 3], i & 7u);
     }
 
-    C_STR(VALK(&R, 0x4130, 0)->mat_group.name, "MatA");
-    C_INT(VALK(&R, 0x4130, 0)->mat_group.count, NMA);
+    CHECK_EQ_STR(VALK(&R, 0x4130, 0)->mat_group.name, "MatA");
+    CHECK_EQ_INT(VALK(&R, 0x4130, 0)->mat_group.count, NMA);
     GATHER(&R, 0x4130, 0x4120, 0, NMA, LIB3DSC_SCRATCH_SIZE / 2, 2, grp, &nb);
-    C_INT(nb, 2);
+    CHECK_EQ_INT(nb, 2);
     for (i = 0; i < NMA; i++)
-        C_INT(grp[i], i);
-    C_STR(VALK(&R, 0x4130, 1)->mat_group.name, "MatB");
-    C_INT(VALK(&R, 0x4130, 1)->mat_group.count, NMB);
+        CHECK_EQ_INT(grp[i], i);
+    CHECK_EQ_STR(VALK(&R, 0x4130, 1)->mat_group.name, "MatB");
+    CHECK_EQ_INT(VALK(&R, 0x4130, 1)->mat_group.count, NMB);
     GATHER(&R, 0x4130, 0x4120, 1, NMB, LIB3DSC_SCRATCH_SIZE / 2, 2, grp, &nb);
-    C_INT(nb, 1);
+    CHECK_EQ_INT(nb, 1);
     for (i = 0; i < NMB; i++)
-        C_INT(grp[i], NF - 1u - i);
+        CHECK_EQ_INT(grp[i], NF - 1u - i);
 
-    C_INT(VAL(&R, 0x4150)->count, NF); /* no count stored: one u32 per face */
+    CHECK_EQ_INT(VAL(&R, 0x4150)->count, NF); /* no count stored: one u32 per face */
     GATHER(&R, 0x4150, 0x4120, 0, NF, LIB3DSC_SCRATCH_SIZE / 4, 4, sg, &nb);
-    C_INT(nb, 3);
+    CHECK_EQ_INT(nb, 3);
     for (i = 0; i < NF; i++)
-        C_INT(sg[i], smooth(i));
+        CHECK_EQ_INT(sg[i], smooth(i));
 
     for (i = 0; i < 6; i++) {
-        C_STR(VALIN(&R, 0x4190, 0x4120)->boxmap[i], boxmap_a[i]);
-        C_STR(VALIN(&R, 0x4190, 0x4100)->boxmap[i], boxmap_b[i]);
+        CHECK_EQ_STR(VALIN(&R, 0x4190, 0x4120)->boxmap[i], boxmap_a[i]);
+        CHECK_EQ_STR(VALIN(&R, 0x4190, 0x4100)->boxmap[i], boxmap_b[i]);
     }
 
-    C_INT(VAL(&R, 0x4140)->count, NV);
+    CHECK_EQ_INT(VAL(&R, 0x4140)->count, NV);
     GATHER(&R, 0x4140, ANY, 0, NV, LIB3DSC_SCRATCH_SIZE / 8, 8, uv, &nb);
-    C_INT(nb, 5);
+    CHECK_EQ_INT(nb, 5);
     for (i = 0; i < NV; i++) {
-        C_FLT(uv[2 * i], tu(i));
-        C_FLT(uv[2 * i + 1], tv(i));
+        CHECK_EQ_FLOAT(uv[2 * i], tu(i));
+        CHECK_EQ_FLOAT(uv[2 * i + 1], tv(i));
     }
 
     for (i = 0; i < 12; i++)
-        C_FLT(VAL(&R, 0x4160)->matrix[i], (float)i * 1.5f - 4.0f);
-    C_INT(VAL(&R, 0x4165)->u8, 5);
+        CHECK_EQ_FLOAT(VAL(&R, 0x4160)->matrix[i], (float)i * 1.5f - 4.0f);
+    CHECK_EQ_INT(VAL(&R, 0x4165)->u8, 5);
     {
         const lib3dsc_value *v = VAL(&R, 0x4170);
         float w[21];
         for (i = 0; i < 21; i++)
             w[i] = (float)i * 0.25f + 100.0f;
-        C_INT(v->texinfo.map_type, 2);
-        C_FLT(v->texinfo.tile[0], w[0]);
-        C_FLT(v->texinfo.tile[1], w[1]);
+        CHECK_EQ_INT(v->texinfo.map_type, 2);
+        CHECK_EQ_FLOAT(v->texinfo.tile[0], w[0]);
+        CHECK_EQ_FLOAT(v->texinfo.tile[1], w[1]);
         check_vec(v->texinfo.pos, w[2], w[3], w[4]);
-        C_FLT(v->texinfo.scale, w[5]);
+        CHECK_EQ_FLOAT(v->texinfo.scale, w[5]);
         for (i = 0; i < 12; i++)
-            C_FLT(v->texinfo.matrix[i], w[6 + i]);
-        C_FLT(v->texinfo.planar_size[0], w[18]);
-        C_FLT(v->texinfo.planar_size[1], w[19]);
-        C_FLT(v->texinfo.cylinder_height, w[20]);
+            CHECK_EQ_FLOAT(v->texinfo.matrix[i], w[6 + i]);
+        CHECK_EQ_FLOAT(v->texinfo.planar_size[0], w[18]);
+        CHECK_EQ_FLOAT(v->texinfo.planar_size[1], w[19]);
+        CHECK_EQ_FLOAT(v->texinfo.cylinder_height, w[20]);
     }
-    C_STR(VALIN(&R, 0x4181, 0x4100)->str, "proc.pxp");
-    C_STR(VALIN(&R, 0x4181, 0x4000)->str, "objproc");
-    C_INT(count(&R, LIB3DSC_EV_VALUE, 0x4182), 0);
+    CHECK_EQ_STR(VALIN(&R, 0x4181, 0x4100)->str, "proc.pxp");
+    CHECK_EQ_STR(VALIN(&R, 0x4181, 0x4000)->str, "objproc");
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_VALUE, 0x4182), 0);
     RAWCHK(&R, 0x4182, 0x4100, LIB3DSC_RAW_OPAQUE, proc, sizeof proc);
     RAWCHK(&R, 0x4182, 0x4000, LIB3DSC_RAW_OPAQUE, proc, 3);
-    C_TRUE(BEGIN(&R, 0x4182, 0)->chunk.info != NULL);
+    CHECK(BEGIN(&R, 0x4182, 0)->chunk.info != NULL);
 
     rec_free(&R);
     tk_free(&b);
@@ -1023,11 +1018,7 @@ static void test_lights_cameras(void)
     tk_buf b;
     recorder R;
     unsigned i;
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
-    tk_begin(&b, 0x4000);
-    tk_str(&b, "Light01");
+    tk_open_object(&b, "Light01");
     tk_begin(&b, 0x4600);
     f3(&b, 1.0f, 2.0f, 3.0f);
     ch_vec(&b, 0x0010, 1.0f, 0.5f, 0.25f);
@@ -1078,47 +1069,47 @@ static void test_lights_cameras(void)
     tk_end(&b);
     RUN_OK(&R, &b);
 
-    C_STR(VALK(&R, 0x4000, 0)->str, "Light01");
+    CHECK_EQ_STR(VALK(&R, 0x4000, 0)->str, "Light01");
     check_vec(VAL(&R, 0x4600)->light.pos, 1.0f, 2.0f, 3.0f);
     check_rgbf(VALIN(&R, 0x0010, 0x4600), 1.0f, 0.5f, 0.25f);
     for (i = 0; i < 2; i++)
         check_flag_(&R, light_flags[i], 0x4600, 0, __LINE__);
-    C_FLT(VALIN(&R, 0x4659, 0x4600)->f32, 10.0f);
-    C_FLT(VALIN(&R, 0x465A, 0x4600)->f32, 100.5f);
-    C_FLT(VALIN(&R, 0x465B, 0x4600)->f32, 1.25f);
+    CHECK_EQ_FLOAT(VALIN(&R, 0x4659, 0x4600)->f32, 10.0f);
+    CHECK_EQ_FLOAT(VALIN(&R, 0x465A, 0x4600)->f32, 100.5f);
+    CHECK_EQ_FLOAT(VALIN(&R, 0x465B, 0x4600)->f32, 1.25f);
     {
         const lib3dsc_value *v = VALIN(&R, 0x4610, 0x4600);
         check_vec(v->spot.target, 4.0f, 5.0f, 6.0f);
-        C_FLT(v->spot.hotspot, 30.0f);
-        C_FLT(v->spot.falloff, 45.0f);
+        CHECK_EQ_FLOAT(v->spot.hotspot, 30.0f);
+        CHECK_EQ_FLOAT(v->spot.falloff, 45.0f);
     }
     for (i = 0; i < 5; i++)
         check_flag_(&R, spot_flags[i], 0x4610, 0, __LINE__);
     RAWCHK(&R, 0x4640, 0x4610, LIB3DSC_RAW_OPAQUE, shadow_old, sizeof shadow_old);
     {
         const lib3dsc_value *v = VALIN(&R, 0x4641, 0x4610);
-        C_FLT(v->shadow.bias, 0.5f);
-        C_FLT(v->shadow.filter, 2.0f);
-        C_INT(v->shadow.size, 1024);
+        CHECK_EQ_FLOAT(v->shadow.bias, 0.5f);
+        CHECK_EQ_FLOAT(v->shadow.filter, 2.0f);
+        CHECK_EQ_INT(v->shadow.size, 1024);
     }
-    C_STR(VALIN(&R, 0x4653, 0x4610)->str, "proj.tga");
-    C_STR(VALINK(&R, 0x4654, 0x4610, 0)->str, "Box01");
-    C_STR(VALINK(&R, 0x4654, 0x4610, 1)->str, "Box02");
-    C_FLT(VALIN(&R, 0x4656, 0x4610)->f32, 15.5f);
-    C_FLT(VALIN(&R, 0x4657, 0x4610)->f32, 1.5f);
-    C_FLT(VALIN(&R, 0x4658, 0x4610)->f32, 0.25f);
+    CHECK_EQ_STR(VALIN(&R, 0x4653, 0x4610)->str, "proj.tga");
+    CHECK_EQ_STR(VALINK(&R, 0x4654, 0x4610, 0)->str, "Box01");
+    CHECK_EQ_STR(VALINK(&R, 0x4654, 0x4610, 1)->str, "Box02");
+    CHECK_EQ_FLOAT(VALIN(&R, 0x4656, 0x4610)->f32, 15.5f);
+    CHECK_EQ_FLOAT(VALIN(&R, 0x4657, 0x4610)->f32, 1.5f);
+    CHECK_EQ_FLOAT(VALIN(&R, 0x4658, 0x4610)->f32, 0.25f);
 
-    C_STR(VALK(&R, 0x4000, 1)->str, "Camera01");
+    CHECK_EQ_STR(VALK(&R, 0x4000, 1)->str, "Camera01");
     {
         const lib3dsc_value *v = VALIN(&R, 0x4700, 0x4000);
         check_vec(v->camera.pos, 1.0f, 2.0f, 3.0f);
         check_vec(v->camera.target, -1.0f, -2.0f, -3.0f);
-        C_FLT(v->camera.roll, 5.5f);
-        C_FLT(v->camera.lens, 35.0f);
+        CHECK_EQ_FLOAT(v->camera.roll, 5.5f);
+        CHECK_EQ_FLOAT(v->camera.lens, 35.0f);
     }
     FLAG(&R, 0x4710, 0x4700);
-    C_FLT(VALIN(&R, 0x4720, 0x4700)->range[0], 0.5f);
-    C_FLT(VALIN(&R, 0x4720, 0x4700)->range[1], 1000.0f);
+    CHECK_EQ_FLOAT(VALIN(&R, 0x4720, 0x4700)->range[0], 0.5f);
+    CHECK_EQ_FLOAT(VALIN(&R, 0x4720, 0x4700)->range[1], 1000.0f);
     rec_free(&R);
     tk_free(&b);
 }
@@ -1148,21 +1139,21 @@ static void build_view_data(tk_buf *b, unsigned id, unsigned base, const uint8_t
 static void check_view_data(const lib3dsc_value *v, unsigned base, const uint8_t cam[11], const char *name)
 {
     uint8_t want[12];
-    C_INT(v->view_data.flags, base);
-    C_INT(v->view_data.axis_lock, base + 1);
-    C_INT(v->view_data.x, base + 2);
-    C_INT(v->view_data.y, base + 3);
-    C_INT(v->view_data.w, base + 4);
-    C_INT(v->view_data.h, base + 5);
-    C_INT(v->view_data.type, base + 6);
-    C_FLT(v->view_data.zoom, 2.5f + (float)base);
+    CHECK_EQ_INT(v->view_data.flags, base);
+    CHECK_EQ_INT(v->view_data.axis_lock, base + 1);
+    CHECK_EQ_INT(v->view_data.x, base + 2);
+    CHECK_EQ_INT(v->view_data.y, base + 3);
+    CHECK_EQ_INT(v->view_data.w, base + 4);
+    CHECK_EQ_INT(v->view_data.h, base + 5);
+    CHECK_EQ_INT(v->view_data.type, base + 6);
+    CHECK_EQ_FLOAT(v->view_data.zoom, 2.5f + (float)base);
     check_vec(v->view_data.center, 1.5f, -2.0f, 4.0f + (float)base);
-    C_FLT(v->view_data.horiz_angle, 45.0f);
-    C_FLT(v->view_data.vert_angle, -30.0f);
-    C_STR(v->view_data.camera, name);
+    CHECK_EQ_FLOAT(v->view_data.horiz_angle, 45.0f);
+    CHECK_EQ_FLOAT(v->view_data.vert_angle, -30.0f);
+    CHECK_EQ_STR(v->view_data.camera, name);
     memcpy(want, cam, 11);
     want[11] = 0;
-    C_TRUE(v->view_data.camera != NULL && memcmp(v->view_data.camera, want, 12) == 0);
+    CHECK(v->view_data.camera != NULL && memcmp(v->view_data.camera, want, 12) == 0);
 }
 
 static void test_viewports(void)
@@ -1213,25 +1204,25 @@ static void test_viewports(void)
     RUN_OK(&R, &b);
 
     for (i = 0; i < 7; i++) {
-        C_INT(VALIN(&R, 0x7001, 0x3D3D)->view_layout[i], 0x100 + i);
-        C_INT(VALIN(&R, 0x7001, 0xB000)->view_layout[i], 0x200 + i);
+        CHECK_EQ_INT(VALIN(&R, 0x7001, 0x3D3D)->view_layout[i], 0x100 + i);
+        CHECK_EQ_INT(VALIN(&R, 0x7001, 0xB000)->view_layout[i], 0x200 + i);
     }
     check_view_data(VALIN(&R, 0x7011, 0x7001), 10, cam_a, "Cam1");
     check_view_data(VALIN(&R, 0x7012, 0x7001), 20, cam_b, "Camera01");
     check_view_data(VALINK(&R, 0x7011, 0x7001, 1), 30, cam_c, "ABCDEFGHIJK");
     {
         const lib3dsc_value *v = VALINK(&R, 0x7020, 0x7001, 0);
-        C_INT(v->view_size.x, 0);
-        C_INT(v->view_size.y, 1);
-        C_INT(v->view_size.w, 640);
-        C_INT(v->view_size.h, 480);
+        CHECK_EQ_INT(v->view_size.x, 0);
+        CHECK_EQ_INT(v->view_size.y, 1);
+        CHECK_EQ_INT(v->view_size.w, 640);
+        CHECK_EQ_INT(v->view_size.h, 480);
         v = VALINK(&R, 0x7020, 0x7001, 1);
-        C_INT(v->view_size.x, 3);
-        C_INT(v->view_size.y, 4);
-        C_INT(v->view_size.w, 320);
-        C_INT(v->view_size.h, 200);
+        CHECK_EQ_INT(v->view_size.x, 3);
+        CHECK_EQ_INT(v->view_size.y, 4);
+        CHECK_EQ_INT(v->view_size.w, 320);
+        CHECK_EQ_INT(v->view_size.h, 200);
     }
-    C_INT(BEGIN(&R, 0x7020, 1)->chunk.depth, 3);
+    CHECK_EQ_INT(BEGIN(&R, 0x7020, 1)->chunk.depth, 3);
     RAWCHK(&R, 0x7010, 0x7001, LIB3DSC_RAW_OPAQUE, old, sizeof old);
     RAWCHK(&R, 0x7000, 0x3D3D, LIB3DSC_RAW_OPAQUE, old, sizeof old);
     RAWCHK(&R, 0x7030, 0x3D3D, LIB3DSC_RAW_OPAQUE, old, 1);
@@ -1336,57 +1327,57 @@ static void test_materials(void)
     tk_end(&b);
     RUN_OK(&R, &b);
 
-    C_STR(VAL(&R, 0xA000)->str, "Steel");
+    CHECK_EQ_STR(VAL(&R, 0xA000)->str, "Steel");
     check_rgb24(VALIN(&R, 0x0011, 0xA010), 1, 2, 3);
     check_rgb24(VALIN(&R, 0x0012, 0xA010), 4, 5, 6);
     check_rgbf(VALIN(&R, 0x0010, 0xA020), 0.5f, 0.25f, 0.125f);
     check_rgbf(VALIN(&R, 0x0013, 0xA020), 0.75f, 0.375f, 0.1875f);
     check_rgb24(VALIN(&R, 0x0011, 0xA030), 255, 254, 253);
     check_rgbf(VALIN(&R, 0x0010, 0xA030), 1.0f, 1.0f, 0.0f);
-    C_INT(VALIN(&R, 0x0030, 0xA040)->u16, 10);
-    C_INT(VALIN(&R, 0x0030, 0xA041)->u16, 20);
-    C_FLT(VALIN(&R, 0x0031, 0xA042)->f32, 0.25f);
-    C_INT(VALIN(&R, 0x0030, 0xA050)->u16, 30);
-    C_FLT(VALIN(&R, 0x0031, 0xA052)->f32, 0.625f);
-    C_FLT(VALIN(&R, 0x0032, 0xA053)->f64, 12.5);
-    C_INT(VALIN(&R, 0x0030, 0xA084)->u16, 40);
+    CHECK_EQ_INT(VALIN(&R, 0x0030, 0xA040)->u16, 10);
+    CHECK_EQ_INT(VALIN(&R, 0x0030, 0xA041)->u16, 20);
+    CHECK_EQ_FLOAT(VALIN(&R, 0x0031, 0xA042)->f32, 0.25f);
+    CHECK_EQ_INT(VALIN(&R, 0x0030, 0xA050)->u16, 30);
+    CHECK_EQ_FLOAT(VALIN(&R, 0x0031, 0xA052)->f32, 0.625f);
+    CHECK_EQ_FLOAT(VALIN(&R, 0x0032, 0xA053)->f64, 12.5);
+    CHECK_EQ_INT(VALIN(&R, 0x0030, 0xA084)->u16, 40);
     for (i = 0; i < sizeof mat_flags / sizeof mat_flags[0]; i++)
         check_flag_(&R, mat_flags[i], 0xAFFF, 0, __LINE__);
-    C_FLT(VAL(&R, 0xA087)->f32, 2.5f);
-    C_INT(VAL(&R, 0xA100)->u16, 3);
-    C_INT(VALIN(&R, 0xA252, 0xAFFF)->u16, 55);
-    C_INT(VALIN(&R, 0xA252, 0xA230)->u16, 77);
-    C_INT(count(&R, LIB3DSC_EV_VALUE, 0xA252), 2);
+    CHECK_EQ_FLOAT(VAL(&R, 0xA087)->f32, 2.5f);
+    CHECK_EQ_INT(VAL(&R, 0xA100)->u16, 3);
+    CHECK_EQ_INT(VALIN(&R, 0xA252, 0xAFFF)->u16, 55);
+    CHECK_EQ_INT(VALIN(&R, 0xA252, 0xA230)->u16, 77);
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_VALUE, 0xA252), 2);
     for (m = 0; m < 16; m++) {
         unsigned id = maps[m];
         const lib3dsc_value *v;
         int before = tk_failures;
-        C_TRUE(BEGIN(&R, id, 0)->chunk.parent_id == 0xAFFF);
-        C_INT(count(&R, LIB3DSC_EV_VALUE, id), 0);
-        C_INT(VALIN(&R, 0x0030, id)->u16, m * 5u);
+        CHECK(BEGIN(&R, id, 0)->chunk.parent_id == 0xAFFF);
+        CHECK_EQ_INT(count(&R, LIB3DSC_EV_VALUE, id), 0);
+        CHECK_EQ_INT(VALIN(&R, 0x0030, id)->u16, m * 5u);
         sprintf(name, "map%04X.tga", id);
-        C_STR(VALIN(&R, 0xA300, id)->str, name);
-        C_INT(VALIN(&R, 0xA351, id)->u16, 0x10u + m);
-        C_FLT(VALIN(&R, 0xA353, id)->f32, (float)m * 0.125f);
-        C_FLT(VALIN(&R, 0xA354, id)->f32, 1.0f + (float)m);
-        C_FLT(VALIN(&R, 0xA356, id)->f32, 2.0f + (float)m);
-        C_FLT(VALIN(&R, 0xA358, id)->f32, (float)m * 0.5f);
-        C_FLT(VALIN(&R, 0xA35A, id)->f32, (float)m * -0.25f);
-        C_FLT(VALIN(&R, 0xA35C, id)->f32, (float)m * 10.0f);
+        CHECK_EQ_STR(VALIN(&R, 0xA300, id)->str, name);
+        CHECK_EQ_INT(VALIN(&R, 0xA351, id)->u16, 0x10u + m);
+        CHECK_EQ_FLOAT(VALIN(&R, 0xA353, id)->f32, (float)m * 0.125f);
+        CHECK_EQ_FLOAT(VALIN(&R, 0xA354, id)->f32, 1.0f + (float)m);
+        CHECK_EQ_FLOAT(VALIN(&R, 0xA356, id)->f32, 2.0f + (float)m);
+        CHECK_EQ_FLOAT(VALIN(&R, 0xA358, id)->f32, (float)m * 0.5f);
+        CHECK_EQ_FLOAT(VALIN(&R, 0xA35A, id)->f32, (float)m * -0.25f);
+        CHECK_EQ_FLOAT(VALIN(&R, 0xA35C, id)->f32, (float)m * 10.0f);
         for (i = 0; i < 5; i++)
             check_rgb24(VALIN(&R, map_cols[i], id), m, 10u * i, 255u - m - i);
         v = VALIN(&R, 0xA310, id);
-        C_INT(v->acubic.shade, m);
-        C_INT(v->acubic.antialias, 1);
-        C_INT(v->acubic.flags, 0x0F00u | m);
-        C_INT(v->acubic.size, 100u + m);
-        C_INT(v->acubic.frame_step, 0x80000000u + m);
+        CHECK_EQ_INT(v->acubic.shade, m);
+        CHECK_EQ_INT(v->acubic.antialias, 1);
+        CHECK_EQ_INT(v->acubic.flags, 0x0F00u | m);
+        CHECK_EQ_INT(v->acubic.size, 100u + m);
+        CHECK_EQ_INT(v->acubic.frame_step, 0x80000000u + m);
         sxp_blob(blob, m);
         check_raw_(&R, 0xA320, id, 0, LIB3DSC_RAW_OPAQUE, blob, sizeof blob, __LINE__);
         if (tk_failures > before)
             fprintf(stderr, "  ... in map %04X\n", id);
     }
-    C_INT(count(&R, LIB3DSC_EV_VALUE, 0xA320), 0);
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_VALUE, 0xA320), 0);
     rec_free(&R);
     tk_free(&b);
 }
@@ -1462,15 +1453,15 @@ static void check_track(const recorder *R, const track_spec *t, int line)
     int before = tk_failures;
     if (!keys)
         abort();
-    C_TRUE(vr != NULL);
+    CHECK(vr != NULL);
     if (vr) {
-        C_INT(vr->v.track.flags, t->flags);
-        C_INT(vr->v.track.unknown[0], t->u0);
-        C_INT(vr->v.track.unknown[1], t->u1);
-        C_INT(vr->v.track.count, t->nkeys);
+        CHECK_EQ_INT(vr->v.track.flags, t->flags);
+        CHECK_EQ_INT(vr->v.track.unknown[0], t->u0);
+        CHECK_EQ_INT(vr->v.track.unknown[1], t->u1);
+        CHECK_EQ_INT(vr->v.track.count, t->nkeys);
     }
     if (gather_(R, t->id, t->node, 0, t->nkeys, cap, sizeof *keys, keys, &nb, line) == t->nkeys) {
-        C_INT(nb, (t->nkeys + cap - 1) / cap);
+        CHECK_EQ_INT(nb, (t->nkeys + cap - 1) / cap);
         for (k = 0; k < t->nkeys; k++) {
             const lib3dsc_key *key = &keys[k];
             unsigned sf = key_flags(t->seed, k);
@@ -1480,17 +1471,17 @@ static void check_track(const recorder *R, const track_spec *t, int line)
             tcb[2] = &key->bias;
             tcb[3] = &key->ease_to;
             tcb[4] = &key->ease_from;
-            C_INT(key->frame, key_frame(t->seed, k));
-            C_INT(key->spline_flags, sf);
+            CHECK_EQ_INT(key->frame, key_frame(t->seed, k));
+            CHECK_EQ_INT(key->spline_flags, sf);
             for (i = 0; i < 5; i++) /* absent ones read 0 */
-                C_FLT(*tcb[i], (sf & (1u << i)) ? key_tcb(t->seed, k, i) : 0.0f);
+                CHECK_EQ_FLOAT(*tcb[i], (sf & (1u << i)) ? key_tcb(t->seed, k, i) : 0.0f);
             for (i = 0; i < 4; i++)
-                C_FLT(key->value[i], i < track_nvalues(t->id) ? key_val(t->seed, k, i) : 0.0f);
+                CHECK_EQ_FLOAT(key->value[i], i < track_nvalues(t->id) ? key_val(t->seed, k, i) : 0.0f);
             if (t->id == 0xB026) {
                 morph_name(name, t->seed, k);
-                C_STR(key->morph_name, name);
+                CHECK_EQ_STR(key->morph_name, name);
             } else {
-                C_TRUE(key->morph_name == NULL);
+                CHECK(key->morph_name == NULL);
             }
         }
     }
@@ -1584,42 +1575,42 @@ static void test_keyframer(void)
 
     {
         const lib3dsc_value *v = VAL(&R, 0xB00A);
-        C_INT(v->kfhdr.revision, 5);
-        C_STR(v->kfhdr.name, "MAXSCENE");
-        C_INT(v->kfhdr.anim_length, 100);
+        CHECK_EQ_INT(v->kfhdr.revision, 5);
+        CHECK_EQ_STR(v->kfhdr.name, "MAXSCENE");
+        CHECK_EQ_INT(v->kfhdr.anim_length, 100);
         v = VAL(&R, 0xB008);
-        C_INT(v->kfseg.start, 10);
-        C_INT(v->kfseg.end, 0x00012345u);
-        C_INT(VAL(&R, 0xB009)->u32, 42);
+        CHECK_EQ_INT(v->kfseg.start, 10);
+        CHECK_EQ_INT(v->kfseg.end, 0x00012345u);
+        CHECK_EQ_INT(VAL(&R, 0xB009)->u32, 42);
     }
     for (n = 0; n < sizeof nodes / sizeof nodes[0]; n++) {
         const node_spec *ns = &nodes[n];
         const lib3dsc_value *v = VALIN(&R, 0xB010, ns->id);
-        C_INT(BEGIN(&R, ns->id, 0)->chunk.parent_id, 0xB000);
-        C_STR(v->node_hdr.name, ns->name);
-        C_INT(v->node_hdr.flags1, ns->flags1);
-        C_INT(v->node_hdr.flags2, ns->flags2);
-        C_INT(v->node_hdr.parent, ns->parent);
-        C_INT(VALIN(&R, 0xB030, ns->id)->u16, ns->node_id);
+        CHECK_EQ_INT(BEGIN(&R, ns->id, 0)->chunk.parent_id, 0xB000);
+        CHECK_EQ_STR(v->node_hdr.name, ns->name);
+        CHECK_EQ_INT(v->node_hdr.flags1, ns->flags1);
+        CHECK_EQ_INT(v->node_hdr.flags2, ns->flags2);
+        CHECK_EQ_INT(v->node_hdr.parent, ns->parent);
+        CHECK_EQ_INT(VALIN(&R, 0xB030, ns->id)->u16, ns->node_id);
     }
-    C_STR(VALIN(&R, 0xB011, 0xB002)->str, "inst01");
+    CHECK_EQ_STR(VALIN(&R, 0xB011, 0xB002)->str, "inst01");
     check_vec(VALIN(&R, 0xB013, 0xB002)->vec, 1.5f, -2.5f, 0.125f);
     {
         const lib3dsc_value *v = VALIN(&R, 0xB014, 0xB002);
-        C_FLT(v->box[0], -1.0f);
-        C_FLT(v->box[1], -2.0f);
-        C_FLT(v->box[2], -3.0f);
-        C_FLT(v->box[3], 4.0f);
-        C_FLT(v->box[4], 5.0f);
-        C_FLT(v->box[5], 6.0f);
+        CHECK_EQ_FLOAT(v->box[0], -1.0f);
+        CHECK_EQ_FLOAT(v->box[1], -2.0f);
+        CHECK_EQ_FLOAT(v->box[2], -3.0f);
+        CHECK_EQ_FLOAT(v->box[3], 4.0f);
+        CHECK_EQ_FLOAT(v->box[4], 5.0f);
+        CHECK_EQ_FLOAT(v->box[5], 6.0f);
     }
-    C_FLT(VALIN(&R, 0xB015, 0xB002)->f32, 30.0f);
+    CHECK_EQ_FLOAT(VALIN(&R, 0xB015, 0xB002)->f32, 30.0f);
     RAWCHK(&R, 0xB012, 0xB002, LIB3DSC_RAW_OPAQUE, prescale, sizeof prescale);
-    C_STR(VALIN(&R, 0x80F0, 0xB002)->str, "Group/Box01");
+    CHECK_EQ_STR(VALIN(&R, 0x80F0, 0xB002)->str, "Group/Box01");
     for (t = 0; t < sizeof tracks / sizeof tracks[0]; t++)
         check_track(&R, &tracks[t], __LINE__);
     /* a track without keys has no batch at all */
-    C_TRUE(find(&R, LIB3DSC_EV_ARRAY, 0xB024, 0xB007, 0) == NULL);
+    CHECK(find(&R, LIB3DSC_EV_ARRAY, 0xB024, 0xB007, 0) == NULL);
     rec_free(&R);
     tk_free(&b);
 }
@@ -1661,15 +1652,15 @@ static void test_morph_name_cut(void)
     tk_end(&b);
     st = RUN(&R, &b, LIB3DSC_STRICT);
     if (st == LIB3DSC_OK) {
-        C_STR(VAL(&R, 0xB010)->node_hdr.name, name);
+        CHECK_EQ_STR(VAL(&R, 0xB010)->node_hdr.name, name);
         memset(&key, 0, sizeof key);
         if (GATHER(&R, 0xB026, ANY, 0, 1, 1, sizeof key, &key, NULL) == 1) {
-            C_TRUE(key.morph_name != NULL);
+            CHECK(key.morph_name != NULL);
             /* BUG (reader.c, step_keys): cut to 327 characters, no warning */
-            C_INT(key.morph_name ? strlen(key.morph_name) : 0, 350);
+            CHECK_EQ_INT(key.morph_name ? strlen(key.morph_name) : 0, 350);
         }
     } else {
-        C_INT(st, LIB3DSC_E_STRING);
+        CHECK_EQ_INT(st, LIB3DSC_E_STRING);
     }
     rec_free(&R);
     tk_free(&b);
@@ -1706,21 +1697,21 @@ static void test_prj_mli(void)
     tk_end(&b);
     RUN_OK(&R, &b);
     r = BEGIN(&R, 0xC23D, 0);
-    C_INT(r->chunk.depth, 0);
-    C_INT(r->chunk.parent_id, 0);
-    C_INT(r->chunk.length, b.len);
-    C_STR(r->chunk.info ? r->chunk.info->name : NULL, "CMAGIC");
-    C_INT(BEGIN(&R, 0x3D3D, 0)->chunk.parent_id, 0xC23D);
-    C_INT(BEGIN(&R, 0xB000, 0)->chunk.parent_id, 0xC23D);
-    C_INT(VAL(&R, 0x3D3E)->u32, 3);
-    C_STR(VAL(&R, 0xA000)->str, "PrjMat");
-    C_STR(VAL(&R, 0x4000)->str, "Tri");
+    CHECK_EQ_INT(r->chunk.depth, 0);
+    CHECK_EQ_INT(r->chunk.parent_id, 0);
+    CHECK_EQ_INT(r->chunk.length, b.len);
+    CHECK_EQ_STR(r->chunk.info ? r->chunk.info->name : NULL, "CMAGIC");
+    CHECK_EQ_INT(BEGIN(&R, 0x3D3D, 0)->chunk.parent_id, 0xC23D);
+    CHECK_EQ_INT(BEGIN(&R, 0xB000, 0)->chunk.parent_id, 0xC23D);
+    CHECK_EQ_INT(VAL(&R, 0x3D3E)->u32, 3);
+    CHECK_EQ_STR(VAL(&R, 0xA000)->str, "PrjMat");
+    CHECK_EQ_STR(VAL(&R, 0x4000)->str, "Tri");
     {
         float p[3];
         GATHER(&R, 0x4110, 0x4100, 0, 1, 32, 12, p, NULL);
         check_vec(p, 7.0f, 8.0f, 9.0f);
     }
-    C_INT(VAL(&R, 0xB009)->u32, 12);
+    CHECK_EQ_INT(VAL(&R, 0xB009)->u32, 12);
     rec_free(&R);
     tk_free(&b);
 
@@ -1743,17 +1734,17 @@ static void test_prj_mli(void)
     tk_end(&b);
     RUN_OK(&R, &b);
     r = BEGIN(&R, 0x3DAA, 0);
-    C_INT(r->chunk.depth, 0);
-    C_INT(r->chunk.length, b.len);
-    C_STR(r->chunk.info ? r->chunk.info->name : NULL, "MLIBMAGIC");
-    C_INT(BEGIN(&R, 0xAFFF, 0)->chunk.parent_id, 0x3DAA);
-    C_INT(BEGIN(&R, 0xAFFF, 1)->chunk.parent_id, 0x3DAA);
-    C_INT(BEGIN(&R, 0xAFFF, 1)->chunk.depth, 1);
-    C_INT(VAL(&R, 0x3D3E)->u32, 2);
-    C_STR(VALK(&R, 0xA000, 0)->str, "Lib1");
-    C_STR(VALK(&R, 0xA000, 1)->str, "Lib2");
+    CHECK_EQ_INT(r->chunk.depth, 0);
+    CHECK_EQ_INT(r->chunk.length, b.len);
+    CHECK_EQ_STR(r->chunk.info ? r->chunk.info->name : NULL, "MLIBMAGIC");
+    CHECK_EQ_INT(BEGIN(&R, 0xAFFF, 0)->chunk.parent_id, 0x3DAA);
+    CHECK_EQ_INT(BEGIN(&R, 0xAFFF, 1)->chunk.parent_id, 0x3DAA);
+    CHECK_EQ_INT(BEGIN(&R, 0xAFFF, 1)->chunk.depth, 1);
+    CHECK_EQ_INT(VAL(&R, 0x3D3E)->u32, 2);
+    CHECK_EQ_STR(VALK(&R, 0xA000, 0)->str, "Lib1");
+    CHECK_EQ_STR(VALK(&R, 0xA000, 1)->str, "Lib2");
     check_rgb24(VALIN(&R, 0x0011, 0xA020), 9, 8, 7);
-    C_STR(VALIN(&R, 0xA300, 0xA200)->str, "wood.gif");
+    CHECK_EQ_STR(VALIN(&R, 0xA300, 0xA200)->str, "wood.gif");
     rec_free(&R);
     tk_free(&b);
 }
@@ -1792,36 +1783,36 @@ static void test_unknown(void)
     RUN_OK(&R, &b);
 
     r = BEGIN(&R, 0x1234, 0);
-    C_TRUE(r->chunk.info == NULL);
-    C_INT(r->chunk.offset, 6);
-    C_INT(r->chunk.length, 6 + sizeof payload);
-    C_INT(r->chunk.parent_id, 0x4D4D);
-    C_INT(r->chunk.depth, 1);
-    C_INT(count(&R, LIB3DSC_EV_VALUE, 0x1234), 0);
-    C_INT(count(&R, LIB3DSC_EV_RAW, 0x1234), (sizeof payload + LIB3DSC_SCRATCH_SIZE - 1) / LIB3DSC_SCRATCH_SIZE);
-    C_INT(count(&R, LIB3DSC_EV_END, 0x1234), 1);
+    CHECK(r->chunk.info == NULL);
+    CHECK_EQ_INT(r->chunk.offset, 6);
+    CHECK_EQ_INT(r->chunk.length, 6 + sizeof payload);
+    CHECK_EQ_INT(r->chunk.parent_id, 0x4D4D);
+    CHECK_EQ_INT(r->chunk.depth, 1);
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_VALUE, 0x1234), 0);
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_RAW, 0x1234), (sizeof payload + LIB3DSC_SCRATCH_SIZE - 1) / LIB3DSC_SCRATCH_SIZE);
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_END, 0x1234), 1);
     RAWCHK(&R, 0x1234, 0x4D4D, LIB3DSC_RAW_UNKNOWN, payload, sizeof payload);
     /* the pieces are cut at 0, 384, 768 from the payload start */
     for (k = 0; k < 3; k++) {
         const rec *p = need(&R, LIB3DSC_EV_RAW, 0x1234, ANY, (unsigned)k, __LINE__);
-        C_INT(p->raw.offset, 12 + k * LIB3DSC_SCRATCH_SIZE);
-        C_INT(p->raw.size, k < 2 ? LIB3DSC_SCRATCH_SIZE : sizeof payload - 2 * LIB3DSC_SCRATCH_SIZE);
-        C_TRUE(p->chunk.info == NULL);
+        CHECK_EQ_INT(p->raw.offset, 12 + k * LIB3DSC_SCRATCH_SIZE);
+        CHECK_EQ_INT(p->raw.size, k < 2 ? LIB3DSC_SCRATCH_SIZE : sizeof payload - 2 * LIB3DSC_SCRATCH_SIZE);
+        CHECK(p->chunk.info == NULL);
     }
-    C_TRUE(index_of(&R, find(&R, LIB3DSC_EV_END, 0x1234, ANY, 0)) ==
+    CHECK(index_of(&R, find(&R, LIB3DSC_EV_END, 0x1234, ANY, 0)) ==
            index_of(&R, find(&R, LIB3DSC_EV_RAW, 0x1234, ANY, 2)) + 1);
     r = BEGIN(&R, 0x5678, 0);
-    C_TRUE(r->chunk.info == NULL);
-    C_INT(r->chunk.length, 6);
-    C_INT(count(&R, LIB3DSC_EV_RAW, 0x5678), 0);
-    C_TRUE(index_of(&R, find(&R, LIB3DSC_EV_END, 0x5678, ANY, 0)) == index_of(&R, r) + 1);
+    CHECK(r->chunk.info == NULL);
+    CHECK_EQ_INT(r->chunk.length, 6);
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_RAW, 0x5678), 0);
+    CHECK(index_of(&R, find(&R, LIB3DSC_EV_END, 0x5678, ANY, 0)) == index_of(&R, r) + 1);
     r = BEGIN(&R, 0xFEDC, 0);
-    C_TRUE(r->chunk.info == NULL);
-    C_INT(r->chunk.parent_id, 0x3D3D);
-    C_INT(r->chunk.depth, 2);
+    CHECK(r->chunk.info == NULL);
+    CHECK_EQ_INT(r->chunk.parent_id, 0x3D3D);
+    CHECK_EQ_INT(r->chunk.depth, 2);
     RAWCHK(&R, 0xFEDC, 0x3D3D, LIB3DSC_RAW_UNKNOWN, inner, sizeof inner);
-    C_INT(count(&R, LIB3DSC_EV_BEGIN, 0x0002), 1);
-    C_INT(VAL(&R, 0x0002)->u32, 3);
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_BEGIN, 0x0002), 1);
+    CHECK_EQ_INT(VAL(&R, 0x0002)->u32, 3);
     rec_free(&R);
     tk_free(&b);
 }
@@ -1845,36 +1836,36 @@ static void test_misplaced(void)
     tk_end(&b);
 
     /* lenient: a warning, then the chunk as an unknown one, then the rest */
-    C_INT(RUN(&R, &b, 0), LIB3DSC_OK);
-    C_INT(count(&R, LIB3DSC_EV_WARNING, 0x3D3D), 1);
+    CHECK_EQ_INT(RUN(&R, &b, 0), LIB3DSC_OK);
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_WARNING, 0x3D3D), 1);
     w = need(&R, LIB3DSC_EV_WARNING, 0x3D3D, ANY, 0, __LINE__);
-    C_INT(w->w.code, LIB3DSC_E_PARENT);
-    C_INT(w->w.offset, pt);
-    C_INT(w->w.chunk_id, 0x4110);
-    C_INT(w->w.chunk_offset, pt);
-    C_INT(w->w.detail, 0x3D3D);
-    C_INT(w->w.depth, 3);
-    C_INT(w->w.path[0], 0x4D4D);
-    C_INT(w->w.path[1], 0x3D3D);
-    C_INT(w->w.path[2], 0x4110);
+    CHECK_EQ_INT(w->w.code, LIB3DSC_E_PARENT);
+    CHECK_EQ_INT(w->w.offset, pt);
+    CHECK_EQ_INT(w->w.chunk_id, 0x4110);
+    CHECK_EQ_INT(w->w.chunk_offset, pt);
+    CHECK_EQ_INT(w->w.detail, 0x3D3D);
+    CHECK_EQ_INT(w->w.depth, 3);
+    CHECK_EQ_INT(w->w.path[0], 0x4D4D);
+    CHECK_EQ_INT(w->w.path[1], 0x3D3D);
+    CHECK_EQ_INT(w->w.path[2], 0x4110);
     r = BEGIN(&R, 0x4110, 0);
-    C_TRUE(r->chunk.info == NULL);
-    C_INT(r->chunk.parent_id, 0x3D3D);
-    C_TRUE(index_of(&R, w) + 1 == index_of(&R, r));
-    C_INT(count(&R, LIB3DSC_EV_VALUE, 0x4110), 0);
-    C_INT(count(&R, LIB3DSC_EV_ARRAY, 0x4110), 0);
+    CHECK(r->chunk.info == NULL);
+    CHECK_EQ_INT(r->chunk.parent_id, 0x3D3D);
+    CHECK(index_of(&R, w) + 1 == index_of(&R, r));
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_VALUE, 0x4110), 0);
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_ARRAY, 0x4110), 0);
     RAWCHK(&R, 0x4110, 0x3D3D, LIB3DSC_RAW_UNKNOWN, b.data + pt + 6, 2 + 12);
-    C_FLT(VAL(&R, 0x0100)->f32, 2.0f);
+    CHECK_EQ_FLOAT(VAL(&R, 0x0100)->f32, 2.0f);
     rec_free(&R);
 
     /* strict: the same condition is the error */
-    C_INT(RUN(&R, &b, LIB3DSC_STRICT), LIB3DSC_E_PARENT);
-    C_INT(R.err.code, LIB3DSC_E_PARENT);
-    C_INT(R.err.offset, pt);
-    C_INT(R.err.chunk_id, 0x4110);
-    C_INT(R.err.chunk_offset, pt);
-    C_INT(count(&R, LIB3DSC_EV_BEGIN, 0x4110), 0);
-    C_INT(count(&R, LIB3DSC_EV_BEGIN, 0x0100), 0);
+    CHECK_EQ_INT(RUN(&R, &b, LIB3DSC_STRICT), LIB3DSC_E_PARENT);
+    CHECK_EQ_INT(R.err.code, LIB3DSC_E_PARENT);
+    CHECK_EQ_INT(R.err.offset, pt);
+    CHECK_EQ_INT(R.err.chunk_id, 0x4110);
+    CHECK_EQ_INT(R.err.chunk_offset, pt);
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_BEGIN, 0x4110), 0);
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_BEGIN, 0x0100), 0);
     rec_free(&R);
     tk_free(&b);
 }
@@ -1904,10 +1895,10 @@ static void test_table_api(void)
     const lib3dsc_chunk_info *t = lib3dsc_chunk_table(&n);
     int dup = 0, bad = 0, wrong_lookup = 0;
     unsigned id;
-    C_TRUE(t != NULL);
-    C_INT(n, N_ROWS);
-    C_TRUE(n >= 203); /* everything the first table had is still there */
-    C_TRUE(lib3dsc_chunk_table(NULL) == t);
+    CHECK(t != NULL);
+    CHECK_EQ_INT(n, N_ROWS);
+    CHECK(n >= 203); /* everything the first table had is still there */
+    CHECK(lib3dsc_chunk_table(NULL) == t);
     for (i = 0; i < n && i < N_ROWS; i++) {
         for (j = i + 1; j < n; j++)
             dup += t[i].id == t[j].id;
@@ -1919,8 +1910,8 @@ static void test_table_api(void)
         bad += t[i].layout >= LIB3DSC_LAYOUT_COUNT_ || t[i].parents >= LIB3DSC_PARENTS_COUNT_;
         bad += t[i].name[0] == 0;
     }
-    C_INT(dup, 0);
-    C_INT(bad, 0);
+    CHECK_EQ_INT(dup, 0);
+    CHECK_EQ_INT(bad, 0);
     /* every other id is unknown to every function */
     for (id = 0; id <= 0xFFFF; id++) {
         const lib3dsc_chunk_info *row = list_find(id);
@@ -1934,74 +1925,74 @@ static void test_table_api(void)
             wrong_lookup += lib3dsc_chunk_allowed_in((uint16_t)id, 0) != 0;
         }
     }
-    C_INT(wrong_lookup, 0);
-    C_STR(lib3dsc_chunk_name(0x4110), "POINT_ARRAY");
-    C_STR(lib3dsc_chunk_name(0x1234), "UNKNOWN");
-    C_STR(lib3dsc_chunk_name(0x4D4D), "M3DMAGIC");
-    C_STR(lib3dsc_chunk_name(0xA354), "MAT_MAP_USCALE");
-    C_TRUE(lib3dsc_chunk_lookup(0x1234) == NULL);
-    C_TRUE(lib3dsc_chunk_lookup(0xFFFF) == NULL);
+    CHECK_EQ_INT(wrong_lookup, 0);
+    CHECK_EQ_STR(lib3dsc_chunk_name(0x4110), "POINT_ARRAY");
+    CHECK_EQ_STR(lib3dsc_chunk_name(0x1234), "UNKNOWN");
+    CHECK_EQ_STR(lib3dsc_chunk_name(0x4D4D), "M3DMAGIC");
+    CHECK_EQ_STR(lib3dsc_chunk_name(0xA354), "MAT_MAP_USCALE");
+    CHECK(lib3dsc_chunk_lookup(0x1234) == NULL);
+    CHECK(lib3dsc_chunk_lookup(0xFFFF) == NULL);
     {
         const lib3dsc_chunk_info *c = lib3dsc_chunk_lookup(0x4110);
-        C_TRUE(c != NULL);
+        CHECK(c != NULL);
         if (c) {
-            C_INT(c->id, 0x4110);
-            C_INT(c->layout, LIB3DSC_LAYOUT_POINT_ARRAY);
-            C_INT(c->parents, LIB3DSC_PARENTS_MESH);
-            C_STR(c->name, "POINT_ARRAY");
+            CHECK_EQ_INT(c->id, 0x4110);
+            CHECK_EQ_INT(c->layout, LIB3DSC_LAYOUT_POINT_ARRAY);
+            CHECK_EQ_INT(c->parents, LIB3DSC_PARENTS_MESH);
+            CHECK_EQ_STR(c->name, "POINT_ARRAY");
         }
         c = lib3dsc_chunk_lookup(0xB021);
-        C_TRUE(c != NULL && c->layout == LIB3DSC_LAYOUT_TRACK && c->parents == LIB3DSC_PARENTS_NODE);
+        CHECK(c != NULL && c->layout == LIB3DSC_LAYOUT_TRACK && c->parents == LIB3DSC_PARENTS_NODE);
         c = lib3dsc_chunk_lookup(0x0032);
-        C_TRUE(c != NULL && c->layout == LIB3DSC_LAYOUT_DOUBLE);
+        CHECK(c != NULL && c->layout == LIB3DSC_LAYOUT_DOUBLE);
     }
-    C_INT(LIB3DSC_CHUNK_POINT_ARRAY, 0x4110);
-    C_INT(lib3dsc_chunk_allowed_in(0x4110, 0x4100), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x4110, 0x3D3D), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0x4D4D, 0), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0xC23D, 0), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x3DAA, 0), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x4D4D, 0x4D4D), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0x3D3D, 0), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0x1234, 0x4D4D), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0x1234, 0), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0x0002, 0x4D4D), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x0002, 0xC23D), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0x3D3D, 0xC23D), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x3D3E, 0x3DAA), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0xAFFF, 0x3DAA), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0xAFFF, 0x4D4D), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0x0010, 0xA020), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x0011, 0x4600), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x0010, 0xA040), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0x0030, 0xA040), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x0030, 0xA34C), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x0030, 0xA020), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0xA252, 0xA230), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0xA252, 0xA200), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0xA310, 0xAFFF), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0xA300, 0xAFFF), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0x2210, 0x2302), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x2310, 0x2200), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0x7001, 0xB000), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x7011, 0x7001), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x7011, 0x3D3D), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0x4181, 0x4000), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x4190, 0x4120), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x4150, 0x4100), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0x4654, 0x4610), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x4610, 0x4610), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0xB010, 0xB001), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0xB010, 0xB007), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0xB010, 0xB008), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0xB010, 0xB000), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0xAFFF, 0x3DFF), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x0100, 0x2D2D), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x0100, 0x4D4D), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0x2D2D, 0xC23D), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x2D2D, 0x4D4D), 0);
-    C_INT(lib3dsc_chunk_allowed_in(0x0000, 0x4110), 1);
-    C_INT(lib3dsc_chunk_allowed_in(0x0000, 0), 0);
+    CHECK_EQ_INT(LIB3DSC_CHUNK_POINT_ARRAY, 0x4110);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x4110, 0x4100), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x4110, 0x3D3D), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x4D4D, 0), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0xC23D, 0), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x3DAA, 0), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x4D4D, 0x4D4D), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x3D3D, 0), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x1234, 0x4D4D), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x1234, 0), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x0002, 0x4D4D), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x0002, 0xC23D), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x3D3D, 0xC23D), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x3D3E, 0x3DAA), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0xAFFF, 0x3DAA), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0xAFFF, 0x4D4D), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x0010, 0xA020), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x0011, 0x4600), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x0010, 0xA040), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x0030, 0xA040), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x0030, 0xA34C), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x0030, 0xA020), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0xA252, 0xA230), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0xA252, 0xA200), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0xA310, 0xAFFF), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0xA300, 0xAFFF), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x2210, 0x2302), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x2310, 0x2200), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x7001, 0xB000), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x7011, 0x7001), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x7011, 0x3D3D), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x4181, 0x4000), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x4190, 0x4120), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x4150, 0x4100), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x4654, 0x4610), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x4610, 0x4610), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0xB010, 0xB001), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0xB010, 0xB007), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0xB010, 0xB008), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0xB010, 0xB000), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0xAFFF, 0x3DFF), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x0100, 0x2D2D), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x0100, 0x4D4D), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x2D2D, 0xC23D), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x2D2D, 0x4D4D), 0);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x0000, 0x4110), 1);
+    CHECK_EQ_INT(lib3dsc_chunk_allowed_in(0x0000, 0), 0);
 }
 
 /* ---- every table entry, in a parent it may stand in --------------------- */
@@ -2152,31 +2143,31 @@ static void place_entry(const lib3dsc_chunk_info *t, const long *pred, long p,
     RUN_OK(&R, &b);
 
     r = find(&R, LIB3DSC_EV_BEGIN, ci->id, depth ? chain[depth - 1] : 0, 0);
-    C_TRUE(r != NULL);
+    CHECK(r != NULL);
     if (r) {
-        C_TRUE(r->chunk.info == ci);
-        C_INT(r->chunk.depth, depth);
+        CHECK(r->chunk.info == ci);
+        CHECK_EQ_INT(r->chunk.depth, depth);
     }
-    C_INT(count(&R, LIB3DSC_EV_VALUE, ci->id), has_value(ci->layout) ? 1 : 0);
+    CHECK_EQ_INT(count(&R, LIB3DSC_EV_VALUE, ci->id), has_value(ci->layout) ? 1 : 0);
     if (ci->layout == LIB3DSC_LAYOUT_OPAQUE)
         check_raw_(&R, ci->id, ANY, 0, LIB3DSC_RAW_OPAQUE, opaque_bytes, sizeof opaque_bytes, __LINE__);
     else
-        C_INT(count(&R, LIB3DSC_EV_RAW, ci->id), 0);
+        CHECK_EQ_INT(count(&R, LIB3DSC_EV_RAW, ci->id), 0);
     if (is_array_layout(ci->layout)) {
         const lib3dsc_value *v = VAL(&R, ci->id);
         uint32_t total = ci->layout == LIB3DSC_LAYOUT_MAT_GROUP ? v->mat_group.count
                          : ci->layout == LIB3DSC_LAYOUT_TRACK ? v->track.count : v->count;
         uint8_t buf[2 * sizeof(lib3dsc_key)];
-        C_INT(total, 2);
+        CHECK_EQ_INT(total, 2);
         gather_(&R, ci->id, ANY, 0, 2, ci->id == 0xB026 ? 1u : 2u, elem_size(ci->layout), buf,
                 NULL, __LINE__);
     } else {
-        C_INT(count(&R, LIB3DSC_EV_ARRAY, ci->id), 0);
+        CHECK_EQ_INT(count(&R, LIB3DSC_EV_ARRAY, ci->id), 0);
     }
     if (ci->layout == LIB3DSC_LAYOUT_VIEW_DATA)
-        C_STR(VAL(&R, ci->id)->view_data.camera, "Camera");
+        CHECK_EQ_STR(VAL(&R, ci->id)->view_data.camera, "Camera");
     if (ci->layout == LIB3DSC_LAYOUT_STRZ || ci->layout == LIB3DSC_LAYOUT_NAMED)
-        C_STR(VAL(&R, ci->id)->str, "s");
+        CHECK_EQ_STR(VAL(&R, ci->id)->str, "s");
     if (tk_failures > before) {
         fprintf(stderr, "  ... for table entry %s (%04X) in ", ci->name, ci->id);
         for (d = 0; d < depth; d++)
@@ -2220,7 +2211,7 @@ static void test_every_entry(void)
     /* every chunk with sub-chunks can be reached from a root */
     for (i = 0; i < n; i++)
         if (has_children(t[i].layout) && pred[i] == -2) {
-            C_TRUE(pred[i] != -2);
+            CHECK(pred[i] != -2);
             fprintf(stderr, "  ... container %s (%04X) unreachable\n", t[i].name, t[i].id);
         }
     for (i = 0; i < n; i++) {
@@ -2236,7 +2227,7 @@ static void test_every_entry(void)
                 placed++;
             }
         }
-        C_TRUE(placed > 0);
+        CHECK(placed > 0);
         if (!placed)
             fprintf(stderr, "  ... %s (%04X) has no reachable parent\n", t[i].name, t[i].id);
         files += placed;
@@ -2261,6 +2252,5 @@ int main(void)
     test_misplaced();
     test_table_api();
     test_every_entry();
-    printf("test_chunks: %lu checks\n", n_checks);
     return tk_finish("test_chunks");
 }

@@ -24,18 +24,7 @@
 
 /* ---- counted checks ----------------------------------------------------- */
 
-static unsigned long n_checks;
-#define T_CHECK(c) do { n_checks++; CHECK(c); } while (0)
-#define T_EQ(a, b) do { n_checks++; CHECK_EQ_INT(a, b); } while (0)
-#define T_STR(a, b) do { n_checks++; CHECK_EQ_STR(a, b); } while (0)
 
-/* Prints the case name under the failures it caused. */
-#define CASE_BEGIN int case_failures_ = tk_failures
-#define CASE_END(name) \
-    do { \
-        if (tk_failures != case_failures_) \
-            fprintf(stderr, "  ^ in case: %s\n", name); \
-    } while (0)
 
 /* ---- event recorder ----------------------------------------------------- */
 
@@ -187,8 +176,6 @@ static lib3dsc_status run_opt(rec *r, lib3dsc_parser *p, const void *data, size_
                               uint32_t flags, uint32_t max_depth, size_t piece)
 {
     lib3dsc_options o;
-    const uint8_t *bytes = (const uint8_t *)data;
-    size_t off = 0;
     lib3dsc_status st;
     memset(&o, 0, sizeof o);
     o.flags = flags;
@@ -199,20 +186,7 @@ static lib3dsc_status run_opt(rec *r, lib3dsc_parser *p, const void *data, size_
     st = lib3dsc_init(p, &o, on_event, r);
     if (st != LIB3DSC_OK)
         return st;
-    if (piece == 0)
-        piece = len ? len : 1;
-    while (off < len) {
-        size_t n = len - off < piece ? len - off : piece, used = 0;
-        st = lib3dsc_feed(p, bytes + off, n, &used);
-        off += used;
-        if (st < 0)
-            return st;
-    }
-    while (st == LIB3DSC_SUSPENDED)
-        st = lib3dsc_feed(p, bytes + off, 0, NULL);
-    if (st < 0)
-        return st;
-    return lib3dsc_finish(p);
+    return tk_feed_all(p, data, len, piece);
 }
 
 static lib3dsc_status run(rec *r, lib3dsc_parser *p, const tk_buf *b, uint32_t flags)
@@ -298,7 +272,7 @@ static int nesting_ok(const rec *r, int all_closed)
     return !all_closed || d == 0;
 }
 
-#define check_nesting(r, all_closed) T_CHECK(nesting_ok(r, all_closed))
+#define check_nesting(r, all_closed) CHECK(nesting_ok(r, all_closed))
 
 /* Same events (type, chunk, offsets, code) in both recordings. */
 static int same_events(const rec *a, const rec *b)
@@ -352,10 +326,10 @@ static void check_suspend_each(const tk_buf *b, uint32_t flags)
     }
     if (st >= 0)
         st = lib3dsc_finish(&p);
-    T_EQ(st, ref_st);
-    T_EQ(extra, 0);
-    T_EQ(moved, 0);
-    T_CHECK(same_events(&r, &ref));
+    CHECK_EQ_INT(st, ref_st);
+    CHECK_EQ_INT(extra, 0);
+    CHECK_EQ_INT(moved, 0);
+    CHECK(same_events(&r, &ref));
     rec_free(&ref);
     rec_free(&r);
 }
@@ -374,31 +348,31 @@ static void expect_error(const lib3dsc_parser *p, lib3dsc_status st, lib3dsc_sta
 {
     const lib3dsc_error *e = lib3dsc_last_error(p);
     char want[512], got[512];
-    T_EQ(st, code);
-    T_EQ(e->code, code);
-    T_EQ(e->offset, offset);
+    CHECK_EQ_INT(st, code);
+    CHECK_EQ_INT(e->code, code);
+    CHECK_EQ_INT(e->offset, offset);
     want_text(want, sizeof want, offset, path, msg);
     lib3dsc_format_error(e, got, sizeof got);
-    T_STR(got, want);
+    CHECK_EQ_STR(got, want);
     lib3dsc_format_path(e->path, e->depth, got, sizeof got);
-    T_STR(got, strcmp(path, "-") == 0 ? "" : path);
+    CHECK_EQ_STR(got, strcmp(path, "-") == 0 ? "" : path);
     if (e->depth)
-        T_EQ(e->chunk_id, e->path[e->depth - 1]);
+        CHECK_EQ_INT(e->chunk_id, e->path[e->depth - 1]);
 }
 
 static void expect_warning(const rev *w, lib3dsc_status code, uint32_t offset, const char *path,
                            const char *msg)
 {
     char want[512];
-    T_CHECK(w != NULL);
+    CHECK(w != NULL);
     if (!w)
         return;
-    T_EQ(w->type, LIB3DSC_EV_WARNING);
-    T_EQ(w->code, code);
-    T_EQ(w->offset, offset);
+    CHECK_EQ_INT(w->type, LIB3DSC_EV_WARNING);
+    CHECK_EQ_INT(w->code, code);
+    CHECK_EQ_INT(w->offset, offset);
     want_text(want, sizeof want, offset, path, msg);
-    T_STR(w->text, want);
-    T_STR(w->path, strcmp(path, "-") == 0 ? "" : path);
+    CHECK_EQ_STR(w->text, want);
+    CHECK_EQ_STR(w->path, strcmp(path, "-") == 0 ? "" : path);
 }
 
 /* The usual pair: strict fails with the problem; lenient reports it as its
@@ -413,14 +387,14 @@ static void both_modes(rec *r, const tk_buf *b, lib3dsc_status code, uint32_t of
     for (piece = 1; piece != (size_t)-1; piece = piece ? 0 : (size_t)-1) {
         st = run_opt(r, &p, b->data, b->len, LIB3DSC_STRICT, 0, piece);
         expect_error(&p, st, code, offset, path, msg);
-        T_EQ(n_type(r, LIB3DSC_EV_WARNING), 0);
+        CHECK_EQ_INT(n_type(r, LIB3DSC_EV_WARNING), 0);
     }
     st = run_opt(r, &p, b->data, b->len, 0, 0, 1);
-    T_EQ(st, lenient_st);
+    CHECK_EQ_INT(st, lenient_st);
     expect_warning(warning_n(r, 0), code, offset, path, msg);
     st = run(r, &p, b, 0);
-    T_EQ(st, lenient_st);
-    T_EQ(n_type(r, LIB3DSC_EV_WARNING), nwarn);
+    CHECK_EQ_INT(st, lenient_st);
+    CHECK_EQ_INT(n_type(r, LIB3DSC_EV_WARNING), nwarn);
     expect_warning(warning_n(r, 0), code, offset, path, msg);
     check_nesting(r, lenient_st == LIB3DSC_OK);
     check_suspend_each(b, 0);
@@ -471,13 +445,13 @@ static void expect_object_c(const rec *r)
     const rev *c = value_named(r, 0x4000, "c");
     size_t i;
     int vertices = 0;
-    T_CHECK(c != NULL);
+    CHECK(c != NULL);
     if (!c)
         return;
     for (i = (size_t)(c - r->ev); i < r->n; i++)
         if (r->ev[i].type == LIB3DSC_EV_ARRAY && r->ev[i].id == 0x4110 && r->ev[i].total == 3)
             vertices = 1;
-    T_CHECK(vertices);
+    CHECK(vertices);
 }
 
 /* ---- the valid file: chunk spans kept independently of the parser -------- */
@@ -588,10 +562,10 @@ static void test_valid_file(void)
     CASE_BEGIN;
     memset(&r, 0, sizeof r);
     build_valid(&m);
-    T_EQ(run(&r, &p, &m.b, LIB3DSC_STRICT), LIB3DSC_OK);
-    T_EQ(run(&r, &p, &m.b, 0), LIB3DSC_OK);
-    T_EQ(n_type(&r, LIB3DSC_EV_WARNING), 0);
-    T_EQ(n_type(&r, LIB3DSC_EV_BEGIN), (size_t)m.ns);
+    CHECK_EQ_INT(run(&r, &p, &m.b, LIB3DSC_STRICT), LIB3DSC_OK);
+    CHECK_EQ_INT(run(&r, &p, &m.b, 0), LIB3DSC_OK);
+    CHECK_EQ_INT(n_type(&r, LIB3DSC_EV_WARNING), 0);
+    CHECK_EQ_INT(n_type(&r, LIB3DSC_EV_BEGIN), (size_t)m.ns);
     check_nesting(&r, 1);
     tk_free(&m.b);
     rec_free(&r);
@@ -634,32 +608,32 @@ static void test_truncation(void)
             size_t k, w;
             lib3dsc_status st = run_opt(&r, &p, m.b.data, cut, LIB3DSC_STRICT, 0, 0);
             expect_error(&p, st, LIB3DSC_E_TRUNCATED, cut, path, "input ends before the root chunk's stated end");
-            T_EQ(lib3dsc_last_error(&p)->detail, open_end); /* the innermost open chunk's end */
+            CHECK_EQ_INT(lib3dsc_last_error(&p)->detail, open_end); /* the innermost open chunk's end */
             st = run_opt(&r, &p, m.b.data, cut, 0, 0, 0);
-            T_EQ(st, LIB3DSC_OK);
-            T_EQ(n_type(&r, LIB3DSC_EV_WARNING), 1);
+            CHECK_EQ_INT(st, LIB3DSC_OK);
+            CHECK_EQ_INT(n_type(&r, LIB3DSC_EV_WARNING), 1);
             expect_warning(warning_n(&r, 0), LIB3DSC_E_TRUNCATED, cut, path,
                            "input ends before the root chunk's stated end");
             /* after the warning: one END per open chunk, innermost first */
             for (w = 0; w < r.n && r.ev[w].type != LIB3DSC_EV_WARNING; w++) {
             }
-            T_EQ(r.n - w - 1, (size_t)open);
+            CHECK_EQ_INT(r.n - w - 1, (size_t)open);
             for (k = w + 1; k < r.n; k++) {
-                T_EQ(r.ev[k].type, LIB3DSC_EV_END);
-                T_EQ(r.ev[k].id, open_ids[open - 1 - (int)(k - w - 1)]);
+                CHECK_EQ_INT(r.ev[k].type, LIB3DSC_EV_END);
+                CHECK_EQ_INT(r.ev[k].id, open_ids[open - 1 - (int)(k - w - 1)]);
             }
             check_nesting(&r, 1);
             /* the same, a byte at a time */
             st = run_opt(&r, &p, m.b.data, cut, 0, 0, 1);
-            T_EQ(st, LIB3DSC_OK);
-            T_EQ(n_type(&r, LIB3DSC_EV_WARNING), 1);
+            CHECK_EQ_INT(st, LIB3DSC_OK);
+            CHECK_EQ_INT(n_type(&r, LIB3DSC_EV_WARNING), 1);
         } else {
             const char *msg = cut < 6 ? "input ends inside the first chunk header" : "input ends inside a chunk";
             uint32_t flags;
             for (flags = 0; flags <= LIB3DSC_STRICT; flags++) {
                 lib3dsc_status st = run_opt(&r, &p, m.b.data, cut, flags, 0, 0);
                 expect_error(&p, st, LIB3DSC_E_TRUNCATED, cut, path, msg);
-                T_EQ(n_type(&r, LIB3DSC_EV_WARNING), 0);
+                CHECK_EQ_INT(n_type(&r, LIB3DSC_EV_WARNING), 0);
                 check_nesting(&r, 0);
                 st = run_opt(&r, &p, m.b.data, cut, flags, 0, 7);
                 expect_error(&p, st, LIB3DSC_E_TRUNCATED, cut, path, msg);
@@ -670,7 +644,7 @@ static void test_truncation(void)
     }
     /* every chunk start and end but the root's and the shared ones */
     printf("truncation: %lu cuts, %lu between chunks\n", (unsigned long)(len - 1), boundaries);
-    T_CHECK(boundaries > 30);
+    CHECK(boundaries > 30);
     tk_free(&m.b);
     rec_free(&r);
     CASE_END("truncation at every byte");
@@ -695,16 +669,16 @@ static void test_empty_and_short(void)
         lib3dsc_init(&p, &o, on_event, &r);
         expect_error(&p, lib3dsc_finish(&p), LIB3DSC_E_TRUNCATED, 0, "-", "empty input");
         lib3dsc_init(&p, &o, on_event, &r);
-        T_EQ(lib3dsc_feed(&p, NULL, 0, NULL), LIB3DSC_NEED_MORE);
+        CHECK_EQ_INT(lib3dsc_feed(&p, NULL, 0, NULL), LIB3DSC_NEED_MORE);
         expect_error(&p, lib3dsc_finish(&p), LIB3DSC_E_TRUNCATED, 0, "-", "empty input");
-        T_EQ(r.n, 0);
+        CHECK_EQ_INT(r.n, 0);
         /* 1..5 bytes: inside the root header */
         for (n = 1; n < 6; n++)
             expect_error(&p, run_opt(&r, &p, root, n, flags, 0, 0), LIB3DSC_E_TRUNCATED, (uint32_t)n, "-",
                          "input ends inside the first chunk header");
         /* 6 bytes: an empty root is a complete file */
-        T_EQ(run_opt(&r, &p, root, 6, flags, 0, 0), LIB3DSC_OK);
-        T_EQ(r.n, 2);
+        CHECK_EQ_INT(run_opt(&r, &p, root, 6, flags, 0, 0), LIB3DSC_OK);
+        CHECK_EQ_INT(r.n, 2);
     }
     rec_free(&r);
     CASE_END("empty and short input");
@@ -754,14 +728,14 @@ static void test_bounds(void)
         } else {
             both_modes(&r, &b, LIB3DSC_E_BOUNDS, (uint32_t)at, "4D4D/3D3D/4000/4100/4110",
                        "chunk longer than what is left of its parent", LIB3DSC_OK, 1);
-            T_EQ(warning_n(&r, 0)->detail, len + 9);
+            CHECK_EQ_INT(warning_n(&r, 0)->detail, len + 9);
             /* lenient: the rest of the 4100 is skipped, the 4100 ends, its
              * next sibling (the 4010) and the next object still come */
-            T_EQ(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)at), 0);
-            T_EQ(n_id(&r, LIB3DSC_EV_BEGIN, 0x4140), 0);
-            T_EQ(n_id(&r, LIB3DSC_EV_END, 0x4100), 3);
-            T_EQ(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)flag_at), 1);
-            T_EQ(n_at(&r, LIB3DSC_EV_END, (uint32_t)flag_at), 1);
+            CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)at), 0);
+            CHECK_EQ_INT(n_id(&r, LIB3DSC_EV_BEGIN, 0x4140), 0);
+            CHECK_EQ_INT(n_id(&r, LIB3DSC_EV_END, 0x4100), 3);
+            CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)flag_at), 1);
+            CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_END, (uint32_t)flag_at), 1);
             expect_object_c(&r);
         }
         tk_free(&b);
@@ -779,7 +753,7 @@ static void test_bounds(void)
     tk_patch_u32(&b, at + 2, 7);
     both_modes(&r, &b, LIB3DSC_E_BOUNDS, (uint32_t)at, "4D4D/3D3D",
                "chunk longer than what is left of its parent", LIB3DSC_OK, 1);
-    T_EQ(n_id(&r, LIB3DSC_EV_VALUE, 0x0002), 1);
+    CHECK_EQ_INT(n_id(&r, LIB3DSC_EV_VALUE, 0x0002), 1);
     tk_free(&b);
     rec_free(&r);
     CASE_END("chunk longer than its parent");
@@ -814,9 +788,9 @@ static void test_header(void)
         tk_patch_u32(&b, at + 2, bad_len[i]);
         both_modes(&r, &b, LIB3DSC_E_HEADER, (uint32_t)at, "4D4D/3D3D/4000/4100/4110",
                    "chunk length under 6", LIB3DSC_OK, 1);
-        T_EQ(warning_n(&r, 0)->detail, bad_len[i]);
-        T_EQ(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)at), 0);
-        T_EQ(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)flag_at), 1);
+        CHECK_EQ_INT(warning_n(&r, 0)->detail, bad_len[i]);
+        CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)at), 0);
+        CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)flag_at), 1);
         expect_object_c(&r);
         tk_free(&b);
     }
@@ -842,19 +816,15 @@ static void test_header(void)
             }
             expect_error(&p, lib3dsc_feed(&p, b.data, b.len, &used), LIB3DSC_E_HEADER, 0, "4D4D",
                          "chunk length under 6");
-            T_EQ(used, 6);
-            T_EQ(lib3dsc_last_error(&p)->detail, bad_len[i]);
-            T_EQ(r.n, 0);
-            T_EQ(lib3dsc_finish(&p), LIB3DSC_E_HEADER);
+            CHECK_EQ_INT(used, 6);
+            CHECK_EQ_INT(lib3dsc_last_error(&p)->detail, bad_len[i]);
+            CHECK_EQ_INT(r.n, 0);
+            CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_E_HEADER);
         }
         tk_free(&b);
     }
     /* three bytes left in a 4100 after its last child: no room for a header */
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
-    tk_begin(&b, 0x4000);
-    tk_str(&b, "bad");
+    tk_open_object(&b, "bad");
     tk_begin(&b, 0x4100);
     put_points(&b, 3);
     at = b.len;
@@ -867,9 +837,9 @@ static void test_header(void)
     close_all(&b);
     both_modes(&r, &b, LIB3DSC_E_HEADER, (uint32_t)at, "4D4D/3D3D/4000/4100",
                "no room for a chunk header before the parent's end", LIB3DSC_OK, 1);
-    T_EQ(warning_n(&r, 0)->detail, 3);
-    T_EQ(n_id(&r, LIB3DSC_EV_ARRAY, 0x4110), 2); /* the bad mesh's vertices came */
-    T_EQ(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)flag_at), 1);
+    CHECK_EQ_INT(warning_n(&r, 0)->detail, 3);
+    CHECK_EQ_INT(n_id(&r, LIB3DSC_EV_ARRAY, 0x4110), 2); /* the bad mesh's vertices came */
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)flag_at), 1);
     expect_object_c(&r);
     tk_free(&b);
     rec_free(&r);
@@ -944,14 +914,14 @@ static void count_case(unsigned id, const char *path)
         both_modes(&r, &b, LIB3DSC_E_COUNT, (uint32_t)err_at, p5, "element count does not fit its chunk",
                    LIB3DSC_OK, 1);
     }
-    T_EQ(warning_n(&r, 0)->detail, id == 0x4130 ? 3 : 5);
+    CHECK_EQ_INT(warning_n(&r, 0)->detail, id == 0x4130 ? 3 : 5);
     /* no VALUE carrying the count, no batches, but BEGIN and END */
-    T_EQ(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)at), 1);
-    T_EQ(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 0);
-    T_EQ(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at), 0);
-    T_EQ(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)at), 1);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 0);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at), 0);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
     /* the next sibling and the next object still come */
-    T_EQ(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)next_at), 1);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)next_at), 1);
     expect_object_c(&r);
     tk_free(&b);
     rec_free(&r);
@@ -1012,11 +982,11 @@ static void test_count_track(void)
     close_all(&b);
     both_modes(&r, &b, LIB3DSC_E_COUNT, (uint32_t)(at + 20), "4D4D/B000/B002/B020",
                "element count does not fit its chunk", LIB3DSC_OK, 1);
-    T_EQ(warning_n(&r, 0)->detail, 0xFFFFFFFFu);
-    T_EQ(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 0);
-    T_EQ(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at), 0);
-    T_EQ(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
-    T_EQ(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)next_at), 1);
+    CHECK_EQ_INT(warning_n(&r, 0)->detail, 0xFFFFFFFFu);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 0);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at), 0);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)next_at), 1);
     tk_free(&b);
 
     /* keys longer than the minimum because of their spline flags: the count
@@ -1044,10 +1014,10 @@ static void test_count_track(void)
         close_all(&b);
         both_modes(&r, &b, LIB3DSC_E_COUNT, (uint32_t)end, "4D4D/B000/B002/B020",
                    "track keys run past the end of their chunk", LIB3DSC_OK, 1);
-        T_EQ(warning_n(&r, 0)->detail, (uint32_t)(variant + 1));
-        T_EQ(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 1);
-        T_EQ(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
-        T_EQ(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)next_at), 1);
+        CHECK_EQ_INT(warning_n(&r, 0)->detail, (uint32_t)(variant + 1));
+        CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 1);
+        CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
+        CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)next_at), 1);
         tk_free(&b);
     }
     rec_free(&r);
@@ -1065,11 +1035,7 @@ static void test_face_index(void)
     const rev *batch = NULL;
     CASE_BEGIN;
     memset(&r, 0, sizeof r);
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
-    tk_begin(&b, 0x4000);
-    tk_str(&b, "bad");
+    tk_open_object(&b, "bad");
     tk_begin(&b, 0x4100);
     put_points(&b, 3);
     at = b.len;
@@ -1097,10 +1063,10 @@ static void test_face_index(void)
     close_all(&b);
     both_modes(&r, &b, LIB3DSC_E_INDEX, (uint32_t)(at + 8 + 50 * 8), "4D4D/3D3D/4000/4100/4120",
                "face index beyond the vertex count", LIB3DSC_OK, 2);
-    T_EQ(warning_n(&r, 0)->detail, 3);
+    CHECK_EQ_INT(warning_n(&r, 0)->detail, 3);
     expect_warning(warning_n(&r, 1), LIB3DSC_E_INDEX, (uint32_t)(at2 + 8), "4D4D/3D3D/4000/4100/4120",
                    "face index beyond the vertex count");
-    T_EQ(warning_n(&r, 1)->detail, 4);
+    CHECK_EQ_INT(warning_n(&r, 1)->detail, 4);
     /* the faces still arrive as stored, all 60 */
     k = 0;
     for (i = 0; i < r.n; i++)
@@ -1109,22 +1075,22 @@ static void test_face_index(void)
             if (r.ev[i].first == 48)
                 batch = &r.ev[i];
         }
-    T_EQ(k, 60);
-    T_CHECK(batch != NULL);
+    CHECK_EQ_INT(k, 60);
+    CHECK(batch != NULL);
     if (batch) {
-        T_EQ(batch->u16[8], 0); /* face 50 = batch element 2 */
-        T_EQ(batch->u16[9], 1);
-        T_EQ(batch->u16[10], 3);
-        T_EQ(batch->u16[11], 7);
+        CHECK_EQ_INT(batch->u16[8], 0); /* face 50 = batch element 2 */
+        CHECK_EQ_INT(batch->u16[9], 1);
+        CHECK_EQ_INT(batch->u16[10], 3);
+        CHECK_EQ_INT(batch->u16[11], 7);
     }
     {
         const rev *f2 = first_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at2);
-        T_CHECK(f2 && f2->u16[0] == 4);
+        CHECK(f2 && f2->u16[0] == 4);
     }
     /* the warning comes before the batch holding the bad face */
     for (i = 0; i < r.n && r.ev[i].type != LIB3DSC_EV_WARNING; i++) {
     }
-    T_CHECK(i + 1 < r.n && r.ev[i + 1].type == LIB3DSC_EV_ARRAY && r.ev[i + 1].first == 48);
+    CHECK(i + 1 < r.n && r.ev[i + 1].type == LIB3DSC_EV_ARRAY && r.ev[i + 1].first == 48);
     /* a larger batch buffer: one batch, the same warning offset */
     {
         static double big[2048];
@@ -1137,10 +1103,10 @@ static void test_face_index(void)
         r.p = &p;
         lib3dsc_init(&p, &o, on_event, &r);
         st = lib3dsc_parse_buffer(&p, b.data, b.len);
-        T_EQ(st, LIB3DSC_OK);
+        CHECK_EQ_INT(st, LIB3DSC_OK);
         expect_warning(warning_n(&r, 0), LIB3DSC_E_INDEX, (uint32_t)(at + 8 + 50 * 8),
                        "4D4D/3D3D/4000/4100/4120", "face index beyond the vertex count");
-        T_EQ(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at), 1);
+        CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at), 1);
     }
     tk_free(&b);
     rec_free(&r);
@@ -1155,11 +1121,7 @@ static void test_material_index(void)
     const rev *a;
     CASE_BEGIN;
     memset(&r, 0, sizeof r);
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
-    tk_begin(&b, 0x4000);
-    tk_str(&b, "bad");
+    tk_open_object(&b, "bad");
     tk_begin(&b, 0x4100);
     put_points(&b, 3);
     tk_begin(&b, 0x4120);
@@ -1180,14 +1142,14 @@ static void test_material_index(void)
     close_all(&b);
     both_modes(&r, &b, LIB3DSC_E_INDEX, (uint32_t)(entries + 2), "4D4D/3D3D/4000/4100/4120/4130",
                "face-material entry beyond the face count", LIB3DSC_OK, 1);
-    T_EQ(warning_n(&r, 0)->detail, 2);
+    CHECK_EQ_INT(warning_n(&r, 0)->detail, 2);
     a = first_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at);
-    T_CHECK(a != NULL);
+    CHECK(a != NULL);
     if (a) {
-        T_EQ(a->count, 3);
-        T_EQ(a->u16[0], 1);
-        T_EQ(a->u16[1], 2);
-        T_EQ(a->u16[2], 5);
+        CHECK_EQ_INT(a->count, 3);
+        CHECK_EQ_INT(a->u16[0], 1);
+        CHECK_EQ_INT(a->u16[1], 2);
+        CHECK_EQ_INT(a->u16[2], 5);
     }
     expect_object_c(&r);
     tk_free(&b);
@@ -1208,11 +1170,7 @@ static void test_depth(void)
     CASE_BEGIN;
     memset(&r, 0, sizeof r);
     /* max_depth 3: 4D4D/3D3D/4000 may be open, a 4100 inside is one too many */
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
-    tk_begin(&b, 0x4000);
-    tk_str(&b, "a");
+    tk_open_object(&b, "a");
     at = b.len;
     tk_begin(&b, 0x4100);
     put_points(&b, 3);
@@ -1227,21 +1185,21 @@ static void test_depth(void)
     close_all(&b);
     st = run_opt(&r, &p, b.data, b.len, LIB3DSC_STRICT, 3, 0);
     expect_error(&p, st, LIB3DSC_E_DEPTH, (uint32_t)at, "4D4D/3D3D/4000/4100", "chunks nested deeper than the limit");
-    T_EQ(lib3dsc_last_error(&p)->detail, 3);
+    CHECK_EQ_INT(lib3dsc_last_error(&p)->detail, 3);
     st = run_opt(&r, &p, b.data, b.len, 0, 3, 1);
-    T_EQ(st, LIB3DSC_OK);
-    T_EQ(n_type(&r, LIB3DSC_EV_WARNING), 1);
+    CHECK_EQ_INT(st, LIB3DSC_OK);
+    CHECK_EQ_INT(n_type(&r, LIB3DSC_EV_WARNING), 1);
     expect_warning(warning_n(&r, 0), LIB3DSC_E_DEPTH, (uint32_t)at, "4D4D/3D3D/4000/4100",
                    "chunks nested deeper than the limit");
     /* only the deep chunk is skipped: its siblings' successors still come */
-    T_EQ(n_id(&r, LIB3DSC_EV_BEGIN, 0x4100), 0);
-    T_EQ(n_id(&r, LIB3DSC_EV_BEGIN, 0x4110), 0);
-    T_CHECK(value_named(&r, 0x4000, "c") != NULL);
-    T_EQ(n_id(&r, LIB3DSC_EV_VALUE, 0x0100), 1);
+    CHECK_EQ_INT(n_id(&r, LIB3DSC_EV_BEGIN, 0x4100), 0);
+    CHECK_EQ_INT(n_id(&r, LIB3DSC_EV_BEGIN, 0x4110), 0);
+    CHECK(value_named(&r, 0x4000, "c") != NULL);
+    CHECK_EQ_INT(n_id(&r, LIB3DSC_EV_VALUE, 0x0100), 1);
     check_nesting(&r, 1);
     /* default and max_depth 5 (4D4D/3D3D/4000/4100/4110) accept it */
-    T_EQ(run_opt(&r, &p, b.data, b.len, LIB3DSC_STRICT, 0, 0), LIB3DSC_OK);
-    T_EQ(run_opt(&r, &p, b.data, b.len, LIB3DSC_STRICT, 5, 0), LIB3DSC_OK);
+    CHECK_EQ_INT(run_opt(&r, &p, b.data, b.len, LIB3DSC_STRICT, 0, 0), LIB3DSC_OK);
+    CHECK_EQ_INT(run_opt(&r, &p, b.data, b.len, LIB3DSC_STRICT, 5, 0), LIB3DSC_OK);
     st = run_opt(&r, &p, b.data, b.len, LIB3DSC_STRICT, 4, 0);
     expect_error(&p, st, LIB3DSC_E_DEPTH, (uint32_t)at + 6, "4D4D/3D3D/4000/4100/4110",
                  "chunks nested deeper than the limit");
@@ -1253,11 +1211,7 @@ static void test_depth(void)
     /* The deepest nesting the chunk table allows, 4D4D/3D3D/4000/4100/4120/4130
      * (6 open chunks): fine with the default and with max_depth 6, one too
      * many for max_depth 5. */
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
-    tk_begin(&b, 0x4000);
-    tk_str(&b, "a");
+    tk_open_object(&b, "a");
     tk_begin(&b, 0x4100);
     put_points(&b, 3);
     tk_begin(&b, 0x4120);
@@ -1269,8 +1223,8 @@ static void test_depth(void)
     tk_u16(&b, 1);
     tk_u16(&b, 0);
     close_all(&b);
-    T_EQ(run_opt(&r, &p, b.data, b.len, LIB3DSC_STRICT, 0, 0), LIB3DSC_OK);
-    T_EQ(run_opt(&r, &p, b.data, b.len, LIB3DSC_STRICT, 6, 0), LIB3DSC_OK);
+    CHECK_EQ_INT(run_opt(&r, &p, b.data, b.len, LIB3DSC_STRICT, 0, 0), LIB3DSC_OK);
+    CHECK_EQ_INT(run_opt(&r, &p, b.data, b.len, LIB3DSC_STRICT, 6, 0), LIB3DSC_OK);
     st = run_opt(&r, &p, b.data, b.len, LIB3DSC_STRICT, 5, 0);
     expect_error(&p, st, LIB3DSC_E_DEPTH, (uint32_t)deep_at, "4D4D/3D3D/4000/4100/4120/4130",
                  "chunks nested deeper than the limit");
@@ -1289,14 +1243,14 @@ static void test_depth(void)
     expect_error(&p, st, LIB3DSC_E_PARENT, 12, "4D4D/3D3D/3D3D",
                  "known chunk where it may not stand; kept as unknown");
     st = run_opt(&r, &p, b.data, b.len, 0, 0, 0);
-    T_EQ(st, LIB3DSC_OK);
-    T_EQ(n_type(&r, LIB3DSC_EV_WARNING), 1);
+    CHECK_EQ_INT(st, LIB3DSC_OK);
+    CHECK_EQ_INT(n_type(&r, LIB3DSC_EV_WARNING), 1);
     for (i = 0; i < r.n; i++)
-        T_CHECK(r.ev[i].depth <= 2);
+        CHECK(r.ev[i].depth <= 2);
     /* with the limit at its maximum the same */
-    T_EQ(run_opt(&r, &p, b.data, b.len, 0, LIB3DSC_MAX_DEPTH, 0), LIB3DSC_OK);
+    CHECK_EQ_INT(run_opt(&r, &p, b.data, b.len, 0, LIB3DSC_MAX_DEPTH, 0), LIB3DSC_OK);
     want_text(want, sizeof want, 12, "4D4D/3D3D/3D3D", "known chunk where it may not stand; kept as unknown");
-    T_STR(warning_n(&r, 0)->text, want);
+    CHECK_EQ_STR(warning_n(&r, 0)->text, want);
     tk_free(&b);
     rec_free(&r);
     CASE_END("nesting depth");
@@ -1376,9 +1330,9 @@ static void test_string_unterminated(void)
         both_modes(&r, &b, LIB3DSC_E_STRING, (uint32_t)end, path, "string not terminated inside its chunk",
                    LIB3DSC_OK, 1);
         /* lenient: the chunk ends with no value; its next sibling comes */
-        T_EQ(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 0);
-        T_EQ(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
-        T_CHECK(first_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)next_at) != NULL);
+        CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 0);
+        CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
+        CHECK(first_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)next_at) != NULL);
         if (which == 0)
             expect_object_c(&r);
         tk_free(&b);
@@ -1419,22 +1373,22 @@ static void test_string_too_long(void)
         put_object(&b, "c", 3);
         close_all(&b);
         if (len == KEEP) {
-            T_EQ(run(&r, &p, &b, LIB3DSC_STRICT), LIB3DSC_OK);
+            CHECK_EQ_INT(run(&r, &p, &b, LIB3DSC_STRICT), LIB3DSC_OK);
             v = first_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at);
-            T_CHECK(v && strcmp(v->str, name) == 0);
+            CHECK(v && strcmp(v->str, name) == 0);
         } else {
             both_modes(&r, &b, LIB3DSC_E_STRING, (uint32_t)nul_at, "4D4D/3D3D/4000",
                        "string longer than the parser's buffer; cut", LIB3DSC_OK, 1);
             /* lenient: cut to what fits, NUL-terminated; the object's
              * sub-chunks still follow */
             v = first_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at);
-            T_CHECK(v != NULL);
+            CHECK(v != NULL);
             if (v) {
-                T_EQ(strlen(v->str), KEEP);
-                T_CHECK(strncmp(v->str, name, KEEP) == 0);
-                T_CHECK(v > warning_n(&r, 0)); /* the warning comes first */
+                CHECK_EQ_INT(strlen(v->str), KEEP);
+                CHECK(strncmp(v->str, name, KEEP) == 0);
+                CHECK(v > warning_n(&r, 0)); /* the warning comes first */
             }
-            T_EQ(n_id(&r, LIB3DSC_EV_ARRAY, 0x4110), 2);
+            CHECK_EQ_INT(n_id(&r, LIB3DSC_EV_ARRAY, 0x4110), 2);
             expect_object_c(&r);
         }
         tk_free(&b);
@@ -1458,12 +1412,12 @@ static void test_string_too_long(void)
     both_modes(&r, &b, LIB3DSC_E_STRING, (uint32_t)nul_at, "4D4D/B000/B002/B010",
                "string longer than the parser's buffer; cut", LIB3DSC_OK, 1);
     v = first_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at);
-    T_CHECK(v != NULL);
+    CHECK(v != NULL);
     if (v) {
-        T_CHECK(strlen(v->str) < 400 && strncmp(v->str, name, strlen(v->str)) == 0);
-        T_EQ(v->u[0], 0x4000);
-        T_EQ(v->u[1], 2);
-        T_EQ(v->u[2], 0xFFFF);
+        CHECK(strlen(v->str) < 400 && strncmp(v->str, name, strlen(v->str)) == 0);
+        CHECK_EQ_INT(v->u[0], 0x4000);
+        CHECK_EQ_INT(v->u[1], 2);
+        CHECK_EQ_INT(v->u[2], 0xFFFF);
     }
     tk_free(&b);
 
@@ -1484,13 +1438,13 @@ static void test_string_too_long(void)
     both_modes(&r, &b, LIB3DSC_E_STRING, (uint32_t)nul_at, "4D4D/B000/B002/B026",
                "string longer than the parser's buffer; cut", LIB3DSC_OK, 1);
     v = first_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at);
-    T_CHECK(v != NULL);
+    CHECK(v != NULL);
     if (v) {
         static double big[512]; /* 4 KiB, aligned for floats and pointers */
         char cut[420];
         lib3dsc_options o;
         size_t keep = strlen(v->str);
-        T_CHECK(keep > 0 && keep < 400 && strncmp(v->str, name, keep) == 0);
+        CHECK(keep > 0 && keep < 400 && strncmp(v->str, name, keep) == 0);
         strcpy(cut, v->str);
         memset(&o, 0, sizeof o);
         o.batch_buffer = big;
@@ -1498,14 +1452,14 @@ static void test_string_too_long(void)
         r.n = 0;
         r.p = &p;
         lib3dsc_init(&p, &o, on_event, &r);
-        T_EQ(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
+        CHECK_EQ_INT(lib3dsc_parse_buffer(&p, b.data, b.len), LIB3DSC_OK);
         v = first_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at);
-        T_CHECK(v != NULL);
+        CHECK(v != NULL);
         if (v && strcmp(v->str, cut) != 0)
             fprintf(stderr, "  morph name: %lu chars with the default buffer, %lu with a 4 KiB batch buffer\n",
                     (unsigned long)keep, (unsigned long)strlen(v->str));
-        T_CHECK(v && strcmp(v->str, cut) == 0);
-        T_EQ(n_type(&r, LIB3DSC_EV_WARNING), 1);
+        CHECK(v && strcmp(v->str, cut) == 0);
+        CHECK_EQ_INT(n_type(&r, LIB3DSC_EV_WARNING), 1);
     }
     tk_free(&b);
     rec_free(&r);
@@ -1537,8 +1491,8 @@ static void test_not_3ds(void)
             sprintf(path, "%04X", not_roots[i]);
             expect_error(&p, run(&r, &p, &b, flags), LIB3DSC_E_NOT_3DS, 0, path,
                          "first chunk is not a 3DS, .prj or .mli root");
-            T_EQ(lib3dsc_last_error(&p)->detail, not_roots[i]);
-            T_EQ(r.n, 0);
+            CHECK_EQ_INT(lib3dsc_last_error(&p)->detail, not_roots[i]);
+            CHECK_EQ_INT(r.n, 0);
             tk_free(&b);
         }
         expect_error(&p, run_opt(&r, &p, turbo, sizeof turbo - 1, flags, 0, 0), LIB3DSC_E_NOT_3DS, 0, "7554",
@@ -1551,7 +1505,7 @@ static void test_not_3ds(void)
             tk_begin(&b, roots[i][0]);
             tk_flag(&b, roots[i][1]);
             close_all(&b);
-            T_EQ(run(&r, &p, &b, flags), LIB3DSC_OK);
+            CHECK_EQ_INT(run(&r, &p, &b, flags), LIB3DSC_OK);
             tk_free(&b);
         }
     }
@@ -1586,35 +1540,35 @@ static void test_trailing(void)
         lib3dsc_init(&p, &o, on_event, &r);
         st = lib3dsc_feed(&p, b.data, b.len, &used);
         expect_error(&p, st, LIB3DSC_E_TRAILING, (uint32_t)root_len, "-", "bytes after the root chunk");
-        T_EQ(used, root_len);
-        T_EQ(n_id(&r, LIB3DSC_EV_END, 0x4D4D), 1);
-        T_EQ(lib3dsc_finish(&p), LIB3DSC_E_TRAILING);
+        CHECK_EQ_INT(used, root_len);
+        CHECK_EQ_INT(n_id(&r, LIB3DSC_EV_END, 0x4D4D), 1);
+        CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_E_TRAILING);
         /* and when the trailing bytes come in a later feed */
         lib3dsc_init(&p, &o, on_event, &r);
-        T_EQ(lib3dsc_feed(&p, b.data, root_len, NULL), LIB3DSC_DONE);
+        CHECK_EQ_INT(lib3dsc_feed(&p, b.data, root_len, NULL), LIB3DSC_DONE);
         st = lib3dsc_feed(&p, b.data + root_len, b.len - root_len, &used);
         expect_error(&p, st, LIB3DSC_E_TRAILING, (uint32_t)root_len, "-", "bytes after the root chunk");
-        T_EQ(used, 0);
+        CHECK_EQ_INT(used, 0);
     }
     /* lenient: one warning (no chunk), DONE, OK; also a byte at a time */
     {
         size_t piece;
         for (piece = 0; piece <= 1; piece++) {
             st = run_opt(&r, &p, b.data, b.len, 0, 0, piece);
-            T_EQ(st, LIB3DSC_OK);
-            T_EQ(n_type(&r, LIB3DSC_EV_WARNING), 1);
+            CHECK_EQ_INT(st, LIB3DSC_OK);
+            CHECK_EQ_INT(n_type(&r, LIB3DSC_EV_WARNING), 1);
             w = warning_n(&r, 0);
             expect_warning(w, LIB3DSC_E_TRAILING, (uint32_t)root_len, "-", "bytes after the root chunk; ignored");
-            T_CHECK(w && !w->has_chunk);
-            T_CHECK(w == &r.ev[r.n - 1]); /* after the root's END */
-            T_EQ(lib3dsc_offset(&p), b.len);
+            CHECK(w && !w->has_chunk);
+            CHECK(w == &r.ev[r.n - 1]); /* after the root's END */
+            CHECK_EQ_INT(lib3dsc_offset(&p), b.len);
         }
         r.n = 0;
         lib3dsc_init(&p, NULL, on_event, &r);
-        T_EQ(lib3dsc_feed(&p, b.data, b.len, NULL), LIB3DSC_DONE);
-        T_EQ(lib3dsc_feed(&p, "more", 4, NULL), LIB3DSC_DONE);
-        T_EQ(lib3dsc_finish(&p), LIB3DSC_OK);
-        T_EQ(n_type(&r, LIB3DSC_EV_WARNING), 1);
+        CHECK_EQ_INT(lib3dsc_feed(&p, b.data, b.len, NULL), LIB3DSC_DONE);
+        CHECK_EQ_INT(lib3dsc_feed(&p, "more", 4, NULL), LIB3DSC_DONE);
+        CHECK_EQ_INT(lib3dsc_finish(&p), LIB3DSC_OK);
+        CHECK_EQ_INT(n_type(&r, LIB3DSC_EV_WARNING), 1);
     }
     tk_free(&b);
     rec_free(&r);
@@ -1634,11 +1588,7 @@ static void test_layout(void)
     CASE_BEGIN;
     memset(&r, 0, sizeof r);
     /* a camera with 10 of its 32 bytes */
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
-    tk_begin(&b, 0x4000);
-    tk_str(&b, "cam");
+    tk_open_object(&b, "cam");
     at = b.len;
     tk_begin(&b, 0x4700);
     tk_f32(&b, 1.0f); tk_f32(&b, 2.0f); tk_u16(&b, 0);
@@ -1649,26 +1599,22 @@ static void test_layout(void)
     close_all(&b);
     both_modes(&r, &b, LIB3DSC_E_LAYOUT, (uint32_t)end, "4D4D/3D3D/4000/4700", "chunk shorter than its layout",
                LIB3DSC_OK, 1);
-    T_EQ(warning_n(&r, 0)->detail, 16);
-    T_EQ(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 0);
-    T_EQ(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
+    CHECK_EQ_INT(warning_n(&r, 0)->detail, 16);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 0);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
     expect_object_c(&r);
     tk_free(&b);
 
     /* a camera with all 32 bytes is fine */
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
-    tk_begin(&b, 0x4000);
-    tk_str(&b, "cam");
+    tk_open_object(&b, "cam");
     at = b.len;
     tk_begin(&b, 0x4700);
     for (i = 0; i < 8; i++)
         tk_f32(&b, (float)i);
     close_all(&b);
-    T_EQ(run(&r, &p, &b, LIB3DSC_STRICT), LIB3DSC_OK);
+    CHECK_EQ_INT(run(&r, &p, &b, LIB3DSC_STRICT), LIB3DSC_OK);
     raw = first_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at);
-    T_CHECK(raw && raw->f[7] == 7.0f);
+    CHECK(raw && raw->f[7] == 7.0f);
     tk_free(&b);
 
     /* master scale with two bytes more than its float */
@@ -1684,28 +1630,24 @@ static void test_layout(void)
     close_all(&b);
     both_modes(&r, &b, LIB3DSC_E_LAYOUT, (uint32_t)(at + 10), "4D4D/3D3D/0100", "chunk longer than its layout",
                LIB3DSC_OK, 1);
-    T_EQ(warning_n(&r, 0)->detail, 2);
+    CHECK_EQ_INT(warning_n(&r, 0)->detail, 2);
     raw = first_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at);
-    T_CHECK(raw && raw->f[0] == 1.5f && raw < warning_n(&r, 0));
+    CHECK(raw && raw->f[0] == 1.5f && raw < warning_n(&r, 0));
     raw = first_at(&r, LIB3DSC_EV_RAW, (uint32_t)at);
-    T_CHECK(raw != NULL);
+    CHECK(raw != NULL);
     if (raw) {
-        T_EQ(raw->raw_kind, LIB3DSC_RAW_EXCESS);
-        T_EQ(raw->raw_offset, at + 10);
-        T_EQ(raw->raw_size, 2);
-        T_EQ(raw->raw[0], 0xAA);
-        T_EQ(raw->raw[1], 0xBB);
-        T_CHECK(raw > warning_n(&r, 0));
+        CHECK_EQ_INT(raw->raw_kind, LIB3DSC_RAW_EXCESS);
+        CHECK_EQ_INT(raw->raw_offset, at + 10);
+        CHECK_EQ_INT(raw->raw_size, 2);
+        CHECK_EQ_INT(raw->raw[0], 0xAA);
+        CHECK_EQ_INT(raw->raw[1], 0xBB);
+        CHECK(raw > warning_n(&r, 0));
     }
     expect_object_c(&r);
     tk_free(&b);
 
     /* a flag chunk with two payload bytes */
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
-    tk_begin(&b, 0x4000);
-    tk_str(&b, "a");
+    tk_open_object(&b, "a");
     at = b.len;
     tk_begin(&b, 0x4010);
     tk_u16(&b, 0x0102);
@@ -1716,14 +1658,14 @@ static void test_layout(void)
     both_modes(&r, &b, LIB3DSC_E_LAYOUT, (uint32_t)(at + 6), "4D4D/3D3D/4000/4010", "chunk longer than its layout",
                LIB3DSC_OK, 1);
     raw = first_at(&r, LIB3DSC_EV_RAW, (uint32_t)at);
-    T_CHECK(raw != NULL);
+    CHECK(raw != NULL);
     if (raw) {
-        T_EQ(raw->raw_kind, LIB3DSC_RAW_EXCESS);
-        T_EQ(raw->raw_offset, at + 6);
-        T_EQ(raw->raw_size, 2);
-        T_EQ(raw->raw[0], 0x02);
+        CHECK_EQ_INT(raw->raw_kind, LIB3DSC_RAW_EXCESS);
+        CHECK_EQ_INT(raw->raw_offset, at + 6);
+        CHECK_EQ_INT(raw->raw_size, 2);
+        CHECK_EQ_INT(raw->raw[0], 0x02);
     }
-    T_EQ(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
     expect_object_c(&r);
     tk_free(&b);
     rec_free(&r);
@@ -1741,11 +1683,7 @@ static void test_parent(void)
     CASE_BEGIN;
     memset(&r, 0, sizeof r);
     /* a 4110 straight inside a 4000, before the object's real mesh */
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
-    tk_begin(&b, 0x4000);
-    tk_str(&b, "a");
+    tk_open_object(&b, "a");
     at = b.len;
     put_points(&b, 3);
     mesh_at = b.len;
@@ -1757,18 +1695,18 @@ static void test_parent(void)
     close_all(&b);
     both_modes(&r, &b, LIB3DSC_E_PARENT, (uint32_t)at, "4D4D/3D3D/4000/4110",
                "known chunk where it may not stand; kept as unknown", LIB3DSC_OK, 1);
-    T_EQ(warning_n(&r, 0)->detail, 0x4000);
+    CHECK_EQ_INT(warning_n(&r, 0)->detail, 0x4000);
     /* lenient: kept as an unknown chunk, its payload as bytes */
     v = first_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)at);
-    T_CHECK(v && !v->known && v->id == 0x4110 && v->parent == 0x4000 && v > warning_n(&r, 0));
+    CHECK(v && !v->known && v->id == 0x4110 && v->parent == 0x4000 && v > warning_n(&r, 0));
     v = first_at(&r, LIB3DSC_EV_RAW, (uint32_t)at);
-    T_CHECK(v && v->raw_kind == LIB3DSC_RAW_UNKNOWN && v->raw_offset == at + 6 && v->raw_size == 2 + 36);
-    T_EQ(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 0);
-    T_EQ(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at), 0);
-    T_EQ(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
+    CHECK(v && v->raw_kind == LIB3DSC_RAW_UNKNOWN && v->raw_offset == at + 6 && v->raw_size == 2 + 36);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 0);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at), 0);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
     /* the object's real mesh comes after it */
-    T_EQ(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)mesh_at), 1);
-    T_EQ(n_id(&r, LIB3DSC_EV_ARRAY, 0x4110), 2);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)mesh_at), 1);
+    CHECK_EQ_INT(n_id(&r, LIB3DSC_EV_ARRAY, 0x4110), 2);
     expect_object_c(&r);
     tk_free(&b);
 
@@ -1785,9 +1723,9 @@ static void test_parent(void)
     close_all(&b);
     both_modes(&r, &b, LIB3DSC_E_PARENT, (uint32_t)at, "4D4D/3D3D/0002",
                "known chunk where it may not stand; kept as unknown", LIB3DSC_OK, 1);
-    T_EQ(warning_n(&r, 0)->detail, 0x3D3D);
-    T_EQ(n_id(&r, LIB3DSC_EV_VALUE, 0x0002), 0);
-    T_EQ(n_id(&r, LIB3DSC_EV_VALUE, 0x3D3E), 1);
+    CHECK_EQ_INT(warning_n(&r, 0)->detail, 0x3D3D);
+    CHECK_EQ_INT(n_id(&r, LIB3DSC_EV_VALUE, 0x0002), 0);
+    CHECK_EQ_INT(n_id(&r, LIB3DSC_EV_VALUE, 0x3D3E), 1);
     tk_free(&b);
     rec_free(&r);
     CASE_END("chunk in the wrong place");
@@ -1810,7 +1748,7 @@ static unsigned long smoke_failures;
 
 static void smoke_check(int ok, unsigned long iter, const char *what)
 {
-    n_checks++;
+    tk_checks++;
     if (ok)
         return;
     tk_failures++;
@@ -2027,32 +1965,32 @@ static void check_invalid(const char *path, const char *rel)
         if (strcmp(invalid_cases[i].rel, rel) == 0)
             c = &invalid_cases[i];
     data = tk_read_file(path, &len);
-    T_CHECK(data != NULL);
+    CHECK(data != NULL);
     if (!data)
         return;
     memset(&r, 0, sizeof r);
     invalid_seen++;
     /* rejected in both modes, with a message */
     st = run_opt(&r, &p, data, len, 0, 0, 65536);
-    T_CHECK(st < 0);
-    T_CHECK(lib3dsc_last_error(&p)->code == st);
-    T_CHECK(lib3dsc_format_error(lib3dsc_last_error(&p), msg, sizeof msg) > 0 && strstr(msg, ": ") != NULL);
-    T_CHECK(strcmp(lib3dsc_last_error(&p)->message, "no error") != 0);
+    CHECK(st < 0);
+    CHECK(lib3dsc_last_error(&p)->code == st);
+    CHECK(lib3dsc_format_error(lib3dsc_last_error(&p), msg, sizeof msg) > 0 && strstr(msg, ": ") != NULL);
+    CHECK(strcmp(lib3dsc_last_error(&p)->message, "no error") != 0);
     if (c) {
-        T_EQ(st, c->lenient);
-        T_EQ(lib3dsc_last_error(&p)->offset, c->lenient_at);
-        T_EQ(n_type(&r, LIB3DSC_EV_WARNING), c->nwarn);
+        CHECK_EQ_INT(st, c->lenient);
+        CHECK_EQ_INT(lib3dsc_last_error(&p)->offset, c->lenient_at);
+        CHECK_EQ_INT(n_type(&r, LIB3DSC_EV_WARNING), c->nwarn);
         for (i = 0; i < c->nwarn; i++) {
             const rev *w = warning_n(&r, i);
-            T_CHECK(w && w->code == c->warn[i].code && w->offset == c->warn[i].at);
+            CHECK(w && w->code == c->warn[i].code && w->offset == c->warn[i].at);
         }
     }
     sst = run_opt(&r, &p, data, len, LIB3DSC_STRICT, 0, 65536);
-    T_CHECK(sst < 0);
-    T_CHECK(lib3dsc_format_error(lib3dsc_last_error(&p), msg, sizeof msg) > 0 && strstr(msg, ": ") != NULL);
+    CHECK(sst < 0);
+    CHECK(lib3dsc_format_error(lib3dsc_last_error(&p), msg, sizeof msg) > 0 && strstr(msg, ": ") != NULL);
     if (c) {
-        T_EQ(sst, c->strict);
-        T_EQ(lib3dsc_last_error(&p)->offset, c->strict_at);
+        CHECK_EQ_INT(sst, c->strict);
+        CHECK_EQ_INT(lib3dsc_last_error(&p)->offset, c->strict_at);
     }
     if (tk_failures != fails)
         fprintf(stderr, "  ^ in %s (%s)\n", path, c ? "expected codes known" : "no expectation");
@@ -2102,7 +2040,7 @@ static void test_invalid_files(const char *dir)
     }
 #endif
     /* every file with an expectation was found (and read) */
-    T_CHECK(invalid_seen >= N_INVALID);
+    CHECK(invalid_seen >= N_INVALID);
     printf("data/invalid: %lu files from %s\n", invalid_seen, dir);
     CASE_END("data/invalid");
 }
@@ -2145,6 +2083,5 @@ int main(int argc, char **argv)
     test_parent();
     test_smoke();
     test_invalid_files(dir);
-    printf("test_malformed: %lu checks\n", n_checks);
     return tk_finish("test_malformed");
 }

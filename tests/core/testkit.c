@@ -6,14 +6,15 @@
 #include <string.h>
 
 int tk_failures = 0;
+unsigned long tk_checks = 0;
 
 int tk_finish(const char *suite)
 {
     if (tk_failures) {
-        fprintf(stderr, "%s: %d check(s) failed\n", suite, tk_failures);
+        fprintf(stderr, "%s: %d of %lu checks failed\n", suite, tk_failures, tk_checks);
         return EXIT_FAILURE;
     }
-    printf("%s: all checks passed\n", suite);
+    printf("%s: all %lu checks passed\n", suite, tk_checks);
     return EXIT_SUCCESS;
 }
 
@@ -81,6 +82,15 @@ void tk_end(tk_buf *b)
 {
     size_t start = b->open[--b->depth];
     tk_patch_u32(b, start + 2, (uint32_t)(b->len - start));
+}
+
+void tk_open_object(tk_buf *b, const char *name)
+{
+    tk_init(b);
+    tk_begin(b, 0x4D4D);
+    tk_begin(b, 0x3D3D);
+    tk_begin(b, 0x4000);
+    tk_str(b, name);
 }
 
 void tk_flag(tk_buf *b, unsigned id)
@@ -258,16 +268,11 @@ lib3dsc_action tk_log_event(void *user, const lib3dsc_event *ev)
     return LIB3DSC_CONTINUE;
 }
 
-lib3dsc_status tk_parse(const void *data, size_t len, size_t piece, uint32_t flags, tk_log *log,
-                        lib3dsc_parser *p)
+lib3dsc_status tk_feed_all(lib3dsc_parser *p, const void *data, size_t len, size_t piece)
 {
-    lib3dsc_options opt;
     const uint8_t *bytes = (const uint8_t *)data;
     size_t off = 0;
     lib3dsc_status st = LIB3DSC_NEED_MORE;
-    memset(&opt, 0, sizeof opt);
-    opt.flags = flags;
-    lib3dsc_init(p, &opt, tk_log_event, log);
     if (piece == 0)
         piece = len ? len : 1;
     while (off < len) {
@@ -283,6 +288,16 @@ lib3dsc_status tk_parse(const void *data, size_t len, size_t piece, uint32_t fla
     if (st < 0)
         return st;
     return lib3dsc_finish(p);
+}
+
+lib3dsc_status tk_parse(const void *data, size_t len, size_t piece, uint32_t flags, tk_log *log,
+                        lib3dsc_parser *p)
+{
+    lib3dsc_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.flags = flags;
+    lib3dsc_init(p, &opt, tk_log_event, log);
+    return tk_feed_all(p, data, len, piece);
 }
 
 uint8_t *tk_read_file(const char *path, size_t *len)

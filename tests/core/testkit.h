@@ -11,9 +11,11 @@
 #include "lib3dsc/lib3dsc.h"
 
 extern int tk_failures;
+extern unsigned long tk_checks; /* every CHECK counts, so suites can report how many ran */
 
 #define CHECK(cond) \
     do { \
+        tk_checks++; \
         if (!(cond)) { \
             fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
             tk_failures++; \
@@ -21,6 +23,7 @@ extern int tk_failures;
     } while (0)
 #define CHECK_EQ_INT(a, b) \
     do { \
+        tk_checks++; \
         long long tk_a = (long long)(a), tk_b = (long long)(b); \
         if (tk_a != tk_b) { \
             fprintf(stderr, "%s:%d: CHECK_EQ_INT failed: %s = %lld, expected %lld\n", __FILE__, \
@@ -30,6 +33,7 @@ extern int tk_failures;
     } while (0)
 #define CHECK_EQ_FLOAT(a, b) \
     do { \
+        tk_checks++; \
         double tk_a = (double)(a), tk_b = (double)(b); \
         if (!(tk_a == tk_b)) { \
             fprintf(stderr, "%s:%d: CHECK_EQ_FLOAT failed: %s = %.9g, expected %.9g\n", __FILE__, \
@@ -39,12 +43,21 @@ extern int tk_failures;
     } while (0)
 #define CHECK_EQ_STR(a, b) \
     do { \
+        tk_checks++; \
         const char *tk_a = (a), *tk_b = (b); \
         if (!tk_a || !tk_b || strcmp(tk_a, tk_b) != 0) { \
             fprintf(stderr, "%s:%d: CHECK_EQ_STR failed: %s = \"%s\", expected \"%s\"\n", \
                     __FILE__, __LINE__, #a, tk_a ? tk_a : "(null)", tk_b ? tk_b : "(null)"); \
             tk_failures++; \
         } \
+    } while (0)
+
+/* Names the case under the failures it caused. */
+#define CASE_BEGIN int case_failures_ = tk_failures
+#define CASE_END(name) \
+    do { \
+        if (tk_failures != case_failures_) \
+            fprintf(stderr, "  ^ in case: %s\n", name); \
     } while (0)
 
 /* Prints the tally and returns the process exit status. */
@@ -71,6 +84,9 @@ void tk_begin(tk_buf *b, unsigned id);       /* header, length patched by tk_end
 void tk_end(tk_buf *b);
 void tk_flag(tk_buf *b, unsigned id);        /* a zero-length chunk */
 void tk_patch_u32(tk_buf *b, size_t at, uint32_t v);
+/* tk_init, then open 4D4D / 3D3D / 4000 with the object's name: the start
+ * of most hand-made test files. */
+void tk_open_object(tk_buf *b, const char *name);
 
 /* ---- event log: every event as one line of text ---- */
 typedef struct tk_log {
@@ -86,6 +102,10 @@ typedef struct tk_log {
 void tk_log_init(tk_log *l);
 void tk_log_free(tk_log *l);
 lib3dsc_action tk_log_event(void *user, const lib3dsc_event *ev);
+
+/* Feed data to an initialised parser in pieces of `piece` bytes (0 = whole),
+ * resume after suspensions, and finish.  Returns the final status. */
+lib3dsc_status tk_feed_all(lib3dsc_parser *p, const void *data, size_t len, size_t piece);
 
 /* Parse data with the log, feeding pieces of `piece` bytes (0 = whole) and
  * resuming after suspensions.  Returns the final status (finish's or the
