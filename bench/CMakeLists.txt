@@ -1,1 +1,57 @@
-# benchmark targets: filled in by the bench work
+# Benchmark: the .3ds generator, the peer harnesses and a smoke test.
+# The peers (lib3ds 1.3, assimp) are linked into these executables only,
+# never into lib3dsc.  bench/run.sh drives the measurements.
+
+find_path(LIB3DSC_LIB3DS_INCLUDE_DIR lib3ds/file.h)
+find_library(LIB3DSC_LIB3DS_LIBRARY NAMES 3ds)
+find_path(LIB3DSC_ASSIMP_INCLUDE_DIR assimp/cimport.h)
+find_library(LIB3DSC_ASSIMP_LIBRARY NAMES assimp)
+if(NOT LIB3DSC_LIB3DS_INCLUDE_DIR OR NOT LIB3DSC_LIB3DS_LIBRARY
+   OR NOT LIB3DSC_ASSIMP_INCLUDE_DIR OR NOT LIB3DSC_ASSIMP_LIBRARY)
+  message(FATAL_ERROR "LIB3DSC_BUILD_BENCH needs lib3ds 1.3 and assimp "
+                      "(Debian: scripts/deps.sh bench)")
+endif()
+
+set(LIB3DSC_BENCH_WARNINGS "")
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  set(LIB3DSC_BENCH_WARNINGS -Wall -Wextra)
+endif()
+
+function(lib3dsc_bench_exe name)
+  add_executable(${name} ${name}.c)
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+  target_compile_options(${name} PRIVATE ${LIB3DSC_BENCH_WARNINGS})
+endfunction()
+
+lib3dsc_bench_exe(gen3ds)
+find_library(LIB3DSC_LIBM m)
+if(LIB3DSC_LIBM)
+  target_link_libraries(gen3ds PRIVATE ${LIB3DSC_LIBM})
+endif()
+
+lib3dsc_bench_exe(bench_readsum)
+# read(), open(): POSIX, not C99
+target_compile_definitions(bench_readsum PRIVATE _POSIX_C_SOURCE=200809L)
+
+lib3dsc_bench_exe(bench_lib3ds)
+target_include_directories(bench_lib3ds SYSTEM PRIVATE ${LIB3DSC_LIB3DS_INCLUDE_DIR})
+target_link_libraries(bench_lib3ds PRIVATE ${LIB3DSC_LIB3DS_LIBRARY})
+
+lib3dsc_bench_exe(bench_assimp)
+target_include_directories(bench_assimp SYSTEM PRIVATE ${LIB3DSC_ASSIMP_INCLUDE_DIR})
+target_link_libraries(bench_assimp PRIVATE ${LIB3DSC_ASSIMP_LIBRARY})
+
+# Smoke test: a small generated file, and every reader agrees with the
+# generator's counts and bounding box.
+find_package(Python3 COMPONENTS Interpreter)
+if(TARGET 3dsc AND Python3_Interpreter_FOUND)
+  add_test(NAME bench:smoke
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_counts.py
+            --gen3ds $<TARGET_FILE:gen3ds>
+            --3dsc $<TARGET_FILE:3dsc>
+            --lib3ds $<TARGET_FILE:bench_lib3ds>
+            --assimp $<TARGET_FILE:bench_assimp>
+            --readsum $<TARGET_FILE:bench_readsum>
+            --workdir ${CMAKE_CURRENT_BINARY_DIR}/smoke
+            --objects 3)
+endif()

@@ -1,0 +1,161 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""Turn bench/run.sh's measurements into the markdown of bench/RESULTS.md.
+
+report.py --env ENV.json --out RESULTS.md RUN.json...
+
+Each RUN.json (written by run.sh) names the file, gen3ds's expected counts,
+the hyperfine export and the peak RSS of each reader.  hyperfine commands
+are named "<reader>#<round>"; the times of all rounds are pooled.
+"""
+import argparse
+import json
+import statistics
+import sys
+
+READERS = [
+    ("3dsc", "`3dsc info --json`"),
+    ("readsum", "`bench_readsum` (read + sum every byte)"),
+    ("lib3ds", "`bench_lib3ds` (lib3ds %(lib3ds)s)"),
+    ("assimp", "`bench_assimp` (assimp %(assimp)s)"),
+]
+
+TARGET_READSUM = 1.25   # 3dsc within 1.25x of read-and-sum
+TARGET_LIB3DS = 10.0    # at least 10x faster than lib3ds 1.3
+TARGET_RSS_MB = 8.0     # peak RSS under 8 MB
+
+
+def round_medians(hyperfine, reader):
+    """Median time of reader in each round, in round order."""
+    out = {}
+    for r in hyperfine["results"]:
+        name, _, rnd = r["command"].partition("#")
+        if name == reader:
+            out[int(rnd or 0)] = statistics.median(r["times"])
+    return [out[k] for k in sorted(out)]
+
+
+def pooled_times(hyperfine):
+    times = {}
+    for r in hyperfine["results"]:
+        reader = r["command"].split("#")[0]
+        times.setdefault(reader, []).extend(r["times"])
+    return times
+
+
+def fmt_time(s):
+    return "%.3f s" % s if s >= 1 else "%.1f ms" % (s * 1e3)
+
+
+def fmt_int(n):
+    return "{:,}".format(n)
+
+
+def section(run, env):
+    exp = run["expected"]
+    with open(run["hyperfine"]) as f:
+        hf = json.load(f)
+    times = pooled_times(hf)
+    per_round = [a / b for a, b in zip(round_medians(hf, "3dsc"), round_medians(hf, "readsum"))]
+    med = {k: statistics.median(v) for k, v in times.items()}
+    rss = run["rss_kib"]
+    size_mb = exp["bytes"] / 1e6
+    lines = []
+    lines.append("### %s: %s bytes (%.0f MB)" % (run["name"], fmt_int(exp["bytes"]), size_mb))
+    lines.append("")
+    lines.append("%s objects, %s vertices, %s faces, %s texture coordinates, %d materials, "
+                 "%d keyframer nodes.  %d rounds x %d runs per reader (after 1 warm-up run "
+                 "per round)." % (fmt_int(exp["objects"]), fmt_int(exp["vertices"]),
+                                  fmt_int(exp["faces"]), fmt_int(exp["texcoords"]),
+                                  exp["materials"], exp["kf_nodes"], run["rounds"], run["runs"]))
+    lines.append("")
+    lines.append("| reader | median | min | max | runs | x 3dsc | x readsum | MB/s | peak RSS |")
+    lines.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for key, label in READERS:
+        if key not in med:
+            continue
+        t = times[key]
+        lines.append("| %s | %s | %s | %s | %d | %.2f | %.2f | %.0f | %.1f MB |" % (
+            label % env, fmt_time(med[key]), fmt_time(min(t)), fmt_time(max(t)), len(t),
+            med[key] / med["3dsc"], med[key] / med["readsum"], size_mb / med[key],
+            rss[key] * 1024 / 1e6))
+    lines.append("")
+    lines.append("3dsc / readsum = **%.2f**; lib3ds / 3dsc = **%.1f**; assimp / 3dsc = **%.1f**; "
+                 "3dsc peak RSS **%.1f MB**." % (
+                     med["3dsc"] / med["readsum"], med["lib3ds"] / med["3dsc"],
+                     med["assimp"] / med["3dsc"], rss["3dsc"] * 1024 / 1e6))
+    lines.append("")
+    lines.append("3dsc / readsum in each round (medians of the round): %s; ratio of the "
+                 "fastest runs: %.2f." % (", ".join("%.2f" % x for x in per_round),
+                                           min(times["3dsc"]) / min(times["readsum"])))
+    lines.append("")
+    if run.get("diff_ok") is False:
+        lines.append("**Warning:** the differential check failed for this file "
+                     "(see the run.sh output).")
+        lines.append("")
+    return lines, med, rss
+
+
+def targets(run, med, rss):
+    r_sum = med["3dsc"] / med["readsum"]
+    r_lib = med["lib3ds"] / med["3dsc"]
+    rss_mb = rss["3dsc"] * 1024 / 1e6
+
+    def verdict(ok):
+        return "met" if ok else "**NOT met**"
+
+    size_note = "" if run["expected"]["bytes"] >= 300e6 else \
+        " (measured on %s; the targets are defined on a 400 MB file)" % run["name"]
+    return [
+        "Targets%s:" % size_note,
+        "",
+        "| target | measured | verdict |",
+        "|---|---:|---|",
+        "| 3dsc info within %.2fx of read-and-sum | %.2fx | %s |" % (
+            TARGET_READSUM, r_sum, verdict(r_sum <= TARGET_READSUM)),
+        "| at least %.0fx faster than lib3ds 1.3 | %.1fx | %s |" % (
+            TARGET_LIB3DS, r_lib, verdict(r_lib >= TARGET_LIB3DS)),
+        "| peak RSS under %.0f MB | %.1f MB | %s |" % (
+            TARGET_RSS_MB, rss_mb, verdict(rss_mb < TARGET_RSS_MB)),
+        "",
+    ]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--env", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("runs", nargs="+")
+    args = ap.parse_args()
+    with open(args.env) as f:
+        env = json.load(f)
+    runs = []
+    for path in args.runs:
+        with open(path) as f:
+            runs.append(json.load(f))
+
+    out = ["# Benchmark results", "",
+           "Written by `bench/run.sh` on %(date)s at commit %(commit)s." % env, "",
+           "Host: %(cpu)s, %(cores)s cores, %(mem)s, Linux %(kernel)s, load average %(load)s "
+           "at the start; %(cc)s, Release "
+           "(-O3); lib3ds %(lib3ds)s, assimp %(assimp)s, %(hyperfine)s.  Warm page cache; "
+           "each reader's output goes to /dev/null.  All readers of a file are timed in one "
+           "hyperfine run, in rounds (every reader once per round) so that drift hits them "
+           "alike; the median is over the runs of all rounds.  Ratios are of medians.  "
+           "Peak RSS is GNU time's maximum resident set size, 1 MB = 10^6 bytes." % env, ""]
+    largest = None
+    for run in runs:
+        lines, med, rss = section(run, env)
+        out += lines
+        if largest is None or run["expected"]["bytes"] > largest[0]["expected"]["bytes"]:
+            largest = (run, med, rss)
+    out += targets(*largest)
+    text = "\n".join(out)
+    with open(args.out, "w") as f:
+        f.write(text)
+    sys.stdout.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

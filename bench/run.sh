@@ -1,0 +1,123 @@
+#!/usr/bin/env bash
+# Benchmark `3dsc info --json` against lib3ds 1.3, assimp and a read-and-sum
+# baseline on generated files; writes a markdown table and prints it.
+#
+# Usage: bench/run.sh [--quick] [--sizes "40 400"] [--rounds N] [--runs N] [--output FILE]
+#   default: 40 MB and 400 MB files, results in bench/RESULTS.md
+#   --quick: one 20 MB file, results in bench/out/RESULTS-quick.md
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+usage() { sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//' >&2; exit "${1:-2}"; }
+
+sizes=(40 400)
+rounds=""
+runs=""
+output=bench/RESULTS.md
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) sizes=(20); output=bench/out/RESULTS-quick.md ;;
+    --sizes) [ $# -ge 2 ] || usage; read -r -a sizes <<< "$2"; shift ;;
+    --rounds) [ $# -ge 2 ] || usage; rounds=$2; shift ;;
+    --runs) [ $# -ge 2 ] || usage; runs=$2; shift ;;
+    --output) [ $# -ge 2 ] || usage; output=$2; shift ;;
+    -h|--help) usage 0 ;;
+    *) echo "run.sh: unknown argument $1" >&2; usage ;;
+  esac
+  shift
+done
+
+scripts/deps.sh core bench
+
+build=build/bench
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLIB3DSC_BUILD_BENCH=ON >/dev/null
+# only what is measured: the rest of the tree need not build for a benchmark
+cmake --build "$build" --target 3dsc gen3ds bench_readsum bench_lib3ds bench_assimp
+
+tool=$PWD/$build/lib3dsc/3dsc
+gen=$PWD/$build/bench/gen3ds
+readsum=$PWD/$build/bench/bench_readsum
+lib3ds=$PWD/$build/bench/bench_lib3ds
+assimp=$PWD/$build/bench/bench_assimp
+out=$PWD/bench/out
+mkdir -p "$out"
+
+pkgver() { dpkg-query -W -f='${Version}' "$1" 2>/dev/null || echo unknown; }
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+git diff --quiet HEAD 2>/dev/null || commit="$commit (with uncommitted changes)"
+python3 - "$out/env.json" <<EOF
+import json, sys
+cpu = "unknown CPU"
+for line in open("/proc/cpuinfo"):
+    if line.startswith("model name"):
+        cpu = line.split(":", 1)[1].strip()
+        break
+mem = "unknown memory"
+for line in open("/proc/meminfo"):
+    if line.startswith("MemTotal"):
+        mem = "%.0f GB RAM" % (int(line.split()[1]) * 1024 / 1e9)
+json.dump({"date": "$(date -u '+%Y-%m-%d %H:%M UTC')", "commit": "$commit", "cpu": cpu,
+           "cores": "$(nproc)", "mem": mem, "kernel": "$(uname -r)",
+           "cc": "$(cc --version | head -1)", "lib3ds": "$(pkgver lib3ds-dev)",
+           "assimp": "$(pkgver libassimp-dev)", "hyperfine": "$(hyperfine --version)",
+           "load": "$(cut -d' ' -f1-3 /proc/loadavg)"},
+          open(sys.argv[1], "w"))
+EOF
+
+run_files=()
+for mb in "${sizes[@]}"; do
+  name=bench-${mb}mb
+  file=$out/$name.3ds
+  echo "==== $name: generating"
+  "$gen" --size-mb "$mb" "$file" > "$out/$name.json"
+  cat "$out/$name.json"
+
+  echo "==== $name: differential check (3dsc, lib3ds, assimp against gen3ds)"
+  diff_ok=true
+  if ! python3 bench/check_counts.py --file "$file" --expected "$out/$name.json" \
+       --3dsc "$tool" --lib3ds "$lib3ds" --assimp "$assimp" --readsum "$readsum"; then
+    diff_ok=false
+    echo "WARNING: $name: a reader disagrees with gen3ds (see FAIL lines above)" >&2
+  fi
+
+  # Slow peers on big files: fewer runs per round, same session for all.
+  if [ "$mb" -ge 100 ]; then r=${rounds:-6}; k=${runs:-2}; else r=${rounds:-6}; k=${runs:-5}; fi
+  cmds=()
+  for ((i = 1; i <= r; i++)); do
+    cmds+=(-n "3dsc#$i" "$tool info --json $file"
+           -n "readsum#$i" "$readsum $file"
+           -n "lib3ds#$i" "$lib3ds $file"
+           -n "assimp#$i" "$assimp $file")
+  done
+  echo "==== $name: hyperfine, $r rounds x $k runs per reader"
+  hyperfine -N --warmup 1 --runs "$k" --style basic \
+    --export-json "$out/$name.hyperfine.json" "${cmds[@]}"
+
+  echo "==== $name: peak RSS"
+  declare -A rss=()
+  for reader in 3dsc readsum lib3ds assimp; do
+    case $reader in
+      3dsc) cmd=("$tool" info --json "$file") ;;
+      readsum) cmd=("$readsum" "$file") ;;
+      lib3ds) cmd=("$lib3ds" "$file") ;;
+      assimp) cmd=("$assimp" "$file") ;;
+    esac
+    /usr/bin/time -v -o "$out/$name.$reader.time" "${cmd[@]}" > /dev/null
+    rss[$reader]=$(sed -n 's/^[[:space:]]*Maximum resident set size (kbytes): //p' "$out/$name.$reader.time")
+    echo "$reader: ${rss[$reader]} KiB"
+  done
+  python3 - "$out/$name.run.json" <<EOF
+import json, sys
+json.dump({"name": "$name", "expected": json.load(open("$out/$name.json")),
+           "hyperfine": "$out/$name.hyperfine.json", "rounds": $r, "runs": $k,
+           "diff_ok": $( $diff_ok && echo True || echo False ),
+           "rss_kib": {"3dsc": ${rss[3dsc]}, "readsum": ${rss[readsum]},
+                       "lib3ds": ${rss[lib3ds]}, "assimp": ${rss[assimp]}}},
+          open(sys.argv[1], "w"))
+EOF
+  unset rss
+  run_files+=("$out/$name.run.json")
+done
+
+echo "==== results ($output)"
+python3 bench/report.py --env "$out/env.json" --out "$output" "${run_files[@]}"
