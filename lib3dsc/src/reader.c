@@ -445,6 +445,7 @@ static int fields_done(lib3dsc_parser *ps)
         ps->total_ = total;
         ps->index_ = 0;
         ps->batch_fill_ = 0;
+        ps->batch_max_ = 0;
         ps->elem_fill_ = 0;
         ps->key_stage_ = 0;
         ps->fill_ = 0;
@@ -657,9 +658,12 @@ static int step_fields(lib3dsc_parser *ps, cursor *c)
     return 1;
 }
 
-static void decode_elems(unsigned kind, const uint8_t *src, uint32_t n, uint8_t *dst)
+/* Decodes n elements; for faces and u16 lists returns the largest index
+ * seen, so the range check needs no second pass. */
+static unsigned decode_elems(unsigned kind, const uint8_t *src, uint32_t n, uint8_t *dst)
 {
-    size_t i, m;
+    size_t i;
+    unsigned max = 0;
     switch (kind) {
     case A_POINT:
         read_floats(src, (float *)(void *)dst, 3u * (size_t)n);
@@ -667,12 +671,27 @@ static void decode_elems(unsigned kind, const uint8_t *src, uint32_t n, uint8_t 
     case A_UV:
         read_floats(src, (float *)(void *)dst, 2u * (size_t)n);
         break;
-    case A_FACE:
+    case A_FACE: {
+        uint16_t *o = (uint16_t *)(void *)dst;
+        for (i = 0; i < n; i++, src += 8, o += 4) {
+            uint16_t a = rd16(src), b = rd16(src + 2), c = rd16(src + 4);
+            unsigned m = a > b ? a : b;
+            o[0] = a;
+            o[1] = b;
+            o[2] = c;
+            o[3] = rd16(src + 6);
+            m = m > c ? m : c;
+            max = m > max ? m : max;
+        }
+        break;
+    }
     case A_U16: {
         uint16_t *o = (uint16_t *)(void *)dst;
-        m = kind == A_FACE ? 4u * (size_t)n : n;
-        for (i = 0; i < m; i++, src += 2)
-            o[i] = rd16(src);
+        for (i = 0; i < n; i++, src += 2) {
+            uint16_t v = rd16(src);
+            o[i] = v;
+            max = v > max ? v : max;
+        }
         break;
     }
     case A_U32: {
@@ -684,17 +703,18 @@ static void decode_elems(unsigned kind, const uint8_t *src, uint32_t n, uint8_t 
     default:
         break;
     }
+    return max;
 }
 
 /* Report out-of-range indices in the batch about to go out (once a chunk).
- * The maximum is taken first, branch-free, because valid files are the
- * common case; the offender is searched only when there is one. */
+ * The batch's largest index was kept while decoding; the offender is
+ * searched only when there is one. */
 static int check_indices(lib3dsc_parser *ps, uint32_t first, uint32_t n)
 {
     unsigned layout = layout_of(ps);
     const uint16_t *v = (const uint16_t *)(const void *)ps->batch_;
-    size_t i, count, step, limit;
-    unsigned max = 0;
+    size_t i, count, step;
+    uint32_t limit;
     const char *msg;
     if (ps->note_ & NOTE_INDEX)
         return 0;
@@ -709,20 +729,9 @@ static int check_indices(lib3dsc_parser *ps, uint32_t first, uint32_t n)
     } else {
         return 0;
     }
-    count = (size_t)n * step;
-    if (step == 4) {
-        for (i = 0; i < count; i += 4) {
-            unsigned a = v[i], b = v[i + 1], c = v[i + 2];
-            unsigned m = a > b ? a : b;
-            m = m > c ? m : c;
-            max = m > max ? m : max;
-        }
-    } else {
-        for (i = 0; i < count; i++)
-            max = v[i] > max ? v[i] : max;
-    }
-    if (max < limit)
+    if (ps->batch_max_ < limit)
         return 0;
+    count = (size_t)n * step;
     for (i = 0; i < count; i++) {
         if ((step == 1 || i % 4 != 3) && v[i] >= limit) {
             ps->note_ |= NOTE_INDEX;
@@ -748,6 +757,7 @@ static int flush_batch(lib3dsc_parser *ps)
     a->total = ps->total_;
     a->data.f32 = (const float *)(const void *)ps->batch_;
     ps->batch_fill_ = 0;
+    ps->batch_max_ = 0;
     if (ps->index_ == ps->total_)
         after_data(ps);
     return after(ps, emit(ps, LIB3DSC_EV_ARRAY, &ps->chunk_));
@@ -863,7 +873,7 @@ static int step_keys(lib3dsc_parser *ps, cursor *c)
 
 static int step_array(lib3dsc_parser *ps, cursor *c)
 {
-    unsigned kind = layouts[layout_of(ps)].array;
+    unsigned kind = layouts[layout_of(ps)].array, m;
     uint32_t es, cap, n;
     if (ps->batch_fill_ && (ps->index_ == ps->total_ || ps->batch_fill_ == batch_capacity(ps, kind)))
         return flush_batch(ps); /* held back by a suspension */
@@ -881,7 +891,9 @@ static int step_array(lib3dsc_parser *ps, cursor *c)
         n = (uint32_t)min_size(c->n / es, cap - ps->batch_fill_);
         if (n > ps->total_ - ps->index_)
             n = ps->total_ - ps->index_;
-        decode_elems(kind, c->p, n, ps->batch_ + ps->batch_fill_ * elem_out_size[kind]);
+        m = decode_elems(kind, c->p, n, ps->batch_ + ps->batch_fill_ * elem_out_size[kind]);
+        if (m > ps->batch_max_)
+            ps->batch_max_ = m;
         advance(ps, c, (size_t)n * es);
         ps->batch_fill_ += n;
         ps->index_ += n;
@@ -892,7 +904,9 @@ static int step_array(lib3dsc_parser *ps, cursor *c)
         ps->elem_fill_ += (uint32_t)k;
         if (ps->elem_fill_ < es)
             return 1;
-        decode_elems(kind, ps->elem_, 1, ps->batch_ + ps->batch_fill_ * elem_out_size[kind]);
+        m = decode_elems(kind, ps->elem_, 1, ps->batch_ + ps->batch_fill_ * elem_out_size[kind]);
+        if (m > ps->batch_max_)
+            ps->batch_max_ = m;
         ps->elem_fill_ = 0;
         ps->batch_fill_++;
         ps->index_++;

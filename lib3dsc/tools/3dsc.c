@@ -9,6 +9,10 @@
 
 #include "lib3dsc/lib3dsc.h"
 
+#ifdef __SSE__
+#include <xmmintrin.h>
+#endif
+
 #define EXIT_INVALID 1
 #define EXIT_USAGE 2
 #define MAX_LISTED_WARNINGS 100
@@ -120,6 +124,56 @@ static int is_map(uint16_t id)
     }
 }
 
+/* Grows b (min xyz, max xyz) over n vertices.  Four vertices are twelve
+ * floats, kept in twelve lane-wise accumulators (lanes k, k+3, k+6, k+9
+ * hold the same axis); with SSE the lanes are three vectors.  Both paths
+ * compute (v < lo ? v : lo) per lane, so they give the same result. */
+static void bbox_update(float *b, const float *v, uint32_t n)
+{
+    float lo[12], hi[12];
+    uint32_t i = 0, k;
+    for (k = 0; k < 12; k++) {
+        lo[k] = b[k % 3];
+        hi[k] = b[3 + k % 3];
+    }
+#ifdef __SSE__
+    {
+        __m128 l0 = _mm_loadu_ps(lo), l1 = _mm_loadu_ps(lo + 4), l2 = _mm_loadu_ps(lo + 8);
+        __m128 h0 = _mm_loadu_ps(hi), h1 = _mm_loadu_ps(hi + 4), h2 = _mm_loadu_ps(hi + 8);
+        for (; i + 4 <= n; i += 4, v += 12) {
+            __m128 a = _mm_loadu_ps(v), c = _mm_loadu_ps(v + 4), d = _mm_loadu_ps(v + 8);
+            l0 = _mm_min_ps(a, l0); h0 = _mm_max_ps(a, h0);
+            l1 = _mm_min_ps(c, l1); h1 = _mm_max_ps(c, h1);
+            l2 = _mm_min_ps(d, l2); h2 = _mm_max_ps(d, h2);
+        }
+        _mm_storeu_ps(lo, l0); _mm_storeu_ps(lo + 4, l1); _mm_storeu_ps(lo + 8, l2);
+        _mm_storeu_ps(hi, h0); _mm_storeu_ps(hi + 4, h1); _mm_storeu_ps(hi + 8, h2);
+    }
+#endif
+    for (; i + 4 <= n; i += 4, v += 12) {
+        for (k = 0; k < 12; k++) {
+            lo[k] = v[k] < lo[k] ? v[k] : lo[k];
+            hi[k] = v[k] > hi[k] ? v[k] : hi[k];
+        }
+    }
+    for (; i < n; i++, v += 3) {
+        for (k = 0; k < 3; k++) {
+            lo[k] = v[k] < lo[k] ? v[k] : lo[k];
+            hi[k] = v[k] > hi[k] ? v[k] : hi[k];
+        }
+    }
+    for (k = 0; k < 3; k++) {
+        float l = lo[k], h = hi[k];
+        uint32_t j;
+        for (j = k + 3; j < 12; j += 3) {
+            l = lo[j] < l ? lo[j] : l;
+            h = hi[j] > h ? hi[j] : h;
+        }
+        b[k] = l;
+        b[3 + k] = h;
+    }
+}
+
 static char *format_problem(const lib3dsc_error *e)
 {
     size_t n = lib3dsc_format_error(e, NULL, 0) + 1;
@@ -178,7 +232,7 @@ static lib3dsc_action info_event(void *user, const lib3dsc_event *ev)
     case LIB3DSC_EV_ARRAY:
         if (c->id == LIB3DSC_CHUNK_POINT_ARRAY) {
             const float *v = ev->u.array.data.f32;
-            uint32_t i, n = ev->u.array.count;
+            uint32_t n = ev->u.array.count;
             float *b = in->bbox;
             if (n && !in->has_bbox) {
                 b[0] = b[3] = v[0];
@@ -186,17 +240,7 @@ static lib3dsc_action info_event(void *user, const lib3dsc_event *ev)
                 b[2] = b[5] = v[2];
                 in->has_bbox = 1;
             }
-            {
-                /* branch-free min/max in locals: this is the tool's hot loop */
-                float lx = b[0], ly = b[1], lz = b[2], hx = b[3], hy = b[4], hz = b[5];
-                for (i = 0; i < n; i++, v += 3) {
-                    float x = v[0], y = v[1], z = v[2];
-                    lx = x < lx ? x : lx; hx = x > hx ? x : hx;
-                    ly = y < ly ? y : ly; hy = y > hy ? y : hy;
-                    lz = z < lz ? z : lz; hz = z > hz ? z : hz;
-                }
-                b[0] = lx; b[1] = ly; b[2] = lz; b[3] = hx; b[4] = hy; b[5] = hz;
-            }
+            bbox_update(b, v, n);
         }
         break;
     case LIB3DSC_EV_WARNING:

@@ -322,6 +322,7 @@ typedef struct lib3dsc_parser {
     uint32_t index_;            /* array elements decoded so far */
     uint32_t total_;            /* array elements in the chunk */
     uint32_t batch_fill_;       /* elements waiting in the batch */
+    uint32_t batch_max_;        /* largest index in the batch */
     uint32_t array_start_;      /* offset of element 0 */
     uint32_t elem_fill_;        /* bytes of a split element in elem_ */
     uint32_t elem_need_;
