@@ -433,6 +433,18 @@ static void put_object(tk_buf *b, const char *name, unsigned nverts)
     tk_end(b);
 }
 
+/* The start of most damaged files: an intact object "a", then an object
+ * "bad" left open for the damage. */
+static void open_bad_object(tk_buf *b)
+{
+    tk_init(b);
+    tk_begin(b, 0x4D4D);
+    tk_begin(b, 0x3D3D);
+    put_object(b, "a", 3);
+    tk_begin(b, 0x4000);
+    tk_str(b, "bad");
+}
+
 static void close_all(tk_buf *b)
 {
     while (b->depth)
@@ -699,12 +711,7 @@ static void test_bounds(void)
     memset(&r, 0, sizeof r);
     for (extra = 0; extra <= 1; extra++) {
         /* the 4110's length overruns its 4100 by `extra` (0: fits exactly) */
-        tk_init(&b);
-        tk_begin(&b, 0x4D4D);
-        tk_begin(&b, 0x3D3D);
-        put_object(&b, "a", 3);
-        tk_begin(&b, 0x4000);
-        tk_str(&b, "bad");
+        open_bad_object(&b);
         tk_begin(&b, 0x4100);
         at = b.len;
         put_points(&b, 3);
@@ -770,12 +777,7 @@ static void test_header(void)
     memset(&r, 0, sizeof r);
     /* a child with length 0 or 5: the rest of its parent is skipped */
     for (i = 0; i < 2; i++) {
-        tk_init(&b);
-        tk_begin(&b, 0x4D4D);
-        tk_begin(&b, 0x3D3D);
-        put_object(&b, "a", 3);
-        tk_begin(&b, 0x4000);
-        tk_str(&b, "bad");
+        open_bad_object(&b);
         tk_begin(&b, 0x4100);
         at = b.len;
         put_points(&b, 3);
@@ -858,12 +860,7 @@ static void count_case(unsigned id, const char *path)
     unsigned i;
     CASE_BEGIN;
     memset(&r, 0, sizeof r);
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
-    put_object(&b, "a", 3);
-    tk_begin(&b, 0x4000);
-    tk_str(&b, "bad");
+    open_bad_object(&b);
     tk_begin(&b, 0x4100);
     if (id != 0x4110)
         put_points(&b, 3);
