@@ -12,5 +12,9 @@ echo
 echo "== 3dsc info --json $file"
 build/demo/lib3dsc/3dsc info --json "$file"
 echo
-echo "== 3dsc dump $file (first 60 lines)"
-build/demo/lib3dsc/3dsc dump "$file" | head -n 60
+scene=data/assimp/models/3DS/cube_with_diffuse_texture.3DS
+echo "== 3dsc dump $scene"
+build/demo/lib3dsc/3dsc dump "$scene"
+echo
+echo "== 3dsc validate --strict $scene $file"
+build/demo/lib3dsc/3dsc validate --strict "$scene" "$file" && echo "both valid"
