@@ -7,7 +7,7 @@ pkgs=()
 for group in "$@"; do
   case "$group" in
     core)  pkgs+=(build-essential cmake ninja-build python3) ;;
-    test)  pkgs+=(build-essential cmake ninja-build python3 clang llvm binutils) ;;
+    test)  pkgs+=(build-essential cmake ninja-build python3 pkg-config clang llvm binutils) ;;
     bench) pkgs+=(lib3ds-dev libassimp-dev hyperfine time) ;;
     *) echo "deps.sh: unknown group $group" >&2; exit 2 ;;
   esac
