@@ -103,10 +103,7 @@ static void build_file(tk_buf *b, unsigned nverts, unsigned nfaces, unsigned nke
     tk_end(b); /* 3D3D */
     tk_begin(b, 0xB000);
     tk_begin(b, 0xB002);
-    tk_begin(b, 0xB010);
-    tk_str(b, "box");
-    tk_u16(b, 0); tk_u16(b, 0); tk_u16(b, 0xFFFF);
-    tk_end(b);
+    tk_node_hdr(b, "box", 0, 0, 0xFFFF);
     track(b, 0xB020, nkeys, 3);
     track(b, 0xB026, 3, 0);
     tk_end(b);

@@ -514,9 +514,7 @@ static void test_colours_percents(void)
 {
     tk_buf b;
     recorder R;
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
+    tk_open_mdata(&b);
     tk_begin(&b, 0x1200);
     ch_vec(&b, 0x0010, 0.25f, 0.5f, 1.0f);
     ch_vec(&b, 0x0013, 0.125f, 0.75f, 2.0f);
@@ -1163,9 +1161,7 @@ static void test_viewports(void)
     tk_buf b;
     recorder R;
     unsigned i;
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
+    tk_open_mdata(&b);
     /* an unknown chunk of 0xFF first fills the parser's buffer, so a missing
      * terminator after the 11 camera bytes would show */
     memset(junk, 0xFF, sizeof junk);
@@ -1252,9 +1248,7 @@ static void test_materials(void)
     unsigned i, m;
     char name[32];
     uint8_t blob[20];
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
+    tk_open_mdata(&b);
     tk_begin(&b, 0xAFFF);
     ch_str(&b, 0xA000, "Steel");
     tk_begin(&b, 0xA010);
@@ -1547,12 +1541,7 @@ static void test_keyframer(void)
         const node_spec *ns = &nodes[n];
         tk_begin(&b, ns->id);
         ch_u16(&b, 0xB030, ns->node_id);
-        tk_begin(&b, 0xB010);
-        tk_str(&b, ns->name);
-        tk_u16(&b, ns->flags1);
-        tk_u16(&b, ns->flags2);
-        tk_u16(&b, ns->parent);
-        tk_end(&b);
+        tk_node_hdr(&b, ns->name, ns->flags1, ns->flags2, ns->parent);
         if (ns->id == 0xB002) {
             ch_str(&b, 0xB011, "inst01");
             ch_vec(&b, 0xB013, 1.5f, -2.5f, 0.125f);
@@ -1632,12 +1621,7 @@ static void test_morph_name_cut(void)
     tk_begin(&b, 0x4D4D);
     tk_begin(&b, 0xB000);
     tk_begin(&b, 0xB002);
-    tk_begin(&b, 0xB010);
-    tk_str(&b, name);
-    tk_u16(&b, 0);
-    tk_u16(&b, 0);
-    tk_u16(&b, 0xFFFF);
-    tk_end(&b);
+    tk_node_hdr(&b, name, 0, 0, 0xFFFF);
     tk_begin(&b, 0xB026);
     tk_u16(&b, 0);
     tk_u32(&b, 0);
@@ -1823,9 +1807,7 @@ static void test_misplaced(void)
     recorder R;
     const rec *w, *r;
     size_t pt;
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
+    tk_open_mdata(&b);
     pt = b.len;
     tk_begin(&b, 0x4110); /* a vertex list belongs in 4100, not in 3D3D */
     tk_u16(&b, 1);

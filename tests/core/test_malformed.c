@@ -437,9 +437,7 @@ static void put_object(tk_buf *b, const char *name, unsigned nverts)
  * "bad" left open for the damage. */
 static void open_bad_object(tk_buf *b)
 {
-    tk_init(b);
-    tk_begin(b, 0x4D4D);
-    tk_begin(b, 0x3D3D);
+    tk_open_mdata(b);
     put_object(b, "a", 3);
     tk_begin(b, 0x4000);
     tk_str(b, "bad");
@@ -935,10 +933,7 @@ static void begin_node(tk_buf *b)
     tk_begin(b, 0x4D4D);
     tk_begin(b, 0xB000);
     tk_begin(b, 0xB002);
-    tk_begin(b, 0xB010);
-    tk_str(b, "box");
-    tk_u16(b, 0); tk_u16(b, 0); tk_u16(b, 0xFFFF);
-    tk_end(b);
+    tk_node_hdr(b, "box", 0, 0, 0xFFFF);
 }
 
 static void track_header(tk_buf *b, unsigned id, uint32_t count)
@@ -1356,9 +1351,7 @@ static void test_string_too_long(void)
         memset(name, 'n', (size_t)len);
         name[0] = 'A';
         name[KEEP - 1] = 'Z';
-        tk_init(&b);
-        tk_begin(&b, 0x4D4D);
-        tk_begin(&b, 0x3D3D);
+        tk_open_mdata(&b);
         at = b.len;
         tk_begin(&b, 0x4000);
         nul_at = b.len + (size_t)len;
@@ -1615,9 +1608,7 @@ static void test_layout(void)
     tk_free(&b);
 
     /* master scale with two bytes more than its float */
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
+    tk_open_mdata(&b);
     at = b.len;
     tk_begin(&b, 0x0100);
     tk_f32(&b, 1.5f);
@@ -1708,9 +1699,7 @@ static void test_parent(void)
     tk_free(&b);
 
     /* a version chunk inside 3D3D instead of 4D4D */
-    tk_init(&b);
-    tk_begin(&b, 0x4D4D);
-    tk_begin(&b, 0x3D3D);
+    tk_open_mdata(&b);
     at = b.len;
     tk_begin(&b, 0x0002);
     tk_u32(&b, 3);

@@ -84,11 +84,26 @@ void tk_end(tk_buf *b)
     tk_patch_u32(b, start + 2, (uint32_t)(b->len - start));
 }
 
-void tk_open_object(tk_buf *b, const char *name)
+void tk_open_mdata(tk_buf *b)
 {
     tk_init(b);
     tk_begin(b, 0x4D4D);
     tk_begin(b, 0x3D3D);
+}
+
+void tk_node_hdr(tk_buf *b, const char *name, unsigned flags1, unsigned flags2, unsigned parent)
+{
+    tk_begin(b, 0xB010);
+    tk_str(b, name);
+    tk_u16(b, flags1);
+    tk_u16(b, flags2);
+    tk_u16(b, parent);
+    tk_end(b);
+}
+
+void tk_open_object(tk_buf *b, const char *name)
+{
+    tk_open_mdata(b);
     tk_begin(b, 0x4000);
     tk_str(b, name);
 }

@@ -84,6 +84,10 @@ void tk_begin(tk_buf *b, unsigned id);       /* header, length patched by tk_end
 void tk_end(tk_buf *b);
 void tk_flag(tk_buf *b, unsigned id);        /* a zero-length chunk */
 void tk_patch_u32(tk_buf *b, size_t at, uint32_t v);
+/* tk_init, then open 4D4D / 3D3D. */
+void tk_open_mdata(tk_buf *b);
+/* A whole 0xB010 node header. */
+void tk_node_hdr(tk_buf *b, const char *name, unsigned flags1, unsigned flags2, unsigned parent);
 /* tk_init, then open 4D4D / 3D3D / 4000 with the object's name: the start
  * of most hand-made test files. */
 void tk_open_object(tk_buf *b, const char *name);
