@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages a build needs, if any is missing.
-# Usage: scripts/deps.sh GROUP...   (groups: core, test, bench)
+# Usage: scripts/deps.sh GROUP...   (groups: core, test, bench, openmesh)
 set -euo pipefail
 
 pkgs=()
@@ -9,6 +9,7 @@ for group in "$@"; do
     core)  pkgs+=(build-essential cmake ninja-build python3) ;;
     test)  pkgs+=(build-essential cmake ninja-build python3 pkg-config clang llvm binutils) ;;
     bench) pkgs+=(lib3ds-dev libassimp-dev hyperfine time) ;;
+    openmesh) pkgs+=(libopenmesh-dev libopenmesh-apps) ;;
     *) echo "deps.sh: unknown group $group" >&2; exit 2 ;;
   esac
 done
