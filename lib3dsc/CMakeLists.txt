@@ -1,6 +1,7 @@
 # The C99 core: freestanding sources, plus the optional stdio helpers.
 set(LIB3DSC_CORE_SOURCES
   src/reader.c
+  src/layout.c
   src/table.c
   src/error.c
   src/pull.c)

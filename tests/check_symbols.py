@@ -17,7 +17,7 @@ def main():
     relro = set()
     for line in subprocess.run([objdump, "-t", lib], capture_output=True, text=True).stdout.splitlines():
         f = line.split()
-        if len(f) >= 6 and f[-3].startswith(".data.rel.ro"):
+        if len(f) >= 6 and any(x.startswith(".data.rel.ro") for x in f[3:-2]):
             relro.add(f[-1])
     out = subprocess.run([nm, "-A", lib], capture_output=True, text=True, check=True).stdout
     bad = []

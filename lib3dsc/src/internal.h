@@ -17,6 +17,29 @@
 #define LIB3DSC_MEMCPY(d, s, n) memcpy((d), (s), (n))
 #endif
 
+/* Array kinds of the array layouts. */
+enum lib3dsc__array_kind {
+    LIB3DSC__A_NONE = 0, LIB3DSC__A_POINT, LIB3DSC__A_UV, LIB3DSC__A_FACE,
+    LIB3DSC__A_U16, LIB3DSC__A_U32, LIB3DSC__A_KEY, LIB3DSC__A_COUNT_
+};
+
+#define LIB3DSC__MAX_FIELDS 22
+
+typedef struct lib3dsc__layout {
+    const char *fields;  /* field letters, see layout.c */
+    uint8_t array;       /* enum lib3dsc__array_kind */
+    uint8_t children;    /* sub-chunks follow the data */
+    uint8_t value;       /* a VALUE event is emitted */
+    uint8_t offsets[LIB3DSC__MAX_FIELDS]; /* of each field in lib3dsc_value */
+} lib3dsc__layout;
+
+extern const lib3dsc__layout lib3dsc__layouts[LIB3DSC_LAYOUT_COUNT_];
+/* bytes per array element in the file (0: keys, variable) */
+extern const uint8_t lib3dsc__elem_file_size[LIB3DSC__A_COUNT_];
+unsigned lib3dsc__field_size(char f);
+/* floats per key of a track, after the spline data */
+unsigned lib3dsc__track_values(uint16_t id);
+
 uint16_t lib3dsc__lookup_index(uint16_t id);
 const lib3dsc_chunk_info *lib3dsc__info_at(uint16_t index);
 int lib3dsc__parent_ok(unsigned set, uint16_t parent);

@@ -16,7 +16,6 @@ typedef char lib3dsc__float_is_ieee32[(sizeof(float) == 4 && FLT_RADIX == 2) ? 1
 typedef char lib3dsc__double_is_ieee64[(sizeof(double) == 8) ? 1 : -1];
 
 enum phase { PH_HEADER = 0, PH_FIELDS, PH_ARRAY, PH_RAW, PH_SKIP, PH_DONE, PH_FINISHED, PH_PUSH };
-enum array_kind { A_NONE = 0, A_POINT, A_UV, A_FACE, A_U16, A_U32, A_KEY };
 
 /* note_ bits: one-shot warnings */
 #define NOTE_TRUNC 0x01u
@@ -29,60 +28,7 @@ enum array_kind { A_NONE = 0, A_POINT, A_UV, A_FACE, A_U16, A_U32, A_KEY };
 #define STRING_RESERVE 16u
 #define NO_CHILD (-1L)
 
-typedef struct layout_desc {
-    const char *fields; /* b u8, w u16, d u32, f float, D double, z strz, n char[11] */
-    uint8_t array;      /* enum array_kind */
-    uint8_t children;   /* sub-chunks follow the data */
-    uint8_t value;      /* a VALUE event is emitted */
-} layout_desc;
-
-static const layout_desc layouts[LIB3DSC_LAYOUT_COUNT_] = {
-    /* CONTAINER */ { "", A_NONE, 1, 0 },
-    /* FLAG */ { "", A_NONE, 0, 0 },
-    /* OPAQUE */ { "", A_NONE, 0, 0 },
-    /* U8 */ { "b", A_NONE, 0, 1 },
-    /* U16 */ { "w", A_NONE, 0, 1 },
-    /* U32 */ { "d", A_NONE, 0, 1 },
-    /* FLOAT */ { "f", A_NONE, 0, 1 },
-    /* DOUBLE */ { "D", A_NONE, 0, 1 },
-    /* STRZ */ { "z", A_NONE, 0, 1 },
-    /* NAMED */ { "z", A_NONE, 1, 1 },
-    /* COLOR_F */ { "fff", A_NONE, 0, 1 },
-    /* COLOR_24 */ { "bbb", A_NONE, 0, 1 },
-    /* VECTOR */ { "fff", A_NONE, 0, 1 },
-    /* RANGE */ { "ff", A_NONE, 0, 1 },
-    /* BOX */ { "ffffff", A_NONE, 0, 1 },
-    /* MATRIX */ { "ffffffffffff", A_NONE, 0, 1 },
-    /* GRADIENT */ { "f", A_NONE, 1, 1 },
-    /* FOG */ { "ffff", A_NONE, 1, 1 },
-    /* DCUE */ { "ffff", A_NONE, 1, 1 },
-    /* LAYER_FOG */ { "fffd", A_NONE, 1, 1 },
-    /* LIGHT */ { "fff", A_NONE, 1, 1 },
-    /* SPOTLIGHT */ { "fffff", A_NONE, 1, 1 },
-    /* CAMERA */ { "ffffffff", A_NONE, 1, 1 },
-    /* LOCAL_SHADOW */ { "ffw", A_NONE, 0, 1 },
-    /* VIEW_LAYOUT */ { "wwwwwww", A_NONE, 1, 1 },
-    /* VIEW_SIZE */ { "wwww", A_NONE, 0, 1 },
-    /* VIEW_DATA */ { "wwwwwwwffffffn", A_NONE, 0, 1 },
-    /* VIEW_STD */ { "ffff", A_NONE, 0, 1 },
-    /* VIEW_USER */ { "fffffff", A_NONE, 0, 1 },
-    /* TEXINFO */ { "wfffffffffffffffffffff", A_NONE, 0, 1 },
-    /* BOXMAP */ { "zzzzzz", A_NONE, 0, 1 },
-    /* ACUBIC */ { "bbwdd", A_NONE, 0, 1 },
-    /* KFHDR */ { "wzd", A_NONE, 0, 1 },
-    /* KFSEG */ { "dd", A_NONE, 0, 1 },
-    /* NODE_HDR */ { "zwww", A_NONE, 0, 1 },
-    /* POINT_ARRAY */ { "w", A_POINT, 0, 1 },
-    /* POINT_FLAGS */ { "w", A_U16, 0, 1 },
-    /* FACE_ARRAY */ { "w", A_FACE, 1, 1 },
-    /* MAT_GROUP */ { "zw", A_U16, 0, 1 },
-    /* TEX_VERTS */ { "w", A_UV, 0, 1 },
-    /* SMOOTH_GROUP */ { "", A_U32, 0, 1 },
-    /* TRACK */ { "wddd", A_KEY, 0, 1 },
-};
-
-/* bytes per element in the file and in a batch */
-static const uint8_t elem_file_size[] = { 0, 12, 8, 8, 2, 4, 0 };
+/* bytes per element in a batch */
 static const uint8_t elem_out_size[] = { 0, 12, 8, 8, 2, 4, sizeof(lib3dsc_key) };
 
 /* ---- little-endian decoding -------------------------------------------- */
@@ -235,14 +181,6 @@ static int problem(lib3dsc_parser *ps, lib3dsc_status code, const char *msg, uin
 
 /* ---- values ------------------------------------------------------------- */
 
-static const uint8_t *next_str(const uint8_t *s, const char **out)
-{
-    *out = (const char *)s;
-    while (*s)
-        s++;
-    return s + 1;
-}
-
 /* size_t indices and pointer steps let compilers turn these loops into
  * plain vector copies on little-endian hosts. */
 static void read_floats(const uint8_t *s, float *out, size_t n)
@@ -254,133 +192,43 @@ static void read_floats(const uint8_t *s, float *out, size_t n)
     }
 }
 
+/* Walks the layout's fields over the gathered bytes; the same walk in the
+ * writer encodes them. */
 static void decode_value(lib3dsc_parser *ps, unsigned layout, lib3dsc_value *v)
 {
+    const lib3dsc__layout *d = &lib3dsc__layouts[layout];
     const uint8_t *s = ps->scratch_.b;
     unsigned i;
-    switch (layout) {
-    case LIB3DSC_LAYOUT_U8: v->u8 = s[0]; break;
-    case LIB3DSC_LAYOUT_U16: v->u16 = rd16(s); break;
-    case LIB3DSC_LAYOUT_U32: v->u32 = rd32(s); break;
-    case LIB3DSC_LAYOUT_FLOAT: v->f32 = rdf(s); break;
-    case LIB3DSC_LAYOUT_DOUBLE: v->f64 = rdd(s); break;
-    case LIB3DSC_LAYOUT_STRZ:
-    case LIB3DSC_LAYOUT_NAMED: v->str = (const char *)s; break;
-    case LIB3DSC_LAYOUT_COLOR_F: read_floats(s, v->color_f, 3); break;
-    case LIB3DSC_LAYOUT_COLOR_24: v->color_24[0] = s[0]; v->color_24[1] = s[1]; v->color_24[2] = s[2]; break;
-    case LIB3DSC_LAYOUT_VECTOR: read_floats(s, v->vec, 3); break;
-    case LIB3DSC_LAYOUT_RANGE: read_floats(s, v->range, 2); break;
-    case LIB3DSC_LAYOUT_BOX: read_floats(s, v->box, 6); break;
-    case LIB3DSC_LAYOUT_MATRIX: read_floats(s, v->matrix, 12); break;
-    case LIB3DSC_LAYOUT_GRADIENT: v->gradient = rdf(s); break;
-    case LIB3DSC_LAYOUT_FOG:
-        v->fog.near_plane = rdf(s); v->fog.near_density = rdf(s + 4);
-        v->fog.far_plane = rdf(s + 8); v->fog.far_density = rdf(s + 12);
-        break;
-    case LIB3DSC_LAYOUT_DCUE:
-        v->dcue.near_plane = rdf(s); v->dcue.near_dim = rdf(s + 4);
-        v->dcue.far_plane = rdf(s + 8); v->dcue.far_dim = rdf(s + 12);
-        break;
-    case LIB3DSC_LAYOUT_LAYER_FOG:
-        v->layer_fog.near_y = rdf(s); v->layer_fog.far_y = rdf(s + 4);
-        v->layer_fog.density = rdf(s + 8); v->layer_fog.flags = rd32(s + 12);
-        break;
-    case LIB3DSC_LAYOUT_LIGHT: read_floats(s, v->light.pos, 3); break;
-    case LIB3DSC_LAYOUT_SPOTLIGHT:
-        read_floats(s, v->spot.target, 3);
-        v->spot.hotspot = rdf(s + 12); v->spot.falloff = rdf(s + 16);
-        break;
-    case LIB3DSC_LAYOUT_CAMERA:
-        read_floats(s, v->camera.pos, 3); read_floats(s + 12, v->camera.target, 3);
-        v->camera.roll = rdf(s + 24); v->camera.lens = rdf(s + 28);
-        break;
-    case LIB3DSC_LAYOUT_LOCAL_SHADOW:
-        v->shadow.bias = rdf(s); v->shadow.filter = rdf(s + 4); v->shadow.size = rd16(s + 8);
-        break;
-    case LIB3DSC_LAYOUT_VIEW_LAYOUT:
-        for (i = 0; i < 7; i++)
-            v->view_layout[i] = rd16(s + 2 * i);
-        break;
-    case LIB3DSC_LAYOUT_VIEW_SIZE:
-        v->view_size.x = rd16(s); v->view_size.y = rd16(s + 2);
-        v->view_size.w = rd16(s + 4); v->view_size.h = rd16(s + 6);
-        break;
-    case LIB3DSC_LAYOUT_VIEW_DATA:
-        v->view_data.flags = rd16(s); v->view_data.axis_lock = rd16(s + 2);
-        v->view_data.x = rd16(s + 4); v->view_data.y = rd16(s + 6);
-        v->view_data.w = rd16(s + 8); v->view_data.h = rd16(s + 10);
-        v->view_data.type = rd16(s + 12); v->view_data.zoom = rdf(s + 14);
-        read_floats(s + 18, v->view_data.center, 3);
-        v->view_data.horiz_angle = rdf(s + 30); v->view_data.vert_angle = rdf(s + 34);
-        v->view_data.camera = (const char *)(s + 38);
-        break;
-    case LIB3DSC_LAYOUT_VIEW_STD:
-        read_floats(s, v->view_std.target, 3); v->view_std.width = rdf(s + 12);
-        break;
-    case LIB3DSC_LAYOUT_VIEW_USER:
-        read_floats(s, v->view_user.target, 3); v->view_user.width = rdf(s + 12);
-        v->view_user.horiz_angle = rdf(s + 16); v->view_user.vert_angle = rdf(s + 20);
-        v->view_user.roll_angle = rdf(s + 24);
-        break;
-    case LIB3DSC_LAYOUT_TEXINFO:
-        v->texinfo.map_type = rd16(s);
-        read_floats(s + 2, v->texinfo.tile, 2);
-        read_floats(s + 10, v->texinfo.pos, 3);
-        v->texinfo.scale = rdf(s + 22);
-        read_floats(s + 26, v->texinfo.matrix, 12);
-        read_floats(s + 74, v->texinfo.planar_size, 2);
-        v->texinfo.cylinder_height = rdf(s + 82);
-        break;
-    case LIB3DSC_LAYOUT_BOXMAP:
-        for (i = 0; i < 6; i++)
-            s = next_str(s, &v->boxmap[i]);
-        break;
-    case LIB3DSC_LAYOUT_ACUBIC:
-        v->acubic.shade = s[0]; v->acubic.antialias = s[1]; v->acubic.flags = rd16(s + 2);
-        v->acubic.size = rd32(s + 4); v->acubic.frame_step = rd32(s + 8);
-        break;
-    case LIB3DSC_LAYOUT_KFHDR:
-        v->kfhdr.revision = rd16(s);
-        s = next_str(s + 2, &v->kfhdr.name);
-        v->kfhdr.anim_length = rd32(s);
-        break;
-    case LIB3DSC_LAYOUT_KFSEG: v->kfseg.start = rd32(s); v->kfseg.end = rd32(s + 4); break;
-    case LIB3DSC_LAYOUT_NODE_HDR:
-        s = next_str(s, &v->node_hdr.name);
-        v->node_hdr.flags1 = rd16(s); v->node_hdr.flags2 = rd16(s + 2); v->node_hdr.parent = rd16(s + 4);
-        break;
-    case LIB3DSC_LAYOUT_POINT_ARRAY:
-    case LIB3DSC_LAYOUT_POINT_FLAGS:
-    case LIB3DSC_LAYOUT_FACE_ARRAY:
-    case LIB3DSC_LAYOUT_TEX_VERTS: v->count = rd16(s); break;
-    case LIB3DSC_LAYOUT_MAT_GROUP:
-        s = next_str(s, &v->mat_group.name);
-        v->mat_group.count = rd16(s);
-        break;
-    case LIB3DSC_LAYOUT_SMOOTH_GROUP: v->count = 0; break; /* set by the caller */
-    case LIB3DSC_LAYOUT_TRACK:
-        v->track.flags = rd16(s); v->track.unknown[0] = rd32(s + 2);
-        v->track.unknown[1] = rd32(s + 6); v->track.count = rd32(s + 10);
-        break;
-    default: break;
+    for (i = 0; d->fields[i]; i++) {
+        uint8_t *dst = (uint8_t *)v + d->offsets[i];
+        switch (d->fields[i]) {
+        case 'b': *dst = *s; break;
+        case 'w': { uint16_t w = rd16(s); LIB3DSC_MEMCPY(dst, &w, sizeof w); break; }
+        case 'c': { uint32_t c = rd16(s); LIB3DSC_MEMCPY(dst, &c, sizeof c); break; }
+        case 'd': { uint32_t u = rd32(s); LIB3DSC_MEMCPY(dst, &u, sizeof u); break; }
+        case 'f': { float f = rdf(s); LIB3DSC_MEMCPY(dst, &f, sizeof f); break; }
+        case 'D': { double x = rdd(s); LIB3DSC_MEMCPY(dst, &x, sizeof x); break; }
+        default: { /* z, n: the gathered copy is NUL-terminated */
+            const char *str = (const char *)s;
+            LIB3DSC_MEMCPY(dst, &str, sizeof str);
+            if (d->fields[i] == 'n')
+                s += 11; /* then the added NUL */
+            else
+                while (*s)
+                    s++;
+            s++;
+            continue;
+        }
+        }
+        s += lib3dsc__field_size(d->fields[i]);
     }
-}
-
-/* Floats per key of a track, after the spline data. */
-static unsigned track_values(uint16_t id)
-{
-    switch (id) {
-    case LIB3DSC_CHUNK_POS_TRACK_TAG: case LIB3DSC_CHUNK_SCL_TRACK_TAG:
-    case LIB3DSC_CHUNK_COL_TRACK_TAG: return 3;
-    case LIB3DSC_CHUNK_ROT_TRACK_TAG: return 4;
-    case LIB3DSC_CHUNK_MORPH_TRACK_TAG: case LIB3DSC_CHUNK_HIDE_TRACK_TAG: return 0;
-    default: return 1;
-    }
+    if (layout == LIB3DSC_LAYOUT_SMOOTH_GROUP)
+        v->count = 0; /* set by the caller */
 }
 
 static uint32_t batch_capacity(const lib3dsc_parser *ps, unsigned kind)
 {
-    if (kind == A_KEY && ps->chunk_.id == LIB3DSC_CHUNK_MORPH_TRACK_TAG)
+    if (kind == LIB3DSC__A_KEY && ps->chunk_.id == LIB3DSC_CHUNK_MORPH_TRACK_TAG)
         return 1; /* the key's name follows it in the batch buffer */
     return ps->batch_size_ / elem_out_size[kind];
 }
@@ -389,7 +237,7 @@ static uint32_t batch_capacity(const lib3dsc_parser *ps, unsigned kind)
  * that nothing is left over. */
 static void after_data(lib3dsc_parser *ps)
 {
-    if (layouts[layout_of(ps)].children || room(ps) == 0) {
+    if (lib3dsc__layouts[layout_of(ps)].children || room(ps) == 0) {
         ps->phase_ = PH_HEADER;
     } else {
         ps->phase_ = PH_RAW;
@@ -401,16 +249,16 @@ static void after_data(lib3dsc_parser *ps)
 static int fields_done(lib3dsc_parser *ps)
 {
     unsigned layout = layout_of(ps);
-    const layout_desc *d = &layouts[layout];
+    const lib3dsc__layout *d = &lib3dsc__layouts[layout];
     lib3dsc_value *v = &ps->event_.u.value;
     decode_value(ps, layout, v);
     if (d->array) {
         uint32_t left = room(ps);
-        uint32_t min_elem = elem_file_size[d->array];
+        uint32_t min_elem = lib3dsc__elem_file_size[d->array];
         uint32_t total;
-        if (d->array == A_KEY) {
+        if (d->array == LIB3DSC__A_KEY) {
             total = v->track.count;
-            min_elem = 6u + 4u * track_values(ps->chunk_.id) + (ps->chunk_.id == LIB3DSC_CHUNK_MORPH_TRACK_TAG);
+            min_elem = 6u + 4u * lib3dsc__track_values(ps->chunk_.id) + (ps->chunk_.id == LIB3DSC_CHUNK_MORPH_TRACK_TAG);
         } else if (layout == LIB3DSC_LAYOUT_SMOOTH_GROUP) {
             total = left / 4u;
             v->count = total;
@@ -584,21 +432,9 @@ static int step_push(lib3dsc_parser *ps)
     return push(ps, rd16(ps->hdr_), ps->pos_ - 6u, rd32(ps->hdr_ + 2), LIB3DSC_NO_INFO);
 }
 
-static unsigned field_size(char f)
-{
-    switch (f) {
-    case 'b': return 1;
-    case 'w': return 2;
-    case 'd': case 'f': return 4;
-    case 'D': return 8;
-    case 'n': return 11;
-    default: return 0;
-    }
-}
-
 static int step_fields(lib3dsc_parser *ps, cursor *c)
 {
-    const char f = layouts[layout_of(ps)].fields[ps->field_];
+    const char f = lib3dsc__layouts[layout_of(ps)].fields[ps->field_];
     uint32_t left;
     size_t k;
     int r;
@@ -643,7 +479,7 @@ static int step_fields(lib3dsc_parser *ps, cursor *c)
         return 1;
     }
     {
-        unsigned size = field_size(f);
+        unsigned size = lib3dsc__field_size(f);
         k = min_size(min_size(size - (ps->fill_ - ps->field_start_), c->n), left);
         LIB3DSC_MEMCPY(ps->scratch_.b + ps->fill_, c->p, k);
         ps->fill_ += (uint32_t)k;
@@ -665,13 +501,13 @@ static unsigned decode_elems(unsigned kind, const uint8_t *src, uint32_t n, uint
     size_t i;
     unsigned max = 0;
     switch (kind) {
-    case A_POINT:
+    case LIB3DSC__A_POINT:
         read_floats(src, (float *)(void *)dst, 3u * (size_t)n);
         break;
-    case A_UV:
+    case LIB3DSC__A_UV:
         read_floats(src, (float *)(void *)dst, 2u * (size_t)n);
         break;
-    case A_FACE: {
+    case LIB3DSC__A_FACE: {
         uint16_t *o = (uint16_t *)(void *)dst;
         for (i = 0; i < n; i++, src += 8, o += 4) {
             uint16_t a = rd16(src), b = rd16(src + 2), c = rd16(src + 4);
@@ -685,7 +521,7 @@ static unsigned decode_elems(unsigned kind, const uint8_t *src, uint32_t n, uint
         }
         break;
     }
-    case A_U16: {
+    case LIB3DSC__A_U16: {
         uint16_t *o = (uint16_t *)(void *)dst;
         for (i = 0; i < n; i++, src += 2) {
             uint16_t v = rd16(src);
@@ -694,7 +530,7 @@ static unsigned decode_elems(unsigned kind, const uint8_t *src, uint32_t n, uint
         }
         break;
     }
-    case A_U32: {
+    case LIB3DSC__A_U32: {
         uint32_t *o = (uint32_t *)(void *)dst;
         for (i = 0; i < n; i++, src += 4)
             o[i] = rd32(src);
@@ -775,7 +611,7 @@ static void decode_key(lib3dsc_parser *ps, lib3dsc_key *k)
 {
     const uint8_t *s = ps->elem_ + 6;
     float *tcb[5];
-    unsigned i, nv = track_values(ps->chunk_.id);
+    unsigned i, nv = lib3dsc__track_values(ps->chunk_.id);
     tcb[0] = &k->tension; tcb[1] = &k->continuity; tcb[2] = &k->bias;
     tcb[3] = &k->ease_to; tcb[4] = &k->ease_from;
     k->frame = rd32(ps->elem_);
@@ -824,7 +660,7 @@ static int step_keys(lib3dsc_parser *ps, cursor *c)
         if (ps->elem_fill_ < need)
             return 1;
         if (ps->key_stage_ == 0) {
-            ps->elem_need_ = 6u + 4u * (popcount5(rd16(ps->elem_ + 4)) + track_values(ps->chunk_.id));
+            ps->elem_need_ = 6u + 4u * (popcount5(rd16(ps->elem_ + 4)) + lib3dsc__track_values(ps->chunk_.id));
             ps->key_stage_ = 1;
             if (ps->elem_need_ > 6u)
                 return 1;
@@ -866,14 +702,14 @@ static int step_keys(lib3dsc_parser *ps, cursor *c)
                 return 1; /* the batch goes out after the suspension */
         }
     }
-    if (ps->batch_fill_ == batch_capacity(ps, A_KEY) || ps->index_ == ps->total_)
+    if (ps->batch_fill_ == batch_capacity(ps, LIB3DSC__A_KEY) || ps->index_ == ps->total_)
         return flush_batch(ps);
     return 1;
 }
 
 static int step_array(lib3dsc_parser *ps, cursor *c)
 {
-    unsigned kind = layouts[layout_of(ps)].array, m;
+    unsigned kind = lib3dsc__layouts[layout_of(ps)].array, m;
     uint32_t es, cap, n;
     if (ps->batch_fill_ && (ps->index_ == ps->total_ || ps->batch_fill_ == batch_capacity(ps, kind)))
         return flush_batch(ps); /* held back by a suspension */
@@ -881,11 +717,11 @@ static int step_array(lib3dsc_parser *ps, cursor *c)
         after_data(ps);
         return 1;
     }
-    if (kind == A_KEY)
+    if (kind == LIB3DSC__A_KEY)
         return step_keys(ps, c);
     if (c->n == 0)
         return 0;
-    es = elem_file_size[kind];
+    es = lib3dsc__elem_file_size[kind];
     cap = batch_capacity(ps, kind);
     if (ps->elem_fill_ == 0 && c->n >= es) {
         n = (uint32_t)min_size(c->n / es, cap - ps->batch_fill_);
