@@ -23,7 +23,8 @@ const char *lib3dsc_strerror(lib3dsc_status status)
     case LIB3DSC_E_STOPPED: return "stopped by the callback";
     case LIB3DSC_E_LAYOUT: return "payload does not match the chunk's layout";
     case LIB3DSC_E_PARENT: return "chunk in the wrong place";
-    case LIB3DSC_E_IO: return "read error";
+    case LIB3DSC_E_IO: return "read, write or seek error";
+    case LIB3DSC_E_LENGTH: return "bytes written differ from the chunk length";
     default: return "unknown status";
     }
 }

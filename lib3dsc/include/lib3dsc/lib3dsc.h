@@ -95,7 +95,9 @@ typedef enum lib3dsc_status {
     LIB3DSC_E_STOPPED = -12,  /* a callback returned LIB3DSC_STOP            */
     LIB3DSC_E_LAYOUT = -13,   /* payload shorter or longer than its layout   */
     LIB3DSC_E_PARENT = -14,   /* known chunk where it may not stand          */
-    LIB3DSC_E_IO = -15        /* read error in a convenience helper          */
+    LIB3DSC_E_IO = -15,       /* read/write/seek error in a callback or helper */
+    LIB3DSC_E_LENGTH = -16    /* writer: bytes written differ from the length
+                                 declared, or a chunk would pass 4 GiB       */
 } lib3dsc_status;
 
 /* What a callback tells the parser. */
@@ -417,6 +419,183 @@ typedef long (*lib3dsc_read_fn)(void *ctx, void *buf, size_t n);
  * on it).  Returns LIB3DSC_OK or an error (LIB3DSC_E_IO on a read error). */
 LIB3DSC_API lib3dsc_status lib3dsc_parse_reader(lib3dsc_parser *p, lib3dsc_read_fn read,
                                                 void *ctx, void *buf, size_t bufsize);
+
+
+/* ======================================================================
+ * The writer
+ *
+ * The mirror of the parser: chunks go out through a write callback, in
+ * order, with nothing held but the open chunks.  Write a chunk as
+ *
+ *     lib3dsc_write_begin(w, id, length);   // length from lib3dsc_chunk_size,
+ *                                           // or LIB3DSC_LENGTH_PATCH
+ *     lib3dsc_write_value(w, &value);       // its fields, if its layout has any
+ *     lib3dsc_write_array(w, &array);       // array elements, in batches
+ *     lib3dsc_write_raw(w, bytes, n);       // raw payload (unknown chunks, ...)
+ *     ... sub-chunks ...
+ *     lib3dsc_write_end(w);
+ *
+ * The arguments are the parser's event records, so a parser callback can
+ * hand every event straight to a writer (that is what `3dsc copy` does).
+ * Leaf chunks take one call: lib3dsc_write_chunk(w, id, &value).
+ *
+ * Lengths.  A chunk's 4-byte length comes before its payload.  Either the
+ * caller states it at begin (computed with lib3dsc_chunk_size and
+ * lib3dsc_key_size, so a pipe or a UART works; end checks that exactly that
+ * many bytes were written), or passes LIB3DSC_LENGTH_PATCH and the writer
+ * fills it in at end through the seek callback.  Both give the same bytes.
+ *
+ * Checks.  The writer refuses, with an error and before writing anything
+ * wrong: counts over 65535 in a 16-bit count, elements beyond or short of
+ * the count, face indices not below the mesh's vertex count, face-material
+ * entries not below its face count, smoothing lists that differ from the
+ * face count, strings longer than LIB3DSC_WRITER_STRING_MAX (morph names:
+ * LIB3DSC_MORPH_NAME_MAX), fields or arrays for a chunk whose layout has none, chunks
+ * over 4 GiB or longer than the length stated for their parent, and the
+ * non-standard DOUBLE_PERCENTAGE (0x0032).  Errors are sticky, like the
+ * parser's; lib3dsc_writer_error gives code, message, output offset and
+ * the path of open chunks.
+ *
+ * Placement.  A known id written where chunks.h does not allow it is a
+ * chunk the reader will treat as unknown: it takes raw bytes only.
+ * ====================================================================== */
+
+/* Write callback: write all n bytes; return 0, or non-zero on failure. */
+typedef int (*lib3dsc_write_fn)(void *ctx, const void *data, size_t n);
+/* Seek callback: move the output to absolute offset; 0 or non-zero. */
+typedef int (*lib3dsc_seek_fn)(void *ctx, uint64_t offset);
+
+/* begin() length meaning "patch it at end through the seek callback" */
+#define LIB3DSC_LENGTH_PATCH 0u
+/* Bytes the writer gathers before calling the write callback. */
+#define LIB3DSC_WRITE_BUFFER 256
+
+typedef struct lib3dsc_wframe_ {
+    uint64_t start;             /* offset of the header */
+    uint64_t end;               /* stated end, or 0 when patched */
+    uint64_t limit;             /* nearest stated end of it or an ancestor */
+    uint32_t expected;          /* array elements due */
+    uint32_t written;           /* array elements written */
+    uint16_t id;
+    uint16_t info_index;        /* 0xFFFF: unknown or misplaced: raw only */
+    uint8_t stage;              /* fields not yet, fields done, elements done */
+    uint8_t pad_[3];
+} lib3dsc_wframe_;
+
+/* Caller-owned, fixed size; members private. */
+typedef struct lib3dsc_writer {
+    lib3dsc_write_fn write_;
+    lib3dsc_seek_fn seek_;
+    void *ctx_;
+    int32_t status_;
+    uint32_t fill_;
+    uint64_t pos_;              /* offset of the next byte */
+    uint32_t mesh_vertices_;    /* of the open mesh; ~0 not yet written */
+    uint32_t mesh_faces_;
+    uint32_t mesh_max_index_;   /* largest face index written in the mesh, + 1 */
+    uint8_t depth_;
+    uint8_t pad_[3];
+    lib3dsc_wframe_ stack_[LIB3DSC_MAX_DEPTH];
+    lib3dsc_error error_;
+    uint8_t buf_[LIB3DSC_WRITE_BUFFER];
+} lib3dsc_writer;
+
+/* Prepare w.  write must not be NULL; seek may be NULL (then every length
+ * must be stated).  Returns LIB3DSC_OK or LIB3DSC_E_ARG. */
+LIB3DSC_API lib3dsc_status lib3dsc_writer_init(lib3dsc_writer *w, lib3dsc_write_fn write,
+                                               lib3dsc_seek_fn seek, void *ctx);
+
+/* Open chunk id.  length: its whole length (header, fields, elements, raw
+ * bytes and sub-chunks) or LIB3DSC_LENGTH_PATCH.  The first chunk must be
+ * a root (4D4D, C23D, 3DAA), and only one root is written. */
+LIB3DSC_API lib3dsc_status lib3dsc_write_begin(lib3dsc_writer *w, uint16_t id, uint64_t length);
+
+/* The fields of the open chunk, right after begin, from the lib3dsc_value
+ * member its layout names (chunks.h).  For array layouts the value carries
+ * the element count (count, mat_group.count, track.count; for
+ * SMOOTH_GROUP, count is the number of masks, which is not stored).
+ * view_data.camera: up to 11 characters, written NUL-padded to 11 bytes. */
+LIB3DSC_API lib3dsc_status lib3dsc_write_value(lib3dsc_writer *w, const lib3dsc_value *v);
+
+/* Elements a->first .. a->first + a->count - 1 of the open array chunk, in
+ * the element form of lib3dsc_array.  first must continue where the last
+ * batch ended; total, when not 0, must equal the count given in the value. */
+LIB3DSC_API lib3dsc_status lib3dsc_write_array(lib3dsc_writer *w, const lib3dsc_array *a);
+
+/* Raw payload bytes of the open chunk: the whole payload of an unknown or
+ * opaque chunk, or bytes after a known chunk's data (as the parser's
+ * LIB3DSC_RAW_EXCESS pieces).  Not before a known chunk's fields. */
+LIB3DSC_API lib3dsc_status lib3dsc_write_raw(lib3dsc_writer *w, const void *bytes, size_t n);
+
+/* Close the open chunk: check its length (or patch it) and its element
+ * count.  Closing the root flushes the output. */
+LIB3DSC_API lib3dsc_status lib3dsc_write_end(lib3dsc_writer *w);
+
+/* A whole leaf chunk: begin with the computed length, value (v may be NULL
+ * for layouts without fields), end.  Not for array or child layouts. */
+LIB3DSC_API lib3dsc_status lib3dsc_write_chunk(lib3dsc_writer *w, uint16_t id, const lib3dsc_value *v);
+
+/* Pass buffered bytes to the write callback (end of the root does this). */
+LIB3DSC_API lib3dsc_status lib3dsc_writer_flush(lib3dsc_writer *w);
+
+/* The error that stopped the writer (code LIB3DSC_OK if none); offset is
+ * the output offset, path the open chunks. */
+LIB3DSC_API const lib3dsc_error *lib3dsc_writer_error(const lib3dsc_writer *w);
+
+/* Bytes written so far (buffered ones included). */
+LIB3DSC_API uint64_t lib3dsc_writer_offset(const lib3dsc_writer *w);
+
+/* Length of chunk id holding value v (NULL for layouts without fields):
+ * header, fields and fixed-size array elements counted from v, plus
+ * extra bytes (sub-chunks, raw bytes, the keys of a track).  The result
+ * may pass 4 GiB; begin refuses that. */
+LIB3DSC_API uint64_t lib3dsc_chunk_size(uint16_t id, const lib3dsc_value *v, uint64_t extra);
+
+/* Bytes of one key in track chunk track_id, as written. */
+LIB3DSC_API uint32_t lib3dsc_key_size(uint16_t track_id, const lib3dsc_key *k);
+
+/* Longest string the writer accepts in a chunk's fields: the longest the
+ * parser delivers whole, so every written file reads back unchanged. */
+#define LIB3DSC_WRITER_STRING_MAX (LIB3DSC_SCRATCH_SIZE - 17)
+
+/* ---- meshes of any size ---------------------------------------------- */
+
+#define LIB3DSC_NO_MATERIAL 0xFFFFu
+
+/* A triangle mesh with 32-bit indices.  Optional arrays may be NULL. */
+typedef struct lib3dsc_mesh {
+    const char *name;
+    uint32_t vertex_count;
+    const float *vertices;             /* x y z per vertex */
+    const float *uvs;                  /* u v per vertex, or NULL */
+    uint32_t face_count;
+    const uint32_t *faces;             /* a b c per face */
+    const uint16_t *face_flags;        /* per face, or NULL (then 7: all edges shown) */
+    const uint32_t *smoothing;         /* group mask per face, or NULL */
+    const uint16_t *face_materials;    /* per face: index into material_names, or
+                                          LIB3DSC_NO_MATERIAL; or NULL */
+    const char *const *material_names;
+    uint32_t material_count;
+    const float *matrix;               /* MESH_MATRIX, 12 floats; NULL: identity */
+} lib3dsc_mesh;
+
+/* Scratch bytes lib3dsc_write_mesh needs for m: 4 per vertex, 4 per
+ * material, and 4 per vertex of one part (0 on overflow). */
+LIB3DSC_API size_t lib3dsc_mesh_scratch_size(const lib3dsc_mesh *m);
+
+/* Write mesh m as named objects (4000 with a 4100 inside) into the open
+ * MDATA (3D3D) chunk, splitting it into parts of at most 65535 vertices
+ * and 65535 faces when it is larger.  Parts are named "name.1", "name.2",
+ * ... (a mesh that fits keeps its name).  A vertex used by faces of two
+ * parts is written in both; each part keeps its faces' UVs, edge flags,
+ * smoothing groups and materials.  Lengths are computed, so no seek is
+ * needed.  scratch: caller memory of lib3dsc_mesh_scratch_size bytes,
+ * aligned for uint32_t.  Faces are split in their order, so neighbouring
+ * faces share parts.  Returns LIB3DSC_OK or the writer's error, or
+ * LIB3DSC_E_INDEX for a face index not below vertex_count (or a material
+ * index not below material_count), LIB3DSC_E_ARG for short scratch. */
+LIB3DSC_API lib3dsc_status lib3dsc_write_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m,
+                                              void *scratch, size_t scratch_size);
 
 #ifdef __cplusplus
 }
