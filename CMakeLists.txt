@@ -20,6 +20,16 @@ endif()
 
 add_subdirectory(lib3dsc)
 
+# C++ adapters: the scene layer they share (lib3dsc::cxx), then the VTK reader.
+if(LIB3DSC_BUILD_VTK OR LIB3DSC_BUILD_PARAVIEW OR LIB3DSC_BUILD_OPENMESH)
+  if(NOT TARGET lib3dsc_cxx)
+    add_subdirectory(lib3dsc/cxx)
+  endif()
+endif()
+if(LIB3DSC_BUILD_VTK)
+  add_subdirectory(vtk_reader)
+endif()
+
 if(LIB3DSC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -1,0 +1,31 @@
+# lib3dsc::cxx, the C++17 scene layer the adapters share (built when one is ON).
+enable_language(CXX)
+
+add_library(lib3dsc_cxx STATIC src/scene.cpp)
+add_library(lib3dsc::cxx ALIAS lib3dsc_cxx)
+target_include_directories(lib3dsc_cxx PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(lib3dsc_cxx PUBLIC lib3dsc::core)
+target_compile_features(lib3dsc_cxx PUBLIC cxx_std_17)
+# Adapters are shared libraries and Python modules: everything they link must be PIC.
+set_target_properties(lib3dsc_cxx PROPERTIES
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF
+  POSITION_INDEPENDENT_CODE ON)
+set_property(TARGET lib3dsc_core PROPERTY POSITION_INDEPENDENT_CODE ON)
+
+set(LIB3DSC_CXX_WARNINGS "")
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(LIB3DSC_CXX_WARNINGS -Wall -Wextra -pedantic -Werror)
+endif()
+set(LIB3DSC_CXX_WARNINGS ${LIB3DSC_CXX_WARNINGS} CACHE INTERNAL "warning flags of our C++ targets")
+target_compile_options(lib3dsc_cxx PRIVATE ${LIB3DSC_CXX_WARNINGS})
+
+install(FILES include/lib3dsc/scene.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lib3dsc)
+
+if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
+  add_executable(test_scene tests/test_scene.cpp)
+  target_link_libraries(test_scene PRIVATE lib3dsc::cxx)
+  target_compile_options(test_scene PRIVATE ${LIB3DSC_CXX_WARNINGS})
+  add_test(NAME cxx:scene COMMAND test_scene ${PROJECT_SOURCE_DIR}/data)
+endif()

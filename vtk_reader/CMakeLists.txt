@@ -1,0 +1,1 @@
+# vtk3DSReader: placeholder until the reader class lands.
