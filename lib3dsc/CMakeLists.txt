@@ -38,7 +38,7 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 if(LIB3DSC_BUILD_TOOLS)
-  add_executable(3dsc tools/3dsc.c)
+  add_executable(3dsc tools/3dsc.c tools/copy.c)
   target_link_libraries(3dsc PRIVATE lib3dsc::core)
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(3dsc PRIVATE ${LIB3DSC_CORE_WARNINGS})

@@ -208,14 +208,12 @@ static void decode_value(lib3dsc_parser *ps, unsigned layout, lib3dsc_value *v)
         case 'd': { uint32_t u = rd32(s); LIB3DSC_MEMCPY(dst, &u, sizeof u); break; }
         case 'f': { float f = rdf(s); LIB3DSC_MEMCPY(dst, &f, sizeof f); break; }
         case 'D': { double x = rdd(s); LIB3DSC_MEMCPY(dst, &x, sizeof x); break; }
-        default: { /* z, n: the gathered copy is NUL-terminated */
+        case 'n': LIB3DSC_MEMCPY(dst, s, 12); s += 12; continue; /* with the added NUL */
+        default: { /* z: the gathered copy is NUL-terminated */
             const char *str = (const char *)s;
             LIB3DSC_MEMCPY(dst, &str, sizeof str);
-            if (d->fields[i] == 'n')
-                s += 11; /* then the added NUL */
-            else
-                while (*s)
-                    s++;
+            while (*s)
+                s++;
             s++;
             continue;
         }
@@ -285,6 +283,9 @@ static int fields_done(lib3dsc_parser *ps)
                 return r;
             if (ps->halt_)
                 return 1;
+            /* the warning overwrote the event's union */
+            decode_value(ps, layout, v);
+            v->count = total;
         }
         if (layout == LIB3DSC_LAYOUT_POINT_ARRAY)
             ps->mesh_vertices_ = total;

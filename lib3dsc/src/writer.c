@@ -332,14 +332,13 @@ static lib3dsc_status validate_fields(lib3dsc_writer *w, const lib3dsc__layout *
     unsigned i;
     for (i = 0; d->fields[i]; i++) {
         const uint8_t *src = (const uint8_t *)v + d->offsets[i];
-        if (d->fields[i] == 'z' || d->fields[i] == 'n') {
+        if (d->fields[i] == 'z') {
             const char *s;
-            size_t cap = d->fields[i] == 'n' ? 11u : LIB3DSC_WRITER_STRING_MAX;
             LIB3DSC_MEMCPY(&s, src, sizeof s);
             if (!s)
                 return wfail(w, LIB3DSC_E_ARG, "string field is NULL", i);
-            if (str_len(s, cap) > cap)
-                return wfail(w, LIB3DSC_E_STRING, "string too long for the chunk", (uint32_t)cap);
+            if (str_len(s, LIB3DSC_WRITER_STRING_MAX) > LIB3DSC_WRITER_STRING_MAX)
+                return wfail(w, LIB3DSC_E_STRING, "string too long for the chunk", LIB3DSC_WRITER_STRING_MAX);
         } else if (d->fields[i] == 'c') {
             uint32_t c;
             LIB3DSC_MEMCPY(&c, src, sizeof c);
@@ -385,19 +384,12 @@ lib3dsc_status lib3dsc_write_value(lib3dsc_writer *w, const lib3dsc_value *v)
     for (i = 0; d->fields[i]; i++) {
         const uint8_t *src = (const uint8_t *)v + d->offsets[i];
         char fl = d->fields[i];
-        if (fl == 'z' || fl == 'n') {
+        if (fl == 'z') {
             const char *s;
-            size_t n;
             LIB3DSC_MEMCPY(&s, src, sizeof s);
-            n = str_len(s, 11);
-            if (fl == 'z') {
-                n = str_len(s, LIB3DSC_WRITER_STRING_MAX);
-                st = put(w, s, n + 1u);
-            } else {
-                uint8_t pad[11] = { 0 };
-                LIB3DSC_MEMCPY(pad, s, n);
-                st = put(w, pad, sizeof pad);
-            }
+            st = put(w, s, str_len(s, LIB3DSC_WRITER_STRING_MAX) + 1u);
+        } else if (fl == 'n') {
+            st = put(w, src, 11);
         } else {
             uint8_t b[8], *o = b;
             uint32_t n = lib3dsc__field_size(fl);

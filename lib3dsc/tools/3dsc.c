@@ -8,13 +8,12 @@
 #include <string.h>
 
 #include "lib3dsc/lib3dsc.h"
+#include "tool.h"
 
 #ifdef __SSE__
 #include <xmmintrin.h>
 #endif
 
-#define EXIT_INVALID 1
-#define EXIT_USAGE 2
 #define MAX_LISTED_WARNINGS 100
 
 static const char usage_text[] =
@@ -22,6 +21,9 @@ static const char usage_text[] =
     "  info [--json] FILE           summary of the file\n"
     "  dump FILE                    chunk tree with decoded values\n"
     "  validate [--strict] FILE...  check files; exit 1 if any is invalid\n"
+    "  copy [--strict] [--patch] IN OUT\n"
+    "                               re-encode IN into OUT (OUT may be -); a damaged\n"
+    "                               IN is repaired (OUT must then be a file)\n"
     "FILE may be - for standard input.  --chunk-size N sets the size of the\n"
     "pieces fed to the parser (default 65536); the output does not depend on it.\n";
 
@@ -33,20 +35,10 @@ static int usage(void)
 
 /* ---- feeding a file ---------------------------------------------------- */
 
-typedef struct run {
-    size_t chunk_size;
-    int strict;
-    lib3dsc_event_fn fn;
-    void *user;
-    lib3dsc_parser parser;
-    lib3dsc_status status;
-} run;
-
 /* Keeps array batches large for speed; events do not depend on it. */
 static float batch_buffer[16384];
 
-/* Returns 0 on success (status in r->status), EXIT_USAGE on I/O error. */
-static int feed_path(run *r, const char *path)
+int feed_path(run *r, const char *path)
 {
     lib3dsc_options opt;
     FILE *f;
@@ -732,13 +724,15 @@ int main(int argc, char **argv)
     }
     {
         /* options after the command, before and among the files */
-        int json = 0, strict = 0, nfiles = 0, j;
+        int json = 0, strict = 0, patch = 0, nfiles = 0, j;
         char **files = argv + i;
         for (j = i; j < argc; j++) {
             if (strcmp(argv[j], "--json") == 0 && strcmp(cmd, "info") == 0)
                 json = 1;
-            else if (strcmp(argv[j], "--strict") == 0 && strcmp(cmd, "validate") == 0)
+            else if (strcmp(argv[j], "--strict") == 0 && (strcmp(cmd, "validate") == 0 || strcmp(cmd, "copy") == 0))
                 strict = 1;
+            else if (strcmp(argv[j], "--patch") == 0 && strcmp(cmd, "copy") == 0)
+                patch = 1;
             else if (strcmp(argv[j], "--chunk-size") == 0 && j + 1 < argc) {
                 char *end;
                 unsigned long v = strtoul(argv[j + 1], &end, 10);
@@ -757,6 +751,8 @@ int main(int argc, char **argv)
             return cmd_dump(chunk_size, files[0]);
         if (strcmp(cmd, "validate") == 0 && nfiles >= 1)
             return cmd_validate(chunk_size, strict, nfiles, files);
+        if (strcmp(cmd, "copy") == 0 && nfiles == 2)
+            return cmd_copy(chunk_size, strict, patch, files[0], files[1]);
     }
     return usage();
 }

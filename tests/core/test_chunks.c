@@ -90,13 +90,6 @@ static void copy_value(rec *r, const lib3dsc_value *v)
     case LIB3DSC_LAYOUT_KFHDR: r->v.kfhdr.name = keep(r->s[0], v->kfhdr.name); break;
     case LIB3DSC_LAYOUT_NODE_HDR: r->v.node_hdr.name = keep(r->s[0], v->node_hdr.name); break;
     case LIB3DSC_LAYOUT_MAT_GROUP: r->v.mat_group.name = keep(r->s[0], v->mat_group.name); break;
-    case LIB3DSC_LAYOUT_VIEW_DATA:
-        /* the 11 stored bytes and the added NUL, whatever they hold */
-        if (v->view_data.camera) {
-            memcpy(r->cam, v->view_data.camera, 12);
-            r->v.view_data.camera = (const char *)r->cam;
-        }
-        break;
     default: break;
     }
 }
@@ -1151,7 +1144,7 @@ static void check_view_data(const lib3dsc_value *v, unsigned base, const uint8_t
     CHECK_EQ_STR(v->view_data.camera, name);
     memcpy(want, cam, 11);
     want[11] = 0;
-    CHECK(v->view_data.camera != NULL && memcmp(v->view_data.camera, want, 12) == 0);
+    CHECK(memcmp(v->view_data.camera, want, 12) == 0);
 }
 
 static void test_viewports(void)

@@ -173,7 +173,6 @@ static void log_value(tk_log *l, const lib3dsc_chunk *c, const lib3dsc_value *v)
     case LIB3DSC_LAYOUT_VIEW_DATA:
         logf_(l, " camera=");
         log_hex(l, v->view_data.camera, 12);
-        copy.view_data.camera = NULL;
         break;
     default:
         break;

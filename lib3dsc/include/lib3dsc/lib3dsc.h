@@ -171,7 +171,7 @@ typedef union lib3dsc_value {
     struct {
         uint16_t flags, axis_lock, x, y, w, h, type;
         float zoom, center[3], horiz_angle, vert_angle;
-        const char *camera;         /* 11 stored bytes + an added NUL */
+        char camera[12];            /* the 11 stored bytes + an added NUL */
     } view_data;
     struct { float target[3]; float width; } view_std;
     struct { float target[3]; float width, horiz_angle, vert_angle, roll_angle; } view_user;
@@ -514,7 +514,7 @@ LIB3DSC_API lib3dsc_status lib3dsc_write_begin(lib3dsc_writer *w, uint16_t id, u
  * member its layout names (chunks.h).  For array layouts the value carries
  * the element count (count, mat_group.count, track.count; for
  * SMOOTH_GROUP, count is the number of masks, which is not stored).
- * view_data.camera: up to 11 characters, written NUL-padded to 11 bytes. */
+ * view_data.camera: its first 11 bytes are written as they are. */
 LIB3DSC_API lib3dsc_status lib3dsc_write_value(lib3dsc_writer *w, const lib3dsc_value *v);
 
 /* Elements a->first .. a->first + a->count - 1 of the open array chunk, in
