@@ -1,0 +1,39 @@
+# The reader fuzz target.  Every build compiles it with a plain main()
+# (fuzz_replay) and replays the seed corpus and the regression files; with
+# LIB3DSC_BUILD_FUZZ=ON and clang it also links it against libFuzzer.
+add_library(lib3dsc_fuzz_reader STATIC fuzz_reader.c)
+target_link_libraries(lib3dsc_fuzz_reader PUBLIC lib3dsc::core)
+target_include_directories(lib3dsc_fuzz_reader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(lib3dsc_fuzz_reader PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+
+add_executable(fuzz_replay replay.c)
+target_link_libraries(fuzz_replay PRIVATE lib3dsc_fuzz_reader)
+
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(lib3dsc_fuzz_reader PRIVATE -Wall -Wextra -Werror)
+  target_compile_options(fuzz_replay PRIVATE -Wall -Wextra -Werror)
+endif()
+
+if(BUILD_TESTING)
+  set(dir ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME fuzz:corpus COMMAND fuzz_replay ${dir}/corpus)
+  add_test(NAME fuzz:regressions COMMAND fuzz_replay --expect ${dir}/regressions/expected.txt)
+  add_test(NAME fuzz:dict COMMAND fuzz_replay --check-dict ${dir}/3ds.dict)
+endif()
+
+if(LIB3DSC_BUILD_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(SEND_ERROR "LIB3DSC_BUILD_FUZZ needs clang (libFuzzer); configure with CC=clang")
+  endif()
+  if(NOT CMAKE_C_FLAGS MATCHES "sanitize=")
+    message(WARNING "LIB3DSC_BUILD_FUZZ without a sanitizer in CMAKE_C_FLAGS: "
+                    "only the target's own checks will catch memory errors")
+  endif()
+  # Coverage feedback from the core itself, not just from the target.
+  target_compile_options(lib3dsc_core PRIVATE -fsanitize=fuzzer-no-link)
+  target_compile_options(lib3dsc_fuzz_reader PRIVATE -fsanitize=fuzzer-no-link)
+  add_executable(fuzz_reader fuzz_reader.c)
+  target_link_libraries(fuzz_reader PRIVATE lib3dsc::core)
+  target_compile_options(fuzz_reader PRIVATE -fsanitize=fuzzer -Wall -Wextra -Werror)
+  target_link_options(fuzz_reader PRIVATE -fsanitize=fuzzer)
+endif()

@@ -1,0 +1,530 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * libFuzzer target for the reader.  The last FUZZ_TRAILER bytes of the
+ * input choose how it is parsed, the rest is the file:
+ *
+ *   t[0]  piece size: 0 the whole file in one feed, 1..127 that many bytes
+ *         per feed, 128..255 sizes drawn from 0..t[0]-127 (empty feeds too)
+ *   t[1]  bit 0 strict; bits 1-2 action: none, SKIP at event k, STOP at
+ *         event k, SUSPEND at every k-th event; bit 3 pull through
+ *         lib3dsc_parse_reader instead of feeding; bits 4-7 max_depth % 13
+ *   t[2]  k, low byte (with t[3]: k = t[2] | t[3] << 8; 0 counts as 1)
+ *   t[3]  k, high byte
+ *   t[4]  0: batches in the parser; n: a lent batch buffer of 384 + 16n bytes
+ *
+ * Shorter inputs are parsed whole with the defaults.  Every event is
+ * checked against the contract as it arrives, and the run is compared with
+ * a whole-buffer parse of the same file: same events (a digest of every
+ * field), same status, same error offset.  Any violation aborts.
+ */
+#include "fuzz_reader.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lib3dsc/lib3dsc.h"
+
+#define REQUIRE(cond) \
+    do { \
+        if (!(cond)) { \
+            fprintf(stderr, "fuzz_reader: invariant broken: %s (%s:%d)\n", #cond, __FILE__, __LINE__); \
+            abort(); \
+        } \
+    } while (0)
+
+typedef struct config {
+    size_t piece;          /* 0: whole input */
+    size_t piece_max;      /* > 0: varying sizes 0..piece_max */
+    uint32_t flags;
+    uint32_t max_depth;    /* 0: default */
+    lib3dsc_action action; /* CONTINUE: none */
+    unsigned long at;      /* event number (1-based) or period of the action */
+    int pull;              /* through lib3dsc_parse_reader */
+    size_t batch_size;     /* 0: the parser's own */
+} config;
+
+typedef struct open_chunk {
+    uint16_t id;
+    uint32_t offset, length;
+    uint32_t next_first;   /* first index the next ARRAY batch must have */
+    uint32_t raw_end;      /* RAW pieces come in order, without overlap */
+} open_chunk;
+
+typedef struct run {
+    const config *cfg;
+    const lib3dsc_parser *p;
+    size_t size;
+    unsigned long events;
+    uint64_t h;
+    uint32_t last_pos;
+    uint32_t last_begin;
+    int begun;
+    unsigned open;
+    open_chunk stack[LIB3DSC_MAX_DEPTH];
+    uint32_t rng;
+    size_t pull_off;
+    const uint8_t *data;
+} run;
+
+/* ---- digest: FNV-1a over every field of every event ---- */
+
+static void h_bytes(run *r, const void *p, size_t n)
+{
+    const uint8_t *b = (const uint8_t *)p;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        r->h ^= b[i];
+        r->h *= 0x100000001B3ull;
+    }
+}
+
+static void h_u32(run *r, uint32_t v)
+{
+    uint8_t b[4];
+    b[0] = (uint8_t)v;
+    b[1] = (uint8_t)(v >> 8);
+    b[2] = (uint8_t)(v >> 16);
+    b[3] = (uint8_t)(v >> 24);
+    h_bytes(r, b, 4);
+}
+
+static void h_str(run *r, const char *s)
+{
+    REQUIRE(s != NULL);
+    h_bytes(r, s, strlen(s) + 1);
+}
+
+/* Numbers go in as little-endian bytes, so digests match across hosts. */
+static void h_floats(run *r, const float *f, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        uint32_t u;
+        memcpy(&u, f + i, sizeof u);
+        h_u32(r, u);
+    }
+}
+
+static void h_u16s(run *r, const uint16_t *v, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++)
+        h_u32(r, v[i]);
+}
+
+static void h_value(run *r, unsigned layout, const lib3dsc_value *v)
+{
+    unsigned i;
+    switch (layout) {
+    case LIB3DSC_LAYOUT_U8: h_u32(r, v->u8); break;
+    case LIB3DSC_LAYOUT_U16: h_u32(r, v->u16); break;
+    case LIB3DSC_LAYOUT_U32: h_u32(r, v->u32); break;
+    case LIB3DSC_LAYOUT_DOUBLE: {
+        uint64_t u;
+        memcpy(&u, &v->f64, sizeof u);
+        h_u32(r, (uint32_t)u);
+        h_u32(r, (uint32_t)(u >> 32));
+        break;
+    }
+    case LIB3DSC_LAYOUT_STRZ: case LIB3DSC_LAYOUT_NAMED: h_str(r, v->str); break;
+    case LIB3DSC_LAYOUT_COLOR_24: h_bytes(r, v->color_24, 3); break;
+    case LIB3DSC_LAYOUT_LAYER_FOG: h_floats(r, &v->layer_fog.near_y, 3); h_u32(r, v->layer_fog.flags); break;
+    case LIB3DSC_LAYOUT_LOCAL_SHADOW: h_floats(r, &v->shadow.bias, 2); h_u32(r, v->shadow.size); break;
+    case LIB3DSC_LAYOUT_VIEW_LAYOUT: h_u16s(r, v->view_layout, 7); break;
+    case LIB3DSC_LAYOUT_VIEW_SIZE:
+        h_u32(r, v->view_size.x); h_u32(r, v->view_size.y);
+        h_u32(r, v->view_size.w); h_u32(r, v->view_size.h);
+        break;
+    case LIB3DSC_LAYOUT_VIEW_DATA:
+        h_u32(r, v->view_data.flags); h_u32(r, v->view_data.axis_lock);
+        h_u32(r, v->view_data.x); h_u32(r, v->view_data.y); h_u32(r, v->view_data.w);
+        h_u32(r, v->view_data.h); h_u32(r, v->view_data.type);
+        h_floats(r, &v->view_data.zoom, 1); h_floats(r, v->view_data.center, 3);
+        h_floats(r, &v->view_data.horiz_angle, 1); h_floats(r, &v->view_data.vert_angle, 1);
+        /* 11 stored bytes and the added NUL, whatever they hold */
+        h_bytes(r, v->view_data.camera, 12);
+        REQUIRE(v->view_data.camera[11] == 0);
+        break;
+    case LIB3DSC_LAYOUT_TEXINFO: h_u32(r, v->texinfo.map_type); h_floats(r, v->texinfo.tile, 21); break;
+    case LIB3DSC_LAYOUT_BOXMAP:
+        for (i = 0; i < 6; i++)
+            h_str(r, v->boxmap[i]);
+        break;
+    case LIB3DSC_LAYOUT_ACUBIC:
+        h_u32(r, v->acubic.shade); h_u32(r, v->acubic.antialias); h_u32(r, v->acubic.flags);
+        h_u32(r, v->acubic.size); h_u32(r, v->acubic.frame_step);
+        break;
+    case LIB3DSC_LAYOUT_KFHDR: h_u32(r, v->kfhdr.revision); h_str(r, v->kfhdr.name); h_u32(r, v->kfhdr.anim_length); break;
+    case LIB3DSC_LAYOUT_KFSEG: h_u32(r, v->kfseg.start); h_u32(r, v->kfseg.end); break;
+    case LIB3DSC_LAYOUT_NODE_HDR:
+        h_str(r, v->node_hdr.name); h_u32(r, v->node_hdr.flags1);
+        h_u32(r, v->node_hdr.flags2); h_u32(r, v->node_hdr.parent);
+        break;
+    case LIB3DSC_LAYOUT_MAT_GROUP: h_str(r, v->mat_group.name); h_u32(r, v->mat_group.count); break;
+    case LIB3DSC_LAYOUT_POINT_ARRAY: case LIB3DSC_LAYOUT_POINT_FLAGS: case LIB3DSC_LAYOUT_FACE_ARRAY:
+    case LIB3DSC_LAYOUT_TEX_VERTS: case LIB3DSC_LAYOUT_SMOOTH_GROUP: h_u32(r, v->count); break;
+    case LIB3DSC_LAYOUT_TRACK:
+        h_u32(r, v->track.flags); h_u32(r, v->track.unknown[0]);
+        h_u32(r, v->track.unknown[1]); h_u32(r, v->track.count);
+        break;
+    case LIB3DSC_LAYOUT_FLOAT: case LIB3DSC_LAYOUT_GRADIENT: h_floats(r, &v->f32, 1); break;
+    case LIB3DSC_LAYOUT_COLOR_F: case LIB3DSC_LAYOUT_VECTOR: case LIB3DSC_LAYOUT_LIGHT: h_floats(r, v->vec, 3); break;
+    case LIB3DSC_LAYOUT_RANGE: h_floats(r, v->range, 2); break;
+    case LIB3DSC_LAYOUT_BOX: h_floats(r, v->box, 6); break;
+    case LIB3DSC_LAYOUT_MATRIX: h_floats(r, v->matrix, 12); break;
+    case LIB3DSC_LAYOUT_FOG: case LIB3DSC_LAYOUT_DCUE: case LIB3DSC_LAYOUT_VIEW_STD: h_floats(r, v->box, 4); break;
+    case LIB3DSC_LAYOUT_SPOTLIGHT: h_floats(r, v->box, 5); break;
+    case LIB3DSC_LAYOUT_VIEW_USER: h_floats(r, v->matrix, 7); break;
+    case LIB3DSC_LAYOUT_CAMERA: h_floats(r, v->matrix, 8); break;
+    default: REQUIRE(!"VALUE event for a layout without fields");
+    }
+}
+
+static void h_array(run *r, unsigned layout, const lib3dsc_array *a)
+{
+    uint32_t i;
+    h_u32(r, a->first);
+    h_u32(r, a->count);
+    h_u32(r, a->total);
+    switch (layout) {
+    case LIB3DSC_LAYOUT_POINT_ARRAY: h_floats(r, a->data.f32, 3u * a->count); break;
+    case LIB3DSC_LAYOUT_TEX_VERTS: h_floats(r, a->data.f32, 2u * a->count); break;
+    case LIB3DSC_LAYOUT_FACE_ARRAY: h_u16s(r, a->data.u16, 4u * a->count); break;
+    case LIB3DSC_LAYOUT_POINT_FLAGS: case LIB3DSC_LAYOUT_MAT_GROUP: h_u16s(r, a->data.u16, a->count); break;
+    case LIB3DSC_LAYOUT_SMOOTH_GROUP:
+        for (i = 0; i < a->count; i++)
+            h_u32(r, a->data.u32[i]);
+        break;
+    case LIB3DSC_LAYOUT_TRACK:
+        for (i = 0; i < a->count; i++) {
+            const lib3dsc_key *k = &a->data.keys[i];
+            h_u32(r, k->frame);
+            h_u32(r, k->spline_flags);
+            h_floats(r, &k->tension, 1); h_floats(r, &k->continuity, 1); h_floats(r, &k->bias, 1);
+            h_floats(r, &k->ease_to, 1); h_floats(r, &k->ease_from, 1);
+            h_floats(r, k->value, 4);
+            if (k->morph_name)
+                h_str(r, k->morph_name);
+            else
+                h_u32(r, 0xFFFFFFFFu);
+        }
+        break;
+    default: REQUIRE(!"ARRAY event for a layout without elements");
+    }
+}
+
+/* ---- the contract, checked event by event ---- */
+
+static void check_begin(run *r, const lib3dsc_chunk *c, uint32_t pos)
+{
+    uint64_t end = (uint64_t)c->offset + c->length;
+    REQUIRE(c->depth == r->open);
+    REQUIRE(c->length >= 6);
+    REQUIRE((uint64_t)c->offset + 6 <= pos);
+    if (r->begun)
+        REQUIRE(c->offset > r->last_begin);
+    if (r->open) {
+        const open_chunk *parent = &r->stack[r->open - 1];
+        REQUIRE(c->parent_id == parent->id);
+        REQUIRE(c->offset >= parent->raw_end);
+        REQUIRE(c->offset >= parent->offset + 6u);
+        REQUIRE(end <= (uint64_t)parent->offset + parent->length);
+    } else {
+        REQUIRE(!r->begun); /* one root */
+        REQUIRE(c->offset == 0 && c->parent_id == 0);
+    }
+    if (c->info)
+        REQUIRE(c->info->id == c->id && lib3dsc_chunk_lookup(c->id) == c->info);
+    r->begun = 1;
+    r->last_begin = c->offset;
+    r->stack[r->open].id = c->id;
+    r->stack[r->open].offset = c->offset;
+    r->stack[r->open].length = c->length;
+    r->stack[r->open].next_first = 0;
+    r->stack[r->open].raw_end = c->offset + 6u;
+    r->open++;
+}
+
+static open_chunk *check_current(run *r, const lib3dsc_chunk *c)
+{
+    open_chunk *o;
+    REQUIRE(r->open > 0);
+    o = &r->stack[r->open - 1];
+    REQUIRE(c->id == o->id && c->offset == o->offset && c->length == o->length);
+    REQUIRE(c->depth == r->open - 1u);
+    return o;
+}
+
+static void check_raw(run *r, const lib3dsc_chunk *c, const lib3dsc_raw *raw, uint32_t pos)
+{
+    open_chunk *o = check_current(r, c);
+    REQUIRE(raw->size >= 1 && raw->size <= LIB3DSC_SCRATCH_SIZE);
+    REQUIRE(raw->offset >= o->raw_end);
+    REQUIRE((uint64_t)raw->offset + raw->size <= (uint64_t)o->offset + o->length);
+    REQUIRE(raw->offset + raw->size <= pos);
+    if (!c->info)
+        REQUIRE(raw->kind == LIB3DSC_RAW_UNKNOWN);
+    else if (c->info->layout == LIB3DSC_LAYOUT_OPAQUE)
+        REQUIRE(raw->kind == LIB3DSC_RAW_OPAQUE);
+    else
+        REQUIRE(raw->kind == LIB3DSC_RAW_EXCESS);
+    o->raw_end = raw->offset + raw->size;
+    h_u32(r, raw->offset);
+    h_u32(r, raw->kind);
+    h_u32(r, raw->size);
+    h_bytes(r, raw->bytes, raw->size);
+}
+
+static void check_error(const lib3dsc_error *e, size_t input_size)
+{
+    char line[320];
+    size_t need;
+    REQUIRE(e->code < 0);
+    REQUIRE(e->message != NULL && e->message[0] != 0);
+    REQUIRE(e->depth <= LIB3DSC_MAX_DEPTH + 1);
+    REQUIRE(e->offset <= input_size);
+    need = lib3dsc_format_error(e, line, sizeof line);
+    REQUIRE(need < sizeof line && strlen(line) == need);
+    REQUIRE(strstr(line, e->message) != NULL);
+}
+
+static lib3dsc_action on_event(void *user, const lib3dsc_event *ev)
+{
+    run *r = (run *)user;
+    const lib3dsc_chunk *c = ev->chunk;
+    uint32_t pos = lib3dsc_offset(r->p);
+    unsigned long n = ++r->events;
+    const config *cfg = r->cfg;
+    uint32_t depth_limit = cfg->max_depth ? cfg->max_depth : LIB3DSC_MAX_DEPTH;
+
+    REQUIRE(lib3dsc_user(r->p) == user);
+    REQUIRE(pos >= r->last_pos); /* offsets never go back */
+    REQUIRE(pos <= r->size);
+    r->last_pos = pos;
+    h_u32(r, (uint32_t)ev->type);
+    if (c) {
+        REQUIRE(c->depth < depth_limit);
+        h_u32(r, c->id);
+        h_u32(r, c->parent_id);
+        h_u32(r, c->offset);
+        h_u32(r, c->length);
+        h_u32(r, c->depth);
+        h_u32(r, c->info ? 1u : 0u);
+        REQUIRE(pos <= (uint64_t)c->offset + c->length);
+    } else {
+        /* only a warning about bytes after the root has no chunk */
+        REQUIRE(ev->type == LIB3DSC_EV_WARNING && r->open == 0 && r->begun);
+    }
+    switch (ev->type) {
+    case LIB3DSC_EV_BEGIN: check_begin(r, c, pos); break;
+    case LIB3DSC_EV_END:
+        check_current(r, c);
+        /* a chunk ends at its end, or early when lenient mode accepts an
+         * input that stops between chunks */
+        REQUIRE(pos == (uint64_t)c->offset + c->length ||
+                (pos == r->size && !(cfg->flags & LIB3DSC_STRICT)));
+        r->open--;
+        break;
+    case LIB3DSC_EV_VALUE:
+        check_current(r, c);
+        REQUIRE(c->info != NULL);
+        h_value(r, c->info->layout, &ev->u.value);
+        break;
+    case LIB3DSC_EV_ARRAY: {
+        open_chunk *o = check_current(r, c);
+        const lib3dsc_array *a = &ev->u.array;
+        REQUIRE(c->info != NULL);
+        REQUIRE(a->first == o->next_first);
+        REQUIRE(a->count >= 1 && a->count <= a->total - a->first);
+        REQUIRE(a->data.f32 != NULL);
+        o->next_first += a->count;
+        h_array(r, c->info->layout, a);
+        break;
+    }
+    case LIB3DSC_EV_RAW: check_raw(r, c, &ev->u.raw, pos); break;
+    case LIB3DSC_EV_WARNING:
+        REQUIRE(!(cfg->flags & LIB3DSC_STRICT)); /* strict mode fails instead */
+        if (c)
+            check_current(r, c);
+        check_error(&ev->u.warning, r->size);
+        h_u32(r, (uint32_t)ev->u.warning.code);
+        h_u32(r, ev->u.warning.offset);
+        h_u32(r, ev->u.warning.detail);
+        h_u16s(r, ev->u.warning.path, ev->u.warning.depth);
+        break;
+    default: REQUIRE(!"unknown event type");
+    }
+    if (cfg->action == LIB3DSC_SUSPEND)
+        return n % cfg->at == 0 ? LIB3DSC_SUSPEND : LIB3DSC_CONTINUE;
+    return n == cfg->at ? cfg->action : LIB3DSC_CONTINUE;
+}
+
+/* ---- feeding ---- */
+
+/* The size of the next piece, at most left.  Feeds may be empty; reads
+ * (allow_empty 0) may not, since an empty read means the end of input. */
+static size_t next_piece(run *r, size_t left, int allow_empty)
+{
+    size_t k;
+    const config *cfg = r->cfg;
+    if (cfg->piece_max) {
+        r->rng ^= r->rng << 13;
+        r->rng ^= r->rng >> 17;
+        r->rng ^= r->rng << 5;
+        k = allow_empty ? r->rng % (cfg->piece_max + 1) : 1u + r->rng % cfg->piece_max;
+    } else {
+        k = cfg->piece ? cfg->piece : left;
+    }
+    return k < left ? k : left;
+}
+
+static long pull_read(void *ctx, void *buf, size_t n)
+{
+    run *r = (run *)ctx;
+    size_t k = next_piece(r, r->size - r->pull_off, 0);
+    if (k > n)
+        k = n;
+    if (k)
+        memcpy(buf, r->data + r->pull_off, k);
+    r->pull_off += k;
+    return (long)k;
+}
+
+static lib3dsc_status pull_all(run *r, lib3dsc_parser *p, const uint8_t *data)
+{
+    static uint8_t buf[512];
+    r->data = data;
+    r->pull_off = 0;
+    return lib3dsc_parse_reader(p, pull_read, r, buf, sizeof buf);
+}
+
+static lib3dsc_status feed_all(run *r, lib3dsc_parser *p, const uint8_t *data, size_t size)
+{
+    size_t off = 0;
+    lib3dsc_status st = LIB3DSC_NEED_MORE;
+    while (off < size) {
+        size_t k = next_piece(r, size - off, 1), used = 0;
+        st = lib3dsc_feed(p, data + off, k, &used);
+        REQUIRE(used <= k);
+        off += used;
+        REQUIRE(lib3dsc_offset(p) == off);
+        if (st < 0)
+            return st;
+        REQUIRE(st == LIB3DSC_NEED_MORE || st == LIB3DSC_DONE || st == LIB3DSC_SUSPENDED);
+        if (st != LIB3DSC_SUSPENDED)
+            REQUIRE(used == k);
+    }
+    while (st == LIB3DSC_SUSPENDED)
+        st = lib3dsc_feed(p, data + off, 0, NULL);
+    if (st < 0)
+        return st;
+    return lib3dsc_finish(p);
+}
+
+static lib3dsc_status parse_once(run *r, lib3dsc_parser *p, const config *cfg, const uint8_t *data,
+                                 size_t size, uint32_t seed)
+{
+    static union { double d; void *p; uint8_t b[LIB3DSC_SCRATCH_SIZE + 16 * 255]; } batch;
+    lib3dsc_options opt;
+    lib3dsc_status st;
+    memset(r, 0, sizeof *r);
+    r->cfg = cfg;
+    r->p = p;
+    r->size = size;
+    r->h = 0xCBF29CE484222325ull;
+    r->rng = seed | 1u;
+    memset(&opt, 0, sizeof opt);
+    opt.flags = cfg->flags;
+    opt.max_depth = cfg->max_depth;
+    if (cfg->batch_size) {
+        opt.batch_buffer = batch.b;
+        opt.batch_buffer_size = cfg->batch_size;
+    }
+    REQUIRE(lib3dsc_init(p, &opt, on_event, r) == LIB3DSC_OK);
+    st = cfg->pull ? pull_all(r, p, data) : feed_all(r, p, data, size);
+    REQUIRE(st == LIB3DSC_OK || st < 0);
+    if (st == LIB3DSC_OK) {
+        REQUIRE(r->open == 0 && r->begun); /* every BEGIN got its END */
+        REQUIRE(lib3dsc_last_error(p)->code == LIB3DSC_OK);
+        REQUIRE(lib3dsc_feed(p, data, 0, NULL) == LIB3DSC_E_STATE);
+    } else {
+        const lib3dsc_error *e = lib3dsc_last_error(p);
+        REQUIRE(e->code == st);
+        check_error(e, size);
+        /* sticky */
+        REQUIRE(lib3dsc_feed(p, data, size, NULL) == st);
+        REQUIRE(lib3dsc_finish(p) == st);
+    }
+    if (cfg->action == LIB3DSC_STOP && r->events >= cfg->at)
+        REQUIRE(st == LIB3DSC_E_STOPPED);
+    if (st == LIB3DSC_E_STOPPED)
+        REQUIRE(cfg->action == LIB3DSC_STOP && r->events == cfg->at);
+    return st;
+}
+
+static void read_config(const uint8_t *t, config *cfg)
+{
+    static const lib3dsc_action actions[4] = { LIB3DSC_CONTINUE, LIB3DSC_SKIP, LIB3DSC_STOP, LIB3DSC_SUSPEND };
+    memset(cfg, 0, sizeof *cfg);
+    if (t[0] < 128)
+        cfg->piece = t[0];
+    else
+        cfg->piece_max = (size_t)t[0] - 127u;
+    cfg->flags = (t[1] & 1u) ? LIB3DSC_STRICT : 0u;
+    cfg->action = actions[(t[1] >> 1) & 3u];
+    cfg->pull = (t[1] >> 3) & 1u;
+    cfg->max_depth = (uint32_t)(t[1] >> 4) % (LIB3DSC_MAX_DEPTH + 1u);
+    cfg->at = (unsigned long)t[2] | ((unsigned long)t[3] << 8);
+    if (cfg->at == 0)
+        cfg->at = 1;
+    cfg->batch_size = t[4] ? LIB3DSC_SCRATCH_SIZE + 16u * t[4] : 0;
+}
+
+void fuzz_reader_run(const uint8_t *data, size_t size, fuzz_outcome *out)
+{
+    static const uint8_t defaults[FUZZ_TRAILER];
+    const uint8_t *t = defaults;
+    config cfg, ref_cfg;
+    run r, ref;
+    lib3dsc_parser p;
+    lib3dsc_status st, ref_st;
+    uint32_t err_off;
+    if (size >= FUZZ_TRAILER) {
+        size -= FUZZ_TRAILER;
+        t = data + size;
+    }
+    read_config(t, &cfg);
+    st = parse_once(&r, &p, &cfg, data, size, (uint32_t)t[0] | ((uint32_t)t[2] << 8) | ((uint32_t)t[3] << 16));
+    err_off = st < 0 ? lib3dsc_last_error(&p)->offset : 0;
+
+    /* the reference: one feed, same options, same SKIP/STOP; suspending
+     * must change nothing */
+    ref_cfg = cfg;
+    ref_cfg.piece = 0;
+    ref_cfg.piece_max = 0;
+    ref_cfg.pull = 0;
+    if (ref_cfg.action == LIB3DSC_SUSPEND)
+        ref_cfg.action = LIB3DSC_CONTINUE;
+    ref_st = parse_once(&ref, &p, &ref_cfg, data, size, 1);
+    if (ref_st != st || ref.events != r.events || ref.h != r.h ||
+        (st < 0 && lib3dsc_last_error(&p)->offset != err_off)) {
+        fprintf(stderr, "fuzz_reader: the configured run (status %d, %lu events, error at %lu) differs "
+                "from the whole-buffer run (status %d, %lu events, error at %lu)\n",
+                (int)st, r.events, (unsigned long)err_off, (int)ref_st, ref.events,
+                (unsigned long)(ref_st < 0 ? lib3dsc_last_error(&p)->offset : 0));
+        abort();
+    }
+    if (out) {
+        out->status = st;
+        out->error_offset = err_off;
+        out->events = r.events;
+        out->digest = r.h;
+    }
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    fuzz_reader_run(data, size, NULL);
+    return 0;
+}
