@@ -3,6 +3,7 @@ set(LIB3DSC_CORE_SOURCES
   src/reader.c
   src/layout.c
   src/writer.c
+  src/mesh.c
   src/table.c
   src/error.c
   src/pull.c)

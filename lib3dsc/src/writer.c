@@ -148,11 +148,32 @@ lib3dsc_status lib3dsc_writer_init(lib3dsc_writer *w, lib3dsc_write_fn write, li
     w->depth_ = 0;
     w->mesh_vertices_ = w->mesh_faces_ = UNKNOWN_COUNT;
     w->mesh_max_index_ = 0;
+    w->plan_ = NULL;
+    w->plan_size_ = w->plan_next_ = 0;
+    w->plan_mode_ = 0;
     w->error_.code = LIB3DSC_OK;
     w->error_.message = "ok";
     w->error_.offset = w->error_.chunk_offset = w->error_.detail = 0;
     w->error_.chunk_id = w->error_.depth = 0;
     return LIB3DSC_OK;
+}
+
+lib3dsc_status lib3dsc_writer_plan(lib3dsc_writer *w, unsigned mode, uint32_t *lengths, uint32_t capacity)
+{
+    if (!w || (mode != LIB3DSC_PLAN_RECORD && mode != LIB3DSC_PLAN_REPLAY) || (capacity && !lengths))
+        return LIB3DSC_E_ARG;
+    if (w->pos_ != 0)
+        return wfail(w, LIB3DSC_E_STATE, "a plan is set before the first chunk", 0);
+    w->plan_ = lengths;
+    w->plan_size_ = capacity;
+    w->plan_next_ = 0;
+    w->plan_mode_ = (uint8_t)mode;
+    return LIB3DSC_OK;
+}
+
+uint32_t lib3dsc_writer_plan_used(const lib3dsc_writer *w)
+{
+    return w->plan_next_;
 }
 
 const lib3dsc_error *lib3dsc_writer_error(const lib3dsc_writer *w)
@@ -248,6 +269,7 @@ lib3dsc_status lib3dsc_write_begin(lib3dsc_writer *w, uint16_t id, uint64_t leng
     lib3dsc_wframe_ *f;
     uint16_t index;
     uint8_t *h;
+    int planned;
     if (st != LIB3DSC_OK)
         return st;
     if (w->depth_ == 0) {
@@ -269,8 +291,15 @@ lib3dsc_status lib3dsc_write_begin(lib3dsc_writer *w, uint16_t id, uint64_t leng
                                                      : "sub-chunk before all elements are written",
                          id);
     }
+    planned = length == LIB3DSC_LENGTH_PATCH && w->plan_mode_;
+    if (planned) {
+        if (w->plan_next_ >= w->plan_size_)
+            return wfail(w, LIB3DSC_E_ARG, "more chunks than the length plan holds", w->plan_next_);
+        if (w->plan_mode_ == LIB3DSC_PLAN_REPLAY)
+            length = w->plan_[w->plan_next_];
+    }
     if (length == LIB3DSC_LENGTH_PATCH) {
-        if (!w->seek_)
+        if (!w->seek_ && w->plan_mode_ != LIB3DSC_PLAN_RECORD)
             return wfail(w, LIB3DSC_E_ARG, "length to patch but no seek callback", id);
     } else if (length < 6u) {
         return wfail(w, LIB3DSC_E_HEADER, "chunk length under 6", (uint32_t)length);
@@ -291,6 +320,7 @@ lib3dsc_status lib3dsc_write_begin(lib3dsc_writer *w, uint16_t id, uint64_t leng
     f->end = length == LIB3DSC_LENGTH_PATCH ? 0 : w->pos_ + length;
     f->limit = f->end ? f->end : (w->depth_ ? wtop(w)->limit : NO_LIMIT);
     f->expected = f->written = 0;
+    f->plan_index = planned ? w->plan_next_++ : 0;
     f->id = id;
     f->info_index = index;
     {
@@ -616,7 +646,9 @@ lib3dsc_status lib3dsc_write_end(lib3dsc_writer *w)
     } else {
         if (w->pos_ - f->start > MAX_CHUNK)
             return wfail(w, LIB3DSC_E_LENGTH, "chunk would exceed 4 GiB", f->id);
-        if ((st = patch(w, f->start, (uint32_t)(w->pos_ - f->start))) != LIB3DSC_OK)
+        if (w->plan_mode_ == LIB3DSC_PLAN_RECORD)
+            w->plan_[f->plan_index] = (uint32_t)(w->pos_ - f->start);
+        else if ((st = patch(w, f->start, (uint32_t)(w->pos_ - f->start))) != LIB3DSC_OK)
             return st;
     }
     if (f->id == LIB3DSC_CHUNK_N_TRI_OBJECT)

@@ -444,6 +444,10 @@ LIB3DSC_API lib3dsc_status lib3dsc_parse_reader(lib3dsc_parser *p, lib3dsc_read_
  * lib3dsc_key_size, so a pipe or a UART works; end checks that exactly that
  * many bytes were written), or passes LIB3DSC_LENGTH_PATCH and the writer
  * fills it in at end through the seek callback.  Both give the same bytes.
+ * A third way needs neither sums nor seeks: run the same writing code
+ * twice, first with LIB3DSC_PLAN_RECORD (a write callback that discards is
+ * enough) and then with LIB3DSC_PLAN_REPLAY into the real sink; every
+ * begin given LIB3DSC_LENGTH_PATCH takes its length from the plan.
  *
  * Checks.  The writer refuses, with an error and before writing anything
  * wrong: counts over 65535 in a 16-bit count, elements beyond or short of
@@ -475,6 +479,7 @@ typedef struct lib3dsc_wframe_ {
     uint64_t end;               /* stated end, or 0 when patched */
     uint64_t limit;             /* nearest stated end of it or an ancestor */
     uint32_t expected;          /* array elements due */
+    uint32_t plan_index;        /* its entry in a recorded length plan */
     uint32_t written;           /* array elements written */
     uint16_t id;
     uint16_t info_index;        /* 0xFFFF: unknown or misplaced: raw only */
@@ -493,8 +498,12 @@ typedef struct lib3dsc_writer {
     uint32_t mesh_vertices_;    /* of the open mesh; ~0 not yet written */
     uint32_t mesh_faces_;
     uint32_t mesh_max_index_;   /* largest face index written in the mesh, + 1 */
+    uint32_t *plan_;            /* lengths recorded or replayed */
+    uint32_t plan_size_;
+    uint32_t plan_next_;
+    uint8_t plan_mode_;
     uint8_t depth_;
-    uint8_t pad_[3];
+    uint8_t pad_[2];
     lib3dsc_wframe_ stack_[LIB3DSC_MAX_DEPTH];
     lib3dsc_error error_;
     uint8_t buf_[LIB3DSC_WRITE_BUFFER];
@@ -504,6 +513,16 @@ typedef struct lib3dsc_writer {
  * must be stated).  Returns LIB3DSC_OK or LIB3DSC_E_ARG. */
 LIB3DSC_API lib3dsc_status lib3dsc_writer_init(lib3dsc_writer *w, lib3dsc_write_fn write,
                                                lib3dsc_seek_fn seek, void *ctx);
+
+/* Length plans (see above).  lengths: one entry per chunk begun with
+ * LIB3DSC_LENGTH_PATCH, in begin order; capacity entries.  Call right after
+ * init.  RECORD needs no seek callback; REPLAY checks every length. */
+#define LIB3DSC_PLAN_RECORD 1u
+#define LIB3DSC_PLAN_REPLAY 2u
+LIB3DSC_API lib3dsc_status lib3dsc_writer_plan(lib3dsc_writer *w, unsigned mode, uint32_t *lengths,
+                                               uint32_t capacity);
+/* Entries used so far: after a RECORD pass, how many the plan needs. */
+LIB3DSC_API uint32_t lib3dsc_writer_plan_used(const lib3dsc_writer *w);
 
 /* Open chunk id.  length: its whole length (header, fields, elements, raw
  * bytes and sub-chunks) or LIB3DSC_LENGTH_PATCH.  The first chunk must be
