@@ -1,1 +1,55 @@
-# vtk3DSReader: placeholder until the reader class lands.
+# vtk3DSReader against Debian's VTK 9.1 (libvtk9-dev), as a VTK module with
+# Python wrapping, plus the 3dsc-convert tool, tests and VTK bench harnesses.
+# Reused by the ParaView plugin: LIB3DSC_VTK_READER_SOURCES below.
+enable_language(CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+# Pinned, as a normal variable: ParaView's VTK 9.2 would also satisfy "9.1".
+set(VTK_DIR "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/vtk-9.1")
+# python3-vtk9 is built for Debian's interpreter, not whatever python3 is first on PATH.
+set(Python3_EXECUTABLE /usr/bin/python3)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel
+  IOXML IOLegacy IOPLY IOGeometry FiltersCore
+  WrappingPythonCore)
+find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+
+set(LIB3DSC_VTK_READER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/vtk3DSReader.cxx CACHE INTERNAL "")
+set(LIB3DSC_VTK_READER_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/vtk3DSReader.h CACHE INTERNAL "")
+
+set(_vtk_out "${CMAKE_CURRENT_BINARY_DIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${_vtk_out}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${_vtk_out}/${CMAKE_INSTALL_LIBDIR}")
+set(BUILD_SHARED_LIBS ON)
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/module/vtk.module"
+  REQUEST_MODULES lib3dsc::VTKReader
+  PROVIDES_MODULES lib3dsc_vtk_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${lib3dsc_vtk_modules}
+  INSTALL_HEADERS OFF
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+vtk_module_python_default_destination(lib3dsc_python_dest)
+set(lib3dsc_python_dest "${lib3dsc_python_dest}" CACHE INTERNAL "")
+vtk_module_wrap_python(
+  MODULES ${lib3dsc_vtk_modules}
+  TARGET lib3dsc::VTKReaderPython
+  PYTHON_PACKAGE "lib3dsc"
+  MODULE_DESTINATION "${lib3dsc_python_dest}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/lib3dsc"
+  INSTALL_HEADERS OFF
+  BUILD_STATIC OFF)
+foreach(f lib3dsc_init:__init__ lib3dsc_vtk:vtk)
+  string(REPLACE ":" ";" f "${f}")
+  list(GET f 0 src)
+  list(GET f 1 dst)
+  configure_file(python/${src}.py "${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}/lib3dsc/${dst}.py" COPYONLY)
+  install(FILES "${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}/lib3dsc/${dst}.py"
+    DESTINATION "${lib3dsc_python_dest}/lib3dsc")
+endforeach()

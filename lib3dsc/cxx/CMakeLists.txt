@@ -16,16 +16,17 @@ set_property(TARGET lib3dsc_core PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 set(LIB3DSC_CXX_WARNINGS "")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set(LIB3DSC_CXX_WARNINGS -Wall -Wextra -pedantic -Werror)
+  set(LIB3DSC_CXX_WARNINGS -Wall -Wextra -Werror)
 endif()
+# For every C++ target of ours; not -pedantic, which VTK's class macros trip.
 set(LIB3DSC_CXX_WARNINGS ${LIB3DSC_CXX_WARNINGS} CACHE INTERNAL "warning flags of our C++ targets")
-target_compile_options(lib3dsc_cxx PRIVATE ${LIB3DSC_CXX_WARNINGS})
+target_compile_options(lib3dsc_cxx PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
 
 install(FILES include/lib3dsc/scene.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lib3dsc)
 
 if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_executable(test_scene tests/test_scene.cpp)
   target_link_libraries(test_scene PRIVATE lib3dsc::cxx)
-  target_compile_options(test_scene PRIVATE ${LIB3DSC_CXX_WARNINGS})
+  target_compile_options(test_scene PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
   add_test(NAME cxx:scene COMMAND test_scene ${PROJECT_SOURCE_DIR}/data)
 endif()

@@ -1,0 +1,10 @@
+# The module lib3dsc::VTKReader (library lib3dscVTK): the reader class from vtk_reader/.
+set(reader_dir "${CMAKE_CURRENT_SOURCE_DIR}/..")
+vtk_module_add_module(lib3dsc::VTKReader
+  SOURCES ${LIB3DSC_VTK_READER_SOURCES}
+  HEADERS ${LIB3DSC_VTK_READER_HEADERS}
+  PRIVATE_HEADERS "${reader_dir}/vtk3DSReaderExport.h")
+vtk_module_include(lib3dsc::VTKReader PUBLIC "$<BUILD_INTERFACE:${reader_dir}>")
+# Static and not exported: linked into the module, so kept out of its export set.
+vtk_module_link(lib3dsc::VTKReader PRIVATE "$<BUILD_INTERFACE:lib3dsc::cxx>")
+vtk_module_compile_options(lib3dsc::VTKReader PRIVATE ${LIB3DSC_CXX_WARNINGS})
