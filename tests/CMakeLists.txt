@@ -26,6 +26,13 @@ foreach(f ${LIB3DSC_ALL_DATA})
   add_test(NAME feed:${f} COMMAND test_feed ${LIB3DSC_DATA}/${f})
 endforeach()
 
+# The writer: refusals, the splitter, and a byte-exact round trip of every
+# well-formed file under each length strategy.
+lib3dsc_core_test(test_writer)
+set(LIB3DSC_GOOD_PATHS ${LIB3DSC_GOOD_DATA})
+list(TRANSFORM LIB3DSC_GOOD_PATHS PREPEND ${LIB3DSC_DATA}/)
+add_test(NAME core:test_writer COMMAND test_writer ${LIB3DSC_GOOD_PATHS})
+
 foreach(t test_chunks test_malformed test_api)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/${t}.c)
     lib3dsc_core_test(${t})
