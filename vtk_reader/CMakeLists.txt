@@ -53,3 +53,26 @@ foreach(f lib3dsc_init:__init__ lib3dsc_vtk:vtk)
   install(FILES "${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}/lib3dsc/${dst}.py"
     DESTINATION "${lib3dsc_python_dest}/lib3dsc")
 endforeach()
+
+# ---- tests ----
+if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
+  set(lib3dsc_data "${PROJECT_SOURCE_DIR}/data")
+  set(lib3dsc_vtk_work "${CMAKE_CURRENT_BINARY_DIR}/test-work")
+  file(MAKE_DIRECTORY "${lib3dsc_vtk_work}")
+
+  add_executable(test_vtk3ds_reader tests/test_vtk3ds_reader.cxx)
+  target_link_libraries(test_vtk3ds_reader PRIVATE
+    lib3dsc::VTKReader lib3dsc::cxx VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+  target_include_directories(test_vtk3ds_reader PRIVATE "${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests")
+  target_compile_options(test_vtk3ds_reader PRIVATE ${LIB3DSC_CXX_WARNINGS})
+  vtk_module_autoinit(TARGETS test_vtk3ds_reader MODULES VTK::CommonDataModel VTK::CommonExecutionModel)
+  add_test(NAME vtk:reader COMMAND test_vtk3ds_reader "${lib3dsc_data}" "${lib3dsc_vtk_work}")
+
+  # Each damaged file: the core's message (offset and chunk path), no output, no crash.
+  file(GLOB_RECURSE lib3dsc_invalid RELATIVE "${lib3dsc_data}" "${lib3dsc_data}/invalid/*")
+  foreach(f ${lib3dsc_invalid})
+    add_test(NAME vtk:reject:${f} COMMAND test_vtk3ds_reader --reject "${lib3dsc_data}/${f}")
+    set_tests_properties(vtk:reject:${f} PROPERTIES
+      PASS_REGULAR_EXPRESSION "Cannot read [^\n]+: offset [0-9]+ \\(0x[0-9A-F]+\\): [-0-9A-F/]+: [^\n]+.*rejected with no output")
+  endforeach()
+endif()

@@ -1,0 +1,460 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtk3DSReader against the reference counts and bounds of every data file,
+// built cubes for the smoothing-group normals, a material library, pieces,
+// the keyframer assembly; "--reject FILE" reads one damaged file.
+#include "vtk3DSReader.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataAssembly.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnsignedIntArray.h"
+#include "vtkUnsignedShortArray.h"
+
+#include <lib3dsc/scene.hpp>
+
+#include <algorithm>
+#include <cfloat>
+#include <fstream>
+#include <sstream>
+
+#include "test_support.hpp"
+
+namespace
+{
+
+vtkPolyData* Partition(vtkPartitionedDataSetCollection* c, unsigned i)
+{
+  vtkPartitionedDataSet* p = c->GetPartitionedDataSet(i);
+  return p && p->GetNumberOfPartitions() ? vtkPolyData::SafeDownCast(p->GetPartition(0)) : nullptr;
+}
+
+std::string Name(vtkPartitionedDataSetCollection* c, unsigned i)
+{
+  vtkInformation* md = c->HasMetaData(i) ? c->GetMetaData(i) : nullptr;
+  return md && md->Has(vtkCompositeDataSet::NAME()) ? md->Get(vtkCompositeDataSet::NAME()) : "";
+}
+
+std::string FieldString(vtkFieldData* fd, const char* array, vtkIdType i)
+{
+  auto* a = vtkStringArray::SafeDownCast(fd->GetAbstractArray(array));
+  return a && i < a->GetNumberOfValues() ? a->GetValue(i) : std::string("<missing>");
+}
+
+double FieldNumber(vtkFieldData* fd, const char* array, vtkIdType tuple, int comp = 0)
+{
+  vtkDataArray* a = fd->GetArray(array);
+  return a && tuple < a->GetNumberOfTuples() ? a->GetComponent(tuple, comp) : -1e300;
+}
+
+void WriteFile(const std::string& path, const std::vector<uint8_t>& bytes)
+{
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+    std::streamsize(bytes.size()));
+}
+
+// Every data file: partitions = meshes, names, triangles = faces, bounds =
+// the file's vertex bounds, TCoords where the file has UVs, normals.
+void CheckReference(const std::string& data)
+{
+  for (const t3::Expected& e : t3::read_expected(data))
+  {
+    const std::string name = e.file(), path = data + "/" + name;
+    lib3dsc::Scene scene;
+    t3::check(lib3dsc::read_path(path, scene).ok, name + ": scene layer reads");
+    for (bool normals : { true, false })
+    {
+      const std::string what = name + (normals ? "" : " (no normals)");
+      vtkNew<vtk3DSReader> reader;
+      reader->SetFileName(path.c_str());
+      reader->SetComputeNormals(normals);
+      reader->Update();
+      vtkPartitionedDataSetCollection* out = reader->GetOutput();
+      t3::check_eq(reader->GetErrorCode(), 0ul, what + " error code");
+      t3::check_eq(long(out->GetNumberOfPartitionedDataSets()), e.num("meshes"), what + " partitions");
+      long triangles = 0, points = 0, uvs = 0;
+      double bb[6] = { DBL_MAX, DBL_MAX, DBL_MAX, -DBL_MAX, -DBL_MAX, -DBL_MAX };
+      for (unsigned i = 0; i < out->GetNumberOfPartitionedDataSets(); ++i)
+      {
+        vtkPolyData* pd = Partition(out, i);
+        if (!t3::check(pd != nullptr, what + " partition " + std::to_string(i) + " is polydata"))
+          continue;
+        const lib3dsc::Mesh& m = scene.meshes[i];
+        t3::check_eq(Name(out, i), m.name, what + " partition name");
+        t3::check_eq(FieldString(pd->GetFieldData(), "ObjectName", 0), m.name, what + " ObjectName");
+        t3::check_eq(long(pd->GetNumberOfPolys()), long(m.face_count()), what + " triangles of " + m.name);
+        t3::check(pd->GetPolys()->IsHomogeneous() == 3 || m.face_count() == 0, what + " all triangles");
+        triangles += pd->GetNumberOfPolys();
+        points += pd->GetNumberOfPoints();
+        if (m.vertex_count())
+        {
+          double b[6];
+          pd->GetBounds(b);
+          for (int k = 0; k < 3; ++k)
+          {
+            bb[k] = std::min(bb[k], b[2 * k]);
+            bb[3 + k] = std::max(bb[3 + k], b[2 * k + 1]);
+          }
+        }
+        vtkDataArray* tc = pd->GetPointData()->GetTCoords();
+        if (m.uvs.empty())
+          t3::check(tc == nullptr, what + " no TCoords without UVs");
+        else if (t3::check(tc != nullptr, what + " TCoords present for " + m.name))
+        {
+          uvs += long(m.uvs.size() / 2);
+          t3::check_eq(tc->GetNumberOfTuples(), pd->GetNumberOfPoints(), what + " a UV per point");
+          t3::check_eq(std::string(tc->GetName()), std::string("TCoords"), what + " TCoords name");
+          t3::check_near(tc->GetComponent(0, 1), m.uvs[1], 0.0, what + " first V");
+        }
+        vtkDataArray* n = pd->GetPointData()->GetNormals();
+        t3::check((n != nullptr) == normals, what + " normals when asked");
+        if (normals && n)
+          t3::check(pd->GetNumberOfPoints() >= vtkIdType(m.vertex_count()), what + " splits only add points");
+        else
+          t3::check_eq(long(pd->GetNumberOfPoints()), long(m.vertex_count()), what + " points = vertices");
+        vtkCellData* cd = pd->GetCellData();
+        for (const char* a : { "MaterialIndex", "SmoothingGroups", "EdgeFlags" })
+          t3::check(cd->GetArray(a) && cd->GetArray(a)->GetNumberOfTuples() == pd->GetNumberOfCells(),
+            what + " cell array " + a);
+        t3::check(vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("MaterialNames")) !=
+            nullptr, what + " material table on the partition");
+      }
+      t3::check_eq(triangles, e.num("faces"), what + " triangles = faces");
+      t3::check_eq(uvs, e.num("texcoords"), what + " UVs");
+      if (!normals)
+        t3::check_eq(points, e.num("vertices"), what + " points = vertices");
+      auto want = e.list("bbox");
+      for (size_t k = 0; k < want.size() && k < 6; ++k)
+        t3::check_near(bb[k], want[k], 1e-5 * std::max(1.0, std::fabs(want[k])),
+          what + " bounds[" + std::to_string(k) + "]");
+      vtkFieldData* fd = out->GetFieldData();
+      for (size_t c = 0; c < scene.cameras.size(); ++c)
+        t3::check_near(FieldNumber(fd, "CameraLenses", vtkIdType(c)), scene.cameras[c].lens, 0.0, what + " lens");
+      auto* lights = vtkStringArray::SafeDownCast(fd->GetAbstractArray("LightNames"));
+      auto* cams = vtkStringArray::SafeDownCast(fd->GetAbstractArray("CameraNames"));
+      t3::check(lights && lights->GetNumberOfValues() == e.num("lights"), what + " lights in field data");
+      t3::check(cams && cams->GetNumberOfValues() == e.num("cameras"), what + " cameras in field data");
+      if (e.is_null("frames"))
+        t3::check(fd->GetArray("FrameRange") == nullptr, what + " no frame range");
+      else
+        t3::check(FieldNumber(fd, "FrameRange", 0, 1) == e.list("frames").at(1), what + " frame range");
+      t3::check(out->GetDataAssembly() != nullptr, what + " assembly");
+    }
+  }
+}
+
+// The material table matches the file (values from `3dsc dump`).
+void CheckMaterials(const std::string& data)
+{
+  vtkNew<vtk3DSReader> reader;
+  reader->SetFileName((data + "/assimp/models/3DS/cube_with_diffuse_texture.3DS").c_str());
+  reader->Update();
+  vtkPolyData* pd = Partition(reader->GetOutput(), 0);
+  if (!t3::check(pd != nullptr, "textured cube reads"))
+    return;
+  vtkFieldData* fd = pd->GetFieldData();
+  t3::check_eq(FieldString(fd, "MaterialNames", 0), std::string("01 - Default"), "material name");
+  t3::check_near(FieldNumber(fd, "MaterialAmbient", 0, 0), 150 / 255.0, 1e-6, "ambient");
+  t3::check_near(FieldNumber(fd, "MaterialDiffuse", 0, 1), 150 / 255.0, 1e-6, "diffuse");
+  t3::check_near(FieldNumber(fd, "MaterialSpecular", 0, 2), 229 / 255.0, 1e-6, "specular");
+  t3::check_near(FieldNumber(fd, "MaterialShininess", 0), 0.10, 1e-6, "shininess");
+  t3::check_near(FieldNumber(fd, "MaterialTransparency", 0), 0.0, 0.0, "transparency");
+  t3::check_near(FieldNumber(fd, "MaterialTwoSided", 0), 0.0, 0.0, "one-sided");
+  t3::check_eq(FieldString(fd, "MaterialTextureFile", 0), std::string("TEST.PNG"), "texture file");
+  t3::check_eq(FieldString(fd, "MapKind", 0), std::string("texture1"), "map kind");
+  t3::check_near(FieldNumber(fd, "MapUScale", 0), 1.0, 0.0, "map U scale");
+  vtkDataArray* mat = pd->GetCellData()->GetArray("MaterialIndex");
+  t3::check(mat && mat->GetRange()[0] == 0 && mat->GetRange()[1] == 0, "every face uses material 0");
+  auto* sg = vtkUnsignedIntArray::SafeDownCast(pd->GetCellData()->GetArray("SmoothingGroups"));
+  t3::check(sg && sg->GetValue(0) == 2 && sg->GetValue(11) == 0x40, "smoothing masks as stored");
+  auto* ef = vtkUnsignedShortArray::SafeDownCast(pd->GetCellData()->GetArray("EdgeFlags"));
+  t3::check(ef && ef->GetValue(0) == 6, "edge flags as stored");
+  t3::check_eq(FieldString(reader->GetOutput()->GetFieldData(), "MaterialNames", 0),
+    std::string("01 - Default"), "material table on the collection");
+
+  vtkNew<vtk3DSReader> uv;
+  uv->SetFileName(
+    (data + "/assimp/history/UVTransformTest/UVTransform_OffsetU0.56V0.5_ScaleU10V2_Rotate45.3DS").c_str());
+  uv->Update();
+  vtkFieldData* ufd = uv->GetOutput()->GetFieldData();
+  t3::check_near(FieldNumber(ufd, "MapUScale", 0), 10.0, 1e-5, "U scale");
+  t3::check_near(FieldNumber(ufd, "MapVScale", 0), 2.0, 1e-5, "V scale");
+  t3::check_near(FieldNumber(ufd, "MapUOffset", 0), 0.56, 1e-6, "U offset");
+  t3::check_near(FieldNumber(ufd, "MapVOffset", 0), -0.5, 1e-6, "V offset as stored");
+  t3::check_near(FieldNumber(ufd, "MapRotation", 0), -45.0, 1e-5, "rotation");
+  t3::check_eq(FieldString(ufd, "MapFileName", 0), std::string("UVTRANSF.PNG"), "map file");
+}
+
+vtkSmartPointer<vtkPolyData> ReadCube(const std::string& work, const char* tag, const uint32_t masks[6])
+{
+  const std::string path = work + "/cube_" + tag + ".3ds";
+  WriteFile(path, t3::cube_3ds(masks));
+  vtkNew<vtk3DSReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> pd = Partition(reader->GetOutput(), 0);
+  t3::check(pd != nullptr, std::string("cube ") + tag + " reads");
+  return pd;
+}
+
+// Each triangle's corner normals against the triangle's own normal.
+int FacetedCorners(vtkPolyData* pd)
+{
+  int matching = 0;
+  vtkDataArray* n = pd->GetPointData()->GetNormals();
+  vtkIdType np;
+  const vtkIdType* ids;
+  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    it->GetCurrentCell(np, ids);
+    double a[3], b[3], c[3], e1[3], e2[3], fn[3];
+    pd->GetPoint(ids[0], a);
+    pd->GetPoint(ids[1], b);
+    pd->GetPoint(ids[2], c);
+    vtkMath::Subtract(b, a, e1);
+    vtkMath::Subtract(c, a, e2);
+    vtkMath::Cross(e1, e2, fn);
+    vtkMath::Normalize(fn);
+    for (int k = 0; k < 3; ++k)
+    {
+      double v[3];
+      n->GetTuple(ids[k], v);
+      matching += vtkMath::Distance2BetweenPoints(v, fn) < 1e-12;
+    }
+  }
+  return matching;
+}
+
+void CheckNormals(const std::string& data, const std::string& work)
+{
+  const uint32_t six[6] = { 1, 2, 4, 8, 16, 32 }, none[6] = { 0, 0, 0, 0, 0, 0 };
+  vtkSmartPointer<vtkPolyData> pd = ReadCube(work, "six", six);
+  if (pd)
+  {
+    t3::check_eq(long(pd->GetNumberOfPoints()), 24L, "six groups: 24 points");
+    t3::check_eq(long(pd->GetNumberOfCells()), 12L, "six groups: 12 triangles");
+    vtkDataArray* n = pd->GetPointData()->GetNormals();
+    int aligned = 0;
+    for (vtkIdType i = 0; n && i < n->GetNumberOfTuples(); ++i)
+    {
+      double v[3];
+      n->GetTuple(i, v);
+      int ones = 0, zeros = 0;
+      for (double x : v)
+      {
+        ones += std::fabs(std::fabs(x) - 1.0) < 1e-6;
+        zeros += std::fabs(x) < 1e-6;
+      }
+      aligned += ones == 1 && zeros == 2;
+    }
+    t3::check_eq(aligned, 24, "six groups: axis-aligned normals");
+    t3::check_eq(FacetedCorners(pd), 36, "six groups: each side flat");
+    double b[6];
+    pd->GetBounds(b);
+    t3::check(b[0] == 0 && b[1] == 1 && b[2] == 0 && b[3] == 1 && b[4] == 0 && b[5] == 1, "cube bounds");
+    vtkDataArray* mat = pd->GetCellData()->GetArray("MaterialIndex");
+    t3::check(mat && mat->GetComponent(0, 0) == 0 && mat->GetComponent(2, 0) == -1, "face materials");
+  }
+  pd = ReadCube(work, "flat", none);
+  if (pd)
+  {
+    t3::check_eq(long(pd->GetNumberOfPoints()), 36L, "group 0: a point per corner");
+    t3::check_eq(FacetedCorners(pd), 36, "group 0: faceted normals");
+  }
+
+  // A real file without smoothing groups (all group 0).
+  vtkNew<vtk3DSReader> reader;
+  reader->SetFileName((data + "/misc-github/PlayeRom_OpenGLFramework-3dsLoader/cube.3ds").c_str());
+  reader->Update();
+  vtkPolyData* flat = Partition(reader->GetOutput(), 0);
+  if (t3::check(flat != nullptr, "cube.3ds reads"))
+  {
+    t3::check_eq(long(flat->GetNumberOfPoints()), 36L, "cube.3ds: 8 vertices split to 36");
+    t3::check_eq(FacetedCorners(flat), 36, "cube.3ds: faceted normals");
+  }
+}
+
+// A material library: no meshes, the material table.
+void CheckLibrary(const std::string& work)
+{
+  t3::Bytes o;
+  o.open(0x3DAA);
+  for (const char* name : { "Brass", "Glass" })
+  {
+    o.open(0xAFFF);
+    o.open(0xA000); o.str(name); o.close();
+    o.open(0xA030); o.open(0x0010); o.f32(0.25f); o.f32(0.5f); o.f32(1.0f); o.close(); o.close();
+    o.open(0xA050); o.open(0x0030); o.u16(40); o.close(); o.close();
+    o.open(0xA081); o.close();
+    o.close();
+  }
+  o.close();
+  const std::string path = work + "/library.mli";
+  WriteFile(path, o.b);
+  t3::check(vtk3DSReader::CanReadFile(path.c_str()) == 1, "CanReadFile accepts a .mli");
+  vtkNew<vtk3DSReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPartitionedDataSetCollection* out = reader->GetOutput();
+  t3::check_eq(out->GetNumberOfPartitionedDataSets(), 0u, ".mli: empty collection");
+  vtkFieldData* fd = out->GetFieldData();
+  t3::check_eq(FieldString(fd, "MaterialNames", 1), std::string("Glass"), ".mli: second material");
+  t3::check_near(FieldNumber(fd, "MaterialSpecular", 1, 1), 0.5, 0.0, ".mli: specular");
+  t3::check_near(FieldNumber(fd, "MaterialTransparency", 0), 0.4, 1e-6, ".mli: transparency 40%");
+  t3::check_near(FieldNumber(fd, "MaterialTwoSided", 0), 1.0, 0.0, ".mli: two-sided");
+}
+
+// Pieces: partition i on piece i % n, the assembly identical everywhere.
+void CheckPieces(const std::string& data)
+{
+  const std::string path = data + "/misc-github/kjetilos_3ds-parser/frigate.3ds";
+  std::string xml0;
+  unsigned total = 0, owned = 0;
+  for (int piece = 0; piece < 3; ++piece)
+  {
+    vtkNew<vtk3DSReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->UpdatePiece(piece, 3, 0);
+    vtkPartitionedDataSetCollection* out = reader->GetOutput();
+    total = out->GetNumberOfPartitionedDataSets();
+    for (unsigned i = 0; i < total; ++i)
+    {
+      const bool has = Partition(out, i) != nullptr;
+      t3::check(has == (int(i % 3) == piece), "piece " + std::to_string(piece) + " partition " + std::to_string(i));
+      owned += has;
+      t3::check(!Name(out, i).empty(), "names on every piece");
+    }
+    const std::string xml = out->GetDataAssembly()->SerializeToXML(vtkIndent());
+    if (piece == 0)
+      xml0 = xml;
+    else
+      t3::check(xml == xml0, "same assembly on piece " + std::to_string(piece));
+  }
+  t3::check_eq(total, 38u, "frigate: 38 partitions on every piece");
+  t3::check_eq(owned, 38u, "each partition on exactly one piece");
+}
+
+// The keyframer hierarchy as the assembly.
+void CheckAssembly(const std::string& data)
+{
+  lib3dsc::Scene scene;
+  const std::string path = data + "/assimp/models/3DS/CameraRollAnimWithChildObject.3ds";
+  lib3dsc::read_path(path, scene);
+  vtkNew<vtk3DSReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkDataAssembly* a = reader->GetOutput()->GetDataAssembly();
+  int nested = 0;
+  for (const lib3dsc::Node& n : scene.nodes)
+  {
+    if (n.parent < 0 || n.chunk_id != 0xB002)
+      continue;
+    auto parent = std::find_if(scene.nodes.begin(), scene.nodes.end(),
+      [&](const lib3dsc::Node& p) { return p.id == n.parent; });
+    if (parent == scene.nodes.end())
+      continue;
+    std::vector<int> found = a->SelectNodes(
+      { "//" + vtkDataAssembly::MakeValidNodeName(parent->name.c_str()) + "/" +
+        vtkDataAssembly::MakeValidNodeName(n.name.c_str()) });
+    t3::check_eq(found.size(), 1u, "child " + n.name + " under " + parent->name);
+    if (!found.empty())
+      nested += int(a->GetDataSetIndices(found[0], false).size());
+  }
+  t3::check(nested >= 1, "a nested node holds its mesh");
+  // Every partition is somewhere in the assembly.
+  std::vector<unsigned> all = a->GetDataSetIndices(vtkDataAssembly::GetRootNode());
+  t3::check_eq(all.size(), size_t(reader->GetOutput()->GetNumberOfPartitionedDataSets()),
+    "every partition in the assembly");
+  // Flat without a keyframer.
+  vtkNew<vtk3DSReader> flat;
+  flat->SetFileName((data + "/vtk-data/iflamigm.3ds").c_str());
+  flat->Update();
+  vtkDataAssembly* fa = flat->GetOutput()->GetDataAssembly();
+  t3::check_eq(fa->GetNumberOfChildren(vtkDataAssembly::GetRootNode()), 33, "flat: a node per mesh");
+}
+
+void CheckApi(const std::string& data, const std::string& work)
+{
+  t3::check(vtk3DSReader::CanReadFile((data + "/assimp/models/3DS/test1.3ds").c_str()) == 1, "CanReadFile .3ds");
+  t3::check(vtk3DSReader::CanReadFile((data + "/secondreality/3DS/PEILI.PRJ").c_str()) == 1, "CanReadFile .prj");
+  t3::check(vtk3DSReader::CanReadFile((data + "/invalid/not-3ds/PAM.PRJ").c_str()) == 0, "CanReadFile not 3DS");
+  t3::check(vtk3DSReader::CanReadFile((data + "/invalid/assimp/empty.3ds").c_str()) == 0, "CanReadFile empty");
+  t3::check(vtk3DSReader::CanReadFile((work + "/missing.3ds").c_str()) == 0, "CanReadFile missing");
+  t3::check(vtk3DSReader::CanReadFile(nullptr) == 0, "CanReadFile null");
+
+  vtkNew<vtk3DSReader> reader;
+  t3::check(reader->GetComputeNormals() && !reader->GetStrict(), "defaults: normals on, lenient");
+  reader->SetFileName((data + "/irrlicht/media/sphere.3ds").c_str());
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetClientData(&progress);
+  cb->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
+    static_cast<std::vector<double>*>(client)->push_back(static_cast<vtkAlgorithm*>(caller)->GetProgress());
+  });
+  reader->AddObserver(vtkCommand::ProgressEvent, cb);
+  reader->Update();
+  t3::check(progress.size() >= 3 && progress.back() == 1.0, "progress events end at 1");
+  t3::check(std::is_sorted(progress.begin(), progress.end()), "progress never goes back");
+  std::ostringstream print;
+  reader->Print(print);
+  t3::check(print.str().find("sphere.3ds") != std::string::npos &&
+      print.str().find("ComputeNormals: On") != std::string::npos, "PrintSelf shows the settings");
+
+  // Strict mode rejects what lenient mode survives (fels.3ds warns).
+  vtkNew<vtk3DSReader> strict;
+  strict->SetFileName((data + "/assimp/models/3DS/fels.3ds").c_str());
+  strict->StrictOn();
+  strict->Update();
+  t3::check(strict->GetErrorCode() != 0 && strict->GetOutput()->GetNumberOfPartitionedDataSets() == 0,
+    "strict: fels.3ds fails, no output");
+}
+
+// One damaged file: the core's message, no output, no crash.
+int Reject(const char* path)
+{
+  vtkNew<vtk3DSReader> reader;
+  reader->SetFileName(path);
+  reader->Update();
+  vtkPartitionedDataSetCollection* out = reader->GetOutput();
+  const bool rejected = reader->GetErrorCode() != 0 && out->GetNumberOfPartitionedDataSets() == 0 &&
+    out->GetFieldData()->GetNumberOfArrays() == 0;
+  std::printf(rejected ? "rejected with no output\n" : "NOT rejected\n");
+  return rejected ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc == 3 && std::string(argv[1]) == "--reject")
+    return Reject(argv[2]);
+  if (argc != 3)
+  {
+    std::fprintf(stderr, "usage: test_vtk3ds_reader DATA_DIR WORK_DIR | --reject FILE\n");
+    return 2;
+  }
+  const std::string data = argv[1], work = argv[2];
+  CheckReference(data);
+  CheckMaterials(data);
+  CheckNormals(data, work);
+  CheckLibrary(work);
+  CheckPieces(data);
+  CheckAssembly(data);
+  CheckApi(data, work);
+  return t3::finish("test_vtk3ds_reader");
+}
