@@ -6,6 +6,8 @@ include(CMakeDependentOption)
 
 option(LIB3DSC_BUILD_TOOLS "Build the 3dsc command-line tool" ON)
 option(LIB3DSC_BUILD_TESTS "Build the tests (ctest)" ON)
+option(LIB3DSC_BUILD_EXAMPLES "Build the examples" ON)
+option(LIB3DSC_REQUIRE_PEERS "Fail when lib3ds or assimp (peer test readers) are missing" OFF)
 option(LIB3DSC_BUILD_VTK "Build vtk3DSReader against the system VTK 9" OFF)
 option(LIB3DSC_BUILD_PARAVIEW "Build the ParaView 5.11 plugin" OFF)
 option(LIB3DSC_BUILD_OPENMESH "Build the OpenMesh IO module" OFF)
@@ -32,6 +34,10 @@ endif()
 
 if(LIB3DSC_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(LIB3DSC_BUILD_EXAMPLES)
+  add_subdirectory(examples)
 endif()
 
 if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)

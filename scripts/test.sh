@@ -10,14 +10,14 @@ step() { printf '\n==== %s\n' "$*"; }
 
 # 1. The main build (gcc) with every component this tree has, and its tests.
 step "gcc build and tests"
-cmake -S . -B build/test -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIB3DSC_BUILD_BENCH=ON
+cmake -S . -B build/test -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIB3DSC_BUILD_BENCH=ON -DLIB3DSC_REQUIRE_PEERS=ON
 cmake --build build/test -j "$jobs"
 (cd build/test && ctest --output-on-failure -j "$jobs")
 
 # 2. The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer.
 step "gcc ASan+UBSan build and tests"
 san="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLIB3DSC_BUILD_BENCH=ON \
+cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLIB3DSC_BUILD_BENCH=ON -DLIB3DSC_REQUIRE_PEERS=ON \
   -DCMAKE_C_FLAGS="$san" -DCMAKE_CXX_FLAGS="$san" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 cmake --build build/asan -j "$jobs"
@@ -26,7 +26,7 @@ cmake --build build/asan -j "$jobs"
 
 # 3. clang, with its own warnings as errors, and its sanitizers.
 step "clang ASan+UBSan build and tests"
-CC=clang CXX=clang++ cmake -S . -B build/clang -G Ninja -DCMAKE_BUILD_TYPE=Debug \
+CC=clang CXX=clang++ cmake -S . -B build/clang -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLIB3DSC_REQUIRE_PEERS=ON \
   -DCMAKE_C_FLAGS="$san" -DCMAKE_CXX_FLAGS="$san" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 cmake --build build/clang -j "$jobs"

@@ -88,3 +88,34 @@ if(CMAKE_CXX_COMPILER)
   endif()
   add_test(NAME core:header_cxx COMMAND test_header_cxx ${LIB3DSC_DATA}/assimp/models/3DS/test1.3ds)
 endif()
+
+# Peer readers (test-only): lib3ds 1.3 and assimp check the files we write.
+find_path(LIB3DSC_PEER_LIB3DS_INCLUDE lib3ds/file.h)
+find_library(LIB3DSC_PEER_LIB3DS NAMES 3ds)
+find_path(LIB3DSC_PEER_ASSIMP_INCLUDE assimp/cimport.h)
+find_library(LIB3DSC_PEER_ASSIMP NAMES assimp)
+if(LIB3DSC_PEER_LIB3DS AND LIB3DSC_PEER_LIB3DS_INCLUDE AND LIB3DSC_PEER_ASSIMP AND LIB3DSC_PEER_ASSIMP_INCLUDE)
+  add_executable(probe_lib3ds peers/probe_lib3ds.c)
+  target_include_directories(probe_lib3ds SYSTEM PRIVATE ${LIB3DSC_PEER_LIB3DS_INCLUDE})
+  target_link_libraries(probe_lib3ds PRIVATE ${LIB3DSC_PEER_LIB3DS})
+  add_executable(probe_assimp peers/probe_assimp.c)
+  target_include_directories(probe_assimp SYSTEM PRIVATE ${LIB3DSC_PEER_ASSIMP_INCLUDE})
+  target_link_libraries(probe_assimp PRIVATE ${LIB3DSC_PEER_ASSIMP})
+  set(LIB3DSC_HAVE_PEERS ON)
+elseif(LIB3DSC_REQUIRE_PEERS)
+  message(FATAL_ERROR "lib3ds and assimp are needed for the peer tests (Debian: scripts/deps.sh bench)")
+endif()
+
+if(LIB3DSC_BUILD_TOOLS)
+  # 3dsc copy: byte-identical copies, repairs (read back by lib3ds), refusals.
+  add_test(NAME tool:copy
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_copy.py
+            $<TARGET_FILE:3dsc> ${LIB3DSC_DATA} ${CMAKE_CURRENT_BINARY_DIR}/copy-work
+            $<$<BOOL:${LIB3DSC_HAVE_PEERS}>:$<TARGET_FILE:probe_lib3ds>>)
+endif()
+if(LIB3DSC_BUILD_EXAMPLES AND LIB3DSC_BUILD_TOOLS AND LIB3DSC_HAVE_PEERS)
+  add_test(NAME example:write_scene
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_example.py
+            $<TARGET_FILE:write_scene> $<TARGET_FILE:3dsc> $<TARGET_FILE:probe_lib3ds>
+            $<TARGET_FILE:probe_assimp> ${CMAKE_CURRENT_BINARY_DIR}/example-work)
+endif()

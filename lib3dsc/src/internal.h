@@ -43,6 +43,8 @@ unsigned lib3dsc__track_values(uint16_t id);
 uint16_t lib3dsc__lookup_index(uint16_t id);
 const lib3dsc_chunk_info *lib3dsc__info_at(uint16_t index);
 int lib3dsc__parent_ok(unsigned set, uint16_t parent);
+/* Records a writer error (sticky) and returns code. */
+lib3dsc_status lib3dsc__writer_fail(lib3dsc_writer *w, lib3dsc_status code, const char *msg, uint32_t detail);
 /* Records LIB3DSC_E_IO as the parser's sticky error. */
 void lib3dsc__fail_io(lib3dsc_parser *p);
 

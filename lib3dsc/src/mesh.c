@@ -198,18 +198,19 @@ static void part_name(char *out, const char *name, uint32_t k)
     out[n] = 0;
 }
 
-static lib3dsc_status check_mesh(const lib3dsc_mesh *m)
+static lib3dsc_status check_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m)
 {
-    uint32_t f;
+    size_t f;
     if (!m || !m->name || (m->vertex_count && !m->vertices) || (m->face_count && !m->faces) ||
         (m->material_count && !m->material_names))
-        return LIB3DSC_E_ARG;
-    for (f = 0; f < 3u * m->face_count; f++)
+        return lib3dsc__writer_fail(w, LIB3DSC_E_ARG, "mesh lacks a name or an array its counts need", 0);
+    for (f = 0; f < 3u * (size_t)m->face_count; f++)
         if (m->faces[f] >= m->vertex_count)
-            return LIB3DSC_E_INDEX;
+            return lib3dsc__writer_fail(w, LIB3DSC_E_INDEX, "mesh face index beyond its vertex count", m->faces[f]);
     for (f = 0; m->face_materials && f < m->face_count; f++)
         if (m->face_materials[f] != LIB3DSC_NO_MATERIAL && m->face_materials[f] >= m->material_count)
-            return LIB3DSC_E_INDEX;
+            return lib3dsc__writer_fail(w, LIB3DSC_E_INDEX, "mesh face material beyond its material count",
+                                        m->face_materials[f]);
     return LIB3DSC_OK;
 }
 
@@ -233,10 +234,12 @@ lib3dsc_status lib3dsc_write_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m, void
     char name[LIB3DSC_WRITER_STRING_MAX + 1];
     if (!w)
         return LIB3DSC_E_ARG;
-    if ((st = check_mesh(m)) != LIB3DSC_OK)
+    if (w->status_ < 0)
+        return (lib3dsc_status)w->status_;
+    if ((st = check_mesh(w, m)) != LIB3DSC_OK)
         return st;
     if (!scratch || scratch_size < lib3dsc_mesh_scratch_size(m) || lib3dsc_mesh_scratch_size(m) == 0)
-        return LIB3DSC_E_ARG;
+        return lib3dsc__writer_fail(w, LIB3DSC_E_ARG, "mesh scratch smaller than lib3dsc_mesh_scratch_size", 0);
     p.map = words;
     p.material_faces = words + m->vertex_count;
     locals = p.material_faces + m->material_count;
@@ -250,7 +253,8 @@ lib3dsc_status lib3dsc_write_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m, void
         return write_part(w, m, &p, m->name);
     }
     if (m->face_count == 0)
-        return LIB3DSC_E_COUNT; /* no faces to split the vertices by */
+        return lib3dsc__writer_fail(w, LIB3DSC_E_COUNT, "over 65535 vertices and no faces to split them by",
+                                    m->vertex_count);
     for (i = 0; i < m->vertex_count; i++)
         p.map[i] = 0;
     p.globals = locals;

@@ -57,7 +57,7 @@ static const lib3dsc__layout *open_layout(lib3dsc_writer *w)
     return info ? &lib3dsc__layouts[info->layout] : NULL;
 }
 
-static lib3dsc_status wfail(lib3dsc_writer *w, lib3dsc_status code, const char *msg, uint32_t detail)
+lib3dsc_status lib3dsc__writer_fail(lib3dsc_writer *w, lib3dsc_status code, const char *msg, uint32_t detail)
 {
     lib3dsc_error *e = &w->error_;
     unsigned i;
@@ -73,6 +73,8 @@ static lib3dsc_status wfail(lib3dsc_writer *w, lib3dsc_status code, const char *
     w->status_ = code;
     return code;
 }
+
+#define wfail lib3dsc__writer_fail
 
 static lib3dsc_status flush(lib3dsc_writer *w)
 {

@@ -741,10 +741,14 @@ static void test_split(void)
     memset(&out, 0, sizeof out);
     lib3dsc_writer_init(&w, sink_write, NULL, &out);
     CHECK_EQ_INT(lib3dsc_write_mesh(&w, &m, scratch, 16), LIB3DSC_E_ARG);
+    CHECK_EQ_INT(lib3dsc_writer_error(&w)->code, LIB3DSC_E_ARG); /* sticky like the writer's own */
+    lib3dsc_writer_init(&w, sink_write, NULL, &out);
     faces[7] = nv;
     CHECK_EQ_INT(lib3dsc_write_mesh(&w, &m, scratch, lib3dsc_mesh_scratch_size(&m)), LIB3DSC_E_INDEX);
+    CHECK_EQ_INT(lib3dsc_writer_error(&w)->detail, nv);
     faces[7] = faces[1];
     mats[9] = 3;
+    lib3dsc_writer_init(&w, sink_write, NULL, &out);
     CHECK_EQ_INT(lib3dsc_write_mesh(&w, &m, scratch, lib3dsc_mesh_scratch_size(&m)), LIB3DSC_E_INDEX);
     mats[9] = 1;
     CHECK_EQ_INT(out.len, 0);

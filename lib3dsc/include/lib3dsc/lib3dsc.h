@@ -610,9 +610,11 @@ LIB3DSC_API size_t lib3dsc_mesh_scratch_size(const lib3dsc_mesh *m);
  * smoothing groups and materials.  Lengths are computed, so no seek is
  * needed.  scratch: caller memory of lib3dsc_mesh_scratch_size bytes,
  * aligned for uint32_t.  Faces are split in their order, so neighbouring
- * faces share parts.  Returns LIB3DSC_OK or the writer's error, or
- * LIB3DSC_E_INDEX for a face index not below vertex_count (or a material
- * index not below material_count), LIB3DSC_E_ARG for short scratch. */
+ * faces share parts.  Returns LIB3DSC_OK or an error, recorded in the
+ * writer like its own: LIB3DSC_E_INDEX for a face index not below
+ * vertex_count (or a material index not below material_count; both are
+ * checked before anything is written), LIB3DSC_E_ARG for short scratch,
+ * LIB3DSC_E_COUNT for over 65535 vertices without faces. */
 LIB3DSC_API lib3dsc_status lib3dsc_write_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m,
                                               void *scratch, size_t scratch_size);
 

@@ -1,0 +1,185 @@
+#!/usr/bin/env python3
+"""3dsc copy: byte-identical output for every well-formed data file (to a
+file, with --patch, and into a pipe); repaired output for damaged files that
+the lenient parser accepts (strict validation passes, the counts are kept
+or reduced by exactly what the repair dropped, and lib3ds 1.3 reads the
+counts 3dsc reports); clear failures otherwise.
+
+usage: check_copy.py 3DSC DATA_DIR WORK_DIR [PROBE_LIB3DS]"""
+import json
+import os
+import struct
+import subprocess
+import sys
+
+failures = 0
+checks = 0
+
+
+def check(cond, what):
+    global failures, checks
+    checks += 1
+    if not cond:
+        failures += 1
+        print("FAIL:", what)
+
+
+def run(*args, **kw):
+    return subprocess.run(list(args), capture_output=True, **kw)
+
+
+def info(tool, path):
+    r = run(tool, "info", "--json", path)
+    return json.loads(r.stdout)
+
+
+COUNTS = ("objects", "meshes", "vertices", "faces", "texcoords", "materials", "cameras", "lights",
+          "kf_nodes", "kf_keys")
+
+
+# ---- hand-made damaged files -------------------------------------------------
+
+def chunk(cid, *parts):
+    payload = b"".join(parts)
+    return struct.pack("<HI", cid, 6 + len(payload)) + payload
+
+
+def u16(*v):
+    return struct.pack("<%dH" % len(v), *v)
+
+
+def u32(*v):
+    return struct.pack("<%dI" % len(v), *v)
+
+
+def f32(*v):
+    return struct.pack("<%df" % len(v), *v)
+
+
+def strz(s):
+    return s.encode() + b"\0"
+
+
+def scene(points=None, faces=None, groups=None, smooth=None, extra_mdata=b"", extra_mesh=b"",
+          point_excess=b""):
+    """A quad (4 vertices, 2 faces) with UVs, a material list and smoothing."""
+    points = points if points is not None else [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)]
+    faces = faces if faces is not None else [(0, 1, 2, 7), (0, 2, 3, 7)]
+    groups = groups if groups is not None else [0, 1]
+    smooth = smooth if smooth is not None else [1, 1]
+    pts = chunk(0x4110, u16(len(points)), *[f32(*p) for p in points], point_excess)
+    uvs = chunk(0x4140, u16(len(points)), *[f32(p[0], p[1]) for p in points])
+    matlist = chunk(0x4130, strz("red"), u16(len(groups)), u16(*groups) if groups else b"")
+    sm = chunk(0x4150, u32(*smooth) if smooth else b"")
+    fcs = chunk(0x4120, u16(len(faces)), *[u16(*f) for f in faces], matlist, sm)
+    mesh = chunk(0x4100, pts, uvs, fcs, extra_mesh)
+    obj = chunk(0x4000, strz("quad"), mesh)
+    mat = chunk(0xAFFF, chunk(0xA000, strz("red")), chunk(0xA020, chunk(0x0010, f32(1, 0, 0))))
+    mdata = chunk(0x3D3D, chunk(0x3D3E, u32(3)), mat, extra_mdata, obj)
+    return chunk(0x4D4D, chunk(0x0002, u32(3)), mdata)
+
+
+def damaged_files():
+    """name -> (bytes, expected changes of the info counts after repair)"""
+    base = scene()
+    truncated = bytearray(base)
+    truncated[2:6] = struct.pack("<I", len(base) + 40)  # root claims more than there is
+    return {
+        "smooth-short": (scene(smooth=[1]), {}),
+        "smooth-long": (scene(smooth=[1, 2, 4]), {}),
+        "bad-face": (scene(faces=[(0, 1, 9, 7), (0, 2, 3, 7)]), {"faces": -1}),
+        "bad-material-entry": (scene(groups=[0, 5]), {}),
+        "excess-bytes": (scene(point_excess=b"\1\2\3"), {}),
+        "short-chunk": (scene(extra_mdata=chunk(0x0100, b"\0\0")), {"chunks": -1}),
+        "misplaced-chunk": (scene(extra_mdata=chunk(0x4110, u16(0))), {"chunks": -1}),
+        "truncated-root": (bytes(truncated), {}),
+        "trailing-bytes": (base + b"\0\0\0\0\0\0\0", {}),
+    }
+
+
+def check_repaired(tool, probe, src, out, name, delta):
+    r = run(tool, "copy", src, out)
+    check(r.returncode == 0, "%s: copy exit %d: %s" % (name, r.returncode, r.stderr.decode()))
+    check(b"repaired" in r.stderr, "%s: copy says what it repaired" % name)
+    if r.returncode != 0:
+        return
+    v = run(tool, "validate", "--strict", out)
+    check(v.returncode == 0, "%s: repaired file fails strict validation: %s" % (name, v.stdout.decode()))
+    before, after = info(tool, src), info(tool, out)
+    for k in COUNTS + ("chunks",):
+        if k == "chunks" and "chunks" not in delta:
+            continue
+        check(after[k] == before[k] + delta.get(k, 0),
+              "%s: %s %s after repair, %s before (change expected %d)" % (name, k, after[k], before[k], delta.get(k, 0)))
+    check(after["warning_count"] == 0, "%s: repaired file has warnings" % name)
+    if probe:
+        p = run(probe, out)
+        check(p.returncode == 0, "%s: lib3ds cannot read the repaired file" % name)
+        if p.returncode == 0:
+            got = json.loads(p.stdout)
+            check(len(got["meshes"]) == after["meshes"], "%s: lib3ds meshes" % name)
+            check(sum(m["vertices"] for m in got["meshes"]) == after["vertices"], "%s: lib3ds vertices" % name)
+            check(sum(m["faces"] for m in got["meshes"]) == after["faces"], "%s: lib3ds faces" % name)
+            check(sum(m["texcoords"] for m in got["meshes"]) == after["texcoords"], "%s: lib3ds texcoords" % name)
+            check(len(got["materials"]) == after["materials"], "%s: lib3ds materials" % name)
+
+
+def main():
+    tool, data, work = sys.argv[1], sys.argv[2], sys.argv[3]
+    probe = sys.argv[4] if len(sys.argv) > 4 else None
+    os.makedirs(work, exist_ok=True)
+    out = os.path.join(work, "out.3ds")
+    exact = repaired = 0
+    for root, _, files in sorted(os.walk(data)):
+        for fn in sorted(files):
+            path = os.path.join(root, fn)
+            rel = os.path.relpath(path, data)
+            if not fn.lower().endswith((".3ds", ".prj", ".mli")) or rel.startswith("invalid"):
+                continue
+            src = open(path, "rb").read()
+            if run(tool, "validate", "--strict", path).returncode == 0:
+                for extra in ([], ["--patch"]):
+                    r = run(tool, "copy", *extra, path, out)
+                    check(r.returncode == 0 and open(out, "rb").read() == src,
+                          "%s: copy %s is not byte-identical (%s)" % (rel, extra, r.stderr.decode()))
+                r = subprocess.run([tool, "copy", path, "-"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                check(r.returncode == 0 and r.stdout == src, "%s: copy into a pipe is not byte-identical" % rel)
+                exact += 1
+            else:
+                check_repaired(tool, probe, path, out, rel, {})
+                repaired += 1
+    # damaged files made here
+    for name, (blob, delta) in sorted(damaged_files().items()):
+        src = os.path.join(work, name + ".3ds")
+        with open(src, "wb") as f:
+            f.write(blob)
+        v = run(tool, "validate", src)
+        check(v.returncode == 0 and b"(warning)" in v.stdout, "%s: lenient validation warns" % name)
+        check(run(tool, "validate", "--strict", src).returncode == 1, "%s: strict validation fails" % name)
+        check_repaired(tool, probe, src, out, name, delta)
+        if os.path.exists(out):
+            os.remove(out)
+        r = run(tool, "copy", "--strict", src, out)
+        check(r.returncode == 1 and b"offset" in r.stderr and not os.path.exists(out),
+              "%s: copy --strict refuses with an offset and leaves no output" % name)
+        r = subprocess.run([tool, "copy", src, "-"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        check(r.returncode == 2 and b"seekable" in r.stderr, "%s: repairing into a pipe is refused" % name)
+        repaired += 1
+    # what the lenient parser rejects is not copied
+    for rel in ("invalid/assimp-history/pyramob@a8a1ca98.3DS", "invalid/utf8-mangled/portalgun.3ds",
+                "invalid/not-3ds/countries.prj"):
+        if os.path.exists(out):
+            os.remove(out)
+        r = run(tool, "copy", os.path.join(data, rel), out)
+        check(r.returncode == 1 and b"offset" in r.stderr and not os.path.exists(out),
+              "%s: copy fails with the parser's message and leaves no output" % rel)
+    # the bad-face repair renumbered the face-material list
+    run(tool, "copy", os.path.join(work, "bad-face.3ds"), out)
+    d = run(tool, "dump", out).stdout.decode()
+    check("MSH_MAT_GROUP" in d and "count 1" in d, "bad-face: repaired material list has the one kept face")
+    print("%d byte-identical copies, %d repairs, %d checks, %d failed" % (exact, repaired, checks, failures))
+    return 1 if failures or exact == 0 else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
