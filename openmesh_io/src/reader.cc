@@ -1,0 +1,300 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The .3ds reader: the scene layer's meshes, one at a time, into OpenMesh's
+// BaseImporter.
+#include "lib3dsc/openmesh.hpp"
+#include "lib3dsc/scene.hpp"
+
+#include <OpenMesh/Core/IO/importer/BaseImporter.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <istream>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+namespace lib3dsc::openmesh {
+
+namespace {
+
+using OpenMesh::FaceHandle;
+using OpenMesh::VertexHandle;
+using OpenMesh::IO::BaseImporter;
+using OpenMesh::IO::Options;
+
+const char log_prefix[] = "[3DSReader] : ";
+constexpr size_t max_logged_warnings = 10;
+
+OpenMesh::Vec3f unit_rgb(const Rgb& c)
+{
+    auto clamp01 = [](float v) { return std::min(1.0f, std::max(0.0f, v)); };
+    return OpenMesh::Vec3f(clamp01(c[0]), clamp01(c[1]), clamp01(c[2]));
+}
+
+// Feeds the meshes of one file into the importer as the scene layer
+// completes them, and keeps the tallies the log and the Options report.
+class MeshSink {
+public:
+    MeshSink(BaseImporter& importer, const Options& wanted, const Scene& scene)
+        : importer_(importer), scene_(scene),
+          want_uv_(wanted.vertex_has_texcoord()), want_color_(wanted.face_has_color()),
+          want_normals_(wanted.vertex_has_normal())
+    {
+        corner_.resize(3);
+    }
+
+    void add(const Mesh& mesh)
+    {
+        const size_t nv = mesh.vertex_count();
+        const size_t nf = mesh.face_count();
+        reserve(nv, nf);
+
+        const size_t base = importer_.n_vertices();
+        const bool uv = want_uv_ && !mesh.uvs.empty();  // one per vertex, or none
+        for (size_t i = 0; i < nv; ++i) {
+            const float* p = &mesh.points[3 * i];
+            const VertexHandle vh = importer_.add_vertex(OpenMesh::Vec3f(p[0], p[1], p[2]));
+            if (uv)
+                importer_.set_texcoord(vh, uv_of(mesh, i));
+        }
+        uv_read_ = uv_read_ || uv;
+
+        if (want_normals_ && nf > 0)
+            smooth_normals(mesh, normals_);
+        for (size_t f = 0; f < nf; ++f)
+            add_face(mesh, f, base, uv);
+        if (want_normals_ && nf > 0)
+            set_vertex_normals(nv, base);
+    }
+
+    // Faces whose material was only defined after them get their colour now.
+    void finish()
+    {
+        for (const auto& [fh, material] : late_colors_) {
+            const Material& m = scene_.materials[size_t(material)];
+            if (m.defined) {
+                importer_.set_color(fh, unit_rgb(m.diffuse));
+                color_read_ = true;
+            }
+        }
+        late_colors_.clear();
+    }
+
+    Options read_options() const
+    {
+        Options out;
+        if (uv_read_)
+            out += Options::VertexTexCoord;
+        if (color_read_)
+            out += Options::FaceColor;
+        if (normals_read_)
+            out += Options::VertexNormal;
+        return out;
+    }
+
+    size_t degenerate = 0;    // a corner repeated: not added
+    size_t non_manifold = 0;  // added on their own copies of their vertices
+
+private:
+    static OpenMesh::Vec2f uv_of(const Mesh& mesh, size_t i)
+    {
+        return OpenMesh::Vec2f(mesh.uvs[2 * i], mesh.uvs[2 * i + 1]);
+    }
+
+    OpenMesh::Vec3f corner_normal(size_t f, int k) const
+    {
+        const float* n = &normals_.normals[3 * size_t(normals_.corners[3 * f + size_t(k)])];
+        return OpenMesh::Vec3f(n[0], n[1], n[2]);
+    }
+
+    void add_face(const Mesh& mesh, size_t f, size_t base, bool uv)
+    {
+        const Face& face = mesh.faces[f];
+        const uint16_t idx[3] = {face.a, face.b, face.c};
+        // The scene layer has dropped faces that point past the vertices.
+        if (idx[0] == idx[1] || idx[1] == idx[2] || idx[0] == idx[2]) {
+            ++degenerate;
+            return;
+        }
+        for (int k = 0; k < 3; ++k) {
+            corner_[size_t(k)] = VertexHandle(int(base + idx[k]));
+            // Before add_face: the importer hands these to the face's halfedges.
+            if (want_normals_)
+                importer_.set_normal(corner_[size_t(k)], corner_normal(f, k));
+        }
+        const size_t vertices_before = importer_.n_vertices();
+        const FaceHandle fh = importer_.add_face(corner_);
+        if (!fh.is_valid()) {
+            ++degenerate;
+            return;
+        }
+        if (importer_.n_vertices() != vertices_before)
+            copied_face(mesh, f, vertices_before, uv);
+        color_face(mesh, f, fh);
+    }
+
+    // The importer adds a face that does not fit the mesh's topology on new
+    // copies of its three vertices: give them the corners' attributes.
+    void copied_face(const Mesh& mesh, size_t f, size_t first_copy, bool uv)
+    {
+        ++non_manifold;
+        const Face& face = mesh.faces[f];
+        const uint16_t idx[3] = {face.a, face.b, face.c};
+        for (int k = 0; k < 3; ++k) {
+            const VertexHandle copy(int(first_copy + size_t(k)));
+            if (uv)
+                importer_.set_texcoord(copy, uv_of(mesh, idx[k]));
+            if (want_normals_)
+                importer_.set_normal(copy, corner_normal(f, k));
+        }
+    }
+
+    void color_face(const Mesh& mesh, size_t f, FaceHandle fh)
+    {
+        if (!want_color_ || f >= mesh.face_material.size())
+            return;
+        const int32_t material = mesh.face_material[f];
+        if (material < 0 || size_t(material) >= scene_.materials.size())
+            return;
+        const Material& m = scene_.materials[size_t(material)];
+        if (m.defined) {
+            importer_.set_color(fh, unit_rgb(m.diffuse));
+            color_read_ = true;
+        } else {
+            late_colors_.emplace_back(fh, material);
+        }
+    }
+
+    // One normal per vertex: the mean of its smoothing groups' normals (the
+    // groups' own normals are on the halfedges).
+    void set_vertex_normals(size_t nv, size_t base)
+    {
+        sums_.assign(3 * nv, 0.0f);
+        for (size_t p = 0; p < normals_.point_source.size(); ++p) {
+            const size_t v = normals_.point_source[p];
+            for (int k = 0; k < 3; ++k)
+                sums_[3 * v + size_t(k)] += normals_.normals[3 * p + size_t(k)];
+        }
+        for (size_t v = 0; v < nv; ++v) {
+            OpenMesh::Vec3f n(sums_[3 * v], sums_[3 * v + 1], sums_[3 * v + 2]);
+            const float len = n.norm();
+            // zero for a vertex no face uses
+            importer_.set_normal(VertexHandle(int(base + v)), len > 0.0f ? n / len : n);
+        }
+        normals_read_ = true;
+    }
+
+    // Grow the mesh's arrays geometrically: reserving each object's exact
+    // total would copy every array once per object.
+    void reserve(size_t nv, size_t nf)
+    {
+        const size_t want_v = importer_.n_vertices() + nv;
+        const size_t want_f = importer_.n_faces() + nf;
+        if (want_v <= reserved_v_ && want_f <= reserved_f_)
+            return;
+        reserved_v_ = std::max(want_v, 2 * reserved_v_);
+        reserved_f_ = std::max(want_f, 2 * reserved_f_);
+        importer_.reserve(unsigned(reserved_v_), unsigned(reserved_v_ + reserved_f_),
+                          unsigned(reserved_f_));
+    }
+
+    BaseImporter& importer_;
+    const Scene& scene_;
+    const bool want_uv_, want_color_, want_normals_;
+    bool uv_read_ = false, color_read_ = false, normals_read_ = false;
+    BaseImporter::VHandles corner_;
+    SmoothNormals normals_;
+    std::vector<float> sums_;
+    std::vector<std::pair<FaceHandle, int32_t>> late_colors_;
+    size_t reserved_v_ = 0, reserved_f_ = 0;
+};
+
+void log_warnings(const Scene& scene)
+{
+    const size_t shown = std::min(scene.warnings.size(), max_logged_warnings);
+    for (size_t i = 0; i < shown; ++i)
+        omlog() << log_prefix << "warning: " << scene.warnings[i] << "\n";
+    if (scene.warning_count > shown)
+        omlog() << log_prefix << (scene.warning_count - shown) << " more warnings\n";
+}
+
+void log_faces(const MeshSink& sink)
+{
+    if (sink.degenerate)
+        omlog() << log_prefix << sink.degenerate
+                << " degenerate faces (a vertex repeated) were not added\n";
+    if (sink.non_manifold)
+        omlog() << log_prefix << sink.non_manifold
+                << " non-manifold faces were added on copies of their vertices\n";
+}
+
+// The shared body of both read() overloads; name prefixes the messages.
+bool read_from(std::istream& in, const std::string& name, BaseImporter& importer,
+               Options& opt)
+{
+    const Options wanted = opt;
+    opt.clear();
+
+    Scene scene;
+    MeshSink sink(importer, wanted, scene);
+    ReadOptions ro;
+    ro.on_mesh = [&sink](Mesh& mesh) { sink.add(mesh); };
+    const ReadResult result = read_stream(in, scene, ro);
+    if (!result) {
+        omerr() << log_prefix << name << result.message << "\n";
+        return false;
+    }
+    sink.finish();
+    log_warnings(scene);
+    log_faces(sink);
+    opt = sink.read_options();
+    return true;
+}
+
+}  // namespace
+
+std::string Reader3DS::get_description() const
+{
+    return "Autodesk 3D Studio";
+}
+
+std::string Reader3DS::get_extensions() const
+{
+    return "3ds";
+}
+
+std::string Reader3DS::get_magic() const
+{
+    return "MM";  // 0x4D4D, the main chunk's id
+}
+
+bool Reader3DS::can_u_read(const std::string& filename) const
+{
+    const std::string::size_type dot = filename.rfind('.');
+    std::string ext = dot == std::string::npos ? filename : filename.substr(dot + 1);
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return ext == "3ds";
+}
+
+bool Reader3DS::read(const std::string& filename, BaseImporter& importer, Options& opt)
+{
+    std::ifstream in(filename, std::ios::in | std::ios::binary);
+    if (!in) {
+        omerr() << log_prefix << "cannot open " << filename << "\n";
+        opt.clear();
+        return false;
+    }
+    return read_from(in, filename + ": ", importer, opt);
+}
+
+bool Reader3DS::read(std::istream& in, BaseImporter& importer, Options& opt)
+{
+    return read_from(in, std::string(), importer, opt);
+}
+
+}  // namespace lib3dsc::openmesh

@@ -1,0 +1,35 @@
+# Tests of the OpenMesh module.  The reference side reads files with the
+# core's C API directly (reference.cc), never with the scene layer.
+set(LIB3DSC_DATA ${PROJECT_SOURCE_DIR}/data)
+set(om_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+file(MAKE_DIRECTORY ${om_work})
+
+add_executable(test_om_read test_om_read.cc reference.cc)
+target_link_libraries(test_om_read PRIVATE lib3dsc::openmesh lib3dsc::core lib3dsc_testkit)
+target_include_directories(test_om_read PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+set_target_properties(test_om_read PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(test_om_read PRIVATE ${LIB3DSC_OM_WARNINGS})
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # OpenMesh's PropertyT::push_back() copies a default VectorT (uninitialised
+  # by design); gcc 12 reports it at -O2 where mesh types are instantiated.
+  target_compile_options(test_om_read PRIVATE -Wno-maybe-uninitialized)
+endif()
+
+# Every well-formed .3ds in data/, into a TriMesh and a PolyMesh.
+file(GLOB_RECURSE om_files RELATIVE ${LIB3DSC_DATA} ${LIB3DSC_DATA}/*.3ds ${LIB3DSC_DATA}/*.3DS)
+list(FILTER om_files EXCLUDE REGEX "^invalid/")
+list(SORT om_files)
+foreach(f ${om_files})
+  add_test(NAME om:read:${f} COMMAND test_om_read file ${LIB3DSC_DATA}/${f} ${om_work})
+endforeach()
+
+# Every file the core rejects: false with the core's message, then a good read.
+file(GLOB_RECURSE om_bad RELATIVE ${LIB3DSC_DATA} ${LIB3DSC_DATA}/invalid/*.3ds ${LIB3DSC_DATA}/invalid/*.3DS)
+list(SORT om_bad)
+foreach(f ${om_bad})
+  add_test(NAME om:damaged:${f}
+    COMMAND test_om_read damaged ${LIB3DSC_DATA}/${f} ${LIB3DSC_DATA}/assimp/models/3DS/test1.3ds ${om_work})
+endforeach()
+
+add_test(NAME om:api
+  COMMAND test_om_read api ${LIB3DSC_DATA}/assimp/models/3DS/cubes_with_alpha.3DS ${om_work})
