@@ -32,6 +32,10 @@ if(LIB3DSC_BUILD_VTK)
   add_subdirectory(vtk_reader)
 endif()
 
+if(LIB3DSC_BUILD_OPENMESH)
+  add_subdirectory(openmesh_io)
+endif()
+
 if(LIB3DSC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
