@@ -31,6 +31,10 @@ endif()
 if(LIB3DSC_BUILD_VTK)
   add_subdirectory(vtk_reader)
 endif()
+# `3dsc convert` runs 3dsc-convert (vtk_reader/), or says how to build it.
+if(TARGET 3dsc)
+  target_sources(3dsc PRIVATE lib3dsc/tools/convert_exec.c)
+endif()
 
 if(LIB3DSC_BUILD_OPENMESH)
   add_subdirectory(openmesh_io)

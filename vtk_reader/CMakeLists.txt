@@ -12,7 +12,7 @@ set(VTK_DIR "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/vtk-9.1")
 set(Python3_EXECUTABLE /usr/bin/python3)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel
-  IOXML IOLegacy IOPLY IOGeometry FiltersCore
+  IOXML IOParallelXML IOLegacy IOPLY IOGeometry FiltersCore
   WrappingPythonCore)
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 
@@ -54,6 +54,20 @@ foreach(f lib3dsc_init:__init__ lib3dsc_vtk:vtk)
     DESTINATION "${lib3dsc_python_dest}/lib3dsc")
 endforeach()
 
+# ---- 3dsc-convert: next to 3dsc, which execs it for `3dsc convert` ----
+add_executable(3dsc-convert tools/3dsc_convert.cxx)
+target_link_libraries(3dsc-convert PRIVATE lib3dsc::VTKReader
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
+  VTK::IOXML VTK::IOParallelXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry)
+target_compile_options(3dsc-convert PRIVATE ${LIB3DSC_CXX_WARNINGS})
+vtk_module_autoinit(TARGETS 3dsc-convert MODULES VTK::CommonDataModel VTK::IOXML VTK::IOParallelXML)
+if(TARGET 3dsc)
+  set_target_properties(3dsc-convert PROPERTIES RUNTIME_OUTPUT_DIRECTORY "$<TARGET_FILE_DIR:3dsc>")
+endif()
+set_target_properties(3dsc-convert PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS 3dsc-convert RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
 # ---- tests ----
 if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   set(lib3dsc_data "${PROJECT_SOURCE_DIR}/data")
@@ -75,4 +89,24 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
     set_tests_properties(vtk:reject:${f} PROPERTIES
       PASS_REGULAR_EXPRESSION "Cannot read [^\n]+: offset [0-9]+ \\(0x[0-9A-F]+\\): [-0-9A-F/]+: [^\n]+.*rejected with no output")
   endforeach()
+
+  # `3dsc convert` for each output format, read back with VTK's readers.
+  add_executable(check_convert tests/check_convert.cxx)
+  target_link_libraries(check_convert PRIVATE lib3dsc::VTKReader
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+    VTK::IOXML VTK::IOParallelXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry)
+  target_include_directories(check_convert PRIVATE "${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests")
+  target_compile_options(check_convert PRIVATE ${LIB3DSC_CXX_WARNINGS})
+  vtk_module_autoinit(TARGETS check_convert MODULES VTK::CommonDataModel VTK::IOXML VTK::IOParallelXML)
+  if(TARGET 3dsc)
+    foreach(ext vtpc vtm vtp vtk ply stl obj)
+      file(MAKE_DIRECTORY "${lib3dsc_vtk_work}/convert-${ext}")
+      add_test(NAME vtk:convert:${ext}
+        COMMAND check_convert $<TARGET_FILE:3dsc> "${lib3dsc_data}/misc-github/kjetilos_3ds-parser/frigate.3ds"
+                "${lib3dsc_vtk_work}/convert-${ext}" ${ext})
+      set_tests_properties(vtk:convert:${ext} PROPERTIES REQUIRED_FILES $<TARGET_FILE:3dsc-convert>)
+    endforeach()
+    add_test(NAME vtk:convert:errors
+      COMMAND check_convert $<TARGET_FILE:3dsc> --errors "${lib3dsc_data}" "${lib3dsc_vtk_work}")
+  endif()
 endif()

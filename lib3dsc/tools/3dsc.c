@@ -24,8 +24,14 @@ static const char usage_text[] =
     "  copy [--strict] [--patch] IN OUT\n"
     "                               re-encode IN into OUT (OUT may be -); a damaged\n"
     "                               IN is repaired (OUT must then be a file)\n"
+    "  convert [--no-normals] [--strict] IN OUT\n"
+    "                               write IN with VTK's writers, chosen by OUT's\n"
+    "                               extension (runs 3dsc-convert, built with VTK)\n"
     "FILE may be - for standard input.  --chunk-size N sets the size of the\n"
     "pieces fed to the parser (default 65536); the output does not depend on it.\n";
+
+/* convert_exec.c: runs 3dsc-convert */
+int lib3dsc_tool_convert(const char *argv0, int argc, char **argv);
 
 static int usage(void)
 {
@@ -714,6 +720,8 @@ int main(int argc, char **argv)
     if (i >= argc)
         return usage();
     cmd = argv[i++];
+    if (strcmp(cmd, "convert") == 0)
+        return lib3dsc_tool_convert(argv[0], argc - i, argv + i);
     if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0) {
         fputs(usage_text, stdout);
         return 0;
