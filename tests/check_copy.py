@@ -177,6 +177,19 @@ def main():
     run(tool, "copy", os.path.join(work, "bad-face.3ds"), out)
     d = run(tool, "dump", out).stdout.decode()
     check("MSH_MAT_GROUP" in d and "count 1" in d, "bad-face: repaired material list has the one kept face")
+    # 0032 is never written: a well-formed file holding one gets 0031
+    mat = chunk(0xAFFF, chunk(0xA000, strz("m")), chunk(0xA040, chunk(0x0032, struct.pack("<d", 0.25))))
+    blob = chunk(0x4D4D, chunk(0x0002, u32(3)), chunk(0x3D3D, chunk(0x3D3E, u32(3)), mat))
+    src = os.path.join(work, "double-percent.3ds")
+    with open(src, "wb") as f:
+        f.write(blob)
+    check(run(tool, "validate", "--strict", src).returncode == 0, "double-percent: strict-valid input")
+    r = run(tool, "copy", src, out)
+    check(r.returncode == 0 and b"0031" in r.stderr, "double-percent: copy says it converted 0032")
+    got = open(out, "rb").read() if r.returncode == 0 else b""
+    want = chunk(0x4D4D, chunk(0x0002, u32(3)), chunk(0x3D3D, chunk(0x3D3E, u32(3)),
+                 chunk(0xAFFF, chunk(0xA000, strz("m")), chunk(0xA040, chunk(0x0031, f32(0.25))))))
+    check(got == want, "double-percent: 0032 became 0031 with the same value and every length fits")
     print("%d byte-identical copies, %d repairs, %d checks, %d failed" % (exact, repaired, checks, failures))
     return 1 if failures or exact == 0 else 0
 

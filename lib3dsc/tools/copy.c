@@ -15,6 +15,9 @@
  *     face-material lists and smoothing groups renumbered to match;
  *   - face-material entries beyond the face count: dropped;
  *   - smoothing groups: trimmed or zero-padded to the face count.
+ * The writer never emits the non-standard DOUBLE_PERCENTAGE (0x0032), so a
+ * file holding one gets FLOAT_PERCENTAGE (0x0031) instead, with patched
+ * lengths, even when it is otherwise well-formed.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,6 +36,7 @@ typedef struct face_fix {
 
 typedef struct survey {
     unsigned long warnings;
+    unsigned long doubles;      /* 0032 chunks, written as 0031 */
     uint32_t *drops;   /* offsets of chunks to drop, sorted after the pass */
     size_t ndrops, capdrops;
     face_fix *fixes;
@@ -161,6 +165,7 @@ static lib3dsc_action survey_event(void *user, const lib3dsc_event *ev)
             add_drop(s, ev->u.warning.chunk_offset);
         break;
     case LIB3DSC_EV_BEGIN:
+        s->doubles += c->id == LIB3DSC_CHUNK_DOUBLE_PERCENTAGE && c->info;
         s->open[c->depth].got_value = 0;
         s->open[c->depth].elements = s->open[c->depth].total = 0;
         if (c->id == LIB3DSC_CHUNK_N_TRI_OBJECT)
@@ -322,10 +327,15 @@ static lib3dsc_action copy_event(void *user, const lib3dsc_event *ev)
             cp->fix = cp->repair ? find_fix(cp->survey, c->offset) : NULL;
         }
         cp->written = 0;
-        st = lib3dsc_write_begin(w, c->id, cp->patch ? LIB3DSC_LENGTH_PATCH : c->length);
+        if (c->id == LIB3DSC_CHUNK_DOUBLE_PERCENTAGE && c->info)
+            st = lib3dsc_write_begin(w, LIB3DSC_CHUNK_FLOAT_PERCENTAGE, LIB3DSC_LENGTH_PATCH);
+        else
+            st = lib3dsc_write_begin(w, c->id, cp->patch ? LIB3DSC_LENGTH_PATCH : c->length);
         break;
     case LIB3DSC_EV_VALUE: {
         lib3dsc_value v = ev->u.value;
+        if (c->id == LIB3DSC_CHUNK_DOUBLE_PERCENTAGE)
+            v.f32 = (float)ev->u.value.f64;
         if (c->id == LIB3DSC_CHUNK_FACE_ARRAY)
             cp->faces_kept = cp->fix ? cp->fix->kept : v.count;
         if (cp->repair) {
@@ -436,9 +446,9 @@ int cmd_copy(size_t chunk_size, int strict, int patch, const char *in, const cha
     }
     cp->survey = &s;
     cp->repair = s.warnings != 0;
-    cp->patch = patch || cp->repair;
+    cp->patch = patch || cp->repair || s.doubles;
     if (cp->patch && fseek(f, 0, SEEK_CUR) != 0) {
-        fputs("3dsc: repairing or --patch needs a seekable OUT, not a pipe\n", stderr);
+        fputs("3dsc: repairing, converting 0032 or --patch needs a seekable OUT, not a pipe\n", stderr);
         rc = EXIT_USAGE;
     } else {
         lib3dsc_writer_init(&cp->writer, write_file, cp->patch ? seek_file : NULL, f);
@@ -461,7 +471,10 @@ int cmd_copy(size_t chunk_size, int strict, int patch, const char *in, const cha
         fclose(f);
     if (rc != 0 && !to_stdout)
         remove(out);
-    else if (cp->repair)
+    if (rc == 0 && s.doubles)
+        fprintf(stderr, "3dsc: %s: %lu DOUBLE_PERCENTAGE (0032) chunk(s) written as FLOAT_PERCENTAGE (0031)\n",
+                in, s.doubles);
+    if (rc == 0 && cp->repair)
         fprintf(stderr, "3dsc: %s: repaired %lu warning(s): dropped %lu chunk(s), %lu face(s), "
                         "%lu face-material list(s) shortened\n",
                 in, s.warnings, (unsigned long)s.ndrops, dropped_faces, (unsigned long)s.nlists);
