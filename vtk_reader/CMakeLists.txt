@@ -109,4 +109,17 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
     add_test(NAME vtk:convert:errors
       COMMAND check_convert $<TARGET_FILE:3dsc> --errors "${lib3dsc_data}" "${lib3dsc_vtk_work}")
   endif()
+
+  # The Python wrapping, from the build tree and from an installed tree.
+  add_test(NAME vtk:python
+    COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_python.py" "${lib3dsc_data}")
+  set_tests_properties(vtk:python PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}")
+  set(lib3dsc_vtk_prefix "${CMAKE_CURRENT_BINARY_DIR}/install-test")
+  add_test(NAME vtk:install
+    COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${lib3dsc_vtk_prefix}
+            -DPYTHON=${Python3_EXECUTABLE} -DPYDEST=${lib3dsc_python_dest} -DDATA=${lib3dsc_data}
+            -DTEST=${CMAKE_CURRENT_SOURCE_DIR}/tests/test_python.py
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.cmake)
+  set_tests_properties(vtk:install PROPERTIES RESOURCE_LOCK lib3dsc_install)
 endif()

@@ -8,3 +8,5 @@ vtk_module_include(lib3dsc::VTKReader PUBLIC "$<BUILD_INTERFACE:${reader_dir}>")
 # Static and not exported: linked into the module, so kept out of its export set.
 vtk_module_link(lib3dsc::VTKReader PRIVATE "$<BUILD_INTERFACE:lib3dsc::cxx>")
 vtk_module_compile_options(lib3dsc::VTKReader PRIVATE ${LIB3DSC_CXX_WARNINGS})
+# lib3dscVTK.so rather than liblib3dscVTK.so; the Python module keeps the library name.
+set_target_properties(VTKReader PROPERTIES OUTPUT_NAME 3dscVTK)

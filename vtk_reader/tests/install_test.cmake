@@ -1,0 +1,32 @@
+# cmake --install into a fresh prefix, then the Python test and 3dsc convert
+# against that tree alone (nothing from the build tree on the paths).
+file(REMOVE_RECURSE "${PREFIX}")
+execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${PREFIX}"
+  RESULT_VARIABLE rc OUTPUT_QUIET)
+if(rc)
+  message(FATAL_ERROR "cmake --install failed: ${rc}")
+endif()
+foreach(f "${PYDEST}/lib3dsc/__init__.py" "${PYDEST}/lib3dsc/vtk.py" bin/3dsc bin/3dsc-convert
+          include/lib3dsc/scene.hpp)
+  if(NOT EXISTS "${PREFIX}/${f}")
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH "PYTHONPATH=${PREFIX}/${PYDEST}"
+    ${PYTHON} -c "from lib3dsc.vtk import vtk3DSReader; import lib3dsc.vtk as m; print(m.__file__)"
+  RESULT_VARIABLE rc OUTPUT_VARIABLE where ERROR_VARIABLE err)
+string(FIND "${where}" "${PREFIX}/" at)
+if(rc OR NOT at EQUAL 0)
+  message(FATAL_ERROR "import from the install tree failed (${rc}): ${where} ${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH "PYTHONPATH=${PREFIX}/${PYDEST}"
+    ${PYTHON} "${TEST}" "${DATA}" RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "test_python.py against the install tree failed: ${rc}")
+endif()
+execute_process(COMMAND "${PREFIX}/bin/3dsc" convert "${DATA}/assimp/models/3DS/test1.3ds" "${PREFIX}/test1.vtp"
+  RESULT_VARIABLE rc)
+if(rc OR NOT EXISTS "${PREFIX}/test1.vtp")
+  message(FATAL_ERROR "installed 3dsc convert failed: ${rc}")
+endif()
+message(STATUS "install tree OK: ${where}")
