@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages a build needs, if any is missing.
-# Usage: scripts/deps.sh GROUP...   (groups: core, test, bench, openmesh, paraview)
+# Usage: scripts/deps.sh GROUP...   (groups: core, test, bench, openmesh, paraview, vtk)
 set -euo pipefail
 
 pkgs=()
@@ -10,6 +10,8 @@ for group in "$@"; do
     test)  pkgs+=(build-essential cmake ninja-build python3 pkg-config clang llvm binutils) ;;
     bench) pkgs+=(lib3ds-dev libassimp-dev hyperfine time) ;;
     openmesh) pkgs+=(libopenmesh-dev libopenmesh-apps) ;;
+    # VTK 9.1 and its Python modules, for vtk3DSReader and its wrapping
+    vtk) pkgs+=(libvtk9-dev python3-vtk9) ;;
     # python3-paraview is not installable next to python3-vtk9; the plugin build unpacks its .deb
     paraview) pkgs+=(paraview paraview-dev xvfb xauth openmpi-bin) ;;
     *) echo "deps.sh: unknown group $group" >&2; exit 2 ;;
