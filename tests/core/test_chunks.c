@@ -346,6 +346,19 @@ static void run_ok_(recorder *R, const tk_buf *b, int line)
     tk_log_free(&lenient);
     CHECK_EQ_INT(run_(R, b, LIB3DSC_STRICT, line), LIB3DSC_OK);
     CHECK_EQ_INT(count_type(R, LIB3DSC_EV_WARNING), 0);
+    {
+        /* the writer gives every well-formed file back byte for byte, but
+         * for the non-standard 0032, which it refuses to write */
+        tk_sink out;
+        lib3dsc_status st = tk_rewrite(b->data, b->len, TK_STATED, &out);
+        if (count(R, LIB3DSC_EV_BEGIN, LIB3DSC_CHUNK_DOUBLE_PERCENTAGE)) {
+            CHECK_EQ_INT(st, LIB3DSC_E_LAYOUT);
+        } else {
+            CHECK_EQ_INT(st, LIB3DSC_OK);
+            CHECK(out.len == b->len && memcmp(out.data, b->data, b->len) == 0);
+        }
+        free(out.data);
+    }
     if (R->status != LIB3DSC_OK) {
         char msg[256];
         lib3dsc_format_error(&R->err, msg, sizeof msg);

@@ -8,116 +8,6 @@
 
 #include "testkit.h"
 
-/* ---- a memory sink that can seek ---- */
-typedef struct sink {
-    uint8_t *data;
-    size_t len, cap, pos;
-    unsigned long writes, seeks;
-    long fail_after;          /* fail the n-th write (1-based; 0 never) */
-} sink;
-
-static int sink_write(void *ctx, const void *p, size_t n)
-{
-    sink *s = (sink *)ctx;
-    s->writes++;
-    if (s->fail_after && (long)s->writes >= s->fail_after)
-        return -1;
-    if (s->pos + n > s->cap) {
-        s->cap = (s->pos + n) * 2 + 4096;
-        s->data = (uint8_t *)realloc(s->data, s->cap);
-        if (!s->data)
-            abort();
-    }
-    memcpy(s->data + s->pos, p, n);
-    s->pos += n;
-    if (s->pos > s->len)
-        s->len = s->pos;
-    return 0;
-}
-
-static int sink_seek(void *ctx, uint64_t off)
-{
-    sink *s = (sink *)ctx;
-    s->seeks++;
-    if (off > s->len)
-        return -1;
-    s->pos = (size_t)off;
-    return 0;
-}
-
-static int discard(void *ctx, const void *p, size_t n)
-{
-    (void)ctx, (void)p, (void)n;
-    return 0;
-}
-
-/* ---- forwarding parser events to a writer ---- */
-enum strategy { STATED, PATCHED, PLANNED };
-
-typedef struct forward {
-    lib3dsc_writer w;
-    int patch;
-    lib3dsc_status status;
-} forward;
-
-static lib3dsc_action forward_event(void *user, const lib3dsc_event *ev)
-{
-    forward *f = (forward *)user;
-    lib3dsc_status st = LIB3DSC_OK;
-    switch (ev->type) {
-    case LIB3DSC_EV_BEGIN:
-        st = lib3dsc_write_begin(&f->w, ev->chunk->id, f->patch ? LIB3DSC_LENGTH_PATCH : ev->chunk->length);
-        break;
-    case LIB3DSC_EV_VALUE: st = lib3dsc_write_value(&f->w, &ev->u.value); break;
-    case LIB3DSC_EV_ARRAY: st = lib3dsc_write_array(&f->w, &ev->u.array); break;
-    case LIB3DSC_EV_RAW: st = lib3dsc_write_raw(&f->w, ev->u.raw.bytes, ev->u.raw.size); break;
-    case LIB3DSC_EV_END: st = lib3dsc_write_end(&f->w); break;
-    default: break;
-    }
-    if (st < 0) {
-        f->status = st;
-        return LIB3DSC_STOP;
-    }
-    return LIB3DSC_CONTINUE;
-}
-
-/* Parse data and write it again with the strategy; returns the writer's
- * status (or the parser's if that failed). */
-static lib3dsc_status rewrite(const uint8_t *data, size_t len, enum strategy how, sink *out)
-{
-    static uint32_t plan[1u << 20];
-    lib3dsc_parser p;
-    forward *f = (forward *)calloc(1, sizeof *f);
-    lib3dsc_status st;
-    if (!f)
-        abort();
-    memset(out, 0, sizeof *out);
-    if (how == PLANNED) {
-        lib3dsc_writer_init(&f->w, discard, NULL, NULL);
-        lib3dsc_writer_plan(&f->w, LIB3DSC_PLAN_RECORD, plan, sizeof plan / sizeof plan[0]);
-        f->patch = 1;
-        lib3dsc_init(&p, NULL, forward_event, f);
-        st = lib3dsc_parse_buffer(&p, data, len);
-        if (st < 0 || f->status < 0) {
-            st = f->status < 0 ? f->status : st;
-            free(f);
-            return st;
-        }
-        f->status = LIB3DSC_OK;
-        lib3dsc_writer_init(&f->w, sink_write, NULL, out); /* no seek: a pipe */
-        lib3dsc_writer_plan(&f->w, LIB3DSC_PLAN_REPLAY, plan, sizeof plan / sizeof plan[0]);
-    } else {
-        lib3dsc_writer_init(&f->w, sink_write, how == PATCHED ? sink_seek : NULL, out);
-        f->patch = how == PATCHED;
-    }
-    lib3dsc_init(&p, NULL, forward_event, f);
-    st = lib3dsc_parse_buffer(&p, data, len);
-    if (f->status < 0)
-        st = f->status;
-    free(f);
-    return st;
-}
-
 static void roundtrip_file(const char *path)
 {
     static const char *names[] = { "stated", "patched", "planned" };
@@ -134,10 +24,10 @@ static void roundtrip_file(const char *path)
     }
     tk_log_init(&ref);
     CHECK_EQ_INT(tk_parse(data, len, 0, 0, &ref, &p), LIB3DSC_OK);
-    for (how = STATED; how <= PLANNED; how++) {
-        sink out;
+    for (how = TK_STATED; how <= TK_PLANNED; how++) {
+        tk_sink out;
         tk_log got;
-        lib3dsc_status st = rewrite(data, len, (enum strategy)how, &out);
+        lib3dsc_status st = tk_rewrite(data, len, how, &out);
         CHECK_EQ_INT(st, LIB3DSC_OK);
         if (st != LIB3DSC_OK)
             fprintf(stderr, "%s (%s): rewrite failed: %d\n", path, names[how], (int)st);
@@ -147,7 +37,7 @@ static void roundtrip_file(const char *path)
         tk_log_init(&got);
         CHECK_EQ_INT(tk_parse(out.data, out.len, 0, 0, &got, &p), LIB3DSC_OK);
         CHECK(got.len == ref.len && memcmp(got.text, ref.text, ref.len) == 0);
-        if (how == PATCHED)
+        if (how == TK_PATCHED)
             CHECK(out.seeks <= 2 * 100000ul); /* only headers that left the buffer are sought */
         tk_log_free(&got);
         free(out.data);
@@ -298,7 +188,7 @@ static lib3dsc_action scene_event(void *user, const lib3dsc_event *ev)
 static void test_scene(void)
 {
     static uint32_t plan[64];
-    sink stated, patched, planned;
+    tk_sink stated, patched, planned;
     lib3dsc_writer w;
     lib3dsc_parser p;
     scene_seen seen;
@@ -306,16 +196,16 @@ static void test_scene(void)
     memset(&stated, 0, sizeof stated);
     memset(&patched, 0, sizeof patched);
     memset(&planned, 0, sizeof planned);
-    lib3dsc_writer_init(&w, sink_write, NULL, &stated);
+    lib3dsc_writer_init(&w, tk_sink_write, NULL, &stated);
     CHECK_EQ_INT(write_scene(&w, 1), LIB3DSC_OK);
-    lib3dsc_writer_init(&w, sink_write, sink_seek, &patched);
+    lib3dsc_writer_init(&w, tk_sink_write, tk_sink_seek, &patched);
     CHECK_EQ_INT(write_scene(&w, 0), LIB3DSC_OK);
     CHECK(patched.seeks == 0); /* the whole scene fits the writer's buffer */
-    lib3dsc_writer_init(&w, discard, NULL, NULL);
+    lib3dsc_writer_init(&w, tk_discard, NULL, NULL);
     CHECK_EQ_INT(lib3dsc_writer_plan(&w, LIB3DSC_PLAN_RECORD, plan, 64), LIB3DSC_OK);
     CHECK_EQ_INT(write_scene(&w, 0), LIB3DSC_OK);
     CHECK_EQ_INT(lib3dsc_writer_plan_used(&w), 9); /* the chunks begun with PATCH */
-    lib3dsc_writer_init(&w, sink_write, NULL, &planned);
+    lib3dsc_writer_init(&w, tk_sink_write, NULL, &planned);
     CHECK_EQ_INT(lib3dsc_writer_plan(&w, LIB3DSC_PLAN_REPLAY, plan, 64), LIB3DSC_OK);
     CHECK_EQ_INT(write_scene(&w, 0), LIB3DSC_OK);
     CHECK_EQ_INT(stated.len, 199);
@@ -355,11 +245,11 @@ static void test_scene(void)
 /* ---- refusals ---- */
 
 /* A writer with 4D4D / 3D3D / 4000 "o" / 4100 open (patched lengths). */
-static void open_mesh(lib3dsc_writer *w, sink *s)
+static void open_mesh(lib3dsc_writer *w, tk_sink *s)
 {
     lib3dsc_value v;
     memset(s, 0, sizeof *s);
-    lib3dsc_writer_init(w, sink_write, sink_seek, s);
+    lib3dsc_writer_init(w, tk_sink_write, tk_sink_seek, s);
     lib3dsc_write_begin(w, LIB3DSC_CHUNK_M3DMAGIC, LIB3DSC_LENGTH_PATCH);
     lib3dsc_write_begin(w, LIB3DSC_CHUNK_MDATA, LIB3DSC_LENGTH_PATCH);
     lib3dsc_write_begin(w, LIB3DSC_CHUNK_NAMED_OBJECT, LIB3DSC_LENGTH_PATCH);
@@ -417,7 +307,7 @@ static lib3dsc_status one_face(lib3dsc_writer *w, uint16_t a_, uint16_t b_, uint
 static void test_refusals(void)
 {
     lib3dsc_writer w;
-    sink s;
+    tk_sink s;
     lib3dsc_value v;
     lib3dsc_array a;
     char longname[LIB3DSC_WRITER_STRING_MAX + 2];
@@ -492,20 +382,20 @@ static void test_refusals(void)
     memset(longname, 'n', sizeof longname - 1);
     longname[sizeof longname - 1] = 0;
     memset(&s, 0, sizeof s);
-    lib3dsc_writer_init(&w, sink_write, sink_seek, &s);
+    lib3dsc_writer_init(&w, tk_sink_write, tk_sink_seek, &s);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, LIB3DSC_LENGTH_PATCH);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_MDATA, LIB3DSC_LENGTH_PATCH);
     v.str = longname;
     REFUSED(lib3dsc_write_chunk(&w, LIB3DSC_CHUNK_NAMED_OBJECT, &v), LIB3DSC_E_LAYOUT, "not a leaf");
     memset(&s, 0, sizeof s);
-    lib3dsc_writer_init(&w, sink_write, sink_seek, &s);
+    lib3dsc_writer_init(&w, tk_sink_write, tk_sink_seek, &s);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, LIB3DSC_LENGTH_PATCH);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_MDATA, LIB3DSC_LENGTH_PATCH);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_NAMED_OBJECT, LIB3DSC_LENGTH_PATCH);
     REFUSED(lib3dsc_write_value(&w, &v), LIB3DSC_E_STRING, "too long");
     longname[LIB3DSC_WRITER_STRING_MAX] = 0; /* exactly the limit: accepted */
     memset(&s, 0, sizeof s);
-    lib3dsc_writer_init(&w, sink_write, sink_seek, &s);
+    lib3dsc_writer_init(&w, tk_sink_write, tk_sink_seek, &s);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, LIB3DSC_LENGTH_PATCH);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_MDATA, LIB3DSC_LENGTH_PATCH);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_NAMED_OBJECT, LIB3DSC_LENGTH_PATCH);
@@ -514,30 +404,30 @@ static void test_refusals(void)
 
     /* chunks over 4 GiB, stated or patched */
     memset(&s, 0, sizeof s);
-    lib3dsc_writer_init(&w, sink_write, NULL, &s);
+    lib3dsc_writer_init(&w, tk_sink_write, NULL, &s);
     REFUSED(lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, (uint64_t)1 << 32), LIB3DSC_E_LENGTH, "4 GiB");
     CHECK(lib3dsc_chunk_size(LIB3DSC_CHUNK_POINT_ARRAY, &(lib3dsc_value){ .count = 65535 }, (uint64_t)0xFFFFFFFFu) >
           0xFFFFFFFFu);
 
     /* stated length not met, or passed */
     memset(&s, 0, sizeof s);
-    lib3dsc_writer_init(&w, sink_write, NULL, &s);
+    lib3dsc_writer_init(&w, tk_sink_write, NULL, &s);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, 20);
     REFUSED(lib3dsc_write_end(&w), LIB3DSC_E_LENGTH, "shorter than the length stated");
     memset(&s, 0, sizeof s);
-    lib3dsc_writer_init(&w, sink_write, NULL, &s);
+    lib3dsc_writer_init(&w, tk_sink_write, NULL, &s);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, 12);
     v.u32 = 3;
     REFUSED(lib3dsc_write_chunk(&w, LIB3DSC_CHUNK_M3D_VERSION, &v), LIB3DSC_E_LENGTH, "more bytes");
 
     /* patching without a seek callback */
     memset(&s, 0, sizeof s);
-    lib3dsc_writer_init(&w, sink_write, NULL, &s);
+    lib3dsc_writer_init(&w, tk_sink_write, NULL, &s);
     REFUSED(lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, LIB3DSC_LENGTH_PATCH), LIB3DSC_E_ARG, "seek");
 
     /* 0032 never goes out; first chunk must be a root; one root only */
     memset(&s, 0, sizeof s);
-    lib3dsc_writer_init(&w, sink_write, sink_seek, &s);
+    lib3dsc_writer_init(&w, tk_sink_write, tk_sink_seek, &s);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, LIB3DSC_LENGTH_PATCH);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_MDATA, LIB3DSC_LENGTH_PATCH);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_MAT_ENTRY, LIB3DSC_LENGTH_PATCH);
@@ -545,10 +435,10 @@ static void test_refusals(void)
     v.f64 = 0.5;
     REFUSED(lib3dsc_write_chunk(&w, LIB3DSC_CHUNK_DOUBLE_PERCENTAGE, &v), LIB3DSC_E_LAYOUT, "0032");
     memset(&s, 0, sizeof s);
-    lib3dsc_writer_init(&w, sink_write, sink_seek, &s);
+    lib3dsc_writer_init(&w, tk_sink_write, tk_sink_seek, &s);
     REFUSED(lib3dsc_write_begin(&w, LIB3DSC_CHUNK_MDATA, 6), LIB3DSC_E_NOT_3DS, "first chunk");
     memset(&s, 0, sizeof s);
-    lib3dsc_writer_init(&w, sink_write, sink_seek, &s);
+    lib3dsc_writer_init(&w, tk_sink_write, tk_sink_seek, &s);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, 6);
     lib3dsc_write_end(&w);
     CHECK_EQ_INT(s.len, 6);
@@ -556,26 +446,26 @@ static void test_refusals(void)
 
     /* order: raw before fields, sub-chunk in a leaf, fields of a misplaced chunk */
     memset(&s, 0, sizeof s);
-    lib3dsc_writer_init(&w, sink_write, sink_seek, &s);
+    lib3dsc_writer_init(&w, tk_sink_write, tk_sink_seek, &s);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, LIB3DSC_LENGTH_PATCH);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3D_VERSION, LIB3DSC_LENGTH_PATCH);
     REFUSED(lib3dsc_write_raw(&w, "abcd", 4), LIB3DSC_E_STATE, "before the chunk's data");
     memset(&s, 0, sizeof s);
-    lib3dsc_writer_init(&w, sink_write, sink_seek, &s);
+    lib3dsc_writer_init(&w, tk_sink_write, tk_sink_seek, &s);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, LIB3DSC_LENGTH_PATCH);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3D_VERSION, LIB3DSC_LENGTH_PATCH);
     v.u32 = 3;
     lib3dsc_write_value(&w, &v);
     REFUSED(lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3D_VERSION, 10), LIB3DSC_E_LAYOUT, "no sub-chunks");
     memset(&s, 0, sizeof s);
-    lib3dsc_writer_init(&w, sink_write, sink_seek, &s);
+    lib3dsc_writer_init(&w, tk_sink_write, tk_sink_seek, &s);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, LIB3DSC_LENGTH_PATCH);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_POINT_ARRAY, LIB3DSC_LENGTH_PATCH); /* not in 4D4D */
     v.count = 0;
     REFUSED(lib3dsc_write_value(&w, &v), LIB3DSC_E_PARENT, "may not stand");
     /* ...but raw bytes in it are fine: the reader takes it as unknown */
     memset(&s, 0, sizeof s);
-    lib3dsc_writer_init(&w, sink_write, sink_seek, &s);
+    lib3dsc_writer_init(&w, tk_sink_write, tk_sink_seek, &s);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, LIB3DSC_LENGTH_PATCH);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_POINT_ARRAY, LIB3DSC_LENGTH_PATCH);
     CHECK_EQ_INT(lib3dsc_write_raw(&w, "\x01\x00", 2), LIB3DSC_OK);
@@ -589,7 +479,7 @@ static void test_refusals(void)
     /* a failing sink */
     memset(&s, 0, sizeof s);
     s.fail_after = 1;
-    lib3dsc_writer_init(&w, sink_write, NULL, &s);
+    lib3dsc_writer_init(&w, tk_sink_write, NULL, &s);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, 6);
     CHECK_EQ_INT(lib3dsc_write_end(&w), LIB3DSC_E_IO);
     CHECK_EQ_INT(lib3dsc_writer_error(&w)->code, LIB3DSC_E_IO);
@@ -599,7 +489,7 @@ static void test_refusals(void)
     {
         uint32_t plan[1];
         memset(&s, 0, sizeof s);
-        lib3dsc_writer_init(&w, discard, NULL, NULL);
+        lib3dsc_writer_init(&w, tk_discard, NULL, NULL);
         lib3dsc_writer_plan(&w, LIB3DSC_PLAN_RECORD, plan, 1);
         lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, LIB3DSC_LENGTH_PATCH);
         REFUSED(lib3dsc_write_begin(&w, LIB3DSC_CHUNK_MDATA, LIB3DSC_LENGTH_PATCH), LIB3DSC_E_ARG, "plan");
@@ -705,7 +595,7 @@ static void test_split(void)
     lib3dsc_mesh m;
     lib3dsc_writer w;
     lib3dsc_parser p;
-    sink out;
+    tk_sink out;
     split_seen s;
     void *scratch;
     lib3dsc_value v;
@@ -739,16 +629,16 @@ static void test_split(void)
 
     /* refused: short scratch, a bad index; both before any byte */
     memset(&out, 0, sizeof out);
-    lib3dsc_writer_init(&w, sink_write, NULL, &out);
+    lib3dsc_writer_init(&w, tk_sink_write, NULL, &out);
     CHECK_EQ_INT(lib3dsc_write_mesh(&w, &m, scratch, 16), LIB3DSC_E_ARG);
     CHECK_EQ_INT(lib3dsc_writer_error(&w)->code, LIB3DSC_E_ARG); /* sticky like the writer's own */
-    lib3dsc_writer_init(&w, sink_write, NULL, &out);
+    lib3dsc_writer_init(&w, tk_sink_write, NULL, &out);
     faces[7] = nv;
     CHECK_EQ_INT(lib3dsc_write_mesh(&w, &m, scratch, lib3dsc_mesh_scratch_size(&m)), LIB3DSC_E_INDEX);
     CHECK_EQ_INT(lib3dsc_writer_error(&w)->detail, nv);
     faces[7] = faces[1];
     mats[9] = 3;
-    lib3dsc_writer_init(&w, sink_write, NULL, &out);
+    lib3dsc_writer_init(&w, tk_sink_write, NULL, &out);
     CHECK_EQ_INT(lib3dsc_write_mesh(&w, &m, scratch, lib3dsc_mesh_scratch_size(&m)), LIB3DSC_E_INDEX);
     mats[9] = 1;
     CHECK_EQ_INT(out.len, 0);
@@ -756,14 +646,14 @@ static void test_split(void)
     /* written into a pipe-like sink: the root length from a recorded plan */
     {
         uint32_t plan[2];
-        lib3dsc_writer_init(&w, discard, NULL, NULL);
+        lib3dsc_writer_init(&w, tk_discard, NULL, NULL);
         lib3dsc_writer_plan(&w, LIB3DSC_PLAN_RECORD, plan, 2);
         lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, LIB3DSC_LENGTH_PATCH);
         lib3dsc_write_begin(&w, LIB3DSC_CHUNK_MDATA, LIB3DSC_LENGTH_PATCH);
         CHECK_EQ_INT(lib3dsc_write_mesh(&w, &m, scratch, lib3dsc_mesh_scratch_size(&m)), LIB3DSC_OK);
         lib3dsc_write_end(&w);
         CHECK_EQ_INT(lib3dsc_write_end(&w), LIB3DSC_OK);
-        lib3dsc_writer_init(&w, sink_write, NULL, &out);
+        lib3dsc_writer_init(&w, tk_sink_write, NULL, &out);
         lib3dsc_writer_plan(&w, LIB3DSC_PLAN_REPLAY, plan, 2);
         lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, LIB3DSC_LENGTH_PATCH);
         v.u32 = 3;
@@ -808,14 +698,14 @@ static void test_split(void)
 
     /* a mesh that fits keeps its name and every vertex, unreferenced ones too */
     {
-        sink small;
+        tk_sink small;
         split_seen t;
         lib3dsc_mesh q = m;
         uint32_t plan[2];
         q.vertex_count = 10, q.face_count = 2; /* faces 0..1 use vertices 0, 1, 449 */
         q.vertex_count = GRID + 2;
         memset(&small, 0, sizeof small);
-        lib3dsc_writer_init(&w, sink_write, sink_seek, &small);
+        lib3dsc_writer_init(&w, tk_sink_write, tk_sink_seek, &small);
         lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, LIB3DSC_LENGTH_PATCH);
         lib3dsc_write_begin(&w, LIB3DSC_CHUNK_MDATA, LIB3DSC_LENGTH_PATCH);
         CHECK_EQ_INT(lib3dsc_write_mesh(&w, &q, scratch, lib3dsc_mesh_scratch_size(&q)), LIB3DSC_OK);

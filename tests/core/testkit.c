@@ -338,3 +338,102 @@ uint8_t *tk_read_file(const char *path, size_t *len)
     *len = n;
     return buf ? buf : (uint8_t *)malloc(1);
 }
+
+/* ---- writer helpers ---- */
+
+int tk_sink_write(void *ctx, const void *p, size_t n)
+{
+    tk_sink *s = (tk_sink *)ctx;
+    s->writes++;
+    if (s->fail_after && (long)s->writes >= s->fail_after)
+        return -1;
+    if (s->pos + n > s->cap) {
+        s->cap = (s->pos + n) * 2 + 4096;
+        s->data = (uint8_t *)realloc(s->data, s->cap);
+        if (!s->data)
+            abort();
+    }
+    memcpy(s->data + s->pos, p, n);
+    s->pos += n;
+    if (s->pos > s->len)
+        s->len = s->pos;
+    return 0;
+}
+
+int tk_sink_seek(void *ctx, uint64_t off)
+{
+    tk_sink *s = (tk_sink *)ctx;
+    s->seeks++;
+    if (off > s->len)
+        return -1;
+    s->pos = (size_t)off;
+    return 0;
+}
+
+int tk_discard(void *ctx, const void *p, size_t n)
+{
+    (void)ctx, (void)p, (void)n;
+    return 0;
+}
+
+typedef struct forward {
+    lib3dsc_writer w;
+    int patch;
+    lib3dsc_status status;
+} forward;
+
+static lib3dsc_action forward_event(void *user, const lib3dsc_event *ev)
+{
+    forward *f = (forward *)user;
+    lib3dsc_status st = LIB3DSC_OK;
+    switch (ev->type) {
+    case LIB3DSC_EV_BEGIN:
+        st = lib3dsc_write_begin(&f->w, ev->chunk->id, f->patch ? LIB3DSC_LENGTH_PATCH : ev->chunk->length);
+        break;
+    case LIB3DSC_EV_VALUE: st = lib3dsc_write_value(&f->w, &ev->u.value); break;
+    case LIB3DSC_EV_ARRAY: st = lib3dsc_write_array(&f->w, &ev->u.array); break;
+    case LIB3DSC_EV_RAW: st = lib3dsc_write_raw(&f->w, ev->u.raw.bytes, ev->u.raw.size); break;
+    case LIB3DSC_EV_END: st = lib3dsc_write_end(&f->w); break;
+    default: break;
+    }
+    if (st < 0) {
+        f->status = st;
+        return LIB3DSC_STOP;
+    }
+    return LIB3DSC_CONTINUE;
+}
+
+static lib3dsc_status forward_all(forward *f, const void *data, size_t len)
+{
+    lib3dsc_parser p;
+    lib3dsc_status st;
+    lib3dsc_init(&p, NULL, forward_event, f);
+    st = lib3dsc_parse_buffer(&p, data, len);
+    return f->status < 0 ? f->status : st;
+}
+
+lib3dsc_status tk_rewrite(const void *data, size_t len, int how, tk_sink *out)
+{
+    static uint32_t plan[1u << 20];
+    forward *f = (forward *)calloc(1, sizeof *f);
+    lib3dsc_status st;
+    if (!f)
+        abort();
+    memset(out, 0, sizeof *out);
+    f->patch = how != TK_STATED;
+    if (how == TK_PLANNED) {
+        lib3dsc_writer_init(&f->w, tk_discard, NULL, NULL);
+        lib3dsc_writer_plan(&f->w, LIB3DSC_PLAN_RECORD, plan, sizeof plan / sizeof plan[0]);
+        if ((st = forward_all(f, data, len)) < 0) {
+            free(f);
+            return st;
+        }
+        lib3dsc_writer_init(&f->w, tk_sink_write, NULL, out); /* no seek: a pipe */
+        lib3dsc_writer_plan(&f->w, LIB3DSC_PLAN_REPLAY, plan, sizeof plan / sizeof plan[0]);
+    } else {
+        lib3dsc_writer_init(&f->w, tk_sink_write, how == TK_PATCHED ? tk_sink_seek : NULL, out);
+    }
+    st = forward_all(f, data, len);
+    free(f);
+    return st;
+}

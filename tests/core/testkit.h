@@ -117,6 +117,27 @@ lib3dsc_status tk_feed_all(lib3dsc_parser *p, const void *data, size_t len, size
 lib3dsc_status tk_parse(const void *data, size_t len, size_t piece, uint32_t flags, tk_log *log,
                         lib3dsc_parser *p);
 
+/* ---- writer helpers: a memory sink that can seek, and re-writing ---- */
+typedef struct tk_sink {
+    uint8_t *data;
+    size_t len, cap, pos;
+    unsigned long writes, seeks;
+    long fail_after; /* fail the n-th write (1-based; 0 never) */
+} tk_sink;
+
+int tk_sink_write(void *ctx, const void *data, size_t n);
+int tk_sink_seek(void *ctx, uint64_t offset);
+int tk_discard(void *ctx, const void *data, size_t n);
+
+/* How tk_rewrite gives the writer its lengths. */
+enum { TK_STATED = 0, TK_PATCHED, TK_PLANNED };
+
+/* Parse data and hand every event to a writer into out (zeroed first):
+ * lengths stated from the input, patched through seeks, or recorded and
+ * replayed into a sink without seek.  Returns the writer's error or the
+ * parser's status. */
+lib3dsc_status tk_rewrite(const void *data, size_t len, int how, tk_sink *out);
+
 /* Read a whole file (tests only). Returns NULL on failure. */
 uint8_t *tk_read_file(const char *path, size_t *len);
 
