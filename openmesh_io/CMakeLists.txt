@@ -22,10 +22,11 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 # Sources and settings shared by the module and the static test variant.
+set(LIB3DSC_OM_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 function(lib3dsc_om_library name type)
-  add_library(${name} ${type} src/reader.cc src/register.cc)
+  add_library(${name} ${type} ${LIB3DSC_OM_DIR}/src/reader.cc ${LIB3DSC_OM_DIR}/src/register.cc)
   target_include_directories(${name} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${LIB3DSC_OM_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${name} PUBLIC OpenMeshCore PRIVATE lib3dsc::cxx lib3dsc::core)
   set_target_properties(${name} PROPERTIES

@@ -3,17 +3,18 @@
 set(LIB3DSC_DATA ${PROJECT_SOURCE_DIR}/data)
 set(om_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${om_work})
+set(om_test_warnings ${LIB3DSC_OM_WARNINGS})
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # OpenMesh's PropertyT::push_back() copies a default VectorT (uninitialised
+  # by design); gcc 12 reports it at -O2 where mesh types are instantiated.
+  list(APPEND om_test_warnings -Wno-maybe-uninitialized)
+endif()
 
 add_executable(test_om_read test_om_read.cc reference.cc)
 target_link_libraries(test_om_read PRIVATE lib3dsc::openmesh lib3dsc::core lib3dsc_testkit)
 target_include_directories(test_om_read PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 set_target_properties(test_om_read PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_compile_options(test_om_read PRIVATE ${LIB3DSC_OM_WARNINGS})
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  # OpenMesh's PropertyT::push_back() copies a default VectorT (uninitialised
-  # by design); gcc 12 reports it at -O2 where mesh types are instantiated.
-  target_compile_options(test_om_read PRIVATE -Wno-maybe-uninitialized)
-endif()
+target_compile_options(test_om_read PRIVATE ${om_test_warnings})
 
 # Every well-formed .3ds in data/, into a TriMesh and a PolyMesh.
 file(GLOB_RECURSE om_files RELATIVE ${LIB3DSC_DATA} ${LIB3DSC_DATA}/*.3ds ${LIB3DSC_DATA}/*.3DS)
@@ -33,3 +34,26 @@ endforeach()
 
 add_test(NAME om:api
   COMMAND test_om_read api ${LIB3DSC_DATA}/assimp/models/3DS/cubes_with_alpha.3DS ${om_work})
+
+# Registration: a program that only links lib3dsc::openmesh (Debian's gcc
+# links with --as-needed), and one on a static build that calls register_io().
+lib3dsc_om_library(lib3dsc_openmesh_static STATIC)
+foreach(variant shared static)
+  add_executable(test_om_link_${variant} test_om_link.cc)
+  set_target_properties(test_om_link_${variant} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(test_om_link_${variant} PRIVATE ${om_test_warnings})
+  add_test(NAME om:link:${variant}
+    COMMAND test_om_link_${variant} ${LIB3DSC_DATA}/assimp/models/3DS/test1.3ds 288 108)
+endforeach()
+target_link_libraries(test_om_link_shared PRIVATE lib3dsc::openmesh OpenMeshCore)
+target_link_libraries(test_om_link_static PRIVATE lib3dsc_openmesh_static)
+target_compile_definitions(test_om_link_static PRIVATE LIB3DSC_OM_EXPLICIT)
+
+# Debian's prebuilt OpenMesh-mconvert with the module preloaded.
+find_program(LIB3DSC_OM_MCONVERT OpenMesh-mconvert)
+find_package(Python3 COMPONENTS Interpreter)
+if(LIB3DSC_OM_MCONVERT AND Python3_Interpreter_FOUND)
+  add_test(NAME om:mconvert
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_mconvert.py
+            ${LIB3DSC_OM_MCONVERT} $<TARGET_FILE:lib3dsc_openmesh_module> ${LIB3DSC_DATA} ${om_work}/mconvert)
+endif()
