@@ -88,7 +88,7 @@ static int cmp_u32(const void *a, const void *b)
 
 static int is_dropped(const survey *s, uint32_t offset)
 {
-    return bsearch(&offset, s->drops, s->ndrops, sizeof *s->drops, cmp_u32) != NULL;
+    return s->ndrops && bsearch(&offset, s->drops, s->ndrops, sizeof *s->drops, cmp_u32) != NULL;
 }
 
 static face_fix *find_fix(const survey *s, uint32_t offset)
@@ -432,7 +432,8 @@ int cmd_copy(size_t chunk_size, int strict, int patch, const char *in, const cha
         free_survey(&s);
         return EXIT_USAGE;
     }
-    qsort(s.drops, s.ndrops, sizeof *s.drops, cmp_u32);
+    if (s.ndrops)
+        qsort(s.drops, s.ndrops, sizeof *s.drops, cmp_u32);
     for (i = 0; i < s.nfixes; i++)
         dropped_faces += s.fixes[i].faces - s.fixes[i].kept;
 
