@@ -84,6 +84,12 @@ public:
         late_colors_.clear();
     }
 
+    void progress(uint64_t done, uint64_t total)
+    {
+        bytes_done_ = done;
+        bytes_total_ = total;
+    }
+
     Options read_options() const
     {
         Options out;
@@ -188,16 +194,25 @@ private:
         normals_read_ = true;
     }
 
-    // Grow the mesh's arrays geometrically: reserving each object's exact
-    // total would copy every array once per object.
+    // Reserve the whole mesh's arrays once where possible: the counts so far
+    // scaled by the bytes still to come (the file's size is known).  Without
+    // that, or when the guess falls short, grow by half: reserving each
+    // object's exact total would copy every array once per object.
     void reserve(size_t nv, size_t nf)
     {
         const size_t want_v = importer_.n_vertices() + nv;
         const size_t want_f = importer_.n_faces() + nf;
         if (want_v <= reserved_v_ && want_f <= reserved_f_)
             return;
-        reserved_v_ = std::max(want_v, 2 * reserved_v_);
-        reserved_f_ = std::max(want_f, 2 * reserved_f_);
+        size_t next_v = reserved_v_ + reserved_v_ / 2, next_f = reserved_f_ + reserved_f_ / 2;
+        if (bytes_done_ > 0 && bytes_total_ > bytes_done_) {
+            const double rest = double(bytes_total_) / double(bytes_done_) * 1.02;
+            next_v = std::max(next_v, size_t(double(want_v) * rest));
+            next_f = std::max(next_f, size_t(double(want_f) * rest));
+        }
+        reserved_v_ = std::max(want_v, next_v);
+        reserved_f_ = std::max(want_f, next_f);
+        // edges: V + F - 2 on a closed mesh of genus 0
         importer_.reserve(unsigned(reserved_v_), unsigned(reserved_v_ + reserved_f_),
                           unsigned(reserved_f_));
     }
@@ -211,6 +226,7 @@ private:
     std::vector<float> sums_;
     std::vector<std::pair<FaceHandle, int32_t>> late_colors_;
     size_t reserved_v_ = 0, reserved_f_ = 0;
+    uint64_t bytes_done_ = 0, bytes_total_ = 0;  // of the input, 0 if unknown
 };
 
 void log_warnings(const Scene& scene)
@@ -243,6 +259,7 @@ bool read_from(std::istream& in, const std::string& name, BaseImporter& importer
     MeshSink sink(importer, wanted, scene);
     ReadOptions ro;
     ro.on_mesh = [&sink](Mesh& mesh) { sink.add(mesh); };
+    ro.on_progress = [&sink](uint64_t done, uint64_t total) { sink.progress(done, total); };
     const ReadResult result = read_stream(in, scene, ro);
     if (!result) {
         omerr() << log_prefix << name << result.message << "\n";
