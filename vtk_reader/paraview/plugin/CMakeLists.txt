@@ -1,0 +1,10 @@
+# The plugin is named lib3dsc, so it lands in <libdir>/paraview-5.11/plugins/lib3dsc/lib3dsc.so.
+paraview_add_plugin(lib3dsc
+  VERSION "${PROJECT_VERSION}"
+  MODULES lib3dsc::lib3dscPVReader
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/reader/vtk.module"
+  SERVER_MANAGER_XML lib3dsc_readers.xml)
+# The generated plugin and client-server wrapper sources build warning-free too.
+foreach(target lib3dsc lib3dscPVReaderCS)
+  target_compile_options(${target} PRIVATE ${LIB3DSC_CXX_WARNINGS})
+endforeach()

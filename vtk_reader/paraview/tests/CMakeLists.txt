@@ -1,0 +1,99 @@
+# ParaView's own clients load the plugin: pvbatch (serial, MPI, under Xvfb) and the installed tree.
+# pvbatch needs the `paraview` Python package of the unpacked python3-paraview (see ../cmake).
+set(pv_data "${PROJECT_SOURCE_DIR}/data")
+set(pv_expected "${pv_data}/expected.jsonl")
+set(pv_scripts "${CMAKE_CURRENT_SOURCE_DIR}")
+set(pv_plugin "$<TARGET_FILE:lib3dsc>")
+set(pv_pvbatch "$<TARGET_FILE:ParaView::pvbatch>")
+set(pv_pythonpath "${LIB3DSC_PV_PYTHON_ROOT}/usr/lib/python3/dist-packages")
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(LIB3DSC_XVFB Xvfb REQUIRED)
+find_program(LIB3DSC_MPIEXEC NAMES mpiexec mpirun REQUIRED)
+find_program(LIB3DSC_READELF NAMES readelf llvm-readelf REQUIRED)
+# Debian's ParaView renders through GLX only, so pictures need an X server: a private Xvfb.
+set(pv_xvfb "${Python3_EXECUTABLE}" "${pv_scripts}/with_xvfb.py")
+
+# Every data file through File > Open's machinery, against data/expected.jsonl, then every
+# damaged or foreign file: no output and the parser's message.
+file(GLOB_RECURSE pv_good RELATIVE "${pv_data}" "${pv_data}/*.3ds" "${pv_data}/*.3DS"
+  "${pv_data}/*.prj" "${pv_data}/*.PRJ")
+list(FILTER pv_good EXCLUDE REGEX "^invalid/")
+file(GLOB_RECURSE pv_bad RELATIVE "${pv_data}" "${pv_data}/invalid/*")
+list(SORT pv_good)
+list(SORT pv_bad)
+list(TRANSFORM pv_good PREPEND "${pv_data}/")
+list(TRANSFORM pv_bad PREPEND "${pv_data}/")
+add_test(NAME paraview:read
+  COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_read.py" "${pv_plugin}" "${pv_data}" "${pv_expected}"
+          ${pv_good} --invalid ${pv_bad})
+
+# No LoadPlugin: PV_PLUGIN_PATH alone makes pvbatch load it at start-up.
+add_test(NAME paraview:plugin-path
+  COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_read.py" - "${pv_data}" "${pv_expected}"
+          "${pv_data}/assimp/models/3DS/test1.3ds" "${pv_data}/secondreality/3DS/UUSALKU.PRJ")
+set_tests_properties(paraview:plugin-path PROPERTIES
+  ENVIRONMENT_MODIFICATION "PV_PLUGIN_PATH=set:$<TARGET_FILE_DIR:lib3dsc>")
+
+# Two ranks: each keeps its share, the union is every mesh exactly once.
+add_test(NAME paraview:mpi2
+  COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_mpi.py" 2 "${pv_plugin}" "${pv_data}"
+          "${pv_expected}" "${CMAKE_CURRENT_BINARY_DIR}/mpi2"
+          "${pv_data}/assimp/models/3DS/test1.3ds" "${pv_data}/vtk-data/iflamigm.3ds"
+          "${pv_data}/secondreality/VISU/C/CITY.3DS" "${pv_data}/secondreality/3DS/U2CITY10.PRJ"
+          -- "${LIB3DSC_MPIEXEC}" --oversubscribe -np 2 -x PYTHONPATH "${pv_pvbatch}" --symmetric)
+set_tests_properties(paraview:mpi2 PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# The textured scene of the README screenshot, rendered and checked.
+set(pv_scene "${pv_data}/assimp/models/3DS/test1.3ds")
+set(pv_camera -8 8 8 3 2 -4)
+add_test(NAME paraview:render
+  COMMAND ${pv_xvfb} "${pv_pvbatch}" "${pv_scripts}/pv_render.py" "${pv_plugin}" "${pv_scene}"
+          "${CMAKE_CURRENT_BINARY_DIR}/render.png" --camera ${pv_camera})
+
+set(pv_tests paraview:read paraview:plugin-path paraview:mpi2 paraview:render)
+set_property(TEST ${pv_tests} APPEND PROPERTY ENVIRONMENT_MODIFICATION
+  "PYTHONPATH=path_list_prepend:${pv_pythonpath}")
+set_tests_properties(${pv_tests} PROPERTIES TIMEOUT 300)
+
+# The plugin and its module library link ParaView's VTK (libvtk*-pv5.11) and never the system
+# VTK 9.1 (libvtk*-9.1): both define the same classes, so one process must not load both.
+add_test(NAME paraview:links
+  COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_links.py" "${LIB3DSC_READELF}"
+          "${pv_plugin}" "$<TARGET_FILE:lib3dsc::lib3dscPVReader>")
+
+# ... and the guard does catch a library that loads the system VTK, where that VTK is installed.
+set(pv_system_vtk "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libvtkCommonDataModel-9.1.so.1")
+if(EXISTS "${pv_system_vtk}")
+  add_test(NAME paraview:links-catches-9.1
+    COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_links.py" "${LIB3DSC_READELF}" "${pv_system_vtk}")
+  set_tests_properties(paraview:links-catches-9.1 PROPERTIES
+    PASS_REGULAR_EXPRESSION "FAIL: [^\n]* loads the system VTK 9\\.1: libvtkCommonCore-9\\.1\\.so")
+endif()
+
+# cmake --install puts the plugin in <prefix>/lib/paraview-5.11/plugins/lib3dsc/, where it finds
+# its module library by $ORIGIN and loads through PV_PLUGIN_PATH.
+set(pv_prefix "${CMAKE_CURRENT_BINARY_DIR}/install-prefix")
+set(pv_installed "${pv_prefix}/${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/lib3dsc")
+add_test(NAME paraview:install
+  COMMAND sh -c "rm -rf \"$1\" && \"$2\" --install \"$3\" --prefix \"$1\"" _
+          "${pv_prefix}" "${CMAKE_COMMAND}" "${PROJECT_BINARY_DIR}")
+add_test(NAME paraview:installed
+  COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_read.py" - "${pv_data}" "${pv_expected}"
+          "${pv_data}/threejs/portalgun/portalgun.3ds")
+add_test(NAME paraview:installed-links
+  COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_links.py" "${LIB3DSC_READELF}"
+          "${pv_installed}/lib3dsc.so" "${pv_installed}/liblib3dscPVReader.so")
+set_tests_properties(paraview:install PROPERTIES FIXTURES_SETUP pv_installed)
+set_tests_properties(paraview:installed paraview:installed-links PROPERTIES FIXTURES_REQUIRED pv_installed)
+set_tests_properties(paraview:installed PROPERTIES
+  ENVIRONMENT_MODIFICATION "PV_PLUGIN_PATH=set:${pv_installed};PYTHONPATH=path_list_prepend:${pv_pythonpath}")
+
+# The same target for the regenerated README picture: cmake --build <dir> --target pv-screenshot
+add_custom_target(pv-screenshot
+  COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${pv_pythonpath}"
+          ${pv_xvfb} "${pv_pvbatch}" "${pv_scripts}/pv_render.py" "${pv_plugin}" "${pv_scene}"
+          "${PROJECT_SOURCE_DIR}/vtk_reader/paraview/screenshot.png" --camera ${pv_camera}
+          --size 640 480
+  DEPENDS lib3dsc
+  VERBATIM)

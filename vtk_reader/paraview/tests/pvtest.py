@@ -1,0 +1,67 @@
+# Shared by the pvbatch test scripts: plugin loading, opening through the reader factory and
+# the reader's local output.
+import sys
+
+from paraview import servermanager, simple
+from paraview.simple import LoadPlugin, OpenDataFile
+
+READER_XML_NAME = "lib3dscReader"
+
+
+def fail(message):
+    print("FAIL: " + message, flush=True)
+    sys.exit(1)
+
+
+def check(condition, message):
+    if not condition:
+        fail(message)
+
+
+def load_plugin(arg):
+    """Loads the plugin .so, or relies on PV_PLUGIN_PATH autoloading when arg is '-'."""
+    if arg != "-":
+        LoadPlugin(arg, remote=False)  # adds the constructors to paraview.simple itself
+    check(hasattr(simple, "Autodesk3DSReader"), "paraview.simple has no Autodesk3DSReader")
+    factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
+    factory.UpdateAvailableReaders()  # filled lazily; an autoloaded plugin is not in it yet
+    types = factory.GetSupportedFileTypes(servermanager.ActiveConnection.Session)
+    check("3D Studio files (*.3ds *.prj *.mli)" in types,
+          "File > Open does not list '3D Studio files (*.3ds *.prj *.mli)': " + types)
+
+
+def starts_like_3ds(path):
+    """Root chunk id 4D4D, C23D or 3DAA with a length of at least 6, as vtk3DSReader::CanReadFile."""
+    with open(path, "rb") as f:
+        head = f.read(6)
+    return (len(head) == 6 and head[:2] in (b"\x4d\x4d", b"\x3d\xc2", b"\xaa\x3d")
+            and int.from_bytes(head[2:], "little") >= 6)
+
+
+def open_3ds(path, **properties):
+    """OpenDataFile, asserting the reader factory chose our reader."""
+    reader = OpenDataFile(path)
+    check(reader is not None, "OpenDataFile(%s) found no reader" % path)
+    name = reader.GetXMLName()
+    check(name == READER_XML_NAME, "OpenDataFile(%s) chose %s, not %s" % (path, name, READER_XML_NAME))
+    for key, value in properties.items():
+        setattr(reader, key, value)
+    reader.UpdatePipeline()
+    return reader
+
+
+def local_output(reader):
+    """The vtkPartitionedDataSetCollection this process's reader produced."""
+    return reader.GetClientSideObject().GetOutputDataObject(0)
+
+
+def partitions(pdc):
+    """(index, name, [polydata...]) per partitioned dataset."""
+    result = []
+    for i in range(pdc.GetNumberOfPartitionedDataSets()):
+        meta = pdc.GetMetaData(i) if pdc.HasMetaData(i) else None
+        name = meta.Get(pdc.NAME()) if meta is not None and meta.Has(pdc.NAME()) else None
+        pds = pdc.GetPartitionedDataSet(i)
+        parts = [pds.GetPartition(k) for k in range(pds.GetNumberOfPartitions())]
+        result.append((i, name, [p for p in parts if p is not None]))
+    return result
