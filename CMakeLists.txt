@@ -35,6 +35,10 @@ endif()
 if(TARGET 3dsc)
   target_sources(3dsc PRIVATE lib3dsc/tools/convert_exec.c)
 endif()
+# ParaView plugin: a sibling of vtk_reader (never its child), as it finds ParaView's own VTK.
+if(LIB3DSC_BUILD_PARAVIEW)
+  add_subdirectory(vtk_reader/paraview)
+endif()
 
 if(LIB3DSC_BUILD_OPENMESH)
   add_subdirectory(openmesh_io)
