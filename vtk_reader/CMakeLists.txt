@@ -15,6 +15,10 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   IOXML IOParallelXML IOLegacy IOPLY IOGeometry FiltersCore
   WrappingPythonCore)
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+if(LIB3DSC_BUILD_BENCH)
+  # VTK's own importer, the benchmark's reference; its mappers need a render module.
+  find_package(VTK 9.1 REQUIRED COMPONENTS IOImport RenderingCore RenderingOpenGL2)
+endif()
 
 set(LIB3DSC_VTK_READER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/vtk3DSReader.cxx CACHE INTERNAL "")
 set(LIB3DSC_VTK_READER_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/vtk3DSReader.h CACHE INTERNAL "")
@@ -67,6 +71,27 @@ endif()
 set_target_properties(3dsc-convert PROPERTIES
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS 3dsc-convert RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# ---- benchmark harnesses (bench/run.sh), built here where VTK is found ----
+if(LIB3DSC_BUILD_BENCH)
+  add_executable(bench_vtk_reader "${PROJECT_SOURCE_DIR}/bench/bench_vtk_reader.cxx")
+  target_link_libraries(bench_vtk_reader PRIVATE lib3dsc::VTKReader
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+  add_executable(bench_vtk_importer "${PROJECT_SOURCE_DIR}/bench/bench_vtk_importer.cxx")
+  target_link_libraries(bench_vtk_importer PRIVATE
+    VTK::CommonCore VTK::CommonDataModel VTK::IOImport VTK::RenderingCore VTK::RenderingOpenGL2)
+  vtk_module_autoinit(TARGETS bench_vtk_importer MODULES VTK::RenderingOpenGL2)
+  foreach(t bench_vtk_reader bench_vtk_importer)
+    target_compile_options(${t} PRIVATE ${LIB3DSC_CXX_WARNINGS})
+    set_target_properties(${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
+  endforeach()
+  if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)  # gen3ds: bench/, added later
+    add_test(NAME bench:vtk-smoke
+      COMMAND ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/bench/check_vtk.py"
+              --gen3ds $<TARGET_FILE:gen3ds> --reader $<TARGET_FILE:bench_vtk_reader>
+              --importer $<TARGET_FILE:bench_vtk_importer> --workdir "${PROJECT_BINARY_DIR}/bench/vtk-smoke")
+  endif()
+endif()
 
 # ---- tests ----
 if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
