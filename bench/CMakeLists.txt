@@ -41,6 +41,19 @@ lib3dsc_bench_exe(bench_assimp)
 target_include_directories(bench_assimp SYSTEM PRIVATE ${LIB3DSC_ASSIMP_INCLUDE_DIR})
 target_link_libraries(bench_assimp PRIVATE ${LIB3DSC_ASSIMP_LIBRARY})
 
+# OpenMesh reading the same geometry as .3ds (lib3dsc's module), binary PLY
+# and OM (OpenMesh's readers), when the module is built.
+if(TARGET lib3dsc::openmesh)
+  enable_language(CXX)
+  add_executable(bench_openmesh bench_openmesh.cc)
+  target_link_libraries(bench_openmesh PRIVATE lib3dsc::openmesh OpenMeshCore)
+  set_target_properties(bench_openmesh PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # -Wno-maybe-uninitialized: OpenMesh's default VectorT, see openmesh_io/tests
+    target_compile_options(bench_openmesh PRIVATE -Wall -Wextra -Werror -Wno-maybe-uninitialized)
+  endif()
+endif()
+
 # Smoke test: a small generated file, and every reader agrees with the
 # generator's counts and bounding box.
 find_package(Python3 COMPONENTS Interpreter)

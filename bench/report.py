@@ -96,6 +96,46 @@ def section(run, env):
     return lines, med, rss
 
 
+OPENMESH_READERS = [
+    ("om3ds", "3ds", "`.3ds` through lib3dsc::openmesh"),
+    ("omply", "ply", "binary `.ply` (OpenMesh's PLY reader)"),
+    ("omom", "om", "`.om` (OpenMesh's OM reader)"),
+]
+
+
+def openmesh_section(run):
+    """OpenMesh reading the same geometry as 3DS, binary PLY and OM; the
+    target: the 3DS read no slower than the binary PLY read."""
+    om = run.get("openmesh")
+    if not om:
+        return []
+    with open(om["hyperfine"]) as f:
+        times = pooled_times(json.load(f))
+    med = {k: statistics.median(v) for k, v in times.items()}
+    exp, counts = run["expected"], om["counts"]
+    lines = ["OpenMesh 9.0 `read_mesh` into a `TriMesh`, default options (`bench_openmesh`), "
+             "%d rounds x %d runs, its own interleaved hyperfine run.  The mesh: %s vertices, "
+             "%s faces, %s edges." % (om["rounds"], om["runs"], fmt_int(counts["vertices"]),
+                                      fmt_int(counts["faces"]), fmt_int(counts["edges"])), "",
+             "| OpenMesh reading | file | median | min | max | runs | x PLY | peak RSS |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for key, ext, label in OPENMESH_READERS:
+        t = times[key]
+        lines.append("| %s | %.1f MB | %s | %s | %s | %d | %.2f | %.1f MB |" % (
+            label, om["bytes"][ext] / 1e6, fmt_time(med[key]), fmt_time(min(t)), fmt_time(max(t)),
+            len(t), med[key] / med["omply"], om["rss_kib"][ext] * 1024 / 1e6))
+    lines.append("")
+    ratio = med["om3ds"] / med["omply"]
+    lines.append("3DS / binary PLY = **%.2f**: target (no slower than binary PLY) %s." % (
+        ratio, "met" if ratio <= 1.0 else "**NOT met**"))
+    if not om["same_counts"] or counts["vertices"] != exp["vertices"] or counts["faces"] != exp["faces"]:
+        lines.append("")
+        lines.append("**Warning:** OpenMesh's counts differ between the formats or from the "
+                     "generator's (see the run.sh output).")
+    lines.append("")
+    return lines
+
+
 def targets(run, med, rss):
     r_sum = med["3dsc"] / med["readsum"]
     r_lib = med["lib3ds"] / med["3dsc"]
@@ -147,6 +187,7 @@ def main():
     for run in runs:
         lines, med, rss = section(run, env)
         out += lines
+        out += openmesh_section(run)
         if largest is None or run["expected"]["bytes"] > largest[0]["expected"]["bytes"]:
             largest = (run, med, rss)
     out += targets(*largest)

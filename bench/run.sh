@@ -28,17 +28,20 @@ while [ $# -gt 0 ]; do
 done
 
 scripts/deps.sh core bench
+scripts/deps.sh openmesh   # OpenMesh: bench_openmesh (3DS through lib3dsc::openmesh, PLY, OM)
 
 build=build/bench
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLIB3DSC_BUILD_BENCH=ON >/dev/null
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLIB3DSC_BUILD_BENCH=ON \
+  -DLIB3DSC_BUILD_OPENMESH=ON >/dev/null
 # only what is measured: the rest of the tree need not build for a benchmark
-cmake --build "$build" --target 3dsc gen3ds bench_readsum bench_lib3ds bench_assimp
+cmake --build "$build" --target 3dsc gen3ds bench_readsum bench_lib3ds bench_assimp bench_openmesh
 
 tool=$PWD/$build/lib3dsc/3dsc
 gen=$PWD/$build/bench/gen3ds
 readsum=$PWD/$build/bench/bench_readsum
 lib3ds=$PWD/$build/bench/bench_lib3ds
 assimp=$PWD/$build/bench/bench_assimp
+om=$PWD/$build/bench/bench_openmesh
 out=$PWD/bench/out
 mkdir -p "$out"
 
@@ -114,6 +117,41 @@ json.dump({"name": "$name", "expected": json.load(open("$out/$name.json")),
            "rss_kib": {"3dsc": ${rss[3dsc]}, "readsum": ${rss[readsum]},
                        "lib3ds": ${rss[lib3ds]}, "assimp": ${rss[assimp]}}},
           open(sys.argv[1], "w"))
+EOF
+  # OpenMesh: the same geometry as .3ds, binary PLY and OM, read into a
+  # TriMesh with default options; its own interleaved hyperfine run.
+  echo "==== $name: OpenMesh (3DS through lib3dsc::openmesh, binary PLY, OM)"
+  "$om" --convert "$file" "$out/$name.ply" "$out/$name.om" > /dev/null
+  om_counts=()
+  for f in "$file" "$out/$name.ply" "$out/$name.om"; do
+    om_counts+=("$("$om" "$f")")
+    echo "$(basename "$f"): ${om_counts[-1]}"
+  done
+  om_same=False
+  [ "${om_counts[0]}" = "${om_counts[1]}" ] && [ "${om_counts[0]}" = "${om_counts[2]}" ] && om_same=True
+  [ "$om_same" = True ] || echo "WARNING: $name: OpenMesh counts differ between 3DS, PLY and OM" >&2
+  if [ "$mb" -ge 100 ]; then r=${rounds:-3}; k=${runs:-2}; else r=${rounds:-6}; k=${runs:-3}; fi
+  cmds=()
+  for ((i = 1; i <= r; i++)); do
+    cmds+=(-n "om3ds#$i" "$om $file" -n "omply#$i" "$om $out/$name.ply"
+           -n "omom#$i" "$om $out/$name.om")
+  done
+  hyperfine -N --warmup 1 --runs "$k" --style basic \
+    --export-json "$out/$name.openmesh.hyperfine.json" "${cmds[@]}"
+  for f in "$file" "$out/$name.ply" "$out/$name.om"; do
+    ext=${f##*.}
+    /usr/bin/time -v -o "$out/$name.om-$ext.time" "$om" "$f" > /dev/null
+    rss[om$ext]=$(sed -n 's/^[[:space:]]*Maximum resident set size (kbytes): //p' "$out/$name.om-$ext.time")
+  done
+  python3 - "$out/$name.run.json" <<EOF
+import json, os, sys
+run = json.load(open(sys.argv[1]))
+run["openmesh"] = {"hyperfine": "$out/$name.openmesh.hyperfine.json", "rounds": $r, "runs": $k,
+                   "counts": json.loads('${om_counts[0]}'), "same_counts": $om_same,
+                   "bytes": {"3ds": os.path.getsize("$file"), "ply": os.path.getsize("$out/$name.ply"),
+                             "om": os.path.getsize("$out/$name.om")},
+                   "rss_kib": {"3ds": ${rss[om3ds]}, "ply": ${rss[omply]}, "om": ${rss[omom]}}}
+json.dump(run, open(sys.argv[1], "w"))
 EOF
   unset rss
   run_files+=("$out/$name.run.json")
