@@ -51,7 +51,16 @@ add_test(NAME paraview:render
   COMMAND ${pv_xvfb} "${pv_pvbatch}" "${pv_scripts}/pv_render.py" "${pv_plugin}" "${pv_scene}"
           "${CMAKE_CURRENT_BINARY_DIR}/render.png" --camera ${pv_camera})
 
-set(pv_tests paraview:read paraview:plugin-path paraview:mpi2 paraview:render)
+# The Qt GUI itself (what File > Open uses), plugin from PV_PLUGIN_PATH.
+find_program(LIB3DSC_PARAVIEW_GUI paraview REQUIRED)
+add_test(NAME paraview:gui
+  COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_gui.py" "${LIB3DSC_PARAVIEW_GUI}"
+          - "${pv_data}" "${pv_expected}" "${pv_data}/assimp/models/3DS/cube_with_diffuse_texture.3DS"
+          "${pv_data}/secondreality/3DS/ALKU2.PRJ" --invalid "${pv_data}/invalid/not-3ds/PAM.PRJ")
+set_tests_properties(paraview:gui PROPERTIES
+  ENVIRONMENT_MODIFICATION "PV_PLUGIN_PATH=set:$<TARGET_FILE_DIR:lib3dsc>")
+
+set(pv_tests paraview:read paraview:plugin-path paraview:mpi2 paraview:render paraview:gui)
 set_property(TEST ${pv_tests} APPEND PROPERTY ENVIRONMENT_MODIFICATION
   "PYTHONPATH=path_list_prepend:${pv_pythonpath}")
 set_tests_properties(${pv_tests} PROPERTIES TIMEOUT 300)

@@ -109,7 +109,7 @@ def main():
         view.CameraPosition = [1, 1, 1]
         view.CameraFocalPoint = [0, 0, 0]
         view.ResetCamera()
-    simple.SaveScreenshot(args.out, view, ImageResolution=list(args.size))
+    simple.SaveScreenshot(args.out, view, ImageResolution=list(args.size), CompressionLevel="9")
 
     for shown in textured:
         shown.Texture = None
