@@ -684,6 +684,22 @@ struct VertexGroups {
     }
 };
 
+uint32_t face_mask(const Mesh &m, size_t face)
+{
+    return face < m.smoothing.size() ? m.smoothing[face] : 0u;
+}
+
+// dst = s / |s|, or left 0 for a degenerate sum.
+void set_unit(float *dst, const float *s)
+{
+    float len = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    if (len > 0.0f) {
+        dst[0] = s[0] / len;
+        dst[1] = s[1] / len;
+        dst[2] = s[2] / len;
+    }
+}
+
 }  // namespace
 
 void smooth_normals(const Mesh &mesh, SmoothNormals &out)
@@ -733,6 +749,23 @@ void smooth_normals(const Mesh &mesh, SmoothNormals &out)
         const uint32_t first = start[v], last = start[v + 1];
         if (first == last)
             continue;
+        // Most vertices sit inside one smoothing group: one normal, no split.
+        const uint32_t m0 = face_mask(mesh, by_vertex[first] / 3);
+        bool one_group = m0 != 0;
+        for (uint32_t k = first + 1; k < last && one_group; ++k)
+            one_group = face_mask(mesh, by_vertex[k] / 3) == m0;
+        if (one_group) {
+            float s[3] = {0, 0, 0};
+            for (uint32_t k = first; k < last; ++k) {
+                const float *n = &fn[3 * size_t(by_vertex[k] / 3)];
+                s[0] += n[0];
+                s[1] += n[1];
+                s[2] += n[2];
+                out.corners[by_vertex[k]] = uint32_t(v);
+            }
+            set_unit(&out.normals[3 * v], s);
+            continue;
+        }
         g.mask.clear();
         g.merged.clear();
         g.sum.clear();
@@ -740,7 +773,7 @@ void smooth_normals(const Mesh &mesh, SmoothNormals &out)
         g.point.clear();
         for (uint32_t k = first; k < last; ++k) {
             const uint32_t face = by_vertex[k] / 3;
-            const uint32_t m = face < mesh.smoothing.size() ? mesh.smoothing[face] : 0u;
+            const uint32_t m = face_mask(mesh, face);
             const float *n = &fn[3 * size_t(face)];
             uint32_t target = UINT32_MAX;
             if (m != 0) {
@@ -779,14 +812,7 @@ void smooth_normals(const Mesh &mesh, SmoothNormals &out)
                     out.normals.insert(out.normals.end(), 3, 0.0f);
                 }
                 g.point[r] = pt;
-                const float *s = &g.sum[3 * r];
-                float len = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-                float *dst = &out.normals[3 * size_t(pt)];
-                if (len > 0.0f) {
-                    dst[0] = s[0] / len;
-                    dst[1] = s[1] / len;
-                    dst[2] = s[2] / len;
-                }
+                set_unit(&out.normals[3 * size_t(pt)], &g.sum[3 * r]);
             }
             out.corners[by_vertex[k]] = g.point[r];
         }
