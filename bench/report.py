@@ -18,11 +18,15 @@ READERS = [
     ("readsum", "`bench_readsum` (read + sum every byte)"),
     ("lib3ds", "`bench_lib3ds` (lib3ds %(lib3ds)s)"),
     ("assimp", "`bench_assimp` (assimp %(assimp)s)"),
+    ("vtkreader", "`bench_vtk_reader` (vtk3DSReader, normals + TCoords)"),
+    ("vtkimporter", "`bench_vtk_importer` (vtk3DSImporter %(vtk)s, Read + mapper update)"),
 ]
 
 TARGET_READSUM = 1.25   # 3dsc within 1.25x of read-and-sum
 TARGET_LIB3DS = 10.0    # at least 10x faster than lib3ds 1.3
 TARGET_RSS_MB = 8.0     # peak RSS under 8 MB
+TARGET_VTK_SPEEDUP = 5.0  # vtk3DSReader at least 5x faster than vtk3DSImporter
+TARGET_VTK_RSS = 1.5      # vtk3DSReader peak RSS at most 1.5x its output data
 
 
 def round_medians(hyperfine, reader):
@@ -136,6 +140,43 @@ def openmesh_section(run):
     return lines
 
 
+def vtk_section(run, med, rss):
+    """vtk3DSReader against VTK's vtk3DSImporter on the same file, and the
+    reader's peak RSS against the size of what it outputs."""
+    vtk = run.get("vtk")
+    if not vtk or "vtkreader" not in med or "vtkimporter" not in med:
+        return []
+    rd, im, exp = vtk["reader"], vtk["importer"], run["expected"]
+    speedup = med["vtkimporter"] / med["vtkreader"]
+    data_mb = rd["data_kib"] * 1024 / 1e6
+    ratio = rss["vtkreader"] / rd["data_kib"]
+    lines = ["VTK, in the hyperfine run above: `vtk3DSReader` to a complete "
+             "`vtkPartitionedDataSetCollection` (%d partitions, %s points with smoothing-group "
+             "normals and TCoords, %s triangles, %.1f MB of arrays by `GetActualMemorySize`) "
+             "against `vtk3DSImporter` with `ComputeNormals` on, `Read()` and every actor's "
+             "mapper updated (%d actors, %s points with normals, no texture coordinates, %s "
+             "triangle strips, %.1f MB)." % (
+                 rd["meshes"], fmt_int(rd["points"]), fmt_int(rd["faces"]), data_mb, im["meshes"],
+                 fmt_int(im["points"]), fmt_int(im["cells"]), im["data_kib"] * 1024 / 1e6), "",
+             "| VTK | median | peak RSS | output data | RSS / data |",
+             "|---|---:|---:|---:|---:|",
+             "| vtk3DSReader | %s | %.1f MB | %.1f MB | %.2f |" % (
+                 fmt_time(med["vtkreader"]), rss["vtkreader"] * 1024 / 1e6, data_mb, ratio),
+             "| vtk3DSImporter | %s | %.1f MB | %.1f MB | %.2f |" % (
+                 fmt_time(med["vtkimporter"]), rss["vtkimporter"] * 1024 / 1e6,
+                 im["data_kib"] * 1024 / 1e6, rss["vtkimporter"] / max(1, im["data_kib"])), ""]
+    note = "" if exp["bytes"] >= 300e6 else " (the targets are defined on the 400 MB file)"
+    lines.append("vtk3DSImporter / vtk3DSReader = **%.1f** (target at least %.0f: %s); reader "
+                 "peak RSS / output data = **%.2f** (target at most %.1f: %s)%s." % (
+                     speedup, TARGET_VTK_SPEEDUP, "met" if speedup >= TARGET_VTK_SPEEDUP else "**NOT met**",
+                     ratio, TARGET_VTK_RSS, "met" if ratio <= TARGET_VTK_RSS else "**NOT met**", note))
+    if rd["faces"] != exp["faces"] or rd["meshes"] != exp["meshes"] or im["meshes"] != exp["meshes"]:
+        lines.append("")
+        lines.append("**Warning:** the VTK harnesses' counts differ from the generator's.")
+    lines.append("")
+    return lines
+
+
 def targets(run, med, rss):
     r_sum = med["3dsc"] / med["readsum"]
     r_lib = med["lib3ds"] / med["3dsc"]
@@ -188,6 +229,7 @@ def main():
         lines, med, rss = section(run, env)
         out += lines
         out += openmesh_section(run)
+        out += vtk_section(run, med, rss)
         if largest is None or run["expected"]["bytes"] > largest[0]["expected"]["bytes"]:
             largest = (run, med, rss)
     out += targets(*largest)

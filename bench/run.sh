@@ -29,12 +29,14 @@ done
 
 scripts/deps.sh core bench
 scripts/deps.sh openmesh   # OpenMesh: bench_openmesh (3DS through lib3dsc::openmesh, PLY, OM)
+scripts/deps.sh vtk        # VTK: bench_vtk_reader (vtk3DSReader), bench_vtk_importer (vtk3DSImporter)
 
 build=build/bench
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLIB3DSC_BUILD_BENCH=ON \
-  -DLIB3DSC_BUILD_OPENMESH=ON >/dev/null
+  -DLIB3DSC_BUILD_OPENMESH=ON -DLIB3DSC_BUILD_VTK=ON >/dev/null
 # only what is measured: the rest of the tree need not build for a benchmark
-cmake --build "$build" --target 3dsc gen3ds bench_readsum bench_lib3ds bench_assimp bench_openmesh
+cmake --build "$build" --target 3dsc gen3ds bench_readsum bench_lib3ds bench_assimp bench_openmesh \
+  bench_vtk_reader bench_vtk_importer
 
 tool=$PWD/$build/lib3dsc/3dsc
 gen=$PWD/$build/bench/gen3ds
@@ -42,6 +44,8 @@ readsum=$PWD/$build/bench/bench_readsum
 lib3ds=$PWD/$build/bench/bench_lib3ds
 assimp=$PWD/$build/bench/bench_assimp
 om=$PWD/$build/bench/bench_openmesh
+vtkreader=$PWD/$build/bench/bench_vtk_reader
+vtkimporter=$PWD/$build/bench/bench_vtk_importer
 out=$PWD/bench/out
 mkdir -p "$out"
 
@@ -63,6 +67,7 @@ json.dump({"date": "$(date -u '+%Y-%m-%d %H:%M UTC')", "commit": "$commit", "cpu
            "cores": "$(nproc)", "mem": mem, "kernel": "$(uname -r)",
            "cc": "$(cc --version | head -1)", "lib3ds": "$(pkgver lib3ds-dev)",
            "assimp": "$(pkgver libassimp-dev)", "hyperfine": "$(hyperfine --version)",
+           "vtk": "$(pkgver libvtk9-dev)",
            "load": "$(cut -d' ' -f1-3 /proc/loadavg)"},
           open(sys.argv[1], "w"))
 EOF
@@ -90,7 +95,9 @@ for mb in "${sizes[@]}"; do
     cmds+=(-n "3dsc#$i" "$tool info --json $file"
            -n "readsum#$i" "$readsum $file"
            -n "lib3ds#$i" "$lib3ds $file"
-           -n "assimp#$i" "$assimp $file")
+           -n "assimp#$i" "$assimp $file"
+           -n "vtkreader#$i" "$vtkreader $file"
+           -n "vtkimporter#$i" "$vtkimporter $file")
   done
   echo "==== $name: hyperfine, $r rounds x $k runs per reader"
   hyperfine -N --warmup 1 --runs "$k" --style basic \
@@ -98,14 +105,17 @@ for mb in "${sizes[@]}"; do
 
   echo "==== $name: peak RSS"
   declare -A rss=()
-  for reader in 3dsc readsum lib3ds assimp; do
+  for reader in 3dsc readsum lib3ds assimp vtkreader vtkimporter; do
+    sink=/dev/null
     case $reader in
       3dsc) cmd=("$tool" info --json "$file") ;;
       readsum) cmd=("$readsum" "$file") ;;
       lib3ds) cmd=("$lib3ds" "$file") ;;
       assimp) cmd=("$assimp" "$file") ;;
+      vtkreader) cmd=("$vtkreader" "$file"); sink=$out/$name.$reader.json ;;
+      vtkimporter) cmd=("$vtkimporter" "$file"); sink=$out/$name.$reader.json ;;
     esac
-    /usr/bin/time -v -o "$out/$name.$reader.time" "${cmd[@]}" > /dev/null
+    /usr/bin/time -v -o "$out/$name.$reader.time" "${cmd[@]}" > "$sink"
     rss[$reader]=$(sed -n 's/^[[:space:]]*Maximum resident set size (kbytes): //p' "$out/$name.$reader.time")
     echo "$reader: ${rss[$reader]} KiB"
   done
@@ -115,7 +125,10 @@ json.dump({"name": "$name", "expected": json.load(open("$out/$name.json")),
            "hyperfine": "$out/$name.hyperfine.json", "rounds": $r, "runs": $k,
            "diff_ok": $( $diff_ok && echo True || echo False ),
            "rss_kib": {"3dsc": ${rss[3dsc]}, "readsum": ${rss[readsum]},
-                       "lib3ds": ${rss[lib3ds]}, "assimp": ${rss[assimp]}}},
+                       "lib3ds": ${rss[lib3ds]}, "assimp": ${rss[assimp]},
+                       "vtkreader": ${rss[vtkreader]}, "vtkimporter": ${rss[vtkimporter]}},
+           "vtk": {"reader": json.load(open("$out/$name.vtkreader.json")),
+                   "importer": json.load(open("$out/$name.vtkimporter.json"))}},
           open(sys.argv[1], "w"))
 EOF
   # OpenMesh: the same geometry as .3ds, binary PLY and OM, read into a
