@@ -20,7 +20,9 @@ import sys
 # file_stdio.o is the one hosted object; its imports are allowed there only.
 STDIO_OBJECT = "file_stdio.c.o"
 ALLOWED_STDIO = {"fopen", "fclose", "fread", "ferror", "stdin"}
-ALLOWED_CORE = {"memcpy"}
+# _GLOBAL_OFFSET_TABLE_ is made by the linker for position-independent
+# objects (the adapters build the core with -fPIC), not taken from a library.
+ALLOWED_CORE = {"memcpy", "_GLOBAL_OFFSET_TABLE_"}
 EXPORTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "core", "exported-symbols.txt")
 
 
@@ -124,9 +126,10 @@ def main():
     for b in bad:
         print(b)
     if added or removed:
-        print(f"If the API change is intended, regenerate {os.path.relpath(EXPORTS)} with\n"
-              f"  python3 {os.path.relpath(os.path.abspath(__file__))} {nm} {lib} --write\n"
-              "from a default (LIB3DSC_WITH_STDIO=ON) build, and commit it with the change.")
+        root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        print("If the API change is intended, regenerate the list from a default\n"
+              "(LIB3DSC_WITH_STDIO=ON) build and commit it with the change:\n"
+              f"  cd {root} && python3 tests/check_symbols.py {nm} {os.path.abspath(lib)} --write")
     print(f"{len(objects)} objects, {len(exported)} exported symbols checked")
     print(f"{0 if bad else 1} passed, {1 if bad else 0} failed")
     return 1 if bad or not objects else 0
