@@ -55,3 +55,12 @@ endif()
 if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# Hardening: the fuzz target's replay tests (any compiler) and libFuzzer
+# build, and the firmware example (host test, or the Cortex-M image).
+if((LIB3DSC_BUILD_TESTS AND BUILD_TESTING) OR LIB3DSC_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic" OR (LIB3DSC_BUILD_TESTS AND BUILD_TESTING))
+  add_subdirectory(examples/firmware)
+endif()

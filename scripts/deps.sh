@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages a build needs, if any is missing.
-# Usage: scripts/deps.sh GROUP...   (groups: core, test, bench, openmesh, paraview, vtk)
+# Usage: scripts/deps.sh GROUP...   (groups: core, test, bench, openmesh, paraview, vtk, hardening)
 set -euo pipefail
 
 pkgs=()
@@ -14,6 +14,7 @@ for group in "$@"; do
     vtk) pkgs+=(libvtk9-dev python3-vtk9) ;;
     # python3-paraview is not installable next to python3-vtk9; the plugin build unpacks its .deb
     paraview) pkgs+=(paraview paraview-dev xvfb xauth openmpi-bin) ;;
+    hardening) pkgs+=(clang llvm valgrind qemu-user gcc-s390x-linux-gnu g++-s390x-linux-gnu libc6-dev-s390x-cross gcc-arm-none-eabi binutils-arm-none-eabi) ;;
     *) echo "deps.sh: unknown group $group" >&2; exit 2 ;;
   esac
 done

@@ -36,4 +36,88 @@ CC=clang CXX=clang++ cmake -S . -B build/clang -G Ninja -DCMAKE_BUILD_TYPE=Debug
 cmake --build build/clang -j "$jobs"
 (cd build/clang && ctest --output-on-failure -j "$jobs")
 
+# ---- hardening: fuzzing, big-endian, Cortex-M, valgrind (tests/fuzz,
+# cmake/toolchains, examples/firmware; see README "Fuzzing" and "Embedding")
+scripts/deps.sh hardening
+# wrap OUT CMD...: OUT becomes a program that runs CMD with its arguments,
+# so scripts that take a tool path can run it under qemu or valgrind.
+wrap() { local out=$1; shift; printf '#!/bin/sh\nexec %s "$@"\n' "$*" >"$out"; chmod +x "$out"; }
+
+# 4. A minute of coverage-guided fuzzing of the reader, from the seeds and
+#    the regression files; any invariant broken or memory error fails.
+step "fuzz smoke: reader target, 60 s"
+if command -v clang >/dev/null; then
+  CC=clang cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIB3DSC_BUILD_FUZZ=ON \
+    -DLIB3DSC_BUILD_TOOLS=OFF -DCMAKE_C_FLAGS="$san -g" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
+  cmake --build build/fuzz -j "$jobs" --target fuzz_reader
+  rm -rf build/fuzz/smoke && mkdir -p build/fuzz/smoke/corpus
+  build/fuzz/tests/fuzz/fuzz_reader -max_total_time=60 -max_len=8192 -dict=tests/fuzz/3ds.dict \
+    -print_final_stats=1 -artifact_prefix=build/fuzz/smoke/ build/fuzz/smoke/corpus tests/fuzz/corpus tests/fuzz/regressions
+else
+  echo "clang not found: no fuzz smoke"
+fi
+
+# 5. Big-endian: the core, 3dsc and the tests built for s390x and run under
+#    qemu-user; 3dsc's output must be byte for byte the x86-64 one.
+step "s390x cross build, tests under qemu"
+s390=build/s390x
+cmake -S . -B $s390 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/s390x-linux-gnu.cmake -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake --build $s390 -j "$jobs"
+qemu="qemu-s390x -L /usr/s390x-linux-gnu"
+wrap $s390/3dsc-qemu "$qemu" "$PWD/$s390/lib3dsc/3dsc"
+wrap $s390/firmware-qemu "$qemu" "$PWD/$s390/examples/firmware/firmware_host"
+# scripted tests run target programs themselves: run them through the wrappers
+(cd $s390 && ctest --output-on-failure -j "$jobs" -E '^(tool:|install:|firmware:)')
+python3 tests/check_reference.py $s390/3dsc-qemu data
+python3 tests/check_cli.py $s390/3dsc-qemu data
+python3 examples/firmware/check_firmware.py $s390/firmware-qemu data $s390/3dsc-qemu
+n=0
+while IFS= read -r -d '' f; do
+  for cmd in "info --json" dump; do
+    # shellcheck disable=SC2086
+    if ! cmp -s <(build/test/lib3dsc/3dsc $cmd "$f" 2>&1; echo "exit $?") \
+                <($s390/3dsc-qemu $cmd "$f" 2>&1; echo "exit $?"); then
+      echo "s390x and x86-64 differ: 3dsc $cmd $f"; exit 1
+    fi
+  done
+  n=$((n + 1))
+done < <(find data -type f \( -iname '*.3ds' -o -iname '*.prj' -o -iname '*.mli' \) -print0 | sort -z)
+echo "3dsc info --json and dump identical on s390x and x86-64 for $n data files"
+
+# 6. Cortex-M4: the core alone and the firmware example, and the budget
+#    (.text, .data + .bss, parser size, worst-case stack).
+step "Cortex-M4 build and size budget"
+cmake -S . -B build/cm4 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/arm-none-eabi-cortex-m4.cmake \
+  -DCMAKE_BUILD_TYPE=MinSizeRel
+cmake --build build/cm4 -j "$jobs" --target lib3dsc_core firmware_cm4
+python3 examples/firmware/check_sizes.py build/cm4
+
+# 7. valgrind memcheck on the main build: the core's unit tests, the fuzz
+#    replays, test_feed and test_writer on the data files under 16 KiB (a
+#    x40-x160 slowdown rules out the large ones; ASan covers those), 3dsc
+#    through the scripted tool tests, and every test labelled `adapter`.
+#    Errors and definite or indirect leaks fail.  (--track-origins=yes
+#    explains an uninitialised read, at twice the time.)
+step "valgrind memcheck"
+vg_opts="-q --error-exitcode=99 --leak-check=full --show-leak-kinds=definite,indirect"
+vg_opts="$vg_opts --errors-for-leak-kinds=definite,indirect"
+memcheck() {
+  (cd build/test && ctest --output-on-failure -j "$jobs" -T memcheck \
+     --overwrite MemoryCheckCommand="$(command -v valgrind)" --overwrite MemoryCheckCommandOptions="$vg_opts" "$@") ||
+    { cat build/test/Testing/Temporary/MemoryChecker.*.log; exit 1; }
+}
+memcheck -R '^(core:test_|core:header_cxx$|fuzz:)' -E '^core:test_writer$'
+memcheck -L adapter --no-tests=ignore
+mapfile -d '' small < <(find data -type f -size -16k \( -iname '*.3ds' -o -iname '*.prj' \) -print0 | sort -z)
+mapfile -d '' small_good < <(printf '%s\0' "${small[@]}" | grep -zv '^data/invalid/')
+# shellcheck disable=SC2086
+valgrind $vg_opts build/test/tests/test_feed "${small[@]}" & feed_pid=$!
+# shellcheck disable=SC2086
+valgrind $vg_opts build/test/tests/test_writer "${small_good[@]}"
+wait $feed_pid
+wrap build/test/3dsc-valgrind valgrind "$vg_opts" "$PWD/build/test/lib3dsc/3dsc"
+python3 tests/check_reference.py build/test/3dsc-valgrind data & ref_pid=$!
+python3 tests/check_cli.py build/test/3dsc-valgrind data
+wait $ref_pid
+
 step "all test runs passed"
