@@ -38,16 +38,21 @@ add_test(NAME om:api
 # Registration: a program that only links lib3dsc::openmesh (Debian's gcc
 # links with --as-needed), and one on a static build that calls register_io().
 lib3dsc_om_library(lib3dsc_openmesh_static STATIC)
+add_library(test_om_link_main OBJECT test_om_link.cc)
+target_link_libraries(test_om_link_main PRIVATE OpenMeshCore)
+set_target_properties(test_om_link_main PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(test_om_link_main PRIVATE ${om_test_warnings})
 foreach(variant shared static)
-  add_executable(test_om_link_${variant} test_om_link.cc)
+  add_executable(test_om_link_${variant} $<TARGET_OBJECTS:test_om_link_main>)
   set_target_properties(test_om_link_${variant} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
   target_compile_options(test_om_link_${variant} PRIVATE ${om_test_warnings})
   add_test(NAME om:link:${variant}
     COMMAND test_om_link_${variant} ${LIB3DSC_DATA}/assimp/models/3DS/test1.3ds 288 108)
 endforeach()
+target_sources(test_om_link_shared PRIVATE link_nothing.cc)
 target_link_libraries(test_om_link_shared PRIVATE lib3dsc::openmesh OpenMeshCore)
+target_sources(test_om_link_static PRIVATE link_register.cc)
 target_link_libraries(test_om_link_static PRIVATE lib3dsc_openmesh_static)
-target_compile_definitions(test_om_link_static PRIVATE LIB3DSC_OM_EXPLICIT)
 
 # Debian's prebuilt OpenMesh-mconvert with the module preloaded.
 find_program(LIB3DSC_OM_MCONVERT OpenMesh-mconvert)
