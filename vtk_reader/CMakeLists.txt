@@ -106,12 +106,15 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   target_compile_options(test_vtk3ds_reader PRIVATE ${LIB3DSC_CXX_WARNINGS})
   vtk_module_autoinit(TARGETS test_vtk3ds_reader MODULES VTK::CommonDataModel VTK::CommonExecutionModel)
   add_test(NAME vtk:reader COMMAND test_vtk3ds_reader "${lib3dsc_data}" "${lib3dsc_vtk_work}")
+  # "adapter": scripts/test.sh runs these C++ tests again under valgrind.
+  set_tests_properties(vtk:reader PROPERTIES LABELS adapter)
 
   # Each damaged file: the core's message (offset and chunk path), no output, no crash.
   file(GLOB_RECURSE lib3dsc_invalid RELATIVE "${lib3dsc_data}" "${lib3dsc_data}/invalid/*")
   foreach(f ${lib3dsc_invalid})
     add_test(NAME vtk:reject:${f} COMMAND test_vtk3ds_reader --reject "${lib3dsc_data}/${f}")
     set_tests_properties(vtk:reject:${f} PROPERTIES
+      LABELS adapter
       PASS_REGULAR_EXPRESSION "Cannot read [^\n]+: offset [0-9]+ \\(0x[0-9A-F]+\\): [-0-9A-F/]+: [^\n]+.*rejected with no output")
   endforeach()
 

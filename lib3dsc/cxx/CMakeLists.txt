@@ -29,4 +29,5 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   target_link_libraries(test_scene PRIVATE lib3dsc::cxx)
   target_compile_options(test_scene PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
   add_test(NAME cxx:scene COMMAND test_scene ${PROJECT_SOURCE_DIR}/data)
+  set_tests_properties(cxx:scene PROPERTIES LABELS adapter)  # scripts/test.sh runs these under valgrind
 endif()
