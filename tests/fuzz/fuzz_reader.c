@@ -234,6 +234,14 @@ static void check_begin(run *r, const lib3dsc_chunk *c, uint32_t pos)
         REQUIRE(!r->begun); /* one root */
         REQUIRE(c->offset == 0 && c->parent_id == 0);
     }
+    /* the reader and the table API agree: a known chunk is typed where it
+     * may stand, and kept as unknown where it may not */
+    if (lib3dsc_chunk_lookup(c->id)) {
+        REQUIRE((c->info != NULL) == (lib3dsc_chunk_allowed_in(c->id, c->parent_id) != 0));
+        REQUIRE(strcmp(lib3dsc_chunk_name(c->id), lib3dsc_chunk_lookup(c->id)->name) == 0);
+    } else {
+        REQUIRE(c->info == NULL && strcmp(lib3dsc_chunk_name(c->id), "UNKNOWN") == 0);
+    }
     if (c->info)
         REQUIRE(c->info->id == c->id && lib3dsc_chunk_lookup(c->id) == c->info);
     r->begun = 1;
@@ -282,6 +290,7 @@ static void check_error(const lib3dsc_error *e, size_t input_size)
     size_t need;
     REQUIRE(e->code < 0);
     REQUIRE(e->message != NULL && e->message[0] != 0);
+    REQUIRE(lib3dsc_strerror(e->code) != NULL && lib3dsc_strerror(e->code)[0] != 0);
     REQUIRE(e->depth <= LIB3DSC_MAX_DEPTH + 1);
     REQUIRE(e->offset <= input_size);
     need = lib3dsc_format_error(e, line, sizeof line);
