@@ -1,8 +1,8 @@
-# The OpenMesh IO module (LIB3DSC_BUILD_OPENMESH): a BaseReader for .3ds that
-# registers itself with OpenMesh's IOManager.
+# The OpenMesh IO module (LIB3DSC_BUILD_OPENMESH): a BaseReader and a
+# BaseWriter for .3ds that register themselves with OpenMesh's IOManager.
 #
 #   lib3dsc_openmesh_module  the shared module (libOpenMesh-style .so): the
-#                            reader and its registration at load time; what
+#                            reader, the writer and their registration at load time; what
 #                            LD_PRELOAD hands to a prebuilt OpenMesh tool
 #   lib3dsc::openmesh        what programs link: the module plus a one-object
 #                            static anchor that keeps it linked (see
@@ -24,7 +24,8 @@ endif()
 # Sources and settings shared by the module and the static test variant.
 set(LIB3DSC_OM_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 function(lib3dsc_om_library name type)
-  add_library(${name} ${type} ${LIB3DSC_OM_DIR}/src/reader.cc ${LIB3DSC_OM_DIR}/src/register.cc)
+  add_library(${name} ${type} ${LIB3DSC_OM_DIR}/src/reader.cc ${LIB3DSC_OM_DIR}/src/writer.cc
+    ${LIB3DSC_OM_DIR}/src/register.cc)
   target_include_directories(${name} PUBLIC
     $<BUILD_INTERFACE:${LIB3DSC_OM_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The .3ds reader: the scene layer's meshes, one at a time, into OpenMesh's
 // BaseImporter.
+#include "extension.hpp"
 #include "lib3dsc/openmesh.hpp"
 #include "lib3dsc/scene.hpp"
 
@@ -289,13 +290,18 @@ std::string Reader3DS::get_magic() const
     return "MM";  // 0x4D4D, the main chunk's id
 }
 
-bool Reader3DS::can_u_read(const std::string& filename) const
+bool has_3ds_extension(const std::string& filename)
 {
     const std::string::size_type dot = filename.rfind('.');
     std::string ext = dot == std::string::npos ? filename : filename.substr(dot + 1);
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return char(std::tolower(c)); });
     return ext == "3ds";
+}
+
+bool Reader3DS::can_u_read(const std::string& filename) const
+{
+    return has_3ds_extension(filename);
 }
 
 bool Reader3DS::read(const std::string& filename, BaseImporter& importer, Options& opt)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The reader's one instance and its registration with OpenMesh's IOManager.
+// The reader's and the writer's one instances and their registration with
+// OpenMesh's IOManager.
 #include "lib3dsc/openmesh.hpp"
 
 #include <OpenMesh/Core/IO/IOManager.hh>
@@ -14,11 +15,18 @@ Reader3DS& reader()
     return instance;
 }
 
+Writer3DS& writer()
+{
+    static Writer3DS instance;
+    return instance;
+}
+
 bool register_io()
 {
     // IOManager keeps a set of module pointers, so registering again is a no-op.
     OpenMesh::IO::IOManager().register_module(&reader());
-    return OpenMesh::IO::IOManager().can_read("3ds");
+    OpenMesh::IO::IOManager().register_module(&writer());
+    return OpenMesh::IO::IOManager().can_read("3ds") && OpenMesh::IO::IOManager().can_write("3ds");
 }
 
 namespace {

@@ -54,6 +54,18 @@ target_link_libraries(test_om_link_shared PRIVATE lib3dsc::openmesh OpenMeshCore
 target_sources(test_om_link_static PRIVATE link_register.cc)
 target_link_libraries(test_om_link_static PRIVATE lib3dsc_openmesh_static)
 
+# The writer: round trips, fans, smoothing, errors; a 150k-vertex grid split
+# and reassembled.
+add_executable(test_om_write test_om_write.cc reference.cc)
+target_link_libraries(test_om_write PRIVATE lib3dsc::openmesh lib3dsc::core lib3dsc_testkit)
+target_include_directories(test_om_write PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+set_target_properties(test_om_write PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(test_om_write PRIVATE ${om_test_warnings})
+foreach(mode api big)
+  file(MAKE_DIRECTORY ${om_work}/write-${mode})
+  add_test(NAME om:write:${mode} COMMAND test_om_write ${mode} ${om_work}/write-${mode})
+endforeach()
+
 # Debian's prebuilt OpenMesh-mconvert with the module preloaded.
 find_program(LIB3DSC_OM_MCONVERT OpenMesh-mconvert)
 find_package(Python3 COMPONENTS Interpreter)

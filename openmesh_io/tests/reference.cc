@@ -16,6 +16,7 @@ struct Collector {
     std::string material;        // MAT_ENTRY being read
     int color_rank = 0;          // of the colour kept for it: 2 as edited, 1 linear
     std::string group;           // MSH_MAT_GROUP being read
+    std::string object;          // NAMED_OBJECT being read
     std::map<std::string, std::array<float, 3>> colors;
 };
 
@@ -79,8 +80,11 @@ lib3dsc_action on_event(void* user, const lib3dsc_event* ev)
     if (!ev->chunk)
         return LIB3DSC_CONTINUE;
     const uint16_t id = ev->chunk->id;
-    if (ev->type == LIB3DSC_EV_BEGIN && id == LIB3DSC_CHUNK_N_TRI_OBJECT) {
+    if (ev->type == LIB3DSC_EV_VALUE && id == LIB3DSC_CHUNK_NAMED_OBJECT) {
+        c.object = ev->u.value.str;
+    } else if (ev->type == LIB3DSC_EV_BEGIN && id == LIB3DSC_CHUNK_N_TRI_OBJECT) {
         c.ref->meshes.emplace_back();
+        c.ref->meshes.back().name = c.object;
     } else if (ev->type == LIB3DSC_EV_BEGIN && id == LIB3DSC_CHUNK_MAT_ENTRY) {
         c.material.clear();
         c.color_rank = 0;

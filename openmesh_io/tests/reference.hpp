@@ -14,6 +14,7 @@
 namespace om_test {
 
 struct RefMesh {
+    std::string name;                       // of its object (0x4000)
     std::vector<float> points;              // x y z
     std::vector<float> uvs;                 // u v per vertex, or empty (none, or a count
                                             // that does not match the vertices)

@@ -6,13 +6,10 @@
 //   test_om_read damaged BAD GOOD WORKDIR  a file the core rejects, then a good one
 //   test_om_read api WORKDIR             registration, options, hand-made files
 #include "reference.hpp"
+#include "support.hpp"
 
 #include "lib3dsc/openmesh.hpp"
 
-// MeshIO before the kernels, as OpenMesh asks.
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/Utils/color_cast.hh>
 
 #include <algorithm>
@@ -25,20 +22,10 @@
 #include <string>
 #include <vector>
 
-extern "C" {
-#include "testkit.h"
-}
-
 namespace {
 
-using OpenMesh::IO::Options;
-using om_test::RefFile;
-using om_test::RefMesh;
-using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
-using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
-using Vec3f = OpenMesh::Vec3f;
+using namespace om_test;
 
-const Options attributes = Options(Options::VertexTexCoord) + Options::FaceColor;
 const Options with_normals = attributes + Options::VertexNormal;
 
 template <class M> void request_all(M& mesh)
@@ -49,18 +36,6 @@ template <class M> void request_all(M& mesh)
     mesh.request_halfedge_normals();
 }
 
-// Everything one OpenMesh stream (omerr or omlog) says while alive.
-class Capture {
-public:
-    explicit Capture(OpenMesh::mostream& s) : stream_(s) { stream_.connect(text_); }
-    ~Capture() { stream_.disconnect(text_); }
-    std::string str() const { return text_.str(); }
-    bool has(const std::string& s) const { return str().find(s) != std::string::npos; }
-
-private:
-    OpenMesh::mostream& stream_;
-    std::ostringstream text_;
-};
 
 Vec3f raw_point(const RefMesh& m, size_t v)
 {

@@ -1,16 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// lib3dsc's OpenMesh IO module: a reader for Autodesk 3D Studio .3ds files.
+// lib3dsc's OpenMesh IO module: a reader and a writer for Autodesk 3D Studio
+// .3ds files.
 //
 // Linking the CMake target lib3dsc::openmesh is enough: the module registers
 // itself with OpenMesh::IO::IOManager() when the program starts, so
 //     OpenMesh::IO::read_mesh(mesh, "scene.3ds", opt);
-// just works.  Programs linked some other way (a hand-written link line
+//     OpenMesh::IO::write_mesh(mesh, "out.3ds", opt);
+// just work.  Programs linked some other way (a hand-written link line
 // against a static build of the module) call lib3dsc::openmesh::register_io()
 // once before reading.
 #ifndef LIB3DSC_OPENMESH_HPP
 #define LIB3DSC_OPENMESH_HPP
 
 #include <OpenMesh/Core/IO/reader/BaseReader.hh>
+#include <OpenMesh/Core/IO/writer/BaseWriter.hh>
 
 #include <iosfwd>
 #include <string>
@@ -46,11 +49,48 @@ public:
     bool can_u_read(const std::string& filename) const override;
 };
 
-// The instance the IOManager holds.
-LIB3DSC_OPENMESH_API Reader3DS& reader();
+// Writes the mesh as one object (or objects "name.1", "name.2", ... of at
+// most 65535 vertices and faces each, the core's splitter), named after the
+// file (its first 10 characters; "mesh" for a stream).  Polygons become
+// fans of triangles.  Options, each written only when asked for; asking
+// for something the mesh lacks fails, as in OpenMesh's own writers:
+//   VertexTexCoord  texture coordinates (0x4140)
+//   FaceColor       one material per distinct colour, "color_RRGGBB",
+//                   diffuse and ambient = the colour as COLOR_F (exact),
+//                   specular black; faces assigned by 0x4130 lists
+//   VertexNormal    smoothing groups (0x4150): faces whose normals differ
+//   or FaceNormal   by less than crease_angle() across an edge are smoothed
+//                   together; FaceNormal takes the mesh's face normals, else
+//                   they are computed from the positions
+// Positions go out as floats (double meshes are rounded).  A file gets
+// M3D_VERSION 3, MESH_VERSION 3 and MASTER_SCALE 1.  Streams are written
+// without seeking (a length plan: the file is produced twice, the first
+// time into nothing).
+class LIB3DSC_OPENMESH_API Writer3DS : public OpenMesh::IO::BaseWriter {
+public:
+    std::string get_description() const override;
+    std::string get_extensions() const override;
+    bool write(const std::string& filename, OpenMesh::IO::BaseExporter& exporter,
+               OpenMesh::IO::Options opt, std::streamsize precision = 6) const override;
+    bool write(std::ostream& out, OpenMesh::IO::BaseExporter& exporter,
+               OpenMesh::IO::Options opt, std::streamsize precision = 6) const override;
+    // Exactly "3ds" in any case, as for reading.
+    bool can_u_write(const std::string& filename) const override;
 
-// Register the module with IOManager(); safe to call any number of times.
-// Returns whether IOManager() can now read "3ds".
+    // The smoothing crease in degrees, in (0, 180]; default 45.
+    double crease_angle() const { return crease_degrees_; }
+    void set_crease_angle(double degrees) { crease_degrees_ = degrees; }
+
+private:
+    double crease_degrees_ = 45.0;
+};
+
+// The instances the IOManager holds.
+LIB3DSC_OPENMESH_API Reader3DS& reader();
+LIB3DSC_OPENMESH_API Writer3DS& writer();
+
+// Register the reader and the writer with IOManager(); safe to call any
+// number of times.  Returns whether IOManager() can now read and write "3ds".
 LIB3DSC_OPENMESH_API bool register_io();
 
 }  // namespace lib3dsc::openmesh
