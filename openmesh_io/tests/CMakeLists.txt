@@ -66,11 +66,33 @@ foreach(mode api big)
   add_test(NAME om:write:${mode} COMMAND test_om_write ${mode} ${om_work}/write-${mode})
 endforeach()
 
+# Written files read by 3dsc, lib3ds 1.3 and assimp (the probes of tests/,
+# found by the same cached look-ups), and the decimate example on a real file.
+find_package(Python3 COMPONENTS Interpreter)
+find_path(LIB3DSC_PEER_LIB3DS_INCLUDE lib3ds/file.h)
+find_library(LIB3DSC_PEER_LIB3DS NAMES 3ds)
+find_path(LIB3DSC_PEER_ASSIMP_INCLUDE assimp/cimport.h)
+find_library(LIB3DSC_PEER_ASSIMP NAMES assimp)
+if(LIB3DSC_BUILD_TOOLS AND Python3_Interpreter_FOUND AND LIB3DSC_PEER_LIB3DS AND LIB3DSC_PEER_LIB3DS_INCLUDE
+   AND LIB3DSC_PEER_ASSIMP AND LIB3DSC_PEER_ASSIMP_INCLUDE)
+  file(MAKE_DIRECTORY ${om_work}/write-peers)
+  add_test(NAME om:write:peers
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_om_write.py peers
+            $<TARGET_FILE:test_om_write> $<TARGET_FILE:3dsc> $<TARGET_FILE:probe_lib3ds>
+            $<TARGET_FILE:probe_assimp> ${om_work}/write-peers)
+  if(LIB3DSC_BUILD_EXAMPLES)
+    add_test(NAME om:example:decimate
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_om_write.py decimate
+              $<TARGET_FILE:openmesh_decimate> $<TARGET_FILE:3dsc> $<TARGET_FILE:probe_lib3ds>
+              ${LIB3DSC_DATA}/irrlicht/media/sphere.3ds ${om_work}/sphere-2000.3ds 2000)
+  endif()
+endif()
+
 # Debian's prebuilt OpenMesh-mconvert with the module preloaded.
 find_program(LIB3DSC_OM_MCONVERT OpenMesh-mconvert)
-find_package(Python3 COMPONENTS Interpreter)
-if(LIB3DSC_OM_MCONVERT AND Python3_Interpreter_FOUND)
+if(LIB3DSC_OM_MCONVERT AND Python3_Interpreter_FOUND AND LIB3DSC_BUILD_TOOLS)
   add_test(NAME om:mconvert
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_mconvert.py
-            ${LIB3DSC_OM_MCONVERT} $<TARGET_FILE:lib3dsc_openmesh_module> ${LIB3DSC_DATA} ${om_work}/mconvert)
+            ${LIB3DSC_OM_MCONVERT} $<TARGET_FILE:lib3dsc_openmesh_module> $<TARGET_FILE:3dsc>
+            ${LIB3DSC_DATA} ${om_work}/mconvert)
 endif()
