@@ -65,6 +65,9 @@ foreach(mode api big)
   file(MAKE_DIRECTORY ${om_work}/write-${mode})
   add_test(NAME om:write:${mode} COMMAND test_om_write ${mode} ${om_work}/write-${mode})
 endforeach()
+# "adapter": scripts/test.sh runs these again under valgrind (the sanitizer
+# builds have no adapters).
+set_tests_properties(om:write:api om:write:big PROPERTIES LABELS adapter)
 
 # Written files read by 3dsc, lib3ds 1.3 and assimp (the probes of tests/,
 # found by the same cached look-ups), and the decimate example on a real file.

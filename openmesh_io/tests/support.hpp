@@ -10,6 +10,7 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -26,17 +27,28 @@ using Vec3f = OpenMesh::Vec3f;
 
 const Options attributes = Options(Options::VertexTexCoord) + Options::FaceColor;
 
-// Everything one OpenMesh stream (omerr or omlog) says while alive.
+// Everything one OpenMesh stream (omerr or omlog) says while alive.  Each
+// stream is connected once to a text sink that lives to the end of the
+// program: OpenMesh 9's mostream::disconnect() leaks the wrapper connect()
+// made, which valgrind reports.
 class Capture {
 public:
-    explicit Capture(OpenMesh::mostream& s) : stream_(s) { stream_.connect(text_); }
-    ~Capture() { stream_.disconnect(text_); }
-    std::string str() const { return text_.str(); }
+    explicit Capture(OpenMesh::mostream& s) : text_(sink(s)), start_(text_.str().size()) {}
+    std::string str() const { return text_.str().substr(start_); }
     bool has(const std::string& s) const { return str().find(s) != std::string::npos; }
 
 private:
-    OpenMesh::mostream& stream_;
-    std::ostringstream text_;
+    static std::ostringstream& sink(OpenMesh::mostream& s)
+    {
+        static auto* sinks = new std::map<OpenMesh::mostream*, std::ostringstream>;  // never freed, see above
+        auto [it, added] = sinks->try_emplace(&s);
+        if (added)
+            s.connect(it->second);
+        return it->second;
+    }
+
+    const std::ostringstream& text_;
+    const size_t start_;
 };
 
 }  // namespace om_test
