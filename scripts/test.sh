@@ -43,8 +43,9 @@ scripts/deps.sh hardening
 # so scripts that take a tool path can run it under qemu or valgrind.
 wrap() { local out=$1; shift; printf '#!/bin/sh\nexec %s "$@"\n' "$*" >"$out"; chmod +x "$out"; }
 
-# 4. A minute of coverage-guided fuzzing of the reader, from the seeds and
-#    the regression files; any invariant broken or memory error fails.
+# 4. A minute of coverage-guided fuzzing of the reader, from the seeds, the
+#    merged corpus of the long runs and the regression files; any invariant
+#    broken or memory error fails.
 step "fuzz smoke: reader target, 60 s"
 if command -v clang >/dev/null; then
   CC=clang cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIB3DSC_BUILD_FUZZ=ON \
@@ -52,7 +53,8 @@ if command -v clang >/dev/null; then
   cmake --build build/fuzz -j "$jobs" --target fuzz_reader
   rm -rf build/fuzz/smoke && mkdir -p build/fuzz/smoke/corpus
   build/fuzz/tests/fuzz/fuzz_reader -max_total_time=60 -max_len=8192 -dict=tests/fuzz/3ds.dict \
-    -print_final_stats=1 -artifact_prefix=build/fuzz/smoke/ build/fuzz/smoke/corpus tests/fuzz/corpus tests/fuzz/regressions
+    -print_final_stats=1 -artifact_prefix=build/fuzz/smoke/ build/fuzz/smoke/corpus tests/fuzz/corpus \
+    build/fuzz/tests/fuzz/merged tests/fuzz/regressions
 else
   echo "clang not found: no fuzz smoke"
 fi

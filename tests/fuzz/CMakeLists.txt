@@ -14,9 +14,21 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(fuzz_replay PRIVATE -Wall -Wextra -Werror)
 endif()
 
+# merged.tar.gz: what the long fuzz runs found, minimised (libFuzzer -merge=1,
+# inputs up to 1 KiB); unpacked here and replayed with the seeds.
+set(LIB3DSC_FUZZ_MERGED ${CMAKE_CURRENT_BINARY_DIR}/merged)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/merged.tar.gz)
+file(REMOVE_RECURSE ${LIB3DSC_FUZZ_MERGED})
+file(MAKE_DIRECTORY ${LIB3DSC_FUZZ_MERGED})
+execute_process(COMMAND ${CMAKE_COMMAND} -E tar xzf ${CMAKE_CURRENT_SOURCE_DIR}/merged.tar.gz
+                WORKING_DIRECTORY ${LIB3DSC_FUZZ_MERGED} RESULT_VARIABLE untar)
+if(untar)
+  message(FATAL_ERROR "cannot unpack tests/fuzz/merged.tar.gz: ${untar}")
+endif()
+
 if(BUILD_TESTING)
   set(dir ${CMAKE_CURRENT_SOURCE_DIR})
-  add_test(NAME fuzz:corpus COMMAND fuzz_replay ${dir}/corpus)
+  add_test(NAME fuzz:corpus COMMAND fuzz_replay ${dir}/corpus ${LIB3DSC_FUZZ_MERGED})
   add_test(NAME fuzz:regressions COMMAND fuzz_replay --expect ${dir}/regressions/expected.txt)
   add_test(NAME fuzz:dict COMMAND fuzz_replay --check-dict ${dir}/3ds.dict)
 endif()
