@@ -48,7 +48,8 @@ if(LIB3DSC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-if(LIB3DSC_BUILD_EXAMPLES)
+# write_scene is a hosted program (stdio); bare-metal builds have only the firmware example.
+if(LIB3DSC_BUILD_EXAMPLES AND NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
   add_subdirectory(examples)
 endif()
 
