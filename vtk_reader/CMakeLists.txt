@@ -32,8 +32,11 @@ vtk_module_scan(
   REQUEST_MODULES lib3dsc::VTKReader
   PROVIDES_MODULES lib3dsc_vtk_modules
   ENABLE_TESTS OFF)
+# The package name must differ from the ParaView plugin's module build in
+# the same tree (vtk_module_build takes a package name once).
 vtk_module_build(
   MODULES ${lib3dsc_vtk_modules}
+  PACKAGE lib3dscVTK
   INSTALL_HEADERS OFF
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}")

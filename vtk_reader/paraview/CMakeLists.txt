@@ -27,14 +27,8 @@ lib3dsc_pv_python3_paraview_root(LIB3DSC_PV_PYTHON_ROOT)
 lib3dsc_pv_redirect_hierarchies("${LIB3DSC_PV_PYTHON_ROOT}")
 message(STATUS "ParaView plugin: ParaView ${ParaView_VERSION}, its VTK ${VTK_VERSION} (${VTK_DIR})")
 
-# paraview_add_plugin builds its module under the package name "lib3dsc" (the plugin's name), which
-# is also the default package of the system-VTK module build in vtk_reader/ (the project name), and
-# vtk_module_build() refuses a package name twice. Neither exports or installs CMake files under
-# it, and their generated files go to different directories, so only that marker is in the way.
-get_property(package_taken GLOBAL PROPERTY _vtk_module_package_lib3dsc SET)
-if(package_taken)
-  set_property(GLOBAL PROPERTY _vtk_module_package_lib3dsc)
-endif()
+# paraview_add_plugin builds its module under the package name "lib3dsc" (the plugin's name);
+# vtk_reader/ names its package lib3dscVTK so that both fit in one tree.
 set(BUILD_SHARED_LIBS ON)
 paraview_plugin_scan(
   PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/plugin/paraview.plugin"
