@@ -331,8 +331,8 @@ lib3dsc_status lib3dsc_write_begin(lib3dsc_writer *w, uint16_t id, uint64_t leng
     }
     commit(w, 6);
     w->depth_++;
-    if (id == LIB3DSC_CHUNK_N_TRI_OBJECT)
-        reset_mesh(w);
+    if (id == LIB3DSC_CHUNK_N_TRI_OBJECT && index != LIB3DSC_NO_INFO)
+        reset_mesh(w); /* a misplaced 4100 is raw to the reader: no new mesh */
     return LIB3DSC_OK;
 }
 
@@ -653,7 +653,7 @@ lib3dsc_status lib3dsc_write_end(lib3dsc_writer *w)
         else if ((st = patch(w, f->start, (uint32_t)(w->pos_ - f->start))) != LIB3DSC_OK)
             return st;
     }
-    if (f->id == LIB3DSC_CHUNK_N_TRI_OBJECT)
+    if (f->id == LIB3DSC_CHUNK_N_TRI_OBJECT && f->info_index != LIB3DSC_NO_INFO)
         reset_mesh(w);
     w->depth_--;
     return w->depth_ == 0 ? flush(w) : LIB3DSC_OK;

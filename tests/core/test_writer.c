@@ -328,6 +328,14 @@ static void test_refusals(void)
         CHECK_EQ_INT(lib3dsc_writer_error(&w)->detail, 3);
     }
 
+    /* a 4100 inside the mesh is misplaced, raw to the reader: it starts no
+     * mesh, so the vertex count still holds (found by fuzz_writer) */
+    open_mesh(&w, &s);
+    points(&w, 3);
+    lib3dsc_write_begin(&w, LIB3DSC_CHUNK_N_TRI_OBJECT, LIB3DSC_LENGTH_PATCH);
+    lib3dsc_write_end(&w);
+    REFUSED(one_face(&w, 0, 1, 3), LIB3DSC_E_INDEX, "face index beyond the vertex count");
+
     /* faces first, then too few vertices for them */
     open_mesh(&w, &s);
     lib3dsc_write_begin(&w, LIB3DSC_CHUNK_POINT_FLAG_ARRAY, LIB3DSC_LENGTH_PATCH);
