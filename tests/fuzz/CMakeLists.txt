@@ -1,16 +1,18 @@
-# The reader fuzz target.  Every build compiles it with a plain main()
-# (fuzz_replay) and replays the seed corpus and the regression files; with
-# LIB3DSC_BUILD_FUZZ=ON and clang it also links it against libFuzzer.
-add_library(lib3dsc_fuzz_reader STATIC fuzz_reader.c)
-target_link_libraries(lib3dsc_fuzz_reader PUBLIC lib3dsc::core)
-target_include_directories(lib3dsc_fuzz_reader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-set_target_properties(lib3dsc_fuzz_reader PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+# The fuzz targets: the reader and the writer round trip.  Every build
+# compiles both with a plain main() (fuzz_replay) and replays the seed
+# corpus and the regression files through both; with LIB3DSC_BUILD_FUZZ=ON
+# and clang each is also linked against libFuzzer.
+add_library(lib3dsc_fuzz_targets STATIC fuzz_reader.c fuzz_writer.c fuzz_digest.c)
+target_link_libraries(lib3dsc_fuzz_targets PUBLIC lib3dsc::core)
+target_include_directories(lib3dsc_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(lib3dsc_fuzz_targets PRIVATE LIB3DSC_FUZZ_LIBRARY)
+set_target_properties(lib3dsc_fuzz_targets PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
 
 add_executable(fuzz_replay replay.c)
-target_link_libraries(fuzz_replay PRIVATE lib3dsc_fuzz_reader)
+target_link_libraries(fuzz_replay PRIVATE lib3dsc_fuzz_targets)
 
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(lib3dsc_fuzz_reader PRIVATE -Wall -Wextra -Werror)
+  target_compile_options(lib3dsc_fuzz_targets PRIVATE -Wall -Wextra -Werror)
   target_compile_options(fuzz_replay PRIVATE -Wall -Wextra -Werror)
 endif()
 
@@ -43,9 +45,12 @@ if(LIB3DSC_BUILD_FUZZ)
   endif()
   # Coverage feedback from the core itself, not just from the target.
   target_compile_options(lib3dsc_core PRIVATE -fsanitize=fuzzer-no-link)
-  target_compile_options(lib3dsc_fuzz_reader PRIVATE -fsanitize=fuzzer-no-link)
-  add_executable(fuzz_reader fuzz_reader.c)
-  target_link_libraries(fuzz_reader PRIVATE lib3dsc::core)
-  target_compile_options(fuzz_reader PRIVATE -fsanitize=fuzzer -Wall -Wextra -Werror)
-  target_link_options(fuzz_reader PRIVATE -fsanitize=fuzzer)
+  target_compile_options(lib3dsc_fuzz_targets PRIVATE -fsanitize=fuzzer-no-link)
+  foreach(target fuzz_reader fuzz_writer)
+    add_executable(${target} ${target}.c fuzz_digest.c)
+    target_link_libraries(${target} PRIVATE lib3dsc::core)
+    set_target_properties(${target} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer -Wall -Wextra -Werror)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()

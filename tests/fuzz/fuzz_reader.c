@@ -18,20 +18,13 @@
  * field), same status, same error offset.  Any violation aborts.
  */
 #include "fuzz_reader.h"
+#include "fuzz_digest.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "lib3dsc/lib3dsc.h"
-
-#define REQUIRE(cond) \
-    do { \
-        if (!(cond)) { \
-            fprintf(stderr, "fuzz_reader: invariant broken: %s (%s:%d)\n", #cond, __FILE__, __LINE__); \
-            abort(); \
-        } \
-    } while (0)
 
 typedef struct config {
     size_t piece;          /* 0: whole input */
@@ -66,153 +59,6 @@ typedef struct run {
     size_t pull_off;
     const uint8_t *data;
 } run;
-
-/* ---- digest: FNV-1a over every field of every event ---- */
-
-static void h_bytes(run *r, const void *p, size_t n)
-{
-    const uint8_t *b = (const uint8_t *)p;
-    size_t i;
-    for (i = 0; i < n; i++) {
-        r->h ^= b[i];
-        r->h *= 0x100000001B3ull;
-    }
-}
-
-static void h_u32(run *r, uint32_t v)
-{
-    uint8_t b[4];
-    b[0] = (uint8_t)v;
-    b[1] = (uint8_t)(v >> 8);
-    b[2] = (uint8_t)(v >> 16);
-    b[3] = (uint8_t)(v >> 24);
-    h_bytes(r, b, 4);
-}
-
-static void h_str(run *r, const char *s)
-{
-    REQUIRE(s != NULL);
-    h_bytes(r, s, strlen(s) + 1);
-}
-
-/* Numbers go in as little-endian bytes, so digests match across hosts. */
-static void h_floats(run *r, const float *f, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; i++) {
-        uint32_t u;
-        memcpy(&u, f + i, sizeof u);
-        h_u32(r, u);
-    }
-}
-
-static void h_u16s(run *r, const uint16_t *v, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; i++)
-        h_u32(r, v[i]);
-}
-
-static void h_value(run *r, unsigned layout, const lib3dsc_value *v)
-{
-    unsigned i;
-    switch (layout) {
-    case LIB3DSC_LAYOUT_U8: h_u32(r, v->u8); break;
-    case LIB3DSC_LAYOUT_U16: h_u32(r, v->u16); break;
-    case LIB3DSC_LAYOUT_U32: h_u32(r, v->u32); break;
-    case LIB3DSC_LAYOUT_DOUBLE: {
-        uint64_t u;
-        memcpy(&u, &v->f64, sizeof u);
-        h_u32(r, (uint32_t)u);
-        h_u32(r, (uint32_t)(u >> 32));
-        break;
-    }
-    case LIB3DSC_LAYOUT_STRZ: case LIB3DSC_LAYOUT_NAMED: h_str(r, v->str); break;
-    case LIB3DSC_LAYOUT_COLOR_24: h_bytes(r, v->color_24, 3); break;
-    case LIB3DSC_LAYOUT_LAYER_FOG: h_floats(r, &v->layer_fog.near_y, 3); h_u32(r, v->layer_fog.flags); break;
-    case LIB3DSC_LAYOUT_LOCAL_SHADOW: h_floats(r, &v->shadow.bias, 2); h_u32(r, v->shadow.size); break;
-    case LIB3DSC_LAYOUT_VIEW_LAYOUT: h_u16s(r, v->view_layout, 7); break;
-    case LIB3DSC_LAYOUT_VIEW_SIZE:
-        h_u32(r, v->view_size.x); h_u32(r, v->view_size.y);
-        h_u32(r, v->view_size.w); h_u32(r, v->view_size.h);
-        break;
-    case LIB3DSC_LAYOUT_VIEW_DATA:
-        h_u32(r, v->view_data.flags); h_u32(r, v->view_data.axis_lock);
-        h_u32(r, v->view_data.x); h_u32(r, v->view_data.y); h_u32(r, v->view_data.w);
-        h_u32(r, v->view_data.h); h_u32(r, v->view_data.type);
-        h_floats(r, &v->view_data.zoom, 1); h_floats(r, v->view_data.center, 3);
-        h_floats(r, &v->view_data.horiz_angle, 1); h_floats(r, &v->view_data.vert_angle, 1);
-        /* 11 stored bytes and the added NUL, whatever they hold */
-        h_bytes(r, v->view_data.camera, 12);
-        REQUIRE(v->view_data.camera[11] == 0);
-        break;
-    case LIB3DSC_LAYOUT_TEXINFO: h_u32(r, v->texinfo.map_type); h_floats(r, v->texinfo.tile, 21); break;
-    case LIB3DSC_LAYOUT_BOXMAP:
-        for (i = 0; i < 6; i++)
-            h_str(r, v->boxmap[i]);
-        break;
-    case LIB3DSC_LAYOUT_ACUBIC:
-        h_u32(r, v->acubic.shade); h_u32(r, v->acubic.antialias); h_u32(r, v->acubic.flags);
-        h_u32(r, v->acubic.size); h_u32(r, v->acubic.frame_step);
-        break;
-    case LIB3DSC_LAYOUT_KFHDR: h_u32(r, v->kfhdr.revision); h_str(r, v->kfhdr.name); h_u32(r, v->kfhdr.anim_length); break;
-    case LIB3DSC_LAYOUT_KFSEG: h_u32(r, v->kfseg.start); h_u32(r, v->kfseg.end); break;
-    case LIB3DSC_LAYOUT_NODE_HDR:
-        h_str(r, v->node_hdr.name); h_u32(r, v->node_hdr.flags1);
-        h_u32(r, v->node_hdr.flags2); h_u32(r, v->node_hdr.parent);
-        break;
-    case LIB3DSC_LAYOUT_MAT_GROUP: h_str(r, v->mat_group.name); h_u32(r, v->mat_group.count); break;
-    case LIB3DSC_LAYOUT_POINT_ARRAY: case LIB3DSC_LAYOUT_POINT_FLAGS: case LIB3DSC_LAYOUT_FACE_ARRAY:
-    case LIB3DSC_LAYOUT_TEX_VERTS: case LIB3DSC_LAYOUT_SMOOTH_GROUP: h_u32(r, v->count); break;
-    case LIB3DSC_LAYOUT_TRACK:
-        h_u32(r, v->track.flags); h_u32(r, v->track.unknown[0]);
-        h_u32(r, v->track.unknown[1]); h_u32(r, v->track.count);
-        break;
-    case LIB3DSC_LAYOUT_FLOAT: case LIB3DSC_LAYOUT_GRADIENT: h_floats(r, &v->f32, 1); break;
-    case LIB3DSC_LAYOUT_COLOR_F: case LIB3DSC_LAYOUT_VECTOR: case LIB3DSC_LAYOUT_LIGHT: h_floats(r, v->vec, 3); break;
-    case LIB3DSC_LAYOUT_RANGE: h_floats(r, v->range, 2); break;
-    case LIB3DSC_LAYOUT_BOX: h_floats(r, v->box, 6); break;
-    case LIB3DSC_LAYOUT_MATRIX: h_floats(r, v->matrix, 12); break;
-    case LIB3DSC_LAYOUT_FOG: case LIB3DSC_LAYOUT_DCUE: case LIB3DSC_LAYOUT_VIEW_STD: h_floats(r, v->box, 4); break;
-    case LIB3DSC_LAYOUT_SPOTLIGHT: h_floats(r, v->box, 5); break;
-    case LIB3DSC_LAYOUT_VIEW_USER: h_floats(r, v->matrix, 7); break;
-    case LIB3DSC_LAYOUT_CAMERA: h_floats(r, v->matrix, 8); break;
-    default: REQUIRE(!"VALUE event for a layout without fields");
-    }
-}
-
-static void h_array(run *r, unsigned layout, const lib3dsc_array *a)
-{
-    uint32_t i;
-    h_u32(r, a->first);
-    h_u32(r, a->count);
-    h_u32(r, a->total);
-    switch (layout) {
-    case LIB3DSC_LAYOUT_POINT_ARRAY: h_floats(r, a->data.f32, 3u * a->count); break;
-    case LIB3DSC_LAYOUT_TEX_VERTS: h_floats(r, a->data.f32, 2u * a->count); break;
-    case LIB3DSC_LAYOUT_FACE_ARRAY: h_u16s(r, a->data.u16, 4u * a->count); break;
-    case LIB3DSC_LAYOUT_POINT_FLAGS: case LIB3DSC_LAYOUT_MAT_GROUP: h_u16s(r, a->data.u16, a->count); break;
-    case LIB3DSC_LAYOUT_SMOOTH_GROUP:
-        for (i = 0; i < a->count; i++)
-            h_u32(r, a->data.u32[i]);
-        break;
-    case LIB3DSC_LAYOUT_TRACK:
-        for (i = 0; i < a->count; i++) {
-            const lib3dsc_key *k = &a->data.keys[i];
-            h_u32(r, k->frame);
-            h_u32(r, k->spline_flags);
-            h_floats(r, &k->tension, 1); h_floats(r, &k->continuity, 1); h_floats(r, &k->bias, 1);
-            h_floats(r, &k->ease_to, 1); h_floats(r, &k->ease_from, 1);
-            h_floats(r, k->value, 4);
-            if (k->morph_name)
-                h_str(r, k->morph_name);
-            else
-                h_u32(r, 0xFFFFFFFFu);
-        }
-        break;
-    default: REQUIRE(!"ARRAY event for a layout without elements");
-    }
-}
 
 /* ---- the contract, checked event by event ---- */
 
@@ -278,10 +124,10 @@ static void check_raw(run *r, const lib3dsc_chunk *c, const lib3dsc_raw *raw, ui
     else
         REQUIRE(raw->kind == LIB3DSC_RAW_EXCESS);
     o->raw_end = raw->offset + raw->size;
-    h_u32(r, raw->offset);
-    h_u32(r, raw->kind);
-    h_u32(r, raw->size);
-    h_bytes(r, raw->bytes, raw->size);
+    h_u32(&r->h, raw->offset);
+    h_u32(&r->h, raw->kind);
+    h_u32(&r->h, raw->size);
+    h_bytes(&r->h, raw->bytes, raw->size);
 }
 
 static void check_error(const lib3dsc_error *e, size_t input_size)
@@ -311,15 +157,15 @@ static lib3dsc_action on_event(void *user, const lib3dsc_event *ev)
     REQUIRE(pos >= r->last_pos); /* offsets never go back */
     REQUIRE(pos <= r->size);
     r->last_pos = pos;
-    h_u32(r, (uint32_t)ev->type);
+    h_u32(&r->h, (uint32_t)ev->type);
     if (c) {
         REQUIRE(c->depth < depth_limit);
-        h_u32(r, c->id);
-        h_u32(r, c->parent_id);
-        h_u32(r, c->offset);
-        h_u32(r, c->length);
-        h_u32(r, c->depth);
-        h_u32(r, c->info ? 1u : 0u);
+        h_u32(&r->h, c->id);
+        h_u32(&r->h, c->parent_id);
+        h_u32(&r->h, c->offset);
+        h_u32(&r->h, c->length);
+        h_u32(&r->h, c->depth);
+        h_u32(&r->h, c->info ? 1u : 0u);
         REQUIRE(pos <= (uint64_t)c->offset + c->length);
     } else {
         /* only a warning about bytes after the root has no chunk */
@@ -338,7 +184,7 @@ static lib3dsc_action on_event(void *user, const lib3dsc_event *ev)
     case LIB3DSC_EV_VALUE:
         check_current(r, c);
         REQUIRE(c->info != NULL);
-        h_value(r, c->info->layout, &ev->u.value);
+        h_value(&r->h, c->info->layout, &ev->u.value);
         break;
     case LIB3DSC_EV_ARRAY: {
         open_chunk *o = check_current(r, c);
@@ -348,7 +194,7 @@ static lib3dsc_action on_event(void *user, const lib3dsc_event *ev)
         REQUIRE(a->count >= 1 && a->count <= a->total - a->first);
         REQUIRE(a->data.f32 != NULL);
         o->next_first += a->count;
-        h_array(r, c->info->layout, a);
+        h_array(&r->h, c->info->layout, a);
         break;
     }
     case LIB3DSC_EV_RAW: check_raw(r, c, &ev->u.raw, pos); break;
@@ -357,10 +203,10 @@ static lib3dsc_action on_event(void *user, const lib3dsc_event *ev)
         if (c)
             check_current(r, c);
         check_error(&ev->u.warning, r->size);
-        h_u32(r, (uint32_t)ev->u.warning.code);
-        h_u32(r, ev->u.warning.offset);
-        h_u32(r, ev->u.warning.detail);
-        h_u16s(r, ev->u.warning.path, ev->u.warning.depth);
+        h_u32(&r->h, (uint32_t)ev->u.warning.code);
+        h_u32(&r->h, ev->u.warning.offset);
+        h_u32(&r->h, ev->u.warning.detail);
+        h_u16s(&r->h, ev->u.warning.path, ev->u.warning.depth);
         break;
     default: REQUIRE(!"unknown event type");
     }
@@ -441,7 +287,7 @@ static lib3dsc_status parse_once(run *r, lib3dsc_parser *p, const config *cfg, c
     r->cfg = cfg;
     r->p = p;
     r->size = size;
-    r->h = 0xCBF29CE484222325ull;
+    r->h = H_INIT;
     r->rng = seed | 1u;
     memset(&opt, 0, sizeof opt);
     opt.flags = cfg->flags;
@@ -532,8 +378,10 @@ void fuzz_reader_run(const uint8_t *data, size_t size, fuzz_outcome *out)
     }
 }
 
+#ifndef LIB3DSC_FUZZ_LIBRARY /* the replay driver links both targets */
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     fuzz_reader_run(data, size, NULL);
     return 0;
 }
+#endif

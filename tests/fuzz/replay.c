@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * A plain main() around the fuzz target, for any compiler:
+ * A plain main() around the fuzz targets (reader, writer round trip), for
+ * any compiler; every input goes through both:
  *
  *   fuzz_replay PATH...            run every file (directories: every file
  *                                  in them) through the target's checks
@@ -20,6 +21,7 @@
 #include <sys/stat.h>
 
 #include "fuzz_reader.h"
+#include "fuzz_writer.h"
 #include "lib3dsc/lib3dsc.h"
 
 static unsigned long replayed;
@@ -49,7 +51,8 @@ static uint8_t *read_file(const char *path, size_t *len)
     return buf;
 }
 
-static int run_file(const char *path, fuzz_outcome *out)
+/* Both targets; out (may be NULL) gets both outcomes. */
+static int run_file(const char *path, fuzz_outcome *out, fuzz_writer_outcome *wout)
 {
     size_t len;
     uint8_t *data = read_file(path, &len);
@@ -58,6 +61,7 @@ static int run_file(const char *path, fuzz_outcome *out)
         return -1;
     }
     fuzz_reader_run(data, len, out);
+    fuzz_writer_run(data, len, wout);
     free(data);
     replayed++;
     return 0;
@@ -114,7 +118,7 @@ static int replay_path(const char *path)
     size_t n, i;
     int bad = 0;
     if (stat(path, &st) == 0 && !S_ISDIR(st.st_mode))
-        return run_file(path, NULL) ? 1 : 0;
+        return run_file(path, NULL, NULL) ? 1 : 0;
     names = list_dir(path, &n);
     if (!names) {
         fprintf(stderr, "fuzz_replay: %s: no files\n", path);
@@ -123,20 +127,23 @@ static int replay_path(const char *path)
     for (i = 0; i < n; i++) {
         char file[4096];
         snprintf(file, sizeof file, "%s/%s", path, names[i]);
-        bad |= run_file(file, NULL) ? 1 : 0;
+        bad |= run_file(file, NULL, NULL) ? 1 : 0;
     }
     free_list(names);
     return bad;
 }
 
-static void print_outcome(const char *path, const fuzz_outcome *o)
+static void print_outcome(const char *path, const fuzz_outcome *o, const fuzz_writer_outcome *w)
 {
     const char *slash = strrchr(path, '/');
-    printf("%s %d %lu %lu %016llx\n", slash ? slash + 1 : path, o->status, (unsigned long)o->error_offset,
-           o->events, (unsigned long long)o->digest);
+    printf("%s %d %lu %lu %016llx %d %016llx\n", slash ? slash + 1 : path, o->status,
+           (unsigned long)o->error_offset, o->events, (unsigned long long)o->digest, w->status,
+           (unsigned long long)w->digest);
 }
 
-/* LIST lines: NAME STATUS ERROR_OFFSET EVENTS DIGEST (# starts a comment). */
+/* LIST lines: NAME STATUS ERROR_OFFSET EVENTS DIGEST WRITER_STATUS
+ * OUTPUT_DIGEST (# starts a comment): the reader target's outcome, then
+ * the patched writer's status and a digest of the bytes it wrote. */
 static int check_expectations(const char *list)
 {
     char dir[4096], line[1024];
@@ -156,11 +163,14 @@ static int check_expectations(const char *list)
         char name[512], path[4096 + 512 + 2];
         int status;
         unsigned long offset, events;
-        unsigned long long digest;
+        unsigned long long digest, wdigest;
+        int wstatus;
         fuzz_outcome got;
+        fuzz_writer_outcome wgot;
         if (line[0] == '#' || line[0] == '\n')
             continue;
-        if (sscanf(line, "%511s %d %lu %lu %llx", name, &status, &offset, &events, &digest) != 5) {
+        if (sscanf(line, "%511s %d %lu %lu %llx %d %llx", name, &status, &offset, &events, &digest, &wstatus,
+                   &wdigest) != 7) {
             fprintf(stderr, "%s: bad line: %s", list, line);
             failures++;
             continue;
@@ -172,15 +182,16 @@ static int check_expectations(const char *list)
             }
         listed++;
         snprintf(path, sizeof path, "%s/%s", dir, name);
-        if (run_file(path, &got) != 0) {
+        if (run_file(path, &got, &wgot) != 0) {
             failures++;
             continue;
         }
         if (got.status != status || got.error_offset != offset || got.events != events ||
-            got.digest != digest) {
-            fprintf(stderr, "%s: status %d, error offset %lu, %lu events, digest %016llx; expected %d, %lu, "
-                    "%lu, %016llx\n", name, got.status, (unsigned long)got.error_offset, got.events,
-                    (unsigned long long)got.digest, status, offset, events, digest);
+            got.digest != digest || wgot.status != wstatus || wgot.digest != wdigest) {
+            fprintf(stderr, "%s: status %d, error offset %lu, %lu events, digest %016llx, writer %d, output "
+                    "%016llx; expected %d, %lu, %lu, %016llx, %d, %016llx\n", name, got.status,
+                    (unsigned long)got.error_offset, got.events, (unsigned long long)got.digest, wgot.status,
+                    (unsigned long long)wgot.digest, status, offset, events, digest, wstatus, wdigest);
             failures++;
         }
     }
@@ -237,9 +248,10 @@ int main(int argc, char **argv)
     if (argc >= 3 && strcmp(argv[1], "--outcome") == 0) {
         for (i = 2; i < argc; i++) {
             fuzz_outcome o;
-            if (run_file(argv[i], &o) != 0)
+            fuzz_writer_outcome w;
+            if (run_file(argv[i], &o, &w) != 0)
                 return 1;
-            print_outcome(argv[i], &o);
+            print_outcome(argv[i], &o, &w);
         }
         return 0;
     }
