@@ -245,14 +245,15 @@ static lib3dsc_status write_one(int how, const uint8_t *data, size_t size, const
     if (how == PLANNED) {
         /* at most one chunk per 6 input bytes */
         uint32_t cap = (uint32_t)(size / 6 + 1);
-        uint32_t *plan = (uint32_t *)malloc(cap * sizeof *plan);
+        uint32_t *plan = (uint32_t *)calloc(cap, sizeof *plan);
         uint32_t used;
         REQUIRE(plan != NULL);
         REQUIRE(lib3dsc_writer_init(&f.w, discard, NULL, NULL) == LIB3DSC_OK);
         REQUIRE(lib3dsc_writer_plan(&f.w, LIB3DSC_PLAN_RECORD, plan, cap) == LIB3DSC_OK);
         st = forward_all(&f, data, size, cfg, parse_st);
         used = lib3dsc_writer_plan_used(&f.w);
-        if (st == LIB3DSC_OK) {
+        /* a plan is whole only when every chunk ended: replay only then */
+        if (st == LIB3DSC_OK && *parse_st == LIB3DSC_OK) {
             REQUIRE(lib3dsc_writer_init(&f.w, sink_write, NULL, out) == LIB3DSC_OK);
             REQUIRE(lib3dsc_writer_plan(&f.w, LIB3DSC_PLAN_REPLAY, plan, used) == LIB3DSC_OK);
             st = forward_all(&f, data, size, cfg, parse_st);
