@@ -26,7 +26,8 @@
  *    its events equal the forwarded ones: types, ids, parents, depths,
  *    typed or not, decoded values, array batches, raw pieces (the digest of
  *    the first parse, warnings left out; offsets and lengths left out,
- *    since dropped bytes move them).
+ *    since dropped bytes move them).  Written again (patched, lenient),
+ *    that output gives itself byte for byte.
  */
 #include "fuzz_writer.h"
 #include "fuzz_digest.h"
@@ -280,7 +281,7 @@ void fuzz_writer_run(const uint8_t *data, size_t size, fuzz_writer_outcome *outc
     const uint8_t *t = defaults;
     parse_cfg cfg;
     stream ref, again;
-    sink out[3];
+    sink out[3], fixed;
     lib3dsc_status st, wst[3], pst;
     int how;
     if (size >= FUZZ_TRAILER) {
@@ -316,6 +317,11 @@ void fuzz_writer_run(const uint8_t *data, size_t size, fuzz_writer_outcome *outc
             REQUIRE(parse_digest(out[PATCHED].data, out[PATCHED].len, &lenient, &again) == LIB3DSC_OK);
             REQUIRE(again.warnings == again.kept && again.kept_h == ref.kept_h);
             REQUIRE(again.h == ref.h);
+            /* and the output is a fixed point: written again, the same bytes */
+            REQUIRE(write_one(PATCHED, out[PATCHED].data, out[PATCHED].len, &lenient, &fixed, &pst) ==
+                    LIB3DSC_OK);
+            REQUIRE(pst == LIB3DSC_OK && same_bytes(&fixed, out[PATCHED].data, out[PATCHED].len));
+            free(fixed.data);
         }
         if (wst[STATED] == LIB3DSC_OK)
             REQUIRE(wst[PATCHED] == LIB3DSC_OK && same_bytes(&out[STATED], out[PATCHED].data, out[PATCHED].len));
