@@ -16,17 +16,20 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(fuzz_replay PRIVATE -Wall -Wextra -Werror)
 endif()
 
-# merged.tar.gz: what the long fuzz runs found, minimised (libFuzzer -merge=1,
-# inputs up to 1 KiB); unpacked here and replayed with the seeds.
+# merged.tar.gz and merged-writer.tar.gz: what the long runs of the reader
+# and the writer target found, minimised (libFuzzer -merge=1, inputs up to
+# 1 KiB); unpacked here, into one directory, and replayed with the seeds.
 set(LIB3DSC_FUZZ_MERGED ${CMAKE_CURRENT_BINARY_DIR}/merged)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/merged.tar.gz)
 file(REMOVE_RECURSE ${LIB3DSC_FUZZ_MERGED})
 file(MAKE_DIRECTORY ${LIB3DSC_FUZZ_MERGED})
-execute_process(COMMAND ${CMAKE_COMMAND} -E tar xzf ${CMAKE_CURRENT_SOURCE_DIR}/merged.tar.gz
-                WORKING_DIRECTORY ${LIB3DSC_FUZZ_MERGED} RESULT_VARIABLE untar)
-if(untar)
-  message(FATAL_ERROR "cannot unpack tests/fuzz/merged.tar.gz: ${untar}")
-endif()
+foreach(archive merged.tar.gz merged-writer.tar.gz)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${archive})
+  execute_process(COMMAND ${CMAKE_COMMAND} -E tar xzf ${CMAKE_CURRENT_SOURCE_DIR}/${archive}
+                  WORKING_DIRECTORY ${LIB3DSC_FUZZ_MERGED} RESULT_VARIABLE untar)
+  if(untar)
+    message(FATAL_ERROR "cannot unpack tests/fuzz/${archive}: ${untar}")
+  endif()
+endforeach()
 
 if(BUILD_TESTING)
   set(dir ${CMAKE_CURRENT_SOURCE_DIR})

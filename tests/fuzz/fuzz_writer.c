@@ -12,13 +12,14 @@
  * without seek.  What must hold:
  *
  *  - parse failed: nothing about the output (the writer saw a partial
- *    stream); a refusal still has a code, a message and a formatted line.
+ *    stream); a refusal has a code from accepted_refusal, a message and a
+ *    formatted line.
  *  - parse succeeded without warnings: all three writers succeed and write
  *    the input byte for byte; except when the input holds a typed
  *    DOUBLE_PERCENTAGE (0x0032), which every writer refuses with
  *    LIB3DSC_E_LAYOUT.
  *  - parse succeeded with warnings (lenient): each writer may refuse, with
- *    a code from ACCEPTED_REFUSALS.  The patched and planned writers
+ *    a code from accepted_refusal.  The patched and planned writers
  *    succeed or fail together and then write the same bytes; a stated
  *    writer that succeeds writes those bytes too.  When the patched writer
  *    succeeds, its output parses (lenient) with no error; its warnings are
@@ -34,18 +35,15 @@
 
 #include <string.h>
 
-/* What a writer may answer to a stream the reader repaired: lengths that
- * no longer add up (stated), counts or indices the reader let through,
- * fields or raw bytes where the layout has none, chunks out of order. */
-static int accepted_refusal(lib3dsc_status st)
+/* What a writer may answer to a stream the reader repaired or cut short:
+ * counts or indices the reader let through (with a warning), fields or
+ * elements a short chunk left out, and, with stated lengths, lengths that
+ * no longer add up.  The rest (E_STATE, E_PARENT, E_STRING, E_ARG, ...)
+ * would mean the reader delivered what the writer cannot take back. */
+static int accepted_refusal(lib3dsc_status st, int stated)
 {
-    switch (st) {
-    case LIB3DSC_E_LENGTH: case LIB3DSC_E_COUNT: case LIB3DSC_E_INDEX: case LIB3DSC_E_STATE:
-    case LIB3DSC_E_LAYOUT: case LIB3DSC_E_PARENT: case LIB3DSC_E_STRING:
-        return 1;
-    default:
-        return 0;
-    }
+    return st == LIB3DSC_E_COUNT || st == LIB3DSC_E_INDEX || st == LIB3DSC_E_LAYOUT ||
+           (stated && st == LIB3DSC_E_LENGTH);
 }
 
 /* ---- output sinks ---- */
@@ -306,9 +304,11 @@ void fuzz_writer_run(const uint8_t *data, size_t size, fuzz_writer_outcome *outc
                 REQUIRE(same_bytes(&out[how], data, size));
             }
         }
-    } else if (st == LIB3DSC_OK) {
+    } else {
         for (how = STATED; how <= PLANNED; how++)
-            REQUIRE(wst[how] == LIB3DSC_OK || accepted_refusal(wst[how]));
+            REQUIRE(wst[how] == LIB3DSC_OK || accepted_refusal(wst[how], how == STATED));
+    }
+    if (st == LIB3DSC_OK && ref.warnings > 0) {
         REQUIRE(wst[PLANNED] == wst[PATCHED]);
         if (wst[PATCHED] == LIB3DSC_OK) {
             parse_cfg lenient = cfg;
