@@ -24,6 +24,10 @@ enum phase { PH_HEADER = 0, PH_FIELDS, PH_ARRAY, PH_RAW, PH_SKIP, PH_DONE, PH_FI
 #define NOTE_TRAILING 0x80u
 
 #define UNKNOWN_COUNT 0xFFFFFFFFu
+/* mesh_vertices_ when faces came before the mesh's 4110: this plus the
+ * largest face index so far + 1, checked against the count when it comes
+ * (counts are 16-bit, so this never reads as one). */
+#define FACES_BEFORE_POINTS 0x80000000u
 /* Room kept after a string for the fixed fields that may follow it. */
 #define STRING_RESERVE 16u
 #define NO_CHILD (-1L)
@@ -286,6 +290,18 @@ static int fields_done(lib3dsc_parser *ps)
             /* the warning overwrote the event's union */
             decode_value(ps, layout, v);
             v->count = total;
+        }
+        if (layout == LIB3DSC_LAYOUT_POINT_ARRAY && ps->mesh_vertices_ != UNKNOWN_COUNT &&
+            ps->mesh_vertices_ > FACES_BEFORE_POINTS + total && !(ps->note_ & NOTE_INDEX)) {
+            int r;
+            ps->note_ |= NOTE_INDEX;
+            r = problem(ps, LIB3DSC_E_INDEX, "faces before this point array use vertices beyond its count",
+                        ps->pos_, ps->mesh_vertices_ - FACES_BEFORE_POINTS - 1u, NO_CHILD);
+            if (r < 0)
+                return r;
+            if (ps->halt_)
+                return 1;
+            decode_value(ps, layout, v); /* the warning overwrote the event's union */
         }
         if (layout == LIB3DSC_LAYOUT_POINT_ARRAY)
             ps->mesh_vertices_ = total;
@@ -553,6 +569,13 @@ static int check_indices(lib3dsc_parser *ps, uint32_t first, uint32_t n)
     size_t i, count, step;
     uint32_t limit;
     const char *msg;
+    if (layout == LIB3DSC_LAYOUT_FACE_ARRAY && ps->mesh_vertices_ >= FACES_BEFORE_POINTS) {
+        /* no vertex count yet: keep the bound for when it comes */
+        uint32_t seen = ps->mesh_vertices_ == UNKNOWN_COUNT ? 0 : ps->mesh_vertices_ - FACES_BEFORE_POINTS;
+        if (ps->batch_max_ + 1u > seen)
+            ps->mesh_vertices_ = FACES_BEFORE_POINTS + ps->batch_max_ + 1u;
+        return 0;
+    }
     if (ps->note_ & NOTE_INDEX)
         return 0;
     if (layout == LIB3DSC_LAYOUT_FACE_ARRAY && ps->mesh_vertices_ != UNKNOWN_COUNT) {

@@ -1105,6 +1105,43 @@ static void test_face_index(void)
     CASE_END("face index");
 }
 
+/* faces before the mesh's 4110: checked when the vertex count comes, as the
+ * writer refuses them (found by fuzz_writer) */
+static void test_faces_before_points(void)
+{
+    tk_buf b;
+    rec r;
+    lib3dsc_parser p;
+    size_t at;
+    unsigned points;
+    CASE_BEGIN;
+    memset(&r, 0, sizeof r);
+    for (points = 3; points <= 4; points++) {
+        tk_open_object(&b, "early");
+        tk_begin(&b, 0x4100);
+        tk_begin(&b, 0x4120);
+        tk_u16(&b, 2);
+        tk_u16(&b, 0); tk_u16(&b, 1); tk_u16(&b, 2); tk_u16(&b, 7);
+        tk_u16(&b, 3); tk_u16(&b, 1); tk_u16(&b, 2); tk_u16(&b, 7);
+        tk_end(&b);
+        at = b.len;
+        put_points(&b, points);
+        close_all(&b);
+        if (points == 3) {
+            both_modes(&r, &b, LIB3DSC_E_INDEX, (uint32_t)(at + 8), "4D4D/3D3D/4000/4100/4110",
+                       "faces before this point array use vertices beyond its count", LIB3DSC_OK, 1);
+            CHECK_EQ_INT(warning_n(&r, 0)->detail, 3);
+        } else {
+            /* index 3 is in range of 4 vertices */
+            CHECK_EQ_INT(run(&r, &p, &b, LIB3DSC_STRICT), LIB3DSC_OK);
+            CHECK_EQ_INT(n_type(&r, LIB3DSC_EV_WARNING), 0);
+        }
+        tk_free(&b);
+    }
+    rec_free(&r);
+    CASE_END("faces before points");
+}
+
 static void test_material_index(void)
 {
     tk_buf b;
@@ -2059,6 +2096,7 @@ int main(int argc, char **argv)
     count_case(0x4130, "4D4D/3D3D/4000/4100/4120");
     test_count_track();
     test_face_index();
+    test_faces_before_points();
     test_material_index();
     test_depth();
     test_string_unterminated();
