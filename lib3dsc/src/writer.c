@@ -682,3 +682,18 @@ lib3dsc_status lib3dsc_write_chunk(lib3dsc_writer *w, uint16_t id, const lib3dsc
         return st;
     return lib3dsc_write_end(w);
 }
+
+lib3dsc_status lib3dsc_write_event(lib3dsc_writer *w, const lib3dsc_event *ev, int patch)
+{
+    if (!ev)
+        return w ? wfail(w, LIB3DSC_E_ARG, "no event", 0) : LIB3DSC_E_ARG;
+    switch (ev->type) {
+    case LIB3DSC_EV_BEGIN:
+        return lib3dsc_write_begin(w, ev->chunk->id, patch ? LIB3DSC_LENGTH_PATCH : ev->chunk->length);
+    case LIB3DSC_EV_VALUE: return lib3dsc_write_value(w, &ev->u.value);
+    case LIB3DSC_EV_ARRAY: return lib3dsc_write_array(w, &ev->u.array);
+    case LIB3DSC_EV_RAW: return lib3dsc_write_raw(w, ev->u.raw.bytes, ev->u.raw.size);
+    case LIB3DSC_EV_END: return lib3dsc_write_end(w);
+    default: return check(w);
+    }
+}

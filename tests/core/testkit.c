@@ -385,17 +385,7 @@ typedef struct forward {
 static lib3dsc_action forward_event(void *user, const lib3dsc_event *ev)
 {
     forward *f = (forward *)user;
-    lib3dsc_status st = LIB3DSC_OK;
-    switch (ev->type) {
-    case LIB3DSC_EV_BEGIN:
-        st = lib3dsc_write_begin(&f->w, ev->chunk->id, f->patch ? LIB3DSC_LENGTH_PATCH : ev->chunk->length);
-        break;
-    case LIB3DSC_EV_VALUE: st = lib3dsc_write_value(&f->w, &ev->u.value); break;
-    case LIB3DSC_EV_ARRAY: st = lib3dsc_write_array(&f->w, &ev->u.array); break;
-    case LIB3DSC_EV_RAW: st = lib3dsc_write_raw(&f->w, ev->u.raw.bytes, ev->u.raw.size); break;
-    case LIB3DSC_EV_END: st = lib3dsc_write_end(&f->w); break;
-    default: break;
-    }
+    lib3dsc_status st = lib3dsc_write_event(&f->w, ev, f->patch);
     if (st < 0) {
         f->status = st;
         return LIB3DSC_STOP;

@@ -554,6 +554,12 @@ LIB3DSC_API lib3dsc_status lib3dsc_write_end(lib3dsc_writer *w);
  * for layouts without fields), end.  Not for array or child layouts. */
 LIB3DSC_API lib3dsc_status lib3dsc_write_chunk(lib3dsc_writer *w, uint16_t id, const lib3dsc_value *v);
 
+/* Hand one parser event on: BEGIN opens the chunk with the parser's length
+ * (or LIB3DSC_LENGTH_PATCH when patch is non-zero), VALUE, ARRAY, RAW and
+ * END write as lib3dsc_write_value/_array/_raw/_end do, WARNING is ignored.
+ * Called from a parser callback for every event, it copies the file. */
+LIB3DSC_API lib3dsc_status lib3dsc_write_event(lib3dsc_writer *w, const lib3dsc_event *ev, int patch);
+
 /* Pass buffered bytes to the write callback (end of the root does this). */
 LIB3DSC_API lib3dsc_status lib3dsc_writer_flush(lib3dsc_writer *w);
 
