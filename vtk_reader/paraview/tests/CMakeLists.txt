@@ -64,6 +64,9 @@ set(pv_tests paraview:read paraview:plugin-path paraview:mpi2 paraview:render pa
 set_property(TEST ${pv_tests} APPEND PROPERTY ENVIRONMENT_MODIFICATION
   "PYTHONPATH=path_list_prepend:${pv_pythonpath}")
 set_tests_properties(${pv_tests} PROPERTIES TIMEOUT 300)
+# One X server at a time: two Xvfb starting together can hand a client a display that is
+# not (or no longer) its own.
+set_tests_properties(paraview:render paraview:gui PROPERTIES RESOURCE_LOCK xvfb)
 
 # The plugin and its module library link ParaView's VTK (libvtk*-pv5.11) and never the system
 # VTK 9.1 (libvtk*-9.1): both define the same classes, so one process must not load both.

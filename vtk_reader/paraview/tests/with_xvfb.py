@@ -2,6 +2,7 @@
 # Runs COMMAND with DISPLAY set to a private Xvfb. The server picks a free display itself
 # (-displayfd), so parallel runs never race for a number the way `xvfb-run -a` can.
 import os
+import socket
 import subprocess
 import sys
 import tempfile
@@ -27,7 +28,18 @@ def main(argv):
         server.wait()
         log.seek(0)
         sys.exit("with_xvfb: Xvfb did not start:\n" + log.read().decode(errors="replace"))
-    env = dict(os.environ, DISPLAY=":" + number.decode().strip())
+    display = number.decode().strip()
+    # The number can come before the socket takes connections; a client that
+    # is too early aborts ("bad X server connection"), so wait for it.
+    path = "/tmp/.X11-unix/X" + display
+    while time.monotonic() < deadline:
+        try:
+            with socket.socket(socket.AF_UNIX) as probe:
+                probe.connect(path)
+            break
+        except OSError:
+            time.sleep(0.05)
+    env = dict(os.environ, DISPLAY=":" + display)
     try:
         status = subprocess.call(argv[1:], env=env)
     finally:
