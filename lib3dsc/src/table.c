@@ -50,17 +50,19 @@ const char *lib3dsc_chunk_name(uint16_t id)
     return info ? info->name : "UNKNOWN";
 }
 
-static int is_map_chunk(uint16_t id)
+const char *lib3dsc_map_kind(uint16_t id)
 {
     switch (id) {
-    case 0xA200: case 0xA204: case 0xA210: case 0xA220: case 0xA230:
-    case 0xA33A: case 0xA33C: case 0xA33D: case 0xA33E: case 0xA340:
-    case 0xA342: case 0xA344: case 0xA346: case 0xA348: case 0xA34A:
-    case 0xA34C:
-        return 1;
-    default:
-        return 0;
+#define X_MAP(name, kind) case LIB3DSC_CHUNK_##name: return kind;
+    LIB3DSC_MAP_LIST(X_MAP)
+#undef X_MAP
+    default: return NULL;
     }
+}
+
+static int is_map_chunk(uint16_t id)
+{
+    return lib3dsc_map_kind(id) != NULL;
 }
 
 int lib3dsc__parent_ok(unsigned set, uint16_t parent)

@@ -110,18 +110,6 @@ typedef struct info {
     char *warnings[MAX_LISTED_WARNINGS];
 } info;
 
-static int is_map(uint16_t id)
-{
-    switch (id) {
-    case 0xA200: case 0xA204: case 0xA210: case 0xA220: case 0xA230: case 0xA33A:
-    case 0xA33C: case 0xA33D: case 0xA33E: case 0xA340: case 0xA342: case 0xA344:
-    case 0xA346: case 0xA348: case 0xA34A: case 0xA34C:
-        return 1;
-    default:
-        return 0;
-    }
-}
-
 /* Grows b (min xyz, max xyz) over n vertices.  Four vertices are twelve
  * floats, kept in twelve lane-wise accumulators (lanes k, k+3, k+6, k+9
  * hold the same axis); with SSE the lanes are three vectors.  Both paths
@@ -204,7 +192,7 @@ static lib3dsc_action info_event(void *user, const lib3dsc_event *ev)
         default:
             if (c->id >= 0xB001 && c->id <= 0xB007)
                 in->kf_nodes++;
-            else if (is_map(c->id))
+            else if (lib3dsc_map_kind(c->id))
                 in->maps++;
             break;
         }

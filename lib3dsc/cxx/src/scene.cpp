@@ -555,25 +555,7 @@ int Scene::find_material(const std::string &name) const
 
 const char *map_kind_name(uint16_t id)
 {
-    switch (id) {
-    case LIB3DSC_CHUNK_MAT_TEXMAP: return "texture1";
-    case LIB3DSC_CHUNK_MAT_TEX2MAP: return "texture2";
-    case LIB3DSC_CHUNK_MAT_OPACMAP: return "opacity";
-    case LIB3DSC_CHUNK_MAT_BUMPMAP: return "bump";
-    case LIB3DSC_CHUNK_MAT_SPECMAP: return "specular";
-    case LIB3DSC_CHUNK_MAT_SHINMAP: return "shininess";
-    case LIB3DSC_CHUNK_MAT_SELFIMAP: return "self_illum";
-    case LIB3DSC_CHUNK_MAT_REFLMAP: return "reflection";
-    case LIB3DSC_CHUNK_MAT_TEXMASK: return "texture1_mask";
-    case LIB3DSC_CHUNK_MAT_TEX2MASK: return "texture2_mask";
-    case LIB3DSC_CHUNK_MAT_OPACMASK: return "opacity_mask";
-    case LIB3DSC_CHUNK_MAT_BUMPMASK: return "bump_mask";
-    case LIB3DSC_CHUNK_MAT_SPECMASK: return "specular_mask";
-    case LIB3DSC_CHUNK_MAT_SHINMASK: return "shininess_mask";
-    case LIB3DSC_CHUNK_MAT_SELFIMASK: return "self_illum_mask";
-    case LIB3DSC_CHUNK_MAT_REFLMASK: return "reflection_mask";
-    default: return nullptr;
-    }
+    return lib3dsc_map_kind(id);
 }
 
 bool can_read(const void *head, size_t size)

@@ -344,6 +344,27 @@ typedef enum lib3dsc_layout {
     X(NODE_ID,              0xB030, U16,         NODE) \
     X(NODE_PARENT_PATH,     0x80F0, STRZ,        NODE)
 
+/* The material's map and mask blocks (each holds a map name, tiling, scales
+ * ...).  LIB3DSC_MAP_LIST(X) calls X(NAME, KIND) once per block: NAME as in
+ * LIB3DSC_CHUNK_LIST, KIND the short label lib3dsc_map_kind() returns. */
+#define LIB3DSC_MAP_LIST(X) \
+    X(MAT_TEXMAP,    "texture1") \
+    X(MAT_TEX2MAP,   "texture2") \
+    X(MAT_OPACMAP,   "opacity") \
+    X(MAT_BUMPMAP,   "bump") \
+    X(MAT_SPECMAP,   "specular") \
+    X(MAT_SHINMAP,   "shininess") \
+    X(MAT_SELFIMAP,  "self_illum") \
+    X(MAT_REFLMAP,   "reflection") \
+    X(MAT_TEXMASK,   "texture1_mask") \
+    X(MAT_TEX2MASK,  "texture2_mask") \
+    X(MAT_OPACMASK,  "opacity_mask") \
+    X(MAT_BUMPMASK,  "bump_mask") \
+    X(MAT_SPECMASK,  "specular_mask") \
+    X(MAT_SHINMASK,  "shininess_mask") \
+    X(MAT_SELFIMASK, "self_illum_mask") \
+    X(MAT_REFLMASK,  "reflection_mask")
+
 /* LIB3DSC_CHUNK_POINT_ARRAY = 0x4110, ... */
 typedef enum lib3dsc_chunk_id {
 #define LIB3DSC_X_ENUM_(name, id, layout, parents) LIB3DSC_CHUNK_##name = id,

@@ -167,7 +167,7 @@ ReadResult read_stream(std::istream &in, Scene &scene, const ReadOptions &opt = 
 bool can_read(const void *head, size_t size);
 
 // "texture1", "bump", ... for a map or mask chunk id; nullptr otherwise.
-const char *map_kind_name(uint16_t chunk_id);
+const char *map_kind_name(uint16_t chunk_id);  // lib3dsc_map_kind(), for C++ callers
 
 // Smoothing-group normals with the vertex split they imply.  At each vertex
 // the faces that share a smoothing bit (directly or through other faces
