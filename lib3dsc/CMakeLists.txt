@@ -6,7 +6,9 @@ set(LIB3DSC_CORE_SOURCES
   src/mesh.c
   src/table.c
   src/error.c
-  src/pull.c)
+  src/pull.c
+  src/summary.c
+  src/repair.c)
 set(LIB3DSC_SOURCES ${LIB3DSC_CORE_SOURCES})
 if(LIB3DSC_WITH_STDIO)
   list(APPEND LIB3DSC_SOURCES src/file_stdio.c)

@@ -33,6 +33,13 @@ set(LIB3DSC_GOOD_PATHS ${LIB3DSC_GOOD_DATA})
 list(TRANSFORM LIB3DSC_GOOD_PATHS PREPEND ${LIB3DSC_DATA}/)
 add_test(NAME core:test_writer COMMAND test_writer ${LIB3DSC_GOOD_PATHS})
 
+# The summary and repair APIs: hand-made bytes, the reference counts of
+# data/expected.jsonl, damaged inputs and the APIs' own errors.
+lib3dsc_core_test(test_summary)
+add_test(NAME core:test_summary COMMAND test_summary ${LIB3DSC_DATA})
+lib3dsc_core_test(test_repair)
+add_test(NAME core:test_repair COMMAND test_repair ${LIB3DSC_GOOD_PATHS})
+
 foreach(t test_chunks test_malformed test_api)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/${t}.c)
     lib3dsc_core_test(${t})

@@ -25,6 +25,7 @@ const char *lib3dsc_strerror(lib3dsc_status status)
     case LIB3DSC_E_PARENT: return "chunk in the wrong place";
     case LIB3DSC_E_IO: return "read, write or seek error";
     case LIB3DSC_E_LENGTH: return "bytes written differ from the chunk length";
+    case LIB3DSC_E_MEMORY: return "out of memory";
     default: return "unknown status";
     }
 }

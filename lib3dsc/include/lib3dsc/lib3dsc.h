@@ -96,8 +96,10 @@ typedef enum lib3dsc_status {
     LIB3DSC_E_LAYOUT = -13,   /* payload shorter or longer than its layout   */
     LIB3DSC_E_PARENT = -14,   /* known chunk where it may not stand          */
     LIB3DSC_E_IO = -15,       /* read/write/seek error in a callback or helper */
-    LIB3DSC_E_LENGTH = -16    /* writer: bytes written differ from the length
+    LIB3DSC_E_LENGTH = -16,   /* writer: bytes written differ from the length
                                  declared, or a chunk would pass 4 GiB       */
+    LIB3DSC_E_MEMORY = -17    /* a caller-given allocator (lib3dsc_grow_fn)
+                                 refused memory                              */
 } lib3dsc_status;
 
 /* What a callback tells the parser. */
@@ -626,6 +628,192 @@ LIB3DSC_API size_t lib3dsc_mesh_scratch_size(const lib3dsc_mesh *m);
  * LIB3DSC_E_COUNT for over 65535 vertices without faces. */
 LIB3DSC_API lib3dsc_status lib3dsc_write_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m,
                                               void *scratch, size_t scratch_size);
+
+/* ======================================================================
+ * The summary: what a file holds, in counts (`3dsc info`)
+ *
+ * A caller-owned record that adds up the parser's events; no memory, no
+ * stdio.  Hand it every event, from your own callback or as the whole one:
+ *
+ *     static lib3dsc_action on_event(void *user, const lib3dsc_event *ev) {
+ *         return lib3dsc_summary_event((lib3dsc_summary *)user, ev);
+ *     }
+ *     lib3dsc_summary s;
+ *     lib3dsc_summary_init(&s);
+ *     lib3dsc_init(&p, NULL, on_event, &s);   ... feed, finish ...
+ *
+ * Counts are as the chunks state them (vertices: the counts of the
+ * POINT_ARRAY chunks, ...), of the chunks the parser delivered: in lenient
+ * mode what it dropped is not counted.  After an error the record holds
+ * what came before it.
+ * ====================================================================== */
+
+typedef struct lib3dsc_summary {
+    uint16_t root;              /* id of the root chunk (4D4D, C23D, 3DAA); 0: none */
+    uint8_t has_version;        /* an M3D_VERSION (0002) came: version is set */
+    uint8_t has_mesh_version;   /* a MESH_VERSION (3D3E) came */
+    uint8_t has_frames;         /* a KFSEG (B008) came: frames is set */
+    uint8_t has_bbox;           /* at least one vertex came: bbox is set */
+    uint32_t version;           /* the last M3D_VERSION */
+    uint32_t mesh_version;      /* the last MESH_VERSION */
+    uint32_t frames[2];         /* the last KFSEG: start, end */
+    float bbox[6];              /* over every vertex of every POINT_ARRAY: min xyz, max xyz */
+    uint64_t objects;           /* NAMED_OBJECT (4000) chunks */
+    uint64_t meshes;            /* N_TRI_OBJECT (4100) */
+    uint64_t vertices;          /* sum of the POINT_ARRAY (4110) counts */
+    uint64_t faces;             /* sum of the FACE_ARRAY (4120) counts */
+    uint64_t texcoords;         /* sum of the TEX_VERTS (4140) counts */
+    uint64_t materials;         /* MAT_ENTRY (AFFF) */
+    uint64_t maps;              /* map and mask blocks (LIB3DSC_MAP_LIST) */
+    uint64_t cameras;           /* N_CAMERA (4700) */
+    uint64_t lights;            /* N_DIRECT_LIGHT (4600), spotlights included */
+    uint64_t spotlights;        /* DL_SPOTLIGHT (4610) */
+    uint64_t kf_nodes;          /* keyframer nodes (B001..B007) */
+    uint64_t kf_keys;           /* sum of the key counts of the track chunks */
+    uint64_t chunks;            /* every chunk begun, the root included */
+    uint64_t unknown_chunks;    /* unknown ids, and known ones where they may not stand */
+    uint64_t warnings;          /* WARNING events */
+} lib3dsc_summary;
+
+/* Set every count to 0 and every has_ flag to "not seen". */
+LIB3DSC_API void lib3dsc_summary_init(lib3dsc_summary *s);
+
+/* Add one event.  Returns LIB3DSC_SKIP at the BEGIN of an unknown chunk
+ * (the summary needs none of its bytes; CONTINUE instead gives the same
+ * summary, more slowly), else LIB3DSC_CONTINUE. */
+LIB3DSC_API lib3dsc_action lib3dsc_summary_event(lib3dsc_summary *s, const lib3dsc_event *ev);
+
+/* ======================================================================
+ * Repair: copy a file the lenient parser accepts so that the strict one does
+ *
+ * Two passes over the same input, each a whole parse (lenient, or strict
+ * to refuse damaged files), each with its own call:
+ *
+ *   survey   lib3dsc_survey_event for every event, then lib3dsc_survey_end:
+ *            records what cannot be trusted.  Needs memory in proportion
+ *            to the damage (none for a well-formed file), which it asks of
+ *            a caller-given realloc-like callback.
+ *   write    lib3dsc_repair_event for every event: hands the events to a
+ *            writer, minus what the survey found.
+ *
+ * The write pass drops
+ *   - a known chunk whose fields or elements did not all arrive, or that
+ *     stands where it may not (with its sub-chunks);
+ *   - bytes after a chunk's data (LIB3DSC_RAW_EXCESS);
+ *   - faces with an index not below the mesh's vertex count, renumbering
+ *     the face-material lists and smoothing groups to match;
+ *   - face-material entries not below the face count;
+ * and trims or zero-pads smoothing groups to the face count.  It writes
+ * the non-standard DOUBLE_PERCENTAGE (0x0032) as FLOAT_PERCENTAGE (0x0031).
+ * A survey without warnings repairs nothing: the write pass is then a
+ * plain copy (0032 aside), byte-identical to the input.
+ *
+ * Lengths.  The write pass states each chunk's length as the input has it
+ * (so the output may be a pipe) unless lib3dsc_repair_patches says it
+ * patches them: then the writer needs a seek callback.
+ * ====================================================================== */
+
+/* Memory for the survey, as realloc: ptr NULL allocates, size 0 frees ptr
+ * (the result is then ignored); NULL on failure, ptr left intact.  The
+ * memory needs no alignment beyond uint32_t. */
+typedef void *(*lib3dsc_grow_fn)(void *ctx, void *ptr, size_t size);
+
+typedef struct lib3dsc_face_fix_ {
+    uint32_t offset;            /* of the FACE_ARRAY chunk */
+    uint32_t faces;             /* as stored */
+    uint32_t kept;
+    uint32_t seen;              /* faces numbered so far */
+    uint32_t *renumber;         /* per face: its new index, or ~0 if dropped */
+} lib3dsc_face_fix_;
+
+typedef struct lib3dsc_list_fix_ {
+    uint32_t offset;            /* of the MSH_MAT_GROUP chunk */
+    uint32_t count;             /* entries kept */
+} lib3dsc_list_fix_;
+
+/* Caller-owned.  The counts are set by lib3dsc_survey_end; the members
+ * after them are private. */
+typedef struct lib3dsc_survey {
+    uint64_t warnings;          /* warnings seen; non-zero: the file is repaired */
+    uint64_t doubles;           /* DOUBLE_PERCENTAGE chunks, written as 0031 */
+    uint64_t dropped_chunks;    /* chunks dropped (with their sub-chunks) */
+    uint64_t dropped_faces;
+    uint64_t shortened_lists;   /* face-material lists that lose entries */
+    /* --- private bits follow --- */
+    lib3dsc_grow_fn grow_;
+    void *ctx_;
+    int32_t status_;            /* sticky once negative */
+    uint32_t faces_;            /* of the open face array, as stored */
+    uint32_t mesh_vertices_;    /* of the open mesh; ~0 unknown */
+    uint32_t current_;          /* fix of the open face array + 1; 0 none */
+    uint32_t *drops_;           /* offsets of the chunks to drop (sorted by survey_end) */
+    size_t ndrops_, capdrops_;
+    lib3dsc_face_fix_ *fixes_;
+    size_t nfixes_, capfixes_;
+    lib3dsc_list_fix_ *lists_;
+    size_t nlists_, caplists_;
+    struct {
+        uint32_t got_value;
+        uint32_t elements, total;
+    } open_[LIB3DSC_MAX_DEPTH + 1];
+} lib3dsc_survey;
+
+/* Prepare s; grow (called with ctx) gives it memory.  grow may be NULL (no
+ * memory: a file that needs some fails with LIB3DSC_E_MEMORY).  Returns
+ * LIB3DSC_OK or LIB3DSC_E_ARG. */
+LIB3DSC_API lib3dsc_status lib3dsc_survey_init(lib3dsc_survey *s, lib3dsc_grow_fn grow,
+                                               void *ctx);
+
+/* Survey one event.  Returns LIB3DSC_CONTINUE, or LIB3DSC_STOP when the
+ * allocator refused (lib3dsc_survey_end then says LIB3DSC_E_MEMORY). */
+LIB3DSC_API lib3dsc_action lib3dsc_survey_event(lib3dsc_survey *s, const lib3dsc_event *ev);
+
+/* After a survey pass that parsed without error: sort what was found and
+ * set the counts.  Returns LIB3DSC_OK or LIB3DSC_E_MEMORY. */
+LIB3DSC_API lib3dsc_status lib3dsc_survey_end(lib3dsc_survey *s);
+
+/* Give the survey's memory back through its callback; s may be surveyed
+ * again after lib3dsc_survey_init. */
+LIB3DSC_API void lib3dsc_survey_free(lib3dsc_survey *s);
+
+/* Flag for lib3dsc_repair_init: patch every length, even of a file that
+ * needs no repair (`3dsc copy --patch`). */
+#define LIB3DSC_REPAIR_PATCH 0x1u
+
+/* Whether the write pass after survey s, with flags, patches lengths (and
+ * so needs a writer with a seek callback): when the survey saw warnings or
+ * DOUBLE_PERCENTAGE chunks, or with LIB3DSC_REPAIR_PATCH. */
+LIB3DSC_API int lib3dsc_repair_patches(const lib3dsc_survey *s, unsigned flags);
+
+/* Words of the write pass's filter buffer. */
+#define LIB3DSC_REPAIR_BUFFER 1024
+
+/* The write pass.  Caller-owned; members private. */
+typedef struct lib3dsc_repairer {
+    lib3dsc_writer *writer_;
+    const lib3dsc_survey *survey_;
+    uint32_t repair_;           /* the survey saw warnings */
+    uint32_t patch_;
+    uint32_t skip_depth_;       /* inside a dropped chunk when non-zero */
+    uint32_t faces_kept_;       /* of the open face array */
+    uint32_t written_;          /* elements of the open array written */
+    const lib3dsc_face_fix_ *fix_;  /* of the open face array, or NULL */
+    union {
+        uint16_t u16[LIB3DSC_REPAIR_BUFFER];
+        uint32_t u32[LIB3DSC_REPAIR_BUFFER / 2];
+    } buf_;
+} lib3dsc_repairer;
+
+/* Prepare the write pass of survey s (ended, and kept unchanged while r
+ * lives) into writer w (initialised, with a seek callback if
+ * lib3dsc_repair_patches says so).  Returns LIB3DSC_OK or LIB3DSC_E_ARG. */
+LIB3DSC_API lib3dsc_status lib3dsc_repair_init(lib3dsc_repairer *r, lib3dsc_writer *w,
+                                               const lib3dsc_survey *s, unsigned flags);
+
+/* Write one event of the second parse, repaired.  Returns LIB3DSC_CONTINUE,
+ * LIB3DSC_SKIP for a dropped chunk, or LIB3DSC_STOP when the writer failed
+ * (lib3dsc_writer_error says why). */
+LIB3DSC_API lib3dsc_action lib3dsc_repair_event(lib3dsc_repairer *r, const lib3dsc_event *ev);
 
 #ifdef __cplusplus
 }
