@@ -31,10 +31,6 @@ endif()
 if(LIB3DSC_BUILD_VTK)
   add_subdirectory(vtk_reader)
 endif()
-# `3dsc convert` runs 3dsc-convert (vtk_reader/), or says how to build it.
-if(TARGET 3dsc)
-  target_sources(3dsc PRIVATE lib3dsc/tools/convert_exec.c)
-endif()
 # ParaView plugin: a sibling of vtk_reader (never its child), as it finds ParaView's own VTK.
 if(LIB3DSC_BUILD_PARAVIEW)
   add_subdirectory(vtk_reader/paraview)

@@ -24,6 +24,9 @@ function(lib3dsc_bench_exe name)
 endfunction()
 
 lib3dsc_bench_exe(gen3ds)
+# its JSON line quotes the path as 3dsc does
+target_sources(gen3ds PRIVATE ${PROJECT_SOURCE_DIR}/lib3dsc/tools/json.c)
+target_include_directories(gen3ds PRIVATE ${PROJECT_SOURCE_DIR}/lib3dsc/tools)
 find_library(LIB3DSC_LIBM m)
 if(LIB3DSC_LIBM)
   target_link_libraries(gen3ds PRIVATE ${LIB3DSC_LIBM})

@@ -19,6 +19,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "json.h"
+
 #define CH 6u /* chunk header: u16 id, u32 length */
 
 /* Each tile is `strips` bands of two vertex rows; bands do not share
@@ -471,21 +473,6 @@ static void usage(void)
           "  --strips N, --columns N  vertex bands per tile and vertices per band row\n"
           "                (default 127 x 258: 65532 vertices, 65278 faces per object)\n"
           "Prints the expected counts as one JSON line.\n", stderr);
-}
-
-static void json_string(const char *s)
-{
-    putchar('"');
-    for (; *s; s++) {
-        unsigned char ch = (unsigned char)*s;
-        if (ch == '"' || ch == '\\')
-            printf("\\%c", ch);
-        else if (ch < 0x20)
-            printf("\\u%04x", ch);
-        else
-            putchar(ch);
-    }
-    putchar('"');
 }
 
 static int parse_u32(const char *s, uint32_t *out)

@@ -41,7 +41,18 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 if(LIB3DSC_BUILD_TOOLS)
-  add_executable(3dsc tools/3dsc.c tools/copy.c)
+  # main.c reads the command line; a file per command on top of feed.c
+  # (input, problems) and json.c; convert_exec.c runs 3dsc-convert (built
+  # with the VTK adapter) or says how to build it.
+  add_executable(3dsc
+    tools/main.c
+    tools/info.c
+    tools/dump.c
+    tools/validate.c
+    tools/copy.c
+    tools/convert_exec.c
+    tools/feed.c
+    tools/json.c)
   target_link_libraries(3dsc PRIVATE lib3dsc::core)
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(3dsc PRIVATE ${LIB3DSC_CORE_WARNINGS})

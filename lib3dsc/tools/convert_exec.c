@@ -13,9 +13,9 @@
 #define LIB3DSC_HAVE_EXEC 1
 #endif
 
-#define CONVERT_NAME "3dsc-convert"
+#include "commands.h"
 
-int lib3dsc_tool_convert(const char *argv0, int argc, char **argv);
+#define CONVERT_NAME "3dsc-convert"
 
 #ifdef LIB3DSC_HAVE_EXEC
 /* The directory of the running program: /proc/self/exe, else argv[0]. */
@@ -41,7 +41,7 @@ static size_t own_dir(const char *argv0, char *buf, size_t size)
 }
 #endif
 
-int lib3dsc_tool_convert(const char *argv0, int argc, char **argv)
+int cmd_convert(const char *argv0, int argc, char **argv)
 {
 #ifdef LIB3DSC_HAVE_EXEC
     char path[4096];
@@ -49,7 +49,7 @@ int lib3dsc_tool_convert(const char *argv0, int argc, char **argv)
     size_t dir;
     int k;
     if (!args)
-        return 2;
+        return EXIT_USAGE;
     args[0] = (char *)CONVERT_NAME;
     for (k = 0; k < argc; k++)
         args[k + 1] = argv[k];
@@ -69,5 +69,5 @@ int lib3dsc_tool_convert(const char *argv0, int argc, char **argv)
     fputs("3dsc: convert needs " CONVERT_NAME ", which is built with the VTK adapter "
           "(cmake -DLIB3DSC_BUILD_VTK=ON); it was found neither next to 3dsc nor on PATH\n",
           stderr);
-    return 2;
+    return EXIT_USAGE;
 }

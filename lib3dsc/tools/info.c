@@ -1,0 +1,140 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/* 3dsc info: the library's summary (lib3dsc_summary) as text or JSON, with
+ * the first warnings' texts. */
+#include <stdio.h>
+#include <string.h>
+
+#include "commands.h"
+#include "json.h"
+
+#define MAX_LISTED_WARNINGS 100
+
+typedef struct info {
+    lib3dsc_summary summary;
+    char warnings[MAX_LISTED_WARNINGS][PROBLEM_MAX];
+} info;
+
+static lib3dsc_action info_event(void *user, const lib3dsc_event *ev)
+{
+    info *in = (info *)user;
+    if (ev->type == LIB3DSC_EV_WARNING && in->summary.warnings < MAX_LISTED_WARNINGS)
+        problem_text(&ev->u.warning, in->warnings[in->summary.warnings]);
+    return lib3dsc_summary_event(&in->summary, ev);
+}
+
+static const char *root_name(uint16_t id)
+{
+    switch (id) {
+    case LIB3DSC_CHUNK_M3DMAGIC: return "3ds";
+    case LIB3DSC_CHUNK_CMAGIC: return "prj";
+    case LIB3DSC_CHUNK_MLIBMAGIC: return "mli";
+    default: return NULL;
+    }
+}
+
+static unsigned long listed(const lib3dsc_summary *s)
+{
+    return s->warnings < MAX_LISTED_WARNINGS ? (unsigned long)s->warnings : MAX_LISTED_WARNINGS;
+}
+
+static void print_json(const info *in, const char *path, int ok, const char *err)
+{
+    const lib3dsc_summary *s = &in->summary;
+    unsigned long i;
+    printf("{\"file\": ");
+    json_string(path);
+    printf(", \"ok\": %s, \"root\": ", ok ? "true" : "false");
+    if (root_name(s->root))
+        json_string(root_name(s->root));
+    else
+        printf("null");
+    if (s->has_version) printf(", \"version\": %lu", (unsigned long)s->version);
+    else printf(", \"version\": null");
+    if (s->has_mesh_version) printf(", \"mesh_version\": %lu", (unsigned long)s->mesh_version);
+    else printf(", \"mesh_version\": null");
+    printf(", \"objects\": %llu, \"meshes\": %llu, \"vertices\": %llu, \"faces\": %llu, "
+           "\"texcoords\": %llu, \"materials\": %llu, \"maps\": %llu, \"cameras\": %llu, "
+           "\"lights\": %llu, \"spotlights\": %llu, \"kf_nodes\": %llu, \"kf_keys\": %llu",
+           (unsigned long long)s->objects, (unsigned long long)s->meshes,
+           (unsigned long long)s->vertices, (unsigned long long)s->faces,
+           (unsigned long long)s->texcoords, (unsigned long long)s->materials,
+           (unsigned long long)s->maps, (unsigned long long)s->cameras,
+           (unsigned long long)s->lights, (unsigned long long)s->spotlights,
+           (unsigned long long)s->kf_nodes, (unsigned long long)s->kf_keys);
+    if (s->has_frames) printf(", \"frames\": [%lu, %lu]", (unsigned long)s->frames[0], (unsigned long)s->frames[1]);
+    else printf(", \"frames\": null");
+    if (s->has_bbox)
+        printf(", \"bbox\": [%.9g, %.9g, %.9g, %.9g, %.9g, %.9g]", s->bbox[0], s->bbox[1],
+               s->bbox[2], s->bbox[3], s->bbox[4], s->bbox[5]);
+    else
+        printf(", \"bbox\": null");
+    printf(", \"chunks\": %llu, \"unknown_chunks\": %llu, \"warning_count\": %llu, \"warnings\": [",
+           (unsigned long long)s->chunks, (unsigned long long)s->unknown_chunks,
+           (unsigned long long)s->warnings);
+    for (i = 0; i < listed(s); i++) {
+        if (i)
+            printf(", ");
+        json_string(in->warnings[i]);
+    }
+    printf("]");
+    if (err) {
+        printf(", \"error\": ");
+        json_string(err);
+    }
+    printf("}\n");
+}
+
+static void print_text(const info *in, const char *path)
+{
+    const lib3dsc_summary *s = &in->summary;
+    unsigned long i;
+    printf("file:        %s\n", path);
+    printf("root:        %s\n", root_name(s->root) ? root_name(s->root) : "-");
+    if (s->has_version) printf("version:     %lu\n", (unsigned long)s->version);
+    if (s->has_mesh_version) printf("mesh version: %lu\n", (unsigned long)s->mesh_version);
+    printf("objects:     %llu (%llu meshes, %llu cameras, %llu lights, %llu spotlights)\n",
+           (unsigned long long)s->objects, (unsigned long long)s->meshes,
+           (unsigned long long)s->cameras, (unsigned long long)s->lights,
+           (unsigned long long)s->spotlights);
+    printf("geometry:    %llu vertices, %llu faces, %llu texture coordinates\n",
+           (unsigned long long)s->vertices, (unsigned long long)s->faces,
+           (unsigned long long)s->texcoords);
+    printf("materials:   %llu (%llu maps)\n", (unsigned long long)s->materials,
+           (unsigned long long)s->maps);
+    printf("keyframer:   %llu nodes, %llu keys", (unsigned long long)s->kf_nodes,
+           (unsigned long long)s->kf_keys);
+    if (s->has_frames)
+        printf(", frames %lu..%lu", (unsigned long)s->frames[0], (unsigned long)s->frames[1]);
+    printf("\n");
+    if (s->has_bbox)
+        printf("bbox:        %.9g %.9g %.9g .. %.9g %.9g %.9g\n", s->bbox[0], s->bbox[1],
+               s->bbox[2], s->bbox[3], s->bbox[4], s->bbox[5]);
+    printf("chunks:      %llu (%llu unknown)\n", (unsigned long long)s->chunks,
+           (unsigned long long)s->unknown_chunks);
+    for (i = 0; i < listed(s); i++)
+        printf("warning:     %s\n", in->warnings[i]);
+    if (s->warnings > MAX_LISTED_WARNINGS)
+        printf("warning:     ... %llu more\n", (unsigned long long)(s->warnings - MAX_LISTED_WARNINGS));
+}
+
+int cmd_info(const feed_options *opt, int json, const char *path)
+{
+    static info in; /* the warnings' texts: 25 KiB */
+    lib3dsc_parser p;
+    lib3dsc_status status;
+    char err[PROBLEM_MAX];
+    int rc;
+    lib3dsc_summary_init(&in.summary);
+    rc = feed_path(opt, path, info_event, &in, &p, &status);
+    if (rc)
+        return rc;
+    if (status < 0)
+        problem_text(lib3dsc_last_error(&p), err);
+    if (json)
+        print_json(&in, path, status >= 0, status < 0 ? err : NULL);
+    else
+        print_text(&in, path);
+    if (status < 0)
+        fprintf(stderr, "3dsc: %s: %s\n", path, err);
+    return status < 0 ? EXIT_INVALID : 0;
+}

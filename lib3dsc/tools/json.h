@@ -1,0 +1,10 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/* JSON output shared by 3dsc and bench/gen3ds. */
+#ifndef LIB3DSC_TOOL_JSON_H
+#define LIB3DSC_TOOL_JSON_H
+
+/* s on stdout as a JSON string: quoted, with '"' and '\' escaped and every
+ * byte outside printable ASCII as \u00XX. */
+void json_string(const char *s);
+
+#endif
