@@ -396,11 +396,11 @@ static lib3dsc_status write_filtered(lib3dsc_repairer *r, const lib3dsc_event *e
 /* A short smoothing list gets "no group" for the faces it lacks. */
 static lib3dsc_status pad_smoothing(lib3dsc_repairer *r)
 {
-    static const uint32_t none[64] = {0};
+    static const uint32_t none[16] = {0};
     lib3dsc_status st = LIB3DSC_OK;
     while (st == LIB3DSC_OK && r->written_ < r->faces_kept_) {
         uint32_t n = r->faces_kept_ - r->written_;
-        n = n > 64 ? 64 : n;
+        n = n > 16 ? 16 : n;
         st = put_words(r, (const uint16_t *)(const void *)none, 2 * n, 2);
     }
     return st;

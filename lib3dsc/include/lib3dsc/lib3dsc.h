@@ -678,9 +678,10 @@ typedef struct lib3dsc_summary {
 /* Set every count to 0 and every has_ flag to "not seen". */
 LIB3DSC_API void lib3dsc_summary_init(lib3dsc_summary *s);
 
-/* Add one event.  Returns LIB3DSC_SKIP at the BEGIN of an unknown chunk
- * (the summary needs none of its bytes; CONTINUE instead gives the same
- * summary, more slowly), else LIB3DSC_CONTINUE. */
+/* Add one event.  Returns LIB3DSC_SKIP at the BEGIN of a chunk the table
+ * does not place there (unknown or misplaced: the summary needs none of
+ * its bytes; continuing instead gives the same summary, more slowly),
+ * else LIB3DSC_CONTINUE. */
 LIB3DSC_API lib3dsc_action lib3dsc_summary_event(lib3dsc_summary *s, const lib3dsc_event *ev);
 
 /* ======================================================================
@@ -731,8 +732,8 @@ typedef struct lib3dsc_list_fix_ {
     uint32_t count;             /* entries kept */
 } lib3dsc_list_fix_;
 
-/* Caller-owned.  The counts are set by lib3dsc_survey_end; the members
- * after them are private. */
+/* Caller-owned.  The counts are valid after lib3dsc_survey_end; the
+ * members after them are private. */
 typedef struct lib3dsc_survey {
     uint64_t warnings;          /* warnings seen; non-zero: the file is repaired */
     uint64_t doubles;           /* DOUBLE_PERCENTAGE chunks, written as 0031 */
