@@ -31,20 +31,17 @@ typedef struct lanes {
  * need no intrinsics header (those pull in a hosted libc), and neither
  * GCC 12 nor clang 14 vectorise the plain loop below. */
 typedef float lib3dsc__f4 __attribute__((vector_size(16)));
-
-static lib3dsc__f4 load4(const float *p)
-{
-    lib3dsc__f4 r;
-    LIB3DSC_MEMCPY(&r, p, sizeof r);
-    return r;
-}
+/* the same, at any float's address (loads and stores of unaligned data) */
+typedef float lib3dsc__f4u __attribute__((vector_size(16), aligned(4), may_alias));
 
 static void grow_lanes(lanes *l, const float *v, uint32_t groups)
 {
-    lib3dsc__f4 l0 = load4(l->lo), l1 = load4(l->lo + 4), l2 = load4(l->lo + 8);
-    lib3dsc__f4 h0 = load4(l->hi), h1 = load4(l->hi + 4), h2 = load4(l->hi + 8);
-    for (; groups; groups--, v += 12) {
-        lib3dsc__f4 a = load4(v), b = load4(v + 4), c = load4(v + 8);
+    lib3dsc__f4u *lo = (lib3dsc__f4u *)l->lo, *hi = (lib3dsc__f4u *)l->hi;
+    const lib3dsc__f4u *in = (const lib3dsc__f4u *)v;
+    lib3dsc__f4 l0 = lo[0], l1 = lo[1], l2 = lo[2];
+    lib3dsc__f4 h0 = hi[0], h1 = hi[1], h2 = hi[2];
+    for (; groups; groups--, in += 3) {
+        lib3dsc__f4 a = in[0], b = in[1], c = in[2];
         l0 = __builtin_ia32_minps(a, l0);
         h0 = __builtin_ia32_maxps(a, h0);
         l1 = __builtin_ia32_minps(b, l1);
@@ -52,12 +49,8 @@ static void grow_lanes(lanes *l, const float *v, uint32_t groups)
         l2 = __builtin_ia32_minps(c, l2);
         h2 = __builtin_ia32_maxps(c, h2);
     }
-    LIB3DSC_MEMCPY(l->lo, &l0, sizeof l0);
-    LIB3DSC_MEMCPY(l->lo + 4, &l1, sizeof l1);
-    LIB3DSC_MEMCPY(l->lo + 8, &l2, sizeof l2);
-    LIB3DSC_MEMCPY(l->hi, &h0, sizeof h0);
-    LIB3DSC_MEMCPY(l->hi + 4, &h1, sizeof h1);
-    LIB3DSC_MEMCPY(l->hi + 8, &h2, sizeof h2);
+    lo[0] = l0, lo[1] = l1, lo[2] = l2;
+    hi[0] = h0, hi[1] = h1, hi[2] = h2;
 }
 #else
 static void grow_lanes(lanes *l, const float *v, uint32_t groups)
