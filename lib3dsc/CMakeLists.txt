@@ -48,28 +48,32 @@ if(LIB3DSC_BUILD_TOOLS)
 endif()
 
 # ---- install: library, headers, CMake package, pkg-config ----
+# The components (cxx, vtk, openmesh) add their own files: cmake/lib3dscInstall.cmake.
 include(CMakePackageConfigHelpers)
+include(${PROJECT_SOURCE_DIR}/cmake/lib3dscInstall.cmake)
 install(TARGETS lib3dsc_core EXPORT lib3dscTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/lib3dsc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT lib3dscTargets NAMESPACE lib3dsc::
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lib3dsc)
+set(LIB3DSC_HEADERS_LEFT_OUT "")
+if(NOT LIB3DSC_WITH_STDIO)
+  set(LIB3DSC_HEADERS_LEFT_OUT PATTERN lib3dsc_stdio.h EXCLUDE)  # its functions are not built
+endif()
+install(DIRECTORY include/lib3dsc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${LIB3DSC_HEADERS_LEFT_OUT})
+install(EXPORT lib3dscTargets NAMESPACE lib3dsc:: DESTINATION ${LIB3DSC_INSTALL_CMAKEDIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/lib3dscConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/lib3dscConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lib3dsc)
+  INSTALL_DESTINATION ${LIB3DSC_INSTALL_CMAKEDIR})
+# One version for the package and all its components.
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lib3dscConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lib3dscConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/lib3dscConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lib3dsc)
+  DESTINATION ${LIB3DSC_INSTALL_CMAKEDIR})
 if(BUILD_SHARED_LIBS)
   set(LIB3DSC_PC_CFLAGS_PRIVATE "")
 else()
   set(LIB3DSC_PC_CFLAGS_PRIVATE "-DLIB3DSC_STATIC")
 endif()
-# from <prefix>/<libdir>/pkgconfig back up to <prefix>
-file(RELATIVE_PATH LIB3DSC_PC_UP /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/lib3dsc.pc.in ${CMAKE_CURRENT_BINARY_DIR}/lib3dsc.pc @ONLY)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lib3dsc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lib3dsc.pc DESTINATION ${LIB3DSC_INSTALL_PKGCONFIGDIR})

@@ -55,11 +55,17 @@ target_compile_options(lib3dsc_openmesh PRIVATE ${LIB3DSC_OM_WARNINGS})
 target_link_libraries(lib3dsc_openmesh PUBLIC lib3dsc_openmesh_module)
 target_link_options(lib3dsc_openmesh INTERFACE "LINKER:--undefined=lib3dsc_openmesh_link_anchor")
 
-install(TARGETS lib3dsc_openmesh_module
+# ---- install: the component openmesh (find_package(lib3dsc COMPONENTS openmesh)) ----
+# lib3dsc::openmesh is the anchor and the module, as in this tree.
+include(${PROJECT_SOURCE_DIR}/cmake/lib3dscInstall.cmake)
+set_target_properties(lib3dsc_openmesh PROPERTIES EXPORT_NAME openmesh)
+set_target_properties(lib3dsc_openmesh_module PROPERTIES EXPORT_NAME openmesh_module)
+install(TARGETS lib3dsc_openmesh lib3dsc_openmesh_module EXPORT lib3dscOpenMeshTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES include/lib3dsc/openmesh.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lib3dsc)
+lib3dsc_install_component(openmesh EXPORT lib3dscOpenMeshTargets)
 
 if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_subdirectory(tests)

@@ -62,18 +62,8 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT BUILD_SHARED_LIBS
   endif()
 endif()
 
-# cmake --install, then find_package(lib3dsc) and pkg-config consumers.
-# Sanitizer flags would leak into the consumers' links, so plain builds only.
-find_program(LIB3DSC_PKG_CONFIG pkg-config)
-if(LIB3DSC_PKG_CONFIG AND LIB3DSC_BUILD_TOOLS AND NOT CMAKE_C_FLAGS MATCHES "sanitize")
-  set(work ${CMAKE_CURRENT_BINARY_DIR}/install-test)
-  add_test(NAME install:consumers
-    COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/install
-            -DWORK=${work} -DDATA=${LIB3DSC_DATA} -DCC=${CMAKE_C_COMPILER}
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
-  set_tests_properties(install:consumers PROPERTIES
-    ENVIRONMENT "PKG_CONFIG_PATH=${work}/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig")
-endif()
+# cmake --install, then consumers of the installed prefix (C, C++, VTK, OpenMesh).
+add_subdirectory(install)
 
 # The public header compiles as C++.
 include(CheckLanguage)

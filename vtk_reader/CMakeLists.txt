@@ -33,13 +33,32 @@ vtk_module_scan(
   PROVIDES_MODULES lib3dsc_vtk_modules
   ENABLE_TESTS OFF)
 # The package name must differ from the ParaView plugin's module build in
-# the same tree (vtk_module_build takes a package name once).
+# the same tree (vtk_module_build takes a package name once).  Installed as
+# the component vtk of find_package(lib3dsc): lib3dscVTK-targets.cmake and the
+# module's properties beside lib3dscConfig.cmake, headers in include/lib3dsc/vtk.
+include(${PROJECT_SOURCE_DIR}/cmake/lib3dscInstall.cmake)
 vtk_module_build(
   MODULES ${lib3dsc_vtk_modules}
   PACKAGE lib3dscVTK
-  INSTALL_HEADERS OFF
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION "${PROJECT_VERSION_MAJOR}"
+  INSTALL_HEADERS ON
+  INSTALL_EXPORT lib3dscVTK
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/lib3dsc/vtk"
+  CMAKE_DESTINATION "${LIB3DSC_INSTALL_CMAKEDIR}"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}")
+add_library(lib3dsc::vtk ALIAS VTKReader)
+# The VTK modules the installed config finds: those of module/vtk.module
+# (as vtk_module_scan recorded them), without the "VTK::" prefix.
+set(LIB3DSC_VTK_DEPENDS "")
+foreach(kind depends private_depends)
+  get_property(deps GLOBAL PROPERTY _vtk_module_lib3dsc::VTKReader_${kind})
+  list(TRANSFORM deps REPLACE "^VTK::" "")
+  list(APPEND LIB3DSC_VTK_DEPENDS ${deps})
+endforeach()
+list(JOIN LIB3DSC_VTK_DEPENDS " " LIB3DSC_VTK_DEPENDS)
+lib3dsc_install_component(vtk)
 
 vtk_module_python_default_destination(lib3dsc_python_dest)
 set(lib3dsc_python_dest "${lib3dsc_python_dest}" CACHE INTERNAL "")
@@ -49,7 +68,7 @@ vtk_module_wrap_python(
   PYTHON_PACKAGE "lib3dsc"
   MODULE_DESTINATION "${lib3dsc_python_dest}"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/lib3dsc"
+  CMAKE_DESTINATION "${LIB3DSC_INSTALL_CMAKEDIR}"
   INSTALL_HEADERS OFF
   BUILD_STATIC OFF)
 foreach(f lib3dsc_init:__init__ lib3dsc_vtk:vtk)
@@ -146,11 +165,12 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
     COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_python.py" "${lib3dsc_data}")
   set_tests_properties(vtk:python PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}")
-  set(lib3dsc_vtk_prefix "${CMAKE_CURRENT_BINARY_DIR}/install-test")
+  # The prefix is the install tests' (tests/install: install:prefix, and the C++ consumer
+  # install:consumer:vtk).
   add_test(NAME vtk:install
-    COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${lib3dsc_vtk_prefix}
+    COMMAND ${CMAKE_COMMAND} -DPREFIX=${LIB3DSC_INSTALL_TEST_PREFIX} -DWORK=${lib3dsc_vtk_work}/install
             -DPYTHON=${Python3_EXECUTABLE} -DPYDEST=${lib3dsc_python_dest} -DDATA=${lib3dsc_data}
             -DTEST=${CMAKE_CURRENT_SOURCE_DIR}/tests/test_python.py
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.cmake)
-  set_tests_properties(vtk:install PROPERTIES RESOURCE_LOCK lib3dsc_install)
+  set_tests_properties(vtk:install PROPERTIES FIXTURES_REQUIRED lib3dsc_prefix)
 endif()

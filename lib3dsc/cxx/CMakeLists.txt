@@ -1,4 +1,4 @@
-# lib3dsc::cxx, the C++17 scene layer the adapters share (built when one is ON).
+# lib3dsc::cxx, the C++17 scene layer the adapters share (built with LIB3DSC_BUILD_CXX or any adapter).
 enable_language(CXX)
 
 add_library(lib3dsc_cxx STATIC src/scene.cpp)
@@ -22,7 +22,19 @@ endif()
 set(LIB3DSC_CXX_WARNINGS ${LIB3DSC_CXX_WARNINGS} CACHE INTERNAL "warning flags of our C++ targets")
 target_compile_options(lib3dsc_cxx PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
 
-install(FILES include/lib3dsc/scene.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lib3dsc)
+# ---- install: the component cxx (find_package(lib3dsc COMPONENTS cxx), lib3dsc-cxx.pc) ----
+# A public API from 0.1.0 on, versioned with the project.  Static (PIC, so shared
+# consumers can link it): its API is C++ structs with std:: members, which grow
+# source-compatibly from release to release but would break a shared library's ABI
+# each time; the adapters that ship as shared objects carry their own copy.
+include(${PROJECT_SOURCE_DIR}/cmake/lib3dscInstall.cmake)
+set_target_properties(lib3dsc_cxx PROPERTIES OUTPUT_NAME 3dsc_cxx EXPORT_NAME cxx)
+install(TARGETS lib3dsc_cxx EXPORT lib3dscCxxTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# every public header of the layer (install:consumer:headers compiles each alone)
+install(DIRECTORY include/lib3dsc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+lib3dsc_install_component(cxx EXPORT lib3dscCxxTargets)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/lib3dsc-cxx.pc.in ${CMAKE_CURRENT_BINARY_DIR}/lib3dsc-cxx.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lib3dsc-cxx.pc DESTINATION ${LIB3DSC_INSTALL_PKGCONFIGDIR})
 
 if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_executable(test_scene tests/test_scene.cpp)

@@ -42,6 +42,9 @@ paraview_plugin_build(
   LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
   PLUGINS_FILE_NAME "lib3dsc.plugins.xml"
   ADD_INSTALL_RPATHS ON
+  # A plugin is loaded, not compiled against; programs compile against the component vtk's
+  # vtk3DSReader.h (include/lib3dsc/vtk), not a second copy for ParaView's VTK in include/.
+  INSTALL_HEADERS OFF
   # The XML documentation step builds Qt help and needs Qt5 development files.
   DISABLE_XML_DOCUMENTATION ON)
 

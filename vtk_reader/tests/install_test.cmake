@@ -1,13 +1,8 @@
-# cmake --install into a fresh prefix, then the Python test and 3dsc convert
-# against that tree alone (nothing from the build tree on the paths).
-file(REMOVE_RECURSE "${PREFIX}")
-execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${PREFIX}"
-  RESULT_VARIABLE rc OUTPUT_QUIET)
-if(rc)
-  message(FATAL_ERROR "cmake --install failed: ${rc}")
-endif()
-foreach(f "${PYDEST}/lib3dsc/__init__.py" "${PYDEST}/lib3dsc/vtk.py" bin/3dsc bin/3dsc-convert
-          include/lib3dsc/scene.hpp)
+# The Python test and 3dsc convert against the tree installed in PREFIX by
+# install:prefix (nothing from the build tree on the paths); output in WORK.
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+foreach(f "${PYDEST}/lib3dsc/__init__.py" "${PYDEST}/lib3dsc/vtk.py" bin/3dsc bin/3dsc-convert)
   if(NOT EXISTS "${PREFIX}/${f}")
     message(FATAL_ERROR "not installed: ${f}")
   endif()
@@ -24,9 +19,9 @@ execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH "PYTHONP
 if(rc)
   message(FATAL_ERROR "test_python.py against the install tree failed: ${rc}")
 endif()
-execute_process(COMMAND "${PREFIX}/bin/3dsc" convert "${DATA}/assimp/models/3DS/test1.3ds" "${PREFIX}/test1.vtp"
+execute_process(COMMAND "${PREFIX}/bin/3dsc" convert "${DATA}/assimp/models/3DS/test1.3ds" "${WORK}/test1.vtp"
   RESULT_VARIABLE rc)
-if(rc OR NOT EXISTS "${PREFIX}/test1.vtp")
+if(rc OR NOT EXISTS "${WORK}/test1.vtp")
   message(FATAL_ERROR "installed 3dsc convert failed: ${rc}")
 endif()
 message(STATUS "install tree OK: ${where}")

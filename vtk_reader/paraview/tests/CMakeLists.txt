@@ -84,20 +84,17 @@ if(EXISTS "${pv_system_vtk}")
 endif()
 
 # cmake --install puts the plugin in <prefix>/lib/paraview-5.11/plugins/lib3dsc/, where it finds
-# its module library by $ORIGIN and loads through PV_PLUGIN_PATH.
-set(pv_prefix "${CMAKE_CURRENT_BINARY_DIR}/install-prefix")
-set(pv_installed "${pv_prefix}/${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/lib3dsc")
-add_test(NAME paraview:install
-  COMMAND sh -c "rm -rf \"$1\" && \"$2\" --install \"$3\" --prefix \"$1\"" _
-          "${pv_prefix}" "${CMAKE_COMMAND}" "${PROJECT_BINARY_DIR}")
+# its module library by $ORIGIN and loads through PV_PLUGIN_PATH.  The prefix is the one the
+# install tests share (tests/install: install:prefix).
+include(${PROJECT_SOURCE_DIR}/cmake/lib3dscInstall.cmake)
+set(pv_installed "${LIB3DSC_INSTALL_TEST_PREFIX}/${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/lib3dsc")
 add_test(NAME paraview:installed
   COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_read.py" - "${pv_data}" "${pv_expected}"
           "${pv_data}/threejs/portalgun/portalgun.3ds")
 add_test(NAME paraview:installed-links
   COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_links.py" "${LIB3DSC_READELF}"
           "${pv_installed}/lib3dsc.so" "${pv_installed}/liblib3dscPVReader.so")
-set_tests_properties(paraview:install PROPERTIES FIXTURES_SETUP pv_installed)
-set_tests_properties(paraview:installed paraview:installed-links PROPERTIES FIXTURES_REQUIRED pv_installed)
+set_tests_properties(paraview:installed paraview:installed-links PROPERTIES FIXTURES_REQUIRED lib3dsc_prefix)
 set_tests_properties(paraview:installed PROPERTIES
   ENVIRONMENT_MODIFICATION "PV_PLUGIN_PATH=set:${pv_installed};PYTHONPATH=path_list_prepend:${pv_pythonpath}")
 

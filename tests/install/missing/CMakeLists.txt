@@ -1,0 +1,46 @@
+# find_package(lib3dsc) on a prefix installed from a core-only build:
+#   MODE=optional  the components are OPTIONAL: the package is found, each
+#                  lib3dsc_<comp>_FOUND is FALSE with a message naming the
+#                  option that builds it;
+#   MODE=required  COMPONENTS vtk openmesh: configuring fails (run.cmake checks
+#                  the message);
+#   MODE=version   VERSION is found EXACT, the next major version is not.
+cmake_minimum_required(VERSION 3.16)
+project(lib3dsc_missing_components C)
+if(MODE STREQUAL "optional")
+  find_package(lib3dsc 0.1 REQUIRED OPTIONAL_COMPONENTS cxx vtk openmesh)
+  if(NOT TARGET lib3dsc::core OR NOT lib3dsc_core_FOUND)
+    message(FATAL_ERROR "lib3dsc::core missing")
+  endif()
+  foreach(comp_option cxx:LIB3DSC_BUILD_CXX vtk:LIB3DSC_BUILD_VTK openmesh:LIB3DSC_BUILD_OPENMESH)
+    string(REPLACE ":" ";" comp_option "${comp_option}")
+    list(GET comp_option 0 comp)
+    list(GET comp_option 1 option)
+    if(NOT DEFINED lib3dsc_${comp}_FOUND OR lib3dsc_${comp}_FOUND OR TARGET lib3dsc::${comp})
+      message(FATAL_ERROR "component ${comp}: FOUND is '${lib3dsc_${comp}_FOUND}', expected FALSE")
+    endif()
+    if(NOT lib3dsc_${comp}_NOT_FOUND_MESSAGE MATCHES "-D${option}=ON")
+      message(FATAL_ERROR "component ${comp}: message does not name ${option}: ${lib3dsc_${comp}_NOT_FOUND_MESSAGE}")
+    endif()
+    message(STATUS "component ${comp}: ${lib3dsc_${comp}_NOT_FOUND_MESSAGE}")
+  endforeach()
+  find_package(lib3dsc QUIET COMPONENTS no_such_thing)
+  if(lib3dsc_FOUND OR NOT lib3dsc_no_such_thing_NOT_FOUND_MESSAGE MATCHES "no component 'no_such_thing'")
+    message(FATAL_ERROR "an unknown component was not refused: ${lib3dsc_no_such_thing_NOT_FOUND_MESSAGE}")
+  endif()
+elseif(MODE STREQUAL "required")
+  find_package(lib3dsc 0.1 REQUIRED COMPONENTS vtk openmesh)
+  message(FATAL_ERROR "find_package(lib3dsc REQUIRED COMPONENTS vtk openmesh) succeeded on a core-only prefix")
+elseif(MODE STREQUAL "version")
+  # VERSION: the project's; the next major version must be refused.
+  find_package(lib3dsc ${VERSION} EXACT REQUIRED)
+  string(REGEX MATCH "^[0-9]+" major "${VERSION}")
+  math(EXPR next "${major} + 1")
+  find_package(lib3dsc ${next} QUIET)
+  if(lib3dsc_FOUND)
+    message(FATAL_ERROR "lib3dsc ${lib3dsc_VERSION} accepted for version ${next}")
+  endif()
+  message(STATUS "lib3dsc ${VERSION} found EXACT, ${next} refused")
+else()
+  message(FATAL_ERROR "MODE is optional, required or version")
+endif()
