@@ -40,8 +40,6 @@ include(${PROJECT_SOURCE_DIR}/cmake/lib3dscInstall.cmake)
 vtk_module_build(
   MODULES ${lib3dsc_vtk_modules}
   PACKAGE lib3dscVTK
-  VERSION "${PROJECT_VERSION}"
-  SOVERSION "${PROJECT_VERSION_MAJOR}"
   INSTALL_HEADERS ON
   INSTALL_EXPORT lib3dscVTK
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/lib3dsc/vtk"

@@ -10,4 +10,6 @@ vtk_module_include(lib3dsc::VTKReader PUBLIC "$<BUILD_INTERFACE:${reader_dir}>")
 vtk_module_link(lib3dsc::VTKReader PRIVATE "$<BUILD_INTERFACE:lib3dsc::cxx>")
 vtk_module_compile_options(lib3dsc::VTKReader PRIVATE ${LIB3DSC_CXX_WARNINGS})
 # lib3dscVTK.so rather than liblib3dscVTK.so; the Python module keeps the library name.
-set_target_properties(VTKReader PROPERTIES OUTPUT_NAME 3dscVTK)
+# Versioned with the project here: vtk_module_build(SOVERSION 0) would take 0 as "none".
+set_target_properties(VTKReader PROPERTIES OUTPUT_NAME 3dscVTK
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
