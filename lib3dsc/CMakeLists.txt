@@ -57,6 +57,8 @@ if(LIB3DSC_BUILD_TOOLS)
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(3dsc PRIVATE ${LIB3DSC_CORE_WARNINGS})
   endif()
+  # so that an installed 3dsc finds a shared core in its own prefix
+  set_target_properties(3dsc PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
   install(TARGETS 3dsc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
@@ -73,10 +75,6 @@ if(NOT LIB3DSC_WITH_STDIO)
   set(LIB3DSC_HEADERS_LEFT_OUT PATTERN lib3dsc_stdio.h EXCLUDE)  # its functions are not built
 endif()
 install(DIRECTORY include/lib3dsc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${LIB3DSC_HEADERS_LEFT_OUT})
-if(TARGET 3dsc)
-  # so that an installed 3dsc finds a shared core in its own prefix
-  set_target_properties(3dsc PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-endif()
 install(EXPORT lib3dscTargets NAMESPACE lib3dsc:: DESTINATION ${LIB3DSC_INSTALL_CMAKEDIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/lib3dscConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/lib3dscConfig.cmake
