@@ -39,6 +39,9 @@ extern const uint8_t lib3dsc__elem_file_size[LIB3DSC__A_COUNT_];
 unsigned lib3dsc__field_size(char f);
 /* floats per key of a track, after the spline data */
 unsigned lib3dsc__track_values(uint16_t id);
+/* bytes of a track key in the file: frame, flags, the spline floats the
+ * flags select and the values (a morph key's name follows them) */
+uint32_t lib3dsc__key_file_size(uint16_t track_id, unsigned spline_flags);
 
 uint16_t lib3dsc__lookup_index(uint16_t id);
 const lib3dsc_chunk_info *lib3dsc__info_at(uint16_t index);

@@ -119,3 +119,11 @@ unsigned lib3dsc__track_values(uint16_t id)
     default: return 1;
     }
 }
+
+uint32_t lib3dsc__key_file_size(uint16_t track_id, unsigned spline_flags)
+{
+    unsigned spline = 0, i;
+    for (i = 0; i < 5; i++) /* tension, continuity, bias, ease to, ease from */
+        spline += (spline_flags >> i) & 1u;
+    return 6u + 4u * (spline + lib3dsc__track_values(track_id));
+}

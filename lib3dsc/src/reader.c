@@ -15,19 +15,22 @@
 typedef char lib3dsc__float_is_ieee32[(sizeof(float) == 4 && FLT_RADIX == 2) ? 1 : -1];
 typedef char lib3dsc__double_is_ieee64[(sizeof(double) == 8) ? 1 : -1];
 
-enum phase { PH_HEADER = 0, PH_FIELDS, PH_ARRAY, PH_RAW, PH_SKIP, PH_DONE, PH_FINISHED, PH_PUSH };
+/* PH_VALUE: the chunk's fields are decoded into event_.u.value and checked;
+ * the VALUE event is next.  A warning raised by the checks may suspend the
+ * parse; the value waits in the event (problem() keeps it intact) and this
+ * phase emits it when the parse goes on. */
+enum phase { PH_HEADER = 0, PH_FIELDS, PH_ARRAY, PH_RAW, PH_SKIP, PH_DONE, PH_FINISHED, PH_PUSH, PH_VALUE };
 
-/* note_ bits: one-shot warnings */
+/* note_ bits.  All but NOTE_TRAILING are cleared when a chunk begins.
+ * NOTE_TRUNC is not a one-shot: it says the string being gathered lost
+ * characters, and is cleared when the warning for it goes out.  The others
+ * are one-shot warnings, each explained where it is tested. */
 #define NOTE_TRUNC 0x01u
 #define NOTE_INDEX 0x02u
 #define NOTE_EXCESS 0x04u
 #define NOTE_TRAILING 0x80u
 
 #define UNKNOWN_COUNT 0xFFFFFFFFu
-/* mesh_vertices_ when faces came before the mesh's 4110: this plus the
- * largest face index so far + 1, checked against the count when it comes
- * (counts are 16-bit, so this never reads as one). */
-#define FACES_BEFORE_POINTS 0x80000000u
 /* Room kept after a string for the fixed fields that may follow it. */
 #define STRING_RESERVE 16u
 #define NO_CHILD (-1L)
@@ -87,9 +90,9 @@ static lib3dsc_frame_ *top(lib3dsc_parser *ps)
     return &ps->stack_[ps->depth_ - 1];
 }
 
-static uint32_t room(lib3dsc_parser *ps)
+static uint32_t room(const lib3dsc_parser *ps)
 {
-    return top(ps)->end - ps->pos_;
+    return ps->stack_[ps->depth_ - 1].end - ps->pos_;
 }
 
 static unsigned layout_of(const lib3dsc_parser *ps)
@@ -171,14 +174,21 @@ static int after(lib3dsc_parser *ps, lib3dsc_action a)
 }
 
 /* A condition strict mode fails on and lenient mode reports.  Returns 0 to
- * go on, or the failure. */
+ * go on, or the failure.  The warning is built in the event's union, over
+ * whatever an event still to come keeps there (the value of PH_VALUE); those
+ * bytes are saved and put back, so a warning can be raised anywhere. */
 static int problem(lib3dsc_parser *ps, lib3dsc_status code, const char *msg, uint32_t offset,
                    uint32_t detail, long child)
 {
+    uint8_t saved[sizeof(lib3dsc_error)];
+    lib3dsc_action a;
     if (ps->flags_ & LIB3DSC_STRICT)
         return fail(ps, code, msg, offset, detail, child);
+    LIB3DSC_MEMCPY(saved, &ps->event_.u, sizeof saved);
     fill_error(ps, &ps->event_.u.warning, code, msg, offset, detail, child);
-    if (emit(ps, LIB3DSC_EV_WARNING, ps->depth_ ? &ps->chunk_ : NULL) == LIB3DSC_STOP)
+    a = emit(ps, LIB3DSC_EV_WARNING, ps->depth_ ? &ps->chunk_ : NULL);
+    LIB3DSC_MEMCPY(&ps->event_.u, saved, sizeof saved);
+    if (a == LIB3DSC_STOP)
         return stopped(ps);
     return 0;
 }
@@ -248,65 +258,68 @@ static void after_data(lib3dsc_parser *ps)
     }
 }
 
+/* The number of elements an array layout's decoded value announces. */
+static uint32_t announced_count(const lib3dsc_parser *ps, unsigned layout, const lib3dsc_value *v)
+{
+    if (layout == LIB3DSC_LAYOUT_TRACK)
+        return v->track.count;
+    if (layout == LIB3DSC_LAYOUT_SMOOTH_GROUP)
+        return room(ps) / 4u; /* no count stored: one per face to the end */
+    if (layout == LIB3DSC_LAYOUT_MAT_GROUP)
+        return v->mat_group.count;
+    return v->count;
+}
+
+/* Every field is gathered: decode them once into the event's union, check
+ * the count against the chunk and the open mesh, and go to PH_VALUE.  Runs
+ * once a chunk (the phase moves on before any warning goes out). */
 static int fields_done(lib3dsc_parser *ps)
 {
     unsigned layout = layout_of(ps);
     const lib3dsc__layout *d = &lib3dsc__layouts[layout];
     lib3dsc_value *v = &ps->event_.u.value;
+    uint32_t total, left, min_elem;
+    int r = 0;
     decode_value(ps, layout, v);
+    ps->phase_ = PH_VALUE;
+    if (!d->array)
+        return 1;
+    total = announced_count(ps, layout, v);
+    if (layout == LIB3DSC_LAYOUT_SMOOTH_GROUP)
+        v->count = total;
+    left = room(ps);
+    min_elem = lib3dsc__elem_file_size[d->array];
+    if (d->array == LIB3DSC__A_KEY)
+        min_elem = 6u + 4u * lib3dsc__track_values(ps->chunk_.id) + (ps->chunk_.id == LIB3DSC_CHUNK_MORPH_TRACK_TAG);
+    if (total > left / min_elem) {
+        r = problem(ps, LIB3DSC_E_COUNT, "element count does not fit its chunk", ps->pos_, total, NO_CHILD);
+        if (r < 0)
+            return r;
+        start_skip(ps, top(ps)->end);
+        return 1;
+    }
+    if (layout == LIB3DSC_LAYOUT_SMOOTH_GROUP && ps->mesh_faces_ != UNKNOWN_COUNT && total != ps->mesh_faces_)
+        r = problem(ps, LIB3DSC_E_COUNT, "smoothing groups do not match the face count", ps->pos_, total, NO_CHILD);
+    else if (layout == LIB3DSC_LAYOUT_POINT_ARRAY && ps->early_faces_bound_ > total)
+        r = problem(ps, LIB3DSC_E_INDEX, "faces before this point array use vertices beyond its count",
+                    ps->pos_, ps->early_faces_bound_ - 1u, NO_CHILD);
+    return r < 0 ? r : 1;
+}
+
+/* PH_VALUE: set up what follows the fields, then emit the value. */
+static int step_value(lib3dsc_parser *ps)
+{
+    unsigned layout = layout_of(ps);
+    const lib3dsc__layout *d = &lib3dsc__layouts[layout];
+    const lib3dsc_value *v = &ps->event_.u.value;
     if (d->array) {
-        uint32_t left = room(ps);
-        uint32_t min_elem = lib3dsc__elem_file_size[d->array];
-        uint32_t total;
-        if (d->array == LIB3DSC__A_KEY) {
-            total = v->track.count;
-            min_elem = 6u + 4u * lib3dsc__track_values(ps->chunk_.id) + (ps->chunk_.id == LIB3DSC_CHUNK_MORPH_TRACK_TAG);
-        } else if (layout == LIB3DSC_LAYOUT_SMOOTH_GROUP) {
-            total = left / 4u;
-            v->count = total;
-        } else if (layout == LIB3DSC_LAYOUT_MAT_GROUP) {
-            total = v->mat_group.count;
-        } else {
-            total = v->count;
-        }
-        if (total > left / min_elem) {
-            int r = problem(ps, LIB3DSC_E_COUNT, "element count does not fit its chunk", ps->pos_, total, NO_CHILD);
-            if (r < 0)
-                return r;
-            start_skip(ps, top(ps)->end);
-            return 1;
-        }
-        if (layout == LIB3DSC_LAYOUT_SMOOTH_GROUP && ps->mesh_faces_ != UNKNOWN_COUNT &&
-            total != ps->mesh_faces_ && !(ps->note_ & NOTE_INDEX)) {
-            /* warned once: a suspension in the warning re-enters here */
-            int r;
-            ps->note_ |= NOTE_INDEX;
-            r = problem(ps, LIB3DSC_E_COUNT, "smoothing groups do not match the face count",
-                        ps->pos_, total, NO_CHILD);
-            if (r < 0)
-                return r;
-            if (ps->halt_)
-                return 1;
-            /* the warning overwrote the event's union */
-            decode_value(ps, layout, v);
-            v->count = total;
-        }
-        if (layout == LIB3DSC_LAYOUT_POINT_ARRAY && ps->mesh_vertices_ != UNKNOWN_COUNT &&
-            ps->mesh_vertices_ > FACES_BEFORE_POINTS + total && !(ps->note_ & NOTE_INDEX)) {
-            int r;
-            ps->note_ |= NOTE_INDEX;
-            r = problem(ps, LIB3DSC_E_INDEX, "faces before this point array use vertices beyond its count",
-                        ps->pos_, ps->mesh_vertices_ - FACES_BEFORE_POINTS - 1u, NO_CHILD);
-            if (r < 0)
-                return r;
-            if (ps->halt_)
-                return 1;
-            decode_value(ps, layout, v); /* the warning overwrote the event's union */
-        }
-        if (layout == LIB3DSC_LAYOUT_POINT_ARRAY)
+        uint32_t total = announced_count(ps, layout, v); /* no byte read since fields_done */
+        if (layout == LIB3DSC_LAYOUT_POINT_ARRAY) {
             ps->mesh_vertices_ = total;
-        else if (layout == LIB3DSC_LAYOUT_FACE_ARRAY)
+            ps->early_faces_bound_ = 0; /* checked in fields_done */
+        } else if (layout == LIB3DSC_LAYOUT_FACE_ARRAY) {
             ps->mesh_faces_ = total;
+        }
         ps->total_ = total;
         ps->index_ = 0;
         ps->batch_fill_ = 0;
@@ -371,6 +384,7 @@ static int push(lib3dsc_parser *ps, uint16_t id, uint32_t offset, uint32_t lengt
     if (id == LIB3DSC_CHUNK_N_TRI_OBJECT && info) {
         ps->mesh_vertices_ = UNKNOWN_COUNT;
         ps->mesh_faces_ = UNKNOWN_COUNT;
+        ps->early_faces_bound_ = 0;
     }
     return after(ps, emit(ps, LIB3DSC_EV_BEGIN, &ps->chunk_));
 }
@@ -449,6 +463,41 @@ static int step_push(lib3dsc_parser *ps)
     return push(ps, rd16(ps->hdr_), ps->pos_ - 6u, rd32(ps->hdr_ + 2), LIB3DSC_NO_INFO);
 }
 
+/* Gathers a NUL-terminated string into buf from the next input bytes (at
+ * most left of them): keeps up to cap characters, notes the rest as cut
+ * (NOTE_TRUNC), and NUL-terminates buf at fill_ once the string's NUL is
+ * read.  Returns 1 when it was, 0 when the string goes on.  Needs c->n > 0
+ * and left > 0. */
+static int gather_string(lib3dsc_parser *ps, cursor *c, uint8_t *buf, size_t cap, uint32_t left)
+{
+    size_t lim = min_size(c->n, left), i = 0, keep;
+    while (i < lim && c->p[i] != 0)
+        i++;
+    keep = ps->fill_ < cap ? min_size(i, cap - ps->fill_) : 0;
+    if (keep < i)
+        ps->note_ |= NOTE_TRUNC;
+    LIB3DSC_MEMCPY(buf + ps->fill_, c->p, keep);
+    ps->fill_ += (uint32_t)keep;
+    if (i == lim) {
+        advance(ps, c, i);
+        return 0;
+    }
+    buf[ps->fill_] = 0;
+    advance(ps, c, i + 1);
+    return 1;
+}
+
+/* The warning for a gathered string that was cut, once its caller has moved
+ * on past it (so a suspension here resumes after the string). */
+static int warn_if_cut(lib3dsc_parser *ps)
+{
+    if (!(ps->note_ & NOTE_TRUNC))
+        return 0;
+    ps->note_ &= (uint8_t)~NOTE_TRUNC;
+    return problem(ps, LIB3DSC_E_STRING, "string longer than the parser's buffer; cut", ps->pos_ - 1u, 0,
+                   NO_CHILD);
+}
+
 static int step_fields(lib3dsc_parser *ps, cursor *c)
 {
     const char f = lib3dsc__layouts[layout_of(ps)].fields[ps->field_];
@@ -470,30 +519,13 @@ static int step_fields(lib3dsc_parser *ps, cursor *c)
     if (c->n == 0)
         return 0;
     if (f == 'z') {
-        size_t lim = min_size(c->n, left), i = 0, cap = LIB3DSC_SCRATCH_SIZE - STRING_RESERVE - 1u, keep;
-        while (i < lim && c->p[i] != 0)
-            i++;
-        keep = ps->fill_ < cap ? min_size(i, cap - ps->fill_) : 0;
-        if (keep < i)
-            ps->note_ |= NOTE_TRUNC;
-        LIB3DSC_MEMCPY(ps->scratch_.b + ps->fill_, c->p, keep);
-        ps->fill_ += (uint32_t)keep;
-        if (i == lim) {
-            advance(ps, c, i);
+        if (!gather_string(ps, c, ps->scratch_.b, LIB3DSC_SCRATCH_SIZE - STRING_RESERVE - 1u, left))
             return 1;
-        }
-        ps->scratch_.b[ps->fill_++] = 0;
-        advance(ps, c, i + 1);
+        ps->fill_++; /* the NUL stays in the gathered fields */
         ps->field_++;
         ps->field_start_ = ps->fill_;
-        if (ps->note_ & NOTE_TRUNC) {
-            ps->note_ &= (uint8_t)~NOTE_TRUNC;
-            r = problem(ps, LIB3DSC_E_STRING, "string longer than the parser's buffer; cut",
-                        ps->pos_ - 1u, 0, NO_CHILD);
-            if (r < 0)
-                return r;
-        }
-        return 1;
+        r = warn_if_cut(ps);
+        return r < 0 ? r : 1;
     }
     {
         unsigned size = lib3dsc__field_size(f);
@@ -569,13 +601,15 @@ static int check_indices(lib3dsc_parser *ps, uint32_t first, uint32_t n)
     size_t i, count, step;
     uint32_t limit;
     const char *msg;
-    if (layout == LIB3DSC_LAYOUT_FACE_ARRAY && ps->mesh_vertices_ >= FACES_BEFORE_POINTS) {
-        /* no vertex count yet: keep the bound for when it comes */
-        uint32_t seen = ps->mesh_vertices_ == UNKNOWN_COUNT ? 0 : ps->mesh_vertices_ - FACES_BEFORE_POINTS;
-        if (ps->batch_max_ + 1u > seen)
-            ps->mesh_vertices_ = FACES_BEFORE_POINTS + ps->batch_max_ + 1u;
+    if (layout == LIB3DSC_LAYOUT_FACE_ARRAY && ps->mesh_vertices_ == UNKNOWN_COUNT) {
+        /* no vertex count yet: keep the bound for when it comes (fields_done
+         * checks it against the point array's count) */
+        if (ps->batch_max_ + 1u > ps->early_faces_bound_)
+            ps->early_faces_bound_ = ps->batch_max_ + 1u;
         return 0;
     }
+    /* one warning a chunk; also keeps a batch held back by a suspension on
+     * this warning from raising it again when flush_batch comes back */
     if (ps->note_ & NOTE_INDEX)
         return 0;
     if (layout == LIB3DSC_LAYOUT_FACE_ARRAY && ps->mesh_vertices_ != UNKNOWN_COUNT) {
@@ -652,14 +686,6 @@ static void decode_key(lib3dsc_parser *ps, lib3dsc_key *k)
     k->morph_name = NULL;
 }
 
-static unsigned popcount5(unsigned v)
-{
-    unsigned n = 0, i;
-    for (i = 0; i < 5; i++)
-        n += (v >> i) & 1u;
-    return n;
-}
-
 static int step_keys(lib3dsc_parser *ps, cursor *c)
 {
     uint32_t left = room(ps);
@@ -684,7 +710,7 @@ static int step_keys(lib3dsc_parser *ps, cursor *c)
         if (ps->elem_fill_ < need)
             return 1;
         if (ps->key_stage_ == 0) {
-            ps->elem_need_ = 6u + 4u * (popcount5(rd16(ps->elem_ + 4)) + lib3dsc__track_values(ps->chunk_.id));
+            ps->elem_need_ = lib3dsc__key_file_size(ps->chunk_.id, rd16(ps->elem_ + 4));
             ps->key_stage_ = 1;
             if (ps->elem_need_ > 6u)
                 return 1;
@@ -699,32 +725,16 @@ static int step_keys(lib3dsc_parser *ps, cursor *c)
     } else {
         /* morph target name, kept right after the key */
         uint8_t *name = ps->batch_ + sizeof(lib3dsc_key);
-        size_t cap = LIB3DSC_MORPH_NAME_MAX, lim = min_size(c->n, left), i = 0, keep;
-        while (i < lim && c->p[i] != 0)
-            i++;
-        keep = ps->fill_ < cap ? min_size(i, cap - ps->fill_) : 0;
-        if (keep < i)
-            ps->note_ |= NOTE_TRUNC;
-        LIB3DSC_MEMCPY(name + ps->fill_, c->p, keep);
-        ps->fill_ += (uint32_t)keep;
-        if (i == lim) {
-            advance(ps, c, i);
+        int r;
+        if (!gather_string(ps, c, name, LIB3DSC_MORPH_NAME_MAX, left))
             return 1;
-        }
-        name[ps->fill_] = 0;
-        advance(ps, c, i + 1);
         slot->morph_name = (const char *)name;
         finish_key(ps);
-        if (ps->note_ & NOTE_TRUNC) {
-            int r;
-            ps->note_ &= (uint8_t)~NOTE_TRUNC;
-            r = problem(ps, LIB3DSC_E_STRING, "string longer than the parser's buffer; cut",
-                        ps->pos_ - 1u, 0, NO_CHILD);
-            if (r < 0)
-                return r;
-            if (ps->halt_)
-                return 1; /* the batch goes out after the suspension */
-        }
+        r = warn_if_cut(ps);
+        if (r < 0)
+            return r;
+        if (ps->halt_)
+            return 1; /* the batch goes out after the suspension (step_array) */
     }
     if (ps->batch_fill_ == batch_capacity(ps, LIB3DSC__A_KEY) || ps->index_ == ps->total_)
         return flush_batch(ps);
@@ -793,6 +803,8 @@ static int step_raw(lib3dsc_parser *ps, cursor *c)
 {
     uint32_t left = room(ps);
     size_t k;
+    /* the warning comes before the excess bytes; step_raw runs again for
+     * each piece of them, and after a suspension on the warning */
     if (ps->raw_kind_ == LIB3DSC_RAW_EXCESS && !(ps->note_ & NOTE_EXCESS)) {
         int r;
         ps->note_ |= NOTE_EXCESS;
@@ -836,6 +848,7 @@ static int step_done(lib3dsc_parser *ps, cursor *c)
         return 0;
     if (ps->flags_ & LIB3DSC_STRICT)
         return fail(ps, LIB3DSC_E_TRAILING, "bytes after the root chunk", ps->pos_, 0, NO_CHILD);
+    /* once a parse: step_done runs for every later feed of trailing bytes */
     if (!(ps->note_ & NOTE_TRAILING)) {
         int r;
         ps->note_ |= NOTE_TRAILING;
@@ -863,6 +876,7 @@ static int step(lib3dsc_parser *ps, cursor *c)
     case PH_SKIP: return step_skip(ps, c);
     case PH_DONE: return step_done(ps, c);
     case PH_PUSH: return step_push(ps);
+    case PH_VALUE: return step_value(ps);
     default: return fail(ps, LIB3DSC_E_STATE, "feed after finish", ps->pos_, 0, NO_CHILD);
     }
 }

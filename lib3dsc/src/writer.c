@@ -196,17 +196,9 @@ lib3dsc_status lib3dsc_writer_flush(lib3dsc_writer *w)
 
 /* ---- sizes --------------------------------------------------------------- */
 
-static unsigned popcount5(unsigned v)
-{
-    unsigned n = 0, i;
-    for (i = 0; i < 5; i++)
-        n += (v >> i) & 1u;
-    return n;
-}
-
 uint32_t lib3dsc_key_size(uint16_t track_id, const lib3dsc_key *k)
 {
-    uint32_t n = 6u + 4u * (popcount5(k->spline_flags) + lib3dsc__track_values(track_id));
+    uint32_t n = lib3dsc__key_file_size(track_id, k->spline_flags);
     if (track_id == LIB3DSC_CHUNK_MORPH_TRACK_TAG)
         n += (uint32_t)str_len(k->morph_name ? k->morph_name : "", LIB3DSC_MORPH_NAME_MAX) + 1u;
     return n;

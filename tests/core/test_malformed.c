@@ -1105,6 +1105,112 @@ static void test_face_index(void)
     CASE_END("face index");
 }
 
+/* An object whose mesh has 3 vertices and 2 faces, left open inside the
+ * face array (for its sub-chunks). */
+static void open_two_faces(tk_buf *b, const char *name)
+{
+    tk_open_object(b, name);
+    tk_begin(b, 0x4100);
+    put_points(b, 3);
+    tk_begin(b, 0x4120);
+    tk_u16(b, 2);
+    tk_u16(b, 0); tk_u16(b, 1); tk_u16(b, 2); tk_u16(b, 7);
+    tk_u16(b, 2); tk_u16(b, 1); tk_u16(b, 0); tk_u16(b, 7);
+}
+
+/* The log of a lenient parse fed whole, and the same fed a byte at a time
+ * with the callback suspending on every event, must be the same text; the
+ * whole-feed log is returned for the caller's own checks. */
+static void same_log_suspended(const tk_buf *b, tk_log *whole)
+{
+    lib3dsc_parser p;
+    tk_log bytewise;
+    tk_log_init(whole);
+    tk_log_init(&bytewise);
+    bytewise.suspend_every = 1;
+    CHECK_EQ_INT(tk_parse(b->data, b->len, 0, 0, whole, &p), LIB3DSC_OK);
+    CHECK_EQ_INT(tk_parse(b->data, b->len, 1, 0, &bytewise, &p), LIB3DSC_OK);
+    CHECK_EQ_INT(bytewise.events, whole->events);
+    CHECK(bytewise.len == whole->len && memcmp(bytewise.text, whole->text, whole->len) == 0);
+    tk_log_free(&bytewise);
+}
+
+/* The text of the log line that follows the first line containing `after`
+ * (empty if none). */
+static void line_after(const tk_log *l, const char *after, char *out, size_t cap)
+{
+    const char *at = strstr(l->text, after), *start, *end;
+    out[0] = 0;
+    if (!at || !(start = strchr(at, '\n')))
+        return;
+    start++;
+    end = strchr(start, '\n');
+    if (!end)
+        end = l->text + l->len;
+    snprintf(out, cap, "%.*s", (int)(end - start), start);
+}
+
+/* A warning raised while a chunk's value waits to go out (it is decoded in
+ * the event's union, where the warning is built too) leaves the value as it
+ * was: the same events, values included, whether the input comes whole or a
+ * byte at a time with a suspension on every event. */
+static void test_warning_keeps_pending_value(void)
+{
+    tk_buf b;
+    tk_log l;
+    char line[512], name[400];
+    CASE_BEGIN;
+    /* three smoothing groups for two faces: E_COUNT between the 4150's
+     * decoding and its VALUE, which must still say 3 */
+    open_two_faces(&b, "smooth");
+    tk_begin(&b, 0x4150);
+    tk_u32(&b, 0x11); tk_u32(&b, 0x22); tk_u32(&b, 0x44);
+    close_all(&b);
+    same_log_suspended(&b, &l);
+    line_after(&l, "smoothing groups do not match the face count", line, sizeof line);
+    CHECK(strstr(line, "4150@") != NULL && strstr(line, " VALUE bytes=count=3") != NULL);
+    CHECK(strstr(l.text, "4150@") && strstr(strstr(l.text, "4150@"), "ARRAY first=0 count=3 total=3") != NULL);
+    tk_log_free(&l);
+    tk_free(&b);
+
+    /* faces before their 4110 use vertex 5: E_INDEX between the 4110's
+     * decoding and its VALUE (count 4) */
+    tk_open_object(&b, "early");
+    tk_begin(&b, 0x4100);
+    tk_begin(&b, 0x4120);
+    tk_u16(&b, 1);
+    tk_u16(&b, 0); tk_u16(&b, 5); tk_u16(&b, 2); tk_u16(&b, 7);
+    tk_end(&b);
+    put_points(&b, 4);
+    close_all(&b);
+    same_log_suspended(&b, &l);
+    line_after(&l, "faces before this point array use vertices beyond its count", line, sizeof line);
+    CHECK(strstr(line, "4110@") != NULL && strstr(line, " VALUE bytes=count=4") != NULL);
+    CHECK(strstr(l.text, "ARRAY first=0 count=4 total=4") != NULL);
+    tk_log_free(&l);
+    tk_free(&b);
+
+    /* a keyframer header whose name is cut (E_STRING) between its fields:
+     * the revision before it and the length after it survive */
+    memset(name, 'k', sizeof name - 1);
+    name[sizeof name - 1] = 0;
+    tk_init(&b);
+    tk_begin(&b, 0x4D4D);
+    tk_begin(&b, 0xB000);
+    tk_begin(&b, 0xB00A);
+    tk_u16(&b, 5);
+    tk_str(&b, name);
+    tk_u32(&b, 1234567u);
+    close_all(&b);
+    same_log_suspended(&b, &l);
+    line_after(&l, "string longer than the parser's buffer; cut", line, sizeof line);
+    CHECK(strstr(line, "B00A@") != NULL && strstr(line, " VALUE rev=5 name=\"kkk") != NULL);
+    CHECK(strstr(line, "\" len=1234567") != NULL);
+    tk_log_free(&l);
+    tk_free(&b);
+    CASE_END("warning keeps the pending value");
+}
+
 /* faces before the mesh's 4110: checked when the vertex count comes, as the
  * writer refuses them (found by fuzz_writer) */
 static void test_faces_before_points(void)
@@ -1150,13 +1256,7 @@ static void test_material_index(void)
     const rev *a;
     CASE_BEGIN;
     memset(&r, 0, sizeof r);
-    tk_open_object(&b, "bad");
-    tk_begin(&b, 0x4100);
-    put_points(&b, 3);
-    tk_begin(&b, 0x4120);
-    tk_u16(&b, 2);
-    tk_u16(&b, 0); tk_u16(&b, 1); tk_u16(&b, 2); tk_u16(&b, 7);
-    tk_u16(&b, 2); tk_u16(&b, 1); tk_u16(&b, 0); tk_u16(&b, 7);
+    open_two_faces(&b, "bad");
     at = b.len;
     tk_begin(&b, 0x4130);
     tk_str(&b, "m");
@@ -2097,6 +2197,7 @@ int main(int argc, char **argv)
     test_count_track();
     test_face_index();
     test_faces_before_points();
+    test_warning_keeps_pending_value();
     test_material_index();
     test_depth();
     test_string_unterminated();

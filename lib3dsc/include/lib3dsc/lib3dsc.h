@@ -330,6 +330,8 @@ typedef struct lib3dsc_parser {
     uint32_t elem_need_;
     uint32_t mesh_vertices_;    /* counts of the open mesh; ~0 unknown */
     uint32_t mesh_faces_;
+    uint32_t early_faces_bound_; /* largest index + 1 of faces read before the
+                                    open mesh's vertex count; 0 none */
     uint16_t field_;            /* position in the layout's field list */
     uint8_t phase_;
     uint8_t depth_;
