@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
-/* The chunk table, generated from LIB3DSC_CHUNK_LIST. */
+/* The chunk table and the placement checks, generated from chunks.h:
+ * LIB3DSC_CHUNK_LIST, LIB3DSC_MAP_LIST and the parent lists. */
 #include "internal.h"
 
 enum {
@@ -65,56 +66,31 @@ static int is_map_chunk(uint16_t id)
     return lib3dsc_map_kind(id) != NULL;
 }
 
+/* How each rule of LIB3DSC_PARENT_SET_LIST answers for a parent that no
+ * row of LIB3DSC_PARENT_LIST names for the set (0: no parent). */
+#define RULE_TOP(parent) ((parent) == 0)
+#define RULE_ANY(parent) ((parent) != 0)
+#define RULE_LISTED(parent) 0
+#define RULE_LISTED_MAPS(parent) is_map_chunk(parent)
+
+/* One case per (set, parent) row: the compiler sorts them into a search,
+ * and a row listed twice does not compile. */
+#define PAIR(set, parent) (((uint32_t)(set) << 16) | (uint32_t)(parent))
+
 int lib3dsc__parent_ok(unsigned set, uint16_t parent)
 {
+    switch (PAIR(set, parent)) {
+#define X_PAIR(set, parent) case PAIR(LIB3DSC_PARENTS_##set, LIB3DSC_CHUNK_##parent):
+    LIB3DSC_PARENT_LIST(X_PAIR)
+#undef X_PAIR
+        return 1;
+    default:
+        break;
+    }
     switch (set) {
-    case LIB3DSC_PARENTS_ROOT: return parent == 0;
-    case LIB3DSC_PARENTS_ANY: return parent != 0;
-    case LIB3DSC_PARENTS_PRJ: return parent == 0xC23D;
-    case LIB3DSC_PARENTS_SCALE: return parent == 0x3D3D || parent == 0x2D2D || parent == 0x2D3D;
-    case LIB3DSC_PARENTS_SHAPER: return parent == 0x2D2D;
-    case LIB3DSC_PARENTS_LOFTER: return parent == 0x2D3D;
-    case LIB3DSC_PARENTS_MAIN: return parent == 0x4D4D;
-    case LIB3DSC_PARENTS_MAIN_PRJ: return parent == 0x4D4D || parent == 0xC23D;
-    case LIB3DSC_PARENTS_MDATA: return parent == 0x3D3D;
-    case LIB3DSC_PARENTS_MDATA_MLIB: return parent == 0x3D3D || parent == 0x3DAA;
-    case LIB3DSC_PARENTS_COLOR:
-        switch (parent) {
-        case 0x1200: case 0x1300: case 0x2100: case 0x2200: case 0x2302:
-        case 0x4600: case 0xA010: case 0xA020: case 0xA030:
-            return 1;
-        default:
-            return 0;
-        }
-    case LIB3DSC_PARENTS_PERCENT:
-        switch (parent) {
-        case 0xA040: case 0xA041: case 0xA042: case 0xA050: case 0xA052:
-        case 0xA053: case 0xA084:
-            return 1;
-        default:
-            return is_map_chunk(parent);
-        }
-    case LIB3DSC_PARENTS_FOG: return parent == 0x2200 || parent == 0x2302;
-    case LIB3DSC_PARENTS_DCUE: return parent == 0x2300;
-    case LIB3DSC_PARENTS_DEFVIEW: return parent == 0x3000;
-    case LIB3DSC_PARENTS_OBJECT: return parent == 0x4000;
-    case LIB3DSC_PARENTS_OBJ_MESH: return parent == 0x4000 || parent == 0x4100;
-    case LIB3DSC_PARENTS_MESH: return parent == 0x4100;
-    case LIB3DSC_PARENTS_FACES: return parent == 0x4120;
-    case LIB3DSC_PARENTS_FACES_MESH: return parent == 0x4120 || parent == 0x4100;
-    case LIB3DSC_PARENTS_LIGHT: return parent == 0x4600;
-    case LIB3DSC_PARENTS_LIGHT_SPOT: return parent == 0x4600 || parent == 0x4610;
-    case LIB3DSC_PARENTS_CAMERA: return parent == 0x4700;
-    case LIB3DSC_PARENTS_VIEWPORT:
-        return parent == 0x3D3D || parent == 0xB000 || parent == 0x2D2D || parent == 0x2D3D;
-    case LIB3DSC_PARENTS_MATLIB: return parent == 0x3D3D || parent == 0x3DAA || parent == 0x3DFF;
-    case LIB3DSC_PARENTS_LAYOUT: return parent == 0x7001;
-    case LIB3DSC_PARENTS_MAT: return parent == 0xAFFF;
-    case LIB3DSC_PARENTS_MAT_BUMP: return parent == 0xAFFF || parent == 0xA230;
-    case LIB3DSC_PARENTS_MAT_MAP: return parent == 0xAFFF || is_map_chunk(parent);
-    case LIB3DSC_PARENTS_MAP: return is_map_chunk(parent);
-    case LIB3DSC_PARENTS_KF: return parent == 0xB000;
-    case LIB3DSC_PARENTS_NODE: return parent >= 0xB001 && parent <= 0xB007;
+#define X_RULE(set, rule) case LIB3DSC_PARENTS_##set: return RULE_##rule(parent);
+    LIB3DSC_PARENT_SET_LIST(X_RULE)
+#undef X_RULE
     default: return 0;
     }
 }

@@ -13,42 +13,124 @@
 #ifndef LIB3DSC_CHUNKS_H
 #define LIB3DSC_CHUNKS_H
 
-/* Where a chunk may stand.  Colour and percent chunks are "global" and so
- * have wide sets; the rest follow 3dsinfo.txt, widened where real files
- * (see data/) put a chunk elsewhere. */
+/* Where a chunk may stand: the placement check of the reader (a known
+ * chunk outside its set is reported and kept as unknown) and of
+ * lib3dsc_chunk_allowed_in().  Colour and percent chunks are "global" and so
+ * have wide sets; the rest follow 3dsinfo.txt, widened where real files (see
+ * data/) put a chunk elsewhere.
+ *
+ * LIB3DSC_PARENT_SET_LIST(X) calls X(SET, RULE) once per set, in the order
+ * of the lib3dsc_parents values:
+ *   RULE  TOP     no parent: the first chunk of a file only
+ *         ANY     below any chunk, known or not
+ *         LISTED  below the chunks LIB3DSC_PARENT_LIST names for SET
+ *         LISTED_MAPS  those, and every block of LIB3DSC_MAP_LIST
+ * LIB3DSC_PARENT_LIST(X) calls X(SET, PARENT) once per chunk a LISTED or
+ * LISTED_MAPS set allows as the parent, PARENT a LIB3DSC_CHUNK_LIST name. */
+#define LIB3DSC_PARENT_SET_LIST(X) \
+    X(ROOT,       TOP) \
+    X(ANY,        ANY) \
+    X(PRJ,        LISTED) \
+    X(SCALE,      LISTED) \
+    X(SHAPER,     LISTED) \
+    X(LOFTER,     LISTED) \
+    X(MAIN,       LISTED) \
+    X(MAIN_PRJ,   LISTED) \
+    X(MDATA,      LISTED) \
+    X(MDATA_MLIB, LISTED) \
+    X(COLOR,      LISTED)      /* chunks that hold a colour */ \
+    X(PERCENT,    LISTED_MAPS) /* chunks that hold a percentage, and maps */ \
+    X(FOG,        LISTED) \
+    X(DCUE,       LISTED) \
+    X(DEFVIEW,    LISTED) \
+    X(OBJECT,     LISTED) \
+    X(OBJ_MESH,   LISTED) \
+    X(MESH,       LISTED) \
+    X(FACES,      LISTED) \
+    X(FACES_MESH, LISTED) \
+    X(LIGHT,      LISTED) \
+    X(LIGHT_SPOT, LISTED) \
+    X(CAMERA,     LISTED) \
+    X(VIEWPORT,   LISTED) \
+    X(LAYOUT,     LISTED) \
+    X(MATLIB,     LISTED)      /* material blocks */ \
+    X(MAT,        LISTED) \
+    X(MAT_BUMP,   LISTED) \
+    X(MAT_MAP,    LISTED_MAPS) \
+    X(MAP,        LISTED_MAPS) /* the eight maps and eight masks only */ \
+    X(KF,         LISTED) \
+    X(NODE,       LISTED)
+
+#define LIB3DSC_PARENT_LIST(X) \
+    X(PRJ,        CMAGIC) \
+    X(SCALE,      MDATA) \
+    X(SCALE,      SMAGIC) \
+    X(SCALE,      LMAGIC) \
+    X(SHAPER,     SMAGIC) \
+    X(LOFTER,     LMAGIC) \
+    X(MAIN,       M3DMAGIC) \
+    X(MAIN_PRJ,   M3DMAGIC) \
+    X(MAIN_PRJ,   CMAGIC) \
+    X(MDATA,      MDATA) \
+    X(MDATA_MLIB, MDATA) \
+    X(MDATA_MLIB, MLIBMAGIC) \
+    X(COLOR,      SOLID_BGND) \
+    X(COLOR,      V_GRADIENT) \
+    X(COLOR,      AMBIENT_LIGHT) \
+    X(COLOR,      FOG) \
+    X(COLOR,      LAYER_FOG) \
+    X(COLOR,      N_DIRECT_LIGHT) \
+    X(COLOR,      MAT_AMBIENT) \
+    X(COLOR,      MAT_DIFFUSE) \
+    X(COLOR,      MAT_SPECULAR) \
+    X(PERCENT,    MAT_SHININESS) \
+    X(PERCENT,    MAT_SHIN2PCT) \
+    X(PERCENT,    MAT_SHIN3PCT) \
+    X(PERCENT,    MAT_TRANSPARENCY) \
+    X(PERCENT,    MAT_XPFALL) \
+    X(PERCENT,    MAT_REFBLUR) \
+    X(PERCENT,    MAT_SELF_ILPCT) \
+    X(FOG,        FOG) \
+    X(FOG,        LAYER_FOG) \
+    X(DCUE,       DISTANCE_CUE) \
+    X(DEFVIEW,    DEFAULT_VIEW) \
+    X(OBJECT,     NAMED_OBJECT) \
+    X(OBJ_MESH,   NAMED_OBJECT) \
+    X(OBJ_MESH,   N_TRI_OBJECT) \
+    X(MESH,       N_TRI_OBJECT) \
+    X(FACES,      FACE_ARRAY) \
+    X(FACES_MESH, FACE_ARRAY) \
+    X(FACES_MESH, N_TRI_OBJECT) \
+    X(LIGHT,      N_DIRECT_LIGHT) \
+    X(LIGHT_SPOT, N_DIRECT_LIGHT) \
+    X(LIGHT_SPOT, DL_SPOTLIGHT) \
+    X(CAMERA,     N_CAMERA) \
+    X(VIEWPORT,   MDATA) \
+    X(VIEWPORT,   KFDATA) \
+    X(VIEWPORT,   SMAGIC) \
+    X(VIEWPORT,   LMAGIC) \
+    X(LAYOUT,     VIEWPORT_LAYOUT) \
+    X(MATLIB,     MDATA) \
+    X(MATLIB,     MLIBMAGIC) \
+    X(MATLIB,     MATMAGIC) \
+    X(MAT,        MAT_ENTRY) \
+    X(MAT_BUMP,   MAT_ENTRY) \
+    X(MAT_BUMP,   MAT_BUMPMAP) \
+    X(MAT_MAP,    MAT_ENTRY) \
+    X(KF,         KFDATA) \
+    X(NODE,       AMBIENT_NODE_TAG) \
+    X(NODE,       OBJECT_NODE_TAG) \
+    X(NODE,       CAMERA_NODE_TAG) \
+    X(NODE,       TARGET_NODE_TAG) \
+    X(NODE,       LIGHT_NODE_TAG) \
+    X(NODE,       L_TARGET_NODE_TAG) \
+    X(NODE,       SPOTLIGHT_NODE_TAG)
+
+/* LIB3DSC_PARENTS_ROOT = 0, LIB3DSC_PARENTS_ANY, ... */
 typedef enum lib3dsc_parents {
-    LIB3DSC_PARENTS_ROOT = 0,   /* first chunk of a file only */
-    LIB3DSC_PARENTS_ANY,        /* anywhere below the root */
-    LIB3DSC_PARENTS_PRJ,        /* C23D */
-    LIB3DSC_PARENTS_SCALE,      /* 3D3D, 2D2D, 2D3D */
-    LIB3DSC_PARENTS_SHAPER,     /* 2D2D */
-    LIB3DSC_PARENTS_LOFTER,     /* 2D3D */
-    LIB3DSC_PARENTS_MAIN,       /* 4D4D */
-    LIB3DSC_PARENTS_MAIN_PRJ,   /* 4D4D, C23D */
-    LIB3DSC_PARENTS_MDATA,      /* 3D3D */
-    LIB3DSC_PARENTS_MDATA_MLIB, /* 3D3D, 3DAA */
-    LIB3DSC_PARENTS_COLOR,      /* chunks that hold a colour */
-    LIB3DSC_PARENTS_PERCENT,    /* chunks that hold a percentage, and maps */
-    LIB3DSC_PARENTS_FOG,        /* 2200, 2302 */
-    LIB3DSC_PARENTS_DCUE,       /* 2300 */
-    LIB3DSC_PARENTS_DEFVIEW,    /* 3000 */
-    LIB3DSC_PARENTS_OBJECT,     /* 4000 */
-    LIB3DSC_PARENTS_OBJ_MESH,   /* 4000, 4100 */
-    LIB3DSC_PARENTS_MESH,       /* 4100 */
-    LIB3DSC_PARENTS_FACES,      /* 4120 */
-    LIB3DSC_PARENTS_FACES_MESH, /* 4120, 4100 */
-    LIB3DSC_PARENTS_LIGHT,      /* 4600 */
-    LIB3DSC_PARENTS_LIGHT_SPOT, /* 4600, 4610 */
-    LIB3DSC_PARENTS_CAMERA,     /* 4700 */
-    LIB3DSC_PARENTS_VIEWPORT,   /* 3D3D, B000, 2D2D, 2D3D */
-    LIB3DSC_PARENTS_LAYOUT,     /* 7001 */
-    LIB3DSC_PARENTS_MATLIB,     /* 3D3D, 3DAA, 3DFF: material blocks */
-    LIB3DSC_PARENTS_MAT,        /* AFFF */
-    LIB3DSC_PARENTS_MAT_BUMP,   /* AFFF, A230 */
-    LIB3DSC_PARENTS_MAT_MAP,    /* AFFF and the map chunks */
-    LIB3DSC_PARENTS_MAP,        /* the eight maps and eight masks */
-    LIB3DSC_PARENTS_KF,         /* B000 */
-    LIB3DSC_PARENTS_NODE,       /* B001..B007 */
+#define LIB3DSC_X_PARENTS_ENUM_(set, rule) LIB3DSC_PARENTS_##set,
+    LIB3DSC_PARENT_SET_LIST(LIB3DSC_X_PARENTS_ENUM_)
+#undef LIB3DSC_X_PARENTS_ENUM_
     LIB3DSC_PARENTS_COUNT_
 } lib3dsc_parents;
 
