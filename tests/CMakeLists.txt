@@ -38,6 +38,13 @@ foreach(t test_chunks test_malformed test_api test_placement)
   add_test(NAME core:${t} COMMAND ${t})
 endforeach()
 
+# The layouts are internal data: the test builds layout.c in, so it reads
+# them whether the core is a static or a shared library.
+lib3dsc_core_test(test_layout)
+target_sources(test_layout PRIVATE ${PROJECT_SOURCE_DIR}/lib3dsc/src/layout.c)
+target_include_directories(test_layout PRIVATE ${PROJECT_SOURCE_DIR}/lib3dsc/src)
+add_test(NAME core:test_layout COMMAND test_layout)
+
 if(LIB3DSC_BUILD_TOOLS)
   # 3dsc info --json equals the reference counts and bounds for every file.
   add_test(NAME tool:reference

@@ -12,87 +12,116 @@
 #define OFF(member) ((uint8_t)offsetof(lib3dsc_value, member))
 
 /* Field letters: b u8, w u16, c u16 count (a u32 in the value), d u32,
- * f float, D double, z NUL-terminated string, n char[11]. */
+ * f float, D double, z NUL-terminated string, n char[11].
+ *
+ * Each layout's fields are one list, F(letter, member) per field in file
+ * order; ROW makes both the letter string and the offsets from it, so the
+ * two cannot disagree.  test_layout checks every field against its member. */
+#define LETTER_(letter, member) #letter
+#define OFFSET_(letter, member) OFF(member),
+#define ROW(fields, array, children, value) \
+    { fields(LETTER_), LIB3DSC__A_##array, children, value, { fields(OFFSET_) } }
+#define ROW_NO_FIELDS(array, children, value) { "", LIB3DSC__A_##array, children, value, { 0 } }
+
+#define U8_(F) F(b, u8)
+#define U16_(F) F(w, u16)
+#define U32_(F) F(d, u32)
+#define FLOAT_(F) F(f, f32)
+#define DOUBLE_(F) F(D, f64)
+#define STR_(F) F(z, str)
+#define COLOR_F_(F) F(f, color_f[0]) F(f, color_f[1]) F(f, color_f[2])
+#define COLOR_24_(F) F(b, color_24[0]) F(b, color_24[1]) F(b, color_24[2])
+#define VECTOR_(F) F(f, vec[0]) F(f, vec[1]) F(f, vec[2])
+#define RANGE_(F) F(f, range[0]) F(f, range[1])
+#define BOX_(F) F(f, box[0]) F(f, box[1]) F(f, box[2]) F(f, box[3]) F(f, box[4]) F(f, box[5])
+#define MATRIX_(F) \
+    F(f, matrix[0]) F(f, matrix[1]) F(f, matrix[2]) F(f, matrix[3]) F(f, matrix[4]) F(f, matrix[5]) \
+    F(f, matrix[6]) F(f, matrix[7]) F(f, matrix[8]) F(f, matrix[9]) F(f, matrix[10]) F(f, matrix[11])
+#define GRADIENT_(F) F(f, gradient)
+#define FOG_(F) F(f, fog.near_plane) F(f, fog.near_density) F(f, fog.far_plane) F(f, fog.far_density)
+#define DCUE_(F) F(f, dcue.near_plane) F(f, dcue.near_dim) F(f, dcue.far_plane) F(f, dcue.far_dim)
+#define LAYER_FOG_(F) F(f, layer_fog.near_y) F(f, layer_fog.far_y) F(f, layer_fog.density) F(d, layer_fog.flags)
+#define LIGHT_(F) F(f, light.pos[0]) F(f, light.pos[1]) F(f, light.pos[2])
+#define SPOTLIGHT_(F) \
+    F(f, spot.target[0]) F(f, spot.target[1]) F(f, spot.target[2]) F(f, spot.hotspot) F(f, spot.falloff)
+#define CAMERA_(F) \
+    F(f, camera.pos[0]) F(f, camera.pos[1]) F(f, camera.pos[2]) F(f, camera.target[0]) \
+    F(f, camera.target[1]) F(f, camera.target[2]) F(f, camera.roll) F(f, camera.lens)
+#define LOCAL_SHADOW_(F) F(f, shadow.bias) F(f, shadow.filter) F(w, shadow.size)
+#define VIEW_LAYOUT_(F) \
+    F(w, view_layout[0]) F(w, view_layout[1]) F(w, view_layout[2]) F(w, view_layout[3]) \
+    F(w, view_layout[4]) F(w, view_layout[5]) F(w, view_layout[6])
+#define VIEW_SIZE_(F) F(w, view_size.x) F(w, view_size.y) F(w, view_size.w) F(w, view_size.h)
+#define VIEW_DATA_(F) \
+    F(w, view_data.flags) F(w, view_data.axis_lock) F(w, view_data.x) F(w, view_data.y) \
+    F(w, view_data.w) F(w, view_data.h) F(w, view_data.type) F(f, view_data.zoom) \
+    F(f, view_data.center[0]) F(f, view_data.center[1]) F(f, view_data.center[2]) \
+    F(f, view_data.horiz_angle) F(f, view_data.vert_angle) F(n, view_data.camera)
+#define VIEW_STD_(F) F(f, view_std.target[0]) F(f, view_std.target[1]) F(f, view_std.target[2]) F(f, view_std.width)
+#define VIEW_USER_(F) \
+    F(f, view_user.target[0]) F(f, view_user.target[1]) F(f, view_user.target[2]) F(f, view_user.width) \
+    F(f, view_user.horiz_angle) F(f, view_user.vert_angle) F(f, view_user.roll_angle)
+#define TEXINFO_(F) \
+    F(w, texinfo.map_type) F(f, texinfo.tile[0]) F(f, texinfo.tile[1]) F(f, texinfo.pos[0]) \
+    F(f, texinfo.pos[1]) F(f, texinfo.pos[2]) F(f, texinfo.scale) F(f, texinfo.matrix[0]) \
+    F(f, texinfo.matrix[1]) F(f, texinfo.matrix[2]) F(f, texinfo.matrix[3]) F(f, texinfo.matrix[4]) \
+    F(f, texinfo.matrix[5]) F(f, texinfo.matrix[6]) F(f, texinfo.matrix[7]) F(f, texinfo.matrix[8]) \
+    F(f, texinfo.matrix[9]) F(f, texinfo.matrix[10]) F(f, texinfo.matrix[11]) \
+    F(f, texinfo.planar_size[0]) F(f, texinfo.planar_size[1]) F(f, texinfo.cylinder_height)
+#define BOXMAP_(F) F(z, boxmap[0]) F(z, boxmap[1]) F(z, boxmap[2]) F(z, boxmap[3]) F(z, boxmap[4]) F(z, boxmap[5])
+#define ACUBIC_(F) \
+    F(b, acubic.shade) F(b, acubic.antialias) F(w, acubic.flags) F(d, acubic.size) F(d, acubic.frame_step)
+#define KFHDR_(F) F(w, kfhdr.revision) F(z, kfhdr.name) F(d, kfhdr.anim_length)
+#define KFSEG_(F) F(d, kfseg.start) F(d, kfseg.end)
+#define NODE_HDR_(F) F(z, node_hdr.name) F(w, node_hdr.flags1) F(w, node_hdr.flags2) F(w, node_hdr.parent)
+#define COUNT_(F) F(c, count)
+#define MAT_GROUP_(F) F(z, mat_group.name) F(c, mat_group.count)
+#define TRACK_(F) F(w, track.flags) F(d, track.unknown[0]) F(d, track.unknown[1]) F(d, track.count)
+
+#define L(name) [LIB3DSC_LAYOUT_##name]
 const lib3dsc__layout lib3dsc__layouts[LIB3DSC_LAYOUT_COUNT_] = {
-    /* CONTAINER */ { "", LIB3DSC__A_NONE, 1, 0, { 0 } },
-    /* FLAG */ { "", LIB3DSC__A_NONE, 0, 0, { 0 } },
-    /* OPAQUE */ { "", LIB3DSC__A_NONE, 0, 0, { 0 } },
-    /* U8 */ { "b", LIB3DSC__A_NONE, 0, 1, { OFF(u8) } },
-    /* U16 */ { "w", LIB3DSC__A_NONE, 0, 1, { OFF(u16) } },
-    /* U32 */ { "d", LIB3DSC__A_NONE, 0, 1, { OFF(u32) } },
-    /* FLOAT */ { "f", LIB3DSC__A_NONE, 0, 1, { OFF(f32) } },
-    /* DOUBLE */ { "D", LIB3DSC__A_NONE, 0, 1, { OFF(f64) } },
-    /* STRZ */ { "z", LIB3DSC__A_NONE, 0, 1, { OFF(str) } },
-    /* NAMED */ { "z", LIB3DSC__A_NONE, 1, 1, { OFF(str) } },
-    /* COLOR_F */ { "fff", LIB3DSC__A_NONE, 0, 1, { OFF(color_f[0]), OFF(color_f[1]), OFF(color_f[2]) } },
-    /* COLOR_24 */ { "bbb", LIB3DSC__A_NONE, 0, 1, { OFF(color_24[0]), OFF(color_24[1]), OFF(color_24[2]) } },
-    /* VECTOR */ { "fff", LIB3DSC__A_NONE, 0, 1, { OFF(vec[0]), OFF(vec[1]), OFF(vec[2]) } },
-    /* RANGE */ { "ff", LIB3DSC__A_NONE, 0, 1, { OFF(range[0]), OFF(range[1]) } },
-    /* BOX */ { "ffffff", LIB3DSC__A_NONE, 0, 1,
-                { OFF(box[0]), OFF(box[1]), OFF(box[2]), OFF(box[3]), OFF(box[4]), OFF(box[5]) } },
-    /* MATRIX */ { "ffffffffffff", LIB3DSC__A_NONE, 0, 1,
-                   { OFF(matrix[0]), OFF(matrix[1]), OFF(matrix[2]), OFF(matrix[3]), OFF(matrix[4]),
-                     OFF(matrix[5]), OFF(matrix[6]), OFF(matrix[7]), OFF(matrix[8]), OFF(matrix[9]),
-                     OFF(matrix[10]), OFF(matrix[11]) } },
-    /* GRADIENT */ { "f", LIB3DSC__A_NONE, 1, 1, { OFF(gradient) } },
-    /* FOG */ { "ffff", LIB3DSC__A_NONE, 1, 1,
-                { OFF(fog.near_plane), OFF(fog.near_density), OFF(fog.far_plane), OFF(fog.far_density) } },
-    /* DCUE */ { "ffff", LIB3DSC__A_NONE, 1, 1,
-                 { OFF(dcue.near_plane), OFF(dcue.near_dim), OFF(dcue.far_plane), OFF(dcue.far_dim) } },
-    /* LAYER_FOG */ { "fffd", LIB3DSC__A_NONE, 1, 1,
-                      { OFF(layer_fog.near_y), OFF(layer_fog.far_y), OFF(layer_fog.density),
-                        OFF(layer_fog.flags) } },
-    /* LIGHT */ { "fff", LIB3DSC__A_NONE, 1, 1, { OFF(light.pos[0]), OFF(light.pos[1]), OFF(light.pos[2]) } },
-    /* SPOTLIGHT */ { "fffff", LIB3DSC__A_NONE, 1, 1,
-                      { OFF(spot.target[0]), OFF(spot.target[1]), OFF(spot.target[2]), OFF(spot.hotspot),
-                        OFF(spot.falloff) } },
-    /* CAMERA */ { "ffffffff", LIB3DSC__A_NONE, 1, 1,
-                   { OFF(camera.pos[0]), OFF(camera.pos[1]), OFF(camera.pos[2]), OFF(camera.target[0]),
-                     OFF(camera.target[1]), OFF(camera.target[2]), OFF(camera.roll), OFF(camera.lens) } },
-    /* LOCAL_SHADOW */ { "ffw", LIB3DSC__A_NONE, 0, 1, { OFF(shadow.bias), OFF(shadow.filter), OFF(shadow.size) } },
-    /* VIEW_LAYOUT */ { "wwwwwww", LIB3DSC__A_NONE, 1, 1,
-                        { OFF(view_layout[0]), OFF(view_layout[1]), OFF(view_layout[2]), OFF(view_layout[3]),
-                          OFF(view_layout[4]), OFF(view_layout[5]), OFF(view_layout[6]) } },
-    /* VIEW_SIZE */ { "wwww", LIB3DSC__A_NONE, 0, 1,
-                      { OFF(view_size.x), OFF(view_size.y), OFF(view_size.w), OFF(view_size.h) } },
-    /* VIEW_DATA */ { "wwwwwwwffffffn", LIB3DSC__A_NONE, 0, 1,
-                      { OFF(view_data.flags), OFF(view_data.axis_lock), OFF(view_data.x), OFF(view_data.y),
-                        OFF(view_data.w), OFF(view_data.h), OFF(view_data.type), OFF(view_data.zoom),
-                        OFF(view_data.center[0]), OFF(view_data.center[1]), OFF(view_data.center[2]),
-                        OFF(view_data.horiz_angle), OFF(view_data.vert_angle), OFF(view_data.camera) } },
-    /* VIEW_STD */ { "ffff", LIB3DSC__A_NONE, 0, 1,
-                     { OFF(view_std.target[0]), OFF(view_std.target[1]), OFF(view_std.target[2]),
-                       OFF(view_std.width) } },
-    /* VIEW_USER */ { "fffffff", LIB3DSC__A_NONE, 0, 1,
-                      { OFF(view_user.target[0]), OFF(view_user.target[1]), OFF(view_user.target[2]),
-                        OFF(view_user.width), OFF(view_user.horiz_angle), OFF(view_user.vert_angle),
-                        OFF(view_user.roll_angle) } },
-    /* TEXINFO */ { "wfffffffffffffffffffff", LIB3DSC__A_NONE, 0, 1,
-                    { OFF(texinfo.map_type), OFF(texinfo.tile[0]), OFF(texinfo.tile[1]), OFF(texinfo.pos[0]),
-                      OFF(texinfo.pos[1]), OFF(texinfo.pos[2]), OFF(texinfo.scale), OFF(texinfo.matrix[0]),
-                      OFF(texinfo.matrix[1]), OFF(texinfo.matrix[2]), OFF(texinfo.matrix[3]),
-                      OFF(texinfo.matrix[4]), OFF(texinfo.matrix[5]), OFF(texinfo.matrix[6]),
-                      OFF(texinfo.matrix[7]), OFF(texinfo.matrix[8]), OFF(texinfo.matrix[9]),
-                      OFF(texinfo.matrix[10]), OFF(texinfo.matrix[11]), OFF(texinfo.planar_size[0]),
-                      OFF(texinfo.planar_size[1]), OFF(texinfo.cylinder_height) } },
-    /* BOXMAP */ { "zzzzzz", LIB3DSC__A_NONE, 0, 1,
-                   { OFF(boxmap[0]), OFF(boxmap[1]), OFF(boxmap[2]), OFF(boxmap[3]), OFF(boxmap[4]),
-                     OFF(boxmap[5]) } },
-    /* ACUBIC */ { "bbwdd", LIB3DSC__A_NONE, 0, 1,
-                   { OFF(acubic.shade), OFF(acubic.antialias), OFF(acubic.flags), OFF(acubic.size),
-                     OFF(acubic.frame_step) } },
-    /* KFHDR */ { "wzd", LIB3DSC__A_NONE, 0, 1, { OFF(kfhdr.revision), OFF(kfhdr.name), OFF(kfhdr.anim_length) } },
-    /* KFSEG */ { "dd", LIB3DSC__A_NONE, 0, 1, { OFF(kfseg.start), OFF(kfseg.end) } },
-    /* NODE_HDR */ { "zwww", LIB3DSC__A_NONE, 0, 1,
-                     { OFF(node_hdr.name), OFF(node_hdr.flags1), OFF(node_hdr.flags2), OFF(node_hdr.parent) } },
-    /* POINT_ARRAY */ { "c", LIB3DSC__A_POINT, 0, 1, { OFF(count) } },
-    /* POINT_FLAGS */ { "c", LIB3DSC__A_U16, 0, 1, { OFF(count) } },
-    /* FACE_ARRAY */ { "c", LIB3DSC__A_FACE, 1, 1, { OFF(count) } },
-    /* MAT_GROUP */ { "zc", LIB3DSC__A_U16, 0, 1, { OFF(mat_group.name), OFF(mat_group.count) } },
-    /* TEX_VERTS */ { "c", LIB3DSC__A_UV, 0, 1, { OFF(count) } },
-    /* SMOOTH_GROUP */ { "", LIB3DSC__A_U32, 0, 1, { 0 } },
-    /* TRACK */ { "wddd", LIB3DSC__A_KEY, 0, 1,
-                  { OFF(track.flags), OFF(track.unknown[0]), OFF(track.unknown[1]), OFF(track.count) } },
+    L(CONTAINER) = ROW_NO_FIELDS(NONE, 1, 0),
+    L(FLAG) = ROW_NO_FIELDS(NONE, 0, 0),
+    L(OPAQUE) = ROW_NO_FIELDS(NONE, 0, 0),
+    L(U8) = ROW(U8_, NONE, 0, 1),
+    L(U16) = ROW(U16_, NONE, 0, 1),
+    L(U32) = ROW(U32_, NONE, 0, 1),
+    L(FLOAT) = ROW(FLOAT_, NONE, 0, 1),
+    L(DOUBLE) = ROW(DOUBLE_, NONE, 0, 1),
+    L(STRZ) = ROW(STR_, NONE, 0, 1),
+    L(NAMED) = ROW(STR_, NONE, 1, 1),
+    L(COLOR_F) = ROW(COLOR_F_, NONE, 0, 1),
+    L(COLOR_24) = ROW(COLOR_24_, NONE, 0, 1),
+    L(VECTOR) = ROW(VECTOR_, NONE, 0, 1),
+    L(RANGE) = ROW(RANGE_, NONE, 0, 1),
+    L(BOX) = ROW(BOX_, NONE, 0, 1),
+    L(MATRIX) = ROW(MATRIX_, NONE, 0, 1),
+    L(GRADIENT) = ROW(GRADIENT_, NONE, 1, 1),
+    L(FOG) = ROW(FOG_, NONE, 1, 1),
+    L(DCUE) = ROW(DCUE_, NONE, 1, 1),
+    L(LAYER_FOG) = ROW(LAYER_FOG_, NONE, 1, 1),
+    L(LIGHT) = ROW(LIGHT_, NONE, 1, 1),
+    L(SPOTLIGHT) = ROW(SPOTLIGHT_, NONE, 1, 1),
+    L(CAMERA) = ROW(CAMERA_, NONE, 1, 1),
+    L(LOCAL_SHADOW) = ROW(LOCAL_SHADOW_, NONE, 0, 1),
+    L(VIEW_LAYOUT) = ROW(VIEW_LAYOUT_, NONE, 1, 1),
+    L(VIEW_SIZE) = ROW(VIEW_SIZE_, NONE, 0, 1),
+    L(VIEW_DATA) = ROW(VIEW_DATA_, NONE, 0, 1),
+    L(VIEW_STD) = ROW(VIEW_STD_, NONE, 0, 1),
+    L(VIEW_USER) = ROW(VIEW_USER_, NONE, 0, 1),
+    L(TEXINFO) = ROW(TEXINFO_, NONE, 0, 1),
+    L(BOXMAP) = ROW(BOXMAP_, NONE, 0, 1),
+    L(ACUBIC) = ROW(ACUBIC_, NONE, 0, 1),
+    L(KFHDR) = ROW(KFHDR_, NONE, 0, 1),
+    L(KFSEG) = ROW(KFSEG_, NONE, 0, 1),
+    L(NODE_HDR) = ROW(NODE_HDR_, NONE, 0, 1),
+    L(POINT_ARRAY) = ROW(COUNT_, POINT, 0, 1),
+    L(POINT_FLAGS) = ROW(COUNT_, U16, 0, 1),
+    L(FACE_ARRAY) = ROW(COUNT_, FACE, 1, 1),
+    L(MAT_GROUP) = ROW(MAT_GROUP_, U16, 0, 1),
+    L(TEX_VERTS) = ROW(COUNT_, UV, 0, 1),
+    L(SMOOTH_GROUP) = ROW_NO_FIELDS(U32, 0, 1), /* no count stored */
+    L(TRACK) = ROW(TRACK_, KEY, 0, 1),
 };
 
 const uint8_t lib3dsc__elem_file_size[LIB3DSC__A_COUNT_] = { 0, 12, 8, 8, 2, 4, 0 };
