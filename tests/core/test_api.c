@@ -1229,13 +1229,23 @@ static void test_table(void)
     CASE_END("chunk table");
 }
 
+/* The sizes of the public structs a caller allocates: exact on x86-64
+ * (the figures the docs give), within the firmware budget anywhere else.
+ * A change here changes the ABI. */
 static void test_sizeof(void)
 {
     CASE_BEGIN;
-    printf("sizeof(lib3dsc_parser) = %lu bytes, sizeof(lib3dsc_key) = %lu, sizeof(lib3dsc_event) = %lu\n",
-           (unsigned long)sizeof(lib3dsc_parser), (unsigned long)sizeof(lib3dsc_key),
-           (unsigned long)sizeof(lib3dsc_event));
-    CHECK(sizeof(lib3dsc_parser) <= 2048);
+#if defined(__x86_64__) && defined(__LP64__)
+    CHECK_EQ_INT(sizeof(lib3dsc_parser), 872);
+    CHECK_EQ_INT(sizeof(lib3dsc_writer), 968);
+    CHECK_EQ_INT(sizeof(lib3dsc_event), 104);
+    CHECK_EQ_INT(sizeof(lib3dsc_key), 56);
+#else
+    CHECK(sizeof(lib3dsc_parser) <= 1024);
+    CHECK(sizeof(lib3dsc_writer) <= 1024);
+    CHECK(sizeof(lib3dsc_event) <= 104);
+    CHECK(sizeof(lib3dsc_key) <= 56);
+#endif
     CASE_END("sizeof");
 }
 
