@@ -307,8 +307,10 @@ static void test_known_ids(void)
 }
 
 /* The chunk table knows exactly the expected ids, and an id it does not
- * know is allowed nowhere: checked under no parent, an unknown parent, and
- * every known chunk as the parent. */
+ * know is allowed nowhere: checked under no parent, two unknown parents and
+ * eight known chunks (a different eight for each id, so every known chunk
+ * is tried as the parent of some 2000 unknown ids; all of them for every
+ * id would take a minute under valgrind). */
 static void test_unknown_ids(void)
 {
     unsigned long known = 0, wrong = 0;
@@ -325,8 +327,8 @@ static void test_unknown_ids(void)
         wrong += lib3dsc_chunk_allowed_in((uint16_t)id, 0) != 0;
         wrong += lib3dsc_chunk_allowed_in((uint16_t)id, 0x0001) != 0;
         wrong += lib3dsc_chunk_allowed_in((uint16_t)id, 0xFFFF) != 0;
-        for (i = 0; i < N_EXPECTED; i++)
-            wrong += lib3dsc_chunk_allowed_in((uint16_t)id, expected[i].id) != 0;
+        for (i = 0; i < 8; i++)
+            wrong += lib3dsc_chunk_allowed_in((uint16_t)id, expected[(id * 8u + i) % N_EXPECTED].id) != 0;
     }
     CHECK_EQ_INT(known, N_EXPECTED);
     CHECK_EQ_INT(wrong, 0);
