@@ -16,12 +16,27 @@
  *
  * Each layout's fields are one list, F(letter, member) per field in file
  * order; ROW makes both the letter string and the offsets from it, so the
- * two cannot disagree.  test_layout checks every field against its member. */
+ * two cannot disagree; ROW also checks each letter against its member's
+ * type.  test_layout checks the offsets against the members. */
 #define LETTER_(letter, member) #letter
 #define OFFSET_(letter, member) OFF(member),
 #define ROW(fields, array, children, value) \
-    { fields(LETTER_), LIB3DSC__A_##array, children, value, { fields(OFFSET_) } }
+    { fields(LETTER_), LIB3DSC__A_##array, children, SIZES_OK_(fields, value), { fields(OFFSET_) } }
 #define ROW_NO_FIELDS(array, children, value) { "", LIB3DSC__A_##array, children, value, { 0 } }
+
+/* x, once every letter of the list is checked to decode to the size of its
+ * member's C type: a wrong letter makes a negative array size, which does
+ * not compile. */
+#define SIZES_OK_(fields, x) ((uint8_t)((x) + 0u * sizeof(char[(1 fields(SIZE_OK_)) ? 1 : -1])))
+#define SIZE_OK_(letter, member) &&sizeof(((lib3dsc_value *)0)->member) == VSIZE_##letter
+#define VSIZE_b 1u
+#define VSIZE_w 2u
+#define VSIZE_c 4u
+#define VSIZE_d 4u
+#define VSIZE_f 4u
+#define VSIZE_D 8u
+#define VSIZE_z sizeof(const char *)
+#define VSIZE_n 12u
 
 #define U8_(F) F(b, u8)
 #define U16_(F) F(w, u16)
