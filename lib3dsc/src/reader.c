@@ -290,7 +290,8 @@ static int fields_done(lib3dsc_parser *ps)
     left = room(ps);
     min_elem = lib3dsc__elem_file_size[d->array];
     if (d->array == LIB3DSC__A_KEY)
-        min_elem = 6u + 4u * lib3dsc__track_values(ps->chunk_.id) + (ps->chunk_.id == LIB3DSC_CHUNK_MORPH_TRACK_TAG);
+        min_elem = lib3dsc__key_file_size(ps->chunk_.id, 0) /* no spline data; a morph name's NUL */
+                   + (ps->chunk_.id == LIB3DSC_CHUNK_MORPH_TRACK_TAG);
     if (total > left / min_elem) {
         r = problem(ps, LIB3DSC_E_COUNT, "element count does not fit its chunk", ps->pos_, total, NO_CHILD);
         if (r < 0)
