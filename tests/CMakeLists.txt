@@ -40,12 +40,17 @@ add_test(NAME core:test_summary COMMAND test_summary ${LIB3DSC_DATA})
 lib3dsc_core_test(test_repair)
 add_test(NAME core:test_repair COMMAND test_repair ${LIB3DSC_GOOD_PATHS})
 
-foreach(t test_chunks test_malformed test_api)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/${t}.c)
-    lib3dsc_core_test(${t})
-    add_test(NAME core:${t} COMMAND ${t})
-  endif()
+foreach(t test_chunks test_malformed test_api test_placement)
+  lib3dsc_core_test(${t})
+  add_test(NAME core:${t} COMMAND ${t})
 endforeach()
+
+# The layouts are internal data: the test builds layout.c in, so it reads
+# them whether the core is a static or a shared library.
+lib3dsc_core_test(test_layout)
+target_sources(test_layout PRIVATE ${PROJECT_SOURCE_DIR}/lib3dsc/src/layout.c)
+target_include_directories(test_layout PRIVATE ${PROJECT_SOURCE_DIR}/lib3dsc/src)
+add_test(NAME core:test_layout COMMAND test_layout)
 
 if(LIB3DSC_BUILD_TOOLS)
   # 3dsc info --json equals the reference counts and bounds for every file.
