@@ -1,7 +1,9 @@
 # lib3dsc::cxx, the C++17 scene layer the adapters share (built when one is ON).
 enable_language(CXX)
 
-add_library(lib3dsc_cxx STATIC src/scene.cpp)
+# By job: the model's queries, the event-to-scene builder, the sources (one
+# read loop for paths, streams and buffers), smoothing-group normals.
+add_library(lib3dsc_cxx STATIC src/scene.cpp src/builder.cpp src/sources.cpp src/normals.cpp)
 add_library(lib3dsc::cxx ALIAS lib3dsc_cxx)
 target_include_directories(lib3dsc_cxx PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
