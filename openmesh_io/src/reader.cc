@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The .3ds reader: the scene layer's meshes, one at a time, into OpenMesh's
 // BaseImporter.
-#include "extension.hpp"
+#include "format.hpp"
 #include "lib3dsc/openmesh.hpp"
 #include "lib3dsc/scene.hpp"
 
@@ -9,7 +9,6 @@
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -275,34 +274,11 @@ bool read_from(std::istream& in, const std::string& name, BaseImporter& importer
 
 }  // namespace
 
-std::string Reader3DS::get_description() const
-{
-    return "Autodesk 3D Studio";
-}
-
-std::string Reader3DS::get_extensions() const
-{
-    return "3ds";
-}
-
-std::string Reader3DS::get_magic() const
-{
-    return "MM";  // 0x4D4D, the main chunk's id
-}
-
-bool has_3ds_extension(const std::string& filename)
-{
-    const std::string::size_type dot = filename.rfind('.');
-    std::string ext = dot == std::string::npos ? filename : filename.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return ext == "3ds";
-}
-
-bool Reader3DS::can_u_read(const std::string& filename) const
-{
-    return has_3ds_extension(filename);
-}
+// The format's facts are format.hpp's, shared with the writer.
+std::string Reader3DS::get_description() const { return format_description; }
+std::string Reader3DS::get_extensions() const { return format_extension; }
+std::string Reader3DS::get_magic() const { return "MM"; }  // 0x4D4D, the main chunk's id
+bool Reader3DS::can_u_read(const std::string& filename) const { return has_3ds_extension(filename); }
 
 bool Reader3DS::read(const std::string& filename, BaseImporter& importer, Options& opt)
 {

@@ -2,7 +2,7 @@
 // The .3ds writer: an OpenMesh BaseExporter's mesh, gathered into the core's
 // lib3dsc_mesh (triangles, UVs, smoothing groups, materials) and written by
 // lib3dsc_write_mesh, which splits it at 65535 vertices or faces.
-#include "extension.hpp"
+#include "format.hpp"
 #include "lib3dsc/openmesh.hpp"
 
 #include "lib3dsc/lib3dsc.h"
@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -594,20 +593,10 @@ bool write_to(std::ostream& out, bool seekable, const std::string& filename,
 
 }  // namespace
 
-std::string Writer3DS::get_description() const
-{
-    return "Autodesk 3D Studio";
-}
-
-std::string Writer3DS::get_extensions() const
-{
-    return "3ds";
-}
-
-bool Writer3DS::can_u_write(const std::string& filename) const
-{
-    return has_3ds_extension(filename);
-}
+// The format's facts are format.hpp's, shared with the reader.
+std::string Writer3DS::get_description() const { return format_description; }
+std::string Writer3DS::get_extensions() const { return format_extension; }
+bool Writer3DS::can_u_write(const std::string& filename) const { return has_3ds_extension(filename); }
 
 bool Writer3DS::write(const std::string& filename, BaseExporter& exporter, Options opt,
                       std::streamsize) const
