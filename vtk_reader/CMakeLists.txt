@@ -103,7 +103,7 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   file(MAKE_DIRECTORY "${lib3dsc_vtk_work}")
 
   add_executable(test_vtk3ds_reader tests/test_vtk3ds_reader.cxx)
-  target_link_libraries(test_vtk3ds_reader PRIVATE
+  target_link_libraries(test_vtk3ds_reader PRIVATE lib3dsc_testkit
     lib3dsc::VTKReader lib3dsc::cxx VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
   target_include_directories(test_vtk3ds_reader PRIVATE "${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests")
   target_compile_options(test_vtk3ds_reader PRIVATE ${LIB3DSC_CXX_WARNINGS})
@@ -123,7 +123,7 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
 
   # `3dsc convert` for each output format, read back with VTK's readers.
   add_executable(check_convert tests/check_convert.cxx)
-  target_link_libraries(check_convert PRIVATE lib3dsc::VTKReader
+  target_link_libraries(check_convert PRIVATE lib3dsc_testkit lib3dsc::VTKReader
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
     VTK::IOXML VTK::IOParallelXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry)
   target_include_directories(check_convert PRIVATE "${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests")

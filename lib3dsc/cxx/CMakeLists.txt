@@ -28,7 +28,7 @@ install(FILES include/lib3dsc/scene.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/
 
 if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_executable(test_scene tests/test_scene.cpp)
-  target_link_libraries(test_scene PRIVATE lib3dsc::cxx)
+  target_link_libraries(test_scene PRIVATE lib3dsc::cxx lib3dsc_testkit)
   target_compile_options(test_scene PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
   add_test(NAME cxx:scene COMMAND test_scene ${PROJECT_SOURCE_DIR}/data)
   set_tests_properties(cxx:scene PROPERTIES LABELS adapter)  # scripts/test.sh runs these under valgrind

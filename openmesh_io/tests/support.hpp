@@ -14,9 +14,7 @@
 #include <sstream>
 #include <string>
 
-extern "C" {
 #include "testkit.h"
-}
 
 namespace om_test {
 

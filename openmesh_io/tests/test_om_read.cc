@@ -432,25 +432,26 @@ struct HandObject {
     std::string material;  // one group with every face, or none
 };
 
+// A count-prefixed array of float vectors: points or texture coordinates.
+template <class Vec>
+void put_vectors(tk_buf* b, unsigned id, const std::vector<Vec>& items)
+{
+    tk_begin(b, id);
+    tk_u16(b, unsigned(items.size()));
+    for (const Vec& v : items)
+        for (size_t k = 0; k < Vec::size(); ++k)
+            tk_f32(b, v[k]);
+    tk_end(b);
+}
+
 void put_object(tk_buf* b, const char* name, const HandObject& o)
 {
     tk_begin(b, LIB3DSC_CHUNK_NAMED_OBJECT);
     tk_str(b, name);
     tk_begin(b, LIB3DSC_CHUNK_N_TRI_OBJECT);
-    tk_begin(b, LIB3DSC_CHUNK_POINT_ARRAY);
-    tk_u16(b, unsigned(o.points.size()));
-    for (const Vec3f& p : o.points)
-        for (int k = 0; k < 3; ++k)
-            tk_f32(b, p[k]);
-    tk_end(b);
-    if (!o.uvs.empty()) {
-        tk_begin(b, LIB3DSC_CHUNK_TEX_VERTS);
-        tk_u16(b, unsigned(o.uvs.size()));
-        for (const auto& uv : o.uvs)
-            for (int k = 0; k < 2; ++k)
-                tk_f32(b, uv[k]);
-        tk_end(b);
-    }
+    put_vectors(b, LIB3DSC_CHUNK_POINT_ARRAY, o.points);
+    if (!o.uvs.empty())
+        put_vectors(b, LIB3DSC_CHUNK_TEX_VERTS, o.uvs);
     tk_begin(b, LIB3DSC_CHUNK_FACE_ARRAY);
     tk_u16(b, unsigned(o.faces.size()));
     for (const HandFace& f : o.faces) {

@@ -10,6 +10,11 @@
 
 #include "lib3dsc/lib3dsc.h"
 
+/* C linkage, so that the C++ adapter tests share this kit (and its tally). */
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 extern int tk_failures;
 extern unsigned long tk_checks; /* every CHECK counts, so suites can report how many ran */
 
@@ -140,5 +145,9 @@ lib3dsc_status tk_rewrite(const void *data, size_t len, int how, tk_sink *out);
 
 /* Read a whole file (tests only). Returns NULL on failure. */
 uint8_t *tk_read_file(const char *path, size_t *len);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

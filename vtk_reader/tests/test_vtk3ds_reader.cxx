@@ -292,20 +292,32 @@ void CheckNormals(const std::string& data, const std::string& work)
 // A material library: no meshes, the material table.
 void CheckLibrary(const std::string& work)
 {
-  t3::Bytes o;
-  o.open(0x3DAA);
+  tk_buf b;
+  tk_init(&b);
+  tk_begin(&b, LIB3DSC_CHUNK_MLIBMAGIC);
   for (const char* name : { "Brass", "Glass" })
   {
-    o.open(0xAFFF);
-    o.open(0xA000); o.str(name); o.close();
-    o.open(0xA030); o.open(0x0010); o.f32(0.25f); o.f32(0.5f); o.f32(1.0f); o.close(); o.close();
-    o.open(0xA050); o.open(0x0030); o.u16(40); o.close(); o.close();
-    o.open(0xA081); o.close();
-    o.close();
+    tk_begin(&b, LIB3DSC_CHUNK_MAT_ENTRY);
+    tk_begin(&b, LIB3DSC_CHUNK_MAT_NAME);
+    tk_str(&b, name);
+    tk_end(&b);
+    tk_begin(&b, LIB3DSC_CHUNK_MAT_SPECULAR);
+    tk_begin(&b, LIB3DSC_CHUNK_COLOR_F);
+    for (float c : { 0.25f, 0.5f, 1.0f })
+      tk_f32(&b, c);
+    tk_end(&b);
+    tk_end(&b);
+    tk_begin(&b, LIB3DSC_CHUNK_MAT_TRANSPARENCY);
+    tk_begin(&b, LIB3DSC_CHUNK_INT_PERCENTAGE);
+    tk_u16(&b, 40);
+    tk_end(&b);
+    tk_end(&b);
+    tk_flag(&b, LIB3DSC_CHUNK_MAT_TWO_SIDE);
+    tk_end(&b); // MAT_ENTRY
   }
-  o.close();
+  tk_end(&b); // MLIBMAGIC
   const std::string path = work + "/library.mli";
-  WriteFile(path, o.b);
+  WriteFile(path, t3::take_bytes(b));
   t3::check(vtk3DSReader::CanReadFile(path.c_str()) == 1, "CanReadFile accepts a .mli");
   vtkNew<vtk3DSReader> reader;
   reader->SetFileName(path.c_str());

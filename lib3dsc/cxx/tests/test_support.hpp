@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Helpers shared by the C++ adapter tests: counted checks, the reference
-// rows of data/expected.jsonl, and a small builder of 3DS bytes.
+// Helpers shared by the C++ adapter tests, on top of the C testkit
+// (tests/core/testkit.h): checks with a message, counted on the testkit's
+// own tally; the reference rows of data/expected.jsonl; a built cube.
+// 3DS bytes are built with the testkit's tk_buf, as in the core's tests.
 #ifndef LIB3DSC_TEST_SUPPORT_HPP
 #define LIB3DSC_TEST_SUPPORT_HPP
 
@@ -8,31 +10,21 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
-#include <initializer_list>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "testkit.h"
+
 namespace t3 {
 
-inline int &failures()
-{
-    static int n = 0;
-    return n;
-}
-inline int &checks()
-{
-    static int n = 0;
-    return n;
-}
-
+// Counts like the testkit's CHECK, with a message built at run time.
 inline bool check(bool ok, const std::string &what)
 {
-    ++checks();
+    ++tk_checks;
     if (!ok) {
-        ++failures();
+        ++tk_failures;
         std::fprintf(stderr, "FAIL: %s\n", what.c_str());
     }
     return ok;
@@ -53,10 +45,14 @@ inline bool check_near(double got, double want, double tol, const std::string &w
     return check(std::fabs(got - want) <= tol, s.str());
 }
 
+// tk_finish's tally and status; a run without a single check fails too.
 inline int finish(const char *name)
 {
-    std::printf("%s: %d checks, %d failed\n", name, checks(), failures());
-    return failures() == 0 && checks() > 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    if (tk_checks == 0) {
+        std::fprintf(stderr, "%s: no checks ran\n", name);
+        return EXIT_FAILURE;
+    }
+    return tk_finish(name);
 }
 
 // One line of data/expected.jsonl, read by key (numbers, arrays of numbers,
@@ -112,42 +108,13 @@ inline std::vector<Expected> read_expected(const std::string &data_dir)
     return rows;
 }
 
-// 3DS bytes, chunk by chunk: open() writes a header whose length close() patches.
-class Bytes {
-public:
-    std::vector<uint8_t> b;
-    void u8(uint8_t v) { b.push_back(v); }
-    void u16(uint16_t v) { u8(uint8_t(v)); u8(uint8_t(v >> 8)); }
-    void u32(uint32_t v) { u16(uint16_t(v)); u16(uint16_t(v >> 16)); }
-    void f32(float f)
-    {
-        uint32_t u;
-        std::memcpy(&u, &f, 4);
-        u32(u);
-    }
-    void str(const std::string &s)
-    {
-        b.insert(b.end(), s.begin(), s.end());
-        u8(0);
-    }
-    void open(uint16_t id)
-    {
-        starts_.push_back(b.size());
-        u16(id);
-        u32(0);
-    }
-    void close()
-    {
-        size_t at = starts_.back();
-        starts_.pop_back();
-        uint32_t len = uint32_t(b.size() - at);
-        for (int i = 0; i < 4; ++i)
-            b[at + 2 + size_t(i)] = uint8_t(len >> (8 * i));
-    }
-
-private:
-    std::vector<size_t> starts_;
-};
+// A testkit buffer's bytes; the buffer is freed.
+inline std::vector<uint8_t> take_bytes(tk_buf &b)
+{
+    std::vector<uint8_t> bytes(b.data, b.data + b.len);
+    tk_free(&b);
+    return bytes;
+}
 
 // A unit cube of 8 shared vertices and 12 faces, two per side.  smooth_by_side
 // gives the mask of each side's two faces (0 = faceted); with a material
@@ -160,36 +127,56 @@ inline std::vector<uint8_t> cube_3ds(const uint32_t smooth_by_side[6])
     static const uint16_t f[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7},
                                       {0, 1, 5}, {0, 5, 4}, {1, 2, 6}, {1, 6, 5},
                                       {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
-    Bytes o;
-    o.open(0x4D4D);
-    o.open(0x0002); o.u32(3); o.close();
-    o.open(0x3D3D);
-    o.open(0xAFFF);
-    o.open(0xA000); o.str("Red"); o.close();
-    o.open(0xA020); o.open(0x0011); o.u8(255); o.u8(0); o.u8(0); o.close(); o.close();
-    o.close();
-    o.open(0x4000); o.str("Cube");
-    o.open(0x4100);
-    o.open(0x4110); o.u16(8);
+    static const uint8_t red[3] = {255, 0, 0};
+    tk_buf b;
+    tk_init(&b);
+    tk_begin(&b, LIB3DSC_CHUNK_M3DMAGIC);
+    tk_begin(&b, LIB3DSC_CHUNK_M3D_VERSION);
+    tk_u32(&b, 3);
+    tk_end(&b);
+    tk_begin(&b, LIB3DSC_CHUNK_MDATA);
+    tk_begin(&b, LIB3DSC_CHUNK_MAT_ENTRY);
+    tk_begin(&b, LIB3DSC_CHUNK_MAT_NAME);
+    tk_str(&b, "Red");
+    tk_end(&b);
+    tk_begin(&b, LIB3DSC_CHUNK_MAT_DIFFUSE);
+    tk_begin(&b, LIB3DSC_CHUNK_COLOR_24);
+    tk_bytes(&b, red, 3);
+    tk_end(&b);
+    tk_end(&b);  // MAT_DIFFUSE
+    tk_end(&b);  // MAT_ENTRY
+    tk_begin(&b, LIB3DSC_CHUNK_NAMED_OBJECT);
+    tk_str(&b, "Cube");
+    tk_begin(&b, LIB3DSC_CHUNK_N_TRI_OBJECT);
+    tk_begin(&b, LIB3DSC_CHUNK_POINT_ARRAY);
+    tk_u16(&b, 8);
     for (auto &p : v)
         for (float x : p)
-            o.f32(x);
-    o.close();
-    o.open(0x4120); o.u16(12);
+            tk_f32(&b, x);
+    tk_end(&b);
+    tk_begin(&b, LIB3DSC_CHUNK_FACE_ARRAY);
+    tk_u16(&b, 12);
     for (auto &t : f) {
-        o.u16(t[0]); o.u16(t[1]); o.u16(t[2]); o.u16(7);
+        for (uint16_t corner : t)
+            tk_u16(&b, corner);
+        tk_u16(&b, 7);  // every edge visible
     }
-    o.open(0x4130); o.str("Red"); o.u16(2); o.u16(0); o.u16(1); o.close();
-    o.open(0x4150);
+    tk_begin(&b, LIB3DSC_CHUNK_MSH_MAT_GROUP);
+    tk_str(&b, "Red");
+    tk_u16(&b, 2);
+    tk_u16(&b, 0);
+    tk_u16(&b, 1);
+    tk_end(&b);
+    tk_begin(&b, LIB3DSC_CHUNK_SMOOTH_GROUP);
     for (int i = 0; i < 12; ++i)
-        o.u32(smooth_by_side[i / 2]);
-    o.close();
-    o.close();  // 4120
-    o.close();  // 4100
-    o.close();  // 4000
-    o.close();  // 3D3D
-    o.close();  // 4D4D
-    return o.b;
+        tk_u32(&b, smooth_by_side[i / 2]);
+    tk_end(&b);
+    tk_end(&b);  // FACE_ARRAY
+    tk_end(&b);  // N_TRI_OBJECT
+    tk_end(&b);  // NAMED_OBJECT
+    tk_end(&b);  // MDATA
+    tk_end(&b);  // M3DMAGIC
+    return take_bytes(b);
 }
 
 }  // namespace t3
