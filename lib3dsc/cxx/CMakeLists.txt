@@ -32,4 +32,8 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   target_compile_options(test_scene PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
   add_test(NAME cxx:scene COMMAND test_scene ${PROJECT_SOURCE_DIR}/data)
   set_tests_properties(cxx:scene PROPERTIES LABELS adapter)  # scripts/test.sh runs these under valgrind
+  # The public header compiles with nothing before it.
+  add_library(scene_header_alone OBJECT tests/header_alone.cpp)
+  target_link_libraries(scene_header_alone PRIVATE lib3dsc::cxx)
+  target_compile_options(scene_header_alone PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
 endif()
