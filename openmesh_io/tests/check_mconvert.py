@@ -180,11 +180,23 @@ def check_writing(mconvert, module, tool, data, work, expected):
                 name, got["vertices"], got["faces"], got["materials"]))
 
 
+def preload_list(module):
+    """LD_PRELOAD for the module.  A sanitizer build's module needs the ASan
+    runtime loaded first, which the prebuilt mconvert does not do itself."""
+    r = run(["ldd", module])
+    for line in r.stdout.splitlines():
+        parts = line.split()
+        if parts and parts[0].startswith("libasan.so") and "=>" in parts:
+            return parts[parts.index("=>") + 1] + " " + module
+    return module
+
+
 def main():
     if len(sys.argv) != 6:
         print(__doc__)
         return 2
     mconvert, module, tool, data, work = sys.argv[1:6]
+    module = preload_list(module)
     with open(os.path.join(data, "expected.jsonl")) as f:
         expected = {e["file"]: e for e in map(json.loads, f)}
     os.makedirs(work, exist_ok=True)

@@ -604,7 +604,10 @@ int run_big(const std::string& work)
     size_t faces = 0;
     for (size_t i = 0; i < ref.meshes.size(); ++i) {
         const RefMesh& m = ref.meshes[i];
-        CHECK_EQ_STR(m.name.c_str(), ("big." + std::to_string(i + 1)).c_str());
+        // A named string: CHECK_EQ_STR keeps the pointers past the statement
+        // that makes them, so a temporary's would dangle.
+        const std::string want_name = "big." + std::to_string(i + 1);
+        CHECK_EQ_STR(m.name.c_str(), want_name.c_str());
         CHECK(m.vertex_count() <= 65535 && m.faces.size() <= 65535 && !m.faces.empty());
         CHECK_EQ_INT(m.uvs.size(), 2 * m.vertex_count());
         faces += m.faces.size();
