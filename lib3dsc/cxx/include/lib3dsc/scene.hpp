@@ -20,9 +20,9 @@
 // may move the vectors out.  Without on_mesh the meshes are kept in
 // Scene::meshes.  Vertices, faces and UVs are exactly what the file stores
 // (3DS stores vertices in world space; the mesh matrix is informational).
-// A damaged object keeps only what arrived whole: vertices and faces read
-// in full, UVs only if there is one per vertex, faces only if all three
-// corners index read vertices (each drop is a warning).
+// A damaged object keeps what arrived: the vertices and faces read, UVs
+// only if there is one per vertex, faces only if all three corners index
+// vertices read (each drop is a warning).
 //
 // Materials.  Scene::materials is the table of MAT_ENTRY blocks in file
 // order.  Mesh::face_material indexes it.  A face list (0x4130) naming a
@@ -42,9 +42,9 @@
 // Lenient mode (the default) keeps what a damaged file still holds and
 // lists its warnings in Scene::warnings; strict mode (ReadOptions::strict)
 // makes every warning an error.
-// Exceptions thrown by the callbacks (and std::bad_alloc) stop the parse
-// and leave the read function unchanged; the Scene then holds what was
-// read so far.
+// An exception thrown by a callback (or std::bad_alloc) stops the parse
+// and propagates out of the read function as it was thrown; the Scene then
+// holds what was read so far.
 //
 // Threads.  No global state: separate calls on separate Scenes may run at
 // the same time.
@@ -195,7 +195,7 @@ struct ReadOptions {
     // only during the call and may be moved from; the Scene holds what was
     // read before it (a later MAT_ENTRY may still fill a placeholder that
     // face_material points to).  An exception from it stops the read and
-    // leaves the read function.
+    // propagates to the read function's caller.
     std::function<void(Mesh &)> on_mesh;
     // Called after each piece fed to the parser (64 KiB from files and
     // streams, 1 MiB from buffers): bytes so far, total bytes (0 if the
