@@ -1,7 +1,9 @@
 # lib3dsc::cxx, the C++17 scene layer the adapters share (built with LIB3DSC_BUILD_CXX or any adapter).
 enable_language(CXX)
 
-add_library(lib3dsc_cxx STATIC src/scene.cpp)
+# By job: the model's queries, the event-to-scene builder, the sources (one
+# read loop for paths, streams and buffers), smoothing-group normals.
+add_library(lib3dsc_cxx STATIC src/scene.cpp src/builder.cpp src/sources.cpp src/normals.cpp)
 add_library(lib3dsc::cxx ALIAS lib3dsc_cxx)
 target_include_directories(lib3dsc_cxx PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -38,8 +40,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lib3dsc-cxx.pc DESTINATION ${LIB3DSC_I
 
 if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_executable(test_scene tests/test_scene.cpp)
-  target_link_libraries(test_scene PRIVATE lib3dsc::cxx)
+  target_link_libraries(test_scene PRIVATE lib3dsc::cxx lib3dsc_testkit)
   target_compile_options(test_scene PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
   add_test(NAME cxx:scene COMMAND test_scene ${PROJECT_SOURCE_DIR}/data)
   set_tests_properties(cxx:scene PROPERTIES LABELS adapter)  # scripts/test.sh runs these under valgrind
+  # The public header compiles with nothing before it.
+  add_library(scene_header_alone OBJECT tests/header_alone.cpp)
+  target_link_libraries(scene_header_alone PRIVATE lib3dsc::cxx)
+  target_compile_options(scene_header_alone PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
 endif()
