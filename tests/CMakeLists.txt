@@ -106,6 +106,18 @@ elseif(LIB3DSC_REQUIRE_PEERS)
   message(FATAL_ERROR "lib3ds and assimp are needed for the peer tests (Debian: scripts/deps.sh bench)")
 endif()
 
+# The scene layer's keyframer against lib3ds 1.3's evaluation (test-only peer).
+if(LIB3DSC_HAVE_PEERS AND TARGET lib3dsc_cxx)
+  add_executable(probe_lib3ds_eval peers/probe_lib3ds_eval.c)
+  target_include_directories(probe_lib3ds_eval SYSTEM PRIVATE ${LIB3DSC_PEER_LIB3DS_INCLUDE})
+  target_link_libraries(probe_lib3ds_eval PRIVATE ${LIB3DSC_PEER_LIB3DS} m)
+  add_executable(test_keyframer_peer ${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests/test_keyframer_peer.cpp)
+  target_link_libraries(test_keyframer_peer PRIVATE lib3dsc::cxx)
+  target_compile_options(test_keyframer_peer PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+  add_test(NAME cxx:keyframer_lib3ds COMMAND test_keyframer_peer $<TARGET_FILE:probe_lib3ds_eval> ${LIB3DSC_DATA})
+  set_tests_properties(cxx:keyframer_lib3ds PROPERTIES LABELS peer)
+endif()
+
 if(LIB3DSC_BUILD_TOOLS)
   # 3dsc copy: byte-identical copies, repairs (read back by lib3ds), refusals.
   add_test(NAME tool:copy

@@ -36,6 +36,7 @@ Quat quat_multiply(const Quat &a, const Quat &b)
 namespace {
 
 using Vec4d = std::array<double, 4>;
+const double kHalfTurn = 3.14159265358979323846;   // of a quaternion log: a whole turn of rotation
 
 bool is_rotation(uint16_t kind) { return kind == LIB3DSC_CHUNK_ROT_TRACK_TAG; }
 bool is_step(uint16_t kind) { return kind == LIB3DSC_CHUNK_HIDE_TRACK_TAG || kind == LIB3DSC_CHUNK_MORPH_TRACK_TAG; }
@@ -191,6 +192,19 @@ TrackCurve::TrackCurve(const Track &track) : kind_(track.chunk_id), wraps_(track
             rot_.push_back(q);
         }
         rot_in_ = rot_out_ = rot_;
+        // Each step from its key's angle and axis, so whole turns survive.
+        rot_step_.assign(n, Vec4d{});
+        for (size_t i = 1; i < n; ++i) {
+            const Key &k = keys_[i];
+            double ax = k.value[1], ay = k.value[2], az = k.value[3];
+            double len = std::sqrt(ax * ax + ay * ay + az * az);
+            if (len < 1e-12)
+                continue;
+            Quat axis = quat_multiply(quat_multiply(conjugate(rot_[i - 1]), Quat{0, ax / len, ay / len, az / len}),
+                                      rot_[i - 1]);
+            double half = -0.5 * double(k.value[0]);
+            rot_step_[i] = Vec4d{{0, axis.x * half, axis.y * half, axis.z * half}};
+        }
     } else {
         in_.assign(n, Vec4d{});
         out_.assign(n, Vec4d{});
@@ -201,7 +215,7 @@ TrackCurve::TrackCurve(const Track &track) : kind_(track.chunk_id), wraps_(track
     // log of the relative rotation (a pure quaternion in [1..3]).
     auto difference = [&](size_t from, size_t to) {
         if (rotation)
-            return quat_log(quat_multiply(conjugate(rot_[from]), rot_[to]));
+            return to == from + 1 ? rot_step_[to] : quat_log(quat_multiply(conjugate(rot_[from]), rot_[to]));
         Vec4d d{};
         for (size_t c = 0; c < 4; ++c)
             d[c] = double(keys_[to].value[c]) - keys_[from].value[c];
@@ -302,8 +316,27 @@ Quat TrackCurve::rotation(double t, const EvalOptions &opt) const
         return rot_[i];
     if (opt.ease)
         u = ease(u, keys_[i].ease_from, keys_[i + 1].ease_to);
-    Quat chord = slerp(rot_[i], rot_[i + 1], u);
-    Quat inner = slerp(rot_out_[i], rot_in_[i + 1], u);
+    // squad = slerp(chord(u), inner(u), 2u(1-u)), chord from key i to i+1 and
+    // inner between their controls, both along the keyed turn: the chord is
+    // q_i exp(u G) with G the step, the inner arc takes the log of its ends
+    // that is nearest G (a log is defined up to half turns of its axis).
+    const Vec4d &step = rot_step_[i + 1];
+    Quat chord = quat_multiply(rot_[i], quat_exp(Vec4d{{0, u * step[1], u * step[2], u * step[3]}}));
+    Vec4d arc = quat_log(quat_multiply(conjugate(rot_out_[i]), rot_in_[i + 1]));
+    double phi = std::sqrt(arc[1] * arc[1] + arc[2] * arc[2] + arc[3] * arc[3]);
+    double step_len = std::sqrt(step[1] * step[1] + step[2] * step[2] + step[3] * step[3]);
+    const Vec4d &dir = phi > 1e-9 ? arc : step;
+    double dir_len = phi > 1e-9 ? phi : step_len;
+    if (dir_len > 1e-12) {
+        double along = (dir[1] * step[1] + dir[2] * step[2] + dir[3] * step[3]) / dir_len;
+        double turns = std::round((along - phi) / kHalfTurn);
+        double len = phi + turns * kHalfTurn;
+        for (size_t c = 1; c < 4; ++c)
+            arc[c] = dir[c] / dir_len * len;
+    }
+    Quat inner = quat_multiply(rot_out_[i], quat_exp(Vec4d{{0, u * arc[1], u * arc[2], u * arc[3]}}));
+    if (chord.w * inner.w + chord.x * inner.x + chord.y * inner.y + chord.z * inner.z < 0)
+        inner = Quat{-inner.w, -inner.x, -inner.y, -inner.z};   // same rotation, near side
     return slerp(chord, inner, 2 * u * (1 - u));
 }
 

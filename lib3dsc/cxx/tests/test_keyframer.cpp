@@ -252,6 +252,26 @@ void test_rotation_accumulation()
     TrackCurve ct(track(LIB3DSC_CHUNK_ROT_TRACK_TAG, tight));
     check_z_quat(ct.rotation(2.5), -69.375, "tension 1 quarter 0-1");
     check_z_quat(ct.rotation(5), -90, "tension 1 mid 0-1");
+    // Whole turns in one key: (0, 0) then (30, 360 degrees) about z.  Two keys with
+    // default TCB: controls = keys, so squad is the chord, which turns by the
+    // keyed angle: half angle -180 u.  u = 1/4: -45; u = 1/2: -90 (a half turn,
+    // about z only).  720 degrees: -360 u; u = 1/4: -90, u = 1/2: -180.
+    const float turn = float(2 * kPi);
+    TrackCurve spin(track(LIB3DSC_CHUNK_ROT_TRACK_TAG, {key(0, 0, 0, 0, 1), key(30, turn, 0, 0, 1)}));
+    check_z_quat(spin.rotation(7.5), -45, "360 spin at 1/4");
+    check_z_quat(spin.rotation(15), -90, "360 spin at 1/2");
+    check_z_quat(spin.rotation(30), -180, "360 spin at the key");
+    TrackCurve spin2(track(LIB3DSC_CHUNK_ROT_TRACK_TAG, {key(0, 0, 0, 0, 1), key(30, 2 * turn, 0, 0, 1)}));
+    check_z_quat(spin2.rotation(7.5), -90, "720 spin at 1/4");
+    check_z_quat(spin2.rotation(15), -180, "720 spin at 1/2");
+    // 270 degrees twice (0, 0) (10, 270) (20, 270): equal steps of half angle -135,
+    // so every control equals its key (out = 0.5 (0.5 g + (0.5 - 1) g) = 0) and the
+    // curve is the keyed long way round: t = 5: -67.5; t = 15: -135 - 67.5 = -202.5.
+    const float three_quarters = float(1.5 * kPi);
+    TrackCurve longway(track(LIB3DSC_CHUNK_ROT_TRACK_TAG,
+                             {key(0, 0, 0, 0, 1), key(10, three_quarters, 0, 0, 1), key(20, three_quarters, 0, 0, 1)}));
+    check_z_quat(longway.rotation(5), -67.5, "270 steps at 5");
+    check_z_quat(longway.rotation(15), -202.5, "270 steps at 15");
     // A zero axis is no rotation.
     Quat z = TrackCurve(track(LIB3DSC_CHUNK_ROT_TRACK_TAG, {key(0, 1, 0, 0, 0)})).rotation(0);
     near(z.w, 1, "zero axis: identity");

@@ -22,10 +22,11 @@
 // - Rotation keys are angle-axis deltas relative to the previous key.  The
 //   absolute rotation is q_k = q(axis_k, -angle_k) * q_(k-1): the angle is
 //   negated, as lib3ds, assimp and Blender all do.  Interpolation is squad
-//   with Kochanek-Bartels quaternion tangents; no shortest-arc flip is made,
-//   so a delta between 180 and 360 degrees turns the long way it was keyed.
-//   A single delta of 360 degrees or more is not representable (quaternions
-//   repeat every 720): keep each key's delta below one turn.
+//   with Kochanek-Bartels quaternion tangents.  Each segment turns by its
+//   key's own angle: no shortest-arc flip, and a delta of a whole turn or more
+//   (a spinning rotor keyed as 360 degrees) spins that far.  lib3ds's slerp
+//   agrees below 180 degrees; past that its tangents take the short arc and at
+//   360 it leaves the rotation axis.
 // - Ease (3D Studio's): the segment from key k to k+1 accelerates over
 //   key k's ease_from and decelerates over key k+1's ease_to (fractions of the
 //   segment, scaled down when they sum above 1), constant speed between.
@@ -165,6 +166,7 @@ private:
     std::vector<Key> keys_;
     std::vector<std::array<double, 4>> in_, out_;   // Hermite tangents per key (vector tracks)
     std::vector<Quat> rot_, rot_in_, rot_out_;      // absolute rotations and squad controls
+    std::vector<std::array<double, 4>> rot_step_;   // key i-1 -> i as a log in key i-1's frame, whole turns kept
 };
 
 // A node evaluated at a time.

@@ -1,0 +1,356 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The keyframer model against lib3ds 1.3 (test-only peer, through
+// probe_lib3ds_eval) on every data file with a keyframer section: the node
+// matrices, and the bounds of every drawn mesh, at the segment's start,
+// middle, end and a fractional frame, ease off (lib3ds ignores ease).
+// Left out, and counted, where lib3ds 1.3 differs by design (see
+// lib3ds_differs: before a first key, end-key TCB, rotation deltas of 180
+// degrees or more).  Agreement: within 1e-5 of the scene's size (the diagonal of
+// the stored vertices' bounds, or the compared values' magnitude if larger).
+//
+//     test_keyframer_peer PROBE DATA_DIR
+#include <lib3dsc/keyframer.hpp>
+#include <lib3dsc/lib3dsc_stdio.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "test_support.hpp"
+
+using namespace lib3dsc;
+
+namespace {
+
+struct StoredMesh {
+    std::vector<float> points;
+    std::array<float, 12> matrix{{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}};
+};
+
+// What the test needs from a file, gathered from the core's events.  The
+// scene builder will provide the Keyframer itself once it is wired to the
+// keyframer model; until then this small collector stands in for it.
+struct Collector {
+    Keyframer kf;
+    std::map<std::string, StoredMesh> meshes;
+    double lo[3] = {DBL_MAX, DBL_MAX, DBL_MAX}, hi[3] = {-DBL_MAX, -DBL_MAX, -DBL_MAX};
+    bool in_node = false, in_track = false, in_mesh = false;
+    KeyframerNode node;
+    Track track;
+    std::string object;
+    StoredMesh mesh;
+
+    static bool is_node(uint16_t id) { return id >= LIB3DSC_CHUNK_AMBIENT_NODE_TAG && id <= LIB3DSC_CHUNK_SPOTLIGHT_NODE_TAG; }
+    static bool is_track(uint16_t id) { return id >= LIB3DSC_CHUNK_POS_TRACK_TAG && id <= LIB3DSC_CHUNK_HIDE_TRACK_TAG; }
+
+    void on(const lib3dsc_event &ev)
+    {
+        const lib3dsc_chunk &c = *ev.chunk;
+        switch (ev.type) {
+        case LIB3DSC_EV_BEGIN:
+            if (is_node(c.id) && c.parent_id == LIB3DSC_CHUNK_KFDATA) {
+                in_node = true;
+                node = KeyframerNode();
+                node.chunk_id = c.id;
+            } else if (in_node && is_track(c.id)) {
+                in_track = true;
+                track = Track();
+                track.chunk_id = c.id;
+            } else if (c.id == LIB3DSC_CHUNK_N_TRI_OBJECT) {
+                in_mesh = true;
+                mesh = StoredMesh();
+            }
+            break;
+        case LIB3DSC_EV_END:
+            if (in_track && is_track(c.id)) {
+                node.tracks.push_back(track);
+                in_track = false;
+            } else if (in_node && is_node(c.id)) {
+                kf.nodes.push_back(node);
+                in_node = false;
+            } else if (in_mesh && c.id == LIB3DSC_CHUNK_N_TRI_OBJECT) {
+                meshes[object] = mesh;
+                in_mesh = false;
+            }
+            break;
+        case LIB3DSC_EV_VALUE:
+            value(c.id, ev.u.value);
+            break;
+        case LIB3DSC_EV_ARRAY:
+            if (in_track && is_track(c.id))
+                for (uint32_t i = 0; i < ev.u.array.count; ++i)
+                    track.keys.push_back(Key::from_core(ev.u.array.data.keys[i]));
+            if (in_mesh && c.id == LIB3DSC_CHUNK_POINT_ARRAY)
+                for (uint32_t i = 0; i < 3 * ev.u.array.count; ++i) {
+                    float f = ev.u.array.data.f32[i];
+                    mesh.points.push_back(f);
+                    lo[i % 3] = std::min(lo[i % 3], double(f));
+                    hi[i % 3] = std::max(hi[i % 3], double(f));
+                }
+            break;
+        default:
+            break;
+        }
+    }
+
+    void value(uint16_t id, const lib3dsc_value &v)
+    {
+        switch (id) {
+        case LIB3DSC_CHUNK_NAMED_OBJECT: object = v.str; break;
+        case LIB3DSC_CHUNK_MESH_MATRIX: std::copy(v.matrix, v.matrix + 12, mesh.matrix.begin()); break;
+        case LIB3DSC_CHUNK_KFSEG:
+            kf.has_segment = true;
+            kf.segment_start = v.kfseg.start;
+            kf.segment_end = v.kfseg.end;
+            break;
+        case LIB3DSC_CHUNK_KFCURTIME:
+            kf.has_current_frame = true;
+            kf.current_frame_raw = v.u32;
+            break;
+        case LIB3DSC_CHUNK_NODE_HDR:
+            node.name = v.node_hdr.name;
+            node.flags1 = v.node_hdr.flags1;
+            node.flags2 = v.node_hdr.flags2;
+            node.parent = v.node_hdr.parent;
+            break;
+        case LIB3DSC_CHUNK_NODE_ID: node.id = v.u16; break;
+        case LIB3DSC_CHUNK_INSTANCE_NAME: node.instance = v.str; break;
+        case LIB3DSC_CHUNK_PIVOT: std::copy(v.vec, v.vec + 3, node.pivot.begin()); break;
+        default:
+            if (in_track && is_track(id))
+                track.flags = v.track.flags;
+            break;
+        }
+    }
+
+    double size() const
+    {
+        if (lo[0] > hi[0])
+            return 1;
+        return std::max(1e-6, std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                        (hi[2] - lo[2]) * (hi[2] - lo[2])));
+    }
+};
+
+lib3dsc_action on_event(void *user, const lib3dsc_event *ev)
+{
+    static_cast<Collector *>(user)->on(*ev);
+    return LIB3DSC_CONTINUE;
+}
+
+struct PeerRow {
+    double frame;
+    unsigned id;
+    std::vector<double> numbers;
+    std::string name;
+};
+
+// Lines "node ..." and "draw ..." of the probe, keyed by kind.
+std::vector<std::pair<std::string, PeerRow>> run_probe(const std::string &probe, const std::string &file,
+                                                       const std::vector<double> &frames)
+{
+    std::ostringstream cmd;
+    cmd << "'" << probe << "' '" << file << "'";
+    for (double f : frames)
+        cmd << " " << f;
+    std::vector<std::pair<std::string, PeerRow>> rows;
+    std::unique_ptr<FILE, int (*)(FILE *)> pipe(popen(cmd.str().c_str(), "r"), pclose);
+    if (!pipe)
+        return rows;
+    char line[4096];
+    while (std::fgets(line, sizeof line, pipe.get())) {
+        std::istringstream in(line);
+        std::string kind;
+        PeerRow r;
+        in >> kind >> r.frame >> r.id;
+        size_t count = kind == "node" ? 17 : kind == "draw" ? 7 : 0;   // node: type + 16; draw: n + 6
+        for (size_t i = 0; i < count; ++i) {
+            double x;
+            in >> x;
+            r.numbers.push_back(x);
+        }
+        std::getline(in >> std::ws, r.name);
+        while (!r.name.empty() && (r.name.back() == '\n' || r.name.back() == '\r'))
+            r.name.pop_back();
+        if (count && t3::check(r.numbers.size() == count && !r.name.empty(), "probe line parses: " + std::string(line)))
+            rows.emplace_back(kind, r);
+    }
+    return rows;
+}
+
+struct Totals {
+    int files = 0, nodes = 0, compared = 0, draws = 0, mirrored = 0, unmatched = 0;
+    int skipped[4] = {0, 0, 0, 0};   // by lib3ds_differs' reason
+    double worst = 0;   // largest error / tolerance
+};
+
+// Where lib3ds 1.3 differs from the model by design, for the matrix tracks
+// (position, rotation, scale) of node i or an ancestor, at frame t:
+//  1  before a multi-key track's first key: lib3ds returns the last key;
+//  2  next to an end key with stored TCB values (no loop): lib3ds 1.3 ignores
+//     TCB on end keys (the model applies it, as lib3ds 2.0 does);
+//  3  within a key of either side of a rotation delta of 180 degrees or more:
+//     lib3ds's tangents take the short arc there, and its slerp leaves the
+//     axis at a whole turn (the model turns by the keyed angle).
+// Returns 0 where they must agree.
+int lib3ds_differs(const Keyframer &kf, const KeyframerTree &tree, size_t i, double t)
+{
+    const uint16_t ids[] = {LIB3DSC_CHUNK_POS_TRACK_TAG, LIB3DSC_CHUNK_ROT_TRACK_TAG, LIB3DSC_CHUNK_SCL_TRACK_TAG};
+    for (int n = int(i); n >= 0; n = tree.parent(size_t(n)))
+        for (uint16_t id : ids) {
+            const TrackCurve *c = tree.curve(size_t(n), id);
+            const Track *track = kf.nodes[size_t(n)].track(id);
+            if (!c || c->size() < 2 || !track)
+                continue;
+            if (t < c->first_frame())
+                return 1;
+            // The track's keys sorted as the curve has them.
+            std::vector<Key> keys = track->keys;
+            std::stable_sort(keys.begin(), keys.end(), [](const Key &a, const Key &b) { return a.frame < b.frame; });
+            auto has_tcb = [](const Key &k) { return k.tension != 0 || k.continuity != 0 || k.bias != 0; };
+            const size_t last = keys.size() - 1;
+            if (!track->loops() && ((has_tcb(keys[0]) && t < keys[1].frame) ||
+                                    (has_tcb(keys[last]) && t > keys[last - 1].frame)))
+                return 2;
+            double span = c->last_frame() - c->first_frame(), tw = t;
+            if (c->wraps() && span > 0 && t >= c->last_frame())   // the key range, as lib3ds wraps it
+                tw = c->first_frame() + std::fmod(t - c->first_frame(), span);
+            if (id == LIB3DSC_CHUNK_ROT_TRACK_TAG)
+                for (size_t k = 1; k < keys.size(); ++k)
+                    if (std::fabs(keys[k].value[0]) >= 3.14159265358979 &&
+                        tw > keys[k < 2 ? 0 : k - 2].frame && tw < keys[std::min(k + 1, last)].frame)
+                        return 3;
+        }
+    return 0;
+}
+
+void check_file(const std::string &probe, const std::filesystem::path &path, Totals &tot)
+{
+    Collector col;
+    lib3dsc_parser p;
+    lib3dsc_init(&p, nullptr, on_event, &col);
+    lib3dsc_status st = lib3dsc_parse_path(&p, path.string().c_str());
+    if (st != LIB3DSC_OK || col.kf.nodes.empty())
+        return;
+    const Keyframer &kf = col.kf;
+    const double s = kf.segment_start, e = kf.has_segment ? kf.segment_end : kf.segment_start;
+    const std::vector<double> frames{s, 0.5 * (s + e), e, std::floor(s + 0.37 * (e - s)) + 0.375};
+    KeyframerTree tree(kf);
+    EvalOptions no_ease;
+    no_ease.ease = false;
+    std::map<double, std::vector<NodePose>> poses;
+    for (double f : frames)
+        poses[f] = tree.evaluate(f, no_ease);
+    // Our nodes by (id, name); ambiguous pairs are left out and counted.
+    std::map<std::pair<unsigned, std::string>, std::vector<size_t>> ours;
+    for (size_t i = 0; i < tree.size(); ++i)
+        ours[{tree.node_id(i), kf.nodes[i].name}].push_back(i);
+    const double size = col.size();
+    const std::string label = path.filename().string();
+    ++tot.files;
+    tot.nodes += int(tree.size());
+    int file_compared = 0, file_skipped = 0;
+    for (const auto &row : run_probe(probe, path.string(), frames)) {
+        const PeerRow &r = row.second;
+        auto it = ours.find({r.id, r.name});
+        if (it == ours.end() || it->second.size() != 1) {
+            ++tot.unmatched;
+            continue;
+        }
+        size_t i = it->second.front();
+        if (int why = lib3ds_differs(kf, tree, i, r.frame)) {
+            ++tot.skipped[why];
+            ++file_skipped;
+            continue;
+        }
+        const NodePose &pose = poses[r.frame][i];
+        std::ostringstream what;
+        what << label << " node " << i << " '" << r.name << "' frame " << r.frame;
+        double err = 0, mag = size;
+        if (row.first == "node") {
+            // Distance between the two matrices' images of the scene's bound corners.
+            for (int corner = 0; corner < 8; ++corner) {
+                std::array<double, 3> q{{corner & 1 ? col.hi[0] : col.lo[0], corner & 2 ? col.hi[1] : col.lo[1],
+                                         corner & 4 ? col.hi[2] : col.lo[2]}};
+                if (col.lo[0] > col.hi[0])
+                    q = {{0, 0, 0}};
+                std::array<double, 3> a = mat4_apply(pose.world, q);
+                for (size_t k = 0; k < 3; ++k) {
+                    double b = r.numbers[1 + k * 4 + 0] * q[0] + r.numbers[1 + k * 4 + 1] * q[1] +
+                               r.numbers[1 + k * 4 + 2] * q[2] + r.numbers[1 + k * 4 + 3];
+                    err = std::max(err, std::fabs(a[k] - b));
+                    mag = std::max(mag, std::fabs(b));
+                }
+            }
+            what << " matrix";
+        } else {
+            auto m = col.meshes.find(r.name);
+            if (m == col.meshes.end()) {
+                ++tot.unmatched;
+                continue;
+            }
+            Mat4 v = mesh_vertex_transform(pose.world, kf.nodes[i].pivot, m->second.matrix);
+            double lo[3] = {DBL_MAX, DBL_MAX, DBL_MAX}, hi[3] = {-DBL_MAX, -DBL_MAX, -DBL_MAX};
+            for (size_t k = 0; k + 2 < m->second.points.size(); k += 3) {
+                std::array<double, 3> a = mat4_apply(v, {{m->second.points[k], m->second.points[k + 1], m->second.points[k + 2]}});
+                for (size_t c = 0; c < 3; ++c) {
+                    lo[c] = std::min(lo[c], a[c]);
+                    hi[c] = std::max(hi[c], a[c]);
+                }
+            }
+            for (size_t c = 0; c < 3; ++c) {
+                err = std::max({err, std::fabs(lo[c] - r.numbers[1 + c]), std::fabs(hi[c] - r.numbers[4 + c])});
+                mag = std::max({mag, std::fabs(r.numbers[1 + c]), std::fabs(r.numbers[4 + c])});
+            }
+            what << " drawn bounds";
+            ++tot.draws;
+            Mat4 mm = mesh_matrix4(m->second.matrix);
+            if (mm[0] * (mm[5] * mm[10] - mm[6] * mm[9]) - mm[1] * (mm[4] * mm[10] - mm[6] * mm[8]) +
+                    mm[2] * (mm[4] * mm[9] - mm[5] * mm[8]) < 0)
+                ++tot.mirrored;
+        }
+        double tol = 1e-5 * mag;
+        tot.worst = std::max(tot.worst, err / tol);
+        t3::check_near(err, 0, tol, what.str());
+        ++tot.compared;
+        ++file_compared;
+    }
+    std::printf("  %s: %zu nodes, %d comparisons, %d left out%s\n", label.c_str(), tree.size(),
+                file_compared, file_skipped, tree.warnings().empty() ? "" : ", tree warnings");
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc != 3) {
+        std::fprintf(stderr, "usage: test_keyframer_peer PROBE DATA_DIR\n");
+        return 2;
+    }
+    std::vector<std::filesystem::path> files;
+    for (const auto &entry : std::filesystem::recursive_directory_iterator(argv[2])) {
+        std::string ext = entry.path().extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+        std::string rel = std::filesystem::relative(entry.path(), argv[2]).generic_string();
+        if (entry.is_regular_file() && ext == ".3ds" && rel.rfind("invalid/", 0) != 0)
+            files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    Totals tot;
+    for (const auto &f : files)
+        check_file(argv[1], f, tot);
+    std::printf("keyframer vs lib3ds 1.3: %d files, %d nodes, %d comparisons (%d of drawn bounds, %d of them of a mirrored mesh) "
+                "agree within "
+                "1e-5 of the scene's size (worst %.3g of it); left out where lib3ds differs by design: %d before a "
+                "first key, %d next to an end key with TCB, %d near a rotation delta of 180 degrees or more; "
+                "%d unmatched\n",
+                tot.files, tot.nodes, tot.compared, tot.draws, tot.mirrored, tot.worst * 1e-5, tot.skipped[1], tot.skipped[2],
+                tot.skipped[3], tot.unmatched);
+    t3::check(tot.files >= 20, "at least 20 files with a keyframer");
+    t3::check_eq(tot.unmatched, 0, "every lib3ds node matched");
+    return t3::finish("test_keyframer_peer");
+}

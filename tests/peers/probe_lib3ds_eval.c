@@ -1,0 +1,86 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/* probe_lib3ds_eval: lib3ds 1.3's keyframer evaluation of a file, for the
+ * differential test of the scene layer's keyframer (test-only peer).
+ *
+ *   probe_lib3ds_eval FILE FRAME...
+ *
+ * For each frame, after lib3ds_file_eval, one line per node:
+ *   node FRAME ID TYPE m00 m01 m02 m03 m10 ... m33 NAME
+ * (the node matrix row by row; NAME is the rest of the line) and, for an
+ * object node that names a mesh, the bounds of its vertices drawn at
+ * node matrix * T(-pivot) * inverse(mesh matrix), as 3dsplay draws them:
+ *   draw FRAME ID VERTICES minx miny minz maxx maxy maxz NAME */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <lib3ds/file.h>
+#include <lib3ds/matrix.h>
+#include <lib3ds/mesh.h>
+#include <lib3ds/node.h>
+#include <lib3ds/vector.h>
+
+static void print_draw(Lib3dsFile *f, Lib3dsNode *n, double frame)
+{
+    Lib3dsMesh *mesh;
+    Lib3dsMatrix inv, m;
+    Lib3dsVector lo = {0, 0, 0}, hi = {0, 0, 0}, p;
+    Lib3dsDword i;
+    int k;
+    if (n->type != LIB3DS_OBJECT_NODE || strcmp(n->name, "$$$DUMMY") == 0)
+        return;
+    mesh = lib3ds_file_mesh_by_name(f, n->name);
+    if (!mesh || mesh->points == 0)
+        return;
+    lib3ds_matrix_copy(inv, mesh->matrix);
+    lib3ds_matrix_inv(inv);
+    lib3ds_matrix_copy(m, n->matrix);
+    lib3ds_matrix_translate_xyz(m, -n->data.object.pivot[0], -n->data.object.pivot[1], -n->data.object.pivot[2]);
+    lib3ds_matrix_mult(m, inv);
+    for (i = 0; i < mesh->points; i++) {
+        lib3ds_vector_transform(p, m, mesh->pointL[i].pos);
+        for (k = 0; k < 3; k++) {
+            if (i == 0 || p[k] < lo[k])
+                lo[k] = p[k];
+            if (i == 0 || p[k] > hi[k])
+                hi[k] = p[k];
+        }
+    }
+    printf("draw %.9g %u %lu %.9g %.9g %.9g %.9g %.9g %.9g %s\n", frame, (unsigned)n->node_id,
+           (unsigned long)mesh->points, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], n->name);
+}
+
+static void print_nodes(Lib3dsFile *f, Lib3dsNode *n, double frame)
+{
+    int r, c;
+    for (; n; n = n->next) {
+        printf("node %.9g %u %d", frame, (unsigned)n->node_id, (int)n->type);
+        for (r = 0; r < 4; r++)
+            for (c = 0; c < 4; c++)
+                printf(" %.9g", n->matrix[c][r]);   /* lib3ds: matrix[column][row] */
+        printf(" %s\n", n->name);
+        print_draw(f, n, frame);
+        print_nodes(f, n->childs, frame);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    Lib3dsFile *f;
+    int i;
+    if (argc < 3) {
+        fputs("usage: probe_lib3ds_eval FILE FRAME...\n", stderr);
+        return 2;
+    }
+    if (!(f = lib3ds_file_load(argv[1]))) {
+        fprintf(stderr, "probe_lib3ds_eval: %s: lib3ds_file_load failed\n", argv[1]);
+        return 1;
+    }
+    for (i = 2; i < argc; i++) {
+        double frame = atof(argv[i]);
+        lib3ds_file_eval(f, (Lib3dsFloat)frame);
+        print_nodes(f, f->nodes, frame);
+    }
+    lib3ds_file_free(f);
+    return 0;
+}
