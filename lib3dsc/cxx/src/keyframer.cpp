@@ -126,16 +126,9 @@ KeyframerTree::KeyframerTree(const Keyframer &kf)
             warnings_.push_back(node_label(node, i) + ": node id " + std::to_string(ids_[i]) +
                                 " already used by node " + std::to_string(ins.first->second) +
                                 "; children naming it attach to the first");
-        for (const Track &t : node.tracks) {
-            bool replaced = false;
-            for (auto &c : curves_[i])
-                if (c.first == t.chunk_id) {
-                    c.second = TrackCurve(t);    // the last track of a kind is used
-                    replaced = true;
-                }
-            if (!replaced)
-                curves_[i].emplace_back(t.chunk_id, TrackCurve(t));
-        }
+        for (uint16_t kind = LIB3DSC_CHUNK_POS_TRACK_TAG; kind <= LIB3DSC_CHUNK_HIDE_TRACK_TAG; ++kind)
+            if (const Track *t = node.track(kind))
+                curves_[i].emplace_back(kind, TrackCurve(*t));
     }
     for (size_t i = 0; i < n; ++i) {
         uint16_t p = kf.nodes[i].parent;

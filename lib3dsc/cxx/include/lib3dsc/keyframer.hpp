@@ -17,8 +17,9 @@
 // - Splines: Kochanek-Bartels (tension, continuity, bias) with 3D Studio's
 //   correction for uneven key spacing.  An end key's missing neighbour
 //   difference is taken equal to the one it has, then its TCB applies; with
-//   default TCB that is the chord to the neighbour (lib3ds 1.3 uses the chord
-//   always), so two default keys interpolate linearly.
+//   default TCB that is the chord to the neighbour, so two default keys
+//   interpolate linearly.  (lib3ds 2.0 does the same; lib3ds 1.3 ignores the
+//   TCB of end keys and always uses the chord.)
 // - Rotation keys are angle-axis deltas relative to the previous key.  The
 //   absolute rotation is q_k = q(axis_k, -angle_k) * q_(k-1): the angle is
 //   negated, as lib3ds, assimp and Blender all do.  Interpolation is squad
@@ -35,8 +36,10 @@
 //   key.  A looping track ((flags & 3) == 3) wraps time over its key range and
 //   takes its end tangents across the wrap (the last key repeats the first,
 //   as 3D Studio writes loops); a repeating one ((flags & 3) == 2) wraps time
-//   but keeps the end-key rule.  (lib3ds 1.3 reads bit 0 as "wrap" and bit 1
-//   as "cyclic tangents", and returns the last key before the first.)
+//   but keeps the end-key rule; (flags & 3) == 1, undefined in 3dsinfo.txt,
+//   is single.  (lib3ds 1.3 reads bit 0 as "wrap" and bit 1 as "cyclic
+//   tangents", and returns the last key before the first.)  Wrapping maps t
+//   to first + (t - first) mod (last - first), in both directions.
 // - Hide track: the node is visible before the first key; each key toggles.
 //   Morph track: the name of the last key at or before t (the first key's
 //   before it).
