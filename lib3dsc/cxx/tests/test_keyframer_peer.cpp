@@ -7,6 +7,8 @@
 // lib3ds_differs: before a first key, end-key TCB, rotation deltas of 180
 // degrees or more).  Agreement: within 1e-5 of the scene's size (the diagonal of
 // the stored vertices' bounds, or the compared values' magnitude if larger).
+// Also, where KFCURTIME is in ticks (3ds Max), the vertices placed at that
+// frame must be the stored ones.
 //
 //     test_keyframer_peer PROBE DATA_DIR
 #include <lib3dsc/keyframer.hpp>
@@ -184,6 +186,7 @@ std::vector<std::pair<std::string, PeerRow>> run_probe(const std::string &probe,
 
 struct Totals {
     int files = 0, nodes = 0, compared = 0, draws = 0, mirrored = 0, unmatched = 0;
+    int tick_files = 0;   // KFCURTIME in ticks
     int skipped[4] = {0, 0, 0, 0};   // by lib3ds_differs' reason
     double worst = 0;   // largest error / tolerance
 };
@@ -226,6 +229,29 @@ int lib3ds_differs(const Keyframer &kf, const KeyframerTree &tree, size_t i, dou
                         return 3;
         }
     return 0;
+}
+
+// The largest distance between a drawn vertex at frame t and its stored position.
+double stored_mismatch(const Collector &col, const KeyframerTree &tree, double t)
+{
+    EvalOptions no_ease;
+    no_ease.ease = false;
+    std::vector<NodePose> poses = tree.evaluate(t, no_ease);
+    double worst = 0;
+    for (size_t i = 0; i < tree.size(); ++i) {
+        const KeyframerNode &node = col.kf.nodes[i];
+        auto m = col.meshes.find(node.name);
+        if (!node.draws_mesh() || m == col.meshes.end())
+            continue;
+        Mat4 v = mesh_vertex_transform(poses[i].world, node.pivot, m->second.matrix);
+        const std::vector<float> &p = m->second.points;
+        for (size_t k = 0; k + 2 < p.size(); k += 3) {
+            std::array<double, 3> a = mat4_apply(v, {{p[k], p[k + 1], p[k + 2]}});
+            for (size_t c = 0; c < 3; ++c)
+                worst = std::max(worst, std::fabs(a[c] - p[k + c]));
+        }
+    }
+    return worst;
 }
 
 void check_file(const std::string &probe, const std::filesystem::path &path, Totals &tot)
@@ -319,6 +345,15 @@ void check_file(const std::string &probe, const std::filesystem::path &path, Tot
         ++tot.compared;
         ++file_compared;
     }
+    // 3ds Max stores vertices at its current frame, which it writes in ticks:
+    // there the placed vertices are the stored ones.  (In these files the
+    // ticks also lie past every key, where the tracks hold their last key, so
+    // the raw value would agree too: the rule itself is unit-tested.)
+    if (kf.current_frame_in_ticks()) {
+        t3::check_near(stored_mismatch(col, tree, kf.current_frame()), 0, 1e-5 * size,
+                       label + ": placed = stored vertices at the current frame " + std::to_string(kf.current_frame()));
+        ++tot.tick_files;
+    }
     std::printf("  %s: %zu nodes, %d comparisons, %d left out%s\n", label.c_str(), tree.size(),
                 file_compared, file_skipped, tree.warnings().empty() ? "" : ", tree warnings");
 }
@@ -350,6 +385,8 @@ int main(int argc, char **argv)
                 "%d unmatched\n",
                 tot.files, tot.nodes, tot.compared, tot.draws, tot.mirrored, tot.worst * 1e-5, tot.skipped[1], tot.skipped[2],
                 tot.skipped[3], tot.unmatched);
+    std::printf("current frame in ticks: %d files, placed = stored vertices at the decoded frame\n", tot.tick_files);
+    t3::check(tot.tick_files >= 5, "files with the current frame in ticks");
     t3::check(tot.files >= 20, "at least 20 files with a keyframer");
     t3::check_eq(tot.unmatched, 0, "every lib3ds node matched");
     return t3::finish("test_keyframer_peer");
