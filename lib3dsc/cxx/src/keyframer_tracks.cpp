@@ -270,7 +270,7 @@ void TrackCurve::locate(double t, size_t &i, double &u) const
 {
     t = wrap(t);
     u = -1;
-    if (t <= frames_.front()) {
+    if (!(t > frames_.front())) {   // also NaN: hold the first key
         i = 0;
         return;
     }
@@ -350,7 +350,7 @@ bool TrackCurve::hidden(double t) const
 std::vector<std::array<double, 2>> TrackCurve::hidden_spans(double t0, double t1) const
 {
     std::vector<std::array<double, 2>> spans;
-    if (frames_.empty() || t1 < t0)
+    if (frames_.empty() || !std::isfinite(t0) || !std::isfinite(t1) || t1 < t0)
         return spans;
     // Times where the state may change within (t0, t1]: the key frames, and
     // for a wrapping track their copies one key range apart.
@@ -358,7 +358,8 @@ std::vector<std::array<double, 2>> TrackCurve::hidden_spans(double t0, double t1
     double span = frames_.back() - frames_.front();
     if (wraps_ && frames_.size() >= 2 && span > 0) {
         double first_period = std::floor((t0 - frames_.front()) / span);
-        for (double p = first_period; frames_.front() + p * span <= t1; p += 1)
+        double last_period = std::min(std::floor((t1 - frames_.front()) / span), first_period + 1e6);
+        for (double p = first_period; p <= last_period; p += 1)
             for (double f : frames_)
                 if (f + p * span > t0 && f + p * span <= t1)
                     cuts.push_back(f + p * span);

@@ -77,6 +77,12 @@ void test_one_key_and_empty()
     Quat q = TrackCurve(track(LIB3DSC_CHUNK_ROT_TRACK_TAG, {})).rotation(4);
     near(q.w, 1, "empty rotation is identity (w)");
     near(q.z, 0, "empty rotation is identity (z)");
+    // A NaN time holds the first key; NaN or infinite span bounds give no spans.
+    near(c.value(std::nan(""))[0], 1, "NaN time holds");
+    TrackCurve two(track(LIB3DSC_CHUNK_POS_TRACK_TAG, {key(0, 1), key(10, 2)}, 3));
+    near(two.value(std::nan(""))[0], 1, "NaN time holds the first key (looping)");
+    TrackCurve hide(track(LIB3DSC_CHUNK_HIDE_TRACK_TAG, {key(0, 0), key(10, 0)}, 3));
+    t3::check(hide.hidden_spans(0, HUGE_VAL).empty(), "no spans to infinity");
     // Two keys on one frame: the later one wins (as lib3ds).
     near(x_at(track(LIB3DSC_CHUNK_POS_TRACK_TAG, {key(0, 1), key(0, 4)}), 0), 4, "duplicate frame, later key");
 }

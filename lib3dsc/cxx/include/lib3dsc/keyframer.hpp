@@ -152,7 +152,8 @@ public:
     Quat key_rotation(size_t i) const { return rot_[i]; }
     // Hide tracks: hidden at t; empty: false.
     bool hidden(double t) const;
-    // Hide tracks: the spans [from, to) within [t0, t1] where the node is hidden.
+    // Hide tracks: the spans [from, to) within [t0, t1] where the node is hidden
+    // (a wrapping track: over at most a million key ranges from t0).
     std::vector<std::array<double, 2>> hidden_spans(double t0, double t1) const;
     // Morph tracks: the object named at t; empty: "".
     const std::string &morph(double t) const;
