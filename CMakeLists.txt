@@ -11,6 +11,7 @@ option(LIB3DSC_REQUIRE_PEERS "Fail when lib3ds or assimp (peer test readers) are
 option(LIB3DSC_BUILD_VTK "Build vtk3DSReader against the system VTK 9" OFF)
 option(LIB3DSC_BUILD_PARAVIEW "Build the ParaView 5.11 plugin" OFF)
 option(LIB3DSC_BUILD_OPENMESH "Build the OpenMesh IO module" OFF)
+option(LIB3DSC_BUILD_MESHLAB "Build the MeshLab 2020.09 IO plugin" OFF)
 option(LIB3DSC_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
 option(LIB3DSC_BUILD_BENCH "Build the benchmark generator and peer harnesses" OFF)
 option(LIB3DSC_WITH_STDIO "Include the FILE*/path helpers (hosted builds)" ON)
@@ -23,7 +24,7 @@ endif()
 add_subdirectory(lib3dsc)
 
 # C++ adapters: the scene layer they share (lib3dsc::cxx), then the VTK reader.
-if(LIB3DSC_BUILD_VTK OR LIB3DSC_BUILD_PARAVIEW OR LIB3DSC_BUILD_OPENMESH)
+if(LIB3DSC_BUILD_VTK OR LIB3DSC_BUILD_PARAVIEW OR LIB3DSC_BUILD_OPENMESH OR LIB3DSC_BUILD_MESHLAB)
   if(NOT TARGET lib3dsc_cxx)
     add_subdirectory(lib3dsc/cxx)
   endif()
@@ -42,6 +43,10 @@ endif()
 
 if(LIB3DSC_BUILD_OPENMESH)
   add_subdirectory(openmesh_io)
+endif()
+
+if(LIB3DSC_BUILD_MESHLAB)
+  add_subdirectory(meshlab_io)
 endif()
 
 if(LIB3DSC_BUILD_BENCH)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages a build needs, if any is missing.
-# Usage: scripts/deps.sh GROUP...   (groups: core, test, bench, openmesh, paraview, vtk, hardening)
+# Usage: scripts/deps.sh GROUP...   (groups: core, test, bench, openmesh, paraview, vtk, meshlab, hardening)
 set -euo pipefail
 
 pkgs=()
@@ -14,6 +14,8 @@ for group in "$@"; do
     vtk) pkgs+=(libvtk9-dev python3-vtk9) ;;
     # python3-paraview is not installable next to python3-vtk9; the plugin build unpacks its .deb
     paraview) pkgs+=(paraview paraview-dev xvfb xauth openmpi-bin) ;;
+    # MeshLab 2020.09 and what its IO plugin's build (headers via apt-get source) and tests need
+    meshlab) pkgs+=(meshlab qtbase5-dev libqt5opengl5-dev libglew-dev libeigen3-dev dpkg-dev xz-utils xvfb xauth libgl1-mesa-dri) ;;
     hardening) pkgs+=(clang llvm valgrind qemu-user gcc-s390x-linux-gnu g++-s390x-linux-gnu libc6-dev-s390x-cross gcc-arm-none-eabi binutils-arm-none-eabi) ;;
     *) echo "deps.sh: unknown group $group" >&2; exit 2 ;;
   esac

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: BSD-3-Clause (this file; the built plugin is GPL-3, see README.md)
+#include "plugin.hpp"
+
+#include "export.hpp"
+#include "import.hpp"
+
+#include <QFile>
+
+namespace {
+
+const char layer_parameter[] = "MeshLab::IO::3DS::OneLayerPerObject";
+
+bool is_3ds(const QString &format)
+{
+    return format.compare("3ds", Qt::CaseInsensitive) == 0;
+}
+
+bool is_readable(const QString &format)
+{
+    return is_3ds(format) || format.compare("prj", Qt::CaseInsensitive) == 0;
+}
+
+QString lines(const std::vector<std::string> &list)
+{
+    QString text;
+    for (const std::string &s : list)
+        text += QString::fromStdString(s) + "\n";
+    return text;
+}
+
+std::string joined(const std::vector<std::string> &names)
+{
+    std::string all;
+    for (const std::string &n : names)
+        all += (all.empty() ? "" : ", ") + n;
+    return all;
+}
+
+}  // namespace
+
+QString Lib3dscIOPlugin::pluginName() const
+{
+    return "IO3DS_lib3dsc";
+}
+
+QList<MeshIOInterface::Format> Lib3dscIOPlugin::importFormats() const
+{
+    return {Format("3D Studio (lib3dsc)", "3DS"), Format("3D Studio project (lib3dsc)", "PRJ")};
+}
+
+QList<MeshIOInterface::Format> Lib3dscIOPlugin::exportFormats() const
+{
+    return {Format("3D Studio (lib3dsc)", "3DS")};
+}
+
+void Lib3dscIOPlugin::GetExportMaskCapability(QString &format, int &capability, int &defaultBits) const
+{
+    capability = defaultBits = is_3ds(format) ? lib3dsc::meshlab::export_capability() : 0;
+}
+
+void Lib3dscIOPlugin::initGlobalParameterSet(QAction *, RichParameterList &globals)
+{
+    if (!globals.hasParameter(layer_parameter))
+        globals.addParam(RichBool(layer_parameter, false, "3DS: one layer per object",
+                                  "Open each object of a .3ds or .prj file as a layer of its own "
+                                  "(default: all objects in one mesh)"));
+}
+
+bool Lib3dscIOPlugin::open(const QString &format, const QString &fileName, MeshModel &m, int &mask,
+                           const RichParameterList &par, vcg::CallBackPos *cb, QWidget *)
+{
+    mask = 0;
+    if (!is_readable(format)) {
+        errorMessage = "lib3dsc plugin: cannot read format " + format;
+        return false;
+    }
+    const bool per_object = par.hasParameter(layer_parameter) && par.getBool(layer_parameter);
+    const std::string path = QFile::encodeName(fileName).toStdString();
+    const lib3dsc::meshlab::ImportResult r = lib3dsc::meshlab::import_3ds(path, m, per_object, cb);
+    QString warnings;
+    if (r.warning_count > 0) {
+        warnings = QString("%1 warning(s):\n").arg(r.warning_count) + lines(r.warnings);
+        if (r.warning_count > r.warnings.size())
+            warnings += QString("(%1 more not listed)\n").arg(r.warning_count - r.warnings.size());
+    }
+    if (!r.ok) {
+        errorMessage = "lib3dsc: " + QString::fromStdString(r.error) + "\n" + warnings;
+        return false;
+    }
+    mask = r.mask;
+    Log("lib3dsc: %zu objects, %zu vertices, %zu faces (vertices as stored)", r.meshes, r.vertices, r.faces);
+    if (!r.material_names.empty())
+        Log("lib3dsc: materials: %s", joined(r.material_names).c_str());
+    for (const std::string &t : r.texture_names)
+        Log("lib3dsc: texture %s", t.c_str());
+    if (!warnings.isEmpty()) {
+        // A damaged file opened as far as lenient mode recovers it.
+        errorMessage = "lib3dsc: " + warnings;
+        Log(GLLogStream::WARNING, qUtf8Printable(warnings));
+    }
+    return true;
+}
+
+bool Lib3dscIOPlugin::save(const QString &format, const QString &fileName, MeshModel &m, const int mask,
+                           const RichParameterList &, vcg::CallBackPos *, QWidget *)
+{
+    if (!is_3ds(format)) {
+        errorMessage = "lib3dsc plugin: cannot write format " + format;
+        return false;
+    }
+    const lib3dsc::meshlab::ExportResult r =
+        lib3dsc::meshlab::export_3ds(QFile::encodeName(fileName).toStdString(), m.cm, mask);
+    if (!r.ok) {
+        errorMessage = "lib3dsc: " + QString::fromStdString(r.error);
+        return false;
+    }
+    for (const std::string &note : r.notes)
+        Log("lib3dsc: %s", note.c_str());
+    return true;
+}
