@@ -6,6 +6,8 @@
 
 #include <QFile>
 
+#include <cstdio>
+
 namespace {
 
 const char layer_parameter[] = "MeshLab::IO::3DS::OneLayerPerObject";
@@ -26,6 +28,13 @@ QString lines(const std::vector<std::string> &list)
     for (const std::string &s : list)
         text += QString::fromStdString(s) + "\n";
     return text;
+}
+
+// meshlabserver's -i drops a plugin's error string (its importMesh prints
+// only "Failed loading"), so what the user must see also goes to stderr.
+void tell(const QString &fileName, const QString &text)
+{
+    std::fprintf(stderr, "%s: %s", qUtf8Printable(fileName), qUtf8Printable(text));
 }
 
 std::string joined(const std::vector<std::string> &names)
@@ -85,6 +94,7 @@ bool Lib3dscIOPlugin::open(const QString &format, const QString &fileName, MeshM
     }
     if (!r.ok) {
         errorMessage = "lib3dsc: " + QString::fromStdString(r.error) + "\n" + warnings;
+        tell(fileName, errorMessage);
         return false;
     }
     mask = r.mask;
@@ -97,6 +107,7 @@ bool Lib3dscIOPlugin::open(const QString &format, const QString &fileName, MeshM
         // A damaged file opened as far as lenient mode recovers it.
         errorMessage = "lib3dsc: " + warnings;
         Log(GLLogStream::WARNING, qUtf8Printable(warnings));
+        tell(fileName, errorMessage);
     }
     return true;
 }
@@ -111,7 +122,8 @@ bool Lib3dscIOPlugin::save(const QString &format, const QString &fileName, MeshM
     const lib3dsc::meshlab::ExportResult r =
         lib3dsc::meshlab::export_3ds(QFile::encodeName(fileName).toStdString(), m.cm, mask);
     if (!r.ok) {
-        errorMessage = "lib3dsc: " + QString::fromStdString(r.error);
+        errorMessage = "lib3dsc: " + QString::fromStdString(r.error) + "\n";
+        tell(fileName, errorMessage);
         return false;
     }
     for (const std::string &note : r.notes)

@@ -1,1 +1,31 @@
-# tests (below)
+# Debian's meshlabserver from private plugin trees (check_meshlab.py), under a
+# private Xvfb: meshlabserver needs an X server even to convert.  Main build
+# only: MeshLab is not built with sanitizers, and valgrind would only watch
+# the Python driver, so these carry no `adapter` label.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(LIB3DSC_MESHLABSERVER meshlabserver REQUIRED)
+find_program(LIB3DSC_XVFB Xvfb REQUIRED)
+find_path(LIB3DSC_PEER_LIB3DS_INCLUDE lib3ds/file.h)
+find_library(LIB3DSC_PEER_LIB3DS NAMES 3ds)
+find_path(LIB3DSC_PEER_ASSIMP_INCLUDE assimp/cimport.h)
+find_library(LIB3DSC_PEER_ASSIMP NAMES assimp)
+
+set(ml_xvfb ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/vtk_reader/paraview/tests/with_xvfb.py)
+set(ml_args --server ${LIB3DSC_MESHLABSERVER} --plugin $<TARGET_FILE:lib3dsc_meshlab>
+  --tool $<TARGET_FILE:3dsc> --data ${PROJECT_SOURCE_DIR}/data --work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(ml_modes convert room stock invalid)
+if(LIB3DSC_PEER_LIB3DS AND LIB3DSC_PEER_LIB3DS_INCLUDE AND LIB3DSC_PEER_ASSIMP AND LIB3DSC_PEER_ASSIMP_INCLUDE)
+  list(APPEND ml_modes roundtrip)
+  list(APPEND ml_args --probe-lib3ds $<TARGET_FILE:probe_lib3ds> --probe-assimp $<TARGET_FILE:probe_assimp>)
+elseif(LIB3DSC_REQUIRE_PEERS)
+  message(FATAL_ERROR "lib3ds and assimp are needed for meshlab:roundtrip (Debian: scripts/deps.sh bench)")
+endif()
+set(ml_tests "")
+foreach(mode ${ml_modes})
+  add_test(NAME meshlab:${mode}
+    COMMAND ${ml_xvfb} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_meshlab.py ${mode} ${ml_args})
+  list(APPEND ml_tests meshlab:${mode})
+endforeach()
+# A hang fails (each meshlabserver run also has its own 60 s limit); one X
+# server at a time, as the ParaView tests.
+set_tests_properties(${ml_tests} PROPERTIES TIMEOUT 600 RESOURCE_LOCK xvfb)
