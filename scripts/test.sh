@@ -8,13 +8,15 @@ scripts/deps.sh test bench
 scripts/deps.sh openmesh   # the OpenMesh IO module, main build only
 scripts/deps.sh vtk        # vtk3DSReader and 3dsc convert, main build only
 scripts/deps.sh paraview   # the ParaView plugin and its pvbatch/MPI/Xvfb tests, main build only
+scripts/deps.sh meshlab    # the MeshLab plugin and its meshlabserver/Xvfb tests, main build only
 
 step() { printf '\n==== %s\n' "$*"; }
 
 # 1. The main build (gcc) with every component this tree has, and its tests.
 step "gcc build and tests"
 cmake -S . -B build/test -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIB3DSC_BUILD_BENCH=ON -DLIB3DSC_REQUIRE_PEERS=ON \
-  -DLIB3DSC_BUILD_OPENMESH=ON -DLIB3DSC_BUILD_VTK=ON -DLIB3DSC_BUILD_PARAVIEW=ON
+  -DLIB3DSC_BUILD_OPENMESH=ON -DLIB3DSC_BUILD_VTK=ON -DLIB3DSC_BUILD_PARAVIEW=ON \
+  -DLIB3DSC_BUILD_MESHLAB=ON
 cmake --build build/test -j "$jobs"
 (cd build/test && ctest --output-on-failure -j "$jobs")
 
