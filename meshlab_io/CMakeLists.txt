@@ -23,6 +23,15 @@ set(LIB3DSC_MESHLAB_PLUGIN_DIR "${LIB3DSC_MESHLAB_LIBDIR}/plugins" CACHE PATH
 # loads plugins in name order and the first to claim an extension keeps it.
 set(LIB3DSC_MESHLAB_PLUGIN_NAME io_0_3dsc)
 
+# What code built against MeshLab needs: the plugin and its test program.
+add_library(lib3dsc_meshlab_sdk INTERFACE)
+# MeshLab's and vcglib's headers are not ours: no warnings from them.
+target_include_directories(lib3dsc_meshlab_sdk SYSTEM INTERFACE
+  ${LIB3DSC_MESHLAB_TREE}/src ${LIB3DSC_MESHLAB_TREE}/vcglib ${LIB3DSC_EIGEN3_INCLUDE})
+target_compile_definitions(lib3dsc_meshlab_sdk INTERFACE MESHLAB_SCALAR=float)
+target_link_libraries(lib3dsc_meshlab_sdk INTERFACE ${LIB3DSC_MESHLAB_COMMON}
+  Qt5::Widgets Qt5::OpenGL Qt5::Xml GLEW::GLEW OpenGL::GL)
+
 add_library(lib3dsc_meshlab MODULE src/plugin.cpp src/import.cpp src/export.cpp)
 set_target_properties(lib3dsc_meshlab PROPERTIES
   OUTPUT_NAME ${LIB3DSC_MESHLAB_PLUGIN_NAME}
@@ -32,12 +41,7 @@ set_target_properties(lib3dsc_meshlab PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   INSTALL_RPATH "${LIB3DSC_MESHLAB_LIBDIR}"
   BUILD_RPATH "${LIB3DSC_MESHLAB_LIBDIR}")
-# MeshLab's and vcglib's headers are not ours: no warnings from them.
-target_include_directories(lib3dsc_meshlab SYSTEM PRIVATE
-  ${LIB3DSC_MESHLAB_TREE}/src ${LIB3DSC_MESHLAB_TREE}/vcglib ${LIB3DSC_EIGEN3_INCLUDE})
-target_compile_definitions(lib3dsc_meshlab PRIVATE MESHLAB_SCALAR=float)
-target_link_libraries(lib3dsc_meshlab PRIVATE lib3dsc::cxx lib3dsc::core ${LIB3DSC_MESHLAB_COMMON}
-  Qt5::Widgets Qt5::OpenGL Qt5::Xml GLEW::GLEW OpenGL::GL)
+target_link_libraries(lib3dsc_meshlab PRIVATE lib3dsc::cxx lib3dsc::core lib3dsc_meshlab_sdk)
 target_compile_options(lib3dsc_meshlab PRIVATE ${LIB3DSC_CXX_WARNINGS})
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   # A missing symbol fails here, not when MeshLab loads the plugin; the

@@ -166,8 +166,11 @@ private:
         return *layers_.back();
     }
 
-    int texture_number(CMeshO &cm, const std::string &name, const QDir &folder)
+    // Index of the texture in cm.textures, added when new.  3DS files come
+    // from DOS: "IMAGE1.JPG" beside a file image1.jpg is taken as that file.
+    int texture_number(CMeshO &cm, const std::string &stored, const QDir &folder)
     {
+        const std::string name = on_disk(stored, folder);
         for (size_t i = 0; i < cm.textures.size(); ++i)
             if (cm.textures[i] == name)
                 return int(i);
@@ -178,9 +181,20 @@ private:
         if (!listed) {
             result_.texture_names.push_back(name);
             if (!QFileInfo::exists(folder.filePath(QString::fromStdString(name))))
-                note("texture file \"" + name + "\" not found beside the file");
+                note("texture file \"" + stored + "\" not found beside the file");
         }
         return int(cm.textures.size() - 1);
+    }
+
+    static std::string on_disk(const std::string &stored, const QDir &folder)
+    {
+        const QString name = QString::fromStdString(stored);
+        if (QFileInfo::exists(folder.filePath(name)))
+            return stored;
+        for (const QString &entry : folder.entryList(QDir::Files))
+            if (entry.compare(name, Qt::CaseInsensitive) == 0)
+                return entry.toStdString();
+        return stored;
     }
 
     void note(const std::string &warning)

@@ -244,7 +244,7 @@ def check_roundtrip_file(args, server, ply, name, want_vertices, want_faces, mas
     out = os.path.join(args.work, name + ".3ds")
     rc, log, _ = run_server(server, ply, out, mask)
     if rc != 0 or not os.path.exists(out):
-        fail("%s: PLY -> .3ds: exit %s\n%s" % (name, rc, log))
+        fail("%s -> .3ds: exit %s\n%s" % (os.path.basename(ply), rc, log))
         return
     v = subprocess.run([args.tool, "validate", "--strict", out], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     if v.returncode != 0:
@@ -270,8 +270,8 @@ def check_roundtrip_file(args, server, ply, name, want_vertices, want_faces, mas
             fail("%s: %s reads %d meshes, %d vertices, %d faces, %d materials; want %d, %d, %d" % (
                 name, os.path.basename(probe), len(peer["meshes"]), vertices, faces, len(peer["materials"]),
                 want_v, want_faces, want_materials))
-    print("%s: PLY -> .3ds: %d objects, %d vertices, %d faces, %d materials; validate --strict, lib3ds and "
-          "assimp agree" % (name, got["meshes"], got["vertices"], got["faces"], got["materials"]))
+    print("%s -> .3ds: %d objects, %d vertices, %d faces, %d materials; validate --strict, lib3ds and "
+          "assimp agree" % (os.path.basename(ply), got["meshes"], got["vertices"], got["faces"], got["materials"]))
 
 
 def check_roundtrip(args):
@@ -288,6 +288,20 @@ def check_roundtrip(args):
         fail("sphere.3ds -> PLY: exit %s\n%s" % (rc, log))
         return
     check_roundtrip_file(args, server, sphere_ply, "sphere", 10242, 20480, ("wt", "fc"), 1)
+    # .3ds -> .3ds keeps the material names and texture maps (names as found on disk).
+    test1 = os.path.join(args.data, "assimp", "models", "3DS", "test1.3ds")
+    expected = info(args, test1)
+    check_roundtrip_file(args, server, test1, "test1", expected["vertices"], expected["faces"], ("wt", "fc"),
+                         expected["materials"])
+
+    def materials(path):
+        p = subprocess.run([args.probe_lib3ds, path], stdout=subprocess.PIPE)
+        return sorted((m["name"], m["texture"].lower()) for m in json.loads(p.stdout)["materials"])
+    original, written = materials(test1), materials(os.path.join(args.work, "test1.3ds"))
+    if original != written or not original:
+        fail("test1.3ds -> .3ds: materials %s, the original's %s" % (written, original))
+    else:
+        print("test1.3ds -> .3ds: material names and texture maps kept: %s" % written)
 
 
 def check_invalid(args):

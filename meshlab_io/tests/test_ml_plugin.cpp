@@ -1,0 +1,198 @@
+// SPDX-License-Identifier: BSD-3-Clause (this file; it links GPL MeshLab, see ../README.md)
+// test_ml_plugin PLUGIN DATA_DIR
+// Loads the built plugin as MeshLab does (QPluginLoader, the 2020.09 IID) and
+// opens files into a MeshDocument directly: what meshlabserver cannot show
+// (one layer per object, the setting's default, face colours, texture
+// numbers, material names, a failed open leaving no layer behind), checked
+// against lib3dsc's scene layer reading the same files.
+#include <common/interfaces.h>
+
+#include "lib3dsc/scene.hpp"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QPluginLoader>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+int failures = 0;
+
+#define CHECK(cond)                                                              \
+    do {                                                                         \
+        if (!(cond)) {                                                           \
+            std::fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
+            ++failures;                                                          \
+        }                                                                        \
+    } while (0)
+
+const char layer_parameter[] = "MeshLab::IO::3DS::OneLayerPerObject";
+
+lib3dsc::Scene read_scene(const std::string &path)
+{
+    lib3dsc::Scene scene;
+    const lib3dsc::ReadResult r = lib3dsc::read_path(path, scene);
+    if (!r)
+        std::fprintf(stderr, "%s: %s\n", path.c_str(), r.message.c_str());
+    return scene;
+}
+
+unsigned char byte_of(float v)
+{
+    return static_cast<unsigned char>(std::lround(std::fmin(1.0f, std::fmax(0.0f, v)) * 255.0f));
+}
+
+bool open_into(MeshIOInterface *io, MeshDocument &md, const std::string &path, const RichParameterList &par,
+               int &mask)
+{
+    MeshModel *mm = md.addNewMesh(QString::fromStdString(path), "file", true);
+    return io->open("3ds", QString::fromStdString(path), *mm, mask, par);
+}
+
+void check_merged_and_layers(MeshIOInterface *io, RichParameterList globals, const std::string &path)
+{
+    const lib3dsc::Scene scene = read_scene(path);
+    CHECK(scene.meshes.size() == 4);
+    size_t vertices = 0, faces = 0;
+    for (const lib3dsc::Mesh &m : scene.meshes)
+        vertices += m.vertex_count(), faces += m.face_count();
+
+    MeshDocument merged;
+    int mask = 0;
+    CHECK(open_into(io, merged, path, globals, mask));
+    CHECK(merged.size() == 1);
+    CHECK(size_t(merged.meshList[0]->cm.vn) == vertices);
+    CHECK(size_t(merged.meshList[0]->cm.fn) == faces);
+
+    globals.setValue(layer_parameter, BoolValue(true));
+    MeshDocument layered;
+    CHECK(open_into(io, layered, path, globals, mask));
+    CHECK(size_t(layered.size()) == scene.meshes.size());
+    for (int i = 0; i < layered.size() && size_t(i) < scene.meshes.size(); ++i) {
+        const MeshModel *mm = layered.meshList[i];
+        const lib3dsc::Mesh &m = scene.meshes[size_t(i)];
+        CHECK(mm->label().toStdString() == m.name);
+        CHECK(size_t(mm->cm.vn) == m.vertex_count());
+        CHECK(size_t(mm->cm.fn) == m.face_count());
+        // vertices as stored (no keyframer placement yet)
+        CHECK(m.vertex_count() == 0 || (mm->cm.vert[0].cP()[0] == m.points[0] &&
+                                        mm->cm.vert[0].cP()[2] == m.points[2]));
+    }
+    std::printf("%s: merged %zu/%zu; %d layers named after their objects\n", path.c_str(), vertices, faces,
+                layered.size());
+}
+
+// Every face: colour = its material's diffuse, wedge UVs = the file's, texture
+// number = its material's texture1 in cm.textures, material name kept.
+void check_materials(MeshIOInterface *io, const RichParameterList &globals, const std::string &path)
+{
+    const lib3dsc::Scene scene = read_scene(path);
+    MeshDocument md;
+    int mask = 0;
+    io->clearErrorString();
+    CHECK(open_into(io, md, path, globals, mask));
+    CHECK(mask & vcg::tri::io::Mask::IOM_FACECOLOR);
+    CHECK(mask & vcg::tri::io::Mask::IOM_WEDGTEXCOORD);
+    CMeshO &cm = md.meshList[0]->cm;
+    CHECK(vcg::tri::HasPerFaceColor(cm) && vcg::tri::HasPerWedgeTexCoord(cm));
+    CHECK(vcg::tri::HasPerFaceAttribute(cm, "lib3dsc_material"));
+    CHECK(vcg::tri::HasPerMeshAttribute(cm, "lib3dsc_material_names"));
+    if (failures)
+        return;
+    auto material = vcg::tri::Allocator<CMeshO>::FindPerFaceAttribute<int>(cm, "lib3dsc_material");
+    auto names = vcg::tri::Allocator<CMeshO>::FindPerMeshAttribute<std::vector<std::string>>(cm, "lib3dsc_material_names");
+    CHECK(names().size() == scene.materials.size());
+    for (size_t i = 0; i < names().size() && i < scene.materials.size(); ++i)
+        CHECK(names()[i] == scene.materials[i].name);
+    size_t f = 0, textured = 0;
+    bool all_equal = true;
+    for (const lib3dsc::Mesh &m : scene.meshes) {
+        for (size_t j = 0; j < m.faces.size(); ++j, ++f) {
+            const CFaceO &face = cm.face[f];
+            const int mi = m.face_material[j];
+            all_equal = all_equal && material[f] == mi;
+            if (mi < 0)
+                continue;
+            const lib3dsc::Material &mat = scene.materials[size_t(mi)];
+            all_equal = all_equal && face.cC()[0] == byte_of(mat.diffuse[0]) && face.cC()[1] == byte_of(mat.diffuse[1]) &&
+                        face.cC()[2] == byte_of(mat.diffuse[2]);
+            const lib3dsc::MapInfo *map = mat.find_map(LIB3DSC_CHUNK_MAT_TEXMAP);
+            const int t = face.cWT(0).N();
+            if (map) {
+                ++textured;
+                // the stored name, or the file beside it whose name differs only in case
+                all_equal = all_equal && t >= 0 && size_t(t) < cm.textures.size() &&
+                            QString::fromStdString(cm.textures[size_t(t)])
+                                    .compare(QString::fromStdString(map->file_name), Qt::CaseInsensitive) == 0;
+            }
+            const uint16_t corner[3] = {m.faces[j].a, m.faces[j].b, m.faces[j].c};
+            for (int k = 0; k < 3 && !m.uvs.empty(); ++k)
+                all_equal = all_equal && face.cWT(k).U() == m.uvs[2 * corner[k]] && face.cWT(k).V() == m.uvs[2 * corner[k] + 1];
+        }
+    }
+    CHECK(all_equal);
+    CHECK(size_t(cm.fn) == f);
+    CHECK(textured > 0);
+    const QDir folder = QFileInfo(QString::fromStdString(path)).absoluteDir();
+    for (const std::string &t : cm.textures)
+        CHECK(QFileInfo::exists(folder.filePath(QString::fromStdString(t))));  // IMAGE1.JPG is image1.jpg
+    CHECK(io->errorMsg().isEmpty());  // no warning: every texture found
+    std::printf("%s: %zu faces, %zu textured, %zu textures, %zu material names as in the file\n", path.c_str(), f,
+                textured, cm.textures.size(), names().size());
+}
+
+void check_failure(MeshIOInterface *io, RichParameterList globals, const std::string &path)
+{
+    lib3dsc::Scene scene;
+    const lib3dsc::ReadResult r = lib3dsc::read_path(path, scene);
+    CHECK(!r);
+    globals.setValue(layer_parameter, BoolValue(true));
+    MeshDocument md;
+    int mask = 0;
+    io->clearErrorString();
+    CHECK(!open_into(io, md, path, globals, mask));
+    CHECK(md.size() == 1);  // no layer left behind
+    CHECK(io->errorMsg().contains(QString::fromStdString(r.message)));
+    std::printf("%s: fails with \"%s\"\n", path.c_str(), r.message.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc != 3) {
+        std::fprintf(stderr, "usage: test_ml_plugin PLUGIN DATA_DIR\n");
+        return 2;
+    }
+    QCoreApplication app(argc, argv);
+    QPluginLoader loader(argv[1]);
+    CHECK(loader.metaData().value("IID").toString() == "vcg.meshlab.MeshIOInterface/1.0");
+    MeshIOInterface *io = qobject_cast<MeshIOInterface *>(loader.instance());
+    if (!io) {
+        std::fprintf(stderr, "%s: not a MeshLab 2020.09 IO plugin: %s\n", argv[1], qUtf8Printable(loader.errorString()));
+        return 1;
+    }
+    RichParameterList globals;
+    io->initGlobalParameterSet(nullptr, globals);
+    CHECK(globals.hasParameter(layer_parameter) && !globals.getBool(layer_parameter));  // merged by default
+    int capability = 0, defaults = 0;
+    QString format = "3DS";
+    io->GetExportMaskCapability(format, capability, defaults);
+    CHECK(capability & vcg::tri::io::Mask::IOM_FACECOLOR);
+    CHECK(capability & vcg::tri::io::Mask::IOM_WEDGTEXCOORD);
+
+    const std::string data = argv[2];
+    check_merged_and_layers(io, globals, data + "/irrlicht/media/room.3ds");
+    check_materials(io, globals, data + "/assimp/models/3DS/test1.3ds");
+    check_failure(io, globals, data + "/invalid/assimp-history/pyramob@a8a1ca98.3DS");
+    if (failures) {
+        std::fprintf(stderr, "%d check(s) failed\n", failures);
+        return 1;
+    }
+    return 0;
+}
