@@ -138,8 +138,10 @@ public:
                     for (int k = 0; k < 3; ++k)
                         f.WT(k).N() = short(texture_of[size_t(m)]);
             }
-            vcg::tri::UpdateBounding<CMeshO>::Box(cm);
-            vcg::tri::UpdateNormal<CMeshO>::PerVertexNormalizedPerFace(cm);
+            // MeshLab updates the mesh it opened into; layers added here
+            // get the same from us (MeshModel::UpdateBoxAndNormals).
+            if (model != &target_)
+                model->UpdateBoxAndNormals();
         }
         result_.mask |= Mask::IOM_VERTCOORD | Mask::IOM_FACEINDEX;
     }

@@ -351,4 +351,5 @@ def main():
         sys.exit("%d failure(s)" % len(failures))
 
 
-main()
+if __name__ == "__main__":
+    main()

@@ -79,6 +79,8 @@ void check_merged_and_layers(MeshIOInterface *io, RichParameterList globals, con
         CHECK(mm->label().toStdString() == m.name);
         CHECK(size_t(mm->cm.vn) == m.vertex_count());
         CHECK(size_t(mm->cm.fn) == m.face_count());
+        // added layers get their box and normals as MeshLab gives the first
+        CHECK(i == 0 || (!mm->cm.bbox.IsNull() && mm->cm.vert[0].cN().Norm() > 0.99f));
         // vertices as stored (no keyframer placement yet)
         CHECK(m.vertex_count() == 0 || (mm->cm.vert[0].cP()[0] == m.points[0] &&
                                         mm->cm.vert[0].cP()[2] == m.points[2]));
