@@ -14,7 +14,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "tests"))
-from check_meshlab import make_tree, stock_plugin  # noqa: E402
+from check_meshlab import add_tree_arguments, make_tree, stock_plugin  # noqa: E402
 
 
 def timed(cmd):
@@ -47,10 +47,7 @@ def staged(args):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("file")
-    ap.add_argument("--server", required=True)
-    ap.add_argument("--plugin", required=True)
-    ap.add_argument("--tool", required=True)
-    ap.add_argument("--work", required=True)
+    add_tree_arguments(ap)
     ap.add_argument("--runs", type=int, default=3)
     args = ap.parse_args()
     args.plugin = os.path.abspath(args.plugin)

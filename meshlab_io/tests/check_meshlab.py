@@ -329,14 +329,18 @@ def check_invalid(args):
         print("%d invalid files: each failed with the parser's message" % len(files))
 
 
+def add_tree_arguments(ap):
+    """What make_tree and the runs need (shared with ../bench/bench_open.py)."""
+    for name, what in (("--server", "meshlabserver to copy into the trees"), ("--plugin", "the built plugin"),
+                       ("--tool", "3dsc"), ("--work", "scratch folder for the trees and outputs")):
+        ap.add_argument(name, required=True, help=what)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("mode", choices=["convert", "room", "stock", "roundtrip", "invalid"])
-    ap.add_argument("--server", required=True)
-    ap.add_argument("--plugin", required=True)
-    ap.add_argument("--tool", required=True)
+    add_tree_arguments(ap)
     ap.add_argument("--data", required=True)
-    ap.add_argument("--work", required=True)
     ap.add_argument("--probe-lib3ds")
     ap.add_argument("--probe-assimp")
     args = ap.parse_args()
