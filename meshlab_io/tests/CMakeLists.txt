@@ -40,3 +40,10 @@ endforeach()
 # A hang fails (each meshlabserver run also has its own 60 s limit); one X
 # server at a time, as the ParaView tests.
 set_tests_properties(${ml_tests} PROPERTIES TIMEOUT 600 RESOURCE_LOCK xvfb)
+
+# The install component, staged under DESTDIR.
+add_test(NAME meshlab:install
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-work
+          -DPLUGIN_DIR=${LIB3DSC_MESHLAB_PLUGIN_DIR}
+          -DPLUGIN_FILE=$<TARGET_FILE_NAME:lib3dsc_meshlab> -P ${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
+set_tests_properties(meshlab:install PROPERTIES TIMEOUT 120)
