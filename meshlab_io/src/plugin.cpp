@@ -79,6 +79,7 @@ bool Lib3dscIOPlugin::open(const QString &format, const QString &fileName, MeshM
                            const RichParameterList &par, vcg::CallBackPos *cb, QWidget *)
 {
     mask = 0;
+    errorMessage.clear();  // what is left in it after a successful open are warnings
     if (!is_readable(format)) {
         errorMessage = "lib3dsc plugin: cannot read format " + format;
         return false;
@@ -115,6 +116,7 @@ bool Lib3dscIOPlugin::open(const QString &format, const QString &fileName, MeshM
 bool Lib3dscIOPlugin::save(const QString &format, const QString &fileName, MeshModel &m, const int mask,
                            const RichParameterList &, vcg::CallBackPos *, QWidget *)
 {
+    errorMessage.clear();
     if (!is_3ds(format)) {
         errorMessage = "lib3dsc plugin: cannot write format " + format;
         return false;
