@@ -24,7 +24,7 @@ set_tests_properties(meshlab:plugin PROPERTIES TIMEOUT 120 ENVIRONMENT QT_QPA_PL
 set(ml_xvfb ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/vtk_reader/paraview/tests/with_xvfb.py)
 set(ml_args --server ${LIB3DSC_MESHLABSERVER} --plugin $<TARGET_FILE:lib3dsc_meshlab>
   --tool $<TARGET_FILE:3dsc> --data ${PROJECT_SOURCE_DIR}/data --work ${CMAKE_CURRENT_BINARY_DIR}/work)
-set(ml_modes convert room stock invalid)
+set(ml_modes convert room stock invalid damaged)
 if(LIB3DSC_PEER_LIB3DS AND LIB3DSC_PEER_LIB3DS_INCLUDE AND LIB3DSC_PEER_ASSIMP AND LIB3DSC_PEER_ASSIMP_INCLUDE)
   list(APPEND ml_modes roundtrip)
   list(APPEND ml_args --probe-lib3ds $<TARGET_FILE:probe_lib3ds> --probe-assimp $<TARGET_FILE:probe_assimp>)

@@ -9,6 +9,7 @@
 #              coordinates the stock plugin drops (see README.md)
 #   roundtrip  PLY -> .3ds: 3dsc validate --strict passes, lib3ds and assimp read the counts
 #   invalid    every file in data/invalid/ fails with the parser's message, no hang
+#   damaged    a file lenient mode reads to the end with a warning opens, the warnings reported
 import argparse
 import json
 import os
@@ -134,17 +135,13 @@ def check_room(args):
     print("room.3ds: %d meshes, %s vertices/faces in %.2f s" % (expected["meshes"], got, seconds))
 
 
-def texture_vertices(path):
-    """UVs of the one TEX_VERTS chunk (0x4140) of a single-mesh file."""
-    with open(path, "rb") as f:
-        data = f.read()
-
+def find_chunk(data, wanted):
+    """Offset of the first chunk wanted inside the mesh containers, or None."""
     def walk(start, end):
         while start + 6 <= end:
             cid, length = struct.unpack_from("<HI", data, start)
-            if cid == 0x4140:
-                n = struct.unpack_from("<H", data, start + 6)[0]
-                return [struct.unpack_from("<2f", data, start + 8 + 8 * i) for i in range(n)]
+            if cid == wanted:
+                return start
             body = start + 6
             if cid == 0x4000:  # NAMED_OBJECT: its name, then chunks
                 body = data.index(b"\0", body) + 1
@@ -154,8 +151,16 @@ def texture_vertices(path):
                     return found
             start += length
         return None
-
     return walk(0, len(data))
+
+
+def texture_vertices(path):
+    """UVs of the first TEX_VERTS chunk (0x4140): all of a single-mesh file's."""
+    with open(path, "rb") as f:
+        data = f.read()
+    at = find_chunk(data, 0x4140)
+    n = struct.unpack_from("<H", data, at + 6)[0]
+    return [struct.unpack_from("<2f", data, at + 8 + 8 * i) for i in range(n)]
 
 
 def ply_ascii_faces(path):
@@ -336,9 +341,38 @@ def add_tree_arguments(ap):
         ap.add_argument(name, required=True, help=what)
 
 
+def check_damaged(args):
+    """room.3ds with its first face's first index out of range (0xFFFF)."""
+    server = main_tree(args)
+    with open(os.path.join(args.data, "irrlicht", "media", "room.3ds"), "rb") as f:
+        data = bytearray(f.read())
+    faces = find_chunk(data, 0x4120)
+    struct.pack_into("<H", data, faces + 8, 0xFFFF)
+    damaged = os.path.join(args.work, "room-damaged.3ds")
+    with open(damaged, "wb") as f:
+        f.write(data)
+    expected = info(args, damaged)
+    if not expected["ok"] or expected["warning_count"] != 1:
+        fail("the damaged file should read with one warning: %s" % expected)
+        return
+    out = os.path.join(args.work, "damaged.ply")
+    rc, log, _ = run_server(server, damaged, out)
+    if rc != 0 or not os.path.exists(out):
+        fail("damaged room.3ds did not open: exit %s\n%s" % (rc, log))
+        return
+    # the face naming a missing vertex is left out; everything else is there
+    got, want = ply_counts(out), (expected["vertices"], expected["faces"] - 1)
+    if got != want:
+        fail("damaged room.3ds: PLY counts %s, want %s" % (got, want))
+    if "lib3dsc: 2 warning(s)" not in log or expected["warnings"][0] not in log or "dropped" not in log:
+        fail("damaged room.3ds: the warnings are not reported:\n%s" % log)
+    else:
+        print("damaged room.3ds: opened with %s vertices/faces, warnings reported: %s" % (got, expected["warnings"][0]))
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("mode", choices=["convert", "room", "stock", "roundtrip", "invalid"])
+    ap.add_argument("mode", choices=["convert", "room", "stock", "roundtrip", "invalid", "damaged"])
     add_tree_arguments(ap)
     ap.add_argument("--data", required=True)
     ap.add_argument("--probe-lib3ds")
