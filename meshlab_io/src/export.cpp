@@ -116,7 +116,7 @@ public:
         std::unordered_map<UvKey, uint32_t, UvKeyHash> seams;
         std::map<MaterialKey, uint16_t> material_index;
         for (const CFaceO &f : cm_.face) {
-            if (f.IsD())
+            if (f.IsD() || f.cV(0)->IsD() || f.cV(1)->IsD() || f.cV(2)->IsD())
                 continue;
             for (int k = 0; k < 3; ++k) {
                 uint32_t out = out_of[size_t(vcg::tri::Index(cm_, f.cV(k)))];

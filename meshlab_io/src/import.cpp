@@ -221,10 +221,14 @@ ImportResult import_3ds(const std::string &path, MeshModel &target, bool one_lay
     lib3dsc::Scene scene;
     lib3dsc::ReadOptions options;
     options.on_mesh = [&](lib3dsc::Mesh &mesh) { importer.add(mesh); };
+    int percent = -1;  // MeshLab's bar is told only when the percentage moves
     if (progress)
-        options.on_progress = [progress](uint64_t done, uint64_t total) {
-            if (total > 0)
-                progress(int(100 * done / total), "Reading 3DS (lib3dsc)");
+        options.on_progress = [progress, &percent](uint64_t done, uint64_t total) {
+            const int now = total > 0 ? int(100 * done / total) : -1;
+            if (now != percent) {
+                percent = now;
+                progress(now, "Reading 3DS (lib3dsc)");
+            }
         };
     const lib3dsc::ReadResult read = lib3dsc::read_path(path, scene, options);
 
