@@ -97,7 +97,16 @@ void check_materials(MeshIOInterface *io, const RichParameterList &globals, cons
     MeshDocument md;
     int mask = 0;
     io->clearErrorString();
+    io->setLog(&md.Log);
     CHECK(open_into(io, md, path, globals, mask));
+    io->setLog(nullptr);
+    QString log;
+    for (const auto &entry : md.Log.logStringList())
+        log += entry.second + "\n";
+    std::string listed = "lib3dsc: materials: ";
+    for (size_t i = 0; i < scene.materials.size(); ++i)
+        listed += (i ? ", " : "") + scene.materials[i].name;
+    CHECK(log.contains(QString::fromStdString(listed)));  // the names, in MeshLab's log
     CHECK(mask & vcg::tri::io::Mask::IOM_FACECOLOR);
     CHECK(mask & vcg::tri::io::Mask::IOM_WEDGTEXCOORD);
     CMeshO &cm = md.meshList[0]->cm;
