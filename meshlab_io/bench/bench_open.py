@@ -18,15 +18,15 @@ from check_meshlab import add_tree_arguments, make_tree, stock_plugin  # noqa: E
 
 
 def timed(cmd):
-    """(seconds, peak RSS in MB, the mesh line meshlabserver printed)"""
-    p = subprocess.run(["/usr/bin/time", "-f", "TIME %e %M"] + cmd, stdout=subprocess.PIPE,
+    """(wall seconds, peak RSS in MB, the mesh line meshlabserver printed, CPU seconds)"""
+    p = subprocess.run(["/usr/bin/time", "-f", "TIME %e %M %U %S"] + cmd, stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, timeout=1800)
     out = p.stdout.decode(errors="replace").splitlines()
     t = [line.split() for line in out if line.startswith("TIME ")][-1]
     loaded = [line for line in out if " loaded has " in line]
     if p.returncode != 0 or not loaded:
         sys.exit("failed: %s\n%s" % (" ".join(cmd), "\n".join(out[-20:])))
-    return float(t[1]), int(t[2]) / 1024.0, loaded[-1]
+    return float(t[1]), int(t[2]) / 1024.0, loaded[-1], float(t[3]) + float(t[4])
 
 
 def staged(args):
@@ -64,9 +64,11 @@ def main():
     for name, cmd in variants:
         runs = [timed(cmd) for _ in range(args.runs)]
         times = sorted(r[0] for r in runs)
-        print("%-26s median %6.2f s (min %.2f, max %.2f), peak RSS %.0f MB, %.0f MB/s; %s" % (
-            name, times[len(times) // 2], times[0], times[-1], max(r[1] for r in runs),
-            size_mb / times[len(times) // 2], runs[0][2].split(" loaded ")[1]))
+        cpu = sorted(r[3] for r in runs)
+        # CPU time (user + system) varies less than wall time on a shared machine
+        print("%-26s wall median %6.2f s (min %.2f, max %.2f), CPU median %.2f s, peak RSS %.0f MB; %s" % (
+            name, times[len(times) // 2], times[0], times[-1], cpu[len(cpu) // 2], max(r[1] for r in runs),
+            runs[0][2].split(" loaded ")[1]))
 
 
 main()
