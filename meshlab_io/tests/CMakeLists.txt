@@ -1,0 +1,49 @@
+# Debian's meshlabserver from private plugin trees (check_meshlab.py), under a
+# private Xvfb: meshlabserver needs an X server even to convert.  Main build
+# only: MeshLab is not built with sanitizers, and valgrind would only watch
+# the Python driver, so these carry no `adapter` label.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(LIB3DSC_MESHLABSERVER meshlabserver REQUIRED)
+find_program(LIB3DSC_XVFB Xvfb REQUIRED)
+find_path(LIB3DSC_PEER_LIB3DS_INCLUDE lib3ds/file.h)
+find_library(LIB3DSC_PEER_LIB3DS NAMES 3ds)
+find_path(LIB3DSC_PEER_ASSIMP_INCLUDE assimp/cimport.h)
+find_library(LIB3DSC_PEER_ASSIMP NAMES assimp)
+
+# The plugin loaded as MeshLab loads it, opening into a MeshDocument: layers,
+# colours, textures, names, a failed open (no X server needed).
+add_executable(test_ml_plugin test_ml_plugin.cpp)
+target_link_libraries(test_ml_plugin PRIVATE lib3dsc::cxx lib3dsc_meshlab_sdk)
+set_target_properties(test_ml_plugin PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
+  BUILD_RPATH "${LIB3DSC_MESHLAB_LIBDIR}")
+target_compile_options(test_ml_plugin PRIVATE ${LIB3DSC_CXX_WARNINGS})
+add_dependencies(test_ml_plugin lib3dsc_meshlab)
+add_test(NAME meshlab:plugin COMMAND test_ml_plugin $<TARGET_FILE:lib3dsc_meshlab> ${PROJECT_SOURCE_DIR}/data)
+set_tests_properties(meshlab:plugin PROPERTIES TIMEOUT 120 ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
+set(ml_xvfb ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/vtk_reader/paraview/tests/with_xvfb.py)
+set(ml_args --server ${LIB3DSC_MESHLABSERVER} --plugin $<TARGET_FILE:lib3dsc_meshlab>
+  --tool $<TARGET_FILE:3dsc> --data ${PROJECT_SOURCE_DIR}/data --work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(ml_modes convert room stock invalid damaged)
+if(LIB3DSC_PEER_LIB3DS AND LIB3DSC_PEER_LIB3DS_INCLUDE AND LIB3DSC_PEER_ASSIMP AND LIB3DSC_PEER_ASSIMP_INCLUDE)
+  list(APPEND ml_modes roundtrip)
+  list(APPEND ml_args --probe-lib3ds $<TARGET_FILE:probe_lib3ds> --probe-assimp $<TARGET_FILE:probe_assimp>)
+elseif(LIB3DSC_REQUIRE_PEERS)
+  message(FATAL_ERROR "lib3ds and assimp are needed for meshlab:roundtrip (Debian: scripts/deps.sh bench)")
+endif()
+set(ml_tests "")
+foreach(mode ${ml_modes})
+  add_test(NAME meshlab:${mode}
+    COMMAND ${ml_xvfb} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_meshlab.py ${mode} ${ml_args})
+  list(APPEND ml_tests meshlab:${mode})
+endforeach()
+# A hang fails (each meshlabserver run also has its own 60 s limit); one X
+# server at a time, as the ParaView tests.
+set_tests_properties(${ml_tests} PROPERTIES TIMEOUT 600 RESOURCE_LOCK xvfb)
+
+# The install component, staged under DESTDIR.
+add_test(NAME meshlab:install
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-work
+          -DPLUGIN_DIR=${LIB3DSC_MESHLAB_PLUGIN_DIR}
+          -DPLUGIN_FILE=$<TARGET_FILE_NAME:lib3dsc_meshlab> -P ${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
+set_tests_properties(meshlab:install PROPERTIES TIMEOUT 120)
