@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages a build needs, if any is missing.
-# Usage: scripts/deps.sh GROUP...   (groups: core, test, bench, openmesh, paraview, vtk, hardening)
+# Usage: scripts/deps.sh GROUP...   (groups: core, test, bench, openmesh, paraview, vtk, hardening, fresh)
 set -euo pipefail
 
 pkgs=()
 for group in "$@"; do
   case "$group" in
     core)  pkgs+=(build-essential cmake ninja-build python3) ;;
-    test)  pkgs+=(build-essential cmake ninja-build python3 pkg-config clang llvm binutils) ;;
+    # libclang-rt-14-dev: clang's sanitizer and libFuzzer runtimes, only a Recommends of clang
+    test)  pkgs+=(build-essential cmake ninja-build python3 pkg-config clang libclang-rt-14-dev llvm binutils) ;;
     bench) pkgs+=(lib3ds-dev libassimp-dev hyperfine time) ;;
     openmesh) pkgs+=(libopenmesh-dev libopenmesh-apps) ;;
     # VTK 9.1 and its Python modules, for vtk3DSReader and its wrapping
@@ -15,6 +16,8 @@ for group in "$@"; do
     # python3-paraview is not installable next to python3-vtk9; the plugin build unpacks its .deb
     paraview) pkgs+=(paraview paraview-dev xvfb xauth openmpi-bin) ;;
     hardening) pkgs+=(clang llvm valgrind qemu-user gcc-s390x-linux-gnu g++-s390x-linux-gnu libc6-dev-s390x-cross gcc-arm-none-eabi binutils-arm-none-eabi) ;;
+    # scripts/fresh-check.sh: a bare Debian root to run demo.sh and test.sh in
+    fresh) pkgs+=(mmdebstrap debian-archive-keyring git) ;;
     *) echo "deps.sh: unknown group $group" >&2; exit 2 ;;
   esac
 done
