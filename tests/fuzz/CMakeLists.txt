@@ -1,7 +1,7 @@
 # The fuzz targets: the reader and the writer round trip.  Every build
 # compiles both with a plain main() (fuzz_replay) and replays the seed
 # corpus and the regression files through both; with LIB3DSC_BUILD_FUZZ=ON
-# and clang each is also linked against libFuzzer.
+# and clang each is also linked against libFuzzer, with an instrumented core.
 add_library(lib3dsc_fuzz_targets STATIC fuzz_reader.c fuzz_writer.c fuzz_digest.c)
 target_link_libraries(lib3dsc_fuzz_targets PUBLIC lib3dsc::core)
 target_include_directories(lib3dsc_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -40,18 +40,45 @@ endif()
 
 if(LIB3DSC_BUILD_FUZZ)
   if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
-    message(SEND_ERROR "LIB3DSC_BUILD_FUZZ needs clang (libFuzzer); configure with CC=clang")
+    message(FATAL_ERROR "LIB3DSC_BUILD_FUZZ needs clang (libFuzzer): configure a new build "
+                        "directory with CC=clang, or turn LIB3DSC_BUILD_FUZZ off")
+  endif()
+  include(CheckCSourceCompiles)
+  unset(LIB3DSC_HAVE_LIBFUZZER CACHE)  # asked again each time: the runtime may have been installed since
+  set(CMAKE_REQUIRED_FLAGS -fsanitize=fuzzer)
+  set(CMAKE_REQUIRED_LINK_OPTIONS -fsanitize=fuzzer)
+  check_c_source_compiles([[
+    #include <stddef.h>
+    #include <stdint.h>
+    int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) { (void)data; (void)size; return 0; }
+  ]] LIB3DSC_HAVE_LIBFUZZER)
+  unset(CMAKE_REQUIRED_FLAGS)
+  unset(CMAKE_REQUIRED_LINK_OPTIONS)
+  if(NOT LIB3DSC_HAVE_LIBFUZZER)
+    message(FATAL_ERROR "LIB3DSC_BUILD_FUZZ: ${CMAKE_C_COMPILER} cannot link -fsanitize=fuzzer; "
+                        "libFuzzer's runtime is missing (Debian: libclang-rt-14-dev, scripts/deps.sh test)")
   endif()
   if(NOT CMAKE_C_FLAGS MATCHES "sanitize=")
     message(WARNING "LIB3DSC_BUILD_FUZZ without a sanitizer in CMAKE_C_FLAGS: "
                     "only the target's own checks will catch memory errors")
   endif()
-  # Coverage feedback from the core itself, not just from the target.
-  target_compile_options(lib3dsc_core PRIVATE -fsanitize=fuzzer-no-link)
-  target_compile_options(lib3dsc_fuzz_targets PRIVATE -fsanitize=fuzzer-no-link)
+  # Coverage feedback from the core itself, not just from the target, from a copy of the
+  # core that only the fuzz targets link: instrumented code needs libFuzzer's runtime,
+  # which 3dsc, the tests and the examples do not link.
+  get_target_property(core_dir lib3dsc_core SOURCE_DIR)
+  get_target_property(core_sources lib3dsc_core SOURCES)
+  list(TRANSFORM core_sources PREPEND "${core_dir}/" REGEX "^[^/]")
+  add_library(lib3dsc_core_fuzz STATIC ${core_sources})
+  target_include_directories(lib3dsc_core_fuzz PUBLIC $<TARGET_PROPERTY:lib3dsc_core,INCLUDE_DIRECTORIES>)
+  target_compile_definitions(lib3dsc_core_fuzz PUBLIC LIB3DSC_STATIC
+                             $<TARGET_PROPERTY:lib3dsc_core,COMPILE_DEFINITIONS>)
+  target_compile_options(lib3dsc_core_fuzz PRIVATE $<TARGET_PROPERTY:lib3dsc_core,COMPILE_OPTIONS>
+                         -fsanitize=fuzzer-no-link)
+  set_target_properties(lib3dsc_core_fuzz PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                        C_EXTENSIONS OFF C_VISIBILITY_PRESET hidden)
   foreach(target fuzz_reader fuzz_writer)
     add_executable(${target} ${target}.c fuzz_digest.c)
-    target_link_libraries(${target} PRIVATE lib3dsc::core)
+    target_link_libraries(${target} PRIVATE lib3dsc_core_fuzz)
     set_target_properties(${target} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer -Wall -Wextra -Werror)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
