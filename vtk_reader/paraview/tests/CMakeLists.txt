@@ -61,12 +61,13 @@ set_tests_properties(paraview:gui PROPERTIES
   ENVIRONMENT_MODIFICATION "PV_PLUGIN_PATH=set:$<TARGET_FILE_DIR:lib3dsc>")
 
 set(pv_tests paraview:read paraview:plugin-path paraview:mpi2 paraview:render paraview:gui)
+# pvbatch starts Open MPI, whose hwloc probes X displays :0 to :9 for GPUs with full client
+# connections, any X server's on the machine (another test's Xvfb, another user's):
+# HWLOC_COMPONENTS=-gl keeps it off them.
+set(pv_no_x_probe "HWLOC_COMPONENTS=set:-gl")
 set_property(TEST ${pv_tests} APPEND PROPERTY ENVIRONMENT_MODIFICATION
-  "PYTHONPATH=path_list_prepend:${pv_pythonpath}")
+  "PYTHONPATH=path_list_prepend:${pv_pythonpath}" "${pv_no_x_probe}")
 set_tests_properties(${pv_tests} PROPERTIES TIMEOUT 300)
-# One X server at a time: two Xvfb starting together can hand a client a display that is
-# not (or no longer) its own.
-set_tests_properties(paraview:render paraview:gui PROPERTIES RESOURCE_LOCK xvfb)
 
 # The plugin and its module library link ParaView's VTK (libvtk*-pv5.11) and never the system
 # VTK 9.1 (libvtk*-9.1): both define the same classes, so one process must not load both.
@@ -99,11 +100,11 @@ add_test(NAME paraview:installed-links
 set_tests_properties(paraview:install PROPERTIES FIXTURES_SETUP pv_installed)
 set_tests_properties(paraview:installed paraview:installed-links PROPERTIES FIXTURES_REQUIRED pv_installed)
 set_tests_properties(paraview:installed PROPERTIES
-  ENVIRONMENT_MODIFICATION "PV_PLUGIN_PATH=set:${pv_installed};PYTHONPATH=path_list_prepend:${pv_pythonpath}")
+  ENVIRONMENT_MODIFICATION "PV_PLUGIN_PATH=set:${pv_installed};PYTHONPATH=path_list_prepend:${pv_pythonpath};${pv_no_x_probe}")
 
 # The same target for the regenerated README picture: cmake --build <dir> --target pv-screenshot
 add_custom_target(pv-screenshot
-  COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${pv_pythonpath}"
+  COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${pv_pythonpath}" HWLOC_COMPONENTS=-gl
           ${pv_xvfb} "${pv_pvbatch}" "${pv_scripts}/pv_render.py" "${pv_plugin}" "${pv_scene}"
           "${PROJECT_SOURCE_DIR}/vtk_reader/paraview/screenshot.png" --camera ${pv_camera}
           --size 640 480

@@ -4,8 +4,9 @@
 #   number the way `xvfb-run -a` can; it skips a display whose socket is taken, in this
 #   /tmp or (abstract socket) in another one on the same machine, such as a chroot's;
 # - -noreset: by default an X server resets when its last client disconnects and drops the
-#   connections that arrive meanwhile, so a client that closes one connection and opens the
-#   next (pvbatch does) failed now and then with "bad X server connection";
+#   connections that arrive meanwhile; pvbatch opens three in a row, and Open MPI's hwloc
+#   (any pvbatch's, another test's too) connects to every display :0-:9 and leaves, so a
+#   client failed now and then with "bad X server connection";
 # - a fresh cookie (-auth): no other client gets in, and the display is proved ours before
 #   COMMAND starts (our cookie accepted, no cookie refused), over the socket Xlib uses.
 import os
