@@ -10,13 +10,22 @@ scripts/deps.sh vtk        # vtk3DSReader and 3dsc convert, main build only
 scripts/deps.sh paraview   # the ParaView plugin and its pvbatch/MPI/Xvfb tests, main build only
 
 step() { printf '\n==== %s\n' "$*"; }
+ctest_summaries=()
+# run_ctest NAME DIR CTEST-ARGS...: ctest in DIR; its summary line is repeated at the end.
+run_ctest() {
+  local name=$1 dir=$2 status=0
+  shift 2
+  (cd "$dir" && ctest "$@") 2>&1 | tee "$dir/ctest-output.txt" || status=$?
+  ctest_summaries+=("$name: $(grep -E '^[0-9]+% tests passed' "$dir/ctest-output.txt" | tail -n 1)")
+  return $status
+}
 
 # 1. The main build (gcc) with every component this tree has, and its tests.
 step "gcc build and tests"
 cmake -S . -B build/test -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIB3DSC_BUILD_BENCH=ON -DLIB3DSC_REQUIRE_PEERS=ON \
   -DLIB3DSC_BUILD_OPENMESH=ON -DLIB3DSC_BUILD_VTK=ON -DLIB3DSC_BUILD_PARAVIEW=ON
 cmake --build build/test -j "$jobs"
-(cd build/test && ctest --output-on-failure -j "$jobs")
+run_ctest "gcc" build/test --output-on-failure -j "$jobs"
 
 # 2. The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer.
 step "gcc ASan+UBSan build and tests"
@@ -25,8 +34,8 @@ cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLIB3DSC_BUILD_BENCH
   -DCMAKE_C_FLAGS="$san" -DCMAKE_CXX_FLAGS="$san" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 cmake --build build/asan -j "$jobs"
-(cd build/asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --output-on-failure -j "$jobs")
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  run_ctest "gcc ASan+UBSan" build/asan --output-on-failure -j "$jobs"
 
 # 3. clang, with its own warnings as errors, and its sanitizers.
 step "clang ASan+UBSan build and tests"
@@ -34,7 +43,7 @@ CC=clang CXX=clang++ cmake -S . -B build/clang -G Ninja -DCMAKE_BUILD_TYPE=Debug
   -DCMAKE_C_FLAGS="$san" -DCMAKE_CXX_FLAGS="$san" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 cmake --build build/clang -j "$jobs"
-(cd build/clang && ctest --output-on-failure -j "$jobs")
+run_ctest "clang ASan+UBSan" build/clang --output-on-failure -j "$jobs"
 
 # ---- hardening: fuzzing, big-endian, Cortex-M, valgrind (tests/fuzz,
 # cmake/toolchains, examples/firmware; see README "Fuzzing" and "Embedding")
@@ -71,7 +80,7 @@ qemu="qemu-s390x -L /usr/s390x-linux-gnu"
 wrap $s390/3dsc-qemu "$qemu" "$PWD/$s390/lib3dsc/3dsc"
 wrap $s390/firmware-qemu "$qemu" "$PWD/$s390/examples/firmware/firmware_host"
 # scripted tests run target programs themselves: run them through the wrappers
-(cd $s390 && ctest --output-on-failure -j "$jobs" -E '^(tool:|install:|firmware:)')
+run_ctest "s390x under qemu" $s390 --output-on-failure -j "$jobs" -E '^(tool:|install:|firmware:)'
 python3 tests/check_reference.py $s390/3dsc-qemu data
 python3 tests/check_cli.py $s390/3dsc-qemu data
 python3 examples/firmware/check_firmware.py $s390/firmware-qemu data $s390/3dsc-qemu
@@ -105,13 +114,15 @@ python3 examples/firmware/check_sizes.py build/cm4
 step "valgrind memcheck"
 vg_opts="-q --error-exitcode=99 --leak-check=full --show-leak-kinds=definite,indirect"
 vg_opts="$vg_opts --errors-for-leak-kinds=definite,indirect"
-memcheck() {
-  (cd build/test && ctest --output-on-failure -j "$jobs" -T memcheck \
-     --overwrite MemoryCheckCommand="$(command -v valgrind)" --overwrite MemoryCheckCommandOptions="$vg_opts" "$@") ||
+memcheck() {   # memcheck NAME CTEST-ARGS...
+  local name=$1
+  shift
+  run_ctest "valgrind, $name" build/test --output-on-failure -j "$jobs" -T memcheck \
+     --overwrite MemoryCheckCommand="$(command -v valgrind)" --overwrite MemoryCheckCommandOptions="$vg_opts" "$@" ||
     { cat build/test/Testing/Temporary/MemoryChecker.*.log; exit 1; }
 }
-memcheck -R '^(core:test_|core:header_cxx$|fuzz:)' -E '^core:test_writer$'
-memcheck -L adapter --no-tests=ignore
+memcheck "core and fuzz tests" -R '^(core:test_|core:header_cxx$|fuzz:)' -E '^core:test_writer$'
+memcheck "adapter tests" -L adapter --no-tests=ignore
 mapfile -d '' small < <(find data -type f -size -16k \( -iname '*.3ds' -o -iname '*.prj' \) -print0 | sort -z)
 mapfile -d '' small_good < <(printf '%s\0' "${small[@]}" | grep -zv '^data/invalid/')
 # shellcheck disable=SC2086
@@ -124,4 +135,5 @@ python3 tests/check_reference.py build/test/3dsc-valgrind data & ref_pid=$!
 python3 tests/check_cli.py build/test/3dsc-valgrind data
 wait $ref_pid
 
-step "all test runs passed"
+step "all test runs passed; the ctest runs:"
+printf '  %s\n' "${ctest_summaries[@]}"
