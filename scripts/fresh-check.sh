@@ -105,6 +105,8 @@ for m in proc sys dev; do
   mounts+=("$root/$m")
 done
 # Never the host's /tmp or /dev/shm: lock files, sockets and build output stay in the root.
+# The network namespace (abstract X sockets) is shared: the tests' Xvfb picks a display
+# free here and on the host alike, and admits only its own cookie (with_xvfb.py).
 mount -t tmpfs -o mode=1777,nosuid,nodev tmpfs "$root/tmp"
 mounts+=("$root/tmp")
 mount -t tmpfs -o mode=1777,nosuid,nodev tmpfs "$root/dev/shm"
