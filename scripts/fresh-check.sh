@@ -15,6 +15,7 @@
 # Mirrors: FRESH_MIRROR (default http://deb.debian.org/debian, suites bookworm and
 # bookworm-updates) and FRESH_SECURITY_MIRROR (default http://deb.debian.org/debian-security).
 set -euo pipefail
+{ # read whole before it runs: editing the file during a long run must not change this run
 
 demo_only=0 keep=0 root="" reuse=0
 while [ $# -gt 0 ]; do
@@ -134,3 +135,4 @@ run_in_root demo.sh
 printf '\n==== fresh-check verdict (%s, bookworm minbase):\n' "$(git -C "$src" log -1 --format=%h "$head")"
 printf '  %s\n' "${verdicts[@]}"
 exit $failed
+}
