@@ -16,8 +16,9 @@ for group in "$@"; do
     # python3-paraview is not installable next to python3-vtk9; the plugin build unpacks its .deb
     paraview) pkgs+=(paraview paraview-dev xvfb xauth openmpi-bin) ;;
     hardening) pkgs+=(clang llvm valgrind qemu-user gcc-s390x-linux-gnu g++-s390x-linux-gnu libc6-dev-s390x-cross gcc-arm-none-eabi binutils-arm-none-eabi) ;;
-    # scripts/fresh-check.sh: a bare Debian root to run demo.sh and test.sh in
-    fresh) pkgs+=(mmdebstrap debian-archive-keyring git) ;;
+    # scripts/fresh-check.sh: a bare Debian root to run demo.sh and test.sh in (gpg, a
+    # Recommends of mmdebstrap, lets it write the signed-by of the root's sources)
+    fresh) pkgs+=(mmdebstrap debian-archive-keyring gpg git) ;;
     *) echo "deps.sh: unknown group $group" >&2; exit 2 ;;
   esac
 done
