@@ -86,6 +86,7 @@ trap cleanup EXIT
 trap 'echo "fresh-check: interrupted" >&2; exit 130' INT TERM
 
 elapsed() { local s=$(($(date +%s) - $1)); printf '%dm%02ds' $((s / 60)) $((s % 60)); }
+started=$(date +%s)
 
 if [ $reuse -eq 0 ]; then
   printf '==== fresh-check: mmdebstrap --variant=minbase bookworm into %s\n' "$root"
@@ -134,5 +135,6 @@ run_in_root demo.sh
 
 printf '\n==== fresh-check verdict (%s, bookworm minbase):\n' "$(git -C "$src" log -1 --format=%h "$head")"
 printf '  %s\n' "${verdicts[@]}"
+printf '  (%s in all, the root included)\n' "$(elapsed "$started")"
 exit $failed
 }
