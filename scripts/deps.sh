@@ -7,7 +7,7 @@ pkgs=()
 for group in "$@"; do
   case "$group" in
     core)  pkgs+=(build-essential cmake ninja-build python3) ;;
-    # libclang-rt-14-dev: clang's sanitizer and libFuzzer runtimes, only a Recommends of clang
+    # libclang-rt-14-dev: clang's sanitizer and libFuzzer runtimes, only a Recommends (of libclang-common-14-dev)
     test)  pkgs+=(build-essential cmake ninja-build python3 pkg-config clang libclang-rt-14-dev llvm binutils) ;;
     bench) pkgs+=(lib3ds-dev libassimp-dev hyperfine time) ;;
     openmesh) pkgs+=(libopenmesh-dev libopenmesh-apps) ;;
