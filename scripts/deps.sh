@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages a build needs, if any is missing.
-# Usage: scripts/deps.sh GROUP...   (groups: core, test, bench, openmesh, paraview, vtk, meshlab, hardening)
+# Usage: scripts/deps.sh GROUP...   (groups: core, test, bench, openmesh, paraview, vtk, meshlab, hardening, fresh)
 set -euo pipefail
 
 pkgs=()
 for group in "$@"; do
   case "$group" in
     core)  pkgs+=(build-essential cmake ninja-build python3) ;;
-    test)  pkgs+=(build-essential cmake ninja-build python3 pkg-config clang llvm binutils) ;;
+    # libclang-rt-14-dev: clang's sanitizer and libFuzzer runtimes, only a Recommends (of libclang-common-14-dev)
+    test)  pkgs+=(build-essential cmake ninja-build python3 pkg-config clang libclang-rt-14-dev llvm binutils) ;;
     bench) pkgs+=(lib3ds-dev libassimp-dev hyperfine time) ;;
     openmesh) pkgs+=(libopenmesh-dev libopenmesh-apps) ;;
     # VTK 9.1 and its Python modules, for vtk3DSReader and its wrapping
@@ -17,6 +18,9 @@ for group in "$@"; do
     # MeshLab 2020.09 and what its IO plugin's build (headers via apt-get source) and tests need
     meshlab) pkgs+=(meshlab qtbase5-dev libqt5opengl5-dev libglew-dev libeigen3-dev dpkg-dev xz-utils xvfb xauth libgl1-mesa-dri) ;;
     hardening) pkgs+=(clang llvm valgrind qemu-user gcc-s390x-linux-gnu g++-s390x-linux-gnu libc6-dev-s390x-cross gcc-arm-none-eabi binutils-arm-none-eabi) ;;
+    # scripts/fresh-check.sh: a bare Debian root to run demo.sh and test.sh in (gpg, a
+    # Recommends of mmdebstrap, lets it write the signed-by of the root's sources)
+    fresh) pkgs+=(mmdebstrap debian-archive-keyring gpg git) ;;
     *) echo "deps.sh: unknown group $group" >&2; exit 2 ;;
   esac
 done
