@@ -48,7 +48,7 @@ cmake --build build/clang -j "$jobs"
 run_ctest "clang ASan+UBSan" build/clang --output-on-failure -j "$jobs"
 
 # ---- hardening: fuzzing, big-endian, Cortex-M, valgrind (tests/fuzz,
-# cmake/toolchains, examples/firmware; see README "Fuzzing" and "Embedding")
+# cmake/toolchains, examples/firmware; see tests/fuzz/README.md and examples/firmware/README.md)
 scripts/deps.sh hardening
 # wrap OUT CMD...: OUT becomes a program that runs CMD with its arguments,
 # so scripts that take a tool path can run it under qemu or valgrind.
