@@ -27,6 +27,11 @@ bool is_color(uint16_t id)
            id == LIB3DSC_CHUNK_LIN_COLOR_F || id == LIB3DSC_CHUNK_LIN_COLOR_24;
 }
 
+bool is_track(uint16_t id)
+{
+    return id >= LIB3DSC_CHUNK_POS_TRACK_TAG && id <= LIB3DSC_CHUNK_HIDE_TRACK_TAG;
+}
+
 bool is_percent(uint16_t id)
 {
     return id == LIB3DSC_CHUNK_INT_PERCENTAGE || id == LIB3DSC_CHUNK_FLOAT_PERCENTAGE ||
@@ -137,10 +142,16 @@ void SceneBuilder::begin(const lib3dsc_chunk &c)
     case LIB3DSC_CHUNK_LIGHT_NODE_TAG: case LIB3DSC_CHUNK_L_TARGET_NODE_TAG:
     case LIB3DSC_CHUNK_SPOTLIGHT_NODE_TAG:
         in_node_ = true;
-        node_ = Node();
+        node_ = KeyframerNode();
         node_.chunk_id = c.id;
         break;
     default:
+        if (in_node_ && is_track(c.id)) {
+            in_track_ = true;
+            track_ = Track();
+            track_.chunk_id = c.id;
+            break;
+        }
         if (in_material_ && c.parent_id == LIB3DSC_CHUNK_MAT_ENTRY && map_kind_name(c.id)) {
             in_map_ = true;
             map_ = MapInfo();
@@ -179,10 +190,16 @@ void SceneBuilder::end(const lib3dsc_chunk &c)
     case LIB3DSC_CHUNK_LIGHT_NODE_TAG: case LIB3DSC_CHUNK_L_TARGET_NODE_TAG:
     case LIB3DSC_CHUNK_SPOTLIGHT_NODE_TAG:
         if (in_node_)
-            scene_.nodes.push_back(std::move(node_));
+            finish_node();
         in_node_ = false;
+        in_track_ = false;
         break;
     default:
+        if (in_track_ && c.id == track_.chunk_id) {
+            node_.tracks.push_back(std::move(track_));
+            in_track_ = false;
+            break;
+        }
         if (in_map_ && c.id == map_.chunk_id && c.parent_id == LIB3DSC_CHUNK_MAT_ENTRY) {
             material_.maps.push_back(std::move(map_));
             in_map_ = false;
@@ -269,20 +286,33 @@ void SceneBuilder::value(const lib3dsc_chunk &c, const lib3dsc_value &v)
     case LIB3DSC_CHUNK_MAT_MAP_VOFFSET: if (in_map_) map_.v_offset = v.f32; break;
     case LIB3DSC_CHUNK_MAT_MAP_ANG: if (in_map_) map_.rotation = v.f32; break;
     case LIB3DSC_CHUNK_KFSEG:
-        scene_.has_frames = true;
-        scene_.frame_start = v.kfseg.start;
-        scene_.frame_end = v.kfseg.end;
+        scene_.has_frames = scene_.keyframer.has_segment = true;
+        scene_.frame_start = scene_.keyframer.segment_start = v.kfseg.start;
+        scene_.frame_end = scene_.keyframer.segment_end = v.kfseg.end;
+        break;
+    case LIB3DSC_CHUNK_KFCURTIME:
+        scene_.keyframer.has_current_frame = true;
+        scene_.keyframer.current_frame_raw = v.u32;
         break;
     case LIB3DSC_CHUNK_NODE_HDR:
         node_.name = v.node_hdr.name;
         node_.flags1 = v.node_hdr.flags1;
         node_.flags2 = v.node_hdr.flags2;
-        node_.parent = v.node_hdr.parent == 0xFFFF ? -1 : int32_t(v.node_hdr.parent);
+        node_.parent = v.node_hdr.parent;
         break;
     case LIB3DSC_CHUNK_INSTANCE_NAME: node_.instance = v.str; break;
     case LIB3DSC_CHUNK_NODE_ID: node_.id = v.u16; break;
     case LIB3DSC_CHUNK_PIVOT: std::copy(v.vec, v.vec + 3, node_.pivot.begin()); break;
-    default: break;
+    case LIB3DSC_CHUNK_BOUNDBOX:
+        if (in_node_) {
+            node_.has_bbox = true;
+            std::copy(v.box, v.box + 6, node_.bbox.begin());
+        }
+        break;
+    default:
+        if (in_track_ && id == track_.chunk_id)
+            track_.flags = v.track.flags;
+        break;
     }
 }
 
@@ -324,6 +354,11 @@ void SceneBuilder::percent(const lib3dsc_chunk &c, const lib3dsc_value &v)
 
 void SceneBuilder::array(const lib3dsc_chunk &c, const lib3dsc_array &a)
 {
+    if (in_track_ && c.id == track_.chunk_id) {
+        for (uint32_t i = 0; i < a.count; ++i)
+            track_.keys.push_back(Key::from_core(a.data.keys[i]));
+        return;
+    }
     if (!in_mesh_)
         return;
     switch (c.id) {
@@ -413,6 +448,22 @@ void SceneBuilder::finish_mesh()
     else
         scene_.meshes.push_back(std::move(m));
     mesh_ = Mesh();
+}
+
+// The keyframer keeps the whole node; Scene::nodes its older, track-less view.
+void SceneBuilder::finish_node()
+{
+    Node n;
+    n.chunk_id = node_.chunk_id;
+    n.id = node_.id;
+    n.parent = node_.parent == 0xFFFF ? -1 : int32_t(node_.parent);
+    n.name = node_.name;
+    n.instance = node_.instance;
+    n.flags1 = node_.flags1;
+    n.flags2 = node_.flags2;
+    n.pivot = node_.pivot;
+    scene_.nodes.push_back(std::move(n));
+    scene_.keyframer.nodes.push_back(std::move(node_));
 }
 
 int32_t SceneBuilder::material_index(const char *name)

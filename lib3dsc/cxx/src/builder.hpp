@@ -46,6 +46,7 @@ private:
     void note(std::string text);
     void start_mesh();
     void finish_mesh();
+    void finish_node();
     int32_t material_index(const char *name);
     void commit_material();
 
@@ -66,7 +67,9 @@ private:
     bool in_light_ = false, in_camera_ = false, in_node_ = false;
     Light light_;
     Camera camera_;
-    Node node_;
+    bool in_track_ = false;
+    KeyframerNode node_;   // the node being read, tracks included
+    Track track_;
 };
 
 }  // namespace lib3dsc::detail

@@ -12,7 +12,7 @@
 //
 //     test_keyframer_peer PROBE DATA_DIR
 #include <lib3dsc/keyframer.hpp>
-#include <lib3dsc/lib3dsc_stdio.h>
+#include <lib3dsc/scene.hpp>
 
 #include <algorithm>
 #include <cfloat>
@@ -28,105 +28,26 @@ using namespace lib3dsc;
 
 namespace {
 
-struct StoredMesh {
-    std::vector<float> points;
-    std::array<float, 12> matrix{{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}};
-};
-
-// What the test needs from a file, gathered from the core's events.  The
-// scene builder will provide the Keyframer itself once it is wired to the
-// keyframer model; until then this small collector stands in for it.
+// What the test needs from a file, read by the scene builder (read_path):
+// the keyframer, the meshes by name (the first of a name, as lib3ds finds
+// them) and the bounds of every stored vertex.
 struct Collector {
-    Keyframer kf;
-    std::map<std::string, StoredMesh> meshes;
+    Scene scene;
+    std::map<std::string, const Mesh *> meshes;
     double lo[3] = {DBL_MAX, DBL_MAX, DBL_MAX}, hi[3] = {-DBL_MAX, -DBL_MAX, -DBL_MAX};
-    bool in_node = false, in_track = false, in_mesh = false;
-    KeyframerNode node;
-    Track track;
-    std::string object;
-    StoredMesh mesh;
 
-    static bool is_node(uint16_t id) { return id >= LIB3DSC_CHUNK_AMBIENT_NODE_TAG && id <= LIB3DSC_CHUNK_SPOTLIGHT_NODE_TAG; }
-    static bool is_track(uint16_t id) { return id >= LIB3DSC_CHUNK_POS_TRACK_TAG && id <= LIB3DSC_CHUNK_HIDE_TRACK_TAG; }
-
-    void on(const lib3dsc_event &ev)
+    bool read(const std::string &path)
     {
-        const lib3dsc_chunk &c = *ev.chunk;
-        switch (ev.type) {
-        case LIB3DSC_EV_BEGIN:
-            if (is_node(c.id) && c.parent_id == LIB3DSC_CHUNK_KFDATA) {
-                in_node = true;
-                node = KeyframerNode();
-                node.chunk_id = c.id;
-            } else if (in_node && is_track(c.id)) {
-                in_track = true;
-                track = Track();
-                track.chunk_id = c.id;
-            } else if (c.id == LIB3DSC_CHUNK_N_TRI_OBJECT) {
-                in_mesh = true;
-                mesh = StoredMesh();
+        if (!read_path(path, scene))
+            return false;
+        for (const Mesh &m : scene.meshes) {
+            meshes.emplace(m.name, &m);
+            for (size_t i = 0; i < m.points.size(); ++i) {
+                lo[i % 3] = std::min(lo[i % 3], double(m.points[i]));
+                hi[i % 3] = std::max(hi[i % 3], double(m.points[i]));
             }
-            break;
-        case LIB3DSC_EV_END:
-            if (in_track && is_track(c.id)) {
-                node.tracks.push_back(track);
-                in_track = false;
-            } else if (in_node && is_node(c.id)) {
-                kf.nodes.push_back(node);
-                in_node = false;
-            } else if (in_mesh && c.id == LIB3DSC_CHUNK_N_TRI_OBJECT) {
-                meshes[object] = mesh;
-                in_mesh = false;
-            }
-            break;
-        case LIB3DSC_EV_VALUE:
-            value(c.id, ev.u.value);
-            break;
-        case LIB3DSC_EV_ARRAY:
-            if (in_track && is_track(c.id))
-                for (uint32_t i = 0; i < ev.u.array.count; ++i)
-                    track.keys.push_back(Key::from_core(ev.u.array.data.keys[i]));
-            if (in_mesh && c.id == LIB3DSC_CHUNK_POINT_ARRAY)
-                for (uint32_t i = 0; i < 3 * ev.u.array.count; ++i) {
-                    float f = ev.u.array.data.f32[i];
-                    mesh.points.push_back(f);
-                    lo[i % 3] = std::min(lo[i % 3], double(f));
-                    hi[i % 3] = std::max(hi[i % 3], double(f));
-                }
-            break;
-        default:
-            break;
         }
-    }
-
-    void value(uint16_t id, const lib3dsc_value &v)
-    {
-        switch (id) {
-        case LIB3DSC_CHUNK_NAMED_OBJECT: object = v.str; break;
-        case LIB3DSC_CHUNK_MESH_MATRIX: std::copy(v.matrix, v.matrix + 12, mesh.matrix.begin()); break;
-        case LIB3DSC_CHUNK_KFSEG:
-            kf.has_segment = true;
-            kf.segment_start = v.kfseg.start;
-            kf.segment_end = v.kfseg.end;
-            break;
-        case LIB3DSC_CHUNK_KFCURTIME:
-            kf.has_current_frame = true;
-            kf.current_frame_raw = v.u32;
-            break;
-        case LIB3DSC_CHUNK_NODE_HDR:
-            node.name = v.node_hdr.name;
-            node.flags1 = v.node_hdr.flags1;
-            node.flags2 = v.node_hdr.flags2;
-            node.parent = v.node_hdr.parent;
-            break;
-        case LIB3DSC_CHUNK_NODE_ID: node.id = v.u16; break;
-        case LIB3DSC_CHUNK_INSTANCE_NAME: node.instance = v.str; break;
-        case LIB3DSC_CHUNK_PIVOT: std::copy(v.vec, v.vec + 3, node.pivot.begin()); break;
-        default:
-            if (in_track && is_track(id))
-                track.flags = v.track.flags;
-            break;
-        }
+        return true;
     }
 
     double size() const
@@ -137,12 +58,6 @@ struct Collector {
                                         (hi[2] - lo[2]) * (hi[2] - lo[2])));
     }
 };
-
-lib3dsc_action on_event(void *user, const lib3dsc_event *ev)
-{
-    static_cast<Collector *>(user)->on(*ev);
-    return LIB3DSC_CONTINUE;
-}
 
 struct PeerRow {
     double frame;
@@ -239,12 +154,12 @@ double stored_mismatch(const Collector &col, const KeyframerTree &tree, double t
     std::vector<NodePose> poses = tree.evaluate(t, no_ease);
     double worst = 0;
     for (size_t i = 0; i < tree.size(); ++i) {
-        const KeyframerNode &node = col.kf.nodes[i];
+        const KeyframerNode &node = col.scene.keyframer.nodes[i];
         auto m = col.meshes.find(node.name);
         if (!node.draws_mesh() || m == col.meshes.end())
             continue;
-        Mat4 v = mesh_vertex_transform(poses[i].world, node.pivot, m->second.matrix);
-        const std::vector<float> &p = m->second.points;
+        Mat4 v = mesh_vertex_transform(poses[i].world, node.pivot, m->second->matrix);
+        const std::vector<float> &p = m->second->points;
         for (size_t k = 0; k + 2 < p.size(); k += 3) {
             std::array<double, 3> a = mat4_apply(v, {{p[k], p[k + 1], p[k + 2]}});
             for (size_t c = 0; c < 3; ++c)
@@ -257,12 +172,9 @@ double stored_mismatch(const Collector &col, const KeyframerTree &tree, double t
 void check_file(const std::string &probe, const std::filesystem::path &path, Totals &tot)
 {
     Collector col;
-    lib3dsc_parser p;
-    lib3dsc_init(&p, nullptr, on_event, &col);
-    lib3dsc_status st = lib3dsc_parse_path(&p, path.string().c_str());
-    if (st != LIB3DSC_OK || col.kf.nodes.empty())
+    if (!col.read(path.string()) || col.scene.keyframer.nodes.empty())
         return;
-    const Keyframer &kf = col.kf;
+    const Keyframer &kf = col.scene.keyframer;
     const double s = kf.segment_start, e = kf.has_segment ? kf.segment_end : kf.segment_start;
     const std::vector<double> frames{s, 0.5 * (s + e), e, std::floor(s + 0.37 * (e - s)) + 0.375};
     KeyframerTree tree(kf);
@@ -319,10 +231,10 @@ void check_file(const std::string &probe, const std::filesystem::path &path, Tot
                 ++tot.unmatched;
                 continue;
             }
-            Mat4 v = mesh_vertex_transform(pose.world, kf.nodes[i].pivot, m->second.matrix);
+            Mat4 v = mesh_vertex_transform(pose.world, kf.nodes[i].pivot, m->second->matrix);
             double lo[3] = {DBL_MAX, DBL_MAX, DBL_MAX}, hi[3] = {-DBL_MAX, -DBL_MAX, -DBL_MAX};
-            for (size_t k = 0; k + 2 < m->second.points.size(); k += 3) {
-                std::array<double, 3> a = mat4_apply(v, {{m->second.points[k], m->second.points[k + 1], m->second.points[k + 2]}});
+            for (size_t k = 0; k + 2 < m->second->points.size(); k += 3) {
+                std::array<double, 3> a = mat4_apply(v, {{m->second->points[k], m->second->points[k + 1], m->second->points[k + 2]}});
                 for (size_t c = 0; c < 3; ++c) {
                     lo[c] = std::min(lo[c], a[c]);
                     hi[c] = std::max(hi[c], a[c]);
@@ -334,7 +246,7 @@ void check_file(const std::string &probe, const std::filesystem::path &path, Tot
             }
             what << " drawn bounds";
             ++tot.draws;
-            Mat4 mm = mesh_matrix4(m->second.matrix);
+            Mat4 mm = mesh_matrix4(m->second->matrix);
             if (mm[0] * (mm[5] * mm[10] - mm[6] * mm[9]) - mm[1] * (mm[4] * mm[10] - mm[6] * mm[8]) +
                     mm[2] * (mm[4] * mm[9] - mm[5] * mm[8]) < 0)
                 ++tot.mirrored;

@@ -12,8 +12,13 @@
 //     if (!r) std::cerr << r.message << "\n";  // "offset N (0x..): 4D4D/3D3D/...: ..."
 //
 // This header is a public, installed API, versioned with the project: it
-// is extended, not broken.  It includes only the standard library and the
-// core's lib3dsc/lib3dsc.h.
+// is extended, not broken.  It includes only the standard library, the
+// core's lib3dsc/lib3dsc.h and the keyframer model (lib3dsc/keyframer.hpp).
+//
+// Keyframer.  Scene::keyframer holds the whole keyframer section: every node
+// with its tracks and keys, KFSEG and KFCURTIME (keyframer.hpp evaluates it;
+// placement.hpp draws the meshes where it puts them).  Scene::nodes is the
+// older view of the same nodes without their tracks, kept for existing users.
 //
 // Meshes.  Each N_TRI_OBJECT (0x4100) is delivered to ReadOptions::on_mesh
 // at its END, so only one object's geometry is held at a time; the callback
@@ -59,6 +64,7 @@
 #include <string>
 #include <vector>
 
+#include "lib3dsc/keyframer.hpp"
 #include "lib3dsc/lib3dsc.h"
 
 namespace lib3dsc {
@@ -151,7 +157,8 @@ struct Camera {
     float near_range = 0.0f, far_range = 0.0f;  // CAM_RANGES (0x4720), 0 if absent
 };
 
-// A keyframer node (0xB001..0xB007).  Track keys are not kept here.
+// A keyframer node (0xB001..0xB007).  Track keys are not kept here (they
+// are in Scene::keyframer, whose nodes are these, in the same order).
 struct Node {
     uint16_t chunk_id = 0;       // 0xB002 object, 0xB003 camera, ...
     int32_t id = -1;             // NODE_ID (0xB030), -1 if absent
@@ -176,6 +183,10 @@ struct Scene {
     std::vector<Node> nodes;     // in file order
     bool has_frames = false;     // KFSEG (0xB008) present
     uint32_t frame_start = 0, frame_end = 0;  // KFSEG
+    // The keyframer section in full: nodes (as in `nodes`, same order) with
+    // tracks, every key, BOUNDBOX, KFSEG and KFCURTIME.  Small: it grows with
+    // the number of nodes and keys, never with the geometry.
+    Keyframer keyframer;
     uint32_t mesh_count = 0;     // meshes delivered (to on_mesh or into meshes)
     std::vector<Mesh> meshes;    // only when ReadOptions::on_mesh is empty
     // The first 100 warnings, one line each: the core's (formatted as
