@@ -3,9 +3,9 @@ enable_language(CXX)
 
 # By job: the model's queries, the event-to-scene builder, the sources (one
 # read loop for paths, streams and buffers), smoothing-group normals, and the
-# keyframer (tracks and their splines; the node tree and matrices).
+# keyframer (tracks and their splines; the node tree and matrices), and placement.
 add_library(lib3dsc_cxx STATIC src/scene.cpp src/builder.cpp src/sources.cpp src/normals.cpp
-  src/keyframer.cpp src/keyframer_tracks.cpp)
+  src/keyframer.cpp src/keyframer_tracks.cpp src/placement.cpp)
 add_library(lib3dsc::cxx ALIAS lib3dsc_cxx)
 target_include_directories(lib3dsc_cxx PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -55,4 +55,9 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   target_compile_options(test_keyframer PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
   add_test(NAME cxx:keyframer COMMAND test_keyframer)
   set_tests_properties(cxx:keyframer PROPERTIES LABELS adapter)
+  add_executable(test_scene_placement tests/test_scene_placement.cpp)
+  target_link_libraries(test_scene_placement PRIVATE lib3dsc::cxx lib3dsc_testkit)
+  target_compile_options(test_scene_placement PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+  add_test(NAME cxx:placement COMMAND test_scene_placement ${PROJECT_SOURCE_DIR}/data)
+  set_tests_properties(cxx:placement PROPERTIES LABELS adapter)
 endif()

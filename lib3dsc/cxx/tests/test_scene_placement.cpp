@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Placement (placement.hpp): hand-built keyframers (instances, hide, morph,
+// mirror, meshes no node draws, no keyframer at all), the normals' inverse
+// transpose, and every data file with drawn counts in data/expected.jsonl
+// (lib3ds 1.3's evaluation at the segment start): the same drawn nodes,
+// vertices and faces, and bounds within 1e-5 of the drawn scene's diagonal.
+// Also the builder's Scene::keyframer against the core's summary.
+//
+//     test_scene_placement DATA_DIR
+#include <lib3dsc/lib3dsc_stdio.h>
+#include <lib3dsc/placement.hpp>
+
+#include <cfloat>
+#include <cmath>
+
+#include "test_support.hpp"
+
+using namespace lib3dsc;
+
+namespace {
+
+Key key_at(uint32_t frame, float x, float y, float z)
+{
+    Key k;
+    k.frame = frame;
+    k.value = {{x, y, z, 0}};
+    return k;
+}
+
+Track track_of(uint16_t id, std::vector<Key> keys)
+{
+    Track t;
+    t.chunk_id = id;
+    t.keys = std::move(keys);
+    return t;
+}
+
+KeyframerNode object_node(const std::string &name, std::vector<Track> tracks)
+{
+    KeyframerNode n;
+    n.chunk_id = LIB3DSC_CHUNK_OBJECT_NODE_TAG;
+    n.name = name;
+    n.tracks = std::move(tracks);
+    return n;
+}
+
+MeshRef ref(const std::string &name, size_t vertices)
+{
+    MeshRef r;
+    r.name = name;
+    r.vertex_count = vertices;
+    return r;
+}
+
+void hand_built()
+{
+    // "box" drawn twice (an instance moved by +10 x, hidden from frame 5),
+    // "tri" morphing to "box2" at frame 3 (same count) and "bad" (other count),
+    // "loose" drawn by no node, "$$$DUMMY" drawing nothing.
+    Keyframer kf;
+    kf.has_segment = true;
+    kf.segment_start = 2;
+    kf.segment_end = 8;
+    kf.nodes.push_back(object_node("box", {track_of(LIB3DSC_CHUNK_POS_TRACK_TAG, {key_at(0, 0, 0, 0)})}));
+    KeyframerNode inst = object_node("box", {track_of(LIB3DSC_CHUNK_POS_TRACK_TAG, {key_at(0, 10, 0, 0)}),
+                                             track_of(LIB3DSC_CHUNK_HIDE_TRACK_TAG, {key_at(5, 0, 0, 0)})});
+    inst.instance = "copy";
+    kf.nodes.push_back(inst);
+    Key to_self = key_at(0, 0, 0, 0), to_box2 = key_at(3, 0, 0, 0), to_bad = key_at(6, 0, 0, 0);
+    to_self.morph_name = "tri";
+    to_box2.morph_name = "box2";
+    to_bad.morph_name = "bad";
+    kf.nodes.push_back(object_node("tri", {track_of(LIB3DSC_CHUNK_MORPH_TRACK_TAG, {to_self, to_box2, to_bad}),
+                                           track_of(LIB3DSC_CHUNK_SCL_TRACK_TAG, {key_at(0, -1, 1, 1)})}));
+    kf.nodes.push_back(object_node("$$$DUMMY", {track_of(LIB3DSC_CHUNK_SCL_TRACK_TAG, {key_at(0, -1, 1, 1)})}));
+    kf.nodes.push_back(object_node("nothing", {}));
+    std::vector<MeshRef> meshes{ref("box", 8), ref("tri", 3), ref("box2", 3), ref("bad", 4), ref("loose", 1)};
+    meshes[2].matrix = {{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 5}};   // box2's origin at z = 5
+    // box2 and bad are named by the morph keys only: drawn as stored too.
+    Placer placer(kf, meshes);
+    t3::check(placer.is_animated(), "the morph track's keys on three frames: animated");
+    t3::check(!Placer(Keyframer{false, 0, 0, false, 0, {kf.nodes[0]}}, meshes).is_animated(),
+              "one key per track: not animated");
+    Placement at = placer.place();
+    t3::check_eq(at.frame, 2.0, "default frame: the segment start");
+    t3::check_eq(at.drawn.size(), size_t(6), "3 drawing nodes + box2, bad, loose as stored");
+    const int want_node[] = {0, 1, 2, -1, -1, -1};
+    const uint32_t want_mesh[] = {0, 0, 1, 2, 3, 4};
+    for (size_t i = 0; i < at.drawn.size() && i < 6; ++i) {
+        t3::check_eq(at.drawn[i].node, want_node[i], "drawn " + std::to_string(i) + ": node");
+        t3::check_eq(at.drawn[i].mesh, want_mesh[i], "drawn " + std::to_string(i) + ": mesh");
+        t3::check(!at.drawn[i].hidden, "drawn " + std::to_string(i) + ": shown");
+        t3::check_eq(at.drawn[i].mirrors, i == 2, "drawn " + std::to_string(i) + ": only tri (scale -1 x) mirrors");
+    }
+    t3::check_eq(at.drawn[1].instance, std::string("copy"), "instance name");
+    t3::check_eq(at.drawn[1].transform[3], 10.0, "instance moved by its own track");
+    t3::check_eq(at.drawn[0].transform[3], 0.0, "first node not moved");
+    t3::check(at.drawn[5].transform == mat4_identity(), "a mesh no node draws: as stored");
+    t3::check(placer.place(PlaceOptions{5.0, true}).drawn[1].hidden, "hidden from the hide key on");
+    t3::check(!placer.place(PlaceOptions{4.5, true}).drawn[1].hidden, "shown before it");
+    Placement morphed = placer.place(PlaceOptions{4.0, true});
+    t3::check_eq(morphed.drawn[2].mesh, 2u, "morph to box2 (3 vertices as tri)");
+    t3::check_eq(morphed.drawn[2].node_mesh, 1u, "its own mesh stays tri");
+    t3::check_eq(morphed.drawn[2].transform[11], -5.0, "the target's own mesh matrix takes it to object space");
+    t3::check(morphed.warnings.empty(), "no warning for a fitting morph target");
+    Placement refused = placer.place(PlaceOptions{7.0, true});
+    t3::check_eq(refused.drawn[2].mesh, 1u, "morph to bad (4 vertices) refused: own mesh");
+    t3::check_eq(refused.warnings.size(), size_t(1), "one warning for it");
+
+    kf.nodes[0].tracks[0].keys.push_back(key_at(10, 0, 0, 20));
+    Placer moving(kf, meshes);
+    t3::check(moving.is_animated(), "two position keys: animated");
+    t3::check_near(moving.place(PlaceOptions{5.0, false}).drawn[0].transform[11], 10.0, 1e-12,
+                   "frame 5 of 0..10: half way (ease off)");
+    t3::check_near(moving.place(PlaceOptions{2.5, false}).drawn[0].transform[11], 5.0, 1e-12, "fractional frame");
+    t3::check(moving.frames().has_segment && moving.frames().start == 2 && moving.frames().end == 8, "frames");
+
+    Placer none(Keyframer(), meshes);
+    Placement plain = none.place();
+    t3::check_eq(plain.drawn.size(), meshes.size(), "no keyframer: every mesh, as stored");
+    for (size_t i = 0; i < plain.drawn.size(); ++i)
+        t3::check(plain.drawn[i].node == -1 && plain.drawn[i].mesh == i && plain.drawn[i].transform == mat4_identity(),
+                  "no keyframer: mesh " + std::to_string(i) + " as stored");
+}
+
+void points_and_normals()
+{
+    Mesh m;
+    m.points = {1, 2, 3, -1, 0, 0.5f};
+    // Scale x by 2, then translate by (1, 0, 0): points scale, normals shrink in x.
+    Mat4 t{{2, 0, 0, 1, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}};
+    std::vector<float> out;
+    place_points(m, t, out);
+    t3::check(out == std::vector<float>({3, 2, 3, -1, 0, 0.5f}), "place_points");
+    std::vector<float> n{1, 1, 0, 0, 0, 0}, nout;
+    place_normals(n, t, nout);
+    const float k = float(1 / std::sqrt(1.25));
+    t3::check_near(nout[0], 0.5 * k, 1e-6, "normal x by the inverse transpose");
+    t3::check_near(nout[1], k, 1e-6, "normal y, renormalized");
+    t3::check(nout[3] == 0 && nout[4] == 0 && nout[5] == 0, "zero normal stays zero");
+    // A rotation of 90 degrees about z with a shear-free scale: normal follows the rotation.
+    Mat4 r{{0, -3, 0, 0, 3, 0, 0, 0, 0, 0, 3, 0, 0, 0, 0, 1}};
+    place_normals({1, 0, 0}, r, nout);
+    t3::check_near(nout[0], 0, 1e-12, "rotated normal x");
+    t3::check_near(nout[1], 1, 1e-12, "rotated normal y");
+}
+
+lib3dsc_action count(void *user, const lib3dsc_event *ev)
+{
+    return lib3dsc_summary_event(static_cast<lib3dsc_summary *>(user), ev);
+}
+
+void reference(const std::string &data)
+{
+    int files = 0, instanced = 0, compared = 0, left_out = 0;
+    for (const t3::Expected &e : t3::read_expected(data)) {
+        if (e.raw("drawn_nodes").empty())
+            continue;
+        const std::string path = data + "/" + e.file();
+        Scene scene;
+        if (!t3::check(bool(read_path(path, scene)), e.file() + ": reads"))
+            continue;
+        ++files;
+        // The builder's keyframer: every node and key the core counts.
+        lib3dsc_summary s;
+        lib3dsc_summary_init(&s);
+        lib3dsc_parser p;
+        lib3dsc_init(&p, nullptr, count, &s);
+        lib3dsc_parse_path(&p, path.c_str());
+        size_t keys = 0;
+        for (const KeyframerNode &n : scene.keyframer.nodes)
+            for (const Track &t : n.tracks)
+                keys += t.keys.size();
+        t3::check_eq(scene.keyframer.nodes.size(), size_t(s.kf_nodes), e.file() + ": keyframer nodes");
+        t3::check_eq(scene.keyframer.nodes.size(), scene.nodes.size(), e.file() + ": keyframer nodes = Scene::nodes");
+        t3::check_eq(uint64_t(keys), s.kf_keys, e.file() + ": keys");
+
+        // lib3ds 1.3 holds a track's last key before its first: bounds are
+        // left out where a drawing node (or an ancestor) starts moving later.
+        KeyframerTree tree(scene.keyframer);
+        bool lib3ds_differs = false;
+        for (size_t i = 0; i < tree.size(); ++i)
+            for (int n = int(i); scene.keyframer.nodes[i].draws_mesh() && n >= 0; n = tree.parent(size_t(n)))
+                for (uint16_t id : {LIB3DSC_CHUNK_POS_TRACK_TAG, LIB3DSC_CHUNK_ROT_TRACK_TAG, LIB3DSC_CHUNK_SCL_TRACK_TAG}) {
+                    const TrackCurve *c = tree.curve(size_t(n), id);
+                    if (c && c->size() > 1 && c->first_frame() > scene.keyframer.segment_start)
+                        lib3ds_differs = true;
+                }
+        PlaceOptions no_ease;   // lib3ds ignores ease
+        no_ease.ease = false;
+        Placement at = Placer(scene).place(no_ease);
+        long nodes = 0, vertices = 0, faces = 0;
+        double lo[3] = {DBL_MAX, DBL_MAX, DBL_MAX}, hi[3] = {-DBL_MAX, -DBL_MAX, -DBL_MAX};
+        std::vector<float> xyz;
+        for (const DrawnInstance &d : at.drawn) {
+            if (d.hidden)
+                continue;
+            nodes += d.node >= 0;
+            const Mesh &m = scene.meshes[d.mesh];
+            vertices += long(m.vertex_count());
+            faces += long(m.face_count());
+            place_points(m, d.transform, xyz);
+            for (size_t i = 0; i < xyz.size(); ++i) {
+                lo[i % 3] = std::min(lo[i % 3], double(xyz[i]));
+                hi[i % 3] = std::max(hi[i % 3], double(xyz[i]));
+            }
+        }
+        instanced += nodes > long(scene.meshes.size());
+        t3::check_eq(nodes, e.num("drawn_nodes"), e.file() + ": drawn nodes");
+        t3::check_eq(vertices, e.num("drawn_vertices"), e.file() + ": drawn vertices");
+        t3::check_eq(faces, e.num("drawn_faces"), e.file() + ": drawn faces");
+        std::vector<double> box = e.list("drawn_bbox");
+        if (!t3::check_eq(box.size(), size_t(vertices ? 6 : 0), e.file() + ": drawn bbox") || box.empty())
+            continue;
+        if (lib3ds_differs) {
+            ++left_out;
+            continue;
+        }
+        ++compared;
+        double diag = std::sqrt((box[3] - box[0]) * (box[3] - box[0]) + (box[4] - box[1]) * (box[4] - box[1]) +
+                                (box[5] - box[2]) * (box[5] - box[2]));
+        for (size_t c = 0; c < 3; ++c) {
+            t3::check_near(lo[c], box[c], 1e-5 * std::max(diag, 1e-6), e.file() + ": drawn min " + std::to_string(c));
+            t3::check_near(hi[c], box[3 + c], 1e-5 * std::max(diag, 1e-6), e.file() + ": drawn max " + std::to_string(c));
+        }
+    }
+    std::printf("placement vs lib3ds 1.3 at the segment start: %d files (%d with more drawn nodes than meshes) "
+                "agree on drawn counts; bounds agree on %d, left out on %d (a track starting after the segment start)\n",
+                files, instanced, compared, left_out);
+    t3::check(compared >= 25, "bounds compared on at least 25 files");
+    t3::check(files >= 30, "at least 30 files with drawn counts");
+    t3::check(instanced >= 5, "files with instances");
+}
+
+void city(const std::string &data)
+{
+    Scene scene;
+    t3::check(bool(read_path(data + "/secondreality/VISU/C/CITY.3DS", scene)), "CITY.3DS reads");
+    Placement at = Placer(scene).place();
+    size_t nodes = 0, instances = 0;
+    for (const DrawnInstance &d : at.drawn) {
+        nodes += d.node >= 0;
+        instances += !d.instance.empty();
+    }
+    t3::check_eq(scene.meshes.size(), size_t(36), "CITY.3DS: 36 meshes");
+    t3::check_eq(nodes, size_t(57), "CITY.3DS: 57 drawing nodes");
+    t3::check_eq(at.drawn.size(), size_t(57), "CITY.3DS: every mesh drawn by a node");
+    t3::check(instances >= 21, "CITY.3DS: instance names on the copies");
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc != 2) {
+        std::fprintf(stderr, "usage: test_scene_placement DATA_DIR\n");
+        return 2;
+    }
+    hand_built();
+    points_and_normals();
+    reference(argv[1]);
+    city(argv[1]);
+    return t3::finish("test_scene_placement");
+}
