@@ -9,7 +9,12 @@
  * (the node matrix row by row; NAME is the rest of the line) and, for an
  * object node that names a mesh, the bounds of its vertices drawn at
  * node matrix * T(-pivot) * inverse(mesh matrix), as 3dsplay draws them:
- *   draw FRAME ID VERTICES minx miny minz maxx maxy maxz NAME */
+ *   draw FRAME ID VERTICES minx miny minz maxx maxy maxz NAME
+ * then one line for the whole drawn scene: the object nodes that draw a mesh
+ * and are not hidden, plus every mesh no object node names (as stored), with
+ * their vertex and face counts and the bounds of all their drawn vertices:
+ *   scene FRAME NODES VERTICES FACES minx miny minz maxx maxy maxz
+ * (bounds 0 when nothing is drawn). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,7 +25,24 @@
 #include <lib3ds/node.h>
 #include <lib3ds/vector.h>
 
-static void print_draw(Lib3dsFile *f, Lib3dsNode *n, double frame)
+/* What the scene line sums up. */
+typedef struct {
+    unsigned long nodes, vertices, faces;
+    Lib3dsVector lo, hi;
+} Drawn;
+
+static void drawn_add(Drawn *d, const Lib3dsVector p)
+{
+    int k;
+    for (k = 0; k < 3; k++) {
+        if (d->vertices == 0 || p[k] < d->lo[k])
+            d->lo[k] = p[k];
+        if (d->vertices == 0 || p[k] > d->hi[k])
+            d->hi[k] = p[k];
+    }
+}
+
+static void print_draw(Lib3dsFile *f, Lib3dsNode *n, double frame, Drawn *d)
 {
     Lib3dsMesh *mesh;
     Lib3dsMatrix inv, m;
@@ -30,6 +52,10 @@ static void print_draw(Lib3dsFile *f, Lib3dsNode *n, double frame)
     if (n->type != LIB3DS_OBJECT_NODE || strcmp(n->name, "$$$DUMMY") == 0)
         return;
     mesh = lib3ds_file_mesh_by_name(f, n->name);
+    if (mesh && !n->data.object.hide) {
+        d->nodes++;
+        d->faces += mesh->faces;
+    }
     if (!mesh || mesh->points == 0)
         return;
     lib3ds_matrix_copy(inv, mesh->matrix);
@@ -39,6 +65,10 @@ static void print_draw(Lib3dsFile *f, Lib3dsNode *n, double frame)
     lib3ds_matrix_mult(m, inv);
     for (i = 0; i < mesh->points; i++) {
         lib3ds_vector_transform(p, m, mesh->pointL[i].pos);
+        if (!n->data.object.hide) {
+            drawn_add(d, p);
+            d->vertices++;
+        }
         for (k = 0; k < 3; k++) {
             if (i == 0 || p[k] < lo[k])
                 lo[k] = p[k];
@@ -50,7 +80,33 @@ static void print_draw(Lib3dsFile *f, Lib3dsNode *n, double frame)
            (unsigned long)mesh->points, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], n->name);
 }
 
-static void print_nodes(Lib3dsFile *f, Lib3dsNode *n, double frame)
+/* Whether an object node anywhere in the tree names the mesh. */
+static int named_by_node(Lib3dsNode *n, const char *name)
+{
+    for (; n; n = n->next)
+        if ((n->type == LIB3DS_OBJECT_NODE && strcmp(n->name, name) == 0) || named_by_node(n->childs, name))
+            return 1;
+    return 0;
+}
+
+static void print_scene(Lib3dsFile *f, double frame, Drawn *d)
+{
+    Lib3dsMesh *mesh;
+    Lib3dsDword i;
+    for (mesh = f->meshes; mesh; mesh = mesh->next) {
+        if (named_by_node(f->nodes, mesh->name))
+            continue;
+        for (i = 0; i < mesh->points; i++) {
+            drawn_add(d, mesh->pointL[i].pos);
+            d->vertices++;
+        }
+        d->faces += mesh->faces;
+    }
+    printf("scene %.9g %lu %lu %lu %.9g %.9g %.9g %.9g %.9g %.9g\n", frame, d->nodes, d->vertices, d->faces,
+           d->lo[0], d->lo[1], d->lo[2], d->hi[0], d->hi[1], d->hi[2]);
+}
+
+static void print_nodes(Lib3dsFile *f, Lib3dsNode *n, double frame, Drawn *d)
 {
     int r, c;
     for (; n; n = n->next) {
@@ -59,8 +115,8 @@ static void print_nodes(Lib3dsFile *f, Lib3dsNode *n, double frame)
             for (c = 0; c < 4; c++)
                 printf(" %.9g", n->matrix[c][r]);   /* lib3ds: matrix[column][row] */
         printf(" %s\n", n->name);
-        print_draw(f, n, frame);
-        print_nodes(f, n->childs, frame);
+        print_draw(f, n, frame, d);
+        print_nodes(f, n->childs, frame, d);
     }
 }
 
@@ -78,8 +134,11 @@ int main(int argc, char **argv)
     }
     for (i = 2; i < argc; i++) {
         double frame = atof(argv[i]);
+        Drawn d;
+        memset(&d, 0, sizeof d);
         lib3ds_file_eval(f, (Lib3dsFloat)frame);
-        print_nodes(f, f->nodes, frame);
+        print_nodes(f, f->nodes, frame, &d);
+        print_scene(f, frame, &d);
     }
     lib3ds_file_free(f);
     return 0;
