@@ -43,10 +43,12 @@ endif()
 if(LIB3DSC_BUILD_TOOLS)
   # main.c reads the command line; a file per command on top of feed.c
   # (input, problems) and json.c; convert_exec.c runs 3dsc-convert (built
-  # with the VTK adapter) or says how to build it.
+  # with the VTK adapter) or says how to build it; drawn.c counts what the
+  # keyframer draws, for info.
   add_executable(3dsc
     tools/main.c
     tools/info.c
+    tools/drawn.c
     tools/dump.c
     tools/validate.c
     tools/copy.c

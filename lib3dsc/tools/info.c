@@ -5,12 +5,14 @@
 #include <string.h>
 
 #include "commands.h"
+#include "drawn.h"
 #include "json.h"
 
 #define MAX_LISTED_WARNINGS 100
 
 typedef struct info {
     lib3dsc_summary summary;
+    drawn drawn;
     char warnings[MAX_LISTED_WARNINGS][PROBLEM_MAX];
 } info;
 
@@ -19,6 +21,7 @@ static lib3dsc_action info_event(void *user, const lib3dsc_event *ev)
     info *in = (info *)user;
     if (ev->type == LIB3DSC_EV_WARNING && in->summary.warnings < MAX_LISTED_WARNINGS)
         problem_text(&ev->u.warning, in->warnings[in->summary.warnings]);
+    drawn_event(&in->drawn, ev);
     return lib3dsc_summary_event(&in->summary, ev);
 }
 
@@ -40,6 +43,9 @@ static unsigned long listed(const lib3dsc_summary *s)
 static void print_json(const info *in, const char *path, int ok, const char *err)
 {
     const lib3dsc_summary *s = &in->summary;
+    drawn_totals dt = drawn_count(&in->drawn);
+    double frame;
+    int ticks;
     unsigned long i;
     printf("{\"file\": ");
     json_string(path);
@@ -68,6 +74,16 @@ static void print_json(const info *in, const char *path, int ok, const char *err
                s->bbox[2], s->bbox[3], s->bbox[4], s->bbox[5]);
     else
         printf(", \"bbox\": null");
+    if (in->drawn.failed)
+        printf(", \"drawn_nodes\": null, \"drawn_vertices\": null, \"drawn_faces\": null");
+    else
+        printf(", \"drawn_nodes\": %llu, \"drawn_vertices\": %llu, \"drawn_faces\": %llu",
+               (unsigned long long)dt.nodes, (unsigned long long)dt.vertices, (unsigned long long)dt.faces);
+    if (drawn_current_frame(&in->drawn, &frame, &ticks))
+        printf(", \"current_frame\": %.9g, \"current_frame_raw\": %lu, \"current_frame_in_ticks\": %s", frame,
+               (unsigned long)in->drawn.current_raw, ticks ? "true" : "false");
+    else
+        printf(", \"current_frame\": null, \"current_frame_raw\": null, \"current_frame_in_ticks\": false");
     printf(", \"chunks\": %llu, \"unknown_chunks\": %llu, \"warning_count\": %llu, \"warnings\": [",
            (unsigned long long)s->chunks, (unsigned long long)s->unknown_chunks,
            (unsigned long long)s->warnings);
@@ -87,6 +103,9 @@ static void print_json(const info *in, const char *path, int ok, const char *err
 static void print_text(const info *in, const char *path)
 {
     const lib3dsc_summary *s = &in->summary;
+    drawn_totals dt = drawn_count(&in->drawn);
+    double frame;
+    int ticks;
     unsigned long i;
     printf("file:        %s\n", path);
     printf("root:        %s\n", root_name(s->root) ? root_name(s->root) : "-");
@@ -105,7 +124,15 @@ static void print_text(const info *in, const char *path)
            (unsigned long long)s->kf_keys);
     if (s->has_frames)
         printf(", frames %lu..%lu", (unsigned long)s->frames[0], (unsigned long)s->frames[1]);
+    if (drawn_current_frame(&in->drawn, &frame, &ticks))
+        printf(", current frame %.9g (stored %lu%s)", frame, (unsigned long)in->drawn.current_raw,
+               ticks ? ", in ticks" : "");
     printf("\n");
+    if (in->drawn.failed)
+        printf("drawn:       unknown (out of memory)\n");
+    else
+        printf("drawn:       %llu nodes, %llu vertices, %llu faces (at the segment start)\n",
+               (unsigned long long)dt.nodes, (unsigned long long)dt.vertices, (unsigned long long)dt.faces);
     if (s->has_bbox)
         printf("bbox:        %.9g %.9g %.9g .. %.9g %.9g %.9g\n", s->bbox[0], s->bbox[1],
                s->bbox[2], s->bbox[3], s->bbox[4], s->bbox[5]);
@@ -125,9 +152,12 @@ int cmd_info(const feed_options *opt, int json, const char *path)
     char err[PROBLEM_MAX];
     int rc;
     lib3dsc_summary_init(&in.summary);
+    drawn_init(&in.drawn);
     rc = feed_path(opt, path, info_event, &in, &p, &status);
-    if (rc)
+    if (rc) {
+        drawn_free(&in.drawn);
         return rc;
+    }
     if (status < 0)
         problem_text(lib3dsc_last_error(&p), err);
     if (json)
@@ -136,5 +166,6 @@ int cmd_info(const feed_options *opt, int json, const char *path)
         print_text(&in, path);
     if (status < 0)
         fprintf(stderr, "3dsc: %s: %s\n", path, err);
+    drawn_free(&in.drawn);
     return status < 0 ? EXIT_INVALID : 0;
 }
