@@ -3,12 +3,14 @@
 // BaseImporter.
 #include "format.hpp"
 #include "lib3dsc/openmesh.hpp"
+#include "lib3dsc/placement.hpp"
 #include "lib3dsc/scene.hpp"
 
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -47,24 +49,37 @@ public:
         corner_.resize(3);
     }
 
-    void add(const Mesh& mesh)
+    // The mesh as stored, or (transform given) placed by it, the winding
+    // reversed where it mirrors.
+    void add(const Mesh& mesh, const Mat4* transform = nullptr, bool mirrors = false)
     {
         const size_t nv = mesh.vertex_count();
         const size_t nf = mesh.face_count();
         reserve(nv, nf);
+        const float* points = mesh.points.data();
+        if (transform) {
+            place_points(mesh, *transform, placed_);
+            points = placed_.data();
+        }
+        order_ = mirrors ? std::array<int, 3>{{0, 2, 1}} : std::array<int, 3>{{0, 1, 2}};
 
         const size_t base = importer_.n_vertices();
         const bool uv = want_uv_ && !mesh.uvs.empty();  // one per vertex, or none
         for (size_t i = 0; i < nv; ++i) {
-            const float* p = &mesh.points[3 * i];
+            const float* p = &points[3 * i];
             const VertexHandle vh = importer_.add_vertex(OpenMesh::Vec3f(p[0], p[1], p[2]));
             if (uv)
                 importer_.set_texcoord(vh, uv_of(mesh, i));
         }
         uv_read_ = uv_read_ || uv;
 
-        if (want_normals_ && nf > 0)
+        if (want_normals_ && nf > 0) {
             smooth_normals(mesh, normals_);
+            if (transform) {
+                place_normals(normals_.normals, *transform, placed_normals_);
+                normals_.normals.swap(placed_normals_);
+            }
+        }
         for (size_t f = 0; f < nf; ++f)
             add_face(mesh, f, base, uv);
         if (want_normals_ && nf > 0)
@@ -127,10 +142,11 @@ private:
             return;
         }
         for (int k = 0; k < 3; ++k) {
-            corner_[size_t(k)] = VertexHandle(int(base + idx[k]));
+            const int c = order_[size_t(k)];
+            corner_[size_t(k)] = VertexHandle(int(base + idx[c]));
             // Before add_face: the importer hands these to the face's halfedges.
             if (want_normals_)
-                importer_.set_normal(corner_[size_t(k)], corner_normal(f, k));
+                importer_.set_normal(corner_[size_t(k)], corner_normal(f, c));
         }
         const size_t vertices_before = importer_.n_vertices();
         const FaceHandle fh = importer_.add_face(corner_);
@@ -151,11 +167,12 @@ private:
         const Face& face = mesh.faces[f];
         const uint16_t idx[3] = {face.a, face.b, face.c};
         for (int k = 0; k < 3; ++k) {
+            const int c = order_[size_t(k)];
             const VertexHandle copy(int(first_copy + size_t(k)));
             if (uv)
-                importer_.set_texcoord(copy, uv_of(mesh, idx[k]));
+                importer_.set_texcoord(copy, uv_of(mesh, idx[c]));
             if (want_normals_)
-                importer_.set_normal(copy, corner_normal(f, k));
+                importer_.set_normal(copy, corner_normal(f, c));
         }
     }
 
@@ -224,6 +241,8 @@ private:
     BaseImporter::VHandles corner_;
     SmoothNormals normals_;
     std::vector<float> sums_;
+    std::vector<float> placed_, placed_normals_;   // this mesh placed (keyframer placement)
+    std::array<int, 3> order_{{0, 1, 2}};          // corner order: {0, 2, 1} reverses the winding
     std::vector<std::pair<FaceHandle, int32_t>> late_colors_;
     size_t reserved_v_ = 0, reserved_f_ = 0;
     uint64_t bytes_done_ = 0, bytes_total_ = 0;  // of the input, 0 if unknown
@@ -250,7 +269,7 @@ void log_faces(const MeshSink& sink)
 
 // The shared body of both read() overloads; name prefixes the messages.
 bool read_from(std::istream& in, const std::string& name, BaseImporter& importer,
-               Options& opt)
+               Options& opt, const PlaceSettings& place)
 {
     const Options wanted = opt;
     opt.clear();
@@ -258,12 +277,25 @@ bool read_from(std::istream& in, const std::string& name, BaseImporter& importer
     Scene scene;
     MeshSink sink(importer, wanted, scene);
     ReadOptions ro;
-    ro.on_mesh = [&sink](Mesh& mesh) { sink.add(mesh); };
+    // Placement needs the keyframer, at the file's end: keep the meshes.
+    if (!place.by_keyframer)
+        ro.on_mesh = [&sink](Mesh& mesh) { sink.add(mesh); };
     ro.on_progress = [&sink](uint64_t done, uint64_t total) { sink.progress(done, total); };
     const ReadResult result = read_stream(in, scene, ro);
     if (!result) {
         omerr() << log_prefix << name << result.message << "\n";
         return false;
+    }
+    if (place.by_keyframer) {
+        PlaceOptions po;
+        po.frame = place.frame;
+        po.ease = place.ease;
+        const Placement at = Placer(scene).place(po);
+        for (const DrawnInstance& d : at.drawn)
+            if (!d.hidden)
+                sink.add(scene.meshes[d.mesh], &d.transform, d.mirrors);
+        for (const std::string& w : at.warnings)
+            omlog() << log_prefix << "warning: " << w << "\n";
     }
     sink.finish();
     log_warnings(scene);
@@ -288,12 +320,12 @@ bool Reader3DS::read(const std::string& filename, BaseImporter& importer, Option
         opt.clear();
         return false;
     }
-    return read_from(in, filename + ": ", importer, opt);
+    return read_from(in, filename + ": ", importer, opt, placement_);
 }
 
 bool Reader3DS::read(std::istream& in, BaseImporter& importer, Options& opt)
 {
-    return read_from(in, std::string(), importer, opt);
+    return read_from(in, std::string(), importer, opt, placement_);
 }
 
 }  // namespace lib3dsc::openmesh

@@ -34,6 +34,8 @@ endforeach()
 
 add_test(NAME om:api
   COMMAND test_om_read api ${LIB3DSC_DATA}/assimp/models/3DS/cubes_with_alpha.3DS ${om_work})
+# Keyframer placement (instances): drawn counts and bounds of data/expected.jsonl.
+add_test(NAME om:placed COMMAND test_om_read placed ${LIB3DSC_DATA} secondreality/VISU/C/CITY.3DS)
 
 # Registration: a program that only links lib3dsc::openmesh (Debian's gcc
 # links with --as-needed), and one on a static build that calls register_io().

@@ -719,6 +719,73 @@ int run_api(const std::string& options_file, const std::string& work)
     return tk_finish("openmesh api");
 }
 
+// The number after "key": in the line, and the list after "drawn_bbox": (six).
+double json_number(const std::string& line, const std::string& key)
+{
+    const size_t at = line.find("\"" + key + "\": ");
+    return at == std::string::npos ? -1 : std::strtod(line.c_str() + at + key.size() + 4, nullptr);
+}
+
+// Keyframer placement on a file with instances: the drawn counts and
+// bounds lib3ds 1.3 gives (data/expected.jsonl), at the segment start; the
+// default stays as stored.
+int run_placed(const std::string& data, const std::string& file)
+{
+    CASE_BEGIN;
+    std::ifstream in(data + "/expected.jsonl");
+    std::string line, row;
+    while (std::getline(in, line))
+        if (line.find("\"file\": \"" + file + "\"") != std::string::npos)
+            row = line;
+    CHECK(!row.empty());
+    double box[6] = {0, 0, 0, 0, 0, 0};
+    const size_t at = row.find("\"drawn_bbox\": [");
+    CHECK(at != std::string::npos);
+    const char* p = row.c_str() + at + 15;
+    for (double& b : box) {
+        char* end;
+        b = std::strtod(p, &end);
+        p = end + 1;
+    }
+    const double diag = std::sqrt((box[3] - box[0]) * (box[3] - box[0]) + (box[4] - box[1]) * (box[4] - box[1]) +
+                                  (box[5] - box[2]) * (box[5] - box[2]));
+    auto& reader = lib3dsc::openmesh::reader();
+    {
+        TriMesh stored;
+        Options opt;
+        CHECK(OpenMesh::IO::read_mesh(stored, data + "/" + file, opt));
+        CHECK_EQ_INT(stored.n_faces(), json_number(row, "faces"));   // as stored by default
+    }
+    lib3dsc::openmesh::PlaceSettings place;
+    place.by_keyframer = true;
+    place.ease = false;   // lib3ds ignores ease
+    reader.set_placement(place);
+    TriMesh mesh;
+    Options opt;
+    Capture log(omlog());
+    CHECK(OpenMesh::IO::read_mesh(mesh, data + "/" + file, opt));
+    reader.set_placement(lib3dsc::openmesh::PlaceSettings());
+    CHECK_EQ_INT(mesh.n_faces(), json_number(row, "drawn_faces"));
+    // the drawn vertices, plus 3 copies per non-manifold face (the log says how many)
+    const long copies = long(mesh.n_vertices()) - long(json_number(row, "drawn_vertices"));
+    CHECK(copies >= 0 && copies % 3 == 0);
+    CHECK(copies == 0 || log.has(std::to_string(copies / 3) + " non-manifold faces were added on copies"));
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (const auto vh : mesh.vertices())
+        for (int c = 0; c < 3; ++c) {
+            lo[c] = std::min(lo[c], double(mesh.point(vh)[c]));
+            hi[c] = std::max(hi[c], double(mesh.point(vh)[c]));
+        }
+    for (int c = 0; c < 3; ++c) {
+        CHECK(std::fabs(lo[c] - box[c]) <= 1e-5 * diag);
+        CHECK(std::fabs(hi[c] - box[3 + c]) <= 1e-5 * diag);
+    }
+    std::printf("%s placed: %zu vertices, %zu faces, bounds %g %g %g .. %g %g %g\n", file.c_str(),
+                size_t(mesh.n_vertices()), size_t(mesh.n_faces()), lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+    CASE_END("keyframer placement: lib3ds's drawn counts and bounds");
+    return tk_finish("openmesh placed");
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -730,8 +797,10 @@ int main(int argc, char** argv)
         return run_damaged(argv[2], argv[3], argv[4]);
     if (mode == "api" && argc == 4)
         return run_api(argv[2], argv[3]);
+    if (mode == "placed" && argc == 4)
+        return run_placed(argv[2], argv[3]);
     std::fprintf(stderr,
                  "usage: test_om_read file FILE WORKDIR | damaged BAD GOOD WORKDIR | "
-                 "api OPTIONS_FILE WORKDIR\n");
+                 "api OPTIONS_FILE WORKDIR | placed DATA_DIR FILE\n");
     return 2;
 }

@@ -16,6 +16,7 @@
 #include <OpenMesh/Core/IO/writer/BaseWriter.hh>
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 
 #if defined(__GNUC__)
@@ -26,8 +27,23 @@
 
 namespace lib3dsc::openmesh {
 
+// Where the reader puts the vertices (Reader3DS::set_placement).
+struct PlaceSettings {
+    // false (the default): positions as the file stores them.  true: as the
+    // keyframer draws the scene (lib3dsc/placement.hpp): each object node
+    // naming a mesh adds a placed copy of it (instances included), a mesh no
+    // node draws is added as stored, nodes hidden at that frame are left out;
+    // normals go through the inverse transpose, and the winding is reversed
+    // where the node's transform mirrors.  Costs the whole file's meshes in
+    // memory while reading (the keyframer comes at the file's end).
+    bool by_keyframer = false;
+    std::optional<double> frame;   // keyframer placement: default the segment start
+    bool ease = true;              // false: ignore the keys' ease (as lib3ds)
+};
+
 // All mesh objects of a file go into the one mesh, positions as stored (3DS
-// keeps vertices in world space; the 0x4160 matrix is not applied).
+// keeps vertices in world space; the 0x4160 matrix is not applied) unless
+// set_placement() asks for the keyframer's placement.
 // Options in: what the caller wants.  Options out: what was read.
 //   VertexTexCoord  texture coordinates (0x4140)
 //   FaceColor       the diffuse colour of each face's material
@@ -47,6 +63,14 @@ public:
     // The file's extension is exactly "3ds" in any case (the base class
     // matches substrings, so "ds" or a trailing dot would pass).
     bool can_u_read(const std::string& filename) const override;
+
+    // As stored by default; applies to every later read through this reader
+    // (reader() is the one the IOManager uses: set it before read_mesh).
+    const PlaceSettings& placement() const { return placement_; }
+    void set_placement(const PlaceSettings& p) { placement_ = p; }
+
+private:
+    PlaceSettings placement_;
 };
 
 // Writes the mesh as one object (or objects "name.1", "name.2", ... of at
