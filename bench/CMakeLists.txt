@@ -57,6 +57,16 @@ if(TARGET lib3dsc::openmesh)
   endif()
 endif()
 
+# The scene layer's keyframer placement: read as stored (meshes streamed)
+# against read, kept and placed at two frames.
+if(TARGET lib3dsc::cxx)
+  enable_language(CXX)
+  add_executable(bench_placement bench_placement.cc)
+  target_link_libraries(bench_placement PRIVATE lib3dsc::cxx)
+  set_target_properties(bench_placement PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+  target_compile_options(bench_placement PRIVATE ${LIB3DSC_CXX_WARNINGS})
+endif()
+
 # Smoke test: a small generated file, and every reader agrees with the
 # generator's counts and bounding box.
 find_package(Python3 COMPONENTS Interpreter)
