@@ -4,6 +4,7 @@ the rejection of every damaged file with a located message."""
 import json
 import os
 import re
+import struct
 import subprocess
 import sys
 
@@ -86,6 +87,45 @@ for root, _, files in os.walk(bad_dir):
         r = run(["info", "--json", path])
         j = json.loads(r.stdout)
         check(r.returncode == 1 and j["ok"] is False and "error" in j, f"info rejects {rel}")
+
+# drawn counts on hand-made bytes: mesh A (3 vertices, 1 face) drawn by three
+# nodes, one hidden by a hide key at the segment start, one with two hide keys
+# on that frame (the second replaces the first: still hidden); a $$$DUMMY; mesh
+# B (4 vertices, 2 faces) no node names, drawn as stored; KFCURTIME in ticks.
+def chunk(cid, body):
+    return struct.pack("<HI", cid, 6 + len(body)) + body
+
+
+def mesh(name, points, faces):
+    pts = struct.pack("<H", len(points)) + b"".join(struct.pack("<3f", *p) for p in points)
+    fcs = struct.pack("<H", len(faces)) + b"".join(struct.pack("<4H", *f, 7) for f in faces)
+    return chunk(0x4000, name + b"\0" + chunk(0x4100, chunk(0x4110, pts) + chunk(0x4120, fcs)))
+
+
+def node(ident, name, hide_frames=None, instance=None):
+    body = chunk(0xB030, struct.pack("<H", ident)) + chunk(0xB010, name + b"\0" + struct.pack("<HHH", 0, 0, 0xFFFF))
+    if instance:
+        body += chunk(0xB011, instance + b"\0")
+    if hide_frames is not None:
+        keys = b"".join(struct.pack("<IH", f, 0) for f in hide_frames)
+        body += chunk(0xB029, struct.pack("<HIII", 0, 0, 0, len(hide_frames)) + keys)
+    return chunk(0xB002, body)
+
+
+scene = chunk(0x4D4D, chunk(0x3D3D, mesh(b"A", [(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(0, 1, 2)]) +
+                                  mesh(b"B", [(0, 0, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0)], [(0, 1, 2), (1, 3, 2)])) +
+              chunk(0xB000, chunk(0xB008, struct.pack("<II", 0, 100)) + chunk(0xB009, struct.pack("<I", 101 * 160)) +
+                    node(0, b"A") + node(1, b"A", [0], b"copy") + node(2, b"A", [0, 0]) + node(3, b"$$$DUMMY") +
+                    node(4, b"A", [5])))
+r = run(["info", "--json", "-"], stdin=scene)
+j = json.loads(r.stdout)
+check(r.returncode == 0 and [j[k] for k in ["drawn_nodes", "drawn_vertices", "drawn_faces"]] == [2, 10, 4],
+      f"info: hidden nodes, instances, an unnamed mesh: {r.stdout[:400]!r}")
+check(j["current_frame"] == 101 and j["current_frame_raw"] == 16160 and j["current_frame_in_ticks"] is True,
+      "info: KFCURTIME in ticks read as frame 101")
+t = run(["info", "-"], stdin=scene).stdout.decode()
+check("drawn:       2 nodes, 10 vertices, 4 faces (at the segment start)" in t and
+      "current frame 101 (stored 16160, in ticks)" in t, f"info text: drawn and current frame: {t!r}")
 
 print(f"{passed} passed, {failures} failed")
 sys.exit(1 if failures else 0)

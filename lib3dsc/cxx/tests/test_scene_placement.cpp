@@ -145,6 +145,116 @@ void points_and_normals()
     t3::check_near(nout[1], 1, 1e-12, "rotated normal y");
 }
 
+void put_mesh(tk_buf &b, const char *name, const std::vector<float> &xyz, const std::vector<uint16_t> &abc)
+{
+    tk_begin(&b, LIB3DSC_CHUNK_NAMED_OBJECT);
+    tk_str(&b, name);
+    tk_begin(&b, LIB3DSC_CHUNK_N_TRI_OBJECT);
+    tk_begin(&b, LIB3DSC_CHUNK_POINT_ARRAY);
+    tk_u16(&b, uint16_t(xyz.size() / 3));
+    for (float x : xyz)
+        tk_f32(&b, x);
+    tk_end(&b);
+    tk_begin(&b, LIB3DSC_CHUNK_FACE_ARRAY);
+    tk_u16(&b, uint16_t(abc.size() / 3));
+    for (size_t i = 0; i < abc.size(); ++i) {
+        tk_u16(&b, abc[i]);
+        if (i % 3 == 2)
+            tk_u16(&b, 7);
+    }
+    tk_end(&b);
+    tk_end(&b);
+    tk_end(&b);
+}
+
+void put_node(tk_buf &b, uint16_t id, const char *name, const std::vector<uint32_t> *hide, const char *instance)
+{
+    tk_begin(&b, LIB3DSC_CHUNK_OBJECT_NODE_TAG);
+    tk_begin(&b, LIB3DSC_CHUNK_NODE_ID);
+    tk_u16(&b, id);
+    tk_end(&b);
+    tk_begin(&b, LIB3DSC_CHUNK_NODE_HDR);
+    tk_str(&b, name);
+    tk_u16(&b, 0);
+    tk_u16(&b, 0);
+    tk_u16(&b, 0xFFFF);
+    tk_end(&b);
+    if (instance) {
+        tk_begin(&b, LIB3DSC_CHUNK_INSTANCE_NAME);
+        tk_str(&b, instance);
+        tk_end(&b);
+    }
+    if (hide) {
+        tk_begin(&b, LIB3DSC_CHUNK_HIDE_TRACK_TAG);
+        tk_u16(&b, 0);
+        tk_u32(&b, 0);
+        tk_u32(&b, 0);
+        tk_u32(&b, uint32_t(hide->size()));
+        for (uint32_t f : *hide) {
+            tk_u32(&b, f);
+            tk_u16(&b, 0);
+        }
+        tk_end(&b);
+    }
+    tk_end(&b);
+}
+
+// The bytes tests/check_cli.py gives 3dsc info (lib3ds draws them the same):
+// mesh A drawn by nodes 0 (shown), 1 (instance "copy", hidden by a key at the
+// segment start), 2 (two keys on that frame, the second replacing the first:
+// hidden), 4 (hidden from frame 5); a $$$DUMMY; mesh B drawn by no node.
+void hand_bytes()
+{
+    tk_buf b;
+    tk_init(&b);
+    tk_begin(&b, LIB3DSC_CHUNK_M3DMAGIC);
+    tk_begin(&b, LIB3DSC_CHUNK_MDATA);
+    put_mesh(b, "A", {0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2});
+    put_mesh(b, "B", {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, {0, 1, 2, 1, 3, 2});
+    tk_end(&b);
+    tk_begin(&b, LIB3DSC_CHUNK_KFDATA);
+    tk_begin(&b, LIB3DSC_CHUNK_KFSEG);
+    tk_u32(&b, 0);
+    tk_u32(&b, 100);
+    tk_end(&b);
+    tk_begin(&b, LIB3DSC_CHUNK_KFCURTIME);
+    tk_u32(&b, 101 * 160);
+    tk_end(&b);
+    const std::vector<uint32_t> at_start{0}, twice{0, 0}, later{5};
+    put_node(b, 0, "A", nullptr, nullptr);
+    put_node(b, 1, "A", &at_start, "copy");
+    put_node(b, 2, "A", &twice, nullptr);
+    put_node(b, 3, "$$$DUMMY", nullptr, nullptr);
+    put_node(b, 4, "A", &later, nullptr);
+    tk_end(&b);
+    tk_end(&b);
+    std::vector<uint8_t> bytes = t3::take_bytes(b);
+    Scene scene;
+    t3::check(bool(read_buffer(bytes.data(), bytes.size(), scene)), "hand bytes read");
+    const Keyframer &kf = scene.keyframer;
+    t3::check_eq(kf.nodes.size(), size_t(5), "hand bytes: 5 nodes");
+    t3::check(kf.has_current_frame && kf.current_frame_in_ticks() && kf.current_frame() == 101, "KFCURTIME in ticks");
+    t3::check_eq(kf.nodes[1].instance, std::string("copy"), "instance name kept");
+    t3::check(kf.nodes[2].tracks.size() == 1 && kf.nodes[2].tracks[0].keys.size() == 2, "both hide keys kept");
+    Placer placer(scene);
+    Placement at = placer.place();
+    const bool hidden[] = {false, true, true, false};
+    t3::check_eq(at.drawn.size(), size_t(5), "4 nodes draw A, B as stored");
+    long vertices = 0, shown = 0;
+    for (size_t i = 0; i < at.drawn.size(); ++i) {
+        if (i < 4)
+            t3::check_eq(at.drawn[i].hidden, hidden[i], "hand bytes: node " + std::to_string(at.drawn[i].node) + " hidden");
+        if (!at.drawn[i].hidden) {
+            vertices += long(scene.meshes[at.drawn[i].mesh].vertex_count());
+            shown += at.drawn[i].node >= 0;
+        }
+    }
+    t3::check_eq(shown, 2L, "drawn nodes, as 3dsc info counts them");
+    t3::check_eq(vertices, 10L, "drawn vertices, as 3dsc info counts them");
+    t3::check(placer.place(PlaceOptions{5.0, true}).drawn[3].hidden, "node 4 hidden from frame 5");
+    t3::check_eq(at.drawn[4].node, -1, "B: no node");
+}
+
 lib3dsc_action count(void *user, const lib3dsc_event *ev)
 {
     return lib3dsc_summary_event(static_cast<lib3dsc_summary *>(user), ev);
@@ -257,6 +367,7 @@ int main(int argc, char **argv)
         return 2;
     }
     hand_built();
+    hand_bytes();
     points_and_normals();
     reference(argv[1]);
     city(argv[1]);
