@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """3dsc info --json on every file of data/expected.jsonl must give its counts
-exactly and its bounding box to float precision.  Its drawn counts (at the
+exactly and its bounding box (of the vertices as stored) to float precision.  Its drawn counts (at the
 segment start) must be lib3ds's (drawn_nodes, drawn_vertices, drawn_faces,
 for files with keyframer nodes) or, in a file without keyframer nodes,
 every mesh as stored (0 nodes, the stored vertices and faces)."""

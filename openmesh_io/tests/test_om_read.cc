@@ -5,6 +5,8 @@
 //   test_om_read file FILE.3ds WORKDIR   one data file, TriMesh and PolyMesh
 //   test_om_read damaged BAD GOOD WORKDIR  a file the core rejects, then a good one
 //   test_om_read api WORKDIR             registration, options, hand-made files
+//   test_om_read placed DATA_DIR FILE    keyframer placement (PlaceSettings)
+// Placement: as stored (the reader's default) in every mode but "placed".
 #include "reference.hpp"
 #include "support.hpp"
 

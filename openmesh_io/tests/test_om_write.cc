@@ -5,6 +5,7 @@
 //   test_om_write api WORKDIR     round trips, fans, smoothing, options, errors
 //   test_om_write big WORKDIR     a 150k-vertex grid split into objects and reassembled
 //   test_om_write peers WORKDIR   writes files and manifest.json for check_om_write.py
+// Placement: as stored (files are read back with the reader's default).
 #include "reference.hpp"
 #include "support.hpp"
 

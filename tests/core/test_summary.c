@@ -1,7 +1,9 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /* lib3dsc_summary: every field on hand-made bytes, whatever the feed size;
  * and the reference counts and bounds of data/expected.jsonl (made with
- * lib3ds 1.3) for every file listed there.
+ * lib3ds 1.3) for every file listed there.  Placement: as stored (the
+ * summary's bbox is over the vertices as the file stores them; the drawn_*
+ * fields are checked by tool:reference and cxx:placement).
  *
  * usage: test_summary DATA_DIR */
 #include <stdio.h>

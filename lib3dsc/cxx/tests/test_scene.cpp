@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The scene layer against the reference counts of every data file, the three
 // input paths against each other, and smoothing-group normals on built cubes.
+// Placement: as stored (Scene::meshes holds the file's vertices; the
+// keyframer's placement is test_scene_placement.cpp's).
 #include <lib3dsc/scene.hpp>
 
 #include <algorithm>
