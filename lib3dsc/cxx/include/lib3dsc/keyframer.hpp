@@ -220,8 +220,10 @@ private:
 // mesh matrix (scene.hpp Mesh::matrix: X, Y, Z axes, origin).  When det(M) < 0
 // lib3ds mirrors the stored vertices at load (v' = M * S(-1,1,1) * M^-1 * v);
 // this transform includes that mirror, which makes it world * T(-pivot) *
-// S(-1,1,1) * M^-1: apply it to the vertices as stored.  Such a transform has a
-// negative determinant whenever det(world) > 0: reverse the winding then.
+// S(-1,1,1) * M^-1: apply it to the vertices as stored.  Its determinant has
+// the sign of det(world) whatever det(M) (det(S(-1,1,1) * M^-1) = -1 / det(M)):
+// reverse the winding exactly where the transform's own determinant is
+// negative (DrawnInstance::mirrors in placement.hpp).
 Mat4 mesh_vertex_transform(const Mat4 &world, const std::array<float, 3> &pivot,
                            const std::array<float, 12> &mesh_matrix);
 // The mesh matrix as a Mat4 (its columns X, Y, Z, origin).
