@@ -120,6 +120,10 @@ if(LIB3DSC_HAVE_PEERS AND TARGET lib3dsc_cxx)
   set_tests_properties(cxx:keyframer_lib3ds PROPERTIES LABELS peer)
 endif()
 
+# data/dialects/ is what tests/make_dialects.py makes from its origins.
+add_test(NAME data:dialects
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_dialects.py --check ${LIB3DSC_DATA})
+
 if(LIB3DSC_BUILD_TOOLS)
   # 3dsc copy: byte-identical copies, repairs (read back by lib3ds), refusals.
   add_test(NAME tool:copy

@@ -46,6 +46,9 @@ uint32_t lib3dsc__key_file_size(uint16_t track_id, unsigned spline_flags);
 uint16_t lib3dsc__lookup_index(uint16_t id);
 const lib3dsc_chunk_info *lib3dsc__info_at(uint16_t index);
 int lib3dsc__parent_ok(unsigned set, uint16_t parent);
+/* A misplaced 4150 or 4130 that is its mesh's own list (the exporter
+ * dialect, table.c): the reader decodes it, the writer takes it typed. */
+int lib3dsc__beside_faces(uint16_t id, uint16_t parent_id, uint32_t mesh_faces, uint32_t length);
 /* Records a writer error (sticky) and returns code. */
 lib3dsc_status lib3dsc__writer_fail(lib3dsc_writer *w, lib3dsc_status code, const char *msg, uint32_t detail);
 /* Records LIB3DSC_E_IO as the parser's sticky error. */

@@ -390,6 +390,13 @@ static int push(lib3dsc_parser *ps, uint16_t id, uint32_t offset, uint32_t lengt
     return after(ps, emit(ps, LIB3DSC_EV_BEGIN, &ps->chunk_));
 }
 
+/* A misplaced chunk that is the exporter dialect of a list beside its
+ * mesh's face array (see lib3dsc__beside_faces); the parent is open. */
+static int beside_faces(const lib3dsc_parser *ps, uint16_t id, uint32_t length)
+{
+    return lib3dsc__beside_faces(id, ps->stack_[ps->depth_ - 1].id, ps->mesh_faces_, length);
+}
+
 static int step_header(lib3dsc_parser *ps, cursor *c)
 {
     uint16_t id, index;
@@ -451,17 +458,25 @@ static int step_header(lib3dsc_parser *ps, cursor *c)
         /* the chunk is pushed by the next step, so that a callback that
          * suspends on the warning sees nothing more in this feed */
         ps->phase_ = PH_PUSH;
-        r = problem(ps, LIB3DSC_E_PARENT, "known chunk where it may not stand; kept as unknown",
+        r = problem(ps, LIB3DSC_E_PARENT,
+                    beside_faces(ps, id, length)
+                        ? "face list beside its mesh's face array (exporter dialect); read as the mesh's own"
+                        : "known chunk where it may not stand; kept as unknown",
                     offset, parent->id, id);
         return r < 0 ? r : 1;
     }
     return push(ps, id, offset, length, index);
 }
 
-/* Push the chunk whose header is still in hdr_, as unknown. */
+/* Push the chunk whose header is still in hdr_: typed when it is a face
+ * list beside its face array, else as unknown.  Nothing has been read since
+ * step_header, so beside_faces answers as it did there. */
 static int step_push(lib3dsc_parser *ps)
 {
-    return push(ps, rd16(ps->hdr_), ps->pos_ - 6u, rd32(ps->hdr_ + 2), LIB3DSC_NO_INFO);
+    uint16_t id = rd16(ps->hdr_);
+    uint32_t length = rd32(ps->hdr_ + 2);
+    return push(ps, id, ps->pos_ - 6u, length,
+                beside_faces(ps, id, length) ? lib3dsc__lookup_index(id) : LIB3DSC_NO_INFO);
 }
 
 /* Gathers a NUL-terminated string into buf from the next input bytes (at

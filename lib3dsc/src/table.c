@@ -100,3 +100,19 @@ int lib3dsc_chunk_allowed_in(uint16_t id, uint16_t parent_id)
     const lib3dsc_chunk_info *info = lib3dsc_chunk_lookup(id);
     return info != NULL && lib3dsc__parent_ok(info->parents, parent_id);
 }
+
+/* The exporter dialect of a smoothing list (4150) or a face-material list
+ * (4130) straight under the mesh (4100), after its face array, instead of
+ * inside that array (4120).  Such a list is the mesh's own once the mesh's
+ * face count is known and, for smoothing, it holds one mask per face (a
+ * material list's entries are checked against the face count like any
+ * other's).  length is the chunk's, or 0 when not yet known (a writer's
+ * patched length). */
+int lib3dsc__beside_faces(uint16_t id, uint16_t parent_id, uint32_t mesh_faces, uint32_t length)
+{
+    if (parent_id != LIB3DSC_CHUNK_N_TRI_OBJECT || mesh_faces == 0xFFFFFFFFu)
+        return 0;
+    if (id == LIB3DSC_CHUNK_SMOOTH_GROUP)
+        return length == 0 || (length >= 6u && (length - 6u) % 4u == 0 && (length - 6u) / 4u == mesh_faces);
+    return id == LIB3DSC_CHUNK_MSH_MAT_GROUP;
+}

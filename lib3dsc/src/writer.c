@@ -303,7 +303,9 @@ lib3dsc_status lib3dsc_write_begin(lib3dsc_writer *w, uint16_t id, uint64_t leng
     if ((st = reserve(w, length == LIB3DSC_LENGTH_PATCH ? 6u : length)) != LIB3DSC_OK)
         return st;
     index = lib3dsc__lookup_index(id);
-    if (index != LIB3DSC_NO_INFO && !lib3dsc_chunk_allowed_in(id, w->depth_ ? wtop(w)->id : 0))
+    if (index != LIB3DSC_NO_INFO && !lib3dsc_chunk_allowed_in(id, w->depth_ ? wtop(w)->id : 0) &&
+        !(w->depth_ && lib3dsc__beside_faces(id, wtop(w)->id, w->mesh_faces_,
+                                             length == LIB3DSC_LENGTH_PATCH ? 0u : (uint32_t)length)))
         index = LIB3DSC_NO_INFO; /* the reader will see it as unknown */
     if ((h = room_for(w, 6)) == NULL)
         return (lib3dsc_status)w->status_;

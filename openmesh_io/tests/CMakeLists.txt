@@ -35,6 +35,13 @@ endforeach()
 add_test(NAME om:api
   COMMAND test_om_read api ${LIB3DSC_DATA}/assimp/models/3DS/cubes_with_alpha.3DS ${om_work})
 
+# The exporter dialect (lists beside the face array): normals as the original's.
+add_test(NAME om:dialect:shield COMMAND test_om_read dialect
+  ${LIB3DSC_DATA}/misc-github/PlayeRom_OpenGLFramework-3dsLoader/shield.3DS
+  ${LIB3DSC_DATA}/dialects/shield-smoothing-beside.3DS)
+add_test(NAME om:dialect:room COMMAND test_om_read dialect
+  ${LIB3DSC_DATA}/irrlicht/media/room.3ds ${LIB3DSC_DATA}/dialects/room-lists-beside.3ds)
+
 # Registration: a program that only links lib3dsc::openmesh (Debian's gcc
 # links with --as-needed), and one on a static build that calls register_io().
 lib3dsc_om_library(lib3dsc_openmesh_static STATIC)

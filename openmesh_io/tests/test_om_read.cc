@@ -5,6 +5,7 @@
 //   test_om_read file FILE.3ds WORKDIR   one data file, TriMesh and PolyMesh
 //   test_om_read damaged BAD GOOD WORKDIR  a file the core rejects, then a good one
 //   test_om_read api WORKDIR             registration, options, hand-made files
+//   test_om_read dialect ORIGINAL DIALECT  a dialect file's normals against its original's
 #include "reference.hpp"
 #include "support.hpp"
 
@@ -719,6 +720,47 @@ int run_api(const std::string& options_file, const std::string& work)
     return tk_finish("openmesh api");
 }
 
+// A file in the exporter dialect (data/dialects/: lists beside the face
+// array) against the file it was made from: the same mesh, vertex and
+// corner normals included, and those are not all flat.
+int run_dialect(const std::string& original, const std::string& dialect)
+{
+    CASE_BEGIN;
+    TriMesh want, got;
+    request_all(want);
+    request_all(got);
+    Options want_opt = with_normals, got_opt = with_normals;
+    CHECK(OpenMesh::IO::read_mesh(want, original, want_opt));
+    CHECK(OpenMesh::IO::read_mesh(got, dialect, got_opt));
+    CHECK(got_opt == want_opt && got_opt.vertex_has_normal());
+    CHECK_EQ_INT(got.n_vertices(), want.n_vertices());
+    CHECK_EQ_INT(got.n_faces(), want.n_faces());
+    if (got.n_vertices() == want.n_vertices() && got.n_halfedges() == want.n_halfedges()) {
+        size_t points = 0, normals = 0, in_faces = 0, corners = 0, smooth = 0;
+        for (auto vh : want.vertices()) {
+            points += got.point(vh) == want.point(vh);
+            normals += got.normal(vh) == want.normal(vh);
+        }
+        for (auto hh : want.halfedges()) {
+            if (want.is_boundary(hh))
+                continue;  // no corner: its normal is not the reader's
+            ++in_faces;
+            corners += !got.is_boundary(hh) && got.normal(hh) == want.normal(hh);
+            const Vec3f flat = want.calc_face_normal(want.face_handle(hh));
+            smooth += (want.normal(hh) - flat).norm() > 1e-4f;
+        }
+        CHECK_EQ_INT(points, want.n_vertices());
+        CHECK_EQ_INT(normals, want.n_vertices());
+        CHECK_EQ_INT(corners, in_faces);
+        CHECK_EQ_INT(in_faces, 3 * want.n_faces());
+        CHECK(smooth > 0);
+        std::printf("  %s: %zu vertices, %zu corner normals as the original's (%zu smooth)\n", dialect.c_str(),
+                    normals, corners, smooth);
+    }
+    CASE_END("dialect normals equal the original's");
+    return tk_finish("openmesh dialect");
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -730,8 +772,10 @@ int main(int argc, char** argv)
         return run_damaged(argv[2], argv[3], argv[4]);
     if (mode == "api" && argc == 4)
         return run_api(argv[2], argv[3]);
+    if (mode == "dialect" && argc == 4)
+        return run_dialect(argv[2], argv[3]);
     std::fprintf(stderr,
                  "usage: test_om_read file FILE WORKDIR | damaged BAD GOOD WORKDIR | "
-                 "api OPTIONS_FILE WORKDIR\n");
+                 "api OPTIONS_FILE WORKDIR | dialect ORIGINAL DIALECT\n");
     return 2;
 }

@@ -131,6 +131,8 @@ static lib3dsc_action on_event(void *user, const lib3dsc_event *e)
             n = a->count;
         for (i = 0; i < n && i < 16; i++)
             v->u16[i] = a->data.u16[i];
+        for (i = 0; layout == LIB3DSC_LAYOUT_SMOOTH_GROUP && i < a->count && i < 4; i++)
+            v->u[i] = a->data.u32[i];
         if (layout == LIB3DSC_LAYOUT_TRACK) {
             v->u[0] = a->data.keys[0].frame;
             v->u[1] = a->data.keys[0].spline_flags;
@@ -1854,6 +1856,94 @@ static void test_parent(void)
     CASE_END("chunk in the wrong place");
 }
 
+/* The exporter dialect: a smoothing list and a face-material list straight
+ * under the mesh, after its face array.  The mesh has 3 vertices and two
+ * faces; smoothing_masks masks follow the face array. */
+static void put_lists_beside(tk_buf *b, unsigned smoothing_masks, size_t *smooth_at, size_t *mat_at)
+{
+    unsigned i;
+    open_two_faces(b, "a");
+    tk_end(b);
+    *smooth_at = b->len;
+    tk_begin(b, 0x4150);
+    for (i = 0; i < smoothing_masks; i++)
+        tk_u32(b, i ? 0x80000006u : 1u);
+    tk_end(b);
+    *mat_at = b->len;
+    tk_begin(b, 0x4130);
+    tk_str(b, "mat");
+    tk_u16(b, 1);
+    tk_u16(b, 1);
+    tk_end(b);
+    tk_end(b);
+    tk_end(b);
+    put_object(b, "c", 3);
+    close_all(b);
+}
+
+static void test_lists_beside_faces(void)
+{
+    static const char dialect[] = "face list beside its mesh's face array (exporter dialect); read as the mesh's own";
+    tk_buf b;
+    rec r;
+    size_t smooth_at, mat_at, at;
+    const rev *v;
+    CASE_BEGIN;
+    memset(&r, 0, sizeof r);
+    put_lists_beside(&b, 2, &smooth_at, &mat_at);
+    both_modes(&r, &b, LIB3DSC_E_PARENT, (uint32_t)smooth_at, "4D4D/3D3D/4000/4100/4150", dialect, LIB3DSC_OK, 2);
+    CHECK_EQ_INT(warning_n(&r, 0)->detail, 0x4100);
+    expect_warning(warning_n(&r, 1), LIB3DSC_E_PARENT, (uint32_t)mat_at, "4D4D/3D3D/4000/4100/4130", dialect);
+    /* lenient: both decoded as the mesh's own, after their warnings */
+    v = first_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)smooth_at);
+    CHECK(v && v->known && v->id == 0x4150 && v->parent == 0x4100 && v > warning_n(&r, 0));
+    v = first_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)smooth_at);
+    CHECK(v && v->first == 0 && v->count == 2 && v->total == 2 && v->u[0] == 1u && v->u[1] == 0x80000006u);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_RAW, (uint32_t)smooth_at), 0);
+    v = first_at(&r, LIB3DSC_EV_VALUE, (uint32_t)mat_at);
+    CHECK(v && v->known && v->id == 0x4130 && strcmp(v->str, "mat") == 0 && v->u[0] == 1u);
+    v = first_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)mat_at);
+    CHECK(v && v->count == 1 && v->u16[0] == 1);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_RAW, (uint32_t)mat_at), 0);
+    expect_object_c(&r);
+    tk_free(&b);
+
+    /* a smoothing list of three masks for two faces is not the mesh's: unknown */
+    put_lists_beside(&b, 3, &smooth_at, &mat_at);
+    both_modes(&r, &b, LIB3DSC_E_PARENT, (uint32_t)smooth_at, "4D4D/3D3D/4000/4100/4150",
+               "known chunk where it may not stand; kept as unknown", LIB3DSC_OK, 2);
+    v = first_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)smooth_at);
+    CHECK(v && !v->known);
+    v = first_at(&r, LIB3DSC_EV_RAW, (uint32_t)smooth_at);
+    CHECK(v && v->raw_kind == LIB3DSC_RAW_UNKNOWN && v->raw_size == 12);
+    expect_warning(warning_n(&r, 1), LIB3DSC_E_PARENT, (uint32_t)mat_at, "4D4D/3D3D/4000/4100/4130", dialect);
+    tk_free(&b);
+
+    /* before the face array, the face count is not known: unknown */
+    tk_open_object(&b, "a");
+    tk_begin(&b, 0x4100);
+    put_points(&b, 3);
+    at = b.len;
+    tk_begin(&b, 0x4150);
+    tk_u32(&b, 1);
+    tk_end(&b);
+    tk_begin(&b, 0x4120);
+    tk_u16(&b, 1);
+    tk_u16(&b, 0); tk_u16(&b, 1); tk_u16(&b, 2); tk_u16(&b, 7);
+    tk_end(&b);
+    tk_end(&b);
+    tk_end(&b);
+    put_object(&b, "c", 3);
+    close_all(&b);
+    both_modes(&r, &b, LIB3DSC_E_PARENT, (uint32_t)at, "4D4D/3D3D/4000/4100/4150",
+               "known chunk where it may not stand; kept as unknown", LIB3DSC_OK, 1);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at), 0);
+    expect_object_c(&r);
+    tk_free(&b);
+    rec_free(&r);
+    CASE_END("smoothing and material lists beside the face array");
+}
+
 /* ---- smoke: damaged copies of the valid file --------------------------------- */
 
 static uint32_t rng_state = 0x3D5C0DEu;
@@ -2206,6 +2296,7 @@ int main(int argc, char **argv)
     test_trailing();
     test_layout();
     test_parent();
+    test_lists_beside_faces();
     test_smoke();
     test_invalid_files(dir);
     return tk_finish("test_malformed");

@@ -304,6 +304,92 @@ static lib3dsc_status one_face(lib3dsc_writer *w, uint16_t a_, uint16_t b_, uint
         free(s.data); \
     } while (0)
 
+typedef struct beside_seen {
+    int dialect_warnings, typed_lists;
+    uint32_t mask;
+} beside_seen;
+
+static lib3dsc_action on_beside(void *user, const lib3dsc_event *ev)
+{
+    beside_seen *b = (beside_seen *)user;
+    if (ev->type == LIB3DSC_EV_WARNING)
+        b->dialect_warnings += ev->u.warning.code == LIB3DSC_E_PARENT &&
+                               strstr(ev->u.warning.message, "exporter dialect") != NULL;
+    if (ev->type == LIB3DSC_EV_ARRAY && ev->chunk->id == LIB3DSC_CHUNK_SMOOTH_GROUP &&
+        ev->chunk->parent_id == LIB3DSC_CHUNK_N_TRI_OBJECT) {
+        b->typed_lists++;
+        b->mask = ev->u.array.data.u32[0];
+    }
+    return LIB3DSC_CONTINUE;
+}
+
+/* A mesh of 3 vertices and one face, and a smoothing list begun beside its
+ * face array. */
+static lib3dsc_status begin_beside(lib3dsc_writer *w, tk_sink *s, uint64_t length)
+{
+    lib3dsc_status st;
+    open_mesh(w, s);
+    if ((st = points(w, 3)) < 0 || (st = one_face(w, 0, 1, 2)) < 0 || (st = lib3dsc_write_end(w)) < 0)
+        return st;
+    return lib3dsc_write_begin(w, LIB3DSC_CHUNK_SMOOTH_GROUP, length);
+}
+
+/* Closes the smoothing list and what holds it, and reads the file back. */
+static beside_seen read_back_beside(lib3dsc_writer *w, tk_sink *s)
+{
+    lib3dsc_parser p;
+    beside_seen seen;
+    int i;
+    for (i = 0; i < 5; i++) /* 4150, mesh, object, 3D3D, root */
+        CHECK_EQ_INT(lib3dsc_write_end(w), LIB3DSC_OK);
+    memset(&seen, 0, sizeof seen);
+    lib3dsc_init(&p, NULL, on_beside, &seen);
+    CHECK_EQ_INT(lib3dsc_parse_buffer(&p, s->data, s->len), LIB3DSC_OK);
+    free(s->data);
+    return seen;
+}
+
+/* The exporter dialect of a smoothing list beside the face array: typed
+ * once the face count is known, so reading back gives the typed list the
+ * reader delivers; a stated length that is not one mask per face is raw,
+ * as the reader takes it. */
+static void test_beside_faces(void)
+{
+    tk_sink s;
+    lib3dsc_writer w;
+    lib3dsc_value v;
+    lib3dsc_array a;
+    beside_seen seen;
+    uint32_t mask = 5;
+    CASE_BEGIN;
+    CHECK_EQ_INT(begin_beside(&w, &s, LIB3DSC_LENGTH_PATCH), LIB3DSC_OK);
+    v.count = 1;
+    CHECK_EQ_INT(lib3dsc_write_value(&w, &v), LIB3DSC_OK);
+    memset(&a, 0, sizeof a);
+    a.count = 1;
+    a.data.u32 = &mask;
+    CHECK_EQ_INT(lib3dsc_write_array(&w, &a), LIB3DSC_OK);
+    seen = read_back_beside(&w, &s);
+    CHECK_EQ_INT(seen.dialect_warnings, 1);
+    CHECK_EQ_INT(seen.typed_lists, 1);
+    CHECK_EQ_INT(seen.mask, 5);
+
+    /* two masks for one face: refused typed */
+    begin_beside(&w, &s, LIB3DSC_LENGTH_PATCH);
+    v.count = 2;
+    REFUSED(lib3dsc_write_value(&w, &v), LIB3DSC_E_COUNT, "smoothing groups do not match");
+    /* stated as two masks: raw bytes, as the reader keeps it */
+    begin_beside(&w, &s, 14);
+    v.count = 2;
+    REFUSED(lib3dsc_write_value(&w, &v), LIB3DSC_E_PARENT, "may not stand");
+    begin_beside(&w, &s, 14);
+    CHECK_EQ_INT(lib3dsc_write_raw(&w, "\1\0\0\0\2\0\0\0", 8), LIB3DSC_OK);
+    seen = read_back_beside(&w, &s);
+    CHECK_EQ_INT(seen.dialect_warnings, 0);
+    CHECK_EQ_INT(seen.typed_lists, 0);
+    CASE_END("writer: smoothing list beside the face array");
+}
+
 static void test_refusals(void)
 {
     lib3dsc_writer w;
@@ -745,6 +831,7 @@ int main(int argc, char **argv)
     int i;
     test_scene();
     test_refusals();
+    test_beside_faces();
     test_split();
     for (i = 1; i < argc; i++)
         roundtrip_file(argv[i]);

@@ -52,6 +52,7 @@ typedef struct run {
     uint64_t h;
     uint32_t last_pos;
     uint32_t last_begin;
+    uint32_t dialect_at;   /* 1 + chunk offset of the last dialect warning, or 0 */
     int begun;
     unsigned open;
     open_chunk stack[LIB3DSC_MAX_DEPTH];
@@ -81,9 +82,20 @@ static void check_begin(run *r, const lib3dsc_chunk *c, uint32_t pos)
         REQUIRE(c->offset == 0 && c->parent_id == 0);
     }
     /* the reader and the table API agree: a known chunk is typed where it
-     * may stand, and kept as unknown where it may not */
+     * may stand, and kept as unknown where it may not, but for the dialect
+     * of a list beside its mesh's face array, which is typed after the
+     * warning that names it */
+    if (lib3dsc_chunk_lookup(c->id) && !lib3dsc_chunk_allowed_in(c->id, c->parent_id)) {
+        int dialect = r->dialect_at == c->offset + 1u;
+        REQUIRE((c->info != NULL) == dialect);
+        if (dialect)
+            REQUIRE(c->parent_id == LIB3DSC_CHUNK_N_TRI_OBJECT &&
+                    (c->id == LIB3DSC_CHUNK_MSH_MAT_GROUP ||
+                     (c->id == LIB3DSC_CHUNK_SMOOTH_GROUP && (c->length - 6u) % 4u == 0)));
+    }
+    r->dialect_at = 0;
     if (lib3dsc_chunk_lookup(c->id)) {
-        REQUIRE((c->info != NULL) == (lib3dsc_chunk_allowed_in(c->id, c->parent_id) != 0));
+        REQUIRE(c->info != NULL || !lib3dsc_chunk_allowed_in(c->id, c->parent_id));
         REQUIRE(strcmp(lib3dsc_chunk_name(c->id), lib3dsc_chunk_lookup(c->id)->name) == 0);
     } else {
         REQUIRE(c->info == NULL && strcmp(lib3dsc_chunk_name(c->id), "UNKNOWN") == 0);
@@ -203,6 +215,8 @@ static lib3dsc_action on_event(void *user, const lib3dsc_event *ev)
         if (c)
             check_current(r, c);
         check_error(&ev->u.warning, r->size);
+        if (ev->u.warning.code == LIB3DSC_E_PARENT && strstr(ev->u.warning.message, "exporter dialect"))
+            r->dialect_at = ev->u.warning.chunk_offset + 1u;
         h_u32(&r->h, (uint32_t)ev->u.warning.code);
         h_u32(&r->h, ev->u.warning.offset);
         h_u32(&r->h, ev->u.warning.detail);

@@ -289,6 +289,52 @@ void CheckNormals(const std::string& data, const std::string& work)
   }
 }
 
+// The exporter dialect of data/dialects/ (smoothing lists beside the face
+// array): every block's points and normals equal the original file's.
+void CheckDialects(const std::string& data)
+{
+  const char* pairs[][2] = {
+    { "misc-github/PlayeRom_OpenGLFramework-3dsLoader/shield.3DS", "dialects/shield-smoothing-beside.3DS" },
+    { "irrlicht/media/room.3ds", "dialects/room-lists-beside.3ds" },
+  };
+  for (const auto& p : pairs)
+  {
+    const std::string name = p[1];
+    vtkNew<vtk3DSReader> original, dialect;
+    original->SetFileName((data + "/" + p[0]).c_str());
+    dialect->SetFileName((data + "/" + p[1]).c_str());
+    original->Update();
+    dialect->Update();
+    unsigned blocks = original->GetOutput()->GetNumberOfPartitionedDataSets();
+    if (!t3::check_eq(dialect->GetOutput()->GetNumberOfPartitionedDataSets(), blocks, name + ": blocks"))
+      continue;
+    long smooth = 0;
+    for (unsigned b = 0; b < blocks; ++b)
+    {
+      vtkPolyData* want = Partition(original->GetOutput(), b);
+      vtkPolyData* got = Partition(dialect->GetOutput(), b);
+      if (!t3::check(want && got, name + ": block " + std::to_string(b)))
+        continue;
+      t3::check_eq(got->GetNumberOfPoints(), want->GetNumberOfPoints(), name + ": points (the split by groups)");
+      vtkDataArray* nw = want->GetPointData()->GetNormals();
+      vtkDataArray* ng = got->GetPointData()->GetNormals();
+      if (!t3::check(nw && ng && nw->GetNumberOfTuples() == ng->GetNumberOfTuples(), name + ": normals"))
+        continue;
+      long same = 0;
+      for (vtkIdType i = 0; i < nw->GetNumberOfTuples(); ++i)
+      {
+        double a[3], c[3];
+        nw->GetTuple(i, a);
+        ng->GetTuple(i, c);
+        same += a[0] == c[0] && a[1] == c[1] && a[2] == c[2];
+      }
+      t3::check_eq(same, long(nw->GetNumberOfTuples()), name + ": normals equal the original's");
+      smooth += long(3 * want->GetNumberOfCells()) - FacetedCorners(want);
+    }
+    t3::check(smooth > 0, name + ": the original has smooth-shaded corners");
+  }
+}
+
 // A material library: no meshes, the material table.
 void CheckLibrary(const std::string& work)
 {
@@ -464,6 +510,7 @@ int main(int argc, char** argv)
   CheckReference(data);
   CheckMaterials(data);
   CheckNormals(data, work);
+  CheckDialects(data);
   CheckLibrary(work);
   CheckPieces(data);
   CheckAssembly(data);

@@ -253,6 +253,58 @@ void check_smoothing()
               "vertex 3: -z and -x apart");
 }
 
+// The exporter dialect (lists beside the face array, data/dialects/, made by
+// tests/make_dialects.py): the same meshes as the original file, smoothing
+// masks, face materials and smooth normals included, with one warning per
+// moved list; strict mode refuses the file.
+void check_dialects(const std::string &data)
+{
+    struct Pair {
+        const char *original, *dialect;
+        size_t moved;
+    };
+    const Pair pairs[] = {
+        {"misc-github/PlayeRom_OpenGLFramework-3dsLoader/shield.3DS", "dialects/shield-smoothing-beside.3DS", 1},
+        {"irrlicht/media/room.3ds", "dialects/room-lists-beside.3ds", 8},
+    };
+    for (const Pair &p : pairs) {
+        const std::string name = p.dialect;
+        lib3dsc::Scene want, got;
+        t3::check(lib3dsc::read_path(data + "/" + p.original, want).ok, name + ": original reads");
+        lib3dsc::ReadResult r = lib3dsc::read_path(data + "/" + p.dialect, got);
+        t3::check(r.ok, name + " reads: " + r.message);
+        t3::check_eq(got.warning_count, p.moved, name + ": one warning per moved list");
+        t3::check(std::all_of(got.warnings.begin(), got.warnings.end(),
+                              [](const std::string &w) { return w.find("exporter dialect") != std::string::npos; }),
+                  name + ": the warnings name the dialect");
+        if (!t3::check_eq(got.meshes.size(), want.meshes.size(), name + ": meshes"))
+            continue;
+        Totals a, b;
+        size_t smooth_faces = 0;
+        lib3dsc::SmoothNormals na, nb;
+        for (size_t i = 0; i < want.meshes.size(); ++i) {
+            const lib3dsc::Mesh &w = want.meshes[i], &g = got.meshes[i];
+            a.add(w);
+            b.add(g);
+            t3::check(g.has_smoothing == w.has_smoothing, name + ": has_smoothing of " + w.name);
+            t3::check(g.smoothing == w.smoothing, name + ": smoothing masks of " + w.name);
+            t3::check(g.face_material == w.face_material, name + ": face materials of " + w.name);
+            smooth_faces += size_t(std::count_if(w.smoothing.begin(), w.smoothing.end(), [](uint32_t m) { return m != 0; }));
+            lib3dsc::smooth_normals(w, na);
+            lib3dsc::smooth_normals(g, nb);
+            t3::check(na.normals == nb.normals && na.point_source == nb.point_source,
+                      name + ": smooth normals of " + w.name);
+        }
+        t3::check(smooth_faces > 0, name + ": the original has smoothed faces");
+        t3::check_eq(b.checksum, a.checksum, name + ": every decoded value as the original's");
+        lib3dsc::Scene strict;
+        lib3dsc::ReadOptions opt;
+        opt.strict = true;
+        r = lib3dsc::read_path(data + "/" + p.dialect, strict, opt);
+        t3::check(!r.ok && r.error.code == LIB3DSC_E_PARENT, name + ": strict mode refuses it");
+    }
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -267,5 +319,6 @@ int main(int argc, char **argv)
     check_hierarchy(data);
     check_errors(data);
     check_smoothing();
+    check_dialects(data);
     return t3::finish("test_scene");
 }

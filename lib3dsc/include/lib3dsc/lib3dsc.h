@@ -94,7 +94,13 @@ typedef enum lib3dsc_status {
     LIB3DSC_E_TRAILING = -11, /* bytes after the root chunk                  */
     LIB3DSC_E_STOPPED = -12,  /* a callback returned LIB3DSC_STOP            */
     LIB3DSC_E_LAYOUT = -13,   /* payload shorter or longer than its layout   */
-    LIB3DSC_E_PARENT = -14,   /* known chunk where it may not stand          */
+    LIB3DSC_E_PARENT = -14,   /* known chunk where it may not stand: kept as
+                               * unknown (raw), except the exporter dialect of
+                               * a smoothing list (4150, one mask per face) or
+                               * a face-material list (4130) straight under
+                               * the mesh (4100) after its face array: then
+                               * decoded as that mesh's own list, with a
+                               * warning message that names the dialect */
     LIB3DSC_E_IO = -15,       /* read/write/seek error in a callback or helper */
     LIB3DSC_E_LENGTH = -16,   /* writer: bytes written differ from the length
                                  declared, or a chunk would pass 4 GiB       */

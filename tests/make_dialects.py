@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""Makes the exporter-dialect test files of data/dialects/ from data files:
+each mesh's smoothing list (4150), and with --materials its face-material
+lists (4130) too, moved out of the face array (4120) to stand right after
+it, directly under the mesh (4100), as some exporters write them.  Only the
+face array's length changes; every other byte is the original's.
+
+usage: make_dialects.py [--materials] IN OUT
+       make_dialects.py --check DATA_DIR   (the files of data/dialects/ are
+                                            what this script makes)"""
+import struct
+import sys
+
+CONTAINERS = {0x4D4D, 0x3D3D, 0xC23D, 0x4100}
+MOVED = {0x4150}
+
+
+def chunks(b, off, end):
+    """(id, offset, length) of the chunks in b[off:end]."""
+    while off + 6 <= end:
+        cid, length = struct.unpack_from("<HI", b, off)
+        if length < 6 or off + length > end:
+            raise ValueError("bad chunk %04X at %d" % (cid, off))
+        yield cid, off, length
+        off += length
+
+
+def rewrite(b, off, end):
+    """The bytes of b[off:end] with the moved lists taken out of each face array."""
+    out = bytearray()
+    for cid, at, length in chunks(b, off, end):
+        if cid == 0x4000:
+            name_end = b.index(0, at + 6) + 1
+            body = b[at + 6:name_end] + rewrite(b, name_end, at + length)
+        elif cid in CONTAINERS:
+            body = rewrite(b, at + 6, at + length)
+        elif cid == 0x4120:
+            count = struct.unpack_from("<H", b, at + 6)[0]
+            data_end = at + 8 + 8 * count
+            kept, moved = bytearray(), bytearray()
+            for sub, sat, slen in chunks(b, data_end, at + length):
+                (moved if sub in MOVED else kept).extend(b[sat:sat + slen])
+            face = b[at + 6:data_end] + kept
+            out += struct.pack("<HI", cid, 6 + len(face)) + face + moved
+            continue
+        else:
+            out += b[at:at + length]
+            continue
+        out += struct.pack("<HI", cid, 6 + len(body)) + body
+    return bytes(out)
+
+
+# data/dialects/ file: (origin in data/, lists moved)
+MADE = {
+    "dialects/shield-smoothing-beside.3DS": ("misc-github/PlayeRom_OpenGLFramework-3dsLoader/shield.3DS", {0x4150}),
+    "dialects/room-lists-beside.3ds": ("irrlicht/media/room.3ds", {0x4150, 0x4130}),
+}
+
+
+def check(data):
+    bad = 0
+    for made, (origin, moved) in sorted(MADE.items()):
+        MOVED.clear()
+        MOVED.update(moved)
+        src = open("%s/%s" % (data, origin), "rb").read()
+        ok = rewrite(src, 0, len(src)) == open("%s/%s" % (data, made), "rb").read()
+        print("%s %s" % ("ok  " if ok else "FAIL", made))
+        bad += not ok
+    return 1 if bad else 0
+
+
+def main(argv):
+    if len(argv) == 2 and argv[0] == "--check":
+        sys.exit(check(argv[1]))
+    if argv and argv[0] == "--materials":
+        MOVED.add(0x4130)
+        argv = argv[1:]
+    if len(argv) != 2:
+        sys.exit(__doc__)
+    src = open(argv[0], "rb").read()
+    out = rewrite(src, 0, len(src))
+    if len(out) != len(src) or out == src:
+        sys.exit("%s: nothing moved, or the size changed" % argv[0])
+    with open(argv[1], "wb") as f:
+        f.write(out)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
