@@ -72,6 +72,17 @@ r = run(["validate", "--strict", fels])
 check(r.returncode == 1 and b"offset 4866 (0x1302): 4D4D/3D3D/4000/4100/4111: chunk longer than its layout" in r.stdout,
       "validate --strict rejects fels.3ds at the 4111 chunk")
 
+# the exporter dialect (a smoothing list beside the face array): known to info,
+# a warning that names it, refused by validate --strict at the list
+shield = f"{data}/dialects/shield-smoothing-beside.3DS"
+r = run(["info", shield])
+check(r.returncode == 0 and b"chunks:      57 (0 unknown)" in r.stdout and
+      b"offset 3858 (0xF12): 4D4D/3D3D/4000/4100/4150: face list beside its mesh's face array (exporter dialect)"
+      in r.stdout, "info reads the dialect's smoothing list as known, with its warning")
+r = run(["validate", "--strict", shield])
+check(r.returncode == 1 and b"offset 3858 (0xF12): 4D4D/3D3D/4000/4100/4150: face list beside" in r.stdout,
+      "validate --strict rejects the dialect at its list")
+
 # every damaged file is rejected with a located message, in both modes
 line = re.compile(rb"^(.*): offset \d+ \(0x[0-9A-F]+\): [-0-9A-F/]+: .+$", re.M)
 bad_dir = f"{data}/invalid"
