@@ -61,17 +61,24 @@ def strz(s):
 
 
 def scene(points=None, faces=None, groups=None, smooth=None, extra_mdata=b"", extra_mesh=b"",
-          point_excess=b""):
-    """A quad (4 vertices, 2 faces) with UVs, a material list and smoothing."""
+          point_excess=b"", counts=(None, None, None)):
+    """A quad (4 vertices, 2 faces) with UVs, a material list and smoothing.
+    counts: the vertex, UV and face counts to store instead of the true ones
+    (a stored face count leaves the face array without its lists)."""
     points = points if points is not None else [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)]
     faces = faces if faces is not None else [(0, 1, 2, 7), (0, 2, 3, 7)]
     groups = groups if groups is not None else [0, 1]
     smooth = smooth if smooth is not None else [1, 1]
-    pts = chunk(0x4110, u16(len(points)), *[f32(*p) for p in points], point_excess)
-    uvs = chunk(0x4140, u16(len(points)), *[f32(p[0], p[1]) for p in points])
+    npoints, nuvs = (len(points) if c is None else c for c in counts[:2])
+    nfaces = counts[2]
+    pts = chunk(0x4110, u16(npoints), *[f32(*p) for p in points], point_excess)
+    uvs = chunk(0x4140, u16(nuvs), *[f32(p[0], p[1]) for p in points])
     matlist = chunk(0x4130, strz("red"), u16(len(groups)), u16(*groups) if groups else b"")
     sm = chunk(0x4150, u32(*smooth) if smooth else b"")
-    fcs = chunk(0x4120, u16(len(faces)), *[u16(*f) for f in faces], matlist, sm)
+    if nfaces is None:
+        fcs = chunk(0x4120, u16(len(faces)), *[u16(*f) for f in faces], matlist, sm)
+    else:
+        fcs = chunk(0x4120, u16(nfaces), *[u16(*f) for f in faces])
     mesh = chunk(0x4100, pts, uvs, fcs, extra_mesh)
     obj = chunk(0x4000, strz("quad"), mesh)
     mat = chunk(0xAFFF, chunk(0xA000, strz("red")), chunk(0xA020, chunk(0x0010, f32(1, 0, 0))))
@@ -94,7 +101,15 @@ def damaged_files():
         "misplaced-chunk": (scene(extra_mdata=chunk(0x4110, u16(0))), {"chunks": -1}),
         "truncated-root": (bytes(truncated), {}),
         "trailing-bytes": (base + b"\0\0\0\0\0\0\0", {}),
+        # counts overwritten by 0xFFFF: recovered from the length, nothing lost
+        "vertex-count-ffff": (scene(counts=(0xFFFF, None, None)), {}),
+        "uv-count-ffff": (scene(counts=(None, 0xFFFF, None)), {}),
+        "face-count-ffff": (scene(counts=(None, None, 0xFFFF)), {}),
     }
+
+
+# what the repair of a damaged file keeps: (vertices, texcoords, faces)
+RECOVERED = {"vertex-count-ffff": (4, 4, 2), "uv-count-ffff": (4, 4, 2), "face-count-ffff": (4, 4, 2)}
 
 
 def check_repaired(tool, probe, src, out, name, delta):
@@ -157,6 +172,10 @@ def main():
         check(v.returncode == 0 and b"(warning)" in v.stdout, "%s: lenient validation warns" % name)
         check(run(tool, "validate", "--strict", src).returncode == 1, "%s: strict validation fails" % name)
         check_repaired(tool, probe, src, out, name, delta)
+        if name in RECOVERED and os.path.exists(out):
+            got = info(tool, out)
+            check((got["vertices"], got["texcoords"], got["faces"]) == RECOVERED[name],
+                  "%s: the repaired file has every vertex, UV and face" % name)
         if os.path.exists(out):
             os.remove(out)
         r = run(tool, "copy", "--strict", src, out)

@@ -15,10 +15,11 @@
 typedef char lib3dsc__float_is_ieee32[(sizeof(float) == 4 && FLT_RADIX == 2) ? 1 : -1];
 typedef char lib3dsc__double_is_ieee64[(sizeof(double) == 8) ? 1 : -1];
 
-/* PH_VALUE: the chunk's fields are decoded into event_.u.value and checked;
- * the VALUE event is next.  A warning raised by the checks may suspend the
- * parse; the value waits in the event (problem() keeps it intact) and this
- * phase emits it when the parse goes on. */
+/* PH_VALUE: the chunk's fields are decoded into event_.u.value and checked
+ * against the chunk; the mesh checks and the VALUE event are next.  A
+ * warning raised by the checks may suspend the parse; the value waits in
+ * the event (problem() keeps it intact) and this phase goes on from there
+ * when the parse does. */
 enum phase { PH_HEADER = 0, PH_FIELDS, PH_ARRAY, PH_RAW, PH_SKIP, PH_DONE, PH_FINISHED, PH_PUSH, PH_VALUE };
 
 /* note_ bits.  All but NOTE_TRAILING are cleared when a chunk begins.
@@ -28,6 +29,7 @@ enum phase { PH_HEADER = 0, PH_FIELDS, PH_ARRAY, PH_RAW, PH_SKIP, PH_DONE, PH_FI
 #define NOTE_TRUNC 0x01u
 #define NOTE_INDEX 0x02u
 #define NOTE_EXCESS 0x04u
+#define NOTE_MESH 0x08u
 #define NOTE_TRAILING 0x80u
 
 #define UNKNOWN_COUNT 0xFFFFFFFFu
@@ -270,16 +272,33 @@ static uint32_t announced_count(const lib3dsc_parser *ps, unsigned layout, const
     return v->count;
 }
 
+/* A count too large for its chunk is taken from the chunk's length when
+ * the length is a whole number of elements of an array that has nothing
+ * after it (vertices, UVs, faces without sub-chunks: a count overwritten
+ * by 0xFFFF, say).  Vertex flags are read as far as they go, an odd byte
+ * left being the chunk's excess. */
+static int recoverable(unsigned layout, uint32_t left)
+{
+    switch (layout) {
+    case LIB3DSC_LAYOUT_POINT_ARRAY: return left % 12u == 0;
+    case LIB3DSC_LAYOUT_TEX_VERTS: return left % 8u == 0;
+    case LIB3DSC_LAYOUT_FACE_ARRAY: return left % 8u == 0;
+    case LIB3DSC_LAYOUT_POINT_FLAGS: return 1;
+    default: return 0;
+    }
+}
+
 /* Every field is gathered: decode them once into the event's union, check
- * the count against the chunk and the open mesh, and go to PH_VALUE.  Runs
- * once a chunk (the phase moves on before any warning goes out). */
+ * the count against the chunk (recovering it where it can be), and go to
+ * PH_VALUE.  Runs once a chunk (the phase moves on before any warning goes
+ * out). */
 static int fields_done(lib3dsc_parser *ps)
 {
     unsigned layout = layout_of(ps);
     const lib3dsc__layout *d = &lib3dsc__layouts[layout];
     lib3dsc_value *v = &ps->event_.u.value;
     uint32_t total, left, min_elem;
-    int r = 0;
+    int r;
     decode_value(ps, layout, v);
     ps->phase_ = PH_VALUE;
     if (!d->array)
@@ -293,21 +312,44 @@ static int fields_done(lib3dsc_parser *ps)
         min_elem = lib3dsc__key_file_size(ps->chunk_.id, 0) /* no spline data; a morph name's NUL */
                    + (ps->chunk_.id == LIB3DSC_CHUNK_MORPH_TRACK_TAG);
     if (total > left / min_elem) {
+        if (recoverable(layout, left)) {
+            /* v is kept through the warning (problem saves it) */
+            v->count = left / min_elem;
+            r = problem(ps, LIB3DSC_E_COUNT,
+                        ps->flags_ & LIB3DSC_STRICT ? "element count does not fit its chunk"
+                        : layout == LIB3DSC_LAYOUT_POINT_FLAGS
+                            ? "element count does not fit its chunk; the vertex flags there read"
+                            : "element count does not fit its chunk; recovered from its length",
+                        ps->pos_, total, NO_CHILD);
+            return r < 0 ? r : 1; /* the mesh checks follow in step_value */
+        }
         r = problem(ps, LIB3DSC_E_COUNT, "element count does not fit its chunk", ps->pos_, total, NO_CHILD);
         if (r < 0)
             return r;
         start_skip(ps, top(ps)->end);
         return 1;
     }
-    if (layout == LIB3DSC_LAYOUT_SMOOTH_GROUP && ps->mesh_faces_ != UNKNOWN_COUNT && total != ps->mesh_faces_)
-        r = problem(ps, LIB3DSC_E_COUNT, "smoothing groups do not match the face count", ps->pos_, total, NO_CHILD);
-    else if (layout == LIB3DSC_LAYOUT_POINT_ARRAY && ps->early_faces_bound_ > total)
-        r = problem(ps, LIB3DSC_E_INDEX, "faces before this point array use vertices beyond its count",
-                    ps->pos_, ps->early_faces_bound_ - 1u, NO_CHILD);
-    return r < 0 ? r : 1;
+    return 1;
 }
 
-/* PH_VALUE: set up what follows the fields, then emit the value. */
+/* The array's count against the open mesh, once a chunk (NOTE_MESH; a
+ * suspension on the warning comes back to PH_VALUE past it). */
+static int check_mesh_counts(lib3dsc_parser *ps, unsigned layout, uint32_t total)
+{
+    if (ps->note_ & NOTE_MESH)
+        return 0;
+    ps->note_ |= NOTE_MESH;
+    if (layout == LIB3DSC_LAYOUT_SMOOTH_GROUP && ps->mesh_faces_ != UNKNOWN_COUNT && total != ps->mesh_faces_)
+        return problem(ps, LIB3DSC_E_COUNT, "smoothing groups do not match the face count", ps->pos_, total,
+                       NO_CHILD);
+    if (layout == LIB3DSC_LAYOUT_POINT_ARRAY && ps->early_faces_bound_ > total)
+        return problem(ps, LIB3DSC_E_INDEX, "faces before this point array use vertices beyond its count",
+                       ps->pos_, ps->early_faces_bound_ - 1u, NO_CHILD);
+    return 0;
+}
+
+/* PH_VALUE: check the count against the mesh, set up what follows the
+ * fields, then emit the value. */
 static int step_value(lib3dsc_parser *ps)
 {
     unsigned layout = layout_of(ps);
@@ -315,6 +357,11 @@ static int step_value(lib3dsc_parser *ps)
     const lib3dsc_value *v = &ps->event_.u.value;
     if (d->array) {
         uint32_t total = announced_count(ps, layout, v); /* no byte read since fields_done */
+        int r = check_mesh_counts(ps, layout, total);
+        if (r < 0)
+            return r;
+        if (ps->halt_)
+            return 1; /* back here after the suspension */
         if (layout == LIB3DSC_LAYOUT_POINT_ARRAY) {
             ps->mesh_vertices_ = total;
             ps->early_faces_bound_ = 0; /* checked in fields_done */

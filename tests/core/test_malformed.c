@@ -380,15 +380,17 @@ static void expect_warning(const rev *w, lib3dsc_status code, uint32_t offset, c
 /* The usual pair: strict fails with the problem; lenient reports it as its
  * first of nwarn warnings and ends with lenient_st.  Both are repeated one
  * byte at a time, which must not move anything.  r keeps the lenient run. */
-static void both_modes(rec *r, const tk_buf *b, lib3dsc_status code, uint32_t offset,
-                       const char *path, const char *msg, lib3dsc_status lenient_st, size_t nwarn)
+/* both_modes where strict mode's message differs from the warning's (the
+ * warning says what lenient mode made of it). */
+static void both_modes_msgs(rec *r, const tk_buf *b, lib3dsc_status code, uint32_t offset, const char *path,
+                            const char *strict_msg, const char *msg, lib3dsc_status lenient_st, size_t nwarn)
 {
     lib3dsc_parser p;
     lib3dsc_status st;
     size_t piece;
     for (piece = 1; piece != (size_t)-1; piece = piece ? 0 : (size_t)-1) {
         st = run_opt(r, &p, b->data, b->len, LIB3DSC_STRICT, 0, piece);
-        expect_error(&p, st, code, offset, path, msg);
+        expect_error(&p, st, code, offset, path, strict_msg);
         CHECK_EQ_INT(n_type(r, LIB3DSC_EV_WARNING), 0);
     }
     st = run_opt(r, &p, b->data, b->len, 0, 0, 1);
@@ -403,6 +405,12 @@ static void both_modes(rec *r, const tk_buf *b, lib3dsc_status code, uint32_t of
     check_suspend_each(b, LIB3DSC_STRICT);
     /* leave r holding the plain lenient run */
     run(r, &p, b, 0);
+}
+
+static void both_modes(rec *r, const tk_buf *b, lib3dsc_status code, uint32_t offset,
+                       const char *path, const char *msg, lib3dsc_status lenient_st, size_t nwarn)
+{
+    both_modes_msgs(r, b, code, offset, path, msg, msg, lenient_st, nwarn);
 }
 
 /* ---- builders ------------------------------------------------------------ */
@@ -850,14 +858,21 @@ static void test_header(void)
 
 /* ---- element counts ------------------------------------------------------- */
 
-/* A mesh chunk with an impossible count: E_COUNT right after the count field,
- * before any VALUE; lenient skips that chunk only. */
-static void count_case(unsigned id, const char *path)
+/* A mesh chunk with an impossible count: E_COUNT right after the count
+ * field, before any VALUE.  announced elements (5, or 0xFFFF as written
+ * over a count) where four are stored, and with odd one byte more (not a whole number of elements).  Lenient mode takes
+ * the count from the length where that is a whole number of vertices, UVs
+ * or faces, and reads the vertex flags there are (the odd byte is the
+ * chunk's excess); it skips the chunk otherwise (a material list always). */
+static void count_case(unsigned id, const char *path, int odd, unsigned announced)
 {
     tk_buf b;
     rec r;
     size_t at, err_at, next_at;
     unsigned i;
+    int recovered;
+    const rev *v;
+    char p5[64];
     CASE_BEGIN;
     memset(&r, 0, sizeof r);
     open_bad_object(&b);
@@ -891,8 +906,8 @@ static void count_case(unsigned id, const char *path)
                 size = elem[i][1];
         tk_begin(&b, id);
         err_at = b.len + 2;
-        tk_u16(&b, 5); /* five announced, four stored */
-        for (i = 0; i < 4 * size; i++)
+        tk_u16(&b, announced); /* four stored */
+        for (i = 0; i < 4 * size + (odd ? 1u : 0u); i++)
             tk_u8(&b, 0);
         tk_end(&b);
         next_at = b.len;
@@ -905,18 +920,35 @@ static void count_case(unsigned id, const char *path)
     tk_end(&b); /* 4000 "bad" */
     put_object(&b, "c", 3);
     close_all(&b);
+    recovered = id == 0x4111 || (id != 0x4130 && !odd);
+    sprintf(p5, "%s/%04X", path, id);
     {
-        char p5[64];
-        sprintf(p5, "%s/%04X", path, id);
-        both_modes(&r, &b, LIB3DSC_E_COUNT, (uint32_t)err_at, p5, "element count does not fit its chunk",
-                   LIB3DSC_OK, 1);
+        both_modes_msgs(&r, &b, LIB3DSC_E_COUNT, (uint32_t)err_at, p5, "element count does not fit its chunk",
+                        !recovered ? "element count does not fit its chunk"
+                        : id == 0x4111 ? "element count does not fit its chunk; the vertex flags there read"
+                                       : "element count does not fit its chunk; recovered from its length",
+                        LIB3DSC_OK, odd && recovered ? 2 : 1);
     }
-    CHECK_EQ_INT(warning_n(&r, 0)->detail, id == 0x4130 ? 3 : 5);
-    /* no VALUE carrying the count, no batches, but BEGIN and END */
+    CHECK_EQ_INT(warning_n(&r, 0)->detail, id == 0x4130 ? 3 : announced);
     CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)at), 1);
-    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 0);
-    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at), 0);
     CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
+    if (recovered) {
+        /* the four elements there, counted so */
+        v = first_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at);
+        CHECK(v && v->u[0] == 4 && v > warning_n(&r, 0));
+        v = first_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at);
+        CHECK(v && v->first == 0 && v->count == 4 && v->total == 4);
+        if (odd) { /* the odd byte: excess, reported */
+            expect_warning(warning_n(&r, 1), LIB3DSC_E_LAYOUT, (uint32_t)next_at - 1u, p5,
+                           "chunk longer than its layout");
+            v = first_at(&r, LIB3DSC_EV_RAW, (uint32_t)at);
+            CHECK(v && v->raw_kind == LIB3DSC_RAW_EXCESS && v->raw_size == 1 && v->raw_offset == next_at - 1u);
+        }
+    } else {
+        /* no VALUE carrying the count, no batches */
+        CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 0);
+        CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at), 0);
+    }
     /* the next sibling and the next object still come */
     CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)next_at), 1);
     expect_object_c(&r);
@@ -924,7 +956,7 @@ static void count_case(unsigned id, const char *path)
     rec_free(&r);
     {
         char name[64];
-        sprintf(name, "count of %04X", id);
+        sprintf(name, "count %u of %04X%s", announced, id, odd ? ", odd length" : "");
         CASE_END(name);
     }
 }
@@ -2261,6 +2293,7 @@ static void test_invalid_files(const char *dir)
 int main(int argc, char **argv)
 {
     char dir[1024];
+    int i;
     if (argc > 1) {
         snprintf(dir, sizeof dir, "%s", argv[1]);
     } else {
@@ -2279,11 +2312,14 @@ int main(int argc, char **argv)
     test_empty_and_short();
     test_bounds();
     test_header();
-    count_case(0x4110, "4D4D/3D3D/4000/4100");
-    count_case(0x4120, "4D4D/3D3D/4000/4100");
-    count_case(0x4140, "4D4D/3D3D/4000/4100");
-    count_case(0x4111, "4D4D/3D3D/4000/4100");
-    count_case(0x4130, "4D4D/3D3D/4000/4100/4120");
+    for (i = 0; i < 4; i++) {
+        unsigned announced = i < 2 ? 5u : 0xFFFFu;
+        count_case(0x4110, "4D4D/3D3D/4000/4100", i % 2, announced);
+        count_case(0x4120, "4D4D/3D3D/4000/4100", i % 2, announced);
+        count_case(0x4140, "4D4D/3D3D/4000/4100", i % 2, announced);
+        count_case(0x4111, "4D4D/3D3D/4000/4100", i % 2, announced);
+    }
+    count_case(0x4130, "4D4D/3D3D/4000/4100/4120", 0, 5);
     test_count_track();
     test_face_index();
     test_faces_before_points();
