@@ -61,10 +61,11 @@ def strz(s):
 
 
 def scene(points=None, faces=None, groups=None, smooth=None, extra_mdata=b"", extra_mesh=b"",
-          point_excess=b"", counts=(None, None, None)):
+          point_excess=b"", counts=(None, None, None), vertices=True):
     """A quad (4 vertices, 2 faces) with UVs, a material list and smoothing.
     counts: the vertex, UV and face counts to store instead of the true ones
-    (a stored face count leaves the face array without its lists)."""
+    (a stored face count leaves the face array without its lists).
+    vertices=False: no point array and no UVs, the faces kept."""
     points = points if points is not None else [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)]
     faces = faces if faces is not None else [(0, 1, 2, 7), (0, 2, 3, 7)]
     groups = groups if groups is not None else [0, 1]
@@ -79,7 +80,7 @@ def scene(points=None, faces=None, groups=None, smooth=None, extra_mdata=b"", ex
         fcs = chunk(0x4120, u16(len(faces)), *[u16(*f) for f in faces], matlist, sm)
     else:
         fcs = chunk(0x4120, u16(nfaces), *[u16(*f) for f in faces])
-    mesh = chunk(0x4100, pts, uvs, fcs, extra_mesh)
+    mesh = chunk(0x4100, pts, uvs, fcs, extra_mesh) if vertices else chunk(0x4100, fcs, extra_mesh)
     obj = chunk(0x4000, strz("quad"), mesh)
     mat = chunk(0xAFFF, chunk(0xA000, strz("red")), chunk(0xA020, chunk(0x0010, f32(1, 0, 0))))
     mdata = chunk(0x3D3D, chunk(0x3D3E, u32(3)), mat, extra_mdata, obj)
@@ -105,6 +106,8 @@ def damaged_files():
         "vertex-count-ffff": (scene(counts=(0xFFFF, None, None)), {}),
         "uv-count-ffff": (scene(counts=(None, 0xFFFF, None)), {}),
         "face-count-ffff": (scene(counts=(None, None, 0xFFFF)), {}),
+        # faces and no vertices: dropped with their material and smoothing lists
+        "faces-without-vertices": (scene(vertices=False), {"faces": -2, "chunks": -3}),
     }
 
 

@@ -364,7 +364,7 @@ static int step_value(lib3dsc_parser *ps)
             return 1; /* back here after the suspension */
         if (layout == LIB3DSC_LAYOUT_POINT_ARRAY) {
             ps->mesh_vertices_ = total;
-            ps->early_faces_bound_ = 0; /* checked in fields_done */
+            ps->early_faces_bound_ = 0; /* checked in check_mesh_counts */
         } else if (layout == LIB3DSC_LAYOUT_FACE_ARRAY) {
             ps->mesh_faces_ = total;
         }
@@ -453,6 +453,18 @@ static int step_header(lib3dsc_parser *ps, cursor *c)
     int r;
     if (parent && ps->hdr_fill_ == 0) {
         uint32_t left = room(ps);
+        if (left == 0 && parent->id == LIB3DSC_CHUNK_N_TRI_OBJECT && ps->mesh_vertices_ == UNKNOWN_COUNT &&
+            ps->early_faces_bound_ && parent->info_index != LIB3DSC_NO_INFO) {
+            /* faces and no point array came: no vertex they index exists
+             * (reported at the mesh's end, where that is known).
+             * The bound is cleared first, so a suspension on the warning
+             * closes the mesh when the parse goes on. */
+            uint32_t bound = ps->early_faces_bound_;
+            ps->early_faces_bound_ = 0;
+            r = problem(ps, LIB3DSC_E_INDEX, "faces in a mesh without vertices", ps->pos_, bound - 1u,
+                        NO_CHILD);
+            return r < 0 ? r : 1;
+        }
         if (left == 0)
             return close_top(ps);
         if (left < 6) {
@@ -665,8 +677,9 @@ static int check_indices(lib3dsc_parser *ps, uint32_t first, uint32_t n)
     uint32_t limit;
     const char *msg;
     if (layout == LIB3DSC_LAYOUT_FACE_ARRAY && ps->mesh_vertices_ == UNKNOWN_COUNT) {
-        /* no vertex count yet: keep the bound for when it comes (fields_done
-         * checks it against the point array's count) */
+        /* no vertex count yet: keep the bound for when it comes
+         * (check_mesh_counts checks it against the point array's count; the
+         * mesh's end, when none comes) */
         if (ps->batch_max_ + 1u > ps->early_faces_bound_)
             ps->early_faces_bound_ = ps->batch_max_ + 1u;
         return 0;

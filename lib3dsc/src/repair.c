@@ -49,6 +49,7 @@ lib3dsc_status lib3dsc_survey_init(lib3dsc_survey *s, lib3dsc_grow_fn grow, void
     s->faces_ = 0;
     s->mesh_vertices_ = DROPPED;
     s->current_ = 0;
+    s->face_array_ = 0;
     s->drops_ = NULL;
     s->ndrops_ = s->capdrops_ = 0;
     s->fixes_ = NULL;
@@ -184,6 +185,11 @@ static void survey_end_of(lib3dsc_survey *s, const lib3dsc_chunk *c)
     }
     if (c->id == LIB3DSC_CHUNK_FACE_ARRAY && current_fix(s))
         keep_faces(current_fix(s), current_fix(s)->faces);
+    /* faces and no (whole) point array: no face has its vertices; the face
+     * array goes, with its material and smoothing lists */
+    if (c->id == LIB3DSC_CHUNK_N_TRI_OBJECT && c->info && s->face_array_ && s->faces_ &&
+        s->mesh_vertices_ == DROPPED)
+        add_drop(s, s->face_array_ - 1u);
 }
 
 static uint32_t stated_total(const lib3dsc_chunk *c, const lib3dsc_value *v)
@@ -209,10 +215,14 @@ lib3dsc_action lib3dsc_survey_event(lib3dsc_survey *s, const lib3dsc_event *ev)
         s->doubles += c->id == LIB3DSC_CHUNK_DOUBLE_PERCENTAGE && c->info;
         s->open_[c->depth].got_value = 0;
         s->open_[c->depth].elements = s->open_[c->depth].total = 0;
-        if (c->id == LIB3DSC_CHUNK_N_TRI_OBJECT)
+        if (c->id == LIB3DSC_CHUNK_N_TRI_OBJECT) {
             s->mesh_vertices_ = DROPPED;
-        else if (c->id == LIB3DSC_CHUNK_FACE_ARRAY)
+            s->face_array_ = 0;
+        } else if (c->id == LIB3DSC_CHUNK_FACE_ARRAY) {
             s->current_ = 0;
+            if (c->info)
+                s->face_array_ = c->offset + 1u;
+        }
         break;
     case LIB3DSC_EV_VALUE:
         s->open_[c->depth].got_value = 1;

@@ -2122,6 +2122,13 @@ static void place_entry(const lib3dsc_chunk_info *t, const long *pred, long p,
     for (d = 0; d < depth; d++) {
         tk_begin(&b, chain[d]);
         write_payload(&b, lib3dsc_chunk_lookup(chain[d]));
+        if (chain[d] == LIB3DSC_CHUNK_N_TRI_OBJECT && ci->id != LIB3DSC_CHUNK_POINT_ARRAY) {
+            /* the vertex the payload's faces use (faces need vertices) */
+            tk_begin(&b, LIB3DSC_CHUNK_POINT_ARRAY);
+            tk_u16(&b, 1);
+            f3(&b, 0.0f, 0.0f, 0.0f);
+            tk_end(&b);
+        }
     }
     tk_begin(&b, ci->id);
     write_payload(&b, ci);

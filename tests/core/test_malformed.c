@@ -1976,6 +1976,39 @@ static void test_lists_beside_faces(void)
     CASE_END("smoothing and material lists beside the face array");
 }
 
+/* Faces in a mesh that has no point array: reported at the mesh's end (no
+ * vertex they index exists), with the largest index as the detail. */
+static void test_faces_without_vertices(void)
+{
+    tk_buf b;
+    rec r;
+    size_t end_at;
+    CASE_BEGIN;
+    memset(&r, 0, sizeof r);
+    tk_open_object(&b, "a");
+    tk_begin(&b, 0x4100);
+    tk_begin(&b, 0x4120);
+    tk_u16(&b, 2);
+    tk_u16(&b, 0); tk_u16(&b, 1); tk_u16(&b, 2); tk_u16(&b, 7);
+    tk_u16(&b, 2); tk_u16(&b, 1); tk_u16(&b, 0); tk_u16(&b, 7);
+    tk_end(&b); /* 4120 */
+    tk_end(&b); /* 4100 */
+    end_at = b.len;
+    tk_end(&b); /* 4000 */
+    put_object(&b, "c", 3);
+    close_all(&b);
+    both_modes(&r, &b, LIB3DSC_E_INDEX, (uint32_t)end_at, "4D4D/3D3D/4000/4100", "faces in a mesh without vertices",
+               LIB3DSC_OK, 1);
+    CHECK_EQ_INT(warning_n(&r, 0)->detail, 2);
+    /* the faces came before the warning, the mesh's END after it */
+    CHECK_EQ_INT(n_id(&r, LIB3DSC_EV_ARRAY, 0x4120), 2);
+    CHECK(first_at(&r, LIB3DSC_EV_END, (uint32_t)(end_at - 6u - 2u - 2u * 8u - 6u)) > warning_n(&r, 0));
+    expect_object_c(&r);
+    tk_free(&b);
+    rec_free(&r);
+    CASE_END("faces in a mesh without vertices");
+}
+
 /* ---- smoke: damaged copies of the valid file --------------------------------- */
 
 static uint32_t rng_state = 0x3D5C0DEu;
@@ -2323,6 +2356,7 @@ int main(int argc, char **argv)
     test_count_track();
     test_face_index();
     test_faces_before_points();
+    test_faces_without_vertices();
     test_warning_keeps_pending_value();
     test_material_index();
     test_depth();

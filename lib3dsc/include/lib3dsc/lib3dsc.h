@@ -755,6 +755,7 @@ typedef struct lib3dsc_survey {
     uint32_t faces_;            /* of the open face array, as stored */
     uint32_t mesh_vertices_;    /* of the open mesh; ~0 unknown */
     uint32_t current_;          /* fix of the open face array + 1; 0 none */
+    uint32_t face_array_;       /* offset + 1 of the open mesh's face array; 0 none */
     uint32_t *drops_;           /* offsets of the chunks to drop (sorted by survey_end) */
     size_t ndrops_, capdrops_;
     lib3dsc_face_fix_ *fixes_;
