@@ -3,18 +3,25 @@
  * Writing a triangle mesh of any size as 3DS objects.  A 3DS mesh holds at
  * most 65535 vertices and faces, so a larger mesh becomes several objects.
  * Faces are taken in order and a part closes when the next face would not
- * fit; a vertex shared across the cut is written in both parts.  Every
- * length is computed before its chunk starts, so no seek is needed.
+ * fit; a vertex shared across the cut is written in both parts.  Vertices
+ * no face uses follow in the last part while it has room, then in parts of
+ * their own (no faces), so every vertex is written.  Every length is
+ * computed before its chunk starts, so no seek is needed.
  */
 #include "internal.h"
 
 #define PART_MAX 65535u
 #define BATCH 64u
+/* map[] words: USED (some face uses the vertex), the part's stamp, the
+ * vertex's number in that part */
+#define USED 0x80000000u
+#define STAMP_MAX 0x7FFFu
+#define STAMP_OF(word) (((word) >> 16) & STAMP_MAX)
 
 typedef struct part {
     uint32_t first_face, face_count, vertex_count;
     const uint32_t *globals; /* local vertex -> mesh vertex; NULL: identity */
-    uint32_t *map;           /* mesh vertex -> stamp << 16 | local */
+    uint32_t *map;           /* mesh vertex -> USED | stamp << 16 | local */
     uint32_t stamp;
     uint32_t *material_faces; /* per material: faces in the part */
 } part;
@@ -226,10 +233,27 @@ static void count_materials(const lib3dsc_mesh *m, part *p)
     }
 }
 
+/* Appends the vertices from `from` on that no face uses to part p while it
+ * has room; returns where the next part goes on (the vertex count when
+ * none is left). */
+static uint32_t add_unused(const lib3dsc_mesh *m, part *p, uint32_t *locals, uint32_t from)
+{
+    uint32_t v;
+    for (v = from; v < m->vertex_count; v++) {
+        if (p->map[v] & USED)
+            continue;
+        if (p->vertex_count == PART_MAX)
+            break;
+        locals[p->vertex_count++] = v;
+    }
+    return v;
+}
+
 lib3dsc_status lib3dsc_write_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m, void *scratch, size_t scratch_size)
 {
     lib3dsc_status st;
-    uint32_t *words = (uint32_t *)scratch, *locals, i, k = 0;
+    uint32_t *words = (uint32_t *)scratch, *locals, i, k = 0, unused = 0;
+    size_t corner;
     part p;
     char name[LIB3DSC_WRITER_STRING_MAX + 1];
     if (!w)
@@ -257,14 +281,16 @@ lib3dsc_status lib3dsc_write_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m, void
                                     m->vertex_count);
     for (i = 0; i < m->vertex_count; i++)
         p.map[i] = 0;
+    for (corner = 0; corner < 3u * (size_t)m->face_count; corner++)
+        p.map[m->faces[corner]] = USED;
     p.globals = locals;
     p.stamp = 0;
     p.first_face = 0;
     while (p.first_face < m->face_count) {
         uint32_t f = p.first_face;
-        if (++p.stamp > 0xFFFFu) { /* stamps wrapped: forget them all */
+        if (++p.stamp > STAMP_MAX) { /* stamps wrapped: forget them all */
             for (i = 0; i < m->vertex_count; i++)
-                p.map[i] = 0;
+                p.map[i] &= USED;
             p.stamp = 1;
         }
         p.vertex_count = 0;
@@ -272,23 +298,33 @@ lib3dsc_status lib3dsc_write_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m, void
             const uint32_t *abc = m->faces + 3 * (size_t)f;
             uint32_t fresh = 0, c;
             for (c = 0; c < 3; c++)
-                fresh += (p.map[abc[c]] >> 16) != p.stamp &&
+                fresh += STAMP_OF(p.map[abc[c]]) != p.stamp &&
                          (c < 1 || abc[c] != abc[0]) && (c < 2 || abc[c] != abc[1]);
             if (p.vertex_count + fresh > PART_MAX)
                 break;
             for (c = 0; c < 3; c++) {
-                if ((p.map[abc[c]] >> 16) != p.stamp) {
-                    p.map[abc[c]] = p.stamp << 16 | p.vertex_count;
+                if (STAMP_OF(p.map[abc[c]]) != p.stamp) {
+                    p.map[abc[c]] = USED | p.stamp << 16 | p.vertex_count;
                     locals[p.vertex_count++] = abc[c];
                 }
             }
         }
         p.face_count = f - p.first_face;
+        if (f == m->face_count)
+            unused = add_unused(m, &p, locals, 0);
         count_materials(m, &p);
         part_name(name, m->name, ++k);
         if ((st = write_part(w, m, &p, name)) != LIB3DSC_OK)
             return st;
         p.first_face = f;
+    }
+    while (unused < m->vertex_count) { /* parts of unused vertices only */
+        p.face_count = p.vertex_count = 0;
+        unused = add_unused(m, &p, locals, unused);
+        count_materials(m, &p);
+        part_name(name, m->name, ++k);
+        if ((st = write_part(w, m, &p, name)) != LIB3DSC_OK)
+            return st;
     }
     return LIB3DSC_OK;
 }

@@ -826,6 +826,95 @@ static void test_split(void)
     CASE_END("split");
 }
 
+/* ---- the splitter and vertices no face uses ---- */
+
+typedef struct unused_seen {
+    uint8_t *seen;      /* per input vertex: its position was written */
+    uint32_t nv, written, objects, faces, empty_parts, part_vertices, bad;
+} unused_seen;
+
+static lib3dsc_action unused_event(void *user, const lib3dsc_event *ev)
+{
+    unused_seen *u = (unused_seen *)user;
+    uint32_t i;
+    if (ev->type == LIB3DSC_EV_VALUE && ev->chunk->id == LIB3DSC_CHUNK_POINT_ARRAY) {
+        u->written += ev->u.value.count;
+        u->part_vertices = ev->u.value.count;
+        u->bad += ev->u.value.count > 65535;
+        u->objects++;
+    }
+    if (ev->type == LIB3DSC_EV_VALUE && ev->chunk->id == LIB3DSC_CHUNK_FACE_ARRAY) {
+        u->faces += ev->u.value.count;
+        u->empty_parts += ev->u.value.count == 0 && u->part_vertices > 0;
+    }
+    if (ev->type == LIB3DSC_EV_ARRAY && ev->chunk->id == LIB3DSC_CHUNK_POINT_ARRAY)
+        for (i = 0; i < ev->u.array.count; i++) {
+            /* vertex i of the input sits at (i, i / 2, 1) */
+            const float *q = ev->u.array.data.f32 + 3 * (size_t)i;
+            uint32_t k = (uint32_t)q[0];
+            if (k < u->nv && q[1] == (float)(k / 2u) && q[2] == 1.0f)
+                u->seen[k] = 1;
+            else
+                u->bad++;
+        }
+    return LIB3DSC_CONTINUE;
+}
+
+/* A mesh of 150000 vertices whose faces use the even ones only: the
+ * 75000 odd ones go into the last face part and a part of their own. */
+static void test_split_unused(void)
+{
+    const uint32_t nv = 150000, nf = nv / 2 - 2;
+    float *xyz = (float *)malloc(12 * (size_t)nv);
+    uint32_t *faces = (uint32_t *)malloc(12 * (size_t)nf), i, missing = 0;
+    lib3dsc_mesh m;
+    lib3dsc_writer w;
+    lib3dsc_parser p;
+    lib3dsc_options opt;
+    tk_sink out;
+    unused_seen u;
+    void *scratch;
+    CASE_BEGIN;
+    for (i = 0; i < nv; i++)
+        xyz[3 * i] = (float)i, xyz[3 * i + 1] = (float)(i / 2u), xyz[3 * i + 2] = 1.0f;
+    for (i = 0; i < nf; i++)
+        faces[3 * i] = 2 * i, faces[3 * i + 1] = 2 * i + 2, faces[3 * i + 2] = 2 * i + 4;
+    memset(&m, 0, sizeof m);
+    m.name = "comb";
+    m.vertex_count = nv, m.vertices = xyz, m.face_count = nf, m.faces = faces;
+    scratch = malloc(lib3dsc_mesh_scratch_size(&m));
+    memset(&out, 0, sizeof out);
+    lib3dsc_writer_init(&w, tk_sink_write, tk_sink_seek, &out);
+    lib3dsc_write_begin(&w, LIB3DSC_CHUNK_M3DMAGIC, LIB3DSC_LENGTH_PATCH);
+    lib3dsc_write_begin(&w, LIB3DSC_CHUNK_MDATA, LIB3DSC_LENGTH_PATCH);
+    CHECK_EQ_INT(lib3dsc_write_mesh(&w, &m, scratch, lib3dsc_mesh_scratch_size(&m)), LIB3DSC_OK);
+    lib3dsc_write_end(&w);
+    CHECK_EQ_INT(lib3dsc_write_end(&w), LIB3DSC_OK);
+    memset(&u, 0, sizeof u);
+    u.nv = nv;
+    u.seen = (uint8_t *)calloc(nv, 1);
+    memset(&opt, 0, sizeof opt);
+    opt.flags = LIB3DSC_STRICT;
+    lib3dsc_init(&p, &opt, unused_event, &u);
+    CHECK_EQ_INT(lib3dsc_parse_buffer(&p, out.data, out.len), LIB3DSC_OK);
+    for (i = 0; i < nv; i++)
+        missing += !u.seen[i];
+    CHECK_EQ_INT(missing, 0);
+    CHECK_EQ_INT(u.bad, 0);
+    CHECK(u.written >= nv);
+    CHECK_EQ_INT(u.faces, nf);
+    CHECK_EQ_INT(u.empty_parts, 1); /* 75000 unused: the rest of the last face part's room, then one more */
+    CHECK(u.objects >= 3);
+    fprintf(stderr, "split with unused vertices: %u vertices (%u unused), %u faces -> %u objects, %u vertices written\n",
+            nv, nv / 2, nf, u.objects, u.written);
+    free(u.seen);
+    free(out.data);
+    free(scratch);
+    free(faces);
+    free(xyz);
+    CASE_END("splitter: vertices no face uses");
+}
+
 int main(int argc, char **argv)
 {
     int i;
@@ -833,6 +922,7 @@ int main(int argc, char **argv)
     test_refusals();
     test_beside_faces();
     test_split();
+    test_split_unused();
     for (i = 1; i < argc; i++)
         roundtrip_file(argv[i]);
     fprintf(stderr, "round trips: %d files\n", argc - 1);

@@ -625,8 +625,10 @@ LIB3DSC_API size_t lib3dsc_mesh_scratch_size(const lib3dsc_mesh *m);
  * MDATA (3D3D) chunk, splitting it into parts of at most 65535 vertices
  * and 65535 faces when it is larger.  Parts are named "name.1", "name.2",
  * ... (a mesh that fits keeps its name).  A vertex used by faces of two
- * parts is written in both; each part keeps its faces' UVs, edge flags,
- * smoothing groups and materials.  Lengths are computed, so no seek is
+ * parts is written in both; vertices no face uses are written in the last
+ * part while it has room, then in parts of their own (no faces), so every
+ * input vertex is written at least once.  Each part keeps its faces' UVs,
+ * edge flags, smoothing groups and materials.  Lengths are computed, so no seek is
  * needed.  scratch: caller memory of lib3dsc_mesh_scratch_size bytes,
  * aligned for uint32_t.  Faces are split in their order, so neighbouring
  * faces share parts.  Returns LIB3DSC_OK or an error, recorded in the
