@@ -19,8 +19,8 @@ echo
 echo "== 3dsc validate --strict $scene $file"
 build/demo/lib3dsc/3dsc validate --strict "$scene" "$file" && echo "both valid"
 echo
-echo "== 3dsc copy $scene: every chunk re-encoded through the writer"
-build/demo/lib3dsc/3dsc copy "$scene" build/demo/copy.3ds
+echo "== 3dsc repair $scene: every chunk re-encoded through the writer"
+build/demo/lib3dsc/3dsc repair "$scene" build/demo/copy.3ds
 cmp "$scene" build/demo/copy.3ds && echo "byte-identical to the input"
 echo
 echo "== examples/write_scene: a scene written from scratch into a pipe"

@@ -125,7 +125,7 @@ add_test(NAME data:dialects
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_dialects.py --check ${LIB3DSC_DATA})
 
 if(LIB3DSC_BUILD_TOOLS)
-  # 3dsc copy: byte-identical copies, repairs (read back by lib3ds), refusals.
+  # 3dsc copy and repair: byte-identical copies, repairs (read back by lib3ds), refusals.
   add_test(NAME tool:copy
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_copy.py
             $<TARGET_FILE:3dsc> ${LIB3DSC_DATA} ${CMAKE_CURRENT_BINARY_DIR}/copy-work

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""3dsc copy: byte-identical output for every well-formed data file (to a
-file, with --patch, and into a pipe); repaired output for damaged files that
-the lenient parser accepts (strict validation passes, the counts are kept
-or reduced by exactly what the repair dropped, and lib3ds 1.3 reads the
-counts 3dsc reports); clear failures otherwise.
+"""3dsc copy: byte-identical output for every file the lenient parser
+accepts (to a file, into a pipe, from a pipe), data files and damaged ones
+alike.  3dsc repair: byte-identical output for every well-formed data file
+(to a file, with --patch, and into a pipe); repaired output for damaged
+files that the lenient parser accepts (strict validation passes, the counts
+are kept or reduced by exactly what the repair dropped, and lib3ds 1.3
+reads the counts 3dsc reports); clear failures otherwise.
 
 usage: check_copy.py 3DSC DATA_DIR WORK_DIR [PROBE_LIB3DS]"""
 import json
@@ -115,10 +117,21 @@ def damaged_files():
 RECOVERED = {"vertex-count-ffff": (4, 4, 2), "uv-count-ffff": (4, 4, 2), "face-count-ffff": (4, 4, 2)}
 
 
+def check_copied(tool, path, rel, src, out):
+    """copy: byte for byte into a file, a pipe, and from a pipe."""
+    r = run(tool, "copy", path, out)
+    check(r.returncode == 0 and open(out, "rb").read() == src,
+          "%s: copy is not byte-identical (%s)" % (rel, r.stderr.decode()))
+    r = subprocess.run([tool, "copy", path, "-"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    check(r.returncode == 0 and r.stdout == src, "%s: copy into a pipe is not byte-identical" % rel)
+    r = subprocess.run([tool, "copy", "-", "-"], input=src, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    check(r.returncode == 0 and r.stdout == src, "%s: copy from a pipe is not byte-identical" % rel)
+
+
 def check_repaired(tool, probe, src, out, name, delta):
-    r = run(tool, "copy", src, out)
-    check(r.returncode == 0, "%s: copy exit %d: %s" % (name, r.returncode, r.stderr.decode()))
-    check(b"repaired" in r.stderr, "%s: copy says what it repaired" % name)
+    r = run(tool, "repair", src, out)
+    check(r.returncode == 0, "%s: repair exit %d: %s" % (name, r.returncode, r.stderr.decode()))
+    check(b"repaired" in r.stderr, "%s: repair says what it repaired" % name)
     if r.returncode != 0:
         return
     v = run(tool, "validate", "--strict", out)
@@ -147,7 +160,7 @@ def main():
     probe = sys.argv[4] if len(sys.argv) > 4 else None
     os.makedirs(work, exist_ok=True)
     out = os.path.join(work, "out.3ds")
-    exact = repaired = 0
+    exact = repaired = copied = 0
     for root, _, files in sorted(os.walk(data)):
         for fn in sorted(files):
             path = os.path.join(root, fn)
@@ -155,13 +168,15 @@ def main():
             if not fn.lower().endswith((".3ds", ".prj", ".mli")) or rel.startswith("invalid"):
                 continue
             src = open(path, "rb").read()
+            check_copied(tool, path, rel, src, out)
+            copied += 1
             if run(tool, "validate", "--strict", path).returncode == 0:
-                for extra in ([], ["--patch"]):
-                    r = run(tool, "copy", *extra, path, out)
+                for cmd in (["repair"], ["repair", "--patch"], ["copy", "--repair"]):
+                    r = run(tool, *cmd, path, out)
                     check(r.returncode == 0 and open(out, "rb").read() == src,
-                          "%s: copy %s is not byte-identical (%s)" % (rel, extra, r.stderr.decode()))
-                r = subprocess.run([tool, "copy", path, "-"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-                check(r.returncode == 0 and r.stdout == src, "%s: copy into a pipe is not byte-identical" % rel)
+                          "%s: %s is not byte-identical (%s)" % (rel, cmd, r.stderr.decode()))
+                r = subprocess.run([tool, "repair", path, "-"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                check(r.returncode == 0 and r.stdout == src, "%s: repair into a pipe is not byte-identical" % rel)
                 exact += 1
             else:
                 check_repaired(tool, probe, path, out, rel, {})
@@ -174,6 +189,8 @@ def main():
         v = run(tool, "validate", src)
         check(v.returncode == 0 and b"(warning)" in v.stdout, "%s: lenient validation warns" % name)
         check(run(tool, "validate", "--strict", src).returncode == 1, "%s: strict validation fails" % name)
+        check_copied(tool, src, name, blob, out)
+        copied += 1
         check_repaired(tool, probe, src, out, name, delta)
         if name in RECOVERED and os.path.exists(out):
             got = info(tool, out)
@@ -184,19 +201,20 @@ def main():
         r = run(tool, "copy", "--strict", src, out)
         check(r.returncode == 1 and b"offset" in r.stderr and not os.path.exists(out),
               "%s: copy --strict refuses with an offset and leaves no output" % name)
-        r = subprocess.run([tool, "copy", src, "-"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        r = subprocess.run([tool, "repair", src, "-"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
         check(r.returncode == 2 and b"seekable" in r.stderr, "%s: repairing into a pipe is refused" % name)
         repaired += 1
     # what the lenient parser rejects is not copied
     for rel in ("invalid/assimp-history/pyramob@a8a1ca98.3DS", "invalid/utf8-mangled/portalgun.3ds",
                 "invalid/not-3ds/countries.prj"):
-        if os.path.exists(out):
-            os.remove(out)
-        r = run(tool, "copy", os.path.join(data, rel), out)
-        check(r.returncode == 1 and b"offset" in r.stderr and not os.path.exists(out),
-              "%s: copy fails with the parser's message and leaves no output" % rel)
+        for cmd in ("copy", "repair"):
+            if os.path.exists(out):
+                os.remove(out)
+            r = run(tool, cmd, os.path.join(data, rel), out)
+            check(r.returncode == 1 and b"offset" in r.stderr and not os.path.exists(out),
+                  "%s: %s fails with the parser's message and leaves no output" % (rel, cmd))
     # the bad-face repair renumbered the face-material list
-    run(tool, "copy", os.path.join(work, "bad-face.3ds"), out)
+    run(tool, "repair", os.path.join(work, "bad-face.3ds"), out)
     d = run(tool, "dump", out).stdout.decode()
     check("MSH_MAT_GROUP" in d and "count 1" in d, "bad-face: repaired material list has the one kept face")
     # 0032 is never written: a well-formed file holding one gets 0031
@@ -206,14 +224,17 @@ def main():
     with open(src, "wb") as f:
         f.write(blob)
     check(run(tool, "validate", "--strict", src).returncode == 0, "double-percent: strict-valid input")
-    r = run(tool, "copy", src, out)
-    check(r.returncode == 0 and b"0031" in r.stderr, "double-percent: copy says it converted 0032")
+    r = run(tool, "repair", src, out)
+    check(r.returncode == 0 and b"0031" in r.stderr, "double-percent: repair says it converted 0032")
     got = open(out, "rb").read() if r.returncode == 0 else b""
     want = chunk(0x4D4D, chunk(0x0002, u32(3)), chunk(0x3D3D, chunk(0x3D3E, u32(3)),
                  chunk(0xAFFF, chunk(0xA000, strz("m")), chunk(0xA040, chunk(0x0031, f32(0.25))))))
     check(got == want, "double-percent: 0032 became 0031 with the same value and every length fits")
-    print("%d byte-identical copies, %d repairs, %d checks, %d failed" % (exact, repaired, checks, failures))
-    return 1 if failures or exact == 0 else 0
+    check(run(tool, "copy", "--patch", src, out).returncode == 2, "copy --patch is a usage error (repair --patch)")
+    check(run(tool, "repair", "--strict", src, out).returncode == 2, "repair --strict is a usage error")
+    print("%d byte-identical copies, %d byte-identical repairs, %d repairs, %d checks, %d failed"
+          % (copied, exact, repaired, checks, failures))
+    return 1 if failures or exact == 0 or copied == 0 else 0
 
 
 if __name__ == "__main__":

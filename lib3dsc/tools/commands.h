@@ -9,7 +9,10 @@
 int cmd_info(const feed_options *opt, int json, const char *path);
 int cmd_dump(const feed_options *opt, const char *path);
 int cmd_validate(const feed_options *opt, int count, char **paths);
-int cmd_copy(const feed_options *opt, int patch, const char *in, const char *out);
+/* IN into OUT byte for byte, parsed on the way (copy.c). */
+int cmd_copy(const feed_options *opt, const char *in, const char *out);
+/* IN written again through the writer, repaired (copy.c). */
+int cmd_repair(const feed_options *opt, int patch, const char *in, const char *out);
 /* Runs 3dsc-convert with argv (the arguments after "convert"). */
 int cmd_convert(const char *argv0, int argc, char **argv);
 

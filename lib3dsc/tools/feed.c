@@ -24,12 +24,14 @@ int parse_chunk_size(const char *text, size_t *size)
 /* Keeps array batches large for speed; events do not depend on it. */
 static float batch_buffer[16384];
 
-/* Feeds what fread gives until the end, an error or a stop. */
-static int feed_stream(FILE *f, unsigned char *buf, size_t size, lib3dsc_parser *p,
+/* Feeds what fread gives until the end, an error or a stop; each piece
+ * goes to the tap once parsed.  Returns 0, -1 on a read error, -2 on the
+ * tap's. */
+static int feed_stream(const feed_options *opt, FILE *f, unsigned char *buf, lib3dsc_parser *p,
                        lib3dsc_status *status)
 {
     for (;;) {
-        size_t got = fread(buf, 1, size, f), off = 0;
+        size_t got = fread(buf, 1, opt->chunk_size, f), off = 0;
         if (got == 0)
             return ferror(f) ? -1 : 0;
         while (off < got && *status != LIB3DSC_E_STOPPED) {
@@ -39,6 +41,8 @@ static int feed_stream(FILE *f, unsigned char *buf, size_t size, lib3dsc_parser 
             if (*status < 0)
                 return 0;
         }
+        if (opt->tap && opt->tap(opt->tap_ctx, buf, got) != 0)
+            return -2;
     }
 }
 
@@ -68,9 +72,9 @@ int feed_path(const feed_options *opt, const char *path, lib3dsc_event_fn fn, vo
     }
     lib3dsc_init(p, &po, fn, user);
     *status = LIB3DSC_NEED_MORE;
-    io_error = feed_stream(f, buf, opt->chunk_size, p, status);
+    io_error = feed_stream(opt, f, buf, p, status);
     if (io_error)
-        fprintf(stderr, "3dsc: %s: read error\n", path);
+        fprintf(stderr, io_error == -1 ? "3dsc: %s: read error\n" : "3dsc: %s: write error\n", path);
     else if (*status >= 0)
         *status = lib3dsc_finish(p);
     free(buf);

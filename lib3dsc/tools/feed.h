@@ -18,6 +18,11 @@
 typedef struct feed_options {
     size_t chunk_size;          /* bytes per piece fed to the parser */
     int strict;                 /* LIB3DSC_STRICT */
+    /* NULL, or called with each piece of the input once the parser has
+     * taken it without failing (3dsc copy's output); nonzero: a write
+     * error, which ends the feed */
+    int (*tap)(void *ctx, const void *data, size_t n);
+    void *tap_ctx;
 } feed_options;
 
 #define FEED_DEFAULT_CHUNK_SIZE 65536
@@ -28,7 +33,8 @@ int parse_chunk_size(const char *text, size_t *size);
 
 /* Parse path ("-" for stdin) in pieces of opt->chunk_size through fn with
  * user, in p, leaving the parse status in *status.  Returns 0, or
- * EXIT_USAGE after saying on stderr why the file could not be read. */
+ * EXIT_USAGE after saying on stderr why the file could not be read (or
+ * the tap could not write). */
 int feed_path(const feed_options *opt, const char *path, lib3dsc_event_fn fn, void *user,
               lib3dsc_parser *p, lib3dsc_status *status);
 

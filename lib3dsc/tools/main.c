@@ -11,9 +11,11 @@ static const char usage_text[] =
     "  info [--json] FILE           summary of the file\n"
     "  dump FILE                    chunk tree with decoded values\n"
     "  validate [--strict] FILE...  check files; exit 1 if any is invalid\n"
-    "  copy [--strict] [--patch] IN OUT\n"
-    "                               re-encode IN into OUT (OUT may be -); a damaged\n"
-    "                               IN is repaired (OUT must then be a file)\n"
+    "  copy [--strict] IN OUT       IN into OUT byte for byte, if the parser takes\n"
+    "                               it (IN and OUT may be -)\n"
+    "  repair [--patch] IN OUT      re-encode IN into OUT through the writer (OUT\n"
+    "                               may be -); a damaged IN is repaired (OUT must\n"
+    "                               then be a file); also copy --repair\n"
     "  convert [--no-normals] [--strict] IN OUT\n"
     "                               write IN with VTK's writers, chosen by OUT's\n"
     "                               extension (runs 3dsc-convert, built with VTK)\n"
@@ -46,8 +48,9 @@ static int take_chunk_size(int argc, char **argv, int *i, size_t *size)
 /* Options after the command, before and among the files; the files are
  * gathered at the front of argv + i.  Returns the file count, or -1. */
 static int command_options(const char *cmd, int argc, char **argv, int i, feed_options *opt,
-                           int *json, int *patch)
+                           int *json, int *patch, int *repair)
 {
+    int copying = strcmp(cmd, "copy") == 0, repairing = strcmp(cmd, "repair") == 0;
     int nfiles = 0;
     char **files = argv + i;
     while (i < argc) {
@@ -58,10 +61,12 @@ static int command_options(const char *cmd, int argc, char **argv, int i, feed_o
             continue;
         if (strcmp(argv[i], "--json") == 0 && strcmp(cmd, "info") == 0)
             *json = 1;
-        else if (strcmp(argv[i], "--strict") == 0 && (strcmp(cmd, "validate") == 0 || strcmp(cmd, "copy") == 0))
+        else if (strcmp(argv[i], "--strict") == 0 && (strcmp(cmd, "validate") == 0 || copying))
             opt->strict = 1;
-        else if (strcmp(argv[i], "--patch") == 0 && strcmp(cmd, "copy") == 0)
+        else if (strcmp(argv[i], "--patch") == 0 && (copying || repairing))
             *patch = 1;
+        else if (strcmp(argv[i], "--repair") == 0 && copying)
+            *repair = 1;
         else if (argv[i][0] == '-' && argv[i][1] != 0)
             return -1;
         else
@@ -74,11 +79,13 @@ static int command_options(const char *cmd, int argc, char **argv, int i, feed_o
 int main(int argc, char **argv)
 {
     feed_options opt;
-    int i = 1, json = 0, patch = 0, nfiles, taken;
+    int i = 1, json = 0, patch = 0, repair = 0, nfiles, taken;
     const char *cmd;
     char **files;
     opt.chunk_size = FEED_DEFAULT_CHUNK_SIZE;
     opt.strict = 0;
+    opt.tap = NULL;
+    opt.tap_ctx = NULL;
     while (i < argc && (taken = take_chunk_size(argc, argv, &i, &opt.chunk_size)) != 0)
         if (taken < 0)
             return usage();
@@ -96,14 +103,16 @@ int main(int argc, char **argv)
         return 0;
     }
     files = argv + i;
-    nfiles = command_options(cmd, argc, argv, i, &opt, &json, &patch);
+    nfiles = command_options(cmd, argc, argv, i, &opt, &json, &patch, &repair);
     if (strcmp(cmd, "info") == 0 && nfiles == 1)
         return cmd_info(&opt, json, files[0]);
     if (strcmp(cmd, "dump") == 0 && nfiles == 1)
         return cmd_dump(&opt, files[0]);
     if (strcmp(cmd, "validate") == 0 && nfiles >= 1)
         return cmd_validate(&opt, nfiles, files);
-    if (strcmp(cmd, "copy") == 0 && nfiles == 2)
-        return cmd_copy(&opt, patch, files[0], files[1]);
+    repair = repair || strcmp(cmd, "repair") == 0;
+    if ((strcmp(cmd, "copy") == 0 || strcmp(cmd, "repair") == 0) && nfiles == 2 && !(repair && opt.strict) &&
+        (repair || !patch))
+        return repair ? cmd_repair(&opt, patch, files[0], files[1]) : cmd_copy(&opt, files[0], files[1]);
     return usage();
 }
