@@ -213,6 +213,17 @@ def main():
             r = run(tool, cmd, os.path.join(data, rel), out)
             check(r.returncode == 1 and b"offset" in r.stderr and not os.path.exists(out),
                   "%s: %s fails with the parser's message and leaves no output" % (rel, cmd))
+    # a smoothing list beside its face array (the exporter dialect) is moved into it:
+    # the dialect file made from shield.3DS repairs into shield.3DS itself
+    r = run(tool, "repair", os.path.join(data, "dialects/shield-smoothing-beside.3DS"), out)
+    check(r.returncode == 0 and b"1 smoothing list(s) moved" in r.stderr and
+          open(out, "rb").read() == open(os.path.join(data, "misc-github/PlayeRom_OpenGLFramework-3dsLoader/shield.3DS"),
+                                         "rb").read(),
+          "dialect: repair moves the smoothing list back into its face array, byte for byte")
+    run(tool, "repair", os.path.join(data, "dialects/room-lists-beside.3ds"), out)
+    d = run(tool, "dump", out).stdout.decode()
+    check(d.count("4150 SMOOTH_GROUP") == 4 and d.count("4130 MSH_MAT_GROUP") == 0,
+          "dialect: room's four smoothing lists moved (its material lists beside are dropped)")
     # the bad-face repair renumbered the face-material list
     run(tool, "repair", os.path.join(work, "bad-face.3ds"), out)
     d = run(tool, "dump", out).stdout.decode()

@@ -42,14 +42,16 @@ lib3dsc_status lib3dsc_survey_init(lib3dsc_survey *s, lib3dsc_grow_fn grow, void
 {
     if (!s)
         return LIB3DSC_E_ARG;
-    s->warnings = s->doubles = s->dropped_chunks = s->dropped_faces = s->shortened_lists = 0;
+    s->warnings = s->doubles = s->dropped_chunks = s->dropped_faces = s->shortened_lists = s->moved_lists = 0;
     s->grow_ = grow;
     s->ctx_ = ctx;
     s->status_ = LIB3DSC_OK;
     s->faces_ = 0;
     s->mesh_vertices_ = DROPPED;
     s->current_ = 0;
-    s->face_array_ = 0;
+    s->face_array_ = s->smoothed_ = s->moving_ = 0;
+    s->moves_ = NULL;
+    s->nmoves_ = s->capmoves_ = 0;
     s->drops_ = NULL;
     s->ndrops_ = s->capdrops_ = 0;
     s->fixes_ = NULL;
@@ -66,6 +68,11 @@ void lib3dsc_survey_free(lib3dsc_survey *s)
         return;
     for (i = 0; i < s->nfixes_; i++)
         release(s, s->fixes_[i].renumber);
+    for (i = 0; i < s->nmoves_; i++)
+        release(s, s->moves_[i].masks);
+    release(s, s->moves_);
+    s->moves_ = NULL;
+    s->nmoves_ = s->capmoves_ = 0;
     release(s, s->fixes_);
     release(s, s->drops_);
     release(s, s->lists_);
@@ -192,6 +199,43 @@ static void survey_end_of(lib3dsc_survey *s, const lib3dsc_chunk *c)
         add_drop(s, s->face_array_ - 1u);
 }
 
+/* A smoothing list beside the open mesh's face array (which has none of
+ * its own): its masks are kept to be written inside that face array (the
+ * list itself is dropped, as a misplaced chunk). */
+static void open_move(lib3dsc_survey *s)
+{
+    lib3dsc_move_fix_ *m;
+    if (!reserve(s, (void **)&s->moves_, &s->capmoves_, s->nmoves_ + 1, sizeof *s->moves_))
+        return;
+    m = &s->moves_[s->nmoves_++];
+    m->face_array = s->face_array_ - 1u;
+    m->count = m->filled = 0;
+    m->masks = NULL;
+    s->moving_ = (uint32_t)s->nmoves_;
+    s->smoothed_ = 1;
+}
+
+static void size_move(lib3dsc_survey *s, uint32_t count)
+{
+    lib3dsc_move_fix_ *m = &s->moves_[s->moving_ - 1];
+    m->masks = s->grow_ ? (uint32_t *)s->grow_(s->ctx_, NULL, (count ? count : 1u) * sizeof(uint32_t)) : NULL;
+    if (!m->masks) {
+        s->status_ = LIB3DSC_E_MEMORY;
+        return;
+    }
+    m->count = count;
+}
+
+static void fill_move(lib3dsc_survey *s, const lib3dsc_array *a)
+{
+    lib3dsc_move_fix_ *m = &s->moves_[s->moving_ - 1];
+    uint32_t i;
+    for (i = 0; i < a->count && m->masks && a->first + i < m->count; i++)
+        m->masks[a->first + i] = a->data.u32[i];
+    if (m->masks && a->first + i > m->filled)
+        m->filled = a->first + i;
+}
+
 static uint32_t stated_total(const lib3dsc_chunk *c, const lib3dsc_value *v)
 {
     if (c->id == LIB3DSC_CHUNK_MSH_MAT_GROUP)
@@ -217,7 +261,12 @@ lib3dsc_action lib3dsc_survey_event(lib3dsc_survey *s, const lib3dsc_event *ev)
         s->open_[c->depth].elements = s->open_[c->depth].total = 0;
         if (c->id == LIB3DSC_CHUNK_N_TRI_OBJECT) {
             s->mesh_vertices_ = DROPPED;
-            s->face_array_ = 0;
+            s->face_array_ = s->smoothed_ = 0;
+        } else if (c->id == LIB3DSC_CHUNK_SMOOTH_GROUP && c->info) {
+            if (c->parent_id == LIB3DSC_CHUNK_FACE_ARRAY)
+                s->smoothed_ = 1;
+            else if (s->face_array_ && !s->smoothed_)
+                open_move(s);
         } else if (c->id == LIB3DSC_CHUNK_FACE_ARRAY) {
             s->current_ = 0;
             if (c->info)
@@ -229,6 +278,8 @@ lib3dsc_action lib3dsc_survey_event(lib3dsc_survey *s, const lib3dsc_event *ev)
         if (c->id == LIB3DSC_CHUNK_FACE_ARRAY)
             s->faces_ = ev->u.value.count;
         s->open_[c->depth].total = stated_total(c, &ev->u.value);
+        if (s->moving_ && c->id == LIB3DSC_CHUNK_SMOOTH_GROUP)
+            size_move(s, ev->u.value.count);
         break;
     case LIB3DSC_EV_ARRAY:
         s->open_[c->depth].elements += ev->u.array.count;
@@ -236,8 +287,12 @@ lib3dsc_action lib3dsc_survey_event(lib3dsc_survey *s, const lib3dsc_event *ev)
             mark_bad_faces(s, ev);
         else if (c->id == LIB3DSC_CHUNK_MSH_MAT_GROUP)
             survey_list(s, ev);
+        else if (s->moving_ && c->id == LIB3DSC_CHUNK_SMOOTH_GROUP)
+            fill_move(s, &ev->u.array);
         break;
     case LIB3DSC_EV_END:
+        if (c->id == LIB3DSC_CHUNK_SMOOTH_GROUP)
+            s->moving_ = 0;
         survey_end_of(s, c);
         break;
     default:
@@ -291,6 +346,7 @@ lib3dsc_status lib3dsc_survey_end(lib3dsc_survey *s)
     for (i = 0; i < s->nfixes_; i++)
         s->dropped_faces += s->fixes_[i].faces - s->fixes_[i].kept;
     s->shortened_lists = s->nlists_;
+    s->moved_lists = s->nmoves_;
     return LIB3DSC_OK;
 }
 
@@ -416,6 +472,42 @@ static lib3dsc_status pad_smoothing(lib3dsc_repairer *r)
     return st;
 }
 
+/* The smoothing list moved into the face array at offset, if any: one mask
+ * per kept face (short: "no group" for the rest), like the lists in place. */
+static lib3dsc_status write_moved(lib3dsc_repairer *r, uint32_t offset)
+{
+    const lib3dsc_survey *s = r->survey_;
+    lib3dsc_chunk smooth;
+    lib3dsc_event ev;
+    lib3dsc_value v;
+    lib3dsc_status st;
+    size_t i;
+    for (i = 0; i < s->nmoves_ && s->moves_[i].face_array != offset; i++) {
+    }
+    if (i == s->nmoves_ || !s->moves_[i].masks)
+        return LIB3DSC_OK;
+    smooth.id = LIB3DSC_CHUNK_SMOOTH_GROUP;
+    smooth.parent_id = LIB3DSC_CHUNK_FACE_ARRAY;
+    smooth.offset = offset;
+    smooth.length = 0;
+    smooth.depth = 0;
+    smooth.info = lib3dsc_chunk_lookup(LIB3DSC_CHUNK_SMOOTH_GROUP);
+    ev.type = LIB3DSC_EV_ARRAY;
+    ev.chunk = &smooth;
+    ev.u.array.first = 0;
+    ev.u.array.count = s->moves_[i].filled;
+    ev.u.array.total = s->moves_[i].count;
+    ev.u.array.data.u32 = s->moves_[i].masks;
+    v.count = r->faces_kept_;
+    r->written_ = 0;
+    if ((st = lib3dsc_write_begin(r->writer_, LIB3DSC_CHUNK_SMOOTH_GROUP, LIB3DSC_LENGTH_PATCH)) != LIB3DSC_OK ||
+        (st = lib3dsc_write_value(r->writer_, &v)) != LIB3DSC_OK ||
+        (ev.u.array.count && (st = write_filtered(r, &ev)) != LIB3DSC_OK) ||
+        (st = pad_smoothing(r)) != LIB3DSC_OK)
+        return st;
+    return lib3dsc_write_end(r->writer_);
+}
+
 static lib3dsc_status repair_begin(lib3dsc_repairer *r, const lib3dsc_chunk *c)
 {
     if (c->id == LIB3DSC_CHUNK_N_TRI_OBJECT) {
@@ -484,6 +576,8 @@ lib3dsc_action lib3dsc_repair_event(lib3dsc_repairer *r, const lib3dsc_event *ev
             st = lib3dsc_write_raw(w, ev->u.raw.bytes, ev->u.raw.size);
         break;
     case LIB3DSC_EV_END:
+        if (r->repair_ && c->id == LIB3DSC_CHUNK_FACE_ARRAY)
+            st = write_moved(r, c->offset);
         if (r->repair_ && c->id == LIB3DSC_CHUNK_SMOOTH_GROUP)
             st = pad_smoothing(r);
         if (st == LIB3DSC_OK)

@@ -742,6 +742,14 @@ typedef struct lib3dsc_list_fix_ {
     uint32_t count;             /* entries kept */
 } lib3dsc_list_fix_;
 
+/* A smoothing list beside its face array (the exporter dialect), to be
+ * written inside that face array. */
+typedef struct lib3dsc_move_fix_ {
+    uint32_t face_array;        /* offset of the FACE_ARRAY it belongs in */
+    uint32_t count, filled;     /* masks stated, masks read */
+    uint32_t *masks;
+} lib3dsc_move_fix_;
+
 /* Caller-owned.  The counts are valid after lib3dsc_survey_end; the
  * members after them are private. */
 typedef struct lib3dsc_survey {
@@ -750,6 +758,8 @@ typedef struct lib3dsc_survey {
     uint64_t dropped_chunks;    /* chunks dropped (with their sub-chunks) */
     uint64_t dropped_faces;
     uint64_t shortened_lists;   /* face-material lists that lose entries */
+    uint64_t moved_lists;       /* smoothing lists beside their face array
+                                 * (exporter dialect), moved into it */
     /* --- private bits follow --- */
     lib3dsc_grow_fn grow_;
     void *ctx_;
@@ -758,12 +768,16 @@ typedef struct lib3dsc_survey {
     uint32_t mesh_vertices_;    /* of the open mesh; ~0 unknown */
     uint32_t current_;          /* fix of the open face array + 1; 0 none */
     uint32_t face_array_;       /* offset + 1 of the open mesh's face array; 0 none */
+    uint32_t smoothed_;         /* the open mesh's face array has its own 4150 */
+    uint32_t moving_;           /* move of the open dialect 4150 + 1; 0 none */
     uint32_t *drops_;           /* offsets of the chunks to drop (sorted by survey_end) */
     size_t ndrops_, capdrops_;
     lib3dsc_face_fix_ *fixes_;
     size_t nfixes_, capfixes_;
     lib3dsc_list_fix_ *lists_;
     size_t nlists_, caplists_;
+    lib3dsc_move_fix_ *moves_;
+    size_t nmoves_, capmoves_;
     struct {
         uint32_t got_value;
         uint32_t elements, total;
