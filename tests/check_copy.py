@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""3dsc copy: byte-identical output for every well-formed data file (to a
-file, with --patch, and into a pipe); repaired output for damaged files that
-the lenient parser accepts (strict validation passes, the counts are kept
-or reduced by exactly what the repair dropped, and lib3ds 1.3 reads the
-counts 3dsc reports); clear failures otherwise.
+"""3dsc copy: byte-identical output for every file the lenient parser
+accepts (to a file, into a pipe, from a pipe), data files and damaged ones
+alike.  3dsc repair: byte-identical output for every well-formed data file
+(to a file, with --patch, and into a pipe); repaired output for damaged
+files that the lenient parser accepts (strict validation passes, the counts
+are kept or reduced by exactly what the repair dropped, and lib3ds 1.3
+reads the counts 3dsc reports); clear failures otherwise.
 
 usage: check_copy.py 3DSC DATA_DIR WORK_DIR [PROBE_LIB3DS]"""
 import json
@@ -61,18 +63,26 @@ def strz(s):
 
 
 def scene(points=None, faces=None, groups=None, smooth=None, extra_mdata=b"", extra_mesh=b"",
-          point_excess=b""):
-    """A quad (4 vertices, 2 faces) with UVs, a material list and smoothing."""
+          point_excess=b"", counts=(None, None, None), vertices=True):
+    """A quad (4 vertices, 2 faces) with UVs, a material list and smoothing.
+    counts: the vertex, UV and face counts to store instead of the true ones
+    (a stored face count leaves the face array without its lists).
+    vertices=False: no point array and no UVs, the faces kept."""
     points = points if points is not None else [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)]
     faces = faces if faces is not None else [(0, 1, 2, 7), (0, 2, 3, 7)]
     groups = groups if groups is not None else [0, 1]
     smooth = smooth if smooth is not None else [1, 1]
-    pts = chunk(0x4110, u16(len(points)), *[f32(*p) for p in points], point_excess)
-    uvs = chunk(0x4140, u16(len(points)), *[f32(p[0], p[1]) for p in points])
+    npoints, nuvs = (len(points) if c is None else c for c in counts[:2])
+    nfaces = counts[2]
+    pts = chunk(0x4110, u16(npoints), *[f32(*p) for p in points], point_excess)
+    uvs = chunk(0x4140, u16(nuvs), *[f32(p[0], p[1]) for p in points])
     matlist = chunk(0x4130, strz("red"), u16(len(groups)), u16(*groups) if groups else b"")
     sm = chunk(0x4150, u32(*smooth) if smooth else b"")
-    fcs = chunk(0x4120, u16(len(faces)), *[u16(*f) for f in faces], matlist, sm)
-    mesh = chunk(0x4100, pts, uvs, fcs, extra_mesh)
+    if nfaces is None:
+        fcs = chunk(0x4120, u16(len(faces)), *[u16(*f) for f in faces], matlist, sm)
+    else:
+        fcs = chunk(0x4120, u16(nfaces), *[u16(*f) for f in faces])
+    mesh = chunk(0x4100, pts, uvs, fcs, extra_mesh) if vertices else chunk(0x4100, fcs, extra_mesh)
     obj = chunk(0x4000, strz("quad"), mesh)
     mat = chunk(0xAFFF, chunk(0xA000, strz("red")), chunk(0xA020, chunk(0x0010, f32(1, 0, 0))))
     mdata = chunk(0x3D3D, chunk(0x3D3E, u32(3)), mat, extra_mdata, obj)
@@ -94,13 +104,34 @@ def damaged_files():
         "misplaced-chunk": (scene(extra_mdata=chunk(0x4110, u16(0))), {"chunks": -1}),
         "truncated-root": (bytes(truncated), {}),
         "trailing-bytes": (base + b"\0\0\0\0\0\0\0", {}),
+        # counts overwritten by 0xFFFF: recovered from the length, nothing lost
+        "vertex-count-ffff": (scene(counts=(0xFFFF, None, None)), {}),
+        "uv-count-ffff": (scene(counts=(None, 0xFFFF, None)), {}),
+        "face-count-ffff": (scene(counts=(None, None, 0xFFFF)), {}),
+        # faces and no vertices: dropped with their material and smoothing lists
+        "faces-without-vertices": (scene(vertices=False), {"faces": -2, "chunks": -3}),
     }
 
 
+# what the repair of a damaged file keeps: (vertices, texcoords, faces)
+RECOVERED = {"vertex-count-ffff": (4, 4, 2), "uv-count-ffff": (4, 4, 2), "face-count-ffff": (4, 4, 2)}
+
+
+def check_copied(tool, path, rel, src, out):
+    """copy: byte for byte into a file, a pipe, and from a pipe."""
+    r = run(tool, "copy", path, out)
+    check(r.returncode == 0 and open(out, "rb").read() == src,
+          "%s: copy is not byte-identical (%s)" % (rel, r.stderr.decode()))
+    r = subprocess.run([tool, "copy", path, "-"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    check(r.returncode == 0 and r.stdout == src, "%s: copy into a pipe is not byte-identical" % rel)
+    r = subprocess.run([tool, "copy", "-", "-"], input=src, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    check(r.returncode == 0 and r.stdout == src, "%s: copy from a pipe is not byte-identical" % rel)
+
+
 def check_repaired(tool, probe, src, out, name, delta):
-    r = run(tool, "copy", src, out)
-    check(r.returncode == 0, "%s: copy exit %d: %s" % (name, r.returncode, r.stderr.decode()))
-    check(b"repaired" in r.stderr, "%s: copy says what it repaired" % name)
+    r = run(tool, "repair", src, out)
+    check(r.returncode == 0, "%s: repair exit %d: %s" % (name, r.returncode, r.stderr.decode()))
+    check(b"repaired" in r.stderr, "%s: repair says what it repaired" % name)
     if r.returncode != 0:
         return
     v = run(tool, "validate", "--strict", out)
@@ -129,7 +160,7 @@ def main():
     probe = sys.argv[4] if len(sys.argv) > 4 else None
     os.makedirs(work, exist_ok=True)
     out = os.path.join(work, "out.3ds")
-    exact = repaired = 0
+    exact = repaired = copied = 0
     for root, _, files in sorted(os.walk(data)):
         for fn in sorted(files):
             path = os.path.join(root, fn)
@@ -137,13 +168,15 @@ def main():
             if not fn.lower().endswith((".3ds", ".prj", ".mli")) or rel.startswith("invalid"):
                 continue
             src = open(path, "rb").read()
+            check_copied(tool, path, rel, src, out)
+            copied += 1
             if run(tool, "validate", "--strict", path).returncode == 0:
-                for extra in ([], ["--patch"]):
-                    r = run(tool, "copy", *extra, path, out)
+                for cmd in (["repair"], ["repair", "--patch"], ["copy", "--repair"]):
+                    r = run(tool, *cmd, path, out)
                     check(r.returncode == 0 and open(out, "rb").read() == src,
-                          "%s: copy %s is not byte-identical (%s)" % (rel, extra, r.stderr.decode()))
-                r = subprocess.run([tool, "copy", path, "-"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-                check(r.returncode == 0 and r.stdout == src, "%s: copy into a pipe is not byte-identical" % rel)
+                          "%s: %s is not byte-identical (%s)" % (rel, cmd, r.stderr.decode()))
+                r = subprocess.run([tool, "repair", path, "-"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                check(r.returncode == 0 and r.stdout == src, "%s: repair into a pipe is not byte-identical" % rel)
                 exact += 1
             else:
                 check_repaired(tool, probe, path, out, rel, {})
@@ -156,25 +189,43 @@ def main():
         v = run(tool, "validate", src)
         check(v.returncode == 0 and b"(warning)" in v.stdout, "%s: lenient validation warns" % name)
         check(run(tool, "validate", "--strict", src).returncode == 1, "%s: strict validation fails" % name)
+        check_copied(tool, src, name, blob, out)
+        copied += 1
         check_repaired(tool, probe, src, out, name, delta)
+        if name in RECOVERED and os.path.exists(out):
+            got = info(tool, out)
+            check((got["vertices"], got["texcoords"], got["faces"]) == RECOVERED[name],
+                  "%s: the repaired file has every vertex, UV and face" % name)
         if os.path.exists(out):
             os.remove(out)
         r = run(tool, "copy", "--strict", src, out)
         check(r.returncode == 1 and b"offset" in r.stderr and not os.path.exists(out),
               "%s: copy --strict refuses with an offset and leaves no output" % name)
-        r = subprocess.run([tool, "copy", src, "-"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        r = subprocess.run([tool, "repair", src, "-"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
         check(r.returncode == 2 and b"seekable" in r.stderr, "%s: repairing into a pipe is refused" % name)
         repaired += 1
     # what the lenient parser rejects is not copied
     for rel in ("invalid/assimp-history/pyramob@a8a1ca98.3DS", "invalid/utf8-mangled/portalgun.3ds",
                 "invalid/not-3ds/countries.prj"):
-        if os.path.exists(out):
-            os.remove(out)
-        r = run(tool, "copy", os.path.join(data, rel), out)
-        check(r.returncode == 1 and b"offset" in r.stderr and not os.path.exists(out),
-              "%s: copy fails with the parser's message and leaves no output" % rel)
+        for cmd in ("copy", "repair"):
+            if os.path.exists(out):
+                os.remove(out)
+            r = run(tool, cmd, os.path.join(data, rel), out)
+            check(r.returncode == 1 and b"offset" in r.stderr and not os.path.exists(out),
+                  "%s: %s fails with the parser's message and leaves no output" % (rel, cmd))
+    # a smoothing list beside its face array (the exporter dialect) is moved into it:
+    # the dialect file made from shield.3DS repairs into shield.3DS itself
+    r = run(tool, "repair", os.path.join(data, "dialects/shield-smoothing-beside.3DS"), out)
+    check(r.returncode == 0 and b"1 smoothing list(s) moved" in r.stderr and
+          open(out, "rb").read() == open(os.path.join(data, "misc-github/PlayeRom_OpenGLFramework-3dsLoader/shield.3DS"),
+                                         "rb").read(),
+          "dialect: repair moves the smoothing list back into its face array, byte for byte")
+    run(tool, "repair", os.path.join(data, "dialects/room-lists-beside.3ds"), out)
+    d = run(tool, "dump", out).stdout.decode()
+    check(d.count("4150 SMOOTH_GROUP") == 4 and d.count("4130 MSH_MAT_GROUP") == 0,
+          "dialect: room's four smoothing lists moved (its material lists beside are dropped)")
     # the bad-face repair renumbered the face-material list
-    run(tool, "copy", os.path.join(work, "bad-face.3ds"), out)
+    run(tool, "repair", os.path.join(work, "bad-face.3ds"), out)
     d = run(tool, "dump", out).stdout.decode()
     check("MSH_MAT_GROUP" in d and "count 1" in d, "bad-face: repaired material list has the one kept face")
     # 0032 is never written: a well-formed file holding one gets 0031
@@ -184,14 +235,17 @@ def main():
     with open(src, "wb") as f:
         f.write(blob)
     check(run(tool, "validate", "--strict", src).returncode == 0, "double-percent: strict-valid input")
-    r = run(tool, "copy", src, out)
-    check(r.returncode == 0 and b"0031" in r.stderr, "double-percent: copy says it converted 0032")
+    r = run(tool, "repair", src, out)
+    check(r.returncode == 0 and b"0031" in r.stderr, "double-percent: repair says it converted 0032")
     got = open(out, "rb").read() if r.returncode == 0 else b""
     want = chunk(0x4D4D, chunk(0x0002, u32(3)), chunk(0x3D3D, chunk(0x3D3E, u32(3)),
                  chunk(0xAFFF, chunk(0xA000, strz("m")), chunk(0xA040, chunk(0x0031, f32(0.25))))))
     check(got == want, "double-percent: 0032 became 0031 with the same value and every length fits")
-    print("%d byte-identical copies, %d repairs, %d checks, %d failed" % (exact, repaired, checks, failures))
-    return 1 if failures or exact == 0 else 0
+    check(run(tool, "copy", "--patch", src, out).returncode == 2, "copy --patch is a usage error (repair --patch)")
+    check(run(tool, "repair", "--strict", src, out).returncode == 2, "repair --strict is a usage error")
+    print("%d byte-identical copies, %d byte-identical repairs, %d repairs, %d checks, %d failed"
+          % (copied, exact, repaired, checks, failures))
+    return 1 if failures or exact == 0 or copied == 0 else 0
 
 
 if __name__ == "__main__":

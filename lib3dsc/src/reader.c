@@ -15,10 +15,11 @@
 typedef char lib3dsc__float_is_ieee32[(sizeof(float) == 4 && FLT_RADIX == 2) ? 1 : -1];
 typedef char lib3dsc__double_is_ieee64[(sizeof(double) == 8) ? 1 : -1];
 
-/* PH_VALUE: the chunk's fields are decoded into event_.u.value and checked;
- * the VALUE event is next.  A warning raised by the checks may suspend the
- * parse; the value waits in the event (problem() keeps it intact) and this
- * phase emits it when the parse goes on. */
+/* PH_VALUE: the chunk's fields are decoded into event_.u.value and checked
+ * against the chunk; the mesh checks and the VALUE event are next.  A
+ * warning raised by the checks may suspend the parse; the value waits in
+ * the event (problem() keeps it intact) and this phase goes on from there
+ * when the parse does. */
 enum phase { PH_HEADER = 0, PH_FIELDS, PH_ARRAY, PH_RAW, PH_SKIP, PH_DONE, PH_FINISHED, PH_PUSH, PH_VALUE };
 
 /* note_ bits.  All but NOTE_TRAILING are cleared when a chunk begins.
@@ -28,6 +29,7 @@ enum phase { PH_HEADER = 0, PH_FIELDS, PH_ARRAY, PH_RAW, PH_SKIP, PH_DONE, PH_FI
 #define NOTE_TRUNC 0x01u
 #define NOTE_INDEX 0x02u
 #define NOTE_EXCESS 0x04u
+#define NOTE_MESH 0x08u
 #define NOTE_TRAILING 0x80u
 
 #define UNKNOWN_COUNT 0xFFFFFFFFu
@@ -270,16 +272,33 @@ static uint32_t announced_count(const lib3dsc_parser *ps, unsigned layout, const
     return v->count;
 }
 
+/* A count too large for its chunk is taken from the chunk's length when
+ * the length is a whole number of elements of an array that has nothing
+ * after it (vertices, UVs, faces without sub-chunks: a count overwritten
+ * by 0xFFFF, say).  Vertex flags are read as far as they go, an odd byte
+ * left being the chunk's excess. */
+static int recoverable(unsigned layout, uint32_t left)
+{
+    switch (layout) {
+    case LIB3DSC_LAYOUT_POINT_ARRAY: return left % 12u == 0;
+    case LIB3DSC_LAYOUT_TEX_VERTS: return left % 8u == 0;
+    case LIB3DSC_LAYOUT_FACE_ARRAY: return left % 8u == 0;
+    case LIB3DSC_LAYOUT_POINT_FLAGS: return 1;
+    default: return 0;
+    }
+}
+
 /* Every field is gathered: decode them once into the event's union, check
- * the count against the chunk and the open mesh, and go to PH_VALUE.  Runs
- * once a chunk (the phase moves on before any warning goes out). */
+ * the count against the chunk (recovering it where it can be), and go to
+ * PH_VALUE.  Runs once a chunk (the phase moves on before any warning goes
+ * out). */
 static int fields_done(lib3dsc_parser *ps)
 {
     unsigned layout = layout_of(ps);
     const lib3dsc__layout *d = &lib3dsc__layouts[layout];
     lib3dsc_value *v = &ps->event_.u.value;
     uint32_t total, left, min_elem;
-    int r = 0;
+    int r;
     decode_value(ps, layout, v);
     ps->phase_ = PH_VALUE;
     if (!d->array)
@@ -293,21 +312,44 @@ static int fields_done(lib3dsc_parser *ps)
         min_elem = lib3dsc__key_file_size(ps->chunk_.id, 0) /* no spline data; a morph name's NUL */
                    + (ps->chunk_.id == LIB3DSC_CHUNK_MORPH_TRACK_TAG);
     if (total > left / min_elem) {
+        if (recoverable(layout, left)) {
+            /* v is kept through the warning (problem saves it) */
+            v->count = left / min_elem;
+            r = problem(ps, LIB3DSC_E_COUNT,
+                        ps->flags_ & LIB3DSC_STRICT ? "element count does not fit its chunk"
+                        : layout == LIB3DSC_LAYOUT_POINT_FLAGS
+                            ? "element count does not fit its chunk; the vertex flags there read"
+                            : "element count does not fit its chunk; recovered from its length",
+                        ps->pos_, total, NO_CHILD);
+            return r < 0 ? r : 1; /* the mesh checks follow in step_value */
+        }
         r = problem(ps, LIB3DSC_E_COUNT, "element count does not fit its chunk", ps->pos_, total, NO_CHILD);
         if (r < 0)
             return r;
         start_skip(ps, top(ps)->end);
         return 1;
     }
-    if (layout == LIB3DSC_LAYOUT_SMOOTH_GROUP && ps->mesh_faces_ != UNKNOWN_COUNT && total != ps->mesh_faces_)
-        r = problem(ps, LIB3DSC_E_COUNT, "smoothing groups do not match the face count", ps->pos_, total, NO_CHILD);
-    else if (layout == LIB3DSC_LAYOUT_POINT_ARRAY && ps->early_faces_bound_ > total)
-        r = problem(ps, LIB3DSC_E_INDEX, "faces before this point array use vertices beyond its count",
-                    ps->pos_, ps->early_faces_bound_ - 1u, NO_CHILD);
-    return r < 0 ? r : 1;
+    return 1;
 }
 
-/* PH_VALUE: set up what follows the fields, then emit the value. */
+/* The array's count against the open mesh, once a chunk (NOTE_MESH; a
+ * suspension on the warning comes back to PH_VALUE past it). */
+static int check_mesh_counts(lib3dsc_parser *ps, unsigned layout, uint32_t total)
+{
+    if (ps->note_ & NOTE_MESH)
+        return 0;
+    ps->note_ |= NOTE_MESH;
+    if (layout == LIB3DSC_LAYOUT_SMOOTH_GROUP && ps->mesh_faces_ != UNKNOWN_COUNT && total != ps->mesh_faces_)
+        return problem(ps, LIB3DSC_E_COUNT, "smoothing groups do not match the face count", ps->pos_, total,
+                       NO_CHILD);
+    if (layout == LIB3DSC_LAYOUT_POINT_ARRAY && ps->early_faces_bound_ > total)
+        return problem(ps, LIB3DSC_E_INDEX, "faces before this point array use vertices beyond its count",
+                       ps->pos_, ps->early_faces_bound_ - 1u, NO_CHILD);
+    return 0;
+}
+
+/* PH_VALUE: check the count against the mesh, set up what follows the
+ * fields, then emit the value. */
 static int step_value(lib3dsc_parser *ps)
 {
     unsigned layout = layout_of(ps);
@@ -315,9 +357,14 @@ static int step_value(lib3dsc_parser *ps)
     const lib3dsc_value *v = &ps->event_.u.value;
     if (d->array) {
         uint32_t total = announced_count(ps, layout, v); /* no byte read since fields_done */
+        int r = check_mesh_counts(ps, layout, total);
+        if (r < 0)
+            return r;
+        if (ps->halt_)
+            return 1; /* back here after the suspension */
         if (layout == LIB3DSC_LAYOUT_POINT_ARRAY) {
             ps->mesh_vertices_ = total;
-            ps->early_faces_bound_ = 0; /* checked in fields_done */
+            ps->early_faces_bound_ = 0; /* checked in check_mesh_counts */
         } else if (layout == LIB3DSC_LAYOUT_FACE_ARRAY) {
             ps->mesh_faces_ = total;
         }
@@ -390,6 +437,13 @@ static int push(lib3dsc_parser *ps, uint16_t id, uint32_t offset, uint32_t lengt
     return after(ps, emit(ps, LIB3DSC_EV_BEGIN, &ps->chunk_));
 }
 
+/* A misplaced chunk that is the exporter dialect of a list beside its
+ * mesh's face array (see lib3dsc__beside_faces); the parent is open. */
+static int beside_faces(const lib3dsc_parser *ps, uint16_t id, uint32_t length)
+{
+    return lib3dsc__beside_faces(id, ps->stack_[ps->depth_ - 1].id, ps->mesh_faces_, length);
+}
+
 static int step_header(lib3dsc_parser *ps, cursor *c)
 {
     uint16_t id, index;
@@ -399,6 +453,18 @@ static int step_header(lib3dsc_parser *ps, cursor *c)
     int r;
     if (parent && ps->hdr_fill_ == 0) {
         uint32_t left = room(ps);
+        if (left == 0 && parent->id == LIB3DSC_CHUNK_N_TRI_OBJECT && ps->mesh_vertices_ == UNKNOWN_COUNT &&
+            ps->early_faces_bound_ && parent->info_index != LIB3DSC_NO_INFO) {
+            /* faces and no point array came: no vertex they index exists
+             * (reported at the mesh's end, where that is known).
+             * The bound is cleared first, so a suspension on the warning
+             * closes the mesh when the parse goes on. */
+            uint32_t bound = ps->early_faces_bound_;
+            ps->early_faces_bound_ = 0;
+            r = problem(ps, LIB3DSC_E_INDEX, "faces in a mesh without vertices", ps->pos_, bound - 1u,
+                        NO_CHILD);
+            return r < 0 ? r : 1;
+        }
         if (left == 0)
             return close_top(ps);
         if (left < 6) {
@@ -451,17 +517,25 @@ static int step_header(lib3dsc_parser *ps, cursor *c)
         /* the chunk is pushed by the next step, so that a callback that
          * suspends on the warning sees nothing more in this feed */
         ps->phase_ = PH_PUSH;
-        r = problem(ps, LIB3DSC_E_PARENT, "known chunk where it may not stand; kept as unknown",
+        r = problem(ps, LIB3DSC_E_PARENT,
+                    beside_faces(ps, id, length)
+                        ? "face list beside its mesh's face array (exporter dialect); read as the mesh's own"
+                        : "known chunk where it may not stand; kept as unknown",
                     offset, parent->id, id);
         return r < 0 ? r : 1;
     }
     return push(ps, id, offset, length, index);
 }
 
-/* Push the chunk whose header is still in hdr_, as unknown. */
+/* Push the chunk whose header is still in hdr_: typed when it is a face
+ * list beside its face array, else as unknown.  Nothing has been read since
+ * step_header, so beside_faces answers as it did there. */
 static int step_push(lib3dsc_parser *ps)
 {
-    return push(ps, rd16(ps->hdr_), ps->pos_ - 6u, rd32(ps->hdr_ + 2), LIB3DSC_NO_INFO);
+    uint16_t id = rd16(ps->hdr_);
+    uint32_t length = rd32(ps->hdr_ + 2);
+    return push(ps, id, ps->pos_ - 6u, length,
+                beside_faces(ps, id, length) ? lib3dsc__lookup_index(id) : LIB3DSC_NO_INFO);
 }
 
 /* Gathers a NUL-terminated string into buf from the next input bytes (at
@@ -603,8 +677,9 @@ static int check_indices(lib3dsc_parser *ps, uint32_t first, uint32_t n)
     uint32_t limit;
     const char *msg;
     if (layout == LIB3DSC_LAYOUT_FACE_ARRAY && ps->mesh_vertices_ == UNKNOWN_COUNT) {
-        /* no vertex count yet: keep the bound for when it comes (fields_done
-         * checks it against the point array's count) */
+        /* no vertex count yet: keep the bound for when it comes
+         * (check_mesh_counts checks it against the point array's count; the
+         * mesh's end, when none comes) */
         if (ps->batch_max_ + 1u > ps->early_faces_bound_)
             ps->early_faces_bound_ = ps->batch_max_ + 1u;
         return 0;

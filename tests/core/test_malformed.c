@@ -131,6 +131,8 @@ static lib3dsc_action on_event(void *user, const lib3dsc_event *e)
             n = a->count;
         for (i = 0; i < n && i < 16; i++)
             v->u16[i] = a->data.u16[i];
+        for (i = 0; layout == LIB3DSC_LAYOUT_SMOOTH_GROUP && i < a->count && i < 4; i++)
+            v->u[i] = a->data.u32[i];
         if (layout == LIB3DSC_LAYOUT_TRACK) {
             v->u[0] = a->data.keys[0].frame;
             v->u[1] = a->data.keys[0].spline_flags;
@@ -378,15 +380,17 @@ static void expect_warning(const rev *w, lib3dsc_status code, uint32_t offset, c
 /* The usual pair: strict fails with the problem; lenient reports it as its
  * first of nwarn warnings and ends with lenient_st.  Both are repeated one
  * byte at a time, which must not move anything.  r keeps the lenient run. */
-static void both_modes(rec *r, const tk_buf *b, lib3dsc_status code, uint32_t offset,
-                       const char *path, const char *msg, lib3dsc_status lenient_st, size_t nwarn)
+/* both_modes where strict mode's message differs from the warning's (the
+ * warning says what lenient mode made of it). */
+static void both_modes_msgs(rec *r, const tk_buf *b, lib3dsc_status code, uint32_t offset, const char *path,
+                            const char *strict_msg, const char *msg, lib3dsc_status lenient_st, size_t nwarn)
 {
     lib3dsc_parser p;
     lib3dsc_status st;
     size_t piece;
     for (piece = 1; piece != (size_t)-1; piece = piece ? 0 : (size_t)-1) {
         st = run_opt(r, &p, b->data, b->len, LIB3DSC_STRICT, 0, piece);
-        expect_error(&p, st, code, offset, path, msg);
+        expect_error(&p, st, code, offset, path, strict_msg);
         CHECK_EQ_INT(n_type(r, LIB3DSC_EV_WARNING), 0);
     }
     st = run_opt(r, &p, b->data, b->len, 0, 0, 1);
@@ -401,6 +405,12 @@ static void both_modes(rec *r, const tk_buf *b, lib3dsc_status code, uint32_t of
     check_suspend_each(b, LIB3DSC_STRICT);
     /* leave r holding the plain lenient run */
     run(r, &p, b, 0);
+}
+
+static void both_modes(rec *r, const tk_buf *b, lib3dsc_status code, uint32_t offset,
+                       const char *path, const char *msg, lib3dsc_status lenient_st, size_t nwarn)
+{
+    both_modes_msgs(r, b, code, offset, path, msg, msg, lenient_st, nwarn);
 }
 
 /* ---- builders ------------------------------------------------------------ */
@@ -848,14 +858,21 @@ static void test_header(void)
 
 /* ---- element counts ------------------------------------------------------- */
 
-/* A mesh chunk with an impossible count: E_COUNT right after the count field,
- * before any VALUE; lenient skips that chunk only. */
-static void count_case(unsigned id, const char *path)
+/* A mesh chunk with an impossible count: E_COUNT right after the count
+ * field, before any VALUE.  announced elements (5, or 0xFFFF as written
+ * over a count) where four are stored, and with odd one byte more (not a whole number of elements).  Lenient mode takes
+ * the count from the length where that is a whole number of vertices, UVs
+ * or faces, and reads the vertex flags there are (the odd byte is the
+ * chunk's excess); it skips the chunk otherwise (a material list always). */
+static void count_case(unsigned id, const char *path, int odd, unsigned announced)
 {
     tk_buf b;
     rec r;
     size_t at, err_at, next_at;
     unsigned i;
+    int recovered;
+    const rev *v;
+    char p5[64];
     CASE_BEGIN;
     memset(&r, 0, sizeof r);
     open_bad_object(&b);
@@ -889,8 +906,8 @@ static void count_case(unsigned id, const char *path)
                 size = elem[i][1];
         tk_begin(&b, id);
         err_at = b.len + 2;
-        tk_u16(&b, 5); /* five announced, four stored */
-        for (i = 0; i < 4 * size; i++)
+        tk_u16(&b, announced); /* four stored */
+        for (i = 0; i < 4 * size + (odd ? 1u : 0u); i++)
             tk_u8(&b, 0);
         tk_end(&b);
         next_at = b.len;
@@ -903,18 +920,35 @@ static void count_case(unsigned id, const char *path)
     tk_end(&b); /* 4000 "bad" */
     put_object(&b, "c", 3);
     close_all(&b);
+    recovered = id == 0x4111 || (id != 0x4130 && !odd);
+    sprintf(p5, "%s/%04X", path, id);
     {
-        char p5[64];
-        sprintf(p5, "%s/%04X", path, id);
-        both_modes(&r, &b, LIB3DSC_E_COUNT, (uint32_t)err_at, p5, "element count does not fit its chunk",
-                   LIB3DSC_OK, 1);
+        both_modes_msgs(&r, &b, LIB3DSC_E_COUNT, (uint32_t)err_at, p5, "element count does not fit its chunk",
+                        !recovered ? "element count does not fit its chunk"
+                        : id == 0x4111 ? "element count does not fit its chunk; the vertex flags there read"
+                                       : "element count does not fit its chunk; recovered from its length",
+                        LIB3DSC_OK, odd && recovered ? 2 : 1);
     }
-    CHECK_EQ_INT(warning_n(&r, 0)->detail, id == 0x4130 ? 3 : 5);
-    /* no VALUE carrying the count, no batches, but BEGIN and END */
+    CHECK_EQ_INT(warning_n(&r, 0)->detail, id == 0x4130 ? 3 : announced);
     CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)at), 1);
-    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 0);
-    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at), 0);
     CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_END, (uint32_t)at), 1);
+    if (recovered) {
+        /* the four elements there, counted so */
+        v = first_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at);
+        CHECK(v && v->u[0] == 4 && v > warning_n(&r, 0));
+        v = first_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at);
+        CHECK(v && v->first == 0 && v->count == 4 && v->total == 4);
+        if (odd) { /* the odd byte: excess, reported */
+            expect_warning(warning_n(&r, 1), LIB3DSC_E_LAYOUT, (uint32_t)next_at - 1u, p5,
+                           "chunk longer than its layout");
+            v = first_at(&r, LIB3DSC_EV_RAW, (uint32_t)at);
+            CHECK(v && v->raw_kind == LIB3DSC_RAW_EXCESS && v->raw_size == 1 && v->raw_offset == next_at - 1u);
+        }
+    } else {
+        /* no VALUE carrying the count, no batches */
+        CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)at), 0);
+        CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at), 0);
+    }
     /* the next sibling and the next object still come */
     CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_VALUE, (uint32_t)next_at), 1);
     expect_object_c(&r);
@@ -922,7 +956,7 @@ static void count_case(unsigned id, const char *path)
     rec_free(&r);
     {
         char name[64];
-        sprintf(name, "count of %04X", id);
+        sprintf(name, "count %u of %04X%s", announced, id, odd ? ", odd length" : "");
         CASE_END(name);
     }
 }
@@ -1854,6 +1888,127 @@ static void test_parent(void)
     CASE_END("chunk in the wrong place");
 }
 
+/* The exporter dialect: a smoothing list and a face-material list straight
+ * under the mesh, after its face array.  The mesh has 3 vertices and two
+ * faces; smoothing_masks masks follow the face array. */
+static void put_lists_beside(tk_buf *b, unsigned smoothing_masks, size_t *smooth_at, size_t *mat_at)
+{
+    unsigned i;
+    open_two_faces(b, "a");
+    tk_end(b);
+    *smooth_at = b->len;
+    tk_begin(b, 0x4150);
+    for (i = 0; i < smoothing_masks; i++)
+        tk_u32(b, i ? 0x80000006u : 1u);
+    tk_end(b);
+    *mat_at = b->len;
+    tk_begin(b, 0x4130);
+    tk_str(b, "mat");
+    tk_u16(b, 1);
+    tk_u16(b, 1);
+    tk_end(b);
+    tk_end(b);
+    tk_end(b);
+    put_object(b, "c", 3);
+    close_all(b);
+}
+
+static void test_lists_beside_faces(void)
+{
+    static const char dialect[] = "face list beside its mesh's face array (exporter dialect); read as the mesh's own";
+    tk_buf b;
+    rec r;
+    size_t smooth_at, mat_at, at;
+    const rev *v;
+    CASE_BEGIN;
+    memset(&r, 0, sizeof r);
+    put_lists_beside(&b, 2, &smooth_at, &mat_at);
+    both_modes(&r, &b, LIB3DSC_E_PARENT, (uint32_t)smooth_at, "4D4D/3D3D/4000/4100/4150", dialect, LIB3DSC_OK, 2);
+    CHECK_EQ_INT(warning_n(&r, 0)->detail, 0x4100);
+    expect_warning(warning_n(&r, 1), LIB3DSC_E_PARENT, (uint32_t)mat_at, "4D4D/3D3D/4000/4100/4130", dialect);
+    /* lenient: both decoded as the mesh's own, after their warnings */
+    v = first_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)smooth_at);
+    CHECK(v && v->known && v->id == 0x4150 && v->parent == 0x4100 && v > warning_n(&r, 0));
+    v = first_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)smooth_at);
+    CHECK(v && v->first == 0 && v->count == 2 && v->total == 2 && v->u[0] == 1u && v->u[1] == 0x80000006u);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_RAW, (uint32_t)smooth_at), 0);
+    v = first_at(&r, LIB3DSC_EV_VALUE, (uint32_t)mat_at);
+    CHECK(v && v->known && v->id == 0x4130 && strcmp(v->str, "mat") == 0 && v->u[0] == 1u);
+    v = first_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)mat_at);
+    CHECK(v && v->count == 1 && v->u16[0] == 1);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_RAW, (uint32_t)mat_at), 0);
+    expect_object_c(&r);
+    tk_free(&b);
+
+    /* a smoothing list of three masks for two faces is not the mesh's: unknown */
+    put_lists_beside(&b, 3, &smooth_at, &mat_at);
+    both_modes(&r, &b, LIB3DSC_E_PARENT, (uint32_t)smooth_at, "4D4D/3D3D/4000/4100/4150",
+               "known chunk where it may not stand; kept as unknown", LIB3DSC_OK, 2);
+    v = first_at(&r, LIB3DSC_EV_BEGIN, (uint32_t)smooth_at);
+    CHECK(v && !v->known);
+    v = first_at(&r, LIB3DSC_EV_RAW, (uint32_t)smooth_at);
+    CHECK(v && v->raw_kind == LIB3DSC_RAW_UNKNOWN && v->raw_size == 12);
+    expect_warning(warning_n(&r, 1), LIB3DSC_E_PARENT, (uint32_t)mat_at, "4D4D/3D3D/4000/4100/4130", dialect);
+    tk_free(&b);
+
+    /* before the face array, the face count is not known: unknown */
+    tk_open_object(&b, "a");
+    tk_begin(&b, 0x4100);
+    put_points(&b, 3);
+    at = b.len;
+    tk_begin(&b, 0x4150);
+    tk_u32(&b, 1);
+    tk_end(&b);
+    tk_begin(&b, 0x4120);
+    tk_u16(&b, 1);
+    tk_u16(&b, 0); tk_u16(&b, 1); tk_u16(&b, 2); tk_u16(&b, 7);
+    tk_end(&b);
+    tk_end(&b);
+    tk_end(&b);
+    put_object(&b, "c", 3);
+    close_all(&b);
+    both_modes(&r, &b, LIB3DSC_E_PARENT, (uint32_t)at, "4D4D/3D3D/4000/4100/4150",
+               "known chunk where it may not stand; kept as unknown", LIB3DSC_OK, 1);
+    CHECK_EQ_INT(n_at(&r, LIB3DSC_EV_ARRAY, (uint32_t)at), 0);
+    expect_object_c(&r);
+    tk_free(&b);
+    rec_free(&r);
+    CASE_END("smoothing and material lists beside the face array");
+}
+
+/* Faces in a mesh that has no point array: reported at the mesh's end (no
+ * vertex they index exists), with the largest index as the detail. */
+static void test_faces_without_vertices(void)
+{
+    tk_buf b;
+    rec r;
+    size_t end_at;
+    CASE_BEGIN;
+    memset(&r, 0, sizeof r);
+    tk_open_object(&b, "a");
+    tk_begin(&b, 0x4100);
+    tk_begin(&b, 0x4120);
+    tk_u16(&b, 2);
+    tk_u16(&b, 0); tk_u16(&b, 1); tk_u16(&b, 2); tk_u16(&b, 7);
+    tk_u16(&b, 2); tk_u16(&b, 1); tk_u16(&b, 0); tk_u16(&b, 7);
+    tk_end(&b); /* 4120 */
+    tk_end(&b); /* 4100 */
+    end_at = b.len;
+    tk_end(&b); /* 4000 */
+    put_object(&b, "c", 3);
+    close_all(&b);
+    both_modes(&r, &b, LIB3DSC_E_INDEX, (uint32_t)end_at, "4D4D/3D3D/4000/4100", "faces in a mesh without vertices",
+               LIB3DSC_OK, 1);
+    CHECK_EQ_INT(warning_n(&r, 0)->detail, 2);
+    /* the faces came before the warning, the mesh's END after it */
+    CHECK_EQ_INT(n_id(&r, LIB3DSC_EV_ARRAY, 0x4120), 2);
+    CHECK(first_at(&r, LIB3DSC_EV_END, (uint32_t)(end_at - 6u - 2u - 2u * 8u - 6u)) > warning_n(&r, 0));
+    expect_object_c(&r);
+    tk_free(&b);
+    rec_free(&r);
+    CASE_END("faces in a mesh without vertices");
+}
+
 /* ---- smoke: damaged copies of the valid file --------------------------------- */
 
 static uint32_t rng_state = 0x3D5C0DEu;
@@ -2171,6 +2326,7 @@ static void test_invalid_files(const char *dir)
 int main(int argc, char **argv)
 {
     char dir[1024];
+    int i;
     if (argc > 1) {
         snprintf(dir, sizeof dir, "%s", argv[1]);
     } else {
@@ -2189,14 +2345,18 @@ int main(int argc, char **argv)
     test_empty_and_short();
     test_bounds();
     test_header();
-    count_case(0x4110, "4D4D/3D3D/4000/4100");
-    count_case(0x4120, "4D4D/3D3D/4000/4100");
-    count_case(0x4140, "4D4D/3D3D/4000/4100");
-    count_case(0x4111, "4D4D/3D3D/4000/4100");
-    count_case(0x4130, "4D4D/3D3D/4000/4100/4120");
+    for (i = 0; i < 4; i++) {
+        unsigned announced = i < 2 ? 5u : 0xFFFFu;
+        count_case(0x4110, "4D4D/3D3D/4000/4100", i % 2, announced);
+        count_case(0x4120, "4D4D/3D3D/4000/4100", i % 2, announced);
+        count_case(0x4140, "4D4D/3D3D/4000/4100", i % 2, announced);
+        count_case(0x4111, "4D4D/3D3D/4000/4100", i % 2, announced);
+    }
+    count_case(0x4130, "4D4D/3D3D/4000/4100/4120", 0, 5);
     test_count_track();
     test_face_index();
     test_faces_before_points();
+    test_faces_without_vertices();
     test_warning_keeps_pending_value();
     test_material_index();
     test_depth();
@@ -2206,6 +2366,7 @@ int main(int argc, char **argv)
     test_trailing();
     test_layout();
     test_parent();
+    test_lists_beside_faces();
     test_smoke();
     test_invalid_files(dir);
     return tk_finish("test_malformed");

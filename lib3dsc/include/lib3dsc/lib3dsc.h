@@ -94,7 +94,13 @@ typedef enum lib3dsc_status {
     LIB3DSC_E_TRAILING = -11, /* bytes after the root chunk                  */
     LIB3DSC_E_STOPPED = -12,  /* a callback returned LIB3DSC_STOP            */
     LIB3DSC_E_LAYOUT = -13,   /* payload shorter or longer than its layout   */
-    LIB3DSC_E_PARENT = -14,   /* known chunk where it may not stand          */
+    LIB3DSC_E_PARENT = -14,   /* known chunk where it may not stand: kept as
+                               * unknown (raw), except the exporter dialect of
+                               * a smoothing list (4150, one mask per face) or
+                               * a face-material list (4130) straight under
+                               * the mesh (4100) after its face array: then
+                               * decoded as that mesh's own list, with a
+                               * warning message that names the dialect */
     LIB3DSC_E_IO = -15,       /* read/write/seek error in a callback or helper */
     LIB3DSC_E_LENGTH = -16,   /* writer: bytes written differ from the length
                                  declared, or a chunk would pass 4 GiB       */
@@ -619,8 +625,10 @@ LIB3DSC_API size_t lib3dsc_mesh_scratch_size(const lib3dsc_mesh *m);
  * MDATA (3D3D) chunk, splitting it into parts of at most 65535 vertices
  * and 65535 faces when it is larger.  Parts are named "name.1", "name.2",
  * ... (a mesh that fits keeps its name).  A vertex used by faces of two
- * parts is written in both; each part keeps its faces' UVs, edge flags,
- * smoothing groups and materials.  Lengths are computed, so no seek is
+ * parts is written in both; vertices no face uses are written in the last
+ * part while it has room, then in parts of their own (no faces), so every
+ * input vertex is written at least once.  Each part keeps its faces' UVs,
+ * edge flags, smoothing groups and materials.  Lengths are computed, so no seek is
  * needed.  scratch: caller memory of lib3dsc_mesh_scratch_size bytes,
  * aligned for uint32_t.  Faces are split in their order, so neighbouring
  * faces share parts.  Returns LIB3DSC_OK or an error, recorded in the
@@ -734,6 +742,14 @@ typedef struct lib3dsc_list_fix_ {
     uint32_t count;             /* entries kept */
 } lib3dsc_list_fix_;
 
+/* A smoothing list beside its face array (the exporter dialect), to be
+ * written inside that face array. */
+typedef struct lib3dsc_move_fix_ {
+    uint32_t face_array;        /* offset of the FACE_ARRAY it belongs in */
+    uint32_t count, filled;     /* masks stated, masks read */
+    uint32_t *masks;
+} lib3dsc_move_fix_;
+
 /* Caller-owned.  The counts are valid after lib3dsc_survey_end; the
  * members after them are private. */
 typedef struct lib3dsc_survey {
@@ -742,6 +758,8 @@ typedef struct lib3dsc_survey {
     uint64_t dropped_chunks;    /* chunks dropped (with their sub-chunks) */
     uint64_t dropped_faces;
     uint64_t shortened_lists;   /* face-material lists that lose entries */
+    uint64_t moved_lists;       /* smoothing lists beside their face array
+                                 * (exporter dialect), moved into it */
     /* --- private bits follow --- */
     lib3dsc_grow_fn grow_;
     void *ctx_;
@@ -749,12 +767,17 @@ typedef struct lib3dsc_survey {
     uint32_t faces_;            /* of the open face array, as stored */
     uint32_t mesh_vertices_;    /* of the open mesh; ~0 unknown */
     uint32_t current_;          /* fix of the open face array + 1; 0 none */
+    uint32_t face_array_;       /* offset + 1 of the open mesh's face array; 0 none */
+    uint32_t smoothed_;         /* the open mesh's face array has its own 4150 */
+    uint32_t moving_;           /* move of the open dialect 4150 + 1; 0 none */
     uint32_t *drops_;           /* offsets of the chunks to drop (sorted by survey_end) */
     size_t ndrops_, capdrops_;
     lib3dsc_face_fix_ *fixes_;
     size_t nfixes_, capfixes_;
     lib3dsc_list_fix_ *lists_;
     size_t nlists_, caplists_;
+    lib3dsc_move_fix_ *moves_;
+    size_t nmoves_, capmoves_;
     struct {
         uint32_t got_value;
         uint32_t elements, total;
