@@ -5,6 +5,7 @@
 #include "vtkCellData.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataAssembly.h"
+#include "vtkDoubleArray.h"
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -26,14 +27,19 @@
 #include "vtkUnsignedIntArray.h"
 #include "vtkUnsignedShortArray.h"
 
+#include <lib3dsc/placement.hpp>
 #include <lib3dsc/scene.hpp>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <exception>
+#include <limits>
+#include <memory>
 #include <map>
 #include <string>
+#include <sys/stat.h>
 #include <vector>
 
 vtkStandardNewMacro(vtk3DSReader);
@@ -148,12 +154,12 @@ vtkSmartPointer<vtkFieldData> MaterialTable(const std::vector<lib3dsc::Material>
   return fd;
 }
 
-void AddSceneArrays(vtkFieldData* fd, const lib3dsc::Scene& scene)
+// lights and cams: the scene's, or posed by the keyframer at a time.
+void AddSceneArrays(vtkFieldData* fd, const lib3dsc::Scene& scene,
+  const std::vector<lib3dsc::Light>& lights, const std::vector<lib3dsc::Camera>& cams)
 {
   using L = lib3dsc::Light;
   using C = lib3dsc::Camera;
-  const auto& lights = scene.lights;
-  const auto& cams = scene.cameras;
   fd->AddArray(StringColumn("LightNames", lights, [](const L& l) { return l.name; }));
   fd->AddArray(FloatColumn("LightPositions", 3, lights, [](const L& l) { return l.position.data(); }));
   fd->AddArray(FloatColumn("LightColors", 3, lights, [](const L& l) { return l.color.data(); }));
@@ -284,21 +290,16 @@ vtkSmartPointer<vtkPolyData> MeshToPolyData(
   return poly;
 }
 
-// The assembly: the keyframer's node tree, each object node holding the
-// meshes of its name; meshes no node names, and files without a keyframer,
-// get one node each under the root.
+// The assembly: the keyframer's node tree, node i holding the partitions
+// byNode[i]; partitions no node holds (and every partition of a file without
+// a keyframer) get one node each under the root, labelled by labels[p].
 void BuildAssembly(vtkDataAssembly* assembly, const lib3dsc::Scene& scene,
-  const std::vector<std::string>& meshNames)
+  const std::vector<std::string>& labels, const std::vector<std::vector<unsigned>>& byNode)
 {
   assembly->Initialize();
   assembly->SetRootNodeName("Scene");
   const int root = vtkDataAssembly::GetRootNode();
-  std::multimap<std::string, unsigned int> meshesByName;
-  for (size_t i = 0; i < meshNames.size(); ++i)
-  {
-    meshesByName.emplace(meshNames[i], unsigned(i));
-  }
-  std::vector<bool> placed(meshNames.size(), false);
+  std::vector<bool> placed(labels.size(), false);
 
   const auto& nodes = scene.nodes;
   std::map<int32_t, size_t> byId;
@@ -339,13 +340,12 @@ void BuildAssembly(vtkDataAssembly* assembly, const lib3dsc::Scene& scene,
     {
       assembly->SetAttribute(id, "instance", n.instance.c_str());
     }
-    if (n.chunk_id == LIB3DSC_CHUNK_OBJECT_NODE_TAG)
+    if (i < byNode.size())
     {
-      auto range = meshesByName.equal_range(n.name);
-      for (auto m = range.first; m != range.second; ++m)
+      for (unsigned p : byNode[i])
       {
-        assembly->AddDataSetIndex(id, m->second);
-        placed[m->second] = true;
+        assembly->AddDataSetIndex(id, p);
+        placed[p] = true;
       }
     }
     made[i] = id;
@@ -355,11 +355,11 @@ void BuildAssembly(vtkDataAssembly* assembly, const lib3dsc::Scene& scene,
   {
     make(i, make);
   }
-  for (size_t i = 0; i < meshNames.size(); ++i)
+  for (size_t i = 0; i < labels.size(); ++i)
   {
     if (!placed[i])
     {
-      const std::string& label = meshNames[i].empty() ? std::string("mesh") : meshNames[i];
+      const std::string& label = labels[i].empty() ? std::string("mesh") : labels[i];
       const int id =
         assembly->AddNode(vtkDataAssembly::MakeValidNodeName(label.c_str()).c_str(), root);
       assembly->SetAttribute(id, "label", label.c_str());
@@ -368,7 +368,164 @@ void BuildAssembly(vtkDataAssembly* assembly, const lib3dsc::Scene& scene,
   }
 }
 
+// As stored: each object node holds the meshes of its name.
+std::vector<std::vector<unsigned>> MeshesByNode(
+  const lib3dsc::Scene& scene, const std::vector<std::string>& meshNames)
+{
+  std::multimap<std::string, unsigned> meshesByName;
+  for (size_t i = 0; i < meshNames.size(); ++i)
+  {
+    meshesByName.emplace(meshNames[i], unsigned(i));
+  }
+  std::vector<std::vector<unsigned>> byNode(scene.nodes.size());
+  for (size_t i = 0; i < scene.nodes.size(); ++i)
+  {
+    if (scene.nodes[i].chunk_id == LIB3DSC_CHUNK_OBJECT_NODE_TAG)
+    {
+      auto range = meshesByName.equal_range(scene.nodes[i].name);
+      for (auto m = range.first; m != range.second; ++m)
+      {
+        byNode[i].push_back(m->second);
+      }
+    }
+  }
+  return byNode;
+}
+
+// The cameras and lights where their keyframer nodes are at a time: a
+// camera or light node (and its target node) of the object's name moves it;
+// roll, FOV, colour and cones come from their tracks where those exist.
+// fovs: per camera, its FOV track's value or NaN.
+void PoseCamerasAndLights(const lib3dsc::Scene& scene, const std::vector<lib3dsc::NodePose>& poses,
+  std::vector<lib3dsc::Light>& lights, std::vector<lib3dsc::Camera>& cams, std::vector<float>& fovs)
+{
+  lights = scene.lights;
+  cams = scene.cameras;
+  fovs.assign(cams.size(), std::numeric_limits<float>::quiet_NaN());
+  auto at = [](const lib3dsc::NodePose& p) {
+    return lib3dsc::Vec3{ { float(p.world[3]), float(p.world[7]), float(p.world[11]) } };
+  };
+  const auto& nodes = scene.keyframer.nodes;
+  for (size_t i = 0; i < nodes.size() && i < poses.size(); ++i)
+  {
+    const lib3dsc::NodePose& pose = poses[i];
+    const uint16_t kind = nodes[i].chunk_id;
+    for (size_t c = 0; c < cams.size(); ++c)
+    {
+      if (cams[c].name != nodes[i].name)
+        continue;
+      if (kind == LIB3DSC_CHUNK_CAMERA_NODE_TAG)
+      {
+        cams[c].position = at(pose);
+        if (pose.roll)
+          cams[c].roll = float(*pose.roll);
+        if (pose.fov)
+          fovs[c] = float(*pose.fov);
+      }
+      else if (kind == LIB3DSC_CHUNK_TARGET_NODE_TAG)
+        cams[c].target = at(pose);
+    }
+    for (lib3dsc::Light& l : lights)
+    {
+      if (l.name != nodes[i].name)
+        continue;
+      if (kind == LIB3DSC_CHUNK_LIGHT_NODE_TAG || kind == LIB3DSC_CHUNK_SPOTLIGHT_NODE_TAG)
+      {
+        l.position = at(pose);
+        if (pose.color)
+          l.color = { { float((*pose.color)[0]), float((*pose.color)[1]), float((*pose.color)[2]) } };
+        if (pose.hotspot)
+          l.hotspot = float(*pose.hotspot);
+        if (pose.falloff)
+          l.falloff = float(*pose.falloff);
+      }
+      else if (kind == LIB3DSC_CHUNK_L_TARGET_NODE_TAG)
+        l.target = at(pose);
+    }
+  }
+}
+
+// Each triangle's corners in the other order (for mirroring transforms).
+vtkSmartPointer<vtkCellArray> ReversedTriangles(vtkCellArray* polys)
+{
+  auto reversed = vtkSmartPointer<vtkCellArray>::New();
+  reversed->DeepCopy(polys);
+  auto* conn = vtkTypeInt32Array::SafeDownCast(reversed->GetConnectivityArray());
+  if (conn)
+  {
+    int32_t* c = conn->GetPointer(0);
+    for (vtkIdType k = 0; k + 2 < conn->GetNumberOfValues(); k += 3)
+    {
+      std::swap(c[k + 1], c[k + 2]);
+    }
+  }
+  return reversed;
+}
+
 }  // namespace
+
+// The file as read for Keyframer placement: every mesh as stored polydata
+// (normals as ComputeNormals says), the keyframer made ready to place, and
+// what keys the read (a changed file, Strict or ComputeNormals reads again).
+struct vtk3DSReader::Cache
+{
+  std::string fileName;
+  int64_t mtimeNs = 0, size = -1;
+  bool strict = false, withNormals = true;
+
+  lib3dsc::ReadResult result;
+  lib3dsc::Scene scene; // its meshes streamed into `meshes`, not kept
+  std::vector<vtkSmartPointer<vtkPolyData>> meshes;
+  std::vector<vtkSmartPointer<vtkCellArray>> reversed; // per mesh, made when a mirror needs it
+  // Per mesh: the polydata's points (copies included) as a Mesh, for place_points.
+  // (deques: their elements never move, the polydata point into them)
+  std::deque<lib3dsc::Mesh> points;
+  std::deque<std::vector<float>> normals; // per mesh, the polydata's normals
+  vtkSmartPointer<vtkFieldData> materials; // the material table, on every mesh too
+  std::unique_ptr<lib3dsc::Placer> placer;
+  std::unique_ptr<lib3dsc::KeyframerTree> tree;
+};
+
+namespace
+{
+// mtime (ns) and size, or false when the file cannot be stat'ed.
+bool FileStamp(const char* path, int64_t& mtimeNs, int64_t& size)
+{
+  struct stat st;
+  if (stat(path, &st) != 0)
+  {
+    return false;
+  }
+  mtimeNs = int64_t(st.st_mtim.tv_sec) * 1000000000 + int64_t(st.st_mtim.tv_nsec);
+  size = int64_t(st.st_size);
+  return true;
+}
+
+void ReportProgress(vtkAlgorithm* self, double& reported, uint64_t done, uint64_t total)
+{
+  const double f = total ? double(done) / double(total) : 0.0;
+  if (f - reported >= 0.01 || (done == total && f > reported))
+  {
+    reported = f;
+    self->UpdateProgress(f);
+  }
+}
+
+lib3dsc::ReadResult ReadGuarded(const char* path, lib3dsc::Scene& scene, const lib3dsc::ReadOptions& opt)
+{
+  lib3dsc::ReadResult result;
+  try
+  {
+    result = lib3dsc::read_path(path, scene, opt);
+  }
+  catch (const std::exception& e)
+  {
+    result.ok = false;
+    result.message = e.what();
+  }
+  return result;
+}
+} // namespace
 
 vtk3DSReader::vtk3DSReader()
 {
@@ -378,6 +535,7 @@ vtk3DSReader::vtk3DSReader()
 vtk3DSReader::~vtk3DSReader()
 {
   this->SetFileName(nullptr);
+  delete this->Cached;
 }
 
 int vtk3DSReader::CanReadFile(const char* filename)
@@ -397,10 +555,102 @@ int vtk3DSReader::CanReadFile(const char* filename)
   return lib3dsc::can_read(head, n) ? 1 : 0;
 }
 
+// Reads the file into Cached unless Cached already holds it; true when it
+// holds a successful read.
+bool vtk3DSReader::UpdateCache()
+{
+  int64_t mtime = 0, size = -1;
+  const bool stamped = FileStamp(this->FileName, mtime, size);
+  Cache* c = this->Cached;
+  if (c && stamped && c->fileName == this->FileName && c->mtimeNs == mtime && c->size == size &&
+    c->strict == this->Strict && c->withNormals == this->ComputeNormals)
+  {
+    return bool(c->result);
+  }
+  delete this->Cached;
+  c = this->Cached = new Cache;
+  c->fileName = this->FileName;
+  c->mtimeNs = mtime;
+  c->size = stamped ? size : -1;
+  c->strict = this->Strict;
+  c->withNormals = this->ComputeNormals;
+
+  std::vector<lib3dsc::MeshRef> refs;
+  lib3dsc::SmoothNormals scratch;
+  lib3dsc::ReadOptions opt;
+  opt.strict = this->Strict;
+  opt.on_mesh = [&](lib3dsc::Mesh& m) {
+    refs.push_back(lib3dsc::MeshRef::of(m));
+    vtkSmartPointer<vtkPolyData> pd = MeshToPolyData(m, this->ComputeNormals, scratch);
+    // The placer's input and the polydata share one copy of the points and normals.
+    auto* xyz = vtkFloatArray::SafeDownCast(pd->GetPoints()->GetData());
+    lib3dsc::Mesh pts;
+    pts.name = m.name;
+    pts.points.assign(xyz->GetPointer(0), xyz->GetPointer(0) + 3 * xyz->GetNumberOfTuples());
+    xyz->SetArray(pts.points.data(), 3 * xyz->GetNumberOfTuples(), 1);
+    std::vector<float> n;
+    if (auto* na = vtkFloatArray::SafeDownCast(pd->GetPointData()->GetNormals()))
+    {
+      n.assign(na->GetPointer(0), na->GetPointer(0) + 3 * na->GetNumberOfTuples());
+      na->SetArray(n.data(), 3 * na->GetNumberOfTuples(), 1);
+    }
+    c->meshes.push_back(pd);
+    c->points.push_back(std::move(pts));
+    c->normals.push_back(std::move(n));
+  };
+  double reported = 0.0;
+  opt.on_progress = [&](uint64_t done, uint64_t total) { ReportProgress(this, reported, done, total); };
+  ++this->NumberOfFileReads;
+  this->UpdateProgress(0.0);
+  c->result = ReadGuarded(this->FileName, c->scene, opt);
+  if (!c->result)
+  {
+    c->meshes.clear();
+    c->points.clear();
+    c->normals.clear();
+    return false;
+  }
+  c->reversed.resize(c->meshes.size());
+  c->materials = MaterialTable(c->scene.materials);
+  for (vtkPolyData* pd : c->meshes)
+  {
+    for (int a = 0; a < c->materials->GetNumberOfArrays(); ++a)
+    {
+      pd->GetFieldData()->AddArray(c->materials->GetAbstractArray(a));
+    }
+  }
+  c->placer.reset(new lib3dsc::Placer(c->scene.keyframer, std::move(refs)));
+  c->tree.reset(new lib3dsc::KeyframerTree(c->scene.keyframer));
+  return true;
+}
+
 int vtk3DSReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  outputVector->GetInformationObject(0)->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  // Time steps need the keyframer, at the file's end: Keyframer placement reads
+  // the whole file here (RequestData then takes it from the cache).
+  if (this->Placement != PLACEMENT_KEYFRAMER || !this->FileName || !*this->FileName ||
+    !this->UpdateCache() || !this->Cached->placer->is_animated())
+  {
+    return 1;
+  }
+  const lib3dsc::FrameRange range = this->Cached->placer->frames();
+  std::vector<double> steps;
+  for (double f = range.start; f <= range.end; f += 1.0)
+  {
+    steps.push_back(f);
+  }
+  if (steps.empty())
+  {
+    steps.push_back(range.start);
+  }
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), steps.data(), int(steps.size()));
+  const double timeRange[2] = { steps.front(), steps.back() };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), timeRange, 2);
   return 1;
 }
 
@@ -421,38 +671,37 @@ int vtk3DSReader::RequestData(
     piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
     pieces = std::max(1, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
   }
-
-  std::vector<vtkSmartPointer<vtkPolyData>> meshes;
+  // As stored: streamed, each mesh converted as it comes and not kept.
+  std::vector<vtkSmartPointer<vtkPolyData>> parts;
   std::vector<std::string> names;
-  lib3dsc::SmoothNormals scratch;
-  lib3dsc::Scene scene;
-  lib3dsc::ReadOptions opt;
-  opt.strict = this->Strict;
-  opt.on_mesh = [&](lib3dsc::Mesh& m) {
-    names.push_back(m.name);
-    const bool mine = int(m.index % unsigned(pieces)) == piece;
-    meshes.push_back(mine ? MeshToPolyData(m, this->ComputeNormals, scratch) : nullptr);
-  };
-  double reported = 0.0;
-  opt.on_progress = [&](uint64_t done, uint64_t total) {
-    const double f = total ? double(done) / double(total) : 0.0;
-    if (f - reported >= 0.01 || (done == total && f > reported))
-    {
-      reported = f;
-      this->UpdateProgress(f);
-    }
-  };
-
-  this->UpdateProgress(0.0);
+  std::vector<std::vector<unsigned>> byNode;
+  lib3dsc::Scene streamed;
+  const lib3dsc::Scene* scene = &streamed;
   lib3dsc::ReadResult result;
-  try
+  std::vector<lib3dsc::Light> lights;
+  std::vector<lib3dsc::Camera> cams;
+  std::vector<float> fovs;
+  bool posed = false;
+  if (this->Placement == PLACEMENT_AS_STORED)
   {
-    result = lib3dsc::read_path(this->FileName, scene, opt);
+    lib3dsc::SmoothNormals scratch;
+    lib3dsc::ReadOptions opt;
+    opt.strict = this->Strict;
+    opt.on_mesh = [&](lib3dsc::Mesh& m) {
+      names.push_back(m.name);
+      const bool mine = int(m.index % unsigned(pieces)) == piece;
+      parts.push_back(mine ? MeshToPolyData(m, this->ComputeNormals, scratch) : nullptr);
+    };
+    double reported = 0.0;
+    opt.on_progress = [&](uint64_t done, uint64_t total) { ReportProgress(this, reported, done, total); };
+    ++this->NumberOfFileReads;
+    this->UpdateProgress(0.0);
+    result = ReadGuarded(this->FileName, streamed, opt);
   }
-  catch (const std::exception& e)
+  else
   {
-    result.ok = false;
-    result.message = e.what();
+    this->UpdateCache();
+    result = this->Cached->result;
   }
   if (!result)
   {
@@ -463,36 +712,150 @@ int vtk3DSReader::RequestData(
     return 0;
   }
 
-  vtkSmartPointer<vtkFieldData> materials = MaterialTable(scene.materials);
-  output->SetNumberOfPartitionedDataSets(unsigned(meshes.size()));
-  for (size_t i = 0; i < meshes.size(); ++i)
+  vtkSmartPointer<vtkFieldData> materials;
+  if (this->Placement == PLACEMENT_AS_STORED)
+  {
+    materials = MaterialTable(scene->materials);
+    byNode = MeshesByNode(*scene, names);
+  }
+  else
+  {
+    Cache& c = *this->Cached;
+    scene = &c.scene;
+    materials = c.materials;
+    lib3dsc::PlaceOptions po;
+    if (c.placer->is_animated() && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    {
+      po.frame = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    }
+    const lib3dsc::Placement at = c.placer->place(po);
+    const bool stored = scene->keyframer.nodes.empty();
+    byNode.resize(scene->nodes.size());
+    std::vector<float> placed;
+    for (size_t k = 0; k < at.drawn.size(); ++k)
+    {
+      const lib3dsc::DrawnInstance& d = at.drawn[k];
+      const lib3dsc::Mesh& mesh = c.points[d.mesh];
+      if (d.node >= 0 && size_t(d.node) < byNode.size())
+      {
+        byNode[size_t(d.node)].push_back(unsigned(k));
+      }
+      std::string label = d.node >= 0 ? scene->keyframer.nodes[size_t(d.node)].name : mesh.name;
+      if (!d.instance.empty())
+      {
+        label += "." + d.instance;
+      }
+      names.push_back(stored ? mesh.name : label);
+      if (int(k % size_t(pieces)) != piece || d.hidden)
+      {
+        parts.push_back(nullptr);
+        continue;
+      }
+      vtkPolyData* base = c.meshes[d.mesh];
+      if (stored)
+      {
+        parts.push_back(base); // no keyframer: the file's meshes, as AsStored gives them
+        continue;
+      }
+      auto pd = vtkSmartPointer<vtkPolyData>::New();
+      pd->ShallowCopy(base);
+      if (d.node >= 0)
+      {
+        lib3dsc::place_points(mesh, d.transform, placed);
+        auto xyz = NewArray<vtkFloatArray>("Points", 3, vtkIdType(placed.size() / 3));
+        std::copy(placed.begin(), placed.end(), xyz->GetPointer(0));
+        vtkNew<vtkPoints> points;
+        points->SetData(xyz);
+        pd->SetPoints(points);
+        if (!c.normals[d.mesh].empty())
+        {
+          lib3dsc::place_normals(c.normals[d.mesh], d.transform, placed);
+          auto n = NewArray<vtkFloatArray>("Normals", 3, vtkIdType(placed.size() / 3));
+          std::copy(placed.begin(), placed.end(), n->GetPointer(0));
+          pd->GetPointData()->SetNormals(n);
+        }
+        if (d.mirrors)
+        {
+          if (!c.reversed[d.mesh])
+          {
+            c.reversed[d.mesh] = ReversedTriangles(base->GetPolys());
+          }
+          pd->SetPolys(c.reversed[d.mesh]);
+        }
+      }
+      vtkFieldData* fd = pd->GetFieldData();
+      auto node = NewStrings("NodeName", 1);
+      node->SetValue(0, d.node >= 0 ? scene->keyframer.nodes[size_t(d.node)].name : std::string());
+      fd->AddArray(node);
+      auto instance = NewStrings("NodeInstance", 1);
+      instance->SetValue(0, d.instance);
+      fd->AddArray(instance);
+      auto index = NewArray<vtkIntArray>("NodeIndex", 1, 1);
+      index->SetValue(0, d.node);
+      fd->AddArray(index);
+      auto matrix = NewArray<vtkDoubleArray>("NodeMatrix", 16, 1);
+      std::copy(d.transform.begin(), d.transform.end(), matrix->GetPointer(0));
+      fd->AddArray(matrix);
+      parts.push_back(pd);
+    }
+    if (!stored)
+    {
+      const double t = at.frame;
+      PoseCamerasAndLights(*scene, c.tree->evaluate(t), lights, cams, fovs);
+      posed = true;
+      for (const std::string& w : at.warnings)
+      {
+        vtkWarningMacro(<< this->FileName << ": " << w);
+      }
+    }
+    else
+    {
+      byNode = MeshesByNode(*scene, names);
+    }
+  }
+
+  output->SetNumberOfPartitionedDataSets(unsigned(parts.size()));
+  for (size_t i = 0; i < parts.size(); ++i)
   {
     vtkNew<vtkPartitionedDataSet> pds;
-    if (meshes[i])
+    if (parts[i])
     {
-      vtkFieldData* fd = meshes[i]->GetFieldData();
-      for (int a = 0; a < materials->GetNumberOfArrays(); ++a)
+      if (this->Placement == PLACEMENT_AS_STORED) // the cache's meshes have it already
       {
-        fd->AddArray(materials->GetAbstractArray(a));
+        vtkFieldData* fd = parts[i]->GetFieldData();
+        for (int a = 0; a < materials->GetNumberOfArrays(); ++a)
+        {
+          fd->AddArray(materials->GetAbstractArray(a));
+        }
       }
-      pds->SetPartition(0, meshes[i]);
+      pds->SetPartition(0, parts[i]);
     }
     output->SetPartitionedDataSet(unsigned(i), pds);
     output->GetMetaData(unsigned(i))->Set(vtkCompositeDataSet::NAME(), names[i].c_str());
   }
   vtkNew<vtkDataAssembly> assembly;
-  BuildAssembly(assembly, scene, names);
+  BuildAssembly(assembly, *scene, names, byNode);
   output->SetDataAssembly(assembly);
 
   vtkNew<vtkFieldData> fd;
   fd->ShallowCopy(materials);
-  AddSceneArrays(fd, scene);
+  if (posed)
+  {
+    AddSceneArrays(fd, *scene, lights, cams);
+    auto fov = NewArray<vtkFloatArray>("CameraFOVs", 1, vtkIdType(fovs.size()));
+    std::copy(fovs.begin(), fovs.end(), fov->GetPointer(0));
+    fd->AddArray(fov);
+  }
+  else
+  {
+    AddSceneArrays(fd, *scene, scene->lights, scene->cameras);
+  }
   output->SetFieldData(fd);
 
-  if (scene.warning_count)
+  if (scene->warning_count)
   {
-    vtkWarningMacro(<< this->FileName << ": " << scene.warning_count << " warning(s), the first: "
-                    << scene.warnings.front());
+    vtkWarningMacro(<< this->FileName << ": " << scene->warning_count << " warning(s), the first: "
+                    << scene->warnings.front());
   }
   this->UpdateProgress(1.0);
   return 1;
@@ -504,4 +867,6 @@ void vtk3DSReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "ComputeNormals: " << (this->ComputeNormals ? "On" : "Off") << "\n";
   os << indent << "Strict: " << (this->Strict ? "On" : "Off") << "\n";
+  os << indent << "Placement: " << (this->Placement == PLACEMENT_AS_STORED ? "AsStored" : "Keyframer")
+     << "\n";
 }

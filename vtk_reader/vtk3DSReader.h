@@ -37,6 +37,30 @@
  * "CameraLenses" in mm, "CameraRanges"), "FrameRange" when the file has one,
  * and "Warnings" (what lenient mode survived).
  *
+ * Placement.  Keyframer (the default) draws the scene as 3D Studio's
+ * keyframer shows it (lib3dsc/placement.hpp): one partition per drawn
+ * instance, in the Placer's order (every object node naming a mesh, then the
+ * meshes no node draws, as stored).  Points go through the node's transform,
+ * normals through its inverse transpose, triangles are wound the other way
+ * where the transform mirrors; the cells and cell data are shared with the
+ * other instances of the mesh.  A node hidden at the time asked for gives an
+ * empty partition (the number of partitions never changes).  Each placed
+ * partition's field data adds "NodeName", "NodeInstance" (INSTANCE_NAME or
+ * empty), "NodeIndex" (-1: drawn as stored) and "NodeMatrix" (16 doubles,
+ * row-major, stored vertices to drawn ones); "ObjectName" names the mesh
+ * drawn.  A file without keyframer nodes gives what AsStored gives.  AsStored
+ * is one partition per mesh, in file order, vertices as stored.
+ *
+ * Time.  With Keyframer placement and an animated keyframer (a track with
+ * keys on more than one frame), RequestInformation publishes TIME_STEPS (the
+ * segment's integer frames) and TIME_RANGE, and RequestData places at
+ * UPDATE_TIME_STEP (fractional frames interpolate); otherwise at the segment
+ * start.  The cameras' and lights' positions, targets, roll, colours and
+ * cones in the collection's field data are their nodes' at that time, plus
+ * "CameraFOVs" (degrees, NaN where the camera has no FOV track).  The file is
+ * read once and kept (its meshes, the keyframer) while its name, mtime, size,
+ * Strict and ComputeNormals stay the same: a new time step only re-places.
+ *
  * A material library (.mli) gives an empty collection with the material table.
  * A file that cannot be read gives vtkErrorMacro with the parser's message
  * (byte offset and chunk path) and no output.  In parallel, partition i is
@@ -81,6 +105,28 @@ public:
   vtkBooleanMacro(Strict, bool);
   ///@}
 
+  ///@{
+  /**
+   * Where vertices go: PLACEMENT_KEYFRAMER (default) places every drawn
+   * instance by the keyframer, PLACEMENT_AS_STORED gives the file's vertices.
+   */
+  enum PlacementModes
+  {
+    PLACEMENT_KEYFRAMER = 0,
+    PLACEMENT_AS_STORED = 1
+  };
+  vtkSetClampMacro(Placement, int, PLACEMENT_KEYFRAMER, PLACEMENT_AS_STORED);
+  vtkGetMacro(Placement, int);
+  void SetPlacementToKeyframer() { this->SetPlacement(PLACEMENT_KEYFRAMER); }
+  void SetPlacementToAsStored() { this->SetPlacement(PLACEMENT_AS_STORED); }
+  ///@}
+
+  /**
+   * How many times this reader has read its file (a new time step on an
+   * unchanged file reads nothing).
+   */
+  vtkGetMacro(NumberOfFileReads, int);
+
   /**
    * Whether the file starts with a 3DS, project or material-library root
    * chunk.  Reads 6 bytes; silent.
@@ -98,9 +144,16 @@ private:
   vtk3DSReader(const vtk3DSReader&) = delete;
   void operator=(const vtk3DSReader&) = delete;
 
+  struct Cache;
+  // The file as read for Keyframer placement, or null; kept across time steps.
+  Cache* Cached = nullptr;
+  bool UpdateCache();
+
   char* FileName = nullptr;
   bool ComputeNormals = true;
   bool Strict = false;
+  int Placement = PLACEMENT_KEYFRAMER;
+  int NumberOfFileReads = 0;
 };
 
 #endif

@@ -11,6 +11,7 @@ import sys
 from lib3dsc.vtk import vtk3DSReader
 from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow
 from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
 
 failures = []
 checks = 0
@@ -42,7 +43,7 @@ def main(data):
     for row in rows:
         path = os.path.join(data, row["file"])
         check(vtk3DSReader.CanReadFile(path) == 1, row["file"] + ": CanReadFile")
-        reader, out = read(path)
+        reader, out = read(path, Placement=vtk3DSReader.PLACEMENT_AS_STORED)  # the stored counts and bounds
         check(reader.GetErrorCode() == 0, row["file"] + ": reads")
         n = out.GetNumberOfPartitionedDataSets()
         check(n == row["meshes"], "%s: %d partitions, want %d" % (row["file"], n, row["meshes"]))
@@ -71,6 +72,32 @@ def main(data):
         fd = out.GetFieldData()
         check(fd.GetAbstractArray("CameraNames").GetNumberOfValues() == row["cameras"], row["file"] + ": cameras")
         check(fd.GetAbstractArray("LightNames").GetNumberOfValues() == row["lights"], row["file"] + ": lights")
+
+    # Keyframer placement (the default): lib3ds's drawn nodes and faces at the segment start.
+    drawn = [row for row in rows if "drawn_nodes" in row]
+    check(len(drawn) >= 30, "rows with drawn counts")
+    for row in drawn:
+        reader, out = read(os.path.join(data, row["file"]))
+        nodes = faces = 0
+        for i in range(out.GetNumberOfPartitionedDataSets()):
+            pds = out.GetPartitionedDataSet(i)
+            if pds.GetNumberOfPartitions() == 0:
+                continue  # hidden at the segment start
+            pd = pds.GetPartition(0)
+            nodes += pd.GetFieldData().GetArray("NodeIndex").GetValue(0) >= 0
+            faces += pd.GetNumberOfCells()
+        check(nodes == row["drawn_nodes"], "%s: %d drawn nodes, want %d" % (row["file"], nodes, row["drawn_nodes"]))
+        check(faces == row["drawn_faces"], "%s: %d drawn faces, want %d" % (row["file"], faces, row["drawn_faces"]))
+    # An animated file: its frames as time steps; a new one places without reading again.
+    reader = vtk3DSReader()
+    reader.SetFileName(os.path.join(data, "assimp/models/3DS/CameraRollAnimWithChildObject.3ds"))
+    reader.UpdateInformation()
+    steps = reader.GetOutputInformation(0).Get(vtkStreamingDemandDrivenPipeline.TIME_STEPS())
+    check(steps is not None and len(steps) > 1 and steps[1] - steps[0] == 1.0, "time steps: whole frames")
+    if steps:
+        reader.UpdateTimeStep(steps[-1])
+        reader.UpdateTimeStep(steps[0])
+    check(reader.GetNumberOfFileReads() == 1, "two time steps, one read")
 
     # Materials as stored, through the wrapped arrays.
     _, out = read(os.path.join(data, "assimp/models/3DS/cube_with_diffuse_texture.3DS"))

@@ -20,18 +20,22 @@
 #include "vtkPartitionedDataSetCollection.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedIntArray.h"
 #include "vtkUnsignedShortArray.h"
 
+#include <lib3dsc/placement.hpp>
 #include <lib3dsc/scene.hpp>
 
 #include <algorithm>
 #include <cfloat>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
+#include "placement_support.hpp"
 #include "test_support.hpp"
 
 namespace
@@ -82,6 +86,7 @@ void CheckReference(const std::string& data)
       vtkNew<vtk3DSReader> reader;
       reader->SetFileName(path.c_str());
       reader->SetComputeNormals(normals);
+      reader->SetPlacementToAsStored(); // the file's vertices (KeyframerReference: placed)
       reader->Update();
       vtkPartitionedDataSetCollection* out = reader->GetOutput();
       t3::check_eq(reader->GetErrorCode(), 0ul, what + " error code");
@@ -162,6 +167,7 @@ void CheckMaterials(const std::string& data)
 {
   vtkNew<vtk3DSReader> reader;
   reader->SetFileName((data + "/assimp/models/3DS/cube_with_diffuse_texture.3DS").c_str());
+  reader->SetPlacementToAsStored();
   reader->Update();
   vtkPolyData* pd = Partition(reader->GetOutput(), 0);
   if (!t3::check(pd != nullptr, "textured cube reads"))
@@ -189,6 +195,7 @@ void CheckMaterials(const std::string& data)
   vtkNew<vtk3DSReader> uv;
   uv->SetFileName(
     (data + "/assimp/history/UVTransformTest/UVTransform_OffsetU0.56V0.5_ScaleU10V2_Rotate45.3DS").c_str());
+  uv->SetPlacementToAsStored();
   uv->Update();
   vtkFieldData* ufd = uv->GetOutput()->GetFieldData();
   t3::check_near(FieldNumber(ufd, "MapUScale", 0), 10.0, 1e-5, "U scale");
@@ -205,6 +212,7 @@ vtkSmartPointer<vtkPolyData> ReadCube(const std::string& work, const char* tag, 
   WriteFile(path, t3::cube_3ds(masks));
   vtkNew<vtk3DSReader> reader;
   reader->SetFileName(path.c_str());
+  reader->SetPlacementToAsStored(); // no keyframer: the same either way
   reader->Update();
   vtkSmartPointer<vtkPolyData> pd = Partition(reader->GetOutput(), 0);
   t3::check(pd != nullptr, std::string("cube ") + tag + " reads");
@@ -280,6 +288,7 @@ void CheckNormals(const std::string& data, const std::string& work)
   // A real file without smoothing groups (all group 0).
   vtkNew<vtk3DSReader> reader;
   reader->SetFileName((data + "/misc-github/PlayeRom_OpenGLFramework-3dsLoader/cube.3ds").c_str());
+  reader->SetPlacementToAsStored();
   reader->Update();
   vtkPolyData* flat = Partition(reader->GetOutput(), 0);
   if (t3::check(flat != nullptr, "cube.3ds reads"))
@@ -341,6 +350,7 @@ void CheckPieces(const std::string& data)
   {
     vtkNew<vtk3DSReader> reader;
     reader->SetFileName(path.c_str());
+    reader->SetPlacementToAsStored(); // a partition per mesh
     reader->UpdatePiece(piece, 3, 0);
     vtkPartitionedDataSetCollection* out = reader->GetOutput();
     total = out->GetNumberOfPartitionedDataSets();
@@ -369,6 +379,7 @@ void CheckAssembly(const std::string& data)
   lib3dsc::read_path(path, scene);
   vtkNew<vtk3DSReader> reader;
   reader->SetFileName(path.c_str());
+  reader->SetPlacementToAsStored(); // nodes hold the meshes of their names
   reader->Update();
   vtkDataAssembly* a = reader->GetOutput()->GetDataAssembly();
   int nested = 0;
@@ -395,6 +406,7 @@ void CheckAssembly(const std::string& data)
   // Flat without a keyframer.
   vtkNew<vtk3DSReader> flat;
   flat->SetFileName((data + "/vtk-data/iflamigm.3ds").c_str());
+  flat->SetPlacementToAsStored();
   flat->Update();
   vtkDataAssembly* fa = flat->GetOutput()->GetDataAssembly();
   t3::check_eq(fa->GetNumberOfChildren(vtkDataAssembly::GetRootNode()), 33, "flat: a node per mesh");
@@ -411,7 +423,9 @@ void CheckApi(const std::string& data, const std::string& work)
 
   vtkNew<vtk3DSReader> reader;
   t3::check(reader->GetComputeNormals() && !reader->GetStrict(), "defaults: normals on, lenient");
+  t3::check_eq(reader->GetPlacement(), int(vtk3DSReader::PLACEMENT_KEYFRAMER), "default placement: Keyframer");
   reader->SetFileName((data + "/irrlicht/media/sphere.3ds").c_str());
+  reader->SetPlacementToAsStored(); // progress of the streamed read (Keyframer reads in RequestInformation)
   std::vector<double> progress;
   vtkNew<vtkCallbackCommand> cb;
   cb->SetClientData(&progress);
@@ -425,26 +439,270 @@ void CheckApi(const std::string& data, const std::string& work)
   std::ostringstream print;
   reader->Print(print);
   t3::check(print.str().find("sphere.3ds") != std::string::npos &&
-      print.str().find("ComputeNormals: On") != std::string::npos, "PrintSelf shows the settings");
+      print.str().find("ComputeNormals: On") != std::string::npos &&
+      print.str().find("Placement: AsStored") != std::string::npos, "PrintSelf shows the settings");
 
   // Strict mode rejects what lenient mode survives (fels.3ds warns).
   vtkNew<vtk3DSReader> strict;
   strict->SetFileName((data + "/assimp/models/3DS/fels.3ds").c_str());
-  strict->StrictOn();
+  strict->StrictOn(); // placement: the default (Keyframer)
   strict->Update();
   t3::check(strict->GetErrorCode() != 0 && strict->GetOutput()->GetNumberOfPartitionedDataSets() == 0,
     "strict: fels.3ds fails, no output");
 }
 
-// One damaged file: the core's message, no output, no crash.
+// Keyframer placement (the default) on every data file with drawn counts in
+// data/expected.jsonl (lib3ds 1.3 at the segment start): one partition per
+// drawn instance, the shown ones holding lib3ds's drawn nodes, vertices and
+// faces, bounds within 1e-5 of the drawn diagonal (left out where lib3ds 1.3
+// is no reference, as in cxx:placement), NodeMatrix the Placer's transform.
+void CheckKeyframerReference(const std::string& data)
+{
+  int files = 0, compared = 0;
+  for (const t3::Expected& e : t3::read_expected(data))
+  {
+    if (e.raw("drawn_nodes").empty())
+      continue;
+    const std::string name = e.file(), path = data + "/" + name;
+    lib3dsc::Scene scene;
+    if (!t3::check(bool(lib3dsc::read_path(path, scene)), name + ": scene layer reads"))
+      continue;
+    ++files;
+    const lib3dsc::Placement at = lib3dsc::Placer(scene).place();
+    vtkNew<vtk3DSReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->ComputeNormalsOff(); // points = the file's vertices
+    reader->Update();
+    vtkPartitionedDataSetCollection* out = reader->GetOutput();
+    t3::check_eq(size_t(out->GetNumberOfPartitionedDataSets()), at.drawn.size(), name + ": a partition per drawn instance");
+    long nodes = 0, vertices = 0, faces = 0;
+    double bb[6] = { DBL_MAX, DBL_MAX, DBL_MAX, -DBL_MAX, -DBL_MAX, -DBL_MAX };
+    for (unsigned i = 0; i < out->GetNumberOfPartitionedDataSets() && i < at.drawn.size(); ++i)
+    {
+      const lib3dsc::DrawnInstance& d = at.drawn[i];
+      vtkPolyData* pd = Partition(out, i);
+      if (!t3::check((pd == nullptr) == d.hidden, name + ": partition " + std::to_string(i) + " empty exactly when hidden") || !pd)
+        continue;
+      nodes += d.node >= 0;
+      vertices += pd->GetNumberOfPoints();
+      faces += pd->GetNumberOfPolys();
+      vtkFieldData* fd = pd->GetFieldData();
+      t3::check_eq(FieldNumber(fd, "NodeIndex", 0), double(d.node), name + ": NodeIndex");
+      t3::check_eq(FieldString(fd, "ObjectName", 0), scene.meshes[d.mesh].name, name + ": ObjectName is the mesh drawn");
+      t3::check_eq(FieldString(fd, "NodeInstance", 0), d.instance, name + ": NodeInstance");
+      for (int k : { 0, 3, 5, 11 })
+        t3::check_near(FieldNumber(fd, "NodeMatrix", 0, k), d.transform[size_t(k)], 0.0, name + ": NodeMatrix");
+      if (pd->GetNumberOfPoints())
+      {
+        double b[6];
+        pd->GetBounds(b);
+        for (int k = 0; k < 3; ++k)
+        {
+          bb[k] = std::min(bb[k], b[2 * k]);
+          bb[3 + k] = std::max(bb[3 + k], b[2 * k + 1]);
+        }
+      }
+    }
+    t3::check_eq(nodes, e.num("drawn_nodes"), name + ": drawn nodes (keyframer)");
+    t3::check_eq(vertices, e.num("drawn_vertices"), name + ": drawn vertices (keyframer)");
+    t3::check_eq(faces, e.num("drawn_faces"), name + ": drawn faces (keyframer)");
+    std::vector<double> box = e.list("drawn_bbox");
+    if (box.size() != 6 || t3::lib3ds_holds_last_key(scene.keyframer))
+      continue;
+    ++compared;
+    const double diag = std::sqrt((box[3] - box[0]) * (box[3] - box[0]) +
+      (box[4] - box[1]) * (box[4] - box[1]) + (box[5] - box[2]) * (box[5] - box[2]));
+    for (int k = 0; k < 6; ++k)
+      t3::check_near(bb[k], box[size_t(k)], 1e-5 * std::max(diag, 1e-6), name + ": drawn bounds[" + std::to_string(k) + "] (keyframer)");
+  }
+  std::printf("keyframer placement vs lib3ds 1.3: %d files, bounds compared on %d\n", files, compared);
+  t3::check(files >= 30 && compared >= 25, "drawn counts on at least 30 files, bounds on 25");
+
+  // CITY.3DS: 36 meshes, 57 drawing nodes (21 instances), each node holding its partition.
+  vtkNew<vtk3DSReader> city;
+  city->SetFileName((data + "/secondreality/VISU/C/CITY.3DS").c_str());
+  city->Update();
+  vtkPartitionedDataSetCollection* out = city->GetOutput();
+  unsigned shown = 0;
+  for (unsigned i = 0; i < out->GetNumberOfPartitionedDataSets(); ++i)
+    shown += Partition(out, i) != nullptr;
+  t3::check_eq(shown, 57u, "CITY.3DS: 57 drawn partitions");
+  vtkDataAssembly* a = out->GetDataAssembly();
+  t3::check_eq(a->GetDataSetIndices(vtkDataAssembly::GetRootNode()).size(), size_t(57),
+    "CITY.3DS: every partition in the assembly");
+}
+
+// Hand-made bytes: mesh A drawn by node 0, by node 1 mirrored (scale -1 1 1,
+// instance "mirror"), by node 2 hidden over frames [5, 8); mesh B drawn by no
+// node.  Partitions keep their number over time, the mirror is wound the other
+// way, and a new time step neither reads the file again nor sees a new file
+// of the same name until its mtime or size changes.
+void CheckKeyframerHand(const std::string& work)
+{
+  tk_buf b;
+  tk_init(&b);
+  tk_begin(&b, LIB3DSC_CHUNK_M3DMAGIC);
+  tk_begin(&b, LIB3DSC_CHUNK_MDATA);
+  t3::put_mesh(b, "A", { 1, 0, 0, 2, 0, 0, 1, 1, 0 }, { 0, 1, 2 });
+  t3::put_mesh(b, "B", { 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0 }, { 0, 1, 2, 1, 3, 2 });
+  tk_end(&b);
+  tk_begin(&b, LIB3DSC_CHUNK_KFDATA);
+  tk_begin(&b, LIB3DSC_CHUNK_KFSEG);
+  tk_u32(&b, 0);
+  tk_u32(&b, 10);
+  tk_end(&b);
+  const std::vector<uint32_t> hide{ 5, 8 };
+  const std::array<float, 3> mirror{ { -1, 1, 1 } };
+  t3::put_node(b, 0, "A", nullptr, nullptr);
+  t3::put_node(b, 1, "A", nullptr, "mirror", &mirror);
+  t3::put_node(b, 2, "A", &hide, nullptr);
+  tk_end(&b);
+  tk_end(&b);
+  const std::string path = work + "/hand_keyframer.3ds";
+  const std::vector<uint8_t> bytes = t3::take_bytes(b);
+  WriteFile(path, bytes);
+
+  vtkNew<vtk3DSReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->ComputeNormalsOff();
+  reader->UpdateInformation();
+  vtkInformation* info = reader->GetOutputInformation(0);
+  t3::check_eq(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 11, "hand: frames 0..10 as time steps");
+  const double* range = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  t3::check(range && range[0] == 0 && range[1] == 10, "hand: time range 0..10");
+  const int expectShown[] = { 4, 3, 4 }; // at frames 0, 5, 8
+  const double frames[] = { 0, 5, 8 };
+  for (int s = 0; s < 3; ++s)
+  {
+    reader->UpdateTimeStep(frames[s]);
+    vtkPartitionedDataSetCollection* out = reader->GetOutput();
+    t3::check_eq(out->GetNumberOfPartitionedDataSets(), 4u, "hand: 4 partitions at every time");
+    int shown = 0;
+    for (unsigned i = 0; i < 4; ++i)
+      shown += Partition(out, i) != nullptr;
+    t3::check_eq(shown, expectShown[s], "hand: shown partitions at frame " + std::to_string(int(frames[s])));
+  }
+  t3::check_eq(reader->GetNumberOfFileReads(), 1, "hand: one read for three time steps");
+  vtkPartitionedDataSetCollection* out = reader->GetOutput();
+  t3::check_eq(Name(out, 1), std::string("A.mirror"), "hand: the instance's partition name");
+  t3::check_eq(Name(out, 3), std::string("B"), "hand: B, drawn by no node, as stored");
+  vtkPolyData* plain = Partition(out, 0);
+  vtkPolyData* mirrored = Partition(out, 1);
+  if (t3::check(plain && mirrored, "hand: both drawn"))
+  {
+    double p[3], q[3];
+    plain->GetPoint(1, p);
+    mirrored->GetPoint(1, q);
+    t3::check(p[0] == 2 && q[0] == -2 && q[1] == p[1], "hand: the mirror's x negated");
+    vtkIdType n1, n2;
+    const vtkIdType *c1, *c2;
+    plain->GetPolys()->GetCellAtId(0, n1, c1);
+    mirrored->GetPolys()->GetCellAtId(0, n2, c2);
+    t3::check(n1 == 3 && n2 == 3 && c1[0] == c2[0] && c1[1] == c2[2] && c1[2] == c2[1], "hand: the mirror's winding reversed");
+    t3::check(plain->GetCellData()->GetArray("MaterialIndex") == mirrored->GetCellData()->GetArray("MaterialIndex"),
+      "hand: instances share the mesh's cell data");
+  }
+  vtkDataAssembly* a = out->GetDataAssembly();
+  t3::check_eq(a->GetNumberOfChildren(vtkDataAssembly::GetRootNode()), 4, "hand: 3 nodes and B under the root");
+  t3::check_eq(a->GetDataSetIndices(a->GetChild(vtkDataAssembly::GetRootNode(), 1), false).size(), size_t(1),
+    "hand: node 1 holds its partition");
+
+  // The same name, other bytes and size: read again.  AsStored: as today.
+  tk_buf other;
+  tk_init(&other);
+  tk_begin(&other, LIB3DSC_CHUNK_M3DMAGIC);
+  tk_begin(&other, LIB3DSC_CHUNK_MDATA);
+  t3::put_mesh(other, "C", { 0, 0, 0, 1, 0, 0, 0, 1, 0 }, { 0, 1, 2 });
+  tk_end(&other);
+  tk_end(&other);
+  WriteFile(path, t3::take_bytes(other));
+  reader->Modified(); // as ParaView's Reload Files: the pipeline asks for information again
+  reader->UpdateTimeStep(2);
+  t3::check_eq(reader->GetNumberOfFileReads(), 2, "hand: a changed file is read again");
+  t3::check_eq(reader->GetOutput()->GetNumberOfPartitionedDataSets(), 1u, "hand: the new file's mesh");
+  t3::check_eq(reader->GetOutputInformation(0)->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 0,
+    "hand: a static file has no time steps");
+
+  WriteFile(path, bytes);
+  vtkNew<vtk3DSReader> stored;
+  stored->SetFileName(path.c_str());
+  stored->SetPlacementToAsStored();
+  stored->Update();
+  t3::check_eq(stored->GetOutput()->GetNumberOfPartitionedDataSets(), 2u, "hand, as stored: a partition per mesh");
+  t3::check_eq(stored->GetOutputInformation(0)->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 0,
+    "hand, as stored: no time steps");
+}
+
+// An animated data file: the time steps are the segment's frames; each step's
+// drawn bounds and camera are the scene layer's at that frame (fractional
+// too), and stepping reads the file once.
+void CheckKeyframerTime(const std::string& data)
+{
+  const std::string path = data + "/assimp/models/3DS/CameraRollAnimWithChildObject.3ds";
+  lib3dsc::Scene scene;
+  lib3dsc::read_path(path, scene);
+  const lib3dsc::Placer placer(scene);
+  const lib3dsc::KeyframerTree tree(scene.keyframer);
+  if (!t3::check(placer.is_animated(), "CameraRollAnimWithChildObject is animated"))
+    return;
+  vtkNew<vtk3DSReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->ComputeNormalsOff();
+  reader->UpdateInformation();
+  vtkInformation* info = reader->GetOutputInformation(0);
+  const lib3dsc::FrameRange fr = placer.frames();
+  t3::check_eq(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), int(fr.end - fr.start) + 1,
+    "time steps: one per frame of the segment");
+  const double mid = (fr.start + fr.end) / 2;
+  for (double t : { fr.start, mid, mid + 0.25, fr.end })
+  {
+    reader->UpdateTimeStep(t);
+    lib3dsc::PlaceOptions po;
+    po.frame = t;
+    const lib3dsc::Placement at = placer.place(po);
+    vtkPartitionedDataSetCollection* out = reader->GetOutput();
+    std::vector<float> xyz;
+    for (unsigned i = 0; i < out->GetNumberOfPartitionedDataSets() && i < at.drawn.size(); ++i)
+    {
+      vtkPolyData* pd = Partition(out, i);
+      if (!pd || at.drawn[i].hidden)
+        continue;
+      lib3dsc::place_points(scene.meshes[at.drawn[i].mesh], at.drawn[i].transform, xyz);
+      double p[3];
+      const vtkIdType last = pd->GetNumberOfPoints() - 1;
+      pd->GetPoint(last, p);
+      for (int k = 0; k < 3; ++k)
+        t3::check_near(p[k], xyz[size_t(3 * last + k)], 0.0, "placed point at frame " + std::to_string(t));
+    }
+    const std::vector<lib3dsc::NodePose> poses = tree.evaluate(t);
+    for (size_t n = 0; n < poses.size(); ++n)
+    {
+      if (scene.keyframer.nodes[n].chunk_id != LIB3DSC_CHUNK_CAMERA_NODE_TAG)
+        continue;
+      vtkFieldData* fd = out->GetFieldData();
+      t3::check_near(FieldNumber(fd, "CameraPositions", 0, 0), float(poses[n].world[3]), 0.0, "camera x at the frame");
+      t3::check_near(FieldNumber(fd, "CameraPositions", 0, 2), float(poses[n].world[11]), 0.0, "camera z at the frame");
+      if (poses[n].roll)
+        t3::check_near(FieldNumber(fd, "CameraRolls", 0), float(*poses[n].roll), 0.0, "camera roll at the frame");
+    }
+  }
+  t3::check_eq(reader->GetNumberOfFileReads(), 1, "four time steps, one read");
+}
+
+// One damaged file, with either placement: the core's message, no output, no crash.
 int Reject(const char* path)
 {
-  vtkNew<vtk3DSReader> reader;
-  reader->SetFileName(path);
-  reader->Update();
-  vtkPartitionedDataSetCollection* out = reader->GetOutput();
-  const bool rejected = reader->GetErrorCode() != 0 && out->GetNumberOfPartitionedDataSets() == 0 &&
-    out->GetFieldData()->GetNumberOfArrays() == 0;
+  bool rejected = true;
+  for (int placement : { vtk3DSReader::PLACEMENT_KEYFRAMER, vtk3DSReader::PLACEMENT_AS_STORED })
+  {
+    vtkNew<vtk3DSReader> reader;
+    reader->SetFileName(path);
+    reader->SetPlacement(placement);
+    reader->Update();
+    vtkPartitionedDataSetCollection* out = reader->GetOutput();
+    rejected = rejected && reader->GetErrorCode() != 0 && out->GetNumberOfPartitionedDataSets() == 0 &&
+      out->GetFieldData()->GetNumberOfArrays() == 0;
+  }
   std::printf(rejected ? "rejected with no output\n" : "NOT rejected\n");
   return rejected ? EXIT_SUCCESS : EXIT_FAILURE;
 }
@@ -468,5 +726,8 @@ int main(int argc, char** argv)
   CheckPieces(data);
   CheckAssembly(data);
   CheckApi(data, work);
+  CheckKeyframerReference(data);
+  CheckKeyframerHand(work);
+  CheckKeyframerTime(data);
   return t3::finish("test_vtk3ds_reader");
 }

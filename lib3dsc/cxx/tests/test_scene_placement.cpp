@@ -13,9 +13,12 @@
 #include <cfloat>
 #include <cmath>
 
+#include "placement_support.hpp"
 #include "test_support.hpp"
 
 using namespace lib3dsc;
+using t3::put_mesh;
+using t3::put_node;
 
 namespace {
 
@@ -145,60 +148,6 @@ void points_and_normals()
     t3::check_near(nout[1], 1, 1e-12, "rotated normal y");
 }
 
-void put_mesh(tk_buf &b, const char *name, const std::vector<float> &xyz, const std::vector<uint16_t> &abc)
-{
-    tk_begin(&b, LIB3DSC_CHUNK_NAMED_OBJECT);
-    tk_str(&b, name);
-    tk_begin(&b, LIB3DSC_CHUNK_N_TRI_OBJECT);
-    tk_begin(&b, LIB3DSC_CHUNK_POINT_ARRAY);
-    tk_u16(&b, uint16_t(xyz.size() / 3));
-    for (float x : xyz)
-        tk_f32(&b, x);
-    tk_end(&b);
-    tk_begin(&b, LIB3DSC_CHUNK_FACE_ARRAY);
-    tk_u16(&b, uint16_t(abc.size() / 3));
-    for (size_t i = 0; i < abc.size(); ++i) {
-        tk_u16(&b, abc[i]);
-        if (i % 3 == 2)
-            tk_u16(&b, 7);
-    }
-    tk_end(&b);
-    tk_end(&b);
-    tk_end(&b);
-}
-
-void put_node(tk_buf &b, uint16_t id, const char *name, const std::vector<uint32_t> *hide, const char *instance)
-{
-    tk_begin(&b, LIB3DSC_CHUNK_OBJECT_NODE_TAG);
-    tk_begin(&b, LIB3DSC_CHUNK_NODE_ID);
-    tk_u16(&b, id);
-    tk_end(&b);
-    tk_begin(&b, LIB3DSC_CHUNK_NODE_HDR);
-    tk_str(&b, name);
-    tk_u16(&b, 0);
-    tk_u16(&b, 0);
-    tk_u16(&b, 0xFFFF);
-    tk_end(&b);
-    if (instance) {
-        tk_begin(&b, LIB3DSC_CHUNK_INSTANCE_NAME);
-        tk_str(&b, instance);
-        tk_end(&b);
-    }
-    if (hide) {
-        tk_begin(&b, LIB3DSC_CHUNK_HIDE_TRACK_TAG);
-        tk_u16(&b, 0);
-        tk_u32(&b, 0);
-        tk_u32(&b, 0);
-        tk_u32(&b, uint32_t(hide->size()));
-        for (uint32_t f : *hide) {
-            tk_u32(&b, f);
-            tk_u16(&b, 0);
-        }
-        tk_end(&b);
-    }
-    tk_end(&b);
-}
-
 // The bytes tests/check_cli.py gives 3dsc info (lib3ds draws them the same):
 // mesh A drawn by nodes 0 (shown), 1 (instance "copy", hidden by a key at the
 // segment start), 2 (two keys on that frame, the second replacing the first:
@@ -287,15 +236,7 @@ void reference(const std::string &data)
 
         // lib3ds 1.3 holds a track's last key before its first: bounds are
         // left out where a drawing node (or an ancestor) starts moving later.
-        KeyframerTree tree(scene.keyframer);
-        bool lib3ds_differs = false;
-        for (size_t i = 0; i < tree.size(); ++i)
-            for (int n = int(i); scene.keyframer.nodes[i].draws_mesh() && n >= 0; n = tree.parent(size_t(n)))
-                for (uint16_t id : {LIB3DSC_CHUNK_POS_TRACK_TAG, LIB3DSC_CHUNK_ROT_TRACK_TAG, LIB3DSC_CHUNK_SCL_TRACK_TAG}) {
-                    const TrackCurve *c = tree.curve(size_t(n), id);
-                    if (c && c->size() > 1 && c->first_frame() > scene.keyframer.segment_start)
-                        lib3ds_differs = true;
-                }
+        const bool lib3ds_differs = t3::lib3ds_holds_last_key(scene.keyframer);
         PlaceOptions no_ease;   // lib3ds ignores ease
         no_ease.ease = false;
         Placement at = Placer(scene).place(no_ease);
