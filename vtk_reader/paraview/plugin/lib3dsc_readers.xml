@@ -3,8 +3,10 @@
     <!-- paraview.simple names the constructor after the label: Autodesk3DSReader(FileName=...) -->
     <SourceProxy name="lib3dscReader" class="vtk3DSReader" label="Autodesk 3DS Reader">
       <Documentation short_help="Reads Autodesk 3D Studio .3ds, .prj and .mli files.">
-        One partitioned dataset per 3DS mesh object, named after it, with texture coordinates,
-        smoothing-group normals, per-face material indices and the material table in field data.
+        One partitioned dataset per mesh drawn by the keyframer (instances included, placed and
+        animated over the keyframer's frames), or per mesh object as stored; with texture
+        coordinates, smoothing-group normals, per-face material indices and the material table in
+        field data.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
                             animateable="0" panel_visibility="never">
@@ -19,6 +21,24 @@
           Off keeps the file's vertices only, without normals.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Placement" command="SetPlacement" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Keyframer" />
+          <Entry value="1" text="AsStored" />
+        </EnumerationDomain>
+        <Documentation>
+          Keyframer: every node that draws a mesh gives a partition (instances included), placed
+          by the keyframer at the current time; a hidden node's partition is empty.
+          AsStored: one partition per mesh, vertices as the file stores them, no time steps.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
+        <TimeStepsInformationHelper />
+        <Documentation>
+          The keyframer segment's frames, when the file animates and Placement is Keyframer.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Strict" command="SetStrict" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />

@@ -1,5 +1,5 @@
 # mpiexec -np N pvbatch --symmetric pv_mpi_rank.py PLUGIN OUT_DIR FILE...
-# Every rank reads each FILE (ComputeNormals off: the file's own vertices) and writes what its
+# Every rank reads each FILE (ComputeNormals off, Placement AsStored: the file's own vertices) and writes what its
 # reader kept to OUT_DIR/rank<R>.json; check_mpi.py judges the union.
 import json
 import os
@@ -16,7 +16,7 @@ process = servermanager.vtkProcessModule.GetProcessModule()
 rank, ranks = process.GetPartitionId(), process.GetNumberOfLocalPartitions()
 report = {"rank": rank, "ranks": ranks, "files": {}}
 for path in files:
-    pdc = pvtest.local_output(pvtest.open_3ds(path, ComputeNormals=0))
+    pdc = pvtest.local_output(pvtest.open_3ds(path, ComputeNormals=0, Placement="AsStored"))
     kept = []
     for index, name, parts in pvtest.partitions(pdc):
         for pd in parts:

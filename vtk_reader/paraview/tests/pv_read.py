@@ -17,7 +17,8 @@ def polydata_of(pdc):
 
 
 def check_default(path, want):
-    reader = pvtest.open_3ds(path)
+    """Placement AsStored: the file's meshes, against the stored counts and bounds."""
+    reader = pvtest.open_3ds(path, Placement="AsStored")
     pdc = pvtest.local_output(reader)
     check(pdc.IsA("vtkPartitionedDataSetCollection"), "%s: output is %s" % (path, pdc.GetClassName()))
     parts = pvtest.partitions(pdc)
@@ -76,8 +77,8 @@ def check_default(path, want):
 
 
 def check_file_vertices(path, want):
-    """ComputeNormals off: exactly the file's vertices and UVs."""
-    reader = pvtest.open_3ds(path, ComputeNormals=0)
+    """ComputeNormals off, Placement AsStored: exactly the file's vertices and UVs."""
+    reader = pvtest.open_3ds(path, ComputeNormals=0, Placement="AsStored")
     meshes = polydata_of(pvtest.local_output(reader))
     points = sum(pd.GetNumberOfPoints() for _, pd in meshes)
     uvs = sum(pd.GetPointData().GetTCoords().GetNumberOfTuples() for _, pd in meshes
