@@ -60,7 +60,17 @@ add_test(NAME paraview:gui
 set_tests_properties(paraview:gui PROPERTIES
   ENVIRONMENT_MODIFICATION "PV_PLUGIN_PATH=set:$<TARGET_FILE_DIR:lib3dsc>")
 
+# Animated files (Keyframer placement): the frames as time steps, stepped through against lib3ds
+# 1.3's evaluation (tests/peers/probe_lib3ds_eval, defined later in tests/: the peers are
+# required where this test is registered).
 set(pv_tests paraview:read paraview:plugin-path paraview:mpi2 paraview:render paraview:gui)
+if(LIB3DSC_REQUIRE_PEERS)
+  add_test(NAME paraview:animate
+    COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_animate.py" "${pv_plugin}" $<TARGET_FILE:probe_lib3ds_eval>
+            "${pv_data}" "${pv_expected}" "${pv_data}/assimp/models/3DS/RotatingCube.3DS"
+            "${pv_data}/secondreality/VISU/C/FLY.3DS")
+  list(APPEND pv_tests paraview:animate)
+endif()
 # pvbatch starts Open MPI, whose hwloc probes X displays :0 to :9 for GPUs with full client
 # connections, any X server's on the machine (another test's Xvfb, another user's):
 # HWLOC_COMPONENTS=-gl keeps it off them.
