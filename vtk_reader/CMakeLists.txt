@@ -156,6 +156,9 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
     endforeach()
     add_test(NAME vtk:convert:errors
       COMMAND check_convert $<TARGET_FILE:3dsc> --errors "${lib3dsc_data}" "${lib3dsc_vtk_work}")
+    file(MAKE_DIRECTORY "${lib3dsc_vtk_work}/convert-placement")
+    add_test(NAME vtk:convert:placement
+      COMMAND check_convert $<TARGET_FILE:3dsc> --placement "${lib3dsc_data}" "${lib3dsc_vtk_work}/convert-placement")
   endif()
 
   # The Python wrapping, from the build tree and from an installed tree.

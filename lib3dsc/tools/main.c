@@ -14,9 +14,11 @@ static const char usage_text[] =
     "  copy [--strict] [--patch] IN OUT\n"
     "                               re-encode IN into OUT (OUT may be -); a damaged\n"
     "                               IN is repaired (OUT must then be a file)\n"
-    "  convert [--no-normals] [--strict] IN OUT\n"
+    "  convert [--no-normals] [--strict] [--frame F | --as-stored] IN OUT\n"
     "                               write IN with VTK's writers, chosen by OUT's\n"
-    "                               extension (runs 3dsc-convert, built with VTK)\n"
+    "                               extension (runs 3dsc-convert, built with VTK);\n"
+    "                               placed by the keyframer (at frame F) unless\n"
+    "                               --as-stored\n"
     "FILE may be - for standard input.  --chunk-size N sets the size of the\n"
     "pieces fed to the parser (default 65536); the output does not depend on it.\n";
 

@@ -3,6 +3,7 @@
 // own reader for that format, and compare it with vtk3DSReader's output.
 //   check_convert 3DSC IN WORKDIR EXT      one format
 //   check_convert 3DSC --errors DATA WORKDIR   failures and their messages
+//   check_convert 3DSC --placement DATA WORKDIR   keyframer placement, --frame, --as-stored
 #include "vtk3DSReader.h"
 
 #include "vtkCellData.h"
@@ -166,6 +167,92 @@ int CheckFormat(const std::string& tool, const std::string& in, const std::strin
   return t3::finish("check_convert");
 }
 
+// The totals of a vtk3DSReader run (placement and frame as `convert` is told).
+Totals ReaderTotals(const std::string& in, bool asStored, const double* frame)
+{
+  vtkNew<vtk3DSReader> r;
+  r->SetFileName(in.c_str());
+  if (asStored)
+    r->SetPlacementToAsStored();
+  if (frame)
+    r->UpdateTimeStep(*frame);
+  else
+    r->Update();
+  Totals t;
+  t.AddTree(r->GetOutput());
+  return t;
+}
+
+Totals ConvertTotals(const std::string& tool, const std::string& args, const std::string& out, const std::string& what)
+{
+  std::remove(out.c_str());
+  Run run = Command("'" + tool + "' convert " + args + " '" + out + "'");
+  t3::check_eq(run.status, 0, what + ": exits 0 (" + run.output + ")");
+  Totals t;
+  const std::string ext = out.substr(out.rfind('.') + 1);
+  vtkSmartPointer<vtkDataObject> back = ext == "vtpc" ? ReadBack<vtkXMLPartitionedDataSetCollectionReader>(out)
+    : ext == "stl"                                    ? ReadBack<vtkSTLReader>(out)
+                                                      : ReadBack<vtkXMLPolyDataReader>(out);
+  if (auto* tree = vtkDataObjectTree::SafeDownCast(back))
+    t.AddTree(tree);
+  else if (auto* pd = vtkPolyData::SafeDownCast(back))
+    t.Add(pd);
+  return t;
+}
+
+void SameBounds(const Totals& got, const double* want, const std::string& what)
+{
+  for (int k = 0; k < 6; ++k)
+    t3::check_near(got.bounds[k], want[k], 1e-5 * std::max(1.0, std::fabs(want[k])), what + " bounds[" + std::to_string(k) + "]");
+}
+
+// Placed by default (instances included, lib3ds's drawn counts), --as-stored
+// the file's meshes, --frame F the reader's geometry at F, in whole and merged formats.
+int CheckPlacement(const std::string& tool, const std::string& data, const std::string& work)
+{
+  const std::string city = data + "/secondreality/VISU/C/CITY.3DS";
+  t3::Expected row;
+  for (const t3::Expected& e : t3::read_expected(data))
+    if (e.file() == "secondreality/VISU/C/CITY.3DS")
+      row = e;
+  Totals placed = ConvertTotals(tool, "'" + city + "'", work + "/city.vtpc", "CITY.3DS to .vtpc");
+  t3::check_eq(placed.blocks, row.num("drawn_nodes"), "CITY.3DS .vtpc: a block per drawing node (57)");
+  t3::check_eq(placed.cells, row.num("drawn_faces"), "CITY.3DS .vtpc: the drawn faces");
+  std::vector<double> box = row.list("drawn_bbox");
+  const double drawn[6] = { box.at(0), box.at(3), box.at(1), box.at(4), box.at(2), box.at(5) };
+  SameBounds(placed, drawn, "CITY.3DS .vtpc: lib3ds's drawn");
+  Totals merged = ConvertTotals(tool, "'" + city + "'", work + "/city.vtp", "CITY.3DS to .vtp");
+  t3::check_eq(merged.cells, row.num("drawn_faces"), "CITY.3DS .vtp: the drawn faces, merged");
+  Totals stored = ConvertTotals(tool, "--as-stored '" + city + "'", work + "/city-stored.vtp", "CITY.3DS --as-stored");
+  t3::check_eq(stored.cells, row.num("faces"), "CITY.3DS --as-stored: the stored faces");
+  std::vector<double> sbox = row.list("bbox");
+  const double storedBox[6] = { sbox.at(0), sbox.at(3), sbox.at(1), sbox.at(4), sbox.at(2), sbox.at(5) };
+  SameBounds(stored, storedBox, "CITY.3DS --as-stored: the stored");
+
+  const std::string cube = data + "/assimp/models/3DS/RotatingCube.3DS";
+  const double f = 37.5;
+  Totals want = ReaderTotals(cube, false, &f);
+  Totals start = ReaderTotals(cube, false, nullptr);
+  for (const char* args : { "--frame 37.5 ", "--frame=37.5 " })
+  {
+    Totals at = ConvertTotals(tool, args + ("'" + cube + "'"), work + "/cube.stl", std::string("RotatingCube ") + args);
+    t3::check_eq(at.cells, want.cells, std::string("RotatingCube ") + args + "cells");
+    SameBounds(at, want.bounds, std::string("RotatingCube ") + args + "the reader's at frame 37.5:");
+  }
+  double moved = 0;
+  for (int k = 0; k < 6; ++k)
+    moved = std::max(moved, std::fabs(want.bounds[k] - start.bounds[k]));
+  t3::check(moved > 1e-3, "RotatingCube moves between frames 0 and 37.5");
+
+  for (const char* bad : { "--frame x", "--frame", "--frame 1e999", "--frame 3 --as-stored" })
+  {
+    Run r = Command("'" + tool + "' convert " + bad + " '" + cube + "' '" + work + "/x.vtp'");
+    t3::check(r.status == 2 && r.output.find("usage: 3dsc convert") != std::string::npos,
+      std::string("convert ") + bad + ": exits 2 with the usage (" + r.output + ")");
+  }
+  return t3::finish("check_convert");
+}
+
 int CheckErrors(const std::string& tool, const std::string& data, const std::string& work)
 {
   Run r = Command("'" + tool + "' convert '" + data + "/invalid/utf8-mangled/portalgun.3ds' '" + work + "/x.vtp'");
@@ -196,8 +283,10 @@ int main(int argc, char** argv)
 {
   if (argc == 5 && std::string(argv[2]) == "--errors")
     return CheckErrors(argv[1], argv[3], argv[4]);
+  if (argc == 5 && std::string(argv[2]) == "--placement")
+    return CheckPlacement(argv[1], argv[3], argv[4]);
   if (argc == 5)
     return CheckFormat(argv[1], argv[2], argv[3], argv[4]);
-  std::fprintf(stderr, "usage: check_convert 3DSC IN WORKDIR EXT | 3DSC --errors DATA WORKDIR\n");
+  std::fprintf(stderr, "usage: check_convert 3DSC IN WORKDIR EXT | 3DSC --errors|--placement DATA WORKDIR\n");
   return 2;
 }

@@ -27,7 +27,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -35,10 +37,13 @@ namespace
 {
 
 const char usage_text[] =
-  "usage: 3dsc convert [--no-normals] [--strict] IN OUT\n"
+  "usage: 3dsc convert [--no-normals] [--strict] [--frame F | --as-stored] IN OUT\n"
   "  writes IN (.3ds, .prj, .mli) as OUT, by OUT's extension:\n"
-  "    .vtpc .vtm          the whole collection (one block per mesh)\n"
-  "    .vtp .vtk .ply .stl .obj   all meshes merged into one\n"
+  "    .vtpc .vtm          the whole collection (one block per drawn mesh)\n"
+  "    .vtp .vtk .ply .stl .obj   all drawn meshes merged into one\n"
+  "  placed by the keyframer (instances included) at the segment start, or:\n"
+  "  --frame F     at frame F (fractional frames interpolate)\n"
+  "  --as-stored   the file's vertices, one block per mesh\n"
   "  --no-normals  no smoothing-group normals (and no vertex split)\n"
   "  --strict      fail on anything lenient reading would survive\n";
 
@@ -122,11 +127,20 @@ bool Write(Writer* w, vtkDataObject* data, const std::string& path, MessageCatch
   return ok == 1 && w->GetErrorCode() == 0 && messages->Error.empty();
 }
 
+// A whole argument as a finite number, or false.
+bool ParseFrame(const std::string& text, double& frame)
+{
+  char* end = nullptr;
+  frame = std::strtod(text.c_str(), &end);
+  return !text.empty() && end && *end == '\0' && std::isfinite(frame);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
-  bool normals = true, strict = false;
+  bool normals = true, strict = false, asStored = false, atFrame = false;
+  double frame = 0;
   std::string in, out;
   for (int i = 1; i < argc; ++i)
   {
@@ -135,6 +149,19 @@ int main(int argc, char** argv)
       normals = false;
     else if (a == "--strict")
       strict = true;
+    else if (a == "--as-stored")
+      asStored = true;
+    else if (a == "--frame" || a.rfind("--frame=", 0) == 0)
+    {
+      const bool joined = a.size() > 7;
+      if ((!joined && i + 1 >= argc) || !ParseFrame(joined ? a.substr(8) : std::string(argv[++i]), frame))
+      {
+        std::fputs("3dsc convert: --frame needs a number\n", stderr);
+        std::fputs(usage_text, stderr);
+        return 2;
+      }
+      atFrame = true;
+    }
     else if (a == "-h" || a == "--help")
     {
       std::fputs(usage_text, stdout);
@@ -154,6 +181,12 @@ int main(int argc, char** argv)
       std::fputs(usage_text, stderr);
       return 2;
     }
+  }
+  if (asStored && atFrame)
+  {
+    std::fputs("3dsc convert: --frame places by the keyframer, --as-stored does not: give one\n", stderr);
+    std::fputs(usage_text, stderr);
+    return 2;
   }
   const std::string ext = Extension(out);
   static const char* const known[] = { "vtpc", "vtm", "vtp", "vtk", "ply", "stl", "obj" };
@@ -175,7 +208,12 @@ int main(int argc, char** argv)
   reader->SetFileName(in.c_str());
   reader->SetComputeNormals(normals);
   reader->SetStrict(strict);
-  reader->Update();
+  if (asStored)
+    reader->SetPlacementToAsStored();
+  if (atFrame)
+    reader->UpdateTimeStep(frame); // a file that does not animate is the same at every frame
+  else
+    reader->Update();
   if (reader->GetErrorCode() != 0 || !messages->Error.empty())
   {
     std::fprintf(stderr, "3dsc convert: %s\n", messages->Error.c_str());
