@@ -170,5 +170,11 @@ EOF
   run_files+=("$out/$name.run.json")
 done
 
+echo "==== vtk3DSReader placement (bench/placement.sh, on the largest file)"
+largest=${sizes[0]}
+for mb in "${sizes[@]}"; do [ "$mb" -gt "$largest" ] && largest=$mb; done
+bench/placement.sh "$vtkreader" "$out/bench-${largest}mb.3ds" "$out/placement.md"
+
 echo "==== results ($output)"
 python3 bench/report.py --env "$out/env.json" --out "$output" "${run_files[@]}"
+{ echo; cat "$out/placement.md"; } >> "$output"

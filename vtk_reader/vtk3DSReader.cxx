@@ -31,6 +31,7 @@
 #include <lib3dsc/scene.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstring>
 #include <deque>
@@ -445,6 +446,12 @@ void PoseCamerasAndLights(const lib3dsc::Scene& scene, const std::vector<lib3dsc
   }
 }
 
+std::string FieldStringOf(vtkPolyData* pd, const char* name)
+{
+  auto* a = vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray(name));
+  return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
+}
+
 // Each triangle's corners in the other order (for mirroring transforms).
 vtkSmartPointer<vtkCellArray> ReversedTriangles(vtkCellArray* polys)
 {
@@ -477,10 +484,9 @@ struct vtk3DSReader::Cache
   lib3dsc::Scene scene; // its meshes streamed into `meshes`, not kept
   std::vector<vtkSmartPointer<vtkPolyData>> meshes;
   std::vector<vtkSmartPointer<vtkCellArray>> reversed; // per mesh, made when a mirror needs it
-  // Per mesh: the polydata's points (copies included) as a Mesh, for place_points.
-  // (deques: their elements never move, the polydata point into them)
-  std::deque<lib3dsc::Mesh> points;
-  std::deque<std::vector<float>> normals; // per mesh, the polydata's normals
+  // Per mesh, the polydata's normals (a deque: its elements never move, the
+  // polydata's arrays point into them).
+  std::deque<std::vector<float>> normals;
   vtkSmartPointer<vtkFieldData> materials; // the material table, on every mesh too
   std::unique_ptr<lib3dsc::Placer> placer;
   std::unique_ptr<lib3dsc::KeyframerTree> tree;
@@ -582,20 +588,14 @@ bool vtk3DSReader::UpdateCache()
   opt.on_mesh = [&](lib3dsc::Mesh& m) {
     refs.push_back(lib3dsc::MeshRef::of(m));
     vtkSmartPointer<vtkPolyData> pd = MeshToPolyData(m, this->ComputeNormals, scratch);
-    // The placer's input and the polydata share one copy of the points and normals.
-    auto* xyz = vtkFloatArray::SafeDownCast(pd->GetPoints()->GetData());
-    lib3dsc::Mesh pts;
-    pts.name = m.name;
-    pts.points.assign(xyz->GetPointer(0), xyz->GetPointer(0) + 3 * xyz->GetNumberOfTuples());
-    xyz->SetArray(pts.points.data(), 3 * xyz->GetNumberOfTuples(), 1);
+    // The polydata's normals and the vector place_normals reads are one copy.
     std::vector<float> n;
     if (auto* na = vtkFloatArray::SafeDownCast(pd->GetPointData()->GetNormals()))
     {
-      n.assign(na->GetPointer(0), na->GetPointer(0) + 3 * na->GetNumberOfTuples());
-      na->SetArray(n.data(), 3 * na->GetNumberOfTuples(), 1);
+      n = std::move(scratch.normals);
+      na->SetArray(n.data(), vtkIdType(n.size()), 1);
     }
     c->meshes.push_back(pd);
-    c->points.push_back(std::move(pts));
     c->normals.push_back(std::move(n));
   };
   double reported = 0.0;
@@ -606,7 +606,6 @@ bool vtk3DSReader::UpdateCache()
   if (!c->result)
   {
     c->meshes.clear();
-    c->points.clear();
     c->normals.clear();
     return false;
   }
@@ -735,23 +734,23 @@ int vtk3DSReader::RequestData(
     for (size_t k = 0; k < at.drawn.size(); ++k)
     {
       const lib3dsc::DrawnInstance& d = at.drawn[k];
-      const lib3dsc::Mesh& mesh = c.points[d.mesh];
       if (d.node >= 0 && size_t(d.node) < byNode.size())
       {
         byNode[size_t(d.node)].push_back(unsigned(k));
       }
-      std::string label = d.node >= 0 ? scene->keyframer.nodes[size_t(d.node)].name : mesh.name;
+      vtkPolyData* base = c.meshes[d.mesh];
+      const std::string meshName = FieldStringOf(base, "ObjectName");
+      std::string label = d.node >= 0 ? scene->keyframer.nodes[size_t(d.node)].name : meshName;
       if (!d.instance.empty())
       {
         label += "." + d.instance;
       }
-      names.push_back(stored ? mesh.name : label);
+      names.push_back(stored ? meshName : label);
       if (int(k % size_t(pieces)) != piece || d.hidden)
       {
         parts.push_back(nullptr);
         continue;
       }
-      vtkPolyData* base = c.meshes[d.mesh];
       if (stored)
       {
         parts.push_back(base); // no keyframer: the file's meshes, as AsStored gives them
@@ -759,11 +758,23 @@ int vtk3DSReader::RequestData(
       }
       auto pd = vtkSmartPointer<vtkPolyData>::New();
       pd->ShallowCopy(base);
-      if (d.node >= 0)
+      // An identity transform (a mesh no node draws, or a node that leaves the
+      // stored vertices where they are) shares the stored points and normals.
+      if (d.transform != lib3dsc::mat4_identity())
       {
-        lib3dsc::place_points(mesh, d.transform, placed);
-        auto xyz = NewArray<vtkFloatArray>("Points", 3, vtkIdType(placed.size() / 3));
-        std::copy(placed.begin(), placed.end(), xyz->GetPointer(0));
+        // Every point, copies made by the smoothing-group split included.
+        auto* from = vtkFloatArray::SafeDownCast(base->GetPoints()->GetData());
+        const vtkIdType np = from->GetNumberOfTuples();
+        auto xyz = NewArray<vtkFloatArray>("Points", 3, np);
+        const float* src = from->GetPointer(0);
+        float* dst = xyz->GetPointer(0);
+        for (vtkIdType i = 0; i < 3 * np; i += 3)
+        {
+          const std::array<double, 3> q = lib3dsc::mat4_apply(d.transform, { { src[i], src[i + 1], src[i + 2] } });
+          dst[i] = float(q[0]);
+          dst[i + 1] = float(q[1]);
+          dst[i + 2] = float(q[2]);
+        }
         vtkNew<vtkPoints> points;
         points->SetData(xyz);
         pd->SetPoints(points);
