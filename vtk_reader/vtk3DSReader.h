@@ -3,12 +3,15 @@
  * @class   vtk3DSReader
  * @brief   read Autodesk 3D Studio files (.3ds, .prj, .mli) into a partitioned collection
  *
- * One vtkPolyData per mesh object, in file order, each in its own
- * vtkPartitionedDataSet named after the object.  The vtkDataAssembly mirrors
- * the keyframer hierarchy when the file has one (meshes no node names go
- * under the root), and lists the meshes flat otherwise.
+ * One vtkPolyData per drawn mesh (Placement Keyframer, the default, below)
+ * or per mesh object in file order (AsStored), each in its own
+ * vtkPartitionedDataSet named after it.  The vtkDataAssembly mirrors the
+ * keyframer hierarchy when the file has one (AsStored: object nodes hold the
+ * meshes of their name; Keyframer: their own partition; the rest go under the
+ * root), and lists the meshes flat otherwise.
  *
- * Each polydata holds the file's vertices and one triangle per face, plus:
+ * Each polydata holds the mesh's vertices (as stored, or placed) and one
+ * triangle per face, plus:
  * - point data "TCoords" (active texture coordinates) when the file has UVs;
  * - point data "Normals" (active normals) from the smoothing groups: faces
  *   that share a group bit at a vertex share a normal, group 0 is faceted;
