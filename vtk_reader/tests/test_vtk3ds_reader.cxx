@@ -369,6 +369,23 @@ void CheckPieces(const std::string& data)
   }
   t3::check_eq(total, 38u, "frigate: 38 partitions on every piece");
   t3::check_eq(owned, 38u, "each partition on exactly one piece");
+
+  // Keyframer: drawn instance i on piece i % n (CITY.3DS: 57, instances included).
+  unsigned drawn = 0;
+  for (int piece = 0; piece < 3; ++piece)
+  {
+    vtkNew<vtk3DSReader> reader;
+    reader->SetFileName((data + "/secondreality/VISU/C/CITY.3DS").c_str());
+    reader->UpdatePiece(piece, 3, 0);
+    vtkPartitionedDataSetCollection* out = reader->GetOutput();
+    for (unsigned i = 0; i < out->GetNumberOfPartitionedDataSets(); ++i)
+      if (Partition(out, i))
+      {
+        t3::check_eq(int(i % 3), piece, "keyframer: partition " + std::to_string(i) + " on its piece");
+        ++drawn;
+      }
+  }
+  t3::check_eq(drawn, 57u, "keyframer: CITY.3DS's 57 drawn partitions once over 3 pieces");
 }
 
 // The keyframer hierarchy as the assembly.
