@@ -452,6 +452,26 @@ std::string FieldStringOf(vtkPolyData* pd, const char* name)
   return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
 }
 
+// The polydata's points (the smoothing-group copies included) through transform.
+vtkSmartPointer<vtkPoints> PlacedPoints(vtkPolyData* base, const lib3dsc::Mat4& transform)
+{
+  auto* from = vtkFloatArray::SafeDownCast(base->GetPoints()->GetData());
+  const vtkIdType np = from->GetNumberOfTuples();
+  auto xyz = NewArray<vtkFloatArray>("Points", 3, np);
+  const float* src = from->GetPointer(0);
+  float* dst = xyz->GetPointer(0);
+  for (vtkIdType i = 0; i < 3 * np; i += 3)
+  {
+    const std::array<double, 3> q = lib3dsc::mat4_apply(transform, { { src[i], src[i + 1], src[i + 2] } });
+    dst[i] = float(q[0]);
+    dst[i + 1] = float(q[1]);
+    dst[i + 2] = float(q[2]);
+  }
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(xyz);
+  return points;
+}
+
 // Each triangle's corners in the other order (for mirroring transforms).
 vtkSmartPointer<vtkCellArray> ReversedTriangles(vtkCellArray* polys)
 {
@@ -490,6 +510,16 @@ struct vtk3DSReader::Cache
   vtkSmartPointer<vtkFieldData> materials; // the material table, on every mesh too
   std::unique_ptr<lib3dsc::Placer> placer;
   std::unique_ptr<lib3dsc::KeyframerTree> tree;
+  // Per drawn instance, what the last update placed: a node that has not moved
+  // since shares those arrays again (never written once handed out).
+  struct Placed
+  {
+    lib3dsc::Mat4 transform;
+    uint32_t mesh = 0;
+    vtkSmartPointer<vtkPoints> points;
+    vtkSmartPointer<vtkDataArray> normals;
+  };
+  std::vector<Placed> placed;
 };
 
 namespace
@@ -762,28 +792,26 @@ int vtk3DSReader::RequestData(
       // stored vertices where they are) shares the stored points and normals.
       if (d.transform != lib3dsc::mat4_identity())
       {
-        // Every point, copies made by the smoothing-group split included.
-        auto* from = vtkFloatArray::SafeDownCast(base->GetPoints()->GetData());
-        const vtkIdType np = from->GetNumberOfTuples();
-        auto xyz = NewArray<vtkFloatArray>("Points", 3, np);
-        const float* src = from->GetPointer(0);
-        float* dst = xyz->GetPointer(0);
-        for (vtkIdType i = 0; i < 3 * np; i += 3)
+        c.placed.resize(at.drawn.size());
+        Cache::Placed& last = c.placed[k];
+        if (!last.points || last.transform != d.transform || last.mesh != d.mesh)
         {
-          const std::array<double, 3> q = lib3dsc::mat4_apply(d.transform, { { src[i], src[i + 1], src[i + 2] } });
-          dst[i] = float(q[0]);
-          dst[i + 1] = float(q[1]);
-          dst[i + 2] = float(q[2]);
+          last.transform = d.transform;
+          last.mesh = d.mesh;
+          last.points = PlacedPoints(base, d.transform);
+          last.normals = nullptr;
+          if (!c.normals[d.mesh].empty())
+          {
+            lib3dsc::place_normals(c.normals[d.mesh], d.transform, placed);
+            auto n = NewArray<vtkFloatArray>("Normals", 3, vtkIdType(placed.size() / 3));
+            std::copy(placed.begin(), placed.end(), n->GetPointer(0));
+            last.normals = n;
+          }
         }
-        vtkNew<vtkPoints> points;
-        points->SetData(xyz);
-        pd->SetPoints(points);
-        if (!c.normals[d.mesh].empty())
+        pd->SetPoints(last.points);
+        if (last.normals)
         {
-          lib3dsc::place_normals(c.normals[d.mesh], d.transform, placed);
-          auto n = NewArray<vtkFloatArray>("Normals", 3, vtkIdType(placed.size() / 3));
-          std::copy(placed.begin(), placed.end(), n->GetPointer(0));
-          pd->GetPointData()->SetNormals(n);
+          pd->GetPointData()->SetNormals(last.normals);
         }
         if (d.mirrors)
         {

@@ -589,17 +589,21 @@ void CheckKeyframerHand(const std::string& work)
   t3::check(range && range[0] == 0 && range[1] == 10, "hand: time range 0..10");
   const int expectShown[] = { 4, 3, 4 }; // at frames 0, 5, 8
   const double frames[] = { 0, 5, 8 };
+  std::vector<vtkPoints*> mirrorPoints;
   for (int s = 0; s < 3; ++s)
   {
     reader->UpdateTimeStep(frames[s]);
     vtkPartitionedDataSetCollection* out = reader->GetOutput();
     t3::check_eq(out->GetNumberOfPartitionedDataSets(), 4u, "hand: 4 partitions at every time");
+    mirrorPoints.push_back(Partition(out, 1) ? Partition(out, 1)->GetPoints() : nullptr);
     int shown = 0;
     for (unsigned i = 0; i < 4; ++i)
       shown += Partition(out, i) != nullptr;
     t3::check_eq(shown, expectShown[s], "hand: shown partitions at frame " + std::to_string(int(frames[s])));
   }
   t3::check_eq(reader->GetNumberOfFileReads(), 1, "hand: one read for three time steps");
+  t3::check(mirrorPoints[0] && mirrorPoints[0] == mirrorPoints[1] && mirrorPoints[1] == mirrorPoints[2],
+    "hand: a node that does not move keeps its placed points over time steps");
   vtkPartitionedDataSetCollection* out = reader->GetOutput();
   t3::check_eq(Name(out, 1), std::string("A.mirror"), "hand: the instance's partition name");
   t3::check_eq(Name(out, 3), std::string("B"), "hand: B, drawn by no node, as stored");
