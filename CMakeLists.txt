@@ -14,6 +14,7 @@ option(LIB3DSC_BUILD_PARAVIEW "Build the ParaView 5.11 plugin" OFF)
 option(LIB3DSC_BUILD_OPENMESH "Build the OpenMesh IO module" OFF)
 option(LIB3DSC_BUILD_MESHLAB "Build the MeshLab 2020.09 IO plugin" OFF)
 option(LIB3DSC_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
+option(LIB3DSC_BUILD_PYTHON "Build the Python module lib3dsc (nanobind) and its tests" OFF)
 option(LIB3DSC_BUILD_BENCH "Build the benchmark generator and peer harnesses" OFF)
 option(LIB3DSC_WITH_STDIO "Include the FILE*/path helpers (hosted builds)" ON)
 option(LIB3DSC_WERROR "Treat warnings as errors in the core" ON)
@@ -26,7 +27,7 @@ add_subdirectory(lib3dsc)
 
 # C++ adapters: the scene layer they share (lib3dsc::cxx), then the VTK reader.
 if(LIB3DSC_BUILD_CXX OR LIB3DSC_BUILD_VTK OR LIB3DSC_BUILD_PARAVIEW OR LIB3DSC_BUILD_OPENMESH
-   OR LIB3DSC_BUILD_MESHLAB)
+   OR LIB3DSC_BUILD_MESHLAB OR LIB3DSC_BUILD_PYTHON)
   if(NOT TARGET lib3dsc_cxx)
     add_subdirectory(lib3dsc/cxx)
   endif()
@@ -45,6 +46,10 @@ endif()
 
 if(LIB3DSC_BUILD_MESHLAB)
   add_subdirectory(meshlab_io)
+endif()
+
+if(LIB3DSC_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(LIB3DSC_BUILD_BENCH)

@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The parts of the _lib3dsc extension, each adding its functions to it.
+#ifndef LIB3DSC_PY_BINDINGS_HPP
+#define LIB3DSC_PY_BINDINGS_HPP
+
+#include <string>
+
+#include <nanobind/nanobind.h>
+
+#include "lib3dsc/lib3dsc.h"
+
+namespace lib3dsc_py {
+
+// The project's string rule for names and file names as Python str:
+// UTF-8 when the bytes are valid UTF-8, else each byte as Latin-1 (never fails).
+nanobind::str to_str(const std::string &bytes);
+nanobind::str to_str(const char *bytes);
+
+// What lib3dsc.Error is made of: message (lib3dsc_format_error's unless given),
+// code, offset, chunk_path.
+nanobind::dict error_dict(const lib3dsc_error &e, const std::string &message = {});
+
+void add_read(nanobind::module_ &m);      // read.cpp: _read_path, _read_bytes
+void add_inspect(nanobind::module_ &m);   // inspect.cpp: _info, _ChunkWalker
+void add_write(nanobind::module_ &m);     // write.cpp: _write
+
+}  // namespace lib3dsc_py
+
+#endif

@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "drawn_scene.hpp"
+
+#include <utility>
+
+namespace lib3dsc_py {
+namespace {
+
+// The mesh matrix (3 axes, origin) as a row-major 4x4 acting on columns.
+std::array<double, 16> mesh_matrix(const lib3dsc::Mesh &m)
+{
+    const auto &a = m.matrix;
+    return {{a[0], a[3], a[6], a[9], a[1], a[4], a[7], a[10], a[2], a[5], a[8], a[11], 0, 0, 0, 1}};
+}
+
+// Copies or moves (when `last`) the per-vertex and per-face data of src.
+void fill(lib3dsc::Mesh &src, bool last, bool mirrored, OutMesh &out)
+{
+    out.name = src.name;
+    out.hidden = src.hidden;
+    out.has_uv = !src.uvs.empty();
+    const size_t n = src.faces.size();
+    out.faces.resize(n * 3);
+    out.edge_flags.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        const lib3dsc::Face &f = src.faces[i];
+        out.faces[i * 3] = f.a;
+        out.faces[i * 3 + 1] = mirrored ? f.c : f.b;
+        out.faces[i * 3 + 2] = mirrored ? f.b : f.c;
+        out.edge_flags[i] = f.flags;
+    }
+    if (last) {
+        out.uv = std::move(src.uvs);
+        out.smoothing = std::move(src.smoothing);
+        out.face_material = std::move(src.face_material);
+        std::vector<lib3dsc::Face>().swap(src.faces);
+    } else {
+        out.uv = src.uvs;
+        out.smoothing = src.smoothing;
+        out.face_material = src.face_material;
+    }
+}
+
+void as_stored(DrawnScene &d)
+{
+    auto &meshes = d.scene.meshes;
+    d.meshes.resize(meshes.size());
+    for (size_t i = 0; i < meshes.size(); ++i) {
+        OutMesh &o = d.meshes[i];
+        o.mesh_index = static_cast<uint32_t>(i);
+        o.matrix = mesh_matrix(meshes[i]);
+        fill(meshes[i], true, false, o);
+        o.points = std::move(meshes[i].points);
+    }
+}
+
+void placed(DrawnScene &d, const ReadRequest &req)
+{
+    auto &meshes = d.scene.meshes;
+    lib3dsc::Placer placer(d.scene);
+    lib3dsc::PlaceOptions po;
+    po.frame = req.frame;
+    lib3dsc::Placement at = placer.place(po);
+    d.frame = at.frame;
+    d.placement_warnings = at.warnings;
+    for (const std::string &w : placer.warnings())
+        d.placement_warnings.push_back(w);
+    // The last drawing of each mesh may take its vectors instead of copying.
+    std::vector<size_t> uses(meshes.size(), 0);
+    for (const lib3dsc::DrawnInstance &di : at.drawn)
+        if (!di.hidden)
+            ++uses[di.mesh];
+    const lib3dsc::Mat4 identity = lib3dsc::mat4_identity();
+    for (const lib3dsc::DrawnInstance &di : at.drawn) {
+        if (di.hidden)
+            continue;
+        lib3dsc::Mesh &src = meshes[di.mesh];
+        const bool last = --uses[di.mesh] == 0;
+        d.meshes.emplace_back();
+        OutMesh &o = d.meshes.back();
+        o.mesh_index = di.mesh;
+        o.node = di.node;
+        o.instance = di.instance;
+        o.mirrored = di.mirrors;
+        o.matrix = di.transform;
+        if (last && di.transform == identity)
+            o.points = std::move(src.points);
+        else
+            lib3dsc::place_points(src, di.transform, o.points);
+        fill(src, last, di.mirrors, o);
+        if (last)
+            std::vector<float>().swap(src.points);
+    }
+    // a morph can make a mesh's name differ from the node's own mesh: keep the node's
+    for (OutMesh &o : d.meshes)
+        if (o.node >= 0)
+            o.name = d.scene.keyframer.nodes[static_cast<size_t>(o.node)].name;
+}
+
+void finish(const ReadRequest &req, DrawnScene &d)
+{
+    if (req.keyframer)
+        placed(d, req);
+    else
+        as_stored(d);
+    d.scene.meshes.clear();
+    d.scene.meshes.shrink_to_fit();
+}
+
+lib3dsc::ReadOptions options(const ReadRequest &req)
+{
+    lib3dsc::ReadOptions opt;
+    opt.strict = req.strict;
+    return opt;
+}
+
+}  // namespace
+
+void read_path(const std::string &path, const ReadRequest &req, DrawnScene &out)
+{
+    out.result = lib3dsc::read_path(path, out.scene, options(req));
+    finish(req, out);
+}
+
+void read_buffer(const void *data, size_t size, const ReadRequest &req, DrawnScene &out)
+{
+    out.result = lib3dsc::read_buffer(data, size, out.scene, options(req));
+    finish(req, out);
+}
+
+}  // namespace lib3dsc_py

@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The Python module's read step, without Python: a Scene read by the scene
+// layer, its meshes as stored or as the keyframer draws them (Placer), each
+// in the arrays the module hands to numpy (faces widened to uint32, the
+// edge flags apart).  Runs with the GIL released.
+#ifndef LIB3DSC_PY_DRAWN_SCENE_HPP
+#define LIB3DSC_PY_DRAWN_SCENE_HPP
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lib3dsc/placement.hpp"
+#include "lib3dsc/scene.hpp"
+
+namespace lib3dsc_py {
+
+struct OutMesh {
+    std::string name;
+    uint32_t mesh_index = 0;      // the stored mesh (Scene::meshes order)
+    int node = -1;                // keyframer node drawing it, -1: as stored
+    std::string instance;         // the node's INSTANCE_NAME
+    bool mirrored = false;        // the transform mirrors (winding reversed)
+    bool hidden = false;          // OBJ_HIDDEN on the stored mesh
+    std::vector<float> points;    // x y z per vertex
+    std::vector<float> uv;        // u v per vertex, or empty
+    bool has_uv = false;
+    std::vector<uint32_t> faces;  // a b c per face
+    std::vector<uint16_t> edge_flags;
+    std::vector<uint32_t> smoothing;
+    std::vector<int32_t> face_material;
+    std::array<double, 16> matrix{};   // row-major 4x4
+};
+
+struct ReadRequest {
+    bool strict = false;
+    bool keyframer = true;             // false: as stored
+    std::optional<double> frame;       // keyframer only; default the segment start
+};
+
+struct DrawnScene {
+    lib3dsc::Scene scene;              // its meshes moved out into `meshes`
+    lib3dsc::ReadResult result;
+    std::vector<OutMesh> meshes;
+    double frame = 0;                  // the time placed at (keyframer)
+    std::vector<std::string> placement_warnings;
+};
+
+// Read from a path or a buffer, then place.  Never throws for bad input
+// (the result says); std::bad_alloc propagates.
+void read_path(const std::string &path, const ReadRequest &req, DrawnScene &out);
+void read_buffer(const void *data, size_t size, const ReadRequest &req, DrawnScene &out);
+
+}  // namespace lib3dsc_py
+
+#endif

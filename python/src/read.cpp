@@ -1,0 +1,259 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// _read_path / _read_bytes: a DrawnScene (drawn_scene.cpp, GIL released)
+// as plain dicts and numpy arrays; python/lib3dsc/_scene.py makes them
+// objects.  Arrays take over the vectors: no element is copied here.
+#include <utility>
+
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+
+#include "bindings.hpp"
+#include "drawn_scene.hpp"
+
+namespace nb = nanobind;
+
+namespace lib3dsc_py {
+namespace {
+
+// A numpy array owning the vector's buffer (rows x cols, or rows alone).
+template <class T>
+nb::object array_of(std::vector<T> &&v, size_t cols)
+{
+    auto *held = new std::vector<T>(std::move(v));
+    if (held->empty())
+        held->reserve(1);   // a valid data pointer for a (0, cols) array
+    nb::capsule owner(held, [](void *p) noexcept { delete static_cast<std::vector<T> *>(p); });
+    const size_t rows = cols ? held->size() / cols : held->size();
+    const size_t shape[2] = {rows, cols};
+    return nb::ndarray<nb::numpy, T>(held->data(), cols ? 2 : 1, shape, owner).cast();
+}
+
+template <class T, size_t N>
+nb::object array_copy(const std::array<T, N> &a, size_t cols)
+{
+    return array_of(std::vector<T>(a.begin(), a.end()), cols);
+}
+
+nb::list str_list(const std::vector<std::string> &v)
+{
+    nb::list out;
+    for (const std::string &s : v)
+        out.append(to_str(s));
+    return out;
+}
+
+nb::dict mesh_dict(OutMesh &m)
+{
+    nb::dict d;
+    d["name"] = to_str(m.name);
+    d["mesh_index"] = m.mesh_index;
+    d["node"] = m.node;
+    d["instance"] = to_str(m.instance);
+    d["mirrored"] = m.mirrored;
+    d["hidden"] = m.hidden;
+    d["points"] = array_of(std::move(m.points), 3);
+    d["faces"] = array_of(std::move(m.faces), 3);
+    d["uv"] = m.has_uv ? array_of(std::move(m.uv), 2) : nb::none();
+    d["face_material"] = array_of(std::move(m.face_material), 0);
+    d["smoothing"] = array_of(std::move(m.smoothing), 0);
+    d["edge_flags"] = array_of(std::move(m.edge_flags), 0);
+    d["matrix"] = array_copy(m.matrix, 4);
+    return d;
+}
+
+nb::dict map_dict(const lib3dsc::MapInfo &mi)
+{
+    nb::dict d;
+    d["chunk_id"] = mi.chunk_id;
+    d["kind"] = to_str(mi.kind);
+    d["file_name"] = to_str(mi.file_name);
+    d["amount"] = mi.amount;
+    d["u_scale"] = mi.u_scale;
+    d["v_scale"] = mi.v_scale;
+    d["u_offset"] = mi.u_offset;
+    d["v_offset"] = mi.v_offset;
+    d["rotation"] = mi.rotation;
+    d["tiling"] = mi.tiling;
+    return d;
+}
+
+nb::tuple rgb(const lib3dsc::Rgb &c)
+{
+    return nb::make_tuple(c[0], c[1], c[2]);
+}
+
+nb::dict material_dict(const lib3dsc::Material &mat)
+{
+    nb::dict d;
+    d["name"] = to_str(mat.name);
+    d["defined"] = mat.defined;
+    d["ambient"] = rgb(mat.ambient);
+    d["diffuse"] = rgb(mat.diffuse);
+    d["specular"] = rgb(mat.specular);
+    d["shininess"] = mat.shininess;
+    d["shininess_strength"] = mat.shininess_strength;
+    d["transparency"] = mat.transparency;
+    d["self_illum"] = mat.self_illum;
+    d["two_sided"] = mat.two_sided;
+    d["shading"] = mat.shading;
+    nb::list maps;
+    for (const lib3dsc::MapInfo &mi : mat.maps)
+        maps.append(map_dict(mi));
+    d["maps"] = maps;
+    return d;
+}
+
+nb::dict light_dict(const lib3dsc::Light &l)
+{
+    nb::dict d;
+    d["name"] = to_str(l.name);
+    d["position"] = rgb(l.position);
+    d["color"] = rgb(l.color);
+    d["multiplier"] = l.multiplier;
+    d["off"] = l.off;
+    d["spot"] = l.spot;
+    d["target"] = rgb(l.target);
+    d["hotspot"] = l.hotspot;
+    d["falloff"] = l.falloff;
+    return d;
+}
+
+nb::dict camera_dict(const lib3dsc::Camera &c)
+{
+    nb::dict d;
+    d["name"] = to_str(c.name);
+    d["position"] = rgb(c.position);
+    d["target"] = rgb(c.target);
+    d["roll"] = c.roll;
+    d["lens"] = c.lens;
+    d["near_range"] = c.near_range;
+    d["far_range"] = c.far_range;
+    return d;
+}
+
+nb::dict track_dict(const lib3dsc::Track &t)
+{
+    std::vector<uint32_t> frames;
+    std::vector<float> values;
+    nb::list morph;
+    for (const lib3dsc::Key &k : t.keys) {
+        frames.push_back(k.frame);
+        values.insert(values.end(), k.value.begin(), k.value.end());
+        if (!k.morph_name.empty())
+            morph.append(to_str(k.morph_name));
+    }
+    nb::dict d;
+    d["chunk_id"] = t.chunk_id;
+    d["flags"] = t.flags;
+    d["frames"] = array_of(std::move(frames), 0);
+    d["values"] = array_of(std::move(values), 4);
+    d["morph_names"] = morph;
+    return d;
+}
+
+nb::dict node_dict(const lib3dsc::KeyframerNode &n)
+{
+    nb::dict d;
+    d["chunk_id"] = n.chunk_id;
+    d["id"] = n.id;
+    d["parent"] = n.parent == 0xFFFF ? -1 : int(n.parent);
+    d["name"] = to_str(n.name);
+    d["instance"] = to_str(n.instance);
+    d["flags1"] = n.flags1;
+    d["flags2"] = n.flags2;
+    d["pivot"] = rgb(n.pivot);
+    d["bbox"] = n.has_bbox ? nb::object(nb::make_tuple(n.bbox[0], n.bbox[1], n.bbox[2], n.bbox[3],
+                                                       n.bbox[4], n.bbox[5]))
+                           : nb::none();
+    nb::list tracks;
+    for (const lib3dsc::Track &t : n.tracks)
+        tracks.append(track_dict(t));
+    d["tracks"] = tracks;
+    return d;
+}
+
+nb::dict scene_dict(DrawnScene &ds)
+{
+    const lib3dsc::Scene &s = ds.scene;
+    nb::dict d;
+    d["ok"] = ds.result.ok;
+    d["error"] = ds.result.ok ? nb::object(nb::none()) : nb::object(error_dict(ds.result.error, ds.result.message));
+    d["version"] = s.version;
+    d["mesh_version"] = s.mesh_version;
+    d["master_scale"] = s.master_scale;
+    nb::list meshes, materials, lights, cameras, nodes;
+    for (OutMesh &m : ds.meshes)
+        meshes.append(mesh_dict(m));
+    ds.meshes.clear();
+    for (const lib3dsc::Material &mat : s.materials)
+        materials.append(material_dict(mat));
+    for (const lib3dsc::Light &l : s.lights)
+        lights.append(light_dict(l));
+    for (const lib3dsc::Camera &c : s.cameras)
+        cameras.append(camera_dict(c));
+    for (const lib3dsc::KeyframerNode &n : s.keyframer.nodes)
+        nodes.append(node_dict(n));
+    d["meshes"] = meshes;
+    d["materials"] = materials;
+    d["lights"] = lights;
+    d["cameras"] = cameras;
+    d["nodes"] = nodes;
+    d["frames"] = s.has_frames ? nb::object(nb::make_tuple(s.frame_start, s.frame_end)) : nb::none();
+    d["current_frame"] = s.keyframer.has_current_frame ? nb::object(nb::float_(s.keyframer.current_frame()))
+                                                       : nb::none();
+    d["frame"] = ds.frame;
+    d["warnings"] = str_list(s.warnings);
+    d["warning_count"] = s.warning_count;
+    d["placement_warnings"] = str_list(ds.placement_warnings);
+    return d;
+}
+
+ReadRequest request(bool strict, const std::string &placement, std::optional<double> frame)
+{
+    ReadRequest req;
+    req.strict = strict;
+    if (placement == "keyframer")
+        req.keyframer = true;
+    else if (placement == "as_stored")
+        req.keyframer = false;
+    else
+        throw nb::value_error("placement must be \"keyframer\" or \"as_stored\"");
+    if (frame && !req.keyframer)
+        throw nb::value_error("frame applies to placement=\"keyframer\" only");
+    req.frame = frame;
+    return req;
+}
+
+}  // namespace
+
+void add_read(nb::module_ &m)
+{
+    m.def(
+        "_read_path",
+        [](const std::string &path, bool strict, const std::string &placement, std::optional<double> frame) {
+            const ReadRequest req = request(strict, placement, frame);
+            DrawnScene ds;
+            {
+                nb::gil_scoped_release unlocked;
+                read_path(path, req, ds);
+            }
+            return scene_dict(ds);
+        },
+        nb::arg("path"), nb::arg("strict"), nb::arg("placement"), nb::arg("frame").none());
+    m.def(
+        "_read_bytes",
+        [](nb::bytes data, bool strict, const std::string &placement, std::optional<double> frame) {
+            const ReadRequest req = request(strict, placement, frame);
+            DrawnScene ds;
+            {
+                // data is immutable and referenced by the caller for the whole call
+                nb::gil_scoped_release unlocked;
+                read_buffer(data.c_str(), data.size(), req, ds);
+            }
+            return scene_dict(ds);
+        },
+        nb::arg("data"), nb::arg("strict"), nb::arg("placement"), nb::arg("frame").none());
+}
+
+}  // namespace lib3dsc_py
