@@ -155,9 +155,7 @@ def write(target: Union[str, "os.PathLike[str]", BinaryIO], scene_or_arrays: Any
         spec = dict(scene_or_arrays or {}, **arrays)
         names = spec.pop("material_names", None) or []
         meshes = [_mesh_arrays(spec.pop("name", "mesh"), **spec)]
-        materials = [dict(name=n, ambient=(0.2, 0.2, 0.2), diffuse=(0.8, 0.8, 0.8), specular=(0.0, 0.0, 0.0),
-                          shininess=0.0, shininess_strength=0.0, transparency=0.0, two_sided=False, maps=[])
-                     for n in names]
+        materials = [vars(Material.plain(n)) for n in names]
     for m in meshes:
         fm = m["face_material"]
         if fm is not None and len(fm) and fm.max() >= len(materials):

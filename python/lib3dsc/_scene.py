@@ -80,6 +80,13 @@ class Material:
     shading: int
     maps: List[Map] = field(default_factory=list)
 
+    @classmethod
+    def plain(cls, name: str) -> "Material":
+        """A grey material of that name, for writing arrays that only name materials."""
+        return cls(name=name, defined=True, ambient=(0.2, 0.2, 0.2), diffuse=(0.8, 0.8, 0.8),
+                   specular=(0.0, 0.0, 0.0), shininess=0.0, shininess_strength=0.0, transparency=0.0,
+                   self_illum=0.0, two_sided=False, shading=3)
+
 
 @dataclass
 class Light:
