@@ -37,10 +37,13 @@ else()
     configure_file(lib3dsc/${f} "${pkg}/${f}" COPYONLY)
   endforeach()
   if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
+    add_executable(python_scene_digest tests/scene_digest.cpp)
+    target_link_libraries(python_scene_digest PRIVATE lib3dsc::cxx)
+    target_compile_options(python_scene_digest PRIVATE ${LIB3DSC_CXX_WARNINGS})
     add_test(NAME python:pytest
       COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/tests")
     set_tests_properties(python:pytest PROPERTIES ENVIRONMENT
-      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LIB3DSC_DATA=${PROJECT_SOURCE_DIR}/data;LIB3DSC_TOOL=$<TARGET_FILE:3dsc>")
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LIB3DSC_DATA=${PROJECT_SOURCE_DIR}/data;LIB3DSC_TOOL=$<TARGET_FILE:3dsc>;LIB3DSC_DIGEST=$<TARGET_FILE:python_scene_digest>")
     add_test(NAME python:pip-install
       COMMAND ${CMAKE_COMMAND} -DPYTHON=/usr/bin/python3 -DSOURCE=${PROJECT_SOURCE_DIR}
               -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pip-install -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install.cmake)
