@@ -1,4 +1,5 @@
-"""`import lib3dsc.meshio` registers the "3ds" format (.3ds) with meshio.
+"""`import lib3dsc.meshio` registers the "3ds" format (.3ds, and 3D Studio
+projects .prj, which hold the same sections) with meshio.
 
 meshio.read("x.3ds") gives every drawn mesh's points (one points array, the
 meshes one after another) and one "triangle" cell block per mesh, with cell
@@ -73,4 +74,4 @@ def write(filename, mesh: "_meshio.Mesh", **kwargs) -> None:
     _write(filename, scene)
 
 
-_meshio.register_format("3ds", [".3ds"], read, {"3ds": write})
+_meshio.register_format("3ds", [".3ds", ".prj"], read, {"3ds": write})

@@ -93,3 +93,4 @@ def load_3ds(file_obj, file_type=None, resolver=None, metadata=None, **kwargs):
 
 
 _trimesh.exchange.load.mesh_loaders["3ds"] = load_3ds
+_trimesh.exchange.load.mesh_loaders["prj"] = load_3ds   # 3D Studio projects: the same sections
