@@ -26,7 +26,7 @@ target_include_directories(lib3dsc_python PRIVATE ${PROJECT_SOURCE_DIR}/lib3dsc/
 target_link_libraries(lib3dsc_python PRIVATE lib3dsc::cxx lib3dsc::core)
 target_compile_options(lib3dsc_python PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${LIB3DSC_CXX_WARNINGS}>)
 
-set(lib3dsc_py_files __init__.py __init__.pyi _scene.py meshio.py trimesh.py py.typed)
+set(lib3dsc_py_files __init__.py __init__.pyi _lib3dsc.pyi _scene.py meshio.py trimesh.py py.typed)
 if(SKBUILD)
   install(TARGETS lib3dsc_python LIBRARY DESTINATION lib3dsc COMPONENT python)
 else()
@@ -44,6 +44,22 @@ else()
       COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/tests")
     set_tests_properties(python:pytest PROPERTIES ENVIRONMENT
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LIB3DSC_DATA=${PROJECT_SOURCE_DIR}/data;LIB3DSC_TOOL=$<TARGET_FILE:3dsc>;LIB3DSC_DIGEST=$<TARGET_FILE:python_scene_digest>")
+    if(LIB3DSC_BUILD_VTK)
+      # Debian's python3 (vtkmodules; its numpy) with both build trees, in both orders.
+      set(vtk_tree "${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}")
+      set(pip_tree "${CMAKE_BINARY_DIR}/python")
+      foreach(order "${pip_tree}:${vtk_tree}" "${vtk_tree}:${pip_tree}")
+        string(FIND "${order}" "${pip_tree}" at)
+        if(at EQUAL 0)
+          set(name python:with-vtk:pip-first)
+        else()
+          set(name python:with-vtk:vtk-first)
+        endif()
+        add_test(NAME ${name} COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/tests/both_packages.py"
+          "${PROJECT_SOURCE_DIR}/data" "${pip_tree}" "${vtk_tree}")
+        set_tests_properties(${name} PROPERTIES ENVIRONMENT "PYTHONPATH=${order}")
+      endforeach()
+    endif()
     add_test(NAME python:pip-install
       COMMAND ${CMAKE_COMMAND} -DPYTHON=/usr/bin/python3 -DSOURCE=${PROJECT_SOURCE_DIR}
               -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pip-install -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install.cmake)

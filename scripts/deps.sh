@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages a build needs, if any is missing.
-# Usage: scripts/deps.sh GROUP...   (groups: core, test, bench, openmesh, paraview, vtk, meshlab, hardening, fresh)
+# Usage: scripts/deps.sh GROUP...   (groups: core, test, python, bench, openmesh, paraview, vtk, meshlab, hardening, fresh)
 set -euo pipefail
 
 pkgs=()
@@ -9,6 +9,8 @@ for group in "$@"; do
     core)  pkgs+=(build-essential cmake ninja-build python3) ;;
     # libclang-rt-14-dev: clang's sanitizer and libFuzzer runtimes, only a Recommends (of libclang-common-14-dev)
     test)  pkgs+=(build-essential cmake ninja-build python3 pkg-config clang libclang-rt-14-dev llvm binutils) ;;
+    # the Python package's venv (from Debian's python3) and its headers; pip fills the venv
+    python) pkgs+=(python3 python3-venv python3-dev) ;;
     bench) pkgs+=(lib3ds-dev libassimp-dev hyperfine time) ;;
     openmesh) pkgs+=(libopenmesh-dev libopenmesh-apps) ;;
     # VTK 9.1 and its Python modules, for vtk3DSReader and its wrapping

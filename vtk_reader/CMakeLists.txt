@@ -69,14 +69,12 @@ vtk_module_wrap_python(
   CMAKE_DESTINATION "${LIB3DSC_INSTALL_CMAKEDIR}"
   INSTALL_HEADERS OFF
   BUILD_STATIC OFF)
-foreach(f lib3dsc_init:__init__ lib3dsc_vtk:vtk)
-  string(REPLACE ":" ";" f "${f}")
-  list(GET f 0 src)
-  list(GET f 1 dst)
-  configure_file(python/${src}.py "${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}/lib3dsc/${dst}.py" COPYONLY)
-  install(FILES "${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}/lib3dsc/${dst}.py"
-    DESTINATION "${lib3dsc_python_dest}/lib3dsc")
-endforeach()
+# Only lib3dsc/vtk.py, no __init__.py: the VTK tree's lib3dsc is a namespace
+# portion, so the pip package (python/, whose __init__.py extends __path__)
+# and this one never shadow each other; `import lib3dsc.vtk` works either way.
+configure_file(python/lib3dsc_vtk.py "${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}/lib3dsc/vtk.py" COPYONLY)
+install(FILES "${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}/lib3dsc/vtk.py"
+  DESTINATION "${lib3dsc_python_dest}/lib3dsc")
 
 # ---- 3dsc-convert: next to 3dsc, which execs it for `3dsc convert` ----
 add_executable(3dsc-convert tools/3dsc_convert.cxx)

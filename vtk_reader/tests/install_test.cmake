@@ -2,11 +2,15 @@
 # install:prefix (nothing from the build tree on the paths); output in WORK.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-foreach(f "${PYDEST}/lib3dsc/__init__.py" "${PYDEST}/lib3dsc/vtk.py" bin/3dsc bin/3dsc-convert)
+foreach(f "${PYDEST}/lib3dsc/vtk.py" bin/3dsc bin/3dsc-convert)
   if(NOT EXISTS "${PREFIX}/${f}")
     message(FATAL_ERROR "not installed: ${f}")
   endif()
 endforeach()
+# a namespace portion: an __init__.py here would shadow the pip package's (python/README.md)
+if(EXISTS "${PREFIX}/${PYDEST}/lib3dsc/__init__.py")
+  message(FATAL_ERROR "installed: ${PYDEST}/lib3dsc/__init__.py")
+endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH "PYTHONPATH=${PREFIX}/${PYDEST}"
     ${PYTHON} -c "from lib3dsc.vtk import vtk3DSReader; import lib3dsc.vtk as m; print(m.__file__)"
   RESULT_VARIABLE rc OUTPUT_VARIABLE where ERROR_VARIABLE err)
