@@ -19,8 +19,11 @@ scene = lib3dsc.read(path)
 reader = vtk3DSReader()
 reader.SetFileName(path)
 reader.Update()
-blocks = reader.GetOutput().GetNumberOfBlocks()
+out = reader.GetOutput()
+blocks = out.GetNumberOfPartitionedDataSets()
+faces = sum(out.GetPartition(i, 0).GetNumberOfCells() for i in range(blocks))
 points = sum(len(m.points) for m in scene.meshes)
 assert blocks == len(scene.meshes) == 4, (blocks, len(scene.meshes))
+assert faces == sum(len(m.faces) for m in scene.meshes) == 156, faces
 assert points == 116, points
-print(f"both packages: lib3dsc.read {len(scene.meshes)} meshes, {points} points; vtk3DSReader {blocks} blocks")
+print(f"both packages: lib3dsc.read {len(scene.meshes)} meshes, {points} points; vtk3DSReader {blocks} blocks, {faces} faces")
