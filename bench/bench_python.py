@@ -21,6 +21,9 @@ import resource, sys, time
 sys.path.insert(0, sys.argv[1])
 import lib3dsc
 path, placement = sys.argv[2], sys.argv[3]
+if placement == "none":   # the interpreter, numpy and the module alone
+    print(json.dumps(dict(peak_mib=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)))
+    sys.exit(0)
 t = time.perf_counter()
 s = lib3dsc.read(path, placement=placement)
 ms = (time.perf_counter() - t) * 1e3
@@ -62,20 +65,21 @@ def main():
         rows["cxx"].append(cxx_run(a.build, path))
         rows["keyframer"].append(python_run(a.build, path, "keyframer"))
         rows["as_stored"].append(python_run(a.build, path, "as_stored"))
-    c = rows["cxx"][0]
-    print(json.dumps(c))
+    base = python_run(a.build, path, "none")["peak_mib"]
+    print(json.dumps(rows["cxx"][0]))
     cxx_ms = statistics.median(r["read_ms"] + r["placer_ms"] + r["first_place_ms"] for r in rows["cxx"])
     cxx_peak = max(r["peak_mib"] for r in rows["cxx"])
     print(f"file: {path}, {os.path.getsize(path) / 1e6:.0f} MB, {rows['keyframer'][0]['vertices']} vertices, "
           f"{rows['keyframer'][0]['faces']} faces, {rows['keyframer'][0]['meshes']} meshes; median of {a.runs}\n")
-    print("| reader | time | / C++ | peak RSS | numpy arrays |")
-    print("|---|---:|---:|---:|---:|")
-    print(f"| C++ scene layer: read (meshes kept) + Placer + place all | {cxx_ms:.0f} ms | 1.00 | {cxx_peak:.0f} MiB | |")
+    print("| reader | time | / C++ | peak RSS | numpy arrays | peak - arrays - import |")
+    print("|---|---:|---:|---:|---:|---:|")
+    print(f"| C++ scene layer: read (meshes kept) + Placer + place all | {cxx_ms:.0f} ms | 1.00 | {cxx_peak:.0f} MiB | | |")
     for key in ("keyframer", "as_stored"):
         ms = statistics.median(r["ms"] for r in rows[key])
         peak = max(r["peak_mib"] for r in rows[key])
         print(f"| lib3dsc.read(placement=\"{key}\") | {ms:.0f} ms | {ms / cxx_ms:.2f} | {peak:.0f} MiB | "
-              f"{rows[key][0]['array_mib']:.0f} MiB |")
+              f"{rows[key][0]['array_mib']:.0f} MiB | {peak - rows[key][0]['array_mib'] - base:.0f} MiB |")
+    print(f"\n(import lib3dsc alone: {base:.0f} MiB peak RSS)")
 
 
 if __name__ == "__main__":
