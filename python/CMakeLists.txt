@@ -43,7 +43,7 @@ else()
     add_test(NAME python:pytest
       COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/tests")
     set_tests_properties(python:pytest PROPERTIES ENVIRONMENT
-      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LIB3DSC_DATA=${PROJECT_SOURCE_DIR}/data;LIB3DSC_TOOL=$<TARGET_FILE:3dsc>;LIB3DSC_DIGEST=$<TARGET_FILE:python_scene_digest>")
+      "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;LIB3DSC_DATA=${PROJECT_SOURCE_DIR}/data;LIB3DSC_TOOL=$<TARGET_FILE:3dsc>;LIB3DSC_DIGEST=$<TARGET_FILE:python_scene_digest>")
     if(LIB3DSC_BUILD_VTK)
       # Debian's python3 (vtkmodules; its numpy) with both build trees, in both orders.
       set(vtk_tree "${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}")
@@ -57,7 +57,7 @@ else()
         endif()
         add_test(NAME ${name} COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/tests/both_packages.py"
           "${PROJECT_SOURCE_DIR}/data" "${pip_tree}" "${vtk_tree}")
-        set_tests_properties(${name} PROPERTIES ENVIRONMENT "PYTHONPATH=${order}")
+        set_tests_properties(${name} PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${order}")
       endforeach()
     endif()
     add_test(NAME python:pip-install
