@@ -55,16 +55,12 @@ def test_trimesh_agrees_with_read(row):
     s = lib3dsc.read(data_path(row["file"]))
     t = trimesh.load(data_path(row["file"]), process=False)
     assert isinstance(t, trimesh.Scene)
-    geoms = list(t.geometry.values())
-    assert len(geoms) == len([x for x in s.meshes if len(x.faces)]) or len(geoms) == len(s.meshes)
-    named = {g.metadata["name"]: g for g in geoms}
-    for x in s.meshes:
-        key = f"{x.name}:{x.instance}" if x.instance else x.name
-        candidates = [g for k, g in named.items() if k == key or k.startswith(key + ".")]
-        if not len(x.faces):
-            continue
-        assert any(np.array_equal(np.asarray(g.vertices, np.float32), x.points) and
-                   np.array_equal(g.faces, x.faces) for g in candidates), key
+    assert len(t.geometry) == len(s.meshes)
+    for (key, g), x in zip(t.geometry.items(), s.meshes):   # in read's order
+        assert key == g.metadata["name"] and key.split(":")[0].startswith(x.name)
+        assert g.metadata["node"] == x.node
+        assert np.array_equal(np.asarray(g.vertices, np.float32), x.points)
+        assert np.array_equal(g.faces, x.faces)
 
 
 def test_trimesh_textures_found_ignoring_case():
