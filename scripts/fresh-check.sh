@@ -100,6 +100,18 @@ git -C "$root/lib3dsc" fetch -q "$src" "$head" 2>/dev/null || git -C "$root/lib3
 git -C "$root/lib3dsc" checkout -q --detach "$head"
 echo "==== fresh-check: /lib3dsc at $(git -C "$root/lib3dsc" log -1 --format='%h %s')"
 cp -L /etc/resolv.conf "$root/etc/resolv.conf"
+# The machine's own way out, not the project's: the CA certificates it trusts (this
+# workplace reaches the package registries through its own CA) and pip's settings.
+# Kept where update-ca-certificates finds them again when a package reinstalls the bundle.
+if [ -d /usr/local/share/ca-certificates ]; then
+  mkdir -p "$root/usr/local/share/ca-certificates"
+  cp -L /usr/local/share/ca-certificates/* "$root/usr/local/share/ca-certificates/" 2>/dev/null || true
+fi
+if [ -f /etc/ssl/certs/ca-certificates.crt ]; then
+  mkdir -p "$root/etc/ssl/certs"
+  cp -L /etc/ssl/certs/ca-certificates.crt "$root/etc/ssl/certs/ca-certificates.crt"
+fi
+[ -f /etc/pip.conf ] && cp -L /etc/pip.conf "$root/etc/pip.conf"
 
 for m in proc sys dev; do
   mount --rbind "/$m" "$root/$m"

@@ -3,13 +3,14 @@ says, arrays as the scene layer gives them (scene_digest), the same scene from
 a path, a file object and bytes; lib3dsc.Error on every invalid file."""
 import io
 import math
+import os
 import warnings
 
 import numpy as np
 import pytest
 
 import lib3dsc
-from conftest import EXPECTED, INVALID, by_file, checksum, data_path, digest
+from conftest import DATA, EXPECTED, INVALID, by_file, checksum, data_path, digest
 
 
 def read_quiet(source, **kw):
@@ -27,7 +28,15 @@ def bounds(scene):
 
 
 def test_every_data_file_listed():
-    assert len(EXPECTED) == 42
+    # every well-formed model or project in data/ has its reference row, and no row more
+    found = set()
+    for root, _, names in os.walk(DATA):
+        for name in names:
+            rel = os.path.relpath(os.path.join(root, name), DATA).replace(os.sep, "/")
+            if name.lower().endswith((".3ds", ".prj")) and not rel.startswith("invalid/"):
+                found.add(rel)
+    assert found == {row["file"] for row in EXPECTED}
+    assert len(EXPECTED) >= 44
 
 
 @by_file()
