@@ -10,7 +10,8 @@ for group in "$@"; do
     # libclang-rt-14-dev: clang's sanitizer and libFuzzer runtimes, only a Recommends (of libclang-common-14-dev)
     test)  pkgs+=(build-essential cmake ninja-build python3 pkg-config clang libclang-rt-14-dev llvm binutils) ;;
     # the Python package's venv (from Debian's python3) and its headers; pip fills the venv
-    python) pkgs+=(python3 python3-venv python3-dev) ;;
+    # git: python:pip-install copies the tracked files, as a clean clone has them
+    python) pkgs+=(python3 python3-venv python3-dev git) ;;
     bench) pkgs+=(lib3ds-dev libassimp-dev hyperfine time) ;;
     openmesh) pkgs+=(libopenmesh-dev libopenmesh-apps) ;;
     # VTK 9.1 and its Python modules, for vtk3DSReader and its wrapping
