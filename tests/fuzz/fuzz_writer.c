@@ -100,11 +100,14 @@ typedef struct stream {
 } stream;
 
 /* A misplaced known chunk is kept as unknown, bytes past a chunk's layout
- * as raw excess: the writer writes both back, so the output warns again. */
+ * as raw excess, and faces of a mesh without a point array as they are (the
+ * writer cannot know the vertex count; dropping them is repair's job): the
+ * writer writes all three back, so the output warns again. */
 static int describes_kept_data(const lib3dsc_error *w)
 {
     return w->code == LIB3DSC_E_PARENT ||
-           (w->code == LIB3DSC_E_LAYOUT && strcmp(w->message, "chunk longer than its layout") == 0);
+           (w->code == LIB3DSC_E_LAYOUT && strcmp(w->message, "chunk longer than its layout") == 0) ||
+           (w->code == LIB3DSC_E_INDEX && strcmp(w->message, "faces in a mesh without vertices") == 0);
 }
 
 static lib3dsc_action on_digest(void *user, const lib3dsc_event *ev)
