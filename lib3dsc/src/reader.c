@@ -444,6 +444,25 @@ static int beside_faces(const lib3dsc_parser *ps, uint16_t id, uint32_t length)
     return lib3dsc__beside_faces(id, ps->stack_[ps->depth_ - 1].id, ps->mesh_faces_, length);
 }
 
+/* The open chunk is a mesh about to close that had faces and no point
+ * array: no vertex they index exists (known only at the mesh's end, whether
+ * it ends in the input or lenient finish closes it).  Returns 1 after the
+ * warning, 0 when there is nothing to report, or a failure.  The bound is
+ * cleared first, so a suspension on the warning closes the mesh when the
+ * parse goes on. */
+static int report_faces_without_vertices(lib3dsc_parser *ps)
+{
+    const lib3dsc_frame_ *mesh = top(ps);
+    uint32_t bound = ps->early_faces_bound_;
+    int r;
+    if (mesh->id != LIB3DSC_CHUNK_N_TRI_OBJECT || ps->mesh_vertices_ != UNKNOWN_COUNT || bound == 0 ||
+        mesh->info_index == LIB3DSC_NO_INFO)
+        return 0;
+    ps->early_faces_bound_ = 0;
+    r = problem(ps, LIB3DSC_E_INDEX, "faces in a mesh without vertices", ps->pos_, bound - 1u, NO_CHILD);
+    return r < 0 ? r : 1;
+}
+
 static int step_header(lib3dsc_parser *ps, cursor *c)
 {
     uint16_t id, index;
@@ -453,20 +472,10 @@ static int step_header(lib3dsc_parser *ps, cursor *c)
     int r;
     if (parent && ps->hdr_fill_ == 0) {
         uint32_t left = room(ps);
-        if (left == 0 && parent->id == LIB3DSC_CHUNK_N_TRI_OBJECT && ps->mesh_vertices_ == UNKNOWN_COUNT &&
-            ps->early_faces_bound_ && parent->info_index != LIB3DSC_NO_INFO) {
-            /* faces and no point array came: no vertex they index exists
-             * (reported at the mesh's end, where that is known).
-             * The bound is cleared first, so a suspension on the warning
-             * closes the mesh when the parse goes on. */
-            uint32_t bound = ps->early_faces_bound_;
-            ps->early_faces_bound_ = 0;
-            r = problem(ps, LIB3DSC_E_INDEX, "faces in a mesh without vertices", ps->pos_, bound - 1u,
-                        NO_CHILD);
-            return r < 0 ? r : 1;
+        if (left == 0) {
+            r = report_faces_without_vertices(ps);
+            return r != 0 ? r : close_top(ps);
         }
-        if (left == 0)
-            return close_top(ps);
         if (left < 6) {
             r = problem(ps, LIB3DSC_E_HEADER, "no room for a chunk header before the parent's end",
                         ps->pos_, left, NO_CHILD);
@@ -1072,8 +1081,7 @@ lib3dsc_status lib3dsc_finish(lib3dsc_parser *p)
         if (r < 0)
             return (lib3dsc_status)r;
         while (p->depth_) {
-            r = close_top(p);
-            if (r < 0)
+            if ((r = report_faces_without_vertices(p)) < 0 || (r = close_top(p)) < 0)
                 return (lib3dsc_status)r;
         }
         p->phase_ = PH_FINISHED;
