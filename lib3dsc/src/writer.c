@@ -581,6 +581,14 @@ lib3dsc_status lib3dsc_write_array(lib3dsc_writer *w, const lib3dsc_array *a)
     return LIB3DSC_OK;
 }
 
+/* The open chunk is typed only as the dialect of a list beside its mesh's
+ * face array (the table does not place it in its parent). */
+static int beside_dialect(const lib3dsc_writer *w)
+{
+    const lib3dsc_wframe_ *f = &w->stack_[w->depth_ - 1];
+    return w->depth_ >= 2 && !lib3dsc_chunk_allowed_in(f->id, w->stack_[w->depth_ - 2].id);
+}
+
 lib3dsc_status lib3dsc_write_raw(lib3dsc_writer *w, const void *bytes, size_t n)
 {
     lib3dsc_status st = check(w);
@@ -592,6 +600,13 @@ lib3dsc_status lib3dsc_write_raw(lib3dsc_writer *w, const void *bytes, size_t n)
     if (w->depth_ == 0)
         return wfail(w, LIB3DSC_E_STATE, "no chunk is open", 0);
     d = open_layout(w);
+    if (d && wtop(w)->stage == ST_FIELDS && wtop(w)->end == 0 && beside_dialect(w)) {
+        /* a list beside the face array whose length was not stated: the
+         * reader took it as unknown (its length did not fit the face count),
+         * so it comes as bytes, and is written as bytes */
+        wtop(w)->info_index = LIB3DSC_NO_INFO;
+        d = NULL;
+    }
     if (d && d->children)
         return wfail(w, LIB3DSC_E_LAYOUT, "raw bytes in a chunk that holds sub-chunks", wtop(w)->id);
     if (d && wtop(w)->stage != ST_DATA_DONE)
