@@ -57,17 +57,23 @@ scripts/deps.sh hardening
 # so scripts that take a tool path can run it under qemu or valgrind.
 wrap() { local out=$1; shift; printf '#!/bin/sh\nexec %s "$@"\n' "$*" >"$out"; chmod +x "$out"; }
 
-# 4. A minute of coverage-guided fuzzing of each target (the reader, the
+# 4. About a minute of coverage-guided fuzzing of each target (the reader, the
 #    writer round trip), from the seeds, the merged corpus of the long runs
 #    and the regression files; any invariant broken or memory error fails.
-step "fuzz smoke: reader and writer targets, 60 s each"
+step "fuzz smoke: reader and writer targets, a fixed seed and run count each"
 if command -v clang >/dev/null; then
   CC=clang cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIB3DSC_BUILD_FUZZ=ON \
     -DLIB3DSC_BUILD_TOOLS=OFF -DCMAKE_C_FLAGS="$san -g" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
   cmake --build build/fuzz -j "$jobs" --target fuzz_reader fuzz_writer
-  for target in fuzz_reader fuzz_writer; do
+  # A fixed seed, a number of runs rather than a time, no corpus reload (timed)
+  # and no address randomisation (comparisons of stack addresses feed the
+  # mutator): the same tree fuzzes the same inputs on every run, so a finding
+  # is a defect of that tree that a rerun finds again, never a chance failure.
+  # Long runs: tests/fuzz/README.md.
+  for run in "fuzz_reader 750000" "fuzz_writer 500000"; do
+    target=${run% *} runs=${run#* }
     rm -rf "build/fuzz/smoke-$target" && mkdir -p "build/fuzz/smoke-$target/corpus"
-    build/fuzz/tests/fuzz/$target -max_total_time=60 -max_len=8192 -dict=tests/fuzz/3ds.dict \
+    setarch "$(uname -m)" -R build/fuzz/tests/fuzz/$target -seed=1 -runs="$runs" -reload=0 -max_len=8192 -dict=tests/fuzz/3ds.dict \
       -print_final_stats=1 -artifact_prefix="build/fuzz/smoke-$target/" "build/fuzz/smoke-$target/corpus" \
       tests/fuzz/corpus build/fuzz/tests/fuzz/merged tests/fuzz/regressions
   done

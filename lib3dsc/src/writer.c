@@ -605,6 +605,7 @@ lib3dsc_status lib3dsc_write_raw(lib3dsc_writer *w, const void *bytes, size_t n)
          * reader took it as unknown (its length did not fit the face count),
          * so it comes as bytes, and is written as bytes */
         wtop(w)->info_index = LIB3DSC_NO_INFO;
+        wtop(w)->stage = ST_DATA_DONE;
         d = NULL;
     }
     if (d && d->children)
