@@ -14,6 +14,7 @@ import statistics
 import sys
 
 READERS = [
+    ("floor", "`dd bs=64k` to /dev/null (the read floor)"),
     ("3dsc", "`3dsc info --json`"),
     ("readsum", "`bench_readsum` (read + sum every byte)"),
     ("lib3ds", "`bench_lib3ds` (lib3ds %(lib3ds)s)"),
@@ -22,6 +23,8 @@ READERS = [
     ("vtkimporter", "`bench_vtk_importer` (vtk3DSImporter %(vtk)s, Read + mapper update)"),
 ]
 
+TARGET_FLOOR = 1.25     # 3dsc within 1.25x of the read floor (dd)
+TARGET_VTK_FLOOR = 12.0  # vtk3DSReader within 12x of the read floor
 TARGET_READSUM = 1.25   # 3dsc within 1.25x of read-and-sum
 TARGET_LIB3DS = 10.0    # at least 10x faster than lib3ds 1.3
 TARGET_RSS_MB = 8.0     # peak RSS under 8 MB
@@ -73,15 +76,16 @@ def section(run, env):
                                   fmt_int(exp["faces"]), fmt_int(exp["texcoords"]),
                                   exp["materials"], exp["kf_nodes"], run["rounds"], run["runs"]))
     lines.append("")
-    lines.append("| reader | median | min | max | runs | x 3dsc | x readsum | MB/s | peak RSS |")
-    lines.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    floor = med.get("floor")
+    lines.append("| reader | median | min | max | runs | x floor | x 3dsc | x readsum | MB/s | peak RSS |")
+    lines.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for key, label in READERS:
         if key not in med:
             continue
         t = times[key]
-        lines.append("| %s | %s | %s | %s | %d | %.2f | %.2f | %.0f | %.1f MB |" % (
+        lines.append("| %s | %s | %s | %s | %d | %s | %.2f | %.2f | %.0f | %.1f MB |" % (
             label % env, fmt_time(med[key]), fmt_time(min(t)), fmt_time(max(t)), len(t),
-            med[key] / med["3dsc"], med[key] / med["readsum"], size_mb / med[key],
+            "%.2f" % (med[key] / floor) if floor else "-", med[key] / med["3dsc"], med[key] / med["readsum"], size_mb / med[key],
             rss[key] * 1024 / 1e6))
     lines.append("")
     lines.append("3dsc / readsum = **%.2f**; lib3ds / 3dsc = **%.1f**; assimp / 3dsc = **%.1f**; "
@@ -178,6 +182,8 @@ def vtk_section(run, med, rss):
 
 
 def targets(run, med, rss):
+    r_floor = med["3dsc"] / med["floor"] if "floor" in med else None
+    r_vtk = med["vtkreader"] / med["floor"] if "floor" in med and "vtkreader" in med else None
     r_sum = med["3dsc"] / med["readsum"]
     r_lib = med["lib3ds"] / med["3dsc"]
     rss_mb = rss["3dsc"] * 1024 / 1e6
@@ -187,11 +193,19 @@ def targets(run, med, rss):
 
     size_note = "" if run["expected"]["bytes"] >= 300e6 else \
         " (measured on %s; the targets are defined on a 400 MB file)" % run["name"]
+    rows = []
+    if r_floor is not None:
+        rows.append("| 3dsc info within %.2fx of the read floor (dd) | %.2fx | %s |" % (
+            TARGET_FLOOR, r_floor, verdict(r_floor <= TARGET_FLOOR)))
+    if r_vtk is not None:
+        rows.append("| vtk3DSReader within %.0fx of the read floor | %.1fx | %s |" % (
+            TARGET_VTK_FLOOR, r_vtk, verdict(r_vtk <= TARGET_VTK_FLOOR)))
     return [
         "Targets%s:" % size_note,
         "",
         "| target | measured | verdict |",
         "|---|---:|---|",
+    ] + rows + [
         "| 3dsc info within %.2fx of read-and-sum | %.2fx | %s |" % (
             TARGET_READSUM, r_sum, verdict(r_sum <= TARGET_READSUM)),
         "| at least %.0fx faster than lib3ds 1.3 | %.1fx | %s |" % (

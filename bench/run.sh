@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Benchmark `3dsc info --json` against lib3ds 1.3, assimp and a read-and-sum
-# baseline on generated files; writes a markdown table and prints it.
+# Benchmark `3dsc info --json`, the VTK readers, lib3ds 1.3 and assimp against
+# the read floor (dd into a 64 KiB buffer) and a read-and-sum baseline on
+# generated files; writes a markdown table and prints it.
 #
 # Usage: bench/run.sh [--quick] [--sizes "40 400"] [--rounds N] [--runs N] [--output FILE]
 #   default: 40 MB and 400 MB files, results in bench/RESULTS.md
@@ -92,7 +93,8 @@ for mb in "${sizes[@]}"; do
   if [ "$mb" -ge 100 ]; then r=${rounds:-6}; k=${runs:-2}; else r=${rounds:-6}; k=${runs:-5}; fi
   cmds=()
   for ((i = 1; i <= r; i++)); do
-    cmds+=(-n "3dsc#$i" "$tool info --json $file"
+    cmds+=(-n "floor#$i" "dd if=$file of=/dev/null bs=64k status=none"
+           -n "3dsc#$i" "$tool info --json $file"
            -n "readsum#$i" "$readsum $file"
            -n "lib3ds#$i" "$lib3ds $file"
            -n "assimp#$i" "$assimp $file"
@@ -105,9 +107,10 @@ for mb in "${sizes[@]}"; do
 
   echo "==== $name: peak RSS"
   declare -A rss=()
-  for reader in 3dsc readsum lib3ds assimp vtkreader vtkimporter; do
+  for reader in floor 3dsc readsum lib3ds assimp vtkreader vtkimporter; do
     sink=/dev/null
     case $reader in
+      floor) cmd=(dd "if=$file" of=/dev/null bs=64k status=none) ;;
       3dsc) cmd=("$tool" info --json "$file") ;;
       readsum) cmd=("$readsum" "$file") ;;
       lib3ds) cmd=("$lib3ds" "$file") ;;
@@ -124,7 +127,7 @@ import json, sys
 json.dump({"name": "$name", "expected": json.load(open("$out/$name.json")),
            "hyperfine": "$out/$name.hyperfine.json", "rounds": $r, "runs": $k,
            "diff_ok": $( $diff_ok && echo True || echo False ),
-           "rss_kib": {"3dsc": ${rss[3dsc]}, "readsum": ${rss[readsum]},
+           "rss_kib": {"floor": ${rss[floor]}, "3dsc": ${rss[3dsc]}, "readsum": ${rss[readsum]},
                        "lib3ds": ${rss[lib3ds]}, "assimp": ${rss[assimp]},
                        "vtkreader": ${rss[vtkreader]}, "vtkimporter": ${rss[vtkimporter]}},
            "vtk": {"reader": json.load(open("$out/$name.vtkreader.json")),
