@@ -20,7 +20,8 @@ if(LIB3DSC_BUILD_BENCH)
   find_package(VTK 9.1 REQUIRED COMPONENTS IOImport RenderingCore RenderingOpenGL2)
 endif()
 
-set(LIB3DSC_VTK_READER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/vtk3DSReader.cxx CACHE INTERNAL "")
+set(LIB3DSC_VTK_READER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/vtk3DSReader.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/vtk3DSRangeCache.cxx CACHE INTERNAL "")
 set(LIB3DSC_VTK_READER_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/vtk3DSReader.h CACHE INTERNAL "")
 
 set(_vtk_out "${CMAKE_CURRENT_BINARY_DIR}")
@@ -126,6 +127,19 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_test(NAME vtk:reader COMMAND test_vtk3ds_reader "${lib3dsc_data}" "${lib3dsc_vtk_work}")
   # "adapter": scripts/test.sh runs these C++ tests again under valgrind.
   set_tests_properties(vtk:reader PROPERTIES LABELS adapter)
+
+  # The range caches on every array the reader outputs (what spares ParaView
+  # recomputing them), against VTK's own computation.
+  add_executable(test_range_cache tests/test_range_cache.cxx)
+  target_link_libraries(test_range_cache PRIVATE lib3dsc_testkit
+    lib3dsc::VTKReader VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+  target_include_directories(test_range_cache PRIVATE "${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests"
+    "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_options(test_range_cache PRIVATE ${LIB3DSC_CXX_WARNINGS})
+  vtk_module_autoinit(TARGETS test_range_cache MODULES VTK::CommonDataModel VTK::CommonExecutionModel)
+  add_test(NAME vtk:range-cache COMMAND test_range_cache "${lib3dsc_data}"
+    "${lib3dsc_data}/secondreality/VISU/C/FLY.3DS")
+  set_tests_properties(vtk:range-cache PROPERTIES LABELS adapter)
 
   # Each damaged file: the core's message (offset and chunk path), no output, no crash.
   file(GLOB_RECURSE lib3dsc_invalid RELATIVE "${lib3dsc_data}" "${lib3dsc_data}/invalid/*")

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtk3DSReader.h"
+#include "vtk3DSRangeCache.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -890,6 +891,8 @@ int vtk3DSReader::RequestData(
     AddSceneArrays(fd, *scene, scene->lights, scene->cameras);
   }
   output->SetFieldData(fd);
+  // last: the caches hold only while no array changes
+  vtk3DS::FillRangeCaches(output);
 
   if (scene->warning_count)
   {

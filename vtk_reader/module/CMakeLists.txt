@@ -4,7 +4,8 @@ vtk_module_add_module(lib3dsc::VTKReader
   SOURCES ${LIB3DSC_VTK_READER_SOURCES}
   HEADERS ${LIB3DSC_VTK_READER_HEADERS}
   # Installed, as vtk3DSReader.h includes it; not wrapped (no class).
-  NOWRAP_HEADERS "${reader_dir}/vtk3DSReaderExport.h")
+  NOWRAP_HEADERS "${reader_dir}/vtk3DSReaderExport.h"
+  PRIVATE_HEADERS "${reader_dir}/vtk3DSRangeCache.h")
 vtk_module_include(lib3dsc::VTKReader PUBLIC "$<BUILD_INTERFACE:${reader_dir}>")
 # Static and not exported: linked into the module, so kept out of its export set.
 vtk_module_link(lib3dsc::VTKReader PRIVATE "$<BUILD_INTERFACE:lib3dsc::cxx>")

@@ -3,9 +3,9 @@
 # PUBLIC so the client-server wrappers compiled from the header see it too.
 set(reader_dir "${PROJECT_SOURCE_DIR}/vtk_reader")
 vtk_module_add_module(lib3dsc::lib3dscPVReader
-  SOURCES "${reader_dir}/vtk3DSReader.cxx"
+  SOURCES "${reader_dir}/vtk3DSReader.cxx" "${reader_dir}/vtk3DSRangeCache.cxx"
   HEADERS "${reader_dir}/vtk3DSReader.h"
-  PRIVATE_HEADERS "${reader_dir}/vtk3DSReaderExport.h")
+  PRIVATE_HEADERS "${reader_dir}/vtk3DSReaderExport.h" "${reader_dir}/vtk3DSRangeCache.h")
 vtk_module_include(lib3dsc::lib3dscPVReader PUBLIC "$<BUILD_INTERFACE:${reader_dir}>")
 vtk_module_definitions(lib3dsc::lib3dscPVReader PUBLIC LIB3DSC_VTK_PARAVIEW)
 # Static, linked into the module: not part of any export set.

@@ -1,0 +1,229 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtk3DSRangeCache.h"
+
+#include <vtkAOSDataArrayTemplate.h>
+#include <vtkCompositeDataIterator.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkDataArray.h>
+#include <vtkDataSet.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationDoubleVectorKey.h>
+#include <vtkInformationInformationVectorKey.h>
+#include <vtkInformationVector.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkCellData.h>
+#include <vtkPointSet.h>
+#include <vtkPoints.h>
+#include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
+#include <vtkType.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace
+{
+// The most components an array of ours has (MeshMatrix: 12, NodeMatrix: 16).
+constexpr int MaxComponents = 16;
+
+// One block of tuples' share of every range.
+struct Ranges
+{
+  double all[MaxComponents][2];
+  double finite[MaxComponents][2];
+  double norm[2], finiteNorm[2]; // of the squared L2 norm
+  Ranges()
+  {
+    for (int c = 0; c < MaxComponents; ++c)
+    {
+      all[c][0] = finite[c][0] = VTK_DOUBLE_MAX;
+      all[c][1] = finite[c][1] = VTK_DOUBLE_MIN;
+    }
+    norm[0] = finiteNorm[0] = VTK_DOUBLE_MAX;
+    norm[1] = finiteNorm[1] = VTK_DOUBLE_MIN;
+  }
+  void Widen(double r[2], double v)
+  {
+    r[0] = std::min(r[0], v);
+    r[1] = std::max(r[1], v);
+  }
+  void Merge(const Ranges& o, int nc)
+  {
+    for (int c = 0; c < nc; ++c)
+    {
+      Widen(all[c], o.all[c][0]);
+      Widen(all[c], o.all[c][1]);
+      Widen(finite[c], o.finite[c][0]);
+      Widen(finite[c], o.finite[c][1]);
+    }
+    Widen(norm, o.norm[0]);
+    Widen(norm, o.norm[1]);
+    Widen(finiteNorm, o.finiteNorm[0]);
+    Widen(finiteNorm, o.finiteNorm[1]);
+  }
+};
+
+// As vtkDataArray computes them: NaN is left out of every range, infinities
+// out of the finite ones; a norm counts when it is not NaN (finite: when it
+// is finite).
+template <typename T>
+void Scan(const T* v, vtkIdType begin, vtkIdType end, int nc, Ranges& r)
+{
+  for (vtkIdType t = begin; t < end; ++t)
+  {
+    const T* tuple = v + t * nc;
+    double squared = 0;
+    for (int c = 0; c < nc; ++c)
+    {
+      const double x = static_cast<double>(tuple[c]);
+      squared += x * x;
+      if (std::isnan(x))
+      {
+        continue;
+      }
+      r.Widen(r.all[c], x);
+      if (std::isfinite(x))
+      {
+        r.Widen(r.finite[c], x);
+      }
+    }
+    if (!std::isnan(squared))
+    {
+      r.Widen(r.norm, squared);
+      if (std::isfinite(squared))
+      {
+        r.Widen(r.finiteNorm, squared);
+      }
+    }
+  }
+}
+
+template <typename T>
+Ranges Compute(const T* v, vtkIdType tuples, int nc)
+{
+  // Blocks of about 64 K values: big enough to amortise a task, small
+  // enough to spread an array over every core.
+  const vtkIdType block = std::max<vtkIdType>(1, (vtkIdType(1) << 16) / nc);
+  const vtkIdType blocks = (tuples + block - 1) / block;
+  std::vector<Ranges> part(static_cast<size_t>(blocks));
+  vtkSMPTools::For(0, blocks, 1, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType b = first; b < last; ++b)
+    {
+      Scan(v, b * block, std::min(tuples, (b + 1) * block), nc, part[static_cast<size_t>(b)]);
+    }
+  });
+  Ranges total;
+  for (const Ranges& p : part)
+  {
+    total.Merge(p, nc);
+  }
+  return total;
+}
+
+void Store(vtkInformation* info, vtkInformationInformationVectorKey* key, const double (*r)[2], int nc)
+{
+  vtkNew<vtkInformationVector> perComponent;
+  perComponent->SetNumberOfInformationObjects(nc);
+  for (int c = 0; c < nc; ++c)
+  {
+    perComponent->GetInformationObject(c)->Set(vtkDataArray::COMPONENT_RANGE(), r[c], 2);
+  }
+  info->Set(key, perComponent);
+}
+
+bool Current(vtkDataArray* a)
+{
+  vtkInformation* info = a->HasInformation() ? a->GetInformation() : nullptr;
+  return info && info->Has(vtkDataArray::L2_NORM_FINITE_RANGE()) && a->GetMTime() <= info->GetMTime();
+}
+
+template <typename T>
+bool FillAs(vtkDataArray* a)
+{
+  auto* typed = vtkAOSDataArrayTemplate<T>::FastDownCast(a);
+  if (!typed)
+  {
+    return false;
+  }
+  const int nc = a->GetNumberOfComponents();
+  Ranges r = Compute(typed->GetPointer(0), a->GetNumberOfTuples(), nc);
+  for (double* n : { r.norm, r.finiteNorm })
+  {
+    if (n[0] <= n[1]) // found: the cache holds norms, the scan squared ones
+    {
+      n[0] = std::sqrt(n[0]);
+      n[1] = std::sqrt(n[1]);
+    }
+  }
+  vtkInformation* info = a->GetInformation();
+  Store(info, vtkAbstractArray::PER_COMPONENT(), r.all, nc);
+  Store(info, vtkAbstractArray::PER_FINITE_COMPONENT(), r.finite, nc);
+  info->Set(vtkDataArray::L2_NORM_RANGE(), r.norm, 2);
+  info->Set(vtkDataArray::L2_NORM_FINITE_RANGE(), r.finiteNorm, 2);
+  return true;
+}
+
+void FillFields(vtkFieldData* fd)
+{
+  for (int i = 0; fd && i < fd->GetNumberOfArrays(); ++i)
+  {
+    vtk3DS::FillRangeCaches(fd->GetArray(i)); // NULL for string arrays
+  }
+}
+
+void FillDataSet(vtkDataSet* ds)
+{
+  if (auto* ps = vtkPointSet::SafeDownCast(ds))
+  {
+    if (ps->GetPoints())
+    {
+      vtk3DS::FillRangeCaches(ps->GetPoints()->GetData());
+    }
+  }
+  FillFields(ds->GetPointData());
+  FillFields(ds->GetCellData());
+  FillFields(ds->GetFieldData());
+}
+}
+
+namespace vtk3DS
+{
+void FillRangeCaches(vtkDataArray* a)
+{
+  if (!a || a->GetNumberOfComponents() > MaxComponents || Current(a))
+  {
+    return;
+  }
+  // the types the reader makes; any other array is left to VTK
+  FillAs<float>(a) || FillAs<double>(a) || FillAs<int>(a) || FillAs<unsigned int>(a) ||
+    FillAs<unsigned short>(a) || FillAs<short>(a) || FillAs<unsigned char>(a) ||
+    FillAs<long long>(a) || FillAs<long>(a);
+}
+
+void FillRangeCaches(vtkDataObject* output)
+{
+  if (auto* ds = vtkDataSet::SafeDownCast(output))
+  {
+    FillDataSet(ds);
+    return;
+  }
+  auto* cds = vtkCompositeDataSet::SafeDownCast(output);
+  if (!cds)
+  {
+    return;
+  }
+  FillFields(cds->GetFieldData());
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(cds->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    if (auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
+    {
+      FillDataSet(ds);
+    }
+  }
+}
+}
