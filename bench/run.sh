@@ -31,13 +31,14 @@ done
 scripts/deps.sh core bench
 scripts/deps.sh openmesh   # OpenMesh: bench_openmesh (3DS through lib3dsc::openmesh, PLY, OM)
 scripts/deps.sh vtk        # VTK: bench_vtk_reader (vtk3DSReader), bench_vtk_importer (vtk3DSImporter)
+scripts/deps.sh paraview   # ParaView: pvbatch and the GUI opening the file (bench/paraview.sh)
 
 build=build/bench
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLIB3DSC_BUILD_BENCH=ON \
-  -DLIB3DSC_BUILD_OPENMESH=ON -DLIB3DSC_BUILD_VTK=ON >/dev/null
+  -DLIB3DSC_BUILD_OPENMESH=ON -DLIB3DSC_BUILD_VTK=ON -DLIB3DSC_BUILD_PARAVIEW=ON >/dev/null
 # only what is measured: the rest of the tree need not build for a benchmark
 cmake --build "$build" --target 3dsc gen3ds bench_readsum bench_lib3ds bench_assimp bench_openmesh \
-  bench_vtk_reader bench_vtk_importer
+  bench_vtk_reader bench_vtk_importer lib3dsc
 
 tool=$PWD/$build/lib3dsc/3dsc
 gen=$PWD/$build/bench/gen3ds
@@ -178,6 +179,9 @@ largest=${sizes[0]}
 for mb in "${sizes[@]}"; do [ "$mb" -gt "$largest" ] && largest=$mb; done
 bench/placement.sh "$vtkreader" "$out/bench-${largest}mb.3ds" "$out/placement.md"
 
+echo "==== ParaView open to ready (bench/paraview.sh, on the largest file)"
+bench/paraview.sh "$build" "$out/bench-${largest}mb.3ds" "$out/paraview.md"
+
 echo "==== results ($output)"
 python3 bench/report.py --env "$out/env.json" --out "$output" "${run_files[@]}"
-{ echo; cat "$out/placement.md"; } >> "$output"
+{ echo; cat "$out/placement.md"; echo; cat "$out/paraview.md"; } >> "$output"
