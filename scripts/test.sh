@@ -67,8 +67,9 @@ if command -v clang >/dev/null; then
   cmake --build build/fuzz -j "$jobs" --target fuzz_reader fuzz_writer
   # A fixed seed, a number of runs rather than a time, no corpus reload (timed)
   # and no address randomisation (comparisons of stack addresses feed the
-  # mutator): the same tree fuzzes the same inputs on every run, so a finding
-  # is a defect of that tree that a rerun finds again, never a chance failure.
+  # mutator): the same tree, built in the same place, fuzzes the same inputs on
+  # every run, so a finding is a defect of that tree that a rerun finds again,
+  # never a chance failure.
   # Long runs: tests/fuzz/README.md.
   for run in "fuzz_reader 750000" "fuzz_writer 500000"; do
     target=${run% *} runs=${run#* }
