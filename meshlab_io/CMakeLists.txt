@@ -32,7 +32,7 @@ target_compile_definitions(lib3dsc_meshlab_sdk INTERFACE MESHLAB_SCALAR=float)
 target_link_libraries(lib3dsc_meshlab_sdk INTERFACE ${LIB3DSC_MESHLAB_COMMON}
   Qt5::Widgets Qt5::OpenGL Qt5::Xml GLEW::GLEW OpenGL::GL)
 
-add_library(lib3dsc_meshlab MODULE src/plugin.cpp src/import.cpp src/export.cpp)
+add_library(lib3dsc_meshlab MODULE src/plugin.cpp src/import.cpp src/place.cpp src/export.cpp)
 set_target_properties(lib3dsc_meshlab PROPERTIES
   OUTPUT_NAME ${LIB3DSC_MESHLAB_PLUGIN_NAME}
   AUTOMOC ON

@@ -4,7 +4,9 @@
 // Colours and texture numbers wait for the end of the file: a face list may
 // name a material whose MAT_ENTRY comes later.
 #include "import.hpp"
+#include "place.hpp"
 
+#include "lib3dsc/placement.hpp"
 #include "lib3dsc/scene.hpp"
 
 #include <QDir>
@@ -89,9 +91,41 @@ public:
         }
         if (uvs)
             result_.mask |= Mask::IOM_WEDGTEXCOORD;
+        StoredBlock block;
+        block.layer = &model;
+        block.first_vertex = base;
+        block.vertices = nv;
+        block.first_face = cm.face.size() - kept.size();
+        block.faces = kept.size();
+        blocks_.push_back(block);
+        refs_.push_back(MeshRef::of(mesh));
+        names_.push_back(mesh.name);
         result_.meshes += 1;
         result_.vertices += nv;
         result_.faces += kept.size();
+    }
+
+    // Every object where the keyframer draws it at the segment start.
+    void place(const lib3dsc::Scene &scene)
+    {
+        if (scene.keyframer.nodes.empty())
+            return;  // drawn as stored: nothing to move
+        const Placer placer(scene.keyframer, refs_);
+        const Placement at = placer.place();
+        for (const std::string &w : placer.warnings())
+            note(w);
+        for (const std::string &w : at.warnings)
+            note(w);
+        std::vector<std::string> notes;
+        std::vector<MeshModel *> added;
+        const PlaceCounts c = place_blocks(at, blocks_, names_, per_object_, notes, added);
+        for (const std::string &n : notes)
+            note(n);
+        layers_.insert(layers_.end(), added.begin(), added.end());
+        result_.placed = true;
+        result_.drawn = c.drawn;
+        result_.vertices = c.vertices;
+        result_.faces = c.faces;
     }
 
     // Colours, texture numbers and names, once every material is known.
@@ -209,12 +243,15 @@ private:
     bool per_object_;
     ImportResult &result_;
     std::vector<MeshModel *> layers_;
+    std::vector<StoredBlock> blocks_;   // per object, in file order
+    std::vector<MeshRef> refs_;
+    std::vector<std::string> names_;
 };
 
 }  // namespace
 
 ImportResult import_3ds(const std::string &path, MeshModel &target, bool one_layer_per_object,
-                        vcg::CallBackPos *progress)
+                        bool as_stored, vcg::CallBackPos *progress)
 {
     ImportResult result;
     Importer importer(target, one_layer_per_object, result);
@@ -242,6 +279,8 @@ ImportResult import_3ds(const std::string &path, MeshModel &target, bool one_lay
         result.error = read.message;
         return result;
     }
+    if (!as_stored)
+        importer.place(scene);
     importer.finish(scene, path);
     result.ok = true;
     return result;

@@ -22,16 +22,21 @@ struct ImportResult {
     std::string error;                  // the parser's message when !ok
     std::vector<std::string> warnings;  // the parser's (the first 100) and ours
     size_t warning_count = 0;           // all of them, also those not listed
-    size_t meshes = 0, vertices = 0, faces = 0;
+    size_t meshes = 0, vertices = 0, faces = 0;   // drawn (placed) or stored
+    bool placed = false;                // by the keyframer (else as stored)
+    size_t drawn = 0;                   // instances drawn, when placed
     std::vector<std::string> material_names;  // in file order
     std::vector<std::string> texture_names;
 };
 
 // Reads path into target; with one_layer_per_object, objects after the first
 // go into new layers of target's document (target itself gets the first).
-// progress may be null.  Never throws for a bad file; the result says why.
+// Vertices are placed as the keyframer draws the scene at the segment start
+// (instances as copies, hidden objects left out), or with as_stored as the
+// file stores them.  progress may be null.  Never throws for a bad file; the
+// result says why.
 ImportResult import_3ds(const std::string &path, MeshModel &target, bool one_layer_per_object,
-                        vcg::CallBackPos *progress);
+                        bool as_stored, vcg::CallBackPos *progress);
 
 }  // namespace lib3dsc::meshlab
 

@@ -11,6 +11,7 @@
 namespace {
 
 const char layer_parameter[] = "MeshLab::IO::3DS::OneLayerPerObject";
+const char stored_parameter[] = "MeshLab::IO::3DS::VerticesAsStored";
 
 bool is_3ds(const QString &format)
 {
@@ -73,6 +74,11 @@ void Lib3dscIOPlugin::initGlobalParameterSet(QAction *, RichParameterList &globa
         globals.addParam(RichBool(layer_parameter, false, "3DS: one layer per object",
                                   "Open each object of a .3ds or .prj file as a layer of its own "
                                   "(default: all objects in one mesh)"));
+    if (!globals.hasParameter(stored_parameter))
+        globals.addParam(RichBool(stored_parameter, false, "3DS: vertices as stored",
+                                  "Open the vertices of a .3ds or .prj file as the file stores them "
+                                  "(default: where 3D Studio's keyframer draws them at the segment "
+                                  "start, instances included)"));
 }
 
 bool Lib3dscIOPlugin::open(const QString &format, const QString &fileName, MeshModel &m, int &mask,
@@ -85,8 +91,9 @@ bool Lib3dscIOPlugin::open(const QString &format, const QString &fileName, MeshM
         return false;
     }
     const bool per_object = par.hasParameter(layer_parameter) && par.getBool(layer_parameter);
+    const bool as_stored = par.hasParameter(stored_parameter) && par.getBool(stored_parameter);
     const std::string path = QFile::encodeName(fileName).toStdString();
-    const lib3dsc::meshlab::ImportResult r = lib3dsc::meshlab::import_3ds(path, m, per_object, cb);
+    const lib3dsc::meshlab::ImportResult r = lib3dsc::meshlab::import_3ds(path, m, per_object, as_stored, cb);
     QString warnings;
     if (r.warning_count > 0) {
         warnings = QString("%1 warning(s):\n").arg(r.warning_count) + lines(r.warnings);
@@ -99,7 +106,11 @@ bool Lib3dscIOPlugin::open(const QString &format, const QString &fileName, MeshM
         return false;
     }
     mask = r.mask;
-    Log("lib3dsc: %zu objects, %zu vertices, %zu faces (vertices as stored)", r.meshes, r.vertices, r.faces);
+    if (r.placed)
+        Log("lib3dsc: %zu objects drawn %zu times by the keyframer: %zu vertices, %zu faces", r.meshes, r.drawn,
+            r.vertices, r.faces);
+    else
+        Log("lib3dsc: %zu objects, %zu vertices, %zu faces (vertices as stored)", r.meshes, r.vertices, r.faces);
     if (!r.material_names.empty())
         Log("lib3dsc: materials: %s", joined(r.material_names).c_str());
     for (const std::string &t : r.texture_names)

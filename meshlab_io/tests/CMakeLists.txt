@@ -13,7 +13,8 @@ find_library(LIB3DSC_PEER_ASSIMP NAMES assimp)
 # The plugin loaded as MeshLab loads it, opening into a MeshDocument: layers,
 # colours, textures, names, a failed open (no X server needed).
 add_executable(test_ml_plugin test_ml_plugin.cpp)
-target_link_libraries(test_ml_plugin PRIVATE lib3dsc::cxx lib3dsc_meshlab_sdk)
+target_link_libraries(test_ml_plugin PRIVATE lib3dsc::cxx lib3dsc_meshlab_sdk lib3dsc_testkit)
+target_include_directories(test_ml_plugin PRIVATE "${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests")
 set_target_properties(test_ml_plugin PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
   BUILD_RPATH "${LIB3DSC_MESHLAB_LIBDIR}")
 target_compile_options(test_ml_plugin PRIVATE ${LIB3DSC_CXX_WARNINGS})

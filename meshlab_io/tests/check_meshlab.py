@@ -3,7 +3,8 @@
 # Runs Debian's meshlabserver (under with_xvfb.py: it needs an X server) from
 # private plugin trees in WORK, never from the system's plugin folder.
 # MODE:
-#   convert    every good data file to PLY; vertex and face counts equal 3dsc info's
+#   convert    every good data file to PLY; vertex and face counts equal the drawn ones of
+#              3dsc info (placed by the keyframer; test_ml_plugin checks the bounds)
 #   room       room.3ds (4 objects) converts within a few seconds, counts equal
 #   stock      sphere.3ds: the output equals the stock plugin's, except the texture
 #              coordinates the stock plugin drops (see README.md)
@@ -108,12 +109,12 @@ def check_convert(args):
             fail("%s: meshlabserver exit %s:\n%s" % (path, rc, log))
             continue
         got = ply_counts(out)
-        want = (expected["vertices"], expected["faces"])
+        want = (expected["drawn_vertices"], expected["drawn_faces"])
         if got != want:
-            fail("%s: PLY has %s vertices/faces, 3dsc info %s" % (path, got, want))
+            fail("%s: PLY has %s vertices/faces, 3dsc info draws %s" % (path, got, want))
         if "Opening Problems" in log and expected["warning_count"] == 0:
             fail("%s: warnings for a clean file:\n%s" % (path, log))
-    print("converted %d files, counts equal to 3dsc info's" % len(files))
+    print("converted %d files, counts equal to the drawn ones of 3dsc info" % len(files))
 
 
 def check_room(args):

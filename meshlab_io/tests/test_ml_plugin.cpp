@@ -7,6 +7,7 @@
 // against lib3dsc's scene layer reading the same files.
 #include <common/interfaces.h>
 
+#include "lib3dsc/placement.hpp"
 #include "lib3dsc/scene.hpp"
 
 #include <QCoreApplication>
@@ -14,15 +15,20 @@
 #include <QFileInfo>
 #include <QPluginLoader>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "placement_support.hpp"  // lib3ds_holds_last_key
+#include "test_support.hpp"       // data/expected.jsonl
+
 namespace {
 
 int failures = 0;
 
+#undef CHECK  // the testkit's: this file counts its own
 #define CHECK(cond)                                                              \
     do {                                                                         \
         if (!(cond)) {                                                           \
@@ -32,6 +38,7 @@ int failures = 0;
     } while (0)
 
 const char layer_parameter[] = "MeshLab::IO::3DS::OneLayerPerObject";
+const char stored_parameter[] = "MeshLab::IO::3DS::VerticesAsStored";
 
 lib3dsc::Scene read_scene(const std::string &path)
 {
@@ -81,7 +88,7 @@ void check_merged_and_layers(MeshIOInterface *io, RichParameterList globals, con
         CHECK(size_t(mm->cm.fn) == m.face_count());
         // added layers get their box and normals as MeshLab gives the first
         CHECK(i == 0 || (!mm->cm.bbox.IsNull() && mm->cm.vert[0].cN().Norm() > 0.99f));
-        // vertices as stored (no keyframer placement yet)
+        // room.3ds has no keyframer: drawn as stored, bit for bit
         CHECK(m.vertex_count() == 0 || (mm->cm.vert[0].cP()[0] == m.points[0] &&
                                         mm->cm.vert[0].cP()[2] == m.points[2]));
     }
@@ -157,6 +164,97 @@ void check_materials(MeshIOInterface *io, const RichParameterList &globals, cons
                 textured, cm.textures.size(), names().size());
 }
 
+// Bounds and counts of every live vertex and face of every layer.
+struct Drawn {
+    size_t vertices = 0, faces = 0;
+    double box[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+};
+
+Drawn drawn_of(const MeshDocument &md)
+{
+    Drawn d;
+    for (const MeshModel *mm : md.meshList) {
+        d.vertices += size_t(mm->cm.vn);
+        d.faces += size_t(mm->cm.fn);
+        for (const CVertexO &v : mm->cm.vert) {
+            if (v.IsD())
+                continue;
+            for (int k = 0; k < 3; ++k) {
+                d.box[k] = std::min(d.box[k], double(v.cP()[k]));
+                d.box[k + 3] = std::max(d.box[k + 3], double(v.cP()[k]));
+            }
+        }
+    }
+    return d;
+}
+
+// Every data file with a keyframer, opened as MeshLab opens it (one mesh, the
+// default placement): the drawn counts and bounds of lib3ds 1.3's evaluation
+// (data/expected.jsonl), where lib3ds does not differ by design.
+void check_placement(MeshIOInterface *io, const RichParameterList &globals, const std::string &data)
+{
+    int files = 0, bounded = 0;
+    for (const t3::Expected &e : t3::read_expected(data)) {
+        if (e.num("kf_nodes") == 0 || e.raw("drawn_vertices").empty())
+            continue;
+        const std::string path = data + "/" + e.file();
+        MeshDocument md;
+        int mask = 0;
+        if (!open_into(io, md, path, globals, mask)) {
+            std::fprintf(stderr, "%s: did not open\n", path.c_str());
+            ++failures;
+            continue;
+        }
+        ++files;
+        const Drawn d = drawn_of(md);
+        if (d.vertices != size_t(e.num("drawn_vertices")) || d.faces != size_t(e.num("drawn_faces"))) {
+            std::fprintf(stderr, "%s: %zu vertices, %zu faces drawn; lib3ds draws %ld, %ld\n", path.c_str(),
+                         d.vertices, d.faces, e.num("drawn_vertices"), e.num("drawn_faces"));
+            ++failures;
+        }
+        const std::vector<double> want = e.list("drawn_bbox");
+        if (want.size() != 6 || d.vertices == 0 || t3::lib3ds_holds_last_key(read_scene(path).keyframer))
+            continue;
+        ++bounded;
+        const double diag = std::sqrt((want[3] - want[0]) * (want[3] - want[0]) +
+                                      (want[4] - want[1]) * (want[4] - want[1]) +
+                                      (want[5] - want[2]) * (want[5] - want[2]));
+        for (int k = 0; k < 6; ++k)
+            if (std::fabs(d.box[k] - want[size_t(k)]) > 1e-5 * std::max(diag, 1e-6)) {
+                std::fprintf(stderr, "%s: drawn bounds[%d] %.9g, lib3ds %.9g\n", path.c_str(), k, d.box[k],
+                             want[size_t(k)]);
+                ++failures;
+            }
+    }
+    std::printf("placed by the keyframer: %d files with lib3ds's drawn counts, bounds of %d within 1e-5\n",
+                files, bounded);
+    CHECK(files >= 30 && bounded >= 25);
+}
+
+// CITY.3DS: 36 meshes drawn by 57 nodes.  One layer per drawing, the copies
+// named after their instance; vertices as stored on request.
+void check_instances(MeshIOInterface *io, RichParameterList globals, const std::string &path)
+{
+    const lib3dsc::Scene scene = read_scene(path);
+    const lib3dsc::Placement at = lib3dsc::Placer(scene).place();
+    size_t stored_vertices = 0;
+    for (const lib3dsc::Mesh &m : scene.meshes)
+        stored_vertices += m.vertex_count();
+    CHECK(scene.meshes.size() == 36 && at.drawn.size() == 57);
+    globals.setValue(layer_parameter, BoolValue(true));
+    MeshDocument layered;
+    int mask = 0;
+    CHECK(open_into(io, layered, path, globals, mask));
+    CHECK(layered.size() == 57);
+    globals.setValue(layer_parameter, BoolValue(false));
+    globals.setValue(stored_parameter, BoolValue(true));
+    MeshDocument stored;
+    CHECK(open_into(io, stored, path, globals, mask));
+    CHECK(stored.size() == 1 && size_t(stored.meshList[0]->cm.vn) == stored_vertices);
+    std::printf("%s: 57 layers for 57 drawings of 36 meshes; %zu vertices as stored\n", path.c_str(),
+                stored_vertices);
+}
+
 void check_failure(MeshIOInterface *io, RichParameterList globals, const std::string &path)
 {
     lib3dsc::Scene scene;
@@ -191,6 +289,7 @@ int main(int argc, char **argv)
     RichParameterList globals;
     io->initGlobalParameterSet(nullptr, globals);
     CHECK(globals.hasParameter(layer_parameter) && !globals.getBool(layer_parameter));  // merged by default
+    CHECK(globals.hasParameter(stored_parameter) && !globals.getBool(stored_parameter));  // placed by default
     int capability = 0, defaults = 0;
     QString format = "3DS";
     io->GetExportMaskCapability(format, capability, defaults);
@@ -201,6 +300,8 @@ int main(int argc, char **argv)
     check_merged_and_layers(io, globals, data + "/irrlicht/media/room.3ds");
     check_materials(io, globals, data + "/assimp/models/3DS/test1.3ds");
     check_failure(io, globals, data + "/invalid/assimp-history/pyramob@a8a1ca98.3DS");
+    check_placement(io, globals, data);
+    check_instances(io, globals, data + "/secondreality/VISU/C/CITY.3DS");
     if (failures) {
         std::fprintf(stderr, "%d check(s) failed\n", failures);
         return 1;
