@@ -216,14 +216,15 @@ def main():
     # a smoothing list beside its face array (the exporter dialect) is moved into it:
     # the dialect file made from shield.3DS repairs into shield.3DS itself
     r = run(tool, "repair", os.path.join(data, "dialects/shield-smoothing-beside.3DS"), out)
-    check(r.returncode == 0 and b"1 smoothing list(s) moved" in r.stderr and
+    check(r.returncode == 0 and b"1 list(s) beside their face array moved" in r.stderr and
           open(out, "rb").read() == open(os.path.join(data, "misc-github/PlayeRom_OpenGLFramework-3dsLoader/shield.3DS"),
                                          "rb").read(),
           "dialect: repair moves the smoothing list back into its face array, byte for byte")
-    run(tool, "repair", os.path.join(data, "dialects/room-lists-beside.3ds"), out)
-    d = run(tool, "dump", out).stdout.decode()
-    check(d.count("4150 SMOOTH_GROUP") == 4 and d.count("4130 MSH_MAT_GROUP") == 0,
-          "dialect: room's four smoothing lists moved (its material lists beside are dropped)")
+    # and the one made from room.3ds, whose face-material lists stand beside too, into room.3ds
+    r = run(tool, "repair", os.path.join(data, "dialects/room-lists-beside.3ds"), out)
+    check(r.returncode == 0 and b"dropped 0 chunk(s)" in r.stderr and b"8 list(s) beside" in r.stderr and
+          open(out, "rb").read() == open(os.path.join(data, "irrlicht/media/room.3ds"), "rb").read(),
+          "dialect: repair moves room's four face-material and four smoothing lists back, byte for byte")
     # the bad-face repair renumbered the face-material list
     run(tool, "repair", os.path.join(work, "bad-face.3ds"), out)
     d = run(tool, "dump", out).stdout.decode()

@@ -180,7 +180,7 @@ int cmd_repair(const feed_options *opt, int patch, const char *in, const char *o
                 in, (unsigned long long)s.doubles);
     if (rc == 0 && s.warnings)
         fprintf(stderr, "3dsc: %s: repaired %llu warning(s): dropped %llu chunk(s), %llu face(s), "
-                        "%llu face-material list(s) shortened, %llu smoothing list(s) moved into their face array\n",
+                        "%llu face-material list(s) shortened, %llu list(s) beside their face array moved into it\n",
                 in, (unsigned long long)s.warnings, (unsigned long long)s.dropped_chunks,
                 (unsigned long long)s.dropped_faces, (unsigned long long)s.shortened_lists,
                 (unsigned long long)s.moved_lists);

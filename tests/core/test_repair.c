@@ -161,23 +161,67 @@ typedef struct scene {
     int short_chunk;            /* a MASTER_SCALE of 2 bytes in 3D3D */
     int misplaced_chunk;        /* a POINT_ARRAY in 3D3D */
     int shininess_double;       /* a DOUBLE_PERCENTAGE in the material */
+    int faces_first;            /* the face array before the point array */
+    int no_points;              /* no point array; the faces written twice,
+                                 * as two face arrays */
+    int lists_beside;           /* the face-material and smoothing lists
+                                 * after the face array, under the mesh (the
+                                 * exporter dialect) */
 } scene;
 
 static const uint16_t quad_faces[2][4] = {{0, 1, 2, 7}, {0, 2, 3, 7}};
 static const uint16_t quad_groups[2] = {0, 1};
 static const uint32_t quad_smooth[2] = {1, 1};
 
-/* A quad (4 vertices, 2 faces) with UVs, a material list and smoothing,
- * with what sc changes. */
-static void build(tk_buf *b, const scene *sc)
+static void build_points(tk_buf *b, const scene *sc)
 {
     static const float pts[4][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    unsigned i, k;
+    tk_begin(b, LIB3DSC_CHUNK_POINT_ARRAY); tk_u16(b, 4);
+    for (i = 0; i < 4; i++)
+        for (k = 0; k < 3; k++)
+            tk_f32(b, pts[i][k]);
+    for (i = 0; i < sc->point_excess; i++)
+        tk_u8(b, i + 1);
+    tk_end(b);
+    tk_begin(b, LIB3DSC_CHUNK_TEX_VERTS); tk_u16(b, 4);
+    for (i = 0; i < 4; i++) {
+        tk_f32(b, pts[i][0]);
+        tk_f32(b, pts[i][1]);
+    }
+    tk_end(b);
+}
+
+static void build_faces(tk_buf *b, const scene *sc)
+{
     const uint16_t (*faces)[4] = sc->faces ? sc->faces : quad_faces;
     unsigned nfaces = sc->faces ? sc->nfaces : 2, i, k;
     const uint16_t *groups = sc->groups ? sc->groups : quad_groups;
     unsigned ngroups = sc->groups ? sc->ngroups : 2;
     const uint32_t *smooth = sc->smooth ? sc->smooth : quad_smooth;
     unsigned nsmooth = sc->smooth ? sc->nsmooth : 2;
+    tk_begin(b, LIB3DSC_CHUNK_FACE_ARRAY); tk_u16(b, nfaces);
+    for (i = 0; i < nfaces; i++)
+        for (k = 0; k < 4; k++)
+            tk_u16(b, faces[i][k]);
+    if (sc->lists_beside)
+        tk_end(b);
+    tk_begin(b, LIB3DSC_CHUNK_MSH_MAT_GROUP); tk_str(b, "red"); tk_u16(b, ngroups);
+    for (i = 0; i < ngroups; i++)
+        tk_u16(b, groups[i]);
+    tk_end(b);
+    tk_begin(b, LIB3DSC_CHUNK_SMOOTH_GROUP);
+    for (i = 0; i < nsmooth; i++)
+        tk_u32(b, smooth[i]);
+    tk_end(b);
+    if (!sc->lists_beside)
+        tk_end(b);
+}
+
+/* A quad (4 vertices, 2 faces) with UVs, a material list and smoothing,
+ * with what sc changes. */
+static void build(tk_buf *b, const scene *sc)
+{
     tk_open_mdata(b);
     tk_begin(b, LIB3DSC_CHUNK_MAT_ENTRY);
     tk_begin(b, LIB3DSC_CHUNK_MAT_NAME); tk_str(b, "red"); tk_end(b);
@@ -198,31 +242,16 @@ static void build(tk_buf *b, const scene *sc)
     }
     tk_begin(b, LIB3DSC_CHUNK_NAMED_OBJECT); tk_str(b, "quad");
     tk_begin(b, LIB3DSC_CHUNK_N_TRI_OBJECT);
-    tk_begin(b, LIB3DSC_CHUNK_POINT_ARRAY); tk_u16(b, 4);
-    for (i = 0; i < 4; i++)
-        for (k = 0; k < 3; k++)
-            tk_f32(b, pts[i][k]);
-    for (i = 0; i < sc->point_excess; i++)
-        tk_u8(b, i + 1);
-    tk_end(b);
-    tk_begin(b, LIB3DSC_CHUNK_TEX_VERTS); tk_u16(b, 4);
-    for (i = 0; i < 4; i++) {
-        tk_f32(b, pts[i][0]);
-        tk_f32(b, pts[i][1]);
+    if (sc->no_points) {
+        build_faces(b, sc);
+        build_faces(b, sc);
+    } else if (sc->faces_first) {
+        build_faces(b, sc);
+        build_points(b, sc);
+    } else {
+        build_points(b, sc);
+        build_faces(b, sc);
     }
-    tk_end(b);
-    tk_begin(b, LIB3DSC_CHUNK_FACE_ARRAY); tk_u16(b, nfaces);
-    for (i = 0; i < nfaces; i++)
-        for (k = 0; k < 4; k++)
-            tk_u16(b, faces[i][k]);
-    tk_begin(b, LIB3DSC_CHUNK_MSH_MAT_GROUP); tk_str(b, "red"); tk_u16(b, ngroups);
-    for (i = 0; i < ngroups; i++)
-        tk_u16(b, groups[i]);
-    tk_end(b);
-    tk_begin(b, LIB3DSC_CHUNK_SMOOTH_GROUP);
-    for (i = 0; i < nsmooth; i++)
-        tk_u32(b, smooth[i]);
-    tk_end(b);
     tk_end(b);
     tk_end(b);
     tk_end(b);
@@ -365,6 +394,54 @@ static void test_damaged(void)
     tk_bytes(&b, "\0\0\0\0\0\0\0", 7);
     check_repair("trailing-bytes", b.data, b.len, &intact);
     tk_free(&b);
+
+    memset(&sc, 0, sizeof sc);
+    sc.faces_first = 1;
+    sc.faces = bad_face, sc.nfaces = 2;
+    sc.smooth = four_masks, sc.nsmooth = 2;
+    {
+        /* the faces come before the vertex count: face 0 still goes, and
+         * its list entry and mask with it */
+        static const outcome w = {0, 1, 1, 0, 1, {{0, 2, 3, 7}}, 1, {0}, {2}};
+        check_scene("faces-before-points", &sc, &w);
+    }
+
+    memset(&sc, 0, sizeof sc);
+    sc.no_points = 1;
+    {
+        /* both face arrays go, with their four lists */
+        static const outcome w = {2, 4, 0, -6, 0, {{0}}, 0, {0}, {0}};
+        check_scene("faces-without-vertices", &sc, &w);
+    }
+}
+
+/* The exporter dialect: face lists beside their face array are moved back
+ * into it, giving the file with the lists in place byte for byte. */
+static void test_lists_beside(void)
+{
+    CASE_BEGIN;
+    scene sc;
+    tk_buf beside, in_place;
+    lib3dsc_survey s;
+    allocator a = {0, 0, 0};
+    tk_sink out;
+    memset(&sc, 0, sizeof sc);
+    build(&in_place, &sc);
+    sc.lists_beside = 1;
+    build(&beside, &sc);
+    CHECK(beside.len == in_place.len && memcmp(beside.data, in_place.data, beside.len) != 0);
+    CHECK_EQ_INT(repair(beside.data, beside.len, 0, &s, &a, &out), LIB3DSC_OK);
+    CHECK_EQ_INT(s.warnings, 2);
+    CHECK_EQ_INT(s.moved_lists, 2);
+    CHECK_EQ_INT(s.dropped_chunks + s.dropped_faces + s.shortened_lists, 0);
+    CHECK_EQ_INT(out.len, in_place.len);
+    CHECK(out.len == in_place.len && memcmp(out.data, in_place.data, out.len) == 0);
+    lib3dsc_survey_free(&s);
+    CHECK_EQ_INT(a.live, 0);
+    free(out.data);
+    tk_free(&beside);
+    tk_free(&in_place);
+    CASE_END("lists beside their face array moved into it");
 }
 
 /* A well-formed file needs no memory and comes out byte for byte, with
@@ -560,6 +637,7 @@ static void test_writer_failures(void)
 int main(int argc, char **argv)
 {
     test_damaged();
+    test_lists_beside();
     test_double();
     test_files(argc, argv);
     test_out_of_memory();

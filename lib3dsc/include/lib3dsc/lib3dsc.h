@@ -702,7 +702,8 @@ LIB3DSC_API lib3dsc_action lib3dsc_summary_event(lib3dsc_summary *s, const lib3d
  *
  *   survey   lib3dsc_survey_event for every event, then lib3dsc_survey_end:
  *            records what cannot be trusted.  Needs memory in proportion
- *            to the damage (none for a well-formed file), which it asks of
+ *            to the damage (none for a well-formed file, except for a
+ *            face array before its mesh's point array), which it asks of
  *            a caller-given realloc-like callback.
  *   write    lib3dsc_repair_event for every event: hands the events to a
  *            writer, minus what the survey found.
@@ -711,10 +712,17 @@ LIB3DSC_API lib3dsc_action lib3dsc_summary_event(lib3dsc_summary *s, const lib3d
  *   - a known chunk whose fields or elements did not all arrive, or that
  *     stands where it may not (with its sub-chunks);
  *   - bytes after a chunk's data (LIB3DSC_RAW_EXCESS);
- *   - faces with an index not below the mesh's vertex count, renumbering
- *     the face-material lists and smoothing groups to match;
+ *   - faces with an index not below the mesh's vertex count (wherever the
+ *     point array stands), renumbering the face-material lists and
+ *     smoothing groups to match;
+ *   - every face array of a mesh without a (whole) point array, with its
+ *     lists;
  *   - face-material entries not below the face count;
- * and trims or zero-pads smoothing groups to the face count.  It writes
+ * and trims or zero-pads smoothing groups to the face count.  A smoothing
+ * list or face-material lists beside their face array (the exporter
+ * dialect, LIB3DSC_E_PARENT) are moved into it, after its own sub-chunks,
+ * in the order they came (a smoothing list only when the face array has
+ * none of its own).  It writes
  * the non-standard DOUBLE_PERCENTAGE (0x0032) as FLOAT_PERCENTAGE (0x0031).
  * A survey without warnings repairs nothing: the write pass is then a
  * plain copy (0032 aside), byte-identical to the input.
@@ -734,6 +742,9 @@ typedef struct lib3dsc_face_fix_ {
     uint32_t faces;             /* as stored */
     uint32_t kept;
     uint32_t seen;              /* faces numbered so far */
+    uint32_t pending;           /* the faces came before the mesh's vertex
+                                 * count: renumber holds each face's largest
+                                 * index until that count is known */
     uint32_t *renumber;         /* per face: its new index, or ~0 if dropped */
 } lib3dsc_face_fix_;
 
@@ -742,12 +753,18 @@ typedef struct lib3dsc_list_fix_ {
     uint32_t count;             /* entries kept */
 } lib3dsc_list_fix_;
 
-/* A smoothing list beside its face array (the exporter dialect), to be
- * written inside that face array. */
+/* A face list held by the survey: a smoothing or face-material list
+ * beside its face array (the exporter dialect), to be written inside that
+ * face array; or a face-material list inside a face array whose faces came
+ * before the vertex count, whose kept entries are counted once it is known. */
 typedef struct lib3dsc_move_fix_ {
     uint32_t face_array;        /* offset of the FACE_ARRAY it belongs in */
-    uint32_t count, filled;     /* masks stated, masks read */
-    uint32_t *masks;
+    uint32_t list;              /* offset of the list chunk */
+    uint32_t id;                /* SMOOTH_GROUP or MSH_MAT_GROUP */
+    uint32_t moved;             /* beside its face array: written into it */
+    uint32_t count, filled;     /* elements stated, elements read */
+    uint32_t *values;           /* masks; or face numbers, as uint16_t */
+    char *name;                 /* of a moved face-material list */
 } lib3dsc_move_fix_;
 
 /* Caller-owned.  The counts are valid after lib3dsc_survey_end; the
@@ -758,8 +775,9 @@ typedef struct lib3dsc_survey {
     uint64_t dropped_chunks;    /* chunks dropped (with their sub-chunks) */
     uint64_t dropped_faces;
     uint64_t shortened_lists;   /* face-material lists that lose entries */
-    uint64_t moved_lists;       /* smoothing lists beside their face array
-                                 * (exporter dialect), moved into it */
+    uint64_t moved_lists;       /* smoothing and face-material lists beside
+                                 * their face array (exporter dialect),
+                                 * moved into it */
     /* --- private bits follow --- */
     lib3dsc_grow_fn grow_;
     void *ctx_;
@@ -769,7 +787,8 @@ typedef struct lib3dsc_survey {
     uint32_t current_;          /* fix of the open face array + 1; 0 none */
     uint32_t face_array_;       /* offset + 1 of the open mesh's face array; 0 none */
     uint32_t smoothed_;         /* the open mesh's face array has its own 4150 */
-    uint32_t moving_;           /* move of the open dialect 4150 + 1; 0 none */
+    uint32_t moving_;           /* held list being read + 1; 0 none */
+    uint32_t mesh_fixes_;       /* first fix of the open mesh */
     uint32_t *drops_;           /* offsets of the chunks to drop (sorted by survey_end) */
     size_t ndrops_, capdrops_;
     lib3dsc_face_fix_ *fixes_;
@@ -836,8 +855,9 @@ typedef struct lib3dsc_repairer {
 LIB3DSC_API lib3dsc_status lib3dsc_repair_init(lib3dsc_repairer *r, lib3dsc_writer *w,
                                                const lib3dsc_survey *s, unsigned flags);
 
-/* Write one event of the second parse, repaired.  Returns LIB3DSC_CONTINUE,
- * LIB3DSC_SKIP for a dropped chunk, or LIB3DSC_STOP when the writer failed
+/* Write one event of the second parse, repaired.  Returns LIB3DSC_CONTINUE
+ * (the events of a dropped chunk are taken and ignored, so the parse goes
+ * as the survey's did), or LIB3DSC_STOP when the writer failed
  * (lib3dsc_writer_error says why). */
 LIB3DSC_API lib3dsc_action lib3dsc_repair_event(lib3dsc_repairer *r, const lib3dsc_event *ev);
 
