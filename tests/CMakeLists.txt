@@ -131,6 +131,15 @@ if(LIB3DSC_BUILD_TOOLS)
             $<TARGET_FILE:3dsc> ${LIB3DSC_DATA} ${CMAKE_CURRENT_BINARY_DIR}/copy-work
             $<$<BOOL:${LIB3DSC_HAVE_PEERS}>:$<TARGET_FILE:probe_lib3ds>>)
 endif()
+if(LIB3DSC_BUILD_TOOLS AND LIB3DSC_HAVE_PEERS)
+  # Damaged data files, repaired: strict-valid, and read by lib3ds and assimp
+  # with the counts 3dsc info gives.
+  add_test(NAME tool:repair_peers
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_repair_peers.py
+            $<TARGET_FILE:3dsc> $<TARGET_FILE:probe_lib3ds> $<TARGET_FILE:probe_assimp>
+            ${LIB3DSC_DATA} ${CMAKE_CURRENT_BINARY_DIR}/repair-peers-work)
+  set_tests_properties(tool:repair_peers PROPERTIES LABELS peer)
+endif()
 if(LIB3DSC_BUILD_EXAMPLES AND LIB3DSC_BUILD_TOOLS AND LIB3DSC_HAVE_PEERS)
   add_test(NAME example:write_scene
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_example.py

@@ -14,16 +14,9 @@ import struct
 import subprocess
 import sys
 
-failures = 0
-checks = 0
+from checking import Checks
 
-
-def check(cond, what):
-    global failures, checks
-    checks += 1
-    if not cond:
-        failures += 1
-        print("FAIL:", what)
+check = Checks()
 
 
 def run(*args, **kw):
@@ -245,8 +238,8 @@ def main():
     check(run(tool, "copy", "--patch", src, out).returncode == 2, "copy --patch is a usage error (repair --patch)")
     check(run(tool, "repair", "--strict", src, out).returncode == 2, "repair --strict is a usage error")
     print("%d byte-identical copies, %d byte-identical repairs, %d repairs, %d checks, %d failed"
-          % (copied, exact, repaired, checks, failures))
-    return 1 if failures or exact == 0 or copied == 0 else 0
+          % (copied, exact, repaired, check.count, check.failures))
+    return 1 if check.failures or exact == 0 or copied == 0 else 0
 
 
 if __name__ == "__main__":

@@ -1,29 +1,12 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""What the OpenMesh module's scripted tests share: a check tally and a
-subprocess runner."""
+"""What the OpenMesh module's scripted tests share: the project's check
+tally (tests/checking.py) and a subprocess runner."""
 import os
 import subprocess
+import sys
 
-
-class Checks:
-    def __init__(self):
-        self.failures = 0
-        self.count = 0
-
-    def __call__(self, cond, what):
-        self.count += 1
-        if not cond:
-            self.failures += 1
-            print("FAIL:", what)
-        return cond
-
-    def finish(self, label):
-        """The exit status: 1 when a check failed or none ran."""
-        if self.failures or not self.count:
-            print("%s: %d of %d checks failed" % (label, self.failures, self.count))
-            return 1
-        print("%s: all %d checks passed" % (label, self.count))
-        return 0
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests"))
+from checking import Checks  # noqa: E402,F401  (re-exported)
 
 
 def run(cmd, preload=None):
