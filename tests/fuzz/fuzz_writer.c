@@ -29,6 +29,11 @@
  *    the first parse, warnings left out; offsets and lengths left out,
  *    since dropped bytes move them).  Written again (patched, lenient),
  *    that output gives itself byte for byte.
+ *
+ * And every input the parse takes is repaired (lib3dsc_survey, then
+ * lib3dsc_repairer into a patched writer, as `3dsc repair` does): both
+ * passes succeed, and the output parses strict with no warning; an input
+ * without warnings (and without 0x0032) comes out byte for byte.
  */
 #include "fuzz_writer.h"
 #include "fuzz_digest.h"
@@ -259,6 +264,76 @@ static lib3dsc_status write_one(int how, const uint8_t *data, size_t size, const
     return forward_all(&f, data, size, cfg, parse_st);
 }
 
+/* ---- repair ---- */
+
+/* The two passes, with the survey's memory counted: survey_free must give
+ * back every block. */
+typedef struct repair_run {
+    lib3dsc_survey survey;
+    lib3dsc_repairer repairer;
+    int writing;             /* the second pass */
+    long blocks;             /* the survey's blocks not given back */
+    unsigned long warnings;  /* of the strict re-read */
+} repair_run;
+
+static void *counted_grow(void *ctx, void *p, size_t size)
+{
+    repair_run *run = (repair_run *)ctx;
+    void *q;
+    if (size == 0) {
+        run->blocks -= p != NULL;
+        free(p);
+        return NULL;
+    }
+    q = realloc(p, size);
+    run->blocks += q != NULL && p == NULL;
+    return q;
+}
+
+static lib3dsc_action on_pass(void *user, const lib3dsc_event *ev)
+{
+    repair_run *run = (repair_run *)user;
+    return run->writing ? lib3dsc_repair_event(&run->repairer, ev) : lib3dsc_survey_event(&run->survey, ev);
+}
+
+static lib3dsc_action on_reread(void *user, const lib3dsc_event *ev)
+{
+    ((repair_run *)user)->warnings += ev->type == LIB3DSC_EV_WARNING;
+    return LIB3DSC_CONTINUE;
+}
+
+/* An input the parse took (cfg): repaired, it is strict-clean. */
+static void check_repair(const uint8_t *data, size_t size, const parse_cfg *cfg, const stream *ref)
+{
+    static repair_run run;
+    lib3dsc_parser p;
+    lib3dsc_writer w;
+    sink out;
+    parse_cfg strict;
+    memset(&out, 0, sizeof out);
+    memset(&run, 0, sizeof run);
+    REQUIRE(lib3dsc_survey_init(&run.survey, counted_grow, &run) == LIB3DSC_OK);
+    init_parser(&p, cfg, on_pass, &run);
+    REQUIRE(lib3dsc_parse_buffer(&p, data, size) == LIB3DSC_OK);
+    REQUIRE(lib3dsc_survey_end(&run.survey) == LIB3DSC_OK);
+    REQUIRE(lib3dsc_writer_init(&w, sink_write, sink_seek, &out) == LIB3DSC_OK);
+    REQUIRE(lib3dsc_repair_init(&run.repairer, &w, &run.survey, 0) == LIB3DSC_OK);
+    run.writing = 1;
+    init_parser(&p, cfg, on_pass, &run);
+    REQUIRE(lib3dsc_parse_buffer(&p, data, size) == LIB3DSC_OK);
+    REQUIRE(lib3dsc_writer_error(&w)->code == LIB3DSC_OK);
+    strict.flags = LIB3DSC_STRICT;
+    strict.batch_size = 0;
+    init_parser(&p, &strict, on_reread, &run);
+    REQUIRE(lib3dsc_parse_buffer(&p, out.data, out.len) == LIB3DSC_OK);
+    REQUIRE(run.warnings == 0);
+    if (ref->warnings == 0 && !ref->has_0032)
+        REQUIRE(same_bytes(&out, data, size));
+    lib3dsc_survey_free(&run.survey);
+    REQUIRE(run.blocks == 0);
+    free(out.data);
+}
+
 static uint64_t bytes_digest(const sink *s)
 {
     uint64_t h = H_INIT;
@@ -319,6 +394,8 @@ void fuzz_writer_run(const uint8_t *data, size_t size, fuzz_writer_outcome *outc
         if (wst[STATED] == LIB3DSC_OK)
             REQUIRE(wst[PATCHED] == LIB3DSC_OK && same_bytes(&out[STATED], out[PATCHED].data, out[PATCHED].len));
     }
+    if (st == LIB3DSC_OK)
+        check_repair(data, size, &cfg, &ref);
     if (outcome) {
         outcome->status = wst[PATCHED];
         outcome->digest = bytes_digest(&out[PATCHED]);
