@@ -256,7 +256,6 @@ static void build(tk_buf *b, const scene *sc)
     tk_end(b);
     tk_end(b);
     tk_end(b);
-    tk_end(b);
 }
 
 /* What the repair of a case must give. */
