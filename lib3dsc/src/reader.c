@@ -342,9 +342,9 @@ static int check_mesh_counts(lib3dsc_parser *ps, unsigned layout, uint32_t total
     if (layout == LIB3DSC_LAYOUT_SMOOTH_GROUP && ps->mesh_faces_ != UNKNOWN_COUNT && total != ps->mesh_faces_)
         return problem(ps, LIB3DSC_E_COUNT, "smoothing groups do not match the face count", ps->pos_, total,
                        NO_CHILD);
-    if (layout == LIB3DSC_LAYOUT_POINT_ARRAY && ps->early_faces_bound_ > total)
+    if (layout == LIB3DSC_LAYOUT_POINT_ARRAY && ps->faces_bound_ > total)
         return problem(ps, LIB3DSC_E_INDEX, "faces before this point array use vertices beyond its count",
-                       ps->pos_, ps->early_faces_bound_ - 1u, NO_CHILD);
+                       ps->pos_, ps->faces_bound_ - 1u, NO_CHILD);
     return 0;
 }
 
@@ -364,7 +364,6 @@ static int step_value(lib3dsc_parser *ps)
             return 1; /* back here after the suspension */
         if (layout == LIB3DSC_LAYOUT_POINT_ARRAY) {
             ps->mesh_vertices_ = total;
-            ps->early_faces_bound_ = 0; /* checked in check_mesh_counts */
         } else if (layout == LIB3DSC_LAYOUT_FACE_ARRAY) {
             ps->mesh_faces_ = total;
         }
@@ -432,7 +431,7 @@ static int push(lib3dsc_parser *ps, uint16_t id, uint32_t offset, uint32_t lengt
     if (id == LIB3DSC_CHUNK_N_TRI_OBJECT && info) {
         ps->mesh_vertices_ = UNKNOWN_COUNT;
         ps->mesh_faces_ = UNKNOWN_COUNT;
-        ps->early_faces_bound_ = 0;
+        ps->faces_bound_ = 0;
     }
     return after(ps, emit(ps, LIB3DSC_EV_BEGIN, &ps->chunk_));
 }
@@ -453,12 +452,12 @@ static int beside_faces(const lib3dsc_parser *ps, uint16_t id, uint32_t length)
 static int report_faces_without_vertices(lib3dsc_parser *ps)
 {
     const lib3dsc_frame_ *mesh = top(ps);
-    uint32_t bound = ps->early_faces_bound_;
+    uint32_t bound = ps->faces_bound_;
     int r;
     if (mesh->id != LIB3DSC_CHUNK_N_TRI_OBJECT || ps->mesh_vertices_ != UNKNOWN_COUNT || bound == 0 ||
         mesh->info_index == LIB3DSC_NO_INFO)
         return 0;
-    ps->early_faces_bound_ = 0;
+    ps->faces_bound_ = 0;
     r = problem(ps, LIB3DSC_E_INDEX, "faces in a mesh without vertices", ps->pos_, bound - 1u, NO_CHILD);
     return r < 0 ? r : 1;
 }
@@ -685,14 +684,13 @@ static int check_indices(lib3dsc_parser *ps, uint32_t first, uint32_t n)
     size_t i, count, step;
     uint32_t limit;
     const char *msg;
-    if (layout == LIB3DSC_LAYOUT_FACE_ARRAY && ps->mesh_vertices_ == UNKNOWN_COUNT) {
-        /* no vertex count yet: keep the bound for when it comes
-         * (check_mesh_counts checks it against the point array's count; the
-         * mesh's end, when none comes) */
-        if (ps->batch_max_ + 1u > ps->early_faces_bound_)
-            ps->early_faces_bound_ = ps->batch_max_ + 1u;
-        return 0;
-    }
+    /* the mesh's faces so far: check_mesh_counts checks every point array
+     * that follows against them (a second one may hold fewer vertices), and
+     * the mesh's end them when no point array came */
+    if (layout == LIB3DSC_LAYOUT_FACE_ARRAY && ps->batch_max_ + 1u > ps->faces_bound_)
+        ps->faces_bound_ = ps->batch_max_ + 1u;
+    if (layout == LIB3DSC_LAYOUT_FACE_ARRAY && ps->mesh_vertices_ == UNKNOWN_COUNT)
+        return 0; /* no vertex count yet */
     /* one warning a chunk; also keeps a batch held back by a suspension on
      * this warning from raising it again when flush_batch comes back */
     if (ps->note_ & NOTE_INDEX)

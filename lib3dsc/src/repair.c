@@ -54,6 +54,7 @@ lib3dsc_status lib3dsc_survey_init(lib3dsc_survey *s, lib3dsc_grow_fn grow, void
     s->status_ = LIB3DSC_OK;
     s->faces_ = 0;
     s->mesh_vertices_ = DROPPED;
+    s->faces_bound_ = 0;
     s->current_ = s->mesh_fixes_ = 0;
     s->face_array_ = s->smoothed_ = s->moving_ = 0;
     s->moves_ = NULL;
@@ -139,6 +140,12 @@ static uint32_t largest_index(const uint16_t *f)
     return m > f[2] ? m : f[2];
 }
 
+static void keep_bound(lib3dsc_survey *s, uint32_t largest)
+{
+    if (largest + 1u > s->faces_bound_)
+        s->faces_bound_ = largest + 1u;
+}
+
 static void mark_bad_faces(lib3dsc_survey *s, const lib3dsc_event *ev)
 {
     const lib3dsc_array *a = &ev->u.array;
@@ -154,8 +161,10 @@ static void mark_bad_faces(lib3dsc_survey *s, const lib3dsc_event *ev)
             }
             continue;
         }
-        if (largest_index(f) < s->mesh_vertices_)
+        if (largest_index(f) < s->mesh_vertices_) {
+            keep_bound(s, largest_index(f));
             continue;
+        }
         if (!fx && (fx = open_fix(s, ev->chunk->offset, a->total, 0)) == NULL)
             return;
         keep_faces(fx, index);
@@ -215,8 +224,12 @@ static void settle_pending(lib3dsc_survey *s, uint32_t vertices)
         uint32_t f, next = 0;
         if (!fx->pending)
             continue;
-        for (f = 0; f < fx->faces; f++)
-            fx->renumber[f] = f < fx->seen && vertices != DROPPED && fx->renumber[f] < vertices ? next++ : DROPPED;
+        for (f = 0; f < fx->faces; f++) {
+            int kept = f < fx->seen && vertices != DROPPED && fx->renumber[f] < vertices;
+            if (kept)
+                keep_bound(s, fx->renumber[f]);
+            fx->renumber[f] = kept ? next++ : DROPPED;
+        }
         fx->kept = next;
         fx->seen = fx->faces;
         fx->pending = 0;
@@ -252,8 +265,15 @@ static void survey_end_of(lib3dsc_survey *s, const lib3dsc_chunk *c)
         if (incomplete(s, c)) {
             add_drop(s, c->offset);
         } else if (c->id == LIB3DSC_CHUNK_POINT_ARRAY) {
-            s->mesh_vertices_ = s->open_[c->depth].total;
-            settle_pending(s, s->mesh_vertices_);
+            uint32_t vertices = s->open_[c->depth].total;
+            if (s->mesh_vertices_ != DROPPED && vertices < s->faces_bound_) {
+                /* a later point array too short for the faces kept by the
+                 * count before it: it goes, that count stays */
+                add_drop(s, c->offset);
+            } else {
+                s->mesh_vertices_ = vertices;
+                settle_pending(s, vertices);
+            }
         }
     }
     if (c->id == LIB3DSC_CHUNK_FACE_ARRAY && current_fix(s) && !current_fix(s)->pending)
@@ -367,6 +387,7 @@ lib3dsc_action lib3dsc_survey_event(lib3dsc_survey *s, const lib3dsc_event *ev)
         s->open_[c->depth].elements = s->open_[c->depth].total = 0;
         if (c->id == LIB3DSC_CHUNK_N_TRI_OBJECT && c->info) {
             s->mesh_vertices_ = DROPPED;
+            s->faces_bound_ = 0;
             s->face_array_ = s->smoothed_ = 0;
             s->current_ = 0;
             s->mesh_fixes_ = (uint32_t)s->nfixes_;

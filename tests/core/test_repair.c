@@ -167,6 +167,8 @@ typedef struct scene {
     int lists_beside;           /* the face-material and smoothing lists
                                  * after the face array, under the mesh (the
                                  * exporter dialect) */
+    int second_points;          /* a second point array after the faces,
+                                 * of 3 vertices (face 1 uses vertex 3) */
 } scene;
 
 static const uint16_t quad_faces[2][4] = {{0, 1, 2, 7}, {0, 2, 3, 7}};
@@ -252,6 +254,13 @@ static void build(tk_buf *b, const scene *sc)
         build_points(b, sc);
         build_faces(b, sc);
     }
+    if (sc->second_points) {
+        unsigned i;
+        tk_begin(b, LIB3DSC_CHUNK_POINT_ARRAY); tk_u16(b, 3);
+        for (i = 0; i < 9; i++)
+            tk_f32(b, (float)i);
+        tk_end(b);
+    }
     tk_end(b);
     tk_end(b);
     tk_end(b);
@@ -267,6 +276,7 @@ typedef struct outcome {
     unsigned ngroups;
     uint16_t groups[4];
     uint32_t smooth[4];                 /* one per kept face */
+    long vertex_change;                 /* vertices after - before */
 } outcome;
 
 /* Repairs data and checks the survey's counts, that the strict parser
@@ -292,7 +302,7 @@ static void check_repair(const char *name, const uint8_t *data, size_t len, cons
     CHECK_EQ_INT(read_back(out.data, out.len, LIB3DSC_STRICT, &after), LIB3DSC_OK);
     CHECK_EQ_INT(after.summary.warnings, 0);
     CHECK_EQ_INT(after.excess, 0);
-    CHECK_EQ_INT(after.summary.vertices, before.summary.vertices);
+    CHECK_EQ_INT((long)after.summary.vertices - (long)before.summary.vertices, want->vertex_change);
     CHECK_EQ_INT(after.summary.texcoords, before.summary.texcoords);
     CHECK_EQ_INT(after.summary.materials, before.summary.materials);
     CHECK_EQ_INT(after.summary.meshes, before.summary.meshes);
@@ -404,6 +414,11 @@ static void test_damaged(void)
         static const outcome w = {0, 1, 1, 0, 1, {{0, 2, 3, 7}}, 1, {0}, {2}};
         check_scene("faces-before-points", &sc, &w);
     }
+
+    memset(&sc, 0, sizeof sc);
+    sc.second_points = 1;
+    want = intact, want.dropped_chunks = 1, want.chunk_change = -1, want.vertex_change = -3;
+    check_scene("second-point-array-too-short", &sc, &want); /* it goes; the faces stay */
 
     memset(&sc, 0, sizeof sc);
     sc.no_points = 1;

@@ -338,8 +338,8 @@ typedef struct lib3dsc_parser {
     uint32_t elem_need_;
     uint32_t mesh_vertices_;    /* counts of the open mesh; ~0 unknown */
     uint32_t mesh_faces_;
-    uint32_t early_faces_bound_; /* largest index + 1 of faces read before the
-                                    open mesh's vertex count; 0 none */
+    uint32_t faces_bound_;      /* largest index + 1 of the open mesh's faces
+                                 * read so far; 0 none */
     uint16_t field_;            /* position in the layout's field list */
     uint8_t phase_;
     uint8_t depth_;
@@ -717,6 +717,8 @@ LIB3DSC_API lib3dsc_action lib3dsc_summary_event(lib3dsc_summary *s, const lib3d
  *     smoothing groups to match;
  *   - every face array of a mesh without a (whole) point array, with its
  *     lists;
+ *   - a point array after the first of its mesh whose count is below what
+ *     the faces kept so far use (the mesh keeps the count they were kept by);
  *   - face-material entries not below the face count;
  * and trims or zero-pads smoothing groups to the face count.  A smoothing
  * list or face-material lists beside their face array (the exporter
@@ -784,6 +786,8 @@ typedef struct lib3dsc_survey {
     int32_t status_;            /* sticky once negative */
     uint32_t faces_;            /* of the open face array, as stored */
     uint32_t mesh_vertices_;    /* of the open mesh; ~0 unknown */
+    uint32_t faces_bound_;      /* largest index + 1 of the open mesh's kept
+                                 * faces (settled ones) */
     uint32_t current_;          /* fix of the open face array + 1; 0 none */
     uint32_t face_array_;       /* offset + 1 of the open mesh's face array; 0 none */
     uint32_t smoothed_;         /* the open mesh's face array has its own 4150 */
