@@ -1245,9 +1245,11 @@ static void test_warning_keeps_pending_value(void)
     CASE_END("warning keeps the pending value");
 }
 
-/* faces before the mesh's 4110: checked when the vertex count comes, as the
- * writer refuses them (found by fuzz_writer) */
-static void test_faces_before_points(void)
+/* faces before a 4110 of their mesh: checked when its count comes, as the
+ * writer refuses them: faces before the first 4110 (found reading the
+ * writer's coverage), and faces between two, the second of fewer vertices
+ * (found by fuzz_writer's repair leg) */
+static void check_faces_before_points(int points_first, const char *name)
 {
     tk_buf b;
     rec r;
@@ -1259,6 +1261,8 @@ static void test_faces_before_points(void)
     for (points = 3; points <= 4; points++) {
         tk_open_object(&b, "early");
         tk_begin(&b, 0x4100);
+        if (points_first)
+            put_points(&b, 4);
         tk_begin(&b, 0x4120);
         tk_u16(&b, 2);
         tk_u16(&b, 0); tk_u16(&b, 1); tk_u16(&b, 2); tk_u16(&b, 7);
@@ -1279,45 +1283,13 @@ static void test_faces_before_points(void)
         tk_free(&b);
     }
     rec_free(&r);
-    CASE_END("faces before points");
+    CASE_END(name);
 }
 
-/* a second 4110 in a mesh is checked against the faces before it too: the
- * writer refuses a count under what faces already written use (found by
- * fuzz_writer's repair leg) */
-static void test_second_point_array(void)
+static void test_faces_before_points(void)
 {
-    tk_buf b;
-    rec r;
-    lib3dsc_parser p;
-    size_t at;
-    unsigned points;
-    CASE_BEGIN;
-    memset(&r, 0, sizeof r);
-    for (points = 3; points <= 4; points++) {
-        tk_open_object(&b, "twice");
-        tk_begin(&b, 0x4100);
-        put_points(&b, 4);
-        tk_begin(&b, 0x4120);
-        tk_u16(&b, 2);
-        tk_u16(&b, 0); tk_u16(&b, 1); tk_u16(&b, 2); tk_u16(&b, 7);
-        tk_u16(&b, 3); tk_u16(&b, 1); tk_u16(&b, 2); tk_u16(&b, 7);
-        tk_end(&b);
-        at = b.len;
-        put_points(&b, points);
-        close_all(&b);
-        if (points == 3) {
-            both_modes(&r, &b, LIB3DSC_E_INDEX, (uint32_t)(at + 8), "4D4D/3D3D/4000/4100/4110",
-                       "faces before this point array use vertices beyond its count", LIB3DSC_OK, 1);
-            CHECK_EQ_INT(warning_n(&r, 0)->detail, 3);
-        } else {
-            CHECK_EQ_INT(run(&r, &p, &b, LIB3DSC_STRICT), LIB3DSC_OK);
-            CHECK_EQ_INT(n_type(&r, LIB3DSC_EV_WARNING), 0);
-        }
-        tk_free(&b);
-    }
-    rec_free(&r);
-    CASE_END("second point array shorter than the faces before it");
+    check_faces_before_points(0, "faces before points");
+    check_faces_before_points(1, "second point array shorter than the faces before it");
 }
 
 static void test_material_index(void)
@@ -2394,7 +2366,6 @@ int main(int argc, char **argv)
     test_count_track();
     test_face_index();
     test_faces_before_points();
-    test_second_point_array();
     test_faces_without_vertices();
     test_warning_keeps_pending_value();
     test_material_index();
