@@ -1245,9 +1245,11 @@ static void test_warning_keeps_pending_value(void)
     CASE_END("warning keeps the pending value");
 }
 
-/* faces before the mesh's 4110: checked when the vertex count comes, as the
- * writer refuses them (found by fuzz_writer) */
-static void test_faces_before_points(void)
+/* faces before a 4110 of their mesh: checked when its count comes, as the
+ * writer refuses them: faces before the first 4110 (found reading the
+ * writer's coverage), and faces between two, the second of fewer vertices
+ * (found by fuzz_writer's repair leg) */
+static void check_faces_before_points(int points_first, const char *name)
 {
     tk_buf b;
     rec r;
@@ -1259,6 +1261,8 @@ static void test_faces_before_points(void)
     for (points = 3; points <= 4; points++) {
         tk_open_object(&b, "early");
         tk_begin(&b, 0x4100);
+        if (points_first)
+            put_points(&b, 4);
         tk_begin(&b, 0x4120);
         tk_u16(&b, 2);
         tk_u16(&b, 0); tk_u16(&b, 1); tk_u16(&b, 2); tk_u16(&b, 7);
@@ -1279,7 +1283,13 @@ static void test_faces_before_points(void)
         tk_free(&b);
     }
     rec_free(&r);
-    CASE_END("faces before points");
+    CASE_END(name);
+}
+
+static void test_faces_before_points(void)
+{
+    check_faces_before_points(0, "faces before points");
+    check_faces_before_points(1, "second point array shorter than the faces before it");
 }
 
 static void test_material_index(void)
