@@ -26,6 +26,13 @@ foreach(f ${LIB3DSC_ALL_DATA})
   add_test(NAME feed:${f} COMMAND test_feed ${LIB3DSC_DATA}/${f})
 endforeach()
 
+# Parses that start inside chunks or seek over skipped bytes, against the
+# whole parse of every file; the refused starts.
+lib3dsc_core_test(test_partial)
+set(LIB3DSC_ALL_PATHS ${LIB3DSC_ALL_DATA})
+list(TRANSFORM LIB3DSC_ALL_PATHS PREPEND ${LIB3DSC_DATA}/)
+add_test(NAME core:test_partial COMMAND test_partial ${LIB3DSC_ALL_PATHS})
+
 # The writer: refusals, the splitter, and a byte-exact round trip of every
 # well-formed file under each length strategy.
 lib3dsc_core_test(test_writer)

@@ -392,8 +392,8 @@ static int close_top(lib3dsc_parser *ps)
     lib3dsc_action a;
     load_chunk(ps, ps->depth_ - 1u);
     ps->depth_--;
-    if (ps->depth_ == 0)
-        ps->phase_ = PH_DONE;
+    if (ps->depth_ == ps->base_depth_)
+        ps->phase_ = PH_DONE; /* the root, or the chunk a parse started at */
     a = emit(ps, LIB3DSC_EV_END, &ps->chunk_);
     if (ps->depth_)
         load_chunk(ps, ps->depth_ - 1u);
@@ -477,6 +477,7 @@ static int step_header(lib3dsc_parser *ps, cursor *c)
             return r != 0 ? r : close_top(ps);
         }
         if (left < 6) {
+            /* (never at a start given to lib3dsc_start_inside: it was checked) */
             r = problem(ps, LIB3DSC_E_HEADER, "no room for a chunk header before the parent's end",
                         ps->pos_, left, NO_CHILD);
             if (r < 0)
@@ -506,6 +507,11 @@ static int step_header(lib3dsc_parser *ps, cursor *c)
     }
     if (length < 6 || length - 6u > parent->end - ps->pos_) {
         int short_len = length < 6;
+        if (ps->depth_ == ps->base_depth_) /* a start inside: no chunk to skip to */
+            return fail(ps, short_len ? LIB3DSC_E_HEADER : LIB3DSC_E_BOUNDS,
+                        short_len ? "chunk length under 6 at the start given"
+                                  : "chunk at the start given is longer than what is left of its parent",
+                        offset, length, id);
         r = problem(ps, short_len ? LIB3DSC_E_HEADER : LIB3DSC_E_BOUNDS,
                     short_len ? "chunk length under 6" : "chunk longer than what is left of its parent",
                     offset, length, id);
@@ -929,8 +935,8 @@ static int step_skip(lib3dsc_parser *ps, cursor *c)
 
 static int step_done(lib3dsc_parser *ps, cursor *c)
 {
-    if (c->n == 0)
-        return 0;
+    if (c->n == 0 || ps->base_depth_)
+        return 0; /* a parse started inside chunks leaves what follows its chunk */
     if (ps->flags_ & LIB3DSC_STRICT)
         return fail(ps, LIB3DSC_E_TRAILING, "bytes after the root chunk", ps->pos_, 0, NO_CHILD);
     /* once a parse: step_done runs for every later feed of trailing bytes */
@@ -1073,6 +1079,9 @@ lib3dsc_status lib3dsc_finish(lib3dsc_parser *p)
     if (p->depth_ == 0)
         return (lib3dsc_status)fail(p, LIB3DSC_E_TRUNCATED, "input ends inside the first chunk header",
                                     p->pos_, 0, NO_CHILD);
+    if (p->depth_ == p->base_depth_)
+        return (lib3dsc_status)fail(p, LIB3DSC_E_TRUNCATED, "input ends inside the header at the start given",
+                                    p->pos_, 0, NO_CHILD);
     if (p->phase_ == PH_HEADER && p->hdr_fill_ == 0 && room(p) > 0) {
         /* between two chunks: lenient mode accepts a root length that
          * disagrees with the file size */
@@ -1080,7 +1089,7 @@ lib3dsc_status lib3dsc_finish(lib3dsc_parser *p)
                         p->pos_, top(p)->end, NO_CHILD);
         if (r < 0)
             return (lib3dsc_status)r;
-        while (p->depth_) {
+        while (p->depth_ > p->base_depth_) {
             if ((r = report_faces_without_vertices(p)) < 0 || (r = close_top(p)) < 0)
                 return (lib3dsc_status)r;
         }
@@ -1089,6 +1098,82 @@ lib3dsc_status lib3dsc_finish(lib3dsc_parser *p)
     }
     return (lib3dsc_status)fail(p, LIB3DSC_E_TRUNCATED, "input ends inside a chunk", p->pos_,
                                 top(p)->end, NO_CHILD);
+}
+
+/* ---- skipping by seek, starting inside chunks ---------------------------- */
+
+uint32_t lib3dsc_skip_pending(const lib3dsc_parser *p)
+{
+    if (!p || p->status_ < 0 || p->phase_ != PH_SKIP || p->skip_end_ <= p->pos_)
+        return 0;
+    return p->skip_end_ - p->pos_;
+}
+
+lib3dsc_status lib3dsc_skip(lib3dsc_parser *p, uint32_t n)
+{
+    if (!p || n > lib3dsc_skip_pending(p))
+        return LIB3DSC_E_ARG;
+    p->pos_ += n; /* step_skip leaves PH_SKIP at the next step */
+    return LIB3DSC_OK;
+}
+
+/* Fails on ancestor a (not yet pushed), naming it in the path. */
+static lib3dsc_status bad_start(lib3dsc_parser *ps, lib3dsc_status code, const char *msg,
+                                const lib3dsc_span *a, uint32_t detail)
+{
+    ps->pos_ = a->offset + 6u; /* fill_error takes the child's header from here */
+    return (lib3dsc_status)fail(ps, code, msg, a->offset, detail, a->id);
+}
+
+lib3dsc_status lib3dsc_start_inside(lib3dsc_parser *p, const lib3dsc_span *ancestors, unsigned count,
+                                    uint32_t offset)
+{
+    unsigned i;
+    if (!p)
+        return LIB3DSC_E_ARG;
+    if (p->status_ < 0)
+        return (lib3dsc_status)p->status_;
+    if (p->pos_ != 0 || p->depth_ != 0 || p->phase_ != PH_HEADER || p->hdr_fill_ != 0)
+        return (lib3dsc_status)fail(p, LIB3DSC_E_STATE, "start inside chunks only right after init", p->pos_,
+                                    0, NO_CHILD);
+    if (!ancestors || count == 0)
+        return (lib3dsc_status)fail(p, LIB3DSC_E_ARG, "no ancestors given to start inside", 0, 0, NO_CHILD);
+    if (count >= p->max_depth_)
+        return (lib3dsc_status)fail(p, LIB3DSC_E_DEPTH, "more ancestors than the depth limit leaves room for",
+                                    0, count, NO_CHILD);
+    for (i = 0; i < count; i++) {
+        const lib3dsc_span *a = &ancestors[i];
+        uint16_t index = lib3dsc__lookup_index(a->id);
+        const lib3dsc_chunk_info *info = lib3dsc__info_at(index);
+        if (i == 0 && ((a->id != LIB3DSC_CHUNK_M3DMAGIC && a->id != LIB3DSC_CHUNK_CMAGIC &&
+                        a->id != LIB3DSC_CHUNK_MLIBMAGIC) || a->offset != 0))
+            return bad_start(p, LIB3DSC_E_NOT_3DS, "first ancestor is not a root chunk at offset 0", a, a->id);
+        if (a->length < 6)
+            return bad_start(p, LIB3DSC_E_HEADER, "ancestor length under 6", a, a->length);
+        if (a->length > 0xFFFFFFFFu - a->offset ||
+            (i > 0 && (a->offset < p->stack_[i - 1].offset + 6u || a->offset + a->length > p->stack_[i - 1].end)))
+            return bad_start(p, LIB3DSC_E_BOUNDS, "ancestor not inside the one before it", a, a->length);
+        if (!info || (i > 0 && !lib3dsc__parent_ok(info->parents, p->stack_[i - 1].id)) ||
+            !lib3dsc__layouts[info->layout].children || lib3dsc__layouts[info->layout].array ||
+            a->id == LIB3DSC_CHUNK_N_TRI_OBJECT)
+            return bad_start(p, LIB3DSC_E_PARENT,
+                             "ancestor the table does not place there, without sub-chunks, or a mesh or face "
+                             "array (their sub-chunks are checked against counts read before them)",
+                             a, i ? p->stack_[i - 1].id : 0);
+        p->stack_[i].offset = a->offset;
+        p->stack_[i].end = a->offset + a->length;
+        p->stack_[i].id = a->id;
+        p->stack_[i].info_index = index;
+        p->depth_ = (uint8_t)(i + 1u);
+    }
+    if (offset < p->stack_[count - 1].offset + 6u || offset > p->stack_[count - 1].end ||
+        p->stack_[count - 1].end - offset < 6u)
+        return (lib3dsc_status)fail(p, LIB3DSC_E_BOUNDS, "start offset leaves no chunk header inside the last ancestor",
+                                    offset, offset, NO_CHILD);
+    p->base_depth_ = (uint8_t)count;
+    p->pos_ = offset;
+    load_chunk(p, count - 1u);
+    return LIB3DSC_OK;
 }
 
 const lib3dsc_error *lib3dsc_last_error(const lib3dsc_parser *p)

@@ -349,6 +349,8 @@ typedef struct lib3dsc_parser {
     uint8_t raw_kind_;
     uint8_t key_stage_;
     uint8_t hdr_[6];
+    uint8_t base_depth_;        /* open ancestors of a parse started inside
+                                   them (lib3dsc_start_inside); 0: whole file */
     lib3dsc_frame_ stack_[LIB3DSC_MAX_DEPTH];
     lib3dsc_chunk chunk_;
     lib3dsc_error error_;
@@ -417,6 +419,68 @@ LIB3DSC_API int lib3dsc_chunk_allowed_in(uint16_t id, uint16_t parent_id);
  * "texture1", "bump", "opacity_mask", ...; NULL for any other id. */
 LIB3DSC_API const char *lib3dsc_map_kind(uint16_t id);
 
+/* ---- skipping by seek, and parsing one chunk of a file ------------------
+ *
+ * The parser never seeks, but what it discards it need not be fed.  While it
+ * skips (a callback returned LIB3DSC_SKIP, or lenient mode drops the rest of
+ * a damaged chunk) lib3dsc_skip_pending says how many bytes it will still
+ * discard; a caller that can seek moves its source that far and tells the
+ * parser with lib3dsc_skip.  The events are the same as if the bytes had
+ * been fed.  lib3dsc_parse_seekable does this for read + seek callbacks.
+ *
+ * A parse can also start inside known chunks: after lib3dsc_init, give
+ * lib3dsc_start_inside the ancestors (root first, as a first parse saw them
+ * in its BEGIN events) and the offset of one chunk inside the last of them,
+ * then feed the bytes from that offset.  That chunk's events are those of a
+ * whole parse (ids, parents, depth, offsets, values, warnings and their
+ * paths); no event comes for the ancestors.  The parse is done
+ * (LIB3DSC_DONE, then finish returns LIB3DSC_OK) at the chunk's END; feed
+ * stops there and leaves the bytes after it unconsumed.  A file's objects
+ * (NAMED_OBJECT 4000 inside 4D4D/3D3D) can so be read each on its own, in
+ * any order, by separate parsers.  State a whole parse carries from one
+ * sibling to the next is not known (there is none that changes events of
+ * a NAMED_OBJECT, a MAT_ENTRY or a keyframer node). */
+
+/* One open chunk: its id, header offset and stored length (header
+ * included), as lib3dsc_chunk has them. */
+typedef struct lib3dsc_span {
+    uint16_t id;
+    uint32_t offset;
+    uint32_t length;
+} lib3dsc_span;
+
+/* Bytes the parser will discard before it looks at input again: non-zero
+ * only while it skips (after a SKIP, or a lenient drop).  0 for NULL or a
+ * failed parser. */
+LIB3DSC_API uint32_t lib3dsc_skip_pending(const lib3dsc_parser *p);
+
+/* The caller skipped n of the pending bytes itself (it seeked over them):
+ * the parser goes on as if they had been fed.  Returns LIB3DSC_OK, or
+ * LIB3DSC_E_ARG (not sticky) when n is more than lib3dsc_skip_pending. */
+LIB3DSC_API lib3dsc_status lib3dsc_skip(lib3dsc_parser *p, uint32_t n);
+
+/* Start the parse inside ancestors[0..count-1] (root first: the root at
+ * offset 0, each inside the one before) at the chunk header at offset,
+ * inside the last ancestor.  Call right after lib3dsc_init, before any
+ * feed.  The ancestors must be chunks the table places there whose layout
+ * has sub-chunks (their fields are not read), at most max_depth - 1 of
+ * them, and neither a mesh (4100) nor a face array (4120): a parse inside
+ * those would miss the counts that their later sub-chunks are checked
+ * against.  Errors (sticky, with the path of the ancestors
+ * checked so far): LIB3DSC_E_STATE (not right after init), LIB3DSC_E_ARG
+ * (NULL, count 0), LIB3DSC_E_NOT_3DS (ancestors[0] no root, or not at 0),
+ * LIB3DSC_E_HEADER (a length under 6), LIB3DSC_E_BOUNDS (an ancestor not
+ * inside the one before, or offset + 6 not inside the last),
+ * LIB3DSC_E_DEPTH (too many), LIB3DSC_E_PARENT (an ancestor the table does
+ * not place in the one before, or not one of the layouts above).  Feeding: a
+ * chunk header at offset that does not fit the last ancestor fails with
+ * LIB3DSC_E_BOUNDS or LIB3DSC_E_HEADER (there is no chunk to skip to);
+ * input that ends before the chunk's end is LIB3DSC_E_TRUNCATED, or in
+ * lenient mode, between two of its sub-chunks, the warning and END events
+ * a whole parse gives, down to the chunk. */
+LIB3DSC_API lib3dsc_status lib3dsc_start_inside(lib3dsc_parser *p, const lib3dsc_span *ancestors,
+                                                unsigned count, uint32_t offset);
+
 /* ---- conveniences on top of feed (no stdio; see lib3dsc_stdio.h) -------- */
 
 /* Feed a whole buffer and finish.  Returns LIB3DSC_OK, LIB3DSC_SUSPENDED (feed
@@ -432,6 +496,25 @@ typedef long (*lib3dsc_read_fn)(void *ctx, void *buf, size_t n);
  * on it).  Returns LIB3DSC_OK or an error (LIB3DSC_E_IO on a read error). */
 LIB3DSC_API lib3dsc_status lib3dsc_parse_reader(lib3dsc_parser *p, lib3dsc_read_fn read,
                                                 void *ctx, void *buf, size_t bufsize);
+
+/* Source seek callback: move the input to absolute offset (of the whole
+ * file, as the parser counts).  Returns 0 when it moved, a positive number
+ * when offset is past the end of input (the position unchanged: the parser
+ * then reads on and reports the truncation as a fed parse does), negative
+ * on failure. */
+typedef int (*lib3dsc_source_seek_fn)(void *ctx, uint32_t offset);
+
+/* As lib3dsc_parse_reader from a source that can seek, positioned at the
+ * parser's offset (0, or the offset given to lib3dsc_start_inside): bytes
+ * the parser would discard (lib3dsc_skip_pending) beyond those already read
+ * are seeked over, not read.  Reads start at 512 bytes after each seek and
+ * double up to bufsize while the parser keeps every byte, so a pass that
+ * skips most payloads reads little more than the headers it decodes.  Ends
+ * without reading further once a parse started inside chunks is done.
+ * Returns LIB3DSC_OK or an error (LIB3DSC_E_IO on a read or seek error). */
+LIB3DSC_API lib3dsc_status lib3dsc_parse_seekable(lib3dsc_parser *p, lib3dsc_read_fn read,
+                                                  lib3dsc_source_seek_fn seek, void *ctx, void *buf,
+                                                  size_t bufsize);
 
 
 /* ======================================================================
