@@ -1144,7 +1144,6 @@ lib3dsc_status lib3dsc_start_inside(lib3dsc_parser *p, const lib3dsc_span *ances
     for (i = 0; i < count; i++) {
         const lib3dsc_span *a = &ancestors[i];
         uint16_t index = lib3dsc__lookup_index(a->id);
-        const lib3dsc_chunk_info *info = lib3dsc__info_at(index);
         if (i == 0 && ((a->id != LIB3DSC_CHUNK_M3DMAGIC && a->id != LIB3DSC_CHUNK_CMAGIC &&
                         a->id != LIB3DSC_CHUNK_MLIBMAGIC) || a->offset != 0))
             return bad_start(p, LIB3DSC_E_NOT_3DS, "first ancestor is not a root chunk at offset 0", a, a->id);
@@ -1153,9 +1152,7 @@ lib3dsc_status lib3dsc_start_inside(lib3dsc_parser *p, const lib3dsc_span *ances
         if (a->length > 0xFFFFFFFFu - a->offset ||
             (i > 0 && (a->offset < p->stack_[i - 1].offset + 6u || a->offset + a->length > p->stack_[i - 1].end)))
             return bad_start(p, LIB3DSC_E_BOUNDS, "ancestor not inside the one before it", a, a->length);
-        if (!info || (i > 0 && !lib3dsc__parent_ok(info->parents, p->stack_[i - 1].id)) ||
-            !lib3dsc__layouts[info->layout].children || lib3dsc__layouts[info->layout].array ||
-            a->id == LIB3DSC_CHUNK_N_TRI_OBJECT)
+        if (!lib3dsc_start_allowed_in(a->id, i ? p->stack_[i - 1].id : 0))
             return bad_start(p, LIB3DSC_E_PARENT,
                              "ancestor the table does not place there, without sub-chunks, or a mesh or face "
                              "array (their sub-chunks are checked against counts read before them)",

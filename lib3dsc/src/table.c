@@ -101,6 +101,16 @@ int lib3dsc_chunk_allowed_in(uint16_t id, uint16_t parent_id)
     return info != NULL && lib3dsc__parent_ok(info->parents, parent_id);
 }
 
+int lib3dsc_start_allowed_in(uint16_t id, uint16_t parent_id)
+{
+    const lib3dsc_chunk_info *info = lib3dsc_chunk_lookup(id);
+    const lib3dsc__layout *d;
+    if (info == NULL || !lib3dsc__parent_ok(info->parents, parent_id) || id == LIB3DSC_CHUNK_N_TRI_OBJECT)
+        return 0;
+    d = &lib3dsc__layouts[info->layout];
+    return d->children && !d->array;
+}
+
 /* The exporter dialect of a smoothing list (4150) or a face-material list
  * (4130) straight under the mesh (4100), after its face array, instead of
  * inside that array (4120).  Such a list is the mesh's own once the mesh's

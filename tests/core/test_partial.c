@@ -29,21 +29,11 @@ typedef struct survey {
     size_t nstarts;
 } survey;
 
-static int has_children(const lib3dsc_chunk *c)
+static int can_start_inside(const lib3dsc_chunk *c)
 {
     /* a chunk the table places there whose payload may hold sub-chunks:
      * what lib3dsc_start_inside accepts as an ancestor */
-    static const uint8_t parents[] = { LIB3DSC_LAYOUT_CONTAINER, LIB3DSC_LAYOUT_NAMED, LIB3DSC_LAYOUT_GRADIENT,
-                                       LIB3DSC_LAYOUT_FOG, LIB3DSC_LAYOUT_DCUE, LIB3DSC_LAYOUT_LAYER_FOG,
-                                       LIB3DSC_LAYOUT_LIGHT, LIB3DSC_LAYOUT_SPOTLIGHT, LIB3DSC_LAYOUT_CAMERA,
-                                       LIB3DSC_LAYOUT_VIEW_LAYOUT };
-    size_t i;
-    if (!c->info || !lib3dsc_chunk_allowed_in(c->id, c->parent_id) || c->id == LIB3DSC_CHUNK_N_TRI_OBJECT)
-        return 0;
-    for (i = 0; i < sizeof parents; i++)
-        if (c->info->layout == parents[i])
-            return 1;
-    return 0;
+    return c->info && lib3dsc_start_allowed_in(c->id, c->parent_id);
 }
 
 static lib3dsc_action survey_event(void *user, const lib3dsc_event *ev)
@@ -58,7 +48,7 @@ static lib3dsc_action survey_event(void *user, const lib3dsc_event *ev)
         s->open[d].offset = c->offset;
         s->open[d].length = c->length;
         s->open_start[d] = 0;
-        s->startable[d] = has_children(c) && (d == 0 || s->startable[d - 1]);
+        s->startable[d] = can_start_inside(c) && (d == 0 || s->startable[d - 1]);
         if (d > 0 && s->startable[d - 1] && s->nstarts < MAX_STARTS) {
             start *st = &s->starts[s->nstarts++];
             memcpy(st->path, s->open, d * sizeof st->path[0]);

@@ -415,6 +415,11 @@ LIB3DSC_API const lib3dsc_chunk_info *lib3dsc_chunk_table(size_t *count);
 LIB3DSC_API const char *lib3dsc_chunk_name(uint16_t id);
 /* Whether known chunk id may stand inside parent_id (0 = as the first chunk). */
 LIB3DSC_API int lib3dsc_chunk_allowed_in(uint16_t id, uint16_t parent_id);
+/* Whether a parse can start inside chunk id standing in parent_id (0 = as
+ * the first chunk): what lib3dsc_start_inside asks of each ancestor, a
+ * known chunk placed there whose layout has sub-chunks, neither a mesh
+ * (4100) nor an array (4120). */
+LIB3DSC_API int lib3dsc_start_allowed_in(uint16_t id, uint16_t parent_id);
 /* For a map or mask block (LIB3DSC_MAP_LIST in chunks.h) its label,
  * "texture1", "bump", "opacity_mask", ...; NULL for any other id. */
 LIB3DSC_API const char *lib3dsc_map_kind(uint16_t id);
