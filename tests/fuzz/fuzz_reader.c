@@ -12,6 +12,15 @@
  *   t[3]  k, high byte
  *   t[4]  0: batches in the parser; n: a lent batch buffer of 384 + 16n bytes
  *
+ * Two more runs check the parses that need not see every byte, each against
+ * its reference, without changing the outcome the replay records: with
+ * pulling, the configured run again through lib3dsc_parse_seekable (reads
+ * of the configured sizes; what the parser skips is seeked over); without
+ * SKIP or STOP, the first chunk begun at or after event k whose ancestors
+ * a parse can start inside is parsed on its own (lib3dsc_start_inside, the
+ * configured pieces, pulling and suspensions) and must give the events the
+ * whole-buffer run gave for it.
+ *
  * Shorter inputs are parsed whole with the defaults.  Every event is
  * checked against the contract as it arrives, and the run is compared with
  * a whole-buffer parse of the same file: same events (a digest of every
@@ -34,6 +43,7 @@ typedef struct config {
     lib3dsc_action action; /* CONTINUE: none */
     unsigned long at;      /* event number (1-based) or period of the action */
     int pull;              /* through lib3dsc_parse_reader */
+    int seekable;          /* pull through lib3dsc_parse_seekable instead */
     size_t batch_size;     /* 0: the parser's own */
 } config;
 
@@ -59,6 +69,20 @@ typedef struct run {
     uint32_t rng;
     size_t pull_off;
     const uint8_t *data;
+    /* the chunk to parse on its own (pick_from > 0): chosen in the
+     * whole-buffer run, its events digested apart */
+    unsigned long pick_from;   /* first event number it may begin at */
+    int pick_state;            /* 0 looking, 1 inside it, 2 ended */
+    uint64_t pick_h;
+    unsigned long pick_events;
+    unsigned pick_depth;
+    uint8_t startable[LIB3DSC_MAX_DEPTH + 1]; /* a parse can start inside open chunk i */
+    lib3dsc_span pick_path[LIB3DSC_MAX_DEPTH];
+    uint32_t pick_offset;
+    /* a run that starts inside chunks: its ancestors and start */
+    const lib3dsc_span *start_path;
+    unsigned start_depth;
+    uint32_t start_offset;
 } run;
 
 /* ---- the contract, checked event by event ---- */
@@ -136,10 +160,75 @@ static void check_raw(run *r, const lib3dsc_chunk *c, const lib3dsc_raw *raw, ui
     else
         REQUIRE(raw->kind == LIB3DSC_RAW_EXCESS);
     o->raw_end = raw->offset + raw->size;
-    h_u32(&r->h, raw->offset);
-    h_u32(&r->h, raw->kind);
-    h_u32(&r->h, raw->size);
-    h_bytes(&r->h, raw->bytes, raw->size);
+}
+
+/* Every field of an event, into h. */
+static void hash_event(uint64_t *h, const lib3dsc_event *ev)
+{
+    const lib3dsc_chunk *c = ev->chunk;
+    h_u32(h, (uint32_t)ev->type);
+    if (c) {
+        h_u32(h, c->id);
+        h_u32(h, c->parent_id);
+        h_u32(h, c->offset);
+        h_u32(h, c->length);
+        h_u32(h, c->depth);
+        h_u32(h, c->info ? 1u : 0u);
+    }
+    switch (ev->type) {
+    case LIB3DSC_EV_VALUE: h_value(h, c->info->layout, &ev->u.value); break;
+    case LIB3DSC_EV_ARRAY: h_array(h, c->info->layout, &ev->u.array); break;
+    case LIB3DSC_EV_RAW:
+        h_u32(h, ev->u.raw.offset);
+        h_u32(h, ev->u.raw.kind);
+        h_u32(h, ev->u.raw.size);
+        h_bytes(h, ev->u.raw.bytes, ev->u.raw.size);
+        break;
+    case LIB3DSC_EV_WARNING:
+        h_u32(h, (uint32_t)ev->u.warning.code);
+        h_u32(h, ev->u.warning.offset);
+        h_u32(h, ev->u.warning.detail);
+        h_u16s(h, ev->u.warning.path, ev->u.warning.depth);
+        break;
+    default: break;
+    }
+}
+
+/* What lib3dsc_start_inside takes as an ancestor: a chunk the table places
+ * there, with sub-chunks after its fields, neither a mesh nor an array. */
+static int can_start_inside(const lib3dsc_chunk *c)
+{
+    return c->info && lib3dsc_start_allowed_in(c->id, c->parent_id);
+}
+
+/* The picked chunk's own events: the warnings just before its BEGIN (about
+ * it: it is misplaced), then everything up to its END. */
+static void pick_event(run *r, const lib3dsc_event *ev, unsigned long n)
+{
+    const lib3dsc_chunk *c = ev->chunk;
+    if (r->pick_state == 0) {
+        if (ev->type == LIB3DSC_EV_BEGIN && n >= r->pick_from && c->depth > 0 && r->startable[c->depth - 1]) {
+            unsigned i;
+            r->pick_state = 1;
+            r->pick_depth = c->depth;
+            r->pick_offset = c->offset;
+            for (i = 0; i < c->depth; i++) {
+                r->pick_path[i].id = r->stack[i].id;
+                r->pick_path[i].offset = r->stack[i].offset;
+                r->pick_path[i].length = r->stack[i].length;
+            }
+        } else if (ev->type != LIB3DSC_EV_WARNING) {
+            r->pick_h = H_INIT;
+            r->pick_events = 0;
+            return;
+        }
+    }
+    if (r->pick_state == 2)
+        return;
+    hash_event(&r->pick_h, ev);
+    r->pick_events++;
+    if (r->pick_state == 1 && ev->type == LIB3DSC_EV_END && c->depth == r->pick_depth)
+        r->pick_state = 2;
 }
 
 static void check_error(const lib3dsc_error *e, size_t input_size)
@@ -169,22 +258,21 @@ static lib3dsc_action on_event(void *user, const lib3dsc_event *ev)
     REQUIRE(pos >= r->last_pos); /* offsets never go back */
     REQUIRE(pos <= r->size);
     r->last_pos = pos;
-    h_u32(&r->h, (uint32_t)ev->type);
+    hash_event(&r->h, ev);
+    if (r->pick_from)
+        pick_event(r, ev, n);
     if (c) {
         REQUIRE(c->depth < depth_limit);
-        h_u32(&r->h, c->id);
-        h_u32(&r->h, c->parent_id);
-        h_u32(&r->h, c->offset);
-        h_u32(&r->h, c->length);
-        h_u32(&r->h, c->depth);
-        h_u32(&r->h, c->info ? 1u : 0u);
         REQUIRE(pos <= (uint64_t)c->offset + c->length);
     } else {
         /* only a warning about bytes after the root has no chunk */
         REQUIRE(ev->type == LIB3DSC_EV_WARNING && r->open == 0 && r->begun);
     }
     switch (ev->type) {
-    case LIB3DSC_EV_BEGIN: check_begin(r, c, pos); break;
+    case LIB3DSC_EV_BEGIN:
+        check_begin(r, c, pos);
+        r->startable[c->depth] = (uint8_t)(can_start_inside(c) && (c->depth == 0 || r->startable[c->depth - 1]));
+        break;
     case LIB3DSC_EV_END:
         check_current(r, c);
         /* a chunk ends at its end, or early when lenient mode accepts an
@@ -196,7 +284,6 @@ static lib3dsc_action on_event(void *user, const lib3dsc_event *ev)
     case LIB3DSC_EV_VALUE:
         check_current(r, c);
         REQUIRE(c->info != NULL);
-        h_value(&r->h, c->info->layout, &ev->u.value);
         break;
     case LIB3DSC_EV_ARRAY: {
         open_chunk *o = check_current(r, c);
@@ -206,7 +293,6 @@ static lib3dsc_action on_event(void *user, const lib3dsc_event *ev)
         REQUIRE(a->count >= 1 && a->count <= a->total - a->first);
         REQUIRE(a->data.f32 != NULL);
         o->next_first += a->count;
-        h_array(&r->h, c->info->layout, a);
         break;
     }
     case LIB3DSC_EV_RAW: check_raw(r, c, &ev->u.raw, pos); break;
@@ -217,10 +303,6 @@ static lib3dsc_action on_event(void *user, const lib3dsc_event *ev)
         check_error(&ev->u.warning, r->size);
         if (ev->u.warning.code == LIB3DSC_E_PARENT && strstr(ev->u.warning.message, "exporter dialect"))
             r->dialect_at = ev->u.warning.chunk_offset + 1u;
-        h_u32(&r->h, (uint32_t)ev->u.warning.code);
-        h_u32(&r->h, ev->u.warning.offset);
-        h_u32(&r->h, ev->u.warning.detail);
-        h_u16s(&r->h, ev->u.warning.path, ev->u.warning.depth);
         break;
     default: REQUIRE(!"unknown event type");
     }
@@ -260,17 +342,30 @@ static long pull_read(void *ctx, void *buf, size_t n)
     return (long)k;
 }
 
+/* Past the end: the position stays, as lib3dsc_source_seek_fn says. */
+static int pull_seek(void *ctx, uint32_t offset)
+{
+    run *r = (run *)ctx;
+    REQUIRE(offset > r->pull_off); /* only forward, over bytes the parser skips */
+    if (offset > r->size)
+        return 1;
+    r->pull_off = offset;
+    return 0;
+}
+
 static lib3dsc_status pull_all(run *r, lib3dsc_parser *p, const uint8_t *data)
 {
-    static uint8_t buf[512];
+    static uint8_t buf[4096];
     r->data = data;
-    r->pull_off = 0;
-    return lib3dsc_parse_reader(p, pull_read, r, buf, sizeof buf);
+    r->pull_off = r->start_offset;
+    if (r->cfg->seekable)
+        return lib3dsc_parse_seekable(p, pull_read, pull_seek, r, buf, sizeof buf);
+    return lib3dsc_parse_reader(p, pull_read, r, buf, 512);
 }
 
 static lib3dsc_status feed_all(run *r, lib3dsc_parser *p, const uint8_t *data, size_t size)
 {
-    size_t off = 0;
+    size_t off = r->start_offset;
     lib3dsc_status st = LIB3DSC_NEED_MORE;
     while (off < size) {
         size_t k = next_piece(r, size - off, 1), used = 0;
@@ -281,6 +376,10 @@ static lib3dsc_status feed_all(run *r, lib3dsc_parser *p, const uint8_t *data, s
         if (st < 0)
             return st;
         REQUIRE(st == LIB3DSC_NEED_MORE || st == LIB3DSC_DONE || st == LIB3DSC_SUSPENDED);
+        if (st == LIB3DSC_DONE && r->start_depth) {
+            REQUIRE(lib3dsc_feed(p, data + off, size - off, &used) == LIB3DSC_DONE && used == 0);
+            break; /* the chunk started at has ended: what follows is not this parse's */
+        }
         if (st != LIB3DSC_SUSPENDED)
             REQUIRE(used == k);
     }
@@ -291,8 +390,10 @@ static lib3dsc_status feed_all(run *r, lib3dsc_parser *p, const uint8_t *data, s
     return lib3dsc_finish(p);
 }
 
+/* One parse of data with cfg.  pick_from > 0: choose a chunk to parse on
+ * its own (see pick_event).  start: parse only the chunk start picked. */
 static lib3dsc_status parse_once(run *r, lib3dsc_parser *p, const config *cfg, const uint8_t *data,
-                                 size_t size, uint32_t seed)
+                                 size_t size, uint32_t seed, unsigned long pick_from, const run *start)
 {
     static union { double d; void *p; uint8_t b[LIB3DSC_SCRATCH_SIZE + 16 * 255]; } batch;
     lib3dsc_options opt;
@@ -303,6 +404,8 @@ static lib3dsc_status parse_once(run *r, lib3dsc_parser *p, const config *cfg, c
     r->size = size;
     r->h = H_INIT;
     r->rng = seed | 1u;
+    r->pick_from = pick_from;
+    r->pick_h = H_INIT;
     memset(&opt, 0, sizeof opt);
     opt.flags = cfg->flags;
     opt.max_depth = cfg->max_depth;
@@ -311,10 +414,28 @@ static lib3dsc_status parse_once(run *r, lib3dsc_parser *p, const config *cfg, c
         opt.batch_buffer_size = cfg->batch_size;
     }
     REQUIRE(lib3dsc_init(p, &opt, on_event, r) == LIB3DSC_OK);
+    if (start) {
+        unsigned i;
+        r->start_path = start->pick_path;
+        r->start_depth = start->pick_depth;
+        r->start_offset = start->pick_offset;
+        REQUIRE(lib3dsc_start_inside(p, r->start_path, r->start_depth, r->start_offset) == LIB3DSC_OK);
+        REQUIRE(lib3dsc_offset(p) == r->start_offset);
+        for (i = 0; i < r->start_depth; i++) {
+            r->stack[i].id = r->start_path[i].id;
+            r->stack[i].offset = r->start_path[i].offset;
+            r->stack[i].length = r->start_path[i].length;
+            r->stack[i].raw_end = r->start_path[i].offset + 6u;
+        }
+        r->open = r->start_depth;
+        r->begun = 1;
+        r->last_begin = r->start_path[r->start_depth - 1].offset;
+        r->last_pos = r->start_offset;
+    }
     st = cfg->pull ? pull_all(r, p, data) : feed_all(r, p, data, size);
     REQUIRE(st == LIB3DSC_OK || st < 0);
     if (st == LIB3DSC_OK) {
-        REQUIRE(r->open == 0 && r->begun); /* every BEGIN got its END */
+        REQUIRE(r->open == r->start_depth && r->begun); /* every BEGIN got its END */
         REQUIRE(lib3dsc_last_error(p)->code == LIB3DSC_OK);
         REQUIRE(lib3dsc_feed(p, data, 0, NULL) == LIB3DSC_E_STATE);
     } else {
@@ -355,16 +476,18 @@ void fuzz_reader_run(const uint8_t *data, size_t size, fuzz_outcome *out)
     static const uint8_t defaults[FUZZ_TRAILER];
     const uint8_t *t = defaults;
     config cfg, ref_cfg;
-    run r, ref;
+    run r, ref, other;
     lib3dsc_parser p;
     lib3dsc_status st, ref_st;
-    uint32_t err_off;
+    uint32_t err_off, ref_off, seed;
+    int pick;
     if (size >= FUZZ_TRAILER) {
         size -= FUZZ_TRAILER;
         t = data + size;
     }
     read_config(t, &cfg);
-    st = parse_once(&r, &p, &cfg, data, size, (uint32_t)t[0] | ((uint32_t)t[2] << 8) | ((uint32_t)t[3] << 16));
+    seed = (uint32_t)t[0] | ((uint32_t)t[2] << 8) | ((uint32_t)t[3] << 16);
+    st = parse_once(&r, &p, &cfg, data, size, seed, 0, NULL);
     err_off = st < 0 ? lib3dsc_last_error(&p)->offset : 0;
 
     /* the reference: one feed, same options, same SKIP/STOP; suspending
@@ -375,7 +498,9 @@ void fuzz_reader_run(const uint8_t *data, size_t size, fuzz_outcome *out)
     ref_cfg.pull = 0;
     if (ref_cfg.action == LIB3DSC_SUSPEND)
         ref_cfg.action = LIB3DSC_CONTINUE;
-    ref_st = parse_once(&ref, &p, &ref_cfg, data, size, 1);
+    pick = cfg.action == LIB3DSC_CONTINUE || cfg.action == LIB3DSC_SUSPEND;
+    ref_st = parse_once(&ref, &p, &ref_cfg, data, size, 1, pick ? cfg.at : 0, NULL);
+    ref_off = ref_st < 0 ? lib3dsc_last_error(&p)->offset : 0;
     if (ref_st != st || ref.events != r.events || ref.h != r.h ||
         (st < 0 && lib3dsc_last_error(&p)->offset != err_off)) {
         fprintf(stderr, "fuzz_reader: the configured run (status %d, %lu events, error at %lu) differs "
@@ -383,6 +508,34 @@ void fuzz_reader_run(const uint8_t *data, size_t size, fuzz_outcome *out)
                 (int)st, r.events, (unsigned long)err_off, (int)ref_st, ref.events,
                 (unsigned long)(ref_st < 0 ? lib3dsc_last_error(&p)->offset : 0));
         abort();
+    }
+    if (cfg.pull) {
+        /* again, seeking over what the parser skips */
+        config seek_cfg = cfg;
+        lib3dsc_status seek_st;
+        seek_cfg.seekable = 1;
+        seek_st = parse_once(&other, &p, &seek_cfg, data, size, seed, 0, NULL);
+        if (seek_st != ref_st || other.events != ref.events || other.h != ref.h ||
+            (seek_st < 0 && lib3dsc_last_error(&p)->offset != ref_off)) {
+            fprintf(stderr, "fuzz_reader: the run through lib3dsc_parse_seekable (status %d, %lu events) differs "
+                    "from the whole-buffer run (status %d, %lu events)\n", (int)seek_st, other.events, (int)ref_st,
+                    ref.events);
+            abort();
+        }
+    }
+    if (pick && ref.pick_state != 0) {
+        /* the picked chunk on its own: its events, and where the whole
+         * parse failed inside it, the same failure */
+        lib3dsc_status one_st;
+        REQUIRE(ref.pick_state == 2 || ref_st < 0);
+        one_st = parse_once(&other, &p, &cfg, data, size, seed, 0, &ref);
+        if (one_st != (ref.pick_state == 2 ? LIB3DSC_OK : ref_st) || other.events != ref.pick_events ||
+            other.h != ref.pick_h || (one_st < 0 && lib3dsc_last_error(&p)->offset != ref_off)) {
+            fprintf(stderr, "fuzz_reader: the chunk at %lu parsed on its own (status %d, %lu events) differs from "
+                    "its part of the whole-buffer run (%lu events, status %d)\n", (unsigned long)ref.pick_offset,
+                    (int)one_st, other.events, ref.pick_events, (int)ref_st);
+            abort();
+        }
     }
     if (out) {
         out->status = st;
