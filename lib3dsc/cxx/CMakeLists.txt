@@ -3,9 +3,11 @@ enable_language(CXX)
 
 # By job: the model's queries, the event-to-scene builder, the sources (one
 # read loop for paths, streams and buffers), smoothing-group normals, and the
-# keyframer (tracks and their splines; the node tree and matrices), and placement.
+# keyframer (tracks and their splines; the node tree and matrices), and placement;
+# reading a share: the seekable file, the index pass, rank assignment, decoding chosen objects.
 add_library(lib3dsc_cxx STATIC src/scene.cpp src/builder.cpp src/sources.cpp src/normals.cpp
-  src/keyframer.cpp src/keyframer_tracks.cpp src/placement.cpp)
+  src/keyframer.cpp src/keyframer_tracks.cpp src/placement.cpp
+  src/seekable_file.cpp src/index.cpp src/ranks.cpp src/objects.cpp)
 add_library(lib3dsc::cxx ALIAS lib3dsc_cxx)
 target_include_directories(lib3dsc_cxx PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -60,4 +62,16 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   target_compile_options(test_scene_placement PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
   add_test(NAME cxx:placement COMMAND test_scene_placement ${PROJECT_SOURCE_DIR}/data)
   set_tests_properties(cxx:placement PROPERTIES LABELS adapter)
+  # The object index, rank assignment and share decoding against whole reads
+  # of every data file, and the bytes the index pass reads of a gen3ds file.
+  add_executable(test_index tests/test_index.cpp)
+  target_link_libraries(test_index PRIVATE lib3dsc::cxx lib3dsc_testkit)
+  target_compile_options(test_index PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+  if(LIB3DSC_BUILD_BENCH)
+    add_test(NAME cxx:index COMMAND test_index ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/index-test
+             $<TARGET_FILE:gen3ds>)
+  else()
+    add_test(NAME cxx:index COMMAND test_index ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/index-test)
+  endif()
+  set_tests_properties(cxx:index PROPERTIES LABELS adapter)
 endif()

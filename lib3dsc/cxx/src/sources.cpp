@@ -3,6 +3,7 @@
 // that hands out pieces, and the one read loop they all go through (the
 // parser, its batch buffer and the builder of one parse).
 #include "builder.hpp"
+#include "seekable_file.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -16,7 +17,6 @@ namespace lib3dsc {
 namespace {
 
 constexpr size_t kPieceBytes = size_t(1) << 16;   // read and feed size
-constexpr size_t kBatchBytes = size_t(1) << 16;   // fewer, larger array batches
 
 // A sequence of pieces.  next() points `piece` at the next one (valid until
 // the following call) and returns its size; 0 at the end or after a read
@@ -116,11 +116,7 @@ private:
 
 ReadResult io_failure(const std::string &what)
 {
-    ReadResult r;
-    r.error.code = LIB3DSC_E_IO;
-    r.error.message = lib3dsc_strerror(LIB3DSC_E_IO);
-    r.message = what;
-    return r;
+    return detail::failed_read(LIB3DSC_E_IO, what);
 }
 
 // The one read loop.  Feeds every piece until the source ends or the parser
@@ -130,11 +126,8 @@ ReadResult read_source(Source &src, Scene &scene, const ReadOptions &opt)
 {
     scene = Scene();
     detail::SceneBuilder builder(scene, opt);
-    std::unique_ptr<uint64_t[]> batch(new uint64_t[kBatchBytes / sizeof(uint64_t)]);
-    lib3dsc_options o{};
-    o.flags = opt.strict ? LIB3DSC_STRICT : 0u;
-    o.batch_buffer = batch.get();
-    o.batch_buffer_size = kBatchBytes;
+    std::unique_ptr<uint64_t[]> batch(new uint64_t[detail::kBatchBytes / sizeof(uint64_t)]);
+    const lib3dsc_options o = detail::parser_options(opt.strict, batch.get());
     lib3dsc_parser parser;
     lib3dsc_init(&parser, &o, &detail::SceneBuilder::on_event, &builder);
 
