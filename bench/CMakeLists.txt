@@ -65,6 +65,11 @@ if(TARGET lib3dsc::cxx)
   target_link_libraries(bench_placement PRIVATE lib3dsc::cxx)
   set_target_properties(bench_placement PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
   target_compile_options(bench_placement PRIVATE ${LIB3DSC_CXX_WARNINGS})
+  # Ranks that read only their share: the index pass, the plan, read_objects.
+  add_executable(bench_index bench_index.cc)
+  target_link_libraries(bench_index PRIVATE lib3dsc::cxx)
+  set_target_properties(bench_index PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+  target_compile_options(bench_index PRIVATE ${LIB3DSC_CXX_WARNINGS})
 endif()
 
 # Smoke test: a small generated file, and every reader agrees with the
