@@ -498,7 +498,9 @@ typedef long (*lib3dsc_read_fn)(void *ctx, void *buf, size_t n);
 
 /* Pull bytes through read into buf (caller's, any size > 0) and feed them,
  * then finish.  A suspension is resumed at once (use feed directly to act
- * on it).  Returns LIB3DSC_OK or an error (LIB3DSC_E_IO on a read error). */
+ * on it).  A parse started inside chunks (lib3dsc_start_inside) finishes at
+ * its chunk's END, without reading further.  Returns LIB3DSC_OK or an error
+ * (LIB3DSC_E_IO on a read error). */
 LIB3DSC_API lib3dsc_status lib3dsc_parse_reader(lib3dsc_parser *p, lib3dsc_read_fn read,
                                                 void *ctx, void *buf, size_t bufsize);
 
