@@ -244,6 +244,13 @@ static lib3dsc_action skip_mesh_arrays(void *user, const lib3dsc_event *ev)
     return a;
 }
 
+static int failing_seek(void *ctx, uint32_t offset)
+{
+    (void)ctx;
+    (void)offset;
+    return -1;
+}
+
 static void build_file(tk_buf *b)
 {
     int i;
@@ -303,6 +310,23 @@ static void test_skip_calls(void)
     CHECK(got.len == ref.len && memcmp(got.text, ref.text, ref.len) == 0);
     CHECK_EQ_INT(lib3dsc_skip_pending(NULL), 0);
     CHECK_EQ_INT(lib3dsc_skip(NULL, 0), LIB3DSC_E_ARG);
+    {
+        /* a seek that fails is an I/O error; missing callbacks are refused */
+        static uint8_t buf[64];
+        memsrc m;
+        memset(&m, 0, sizeof m);
+        m.data = b.data;
+        m.len = b.len;
+        m.piece = 64;
+        lib3dsc_init(&p, NULL, skip_mesh_arrays, &got);
+        CHECK_EQ_INT(lib3dsc_parse_seekable(&p, mem_read, failing_seek, &m, buf, sizeof buf), LIB3DSC_E_IO);
+        CHECK_EQ_INT(lib3dsc_last_error(&p)->code, LIB3DSC_E_IO);
+        lib3dsc_init(&p, NULL, skip_mesh_arrays, &got);
+        CHECK_EQ_INT(lib3dsc_parse_seekable(&p, mem_read, NULL, &m, buf, sizeof buf), LIB3DSC_E_ARG);
+        CHECK_EQ_INT(lib3dsc_parse_seekable(&p, NULL, mem_seek, &m, buf, sizeof buf), LIB3DSC_E_ARG);
+        CHECK_EQ_INT(lib3dsc_parse_seekable(NULL, mem_read, mem_seek, &m, buf, sizeof buf), LIB3DSC_E_ARG);
+        CHECK_EQ_INT(lib3dsc_parse_seekable(&p, mem_read, mem_seek, &m, buf, 0), LIB3DSC_E_ARG);
+    }
     tk_log_free(&got);
     tk_log_free(&ref);
     tk_free(&b);
@@ -361,6 +385,31 @@ static void test_refused_starts(void)
         CHECK(strstr(got.text, "2 4000@") == got.text);
         tk_log_free(&got);
         CASE_END("start at the second object");
+    }
+    /* pulled, from the first object: the parse ends at its END and reads no further */
+    {
+        CASE_BEGIN;
+        static uint8_t buf[16];
+        memsrc m;
+        unsigned pass;
+        for (pass = 0; pass < 2; pass++) {
+            memset(&m, 0, sizeof m);
+            m.data = b.data;
+            m.len = b.len;
+            m.pos = object;
+            m.piece = 16;
+            tk_log_init(&got);
+            lib3dsc_init(&p, NULL, tk_log_event, &got);
+            lib3dsc_start_inside(&p, good, 2, object);
+            CHECK_EQ_INT(pass ? lib3dsc_parse_seekable(&p, mem_read, mem_seek, &m, buf, sizeof buf)
+                              : lib3dsc_parse_reader(&p, mem_read, &m, buf, sizeof buf),
+                         LIB3DSC_OK);
+            CHECK_EQ_INT(lib3dsc_offset(&p), second); /* the first object ends where the second begins */
+            CHECK(m.pos < second + sizeof buf);
+            CHECK(strstr(got.text, "4000@") != NULL && strstr(got.text, "4110@") != NULL);
+            tk_log_free(&got);
+        }
+        CASE_END("pulled start");
     }
     /* input that ends inside the object or its header */
     {
