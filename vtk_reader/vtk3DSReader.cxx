@@ -19,6 +19,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
@@ -452,24 +453,53 @@ std::string FieldStringOf(vtkPolyData* pd, const char* name)
   return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
 }
 
-// The polydata's points (the smoothing-group copies included) through transform.
-vtkSmartPointer<vtkPoints> PlacedPoints(vtkPolyData* base, const lib3dsc::Mat4& transform)
+// A float array the placement may write: `held` when nothing but the cache
+// holds it (the last output released) and it has `tuples` tuples, else a new
+// one, uninitialized (every value is written before it is handed out).
+vtkSmartPointer<vtkFloatArray> WritableArray(vtkFloatArray* held, const char* name, vtkIdType tuples)
 {
-  auto* from = vtkFloatArray::SafeDownCast(base->GetPoints()->GetData());
-  const vtkIdType np = from->GetNumberOfTuples();
-  auto xyz = NewArray<vtkFloatArray>("Points", 3, np);
-  const float* src = from->GetPointer(0);
-  float* dst = xyz->GetPointer(0);
-  for (vtkIdType i = 0; i < 3 * np; i += 3)
+  if (held && held->GetReferenceCount() == 1 && held->GetNumberOfTuples() == tuples)
   {
-    const std::array<double, 3> q = lib3dsc::mat4_apply(transform, { { src[i], src[i + 1], src[i + 2] } });
-    dst[i] = float(q[0]);
-    dst[i + 1] = float(q[1]);
-    dst[i + 2] = float(q[2]);
+    return held;
   }
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetData(xyz);
-  return points;
+  return NewArray<vtkFloatArray>(name, 3, tuples);
+}
+
+// A run of x y z triples to place: points, or normals (inverse transpose).
+struct PlaceSlice
+{
+  const float* from;
+  float* to;
+  size_t count;
+  const lib3dsc::Mat4* transform;
+  bool normals;
+};
+
+// Cuts count triples into slices of at most `grain`, for PlaceInParallel.
+void AddSlices(std::vector<PlaceSlice>& slices, const float* from, float* to, size_t count,
+  const lib3dsc::Mat4* transform, bool normals)
+{
+  const size_t grain = 32768;
+  for (size_t b = 0; b < count; b += grain)
+  {
+    slices.push_back({ from + 3 * b, to + 3 * b, std::min(grain, count - b), transform, normals });
+  }
+}
+
+// Every slice, spread over vtkSMPTools' threads (Debian's VTK: TBB); each
+// slice writes its own run, so the result is the sequential one.
+void PlaceInParallel(const std::vector<PlaceSlice>& slices)
+{
+  vtkSMPTools::For(0, vtkIdType(slices.size()), 1, [&slices](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const PlaceSlice& s = slices[size_t(i)];
+      if (s.normals)
+        lib3dsc::place_normals(s.from, s.count, *s.transform, s.to);
+      else
+        lib3dsc::place_points(s.from, s.count, *s.transform, s.to);
+    }
+  });
 }
 
 // Each triangle's corners in the other order (for mirroring transforms).
@@ -517,7 +547,7 @@ struct vtk3DSReader::Cache
     lib3dsc::Mat4 transform;
     uint32_t mesh = 0;
     vtkSmartPointer<vtkPoints> points;
-    vtkSmartPointer<vtkDataArray> normals;
+    vtkSmartPointer<vtkFloatArray> normals;
   };
   std::vector<Placed> placed;
 };
@@ -760,7 +790,11 @@ int vtk3DSReader::RequestData(
     const lib3dsc::Placement at = c.placer->place(po);
     const bool stored = scene->keyframer.nodes.empty();
     byNode.resize(scene->nodes.size());
-    std::vector<float> placed;
+    // The last output's partitions go first, so the arrays only the cache
+    // still holds can be written again (WritableArray).
+    output->Initialize();
+    c.placed.resize(at.drawn.size());
+    std::vector<PlaceSlice> slices;
     for (size_t k = 0; k < at.drawn.size(); ++k)
     {
       const lib3dsc::DrawnInstance& d = at.drawn[k];
@@ -792,20 +826,39 @@ int vtk3DSReader::RequestData(
       // stored vertices where they are) shares the stored points and normals.
       if (d.transform != lib3dsc::mat4_identity())
       {
-        c.placed.resize(at.drawn.size());
         Cache::Placed& last = c.placed[k];
         if (!last.points || last.transform != d.transform || last.mesh != d.mesh)
         {
+          // Placed into the last step's arrays when nothing else holds them.
+          auto* from = vtkFloatArray::SafeDownCast(base->GetPoints()->GetData());
+          const vtkIdType np = from->GetNumberOfTuples();
+          const bool ownPoints = last.points && last.points->GetReferenceCount() == 1;
+          vtkSmartPointer<vtkFloatArray> xyz = WritableArray(
+            ownPoints ? vtkFloatArray::SafeDownCast(last.points->GetData()) : nullptr, "Points", np);
+          if (!ownPoints || xyz != last.points->GetData())
+          {
+            last.points = vtkSmartPointer<vtkPoints>::New();
+            last.points->SetData(xyz);
+          }
           last.transform = d.transform;
           last.mesh = d.mesh;
-          last.points = PlacedPoints(base, d.transform);
-          last.normals = nullptr;
-          if (!c.normals[d.mesh].empty())
+          AddSlices(slices, from->GetPointer(0), xyz->GetPointer(0), size_t(np), &last.transform, false);
+          const std::vector<float>& normals = c.normals[d.mesh];
+          if (normals.empty())
           {
-            lib3dsc::place_normals(c.normals[d.mesh], d.transform, placed);
-            auto n = NewArray<vtkFloatArray>("Normals", 3, vtkIdType(placed.size() / 3));
-            std::copy(placed.begin(), placed.end(), n->GetPointer(0));
-            last.normals = n;
+            last.normals = nullptr;
+          }
+          else
+          {
+            last.normals = WritableArray(last.normals, "Normals", vtkIdType(normals.size() / 3));
+            AddSlices(slices, normals.data(), last.normals->GetPointer(0), normals.size() / 3,
+              &last.transform, true);
+          }
+          xyz->Modified();
+          last.points->Modified();
+          if (last.normals)
+          {
+            last.normals->Modified();
           }
         }
         pd->SetPoints(last.points);
@@ -837,6 +890,7 @@ int vtk3DSReader::RequestData(
       fd->AddArray(matrix);
       parts.push_back(pd);
     }
+    PlaceInParallel(slices);
     if (!stored)
     {
       const double t = at.frame;

@@ -756,6 +756,82 @@ void CheckKeyframerTime(const std::string& data)
   t3::check_eq(reader->GetNumberOfFileReads(), 1, "four time steps, one read");
 }
 
+// A new time step writes the last step's point and normal arrays again when
+// nothing but the reader holds them, and fresh ones when the caller still
+// holds the last output; either way every point and normal is the scene
+// layer's placement of the stored ones (normals as AsStored gives them) bit
+// for bit, and a held output keeps its values.
+void CheckKeyframerReuse(const std::string& data)
+{
+  const std::string path = data + "/assimp/models/3DS/CameraRollAnimWithChildObject.3ds";
+  lib3dsc::Scene scene;
+  lib3dsc::read_path(path, scene);
+  const lib3dsc::Placer placer(scene);
+  vtkNew<vtk3DSReader> stored;
+  stored->SetFileName(path.c_str());
+  stored->SetPlacementToAsStored();
+  stored->Update();
+  vtkNew<vtk3DSReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->UpdateInformation();
+  auto at = [&](double t) {
+    lib3dsc::PlaceOptions po;
+    po.frame = t;
+    return placer.place(po).drawn;
+  };
+  // The partition followed: one that moves between every two frames checked.
+  unsigned moving = 0;
+  while (moving < at(0).size() && (at(20)[moving].transform == at(30.5)[moving].transform ||
+                                    at(30.5)[moving].transform == at(40)[moving].transform))
+    ++moving;
+  t3::check(moving < at(0).size(), "a partition moves between the frames checked");
+  // Every drawn partition matches the scene layer at t; returns the moving one's points array.
+  auto check = [&](double t, const std::string& what) -> vtkDataArray* {
+    reader->UpdateTimeStep(t);
+    lib3dsc::PlaceOptions po;
+    po.frame = t;
+    const lib3dsc::Placement at = placer.place(po);
+    vtkPartitionedDataSetCollection* out = reader->GetOutput();
+    size_t wrong = 0, values = 0;
+    std::vector<float> xyz, normals;
+    for (unsigned i = 0; i < at.drawn.size(); ++i)
+    {
+      vtkPolyData* pd = Partition(out, i);
+      vtkPolyData* base = Partition(stored->GetOutput(), at.drawn[i].mesh);
+      if (!t3::check(pd && base, what + ": partition drawn"))
+        continue;
+      auto* sp = vtkFloatArray::SafeDownCast(base->GetPoints()->GetData());
+      auto* sn = vtkFloatArray::SafeDownCast(base->GetPointData()->GetNormals());
+      auto* pp = vtkFloatArray::SafeDownCast(pd->GetPoints()->GetData());
+      auto* pn = vtkFloatArray::SafeDownCast(pd->GetPointData()->GetNormals());
+      if (!t3::check(sp && sn && pp && pn && pp->GetNumberOfValues() == sp->GetNumberOfValues(), what + ": arrays"))
+        continue;
+      const size_t n = size_t(sp->GetNumberOfTuples());
+      xyz.resize(3 * n);
+      normals.resize(3 * n);
+      lib3dsc::place_points(sp->GetPointer(0), n, at.drawn[i].transform, xyz.data());
+      lib3dsc::place_normals(sn->GetPointer(0), n, at.drawn[i].transform, normals.data());
+      for (size_t k = 0; k < 3 * n; ++k)
+        wrong += (pp->GetValue(vtkIdType(k)) != xyz[k]) + (pn->GetValue(vtkIdType(k)) != normals[k]);
+      values += 6 * n;
+    }
+    t3::check_eq(wrong, size_t(0), what + ": every placed point and normal (" + std::to_string(values) + " values)");
+    return Partition(out, moving) ? Partition(out, moving)->GetPoints()->GetData() : nullptr;
+  };
+  check(10, "frame 10");
+  vtkDataArray* first = check(20, "frame 20");
+  vtkDataArray* again = check(30.5, "frame 30.5");
+  t3::check(first && first == again, "a new time step writes the last step's arrays when only the reader holds them");
+  vtkSmartPointer<vtkPolyData> held = Partition(reader->GetOutput(), moving);
+  const std::vector<float> before(vtkFloatArray::SafeDownCast(again)->GetPointer(0),
+    vtkFloatArray::SafeDownCast(again)->GetPointer(0) + again->GetNumberOfValues());
+  vtkDataArray* fresh = check(40, "frame 40, the last output held");
+  t3::check(fresh && fresh != again, "a held output's arrays are not written: the new step has its own");
+  const float* kept = vtkFloatArray::SafeDownCast(held->GetPoints()->GetData())->GetPointer(0);
+  t3::check(std::equal(before.begin(), before.end(), kept), "the held output keeps frame 30.5's points");
+  t3::check_eq(reader->GetNumberOfFileReads(), 1, "five time steps, one read");
+}
+
 // One damaged file, with either placement: the core's message, no output, no crash.
 int Reject(const char* path)
 {
@@ -797,5 +873,6 @@ int main(int argc, char** argv)
   CheckKeyframerReference(data);
   CheckKeyframerHand(work);
   CheckKeyframerTime(data);
+  CheckKeyframerReuse(data);
   return t3::finish("test_vtk3ds_reader");
 }

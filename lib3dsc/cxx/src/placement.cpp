@@ -111,20 +111,17 @@ Placement Placer::place(const PlaceOptions &opt) const
     return out;
 }
 
-void place_points(const Mesh &mesh, const Mat4 &t, std::vector<float> &out)
+void place_points(const float *p, size_t count, const Mat4 &t, float *out)
 {
-    const std::vector<float> &p = mesh.points;
-    out.resize(p.size() - p.size() % 3);
-    for (size_t k = 0; k + 2 < p.size(); k += 3)
+    for (size_t k = 0; k < 3 * count; k += 3)
         for (size_t r = 0; r < 3; ++r)
             out[k + r] = float(t[r * 4 + 0] * p[k] + t[r * 4 + 1] * p[k + 1] + t[r * 4 + 2] * p[k + 2] + t[r * 4 + 3]);
 }
 
-void place_normals(const std::vector<float> &n, const Mat4 &t, std::vector<float> &out)
+void place_normals(const float *n, size_t count, const Mat4 &t, float *out)
 {
     const Mat4 inv = mat4_inverse(t);   // normals go by its transpose: column r of inv
-    out.resize(n.size() - n.size() % 3);
-    for (size_t k = 0; k + 2 < n.size(); k += 3) {
+    for (size_t k = 0; k < 3 * count; k += 3) {
         double v[3];
         for (size_t r = 0; r < 3; ++r)
             v[r] = inv[0 * 4 + r] * n[k] + inv[1 * 4 + r] * n[k + 1] + inv[2 * 4 + r] * n[k + 2];
@@ -132,6 +129,18 @@ void place_normals(const std::vector<float> &n, const Mat4 &t, std::vector<float
         for (size_t r = 0; r < 3; ++r)
             out[k + r] = len > 0 ? float(v[r] / len) : 0.0f;
     }
+}
+
+void place_points(const Mesh &mesh, const Mat4 &t, std::vector<float> &out)
+{
+    out.resize(mesh.points.size() - mesh.points.size() % 3);
+    place_points(mesh.points.data(), out.size() / 3, t, out.data());
+}
+
+void place_normals(const std::vector<float> &n, const Mat4 &t, std::vector<float> &out)
+{
+    out.resize(n.size() - n.size() % 3);
+    place_normals(n.data(), out.size() / 3, t, out.data());
 }
 
 }  // namespace lib3dsc
