@@ -67,6 +67,15 @@ vtkSmartPointer<vtkStringArray> NewStrings(const char* name, vtkIdType n)
   return a;
 }
 
+// One value per element.
+template <class ArrayT, class T>
+vtkSmartPointer<ArrayT> ValueColumn(const char* name, const std::vector<T>& values)
+{
+  auto a = NewArray<ArrayT>(name, 1, vtkIdType(values.size()));
+  std::copy(values.begin(), values.end(), a->GetPointer(0));
+  return a;
+}
+
 // Float tuples from a member of each element, e.g. every material's diffuse colour.
 template <class T, class Get>
 vtkSmartPointer<vtkFloatArray> FloatColumn(
@@ -394,16 +403,39 @@ std::vector<std::vector<unsigned>> MeshesByNode(
   return byNode;
 }
 
-// The cameras and lights where their keyframer nodes are at a time: a
-// camera or light node (and its target node) of the object's name moves it;
-// roll, FOV, colour and cones come from their tracks where those exist.
-// fovs: per camera, its FOV track's value or NaN.
-void PoseCamerasAndLights(const lib3dsc::Scene& scene, const std::vector<lib3dsc::NodePose>& poses,
-  std::vector<lib3dsc::Light>& lights, std::vector<lib3dsc::Camera>& cams, std::vector<float>& fovs)
+// The lens (mm) of a field of view (degrees), and the FOV of a lens, as 3D
+// Studio relates them: 2400 / x (lens 50 mm = 48 degrees; lib3ds 1.3 too).
+// The data/ files from 3D Studio store FOV keys and lenses that agree so.
+// 0 or less gives NaN.
+float LensOrFov(double x)
 {
-  lights = scene.lights;
-  cams = scene.cameras;
-  fovs.assign(cams.size(), std::numeric_limits<float>::quiet_NaN());
+  return x > 0 ? float(2400.0 / x) : std::numeric_limits<float>::quiet_NaN();
+}
+
+// The cameras and lights where their keyframer nodes are at a time, with
+// what their tracks say then.
+struct PosedCamerasAndLights
+{
+  std::vector<lib3dsc::Light> lights;
+  std::vector<lib3dsc::Camera> cams;
+  std::vector<float> fovs; // per camera, degrees: its FOV track's, else of its lens
+  std::vector<unsigned char> camHidden, lightHidden; // by the node's hide track
+};
+
+// A camera or light node (and its target node) of the object's name moves
+// it; roll, FOV (and so the lens), colour, cones and hide come from its
+// tracks where those exist.
+PosedCamerasAndLights PoseCamerasAndLights(
+  const lib3dsc::Scene& scene, const std::vector<lib3dsc::NodePose>& poses)
+{
+  PosedCamerasAndLights out;
+  out.lights = scene.lights;
+  out.cams = scene.cameras;
+  out.fovs.resize(out.cams.size());
+  for (size_t c = 0; c < out.cams.size(); ++c)
+    out.fovs[c] = LensOrFov(double(out.cams[c].lens));
+  out.camHidden.assign(out.cams.size(), 0);
+  out.lightHidden.assign(out.lights.size(), 0);
   auto at = [](const lib3dsc::NodePose& p) {
     return lib3dsc::Vec3{ { float(p.world[3]), float(p.world[7]), float(p.world[11]) } };
   };
@@ -412,39 +444,47 @@ void PoseCamerasAndLights(const lib3dsc::Scene& scene, const std::vector<lib3dsc
   {
     const lib3dsc::NodePose& pose = poses[i];
     const uint16_t kind = nodes[i].chunk_id;
-    for (size_t c = 0; c < cams.size(); ++c)
+    for (size_t c = 0; c < out.cams.size(); ++c)
     {
-      if (cams[c].name != nodes[i].name)
+      lib3dsc::Camera& cam = out.cams[c];
+      if (cam.name != nodes[i].name)
         continue;
       if (kind == LIB3DSC_CHUNK_CAMERA_NODE_TAG)
       {
-        cams[c].position = at(pose);
+        cam.position = at(pose);
         if (pose.roll)
-          cams[c].roll = float(*pose.roll);
+          cam.roll = float(*pose.roll);
         if (pose.fov)
-          fovs[c] = float(*pose.fov);
+        {
+          out.fovs[c] = float(*pose.fov);
+          cam.lens = LensOrFov(*pose.fov);
+        }
+        out.camHidden[c] = pose.hidden ? 1 : 0;
       }
       else if (kind == LIB3DSC_CHUNK_TARGET_NODE_TAG)
-        cams[c].target = at(pose);
+        cam.target = at(pose);
     }
-    for (lib3dsc::Light& l : lights)
+    for (size_t l = 0; l < out.lights.size(); ++l)
     {
-      if (l.name != nodes[i].name)
+      lib3dsc::Light& light = out.lights[l];
+      if (light.name != nodes[i].name)
         continue;
       if (kind == LIB3DSC_CHUNK_LIGHT_NODE_TAG || kind == LIB3DSC_CHUNK_SPOTLIGHT_NODE_TAG)
       {
-        l.position = at(pose);
+        light.position = at(pose);
         if (pose.color)
-          l.color = { { float((*pose.color)[0]), float((*pose.color)[1]), float((*pose.color)[2]) } };
+          light.color = { { float((*pose.color)[0]), float((*pose.color)[1]), float((*pose.color)[2]) } };
         if (pose.hotspot)
-          l.hotspot = float(*pose.hotspot);
+          light.hotspot = float(*pose.hotspot);
         if (pose.falloff)
-          l.falloff = float(*pose.falloff);
+          light.falloff = float(*pose.falloff);
+        out.lightHidden[l] = pose.hidden ? 1 : 0;
       }
       else if (kind == LIB3DSC_CHUNK_L_TARGET_NODE_TAG)
-        l.target = at(pose);
+        light.target = at(pose);
     }
   }
+  return out;
 }
 
 std::string FieldStringOf(vtkPolyData* pd, const char* name)
@@ -737,10 +777,8 @@ int vtk3DSReader::RequestData(
   lib3dsc::Scene streamed;
   const lib3dsc::Scene* scene = &streamed;
   lib3dsc::ReadResult result;
-  std::vector<lib3dsc::Light> lights;
-  std::vector<lib3dsc::Camera> cams;
-  std::vector<float> fovs;
-  bool posed = false;
+  PosedCamerasAndLights posed;
+  bool isPosed = false;
   if (this->Placement == PLACEMENT_AS_STORED)
   {
     lib3dsc::SmoothNormals scratch;
@@ -894,8 +932,8 @@ int vtk3DSReader::RequestData(
     if (!stored)
     {
       const double t = at.frame;
-      PoseCamerasAndLights(*scene, c.tree->evaluate(t), lights, cams, fovs);
-      posed = true;
+      posed = PoseCamerasAndLights(*scene, c.tree->evaluate(t));
+      isPosed = true;
       for (const std::string& w : at.warnings)
       {
         vtkWarningMacro(<< this->FileName << ": " << w);
@@ -932,12 +970,12 @@ int vtk3DSReader::RequestData(
 
   vtkNew<vtkFieldData> fd;
   fd->ShallowCopy(materials);
-  if (posed)
+  if (isPosed)
   {
-    AddSceneArrays(fd, *scene, lights, cams);
-    auto fov = NewArray<vtkFloatArray>("CameraFOVs", 1, vtkIdType(fovs.size()));
-    std::copy(fovs.begin(), fovs.end(), fov->GetPointer(0));
-    fd->AddArray(fov);
+    AddSceneArrays(fd, *scene, posed.lights, posed.cams);
+    fd->AddArray(ValueColumn<vtkFloatArray>("CameraFOVs", posed.fovs));
+    fd->AddArray(ValueColumn<vtkUnsignedCharArray>("CameraHidden", posed.camHidden));
+    fd->AddArray(ValueColumn<vtkUnsignedCharArray>("LightHidden", posed.lightHidden));
   }
   else
   {

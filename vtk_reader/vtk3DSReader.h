@@ -59,8 +59,14 @@
  * segment's integer frames) and TIME_RANGE, and RequestData places at
  * UPDATE_TIME_STEP (fractional frames interpolate); otherwise at the segment
  * start.  The cameras' and lights' positions, targets, roll, colours and
- * cones in the collection's field data are their nodes' at that time, plus
- * "CameraFOVs" (degrees, NaN where the camera has no FOV track).  The file is
+ * cones in the collection's field data are their nodes' at that time
+ * (tracks 0xB020 position, 0xB023 FOV, 0xB024 roll, 0xB025 colour, 0xB027
+ * hotspot, 0xB028 falloff), with "CameraLenses" 2400 / FOV where a FOV track
+ * exists (3D Studio's rule: 50 mm = 48 degrees), plus "CameraFOVs" (degrees:
+ * the FOV track's, else 2400 / lens) and "CameraHidden" / "LightHidden" (1
+ * where the camera's or light's node is hidden by its hide track, 0xB029,
+ * at that time).  These three come with Keyframer placement on a file with
+ * keyframer nodes only.  The file is
  * read once and kept (its meshes, the keyframer) while its name, mtime, size,
  * Strict and ComputeNormals stay the same: a new time step only re-places.
  *

@@ -6,7 +6,12 @@
  *
  * For each frame, after lib3ds_file_eval, one line per node:
  *   node FRAME ID TYPE m00 m01 m02 m03 m10 ... m33 NAME
- * (the node matrix row by row; NAME is the rest of the line) and, for an
+ * (the node matrix row by row; NAME is the rest of the line); for a camera
+ * node its FOV and roll, for a light node (omni or spot) its colour, hotspot
+ * and falloff, as lib3ds evaluates their tracks (0 for a track it lacks):
+ *   camera FRAME ID fov roll NAME
+ *   light FRAME ID r g b hotspot falloff NAME
+ * and, for an
  * object node that names a mesh, the bounds of its vertices drawn at
  * node matrix * T(-pivot) * inverse(mesh matrix), as 3dsplay draws them:
  *   draw FRAME ID VERTICES minx miny minz maxx maxy maxz NAME
@@ -115,6 +120,12 @@ static void print_nodes(Lib3dsFile *f, Lib3dsNode *n, double frame, Drawn *d)
             for (c = 0; c < 4; c++)
                 printf(" %.9g", n->matrix[c][r]);   /* lib3ds: matrix[column][row] */
         printf(" %s\n", n->name);
+        if (n->type == LIB3DS_CAMERA_NODE)
+            printf("camera %.9g %u %.9g %.9g %s\n", frame, (unsigned)n->node_id, n->data.camera.fov,
+                   n->data.camera.roll, n->name);
+        if (n->type == LIB3DS_LIGHT_NODE)
+            printf("light %.9g %u %.9g %.9g %.9g %.9g %.9g %s\n", frame, (unsigned)n->node_id, n->data.light.col[0],
+                   n->data.light.col[1], n->data.light.col[2], n->data.light.hotspot, n->data.light.falloff, n->name);
         print_draw(f, n, frame, d);
         print_nodes(f, n->childs, frame, d);
     }

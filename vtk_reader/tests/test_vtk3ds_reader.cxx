@@ -832,6 +832,136 @@ void CheckKeyframerReuse(const std::string& data)
   t3::check_eq(reader->GetNumberOfFileReads(), 1, "five time steps, one read");
 }
 
+// The collection's cameras and lights at the time step: on CITY.3DS (a
+// five-key FOV track) the scene layer's FOV and colour (lib3ds agrees:
+// cxx:keyframer_lib3ds), the lens 2400 / FOV, and at key frames the keys'
+// own values; on hand-made bytes (a camera and a spotlight whose FOV, roll,
+// colour, hotspot and falloff go linearly between two keys, each node with
+// a hide track) the values worked out by hand, and CameraHidden /
+// LightHidden over the hidden spans.
+void CheckCamerasAndLights(const std::string& data, const std::string& work)
+{
+  const std::string city = data + "/secondreality/VISU/C/CITY.3DS";
+  lib3dsc::Scene scene;
+  lib3dsc::read_path(city, scene);
+  const lib3dsc::KeyframerTree tree(scene.keyframer);
+  vtkNew<vtk3DSReader> reader;
+  reader->SetFileName(city.c_str());
+  reader->UpdateInformation();
+  // FlyCam's FOV keys (`3dsc dump`: its FOV track, 0xB023).
+  const std::vector<std::pair<double, double>> keys{ { 0, 48 }, { 1675, 46.75 }, { 1688, 40 }, { 1700, 45 } };
+  int compared = 0;
+  for (double t : { 0.0, 1675.0, 1681.5, 1688.0, 1700.0, 1706.25 })
+  {
+    reader->UpdateTimeStep(t);
+    vtkFieldData* fd = reader->GetOutput()->GetFieldData();
+    const std::vector<lib3dsc::NodePose> poses = tree.evaluate(t);
+    const std::string at = "CITY.3DS at frame " + std::to_string(t);
+    for (size_t n = 0; n < poses.size(); ++n)
+    {
+      const lib3dsc::KeyframerNode& node = scene.keyframer.nodes[n];
+      for (size_t c = 0; c < scene.cameras.size(); ++c)
+        if (node.chunk_id == LIB3DSC_CHUNK_CAMERA_NODE_TAG && scene.cameras[c].name == node.name &&
+          t3::check(bool(poses[n].fov), at + ": the camera has a FOV track"))
+        {
+          const vtkIdType i = vtkIdType(c);
+          t3::check_near(FieldNumber(fd, "CameraFOVs", i), float(*poses[n].fov), 0.0, at + ": CameraFOVs");
+          t3::check_near(FieldNumber(fd, "CameraLenses", i), float(2400 / *poses[n].fov), 0.0, at + ": lens");
+          t3::check_eq(FieldNumber(fd, "CameraHidden", i), 0.0, at + ": camera shown");
+          for (const auto& key : keys)
+            if (key.first == t)
+            {
+              t3::check_near(FieldNumber(fd, "CameraFOVs", i), key.second, 1e-5, at + ": the key's FOV");
+              t3::check_near(FieldNumber(fd, "CameraLenses", i), 2400 / key.second, 1e-4, at + ": the key's lens");
+            }
+          ++compared;
+        }
+      for (size_t l = 0; l < scene.lights.size(); ++l)
+        if (node.chunk_id == LIB3DSC_CHUNK_LIGHT_NODE_TAG && scene.lights[l].name == node.name && poses[n].color)
+          for (int k = 0; k < 3; ++k)
+            t3::check_near(FieldNumber(fd, "LightColors", vtkIdType(l), k), float((*poses[n].color)[size_t(k)]), 0.0,
+              at + ": light colour");
+    }
+  }
+  t3::check_eq(compared, 6, "CITY.3DS: the camera at six frames");
+  t3::check_near(scene.cameras.at(0).lens, 50.0, 0.0, "CITY.3DS: stored lens 50 mm = 2400 / its first FOV key");
+
+  tk_buf b;
+  tk_init(&b);
+  tk_begin(&b, LIB3DSC_CHUNK_M3DMAGIC);
+  tk_begin(&b, LIB3DSC_CHUNK_MDATA);
+  t3::put_mesh(b, "A", { 0, 0, 0, 1, 0, 0, 0, 1, 0 }, { 0, 1, 2 });
+  tk_begin(&b, LIB3DSC_CHUNK_NAMED_OBJECT);
+  tk_str(&b, "Cam");
+  t3::put_floats(b, LIB3DSC_CHUNK_N_CAMERA, { 0, -10, 0, 0, 0, 0, 0, 35 }); // position, target, roll, lens
+  tk_end(&b);
+  tk_begin(&b, LIB3DSC_CHUNK_NAMED_OBJECT);
+  tk_str(&b, "Spot");
+  tk_begin(&b, LIB3DSC_CHUNK_N_DIRECT_LIGHT);
+  for (float v : { 0.f, 0.f, 10.f })
+    tk_f32(&b, v);
+  t3::put_floats(b, LIB3DSC_CHUNK_COLOR_F, { 1, 1, 1 });
+  t3::put_floats(b, LIB3DSC_CHUNK_DL_SPOTLIGHT, { 0, 0, 0, 10, 15 }); // target, hotspot, falloff
+  tk_end(&b);
+  tk_end(&b);
+  tk_end(&b);
+  tk_begin(&b, LIB3DSC_CHUNK_KFDATA);
+  t3::put_segment(b, 0, 10);
+  t3::begin_node(b, LIB3DSC_CHUNK_CAMERA_NODE_TAG, 0, "Cam");
+  t3::put_track(b, LIB3DSC_CHUNK_POS_TRACK_TAG, { 0, 10 }, { 0, -10, 0, 0, -20, 0 });
+  t3::put_track(b, LIB3DSC_CHUNK_FOV_TRACK_TAG, { 0, 10 }, { 60, 40 });
+  t3::put_track(b, LIB3DSC_CHUNK_ROLL_TRACK_TAG, { 0, 10 }, { 0, 20 });
+  t3::put_track(b, LIB3DSC_CHUNK_HIDE_TRACK_TAG, { 3, 7 }, {});
+  tk_end(&b);
+  t3::begin_node(b, LIB3DSC_CHUNK_SPOTLIGHT_NODE_TAG, 1, "Spot");
+  t3::put_track(b, LIB3DSC_CHUNK_COL_TRACK_TAG, { 0, 10 }, { 1, 0, 0, 0, 0, 1 });
+  t3::put_track(b, LIB3DSC_CHUNK_HOT_TRACK_TAG, { 0, 10 }, { 20, 40 });
+  t3::put_track(b, LIB3DSC_CHUNK_FALL_TRACK_TAG, { 0, 10 }, { 30, 50 });
+  t3::put_track(b, LIB3DSC_CHUNK_HIDE_TRACK_TAG, { 2 }, {});
+  tk_end(&b);
+  tk_end(&b);
+  tk_end(&b);
+  const std::string path = work + "/hand_camera_light.3ds";
+  WriteFile(path, t3::take_bytes(b));
+
+  vtkNew<vtk3DSReader> hand;
+  hand->SetFileName(path.c_str());
+  hand->UpdateInformation();
+  t3::check_eq(hand->GetOutputInformation(0)->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 11,
+    "camera and light: animated, frames 0..10");
+  struct Expect
+  {
+    double t, fov, roll, r, b, hotspot, falloff, y;
+    int camHidden, lightHidden;
+  };
+  for (const Expect& e : { Expect{ 0, 60, 0, 1, 0, 20, 30, -10, 0, 0 }, Expect{ 5, 50, 10, 0.5, 0.5, 30, 40, -15, 1, 1 },
+         Expect{ 7.5, 45, 15, 0.25, 0.75, 35, 45, -17.5, 0, 1 } })
+  {
+    hand->UpdateTimeStep(e.t);
+    vtkFieldData* fd = hand->GetOutput()->GetFieldData();
+    const std::string at = "camera and light at frame " + std::to_string(e.t);
+    t3::check_near(FieldNumber(fd, "CameraFOVs", 0), e.fov, 1e-4, at + ": FOV");
+    t3::check_near(FieldNumber(fd, "CameraLenses", 0), 2400 / e.fov, 1e-4, at + ": lens = 2400 / FOV");
+    t3::check_near(FieldNumber(fd, "CameraRolls", 0), e.roll, 1e-4, at + ": roll");
+    t3::check_near(FieldNumber(fd, "CameraPositions", 0, 1), e.y, 1e-4, at + ": camera y");
+    t3::check_eq(FieldNumber(fd, "CameraHidden", 0), double(e.camHidden), at + ": CameraHidden");
+    t3::check_near(FieldNumber(fd, "LightColors", 0, 0), e.r, 1e-5, at + ": red");
+    t3::check_near(FieldNumber(fd, "LightColors", 0, 1), 0, 1e-5, at + ": green");
+    t3::check_near(FieldNumber(fd, "LightColors", 0, 2), e.b, 1e-5, at + ": blue");
+    t3::check_near(FieldNumber(fd, "LightHotspots", 0), e.hotspot, 1e-4, at + ": hotspot");
+    t3::check_near(FieldNumber(fd, "LightFalloffs", 0), e.falloff, 1e-4, at + ": falloff");
+    t3::check_eq(FieldNumber(fd, "LightHidden", 0), double(e.lightHidden), at + ": LightHidden");
+  }
+  vtkNew<vtk3DSReader> stored;
+  stored->SetFileName(path.c_str());
+  stored->SetPlacementToAsStored();
+  stored->Update();
+  vtkFieldData* fd = stored->GetOutput()->GetFieldData();
+  t3::check(FieldNumber(fd, "CameraLenses", 0) == 35 && FieldNumber(fd, "LightHotspots", 0) == 10 &&
+      fd->GetArray("CameraHidden") == nullptr,
+    "camera and light, as stored: the file's values, no keyframer arrays");
+}
+
 // One damaged file, with either placement: the core's message, no output, no crash.
 int Reject(const char* path)
 {
@@ -874,5 +1004,6 @@ int main(int argc, char** argv)
   CheckKeyframerHand(work);
   CheckKeyframerTime(data);
   CheckKeyframerReuse(data);
+  CheckCamerasAndLights(data, work);
   return t3::finish("test_vtk3ds_reader");
 }

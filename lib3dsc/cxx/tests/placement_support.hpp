@@ -38,12 +38,30 @@ inline void put_mesh(tk_buf &b, const char *name, const std::vector<float> &xyz,
     tk_end(&b);
 }
 
-// An object node without a parent: hide keys at the frames of *hide, an
-// instance name, and a one-key scale track of *scale, each when given.
-inline void put_node(tk_buf &b, uint16_t id, const char *name, const std::vector<uint32_t> *hide,
-                     const char *instance, const std::array<float, 3> *scale = nullptr)
+// A chunk of floats only (a camera, a colour, a spotlight's cone).
+inline void put_floats(tk_buf &b, unsigned id, const std::vector<float> &values)
 {
-    tk_begin(&b, LIB3DSC_CHUNK_OBJECT_NODE_TAG);
+    tk_begin(&b, id);
+    for (float v : values)
+        tk_f32(&b, v);
+    tk_end(&b);
+}
+
+// KFSEG: the keyframer's segment.
+inline void put_segment(tk_buf &b, uint32_t start, uint32_t end)
+{
+    tk_begin(&b, LIB3DSC_CHUNK_KFSEG);
+    tk_u32(&b, start);
+    tk_u32(&b, end);
+    tk_end(&b);
+}
+
+// Opens a node chunk of the kind (0xB002 object, 0xB003 camera, ...) with
+// its NODE_ID and a NODE_HDR without a parent; the caller adds tracks and
+// closes it (tk_end).
+inline void begin_node(tk_buf &b, unsigned kind, uint16_t id, const char *name)
+{
+    tk_begin(&b, kind);
     tk_begin(&b, LIB3DSC_CHUNK_NODE_ID);
     tk_u16(&b, id);
     tk_end(&b);
@@ -53,35 +71,43 @@ inline void put_node(tk_buf &b, uint16_t id, const char *name, const std::vector
     tk_u16(&b, 0);
     tk_u16(&b, 0xFFFF);
     tk_end(&b);
+}
+
+// A track of keys at frames, without TCB values, each with its share of
+// values (1 for FOV, roll, hotspot, falloff; 3 for position, scale,
+// colour); none for a hide track.
+inline void put_track(tk_buf &b, unsigned id, const std::vector<uint32_t> &frames, const std::vector<float> &values)
+{
+    tk_begin(&b, id);
+    tk_u16(&b, 0);
+    tk_u32(&b, 0);
+    tk_u32(&b, 0);
+    tk_u32(&b, uint32_t(frames.size()));
+    const size_t per = frames.empty() ? 0 : values.size() / frames.size();
+    for (size_t k = 0; k < frames.size(); ++k) {
+        tk_u32(&b, frames[k]);
+        tk_u16(&b, 0);
+        for (size_t v = 0; v < per; ++v)
+            tk_f32(&b, values[k * per + v]);
+    }
+    tk_end(&b);
+}
+
+// An object node without a parent: hide keys at the frames of *hide, an
+// instance name, and a one-key scale track of *scale, each when given.
+inline void put_node(tk_buf &b, uint16_t id, const char *name, const std::vector<uint32_t> *hide,
+                     const char *instance, const std::array<float, 3> *scale = nullptr)
+{
+    begin_node(b, LIB3DSC_CHUNK_OBJECT_NODE_TAG, id, name);
     if (instance) {
         tk_begin(&b, LIB3DSC_CHUNK_INSTANCE_NAME);
         tk_str(&b, instance);
         tk_end(&b);
     }
-    if (scale) {
-        tk_begin(&b, LIB3DSC_CHUNK_SCL_TRACK_TAG);
-        tk_u16(&b, 0);
-        tk_u32(&b, 0);
-        tk_u32(&b, 0);
-        tk_u32(&b, 1);
-        tk_u32(&b, 0);   // frame 0, no TCB values
-        tk_u16(&b, 0);
-        for (float s : *scale)
-            tk_f32(&b, s);
-        tk_end(&b);
-    }
-    if (hide) {
-        tk_begin(&b, LIB3DSC_CHUNK_HIDE_TRACK_TAG);
-        tk_u16(&b, 0);
-        tk_u32(&b, 0);
-        tk_u32(&b, 0);
-        tk_u32(&b, uint32_t(hide->size()));
-        for (uint32_t f : *hide) {
-            tk_u32(&b, f);
-            tk_u16(&b, 0);
-        }
-        tk_end(&b);
-    }
+    if (scale)
+        put_track(b, LIB3DSC_CHUNK_SCL_TRACK_TAG, {0}, {(*scale)[0], (*scale)[1], (*scale)[2]});
+    if (hide)
+        put_track(b, LIB3DSC_CHUNK_HIDE_TRACK_TAG, *hide, {});
     tk_end(&b);
 }
 

@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "test_support.hpp"
@@ -84,7 +85,8 @@ std::vector<std::pair<std::string, PeerRow>> run_probe(const std::string &probe,
         std::string kind;
         PeerRow r;
         in >> kind >> r.frame >> r.id;
-        size_t count = kind == "node" ? 17 : kind == "draw" ? 7 : 0;   // node: type + 16; draw: n + 6
+        // node: type + 16; draw: n + 6; camera: fov roll; light: r g b hotspot falloff
+        size_t count = kind == "node" ? 17 : kind == "draw" ? 7 : kind == "camera" ? 2 : kind == "light" ? 5 : 0;
         for (size_t i = 0; i < count; ++i) {
             double x;
             in >> x;
@@ -101,6 +103,7 @@ std::vector<std::pair<std::string, PeerRow>> run_probe(const std::string &probe,
 
 struct Totals {
     int files = 0, nodes = 0, compared = 0, draws = 0, mirrored = 0, unmatched = 0;
+    int track_values = 0, track_files = 0;   // camera and light track values compared
     int tick_files = 0;   // KFCURTIME in ticks
     int skipped[4] = {0, 0, 0, 0};   // by lib3ds_differs' reason
     double worst = 0;   // largest error / tolerance
@@ -115,10 +118,16 @@ struct Totals {
 //     lib3ds's tangents take the short arc there, and its slerp leaves the
 //     axis at a whole turn (the model turns by the keyed angle).
 // Returns 0 where they must agree.
-int lib3ds_differs(const Keyframer &kf, const KeyframerTree &tree, size_t i, double t)
+// For the other tracks (FOV, roll, colour, hotspot, falloff: ids, of node i
+// alone, as no child inherits them) rules 1 and 2 apply alike.
+const std::vector<uint16_t> matrix_tracks{LIB3DSC_CHUNK_POS_TRACK_TAG, LIB3DSC_CHUNK_ROT_TRACK_TAG,
+                                          LIB3DSC_CHUNK_SCL_TRACK_TAG};
+
+int lib3ds_differs(const Keyframer &kf, const KeyframerTree &tree, size_t i, double t,
+                   const std::vector<uint16_t> &ids = matrix_tracks)
 {
-    const uint16_t ids[] = {LIB3DSC_CHUNK_POS_TRACK_TAG, LIB3DSC_CHUNK_ROT_TRACK_TAG, LIB3DSC_CHUNK_SCL_TRACK_TAG};
-    for (int n = int(i); n >= 0; n = tree.parent(size_t(n)))
+    const bool inherited = &ids == &matrix_tracks;
+    for (int n = int(i); n >= 0; n = inherited ? tree.parent(size_t(n)) : -1)
         for (uint16_t id : ids) {
             const TrackCurve *c = tree.curve(size_t(n), id);
             const Track *track = kf.nodes[size_t(n)].track(id);
@@ -169,6 +178,48 @@ double stored_mismatch(const Collector &col, const KeyframerTree &tree, double t
     return worst;
 }
 
+// A camera's FOV and roll, or a light's colour, hotspot and falloff, at the
+// row's frame: each track the node has, against lib3ds's value (the same
+// unit: degrees, colour 0..1), within 1e-5 of the value's size (at least 1).
+// Returns how many were compared.
+int check_tracks(const std::string &kind, const PeerRow &r, const Keyframer &kf, const KeyframerTree &tree, size_t i,
+                 const NodePose &pose, const std::string &label, Totals &tot)
+{
+    struct Value {
+        uint16_t track;
+        std::optional<double> ours;
+        double theirs;
+        const char *what;
+    };
+    std::vector<Value> values;
+    if (kind == "camera") {
+        values.push_back({LIB3DSC_CHUNK_FOV_TRACK_TAG, pose.fov, r.numbers[0], "FOV"});
+        values.push_back({LIB3DSC_CHUNK_ROLL_TRACK_TAG, pose.roll, r.numbers[1], "roll"});
+    } else {
+        for (size_t k = 0; k < 3; ++k)
+            values.push_back({LIB3DSC_CHUNK_COL_TRACK_TAG,
+                              pose.color ? std::optional<double>((*pose.color)[k]) : std::nullopt, r.numbers[k],
+                              "colour"});
+        values.push_back({LIB3DSC_CHUNK_HOT_TRACK_TAG, pose.hotspot, r.numbers[3], "hotspot"});
+        values.push_back({LIB3DSC_CHUNK_FALL_TRACK_TAG, pose.falloff, r.numbers[4], "falloff"});
+    }
+    int compared = 0;
+    for (const Value &v : values) {
+        if (!v.ours)
+            continue;
+        if (int why = lib3ds_differs(kf, tree, i, r.frame, {v.track})) {
+            ++tot.skipped[why];
+            continue;
+        }
+        std::ostringstream what;
+        what << label << " " << kind << " node " << i << " '" << r.name << "' frame " << r.frame << " " << v.what;
+        t3::check_near(*v.ours, v.theirs, 1e-5 * std::max(1.0, std::fabs(v.theirs)), what.str());
+        ++tot.track_values;
+        ++compared;
+    }
+    return compared;
+}
+
 void check_file(const std::string &probe, const std::filesystem::path &path, Totals &tot)
 {
     Collector col;
@@ -191,7 +242,7 @@ void check_file(const std::string &probe, const std::filesystem::path &path, Tot
     const std::string label = path.filename().string();
     ++tot.files;
     tot.nodes += int(tree.size());
-    int file_compared = 0, file_skipped = 0;
+    int file_compared = 0, file_skipped = 0, file_tracks = 0;
     for (const auto &row : run_probe(probe, path.string(), frames)) {
         const PeerRow &r = row.second;
         auto it = ours.find({r.id, r.name});
@@ -200,6 +251,10 @@ void check_file(const std::string &probe, const std::filesystem::path &path, Tot
             continue;
         }
         size_t i = it->second.front();
+        if (row.first == "camera" || row.first == "light") {
+            file_tracks += check_tracks(row.first, r, kf, tree, i, poses[r.frame][i], label, tot);
+            continue;
+        }
         if (int why = lib3ds_differs(kf, tree, i, r.frame)) {
             ++tot.skipped[why];
             ++file_skipped;
@@ -266,8 +321,9 @@ void check_file(const std::string &probe, const std::filesystem::path &path, Tot
                        label + ": placed = stored vertices at the current frame " + std::to_string(kf.current_frame()));
         ++tot.tick_files;
     }
-    std::printf("  %s: %zu nodes, %d comparisons, %d left out%s\n", label.c_str(), tree.size(),
-                file_compared, file_skipped, tree.warnings().empty() ? "" : ", tree warnings");
+    tot.track_files += file_tracks > 0;
+    std::printf("  %s: %zu nodes, %d comparisons, %d left out, %d camera/light track values%s\n", label.c_str(),
+                tree.size(), file_compared, file_skipped, file_tracks, tree.warnings().empty() ? "" : ", tree warnings");
 }
 
 }  // namespace
@@ -297,7 +353,11 @@ int main(int argc, char **argv)
                 "%d unmatched\n",
                 tot.files, tot.nodes, tot.compared, tot.draws, tot.mirrored, tot.worst * 1e-5, tot.skipped[1], tot.skipped[2],
                 tot.skipped[3], tot.unmatched);
+    std::printf("camera and light tracks (FOV, roll, colour, hotspot, falloff): %d values on %d files agree with lib3ds "
+                "within 1e-5 of their size\n",
+                tot.track_values, tot.track_files);
     std::printf("current frame in ticks: %d files, placed = stored vertices at the decoded frame\n", tot.tick_files);
+    t3::check(tot.track_values >= 40 && tot.track_files >= 8, "camera and light tracks compared on at least 8 files");
     t3::check(tot.tick_files >= 5, "files with the current frame in ticks");
     t3::check(tot.files >= 20, "at least 20 files with a keyframer");
     t3::check_eq(tot.unmatched, 0, "every lib3ds node matched");
