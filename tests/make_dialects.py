@@ -57,16 +57,29 @@ MADE = {
 }
 
 
-def check(data):
+def check_made(data, made):
+    """made: {file in data/: (its origin in data/, the function making it from
+    the origin's bytes)}.  Prints ok or FAIL per file; 1 if any differs."""
     bad = 0
-    for made, (origin, moved) in sorted(MADE.items()):
-        MOVED.clear()
-        MOVED.update(moved)
+    for name, (origin, make) in sorted(made.items()):
         src = open("%s/%s" % (data, origin), "rb").read()
-        ok = rewrite(src, 0, len(src)) == open("%s/%s" % (data, made), "rb").read()
-        print("%s %s" % ("ok  " if ok else "FAIL", made))
+        ok = make(src) == open("%s/%s" % (data, name), "rb").read()
+        print("%s %s" % ("ok  " if ok else "FAIL", name))
         bad += not ok
     return 1 if bad else 0
+
+
+def moving(lists):
+    """The rewrite that moves those lists."""
+    def make(src):
+        MOVED.clear()
+        MOVED.update(lists)
+        return rewrite(src, 0, len(src))
+    return make
+
+
+def check(data):
+    return check_made(data, {made: (origin, moving(lists)) for made, (origin, lists) in MADE.items()})
 
 
 def main(argv):

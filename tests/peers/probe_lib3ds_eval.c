@@ -12,8 +12,12 @@
  *   camera FRAME ID fov roll NAME
  *   light FRAME ID r g b hotspot falloff NAME
  * and, for an
- * object node that names a mesh, the bounds of its vertices drawn at
- * node matrix * T(-pivot) * inverse(mesh matrix), as 3dsplay draws them:
+ * object node whether lib3ds hides it (its hide track):
+ *   hide FRAME ID 0|1 NAME
+ * and, for one that names a mesh, the bounds of its vertices drawn at
+ * node matrix * T(-pivot) * inverse(mesh matrix), as 3dsplay draws them (the
+ * morph track's object instead, where lib3ds's evaluation names a mesh of
+ * the same vertex count):
  *   draw FRAME ID VERTICES minx miny minz maxx maxy maxz NAME
  * then one line for the whole drawn scene: the object nodes that draw a mesh
  * and are not hidden, plus every mesh no object node names (as stored), with
@@ -57,6 +61,14 @@ static void print_draw(Lib3dsFile *f, Lib3dsNode *n, double frame, Drawn *d)
     if (n->type != LIB3DS_OBJECT_NODE || strcmp(n->name, "$$$DUMMY") == 0)
         return;
     mesh = lib3ds_file_mesh_by_name(f, n->name);
+    printf("hide %.9g %u %d %s\n", frame, (unsigned)n->node_id, n->data.object.hide ? 1 : 0, n->name);
+    /* The morph track's object, where lib3ds's evaluation names one of the
+     * node's vertex count (the drawing rule of lib3dsc/placement.hpp). */
+    if (mesh && n->data.object.morph[0]) {
+        Lib3dsMesh *target = lib3ds_file_mesh_by_name(f, n->data.object.morph);
+        if (target && target->points == mesh->points)
+            mesh = target;
+    }
     if (mesh && !n->data.object.hide) {
         d->nodes++;
         d->faces += mesh->faces;

@@ -15,6 +15,7 @@
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPartitionedDataSet.h"
 #include "vtkPartitionedDataSetCollection.h"
@@ -33,6 +34,7 @@
 #include <cfloat>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "placement_support.hpp"
@@ -756,6 +758,32 @@ void CheckKeyframerTime(const std::string& data)
   t3::check_eq(reader->GetNumberOfFileReads(), 1, "four time steps, one read");
 }
 
+// A file read three ways: the scene layer (meshes kept) with its Placer,
+// vtk3DSReader AsStored (updated) and Keyframer (information only); normals on.
+struct ThreeReads
+{
+  lib3dsc::Scene scene;
+  bool ok;
+  std::unique_ptr<lib3dsc::Placer> placer;
+  vtkNew<vtk3DSReader> stored, reader;
+  explicit ThreeReads(const std::string& path)
+    : ok(bool(lib3dsc::read_path(path, scene)))
+    , placer(new lib3dsc::Placer(scene))
+  {
+    stored->SetFileName(path.c_str());
+    stored->SetPlacementToAsStored();
+    stored->Update();
+    reader->SetFileName(path.c_str());
+    reader->UpdateInformation();
+  }
+  lib3dsc::Placement At(double t) const
+  {
+    lib3dsc::PlaceOptions po;
+    po.frame = t;
+    return placer->place(po);
+  }
+};
+
 // A new time step writes the last step's point and normal arrays again when
 // nothing but the reader holds them, and fresh ones when the caller still
 // holds the last output; either way every point and normal is the scene
@@ -763,22 +791,10 @@ void CheckKeyframerTime(const std::string& data)
 // for bit, and a held output keeps its values.
 void CheckKeyframerReuse(const std::string& data)
 {
-  const std::string path = data + "/assimp/models/3DS/CameraRollAnimWithChildObject.3ds";
-  lib3dsc::Scene scene;
-  lib3dsc::read_path(path, scene);
-  const lib3dsc::Placer placer(scene);
-  vtkNew<vtk3DSReader> stored;
-  stored->SetFileName(path.c_str());
-  stored->SetPlacementToAsStored();
-  stored->Update();
-  vtkNew<vtk3DSReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->UpdateInformation();
-  auto at = [&](double t) {
-    lib3dsc::PlaceOptions po;
-    po.frame = t;
-    return placer.place(po).drawn;
-  };
+  ThreeReads file(data + "/assimp/models/3DS/CameraRollAnimWithChildObject.3ds");
+  vtk3DSReader* stored = file.stored;
+  vtk3DSReader* reader = file.reader;
+  auto at = [&](double t) { return file.At(t).drawn; };
   // The partition followed: one that moves between every two frames checked.
   unsigned moving = 0;
   while (moving < at(0).size() && (at(20)[moving].transform == at(30.5)[moving].transform ||
@@ -788,9 +804,7 @@ void CheckKeyframerReuse(const std::string& data)
   // Every drawn partition matches the scene layer at t; returns the moving one's points array.
   auto check = [&](double t, const std::string& what) -> vtkDataArray* {
     reader->UpdateTimeStep(t);
-    lib3dsc::PlaceOptions po;
-    po.frame = t;
-    const lib3dsc::Placement at = placer.place(po);
+    const lib3dsc::Placement at = file.At(t);
     vtkPartitionedDataSetCollection* out = reader->GetOutput();
     size_t wrong = 0, values = 0;
     std::vector<float> xyz, normals;
@@ -962,6 +976,100 @@ void CheckCamerasAndLights(const std::string& data, const std::string& work)
     "camera and light, as stored: the file's values, no keyframer arrays");
 }
 
+// data/keyframed/PXLSHIP-animated.3DS (tests/make_keyframed.py): real
+// meshes drawn by moving nodes, three of them with a mesh matrix of negative
+// determinant (which alone does not mirror the drawing: keyframer.hpp), one
+// node scaled by -1 in x (which does), one hidden, one morphing onto another
+// mesh.  At each frame, every drawn partition's normals are the stored ones
+// (AsStored) through the inverse transpose of its NodeMatrix (vtkMatrix4x4's
+// inverse, renormalized), its triangles are the stored ones wound the other
+// way exactly where NodeMatrix's determinant is negative, and so every face
+// keeps the side its normals are on: sign((b - a) x (c - a) . (na + nb + nc))
+// is the stored face's.
+void CheckMirroredFile(const std::string& data)
+{
+  ThreeReads file(data + "/keyframed/PXLSHIP-animated.3DS");
+  if (!t3::check(file.ok, "PXLSHIP-animated reads"))
+    return;
+  const lib3dsc::Scene& scene = file.scene;
+  vtk3DSReader* stored = file.stored;
+  vtk3DSReader* reader = file.reader;
+  int mirroredShown = 0, negativeMesh = 0, hiddenSeen = 0, morphed = 0;
+  size_t faces = 0, badWinding = 0, badNormals = 0;
+  for (double t : { 0.0, 11.375, 30.0 })
+  {
+    reader->UpdateTimeStep(t);
+    const lib3dsc::Placement at = file.At(t);
+    vtkPartitionedDataSetCollection* out = reader->GetOutput();
+    for (unsigned i = 0; i < at.drawn.size(); ++i)
+    {
+      const lib3dsc::DrawnInstance& d = at.drawn[i];
+      vtkPolyData* pd = Partition(out, i);
+      vtkPolyData* base = Partition(stored->GetOutput(), d.mesh);
+      hiddenSeen += d.hidden && !pd;
+      if (d.hidden || !t3::check(pd && base, "PXLSHIP-animated: partition drawn"))
+        continue;
+      morphed += d.mesh != d.node_mesh;
+      const std::array<float, 12>& mm = scene.meshes[d.mesh].matrix; // X, Y, Z axes, origin
+      negativeMesh += mm[0] * (mm[4] * mm[8] - mm[5] * mm[7]) - mm[1] * (mm[3] * mm[8] - mm[5] * mm[6]) +
+          mm[2] * (mm[3] * mm[7] - mm[4] * mm[6]) < 0;
+      vtkNew<vtkMatrix4x4> m;
+      for (int k = 0; k < 16; ++k)
+        m->SetElement(k / 4, k % 4, FieldNumber(pd->GetFieldData(), "NodeMatrix", 0, k));
+      const bool mirrors = m->Determinant() < 0;
+      t3::check_eq(d.mirrors, mirrors, "PXLSHIP-animated: mirrors exactly where NodeMatrix does");
+      mirroredShown += mirrors;
+      m->Invert();
+      m->Transpose();
+      vtkDataArray* sn = base->GetPointData()->GetNormals();
+      vtkDataArray* pn = pd->GetPointData()->GetNormals();
+      for (vtkIdType p = 0; p < pd->GetNumberOfPoints(); ++p)
+      {
+        double n[4] = { 0, 0, 0, 0 }, q[4];
+        sn->GetTuple(p, n);
+        m->MultiplyPoint(n, q);
+        const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+        for (int k = 0; k < 3; ++k)
+          badNormals += std::fabs(pn->GetComponent(p, k) - q[k] / len) > 1e-6;
+      }
+      // The side of a face its normals are on: the sign of its winding's normal . their sum.
+      auto side = [](vtkPolyData* poly, const vtkIdType* c) {
+        double a[3], b[3], e[3], s[3] = { 0, 0, 0 }, x[3];
+        poly->GetPoint(c[0], a);
+        poly->GetPoint(c[1], b);
+        poly->GetPoint(c[2], e);
+        for (int k = 0; k < 3; ++k)
+        {
+          b[k] -= a[k];
+          e[k] -= a[k];
+          for (int v = 0; v < 3; ++v)
+            s[k] += poly->GetPointData()->GetNormals()->GetComponent(c[v], k);
+        }
+        vtkMath::Cross(b, e, x);
+        const double dot = vtkMath::Dot(x, s);
+        return dot > 1e-9 ? 1 : dot < -1e-9 ? -1 : 0;
+      };
+      for (vtkIdType f = 0; f < pd->GetNumberOfPolys(); ++f)
+      {
+        vtkIdType n1, n2;
+        const vtkIdType *placed, *orig;
+        pd->GetPolys()->GetCellAtId(f, n1, placed);
+        base->GetPolys()->GetCellAtId(f, n2, orig);
+        const bool reversed = placed[0] == orig[0] && placed[1] == orig[2] && placed[2] == orig[1];
+        const bool same = placed[0] == orig[0] && placed[1] == orig[1] && placed[2] == orig[2];
+        badWinding += n1 != 3 || n2 != 3 || !(mirrors ? reversed : same) || side(pd, placed) != side(base, orig);
+        ++faces;
+      }
+    }
+  }
+  std::printf("PXLSHIP-animated: %zu placed faces, %d mirrored drawings, %d of a negative mesh matrix, %d hidden, "
+              "%d morphed\n", faces, mirroredShown, negativeMesh, hiddenSeen, morphed);
+  t3::check_eq(badWinding, size_t(0), "PXLSHIP-animated: each face wound as its mesh matrix says, on its normals' side");
+  t3::check_eq(badNormals, size_t(0), "PXLSHIP-animated: normals through the inverse transpose");
+  t3::check(mirroredShown == 3 && negativeMesh >= 4 && hiddenSeen == 3 && morphed == 2,
+    "PXLSHIP-animated: siipi01 mirrored at three frames, negative mesh matrices, runko hidden, Object morphed twice");
+}
+
 // One damaged file, with either placement: the core's message, no output, no crash.
 int Reject(const char* path)
 {
@@ -1005,5 +1113,6 @@ int main(int argc, char** argv)
   CheckKeyframerTime(data);
   CheckKeyframerReuse(data);
   CheckCamerasAndLights(data, work);
+  CheckMirroredFile(data);
   return t3::finish("test_vtk3ds_reader");
 }

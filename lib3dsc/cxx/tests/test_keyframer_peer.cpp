@@ -7,6 +7,11 @@
 // lib3ds_differs: before a first key, end-key TCB, rotation deltas of 180
 // degrees or more).  Agreement: within 1e-5 of the scene's size (the diagonal of
 // the stored vertices' bounds, or the compared values' magnitude if larger).
+// The drawn bounds use the morph track's object where it has the node's
+// vertex count (as placement.hpp; the probe does the same with lib3ds's
+// evaluation of the morph track); hide states are compared where lib3ds 1.3
+// evaluates them (a one-key hide track); cameras' FOV and roll and lights'
+// colour, hotspot and falloff wherever the node has the track.
 // Also, where KFCURTIME is in ticks (3ds Max), the vertices placed at that
 // frame must be the stored ones.
 //
@@ -85,8 +90,9 @@ std::vector<std::pair<std::string, PeerRow>> run_probe(const std::string &probe,
         std::string kind;
         PeerRow r;
         in >> kind >> r.frame >> r.id;
-        // node: type + 16; draw: n + 6; camera: fov roll; light: r g b hotspot falloff
-        size_t count = kind == "node" ? 17 : kind == "draw" ? 7 : kind == "camera" ? 2 : kind == "light" ? 5 : 0;
+        // node: type + 16; draw: n + 6; camera: fov roll; light: r g b hotspot falloff; hide: 0|1
+        size_t count = kind == "node" ? 17 : kind == "draw" ? 7 : kind == "camera" ? 2 : kind == "light" ? 5
+                     : kind == "hide" ? 1 : 0;
         for (size_t i = 0; i < count; ++i) {
             double x;
             in >> x;
@@ -104,6 +110,7 @@ std::vector<std::pair<std::string, PeerRow>> run_probe(const std::string &probe,
 struct Totals {
     int files = 0, nodes = 0, compared = 0, draws = 0, mirrored = 0, unmatched = 0;
     int track_values = 0, track_files = 0;   // camera and light track values compared
+    int hidden = 0, hide_left_out = 0, morphed = 0, mirror_drawn = 0;   // mirror_drawn: det(transform) < 0   // hidden nodes agreed on; drawn bounds of a morph target
     int tick_files = 0;   // KFCURTIME in ticks
     int skipped[4] = {0, 0, 0, 0};   // by lib3ds_differs' reason
     double worst = 0;   // largest error / tolerance
@@ -255,6 +262,19 @@ void check_file(const std::string &probe, const std::filesystem::path &path, Tot
             file_tracks += check_tracks(row.first, r, kf, tree, i, poses[r.frame][i], label, tot);
             continue;
         }
+        if (row.first == "hide") {
+            // lib3ds 1.3 hides a node over every frame when its hide track has
+            // one key (the model: from the key on) and never with more keys.
+            const TrackCurve *c = tree.curve(i, LIB3DSC_CHUNK_HIDE_TRACK_TAG);
+            if (c && (c->size() > 1 || r.frame < c->first_frame())) {
+                ++tot.hide_left_out;
+                continue;
+            }
+            t3::check_eq(poses[r.frame][i].hidden, r.numbers[0] != 0,
+                         label + " node " + std::to_string(i) + " '" + r.name + "' hidden at frame " + std::to_string(r.frame));
+            tot.hidden += poses[r.frame][i].hidden;
+            continue;
+        }
         if (int why = lib3ds_differs(kf, tree, i, r.frame)) {
             ++tot.skipped[why];
             ++file_skipped;
@@ -286,7 +306,17 @@ void check_file(const std::string &probe, const std::filesystem::path &path, Tot
                 ++tot.unmatched;
                 continue;
             }
+            // The morph track's object, where it has the node's vertex count (placement.hpp).
+            if (pose.morph) {
+                auto target = col.meshes.find(*pose.morph);
+                if (target != col.meshes.end() && target->second->vertex_count() == m->second->vertex_count()) {
+                    tot.morphed += target != m;
+                    m = target;
+                }
+            }
             Mat4 v = mesh_vertex_transform(pose.world, kf.nodes[i].pivot, m->second->matrix);
+            tot.mirror_drawn += v[0] * (v[5] * v[10] - v[6] * v[9]) - v[1] * (v[4] * v[10] - v[6] * v[8]) +
+                                    v[2] * (v[4] * v[9] - v[5] * v[8]) < 0;
             double lo[3] = {DBL_MAX, DBL_MAX, DBL_MAX}, hi[3] = {-DBL_MAX, -DBL_MAX, -DBL_MAX};
             for (size_t k = 0; k + 2 < m->second->points.size(); k += 3) {
                 std::array<double, 3> a = mat4_apply(v, {{m->second->points[k], m->second->points[k + 1], m->second->points[k + 2]}});
@@ -346,18 +376,25 @@ int main(int argc, char **argv)
     Totals tot;
     for (const auto &f : files)
         check_file(argv[1], f, tot);
-    std::printf("keyframer vs lib3ds 1.3: %d files, %d nodes, %d comparisons (%d of drawn bounds, %d of them of a mirrored mesh) "
+    std::printf("keyframer vs lib3ds 1.3: %d files, %d nodes, %d comparisons (%d of drawn bounds, %d of them of a mesh "
+                "whose matrix mirrors, %d of a mirrored drawing) "
                 "agree within "
                 "1e-5 of the scene's size (worst %.3g of it); left out where lib3ds differs by design: %d before a "
                 "first key, %d next to an end key with TCB, %d near a rotation delta of 180 degrees or more; "
                 "%d unmatched\n",
-                tot.files, tot.nodes, tot.compared, tot.draws, tot.mirrored, tot.worst * 1e-5, tot.skipped[1], tot.skipped[2],
+                tot.files, tot.nodes, tot.compared, tot.draws, tot.mirrored, tot.mirror_drawn, tot.worst * 1e-5,
+                tot.skipped[1], tot.skipped[2],
                 tot.skipped[3], tot.unmatched);
     std::printf("camera and light tracks (FOV, roll, colour, hotspot, falloff): %d values on %d files agree with lib3ds "
                 "within 1e-5 of their size\n",
                 tot.track_values, tot.track_files);
+    std::printf("hide tracks: %d hidden nodes agree with lib3ds (%d left out: several keys, which lib3ds 1.3 never "
+                "hides by, or before the one key); morph: %d drawn bounds of a morph target\n",
+                tot.hidden, tot.hide_left_out, tot.morphed);
     std::printf("current frame in ticks: %d files, placed = stored vertices at the decoded frame\n", tot.tick_files);
     t3::check(tot.track_values >= 40 && tot.track_files >= 8, "camera and light tracks compared on at least 8 files");
+    t3::check(tot.hidden >= 4 && tot.morphed >= 2 && tot.mirror_drawn >= 4,
+              "hidden nodes, morph targets and mirrored drawings compared (data/keyframed/)");
     t3::check(tot.tick_files >= 5, "files with the current frame in ticks");
     t3::check(tot.files >= 20, "at least 20 files with a keyframer");
     t3::check_eq(tot.unmatched, 0, "every lib3ds node matched");
