@@ -1,6 +1,6 @@
 # vtk3DSReader against Debian's VTK 9.1 (libvtk9-dev), as a VTK module with
 # Python wrapping, plus the 3dsc-convert tool, tests and VTK bench harnesses.
-# Reused by the ParaView plugin: LIB3DSC_VTK_READER_SOURCES below.
+# The ParaView plugin compiles the same sources (sources.cmake).
 enable_language(CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -20,8 +20,7 @@ if(LIB3DSC_BUILD_BENCH)
   find_package(VTK 9.1 REQUIRED COMPONENTS IOImport RenderingCore RenderingOpenGL2)
 endif()
 
-set(LIB3DSC_VTK_READER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/vtk3DSReader.cxx CACHE INTERNAL "")
-set(LIB3DSC_VTK_READER_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/vtk3DSReader.h CACHE INTERNAL "")
+include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
 
 set(_vtk_out "${CMAKE_CURRENT_BINARY_DIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${_vtk_out}/${CMAKE_INSTALL_LIBDIR}")

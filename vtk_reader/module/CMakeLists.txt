@@ -2,7 +2,8 @@
 set(reader_dir "${CMAKE_CURRENT_SOURCE_DIR}/..")
 vtk_module_add_module(lib3dsc::VTKReader
   SOURCES ${LIB3DSC_VTK_READER_SOURCES}
-  HEADERS ${LIB3DSC_VTK_READER_HEADERS}
+  HEADERS ${LIB3DSC_VTK_READER_CLASS}
+  PRIVATE_HEADERS ${LIB3DSC_VTK_READER_PARTS}
   # Installed, as vtk3DSReader.h includes it; not wrapped (no class).
   NOWRAP_HEADERS "${reader_dir}/vtk3DSReaderExport.h")
 vtk_module_include(lib3dsc::VTKReader PUBLIC "$<BUILD_INTERFACE:${reader_dir}>")

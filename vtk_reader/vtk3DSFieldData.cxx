@@ -1,0 +1,199 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtk3DSFieldData.h"
+
+#include "vtk3DSArrays.h"
+
+#include "vtkIntArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <limits>
+#include <string>
+
+namespace vtk3ds
+{
+
+vtkSmartPointer<vtkFieldData> MaterialTable(const std::vector<lib3dsc::Material>& mats)
+{
+  auto fd = vtkSmartPointer<vtkFieldData>::New();
+  using M = lib3dsc::Material;
+  fd->AddArray(StringColumn("MaterialNames", mats, [](const M& m) { return m.name; }));
+  fd->AddArray(FloatColumn("MaterialAmbient", 3, mats, [](const M& m) { return m.ambient.data(); }));
+  fd->AddArray(FloatColumn("MaterialDiffuse", 3, mats, [](const M& m) { return m.diffuse.data(); }));
+  fd->AddArray(FloatColumn("MaterialSpecular", 3, mats, [](const M& m) { return m.specular.data(); }));
+  fd->AddArray(FloatColumn("MaterialShininess", 1, mats, [](const M& m) { return &m.shininess; }));
+  fd->AddArray(FloatColumn(
+    "MaterialShininessStrength", 1, mats, [](const M& m) { return &m.shininess_strength; }));
+  fd->AddArray(
+    FloatColumn("MaterialTransparency", 1, mats, [](const M& m) { return &m.transparency; }));
+  fd->AddArray(
+    FloatColumn("MaterialSelfIllumination", 1, mats, [](const M& m) { return &m.self_illum; }));
+  auto twoSided = NewArray<vtkUnsignedCharArray>("MaterialTwoSided", 1, vtkIdType(mats.size()));
+  auto shading = NewArray<vtkIntArray>("MaterialShading", 1, vtkIdType(mats.size()));
+  for (size_t i = 0; i < mats.size(); ++i)
+  {
+    twoSided->SetValue(vtkIdType(i), mats[i].two_sided ? 1 : 0);
+    shading->SetValue(vtkIdType(i), mats[i].shading);
+  }
+  fd->AddArray(twoSided);
+  fd->AddArray(shading);
+  fd->AddArray(StringColumn("MaterialTextureFile", mats, [](const M& m) {
+    const lib3dsc::MapInfo* tex = m.find_map(LIB3DSC_CHUNK_MAT_TEXMAP);
+    return tex ? tex->file_name : std::string();
+  }));
+
+  struct MapRow
+  {
+    int material;
+    const lib3dsc::MapInfo* map;
+  };
+  std::vector<MapRow> maps;
+  for (size_t i = 0; i < mats.size(); ++i)
+  {
+    for (const lib3dsc::MapInfo& m : mats[i].maps)
+    {
+      maps.push_back({ int(i), &m });
+    }
+  }
+  auto owner = NewArray<vtkIntArray>("MapMaterial", 1, vtkIdType(maps.size()));
+  auto tiling = NewArray<vtkIntArray>("MapTiling", 1, vtkIdType(maps.size()));
+  for (size_t i = 0; i < maps.size(); ++i)
+  {
+    owner->SetValue(vtkIdType(i), maps[i].material);
+    tiling->SetValue(vtkIdType(i), maps[i].map->tiling);
+  }
+  fd->AddArray(owner);
+  fd->AddArray(StringColumn("MapKind", maps, [](const MapRow& r) { return r.map->kind; }));
+  fd->AddArray(StringColumn("MapFileName", maps, [](const MapRow& r) { return r.map->file_name; }));
+  fd->AddArray(FloatColumn("MapAmount", 1, maps, [](const MapRow& r) { return &r.map->amount; }));
+  fd->AddArray(FloatColumn("MapUScale", 1, maps, [](const MapRow& r) { return &r.map->u_scale; }));
+  fd->AddArray(FloatColumn("MapVScale", 1, maps, [](const MapRow& r) { return &r.map->v_scale; }));
+  fd->AddArray(FloatColumn("MapUOffset", 1, maps, [](const MapRow& r) { return &r.map->u_offset; }));
+  fd->AddArray(FloatColumn("MapVOffset", 1, maps, [](const MapRow& r) { return &r.map->v_offset; }));
+  fd->AddArray(FloatColumn("MapRotation", 1, maps, [](const MapRow& r) { return &r.map->rotation; }));
+  fd->AddArray(tiling);
+  return fd;
+}
+
+void AddSceneArrays(vtkFieldData* fd, const lib3dsc::Scene& scene,
+  const std::vector<lib3dsc::Light>& lights, const std::vector<lib3dsc::Camera>& cams)
+{
+  using L = lib3dsc::Light;
+  using C = lib3dsc::Camera;
+  fd->AddArray(StringColumn("LightNames", lights, [](const L& l) { return l.name; }));
+  fd->AddArray(FloatColumn("LightPositions", 3, lights, [](const L& l) { return l.position.data(); }));
+  fd->AddArray(FloatColumn("LightColors", 3, lights, [](const L& l) { return l.color.data(); }));
+  fd->AddArray(FloatColumn("LightMultipliers", 1, lights, [](const L& l) { return &l.multiplier; }));
+  fd->AddArray(FloatColumn("LightTargets", 3, lights, [](const L& l) { return l.target.data(); }));
+  fd->AddArray(FloatColumn("LightHotspots", 1, lights, [](const L& l) { return &l.hotspot; }));
+  fd->AddArray(FloatColumn("LightFalloffs", 1, lights, [](const L& l) { return &l.falloff; }));
+  auto off = NewArray<vtkUnsignedCharArray>("LightOff", 1, vtkIdType(lights.size()));
+  auto spot = NewArray<vtkUnsignedCharArray>("LightSpot", 1, vtkIdType(lights.size()));
+  for (size_t i = 0; i < lights.size(); ++i)
+  {
+    off->SetValue(vtkIdType(i), lights[i].off ? 1 : 0);
+    spot->SetValue(vtkIdType(i), lights[i].spot ? 1 : 0);
+  }
+  fd->AddArray(off);
+  fd->AddArray(spot);
+
+  fd->AddArray(StringColumn("CameraNames", cams, [](const C& c) { return c.name; }));
+  fd->AddArray(FloatColumn("CameraPositions", 3, cams, [](const C& c) { return c.position.data(); }));
+  fd->AddArray(FloatColumn("CameraTargets", 3, cams, [](const C& c) { return c.target.data(); }));
+  fd->AddArray(FloatColumn("CameraRolls", 1, cams, [](const C& c) { return &c.roll; }));
+  fd->AddArray(FloatColumn("CameraLenses", 1, cams, [](const C& c) { return &c.lens; }));
+  fd->AddArray(FloatColumn("CameraRanges", 2, cams, [](const C& c) { return &c.near_range; }));
+
+  if (scene.has_frames)
+  {
+    auto frames = NewArray<vtkIntArray>("FrameRange", 2, 1);
+    frames->SetValue(0, int(scene.frame_start));
+    frames->SetValue(1, int(scene.frame_end));
+    fd->AddArray(frames);
+  }
+  fd->AddArray(StringColumn("Warnings", scene.warnings, [](const std::string& w) { return w; }));
+}
+
+namespace
+{
+// The lens (mm) of a field of view (degrees), and the FOV of a lens, as 3D
+// Studio relates them: 2400 / x (lens 50 mm = 48 degrees; lib3ds 1.3 too).
+// The data/ files from 3D Studio store FOV keys and lenses that agree so.
+// 0 or less gives NaN.
+float LensOrFov(double x)
+{
+  return x > 0 ? float(2400.0 / x) : std::numeric_limits<float>::quiet_NaN();
+}
+
+} // namespace
+
+PosedCamerasAndLights PoseCamerasAndLights(
+  const lib3dsc::Scene& scene, const std::vector<lib3dsc::NodePose>& poses)
+{
+  PosedCamerasAndLights out;
+  out.lights = scene.lights;
+  out.cams = scene.cameras;
+  out.fovs.resize(out.cams.size());
+  for (size_t c = 0; c < out.cams.size(); ++c)
+    out.fovs[c] = LensOrFov(double(out.cams[c].lens));
+  out.camHidden.assign(out.cams.size(), 0);
+  out.lightHidden.assign(out.lights.size(), 0);
+  auto at = [](const lib3dsc::NodePose& p) {
+    return lib3dsc::Vec3{ { float(p.world[3]), float(p.world[7]), float(p.world[11]) } };
+  };
+  const auto& nodes = scene.keyframer.nodes;
+  for (size_t i = 0; i < nodes.size() && i < poses.size(); ++i)
+  {
+    const lib3dsc::NodePose& pose = poses[i];
+    const uint16_t kind = nodes[i].chunk_id;
+    for (size_t c = 0; c < out.cams.size(); ++c)
+    {
+      lib3dsc::Camera& cam = out.cams[c];
+      if (cam.name != nodes[i].name)
+        continue;
+      if (kind == LIB3DSC_CHUNK_CAMERA_NODE_TAG)
+      {
+        cam.position = at(pose);
+        if (pose.roll)
+          cam.roll = float(*pose.roll);
+        if (pose.fov)
+        {
+          out.fovs[c] = float(*pose.fov);
+          cam.lens = LensOrFov(*pose.fov);
+        }
+        out.camHidden[c] = pose.hidden ? 1 : 0;
+      }
+      else if (kind == LIB3DSC_CHUNK_TARGET_NODE_TAG)
+        cam.target = at(pose);
+    }
+    for (size_t l = 0; l < out.lights.size(); ++l)
+    {
+      lib3dsc::Light& light = out.lights[l];
+      if (light.name != nodes[i].name)
+        continue;
+      if (kind == LIB3DSC_CHUNK_LIGHT_NODE_TAG || kind == LIB3DSC_CHUNK_SPOTLIGHT_NODE_TAG)
+      {
+        light.position = at(pose);
+        if (pose.color)
+          light.color = { { float((*pose.color)[0]), float((*pose.color)[1]), float((*pose.color)[2]) } };
+        if (pose.hotspot)
+          light.hotspot = float(*pose.hotspot);
+        if (pose.falloff)
+          light.falloff = float(*pose.falloff);
+        out.lightHidden[l] = pose.hidden ? 1 : 0;
+      }
+      else if (kind == LIB3DSC_CHUNK_L_TARGET_NODE_TAG)
+        light.target = at(pose);
+    }
+  }
+  return out;
+}
+
+void AddPosedArrays(vtkFieldData* fd, const lib3dsc::Scene& scene, const PosedCamerasAndLights& posed)
+{
+  AddSceneArrays(fd, scene, posed.lights, posed.cams);
+  fd->AddArray(ValueColumn<vtkFloatArray>("CameraFOVs", posed.fovs));
+  fd->AddArray(ValueColumn<vtkUnsignedCharArray>("CameraHidden", posed.camHidden));
+  fd->AddArray(ValueColumn<vtkUnsignedCharArray>("LightHidden", posed.lightHidden));
+}
+
+} // namespace vtk3ds

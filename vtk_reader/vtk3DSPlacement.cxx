@@ -1,0 +1,193 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtk3DSPlacement.h"
+
+#include "vtk3DSArrays.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkIntArray.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkTypeInt32Array.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace vtk3ds
+{
+
+namespace
+{
+
+// A float array the placement may write: `held` when nothing but the cache
+// holds it (the last output released) and it has `tuples` tuples, else a new
+// one, uninitialized (every value is written before it is handed out).
+vtkSmartPointer<vtkFloatArray> WritableArray(vtkFloatArray* held, const char* name, vtkIdType tuples)
+{
+  if (held && held->GetReferenceCount() == 1 && held->GetNumberOfTuples() == tuples)
+  {
+    return held;
+  }
+  return NewArray<vtkFloatArray>(name, 3, tuples);
+}
+
+// A run of x y z triples to place: points, or normals (inverse transpose).
+struct PlaceSlice
+{
+  const float* from;
+  float* to;
+  size_t count;
+  const lib3dsc::Mat4* transform;
+  bool normals;
+};
+
+// Cuts count triples into slices of at most `grain`, for PlaceInParallel.
+void AddSlices(std::vector<PlaceSlice>& slices, const float* from, float* to, size_t count,
+  const lib3dsc::Mat4* transform, bool normals)
+{
+  const size_t grain = 32768;
+  for (size_t b = 0; b < count; b += grain)
+  {
+    slices.push_back({ from + 3 * b, to + 3 * b, std::min(grain, count - b), transform, normals });
+  }
+}
+
+// Every slice, spread over vtkSMPTools' threads (Debian's VTK: TBB); each
+// slice writes its own run, so the result is the sequential one.
+void PlaceInParallel(const std::vector<PlaceSlice>& slices)
+{
+  vtkSMPTools::For(0, vtkIdType(slices.size()), 1, [&slices](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const PlaceSlice& s = slices[size_t(i)];
+      if (s.normals)
+        lib3dsc::place_normals(s.from, s.count, *s.transform, s.to);
+      else
+        lib3dsc::place_points(s.from, s.count, *s.transform, s.to);
+    }
+  });
+}
+
+// Each triangle's corners in the other order (for mirroring transforms).
+vtkSmartPointer<vtkCellArray> ReversedTriangles(vtkCellArray* polys)
+{
+  auto reversed = vtkSmartPointer<vtkCellArray>::New();
+  reversed->DeepCopy(polys);
+  auto* conn = vtkTypeInt32Array::SafeDownCast(reversed->GetConnectivityArray());
+  if (conn)
+  {
+    int32_t* c = conn->GetPointer(0);
+    for (vtkIdType k = 0; k + 2 < conn->GetNumberOfValues(); k += 3)
+    {
+      std::swap(c[k + 1], c[k + 2]);
+    }
+  }
+  return reversed;
+}
+
+} // namespace
+
+void PlacePartitions(SceneCache& c, const lib3dsc::Placement& at, int piece, int pieces, Partitions& out)
+{
+  const bool stored = c.scene.keyframer.nodes.empty();
+  out.byNode.resize(c.scene.nodes.size());
+  c.placed.resize(at.drawn.size());
+  std::vector<PlaceSlice> slices;
+  for (size_t k = 0; k < at.drawn.size(); ++k)
+  {
+    const lib3dsc::DrawnInstance& d = at.drawn[k];
+    if (d.node >= 0 && size_t(d.node) < out.byNode.size())
+    {
+      out.byNode[size_t(d.node)].push_back(unsigned(k));
+    }
+    vtkPolyData* base = c.meshes[d.mesh];
+    const std::string meshName = FieldStringOf(base, "ObjectName");
+    std::string label = d.node >= 0 ? c.scene.keyframer.nodes[size_t(d.node)].name : meshName;
+    if (!d.instance.empty())
+    {
+      label += "." + d.instance;
+    }
+    out.names.push_back(stored ? meshName : label);
+    if (int(k % size_t(pieces)) != piece || d.hidden)
+    {
+      out.parts.push_back(nullptr);
+      continue;
+    }
+    if (stored)
+    {
+      out.parts.push_back(base); // no keyframer: the file's meshes, as AsStored gives them
+      continue;
+    }
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->ShallowCopy(base);
+    // An identity transform (a mesh no node draws, or a node that leaves the
+    // stored vertices where they are) shares the stored points and normals.
+    if (d.transform != lib3dsc::mat4_identity())
+    {
+      SceneCache::Placed& last = c.placed[k];
+      if (!last.points || last.transform != d.transform || last.mesh != d.mesh)
+      {
+        // Placed into the last step's arrays when nothing else holds them.
+        auto* from = vtkFloatArray::SafeDownCast(base->GetPoints()->GetData());
+        const vtkIdType np = from->GetNumberOfTuples();
+        const bool ownPoints = last.points && last.points->GetReferenceCount() == 1;
+        vtkSmartPointer<vtkFloatArray> xyz = WritableArray(
+          ownPoints ? vtkFloatArray::SafeDownCast(last.points->GetData()) : nullptr, "Points", np);
+        if (!ownPoints || xyz != last.points->GetData())
+        {
+          last.points = vtkSmartPointer<vtkPoints>::New();
+          last.points->SetData(xyz);
+        }
+        last.transform = d.transform;
+        last.mesh = d.mesh;
+        AddSlices(slices, from->GetPointer(0), xyz->GetPointer(0), size_t(np), &last.transform, false);
+        const std::vector<float>& normals = c.normals[d.mesh];
+        if (normals.empty())
+        {
+          last.normals = nullptr;
+        }
+        else
+        {
+          last.normals = WritableArray(last.normals, "Normals", vtkIdType(normals.size() / 3));
+          AddSlices(slices, normals.data(), last.normals->GetPointer(0), normals.size() / 3,
+            &last.transform, true);
+        }
+        xyz->Modified();
+        last.points->Modified();
+        if (last.normals)
+        {
+          last.normals->Modified();
+        }
+      }
+      pd->SetPoints(last.points);
+      if (last.normals)
+      {
+        pd->GetPointData()->SetNormals(last.normals);
+      }
+      if (d.mirrors)
+      {
+        if (!c.reversed[d.mesh])
+        {
+          c.reversed[d.mesh] = ReversedTriangles(base->GetPolys());
+        }
+        pd->SetPolys(c.reversed[d.mesh]);
+      }
+    }
+    vtkFieldData* fd = pd->GetFieldData();
+    auto node = NewStrings("NodeName", 1);
+    node->SetValue(0, d.node >= 0 ? c.scene.keyframer.nodes[size_t(d.node)].name : std::string());
+    fd->AddArray(node);
+    auto instance = NewStrings("NodeInstance", 1);
+    instance->SetValue(0, d.instance);
+    fd->AddArray(instance);
+    auto index = NewArray<vtkIntArray>("NodeIndex", 1, 1);
+    index->SetValue(0, d.node);
+    fd->AddArray(index);
+    auto matrix = NewArray<vtkDoubleArray>("NodeMatrix", 16, 1);
+    std::copy(d.transform.begin(), d.transform.end(), matrix->GetPointer(0));
+    fd->AddArray(matrix);
+    out.parts.push_back(pd);
+  }
+  PlaceInParallel(slices);
+}
+
+} // namespace vtk3ds
