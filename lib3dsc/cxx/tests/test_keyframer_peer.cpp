@@ -131,9 +131,8 @@ const std::vector<uint16_t> matrix_tracks{LIB3DSC_CHUNK_POS_TRACK_TAG, LIB3DSC_C
                                           LIB3DSC_CHUNK_SCL_TRACK_TAG};
 
 int lib3ds_differs(const Keyframer &kf, const KeyframerTree &tree, size_t i, double t,
-                   const std::vector<uint16_t> &ids = matrix_tracks)
+                   const std::vector<uint16_t> &ids = matrix_tracks, bool inherited = true)
 {
-    const bool inherited = &ids == &matrix_tracks;
     for (int n = int(i); n >= 0; n = inherited ? tree.parent(size_t(n)) : -1)
         for (uint16_t id : ids) {
             const TrackCurve *c = tree.curve(size_t(n), id);
@@ -214,7 +213,7 @@ int check_tracks(const std::string &kind, const PeerRow &r, const Keyframer &kf,
     for (const Value &v : values) {
         if (!v.ours)
             continue;
-        if (int why = lib3ds_differs(kf, tree, i, r.frame, {v.track})) {
+        if (int why = lib3ds_differs(kf, tree, i, r.frame, {v.track}, false)) {
             ++tot.skipped[why];
             continue;
         }
