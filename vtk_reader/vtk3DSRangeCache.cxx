@@ -170,7 +170,7 @@ void FillFields(vtkFieldData* fd)
 {
   for (int i = 0; fd && i < fd->GetNumberOfArrays(); ++i)
   {
-    vtk3DS::FillRangeCaches(fd->GetArray(i)); // NULL for string arrays
+    vtk3ds::FillRangeCaches(fd->GetArray(i)); // NULL for string arrays
   }
 }
 
@@ -180,7 +180,7 @@ void FillDataSet(vtkDataSet* ds)
   {
     if (ps->GetPoints())
     {
-      vtk3DS::FillRangeCaches(ps->GetPoints()->GetData());
+      vtk3ds::FillRangeCaches(ps->GetPoints()->GetData());
     }
   }
   FillFields(ds->GetPointData());
@@ -189,7 +189,7 @@ void FillDataSet(vtkDataSet* ds)
 }
 }
 
-namespace vtk3DS
+namespace vtk3ds
 {
 void FillRangeCaches(vtkDataArray* a)
 {

@@ -122,7 +122,7 @@ void CheckHandMade()
     const float v[] = { 1, 2, 3, -4, nan, 6, inf, 0.5f, -7, 1e30f, 1e30f, 1e30f, -0.f, 0, 0 };
     a->SetNumberOfTuples(5);
     std::memcpy(a->GetPointer(0), v, sizeof v);
-    vtk3DS::FillRangeCaches(a);
+    vtk3ds::FillRangeCaches(a);
     Compare(a, "3 components with NaN, inf and 1e30");
     double r[2];
     a->GetRange(r, 0);
@@ -135,13 +135,13 @@ void CheckHandMade()
     const float v[] = { -3, 2, nan, -inf };
     a->SetNumberOfTuples(4);
     std::memcpy(a->GetPointer(0), v, sizeof v);
-    vtk3DS::FillRangeCaches(a);
+    vtk3ds::FillRangeCaches(a);
     Compare(a, "1 component");
   }
   {
     vtkNew<vtkFloatArray> a;
     a->SetNumberOfComponents(2);
-    vtk3DS::FillRangeCaches(a);
+    vtk3ds::FillRangeCaches(a);
     Compare(a, "no tuples");
   }
   {
@@ -150,7 +150,7 @@ void CheckHandMade()
     a->SetValue(0, -5);
     a->SetValue(1, 7);
     a->SetValue(2, 0);
-    vtk3DS::FillRangeCaches(a);
+    vtk3ds::FillRangeCaches(a);
     Compare(a, "int");
   }
   {
@@ -160,7 +160,7 @@ void CheckHandMade()
     {
       a->SetValue(i, static_cast<unsigned short>(i * 7));
     }
-    vtk3DS::FillRangeCaches(a);
+    vtk3ds::FillRangeCaches(a);
     Compare(a, "200000 unsigned shorts");
   }
   {
@@ -171,7 +171,7 @@ void CheckHandMade()
     {
       a->SetValue(i, std::sin(float(i) * 0.37f) * 1000);
     }
-    vtk3DS::FillRangeCaches(a);
+    vtk3ds::FillRangeCaches(a);
     Compare(a, "300000 float triples");
     a->SetValue(0, 5000);
     a->Modified(); // VTK drops the caches of a modified array

@@ -15,6 +15,7 @@
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPartitionedDataSet.h"
 #include "vtkPartitionedDataSetCollection.h"
@@ -33,6 +34,7 @@
 #include <cfloat>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "placement_support.hpp"
@@ -756,6 +758,318 @@ void CheckKeyframerTime(const std::string& data)
   t3::check_eq(reader->GetNumberOfFileReads(), 1, "four time steps, one read");
 }
 
+// A file read three ways: the scene layer (meshes kept) with its Placer,
+// vtk3DSReader AsStored (updated) and Keyframer (information only); normals on.
+struct ThreeReads
+{
+  lib3dsc::Scene scene;
+  bool ok;
+  std::unique_ptr<lib3dsc::Placer> placer;
+  vtkNew<vtk3DSReader> stored, reader;
+  explicit ThreeReads(const std::string& path)
+    : ok(bool(lib3dsc::read_path(path, scene)))
+    , placer(new lib3dsc::Placer(scene))
+  {
+    stored->SetFileName(path.c_str());
+    stored->SetPlacementToAsStored();
+    stored->Update();
+    reader->SetFileName(path.c_str());
+    reader->UpdateInformation();
+  }
+  lib3dsc::Placement At(double t) const
+  {
+    lib3dsc::PlaceOptions po;
+    po.frame = t;
+    return placer->place(po);
+  }
+};
+
+// A new time step writes the last step's point and normal arrays again when
+// nothing but the reader holds them, and fresh ones when the caller still
+// holds the last output; either way every point and normal is the scene
+// layer's placement of the stored ones (normals as AsStored gives them) bit
+// for bit, and a held output keeps its values.
+void CheckKeyframerReuse(const std::string& data)
+{
+  ThreeReads file(data + "/assimp/models/3DS/CameraRollAnimWithChildObject.3ds");
+  vtk3DSReader* stored = file.stored;
+  vtk3DSReader* reader = file.reader;
+  auto at = [&](double t) { return file.At(t).drawn; };
+  // The partition followed: one that moves between every two frames checked.
+  unsigned moving = 0;
+  while (moving < at(0).size() && (at(20)[moving].transform == at(30.5)[moving].transform ||
+                                    at(30.5)[moving].transform == at(40)[moving].transform))
+    ++moving;
+  t3::check(moving < at(0).size(), "a partition moves between the frames checked");
+  // Every drawn partition matches the scene layer at t; returns the moving one's points array.
+  auto check = [&](double t, const std::string& what) -> vtkDataArray* {
+    reader->UpdateTimeStep(t);
+    const lib3dsc::Placement at = file.At(t);
+    vtkPartitionedDataSetCollection* out = reader->GetOutput();
+    size_t wrong = 0, values = 0;
+    std::vector<float> xyz, normals;
+    for (unsigned i = 0; i < at.drawn.size(); ++i)
+    {
+      vtkPolyData* pd = Partition(out, i);
+      vtkPolyData* base = Partition(stored->GetOutput(), at.drawn[i].mesh);
+      if (!t3::check(pd && base, what + ": partition drawn"))
+        continue;
+      auto* sp = vtkFloatArray::SafeDownCast(base->GetPoints()->GetData());
+      auto* sn = vtkFloatArray::SafeDownCast(base->GetPointData()->GetNormals());
+      auto* pp = vtkFloatArray::SafeDownCast(pd->GetPoints()->GetData());
+      auto* pn = vtkFloatArray::SafeDownCast(pd->GetPointData()->GetNormals());
+      if (!t3::check(sp && sn && pp && pn && pp->GetNumberOfValues() == sp->GetNumberOfValues(), what + ": arrays"))
+        continue;
+      const size_t n = size_t(sp->GetNumberOfTuples());
+      xyz.resize(3 * n);
+      normals.resize(3 * n);
+      lib3dsc::place_points(sp->GetPointer(0), n, at.drawn[i].transform, xyz.data());
+      lib3dsc::place_normals(sn->GetPointer(0), n, at.drawn[i].transform, normals.data());
+      for (size_t k = 0; k < 3 * n; ++k)
+        wrong += (pp->GetValue(vtkIdType(k)) != xyz[k]) + (pn->GetValue(vtkIdType(k)) != normals[k]);
+      values += 6 * n;
+    }
+    t3::check_eq(wrong, size_t(0), what + ": every placed point and normal (" + std::to_string(values) + " values)");
+    return Partition(out, moving) ? Partition(out, moving)->GetPoints()->GetData() : nullptr;
+  };
+  check(10, "frame 10");
+  vtkDataArray* first = check(20, "frame 20");
+  vtkDataArray* again = check(30.5, "frame 30.5");
+  t3::check(first && first == again, "a new time step writes the last step's arrays when only the reader holds them");
+  vtkSmartPointer<vtkPolyData> held = Partition(reader->GetOutput(), moving);
+  const std::vector<float> before(vtkFloatArray::SafeDownCast(again)->GetPointer(0),
+    vtkFloatArray::SafeDownCast(again)->GetPointer(0) + again->GetNumberOfValues());
+  vtkDataArray* fresh = check(40, "frame 40, the last output held");
+  t3::check(fresh && fresh != again, "a held output's arrays are not written: the new step has its own");
+  const float* kept = vtkFloatArray::SafeDownCast(held->GetPoints()->GetData())->GetPointer(0);
+  t3::check(std::equal(before.begin(), before.end(), kept), "the held output keeps frame 30.5's points");
+  t3::check_eq(reader->GetNumberOfFileReads(), 1, "five time steps, one read");
+}
+
+// The collection's cameras and lights at the time step: on CITY.3DS (a
+// five-key FOV track) the scene layer's FOV and colour (lib3ds agrees:
+// cxx:keyframer_lib3ds), the lens 2400 / FOV, and at key frames the keys'
+// own values; on hand-made bytes (a camera and a spotlight whose FOV, roll,
+// colour, hotspot and falloff go linearly between two keys, each node with
+// a hide track) the values worked out by hand, and CameraHidden /
+// LightHidden over the hidden spans.
+void CheckCamerasAndLights(const std::string& data, const std::string& work)
+{
+  const std::string city = data + "/secondreality/VISU/C/CITY.3DS";
+  lib3dsc::Scene scene;
+  lib3dsc::read_path(city, scene);
+  const lib3dsc::KeyframerTree tree(scene.keyframer);
+  vtkNew<vtk3DSReader> reader;
+  reader->SetFileName(city.c_str());
+  reader->UpdateInformation();
+  // FlyCam's FOV keys (`3dsc dump`: its FOV track, 0xB023).
+  const std::vector<std::pair<double, double>> keys{ { 0, 48 }, { 1675, 46.75 }, { 1688, 40 }, { 1700, 45 } };
+  int compared = 0;
+  for (double t : { 0.0, 1675.0, 1681.5, 1688.0, 1700.0, 1706.25 })
+  {
+    reader->UpdateTimeStep(t);
+    vtkFieldData* fd = reader->GetOutput()->GetFieldData();
+    const std::vector<lib3dsc::NodePose> poses = tree.evaluate(t);
+    const std::string at = "CITY.3DS at frame " + std::to_string(t);
+    for (size_t n = 0; n < poses.size(); ++n)
+    {
+      const lib3dsc::KeyframerNode& node = scene.keyframer.nodes[n];
+      for (size_t c = 0; c < scene.cameras.size(); ++c)
+        if (node.chunk_id == LIB3DSC_CHUNK_CAMERA_NODE_TAG && scene.cameras[c].name == node.name &&
+          t3::check(bool(poses[n].fov), at + ": the camera has a FOV track"))
+        {
+          const vtkIdType i = vtkIdType(c);
+          t3::check_near(FieldNumber(fd, "CameraFOVs", i), float(*poses[n].fov), 0.0, at + ": CameraFOVs");
+          t3::check_near(FieldNumber(fd, "CameraLenses", i), float(2400 / *poses[n].fov), 0.0, at + ": lens");
+          t3::check_eq(FieldNumber(fd, "CameraHidden", i), 0.0, at + ": camera shown");
+          for (const auto& key : keys)
+            if (key.first == t)
+            {
+              t3::check_near(FieldNumber(fd, "CameraFOVs", i), key.second, 1e-5, at + ": the key's FOV");
+              t3::check_near(FieldNumber(fd, "CameraLenses", i), 2400 / key.second, 1e-4, at + ": the key's lens");
+            }
+          ++compared;
+        }
+      for (size_t l = 0; l < scene.lights.size(); ++l)
+        if (node.chunk_id == LIB3DSC_CHUNK_LIGHT_NODE_TAG && scene.lights[l].name == node.name && poses[n].color)
+          for (int k = 0; k < 3; ++k)
+            t3::check_near(FieldNumber(fd, "LightColors", vtkIdType(l), k), float((*poses[n].color)[size_t(k)]), 0.0,
+              at + ": light colour");
+    }
+  }
+  t3::check_eq(compared, 6, "CITY.3DS: the camera at six frames");
+  t3::check_near(scene.cameras.at(0).lens, 50.0, 0.0, "CITY.3DS: stored lens 50 mm = 2400 / its first FOV key");
+
+  tk_buf b;
+  tk_init(&b);
+  tk_begin(&b, LIB3DSC_CHUNK_M3DMAGIC);
+  tk_begin(&b, LIB3DSC_CHUNK_MDATA);
+  t3::put_mesh(b, "A", { 0, 0, 0, 1, 0, 0, 0, 1, 0 }, { 0, 1, 2 });
+  tk_begin(&b, LIB3DSC_CHUNK_NAMED_OBJECT);
+  tk_str(&b, "Cam");
+  t3::put_floats(b, LIB3DSC_CHUNK_N_CAMERA, { 0, -10, 0, 0, 0, 0, 0, 35 }); // position, target, roll, lens
+  tk_end(&b);
+  tk_begin(&b, LIB3DSC_CHUNK_NAMED_OBJECT);
+  tk_str(&b, "Spot");
+  tk_begin(&b, LIB3DSC_CHUNK_N_DIRECT_LIGHT);
+  for (float v : { 0.f, 0.f, 10.f })
+    tk_f32(&b, v);
+  t3::put_floats(b, LIB3DSC_CHUNK_COLOR_F, { 1, 1, 1 });
+  t3::put_floats(b, LIB3DSC_CHUNK_DL_SPOTLIGHT, { 0, 0, 0, 10, 15 }); // target, hotspot, falloff
+  tk_end(&b);
+  tk_end(&b);
+  tk_end(&b);
+  tk_begin(&b, LIB3DSC_CHUNK_KFDATA);
+  t3::put_segment(b, 0, 10);
+  t3::begin_node(b, LIB3DSC_CHUNK_CAMERA_NODE_TAG, 0, "Cam");
+  t3::put_track(b, LIB3DSC_CHUNK_POS_TRACK_TAG, { 0, 10 }, { 0, -10, 0, 0, -20, 0 });
+  t3::put_track(b, LIB3DSC_CHUNK_FOV_TRACK_TAG, { 0, 10 }, { 60, 40 });
+  t3::put_track(b, LIB3DSC_CHUNK_ROLL_TRACK_TAG, { 0, 10 }, { 0, 20 });
+  t3::put_track(b, LIB3DSC_CHUNK_HIDE_TRACK_TAG, { 3, 7 }, {});
+  tk_end(&b);
+  t3::begin_node(b, LIB3DSC_CHUNK_SPOTLIGHT_NODE_TAG, 1, "Spot");
+  t3::put_track(b, LIB3DSC_CHUNK_COL_TRACK_TAG, { 0, 10 }, { 1, 0, 0, 0, 0, 1 });
+  t3::put_track(b, LIB3DSC_CHUNK_HOT_TRACK_TAG, { 0, 10 }, { 20, 40 });
+  t3::put_track(b, LIB3DSC_CHUNK_FALL_TRACK_TAG, { 0, 10 }, { 30, 50 });
+  t3::put_track(b, LIB3DSC_CHUNK_HIDE_TRACK_TAG, { 2 }, {});
+  tk_end(&b);
+  tk_end(&b);
+  tk_end(&b);
+  const std::string path = work + "/hand_camera_light.3ds";
+  WriteFile(path, t3::take_bytes(b));
+
+  vtkNew<vtk3DSReader> hand;
+  hand->SetFileName(path.c_str());
+  hand->UpdateInformation();
+  t3::check_eq(hand->GetOutputInformation(0)->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 11,
+    "camera and light: animated, frames 0..10");
+  struct Expect
+  {
+    double t, fov, roll, r, b, hotspot, falloff, y;
+    int camHidden, lightHidden;
+  };
+  for (const Expect& e : { Expect{ 0, 60, 0, 1, 0, 20, 30, -10, 0, 0 }, Expect{ 5, 50, 10, 0.5, 0.5, 30, 40, -15, 1, 1 },
+         Expect{ 7.5, 45, 15, 0.25, 0.75, 35, 45, -17.5, 0, 1 } })
+  {
+    hand->UpdateTimeStep(e.t);
+    vtkFieldData* fd = hand->GetOutput()->GetFieldData();
+    const std::string at = "camera and light at frame " + std::to_string(e.t);
+    t3::check_near(FieldNumber(fd, "CameraFOVs", 0), e.fov, 1e-4, at + ": FOV");
+    t3::check_near(FieldNumber(fd, "CameraLenses", 0), 2400 / e.fov, 1e-4, at + ": lens = 2400 / FOV");
+    t3::check_near(FieldNumber(fd, "CameraRolls", 0), e.roll, 1e-4, at + ": roll");
+    t3::check_near(FieldNumber(fd, "CameraPositions", 0, 1), e.y, 1e-4, at + ": camera y");
+    t3::check_eq(FieldNumber(fd, "CameraHidden", 0), double(e.camHidden), at + ": CameraHidden");
+    t3::check_near(FieldNumber(fd, "LightColors", 0, 0), e.r, 1e-5, at + ": red");
+    t3::check_near(FieldNumber(fd, "LightColors", 0, 1), 0, 1e-5, at + ": green");
+    t3::check_near(FieldNumber(fd, "LightColors", 0, 2), e.b, 1e-5, at + ": blue");
+    t3::check_near(FieldNumber(fd, "LightHotspots", 0), e.hotspot, 1e-4, at + ": hotspot");
+    t3::check_near(FieldNumber(fd, "LightFalloffs", 0), e.falloff, 1e-4, at + ": falloff");
+    t3::check_eq(FieldNumber(fd, "LightHidden", 0), double(e.lightHidden), at + ": LightHidden");
+  }
+  vtkNew<vtk3DSReader> stored;
+  stored->SetFileName(path.c_str());
+  stored->SetPlacementToAsStored();
+  stored->Update();
+  vtkFieldData* fd = stored->GetOutput()->GetFieldData();
+  t3::check(FieldNumber(fd, "CameraLenses", 0) == 35 && FieldNumber(fd, "LightHotspots", 0) == 10 &&
+      fd->GetArray("CameraHidden") == nullptr,
+    "camera and light, as stored: the file's values, no keyframer arrays");
+}
+
+// data/keyframed/PXLSHIP-animated.3DS (tests/make_keyframed.py): real
+// meshes drawn by moving nodes, three of them with a mesh matrix of negative
+// determinant (which alone does not mirror the drawing: keyframer.hpp), one
+// node scaled by -1 in x (which does), one hidden, one morphing onto another
+// mesh.  At each frame, every drawn partition's normals are the stored ones
+// (AsStored) through the inverse transpose of its NodeMatrix (vtkMatrix4x4's
+// inverse, renormalized), its triangles are the stored ones wound the other
+// way exactly where NodeMatrix's determinant is negative, and so every face
+// keeps the side its normals are on: sign((b - a) x (c - a) . (na + nb + nc))
+// is the stored face's.
+void CheckMirroredFile(const std::string& data)
+{
+  ThreeReads file(data + "/keyframed/PXLSHIP-animated.3DS");
+  if (!t3::check(file.ok, "PXLSHIP-animated reads"))
+    return;
+  const lib3dsc::Scene& scene = file.scene;
+  vtk3DSReader* stored = file.stored;
+  vtk3DSReader* reader = file.reader;
+  int mirroredShown = 0, negativeMesh = 0, hiddenSeen = 0, morphed = 0;
+  size_t faces = 0, badWinding = 0, badNormals = 0;
+  for (double t : { 0.0, 11.375, 30.0 })
+  {
+    reader->UpdateTimeStep(t);
+    const lib3dsc::Placement at = file.At(t);
+    vtkPartitionedDataSetCollection* out = reader->GetOutput();
+    for (unsigned i = 0; i < at.drawn.size(); ++i)
+    {
+      const lib3dsc::DrawnInstance& d = at.drawn[i];
+      vtkPolyData* pd = Partition(out, i);
+      vtkPolyData* base = Partition(stored->GetOutput(), d.mesh);
+      hiddenSeen += d.hidden && !pd;
+      if (d.hidden || !t3::check(pd && base, "PXLSHIP-animated: partition drawn"))
+        continue;
+      morphed += d.mesh != d.node_mesh;
+      const std::array<float, 12>& mm = scene.meshes[d.mesh].matrix; // X, Y, Z axes, origin
+      negativeMesh += mm[0] * (mm[4] * mm[8] - mm[5] * mm[7]) - mm[1] * (mm[3] * mm[8] - mm[5] * mm[6]) +
+          mm[2] * (mm[3] * mm[7] - mm[4] * mm[6]) < 0;
+      vtkNew<vtkMatrix4x4> m;
+      for (int k = 0; k < 16; ++k)
+        m->SetElement(k / 4, k % 4, FieldNumber(pd->GetFieldData(), "NodeMatrix", 0, k));
+      const bool mirrors = m->Determinant() < 0;
+      t3::check_eq(d.mirrors, mirrors, "PXLSHIP-animated: mirrors exactly where NodeMatrix does");
+      mirroredShown += mirrors;
+      m->Invert();
+      m->Transpose();
+      vtkDataArray* sn = base->GetPointData()->GetNormals();
+      vtkDataArray* pn = pd->GetPointData()->GetNormals();
+      for (vtkIdType p = 0; p < pd->GetNumberOfPoints(); ++p)
+      {
+        double n[4] = { 0, 0, 0, 0 }, q[4];
+        sn->GetTuple(p, n);
+        m->MultiplyPoint(n, q);
+        const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+        for (int k = 0; k < 3; ++k)
+          badNormals += std::fabs(pn->GetComponent(p, k) - q[k] / len) > 1e-6;
+      }
+      // The side of a face its normals are on: the sign of its winding's normal . their sum.
+      auto side = [](vtkPolyData* poly, const vtkIdType* c) {
+        double a[3], b[3], e[3], s[3] = { 0, 0, 0 }, x[3];
+        poly->GetPoint(c[0], a);
+        poly->GetPoint(c[1], b);
+        poly->GetPoint(c[2], e);
+        for (int k = 0; k < 3; ++k)
+        {
+          b[k] -= a[k];
+          e[k] -= a[k];
+          for (int v = 0; v < 3; ++v)
+            s[k] += poly->GetPointData()->GetNormals()->GetComponent(c[v], k);
+        }
+        vtkMath::Cross(b, e, x);
+        const double dot = vtkMath::Dot(x, s);
+        return dot > 1e-9 ? 1 : dot < -1e-9 ? -1 : 0;
+      };
+      for (vtkIdType f = 0; f < pd->GetNumberOfPolys(); ++f)
+      {
+        vtkIdType n1, n2;
+        const vtkIdType *placed, *orig;
+        pd->GetPolys()->GetCellAtId(f, n1, placed);
+        base->GetPolys()->GetCellAtId(f, n2, orig);
+        const bool reversed = placed[0] == orig[0] && placed[1] == orig[2] && placed[2] == orig[1];
+        const bool same = placed[0] == orig[0] && placed[1] == orig[1] && placed[2] == orig[2];
+        badWinding += n1 != 3 || n2 != 3 || !(mirrors ? reversed : same) || side(pd, placed) != side(base, orig);
+        ++faces;
+      }
+    }
+  }
+  std::printf("PXLSHIP-animated: %zu placed faces, %d mirrored drawings, %d of a negative mesh matrix, %d hidden, "
+              "%d morphed\n", faces, mirroredShown, negativeMesh, hiddenSeen, morphed);
+  t3::check_eq(badWinding, size_t(0), "PXLSHIP-animated: each face wound as its mesh matrix says, on its normals' side");
+  t3::check_eq(badNormals, size_t(0), "PXLSHIP-animated: normals through the inverse transpose");
+  t3::check(mirroredShown == 3 && negativeMesh >= 4 && hiddenSeen == 3 && morphed == 2,
+    "PXLSHIP-animated: siipi01 mirrored at three frames, negative mesh matrices, runko hidden, Object morphed twice");
+}
+
 // One damaged file, with either placement: the core's message, no output, no crash.
 int Reject(const char* path)
 {
@@ -797,5 +1111,8 @@ int main(int argc, char** argv)
   CheckKeyframerReference(data);
   CheckKeyframerHand(work);
   CheckKeyframerTime(data);
+  CheckKeyframerReuse(data);
+  CheckCamerasAndLights(data, work);
+  CheckMirroredFile(data);
   return t3::finish("test_vtk3ds_reader");
 }
