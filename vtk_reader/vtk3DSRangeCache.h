@@ -14,7 +14,7 @@
 class vtkDataArray;
 class vtkDataObject;
 
-namespace vtk3DS
+namespace vtk3ds
 {
 // Fill a's four range caches (no-op for an array whose caches are current).
 // Call after the last change to a's values: a later Modified() drops them.
