@@ -255,6 +255,67 @@ void check_instances(MeshIOInterface *io, RichParameterList globals, const std::
                 stored_vertices);
 }
 
+// Mirrored drawings keep their faces facing out: in every data file, each
+// mesh drawn once (its layer, with one layer per object) by a transform with
+// a negative determinant has every face's normal along the stored face's
+// normal through the transform's inverse transpose.
+void check_winding(MeshIOInterface *io, RichParameterList globals, const std::string &data)
+{
+    int meshes = 0, faces = 0;
+    globals.setValue(layer_parameter, BoolValue(true));
+    for (const t3::Expected &e : t3::read_expected(data)) {
+        const std::string path = data + "/" + e.file();
+        if (e.num("kf_nodes") == 0)
+            continue;
+        const lib3dsc::Scene scene = read_scene(path);
+        const lib3dsc::Placement at = lib3dsc::Placer(scene).place();
+        std::vector<int> draws(scene.meshes.size(), 0);
+        for (const lib3dsc::DrawnInstance &d : at.drawn)
+            draws[d.mesh] += d.hidden ? 0 : 1;
+        MeshDocument md;
+        int mask = 0;
+        bool opened = false;
+        for (const lib3dsc::DrawnInstance &d : at.drawn) {
+            if (d.hidden || !d.mirrors || draws[d.mesh] != 1 || d.mesh != d.node_mesh)
+                continue;
+            if (!opened && !(opened = open_into(io, md, path, globals, mask)))
+                break;
+            const lib3dsc::Mesh &m = scene.meshes[d.mesh];
+            const CMeshO &cm = md.meshList[int(d.mesh)]->cm;
+            const lib3dsc::Mat4 inv = lib3dsc::mat4_inverse(d.transform);
+            CHECK(size_t(cm.fn) == m.face_count());
+            ++meshes;
+            for (size_t f = 0; f < m.faces.size() && f < cm.face.size(); ++f) {
+                const lib3dsc::Face &sf = m.faces[f];
+                const float *a = &m.points[3 * size_t(sf.a)], *b = &m.points[3 * size_t(sf.b)],
+                            *c = &m.points[3 * size_t(sf.c)];
+                const double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+                const double e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+                const double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                                     e1[0] * e2[1] - e1[1] * e2[0]};
+                double want[3];
+                for (int r = 0; r < 3; ++r)
+                    want[r] = inv[0 * 4 + size_t(r)] * n[0] + inv[1 * 4 + size_t(r)] * n[1] +
+                              inv[2 * 4 + size_t(r)] * n[2];
+                const Point3m got = vcg::TriangleNormal(cm.face[f]);
+                const double dot = want[0] * got[0] + want[1] * got[1] + want[2] * got[2];
+                const double size = std::sqrt(want[0] * want[0] + want[1] * want[1] + want[2] * want[2]) *
+                                    double(got.Norm());
+                if (size > 1e-12) {
+                    ++faces;
+                    if (dot <= 0.99 * size) {
+                        std::fprintf(stderr, "%s: mesh %s face %zu faces inwards after mirroring\n",
+                                     path.c_str(), m.name.c_str(), f);
+                        ++failures;
+                    }
+                }
+            }
+        }
+    }
+    std::printf("mirrored drawings: %d meshes, %d faces facing out\n", meshes, faces);
+    CHECK(meshes >= 1 && faces >= 10);
+}
+
 void check_failure(MeshIOInterface *io, RichParameterList globals, const std::string &path)
 {
     lib3dsc::Scene scene;
@@ -302,6 +363,7 @@ int main(int argc, char **argv)
     check_failure(io, globals, data + "/invalid/assimp-history/pyramob@a8a1ca98.3DS");
     check_placement(io, globals, data);
     check_instances(io, globals, data + "/secondreality/VISU/C/CITY.3DS");
+    check_winding(io, globals, data);
     if (failures) {
         std::fprintf(stderr, "%d check(s) failed\n", failures);
         return 1;
