@@ -70,13 +70,6 @@ vtkSmartPointer<vtkStringArray> StringColumn(const char* name, const std::vector
   return a;
 }
 
-// The first value of a string array of the field data, or empty.
-inline std::string FieldStringOf(vtkPolyData* pd, const char* name)
-{
-  auto* a = vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray(name));
-  return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
-}
-
 } // namespace vtk3ds
 
 #endif

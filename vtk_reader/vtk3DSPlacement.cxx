@@ -99,15 +99,17 @@ void PlacePartitions(SceneCache& c, const lib3dsc::Placement& at, int piece, int
     {
       out.byNode[size_t(d.node)].push_back(unsigned(k));
     }
-    vtkPolyData* base = c.meshes[d.mesh];
-    const std::string meshName = FieldStringOf(base, "ObjectName");
+    vtkPolyData* base = c.meshes[d.mesh]; // null: another piece's mesh
+    const std::string meshName = d.mesh < c.share.meshNames.size() ? c.share.meshNames[d.mesh] : "";
     std::string label = d.node >= 0 ? c.scene.keyframer.nodes[size_t(d.node)].name : meshName;
     if (!d.instance.empty())
     {
       label += "." + d.instance;
     }
     out.names.push_back(stored ? meshName : label);
-    if (int(k % size_t(pieces)) != piece || d.hidden)
+    // a drawing goes with its mesh: on the piece the share plan gave it
+    const bool mine = pieces <= 1 || (d.mesh < c.share.meshPiece.size() && c.share.meshPiece[d.mesh] == piece);
+    if (!mine || !base || d.hidden)
     {
       out.parts.push_back(nullptr);
       continue;

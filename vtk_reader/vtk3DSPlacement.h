@@ -21,8 +21,8 @@ struct Partitions
   std::vector<std::vector<unsigned>> byNode;
 };
 
-// The partitions of `at` (c.placer's placement), partition k on piece
-// k % pieces.  Points and normals of a moved instance are placed in
+// The partitions of `at` (c.placer's placement), each drawing on the piece
+// that holds its mesh (c.share).  Points and normals of a moved instance are placed in
 // parallel, into the last update's arrays when nothing but c holds them (so
 // the caller releases its last output first); instances share their mesh's
 // cells and cell data.  A file without keyframer nodes gives its meshes as

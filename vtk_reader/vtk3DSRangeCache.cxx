@@ -200,7 +200,7 @@ void FillRangeCaches(vtkDataArray* a)
   // the types the reader makes; any other array is left to VTK
   FillAs<float>(a) || FillAs<double>(a) || FillAs<int>(a) || FillAs<unsigned int>(a) ||
     FillAs<unsigned short>(a) || FillAs<short>(a) || FillAs<unsigned char>(a) ||
-    FillAs<long long>(a) || FillAs<long>(a);
+    FillAs<long long>(a) || FillAs<long>(a) || FillAs<unsigned long long>(a) || FillAs<unsigned long>(a);
 }
 
 void FillRangeCaches(vtkDataObject* output)

@@ -26,6 +26,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTypeUInt64Array.h"
 
 #include <lib3dsc/placement.hpp>
 #include <lib3dsc/scene.hpp>
@@ -71,11 +72,11 @@ int vtk3DSReader::CanReadFile(const char* filename)
   return lib3dsc::can_read(head, n) ? 1 : 0;
 }
 
-// Reads the file into Cached unless Cached already holds it; true when it
-// holds a successful read.
-bool vtk3DSReader::UpdateCache()
+// Reads piece's share of the file into Cached unless Cached already holds
+// it; true when it holds a successful read.
+bool vtk3DSReader::UpdateCache(int piece, int pieces)
 {
-  const vtk3ds::ReadKey key = vtk3ds::KeyOf(this->FileName, this->Strict, this->ComputeNormals);
+  const vtk3ds::ReadKey key = vtk3ds::KeyOf(this->FileName, this->Strict, this->ComputeNormals, piece, pieces);
   if (this->Cached && key.size >= 0 && this->Cached->key == key)
   {
     return bool(this->Cached->result);
@@ -93,14 +94,28 @@ int vtk3DSReader::RequestInformation(
   outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
-  // Time steps need the keyframer, at the file's end: Keyframer placement reads
-  // the whole file here (RequestData then takes it from the cache).
-  if (this->Placement != PLACEMENT_KEYFRAMER || !this->FileName || !*this->FileName ||
-    !this->UpdateCache() || !this->Cached->placer->is_animated())
+  // Time steps need the keyframer, at the file's end: a read already made
+  // has it; otherwise an index pass finds it (chunk headers and the
+  // keyframer section only), so that each piece then reads only its share.
+  if (this->Placement != PLACEMENT_KEYFRAMER || !this->FileName || !*this->FileName)
   {
     return 1;
   }
-  const lib3dsc::FrameRange range = this->Cached->placer->frames();
+  lib3dsc::FrameRange range;
+  const vtk3ds::ReadKey key = vtk3ds::KeyOf(this->FileName, this->Strict, this->ComputeNormals, 0, 1);
+  if (this->Cached && key.size >= 0 && this->Cached->key.fileName == key.fileName &&
+    this->Cached->key.mtimeNs == key.mtimeNs && this->Cached->key.size == key.size && this->Cached->result)
+  {
+    if (!this->Cached->placer->is_animated())
+    {
+      return 1;
+    }
+    range = this->Cached->placer->frames();
+  }
+  else if (!vtk3ds::AnimatedFrames(this->FileName, this->Strict != 0, range))
+  {
+    return 1;
+  }
   std::vector<double> steps;
   for (double f = range.start; f <= range.end; f += 1.0)
   {
@@ -142,23 +157,39 @@ int vtk3DSReader::RequestData(
   lib3dsc::ReadResult result;
   vtk3ds::PosedCamerasAndLights posed;
   bool isPosed = false;
+  vtk3ds::Share streamedShare;
+  const vtk3ds::Share* share = &streamedShare;
   if (this->Placement == PLACEMENT_AS_STORED)
   {
     lib3dsc::SmoothNormals scratch;
     lib3dsc::ReadOptions opt;
     opt.strict = this->Strict;
+    std::vector<std::pair<uint32_t, vtkSmartPointer<vtkPolyData>>> mine;
     opt.on_mesh = [&](lib3dsc::Mesh& m) {
-      names.push_back(m.name);
-      const bool mine = int(m.index % unsigned(pieces)) == piece;
-      parts.push_back(mine ? vtk3ds::MeshToPolyData(m, this->ComputeNormals, scratch) : nullptr);
+      mine.emplace_back(uint32_t(m.index), nullptr);
+      if (pieces == 1 || m.index % unsigned(pieces) == unsigned(piece) || !streamedShare.whole)
+      {
+        mine.back().second = vtk3ds::MeshToPolyData(m, this->ComputeNormals, scratch);
+      }
     };
     ++this->NumberOfFileReads;
-    result = vtk3ds::ReadWithProgress(this, this->FileName, streamed, opt);
+    result = vtk3ds::ReadShare(this, this->FileName, piece, pieces, streamed, opt, streamedShare);
+    names = streamedShare.meshNames;
+    parts.assign(names.size(), nullptr);
+    for (size_t i = 0; i < mine.size(); ++i)
+    {
+      const size_t at = streamedShare.whole ? i : mine[i].first;
+      if (at < parts.size() && streamedShare.meshPiece[at] == piece)
+      {
+        parts[at] = mine[i].second;
+      }
+    }
   }
   else
   {
-    this->UpdateCache();
+    this->UpdateCache(piece, pieces);
     result = this->Cached->result;
+    share = &this->Cached->share;
   }
   if (!result)
   {
@@ -244,6 +275,11 @@ int vtk3DSReader::RequestData(
   {
     vtk3ds::AddSceneArrays(fd, *scene, scene->lights, scene->cameras);
   }
+  // What this piece's read took (an index pass, when there was one, not counted).
+  auto bytesRead = vtkSmartPointer<vtkTypeUInt64Array>::New();
+  bytesRead->SetName("BytesRead");
+  bytesRead->InsertNextValue(share->bytesRead);
+  fd->AddArray(bytesRead);
   output->SetFieldData(fd);
   // last: the caches hold only while no array changes
   vtk3ds::FillRangeCaches(output);

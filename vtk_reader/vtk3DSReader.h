@@ -72,8 +72,13 @@
  *
  * A material library (.mli) gives an empty collection with the material table.
  * A file that cannot be read gives vtkErrorMacro with the parser's message
- * (byte offset and chunk path) and no output.  In parallel, partition i is
- * kept on piece i % pieces; the assembly is the same on every piece.
+ * (byte offset and chunk path) and no output.  In parallel, each piece reads
+ * only its share of the file (an index pass over the chunk headers, objects
+ * given to pieces by size with lib3dsc::assign_ranks, a mesh and its drawings
+ * on one piece) and keeps those partitions; a file with morph tracks is read
+ * whole, mesh i on piece i % pieces.  The assembly is the same on every
+ * piece.  Field data BytesRead (vtkTypeUInt64Array, one value): the bytes
+ * this piece's read took, the index pass not counted.
  */
 #ifndef vtk3DSReader_h
 #define vtk3DSReader_h
@@ -156,7 +161,7 @@ private:
   struct Cache;
   // The file as read for Keyframer placement, or null; kept across time steps.
   Cache* Cached = nullptr;
-  bool UpdateCache();
+  bool UpdateCache(int piece, int pieces);
 
   char* FileName = nullptr;
   bool ComputeNormals = true;

@@ -29,19 +29,46 @@ namespace vtk3ds
 lib3dsc::ReadResult ReadWithProgress(
   vtkAlgorithm* self, const char* path, lib3dsc::Scene& scene, lib3dsc::ReadOptions opt);
 
+// What one piece of `pieces` holds and what reading it took.  With several
+// pieces, an index pass (chunk headers only) finds the objects and
+// lib3dsc::assign_ranks gives them to the pieces by size (a mesh with the
+// nodes that draw it on one piece, the same plan on every piece); each piece
+// then reads only its objects and the chunks every piece shares.  A file the
+// plan cannot split (morph tracks: a node may draw another piece's mesh) is
+// read whole by every piece, its meshes going to piece (index % pieces).
+struct Share
+{
+  bool whole = true;                     // every mesh was read
+  std::vector<int32_t> meshPiece;        // per mesh (whole-file index): its piece
+  std::vector<std::string> meshNames;    // per mesh
+  std::vector<lib3dsc::MeshRef> refs;    // per mesh; from the index where not read
+  uint64_t bytesRead = 0;                // by the read (the index pass not counted)
+  uint64_t indexBytesRead = 0;
+};
+
+// Reads piece's share of path into scene (opt.on_mesh gets each mesh read, in
+// file order), progress events on self.
+lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, int pieces,
+  lib3dsc::Scene& scene, lib3dsc::ReadOptions opt, Share& share);
+
+// The keyframer's frames, from an index pass (headers and the keyframer
+// section only); false when the file does not animate or cannot be indexed.
+bool AnimatedFrames(const char* path, bool strict, lib3dsc::FrameRange& frames);
+
 // What keys a read: a changed file (mtime, size), Strict or ComputeNormals reads again.
 struct ReadKey
 {
   std::string fileName;
   int64_t mtimeNs = 0, size = -1; // size -1: the file could not be stat'ed
   bool strict = false, withNormals = true;
+  int piece = 0, pieces = 1;
   bool operator==(const ReadKey& o) const
   {
     return fileName == o.fileName && mtimeNs == o.mtimeNs && size == o.size && strict == o.strict &&
-      withNormals == o.withNormals;
+      withNormals == o.withNormals && piece == o.piece && pieces == o.pieces;
   }
 };
-ReadKey KeyOf(const char* path, bool strict, bool withNormals);
+ReadKey KeyOf(const char* path, bool strict, bool withNormals, int piece, int pieces);
 
 // The file as read for Keyframer placement: every mesh as stored polydata
 // (normals as ComputeNormals says), the keyframer made ready to place.
@@ -50,7 +77,8 @@ struct SceneCache
   ReadKey key;
   lib3dsc::ReadResult result;
   lib3dsc::Scene scene; // its meshes streamed into `meshes`, not kept
-  std::vector<vtkSmartPointer<vtkPolyData>> meshes;
+  Share share;          // which meshes this piece holds
+  std::vector<vtkSmartPointer<vtkPolyData>> meshes; // per mesh; null where another piece's
   std::vector<vtkSmartPointer<vtkCellArray>> reversed; // per mesh, made when a mirror needs it
   // Per mesh, the polydata's normals (a deque: its elements never move, the
   // polydata's arrays point into them).

@@ -25,8 +25,10 @@
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedIntArray.h"
+#include "vtkTypeUInt64Array.h"
 #include "vtkUnsignedShortArray.h"
 
+#include <lib3dsc/index.hpp>
 #include <lib3dsc/placement.hpp>
 #include <lib3dsc/scene.hpp>
 
@@ -34,6 +36,8 @@
 #include <cfloat>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <set>
 #include <memory>
 #include <sstream>
 
@@ -389,11 +393,28 @@ void CheckLibrary(const std::string& work)
 }
 
 // Pieces: partition i on piece i % n, the assembly identical everywhere.
+// Bytes the piece's read took, from the collection's field data.
+uint64_t BytesRead(vtkPartitionedDataSetCollection* out)
+{
+  auto* a = vtkTypeUInt64Array::SafeDownCast(out->GetFieldData()->GetArray("BytesRead"));
+  return a && a->GetNumberOfTuples() == 1 ? a->GetValue(0) : 0;
+}
+
+// Pieces: each reads only its share (lib3dsc::assign_ranks of the index):
+// every partition on exactly one piece, names and assembly on all, and a
+// piece's bytes those of its objects and the chunks every piece shares.
 void CheckPieces(const std::string& data)
 {
   const std::string path = data + "/misc-github/kjetilos_3ds-parser/frigate.3ds";
+  lib3dsc::FileIndex index;
+  t3::check(bool(lib3dsc::index_path(path, index)), "frigate indexes");
+  const lib3dsc::RankPlan plan = lib3dsc::assign_ranks(index, 3);
+  uint64_t shared = 12; // the root's and MDATA's headers
+  for (const lib3dsc::SharedChunk& c : index.shared)
+    shared += c.length;
   std::string xml0;
-  unsigned total = 0, owned = 0;
+  unsigned total = 0;
+  std::vector<int> holders(64, 0);
   for (int piece = 0; piece < 3; ++piece)
   {
     vtkNew<vtk3DSReader> reader;
@@ -402,11 +423,9 @@ void CheckPieces(const std::string& data)
     reader->UpdatePiece(piece, 3, 0);
     vtkPartitionedDataSetCollection* out = reader->GetOutput();
     total = out->GetNumberOfPartitionedDataSets();
-    for (unsigned i = 0; i < total; ++i)
+    for (unsigned i = 0; i < total && i < holders.size(); ++i)
     {
-      const bool has = Partition(out, i) != nullptr;
-      t3::check(has == (int(i % 3) == piece), "piece " + std::to_string(piece) + " partition " + std::to_string(i));
-      owned += has;
+      holders[i] += Partition(out, i) != nullptr;
       t3::check(!Name(out, i).empty(), "names on every piece");
     }
     const std::string xml = out->GetDataAssembly()->SerializeToXML(vtkIndent());
@@ -414,26 +433,40 @@ void CheckPieces(const std::string& data)
       xml0 = xml;
     else
       t3::check(xml == xml0, "same assembly on piece " + std::to_string(piece));
+    uint64_t own = 0;
+    for (uint32_t o : plan.objects_of(unsigned(piece)))
+      own += index.objects[o].length;
+    const uint64_t read = BytesRead(out);
+    t3::check(read >= own && read <= own + shared,
+      "piece " + std::to_string(piece) + " reads its objects (" + std::to_string(own) + " B) and the shared chunks (" +
+        std::to_string(shared) + " B): " + std::to_string(read) + " B of " + std::to_string(index.file_size));
   }
   t3::check_eq(total, 38u, "frigate: 38 partitions on every piece");
-  t3::check_eq(owned, 38u, "each partition on exactly one piece");
+  t3::check(std::count(holders.begin(), holders.begin() + total, 1) == 38, "each partition on exactly one piece");
 
-  // Keyframer: drawn instance i on piece i % n (CITY.3DS: 57, instances included).
+  // Keyframer: a drawn instance on its mesh's piece (CITY.3DS: 57, instances included).
   unsigned drawn = 0;
+  std::map<std::string, std::set<int>> piecesOfMesh;
   for (int piece = 0; piece < 3; ++piece)
   {
     vtkNew<vtk3DSReader> reader;
     reader->SetFileName((data + "/secondreality/VISU/C/CITY.3DS").c_str());
     reader->UpdatePiece(piece, 3, 0);
     vtkPartitionedDataSetCollection* out = reader->GetOutput();
+    t3::check_eq(out->GetNumberOfPartitionedDataSets(), 57u, "keyframer: 57 partitions on every piece");
     for (unsigned i = 0; i < out->GetNumberOfPartitionedDataSets(); ++i)
-      if (Partition(out, i))
+      if (vtkPolyData* pd = Partition(out, i))
       {
-        t3::check_eq(int(i % 3), piece, "keyframer: partition " + std::to_string(i) + " on its piece");
+        auto* mesh = vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("ObjectName"));
+        piecesOfMesh[mesh ? mesh->GetValue(0) : std::string()].insert(piece);
         ++drawn;
       }
   }
   t3::check_eq(drawn, 57u, "keyframer: CITY.3DS's 57 drawn partitions once over 3 pieces");
+  bool together = piecesOfMesh.size() == 36;
+  for (const auto& m : piecesOfMesh)
+    together = together && m.second.size() == 1;
+  t3::check(together, "keyframer: the 36 meshes each on one piece with all its drawings");
 }
 
 // The keyframer hierarchy as the assembly.

@@ -34,15 +34,18 @@ add_test(NAME paraview:plugin-path
 set_tests_properties(paraview:plugin-path PROPERTIES
   ENVIRONMENT_MODIFICATION "PV_PLUGIN_PATH=set:$<TARGET_FILE_DIR:lib3dsc>")
 
-# Two ranks: each keeps its share, the union is every mesh exactly once.
-add_test(NAME paraview:mpi2
-  COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_mpi.py" 2 "${pv_plugin}" "${pv_data}"
-          "${pv_expected}" "${CMAKE_CURRENT_BINARY_DIR}/mpi2"
-          "${pv_data}/assimp/models/3DS/test1.3ds" "${pv_data}/vtk-data/iflamigm.3ds"
-          "${pv_data}/secondreality/VISU/C/CITY.3DS" "${pv_data}/secondreality/3DS/U2CITY10.PRJ"
-          -- "${LIB3DSC_MPIEXEC}" --oversubscribe -np 2 -x PYTHONPATH "${pv_pvbatch}" --symmetric)
-set_tests_properties(paraview:mpi2 PROPERTIES
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# Two and three ranks (oversubscribed on 2 cores): each reads and keeps only its share (the
+# index pass, lib3dsc::assign_ranks), the union is every mesh exactly once.
+foreach(n 2 3)
+  add_test(NAME paraview:mpi${n}
+    COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_mpi.py" ${n} "${pv_plugin}" "${pv_data}"
+            "${pv_expected}" "${CMAKE_CURRENT_BINARY_DIR}/mpi${n}"
+            "${pv_data}/assimp/models/3DS/test1.3ds" "${pv_data}/vtk-data/iflamigm.3ds"
+            "${pv_data}/secondreality/VISU/C/CITY.3DS" "${pv_data}/secondreality/3DS/U2CITY10.PRJ"
+            -- "${LIB3DSC_MPIEXEC}" --oversubscribe -np ${n} -x PYTHONPATH "${pv_pvbatch}" --symmetric)
+  set_tests_properties(paraview:mpi${n} PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()
 
 # The textured scene of the README screenshot, rendered and checked.
 set(pv_scene "${pv_data}/assimp/models/3DS/test1.3ds")
@@ -63,7 +66,7 @@ set_tests_properties(paraview:gui PROPERTIES
 # Animated files (Keyframer placement): the frames as time steps, stepped through against lib3ds
 # 1.3's evaluation (tests/peers/probe_lib3ds_eval, defined later in tests/: the peers are
 # required where this test is registered).
-set(pv_tests paraview:read paraview:plugin-path paraview:mpi2 paraview:render paraview:gui)
+set(pv_tests paraview:read paraview:plugin-path paraview:mpi2 paraview:mpi3 paraview:render paraview:gui)
 if(LIB3DSC_REQUIRE_PEERS)
   add_test(NAME paraview:animate
     COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_animate.py" "${pv_plugin}" $<TARGET_FILE:probe_lib3ds_eval>

@@ -1,7 +1,8 @@
 # python3 check_mpi.py N PLUGIN DATA_DIR EXPECTED_JSONL OUT_DIR FILE... -- MPIEXEC_AND_PVBATCH_COMMAND...
 # Runs pv_mpi_rank.py on N ranks, then checks that the partitions the ranks kept add up to the
-# whole scene exactly once: every mesh on exactly one rank (rank = index % N, as the reader
-# promises), the same names everywhere, and the counts and bounds of data/expected.jsonl.
+# whole scene exactly once: every mesh on exactly one rank, the same names everywhere, the
+# counts and bounds of data/expected.jsonl, and that the ranks read the file between them about
+# once (each its own objects and the small chunks every rank reads), never each the whole of it.
 import glob
 import json
 import os
@@ -50,8 +51,6 @@ def main(argv):
                 i = part["index"]
                 if i in owner:
                     fail("%s: mesh %d (%s) kept by ranks %d and %d" % (path, i, names[i], owner[i], report["rank"]))
-                if i % ranks != report["rank"]:
-                    fail("%s: mesh %d kept by rank %d, not %d" % (path, i, report["rank"], i % ranks))
                 if part["name"] != names[i] or part["object_name"] != names[i]:
                     fail("%s: mesh %d is %s/%s, expected %s" % (path, i, part["name"], part["object_name"], names[i]))
                 owner[i] = report["rank"]
@@ -71,8 +70,15 @@ def main(argv):
             if not all(close(g, w) for g, w in zip(got, want["bbox"])):
                 fail("%s: union bounds %s, expected %s" % (path, got, want["bbox"]))
         share = [sum(1 for r in owner.values() if r == k) for k in range(ranks)]
-        print("%s: %d meshes once each, per rank %s; %d vertices, %d faces, %d UVs"
-              % (path, len(names), share, total["points"], total["cells"], total["uvs"]))
+        size = os.path.getsize(path)
+        read = [r["files"][path]["bytes_read"] for r in reports]
+        held = [k for k in range(ranks) if share[k]]
+        # Objects are read once over all ranks; what every rank reads besides
+        # (header chunks, materials, the keyframer) is counted once per rank.
+        if len(held) > 1 and (max(read) >= size or sum(read) > size + (ranks - 1) * (size - max(read))):
+            fail("%s: the ranks read %s bytes of a %d-byte file" % (path, read, size))
+        print("%s: %d meshes once each, per rank %s; %d vertices, %d faces, %d UVs; bytes read per rank %s of %d"
+              % (path, len(names), share, total["points"], total["cells"], total["uvs"], read, size))
     print("OK %d files on %d ranks" % (len(files), ranks))
 
 

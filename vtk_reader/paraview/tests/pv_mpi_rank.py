@@ -27,7 +27,9 @@ for path in files:
                          "points": pd.GetNumberOfPoints(), "cells": pd.GetNumberOfCells(),
                          "uvs": tcoords.GetNumberOfTuples() if tcoords else 0,
                          "bounds": list(pd.GetBounds()) if pd.GetNumberOfPoints() else None})
-    report["files"][path] = {"names": [name for _, name, _ in pvtest.partitions(pdc)], "kept": kept}
+    bytes_read = pdc.GetFieldData().GetArray("BytesRead")
+    report["files"][path] = {"names": [name for _, name, _ in pvtest.partitions(pdc)], "kept": kept,
+                             "bytes_read": int(bytes_read.GetValue(0)) if bytes_read else None}
 with open(os.path.join(out_dir, "rank%d.json" % rank), "w") as out:
     json.dump(report, out, indent=1)
 print("rank %d/%d kept %s" % (rank, ranks, {os.path.basename(p): len(f["kept"])
