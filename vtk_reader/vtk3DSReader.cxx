@@ -33,6 +33,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -76,7 +77,8 @@ int vtk3DSReader::CanReadFile(const char* filename)
 // it; true when it holds a successful read.
 bool vtk3DSReader::UpdateCache(int piece, int pieces)
 {
-  const vtk3ds::ReadKey key = vtk3ds::KeyOf(this->FileName, this->Strict, this->ComputeNormals, piece, pieces);
+  const vtk3ds::ReadKey key =
+    vtk3ds::KeyOf(this->FileName, this->Strict, this->ComputeNormals, piece, pieces, this->NumberOfThreads);
   if (this->Cached && key.size >= 0 && this->Cached->key == key)
   {
     return bool(this->Cached->result);
@@ -102,7 +104,7 @@ int vtk3DSReader::RequestInformation(
     return 1;
   }
   lib3dsc::FrameRange range;
-  const vtk3ds::ReadKey key = vtk3ds::KeyOf(this->FileName, this->Strict, this->ComputeNormals, 0, 1);
+  const vtk3ds::ReadKey key = vtk3ds::KeyOf(this->FileName, this->Strict, this->ComputeNormals, 0, 1, 0);
   if (this->Cached && key.size >= 0 && this->Cached->key.fileName == key.fileName &&
     this->Cached->key.mtimeNs == key.mtimeNs && this->Cached->key.size == key.size && this->Cached->result)
   {
@@ -161,27 +163,35 @@ int vtk3DSReader::RequestData(
   const vtk3ds::Share* share = &streamedShare;
   if (this->Placement == PLACEMENT_AS_STORED)
   {
-    lib3dsc::SmoothNormals scratch;
     lib3dsc::ReadOptions opt;
     opt.strict = this->Strict;
-    std::vector<std::pair<uint32_t, vtkSmartPointer<vtkPolyData>>> mine;
+    // Per mesh index; on_mesh may run on several threads (ReadShare).
+    std::mutex lock;
+    std::vector<vtkSmartPointer<vtkPolyData>> mine;
     opt.on_mesh = [&](lib3dsc::Mesh& m) {
-      mine.emplace_back(uint32_t(m.index), nullptr);
+      static thread_local lib3dsc::SmoothNormals scratch;
+      vtkSmartPointer<vtkPolyData> pd;
       if (pieces == 1 || m.index % unsigned(pieces) == unsigned(piece) || !streamedShare.whole)
       {
-        mine.back().second = vtk3ds::MeshToPolyData(m, this->ComputeNormals, scratch);
+        pd = vtk3ds::MeshToPolyData(m, this->ComputeNormals, scratch);
       }
+      std::lock_guard<std::mutex> hold(lock);
+      if (mine.size() <= m.index)
+      {
+        mine.resize(m.index + 1);
+      }
+      mine[m.index] = pd;
     };
     ++this->NumberOfFileReads;
-    result = vtk3ds::ReadShare(this, this->FileName, piece, pieces, streamed, opt, streamedShare);
+    result = vtk3ds::ReadShare(this, this->FileName, piece, pieces, this->NumberOfThreads, streamed, opt,
+      streamedShare, [&] { mine.clear(); });
     names = streamedShare.meshNames;
     parts.assign(names.size(), nullptr);
-    for (size_t i = 0; i < mine.size(); ++i)
+    for (size_t i = 0; i < mine.size() && i < parts.size(); ++i)
     {
-      const size_t at = streamedShare.whole ? i : mine[i].first;
-      if (at < parts.size() && streamedShare.meshPiece[at] == piece)
+      if (streamedShare.meshPiece[i] == piece)
       {
-        parts[at] = mine[i].second;
+        parts[i] = mine[i];
       }
     }
   }
@@ -301,4 +311,5 @@ void vtk3DSReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Strict: " << (this->Strict ? "On" : "Off") << "\n";
   os << indent << "Placement: " << (this->Placement == PLACEMENT_AS_STORED ? "AsStored" : "Keyframer")
      << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

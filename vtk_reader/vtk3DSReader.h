@@ -135,6 +135,19 @@ public:
   void SetPlacementToAsStored() { this->SetPlacement(PLACEMENT_AS_STORED); }
   ///@}
 
+  ///@{
+  /**
+   * Threads for reading one piece: 0 (the default) one per core, at most 8,
+   * for a file of 16 MB or more, else one; 1 always one; N, N threads.  The
+   * objects are split over the threads by size, each thread decoding and
+   * converting its own (its byte ranges and the chunks all share); the
+   * output is the same bit for bit.  A file with warnings, morph tracks or
+   * materials it names but does not define is read in one thread.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 64);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
   /**
    * How many times this reader has read its file (a new time step on an
    * unchanged file reads nothing).
@@ -167,6 +180,7 @@ private:
   bool ComputeNormals = true;
   bool Strict = false;
   int Placement = PLACEMENT_KEYFRAMER;
+  int NumberOfThreads = 0;
   int NumberOfFileReads = 0;
 };
 

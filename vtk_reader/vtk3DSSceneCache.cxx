@@ -8,8 +8,11 @@
 
 #include <lib3dsc/index.hpp>
 
+#include <algorithm>
 #include <exception>
 #include <functional>
+#include <mutex>
+#include <thread>
 #include <sys/stat.h>
 
 namespace vtk3ds
@@ -98,8 +101,126 @@ std::vector<lib3dsc::MeshRef> RefsOf(const lib3dsc::FileIndex& index)
 }
 } // namespace
 
-lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, int pieces,
-  lib3dsc::Scene& scene, lib3dsc::ReadOptions opt, Share& share)
+// A whole read split over threads: each decodes its share of the objects
+// (the plan of the index for that many threads) and converts them through
+// on_mesh at once; the first share runs on the calling thread, which alone
+// reports progress.  The scenes then merge into one, as a whole read gives
+// it: meshes by index, lights and cameras in file order.  Only for a clean
+// file (no warning, every material defined: placeholders are numbered per
+// share); false otherwise, and the caller reads it whole.
+bool ReadThreaded(vtkAlgorithm* self, const char* path, const lib3dsc::FileIndex& index, unsigned threads,
+  lib3dsc::Scene& scene, const lib3dsc::ReadOptions& opt, uint64_t& bytesRead)
+{
+  const lib3dsc::RankPlan plan = lib3dsc::assign_ranks(index, threads);
+  std::vector<lib3dsc::Scene> scenes(threads);
+  std::vector<lib3dsc::ReadResult> results(threads);
+  std::vector<lib3dsc::ReadStats> stats(threads);
+  auto readShare = [&](unsigned t) {
+    lib3dsc::ReadOptions o = opt;
+    double reported = 0.0; // lives as long as the read that reports into it
+    if (t == 0)
+    {
+      o.on_progress = [&](uint64_t done, uint64_t total) { ReportProgress(self, reported, done, total); };
+    }
+    try
+    {
+      results[t] = lib3dsc::read_objects(path, index, plan.objects_of(t), scenes[t], o, &stats[t]);
+    }
+    catch (const std::exception& e)
+    {
+      results[t].ok = false;
+      results[t].message = e.what();
+    }
+  };
+  self->UpdateProgress(0.0);
+  std::vector<std::thread> workers;
+  for (unsigned t = 1; t < threads; ++t)
+  {
+    workers.emplace_back(readShare, t);
+  }
+  readShare(0);
+  for (std::thread& w : workers)
+  {
+    w.join();
+  }
+  for (unsigned t = 0; t < threads; ++t)
+  {
+    if (!results[t] || scenes[t].warning_count || scenes[t].materials.size() != scenes[0].materials.size())
+    {
+      return false;
+    }
+    for (const lib3dsc::Material& m : scenes[t].materials)
+    {
+      if (!m.defined)
+      {
+        return false;
+      }
+    }
+  }
+  bytesRead = 0;
+  for (const lib3dsc::ReadStats& st : stats)
+  {
+    bytesRead += st.bytes_read; // the shared chunks once per thread
+  }
+  std::vector<std::vector<lib3dsc::Light>> lights(threads);
+  std::vector<std::vector<lib3dsc::Camera>> cameras(threads);
+  uint32_t meshes = 0;
+  for (unsigned t = 0; t < threads; ++t)
+  {
+    lights[t] = std::move(scenes[t].lights);
+    cameras[t] = std::move(scenes[t].cameras);
+    meshes += scenes[t].mesh_count;
+  }
+  scene = std::move(scenes[0]);
+  scene.lights.clear();
+  scene.cameras.clear();
+  scene.mesh_count = meshes;
+  std::vector<size_t> nextLight(threads, 0), nextCamera(threads, 0);
+  for (size_t o = 0; o < index.objects.size(); ++o)
+  {
+    const unsigned t = plan.object_rank[o];
+    if (index.objects[o].kind == lib3dsc::ObjectKind::light && nextLight[t] < lights[t].size())
+    {
+      scene.lights.push_back(std::move(lights[t][nextLight[t]++]));
+    }
+    else if (index.objects[o].kind == lib3dsc::ObjectKind::camera && nextCamera[t] < cameras[t].size())
+    {
+      scene.cameras.push_back(std::move(cameras[t][nextCamera[t]++]));
+    }
+  }
+  for (unsigned t = 0; t < threads; ++t)
+  {
+    if (nextLight[t] != lights[t].size() || nextCamera[t] != cameras[t].size())
+    {
+      return false; // an object gave other than one light or camera: read it whole
+    }
+  }
+  return true;
+}
+
+// Threads for a whole read (requested: NumberOfThreads): asked for, or one
+// per core (at most 8) for a file of 16 MB or more; 1 for a share (its piece
+// is already one of several).
+unsigned ThreadsFor(const char* path, int pieces, int requested)
+{
+  int64_t mtime = 0, size = 0;
+  if (pieces > 1)
+  {
+    return 1;
+  }
+  if (requested > 0)
+  {
+    return unsigned(requested);
+  }
+  if (!FileStamp(path, mtime, size) || size < (int64_t(16) << 20))
+  {
+    return 1;
+  }
+  return std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+}
+
+lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, int pieces, int requested,
+  lib3dsc::Scene& scene, lib3dsc::ReadOptions opt, Share& share, const std::function<void()>& restart)
 {
   share = Share();
   lib3dsc::FileIndex index;
@@ -118,10 +239,11 @@ lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, i
     }
     share.indexBytesRead = index.bytes_read;
   }
-  // Each mesh read: its name and reference in file order (a whole read), or at
-  // its whole-file index (a share).
+  // A whole read in one thread names the meshes as they come; a share or a
+  // threaded read knows them from the index (each mesh its own slot, so
+  // threads never write the same one).
   opt.on_mesh = [&](lib3dsc::Mesh& m) {
-    if (share.whole)
+    if (share.whole && share.refs.size() == m.index && share.meshNames.size() == m.index)
     {
       share.meshNames.push_back(m.name);
       share.refs.push_back(lib3dsc::MeshRef::of(m));
@@ -137,13 +259,42 @@ lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, i
   };
   if (share.whole)
   {
-    lib3dsc::ReadResult r = ReadWithProgress(self, path, scene, opt);
+    lib3dsc::ReadResult r;
+    const unsigned threads = ThreadsFor(path, pieces, requested);
+    bool done = false;
+    if (threads > 1 && lib3dsc::index_path(path, index, lib3dsc::ReadOptions{}) && !Morphs(index.keyframer))
+    {
+      // meshes come in share order: names and references by whole-file index
+      share.refs = RefsOf(index);
+      for (const lib3dsc::MeshRef& ref : share.refs)
+      {
+        share.meshNames.push_back(ref.name);
+      }
+      done = ReadThreaded(self, path, index, threads, scene, opt, share.bytesRead);
+      if (!done && restart)
+      {
+        restart(); // what on_mesh kept of the attempt goes: the whole read delivers it again
+      }
+    }
+    if (done)
+    {
+      r.ok = true;
+    }
+    else
+    {
+      share.meshNames.clear();
+      share.refs.clear();
+      r = ReadWithProgress(self, path, scene, opt);
+    }
     for (size_t m = 0; m < share.meshNames.size(); ++m)
     {
       share.meshPiece.push_back(int32_t(m % size_t(pieces)));
     }
     int64_t mtime = 0, size = 0;
-    share.bytesRead = FileStamp(path, mtime, size) ? uint64_t(size) : 0;
+    if (!done)
+    {
+      share.bytesRead = FileStamp(path, mtime, size) ? uint64_t(size) : 0;
+    }
     return r;
   }
   const lib3dsc::RankPlan plan = lib3dsc::assign_ranks(index, unsigned(pieces));
@@ -199,9 +350,10 @@ bool AnimatedFrames(const char* path, bool strict, lib3dsc::FrameRange& frames)
   }
 }
 
-ReadKey KeyOf(const char* path, bool strict, bool withNormals, int piece, int pieces)
+ReadKey KeyOf(const char* path, bool strict, bool withNormals, int piece, int pieces, int threads)
 {
   ReadKey k;
+  k.threads = threads;
   k.piece = piece;
   k.pieces = pieces;
   k.fileName = path;
@@ -219,13 +371,14 @@ bool SceneCache::Read(const ReadKey& readKey, vtkAlgorithm* self)
 {
   this->key = readKey;
   SceneCache* c = this;
-  lib3dsc::SmoothNormals scratch;
   lib3dsc::ReadOptions opt;
   opt.strict = readKey.strict;
+  // Per mesh index; on_mesh may run on several threads (ReadShare).
+  std::mutex lock;
   std::vector<vtkSmartPointer<vtkPolyData>> read;
   std::vector<std::vector<float>> readNormals;
-  std::vector<uint32_t> readIndex;
   opt.on_mesh = [&](lib3dsc::Mesh& m) {
+    static thread_local lib3dsc::SmoothNormals scratch;
     vtkSmartPointer<vtkPolyData> pd = MeshToPolyData(m, readKey.withNormals, scratch);
     // The polydata's normals and the vector place_normals reads are one copy.
     std::vector<float> n;
@@ -234,11 +387,21 @@ bool SceneCache::Read(const ReadKey& readKey, vtkAlgorithm* self)
       n = std::move(scratch.normals);
       na->SetArray(n.data(), vtkIdType(n.size()), 1);
     }
-    read.push_back(pd);
-    readNormals.push_back(std::move(n));
-    readIndex.push_back(uint32_t(m.index));
+    std::lock_guard<std::mutex> hold(lock);
+    if (read.size() <= m.index)
+    {
+      read.resize(m.index + 1);
+      readNormals.resize(m.index + 1);
+    }
+    read[m.index] = pd;
+    readNormals[m.index] = std::move(n); // the vector's buffer moves with it
   };
-  c->result = ReadShare(self, readKey.fileName.c_str(), readKey.piece, readKey.pieces, c->scene, opt, c->share);
+  c->result = ReadShare(self, readKey.fileName.c_str(), readKey.piece, readKey.pieces, readKey.threads, c->scene,
+    opt, c->share,
+    [&] {
+      read.clear();
+      readNormals.clear();
+    });
   if (!c->result)
   {
     c->meshes.clear();
@@ -249,14 +412,10 @@ bool SceneCache::Read(const ReadKey& readKey, vtkAlgorithm* self)
   const size_t count = c->share.refs.size();
   c->meshes.assign(count, nullptr);
   c->normals.assign(count, std::vector<float>());
-  for (size_t i = 0; i < read.size(); ++i)
+  for (size_t i = 0; i < read.size() && i < count; ++i)
   {
-    const size_t at = c->share.whole ? i : readIndex[i];
-    if (at < count)
-    {
-      c->meshes[at] = read[i];
-      c->normals[at] = std::move(readNormals[i]); // the vector's buffer moves with it
-    }
+    c->meshes[i] = read[i];
+    c->normals[i] = std::move(readNormals[i]);
   }
   c->reversed.resize(c->meshes.size());
   c->materials = MaterialTable(c->scene.materials);

@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,14 +43,19 @@ struct Share
   std::vector<int32_t> meshPiece;        // per mesh (whole-file index): its piece
   std::vector<std::string> meshNames;    // per mesh
   std::vector<lib3dsc::MeshRef> refs;    // per mesh; from the index where not read
-  uint64_t bytesRead = 0;                // by the read (the index pass not counted)
+  uint64_t bytesRead = 0;                // by the read, over all its threads (the index pass not counted)
   uint64_t indexBytesRead = 0;
 };
 
-// Reads piece's share of path into scene (opt.on_mesh gets each mesh read, in
-// file order), progress events on self.
-lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, int pieces,
-  lib3dsc::Scene& scene, lib3dsc::ReadOptions opt, Share& share);
+// Reads piece's share of path into scene, progress events on self.  A whole
+// read of a large clean file runs on every core (the objects split over
+// threads as over pieces, the scenes merged): opt.on_mesh may then run on
+// several threads at once, in no set order (Mesh::index says which mesh);
+// if that attempt fails, restart (may be empty) is called and the file is
+// read again in one thread, on_mesh getting every mesh again.
+// threads: vtk3DSReader::NumberOfThreads.
+lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, int pieces, int threads,
+  lib3dsc::Scene& scene, lib3dsc::ReadOptions opt, Share& share, const std::function<void()>& restart);
 
 // The keyframer's frames, from an index pass (headers and the keyframer
 // section only); false when the file does not animate or cannot be indexed.
@@ -61,14 +67,14 @@ struct ReadKey
   std::string fileName;
   int64_t mtimeNs = 0, size = -1; // size -1: the file could not be stat'ed
   bool strict = false, withNormals = true;
-  int piece = 0, pieces = 1;
+  int piece = 0, pieces = 1, threads = 0;
   bool operator==(const ReadKey& o) const
   {
     return fileName == o.fileName && mtimeNs == o.mtimeNs && size == o.size && strict == o.strict &&
-      withNormals == o.withNormals && piece == o.piece && pieces == o.pieces;
+      withNormals == o.withNormals && piece == o.piece && pieces == o.pieces && threads == o.threads;
   }
 };
-ReadKey KeyOf(const char* path, bool strict, bool withNormals, int piece, int pieces);
+ReadKey KeyOf(const char* path, bool strict, bool withNormals, int piece, int pieces, int threads);
 
 // The file as read for Keyframer placement: every mesh as stored polydata
 // (normals as ComputeNormals says), the keyframer made ready to place.

@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <set>
@@ -467,6 +468,92 @@ void CheckPieces(const std::string& data)
   for (const auto& m : piecesOfMesh)
     together = together && m.second.size() == 1;
   t3::check(together, "keyframer: the 36 meshes each on one piece with all its drawings");
+}
+
+// Every value of two arrays, bit for bit (strings as strings).
+bool SameArray(vtkAbstractArray* a, vtkAbstractArray* b)
+{
+  if (!a || !b || a->GetNumberOfValues() != b->GetNumberOfValues() ||
+    a->GetNumberOfComponents() != b->GetNumberOfComponents() || a->GetDataType() != b->GetDataType())
+    return a == b;
+  if (auto* sa = vtkStringArray::SafeDownCast(a))
+  {
+    auto* sb = vtkStringArray::SafeDownCast(b);
+    for (vtkIdType i = 0; i < sa->GetNumberOfValues(); ++i)
+      if (sa->GetValue(i) != sb->GetValue(i))
+        return false;
+    return true;
+  }
+  const size_t bytes = size_t(a->GetNumberOfValues()) * size_t(a->GetDataTypeSize());
+  return bytes == 0 || std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0), bytes) == 0;
+}
+
+bool SameFields(vtkFieldData* a, vtkFieldData* b)
+{
+  if (a->GetNumberOfArrays() != b->GetNumberOfArrays())
+    return false;
+  for (int i = 0; i < a->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* x = a->GetAbstractArray(i);
+    const char* name = x->GetName();
+    if (name && std::string(name) == "BytesRead")
+      continue; // the threaded read reads the shared chunks once per thread
+    if (!SameArray(x, name ? b->GetAbstractArray(name) : b->GetAbstractArray(i)))
+      return false;
+  }
+  return true;
+}
+
+// A read over threads gives what one thread gives, bit for bit, on every data
+// file and both placements; on a clean file it did run on the threads (its
+// shared chunks read once per thread: more bytes than the file).
+void CheckThreads(const std::string& data)
+{
+  int files = 0, threaded = 0;
+  for (const t3::Expected& e : t3::read_expected(data))
+  {
+    if (e.raw("ok") != "true")
+      continue;
+    const std::string path = data + "/" + e.file();
+    for (int placement : { vtk3DSReader::PLACEMENT_AS_STORED, vtk3DSReader::PLACEMENT_KEYFRAMER })
+    {
+      vtkNew<vtk3DSReader> one, three;
+      for (vtk3DSReader* r : { one.Get(), three.Get() })
+      {
+        r->SetFileName(path.c_str());
+        r->SetPlacement(placement);
+      }
+      one->SetNumberOfThreads(1);
+      three->SetNumberOfThreads(3);
+      one->Update();
+      three->Update();
+      vtkPartitionedDataSetCollection* a = one->GetOutput();
+      vtkPartitionedDataSetCollection* b = three->GetOutput();
+      bool same = a->GetNumberOfPartitionedDataSets() == b->GetNumberOfPartitionedDataSets() &&
+        SameFields(a->GetFieldData(), b->GetFieldData()) &&
+        a->GetDataAssembly()->SerializeToXML(vtkIndent()) == b->GetDataAssembly()->SerializeToXML(vtkIndent());
+      for (unsigned i = 0; same && i < a->GetNumberOfPartitionedDataSets(); ++i)
+      {
+        vtkPolyData* x = Partition(a, i);
+        vtkPolyData* y = Partition(b, i);
+        same = Name(a, i) == Name(b, i) && (x == nullptr) == (y == nullptr);
+        if (!same || !x)
+          continue;
+        same = x->GetNumberOfPoints() == y->GetNumberOfPoints() &&
+          SameArray(x->GetPoints()->GetData(), y->GetPoints()->GetData()) &&
+          SameArray(x->GetPolys()->GetConnectivityArray(), y->GetPolys()->GetConnectivityArray()) &&
+          SameFields(x->GetPointData(), y->GetPointData()) && SameFields(x->GetCellData(), y->GetCellData()) &&
+          SameFields(x->GetFieldData(), y->GetFieldData());
+      }
+      t3::check(same, e.file() + ": 3 threads give what 1 gives (" +
+          (placement == vtk3DSReader::PLACEMENT_AS_STORED ? "AsStored" : "Keyframer") + ")");
+      if (placement == vtk3DSReader::PLACEMENT_AS_STORED && e.num("warning_count") == 0)
+        threaded += BytesRead(b) > BytesRead(a);
+    }
+    ++files;
+  }
+  std::printf("threads: %d files read the same over 3 threads and 1, %d of them on the threads\n", files, threaded);
+  t3::check(files >= 40 && threaded >= 25, "threaded reads compared on 40 files, 25 of them threaded");
 }
 
 // The keyframer hierarchy as the assembly.
@@ -1139,6 +1226,7 @@ int main(int argc, char** argv)
   CheckDialects(data);
   CheckLibrary(work);
   CheckPieces(data);
+  CheckThreads(data);
   CheckAssembly(data);
   CheckApi(data, work);
   CheckKeyframerReference(data);
