@@ -110,7 +110,7 @@ static void check_starts(const char *path, const uint8_t *data, size_t len, uint
             lib3dsc_init(&p, &opt, tk_log_event, &got);
             CHECK_EQ_INT(lib3dsc_start_inside(&p, st->path, st->depth, st->offset), LIB3DSC_OK);
             r = feed_from(&p, data, len, st->offset, piece);
-            if (got.len != want_len || memcmp(got.text, s.log.text + st->log_from, want_len) != 0) {
+            if (got.len != want_len || (want_len && memcmp(got.text, s.log.text + st->log_from, want_len) != 0)) {
                 fprintf(stderr, "%s: flags %u: the chunk at %lu parsed on its own logs other events than in "
                         "the whole parse (piece %lu)\n", path, (unsigned)flags, (unsigned long)st->offset,
                         (unsigned long)piece);
@@ -218,7 +218,7 @@ static void check_seekable(const char *path, const uint8_t *data, size_t len, ui
             CHECK_EQ_INT(lib3dsc_last_error(&p)->offset, ref_err.offset);
             CHECK_EQ_INT(lib3dsc_last_error(&p)->code, ref_err.code);
         }
-        if (got.len != ref.len || memcmp(got.text, ref.text, ref.len) != 0) {
+        if (got.len != ref.len || (ref.len && memcmp(got.text, ref.text, ref.len) != 0)) {
             fprintf(stderr, "%s: flags %u: skipping by seek logs other events than feeding every byte "
                     "(reads of %lu)\n", path, (unsigned)flags, (unsigned long)pieces[i]);
             tk_failures++;
@@ -307,7 +307,7 @@ static void test_skip_calls(void)
     CHECK_EQ_INT(lib3dsc_offset(&p), point_array_end);
     CHECK_EQ_INT(lib3dsc_skip_pending(&p), 0);
     CHECK_EQ_INT(tk_feed_all(&p, b.data + point_array_end, b.len - point_array_end, 0), LIB3DSC_OK);
-    CHECK(got.len == ref.len && memcmp(got.text, ref.text, ref.len) == 0);
+    CHECK(got.len == ref.len && (ref.len == 0 || memcmp(got.text, ref.text, ref.len) == 0));
     CHECK_EQ_INT(lib3dsc_skip_pending(NULL), 0);
     CHECK_EQ_INT(lib3dsc_skip(NULL, 0), LIB3DSC_E_ARG);
     {
