@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// bench_vtk_reader [--as-stored] [--steps N] FILE: vtk3DSReader to a complete
+// bench_vtk_reader [--as-stored] [--threads N] [--steps N] FILE: vtk3DSReader to a complete
 // collection (smoothing-group normals and TCoords on), then prints counts,
 // bounds and the output's size.  --as-stored reads the file's vertices (as
 // VTK's importer does); the default places by the keyframer.  --steps N then
@@ -56,7 +56,7 @@ double Median(std::vector<double> v)
 int main(int argc, char** argv)
 {
   bool asStored = false;
-  int steps = 0;
+  int steps = 0, threads = 0; // threads: NumberOfThreads (0: the reader's default)
   const char* file = nullptr;
   for (int i = 1; i < argc; ++i)
   {
@@ -64,6 +64,8 @@ int main(int argc, char** argv)
       asStored = true;
     else if (std::strcmp(argv[i], "--steps") == 0 && i + 1 < argc)
       steps = std::atoi(argv[++i]);
+    else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc)
+      threads = std::atoi(argv[++i]);
     else if (!file && argv[i][0] != '-')
       file = argv[i];
     else
@@ -71,12 +73,13 @@ int main(int argc, char** argv)
   }
   if (!file || steps < 0)
   {
-    std::fprintf(stderr, "usage: bench_vtk_reader [--as-stored] [--steps N] FILE\n");
+    std::fprintf(stderr, "usage: bench_vtk_reader [--as-stored] [--threads N] [--steps N] FILE\n");
     return 2;
   }
   vtkNew<vtk3DSReader> reader;
   reader->SetFileName(file);
   reader->ComputeNormalsOn();
+  reader->SetNumberOfThreads(threads);
   if (asStored)
     reader->SetPlacementToAsStored();
   const Clock start = Clock::Now();
