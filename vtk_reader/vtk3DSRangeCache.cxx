@@ -101,6 +101,68 @@ void Scan(const T* v, vtkIdType begin, vtkIdType end, int nc, Ranges& r)
   }
 }
 
+// The same for float tuples of NC components with no NaN or infinity, in
+// one pass of compares and selects (the common case, and most of a time
+// step's cost): false, with r unchanged, when the block holds a value that is
+// not finite, which Scan then takes.  Ties keep the earlier value, as
+// std::min / std::max in Scan do, so the results are Scan's bit for bit.
+template <int NC>
+bool ScanFinite(const float* v, vtkIdType begin, vtkIdType end, Ranges& r)
+{
+  double lo[NC], hi[NC], nlo = r.norm[0], nhi = r.norm[1];
+  for (int c = 0; c < NC; ++c)
+  {
+    lo[c] = r.all[c][0];
+    hi[c] = r.all[c][1];
+  }
+  float bad = 0.0f; // x - x is 0 for a finite x, NaN otherwise
+  for (vtkIdType t = begin; t < end; ++t)
+  {
+    const float* tuple = v + t * NC;
+    double squared = 0;
+    for (int c = 0; c < NC; ++c)
+    {
+      const float f = tuple[c];
+      bad += f - f;
+      const double x = double(f);
+      squared += x * x;
+      lo[c] = x < lo[c] ? x : lo[c];
+      hi[c] = hi[c] < x ? x : hi[c];
+    }
+    nlo = squared < nlo ? squared : nlo;
+    nhi = nhi < squared ? squared : nhi;
+  }
+  if (bad != 0.0f || bad != bad)
+  {
+    return false;
+  }
+  for (int c = 0; c < NC; ++c)
+  {
+    r.all[c][0] = r.finite[c][0] = lo[c];
+    r.all[c][1] = r.finite[c][1] = hi[c];
+  }
+  r.norm[0] = r.finiteNorm[0] = nlo;
+  r.norm[1] = r.finiteNorm[1] = nhi;
+  return true;
+}
+
+template <typename T>
+void ScanBlock(const T* v, vtkIdType begin, vtkIdType end, int nc, Ranges& r)
+{
+  Scan(v, begin, end, nc, r);
+}
+
+template <>
+void ScanBlock<float>(const float* v, vtkIdType begin, vtkIdType end, int nc, Ranges& r)
+{
+  const bool done = (nc == 3 && ScanFinite<3>(v, begin, end, r)) || (nc == 2 && ScanFinite<2>(v, begin, end, r)) ||
+    (nc == 1 && ScanFinite<1>(v, begin, end, r));
+  if (!done)
+  {
+    Scan(v, begin, end, nc, r);
+  }
+}
+
 template <typename T>
 Ranges Compute(const T* v, vtkIdType tuples, int nc)
 {
@@ -112,7 +174,7 @@ Ranges Compute(const T* v, vtkIdType tuples, int nc)
   vtkSMPTools::For(0, blocks, 1, [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType b = first; b < last; ++b)
     {
-      Scan(v, b * block, std::min(tuples, (b + 1) * block), nc, part[static_cast<size_t>(b)]);
+      ScanBlock(v, b * block, std::min(tuples, (b + 1) * block), nc, part[static_cast<size_t>(b)]);
     }
   });
   Ranges total;
