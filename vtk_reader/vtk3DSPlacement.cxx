@@ -100,7 +100,7 @@ void PlacePartitions(SceneCache& c, const lib3dsc::Placement& at, int piece, int
       out.byNode[size_t(d.node)].push_back(unsigned(k));
     }
     vtkPolyData* base = c.meshes[d.mesh]; // null: another piece's mesh
-    const std::string meshName = d.mesh < c.share.meshNames.size() ? c.share.meshNames[d.mesh] : "";
+    const std::string meshName = d.mesh < c.share.refs.size() ? c.share.refs[d.mesh].name : "";
     std::string label = d.node >= 0 ? c.scene.keyframer.nodes[size_t(d.node)].name : meshName;
     if (!d.instance.empty())
     {

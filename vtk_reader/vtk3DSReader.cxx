@@ -185,7 +185,10 @@ int vtk3DSReader::RequestData(
     ++this->NumberOfFileReads;
     result = vtk3ds::ReadShare(this, this->FileName, piece, pieces, this->NumberOfThreads, streamed, opt,
       streamedShare, [&] { mine.clear(); });
-    names = streamedShare.meshNames;
+    for (const lib3dsc::MeshRef& ref : streamedShare.refs)
+    {
+      names.push_back(ref.name);
+    }
     parts.assign(names.size(), nullptr);
     for (size_t i = 0; i < mine.size() && i < parts.size(); ++i)
     {

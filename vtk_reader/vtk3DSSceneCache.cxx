@@ -237,15 +237,13 @@ lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, i
     {
       share.whole = true; // the read below says what is wrong
     }
-    share.indexBytesRead = index.bytes_read;
   }
   // A whole read in one thread names the meshes as they come; a share or a
   // threaded read knows them from the index (each mesh its own slot, so
   // threads never write the same one).
   opt.on_mesh = [&](lib3dsc::Mesh& m) {
-    if (share.whole && share.refs.size() == m.index && share.meshNames.size() == m.index)
+    if (share.whole && share.refs.size() == m.index)
     {
-      share.meshNames.push_back(m.name);
       share.refs.push_back(lib3dsc::MeshRef::of(m));
     }
     else if (m.index < share.refs.size())
@@ -264,12 +262,8 @@ lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, i
     bool done = false;
     if (threads > 1 && lib3dsc::index_path(path, index, lib3dsc::ReadOptions{}) && !Morphs(index.keyframer))
     {
-      // meshes come in share order: names and references by whole-file index
+      // meshes come in share order: references by whole-file index
       share.refs = RefsOf(index);
-      for (const lib3dsc::MeshRef& ref : share.refs)
-      {
-        share.meshNames.push_back(ref.name);
-      }
       done = ReadThreaded(self, path, index, threads, scene, opt, share.bytesRead);
       if (!done && restart)
       {
@@ -282,11 +276,10 @@ lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, i
     }
     else
     {
-      share.meshNames.clear();
       share.refs.clear();
       r = ReadWithProgress(self, path, scene, opt);
     }
-    for (size_t m = 0; m < share.meshNames.size(); ++m)
+    for (size_t m = 0; m < share.refs.size(); ++m)
     {
       share.meshPiece.push_back(int32_t(m % size_t(pieces)));
     }
@@ -306,10 +299,6 @@ lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, i
     {
       share.meshPiece[size_t(index.objects[o].mesh_index)] = int32_t(plan.object_rank[o]);
     }
-  }
-  for (const lib3dsc::MeshRef& r : share.refs)
-  {
-    share.meshNames.push_back(r.name);
   }
   double reported = 0.0;
   opt.on_progress = [&](uint64_t done, uint64_t total) { ReportProgress(self, reported, done, total); };

@@ -41,10 +41,8 @@ struct Share
 {
   bool whole = true;                     // every mesh was read
   std::vector<int32_t> meshPiece;        // per mesh (whole-file index): its piece
-  std::vector<std::string> meshNames;    // per mesh
-  std::vector<lib3dsc::MeshRef> refs;    // per mesh; from the index where not read
+  std::vector<lib3dsc::MeshRef> refs;    // per mesh (its name too); from the index where not read
   uint64_t bytesRead = 0;                // by the read, over all its threads (the index pass not counted)
-  uint64_t indexBytesRead = 0;
 };
 
 // Reads piece's share of path into scene, progress events on self.  A whole
