@@ -4,10 +4,12 @@ enable_language(CXX)
 # By job: the model's queries, the event-to-scene builder, the sources (one
 # read loop for paths, streams and buffers), smoothing-group normals, and the
 # keyframer (tracks and their splines; the node tree and matrices), and placement;
-# reading a share: the seekable file, the index pass, rank assignment, decoding chosen objects.
+# reading a share: the seekable file, the index pass, rank assignment, decoding chosen objects;
+# the string rule and the texture lookup rule every adapter follows.
 add_library(lib3dsc_cxx STATIC src/scene.cpp src/builder.cpp src/sources.cpp src/normals.cpp
   src/keyframer.cpp src/keyframer_tracks.cpp src/placement.cpp
-  src/seekable_file.cpp src/index.cpp src/ranks.cpp src/objects.cpp)
+  src/seekable_file.cpp src/index.cpp src/ranks.cpp src/objects.cpp
+  src/text.cpp src/texture.cpp)
 add_library(lib3dsc::cxx ALIAS lib3dsc_cxx)
 target_include_directories(lib3dsc_cxx PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -52,6 +54,11 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_library(scene_header_alone OBJECT tests/header_alone.cpp)
   target_link_libraries(scene_header_alone PRIVATE lib3dsc::cxx)
   target_compile_options(scene_header_alone PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+  add_executable(test_text tests/test_text.cpp)
+  target_link_libraries(test_text PRIVATE lib3dsc::cxx lib3dsc_testkit)
+  target_compile_options(test_text PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+  add_test(NAME cxx:text COMMAND test_text ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(cxx:text PROPERTIES LABELS adapter)
   add_executable(test_keyframer tests/test_keyframer.cpp)
   target_link_libraries(test_keyframer PRIVATE lib3dsc::cxx lib3dsc_testkit)
   target_compile_options(test_keyframer PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)

@@ -11,8 +11,8 @@
 
 namespace lib3dsc_py {
 
-// The project's string rule for names and file names as Python str:
-// UTF-8 when the bytes are valid UTF-8, else each byte as Latin-1 (never fails).
+// Names and file names as Python str, by the scene layer's string rule
+// (lib3dsc/text.hpp: valid UTF-8 kept, else Windows-1252; never fails).
 nanobind::str to_str(const std::string &bytes);
 nanobind::str to_str(const char *bytes);
 

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // lib3dsc._lib3dsc: the native half of the Python package (python/lib3dsc
-// wraps it).  The string rule lives here, once.
+// wraps it).  Names become str by the scene layer's string rule (text.hpp).
 #include <cstring>
 
 #include <Python.h>
 
 #include "bindings.hpp"
+#include "lib3dsc/text.hpp"
 
 namespace nb = nanobind;
 
@@ -13,12 +14,9 @@ namespace lib3dsc_py {
 
 nb::str to_str(const char *bytes)
 {
-    const Py_ssize_t n = static_cast<Py_ssize_t>(std::strlen(bytes));
-    PyObject *s = PyUnicode_DecodeUTF8(bytes, n, "strict");
-    if (!s) {
-        PyErr_Clear();
-        s = PyUnicode_DecodeLatin1(bytes, n, "strict");
-    }
+    // lib3dsc::to_utf8 always gives valid UTF-8, so this decode cannot fail.
+    const std::string utf8 = lib3dsc::to_utf8(bytes);
+    PyObject *s = PyUnicode_DecodeUTF8(utf8.data(), static_cast<Py_ssize_t>(utf8.size()), "strict");
     if (!s)
         throw nb::python_error();
     return nb::steal<nb::str>(s);

@@ -137,6 +137,20 @@ def test_names_are_str_and_materials_decoded():
     assert tex and all(isinstance(x.file_name, str) and x.file_name for x in tex)
 
 
+def test_names_by_the_string_rule(tmp_path):
+    # stored bytes that are not UTF-8 are Windows-1252: 0x80 the euro sign, 0xE9 e-acute
+    s = lib3dsc.read(data_path("assimp/models/3DS/test1.3ds"))
+    s.meshes[0].name = "BOXAA"
+    out = tmp_path / "names.3ds"
+    lib3dsc.write(out, s)
+    raw = out.read_bytes()
+    assert raw.count(b"BOXAA\0") == 1
+    out.write_bytes(raw.replace(b"BOXAA\0", b"BOX\x80\xe9\0"))
+    assert lib3dsc.read(out).meshes[0].name == "BOX\u20ac\u00e9"
+    out.write_bytes(raw.replace(b"BOXAA\0", b"BOX\xc3\xa9\0"))  # valid UTF-8 is kept
+    assert lib3dsc.read(out).meshes[0].name == "BOX\u00e9"
+
+
 @pytest.mark.parametrize("rel", INVALID)
 def test_invalid_raises_error_with_offset(rel):
     with pytest.raises(lib3dsc.Error) as e:
