@@ -31,43 +31,13 @@ vtk_module_scan(
   REQUEST_MODULES lib3dsc::VTKReader
   PROVIDES_MODULES lib3dsc_vtk_modules
   ENABLE_TESTS OFF)
-# The package name must differ from the ParaView plugin's module build in
-# the same tree (vtk_module_build takes a package name once).  Installed as
-# the component vtk of find_package(lib3dsc): lib3dscVTK-targets.cmake and the
-# module's properties beside lib3dscConfig.cmake, headers in include/lib3dsc/vtk.
-include(${PROJECT_SOURCE_DIR}/cmake/lib3dscInstall.cmake)
-vtk_module_build(
-  MODULES ${lib3dsc_vtk_modules}
-  PACKAGE lib3dscVTK
-  INSTALL_HEADERS ON
-  INSTALL_EXPORT lib3dscVTK
-  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/lib3dsc/vtk"
-  CMAKE_DESTINATION "${LIB3DSC_INSTALL_CMAKEDIR}"
-  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# Installed as the component vtk of find_package(lib3dsc), wrapped for Python
+# (cmake/lib3dscVTKModule.cmake).
+include(${PROJECT_SOURCE_DIR}/cmake/lib3dscVTKModule.cmake)
+lib3dsc_vtk_module(MODULES ${lib3dsc_vtk_modules} MODULE lib3dsc::VTKReader PACKAGE lib3dscVTK
+  COMPONENT vtk DEPENDS_VAR LIB3DSC_VTK_DEPENDS PYTHON_TARGET lib3dsc::VTKReaderPython)
 add_library(lib3dsc::vtk ALIAS VTKReader)
-# The VTK modules the installed config finds: those of module/vtk.module
-# (as vtk_module_scan recorded them), without the "VTK::" prefix.
-set(LIB3DSC_VTK_DEPENDS "")
-foreach(kind depends private_depends)
-  get_property(deps GLOBAL PROPERTY _vtk_module_lib3dsc::VTKReader_${kind})
-  list(TRANSFORM deps REPLACE "^VTK::" "")
-  list(APPEND LIB3DSC_VTK_DEPENDS ${deps})
-endforeach()
-list(JOIN LIB3DSC_VTK_DEPENDS " " LIB3DSC_VTK_DEPENDS)
-lib3dsc_install_component(vtk)
 
-vtk_module_python_default_destination(lib3dsc_python_dest)
-set(lib3dsc_python_dest "${lib3dsc_python_dest}" CACHE INTERNAL "")
-vtk_module_wrap_python(
-  MODULES ${lib3dsc_vtk_modules}
-  TARGET lib3dsc::VTKReaderPython
-  PYTHON_PACKAGE "lib3dsc"
-  MODULE_DESTINATION "${lib3dsc_python_dest}"
-  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  CMAKE_DESTINATION "${LIB3DSC_INSTALL_CMAKEDIR}"
-  INSTALL_HEADERS OFF
-  BUILD_STATIC OFF)
 # Only lib3dsc/vtk.py, no __init__.py: the VTK tree's lib3dsc is a namespace
 # portion, so the pip package (python/, whose __init__.py extends __path__)
 # and this one never shadow each other; `import lib3dsc.vtk` works either way.

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtk3DSImportViews.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vtk3ds
+{
+
+namespace
+{
+const double Pi = std::acos(-1.0);
+double Degrees(double radians)
+{
+  return radians * 180.0 / Pi;
+}
+double Radians(double degrees)
+{
+  return degrees * Pi / 180.0;
+}
+} // namespace
+
+double LensViewAngle(double lensMm)
+{
+  return lensMm > 0 ? Degrees(2.0 * std::atan(18.0 / lensMm)) : 45.0;
+}
+
+void SetCamera(vtkCamera* cam, const lib3dsc::Camera& c, double viewAngle)
+{
+  const double p[3] = { c.position[0], c.position[1], c.position[2] };
+  const double t[3] = { c.target[0], c.target[1], c.target[2] };
+  const double d[3] = { t[0] - p[0], t[1] - p[1], t[2] - p[2] };
+  const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  cam->SetPosition(p[0], p[1], p[2]);
+  // A camera at its target looks down -Z (3D Studio's default direction is undefined there).
+  if (len > 0)
+    cam->SetFocalPoint(t[0], t[1], t[2]);
+  else
+    cam->SetFocalPoint(p[0], p[1], p[2] - 1.0);
+  // Z is up in 3D Studio; looking straight up or down, Y is.
+  const bool vertical = len > 0 && std::abs(d[2]) > 0.999999 * len;
+  if (vertical || len == 0)
+    cam->SetViewUp(0, 1, 0);
+  else
+    cam->SetViewUp(0, 0, 1);
+  cam->OrthogonalizeViewUp();
+  cam->Roll(double(c.roll));
+  cam->UseHorizontalViewAngleOn();
+  cam->SetViewAngle(viewAngle);
+}
+
+double SpotExponent(double hotspot, double falloff)
+{
+  const double edge = Radians(falloff) / 2;
+  const double hot = std::min(Radians(hotspot) / 2, edge);
+  if (edge <= 0 || hot >= edge)
+    return 0;
+  const int samples = 64;
+  double best = 0, bestError = -1;
+  for (double e = 0; e <= 128.0; e += 0.05)
+  {
+    double error = 0;
+    for (int i = 0; i <= samples; ++i)
+    {
+      const double a = edge * i / samples;
+      const double want = a <= hot ? 1.0 : (edge - a) / (edge - hot);
+      const double diff = std::pow(std::cos(a), e) - want;
+      error += diff * diff;
+    }
+    if (bestError < 0 || error < bestError)
+    {
+      bestError = error;
+      best = e;
+    }
+  }
+  return best;
+}
+
+void SetLight(vtkLight* light, const lib3dsc::Light& l, bool hidden)
+{
+  light->SetLightTypeToSceneLight();
+  light->SetPosition(l.position[0], l.position[1], l.position[2]);
+  light->SetPositional(true);
+  light->SetColor(l.color[0], l.color[1], l.color[2]);
+  light->SetIntensity(double(l.multiplier));
+  light->SetSwitch(l.off || hidden ? 0 : 1);
+  if (l.spot)
+  {
+    light->SetFocalPoint(l.target[0], l.target[1], l.target[2]);
+    light->SetConeAngle(double(l.falloff) / 2);
+    light->SetExponent(SpotExponent(double(l.hotspot), double(l.falloff)));
+  }
+  else
+  {
+    // A cone angle of 90 degrees or more is VTK's point light.
+    light->SetConeAngle(180);
+    light->SetExponent(0);
+  }
+}
+
+} // namespace vtk3ds
