@@ -9,7 +9,25 @@
 # lib3dsc, in lib3dsc_python_dest.  The package name must differ from the
 # ParaView plugin's module build in the same tree (vtk_module_build takes a
 # package name once).
+#
+# Included at the top of those directories, it also sets them up alike: C++17,
+# Debian's VTK 9.1 and /usr/bin/python3, then finds the VTK components
+# LIB3DSC_VTK_COMPONENTS names (the directory's own) with the Python wrapping's.
 include(${CMAKE_CURRENT_LIST_DIR}/lib3dscInstall.cmake)
+enable_language(CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+# Pinned, as a normal variable: ParaView's VTK 9.2 would also satisfy "9.1".
+set(VTK_DIR "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/vtk-9.1")
+# python3-vtk9 is built for Debian's interpreter, not whatever python3 is first on PATH.
+set(Python3_EXECUTABLE /usr/bin/python3)
+find_package(VTK 9.1 REQUIRED COMPONENTS ${LIB3DSC_VTK_COMPONENTS} WrappingPythonCore)
+find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+set(_vtk_out "${CMAKE_CURRENT_BINARY_DIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${_vtk_out}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${_vtk_out}/${CMAKE_INSTALL_LIBDIR}")
+set(BUILD_SHARED_LIBS ON)
 
 function(lib3dsc_vtk_module)
   cmake_parse_arguments(PARSE_ARGV 0 arg "" "MODULE;PACKAGE;COMPONENT;DEPENDS_VAR;PYTHON_TARGET" "MODULES")

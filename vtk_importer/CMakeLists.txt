@@ -2,22 +2,9 @@
 # lib3dsc::VTKImporter with Python wrapping (lib3dsc.vtk), installed as the
 # find_package(lib3dsc) component vtkimporter; its tests render under Xvfb.
 # Added after vtk_reader/, whose module it links.
-enable_language(CXX)
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-# Pinned as vtk_reader/CMakeLists.txt pins them (the same VTK, Debian's python3-vtk9).
-set(VTK_DIR "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/vtk-9.1")
-set(Python3_EXECUTABLE /usr/bin/python3)
-find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
-find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMath IOImport IOImage
-  RenderingCore RenderingOpenGL2 WrappingPythonCore)
-
-set(_vtk_out "${CMAKE_CURRENT_BINARY_DIR}")
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${_vtk_out}/${CMAKE_INSTALL_LIBDIR}")
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${_vtk_out}/${CMAKE_INSTALL_LIBDIR}")
-set(BUILD_SHARED_LIBS ON)
+set(LIB3DSC_VTK_COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMath
+  IOImport IOImage RenderingCore RenderingOpenGL2)
+include(${PROJECT_SOURCE_DIR}/cmake/lib3dscVTKModule.cmake)
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/module/vtk.module"
   REQUEST_MODULES lib3dsc::VTKImporter
@@ -25,7 +12,6 @@ vtk_module_scan(
   ENABLE_TESTS OFF)
 # Installed as the component vtkimporter, wrapped for Python beside the
 # reader (vtk.py, vtk_reader/python, imports both).
-include(${PROJECT_SOURCE_DIR}/cmake/lib3dscVTKModule.cmake)
 lib3dsc_vtk_module(MODULES ${lib3dsc_importer_modules} MODULE lib3dsc::VTKImporter
   PACKAGE lib3dscVTKImporter COMPONENT vtkimporter DEPENDS_VAR LIB3DSC_VTKIMPORTER_DEPENDS
   PYTHON_TARGET lib3dsc::VTKImporterPython)

@@ -1,20 +1,9 @@
 # vtk3DSReader against Debian's VTK 9.1 (libvtk9-dev), as a VTK module with
 # Python wrapping, plus the 3dsc-convert tool, tests and VTK bench harnesses.
 # The ParaView plugin compiles the same sources (sources.cmake).
-enable_language(CXX)
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-
-# Pinned, as a normal variable: ParaView's VTK 9.2 would also satisfy "9.1".
-set(VTK_DIR "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/vtk-9.1")
-# python3-vtk9 is built for Debian's interpreter, not whatever python3 is first on PATH.
-set(Python3_EXECUTABLE /usr/bin/python3)
-find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel
-  IOXML IOParallelXML IOLegacy IOPLY IOGeometry FiltersCore
-  WrappingPythonCore)
-find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+set(LIB3DSC_VTK_COMPONENTS CommonCore CommonDataModel CommonExecutionModel
+  IOXML IOParallelXML IOLegacy IOPLY IOGeometry FiltersCore)
+include(${PROJECT_SOURCE_DIR}/cmake/lib3dscVTKModule.cmake)
 if(LIB3DSC_BUILD_BENCH)
   # VTK's own importer, the benchmark's reference; its mappers need a render module.
   find_package(VTK 9.1 REQUIRED COMPONENTS IOImport RenderingCore RenderingOpenGL2)
@@ -22,10 +11,6 @@ endif()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
 
-set(_vtk_out "${CMAKE_CURRENT_BINARY_DIR}")
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${_vtk_out}/${CMAKE_INSTALL_LIBDIR}")
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${_vtk_out}/${CMAKE_INSTALL_LIBDIR}")
-set(BUILD_SHARED_LIBS ON)
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/module/vtk.module"
   REQUEST_MODULES lib3dsc::VTKReader
@@ -33,7 +18,6 @@ vtk_module_scan(
   ENABLE_TESTS OFF)
 # Installed as the component vtk of find_package(lib3dsc), wrapped for Python
 # (cmake/lib3dscVTKModule.cmake).
-include(${PROJECT_SOURCE_DIR}/cmake/lib3dscVTKModule.cmake)
 lib3dsc_vtk_module(MODULES ${lib3dsc_vtk_modules} MODULE lib3dsc::VTKReader PACKAGE lib3dscVTK
   COMPONENT vtk DEPENDS_VAR LIB3DSC_VTK_DEPENDS PYTHON_TARGET lib3dsc::VTKReaderPython)
 add_library(lib3dsc::vtk ALIAS VTKReader)
