@@ -10,20 +10,11 @@ namespace vtk3ds
 namespace
 {
 const double Pi = std::acos(-1.0);
-double Degrees(double radians)
-{
-  return radians * 180.0 / Pi;
-}
 double Radians(double degrees)
 {
   return degrees * Pi / 180.0;
 }
 } // namespace
-
-double LensViewAngle(double lensMm)
-{
-  return lensMm > 0 ? Degrees(2.0 * std::atan(18.0 / lensMm)) : 45.0;
-}
 
 void SetCamera(vtkCamera* cam, const lib3dsc::Camera& c, double viewAngle)
 {
@@ -46,7 +37,8 @@ void SetCamera(vtkCamera* cam, const lib3dsc::Camera& c, double viewAngle)
   cam->OrthogonalizeViewUp();
   cam->Roll(double(c.roll));
   cam->UseHorizontalViewAngleOn();
-  cam->SetViewAngle(viewAngle);
+  if (std::isfinite(viewAngle) && viewAngle > 0) // a lens of 0 has none: VTK's default stays
+    cam->SetViewAngle(viewAngle);
 }
 
 double SpotExponent(double hotspot, double falloff)
@@ -57,8 +49,9 @@ double SpotExponent(double hotspot, double falloff)
     return 0;
   const int samples = 64;
   double best = 0, bestError = -1;
-  for (double e = 0; e <= 128.0; e += 0.05)
+  for (int step = 0; step <= 2560; ++step)
   {
+    const double e = step * 0.05; // 0..128 in steps of 0.05
     double error = 0;
     for (int i = 0; i <= samples; ++i)
     {

@@ -12,9 +12,6 @@
 namespace vtk3ds
 {
 
-// The horizontal view angle (degrees) of a lens (mm) on 3ds Max's 36 mm wide film.
-double LensViewAngle(double lensMm);
-
 // Sets cam to look from the camera's position at its target, Z up, rolled by
 // its roll, with a horizontal view angle (UseHorizontalViewAngle) of
 // viewAngle degrees.
@@ -22,7 +19,7 @@ void SetCamera(vtkCamera* cam, const lib3dsc::Camera& c, double viewAngle);
 
 // The spot exponent whose cos^e profile best matches (least squares) 3D
 // Studio's cone: full light inside the hotspot, falling linearly to none at
-// the falloff (both full angles, degrees).
+// the falloff (both full angles, degrees), within vtkLight's 0..128.
 double SpotExponent(double hotspot, double falloff);
 
 // Sets light as a scene light: omni a point light, spot a cone of half the

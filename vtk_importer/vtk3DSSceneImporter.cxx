@@ -123,18 +123,6 @@ struct vtk3DSSceneImporter::Internals
     }
   }
 
-  // The horizontal view angle of camera c: its FOV track's at the time, else its lens's.
-  double ViewAngle(size_t c, const vtk3ds::PosedCamerasAndLights& posed) const
-  {
-    const auto& nodes = this->scene.keyframer.nodes;
-    for (size_t i = 0; i < nodes.size(); ++i)
-      if (nodes[i].chunk_id == LIB3DSC_CHUNK_CAMERA_NODE_TAG &&
-        nodes[i].name == this->scene.cameras[c].name &&
-        this->tree->curve(i, LIB3DSC_CHUNK_FOV_TRACK_TAG))
-        return double(posed.fovs[c]);
-    return vtk3ds::LensViewAngle(double(this->scene.cameras[c].lens));
-  }
-
   // Actors, cameras and lights where the keyframer has them at frame.
   void PlaceAt(double frame)
   {
@@ -165,7 +153,8 @@ struct vtk3DSSceneImporter::Internals
     const vtk3ds::PosedCamerasAndLights posed =
       vtk3ds::PoseCamerasAndLights(this->scene, this->tree->evaluate(frame));
     for (size_t c = 0; c < this->cameras.size(); ++c)
-      vtk3ds::SetCamera(this->cameras[c], posed.cams[c], this->ViewAngle(c, posed));
+      // The FOV track's angle, else 2400 / lens: the reader's rule (vtk_importer/README.md).
+      vtk3ds::SetCamera(this->cameras[c], posed.cams[c], double(posed.fovs[c]));
     for (size_t l = 0; l < this->lights.size(); ++l)
       vtk3ds::SetLight(this->lights[l], posed.lights[l], posed.lightHidden[l] != 0);
   }
