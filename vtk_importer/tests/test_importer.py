@@ -13,21 +13,14 @@ import shutil
 import struct
 import sys
 
-from lib3dsc.vtk import vtk3DSReader, vtk3DSSceneImporter
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the mappers' render module)
-from vtkmodules.vtkCommonCore import reference, vtkDoubleArray, vtkOutputWindow
-from vtkmodules.vtkRenderingCore import vtkProp, vtkRenderWindow, vtkTexture
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "vtk_reader", "tests"))
+from checks import Checks  # noqa: E402
+from lib3dsc.vtk import vtk3DSReader, vtk3DSSceneImporter  # noqa: E402
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401,E402  (the mappers' render module)
+from vtkmodules.vtkCommonCore import reference, vtkDoubleArray, vtkOutputWindow  # noqa: E402
+from vtkmodules.vtkRenderingCore import vtkProp, vtkRenderWindow, vtkTexture  # noqa: E402
 
-failures = []
-checks = 0
-
-
-def check(ok, what):
-    global checks
-    checks += 1
-    if not ok:
-        failures.append(what)
-        print("FAIL:", what)
+check = Checks()
 
 
 def close(a, b, tol=1e-5):
@@ -298,8 +291,8 @@ def main(data, work):
     camera_file(data, work)
     animated_ship(data)
     spot_lights(data)
-    print("%d checks, %d failed" % (checks, len(failures)))
-    return 1 if failures else 0
+    print("test_importer: %d checks, %d failed" % (check.count, len(check.failures)))
+    return 1 if check.failures or not check.count else 0
 
 
 if __name__ == "__main__":

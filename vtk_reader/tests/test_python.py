@@ -8,21 +8,13 @@ import math
 import os
 import sys
 
+from checks import Checks
 from lib3dsc.vtk import vtk3DSReader
 from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow
 from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
 
-failures = []
-checks = 0
-
-
-def check(ok, what):
-    global checks
-    checks += 1
-    if not ok:
-        failures.append(what)
-        print("FAIL:", what)
+check = Checks()
 
 
 def read(path, **options):
@@ -120,8 +112,8 @@ def main(data):
     check(reader.GetErrorCode() != 0 and out.GetNumberOfPartitionedDataSets() == 0, "damaged file rejected")
     check(vtk3DSReader.CanReadFile(os.path.join(data, "invalid/not-3ds/PAM.PRJ")) == 0, "CanReadFile: not 3DS")
 
-    print("test_python: %d checks, %d failed (%s)" % (checks, len(failures), vtk3DSReader.__module__))
-    return 1 if failures or not checks else 0
+    print("test_python: %d checks, %d failed (%s)" % (check.count, len(check.failures), vtk3DSReader.__module__))
+    return 1 if check.failures or not check.count else 0
 
 
 if __name__ == "__main__":
