@@ -72,6 +72,7 @@ struct vtk3DSSceneImporter::Internals
   vtkIdType activeCamera = 0;
   bool animationEnabled = false;
   vtkRenderer* renderer = nullptr; // the one imported into (not owned)
+  vtkSmartPointer<vtkCamera> ownCamera; // the renderer's active camera before a file's
 
   void Clear()
   {
@@ -82,8 +83,11 @@ struct vtk3DSSceneImporter::Internals
           this->renderer->RemoveActor(a);
       for (vtkLight* l : this->lights)
         this->renderer->RemoveLight(l);
+      if (this->ownCamera)
+        this->renderer->SetActiveCamera(this->ownCamera);
     }
     this->renderer = nullptr;
+    this->ownCamera = nullptr;
     this->warnings.clear();
     this->scene = lib3dsc::Scene();
     this->placer.reset();
@@ -95,16 +99,26 @@ struct vtk3DSSceneImporter::Internals
     this->lights.clear();
   }
 
-  // The actors of instance inst drawing mesh `mesh` (replacing those it had).
+  // The actors of instance inst drawing mesh `mesh`: those it has are kept
+  // (a morph changes their mapper and material), one per part.
   void MakeActors(Instance& inst, uint32_t mesh)
   {
-    for (vtkActor* a : inst.actors)
-      this->renderer->RemoveActor(a);
-    inst.actors.clear();
-    inst.mesh = mesh;
-    for (const MeshPart& part : this->parts[mesh])
+    const std::vector<MeshPart>& parts = this->parts[mesh];
+    while (inst.actors.size() > parts.size())
     {
-      auto actor = vtkSmartPointer<vtkActor>::New();
+      this->renderer->RemoveActor(inst.actors.back());
+      inst.actors.pop_back();
+    }
+    while (inst.actors.size() < parts.size())
+    {
+      inst.actors.push_back(vtkSmartPointer<vtkActor>::New());
+      this->renderer->AddActor(inst.actors.back());
+    }
+    inst.mesh = mesh;
+    for (size_t p = 0; p < parts.size(); ++p)
+    {
+      const MeshPart& part = parts[p];
+      vtkActor* actor = inst.actors[p];
       actor->SetMapper(part.mapper);
       const bool known = part.material >= 0 && size_t(part.material) < this->materials.size();
       const vtk3ds::ImportedMaterial* m = known ? &this->materials[size_t(part.material)] : nullptr;
@@ -117,9 +131,11 @@ struct vtk3DSSceneImporter::Internals
         actor->SetPropertyKeys(keys);
       }
       else
+      {
         actor->SetProperty(m ? m->property.Get() : this->defaultProperty.Get());
-      this->renderer->AddActor(actor);
-      inst.actors.push_back(actor);
+        actor->SetTexture(nullptr);
+        actor->SetPropertyKeys(nullptr);
+      }
     }
   }
 
@@ -159,10 +175,17 @@ struct vtk3DSSceneImporter::Internals
       vtk3ds::SetLight(this->lights[l], posed.lights[l], posed.lightHidden[l] != 0);
   }
 
+  // The file's camera activeCamera, or (negative) the renderer's own again.
   void UseCamera()
   {
-    if (this->renderer && this->activeCamera >= 0 && size_t(this->activeCamera) < this->cameras.size())
+    if (!this->renderer)
+      return;
+    if (!this->ownCamera)
+      this->ownCamera = this->renderer->GetActiveCamera();
+    if (this->activeCamera >= 0 && size_t(this->activeCamera) < this->cameras.size())
       this->renderer->SetActiveCamera(this->cameras[size_t(this->activeCamera)]);
+    else
+      this->renderer->SetActiveCamera(this->ownCamera);
   }
 };
 

@@ -166,8 +166,7 @@ def camera_file(data, work):
     check(imp.GetNumberOfCameras() == 1, "camera: one")
     check(imp.GetCameraName(0) == "Cam\u00e9ra01", "camera name through to_utf8: %r" % imp.GetCameraName(0))
     cam = imp.GetRenderer().GetActiveCamera()
-    check(cam is imp.GetFileCamera(0) or cam.GetPosition() == imp.GetFileCamera(0).GetPosition(),
-          "camera 0 active by default")
+    check(cam is imp.GetFileCamera(0), "camera 0 active by default")
     # 3dsc dump: camera node position key 0 (-65.8677063 16.1213074 0), target
     # node key 0 (14.4292145 28.2158966 0), FOV key 45, roll key 0.
     check(close(cam.GetPosition(), (-65.8677063, 16.1213074, 0), 1e-4), "camera position %r" % (cam.GetPosition(),))
@@ -196,6 +195,10 @@ def camera_file(data, work):
     check(close(cam.GetFocalPoint(), (14.4292145, 28.2158966, 0), 1e-3), "frame 30: target key 1")
     imp.UpdateTimeStep(2.0)  # frame 60: target key 2
     check(close(cam.GetFocalPoint(), (100.410049, 28.2158966, 0), 1e-3), "frame 60: target key 2")
+    imp.SetCamera(-1)
+    check(imp.GetRenderer().GetActiveCamera() is not imp.GetFileCamera(0), "SetCamera(-1): the renderer's own camera")
+    imp.SetCamera(0)
+    check(imp.GetRenderer().GetActiveCamera() is imp.GetFileCamera(0), "SetCamera(0): the file's camera")
     imp = imported(path, frame_rate=15)
     ok = imp.GetTemporalInformation(0, 1.0, n, rng, steps)
     check(ok and close(rng, (0, 20)) and steps.GetNumberOfTuples() == 21, "FrameRate 15: 0..20 s")
