@@ -108,6 +108,21 @@ def foreground_box(rgb):
     return (xs.min(), xs.max(), ys.min(), ys.max())
 
 
+def stored_mesh(path, name):
+    """The mesh object of that name as stored (vtk3DSReader AsStored, the file's vertices)."""
+    reader = vtk3DSReader()
+    reader.SetFileName(path)
+    reader.SetPlacementToAsStored()
+    reader.ComputeNormalsOff()
+    reader.Update()
+    out = reader.GetOutput()
+    for i in range(out.GetNumberOfPartitionedDataSets()):
+        poly = out.GetPartition(i, 0)
+        if poly.GetFieldData().GetAbstractArray("ObjectName").GetValue(0) == name:
+            return poly
+    raise SystemExit("%s: no mesh %s" % (path, name))
+
+
 def triangles(poly):
     return [[poly.GetCell(f).GetPointId(k) for k in range(3)] for f in range(poly.GetNumberOfCells())]
 
@@ -232,14 +247,7 @@ def camera_view(data):
     pin = Pinhole((-65.8677063, 16.1213074, 0), (14.4292145, 28.2158966, 0), (0, 0, 1), 45, True, w, h)
     # Box01: node position key (10.5413103, -0.854701042, 0), no rotation or
     # scale; mesh matrix the identity axes at that same origin: drawn as stored.
-    reader = vtk3DSReader()
-    reader.SetFileName(path)
-    reader.SetPlacementToAsStored()
-    reader.ComputeNormalsOff()
-    reader.Update()
-    out = reader.GetOutput()
-    box = [out.GetPartition(i, 0) for i in range(out.GetNumberOfPartitionedDataSets())
-           if out.GetPartition(i, 0).GetFieldData().GetAbstractArray("ObjectName").GetValue(0) == "Box01"][0]
+    box = stored_mesh(path, "Box01")
     origin, position = (10.5413103, -0.854701042, 0), (10.5413103, -0.854701042, 0)
     placed = [sub(p, sub(origin, position)) for p in mesh_points(box)]
     tris = triangles(box)
@@ -304,14 +312,7 @@ def animated(data):
     q = qmul(quat(-0.349999994, (0, 0, 1)), quat(-1.65638196, (0.917878449, -0.280623615, -0.280623645)))
     r = qmatrix(q)
     pos = (-191.171753, 139.964569, -10.8875523)
-    reader = vtk3DSReader()
-    reader.SetFileName(path)
-    reader.SetPlacementToAsStored()
-    reader.ComputeNormalsOff()
-    reader.Update()
-    out = reader.GetOutput()
-    part = [out.GetPartition(i, 0) for i in range(out.GetNumberOfPartitionedDataSets())
-            if out.GetPartition(i, 0).GetFieldData().GetAbstractArray("ObjectName").GetValue(0) == "siipi2"][0]
+    part = stored_mesh(path, "siipi2")
     mm = [part.GetFieldData().GetArray("MeshMatrix").GetValue(k) for k in range(12)]
     inv, det = invert_affine([mm[0:3], mm[3:6], mm[6:9]], mm[9:12])
     check(det > 0, "siipi2: a mesh matrix of positive determinant (no load-time mirror)")
