@@ -15,7 +15,8 @@ for group in "$@"; do
     bench) pkgs+=(lib3ds-dev libassimp-dev hyperfine time) ;;
     openmesh) pkgs+=(libopenmesh-dev libopenmesh-apps) ;;
     # VTK 9.1 and its Python modules, for vtk3DSReader and its wrapping
-    vtk) pkgs+=(libvtk9-dev python3-vtk9) ;;
+    # xvfb, xauth, libgl1-mesa-dri: the importer's render tests (vtk_importer/)
+    vtk) pkgs+=(libvtk9-dev python3-vtk9 xvfb xauth libgl1-mesa-dri) ;;
     # python3-paraview is not installable next to python3-vtk9; the plugin build unpacks its .deb
     paraview) pkgs+=(paraview paraview-dev xvfb xauth openmpi-bin) ;;
     # MeshLab 2020.09 and what its IO plugin's build (headers via apt-get source) and tests need

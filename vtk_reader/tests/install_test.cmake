@@ -12,7 +12,7 @@ if(EXISTS "${PREFIX}/${PYDEST}/lib3dsc/__init__.py")
   message(FATAL_ERROR "installed: ${PYDEST}/lib3dsc/__init__.py")
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH "PYTHONPATH=${PREFIX}/${PYDEST}"
-    ${PYTHON} -c "from lib3dsc.vtk import vtk3DSReader; import lib3dsc.vtk as m; print(m.__file__)"
+    ${PYTHON} -c "from lib3dsc.vtk import vtk3DSReader, vtk3DSSceneImporter; import lib3dsc.vtk as m; print(m.__file__)"
   RESULT_VARIABLE rc OUTPUT_VARIABLE where ERROR_VARIABLE err)
 string(FIND "${where}" "${PREFIX}/" at)
 if(rc OR NOT at EQUAL 0)
