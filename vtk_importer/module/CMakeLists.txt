@@ -19,5 +19,7 @@ vtk_module_include(lib3dsc::VTKImporter PUBLIC "$<BUILD_INTERFACE:${importer_dir
 # static, linked in, kept out of the export set as the reader keeps it.
 vtk_module_link(lib3dsc::VTKImporter PRIVATE lib3dsc::VTKReader "$<BUILD_INTERFACE:lib3dsc::cxx>")
 vtk_module_compile_options(lib3dsc::VTKImporter PRIVATE ${LIB3DSC_CXX_WARNINGS})
+# Installed beside lib3dscVTK.so, which it finds there ($ORIGIN): a program's
+# own runpath does not reach the libraries its libraries need.
 set_target_properties(VTKImporter PROPERTIES OUTPUT_NAME 3dscVTKImporter
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} INSTALL_RPATH "$ORIGIN")
