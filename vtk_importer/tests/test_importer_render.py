@@ -11,6 +11,7 @@ background colour.  PICTURE, when given, is written from the textured scene
 """
 import math
 import os
+import struct
 import sys
 
 import numpy
@@ -64,9 +65,11 @@ class Pinhole:
         return (self.w / 2.0 + self.f * dot(d, self.right) / z, self.h / 2.0 + self.f * dot(d, self.up) / z)
 
 
-def importer(path, w, h):
+def importer(path, w, h, search=()):
     imp = vtk3DSSceneImporter()
     imp.SetFileName(path)
+    for folder in search:
+        imp.AddTextureSearchPath(folder)
     window = vtkRenderWindow()
     window.SetOffScreenRendering(1)
     window.SetMultiSamples(0)
@@ -170,10 +173,11 @@ def mesh_points(poly, matrix=None):
     return out
 
 
-def textured(data, work, picture):
-    path = os.path.join(data, "assimp", "models", "3DS", "cube_with_diffuse_texture.3DS")
+def textured(data, path, picture=None, u_offset=0.0, what="textured"):
+    """The cube of cube_with_diffuse_texture.3DS (at path, its texture in its
+    folder or data's), each flat-coloured texel where its UV + (u_offset, 0) puts it."""
     w = h = 240
-    imp = importer(path, w, h)
+    imp = importer(path, w, h, search=[os.path.join(data, "assimp", "models", "3DS")])
     actor = imp.GetRenderer().GetActors().GetItemAsObject(0)
     poly = actor.GetMapper().GetInput()
     points = mesh_points(poly)
@@ -217,7 +221,7 @@ def textured(data, work, picture):
                 k = 10 - i - j
                 wt = (i / 10, j / 10, k / 10)
                 p = [sum(wt[c] * v[c][a] for c in range(3)) for a in range(3)]
-                u = sum(wt[c] * uv[c][0] for c in range(3)) % 1.0
+                u = (sum(wt[c] * uv[c][0] for c in range(3)) + u_offset) % 1.0
                 t = sum(wt[c] * uv[c][1] for c in range(3)) % 1.0
                 tx, ty = int(u * tw), int(t * th)
                 patch = tex[max(0, ty - 6):ty + 7, max(0, tx - 6):tx + 7].reshape(-1, 3)
@@ -228,14 +232,14 @@ def textured(data, work, picture):
                 want = patch[0]
                 sampled += 1
                 colours.add(tuple(want))
-                check(abs(px - want).max() <= 6, "textured: pixel (%d, %d) %s, texel (%d, %d) %s"
-                      % (int(x), int(y), list(px), tx, ty, list(want)))
-    check(sampled >= 40, "textured: %d flat texel samples checked" % sampled)
-    check(len(colours) == 3, "textured: three faces' colours seen: %r" % sorted(colours))
+                check(abs(px - want).max() <= 6, "%s: pixel (%d, %d) %s, texel (%d, %d) %s"
+                      % (what, int(x), int(y), list(px), tx, ty, list(want)))
+    check(sampled >= 40, "%s: %d flat texel samples checked" % (what, sampled))
+    check(len(colours) >= 3, "%s: three faces' colours or more seen: %r" % (what, sorted(colours)))
     bg = [round(c * 255) for c in BACKGROUND]
     check(all(abs(rgb[y, x] - bg).max() <= 1 for x, y in ((0, 0), (w - 1, 0), (0, h - 1), (w - 1, h - 1))),
-          "textured: background in the corners")
-    silhouette_matches("textured", rgb, pin, points, triangles(poly))
+          "%s: background in the corners" % what)
+    silhouette_matches(what, rgb, pin, points, triangles(poly))
 
 
 def camera_view(data):
@@ -347,7 +351,18 @@ def animated(data):
 def main(data, work, picture=None):
     vtkOutputWindow.GetInstance().SetDisplayModeToNever()
     os.makedirs(work, exist_ok=True)
-    textured(data, work, picture)
+    cube = os.path.join(data, "assimp", "models", "3DS", "cube_with_diffuse_texture.3DS")
+    textured(data, cube, picture)
+    # A copy whose map has a U offset of 0.25 (the blur chunk @247 of 3dsc dump
+    # turned MAT_MAP_UOFFSET), its texture found through the search path: the
+    # texture transform moves every texel by a quarter of the image.
+    raw = bytearray(open(cube, "rb").read())
+    check(raw[247:249] == struct.pack("<H", 0xA353) and raw[253:257] == struct.pack("<f", 0), "cube: blur chunk @247")
+    raw[247:249] = struct.pack("<H", 0xA358)
+    raw[253:257] = struct.pack("<f", 0.25)
+    shifted = os.path.join(work, "cube-offset.3ds")
+    open(shifted, "wb").write(bytes(raw))
+    textured(data, shifted, u_offset=0.25, what="U offset 0.25")
     camera_view(data)
     animated(data)
     print("test_importer_render: %d checks, %d failed" % (check.count, len(check.failures)))
