@@ -103,21 +103,21 @@ struct vtk3DSSceneImporter::Internals
   // (a morph changes their mapper and material), one per part.
   void MakeActors(Instance& inst, uint32_t mesh)
   {
-    const std::vector<MeshPart>& parts = this->parts[mesh];
-    while (inst.actors.size() > parts.size())
+    const std::vector<MeshPart>& meshParts = this->parts[mesh];
+    while (inst.actors.size() > meshParts.size())
     {
       this->renderer->RemoveActor(inst.actors.back());
       inst.actors.pop_back();
     }
-    while (inst.actors.size() < parts.size())
+    while (inst.actors.size() < meshParts.size())
     {
       inst.actors.push_back(vtkSmartPointer<vtkActor>::New());
       this->renderer->AddActor(inst.actors.back());
     }
     inst.mesh = mesh;
-    for (size_t p = 0; p < parts.size(); ++p)
+    for (size_t p = 0; p < meshParts.size(); ++p)
     {
-      const MeshPart& part = parts[p];
+      const MeshPart& part = meshParts[p];
       vtkActor* actor = inst.actors[p];
       actor->SetMapper(part.mapper);
       const bool known = part.material >= 0 && size_t(part.material) < this->materials.size();
@@ -154,10 +154,10 @@ struct vtk3DSSceneImporter::Internals
         this->MakeActors(inst, d.mesh);
       vtkNew<vtkMatrix4x4> matrix;
       matrix->DeepCopy(d.transform.data());
-      std::vector<MeshPart>& parts = this->parts[d.mesh];
-      for (size_t p = 0; p < parts.size(); ++p)
+      std::vector<MeshPart>& meshParts = this->parts[d.mesh];
+      for (size_t p = 0; p < meshParts.size(); ++p)
       {
-        MeshPart& part = parts[p];
+        MeshPart& part = meshParts[p];
         if (d.mirrors && !part.rewound)
           part.rewound = MapperOf(vtk3ds::Rewound(part.poly));
         vtkActor* actor = inst.actors[p];
