@@ -35,7 +35,9 @@ void SetCamera(vtkCamera* cam, const lib3dsc::Camera& c, double viewAngle)
   else
     cam->SetViewUp(0, 0, 1);
   cam->OrthogonalizeViewUp();
-  cam->Roll(double(c.roll));
+  // 3DS roll turns the up vector towards the camera's left (lib3ds 1.3's
+  // lib3ds_matrix_camera): vtkCamera::Roll turns it the other way.
+  cam->Roll(-double(c.roll));
   cam->UseHorizontalViewAngleOn();
   if (std::isfinite(viewAngle) && viewAngle > 0) // a lens of 0 has none: VTK's default stays
     cam->SetViewAngle(viewAngle);

@@ -13,7 +13,7 @@ namespace vtk3ds
 {
 
 // Sets cam to look from the camera's position at its target, Z up, rolled by
-// its roll, with a horizontal view angle (UseHorizontalViewAngle) of
+// its roll (as lib3ds rolls: the up vector towards the left), with a horizontal view angle (UseHorizontalViewAngle) of
 // viewAngle degrees.
 void SetCamera(vtkCamera* cam, const lib3dsc::Camera& c, double viewAngle);
 

@@ -208,6 +208,28 @@ def camera_file(data, work):
           "FrameRate 15: 2 s is frame 30")
 
 
+def rolled_camera(data):
+    # CameraRollAnim.3ds (3dsc dump): roll keys -0.0532355011 at frame 0 and
+    # -77.3054428 at 120, the camera and target level (z 22.7776241 both).
+    imp = imported(os.path.join(data, "assimp", "models", "3DS", "CameraRollAnim.3ds"))
+    imp.EnableAnimation(0)
+    imp.UpdateTimeStep(4.0)
+    cam = imp.GetFileCamera(0)
+    # lib3ds 1.3's lib3ds_matrix_camera(pos, target, roll) turns the level up
+    # vector u about the view by roll towards the left: u' = cos(roll) u - sin(roll) r,
+    # r = forward x u (the camera's right).
+    pos, tgt = (-153.077103, 3.27200508, 22.7776241), (-37.2279053, -0.220475242, 22.7776241)
+    f = [t - p for t, p in zip(tgt, pos)]
+    n = math.sqrt(sum(x * x for x in f))
+    f = [x / n for x in f]
+    u = (0.0, 0.0, 1.0)
+    r = (f[1] * u[2] - f[2] * u[1], f[2] * u[0] - f[0] * u[2], f[0] * u[1] - f[1] * u[0])
+    roll = math.radians(-77.3054428)
+    want = [math.cos(roll) * a - math.sin(roll) * b for a, b in zip(u, r)]
+    check(close(cam.GetViewUp(), want, 1e-4), "roll -77.3 at frame 120: view up %r, lib3ds's %r" % (cam.GetViewUp(), want))
+    check(close(cam.GetPosition(), pos, 1e-3) and close(cam.GetFocalPoint(), tgt, 1e-3), "rolled camera where its keys are")
+
+
 def animated_ship(data):
     path = os.path.join(data, "keyframed", "PXLSHIP-animated.3DS")
     imp = imported(path)
@@ -292,6 +314,7 @@ def main(data, work):
     os.makedirs(work, exist_ok=True)
     textured_cube(data, work)
     camera_file(data, work)
+    rolled_camera(data)
     animated_ship(data)
     spot_lights(data)
     print("test_importer: %d checks, %d failed" % (check.count, len(check.failures)))
