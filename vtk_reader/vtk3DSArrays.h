@@ -10,6 +10,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
+#include "lib3dsc/text.hpp"
+
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -59,13 +61,14 @@ vtkSmartPointer<vtkFloatArray> FloatColumn(
   return a;
 }
 
+// Names and file names from the file: UTF-8 by the scene layer's string rule.
 template <class T, class Get>
 vtkSmartPointer<vtkStringArray> StringColumn(const char* name, const std::vector<T>& rows, Get get)
 {
   auto a = NewStrings(name, vtkIdType(rows.size()));
   for (size_t i = 0; i < rows.size(); ++i)
   {
-    a->SetValue(vtkIdType(i), get(rows[i]));
+    a->SetValue(vtkIdType(i), lib3dsc::to_utf8(get(rows[i])));
   }
   return a;
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtk3DSAssembly.h"
 
+#include "lib3dsc/text.hpp"
+
 #include <map>
 
 namespace vtk3ds
@@ -40,7 +42,7 @@ void BuildAssembly(vtkDataAssembly* assembly, const lib3dsc::Scene& scene,
     }
     visiting[i] = false;
     const lib3dsc::Node& n = nodes[i];
-    std::string label = n.name == "$$$DUMMY" && !n.instance.empty() ? n.instance : n.name;
+    std::string label = lib3dsc::to_utf8(n.name == "$$$DUMMY" && !n.instance.empty() ? n.instance : n.name);
     if (label.empty())
     {
       label = "node";

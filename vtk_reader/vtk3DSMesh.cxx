@@ -104,7 +104,7 @@ vtkSmartPointer<vtkPolyData> MeshToPolyData(
 
   vtkFieldData* fd = poly->GetFieldData();
   auto name = NewStrings("ObjectName", 1);
-  name->SetValue(0, mesh.name);
+  name->SetValue(0, lib3dsc::to_utf8(mesh.name));
   fd->AddArray(name);
   auto matrix = NewArray<vtkFloatArray>("MeshMatrix", 12, 1);
   std::copy(mesh.matrix.begin(), mesh.matrix.end(), matrix->GetPointer(0));

@@ -106,7 +106,7 @@ void PlacePartitions(SceneCache& c, const lib3dsc::Placement& at, int piece, int
     {
       label += "." + d.instance;
     }
-    out.names.push_back(stored ? meshName : label);
+    out.names.push_back(lib3dsc::to_utf8(stored ? meshName : label));
     // a drawing goes with its mesh: on the piece the share plan gave it
     const bool mine = pieces <= 1 || (d.mesh < c.share.meshPiece.size() && c.share.meshPiece[d.mesh] == piece);
     if (!mine || !base || d.hidden)
@@ -176,10 +176,10 @@ void PlacePartitions(SceneCache& c, const lib3dsc::Placement& at, int piece, int
     }
     vtkFieldData* fd = pd->GetFieldData();
     auto node = NewStrings("NodeName", 1);
-    node->SetValue(0, d.node >= 0 ? c.scene.keyframer.nodes[size_t(d.node)].name : std::string());
+    node->SetValue(0, lib3dsc::to_utf8(d.node >= 0 ? c.scene.keyframer.nodes[size_t(d.node)].name : std::string()));
     fd->AddArray(node);
     auto instance = NewStrings("NodeInstance", 1);
-    instance->SetValue(0, d.instance);
+    instance->SetValue(0, lib3dsc::to_utf8(d.instance));
     fd->AddArray(instance);
     auto index = NewArray<vtkIntArray>("NodeIndex", 1, 1);
     index->SetValue(0, d.node);

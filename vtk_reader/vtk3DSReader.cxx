@@ -13,6 +13,8 @@
 #include "vtk3DSPlacement.h"
 #include "vtk3DSSceneCache.h"
 
+#include "lib3dsc/text.hpp"
+
 #include "vtkCompositeDataSet.h"
 #include "vtkDataAssembly.h"
 #include "vtkErrorCode.h"
@@ -187,7 +189,7 @@ int vtk3DSReader::RequestData(
       streamedShare, [&] { mine.clear(); });
     for (const lib3dsc::MeshRef& ref : streamedShare.refs)
     {
-      names.push_back(ref.name);
+      names.push_back(lib3dsc::to_utf8(ref.name));
     }
     parts.assign(names.size(), nullptr);
     for (size_t i = 0; i < mine.size() && i < parts.size(); ++i)

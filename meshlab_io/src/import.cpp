@@ -8,8 +8,9 @@
 
 #include "lib3dsc/placement.hpp"
 #include "lib3dsc/scene.hpp"
+#include "lib3dsc/text.hpp"
+#include "lib3dsc/texture.hpp"
 
-#include <QDir>
 #include <QFileInfo>
 
 #include <cmath>
@@ -144,7 +145,7 @@ public:
         if (any_material)
             result_.mask |= Mask::IOM_FACECOLOR;
 
-        const QDir folder = QFileInfo(QString::fromStdString(path)).absoluteDir();
+        lib3dsc::TextureFinder finder = lib3dsc::TextureFinder::for_model(path);
         for (MeshModel *model : layers_) {
             CMeshO &cm = model->cm;
             Allocator::GetPerMeshAttribute<std::vector<std::string>>(cm, material_names_attribute)() = names;
@@ -153,7 +154,7 @@ public:
             for (size_t i = 0; i < scene.materials.size(); ++i) {
                 const lib3dsc::MapInfo *map = scene.materials[i].find_map(LIB3DSC_CHUNK_MAT_TEXMAP);
                 if (map && !map->file_name.empty())
-                    texture_of[i] = texture_number(cm, map->file_name, folder);
+                    texture_of[i] = texture_number(cm, map->file_name, finder);
             }
             if (any_material)
                 model->Enable(Mask::IOM_FACECOLOR);
@@ -195,18 +196,23 @@ private:
         if (layers_.empty()) {
             layers_.push_back(&target_);
             if (per_object_)
-                target_.setLabel(QString::fromStdString(mesh.name));
+                target_.setLabel(QString::fromStdString(lib3dsc::to_utf8(mesh.name)));
         } else if (per_object_) {
-            layers_.push_back(target_.parent->addNewMesh(target_.fullName(), QString::fromStdString(mesh.name), false));
+            layers_.push_back(
+                target_.parent->addNewMesh(target_.fullName(), QString::fromStdString(lib3dsc::to_utf8(mesh.name)), false));
         }
         return *layers_.back();
     }
 
-    // Index of the texture in cm.textures, added when new.  3DS files come
-    // from DOS: "IMAGE1.JPG" beside a file image1.jpg is taken as that file.
-    int texture_number(CMeshO &cm, const std::string &stored, const QDir &folder)
+    // Index of the texture in cm.textures, added when new: the file's name
+    // as it is on disk beside the model (the scene layer's lookup rule:
+    // "IMAGE1.JPG" finds image1.jpg), else the stored file name.
+    int texture_number(CMeshO &cm, const std::string &stored, lib3dsc::TextureFinder &finder)
     {
-        const std::string name = on_disk(stored, folder);
+        std::string warning;
+        const std::string found = finder.find(stored, &warning);
+        const std::string name = found.empty() ? lib3dsc::texture_file_name(stored)
+                                               : QFileInfo(QString::fromStdString(found)).fileName().toStdString();
         for (size_t i = 0; i < cm.textures.size(); ++i)
             if (cm.textures[i] == name)
                 return int(i);
@@ -216,21 +222,10 @@ private:
             listed = listed || t == name;
         if (!listed) {
             result_.texture_names.push_back(name);
-            if (!QFileInfo::exists(folder.filePath(QString::fromStdString(name))))
-                note("texture file \"" + stored + "\" not found beside the file");
+            if (found.empty())
+                note(warning);
         }
         return int(cm.textures.size() - 1);
-    }
-
-    static std::string on_disk(const std::string &stored, const QDir &folder)
-    {
-        const QString name = QString::fromStdString(stored);
-        if (QFileInfo::exists(folder.filePath(name)))
-            return stored;
-        for (const QString &entry : folder.entryList(QDir::Files))
-            if (entry.compare(name, Qt::CaseInsensitive) == 0)
-                return entry.toStdString();
-        return stored;
     }
 
     void note(const std::string &warning)

@@ -2,6 +2,7 @@
 #include "place.hpp"
 
 #include "import.hpp"  // the per-face material attribute's name
+#include "lib3dsc/text.hpp"
 
 #include <utility>
 
@@ -86,7 +87,7 @@ PlaceCounts place_blocks(const Placement &at, std::vector<StoredBlock> &blocks,
             if (per_object && dst->parent) {
                 const std::string label =
                     d.instance.empty() ? mesh_names[m] + "#" + std::to_string(k + 1) : d.instance;
-                dst = dst->parent->addNewMesh(dst->fullName(), QString::fromStdString(label), false);
+                dst = dst->parent->addNewMesh(dst->fullName(), QString::fromStdString(lib3dsc::to_utf8(label)), false);
                 added_layers.push_back(dst);
             }
             add_copy(blocks[m], stored[m], d, *dst);
