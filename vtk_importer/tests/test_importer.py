@@ -9,6 +9,7 @@ the reader's too (posed lights).
 """
 import math
 import os
+import re
 import shutil
 import struct
 import sys
@@ -17,8 +18,10 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from checks import Checks  # noqa: E402
 from lib3dsc.vtk import vtk3DSReader, vtk3DSSceneImporter  # noqa: E402
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401,E402  (the mappers' render module)
-from vtkmodules.vtkCommonCore import reference, vtkDoubleArray, vtkOutputWindow  # noqa: E402
+from vtkmodules.vtkCommonCore import reference, vtkCommand, vtkDoubleArray, vtkOutputWindow  # noqa: E402
 from vtkmodules.vtkRenderingCore import vtkProp, vtkRenderWindow, vtkTexture  # noqa: E402
+from vtkmodules.util.misc import calldata_type  # noqa: E402
+from vtkmodules.util.vtkConstants import VTK_STRING  # noqa: E402
 
 check = Checks()
 
@@ -309,6 +312,27 @@ def spot_lights(data):
     check(len(w) == 2 and all("not found" in x for x in w), "PEILI: two missing textures listed: %r" % w)
 
 
+def damaged(data):
+    # A file the parser rejects: the core's message as an error, nothing imported.
+    name = os.path.join("invalid", "utf8-mangled", "portalgun.3ds")
+    imp = vtk3DSSceneImporter()
+    imp.SetFileName(os.path.join(data, name))
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    imp.SetRenderWindow(window)
+    errors = []
+
+    @calldata_type(VTK_STRING)
+    def on_error(obj, event, message):
+        errors.append(message)
+    imp.AddObserver(vtkCommand.ErrorEvent, on_error)
+    imp.Update()
+    check(len(errors) == 1 and re.search(r"Cannot read .*: offset [0-9]+ \(0x[0-9A-F]+\): [0-9A-F/]+: ", errors[0]),
+          "%s: one error with the offset and chunk path: %r" % (name, errors))
+    check(imp.GetRenderer().GetActors().GetNumberOfItems() == 0 and imp.GetNumberOfCameras() == 0,
+          "%s: nothing imported" % name)
+
+
 def main(data, work):
     vtkOutputWindow.GetInstance().SetDisplayModeToNever()  # warnings are checked through GetWarning
     os.makedirs(work, exist_ok=True)
@@ -317,6 +341,7 @@ def main(data, work):
     rolled_camera(data)
     animated_ship(data)
     spot_lights(data)
+    damaged(data)
     print("test_importer: %d checks, %d failed" % (check.count, len(check.failures)))
     return 1 if check.failures or not check.count else 0
 
