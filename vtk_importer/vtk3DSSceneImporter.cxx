@@ -139,8 +139,9 @@ struct vtk3DSSceneImporter::Internals
     }
   }
 
-  // Actors, cameras and lights where the keyframer has them at frame.
-  void PlaceAt(double frame)
+  // Actors, cameras and lights where the keyframer has them at frame; the
+  // placement's warnings (morph targets refused).
+  std::vector<std::string> PlaceAt(double frame)
   {
     lib3dsc::PlaceOptions opt;
     opt.frame = frame;
@@ -173,6 +174,7 @@ struct vtk3DSSceneImporter::Internals
       vtk3ds::SetCamera(this->cameras[c], posed.cams[c], double(posed.fovs[c]));
     for (size_t l = 0; l < this->lights.size(); ++l)
       vtk3ds::SetLight(this->lights[l], posed.lights[l], posed.lightHidden[l] != 0);
+    return at.warnings;
   }
 
   // The file's camera activeCamera, or (negative) the renderer's own again.
@@ -319,7 +321,11 @@ void vtk3DSSceneImporter::ImportLights(vtkRenderer* renderer)
 void vtk3DSSceneImporter::ImportEnd()
 {
   Internals& in = *this->Internal;
-  in.PlaceAt(this->CurrentFrame);
+  for (const std::string& w : in.PlaceAt(this->CurrentFrame))
+  {
+    in.warnings.push_back(lib3dsc::to_utf8(w));
+    vtkWarningMacro(<< this->FileName << ": " << in.warnings.back());
+  }
   in.UseCamera();
   if (in.renderer)
     in.renderer->ResetCameraClippingRange();

@@ -64,7 +64,8 @@ public:
   ///@}
 
   /// The warnings of the last Read (textures missing or unreadable, the
-  /// file's lenient-mode warnings), one line each, UTF-8.
+  /// file's lenient-mode warnings, the keyframer's and the first placement's),
+  /// one line each, UTF-8.
   int GetNumberOfWarnings();
   const char* GetWarning(int index);
 
