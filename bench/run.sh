@@ -182,6 +182,9 @@ bench/placement.sh "$vtkreader" "$out/bench-${largest}mb.3ds" "$out/placement.md
 echo "==== ParaView open to ready (bench/paraview.sh, on the largest file)"
 bench/paraview.sh "$build" "$out/bench-${largest}mb.3ds" "$out/paraview.md"
 
+echo "==== ParaView on 1 and 2 ranks, and client/server (bench/paraview_mpi.sh, on the largest file)"
+bench/paraview_mpi.sh "$build" "$out/bench-${largest}mb.3ds" "$out/paraview_mpi.md"
+
 echo "==== results ($output)"
 python3 bench/report.py --env "$out/env.json" --out "$output" "${run_files[@]}"
-{ echo; cat "$out/placement.md"; echo; cat "$out/paraview.md"; } >> "$output"
+{ echo; cat "$out/placement.md"; echo; cat "$out/paraview.md"; echo; cat "$out/paraview_mpi.md"; } >> "$output"
