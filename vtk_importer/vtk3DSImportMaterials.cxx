@@ -9,7 +9,6 @@
 #include <lib3dsc/text.hpp>
 
 #include <algorithm>
-#include <cmath>
 
 namespace vtk3ds
 {
@@ -78,12 +77,10 @@ vtkSmartPointer<vtkProperty> DefaultProperty()
 
 std::array<double, 16> MapTransform(const lib3dsc::MapInfo& map)
 {
-  const double a = double(map.rotation) * std::acos(-1.0) / 180.0;
-  const double c = std::cos(a), s = std::sin(a);
-  const double su = double(map.u_scale), sv = double(map.v_scale);
-  return { { c * su, -s * sv, 0, double(map.u_offset), //
-    s * su, c * sv, 0, double(map.v_offset),             //
-    0, 0, 1, 0,                                          //
+  const std::array<double, 6> m = lib3dsc::map_uv_transform(map);
+  return { { m[0], m[1], 0, m[2], //
+    m[3], m[4], 0, m[5],          //
+    0, 0, 1, 0,                   //
     0, 0, 0, 1 } };
 }
 

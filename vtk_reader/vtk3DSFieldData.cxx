@@ -6,7 +6,6 @@
 #include "vtkIntArray.h"
 #include "vtkUnsignedCharArray.h"
 
-#include <limits>
 #include <string>
 
 namespace vtk3ds
@@ -113,19 +112,6 @@ void AddSceneArrays(vtkFieldData* fd, const lib3dsc::Scene& scene,
   fd->AddArray(StringColumn("Warnings", scene.warnings, [](const std::string& w) { return w; }));
 }
 
-namespace
-{
-// The lens (mm) of a field of view (degrees), and the FOV of a lens, as 3D
-// Studio relates them: 2400 / x (lens 50 mm = 48 degrees; lib3ds 1.3 too).
-// The data/ files from 3D Studio store FOV keys and lenses that agree so.
-// 0 or less gives NaN.
-float LensOrFov(double x)
-{
-  return x > 0 ? float(2400.0 / x) : std::numeric_limits<float>::quiet_NaN();
-}
-
-} // namespace
-
 PosedCamerasAndLights PoseCamerasAndLights(
   const lib3dsc::Scene& scene, const std::vector<lib3dsc::NodePose>& poses)
 {
@@ -134,7 +120,7 @@ PosedCamerasAndLights PoseCamerasAndLights(
   out.cams = scene.cameras;
   out.fovs.resize(out.cams.size());
   for (size_t c = 0; c < out.cams.size(); ++c)
-    out.fovs[c] = LensOrFov(double(out.cams[c].lens));
+    out.fovs[c] = float(lib3dsc::camera_fov_of_lens(double(out.cams[c].lens)));
   out.camHidden.assign(out.cams.size(), 0);
   out.lightHidden.assign(out.lights.size(), 0);
   auto at = [](const lib3dsc::NodePose& p) {
@@ -158,7 +144,7 @@ PosedCamerasAndLights PoseCamerasAndLights(
         if (pose.fov)
         {
           out.fovs[c] = float(*pose.fov);
-          cam.lens = LensOrFov(*pose.fov);
+          cam.lens = float(lib3dsc::camera_lens_of_fov(*pose.fov));
         }
         out.camHidden[c] = pose.hidden ? 1 : 0;
       }

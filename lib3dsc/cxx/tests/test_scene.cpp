@@ -309,6 +309,25 @@ void check_dialects(const std::string &data)
 
 }  // namespace
 
+// The two shared rules of scene.hpp: the map U/V transform and lens <-> FOV.
+void check_rules()
+{
+    lib3dsc::MapInfo map;
+    map.u_scale = 2, map.v_scale = 3, map.u_offset = 0.25f, map.v_offset = -0.5f, map.rotation = 90;
+    const std::array<double, 6> m = lib3dsc::map_uv_transform(map);
+    // (1, 0) scaled to (2, 0), turned a quarter counter-clockwise to (0, 2), offset to (0.25, 1.5)
+    t3::check_near(m[0] * 1 + m[1] * 0 + m[2], 0.25, 1e-12, "map transform: u of (1, 0)");
+    t3::check_near(m[3] * 1 + m[4] * 0 + m[5], 1.5, 1e-12, "map transform: v of (1, 0)");
+    // (0, 1) scaled to (0, 3), turned to (-3, 0), offset to (-2.75, -0.5)
+    t3::check_near(m[0] * 0 + m[1] * 1 + m[2], -2.75, 1e-12, "map transform: u of (0, 1)");
+    t3::check_near(m[3] * 0 + m[4] * 1 + m[5], -0.5, 1e-12, "map transform: v of (0, 1)");
+    const std::array<double, 6> id = lib3dsc::map_uv_transform(lib3dsc::MapInfo{});
+    t3::check(id == std::array<double, 6>{{1, 0, 0, 0, 1, 0}}, "default map: identity");
+    t3::check_near(lib3dsc::camera_fov_of_lens(50), 48.0, 1e-12, "50 mm is 48 degrees");
+    t3::check_near(lib3dsc::camera_lens_of_fov(45), 53.333333333333336, 1e-12, "45 degrees is 53.33 mm");
+    t3::check(std::isnan(lib3dsc::camera_fov_of_lens(0)), "lens 0: NaN");
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -322,5 +341,6 @@ int main(int argc, char **argv)
     check_errors(data);
     check_smoothing();
     check_dialects(data);
+    check_rules();
     return t3::finish("test_scene");
 }

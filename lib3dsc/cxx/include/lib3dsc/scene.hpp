@@ -90,6 +90,12 @@ struct MapInfo {
     uint16_t tiling = 0;         // MAT_MAP_TILING (0xA351) flags, as stored
 };
 
+// What a map's U/V scale, rotation and offset do to a vertex's (u, v), one rule
+// for every adapter: scaled, then turned by `rotation` degrees (counter-
+// clockwise in UV), then offset, T(offset) R(rotation) S(scale).  Row-major 2x3:
+// u' = m[0] u + m[1] v + m[2], v' = m[3] u + m[4] v + m[5].
+std::array<double, 6> map_uv_transform(const MapInfo &map);
+
 // One MAT_ENTRY (0xAFFF), or a placeholder for a name only a face list used.
 struct Material {
     std::string name;            // MAT_NAME (0xA000)
@@ -156,6 +162,15 @@ struct Camera {
     float lens = 0.0f;           // focal length, mm
     float near_range = 0.0f, far_range = 0.0f;  // CAM_RANGES (0x4720), 0 if absent
 };
+
+// A camera's field of view (degrees, horizontal) from its lens (mm), and back:
+// 3D Studio relates them as 2400 / x (50 mm is 48 degrees; lib3ds 1.3 does the
+// same), and the files it and 3ds Max write store lenses and FOV keys that agree
+// so (a 45-degree key beside a 53.33 mm lens), which a 36 mm film model would
+// not give (45 degrees is 43.5 mm there).  NaN for x <= 0.  One rule for every
+// adapter (VTK's camera arrays and importer, glTF).
+double camera_fov_of_lens(double lens_mm);
+double camera_lens_of_fov(double fov_degrees);
 
 // A keyframer node (0xB001..0xB007).  Track keys are not kept here (they
 // are in Scene::keyframer, whose nodes are these, in the same order).
