@@ -65,6 +65,12 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 
+# glTF export (lib3dsc::gltf, 3dsc-gltf): on the scene layer only, so built whenever
+# it is; after tests/, whose peer readers (assimp) its tests use.
+if(TARGET lib3dsc_cxx)
+  add_subdirectory(gltf)
+endif()
+
 # Hardening: the fuzz target's replay tests (any compiler) and libFuzzer
 # build, and the firmware example (host test, or the Cortex-M image).
 if((LIB3DSC_BUILD_TESTS AND BUILD_TESTING) OR LIB3DSC_BUILD_FUZZ)

@@ -1,0 +1,28 @@
+# lib3dsc::gltf, glTF 2.0 export from the scene layer (no VTK), and the
+# 3dsc-gltf tool that `3dsc convert IN OUT.gltf|.glb` runs; built with the
+# scene layer.
+enable_language(CXX)
+
+# By job: the JSON document, the buffer and accessors, meshes, materials and
+# textures, poses of the driven nodes, animation sampling, the scene graph,
+# the .gltf/.glb containers, and the mapping decisions.
+add_library(lib3dsc_gltf STATIC src/json.cpp src/document.cpp src/geometry.cpp src/materials.cpp
+  src/pose.cpp src/animation.cpp src/exporter.cpp src/container.cpp src/mapping.cpp)
+add_library(lib3dsc::gltf ALIAS lib3dsc_gltf)
+target_include_directories(lib3dsc_gltf PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(lib3dsc_gltf PUBLIC lib3dsc::cxx)
+set_target_properties(lib3dsc_gltf PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(lib3dsc_gltf PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+
+add_executable(3dsc-gltf tools/3dsc_gltf.cpp)
+target_link_libraries(3dsc-gltf PRIVATE lib3dsc::gltf)
+target_compile_options(3dsc-gltf PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+# next to 3dsc, which execs it
+if(TARGET 3dsc)
+  set_target_properties(3dsc-gltf PROPERTIES RUNTIME_OUTPUT_DIRECTORY "$<TARGET_FILE_DIR:3dsc>")
+endif()
+install(TARGETS 3dsc-gltf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,286 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// export_scene: the node tree, instances, cameras and lights around the
+// meshes and materials, then the document as JSON.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "animation.hpp"
+#include "document.hpp"
+#include "geometry.hpp"
+#include "lib3dsc/gltf.hpp"
+#include "lib3dsc/placement.hpp"
+#include "lib3dsc/text.hpp"
+#include "materials.hpp"
+#include "pose.hpp"
+
+namespace lib3dsc {
+namespace gltf {
+
+namespace {
+
+json::Value numbers(std::initializer_list<double> v)
+{
+    json::Value a = json::Value::array();
+    for (double x : v)
+        a.push(x);
+    return a;
+}
+
+bool is_identity(const Mat4 &m)
+{
+    return m == mat4_identity();
+}
+
+// glTF matrices are column-major; Mat4 is row-major.
+json::Value column_major(const Mat4 &m)
+{
+    json::Value a = json::Value::array();
+    for (size_t col = 0; col < 4; ++col)
+        for (size_t row = 0; row < 4; ++row)
+            a.push(m[row * 4 + col]);
+    return a;
+}
+
+void set_trs(json::Value &node, const Trs &trs)
+{
+    const auto &t = trs.translation;
+    const auto &s = trs.scale;
+    const Quat &q = trs.rotation;
+    if (t[0] != 0 || t[1] != 0 || t[2] != 0)
+        node["translation"] = numbers({t[0], t[1], t[2]});
+    if (q.w != 1 || q.x != 0 || q.y != 0 || q.z != 0)
+        node["rotation"] = numbers({q.x, q.y, q.z, q.w});
+    if (s[0] != 1 || s[1] != 1 || s[2] != 1)
+        node["scale"] = numbers({s[0], s[1], s[2]});
+}
+
+std::string node_name(const KeyframerNode &n)
+{
+    if (n.chunk_id == LIB3DSC_CHUNK_TARGET_NODE_TAG || n.chunk_id == LIB3DSC_CHUNK_L_TARGET_NODE_TAG)
+        return to_utf8(n.name) + ".target";
+    if (n.instance.empty())
+        return to_utf8(n.name);
+    if (n.is_dummy())
+        return to_utf8(n.instance);
+    return to_utf8(n.name) + "." + to_utf8(n.instance);
+}
+
+// A near plane for every camera: 1e-4 of the stored geometry's diagonal.
+double near_plane(const Scene &scene)
+{
+    float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    bool any = false;
+    for (const Mesh &m : scene.meshes)
+        for (size_t i = 0; i + 2 < m.points.size(); i += 3)
+            for (size_t k = 0; k < 3; ++k) {
+                float x = m.points[i + k];
+                if (!std::isfinite(x))
+                    continue;
+                lo[k] = any ? std::min(lo[k], x) : x;
+                hi[k] = any ? std::max(hi[k], x) : x;
+                if (k == 2)
+                    any = true;
+            }
+    double d = std::sqrt(double(hi[0] - lo[0]) * (hi[0] - lo[0]) + double(hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                         double(hi[2] - lo[2]) * (hi[2] - lo[2]));
+    return d > 0 && std::isfinite(d) ? std::max(d * 1e-4, 1e-6) : 0.01;
+}
+
+void set_children(json::Value &node, const std::vector<size_t> &children)
+{
+    if (!children.empty())
+        node["children"] = json::Value::array_of(children);
+}
+
+}  // namespace
+
+Export export_scene(const Scene &scene, const std::string &model_path, const std::string &out_path,
+                    const ExportOptions &opt)
+{
+    Document doc;
+    KeyframerTree tree(scene.keyframer);
+    Placer placer(scene);
+    PlaceOptions po;
+    po.frame = opt.frame;
+    Placement placed = placer.place(po);
+    for (const std::string &w : tree.warnings())
+        doc.warn(w);
+    Poser poser(scene, tree);
+
+    namespace fs = std::filesystem;
+    std::string out_dir = fs::path(out_path).parent_path().string();
+    TextureFinder finder = TextureFinder::for_model(model_path, opt.texture_path);
+    add_materials(doc, scene, finder, out_dir);
+    std::vector<int> mesh_index = add_meshes(doc, scene);
+
+    std::vector<std::vector<size_t>> children(1);   // per glTF node
+    auto add_node = [&](json::Value node, size_t parent) {
+        size_t i = doc.add_node(std::move(node));
+        children.resize(i + 1);
+        if (i > 0)
+            children[parent].push_back(i);
+        return i;
+    };
+    json::Value root = json::Value::object();
+    root["name"] = "3DS Z up to glTF Y up";
+    root["rotation"] = numbers({yup_rotation[0], yup_rotation[1], yup_rotation[2], yup_rotation[3]});
+    add_node(std::move(root), 0);
+
+    // The keyframer tree, parents before children.
+    std::vector<Driven> driven;
+    const std::vector<KeyframerNode> &kn = scene.keyframer.nodes;
+    std::vector<size_t> gltf_of(kn.size());
+    std::vector<size_t> order(tree.roots());
+    for (size_t k = 0; k < order.size(); ++k)
+        for (size_t c : tree.children(order[k]))
+            order.push_back(c);
+    for (size_t i : order) {
+        json::Value node = json::Value::object();
+        node["name"] = node_name(kn[i]);
+        size_t parent = tree.parent(i) >= 0 ? gltf_of[size_t(tree.parent(i))] : 0;
+        gltf_of[i] = add_node(std::move(node), parent);
+        driven.push_back({Driven::Kind::node, i, gltf_of[i]});
+    }
+
+    // Each drawing node gets a child with the fixed matrix from stored
+    // vertices to its frame (and a visibility node between when it has a hide track).
+    for (const DrawnInstance &d : placed.drawn) {
+        const Mesh &mesh = scene.meshes[d.node_mesh];
+        if (mesh_index[d.node_mesh] < 0)
+            continue;
+        json::Value node = json::Value::object();
+        node["name"] = to_utf8(mesh.name);
+        node["mesh"] = mesh_index[d.node_mesh];
+        if (d.node < 0) {
+            add_node(std::move(node), 0);
+            continue;
+        }
+        size_t n = size_t(d.node), parent = gltf_of[n];
+        if (d.mesh != d.node_mesh)
+            doc.warn("node '" + node_name(kn[n]) + "': morph targets are not exported (its own mesh is drawn)");
+        if (tree.curve(n, LIB3DSC_CHUNK_HIDE_TRACK_TAG)) {
+            json::Value vis = json::Value::object();
+            vis["name"] = node_name(kn[n]) + " (visibility)";
+            parent = add_node(std::move(vis), parent);
+            driven.push_back({Driven::Kind::visibility, n, parent});
+        }
+        Mat4 x = mesh_vertex_transform(mat4_identity(), kn[n].pivot, mesh.matrix);
+        if (!is_identity(x))
+            node["matrix"] = column_major(x);
+        add_node(std::move(node), parent);
+    }
+
+    std::vector<NodePose> poses = poser.poses(placed.frame);
+    double znear = near_plane(scene);
+    for (size_t c = 0; c < scene.cameras.size(); ++c) {
+        json::Value cam = json::Value::object();
+        cam["name"] = to_utf8(scene.cameras[c].name);
+        cam["type"] = "perspective";
+        cam["perspective"]["yfov"] = yfov_from_horizontal(poser.camera_hfov(c, poses));
+        cam["perspective"]["aspectRatio"] = camera_aspect;
+        cam["perspective"]["znear"] = znear;
+        doc.cameras.push(std::move(cam));
+        json::Value node = json::Value::object();
+        node["name"] = to_utf8(scene.cameras[c].name);
+        node["camera"] = c;
+        driven.push_back({Driven::Kind::camera, c, add_node(std::move(node), 0)});
+    }
+    for (size_t l = 0; l < scene.lights.size(); ++l) {
+        const Light &li = scene.lights[l];
+        int kf = poser.links().light[l];
+        json::Value light = json::Value::object();
+        light["name"] = to_utf8(li.name);
+        light["type"] = li.spot ? "spot" : "point";
+        std::array<double, 3> color = {{li.color[0], li.color[1], li.color[2]}};
+        if (kf >= 0 && poses[size_t(kf)].color)
+            color = *poses[size_t(kf)].color;
+        for (double &x : color)
+            x = std::isfinite(x) ? std::min(1.0, std::max(0.0, x)) : 1.0;
+        light["color"] = numbers({color[0], color[1], color[2]});
+        double intensity = li.off ? 0.0 : double(li.multiplier);
+        if (!(intensity >= 0)) {
+            doc.warn("light '" + to_utf8(li.name) + "': multiplier " + std::to_string(li.multiplier) +
+                     " written as intensity 0 (glTF has no negative light)");
+            intensity = 0;
+        }
+        light["intensity"] = intensity;
+        if (li.spot) {
+            double hot = li.hotspot, fall = li.falloff;
+            if (kf >= 0 && poses[size_t(kf)].hotspot)
+                hot = *poses[size_t(kf)].hotspot;
+            if (kf >= 0 && poses[size_t(kf)].falloff)
+                fall = *poses[size_t(kf)].falloff;
+            SpotCone cone = spot_cone(hot, fall);
+            light["spot"]["innerConeAngle"] = cone.inner;
+            light["spot"]["outerConeAngle"] = cone.outer;
+        }
+        doc.lights.push(std::move(light));
+        doc.use_extension("KHR_lights_punctual");
+        json::Value node = json::Value::object();
+        node["name"] = to_utf8(li.name);
+        node["extensions"]["KHR_lights_punctual"]["light"] = l;
+        driven.push_back({Driven::Kind::light, l, add_node(std::move(node), 0)});
+    }
+
+    std::vector<Trs> pose = poser.at(driven, placed.frame);
+    for (size_t i = 0; i < driven.size(); ++i)
+        set_trs(doc.nodes.at(driven[i].gltf_node), pose[i]);
+    for (size_t i = 0; i < children.size(); ++i)
+        set_children(doc.nodes.at(i), children[i]);
+    if (opt.animation && placer.is_animated() && scene.keyframer.has_segment)
+        add_animation(doc, poser, driven, scene.keyframer.segment_start, scene.keyframer.segment_end);
+
+    // The document, empty arrays left out (glTF forbids them).
+    json::Value gl = json::Value::object();
+    gl["asset"]["version"] = "2.0";
+    gl["asset"]["generator"] = "lib3dsc " + std::to_string(LIB3DSC_VERSION_MAJOR) + "." +
+                                std::to_string(LIB3DSC_VERSION_MINOR) + "." + std::to_string(LIB3DSC_VERSION_PATCH) +
+                                " 3dsc-gltf";
+    gl["asset"]["extras"]["master_scale"] = double(scene.master_scale);
+    gl["asset"]["extras"]["frame"] = placed.frame;
+    if (!doc.extensions_used.empty())
+        gl["extensionsUsed"] = json::Value::array_of(doc.extensions_used);
+    if (!doc.lights.empty())
+        gl["extensions"]["KHR_lights_punctual"]["lights"] = std::move(doc.lights);
+    gl["scene"] = 0;
+    json::Value scene_entry = json::Value::object();
+    scene_entry["nodes"] = json::Value::array();
+    scene_entry["nodes"].push(0);
+    gl["scenes"] = json::Value::array();
+    gl["scenes"].push(std::move(scene_entry));
+    auto put = [&](const char *key, json::Value &v) {
+        if (!v.empty())
+            gl[key] = std::move(v);
+    };
+    put("nodes", doc.nodes);
+    put("meshes", doc.meshes);
+    put("materials", doc.materials);
+    put("textures", doc.textures);
+    put("images", doc.images);
+    put("samplers", doc.samplers);
+    put("cameras", doc.cameras);
+    put("animations", doc.animations);
+    put("accessors", doc.accessors);
+    put("bufferViews", doc.buffer_views);
+    while (doc.bin.size() % 4)
+        doc.bin.push_back(0);
+    if (!doc.bin.empty()) {
+        json::Value buffer = json::Value::object();
+        buffer["byteLength"] = doc.bin.size();
+        if (output_kind(out_path) != 2)
+            buffer["uri"] = path_uri(fs::path(out_path).stem().string() + ".bin");
+        gl["buffers"] = json::Value::array();
+        gl["buffers"].push(std::move(buffer));
+    }
+    Export e;
+    e.json = gl.text();
+    e.bin = std::move(doc.bin);
+    e.warnings = std::move(doc.warnings);
+    for (std::string &w : placed.warnings)
+        e.warnings.push_back(std::move(w));
+    return e;
+}
+
+}  // namespace gltf
+}  // namespace lib3dsc
