@@ -21,6 +21,10 @@ static const char usage_text[] =
     "                               extension (runs 3dsc-convert, built with VTK);\n"
     "                               placed by the keyframer (at frame F) unless\n"
     "                               --as-stored\n"
+    "  convert [--frame F] [--strict] [--texture-path DIR]... IN OUT.gltf|OUT.glb\n"
+    "                               write IN as glTF 2.0 (runs 3dsc-gltf, built with\n"
+    "                               the scene layer): node tree, instances,\n"
+    "                               materials, textures, cameras, lights, animation\n"
     "FILE may be - for standard input.  --chunk-size N sets the size of the\n"
     "pieces fed to the parser (default 65536); the output does not depend on it.\n";
 
