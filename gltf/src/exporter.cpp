@@ -145,20 +145,23 @@ Export export_scene(const Scene &scene, const std::string &model_path, const std
 
     // Each drawing node gets a child with the fixed matrix from stored
     // vertices to its frame (and a visibility node between when it has a hide track).
+    // A morph target the node names at the frame is drawn there, as placement
+    // does; the morph itself does not animate.
     for (const DrawnInstance &d : placed.drawn) {
-        const Mesh &mesh = scene.meshes[d.node_mesh];
-        if (mesh_index[d.node_mesh] < 0)
+        const Mesh &mesh = scene.meshes[d.mesh];
+        if (mesh_index[d.mesh] < 0)
             continue;
         json::Value node = json::Value::object();
         node["name"] = to_utf8(mesh.name);
-        node["mesh"] = mesh_index[d.node_mesh];
+        node["mesh"] = mesh_index[d.mesh];
         if (d.node < 0) {
             add_node(std::move(node), 0);
             continue;
         }
         size_t n = size_t(d.node), parent = gltf_of[n];
-        if (d.mesh != d.node_mesh)
-            doc.warn("node '" + node_name(kn[n]) + "': morph targets are not exported (its own mesh is drawn)");
+        if (tree.curve(n, LIB3DSC_CHUNK_MORPH_TRACK_TAG))
+            doc.warn("node '" + node_name(kn[n]) + "': its morph track is not animated (the mesh it names at frame " +
+                     std::to_string(placed.frame) + " is drawn throughout)");
         if (tree.curve(n, LIB3DSC_CHUNK_HIDE_TRACK_TAG)) {
             json::Value vis = json::Value::object();
             vis["name"] = node_name(kn[n]) + " (visibility)";

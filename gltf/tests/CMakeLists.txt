@@ -1,1 +1,28 @@
+# The glTF export's tests: unit checks of real values (test_gltf), and every
+# data file's export through Khronos' validator (npm gltf-validator, pinned in
+# package-lock.json, installed by scripts/test.sh into build/npm) and read back
+# by assimp (test-only peer).
+add_executable(test_gltf test_gltf.cpp)
+target_include_directories(test_gltf PRIVATE ${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+target_link_libraries(test_gltf PRIVATE lib3dsc::gltf lib3dsc_testkit)
+target_compile_options(test_gltf PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+add_test(NAME gltf:unit COMMAND test_gltf ${PROJECT_SOURCE_DIR}/data)
+set_tests_properties(gltf:unit PROPERTIES LABELS adapter)
 
+# tests/ found the peers (its probe_assimp exists)
+if(TARGET probe_assimp)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  add_executable(probe_gltf_assimp probe_gltf_assimp.c)
+  target_include_directories(probe_gltf_assimp SYSTEM PRIVATE ${LIB3DSC_PEER_ASSIMP_INCLUDE})
+  target_link_libraries(probe_gltf_assimp PRIVATE ${LIB3DSC_PEER_ASSIMP})
+  # node and the validator's node_modules: scripts/test.sh runs `npm ci` into build/npm.
+  set(LIB3DSC_GLTF_NODE_MODULES "${PROJECT_SOURCE_DIR}/build/npm/node_modules" CACHE PATH
+      "node_modules holding gltf-validator (scripts/test.sh installs it there)")
+  find_program(LIB3DSC_NODE NAMES node nodejs)
+  add_test(NAME gltf:export COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_gltf.py
+           --data ${PROJECT_SOURCE_DIR}/data --work ${CMAKE_CURRENT_BINARY_DIR}/work
+           --gltf $<TARGET_FILE:3dsc-gltf> --dsc $<TARGET_FILE:3dsc> --facts $<TARGET_FILE:test_gltf>
+           --probe $<TARGET_FILE:probe_gltf_assimp> --node ${LIB3DSC_NODE}
+           --validate ${CMAKE_CURRENT_SOURCE_DIR}/validate.js --node-modules ${LIB3DSC_GLTF_NODE_MODULES})
+  set_tests_properties(gltf:export PROPERTIES LABELS peer)
+endif()

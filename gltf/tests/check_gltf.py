@@ -1,0 +1,102 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The glTF export of every data file the scene layer reads (leniently), as
+.gltf and .glb: Khronos' validator reports no errors, and assimp reads it back
+with lib3dsc's drawn faces (3dsc info --json), placed bounds (test_gltf
+--facts, turned Y up), material names and found texture file names.  Files
+the scene layer refuses must make 3dsc-gltf exit 2 with the core's message."""
+import argparse
+import collections
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "tests"))
+from checking import Checks  # noqa: E402
+
+
+def run(args):
+    return subprocess.run(args, capture_output=True, text=True)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    for name in ("data", "work", "gltf", "dsc", "facts", "probe", "node", "validate", "node-modules"):
+        ap.add_argument("--" + name, required=True)
+    a = ap.parse_args()
+    check = Checks()
+    work = pathlib.Path(a.work)
+    work.mkdir(parents=True, exist_ok=True)
+    check(os.path.isdir(os.path.join(a.node_modules, "gltf-validator")),
+          "gltf-validator installed in %s (scripts/test.sh: npm ci into build/npm)" % a.node_modules)
+    data = pathlib.Path(a.data)
+    files = sorted(p for p in data.rglob("*") if p.suffix.lower() in (".3ds", ".prj"))
+    issue_kinds = collections.Counter()
+    exported = refused = 0
+    for src in files:
+        rel = src.relative_to(data).as_posix()
+        stem = rel.replace("/", "_")
+        facts = run([a.facts, "--facts", str(src)])
+        if facts.returncode != 0:
+            # the scene layer refuses it: so must the tool, with the core's message
+            refused += 1
+            r = run([a.gltf, str(src), str(work / (stem + ".glb"))])
+            check(r.returncode == 2 and facts.stderr.strip() in r.stderr,
+                  "%s: refused with exit 2 and the core's message (%d: %s)" % (rel, r.returncode, r.stderr.strip()))
+            continue
+        want = json.loads(facts.stdout)
+        info = json.loads(run([a.dsc, "info", "--json", str(src)]).stdout)
+        # 3dsc info counts a node's own mesh, placement its morph target there
+        if not want["morphed"]:
+            check(info["drawn_faces"] == want["drawn_faces"],
+                  "%s: 3dsc info drawn faces %s = the placement's %s" % (rel, info["drawn_faces"], want["drawn_faces"]))
+        exported += 1
+        for ext in (".gltf", ".glb"):
+            out = work / (stem + ext)
+            r = run([a.gltf, str(src), str(out)])
+            if not check(r.returncode == 0, "%s%s: 3dsc-gltf exits 0 (%s)" % (rel, ext, r.stderr.strip())):
+                continue
+            v = run([a.node, a.validate, a.node_modules, str(out)])
+            if not check(v.returncode == 0, "%s%s: validator ran (%s)" % (rel, ext, v.stderr.strip())):
+                continue
+            report = json.loads(v.stdout)
+            errors = [m for m in report["messages"] if m["severity"] == 0]
+            check(report["errors"] == 0, "%s%s: validator errors %s" % (rel, ext, errors[:5]))
+            for m in report["messages"]:
+                issue_kinds[(("error", "warning", "info", "hint")[m["severity"]], m["code"])] += 1
+            p = run([a.probe, str(out)])
+            if not check(p.returncode == 0, "%s%s: assimp reads it (%s)" % (rel, ext, p.stderr.strip())):
+                continue
+            got = json.loads(p.stdout)
+            check(got["drawn_faces"] == want["drawn_faces"],
+                  "%s%s: assimp's drawn faces %d = lib3dsc's %d" % (rel, ext, got["drawn_faces"], want["drawn_faces"]))
+            if want["drawn_faces"]:
+                extent = max(hi - lo for lo, hi in zip(want["bounds"][:3], want["bounds"][3:]))
+                tol = max(1e-5 * extent, 1e-5)
+                check(all(abs(g - w) <= tol for g, w in zip(got["bounds"], want["bounds"])),
+                      "%s%s: bounds %s = lib3dsc's placed %s (Y up)" % (rel, ext, got["bounds"], want["bounds"]))
+            # assimp keeps the materials primitives use, plus an unnamed default
+            # for primitives without one
+            check(set(got["materials"]) - {""} == set(want["materials"]) - {""},
+                  "%s%s: material names %s = %s" % (rel, ext, got["materials"], want["materials"]))
+            check(sorted(os.path.basename(t) for t in got["textures"]) == sorted(want["textures"]),
+                  "%s%s: texture files %s = found %s" % (rel, ext, got["textures"], want["textures"]))
+    # 3dsc convert runs 3dsc-gltf for .gltf/.glb (any case): the same bytes
+    src = data / "assimp/models/3DS/test1.3ds"
+    direct = work / "convert-direct.glb"
+    run([a.gltf, str(src), str(direct), "--frame", "0"])
+    for name in ("convert-via.glb", "convert-via.GLB"):
+        via = work / name
+        r = run([a.dsc, "convert", "--frame", "0", str(src), str(via)])
+        check(r.returncode == 0 and via.read_bytes() == direct.read_bytes(),
+              "3dsc convert IN %s writes what 3dsc-gltf does (%s)" % (name, r.stderr.strip()))
+    r = run([a.dsc, "convert", str(src), str(work / "convert-via.gltf")])
+    check(r.returncode == 0 and (work / "convert-via.bin").is_file(), "3dsc convert IN OUT.gltf writes OUT.bin too")
+    check(exported >= 40 and refused >= 1, "%d files exported, %d refused" % (exported, refused))
+    print("validator issue kinds (not errors):", dict(sorted(issue_kinds.items())) or "none")
+    return check.finish("gltf:export")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,311 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Unit checks of the glTF export's real values: the mapping functions, and
+// exports of in-memory scenes and data files read back from the JSON text
+// (member order is the exporter's own, fixed).
+//
+//     test_gltf DATA_DIR              the checks
+//     test_gltf --facts FILE  what lib3dsc says of FILE, as JSON, for
+//                                     check_gltf.py: placed bounds (Y up), drawn
+//                                     faces, material names, found texture files
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "json.hpp"
+#include "lib3dsc/gltf.hpp"
+#include "lib3dsc/placement.hpp"
+#include "lib3dsc/text.hpp"
+#include "lib3dsc/texture.hpp"
+#include "test_support.hpp"
+
+using namespace lib3dsc;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+// The numbers of the array member key that follows anchor in text (empty if absent).
+std::vector<double> numbers_after(const std::string &text, const std::string &anchor, const std::string &key)
+{
+    std::vector<double> out;
+    size_t a = text.find(anchor);
+    if (a == std::string::npos)
+        return out;
+    size_t k = text.find("\"" + key + "\":[", a);
+    if (k == std::string::npos)
+        return out;
+    const char *p = text.c_str() + k + key.size() + 4;
+    while (*p && *p != ']') {
+        char *end = nullptr;
+        out.push_back(std::strtod(p, &end));
+        p = *end == ',' ? end + 1 : end;
+    }
+    return out;
+}
+
+double number_after(const std::string &text, const std::string &anchor, const std::string &key)
+{
+    size_t a = text.find(anchor);
+    size_t k = a == std::string::npos ? a : text.find("\"" + key + "\":", a);
+    if (k == std::string::npos)
+        return std::numeric_limits<double>::quiet_NaN();
+    return std::strtod(text.c_str() + k + key.size() + 3, nullptr);
+}
+
+Key key_at(uint32_t frame, float x, float y, float z, float w = 0)
+{
+    Key k;
+    k.frame = frame;
+    k.value = {{x, y, z, w}};
+    return k;
+}
+
+void check_mappings()
+{
+    // lens 35 mm on 36 mm film: tan(hfov/2) = 18/35; yfov at 4:3 has tan = 13.5/35
+    t3::check_near(gltf::horizontal_fov_deg(35), 54.4322, 1e-4, "hfov of a 35 mm lens (degrees)");
+    t3::check_near(gltf::yfov_from_horizontal(gltf::horizontal_fov_deg(35)), 2 * std::atan(13.5 / 35), 1e-12,
+                   "yfov of a 35 mm lens");
+    t3::check_near(gltf::yfov_from_horizontal(gltf::horizontal_fov_deg(35)), 0.7362616, 1e-6, "yfov of 35 mm, radians");
+    t3::check_near(gltf::horizontal_fov_deg(0), 45, 0, "a lens of 0 gives 45 degrees");
+
+    gltf::SpotCone c = gltf::spot_cone(30, 45);
+    t3::check_near(c.inner, 15 * pi / 180, 1e-12, "hotspot 30 -> inner 15 degrees");
+    t3::check_near(c.outer, 22.5 * pi / 180, 1e-12, "falloff 45 -> outer 22.5 degrees");
+    c = gltf::spot_cone(200, 240);
+    t3::check_near(c.outer, pi / 2, 1e-12, "falloff past 180 clamps to a hemisphere");
+    t3::check(c.inner < c.outer, "inner below outer after clamping");
+    c = gltf::spot_cone(40, 40);
+    t3::check(c.inner < c.outer && c.inner > c.outer * 0.99, "hotspot = falloff: inner just below outer");
+
+    t3::check_near(gltf::flip_v(0.125f), 0.875, 0, "V flip");
+
+    MapInfo m;
+    m.u_scale = 2, m.v_scale = 3, m.u_offset = 0.25f, m.v_offset = 0.5f;
+    gltf::TextureTransform t = gltf::texture_transform(m);
+    t3::check_near(t.scale[0], 2, 0, "texture transform: u scale");
+    t3::check_near(t.scale[1], 3, 0, "texture transform: v scale");
+    t3::check_near(t.offset[0], 0.25, 1e-7, "texture transform: u offset");
+    t3::check_near(t.offset[1], 1 - 0.5 - 3, 1e-7, "texture transform: v offset through the flip");
+    // The flipped transform maps the flipped image of a point where 3DS's maps it.
+    m.rotation = 30;
+    t = gltf::texture_transform(m);
+    double u = 0.3, v = 0.6, th = 30 * pi / 180;
+    double su = 2 * u, sv = 3 * v;   // 3DS: R(theta) S t + o
+    double u3 = std::cos(th) * su - std::sin(th) * sv + 0.25, v3 = std::sin(th) * su + std::cos(th) * sv + 0.5;
+    double gx = t.scale[0] * u, gy = t.scale[1] * (1 - v);   // glTF: T R(-r) S y
+    double ug = std::cos(t.rotation) * gx + std::sin(t.rotation) * gy + t.offset[0];
+    double vg = -std::sin(t.rotation) * gx + std::cos(t.rotation) * gy + t.offset[1];
+    t3::check_near(ug, u3, 1e-6, "rotated transform: u agrees through the flip");
+    t3::check_near(vg, 1 - v3, 1e-6, "rotated transform: v agrees through the flip");
+
+    Material mat;
+    mat.defined = true;
+    mat.diffuse = {{0.5f, 0.25f, 1}};
+    mat.transparency = 0.25f;
+    mat.shininess = 0.75f;
+    mat.self_illum = 0.5f;
+    gltf::PbrMaterial p = gltf::pbr_material(mat);
+    t3::check_near(p.base_color[3], 0.75, 1e-7, "alpha = 1 - transparency");
+    t3::check(p.blend, "transparent material blends");
+    t3::check_near(p.roughness, 0.25, 1e-7, "roughness = 1 - shininess");
+    t3::check_near(p.emissive[1], 0.125, 1e-7, "emissive = diffuse * self-illumination");
+    t3::check_near(p.metallic, 0, 0, "not metal");
+
+    Mat4 look = gltf::look_at({{0, 0, 0}}, {{0, 10, 0}}, 0);
+    t3::check_near(look[2 * 4 + 2], 0, 1e-12, "look along +Y: -Z column has no z");
+    t3::check_near(look[1 * 4 + 2], -1, 1e-12, "look along +Y: node -Z is world +Y");
+    t3::check_near(look[2 * 4 + 1], 1, 1e-12, "look along +Y: node +Y is world +Z (up)");
+}
+
+// A scene in memory: a triangle "tri" with UVs, a Latin-1 material name, a
+// keyframer node moving it from (0,0,0) at 0 to (10,20,30) at 10, a spot.
+Scene small_scene()
+{
+    Scene s;
+    Material m;
+    m.name = "caf\xe9";
+    m.defined = true;
+    m.diffuse = {{1, 0, 0}};
+    s.materials.push_back(m);
+    Mesh mesh;
+    mesh.name = "tri";
+    mesh.points = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    mesh.uvs = {0.25f, 0.125f, 0.25f, 0.125f, 0.25f, 0.125f};
+    mesh.faces = {{0, 1, 2, 7}};
+    mesh.smoothing = {1};
+    mesh.face_material = {0};
+    s.meshes.push_back(mesh);
+    s.mesh_count = 1;
+    Light spot;
+    spot.name = "Spot01";
+    spot.spot = true;
+    spot.position = {{0, 0, 10}};
+    spot.hotspot = 30;
+    spot.falloff = 45;
+    spot.multiplier = 2;
+    s.lights.push_back(spot);
+    Camera cam;
+    cam.name = "Cam01";
+    cam.position = {{0, -10, 0}};
+    cam.lens = 35;
+    s.cameras.push_back(cam);
+    KeyframerNode n;
+    n.chunk_id = LIB3DSC_CHUNK_OBJECT_NODE_TAG;
+    n.name = "tri";
+    Track pos;
+    pos.chunk_id = LIB3DSC_CHUNK_POS_TRACK_TAG;
+    pos.keys = {key_at(0, 0, 0, 0), key_at(10, 10, 20, 30)};
+    n.tracks.push_back(pos);
+    s.keyframer.nodes.push_back(n);
+    s.keyframer.has_segment = true;
+    s.keyframer.segment_start = 0;
+    s.keyframer.segment_end = 10;
+    s.has_frames = true;
+    s.frame_end = 10;
+    return s;
+}
+
+void check_small_scene()
+{
+    Scene s = small_scene();
+    gltf::ExportOptions opt;
+    opt.frame = 5;
+    gltf::Export e = gltf::export_scene(s, "mem/none.3ds", "out.gltf", opt);
+    KeyframerTree tree(s.keyframer);
+    NodePose at5 = tree.evaluate_local(0, 5);
+    std::vector<double> t = numbers_after(e.json, "\"nodes\":[", "translation");
+    t3::check_eq(t.size(), size_t(3), "node translation at frame 5");
+    for (size_t k = 0; k < 3 && k < t.size(); ++k)
+        t3::check_near(t[k], at5.position[k], 1e-12, "node translation = KeyframerTree at frame 5");
+    t3::check_near(t.size() == 3 ? t[1] : 0, 10, 1e-9, "two default keys interpolate linearly (y at 5)");
+    t3::check(e.json.find("\"name\":\"caf\xc3\xa9\"") != std::string::npos, "Latin-1 e-acute written as UTF-8");
+    // TEXCOORD_0 is the third accessor; its min follows the second's max.
+    std::vector<double> uvmin;
+    size_t at = 0;
+    for (int i = 0; i < 3; ++i)
+        at = e.json.find("\"componentType\":5126", at + 1);
+    uvmin = numbers_after(e.json.substr(at), "\"type\":\"VEC2\"", "min");
+    t3::check(uvmin.size() == 2 && std::fabs(uvmin[0] - 0.25) < 1e-7 && std::fabs(uvmin[1] - 0.875) < 1e-7,
+              "TEXCOORD_0 (0.25, 0.125) written as (0.25, 0.875)");
+    t3::check_near(number_after(e.json, "\"type\":\"spot\"", "innerConeAngle"), 15 * pi / 180, 1e-12, "spot inner cone");
+    t3::check_near(number_after(e.json, "\"type\":\"spot\"", "outerConeAngle"), 22.5 * pi / 180, 1e-12, "spot outer cone");
+    t3::check_near(number_after(e.json, "\"KHR_lights_punctual\":{\"lights\"", "intensity"), 2, 0, "intensity = multiplier");
+    t3::check_near(number_after(e.json, "\"perspective\"", "yfov"), 2 * std::atan(13.5 / 35), 1e-12, "camera yfov");
+    t3::check(e.json.find("\"animations\"") != std::string::npos, "a moving node is animated");
+    t3::check(!e.bin.empty() && e.bin.size() % 4 == 0, "the buffer is 4-byte aligned");
+    std::vector<uint8_t> glb = gltf::glb_bytes(e);
+    t3::check(glb.size() % 4 == 0 && glb[0] == 'g' && glb[1] == 'l' && glb[2] == 'T' && glb[3] == 'F', "GLB header");
+    uint32_t total = uint32_t(glb[8]) | uint32_t(glb[9]) << 8 | uint32_t(glb[10]) << 16 | uint32_t(glb[11]) << 24;
+    t3::check_eq(total, glb.size(), "GLB length field");
+}
+
+// RotatingCube.3DS at frame 37: the node's rotation is the keyframer's.
+void check_data_file(const std::string &data)
+{
+    Scene s;
+    if (!t3::check(bool(read_path(data + "/assimp/models/3DS/RotatingCube.3DS", s)), "RotatingCube.3DS reads"))
+        return;
+    gltf::ExportOptions opt;
+    opt.frame = 37;
+    gltf::Export e = gltf::export_scene(s, data + "/assimp/models/3DS/RotatingCube.3DS", "out.glb", opt);
+    KeyframerTree tree(s.keyframer);
+    NodePose p = tree.evaluate_local(0, 37);
+    std::string anchor = "{\"name\":\"" + to_utf8(s.keyframer.nodes[0].name) + "\"";
+    std::vector<double> r = numbers_after(e.json, anchor, "rotation");
+    if (t3::check_eq(r.size(), size_t(4), "RotatingCube node rotation at 37")) {
+        double dot = r[0] * p.rotation.x + r[1] * p.rotation.y + r[2] * p.rotation.z + r[3] * p.rotation.w;
+        t3::check_near(std::fabs(dot), 1, 1e-9, "node rotation = KeyframerTree's at frame 37");
+        t3::check(std::fabs(p.rotation.w) < 0.9999, "the cube has turned at frame 37");
+    }
+    t3::check(e.json.find("\"path\":\"rotation\"") != std::string::npos, "RotatingCube has a rotation channel");
+}
+
+// --facts: lib3dsc's own view of FILE for check_gltf.py.
+int facts(const std::string &file)
+{
+    Scene s;
+    ReadResult r = read_path(file, s);
+    if (!r) {
+        std::fprintf(stderr, "%s\n", r.message.c_str());
+        return 2;
+    }
+    Placement placed = Placer(s).place();
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    uint64_t faces = 0;
+    std::vector<float> xyz;
+    std::vector<bool> used(s.materials.size(), false);
+    size_t morphed = 0;
+    for (const DrawnInstance &d : placed.drawn) {
+        const Mesh &m = s.meshes[d.mesh];
+        morphed += d.mesh != d.node_mesh;
+        for (int32_t f : m.face_material)
+            if (f >= 0 && size_t(f) < used.size())
+                used[size_t(f)] = true;
+        if (d.hidden || m.faces.empty())
+            continue;
+        faces += m.faces.size();
+        place_points(m, d.transform, xyz);
+        for (size_t i = 0; i + 2 < xyz.size(); i += 3) {
+            double p[3] = {xyz[i], xyz[i + 2], -double(xyz[i + 1])};   // Z up -> Y up
+            for (int k = 0; k < 3; ++k) {
+                lo[k] = std::min(lo[k], p[k]);
+                hi[k] = std::max(hi[k], p[k]);
+            }
+        }
+    }
+    std::string out = "{\"drawn_faces\": " + std::to_string(faces) + ", \"morphed\": " + std::to_string(morphed) +
+                      ", \"bounds\": [";
+    char buf[64];
+    for (int k = 0; k < 6; ++k) {
+        std::snprintf(buf, sizeof buf, "%s%.9g", k ? ", " : "", k < 3 ? lo[k] : hi[k - 3]);
+        out += buf;
+    }
+    out += "], \"materials\": [";
+    std::string text;
+    bool first = true;
+    for (size_t i = 0; i < s.materials.size(); ++i) {
+        if (!used[i])
+            continue;
+        text.clear();
+        gltf::json::write_string(to_utf8(s.materials[i].name), text);
+        out += (first ? "" : ", ") + text;
+        first = false;
+    }
+    out += "], \"textures\": [";
+    TextureFinder finder = TextureFinder::for_model(file);
+    first = true;
+    for (size_t i = 0; i < s.materials.size(); ++i) {
+        const MapInfo *map = used[i] ? s.materials[i].find_map(LIB3DSC_CHUNK_MAT_TEXMAP) : nullptr;
+        std::string found = map ? finder.find(map->file_name) : std::string();
+        if (found.empty())
+            continue;
+        text.clear();
+        gltf::json::write_string(std::filesystem::path(found).filename().string(), text);
+        out += (first ? "" : ", ") + text;
+        first = false;
+    }
+    out += "]}";
+    std::puts(out.c_str());
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc == 3 && std::string(argv[1]) == "--facts")
+        return facts(argv[2]);
+    if (argc != 2) {
+        std::fputs("usage: test_gltf DATA_DIR | test_gltf --facts FILE\n", stderr);
+        return 2;
+    }
+    check_mappings();
+    check_small_scene();
+    check_data_file(argv[1]);
+    return t3::finish("gltf");
+}
