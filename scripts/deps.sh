@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages a build needs, if any is missing.
-# Usage: scripts/deps.sh GROUP...   (groups: core, test, python, bench, openmesh, paraview, vtk, meshlab, hardening, fresh)
+# Usage: scripts/deps.sh GROUP...   (groups: core, test, python, bench, gltf, openmesh, paraview, vtk, meshlab, hardening, fresh)
 set -euo pipefail
 
 pkgs=()
@@ -13,6 +13,9 @@ for group in "$@"; do
     # git: python:pip-install copies the tracked files, as a clean clone has them
     python) pkgs+=(python3 python3-venv python3-dev git) ;;
     bench) pkgs+=(lib3ds-dev libassimp-dev hyperfine time) ;;
+    # test-only: node and npm for Khronos' glTF validator (gltf/tests); none when an npm
+    # command exists already (a nodesource nodejs carries its own npm)
+    gltf) command -v npm >/dev/null 2>&1 || pkgs+=(nodejs npm) ;;
     openmesh) pkgs+=(libopenmesh-dev libopenmesh-apps) ;;
     # VTK 9.1 and its Python modules, for vtk3DSReader and its wrapping
     vtk) pkgs+=(libvtk9-dev python3-vtk9) ;;

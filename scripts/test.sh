@@ -12,6 +12,10 @@ scripts/deps.sh meshlab    # the MeshLab plugin and its meshlabserver/Xvfb tests
 scripts/deps.sh python     # the Python package: a venv from Debian's python3 with the pinned test packages
 [ -x build/venv/bin/python ] || /usr/bin/python3 -m venv build/venv
 build/venv/bin/pip install -q -r python/requirements-test.txt
+scripts/deps.sh gltf       # node and npm for Khronos' glTF validator (test-only), pinned by its lock file
+mkdir -p build/npm
+cp gltf/tests/package.json gltf/tests/package-lock.json build/npm/
+(cd build/npm && npm ci --no-audit --no-fund --loglevel=error)
 
 step() { printf '\n==== %s\n' "$*"; }
 ctest_summaries=()

@@ -8,14 +8,27 @@
 namespace lib3dsc {
 namespace gltf {
 
-size_t Document::add_view(const void *data, size_t bytes, int target)
+namespace {
+bool host_is_big_endian()
+{
+    const uint16_t one = 1;
+    unsigned char first;
+    std::memcpy(&first, &one, 1);
+    return first == 0;
+}
+}  // namespace
+
+size_t Document::add_view(const void *data, size_t count, size_t element_size, int target)
 {
     while (bin.size() % 4)
         bin.push_back(0);
-    size_t offset = bin.size();
+    size_t offset = bin.size(), bytes = count * element_size;
     bin.resize(offset + bytes);
     if (bytes)
         std::memcpy(bin.data() + offset, data, bytes);
+    if (element_size > 1 && host_is_big_endian())
+        for (size_t i = offset; i < offset + bytes; i += element_size)
+            std::reverse(bin.begin() + std::ptrdiff_t(i), bin.begin() + std::ptrdiff_t(i + element_size));
     json::Value view = json::Value::object();
     view["buffer"] = 0;
     view["byteOffset"] = offset;
@@ -35,7 +48,7 @@ size_t Document::add_floats(const std::vector<float> &values, size_t ncomp, cons
         hi[i % ncomp] = std::max(hi[i % ncomp], values[i]);
     }
     json::Value acc = json::Value::object();
-    acc["bufferView"] = add_view(values.data(), count * ncomp * sizeof(float), target);
+    acc["bufferView"] = add_view(values.data(), count * ncomp, sizeof(float), target);
     acc["componentType"] = int(component_f32);
     acc["count"] = count;
     acc["type"] = type;
@@ -53,10 +66,10 @@ size_t Document::add_indices(const std::vector<uint32_t> &indices)
     // 65535 is the primitive-restart value of uint16 indices: glTF forbids it.
     if (hi < 65535) {
         std::vector<uint16_t> small(indices.begin(), indices.end());
-        acc["bufferView"] = add_view(small.data(), small.size() * 2, target_element_array_buffer);
+        acc["bufferView"] = add_view(small.data(), small.size(), 2, target_element_array_buffer);
         acc["componentType"] = int(component_u16);
     } else {
-        acc["bufferView"] = add_view(indices.data(), indices.size() * 4, target_element_array_buffer);
+        acc["bufferView"] = add_view(indices.data(), indices.size(), 4, target_element_array_buffer);
         acc["componentType"] = int(component_u32);
     }
     acc["count"] = indices.size();

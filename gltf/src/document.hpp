@@ -34,8 +34,10 @@ struct Document {
     std::vector<uint8_t> bin;
     std::vector<std::string> warnings;
 
-    // A buffer view of the bytes, 4-byte aligned in bin; target 0 for none.
-    size_t add_view(const void *data, size_t bytes, int target);
+    // A buffer view of count elements of element_size bytes (1, 2 or 4), 4-byte
+    // aligned in bin and little-endian as glTF requires (swapped on big-endian
+    // hosts); target 0 for none.
+    size_t add_view(const void *data, size_t count, size_t element_size, int target);
     // An accessor of floats, ncomp per element (type "SCALAR", "VEC2", ...),
     // with the per-component min and max.
     size_t add_floats(const std::vector<float> &values, size_t ncomp, const char *type, int target);
