@@ -93,6 +93,28 @@ def main():
               "3dsc convert IN %s writes what 3dsc-gltf does (%s)" % (name, r.stderr.strip()))
     r = run([a.dsc, "convert", str(src), str(work / "convert-via.gltf")])
     check(r.returncode == 0 and (work / "convert-via.bin").is_file(), "3dsc convert IN OUT.gltf writes OUT.bin too")
+    # lenient by default (warnings on stderr), --strict refuses with the core's message
+    dialect = data / "dialects/room-lists-beside.3ds"
+    r = run([a.gltf, str(dialect), str(work / "lenient.glb")])
+    check(r.returncode == 0 and "warning: offset 788 (0x314): 4D4D/3D3D/4000/4100/4130" in r.stderr,
+          "a damaged file is exported leniently with its warning (%d: %s)" % (r.returncode, r.stderr.strip()))
+    r = run([a.gltf, "--strict", str(dialect), str(work / "strict.glb")])
+    check(r.returncode == 2 and "offset 788 (0x314): 4D4D/3D3D/4000/4100/4130" in r.stderr and
+          not (work / "strict.glb").exists(), "--strict refuses it with exit 2 (%d: %s)" % (r.returncode, r.stderr.strip()))
+    # a texture found through --texture-path: its uri is the file relative to OUT
+    lonely = work / "texture-path" / "cube.3DS"
+    lonely.parent.mkdir(exist_ok=True)
+    lonely.write_bytes((data / "assimp/models/3DS/cube_with_diffuse_texture.3DS").read_bytes())
+    out = work / "texture-path" / "out" / "cube.gltf"
+    out.parent.mkdir(exist_ok=True)
+    r = run([a.gltf, str(lonely), str(out)])
+    check(r.returncode == 0 and "TEST.PNG" in r.stderr and "images" not in json.loads(out.read_text()),
+          "a texture not found: a warning and no image (%s)" % r.stderr.strip())
+    r = run([a.gltf, str(lonely), str(out), "--texture-path", str(data / "assimp/models/3DS")])
+    images = json.loads(out.read_text()).get("images", [])
+    check(r.returncode == 0 and len(images) == 1 and
+          os.path.samefile(out.parent / images[0]["uri"], data / "assimp/models/3DS/test.png"),
+          "--texture-path: the image's uri leads to test.png from OUT's folder (%s)" % images)
     check(exported >= 40 and refused >= 1, "%d files exported, %d refused" % (exported, refused))
     print("validator issue kinds (not errors):", dict(sorted(issue_kinds.items())) or "none")
     return check.finish("gltf:export")
