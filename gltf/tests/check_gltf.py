@@ -20,6 +20,13 @@ def run(args):
     return subprocess.run(args, capture_output=True, text=True)
 
 
+def tolerance(bounds):
+    """assimp composes node matrices in float32: a few ulps of the largest
+    coordinate (ship.3ds sits 32800 units out), plus 1e-5 of the extent."""
+    extent = max(hi - lo for lo, hi in zip(bounds[:3], bounds[3:]))
+    return max(1e-5 * extent + 1e-6 * max(abs(x) for x in bounds), 1e-5)
+
+
 def main():
     ap = argparse.ArgumentParser()
     for name in ("data", "work", "gltf", "dsc", "facts", "probe", "node", "validate", "node-modules"):
@@ -33,7 +40,7 @@ def main():
     data = pathlib.Path(a.data)
     files = sorted(p for p in data.rglob("*") if p.suffix.lower() in (".3ds", ".prj"))
     issue_kinds = collections.Counter()
-    exported = refused = 0
+    exported = refused = animated = 0
     for src in files:
         rel = src.relative_to(data).as_posix()
         stem = rel.replace("/", "_")
@@ -72,8 +79,7 @@ def main():
             check(got["drawn_faces"] == want["drawn_faces"],
                   "%s%s: assimp's drawn faces %d = lib3dsc's %d" % (rel, ext, got["drawn_faces"], want["drawn_faces"]))
             if want["drawn_faces"]:
-                extent = max(hi - lo for lo, hi in zip(want["bounds"][:3], want["bounds"][3:]))
-                tol = max(1e-5 * extent, 1e-5)
+                tol = tolerance(want["bounds"])
                 check(all(abs(g - w) <= tol for g, w in zip(got["bounds"], want["bounds"])),
                       "%s%s: bounds %s = lib3dsc's placed %s (Y up)" % (rel, ext, got["bounds"], want["bounds"]))
             # assimp keeps the materials primitives use, plus an unnamed default
@@ -82,6 +88,20 @@ def main():
                   "%s%s: material names %s = %s" % (rel, ext, got["materials"], want["materials"]))
             check(sorted(os.path.basename(t) for t in got["textures"]) == sorted(want["textures"]),
                   "%s%s: texture files %s = found %s" % (rel, ext, got["textures"], want["textures"]))
+        if want["animated"]:
+            # the static pose at another frame: placement's faces and bounds there
+            animated += 1
+            frame = "%g" % ((want["segment"][0] + want["segment"][1]) / 2.0 + 0.25)
+            at = json.loads(run([a.facts, "--facts", str(src), frame]).stdout)
+            out = work / (stem + "-frame.glb")
+            r = run([a.gltf, str(src), str(out), "--frame", frame])
+            got = json.loads(run([a.probe, str(out)]).stdout) if r.returncode == 0 else {"drawn_faces": -1, "bounds": []}
+            check(got["drawn_faces"] == at["drawn_faces"],
+                  "%s at frame %s: assimp's drawn faces %d = lib3dsc's %d" % (rel, frame, got["drawn_faces"], at["drawn_faces"]))
+            if at["drawn_faces"]:
+                tol = tolerance(at["bounds"])
+                check(len(got["bounds"]) == 6 and all(abs(g - w) <= tol for g, w in zip(got["bounds"], at["bounds"])),
+                      "%s at frame %s: bounds %s = lib3dsc's placed %s" % (rel, frame, got["bounds"], at["bounds"]))
     # 3dsc convert runs 3dsc-gltf for .gltf/.glb (any case): the same bytes
     src = data / "assimp/models/3DS/test1.3ds"
     direct = work / "convert-direct.glb"
@@ -115,7 +135,8 @@ def main():
     check(r.returncode == 0 and len(images) == 1 and
           os.path.samefile(out.parent / images[0]["uri"], data / "assimp/models/3DS/test.png"),
           "--texture-path: the image's uri leads to test.png from OUT's folder (%s)" % images)
-    check(exported >= 40 and refused >= 1, "%d files exported, %d refused" % (exported, refused))
+    check(exported >= 40 and refused >= 1 and animated >= 5,
+          "%d files exported, %d refused, %d posed at a second frame" % (exported, refused, animated))
     print("validator issue kinds (not errors):", dict(sorted(issue_kinds.items())) or "none")
     return check.finish("gltf:export")
 

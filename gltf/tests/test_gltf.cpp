@@ -226,7 +226,7 @@ void check_data_file(const std::string &data)
 }
 
 // --facts: lib3dsc's own view of FILE for check_gltf.py.
-int facts(const std::string &file)
+int facts(const std::string &file, const char *frame)
 {
     Scene s;
     ReadResult r = read_path(file, s);
@@ -234,7 +234,11 @@ int facts(const std::string &file)
         std::fprintf(stderr, "%s\n", r.message.c_str());
         return 2;
     }
-    Placement placed = Placer(s).place();
+    PlaceOptions po;
+    if (frame)
+        po.frame = std::strtod(frame, nullptr);
+    Placer placer(s);
+    Placement placed = placer.place(po);
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
     uint64_t faces = 0;
     std::vector<float> xyz;
@@ -259,7 +263,8 @@ int facts(const std::string &file)
         }
     }
     std::string out = "{\"drawn_faces\": " + std::to_string(faces) + ", \"morphed\": " + std::to_string(morphed) +
-                      ", \"bounds\": [";
+                      ", \"animated\": " + (placer.is_animated() ? "true" : "false") + ", \"segment\": [" +
+                      std::to_string(placer.frames().start) + ", " + std::to_string(placer.frames().end) + "], \"bounds\": [";
     char buf[64];
     for (int k = 0; k < 6; ++k) {
         std::snprintf(buf, sizeof buf, "%s%.9g", k ? ", " : "", k < 3 ? lo[k] : hi[k - 3]);
@@ -298,10 +303,10 @@ int facts(const std::string &file)
 
 int main(int argc, char **argv)
 {
-    if (argc == 3 && std::string(argv[1]) == "--facts")
-        return facts(argv[2]);
+    if ((argc == 3 || argc == 4) && std::string(argv[1]) == "--facts")
+        return facts(argv[2], argc == 4 ? argv[3] : nullptr);
     if (argc != 2) {
-        std::fputs("usage: test_gltf DATA_DIR | test_gltf --facts FILE\n", stderr);
+        std::fputs("usage: test_gltf DATA_DIR | test_gltf --facts FILE [FRAME]\n", stderr);
         return 2;
     }
     check_mappings();
