@@ -19,7 +19,7 @@ double horizontal_fov_deg(double lens_mm)
 {
     if (!(lens_mm > 0) || !std::isfinite(lens_mm))
         return 45.0;
-    return 2.0 * std::atan(18.0 / lens_mm) * 180.0 / pi;
+    return 2400.0 / lens_mm;
 }
 
 double yfov_from_horizontal(double hfov_deg)
@@ -96,7 +96,7 @@ Mat4 look_at(const V3 &eye, const V3 &target, double roll_deg)
     r = scaled(r, 1.0 / length(r));
     V3 u = cross(r, f);
     double a = std::isfinite(roll_deg) ? radians(roll_deg) : 0.0, c = std::cos(a), s = std::sin(a);
-    // right-handed turn of r and u about f
+    // u towards -r (the camera's left) for a positive roll
     V3 r2 = {{r[0] * c + u[0] * s, r[1] * c + u[1] * s, r[2] * c + u[2] * s}};
     V3 u2 = {{u[0] * c - r[0] * s, u[1] * c - r[1] * s, u[2] * c - r[2] * s}};
     Mat4 m = mat4_identity();

@@ -66,11 +66,11 @@ Key key_at(uint32_t frame, float x, float y, float z, float w = 0)
 
 void check_mappings()
 {
-    // lens 35 mm on 36 mm film: tan(hfov/2) = 18/35; yfov at 4:3 has tan = 13.5/35
-    t3::check_near(gltf::horizontal_fov_deg(35), 54.4322, 1e-4, "hfov of a 35 mm lens (degrees)");
-    t3::check_near(gltf::yfov_from_horizontal(gltf::horizontal_fov_deg(35)), 2 * std::atan(13.5 / 35), 1e-12,
-                   "yfov of a 35 mm lens");
-    t3::check_near(gltf::yfov_from_horizontal(gltf::horizontal_fov_deg(35)), 0.7362616, 1e-6, "yfov of 35 mm, radians");
+    // lens 35 mm: hfov 2400 / 35 = 68.571 degrees; yfov at 4:3 has tan(yfov/2) = 0.75 tan(hfov/2)
+    t3::check_near(gltf::horizontal_fov_deg(35), 68.5714286, 1e-6, "hfov of a 35 mm lens (degrees)");
+    t3::check_near(gltf::yfov_from_horizontal(gltf::horizontal_fov_deg(35)),
+                   2 * std::atan(0.75 * std::tan(2400.0 / 35 / 2 * pi / 180)), 1e-12, "yfov of a 35 mm lens");
+    t3::check_near(gltf::yfov_from_horizontal(gltf::horizontal_fov_deg(35)), 0.9453589, 1e-6, "yfov of 35 mm, radians");
     t3::check_near(gltf::horizontal_fov_deg(0), 45, 0, "a lens of 0 gives 45 degrees");
 
     gltf::SpotCone c = gltf::spot_cone(30, 45);
@@ -120,6 +120,10 @@ void check_mappings()
     t3::check_near(look[2 * 4 + 2], 0, 1e-12, "look along +Y: -Z column has no z");
     t3::check_near(look[1 * 4 + 2], -1, 1e-12, "look along +Y: node -Z is world +Y");
     t3::check_near(look[2 * 4 + 1], 1, 1e-12, "look along +Y: node +Y is world +Z (up)");
+    t3::check_near(look[0 * 4 + 0], 1, 1e-12, "look along +Y: node +X (right) is world +X");
+    look = gltf::look_at({{0, 0, 0}}, {{0, 10, 0}}, 90);
+    t3::check_near(look[0 * 4 + 1], -1, 1e-12, "roll 90: the up vector turns to the camera's left (-X)");
+    t3::check_near(look[2 * 4 + 0], 1, 1e-12, "roll 90: the right vector turns up (+Z)");
 }
 
 // A scene in memory: a triangle "tri" with UVs, a Latin-1 material name, a
@@ -195,7 +199,7 @@ void check_small_scene()
     t3::check_near(number_after(e.json, "\"type\":\"spot\"", "innerConeAngle"), 15 * pi / 180, 1e-12, "spot inner cone");
     t3::check_near(number_after(e.json, "\"type\":\"spot\"", "outerConeAngle"), 22.5 * pi / 180, 1e-12, "spot outer cone");
     t3::check_near(number_after(e.json, "\"KHR_lights_punctual\":{\"lights\"", "intensity"), 2, 0, "intensity = multiplier");
-    t3::check_near(number_after(e.json, "\"perspective\"", "yfov"), 2 * std::atan(13.5 / 35), 1e-12, "camera yfov");
+    t3::check_near(number_after(e.json, "\"perspective\"", "yfov"), 0.9453589, 1e-6, "camera yfov (lens 35)");
     t3::check(e.json.find("\"animations\"") != std::string::npos, "a moving node is animated");
     t3::check(!e.bin.empty() && e.bin.size() % 4 == 0, "the buffer is 4-byte aligned");
     std::vector<uint8_t> glb = gltf::glb_bytes(e);
@@ -223,6 +227,20 @@ void check_data_file(const std::string &data)
         t3::check(std::fabs(p.rotation.w) < 0.9999, "the cube has turned at frame 37");
     }
     t3::check(e.json.find("\"path\":\"rotation\"") != std::string::npos, "RotatingCube has a rotation channel");
+}
+
+// TargetCameraAnim.3ds stores a 53.33 mm lens and a 45-degree FOV key: the
+// lens rule gives the key's angle; the export writes the key's.
+void check_lens_rule(const std::string &data)
+{
+    Scene s;
+    if (!t3::check(bool(read_path(data + "/assimp/models/3DS/TargetCameraAnim.3ds", s)), "TargetCameraAnim.3ds reads") ||
+        !t3::check_eq(s.cameras.size(), size_t(1), "TargetCameraAnim.3ds: one camera"))
+        return;
+    t3::check_near(gltf::horizontal_fov_deg(s.cameras[0].lens), 45, 1e-5, "2400 / 53.33 mm = the FOV key's 45 degrees");
+    gltf::Export e = gltf::export_scene(s, data + "/assimp/models/3DS/TargetCameraAnim.3ds", "out.glb");
+    t3::check_near(number_after(e.json, "\"perspective\"", "yfov"), 2 * std::atan(0.75 * std::tan(22.5 * pi / 180)),
+                   1e-12, "TargetCameraAnim.3ds: yfov from the 45-degree FOV key");
 }
 
 // --facts: lib3dsc's own view of FILE for check_gltf.py.
@@ -312,5 +330,6 @@ int main(int argc, char **argv)
     check_mappings();
     check_small_scene();
     check_data_file(argv[1]);
+    check_lens_rule(argv[1]);
     return t3::finish("gltf");
 }

@@ -54,11 +54,13 @@ bool write_output(const Export &e, const std::string &out_path, std::string *err
 
 // ---- the mapping decisions ----
 
-// 3ds Max's film gate is 36 mm wide; 3DS stores no image aspect, so the
-// export writes this one (4:3, the VGA screens 3D Studio ran on).
+// 3DS stores no image aspect, so the export writes this one (4:3, the VGA
+// screens 3D Studio ran on).
 constexpr double camera_aspect = 4.0 / 3.0;
-// Horizontal field of view (degrees) of a lens in mm: 2 atan(18 / lens).
-// A lens <= 0 (absent or damaged) gives 45 degrees.
+// Horizontal field of view (degrees) of a lens in mm: 2400 / lens, the rule
+// of 3D Studio, lib3ds and vtk3DSReader's CameraFOVs (the files agree with it:
+// TargetCameraAnim.3ds stores 53.33 mm with a 45-degree FOV key; 36 mm film,
+// 2 atan(18 / lens), would give 37.3).  A lens <= 0 gives 45 degrees.
 double horizontal_fov_deg(double lens_mm);
 // glTF's yfov (radians) for a horizontal field of view at camera_aspect.
 double yfov_from_horizontal(double hfov_deg);
@@ -97,9 +99,11 @@ constexpr double yup_rotation[4] = {-0.70710678118654752, 0, 0, 0.70710678118654
 // Animation time: frames at 30 per second (3ds Max's default; 3DS stores none).
 constexpr double frames_per_second = 30.0;
 
-// Where a camera or a spot at eye looks towards target with roll (degrees, a
-// right-handed turn about the view direction): the rigid matrix of a glTF node
-// whose -Z is the view direction and +Y the image's up (world up is 3DS's +Z).
+// Where a camera or a spot at eye looks towards target with roll (degrees): the
+// rigid matrix of a glTF node whose -Z is the view direction and +Y the image's
+// up (world up is 3DS's +Z, +Y looking straight up or down), the up vector
+// turned towards the camera's left by a positive roll, as lib3ds 1.3's
+// lib3ds_matrix_camera and vtk3DSSceneImporter turn it.
 Mat4 look_at(const std::array<double, 3> &eye, const std::array<double, 3> &target, double roll_deg);
 // A rotation matrix's unit quaternion (the upper 3x3 of m, assumed orthonormal).
 Quat matrix_rotation(const Mat4 &m);
