@@ -111,6 +111,9 @@ def main():
         r = run([a.dsc, "convert", "--frame", "0", str(src), str(via)])
         check(r.returncode == 0 and via.read_bytes() == direct.read_bytes(),
               "3dsc convert IN %s writes what 3dsc-gltf does (%s)" % (name, r.stderr.strip()))
+    r = run([a.dsc, "convert", "--frame", str(src), str(work / "convert-bad.glb")])
+    check(r.returncode == 2 and "3dsc-gltf: --frame needs a number" in r.stderr,
+          "3dsc convert --frame IN OUT.glb: 3dsc-gltf says the frame is missing (%s)" % r.stderr.strip())
     r = run([a.dsc, "convert", str(src), str(work / "convert-via.gltf")])
     check(r.returncode == 0 and (work / "convert-via.bin").is_file(), "3dsc convert IN OUT.gltf writes OUT.bin too")
     # lenient by default (warnings on stderr), --strict refuses with the core's message

@@ -59,22 +59,24 @@ static int has_extension(const char *name, const char *ext)
     return 1;
 }
 
-/* The tool for these arguments: 3dsc-gltf when the output (the second
- * argument that is neither an option nor an option's value) is .gltf or .glb. */
+/* The tool for these arguments: 3dsc-gltf when the output is .gltf or .glb.
+ * The output is the second argument that is neither an option nor an
+ * option's value, else the last such (a value missing: the tool says so). */
 static const char *tool_for(int argc, char **argv)
 {
+    const char *out = NULL;
     int k, files = 0;
-    for (k = 0; k < argc; k++) {
+    for (k = 0; k < argc && files < 2; k++) {
         if (strcmp(argv[k], "--frame") == 0 || strcmp(argv[k], "--texture-path") == 0) {
             k++;
             continue;
         }
         if (argv[k][0] == '-' && argv[k][1] != '\0')
             continue;
-        if (++files == 2)
-            return has_extension(argv[k], ".gltf") || has_extension(argv[k], ".glb") ? GLTF_NAME : CONVERT_NAME;
+        out = argv[k];
+        files++;
     }
-    return CONVERT_NAME;
+    return out && (has_extension(out, ".gltf") || has_extension(out, ".glb")) ? GLTF_NAME : CONVERT_NAME;
 }
 
 int cmd_convert(const char *argv0, int argc, char **argv)
