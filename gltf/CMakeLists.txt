@@ -4,10 +4,10 @@
 enable_language(CXX)
 
 # By job: the JSON document, the buffer and accessors, meshes, materials and
-# textures, poses of the driven nodes, animation sampling, the scene graph,
+# textures, poses of the driven nodes, cameras and lights, animation sampling, the scene graph,
 # the .gltf/.glb containers, and the mapping decisions.
 add_library(lib3dsc_gltf STATIC src/json.cpp src/document.cpp src/geometry.cpp src/materials.cpp
-  src/pose.cpp src/animation.cpp src/exporter.cpp src/container.cpp src/mapping.cpp)
+  src/pose.cpp src/views.cpp src/animation.cpp src/exporter.cpp src/container.cpp src/mapping.cpp)
 add_library(lib3dsc::gltf ALIAS lib3dsc_gltf)
 target_include_directories(lib3dsc_gltf PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(lib3dsc_gltf PUBLIC lib3dsc::cxx)

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// export_scene: the node tree, instances, cameras and lights around the
-// meshes and materials, then the document as JSON.
-#include <algorithm>
-#include <cmath>
+// export_scene: the node tree and the instances' nodes around the meshes,
+// materials, cameras and lights, then the document as JSON.
 #include <filesystem>
 
 #include "animation.hpp"
@@ -13,19 +11,12 @@
 #include "lib3dsc/text.hpp"
 #include "materials.hpp"
 #include "pose.hpp"
+#include "views.hpp"
 
 namespace lib3dsc {
 namespace gltf {
 
 namespace {
-
-json::Value numbers(std::initializer_list<double> v)
-{
-    json::Value a = json::Value::array();
-    for (double x : v)
-        a.push(x);
-    return a;
-}
 
 bool is_identity(const Mat4 &m)
 {
@@ -48,11 +39,11 @@ void set_trs(json::Value &node, const Trs &trs)
     const auto &s = trs.scale;
     const Quat &q = trs.rotation;
     if (t[0] != 0 || t[1] != 0 || t[2] != 0)
-        node["translation"] = numbers({t[0], t[1], t[2]});
+        node["translation"] = json::Value::numbers({t[0], t[1], t[2]});
     if (q.w != 1 || q.x != 0 || q.y != 0 || q.z != 0)
-        node["rotation"] = numbers({q.x, q.y, q.z, q.w});
+        node["rotation"] = json::Value::numbers({q.x, q.y, q.z, q.w});
     if (s[0] != 1 || s[1] != 1 || s[2] != 1)
-        node["scale"] = numbers({s[0], s[1], s[2]});
+        node["scale"] = json::Value::numbers({s[0], s[1], s[2]});
 }
 
 std::string node_name(const KeyframerNode &n)
@@ -64,27 +55,6 @@ std::string node_name(const KeyframerNode &n)
     if (n.is_dummy())
         return to_utf8(n.instance);
     return to_utf8(n.name) + "." + to_utf8(n.instance);
-}
-
-// A near plane for every camera: 1e-4 of the stored geometry's diagonal.
-double near_plane(const Scene &scene)
-{
-    float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
-    bool any = false;
-    for (const Mesh &m : scene.meshes)
-        for (size_t i = 0; i + 2 < m.points.size(); i += 3)
-            for (size_t k = 0; k < 3; ++k) {
-                float x = m.points[i + k];
-                if (!std::isfinite(x))
-                    continue;
-                lo[k] = any ? std::min(lo[k], x) : x;
-                hi[k] = any ? std::max(hi[k], x) : x;
-                if (k == 2)
-                    any = true;
-            }
-    double d = std::sqrt(double(hi[0] - lo[0]) * (hi[0] - lo[0]) + double(hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                         double(hi[2] - lo[2]) * (hi[2] - lo[2]));
-    return d > 0 && std::isfinite(d) ? std::max(d * 1e-4, 1e-6) : 0.01;
 }
 
 void set_children(json::Value &node, const std::vector<size_t> &children)
@@ -124,7 +94,7 @@ Export export_scene(const Scene &scene, const std::string &model_path, const std
     };
     json::Value root = json::Value::object();
     root["name"] = "3DS Z up to glTF Y up";
-    root["rotation"] = numbers({yup_rotation[0], yup_rotation[1], yup_rotation[2], yup_rotation[3]});
+    root["rotation"] = json::Value::numbers({yup_rotation[0], yup_rotation[1], yup_rotation[2], yup_rotation[3]});
     add_node(std::move(root), 0);
 
     // The keyframer tree, parents before children.
@@ -174,57 +144,9 @@ Export export_scene(const Scene &scene, const std::string &model_path, const std
         add_node(std::move(node), parent);
     }
 
-    std::vector<NodePose> poses = poser.poses(placed.frame);
-    double znear = near_plane(scene);
-    for (size_t c = 0; c < scene.cameras.size(); ++c) {
-        json::Value cam = json::Value::object();
-        cam["name"] = to_utf8(scene.cameras[c].name);
-        cam["type"] = "perspective";
-        cam["perspective"]["yfov"] = yfov_from_horizontal(poser.camera_hfov(c, poses));
-        cam["perspective"]["aspectRatio"] = camera_aspect;
-        cam["perspective"]["znear"] = znear;
-        doc.cameras.push(std::move(cam));
-        json::Value node = json::Value::object();
-        node["name"] = to_utf8(scene.cameras[c].name);
-        node["camera"] = c;
-        driven.push_back({Driven::Kind::camera, c, add_node(std::move(node), 0)});
-    }
-    for (size_t l = 0; l < scene.lights.size(); ++l) {
-        const Light &li = scene.lights[l];
-        int kf = poser.links().light[l];
-        json::Value light = json::Value::object();
-        light["name"] = to_utf8(li.name);
-        light["type"] = li.spot ? "spot" : "point";
-        std::array<double, 3> color = {{li.color[0], li.color[1], li.color[2]}};
-        if (kf >= 0 && poses[size_t(kf)].color)
-            color = *poses[size_t(kf)].color;
-        for (double &x : color)
-            x = std::isfinite(x) ? std::min(1.0, std::max(0.0, x)) : 1.0;
-        light["color"] = numbers({color[0], color[1], color[2]});
-        double intensity = li.off ? 0.0 : double(li.multiplier);
-        if (!(intensity >= 0)) {
-            doc.warn("light '" + to_utf8(li.name) + "': multiplier " + std::to_string(li.multiplier) +
-                     " written as intensity 0 (glTF has no negative light)");
-            intensity = 0;
-        }
-        light["intensity"] = intensity;
-        if (li.spot) {
-            double hot = li.hotspot, fall = li.falloff;
-            if (kf >= 0 && poses[size_t(kf)].hotspot)
-                hot = *poses[size_t(kf)].hotspot;
-            if (kf >= 0 && poses[size_t(kf)].falloff)
-                fall = *poses[size_t(kf)].falloff;
-            SpotCone cone = spot_cone(hot, fall);
-            light["spot"]["innerConeAngle"] = cone.inner;
-            light["spot"]["outerConeAngle"] = cone.outer;
-        }
-        doc.lights.push(std::move(light));
-        doc.use_extension("KHR_lights_punctual");
-        json::Value node = json::Value::object();
-        node["name"] = to_utf8(li.name);
-        node["extensions"]["KHR_lights_punctual"]["light"] = l;
-        driven.push_back({Driven::Kind::light, l, add_node(std::move(node), 0)});
-    }
+    auto add_root_child = [&](json::Value node) { return add_node(std::move(node), 0); };
+    add_cameras(doc, scene, poser, placed.frame, driven, add_root_child);
+    add_lights(doc, scene, poser, placed.frame, driven, add_root_child);
 
     std::vector<Trs> pose = poser.at(driven, placed.frame);
     for (size_t i = 0; i < driven.size(); ++i)

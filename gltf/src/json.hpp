@@ -7,7 +7,9 @@
 #ifndef LIB3DSC_GLTF_JSON_HPP
 #define LIB3DSC_GLTF_JSON_HPP
 
+#include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -34,6 +36,15 @@ public:
 
     static Value array() { Value v; v.kind_ = Kind::array; return v; }
     static Value object() { Value v; v.kind_ = Kind::object; return v; }
+    // An array of the first n numbers at v (doubles: written to 17 digits).
+    static Value numbers(const double *v, size_t n)
+    {
+        Value a = array();
+        for (size_t i = 0; i < n; ++i)
+            a.push(v[i]);
+        return a;
+    }
+    static Value numbers(std::initializer_list<double> v) { return numbers(v.begin(), v.size()); }
     template <typename T> static Value array_of(const std::vector<T> &items)
     {
         Value v = array();

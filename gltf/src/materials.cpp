@@ -108,14 +108,6 @@ private:
     std::map<std::pair<int, int>, int> textures_;
 };
 
-json::Value numbers(const double *v, size_t n)
-{
-    json::Value a = json::Value::array();
-    for (size_t i = 0; i < n; ++i)
-        a.push(v[i]);
-    return a;
-}
-
 }  // namespace
 
 void add_materials(Document &doc, const Scene &scene, TextureFinder &finder, const std::string &out_dir)
@@ -134,7 +126,7 @@ void add_materials(Document &doc, const Scene &scene, TextureFinder &finder, con
             continue;
         }
         PbrMaterial p = pbr_material(m);
-        pbr["baseColorFactor"] = numbers(p.base_color.data(), 4);
+        pbr["baseColorFactor"] = json::Value::numbers(p.base_color.data(), 4);
         pbr["metallicFactor"] = p.metallic;
         pbr["roughnessFactor"] = p.roughness;
         if (const MapInfo *map = m.find_map(LIB3DSC_CHUNK_MAT_TEXMAP)) {
@@ -147,9 +139,9 @@ void add_materials(Document &doc, const Scene &scene, TextureFinder &finder, con
                 TextureTransform tt = texture_transform(*map);
                 if (!tt.identity()) {
                     json::Value x = json::Value::object();
-                    x["offset"] = numbers(tt.offset.data(), 2);
+                    x["offset"] = json::Value::numbers(tt.offset.data(), 2);
                     x["rotation"] = tt.rotation;
-                    x["scale"] = numbers(tt.scale.data(), 2);
+                    x["scale"] = json::Value::numbers(tt.scale.data(), 2);
                     info["extensions"]["KHR_texture_transform"] = std::move(x);
                     doc.use_extension("KHR_texture_transform");
                 }
@@ -158,7 +150,7 @@ void add_materials(Document &doc, const Scene &scene, TextureFinder &finder, con
         }
         out["pbrMetallicRoughness"] = std::move(pbr);
         if (p.emissive[0] > 0 || p.emissive[1] > 0 || p.emissive[2] > 0)
-            out["emissiveFactor"] = numbers(p.emissive.data(), 3);
+            out["emissiveFactor"] = json::Value::numbers(p.emissive.data(), 3);
         if (p.blend)
             out["alphaMode"] = "BLEND";
         if (p.double_sided)
