@@ -1,0 +1,148 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The glTF export of every data file the scene layer reads (leniently), as
+.gltf and .glb: Khronos' validator reports no errors, and assimp reads it back
+with lib3dsc's drawn faces (3dsc info --json), placed bounds (test_gltf
+--facts, turned Y up), material names and found texture file names.  Files
+the scene layer refuses must make 3dsc-gltf exit 2 with the core's message."""
+import argparse
+import collections
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "tests"))
+from checking import Checks  # noqa: E402
+
+
+def run(args):
+    return subprocess.run(args, capture_output=True, text=True)
+
+
+def tolerance(bounds):
+    """assimp composes node matrices in float32: a few ulps of the largest
+    coordinate (ship.3ds sits 32800 units out), plus 1e-5 of the extent."""
+    extent = max(hi - lo for lo, hi in zip(bounds[:3], bounds[3:]))
+    return max(1e-5 * extent + 1e-6 * max(abs(x) for x in bounds), 1e-5)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    for name in ("data", "work", "gltf", "dsc", "facts", "probe", "node", "validate", "node-modules"):
+        ap.add_argument("--" + name, required=True)
+    a = ap.parse_args()
+    check = Checks()
+    work = pathlib.Path(a.work)
+    work.mkdir(parents=True, exist_ok=True)
+    check(os.path.isdir(os.path.join(a.node_modules, "gltf-validator")),
+          "gltf-validator installed in %s (scripts/test.sh: npm ci into build/npm)" % a.node_modules)
+    data = pathlib.Path(a.data)
+    files = sorted(p for p in data.rglob("*") if p.suffix.lower() in (".3ds", ".prj"))
+    issue_kinds = collections.Counter()
+    exported = refused = animated = 0
+    for src in files:
+        rel = src.relative_to(data).as_posix()
+        stem = rel.replace("/", "_")
+        facts = run([a.facts, "--facts", str(src)])
+        if facts.returncode != 0:
+            # the scene layer refuses it: so must the tool, with the core's message
+            refused += 1
+            r = run([a.gltf, str(src), str(work / (stem + ".glb"))])
+            check(r.returncode == 2 and facts.stderr.strip() in r.stderr,
+                  "%s: refused with exit 2 and the core's message (%d: %s)" % (rel, r.returncode, r.stderr.strip()))
+            continue
+        want = json.loads(facts.stdout)
+        info = json.loads(run([a.dsc, "info", "--json", str(src)]).stdout)
+        # 3dsc info counts a node's own mesh, placement its morph target there
+        if not want["morphed"]:
+            check(info["drawn_faces"] == want["drawn_faces"],
+                  "%s: 3dsc info drawn faces %s = the placement's %s" % (rel, info["drawn_faces"], want["drawn_faces"]))
+        exported += 1
+        for ext in (".gltf", ".glb"):
+            out = work / (stem + ext)
+            r = run([a.gltf, str(src), str(out)])
+            if not check(r.returncode == 0, "%s%s: 3dsc-gltf exits 0 (%s)" % (rel, ext, r.stderr.strip())):
+                continue
+            v = run([a.node, a.validate, a.node_modules, str(out)])
+            if not check(v.returncode == 0, "%s%s: validator ran (%s)" % (rel, ext, v.stderr.strip())):
+                continue
+            report = json.loads(v.stdout)
+            errors = [m for m in report["messages"] if m["severity"] == 0]
+            check(report["errors"] == 0, "%s%s: validator errors %s" % (rel, ext, errors[:5]))
+            for m in report["messages"]:
+                issue_kinds[(("error", "warning", "info", "hint")[m["severity"]], m["code"])] += 1
+            p = run([a.probe, str(out)])
+            if not check(p.returncode == 0, "%s%s: assimp reads it (%s)" % (rel, ext, p.stderr.strip())):
+                continue
+            got = json.loads(p.stdout)
+            check(got["drawn_faces"] == want["drawn_faces"],
+                  "%s%s: assimp's drawn faces %d = lib3dsc's %d" % (rel, ext, got["drawn_faces"], want["drawn_faces"]))
+            if want["drawn_faces"]:
+                tol = tolerance(want["bounds"])
+                check(all(abs(g - w) <= tol for g, w in zip(got["bounds"], want["bounds"])),
+                      "%s%s: bounds %s = lib3dsc's placed %s (Y up)" % (rel, ext, got["bounds"], want["bounds"]))
+            # assimp keeps the materials primitives use, plus an unnamed default
+            # for primitives without one
+            check(set(got["materials"]) - {""} == set(want["materials"]) - {""},
+                  "%s%s: material names %s = %s" % (rel, ext, got["materials"], want["materials"]))
+            check(sorted(os.path.basename(t) for t in got["textures"]) == sorted(want["textures"]),
+                  "%s%s: texture files %s = found %s" % (rel, ext, got["textures"], want["textures"]))
+        if want["animated"]:
+            # the static pose at another frame: placement's faces and bounds there
+            animated += 1
+            frame = "%g" % ((want["segment"][0] + want["segment"][1]) / 2.0 + 0.25)
+            at = json.loads(run([a.facts, "--facts", str(src), frame]).stdout)
+            out = work / (stem + "-frame.glb")
+            r = run([a.gltf, str(src), str(out), "--frame", frame])
+            got = json.loads(run([a.probe, str(out)]).stdout) if r.returncode == 0 else {"drawn_faces": -1, "bounds": []}
+            check(got["drawn_faces"] == at["drawn_faces"],
+                  "%s at frame %s: assimp's drawn faces %d = lib3dsc's %d" % (rel, frame, got["drawn_faces"], at["drawn_faces"]))
+            if at["drawn_faces"]:
+                tol = tolerance(at["bounds"])
+                check(len(got["bounds"]) == 6 and all(abs(g - w) <= tol for g, w in zip(got["bounds"], at["bounds"])),
+                      "%s at frame %s: bounds %s = lib3dsc's placed %s" % (rel, frame, got["bounds"], at["bounds"]))
+    # 3dsc convert runs 3dsc-gltf for .gltf/.glb (any case): the same bytes
+    src = data / "assimp/models/3DS/test1.3ds"
+    direct = work / "convert-direct.glb"
+    run([a.gltf, str(src), str(direct), "--frame", "0"])
+    for name in ("convert-via.glb", "convert-via.GLB"):
+        via = work / name
+        r = run([a.dsc, "convert", "--frame", "0", str(src), str(via)])
+        check(r.returncode == 0 and via.read_bytes() == direct.read_bytes(),
+              "3dsc convert IN %s writes what 3dsc-gltf does (%s)" % (name, r.stderr.strip()))
+    r = run([a.dsc, "convert", "--frame", str(src), str(work / "convert-bad.glb")])
+    check(r.returncode == 2 and "3dsc-gltf: --frame needs a number" in r.stderr,
+          "3dsc convert --frame IN OUT.glb: 3dsc-gltf says the frame is missing (%s)" % r.stderr.strip())
+    r = run([a.dsc, "convert", str(src), str(work / "convert-via.gltf")])
+    check(r.returncode == 0 and (work / "convert-via.bin").is_file(), "3dsc convert IN OUT.gltf writes OUT.bin too")
+    # lenient by default (warnings on stderr), --strict refuses with the core's message
+    dialect = data / "dialects/room-lists-beside.3ds"
+    r = run([a.gltf, str(dialect), str(work / "lenient.glb")])
+    check(r.returncode == 0 and "warning: offset 788 (0x314): 4D4D/3D3D/4000/4100/4130" in r.stderr,
+          "a damaged file is exported leniently with its warning (%d: %s)" % (r.returncode, r.stderr.strip()))
+    r = run([a.gltf, "--strict", str(dialect), str(work / "strict.glb")])
+    check(r.returncode == 2 and "offset 788 (0x314): 4D4D/3D3D/4000/4100/4130" in r.stderr and
+          not (work / "strict.glb").exists(), "--strict refuses it with exit 2 (%d: %s)" % (r.returncode, r.stderr.strip()))
+    # a texture found through --texture-path: its uri is the file relative to OUT
+    lonely = work / "texture-path" / "cube.3DS"
+    lonely.parent.mkdir(exist_ok=True)
+    lonely.write_bytes((data / "assimp/models/3DS/cube_with_diffuse_texture.3DS").read_bytes())
+    out = work / "texture-path" / "out" / "cube.gltf"
+    out.parent.mkdir(exist_ok=True)
+    r = run([a.gltf, str(lonely), str(out)])
+    check(r.returncode == 0 and "TEST.PNG" in r.stderr and "images" not in json.loads(out.read_text()),
+          "a texture not found: a warning and no image (%s)" % r.stderr.strip())
+    r = run([a.gltf, str(lonely), str(out), "--texture-path", str(data / "assimp/models/3DS")])
+    images = json.loads(out.read_text()).get("images", [])
+    check(r.returncode == 0 and len(images) == 1 and
+          os.path.samefile(out.parent / images[0]["uri"], data / "assimp/models/3DS/test.png"),
+          "--texture-path: the image's uri leads to test.png from OUT's folder (%s)" % images)
+    check(exported >= 40 and refused >= 1 and animated >= 5,
+          "%d files exported, %d refused, %d posed at a second frame" % (exported, refused, animated))
+    print("validator issue kinds (not errors):", dict(sorted(issue_kinds.items())) or "none")
+    return check.finish("gltf:export")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
