@@ -19,7 +19,7 @@ double horizontal_fov_deg(double lens_mm)
 {
     if (!(lens_mm > 0) || !std::isfinite(lens_mm))
         return 45.0;
-    return 2400.0 / lens_mm;
+    return camera_fov_of_lens(lens_mm);  // the scene layer's rule
 }
 
 double yfov_from_horizontal(double hfov_deg)
@@ -43,7 +43,8 @@ SpotCone spot_cone(double hotspot_deg, double falloff_deg)
 
 TextureTransform texture_transform(const MapInfo &map)
 {
-    // 3DS: t' = R(theta) S t + o in its bottom-left space; in glTF's flipped
+    // 3DS (the scene layer's map_uv_transform): t' = R(theta) S t + o in its
+    // bottom-left space; in glTF's flipped
     // space (y = 1 - v) that is R(-theta) S y + offset, and glTF's rotation
     // r turns by -r, so r = theta and offset = (0,1) + (ou, -ov) - R(-theta) (0, sv).
     TextureTransform t;
