@@ -34,6 +34,7 @@ if(LIB3DSC_BUILD_CXX OR LIB3DSC_BUILD_VTK OR LIB3DSC_BUILD_PARAVIEW OR LIB3DSC_B
 endif()
 if(LIB3DSC_BUILD_VTK)
   add_subdirectory(vtk_reader)
+  add_subdirectory(vtk_writer)
 endif()
 # ParaView plugin: a sibling of vtk_reader (never its child), as it finds ParaView's own VTK.
 if(LIB3DSC_BUILD_PARAVIEW)

@@ -1,15 +1,8 @@
 # vtk3DSReader against Debian's VTK 9.1 (libvtk9-dev), as a VTK module with
 # Python wrapping, plus the 3dsc-convert tool, tests and VTK bench harnesses.
 # The ParaView plugin compiles the same sources (sources.cmake).
-enable_language(CXX)
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-
-# Pinned, as a normal variable: ParaView's VTK 9.2 would also satisfy "9.1".
-set(VTK_DIR "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/vtk-9.1")
-# python3-vtk9 is built for Debian's interpreter, not whatever python3 is first on PATH.
-set(Python3_EXECUTABLE /usr/bin/python3)
+# The system VTK 9.1 and its Python pinned, C++17 (cmake/lib3dscVTKModule.cmake).
+include(${PROJECT_SOURCE_DIR}/cmake/lib3dscVTKModule.cmake)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel
   IOXML IOParallelXML IOLegacy IOPLY IOGeometry FiltersCore
@@ -22,45 +15,19 @@ endif()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
 
-set(_vtk_out "${CMAKE_CURRENT_BINARY_DIR}")
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${_vtk_out}/${CMAKE_INSTALL_LIBDIR}")
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${_vtk_out}/${CMAKE_INSTALL_LIBDIR}")
-set(BUILD_SHARED_LIBS ON)
-vtk_module_scan(
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/module/vtk.module"
-  REQUEST_MODULES lib3dsc::VTKReader
-  PROVIDES_MODULES lib3dsc_vtk_modules
-  ENABLE_TESTS OFF)
 # The package name must differ from the ParaView plugin's module build in
 # the same tree (vtk_module_build takes a package name once).  Installed as
 # the component vtk of find_package(lib3dsc): lib3dscVTK-targets.cmake and the
 # module's properties beside lib3dscConfig.cmake, headers in include/lib3dsc/vtk.
-include(${PROJECT_SOURCE_DIR}/cmake/lib3dscInstall.cmake)
-vtk_module_build(
-  MODULES ${lib3dsc_vtk_modules}
-  PACKAGE lib3dscVTK
-  INSTALL_HEADERS ON
-  INSTALL_EXPORT lib3dscVTK
-  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/lib3dsc/vtk"
-  CMAKE_DESTINATION "${LIB3DSC_INSTALL_CMAKEDIR}"
-  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}")
+lib3dsc_vtk_build_package(lib3dsc::VTKReader MODULE_FILE "${CMAKE_CURRENT_SOURCE_DIR}/module/vtk.module"
+  PACKAGE lib3dscVTK DEPENDS_VAR LIB3DSC_VTK_DEPENDS)
 add_library(lib3dsc::vtk ALIAS VTKReader)
-# The VTK modules the installed config finds: those of module/vtk.module
-# (as vtk_module_scan recorded them), without the "VTK::" prefix.
-set(LIB3DSC_VTK_DEPENDS "")
-foreach(kind depends private_depends)
-  get_property(deps GLOBAL PROPERTY _vtk_module_lib3dsc::VTKReader_${kind})
-  list(TRANSFORM deps REPLACE "^VTK::" "")
-  list(APPEND LIB3DSC_VTK_DEPENDS ${deps})
-endforeach()
-list(JOIN LIB3DSC_VTK_DEPENDS " " LIB3DSC_VTK_DEPENDS)
 lib3dsc_install_component(vtk)
 
 vtk_module_python_default_destination(lib3dsc_python_dest)
 set(lib3dsc_python_dest "${lib3dsc_python_dest}" CACHE INTERNAL "")
 vtk_module_wrap_python(
-  MODULES ${lib3dsc_vtk_modules}
+  MODULES lib3dsc::VTKReader
   TARGET lib3dsc::VTKReaderPython
   PYTHON_PACKAGE "lib3dsc"
   MODULE_DESTINATION "${lib3dsc_python_dest}"

@@ -1,4 +1,4 @@
-"""vtk3DSReader through the Python wrapping: from lib3dsc.vtk import vtk3DSReader.
+"""vtk3DSReader and vtk3DSWriter through the Python wrapping: from lib3dsc.vtk import ...
 
 usage: test_python.py DATA_DIR   (run with Debian's /usr/bin/python3; PYTHONPATH
 holds the package, from the build or the install tree)
@@ -7,8 +7,9 @@ import json
 import math
 import os
 import sys
+import tempfile
 
-from lib3dsc.vtk import vtk3DSReader
+from lib3dsc.vtk import vtk3DSReader, vtk3DSWriter
 from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow
 from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
@@ -119,6 +120,26 @@ def main(data):
     reader, out = read(os.path.join(data, "invalid/assimp-history/pyramob@a8a1ca98.3DS"))
     check(reader.GetErrorCode() != 0 and out.GetNumberOfPartitionedDataSets() == 0, "damaged file rejected")
     check(vtk3DSReader.CanReadFile(os.path.join(data, "invalid/not-3ds/PAM.PRJ")) == 0, "CanReadFile: not 3DS")
+
+    # vtk3DSWriter: a file read as stored, written, read again: the same names, points and faces.
+    _, first = read(os.path.join(data, "assimp/models/3DS/test1.3ds"), Placement=vtk3DSReader.PLACEMENT_AS_STORED,
+                    ComputeNormals=False)
+    with tempfile.TemporaryDirectory() as work:
+        path = os.path.join(work, "test1.3ds")
+        writer = vtk3DSWriter()
+        writer.SetFileName(path)
+        writer.SetInputData(first)
+        check(writer.Write() == 1 and os.path.exists(path), "writer: written")
+        _, again = read(path, Placement=vtk3DSReader.PLACEMENT_AS_STORED, ComputeNormals=False)
+    n = first.GetNumberOfPartitionedDataSets()
+    check(again.GetNumberOfPartitionedDataSets() == n, "writer: %d objects back" % again.GetNumberOfPartitionedDataSets())
+    for i in range(min(n, again.GetNumberOfPartitionedDataSets())):
+        a, b = first.GetPartition(i, 0), again.GetPartition(i, 0)
+        name = first.GetMetaData(i).Get(vtkCompositeDataSet.NAME())
+        check(again.GetMetaData(i).Get(vtkCompositeDataSet.NAME()) == name, "writer: name " + name)
+        check(a.GetNumberOfPoints() == b.GetNumberOfPoints() and a.GetNumberOfCells() == b.GetNumberOfCells()
+              and all(a.GetPoint(k) == b.GetPoint(k) for k in range(a.GetNumberOfPoints())),
+              "writer: %s points and faces" % name)
 
     print("test_python: %d checks, %d failed (%s)" % (checks, len(failures), vtk3DSReader.__module__))
     return 1 if failures or not checks else 0

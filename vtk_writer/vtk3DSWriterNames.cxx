@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtk3DSWriterNames.h"
+
+#include <algorithm>
+
+namespace vtk3dsw
+{
+
+namespace
+{
+std::string Folded(std::string s)
+{
+  for (char& c : s)
+  {
+    if (c >= 'a' && c <= 'z')
+    {
+      c = char(c - 'a' + 'A');
+    }
+  }
+  return s;
+}
+
+bool IsContinuation(char c)
+{
+  return (static_cast<unsigned char>(c) & 0xC0u) == 0x80u;
+}
+} // namespace
+
+std::string CutName(const std::string& name, size_t limit)
+{
+  std::string out = name;
+  if (out.size() > limit)
+  {
+    size_t n = limit;
+    // Back to the start of the sequence the cut falls in, unless the cut is right after it.
+    while (n > 0 && n < out.size() && IsContinuation(out[n]))
+    {
+      --n;
+    }
+    out.resize(n);
+  }
+  for (char& c : out)
+  {
+    if (static_cast<unsigned char>(c) < 0x20)
+    {
+      c = '_';
+    }
+  }
+  return out;
+}
+
+std::string UniqueNames::Take(const std::string& wanted, size_t limit)
+{
+  std::string name = CutName(wanted, limit);
+  for (unsigned k = 2; !this->Taken.insert(Folded(name)).second; ++k)
+  {
+    const std::string suffix = "~" + std::to_string(k);
+    name = CutName(wanted, limit > suffix.size() ? limit - suffix.size() : 0) + suffix;
+  }
+  return name;
+}
+
+size_t PartSuffixRoom(size_t vertices, size_t faces)
+{
+  constexpr size_t partMax = 65535;
+  if (vertices <= partMax && faces <= partMax)
+  {
+    return 0;
+  }
+  // A part closes when its faces or their vertices reach 65535: it holds at least
+  // 65535 / 3 faces, or 65535 vertices no face uses.
+  const size_t parts = faces / (partMax / 3) + vertices / partMax + 2;
+  size_t digits = 1;
+  for (size_t p = parts; p >= 10; p /= 10)
+  {
+    ++digits;
+  }
+  return 1 + digits;
+}
+
+} // namespace vtk3dsw

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtk3DSWriter's parts: the rules for the names it writes (internal).
+#ifndef vtk3DSWriterNames_h
+#define vtk3DSWriterNames_h
+
+#include <cstddef>
+#include <set>
+#include <string>
+
+namespace vtk3dsw
+{
+
+// 3D Studio's limits in bytes, and the longest name lib3ds 1.3 keeps (64-byte buffers).
+constexpr size_t ObjectNameLimit = 10;
+constexpr size_t MaterialNameLimit = 16;
+constexpr size_t LongNameLimit = 63;
+
+// name cut to at most limit bytes, never inside a UTF-8 sequence; bytes
+// below 0x20 become '_'; empty stays empty.
+std::string CutName(const std::string& name, size_t limit);
+
+// Hands out names that differ ignoring ASCII case: a taken name gets ~2, ~3, ...
+// in place of its tail, within the limit.
+class UniqueNames
+{
+public:
+  std::string Take(const std::string& wanted, size_t limit);
+
+private:
+  std::set<std::string> Taken; // folded to upper case
+};
+
+// Room a mesh's name must leave for lib3dsc_write_mesh's ".k" part suffixes
+// (0 when it is not split): faces * 3 + vertices bounds the parts' count.
+size_t PartSuffixRoom(size_t vertices, size_t faces);
+
+} // namespace vtk3dsw
+
+#endif
