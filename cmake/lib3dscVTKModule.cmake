@@ -66,3 +66,22 @@ function(lib3dsc_vtk_build_package module)
   list(JOIN depends " " depends)
   set(${arg_DEPENDS_VAR} "${depends}" PARENT_SCOPE)
 endfunction()
+
+# lib3dsc_vtk_wrap_python(<module> TARGET <target>): the module's Python wrapping in the package
+# lib3dsc (lib3dsc.<library name>), in lib3dsc_python_dest (VTK's default, set on first use).
+function(lib3dsc_vtk_wrap_python module)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "TARGET" "")
+  if(NOT lib3dsc_python_dest)
+    vtk_module_python_default_destination(dest)
+    set(lib3dsc_python_dest "${dest}" CACHE INTERNAL "")
+  endif()
+  vtk_module_wrap_python(
+    MODULES ${module}
+    TARGET ${arg_TARGET}
+    PYTHON_PACKAGE "lib3dsc"
+    MODULE_DESTINATION "${lib3dsc_python_dest}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    CMAKE_DESTINATION "${LIB3DSC_INSTALL_CMAKEDIR}"
+    INSTALL_HEADERS OFF
+    BUILD_STATIC OFF)
+endfunction()

@@ -24,17 +24,7 @@ lib3dsc_vtk_build_package(lib3dsc::VTKReader MODULE_FILE "${CMAKE_CURRENT_SOURCE
 add_library(lib3dsc::vtk ALIAS VTKReader)
 lib3dsc_install_component(vtk)
 
-vtk_module_python_default_destination(lib3dsc_python_dest)
-set(lib3dsc_python_dest "${lib3dsc_python_dest}" CACHE INTERNAL "")
-vtk_module_wrap_python(
-  MODULES lib3dsc::VTKReader
-  TARGET lib3dsc::VTKReaderPython
-  PYTHON_PACKAGE "lib3dsc"
-  MODULE_DESTINATION "${lib3dsc_python_dest}"
-  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  CMAKE_DESTINATION "${LIB3DSC_INSTALL_CMAKEDIR}"
-  INSTALL_HEADERS OFF
-  BUILD_STATIC OFF)
+lib3dsc_vtk_wrap_python(lib3dsc::VTKReader TARGET lib3dsc::VTKReaderPython)
 # Only lib3dsc/vtk.py, no __init__.py: the VTK tree's lib3dsc is a namespace
 # portion, so the pip package (python/, whose __init__.py extends __path__)
 # and this one never shadow each other; `import lib3dsc.vtk` works either way.

@@ -16,16 +16,8 @@ add_library(lib3dsc::vtkwriter ALIAS VTKWriter)
 lib3dsc_install_component(vtkwriter)
 
 # Python: the module lib3dsc.lib3dscVTKWriter beside the reader's lib3dscVTK; lib3dsc/vtk.py
-# (vtk_reader/python) imports both classes; lib3dsc_python_dest is the reader's.
-vtk_module_wrap_python(
-  MODULES lib3dsc::VTKWriter
-  TARGET lib3dsc::VTKWriterPython
-  PYTHON_PACKAGE "lib3dsc"
-  MODULE_DESTINATION "${lib3dsc_python_dest}"
-  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  CMAKE_DESTINATION "${LIB3DSC_INSTALL_CMAKEDIR}"
-  INSTALL_HEADERS OFF
-  BUILD_STATIC OFF)
+# (vtk_reader/python) imports both classes.
+lib3dsc_vtk_wrap_python(lib3dsc::VTKWriter TARGET lib3dsc::VTKWriterPython)
 
 # ---- tests ----
 if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
