@@ -3,7 +3,7 @@ paraview_add_plugin(lib3dsc
   VERSION "${PROJECT_VERSION}"
   MODULES lib3dsc::lib3dscPVReader
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/reader/vtk.module"
-  SERVER_MANAGER_XML lib3dsc_readers.xml)
+  SERVER_MANAGER_XML lib3dsc_readers.xml lib3dsc_writers.xml)
 # The generated plugin and client-server wrapper sources build warning-free too.
 foreach(target lib3dsc lib3dscPVReaderCS)
   target_compile_options(${target} PRIVATE ${LIB3DSC_CXX_WARNINGS})

@@ -63,10 +63,16 @@ add_test(NAME paraview:gui
 set_tests_properties(paraview:gui PROPERTIES
   ENVIRONMENT_MODIFICATION "PV_PLUGIN_PATH=set:$<TARGET_FILE_DIR:lib3dsc>")
 
+# File > Save Data as .3ds (vtk3DSWriter in the plugin), read back through the plugin's reader.
+add_test(NAME paraview:save
+  COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_save.py" "${pv_plugin}" "${CMAKE_CURRENT_BINARY_DIR}/save"
+          "${pv_data}/assimp/models/3DS/test1.3ds" "${pv_data}/secondreality/VISU/C/CITY.3DS"
+          "${pv_data}/assimp/models/3DS/cube_with_diffuse_texture.3DS")
+
 # Animated files (Keyframer placement): the frames as time steps, stepped through against lib3ds
 # 1.3's evaluation (tests/peers/probe_lib3ds_eval, defined later in tests/: the peers are
 # required where this test is registered).
-set(pv_tests paraview:read paraview:plugin-path paraview:mpi2 paraview:mpi3 paraview:render paraview:gui)
+set(pv_tests paraview:read paraview:plugin-path paraview:save paraview:mpi2 paraview:mpi3 paraview:render paraview:gui)
 if(LIB3DSC_REQUIRE_PEERS)
   add_test(NAME paraview:animate
     COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_animate.py" "${pv_plugin}" $<TARGET_FILE:probe_lib3ds_eval>
