@@ -4,7 +4,7 @@
 # The system VTK 9.1 and its Python pinned, C++17 (cmake/lib3dscVTKModule.cmake).
 include(${PROJECT_SOURCE_DIR}/cmake/lib3dscVTKModule.cmake)
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel IOCore WrappingPythonCore)
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc IOCore WrappingPythonCore)
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)

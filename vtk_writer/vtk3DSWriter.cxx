@@ -6,6 +6,7 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkDataObject.h"
+#include "vtkErrorCode.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 
@@ -29,11 +30,14 @@ int vtk3DSWriter::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
+// Every failure sets the error code, so that Write() returns 0.
 void vtk3DSWriter::WriteData()
 {
+  this->SetErrorCode(vtkErrorCode::NoError);
   if (!this->FileName || !*this->FileName)
   {
     vtkErrorMacro("No FileName to write to");
+    this->SetErrorCode(vtkErrorCode::NoFileNameError);
     return;
   }
   vtk3dsw::GatherOptions options;
@@ -44,6 +48,7 @@ void vtk3DSWriter::WriteData()
   if (!vtk3dsw::Gather(this->GetInput(), options, scene, error))
   {
     vtkErrorMacro("Cannot write " << this->FileName << ": " << error);
+    this->SetErrorCode(vtkErrorCode::UnknownError);
     return;
   }
   for (const std::string& warning : scene.warnings)
@@ -53,6 +58,7 @@ void vtk3DSWriter::WriteData()
   if (!vtk3dsw::WriteFile(scene, this->FileName, error))
   {
     vtkErrorMacro("Cannot write " << this->FileName << ": " << error);
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
   }
 }
 

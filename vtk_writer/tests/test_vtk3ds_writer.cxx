@@ -15,6 +15,7 @@
 #include "vtkDataAssembly.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
@@ -128,8 +129,9 @@ bool Write(vtkDataObject* input, const std::string& path, int wantErrors = 0, vt
   writer->SetFileName(path.c_str());
   writer->SetInputData(input);
   Events ev(writer);
-  writer->Write();
+  const int written = writer->Write();
   t3::check_eq(ev.errors, wantErrors, path + ": writer errors (" + ev.last + ")");
+  t3::check_eq(written, wantErrors ? 0 : 1, path + ": Write()");
   return ev.errors == 0;
 }
 
@@ -369,6 +371,23 @@ void TestRoundTrip(const std::string& data, const std::string& work)
         mats = mats && MaterialOf(x, f).substr(0, 16) == MaterialOf(y, f).substr(0, 16);
       }
       t3::check(mats, what + ": face materials by name");
+      // Each face's material as written: diffuse colour within COLOR_24's rounding, texture file.
+      bool colours = true, textures = true;
+      for (vtkIdType f = 0; f < x->GetNumberOfCells() && x->GetCellData()->GetArray("MaterialIndex"); ++f)
+      {
+        const int mx = int(x->GetCellData()->GetArray("MaterialIndex")->GetComponent(f, 0));
+        const int my = int(y->GetCellData()->GetArray("MaterialIndex")->GetComponent(f, 0));
+        if (mx < 0 || my < 0)
+          continue;
+        for (int c = 0; c < 3; ++c)
+          colours = colours && std::fabs(x->GetFieldData()->GetArray("MaterialDiffuse")->GetComponent(mx, c) -
+                                 y->GetFieldData()->GetArray("MaterialDiffuse")->GetComponent(my, c)) <= 0.5 / 255 + 1e-6;
+        auto* tx = vtkStringArray::SafeDownCast(x->GetFieldData()->GetAbstractArray("MaterialTextureFile"));
+        auto* ty = vtkStringArray::SafeDownCast(y->GetFieldData()->GetAbstractArray("MaterialTextureFile"));
+        textures = textures && tx && ty && tx->GetValue(mx) == ty->GetValue(my);
+      }
+      t3::check(colours, what + ": face materials' diffuse colours");
+      t3::check(textures, what + ": face materials' texture files");
       vtkDataArray* sx = x->GetCellData()->GetArray("SmoothingGroups");
       vtkDataArray* sy = y->GetCellData()->GetArray("SmoothingGroups");
       bool smooth = sx && sy;
@@ -538,10 +557,20 @@ void TestErrors(const std::string& work)
   Write(pd, many, 1, writer);
   t3::check(ev.last.find("more than 65535 materials") != std::string::npos, "error: message: " + ev.last);
   t3::check(!Exists(many) && !Exists(many + ".part"), "error: no file left for too many materials");
+  // Not a type the writer takes: the pipeline refuses it, nothing is written.
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(2, 2, 2);
+  const std::string imagePath = work + "/image.3ds";
+  std::remove(imagePath.c_str());
+  vtkNew<vtk3DSWriter> wrongType;
+  wrongType->SetFileName(imagePath.c_str());
+  wrongType->SetInputData(image);
+  wrongType->Write(); // the pipeline's error; vtkWriter::Write() still returns 1
+  t3::check(!Exists(imagePath), "error: a vtkImageData input is refused, no file");
   vtkNew<vtk3DSWriter> unnamed;
   unnamed->SetInputData(Built());
   Events ev2(unnamed);
-  unnamed->Write();
+  t3::check_eq(unnamed->Write(), 0, "error: Write() without a file name");
   t3::check_eq(ev2.errors, 1, "error: no file name");
 }
 
