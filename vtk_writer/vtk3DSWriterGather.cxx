@@ -517,6 +517,14 @@ bool Gather(vtkDataObject* input, const GatherOptions& options, OutScene& out, s
   for (OutMaterial& m : out.materials)
   {
     m.name = materialNames.Take(m.name, options.longNames ? LongNameLimit : MaterialNameLimit);
+    for (const OutMap& map : m.maps)
+    {
+      if (!options.longNames && !map.fileName.empty() && !IsDos83(map.fileName))
+      {
+        out.warnings.push_back("material " + m.name + ": map file name '" + map.fileName +
+          "' is not a DOS 8.3 name (3D Studio opens only those); written as it is");
+      }
+    }
   }
   for (OutObject& o : out.objects)
   {

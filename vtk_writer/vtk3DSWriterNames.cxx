@@ -60,6 +60,19 @@ std::string UniqueNames::Take(const std::string& wanted, size_t limit)
   return name;
 }
 
+bool IsDos83(const std::string& fileName)
+{
+  if (fileName.find_first_of("/\\:") != std::string::npos)
+  {
+    return false;
+  }
+  const size_t dot = fileName.find('.');
+  const size_t base = dot == std::string::npos ? fileName.size() : dot;
+  const size_t ext = dot == std::string::npos ? 0 : fileName.size() - dot - 1;
+  return base >= 1 && base <= 8 && ext <= 3 &&
+    (dot == std::string::npos || fileName.find('.', dot + 1) == std::string::npos);
+}
+
 size_t PartSuffixRoom(size_t vertices, size_t faces)
 {
   constexpr size_t partMax = 65535;

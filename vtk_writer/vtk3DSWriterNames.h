@@ -30,6 +30,11 @@ private:
   std::set<std::string> Taken; // folded to upper case
 };
 
+// Whether a map's file name is a DOS 8.3 name (at most 8 bytes, then at most one '.' and 3
+// bytes; no folder), the only kind 3D Studio (DOS) opens.  The writer keeps map names as
+// given (they name files) and warns about the others.
+bool IsDos83(const std::string& fileName);
+
 // Room a mesh's name must leave for lib3dsc_write_mesh's ".k" part suffixes
 // (0 when it is not split): faces * 3 + vertices bounds the parts' count.
 size_t PartSuffixRoom(size_t vertices, size_t faces);

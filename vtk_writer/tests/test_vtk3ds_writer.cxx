@@ -202,12 +202,30 @@ void CheckPeers(const std::string& path, vtkPartitionedDataSetCollection* back)
     f += std::stoul(s);
   t3::check_eq(v, vertices, path + ": lib3ds vertices");
   t3::check_eq(f, faces, path + ": lib3ds faces");
-  // assimp splits meshes by material and drops unused vertices: its faces add up.
+  // The materials as read back, against lib3ds's (the same set) and assimp's (which adds its
+  // default for faces without one).
+  std::vector<std::string> materials;
+  if (auto* table = vtkStringArray::SafeDownCast(back->GetFieldData()->GetAbstractArray("MaterialNames")))
+    for (vtkIdType m = 0; m < table->GetNumberOfValues(); ++m)
+      materials.push_back(table->GetValue(m));
+  std::sort(materials.begin(), materials.end());
+  std::vector<std::string> lib3dsMaterials =
+    JsonValues(lib3ds.substr(lib3ds.find("\"materials\""), lib3ds.find("\"cameras\"") - lib3ds.find("\"materials\"")), "name");
+  std::sort(lib3dsMaterials.begin(), lib3dsMaterials.end());
+  t3::check(lib3dsMaterials == materials, path + ": lib3ds reads the material names");
+  // assimp splits meshes by material and unshares vertices: its faces add up. Without a
+  // keyframer it names its nodes 3DSMesh_N, so the object names are lib3ds's check only.
   const std::string assimp = Capture("'" + probeAssimp + "' '" + path + "' 2>&1");
   size_t af = 0;
   for (const std::string& s : JsonValues(assimp.substr(0, assimp.find("\"materials\"")), "faces"))
     af += std::stoul(s);
   t3::check_eq(af, faces, path + ": assimp faces");
+  const size_t from = assimp.find("\"materials\""), to = assimp.find("\"cameras\"");
+  std::vector<std::string> assimpMaterials = JsonValues(assimp.substr(from, to - from), "name");
+  bool all = true;
+  for (const std::string& m : materials)
+    all = all && std::find(assimpMaterials.begin(), assimpMaterials.end(), m) != assimpMaterials.end();
+  t3::check(all, path + ": assimp reads every material name");
 }
 
 // A quad, a 5-point strip, a vertex cell and a line; TCoords; two cell colours.
@@ -528,6 +546,66 @@ void TestComposites(const std::string& work)
   }
 }
 
+// A material table as vtk3DSReader gives it: the material's name cut to 16 bytes, its texture
+// map kept (a name not 8.3 written as it is, with a warning), two-sided, U scale.
+void TestMaterialTable(const std::string& work)
+{
+  vtkSmartPointer<vtkPolyData> pd = Built();
+  vtkNew<vtkCellArray> none;
+  pd->SetVerts(none);
+  pd->SetLines(none);
+  pd->GetCellData()->Initialize();
+  vtkNew<vtkIntArray> index;
+  index->SetName("MaterialIndex");
+  index->InsertNextValue(0);
+  index->InsertNextValue(-1);
+  pd->GetCellData()->AddArray(index);
+  vtkFieldData* fd = pd->GetFieldData();
+  auto strings = [fd](const char* name, const char* value) {
+    vtkNew<vtkStringArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    fd->AddArray(a);
+  };
+  auto numbers = [fd](const char* name, std::vector<double> values) {
+    vtkNew<vtkFloatArray> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(int(values.size()));
+    a->InsertNextTuple(values.data());
+    fd->AddArray(a);
+  };
+  strings("MaterialNames", "A Material Name Of 26 B");
+  numbers("MaterialDiffuse", { 0.2, 0.4, 0.6 });
+  numbers("MaterialTwoSided", { 1 });
+  numbers("MapMaterial", { 0 });
+  strings("MapKind", "texture1");
+  strings("MapFileName", "a_long_texture_name.jpeg");
+  numbers("MapUScale", { 2 });
+  const std::string path = work + "/table.3ds";
+  vtkNew<vtk3DSWriter> writer;
+  Events ev(writer);
+  if (!Write(pd, path, 0, writer))
+    return;
+  t3::check(ev.warnings == 1 && ev.last.find("'a_long_texture_name.jpeg' is not a DOS 8.3 name") != std::string::npos,
+    "table: the map name's warning: " + ev.last);
+  auto back = ReadBack(path);
+  auto objs = Objects(back);
+  if (!t3::check_eq(objs.size(), 1u, "table: objects"))
+    return;
+  vtkPolyData* out = objs[0].second;
+  t3::check_eq(MaterialOf(out, 0), "A Material Name ", "table: quad's first triangle: the material, cut to 16 bytes");
+  t3::check_eq(MaterialOf(out, 1), "A Material Name ", "table: quad's second triangle");
+  t3::check_eq(MaterialOf(out, 2), "<none>", "table: the strip's faces: no material (index -1)");
+  vtkFieldData* bfd = out->GetFieldData();
+  auto* tex = vtkStringArray::SafeDownCast(bfd->GetAbstractArray("MaterialTextureFile"));
+  t3::check(tex && tex->GetValue(0) == "a_long_texture_name.jpeg", "table: the texture file");
+  t3::check(bfd->GetArray("MapUScale") && bfd->GetArray("MapUScale")->GetComponent(0, 0) == 2.0, "table: U scale");
+  t3::check(bfd->GetArray("MaterialTwoSided") && bfd->GetArray("MaterialTwoSided")->GetComponent(0, 0) == 1,
+    "table: two-sided");
+  t3::check_near(bfd->GetArray("MaterialDiffuse")->GetComponent(0, 1), 102 / 255.0, 1e-6, "table: diffuse green");
+  CheckPeers(path, back);
+}
+
 void TestErrors(const std::string& work)
 {
   const std::string missingDir = work + "/no-such-dir/x.3ds";
@@ -591,6 +669,7 @@ int main(int argc, char** argv)
   const std::string data = argv[1], work = argv[2];
   TestBuilt(work);
   TestComposites(work);
+  TestMaterialTable(work);
   TestErrors(work);
   TestSplit(work);
   TestRoundTrip(data, work);
