@@ -1,13 +1,9 @@
 # vtk3DSReader against Debian's VTK 9.1 (libvtk9-dev), as a VTK module with
 # Python wrapping, plus the 3dsc-convert tool, tests and VTK bench harnesses.
 # The ParaView plugin compiles the same sources (sources.cmake).
-# The system VTK 9.1 and its Python pinned, C++17 (cmake/lib3dscVTKModule.cmake).
+set(LIB3DSC_VTK_COMPONENTS CommonCore CommonDataModel CommonExecutionModel
+  IOXML IOParallelXML IOLegacy IOPLY IOGeometry FiltersCore)
 include(${PROJECT_SOURCE_DIR}/cmake/lib3dscVTKModule.cmake)
-find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel
-  IOXML IOParallelXML IOLegacy IOPLY IOGeometry FiltersCore
-  WrappingPythonCore)
-find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 if(LIB3DSC_BUILD_BENCH)
   # VTK's own importer, the benchmark's reference; its mappers need a render module.
   find_package(VTK 9.1 REQUIRED COMPONENTS IOImport RenderingCore RenderingOpenGL2)
@@ -15,16 +11,17 @@ endif()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
 
-# The package name must differ from the ParaView plugin's module build in
-# the same tree (vtk_module_build takes a package name once).  Installed as
-# the component vtk of find_package(lib3dsc): lib3dscVTK-targets.cmake and the
-# module's properties beside lib3dscConfig.cmake, headers in include/lib3dsc/vtk.
-lib3dsc_vtk_build_package(lib3dsc::VTKReader MODULE_FILE "${CMAKE_CURRENT_SOURCE_DIR}/module/vtk.module"
-  PACKAGE lib3dscVTK DEPENDS_VAR LIB3DSC_VTK_DEPENDS)
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/module/vtk.module"
+  REQUEST_MODULES lib3dsc::VTKReader
+  PROVIDES_MODULES lib3dsc_vtk_modules
+  ENABLE_TESTS OFF)
+# Installed as the component vtk of find_package(lib3dsc), wrapped for Python
+# (cmake/lib3dscVTKModule.cmake).
+lib3dsc_vtk_module(MODULES ${lib3dsc_vtk_modules} MODULE lib3dsc::VTKReader PACKAGE lib3dscVTK
+  COMPONENT vtk DEPENDS_VAR LIB3DSC_VTK_DEPENDS PYTHON_TARGET lib3dsc::VTKReaderPython)
 add_library(lib3dsc::vtk ALIAS VTKReader)
-lib3dsc_install_component(vtk)
 
-lib3dsc_vtk_wrap_python(lib3dsc::VTKReader TARGET lib3dsc::VTKReaderPython)
 # Only lib3dsc/vtk.py, no __init__.py: the VTK tree's lib3dsc is a namespace
 # portion, so the pip package (python/, whose __init__.py extends __path__)
 # and this one never shadow each other; `import lib3dsc.vtk` works either way.

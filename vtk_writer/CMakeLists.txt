@@ -1,23 +1,20 @@
 # vtk3DSWriter against Debian's VTK 9.1, as its own VTK module lib3dsc::VTKWriter with Python
 # wrapping (lib3dsc.vtk), installed as the component vtkwriter of find_package(lib3dsc).
 # The ParaView plugin compiles the same sources (sources.cmake).
-# The system VTK 9.1 and its Python pinned, C++17 (cmake/lib3dscVTKModule.cmake).
+set(LIB3DSC_VTK_COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMisc IOCore)
 include(${PROJECT_SOURCE_DIR}/cmake/lib3dscVTKModule.cmake)
-find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc IOCore WrappingPythonCore)
-find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
-
 include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
-
-# A package name of its own (vtk_module_build takes each once per tree): lib3dscVTKWriter.
-lib3dsc_vtk_build_package(lib3dsc::VTKWriter MODULE_FILE "${CMAKE_CURRENT_SOURCE_DIR}/module/vtk.module"
-  PACKAGE lib3dscVTKWriter DEPENDS_VAR LIB3DSC_VTK_WRITER_DEPENDS)
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/module/vtk.module"
+  REQUEST_MODULES lib3dsc::VTKWriter
+  PROVIDES_MODULES lib3dsc_writer_modules
+  ENABLE_TESTS OFF)
+# Installed as the component vtkwriter, wrapped for Python beside the reader (vtk.py,
+# vtk_reader/python, imports both).
+lib3dsc_vtk_module(MODULES ${lib3dsc_writer_modules} MODULE lib3dsc::VTKWriter
+  PACKAGE lib3dscVTKWriter COMPONENT vtkwriter DEPENDS_VAR LIB3DSC_VTK_WRITER_DEPENDS
+  PYTHON_TARGET lib3dsc::VTKWriterPython)
 add_library(lib3dsc::vtkwriter ALIAS VTKWriter)
-lib3dsc_install_component(vtkwriter)
-
-# Python: the module lib3dsc.lib3dscVTKWriter beside the reader's lib3dscVTK; lib3dsc/vtk.py
-# (vtk_reader/python) imports both classes.
-lib3dsc_vtk_wrap_python(lib3dsc::VTKWriter TARGET lib3dsc::VTKWriterPython)
 
 # ---- tests ----
 if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)

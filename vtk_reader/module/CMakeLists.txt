@@ -1,5 +1,5 @@
-# The module lib3dsc::VTKReader (library lib3dscVTK): the reader class from vtk_reader/.
-# (cmake/lib3dscVTKModule.cmake, included by vtk_reader/CMakeLists.txt.)
+# The module lib3dsc::VTKReader (library lib3dscVTK): the reader class from vtk_reader/
+# (lib3dsc_vtk_class_module: cmake/lib3dscVTKModule.cmake).
 set(reader_dir "${CMAKE_CURRENT_SOURCE_DIR}/..")
 # lib3dscVTK.so rather than liblib3dscVTK.so; the Python module keeps the library name.
 lib3dsc_vtk_class_module(lib3dsc::VTKReader TARGET VTKReader DIR "${reader_dir}" OUTPUT_NAME 3dscVTK

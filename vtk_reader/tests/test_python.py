@@ -9,21 +9,13 @@ import os
 import sys
 import tempfile
 
+from checks import Checks
 from lib3dsc.vtk import vtk3DSReader, vtk3DSWriter
 from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow
 from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
 
-failures = []
-checks = 0
-
-
-def check(ok, what):
-    global checks
-    checks += 1
-    if not ok:
-        failures.append(what)
-        print("FAIL:", what)
+check = Checks()
 
 
 def read(path, **options):
@@ -141,8 +133,8 @@ def main(data):
               and all(a.GetPoint(k) == b.GetPoint(k) for k in range(a.GetNumberOfPoints())),
               "writer: %s points and faces" % name)
 
-    print("test_python: %d checks, %d failed (%s)" % (checks, len(failures), vtk3DSReader.__module__))
-    return 1 if failures or not checks else 0
+    print("test_python: %d checks, %d failed (%s)" % (check.count, len(check.failures), vtk3DSReader.__module__))
+    return 1 if check.failures or not check.count else 0
 
 
 if __name__ == "__main__":

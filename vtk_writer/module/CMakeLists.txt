@@ -1,5 +1,5 @@
-# The module lib3dsc::VTKWriter (library lib3dscVTKWriter): the writer class from vtk_writer/.
-# (cmake/lib3dscVTKModule.cmake, included by vtk_writer/CMakeLists.txt.)
+# The module lib3dsc::VTKWriter (library lib3dscVTKWriter): the writer class from vtk_writer/
+# (lib3dsc_vtk_class_module: cmake/lib3dscVTKModule.cmake).
 set(writer_dir "${CMAKE_CURRENT_SOURCE_DIR}/..")
 lib3dsc_vtk_class_module(lib3dsc::VTKWriter TARGET VTKWriter DIR "${writer_dir}" OUTPUT_NAME 3dscVTKWriter
   EXPORT_HEADER "${writer_dir}/vtk3DSWriterExport.h"
