@@ -1,4 +1,5 @@
-# lib3dsc_vtk_module(MODULES <scanned modules> MODULE <name> PACKAGE <package>
+# lib3dsc_vtk_module(MODULES <scanned modules> | MODULE_FILE <vtk.module to scan>
+#                    MODULE <name> PACKAGE <package>
 #                    COMPONENT <component> DEPENDS_VAR <variable> PYTHON_TARGET <target>)
 # Builds a lib3dsc VTK module (vtk_reader/, vtk_importer/) against the system
 # VTK 9.1, one layout for both: installed as the find_package(lib3dsc)
@@ -30,7 +31,14 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${_vtk_out}/${CMAKE_INSTALL_LIBDIR}")
 set(BUILD_SHARED_LIBS ON)
 
 function(lib3dsc_vtk_module)
-  cmake_parse_arguments(PARSE_ARGV 0 arg "" "MODULE;PACKAGE;COMPONENT;DEPENDS_VAR;PYTHON_TARGET" "MODULES")
+  cmake_parse_arguments(PARSE_ARGV 0 arg "" "MODULE;MODULE_FILE;PACKAGE;COMPONENT;DEPENDS_VAR;PYTHON_TARGET" "MODULES")
+  if(arg_MODULE_FILE)
+    vtk_module_scan(
+      MODULE_FILES "${arg_MODULE_FILE}"
+      REQUEST_MODULES ${arg_MODULE}
+      PROVIDES_MODULES arg_MODULES
+      ENABLE_TESTS OFF)
+  endif()
   vtk_module_build(
     MODULES ${arg_MODULES}
     PACKAGE ${arg_PACKAGE}

@@ -4,23 +4,15 @@
 set(LIB3DSC_VTK_COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMisc IOCore)
 include(${PROJECT_SOURCE_DIR}/cmake/lib3dscVTKModule.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
-vtk_module_scan(
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/module/vtk.module"
-  REQUEST_MODULES lib3dsc::VTKWriter
-  PROVIDES_MODULES lib3dsc_writer_modules
-  ENABLE_TESTS OFF)
-# Installed as the component vtkwriter, wrapped for Python beside the reader (vtk.py,
-# vtk_reader/python, imports both).
-lib3dsc_vtk_module(MODULES ${lib3dsc_writer_modules} MODULE lib3dsc::VTKWriter
+# Scanned, built, installed as the component vtkwriter and wrapped for Python beside the
+# reader (vtk.py, vtk_reader/python, imports all the classes).
+lib3dsc_vtk_module(MODULE_FILE "${CMAKE_CURRENT_SOURCE_DIR}/module/vtk.module" MODULE lib3dsc::VTKWriter
   PACKAGE lib3dscVTKWriter COMPONENT vtkwriter DEPENDS_VAR LIB3DSC_VTK_WRITER_DEPENDS
   PYTHON_TARGET lib3dsc::VTKWriterPython)
 add_library(lib3dsc::vtkwriter ALIAS VTKWriter)
 
 # ---- tests ----
 if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
-  set(lib3dsc_data "${PROJECT_SOURCE_DIR}/data")
-  set(lib3dsc_writer_work "${CMAKE_CURRENT_BINARY_DIR}/test-work")
-  file(MAKE_DIRECTORY "${lib3dsc_writer_work}")
   add_executable(test_vtk3ds_writer tests/test_vtk3ds_writer.cxx)
   target_link_libraries(test_vtk3ds_writer PRIVATE lib3dsc_testkit lib3dsc::VTKWriter lib3dsc::VTKReader
     lib3dsc::cxx VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOCore)
@@ -35,7 +27,9 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   if(LIB3DSC_REQUIRE_PEERS)
     list(APPEND writer_tools --lib3ds $<TARGET_FILE:probe_lib3ds> --assimp $<TARGET_FILE:probe_assimp>)
   endif()
+  # Its written files stay in test-work/ for a look.
+  file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/test-work")
   add_test(NAME vtk:writer
-    COMMAND test_vtk3ds_writer "${lib3dsc_data}" "${lib3dsc_writer_work}" ${writer_tools})
+    COMMAND test_vtk3ds_writer "${PROJECT_SOURCE_DIR}/data" "${CMAKE_CURRENT_BINARY_DIR}/test-work" ${writer_tools})
   set_tests_properties(vtk:writer PROPERTIES LABELS adapter)
 endif()
