@@ -21,14 +21,14 @@
         <Documentation>The .3ds file to write.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="LongNames" command="SetLongNames" number_of_elements="1"
-                         default_values="0">
+                         default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>
           Keep names up to 63 bytes instead of 3D Studio's 10 (objects) and 16 (materials).
         </Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="ColorArrayName" command="SetColorArrayName"
-                            number_of_elements="1" default_values="">
+                            number_of_elements="1" default_values="" panel_visibility="advanced">
         <Documentation>
           The unsigned char cell colour array that gives the materials of a block without the
           reader's material table; empty: the active cell scalars.
