@@ -635,6 +635,24 @@ void TestErrors(const std::string& work)
   Write(pd, many, 1, writer);
   t3::check(ev.last.find("more than 65535 materials") != std::string::npos, "error: message: " + ev.last);
   t3::check(!Exists(many) && !Exists(many + ".part"), "error: no file left for too many materials");
+  // A face index past the points: lib3dsc's writer refuses it, with its offset and chunk path.
+  vtkNew<vtkPolyData> bad;
+  vtkNew<vtkPoints> three;
+  three->InsertNextPoint(0, 0, 0);
+  three->InsertNextPoint(1, 0, 0);
+  three->InsertNextPoint(0, 1, 0);
+  vtkNew<vtkCellArray> badPolys;
+  const vtkIdType past[] = { 0, 1, 5 };
+  badPolys->InsertNextCell(3, past);
+  bad->SetPoints(three);
+  bad->SetPolys(badPolys);
+  const std::string badPath = work + "/bad-index.3ds";
+  vtkNew<vtk3DSWriter> badWriter;
+  Events evBad(badWriter);
+  Write(bad, badPath, 1, badWriter);
+  t3::check(evBad.last.find("offset ") != std::string::npos && evBad.last.find("4D4D/3D3D") != std::string::npos,
+    "error: the core writer's message with offset and chunk path: " + evBad.last);
+  t3::check(!Exists(badPath) && !Exists(badPath + ".part"), "error: no file left for a bad face index");
   // Not a type the writer takes: the pipeline refuses it, nothing is written.
   vtkNew<vtkImageData> image;
   image->SetDimensions(2, 2, 2);
