@@ -35,6 +35,7 @@ endif()
 if(LIB3DSC_BUILD_VTK)
   add_subdirectory(vtk_reader)
   add_subdirectory(vtk_importer)  # links vtk_reader's module
+  add_subdirectory(vtk_writer)
 endif()
 # ParaView plugin: a sibling of vtk_reader (never its child), as it finds ParaView's own VTK.
 if(LIB3DSC_BUILD_PARAVIEW)

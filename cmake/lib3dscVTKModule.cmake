@@ -1,4 +1,5 @@
-# lib3dsc_vtk_module(MODULES <scanned modules> MODULE <name> PACKAGE <package>
+# lib3dsc_vtk_module(MODULES <scanned modules> | MODULE_FILE <vtk.module to scan>
+#                    MODULE <name> PACKAGE <package>
 #                    COMPONENT <component> DEPENDS_VAR <variable> PYTHON_TARGET <target>)
 # Builds a lib3dsc VTK module (vtk_reader/, vtk_importer/) against the system
 # VTK 9.1, one layout for both: installed as the find_package(lib3dsc)
@@ -30,7 +31,14 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${_vtk_out}/${CMAKE_INSTALL_LIBDIR}")
 set(BUILD_SHARED_LIBS ON)
 
 function(lib3dsc_vtk_module)
-  cmake_parse_arguments(PARSE_ARGV 0 arg "" "MODULE;PACKAGE;COMPONENT;DEPENDS_VAR;PYTHON_TARGET" "MODULES")
+  cmake_parse_arguments(PARSE_ARGV 0 arg "" "MODULE;MODULE_FILE;PACKAGE;COMPONENT;DEPENDS_VAR;PYTHON_TARGET" "MODULES")
+  if(arg_MODULE_FILE)
+    vtk_module_scan(
+      MODULE_FILES "${arg_MODULE_FILE}"
+      REQUEST_MODULES ${arg_MODULE}
+      PROVIDES_MODULES arg_MODULES
+      ENABLE_TESTS OFF)
+  endif()
   vtk_module_build(
     MODULES ${arg_MODULES}
     PACKAGE ${arg_PACKAGE}
@@ -62,4 +70,25 @@ function(lib3dsc_vtk_module)
     CMAKE_DESTINATION "${LIB3DSC_INSTALL_CMAKEDIR}"
     INSTALL_HEADERS OFF
     BUILD_STATIC OFF)
+endfunction()
+
+# lib3dsc_vtk_class_module(<module> TARGET <target> DIR <dir> OUTPUT_NAME <name>
+#   EXPORT_HEADER <header> SOURCES ... CLASS ... PARTS ...): in a module/CMakeLists.txt, the
+# module of one class (vtk_reader/, vtk_writer/): the class headers CLASS (wrapped, installed)
+# with its private PARTS; EXPORT_HEADER installed, not wrapped (no class); DIR on the include
+# path; the scene layer linked in (static, so kept out of the export set); the library named
+# lib<OUTPUT_NAME>.so and versioned with the project here (vtk_module_build(SOVERSION 0) would
+# take 0 as "none").
+function(lib3dsc_vtk_class_module module)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "TARGET;DIR;OUTPUT_NAME;EXPORT_HEADER" "SOURCES;CLASS;PARTS")
+  vtk_module_add_module(${module}
+    SOURCES ${arg_SOURCES}
+    HEADERS ${arg_CLASS}
+    PRIVATE_HEADERS ${arg_PARTS}
+    NOWRAP_HEADERS "${arg_EXPORT_HEADER}")
+  vtk_module_include(${module} PUBLIC "$<BUILD_INTERFACE:${arg_DIR}>")
+  vtk_module_link(${module} PRIVATE "$<BUILD_INTERFACE:lib3dsc::cxx>")
+  vtk_module_compile_options(${module} PRIVATE ${LIB3DSC_CXX_WARNINGS})
+  set_target_properties(${arg_TARGET} PROPERTIES OUTPUT_NAME ${arg_OUTPUT_NAME}
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 endfunction()
