@@ -3,10 +3,12 @@
 // placement, the collection put together) and its settings.  Its parts:
 // vtk3DSSceneCache (reading, the cache), vtk3DSMesh (mesh to polydata),
 // vtk3DSPlacement (Keyframer partitions), vtk3DSAssembly (the node tree),
-// vtk3DSFieldData (materials, cameras, lights).
+// vtk3DSFieldData (materials, cameras, lights), vtk3DSAppearance (material
+// colours, texture files).
 #include "vtk3DSReader.h"
 #include "vtk3DSRangeCache.h"
 
+#include "vtk3DSAppearance.h"
 #include "vtk3DSAssembly.h"
 #include "vtk3DSFieldData.h"
 #include "vtk3DSMesh.h"
@@ -39,6 +41,31 @@
 #include <vector>
 
 vtkStandardNewMacro(vtk3DSReader);
+
+namespace
+{
+// The appearance arrays the settings ask for (vtk3DSAppearance.h) on parts;
+// returns the texture lookup's warnings.
+std::vector<std::string> Dress(const lib3dsc::Scene& scene, std::vector<vtkSmartPointer<vtkPolyData>>& parts,
+  bool colors, bool textures, const std::string& fileName, const std::vector<std::string>& searchPath)
+{
+  std::vector<vtk3ds::Rgb8> diffuse;
+  std::vector<std::string> files, warnings;
+  vtk3ds::Appearance look;
+  if (colors)
+  {
+    diffuse = vtk3ds::DiffuseColors(scene.materials);
+    look.colors = &diffuse;
+  }
+  if (textures)
+  {
+    files = vtk3ds::TextureFiles(scene.materials, fileName, searchPath, &warnings);
+    look.textures = &files;
+  }
+  vtk3ds::AddAppearance(parts, look);
+  return warnings;
+}
+} // namespace
 
 // The file as read for Keyframer placement (vtk3DSSceneCache.h), kept across updates.
 struct vtk3DSReader::Cache : vtk3ds::SceneCache
@@ -255,6 +282,21 @@ int vtk3DSReader::RequestData(
     }
   }
 
+  const std::vector<std::string> textureWarnings = Dress(*scene, parts, this->MaterialColors,
+    this->ResolveTextures, this->FileName, this->TextureSearchPaths);
+  std::string said;
+  for (const std::string& w : textureWarnings)
+  {
+    said += w + "\n";
+  }
+  if (said != this->LastTextureWarnings) // once, not again each time step
+  {
+    for (const std::string& w : textureWarnings)
+    {
+      vtkWarningMacro(<< this->FileName << ": " << w);
+    }
+    this->LastTextureWarnings = said;
+  }
   output->SetNumberOfPartitionedDataSets(unsigned(parts.size()));
   for (size_t i = 0; i < parts.size(); ++i)
   {
@@ -306,6 +348,35 @@ int vtk3DSReader::RequestData(
   return 1;
 }
 
+void vtk3DSReader::AddTextureSearchPath(const char* folder)
+{
+  if (folder)
+  {
+    this->TextureSearchPaths.emplace_back(folder);
+    this->Modified();
+  }
+}
+
+void vtk3DSReader::ClearTextureSearchPaths()
+{
+  if (!this->TextureSearchPaths.empty())
+  {
+    this->TextureSearchPaths.clear();
+    this->Modified();
+  }
+}
+
+int vtk3DSReader::GetNumberOfTextureSearchPaths()
+{
+  return int(this->TextureSearchPaths.size());
+}
+
+const char* vtk3DSReader::GetTextureSearchPath(int i)
+{
+  return i >= 0 && size_t(i) < this->TextureSearchPaths.size() ? this->TextureSearchPaths[size_t(i)].c_str()
+                                                               : nullptr;
+}
+
 void vtk3DSReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -315,4 +386,10 @@ void vtk3DSReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Placement: " << (this->Placement == PLACEMENT_AS_STORED ? "AsStored" : "Keyframer")
      << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "MaterialColors: " << (this->MaterialColors ? "On" : "Off") << "\n";
+  os << indent << "ResolveTextures: " << (this->ResolveTextures ? "On" : "Off") << "\n";
+  for (const std::string& folder : this->TextureSearchPaths)
+  {
+    os << indent << "TextureSearchPath: " << folder << "\n";
+  }
 }

@@ -40,6 +40,19 @@
  * "CameraLenses" in mm, "CameraRanges"), "FrameRange" when the file has one,
  * and "Warnings" (what lenient mode survived).
  *
+ * Appearance, for renderers that do not read the material table (both off
+ * by default; on in the ParaView plugin).  MaterialColors adds cell data
+ * "MaterialColor" to every partition: each face's diffuse colour, 3 x
+ * unsigned char 0..255, (150, 150, 150) for a face without a material or
+ * with one the file does not define; shown with scalar mapping off (ParaView:
+ * Map Scalars off) it draws the materials.  ResolveTextures adds field data
+ * "TextureFile" (one string: the full path of the texture file of the
+ * lowest-numbered material of the partition's faces whose texture map is
+ * found, else empty) and "TextureMaterial" (that material, or -1) to every
+ * partition: map names are looked up as lib3dsc::TextureFinder does (file
+ * name only, any case, in the model's folder, then each folder of
+ * AddTextureSearchPath in order); one not found is a warning.
+ *
  * Placement.  Keyframer (the default) draws the scene as 3D Studio's
  * keyframer shows it (lib3dsc/placement.hpp): one partition per drawn
  * instance, in the Placer's order (every object node naming a mesh, then the
@@ -85,6 +98,9 @@
 
 #include "vtk3DSReaderExport.h"  // For export macro
 #include "vtkPartitionedDataSetCollectionAlgorithm.h"
+
+#include <string> // For TextureSearchPaths
+#include <vector> // For TextureSearchPaths
 
 class VTK3DSREADER_EXPORT vtk3DSReader : public vtkPartitionedDataSetCollectionAlgorithm
 {
@@ -148,6 +164,38 @@ public:
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
+  ///@{
+  /**
+   * Cell data "MaterialColor": each face's diffuse colour (unsigned char
+   * RGB; (150, 150, 150) without a defined material).  Default off.
+   */
+  vtkSetMacro(MaterialColors, bool);
+  vtkGetMacro(MaterialColors, bool);
+  vtkBooleanMacro(MaterialColors, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Field data "TextureFile" and "TextureMaterial" per partition: the
+   * texture file found on disk for the partition's (first textured)
+   * material.  Default off.
+   */
+  vtkSetMacro(ResolveTextures, bool);
+  vtkGetMacro(ResolveTextures, bool);
+  vtkBooleanMacro(ResolveTextures, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Folders searched for texture files after the model's own, in the order
+   * added (ResolveTextures).  Empty by default.
+   */
+  void AddTextureSearchPath(VTK_FILEPATH const char* folder);
+  void ClearTextureSearchPaths();
+  int GetNumberOfTextureSearchPaths();
+  const char* GetTextureSearchPath(int i);
+  ///@}
+
   /**
    * How many times this reader has read its file (a new time step on an
    * unchanged file reads nothing).
@@ -177,6 +225,10 @@ private:
   bool UpdateCache(int piece, int pieces);
 
   char* FileName = nullptr;
+  bool MaterialColors = false;
+  bool ResolveTextures = false;
+  std::vector<std::string> TextureSearchPaths;
+  std::string LastTextureWarnings; // the last update's, said once
   bool ComputeNormals = true;
   bool Strict = false;
   int Placement = PLACEMENT_KEYFRAMER;

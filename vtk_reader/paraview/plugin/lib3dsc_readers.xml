@@ -33,6 +33,32 @@
           AsStored: one partition per mesh, vertices as the file stores them, no time steps.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MaterialColors" command="SetMaterialColors" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Cell array MaterialColor: each face's diffuse colour (RGB, unsigned char; 150, 150, 150
+          for faces without a defined material). Colour by it with Map Scalars off to see the
+          materials.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ResolveTextures" command="SetResolveTextures" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Field data TextureFile (the full path of the block's texture file, found by name in any
+          case next to the model, then in TextureSearchPath) and TextureMaterial (its material).
+          lib3dsc_paraview.show_scene uses them to show textured blocks textured.
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="TextureSearchPath" command="AddTextureSearchPath"
+                            clean_command="ClearTextureSearchPaths" repeat_command="1"
+                            number_of_elements_per_command="1" number_of_elements="0"
+                            animateable="0" panel_visibility="advanced">
+        <Documentation>
+          Folders searched for texture files after the model's own, in order.
+        </Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
         <TimeStepsInformationHelper />
         <Documentation>
