@@ -8,3 +8,8 @@ paraview_add_plugin(lib3dsc
 foreach(target lib3dsc lib3dscPVReaderCS)
   target_compile_options(${target} PRIVATE ${LIB3DSC_CXX_WARNINGS})
 endforeach()
+# The pvpython helper (lib3dsc_paraview.show_scene) sits next to the plugin, in the build tree
+# as installed, and finds it there (load_plugin).
+set(lib3dsc_pv_plugin_dir "${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/lib3dsc")
+configure_file(lib3dsc_paraview.py "${CMAKE_BINARY_DIR}/${lib3dsc_pv_plugin_dir}/lib3dsc_paraview.py" COPYONLY)
+install(FILES lib3dsc_paraview.py DESTINATION "${lib3dsc_pv_plugin_dir}")

@@ -54,6 +54,21 @@ add_test(NAME paraview:render
   COMMAND ${pv_xvfb} "${pv_pvbatch}" "${pv_scripts}/pv_render.py" "${pv_plugin}" "${pv_scene}"
           "${CMAKE_CURRENT_BINARY_DIR}/render.png" --camera ${pv_camera})
 
+# Material colours and textures as lib3dsc_paraview.show_scene draws them (the helper beside the
+# plugin), by pixels: each material's diffuse colour from `3dsc dump`, the texels of TEST.PNG.
+set(pv_materials "${pv_scripts}/pv_materials.py")
+if(TARGET 3dsc)
+  add_test(NAME paraview:material-colors
+    COMMAND ${pv_xvfb} "${pv_pvbatch}" "${pv_materials}" "$<TARGET_FILE_DIR:lib3dsc>" colors
+            $<TARGET_FILE:3dsc> "${pv_data}/assimp/models/3DS/cubes_with_alpha.3DS"
+            "${CMAKE_CURRENT_BINARY_DIR}/material-colors.png")
+  list(APPEND pv_material_tests paraview:material-colors)
+endif()
+add_test(NAME paraview:texture
+  COMMAND ${pv_xvfb} "${pv_pvbatch}" "${pv_materials}" "$<TARGET_FILE_DIR:lib3dsc>" texture
+          "${pv_data}/assimp/models/3DS/cube_with_diffuse_texture.3DS" "${CMAKE_CURRENT_BINARY_DIR}/texture.png")
+list(APPEND pv_material_tests paraview:texture)
+
 # The Qt GUI itself (what File > Open uses), plugin from PV_PLUGIN_PATH.
 find_program(LIB3DSC_PARAVIEW_GUI paraview REQUIRED)
 add_test(NAME paraview:gui
@@ -66,7 +81,8 @@ set_tests_properties(paraview:gui PROPERTIES
 # Animated files (Keyframer placement): the frames as time steps, stepped through against lib3ds
 # 1.3's evaluation (tests/peers/probe_lib3ds_eval, defined later in tests/: the peers are
 # required where this test is registered).
-set(pv_tests paraview:read paraview:plugin-path paraview:mpi2 paraview:mpi3 paraview:render paraview:gui)
+set(pv_tests paraview:read paraview:plugin-path paraview:mpi2 paraview:mpi3 paraview:render paraview:gui
+  ${pv_material_tests})
 if(LIB3DSC_REQUIRE_PEERS)
   add_test(NAME paraview:animate
     COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_animate.py" "${pv_plugin}" $<TARGET_FILE:probe_lib3ds_eval>
@@ -105,6 +121,14 @@ set(pv_installed "${LIB3DSC_INSTALL_TEST_PREFIX}/${CMAKE_INSTALL_LIBDIR}/${PARAV
 add_test(NAME paraview:installed
   COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_read.py" - "${pv_data}" "${pv_expected}"
           "${pv_data}/threejs/portalgun/portalgun.3ds")
+if(TARGET 3dsc)  # the helper as installed, loading the installed plugin beside it
+  add_test(NAME paraview:installed-helper
+    COMMAND ${pv_xvfb} "${pv_pvbatch}" "${pv_materials}" "${pv_installed}" colors
+            $<TARGET_FILE:3dsc> "${pv_data}/assimp/models/3DS/cubes_with_alpha.3DS"
+            "${CMAKE_CURRENT_BINARY_DIR}/installed-colors.png")
+  set_tests_properties(paraview:installed-helper PROPERTIES FIXTURES_REQUIRED lib3dsc_prefix
+    ENVIRONMENT_MODIFICATION "PYTHONPATH=path_list_prepend:${pv_pythonpath};${pv_no_x_probe}")
+endif()
 add_test(NAME paraview:installed-links
   COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_links.py" "${LIB3DSC_READELF}"
           "${pv_installed}/lib3dsc.so" "${pv_installed}/liblib3dscPVReader.so")

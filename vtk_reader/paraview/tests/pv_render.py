@@ -9,7 +9,6 @@ import os
 
 from paraview import simple
 from vtkmodules.vtkCommonDataModel import vtkDataAssembly, vtkDataAssemblyUtilities
-from vtkmodules.vtkIOImage import vtkPNGReader
 
 import pvtest
 from pvtest import check
@@ -47,17 +46,6 @@ def selectors(pdc, indices):
     vtkDataAssemblyUtilities.GenerateHierarchy(pdc, hierarchy)
     root = hierarchy.GetRootNode()
     return [hierarchy.GetNodePath(hierarchy.GetChild(root, i)) for i in indices]
-
-
-def pixels(png):
-    reader = vtkPNGReader()
-    reader.SetFileName(png)
-    reader.Update()
-    image = reader.GetOutput()
-    scalars = image.GetPointData().GetScalars()
-    step = scalars.GetNumberOfComponents()
-    data = bytes(memoryview(scalars))
-    return [tuple(data[k:k + 3]) for k in range(0, len(data), step)]
 
 
 def main():
@@ -116,7 +104,7 @@ def main():
     bare = os.path.splitext(args.out)[0] + "-untextured.png"
     simple.SaveScreenshot(bare, view, ImageResolution=list(args.size))
 
-    image, untextured_image = pixels(args.out), pixels(bare)
+    image, untextured_image = pvtest.pixels(args.out), pvtest.pixels(bare)
     check(len(image) == args.size[0] * args.size[1], "%s: %d pixels" % (args.out, len(image)))
     background = tuple(int(round(c * 255)) for c in BACKGROUND)
     foreground = [k for k, p in enumerate(image) if max(abs(p[c] - background[c]) for c in range(3)) > 8]

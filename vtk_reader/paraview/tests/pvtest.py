@@ -65,3 +65,22 @@ def partitions(pdc):
         parts = [pds.GetPartition(k) for k in range(pds.GetNumberOfPartitions())]
         result.append((i, name, [p for p in parts if p is not None]))
     return result
+
+
+def pixels(png):
+    """The PNG's pixels as (r, g, b), row by row from the bottom (VTK's image order)."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    reader = vtkPNGReader()
+    reader.SetFileName(png)
+    reader.Update()
+    scalars = reader.GetOutput().GetPointData().GetScalars()
+    step = scalars.GetNumberOfComponents()
+    data = bytes(memoryview(scalars))
+    return [tuple(data[k:k + 3]) for k in range(0, len(data), step)]
+
+
+def image_size(png):
+    """(width, height) of a PNG, from its header."""
+    with open(png, "rb") as f:
+        head = f.read(24)
+    return int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
