@@ -199,6 +199,8 @@ void CheckFiles(const std::string& data)
     ++found;
     vtkNew<vtk3DSReader> r;
     r->SetFileName(e.path().string().c_str());
+    r->MaterialColorsOn(); // with every array the ParaView plugin reads
+    r->ResolveTexturesOn();
     r->Update();
     if (auto* out = vtkPartitionedDataSetCollection::SafeDownCast(r->GetOutputDataObject(0)))
     {
@@ -216,6 +218,7 @@ void CheckTimeStep(const std::string& path)
 {
   vtkNew<vtk3DSReader> r;
   r->SetFileName(path.c_str());
+  r->MaterialColorsOn();
   r->UpdateInformation();
   vtkInformation* info = r->GetOutputInformation(0);
   const int n = info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());

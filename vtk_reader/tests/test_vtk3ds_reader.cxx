@@ -33,9 +33,11 @@
 #include <lib3dsc/scene.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -71,6 +73,19 @@ double FieldNumber(vtkFieldData* fd, const char* array, vtkIdType tuple, int com
   vtkDataArray* a = fd->GetArray(array);
   return a && tuple < a->GetNumberOfTuples() ? a->GetComponent(tuple, comp) : -1e300;
 }
+
+// Counts an object's warnings (which then go nowhere else).
+struct WarningCount
+{
+  int count = 0;
+  vtkNew<vtkCallbackCommand> callback;
+  explicit WarningCount(vtkObject* o)
+  {
+    callback->SetClientData(&this->count);
+    callback->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+    o->AddObserver(vtkCommand::WarningEvent, callback);
+  }
+};
 
 void WriteFile(const std::string& path, const std::vector<uint8_t>& bytes)
 {
@@ -211,6 +226,134 @@ void CheckMaterials(const std::string& data)
   t3::check_near(FieldNumber(ufd, "MapVOffset", 0), -0.5, 1e-6, "V offset as stored");
   t3::check_near(FieldNumber(ufd, "MapRotation", 0), -45.0, 1e-5, "rotation");
   t3::check_eq(FieldString(ufd, "MapFileName", 0), std::string("UVTRANSF.PNG"), "map file");
+}
+
+// MaterialColors and ResolveTextures: each face's diffuse colour as the file
+// stores it (3dsc dump of cubes_with_alpha.3DS: COLOR_24 under MAT_DIFFUSE),
+// 150 grey without a material, the texture file found next to the model or
+// on the search path, nothing of either by default.
+void CheckAppearance(const std::string& data, const std::string& work)
+{
+  const std::map<std::string, std::array<int, 3>> diffuse = { { "04 - Default", { { 192, 0, 220 } } },
+    { "01 - Default", { { 109, 0, 5 } } }, { "05 - Default", { { 47, 62, 0 } } },
+    { "03 - Default", { { 201, 123, 0 } } }, { "Transparent", { { 178, 8, 0 } } } };
+  for (int placement : { vtk3DSReader::PLACEMENT_AS_STORED, vtk3DSReader::PLACEMENT_KEYFRAMER })
+  {
+    vtkNew<vtk3DSReader> reader;
+    reader->SetFileName((data + "/assimp/models/3DS/cubes_with_alpha.3DS").c_str());
+    reader->SetPlacement(placement);
+    reader->MaterialColorsOn();
+    reader->Update();
+    vtkPartitionedDataSetCollection* out = reader->GetOutput();
+    vtkFieldData* table = out->GetFieldData();
+    int right = 0, faces = 0;
+    std::set<std::string> seen;
+    for (unsigned i = 0; i < out->GetNumberOfPartitionedDataSets(); ++i)
+    {
+      vtkPolyData* pd = Partition(out, i);
+      auto* rgb = pd ? vtkUnsignedCharArray::SafeDownCast(pd->GetCellData()->GetArray("MaterialColor")) : nullptr;
+      vtkDataArray* index = pd ? pd->GetCellData()->GetArray("MaterialIndex") : nullptr;
+      if (!t3::check(rgb && index && rgb->GetNumberOfComponents() == 3 &&
+            rgb->GetNumberOfTuples() == pd->GetNumberOfCells(),
+            "cubes_with_alpha: partition " + std::to_string(i) + " has MaterialColor, 3 x uchar per face"))
+        continue;
+      t3::check(rgb->HasInformation() && rgb->GetInformation()->Has(vtkDataArray::L2_NORM_RANGE()),
+        "MaterialColor's range caches filled");
+      t3::check(pd->GetFieldData()->GetAbstractArray("TextureFile") == nullptr, "no TextureFile unless asked");
+      for (vtkIdType f = 0; f < rgb->GetNumberOfTuples(); ++f, ++faces)
+      {
+        const std::string name = FieldString(table, "MaterialNames", vtkIdType(index->GetComponent(f, 0)));
+        seen.insert(name);
+        const auto it = diffuse.find(name);
+        right += it != diffuse.end() && rgb->GetValue(3 * f) == it->second[0] &&
+          rgb->GetValue(3 * f + 1) == it->second[1] && rgb->GetValue(3 * f + 2) == it->second[2];
+      }
+    }
+    t3::check_eq(faces, 60, "cubes_with_alpha: 60 faces coloured");
+    t3::check_eq(right, 60, "cubes_with_alpha: every face has its material's diffuse colour");
+    t3::check_eq(seen.size(), size_t(5), "cubes_with_alpha: 5 materials on the faces");
+  }
+
+  // Default off: the output is what it was.
+  vtkNew<vtk3DSReader> plain;
+  plain->SetFileName((data + "/assimp/models/3DS/cube_with_diffuse_texture.3DS").c_str());
+  plain->Update();
+  vtkPolyData* bare = Partition(plain->GetOutput(), 0);
+  t3::check(bare && !bare->GetCellData()->GetArray("MaterialColor") &&
+      !bare->GetFieldData()->GetAbstractArray("TextureFile"),
+    "MaterialColors and ResolveTextures off by default");
+
+  // The built cube: faces 0 and 1 "Red" (255, 0, 0), the other ten without a material: 150 grey.
+  const uint32_t masks[6] = { 1, 1, 1, 1, 1, 1 };
+  const std::string cube = work + "/cube_colors.3ds";
+  WriteFile(cube, t3::cube_3ds(masks));
+  vtkNew<vtk3DSReader> grey;
+  grey->SetFileName(cube.c_str());
+  grey->MaterialColorsOn();
+  grey->Update();
+  vtkPolyData* gpd = Partition(grey->GetOutput(), 0);
+  auto* g = gpd ? vtkUnsignedCharArray::SafeDownCast(gpd->GetCellData()->GetArray("MaterialColor")) : nullptr;
+  int greyFaces = 0, redFaces = 0;
+  for (vtkIdType f = 0; g && f < g->GetNumberOfTuples(); ++f)
+  {
+    const int r = g->GetValue(3 * f), gr = g->GetValue(3 * f + 1), b = g->GetValue(3 * f + 2);
+    redFaces += f < 2 && r == 255 && gr == 0 && b == 0;
+    greyFaces += f >= 2 && r == 150 && gr == 150 && b == 150;
+  }
+  t3::check(g && g->GetNumberOfTuples() == 12 && redFaces == 2 && greyFaces == 10,
+    "built cube: 2 red faces, 10 without a material (150, 150, 150)");
+
+  // Instances share one colour array (CITY.3DS: 57 partitions of 36 meshes).
+  vtkNew<vtk3DSReader> city;
+  city->SetFileName((data + "/secondreality/VISU/C/CITY.3DS").c_str());
+  city->MaterialColorsOn();
+  city->Update();
+  std::map<vtkDataArray*, std::set<vtkDataArray*>> colorsOf;
+  for (unsigned i = 0; i < city->GetOutput()->GetNumberOfPartitionedDataSets(); ++i)
+    if (vtkPolyData* pd = Partition(city->GetOutput(), i))
+      colorsOf[pd->GetCellData()->GetArray("MaterialIndex")].insert(pd->GetCellData()->GetArray("MaterialColor"));
+  bool oneEach = colorsOf.size() == 36;
+  for (const auto& c : colorsOf)
+    oneEach = oneEach && c.second.size() == 1 && *c.second.begin() != nullptr;
+  t3::check(oneEach, "CITY.3DS: one MaterialColor array per mesh, shared by its instances");
+
+  // Texture files: next to the model (any case), else on the search path, else none and a warning.
+  const std::string model = data + "/assimp/models/3DS/cube_with_diffuse_texture.3DS";
+  vtkNew<vtk3DSReader> textured;
+  textured->SetFileName(model.c_str());
+  textured->ResolveTexturesOn();
+  textured->Update();
+  vtkPolyData* tpd = Partition(textured->GetOutput(), 0);
+  t3::check_eq(tpd ? FieldString(tpd->GetFieldData(), "TextureFile", 0) : std::string(),
+    data + "/assimp/models/3DS/test.png", "TEST.PNG found as test.png next to the model");
+  t3::check_near(tpd ? FieldNumber(tpd->GetFieldData(), "TextureMaterial", 0) : 0, 0.0, 0.0, "its material");
+  const std::string alone = work + "/texture-model", folder = work + "/texture-folder";
+  std::filesystem::create_directories(alone);
+  std::filesystem::create_directories(folder);
+  std::filesystem::copy_file(model, alone + "/cube.3ds", std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(data + "/assimp/models/3DS/test.png", folder + "/Test.Png",
+    std::filesystem::copy_options::overwrite_existing);
+  vtkNew<vtk3DSReader> searched;
+  searched->SetFileName((alone + "/cube.3ds").c_str());
+  searched->ResolveTexturesOn();
+  WarningCount warnings(searched);
+  searched->Update();
+  vtkPolyData* spd = Partition(searched->GetOutput(), 0);
+  t3::check(spd && FieldString(spd->GetFieldData(), "TextureFile", 0).empty() &&
+      FieldNumber(spd->GetFieldData(), "TextureMaterial", 0) == -1 && warnings.count == 1,
+    "TEST.PNG not next to the copy: no texture, one warning");
+  searched->AddTextureSearchPath((work + "/nowhere").c_str());
+  searched->AddTextureSearchPath(folder.c_str());
+  t3::check_eq(searched->GetNumberOfTextureSearchPaths(), 2, "two search folders");
+  searched->Update();
+  spd = Partition(searched->GetOutput(), 0);
+  t3::check_eq(spd ? FieldString(spd->GetFieldData(), "TextureFile", 0) : std::string(), folder + "/Test.Png",
+    "TEST.PNG found on the search path");
+  searched->ClearTextureSearchPaths();
+  searched->Update();
+  spd = Partition(searched->GetOutput(), 0);
+  t3::check(spd && FieldString(spd->GetFieldData(), "TextureFile", 0).empty() && warnings.count == 2,
+    "search path cleared: not found again, warned again");
 }
 
 vtkSmartPointer<vtkPolyData> ReadCube(const std::string& work, const char* tag, const uint32_t masks[6])
@@ -421,12 +564,17 @@ void CheckPieces(const std::string& data)
     vtkNew<vtk3DSReader> reader;
     reader->SetFileName(path.c_str());
     reader->SetPlacementToAsStored(); // a partition per mesh
+    reader->MaterialColorsOn();
     reader->UpdatePiece(piece, 3, 0);
     vtkPartitionedDataSetCollection* out = reader->GetOutput();
     total = out->GetNumberOfPartitionedDataSets();
     for (unsigned i = 0; i < total && i < holders.size(); ++i)
     {
-      holders[i] += Partition(out, i) != nullptr;
+      vtkPolyData* pd = Partition(out, i);
+      holders[i] += pd != nullptr;
+      vtkDataArray* rgb = pd ? pd->GetCellData()->GetArray("MaterialColor") : nullptr;
+      t3::check(!pd || (rgb && rgb->GetNumberOfTuples() == pd->GetNumberOfCells()),
+        "piece " + std::to_string(piece) + ": MaterialColor on its partition " + std::to_string(i));
       t3::check(!Name(out, i).empty(), "names on every piece");
     }
     const std::string xml = out->GetDataAssembly()->SerializeToXML(vtkIndent());
@@ -522,6 +670,8 @@ void CheckThreads(const std::string& data)
       {
         r->SetFileName(path.c_str());
         r->SetPlacement(placement);
+        r->MaterialColorsOn(); // the appearance arrays too, as ParaView reads
+        r->ResolveTexturesOn();
       }
       one->SetNumberOfThreads(1);
       three->SetNumberOfThreads(3);
@@ -1222,6 +1372,7 @@ int main(int argc, char** argv)
   const std::string data = argv[1], work = argv[2];
   CheckReference(data);
   CheckMaterials(data);
+  CheckAppearance(data, work);
   CheckNormals(data, work);
   CheckDialects(data);
   CheckLibrary(work);
