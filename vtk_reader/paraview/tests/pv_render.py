@@ -1,51 +1,19 @@
-# xvfb-run pvbatch pv_render.py PLUGIN|- MODEL OUT.png [--size W H] [--camera PX PY PZ FX FY FZ]
-#                                [--min-foreground F] [--min-textured F]
-# Renders MODEL with the texture maps its materials name (looked up next to it, any case), saves
-# OUT.png, and checks the picture: at least F of the pixels differ from the background, they hold
+# xvfb-run pvbatch pv_render.py PLUGIN MODEL OUT.png [--size W H] [--camera PX PY PZ FX FY FZ]
+#                              [--min-foreground F] [--min-textured F]
+# Renders MODEL as lib3dsc_paraview.show_scene shows it (the helper beside PLUGIN: material colours,
+# the texture maps the reader found), saves OUT.png, and checks the picture: at least F of the pixels differ from the background, they hold
 # at least 1000 colours, and the textured rendering differs from an untextured one in at least
 # --min-textured of them (a black or failed rendering passes none of these).
 import argparse
 import os
+import sys
 
 from paraview import simple
-from vtkmodules.vtkCommonDataModel import vtkDataAssembly, vtkDataAssemblyUtilities
 
 import pvtest
 from pvtest import check
 
 BACKGROUND = (0.12, 0.12, 0.16)
-
-
-def texture_files(pdc, model):
-    """{texture path: [partitioned dataset index, ...]} from the material table and MaterialIndex;
-    a mesh takes the texture of the material most of its faces use."""
-    directory = os.path.dirname(os.path.abspath(model))
-    on_disk = {name.lower(): os.path.join(directory, name) for name in os.listdir(directory)}
-    groups = {}
-    for index, _, parts in pvtest.partitions(pdc):
-        for pd in parts:
-            materials = pd.GetCellData().GetArray("MaterialIndex")
-            textures = pd.GetFieldData().GetAbstractArray("MaterialTextureFile")
-            if materials is None or textures is None or not materials.GetNumberOfTuples():
-                continue
-            counts = {}
-            for k in range(materials.GetNumberOfTuples()):
-                m = int(materials.GetValue(k))
-                counts[m] = counts.get(m, 0) + 1
-            material = max(counts, key=counts.get)
-            name = textures.GetValue(material) if 0 <= material < textures.GetNumberOfValues() else ""
-            path = on_disk.get(name.lower()) if name else None
-            if path:
-                groups.setdefault(path, []).append(index)
-    return groups
-
-
-def selectors(pdc, indices):
-    """ExtractBlock selectors (ParaView's "Hierarchy") for partitioned datasets by index."""
-    hierarchy = vtkDataAssembly()
-    vtkDataAssemblyUtilities.GenerateHierarchy(pdc, hierarchy)
-    root = hierarchy.GetRootNode()
-    return [hierarchy.GetNodePath(hierarchy.GetChild(root, i)) for i in indices]
 
 
 def main():
@@ -59,34 +27,21 @@ def main():
     parser.add_argument("--min-textured", type=float, default=0.3)
     args = parser.parse_args()
 
+    sys.path.insert(0, os.path.dirname(os.path.abspath(args.plugin)))
+    import lib3dsc_paraview
     pvtest.load_plugin(args.plugin)
     reader = pvtest.open_3ds(args.model)
-    pdc = pvtest.local_output(reader)
-    groups = texture_files(pdc, args.model)
-    check(groups, "%s: no mesh has a texture map found next to the file" % args.model)
 
     view = simple.CreateView("RenderView")
     view.OrientationAxesVisibility = 0
     view.UseColorPaletteForBackground = 0
     view.Background = list(BACKGROUND)
     view.ViewSize = list(args.size)
-    plain = simple.Show(reader, view)
-    simple.ColorBy(plain, ("POINTS", None))
-    textured = []
-    for path, indices in sorted(groups.items()):
-        part = simple.ExtractBlock(Input=reader, Selectors=selectors(pdc, indices))
-        shown = simple.Show(part, view)
-        simple.ColorBy(shown, ("POINTS", None))
-        shown.Texture = simple.CreateTexture(path)
-        textured.append(shown)
-        print("texture %s on %d meshes" % (os.path.basename(path), len(indices)), flush=True)
-    simple.Hide(reader, view)
-    # meshes without a texture map stay visible, untextured
-    untextured = [i for i in range(pdc.GetNumberOfPartitionedDataSets())
-                  if not any(i in idx for idx in groups.values())]
-    if untextured:
-        rest = simple.Show(simple.ExtractBlock(Input=reader, Selectors=selectors(pdc, untextured)), view)
-        simple.ColorBy(rest, ("POINTS", None))
+    shown = lib3dsc_paraview.show_scene(reader, view)
+    textured = [rep for rep in shown if rep.Texture is not None]
+    for name in sorted(set(os.path.basename(rep.Texture.FileName) for rep in textured)):
+        print("texture %s" % name, flush=True)
+    check(textured, "%s: no block shown textured" % args.model)
 
     view.CameraViewUp = [0, 1, 0]
     if args.camera:
