@@ -28,6 +28,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 #include "vtkTypeUInt64Array.h"
 
 #include <lib3dsc/placement.hpp>
@@ -44,10 +45,12 @@ vtkStandardNewMacro(vtk3DSReader);
 
 namespace
 {
-// The appearance arrays the settings ask for (vtk3DSAppearance.h) on parts;
-// returns the texture lookup's warnings.
+// The appearance arrays the settings ask for (vtk3DSAppearance.h) on parts,
+// each material's texture file in perMaterial; returns the texture lookup's
+// warnings.
 std::vector<std::string> Dress(const lib3dsc::Scene& scene, std::vector<vtkSmartPointer<vtkPolyData>>& parts,
-  bool colors, bool textures, const std::string& fileName, const std::vector<std::string>& searchPath)
+  bool colors, bool textures, const std::string& fileName, const std::vector<std::string>& searchPath,
+  vtkStringArray* perMaterial)
 {
   std::vector<vtk3ds::Rgb8> diffuse;
   std::vector<std::string> files, warnings;
@@ -63,6 +66,11 @@ std::vector<std::string> Dress(const lib3dsc::Scene& scene, std::vector<vtkSmart
     look.textures = &files;
   }
   vtk3ds::AddAppearance(parts, look);
+  perMaterial->SetNumberOfValues(vtkIdType(scene.materials.size()));
+  for (size_t m = 0; m < scene.materials.size(); ++m)
+  {
+    perMaterial->SetValue(vtkIdType(m), m < files.size() ? files[m] : std::string());
+  }
   return warnings;
 }
 } // namespace
@@ -73,6 +81,7 @@ struct vtk3DSReader::Cache : vtk3ds::SceneCache
 };
 
 vtk3DSReader::vtk3DSReader()
+  : MaterialTextureFiles(vtkStringArray::New())
 {
   this->SetNumberOfInputPorts(0);
 }
@@ -81,6 +90,7 @@ vtk3DSReader::~vtk3DSReader()
 {
   this->SetFileName(nullptr);
   delete this->Cached;
+  this->MaterialTextureFiles->Delete();
 }
 
 int vtk3DSReader::CanReadFile(const char* filename)
@@ -165,6 +175,7 @@ int vtk3DSReader::RequestData(
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPartitionedDataSetCollection* output = vtkPartitionedDataSetCollection::GetData(outInfo);
+  this->MaterialTextureFiles->SetNumberOfValues(0);
   if (!this->FileName || !*this->FileName)
   {
     vtkErrorMacro(<< "A FileName must be specified.");
@@ -283,7 +294,7 @@ int vtk3DSReader::RequestData(
   }
 
   const std::vector<std::string> textureWarnings = Dress(*scene, parts, this->MaterialColors,
-    this->ResolveTextures, this->FileName, this->TextureSearchPaths);
+    this->ResolveTextures, this->FileName, this->TextureSearchPaths, this->MaterialTextureFiles);
   std::string said;
   for (const std::string& w : textureWarnings)
   {

@@ -99,6 +99,8 @@
 #include "vtk3DSReaderExport.h"  // For export macro
 #include "vtkPartitionedDataSetCollectionAlgorithm.h"
 
+class vtkStringArray;
+
 #include <string> // For TextureSearchPaths
 #include <vector> // For TextureSearchPaths
 
@@ -197,6 +199,15 @@ public:
   ///@}
 
   /**
+   * The last update's texture file per material (as "TextureFile"; empty
+   * where none was found, or every entry when ResolveTextures is off).  The
+   * ParaView plugin publishes it as the information property
+   * MaterialTextureFiles: every piece has the whole material table, so a
+   * client learns every texture from the first piece alone.
+   */
+  vtkStringArray* GetMaterialTextureFiles() { return this->MaterialTextureFiles; }
+
+  /**
    * How many times this reader has read its file (a new time step on an
    * unchanged file reads nothing).
    */
@@ -228,6 +239,7 @@ private:
   bool MaterialColors = false;
   bool ResolveTextures = false;
   std::vector<std::string> TextureSearchPaths;
+  vtkStringArray* MaterialTextureFiles;
   std::string LastTextureWarnings; // the last update's, said once
   bool ComputeNormals = true;
   bool Strict = false;

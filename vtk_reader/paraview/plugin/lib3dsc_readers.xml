@@ -59,6 +59,14 @@
           Folders searched for texture files after the model's own, in order.
         </Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="MaterialTextureFiles" command="GetMaterialTextureFiles"
+                            information_only="1">
+        <StringArrayHelper />
+        <Documentation>
+          After an update with ResolveTextures on: the texture file found for each material of the
+          table, or empty. lib3dsc_paraview.show_scene textures each material's faces with it.
+        </Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
         <TimeStepsInformationHelper />
         <Documentation>

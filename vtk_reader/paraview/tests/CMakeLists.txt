@@ -62,7 +62,16 @@ if(TARGET 3dsc)
     COMMAND ${pv_xvfb} "${pv_pvbatch}" "${pv_materials}" "$<TARGET_FILE_DIR:lib3dsc>" colors
             $<TARGET_FILE:3dsc> "${pv_data}/assimp/models/3DS/cubes_with_alpha.3DS"
             "${CMAKE_CURRENT_BINARY_DIR}/material-colors.png")
-  list(APPEND pv_material_tests paraview:material-colors)
+  # the same drawn by two ranks, each reading and splitting its share, the client (rank 0)
+  # learning the texture files only
+  add_test(NAME paraview:material-colors-mpi2
+    COMMAND ${pv_xvfb} "${LIB3DSC_MPIEXEC}" --oversubscribe -np 2 -x PYTHONPATH -x HWLOC_COMPONENTS
+            "${pv_pvbatch}" "${pv_materials}" "$<TARGET_FILE_DIR:lib3dsc>" colors
+            $<TARGET_FILE:3dsc> "${pv_data}/assimp/models/3DS/cubes_with_alpha.3DS"
+            "${CMAKE_CURRENT_BINARY_DIR}/material-colors-mpi2.png")
+  set_tests_properties(paraview:material-colors-mpi2 PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  list(APPEND pv_material_tests paraview:material-colors paraview:material-colors-mpi2)
 endif()
 add_test(NAME paraview:texture
   COMMAND ${pv_xvfb} "${pv_pvbatch}" "${pv_materials}" "$<TARGET_FILE_DIR:lib3dsc>" texture

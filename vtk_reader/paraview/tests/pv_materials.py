@@ -1,4 +1,4 @@
-# with_xvfb.py pvbatch pv_materials.py HELPER_DIR colors 3DSC MODEL OUT.png
+# with_xvfb.py [mpirun -np N] pvbatch pv_materials.py HELPER_DIR colors 3DSC MODEL OUT.png
 # with_xvfb.py pvbatch pv_materials.py HELPER_DIR texture MODEL OUT.png
 # lib3dsc_paraview.show_scene (HELPER_DIR: the plugin's folder, the helper beside it), checked by
 # its pixels, unlit so that a pixel is exactly the colour or texel drawn there:
@@ -83,12 +83,11 @@ def check_colors(helper, tool, model, out):
     expected_by_name = dump_diffuse(tool, model)
     reader = pvtest.open_3ds(model)
     pdc = pvtest.local_output(reader)
+    held = sum(1 for _, _, parts in pvtest.partitions(pdc) if parts)
+    print("this process holds %d of %d blocks" % (held, pdc.GetNumberOfPartitionedDataSets()))
+    # every material of the table (each piece has it whole, under MPI too) draws some faces
     names = pdc.GetFieldData().GetAbstractArray("MaterialNames")
-    used = set()
-    for _, _, parts in pvtest.partitions(pdc):
-        for pd in parts:
-            index = pd.GetCellData().GetArray("MaterialIndex")
-            used.update(int(index.GetValue(k)) for k in range(index.GetNumberOfTuples()))
+    used = set(range(names.GetNumberOfValues()))
     expected = {}
     for m in sorted(used):
         name = names.GetValue(m) if 0 <= m < names.GetNumberOfValues() else None
