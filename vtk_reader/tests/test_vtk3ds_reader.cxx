@@ -327,6 +327,13 @@ void CheckAppearance(const std::string& data, const std::string& work)
   t3::check_eq(tpd ? FieldString(tpd->GetFieldData(), "TextureFile", 0) : std::string(),
     data + "/assimp/models/3DS/test.png", "TEST.PNG found as test.png next to the model");
   t3::check_near(tpd ? FieldNumber(tpd->GetFieldData(), "TextureMaterial", 0) : 0, 0.0, 0.0, "its material");
+  vtkStringArray* perMaterial = textured->GetMaterialTextureFiles();
+  t3::check(perMaterial->GetNumberOfValues() == 1 && perMaterial->GetValue(0) == data + "/assimp/models/3DS/test.png",
+    "GetMaterialTextureFiles: the one material's texture file");
+  plain->Update();
+  t3::check(plain->GetMaterialTextureFiles()->GetNumberOfValues() == 1 &&
+      plain->GetMaterialTextureFiles()->GetValue(0).empty(),
+    "GetMaterialTextureFiles: empty entries with ResolveTextures off");
   const std::string alone = work + "/texture-model", folder = work + "/texture-folder";
   std::filesystem::create_directories(alone);
   std::filesystem::create_directories(folder);
