@@ -52,6 +52,7 @@
  * partition: map names are looked up as lib3dsc::TextureFinder does (file
  * name only, any case, in the model's folder, then each folder of
  * AddTextureSearchPath in order); one not found is a warning.
+ * GetMaterialTextureFiles gives the file found for each material.
  *
  * Placement.  Keyframer (the default) draws the scene as 3D Studio's
  * keyframer shows it (lib3dsc/placement.hpp): one partition per drawn

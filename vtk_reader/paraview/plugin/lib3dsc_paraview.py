@@ -63,8 +63,8 @@ def show_scene(source, view=None, textures=True, lit=True):
     in view: each textured material's faces textured (a Threshold of MaterialIndex each), the
     other faces in their material's colour; source's own representation is hidden when textures
     split it.  lit False draws the colours and texels unshaded (ambient 1, diffuse 0).  Returns
-    the representations made.  Faces of a textured material on a mesh without texture
-    coordinates are drawn white."""
+    the representations made.  A mesh without texture coordinates cannot place a texture on its
+    faces of a textured material."""
     view = view or simple.GetActiveViewOrCreate("RenderView")
     source.UpdatePipeline()
     files = texture_files(source) if textures else {}
