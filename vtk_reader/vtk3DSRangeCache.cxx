@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 namespace
@@ -106,8 +107,9 @@ void Scan(const T* v, vtkIdType begin, vtkIdType end, int nc, Ranges& r)
 // step's cost): false, with r unchanged, when the block holds a value that is
 // not finite, which Scan then takes.  Ties keep the earlier value, as
 // std::min / std::max in Scan do, so the results are Scan's bit for bit.
-template <int NC>
-bool ScanFinite(const float* v, vtkIdType begin, vtkIdType end, Ranges& r)
+// Integer tuples take it too (never NaN or infinite: it never fails).
+template <int NC, typename T>
+bool ScanFinite(const T* v, vtkIdType begin, vtkIdType end, Ranges& r)
 {
   double lo[NC], hi[NC], nlo = r.norm[0], nhi = r.norm[1];
   for (int c = 0; c < NC; ++c)
@@ -118,12 +120,15 @@ bool ScanFinite(const float* v, vtkIdType begin, vtkIdType end, Ranges& r)
   float bad = 0.0f; // x - x is 0 for a finite x, NaN otherwise
   for (vtkIdType t = begin; t < end; ++t)
   {
-    const float* tuple = v + t * NC;
+    const T* tuple = v + t * NC;
     double squared = 0;
     for (int c = 0; c < NC; ++c)
     {
-      const float f = tuple[c];
-      bad += f - f;
+      const T f = tuple[c];
+      if (std::is_floating_point<T>::value)
+      {
+        bad += float(f - f);
+      }
       const double x = double(f);
       squared += x * x;
       lo[c] = x < lo[c] ? x : lo[c];
@@ -146,17 +151,16 @@ bool ScanFinite(const float* v, vtkIdType begin, vtkIdType end, Ranges& r)
   return true;
 }
 
+// Float and integer tuples of 1-3 components in one pass when they can;
+// double (whose squares ScanFinite's float check cannot vouch for) and wider
+// tuples by Scan.
 template <typename T>
 void ScanBlock(const T* v, vtkIdType begin, vtkIdType end, int nc, Ranges& r)
 {
-  Scan(v, begin, end, nc, r);
-}
-
-template <>
-void ScanBlock<float>(const float* v, vtkIdType begin, vtkIdType end, int nc, Ranges& r)
-{
-  const bool done = (nc == 3 && ScanFinite<3>(v, begin, end, r)) || (nc == 2 && ScanFinite<2>(v, begin, end, r)) ||
-    (nc == 1 && ScanFinite<1>(v, begin, end, r));
+  const bool fast = std::is_integral<T>::value || std::is_same<T, float>::value;
+  const bool done = fast &&
+    ((nc == 3 && ScanFinite<3>(v, begin, end, r)) || (nc == 2 && ScanFinite<2>(v, begin, end, r)) ||
+      (nc == 1 && ScanFinite<1>(v, begin, end, r)));
   if (!done)
   {
     Scan(v, begin, end, nc, r);
