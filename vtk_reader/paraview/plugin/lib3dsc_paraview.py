@@ -12,9 +12,8 @@ Installed next to the plugin (lib3dsc.so); ParaView's Python comes with Debian's
 
 show_scene colours every face by the reader's MaterialColor array (its diffuse colour) with Map
 Scalars off, and draws the faces of each material with a texture file (the reader's
-MaterialTextureFiles) with that texture instead.  It works in any session (builtin, MPI,
-client-server): the pipeline splits the faces where the data is, and the client learns only the
-texture file names.  The texture maps' U/V scale, offset and rotation are not applied.
+MaterialTextureFiles) with that texture instead.  The pipeline splits the faces where the data
+is and the client learns only the texture file names (tested in builtin and MPI pvbatch).  The texture maps' U/V scale, offset and rotation are not applied.
 """
 import os
 
