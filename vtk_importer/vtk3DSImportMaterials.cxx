@@ -71,7 +71,8 @@ vtkSmartPointer<vtkProperty> MaterialProperty(const lib3dsc::Material& m, bool t
 vtkSmartPointer<vtkProperty> DefaultProperty()
 {
   auto p = vtkSmartPointer<vtkProperty>::New();
-  p->SetColor(0.6, 0.6, 0.6);
+  const lib3dsc::Rgb& c = lib3dsc::no_material_color; // the reader's MaterialColor for such faces too
+  p->SetColor(double(c[0]), double(c[1]), double(c[2]));
   return p;
 }
 

@@ -19,9 +19,9 @@ namespace vtk3ds
 {
 
 // The colour of faces without a material, or of a material a face list
-// names but the file does not define: 0.588 (150/255) grey, the default
-// material's diffuse of 3D Studio and lib3ds.
-constexpr unsigned char DefaultFaceColor[3] = { 150, 150, 150 };
+// names but the file does not define (the scene layer's no_material_color).
+constexpr unsigned char DefaultFaceColor[3] = { lib3dsc::no_material_color_byte,
+  lib3dsc::no_material_color_byte, lib3dsc::no_material_color_byte };
 
 using Rgb8 = std::array<unsigned char, 3>;
 

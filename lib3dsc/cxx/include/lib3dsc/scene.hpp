@@ -115,6 +115,13 @@ struct Material {
     const MapInfo *find_map(uint16_t chunk_id) const;
 };
 
+// The colour of a face without a material, or with a material the file names
+// but never defines: 150/255 grey, the diffuse of 3D Studio's and lib3ds's
+// default material.  One rule for the adapters that colour such faces.
+inline constexpr unsigned char no_material_color_byte = 150;
+inline constexpr Rgb no_material_color{{no_material_color_byte / 255.0f, no_material_color_byte / 255.0f,
+                                        no_material_color_byte / 255.0f}};
+
 // One triangle: three indices into its mesh's vertices and the face flags,
 // laid out as the file stores them (8 bytes).
 struct Face {
