@@ -19,7 +19,7 @@ __path__ = extend_path(__path__, __name__)
 import io
 import os
 import warnings as _warnings
-from typing import Any, BinaryIO, Iterator, Optional, Union
+from typing import Any, BinaryIO, Iterator, Optional, Sequence, Union
 
 import numpy as np
 
@@ -27,8 +27,8 @@ from . import _lib3dsc
 from ._scene import (Camera, Error, Light, Map, Material, Mesh, Node, ParseWarning, Scene, Track,
                      scene_from_dict)
 
-__all__ = ["read", "info", "iter_chunks", "write", "Error", "ParseWarning", "Scene", "Mesh",
-           "Material", "Map", "Light", "Camera", "Node", "Track"]
+__all__ = ["read", "info", "iter_chunks", "write", "find_texture", "Error", "ParseWarning", "Scene",
+           "Mesh", "Material", "Map", "Light", "Camera", "Node", "Track"]
 __version__ = "0.1.0"
 
 Source = Union[str, "os.PathLike[str]", bytes, bytearray, memoryview, BinaryIO]
@@ -75,6 +75,19 @@ def info(path: Union[str, "os.PathLike[str]"], *, strict: bool = False) -> dict:
     info never raises for bad input.
     """
     return _lib3dsc._info(os.fspath(path), strict)
+
+
+def find_texture(model_dir: Union[str, "os.PathLike[str]"], stored: str,
+                 search_path: Sequence[Union[str, "os.PathLike[str]"]] = ()) -> Optional[str]:
+    """The path of the texture file a map name (`Map.file_name`) names, by the
+    rule every lib3dsc adapter follows: its file name only (no folders, no
+    ".."), looked for in model_dir and then each folder of search_path,
+    ignoring ASCII case (IMAGE1.JPG finds image1.jpg).  None, with a
+    ParseWarning saying where it looked, when there is no such file."""
+    path, warning = _lib3dsc._find_texture(os.fspath(model_dir), stored, [os.fspath(p) for p in search_path])
+    if path is None:
+        _warnings.warn(warning, ParseWarning, stacklevel=2)
+    return path
 
 
 def iter_chunks(source: Source, *, strict: bool = False) -> Iterator[dict]:

@@ -7,44 +7,40 @@ texture map (MAT_TEXMAP) found beside the file gets a textured visual
 (TextureVisuals with that image, when Pillow is installed); other meshes a
 colour per face from their materials' diffuse colours.
 
-Finding the texture: the stored name beside the file, else a file there whose
-name matches it ignoring case (IMAGE1.JPG for image1.jpg), as the MeshLab
-plugin does.
+Finding the texture: lib3dsc.find_texture's rule, the one every adapter
+follows (the stored name's file name beside the file, ASCII case ignored:
+IMAGE1.JPG finds image1.jpg).  Faces without a material are the scene
+layer's grey (150, 150, 150).
 """
 from __future__ import annotations
 
 import os
+import warnings as _warnings
 from typing import Optional
 
 import numpy as np
 import trimesh as _trimesh
 
+from . import ParseWarning as _ParseWarning
+from . import _lib3dsc
+from . import find_texture as _find_texture
 from . import read as _read
 
 __all__ = ["load_3ds", "find_texture"]
 
 _TEXTURE1 = 0xA200
-_GREY = np.array([204, 204, 204, 255], np.uint8)
+_GREY = np.array(_lib3dsc._NO_MATERIAL_COLOR + (255,), np.uint8)
 
 
 def find_texture(directory: str, stored: str) -> Optional[str]:
     """The path of the texture file `stored` names, beside the .3ds file in
-    `directory`: exact name first, else the one name there equal ignoring case."""
+    `directory`: lib3dsc.find_texture's rule (file name only, ASCII case
+    ignored); None without a warning when there is none."""
     if not stored or not directory:
         return None
-    name = stored.replace("\\", "/").split("/")[-1]
-    exact = os.path.join(directory, name)
-    if os.path.isfile(exact):
-        return exact
-    try:
-        entries = os.listdir(directory)
-    except OSError:
-        return None
-    folded = name.casefold()
-    for entry in sorted(entries):
-        if entry.casefold() == folded and os.path.isfile(os.path.join(directory, entry)):
-            return os.path.join(directory, entry)
-    return None
+    with _warnings.catch_warnings():
+        _warnings.simplefilter("ignore", _ParseWarning)
+        return _find_texture(directory, stored)
 
 
 def _visual(mesh, scene, directory):

@@ -23,6 +23,7 @@ nanobind::dict error_dict(const lib3dsc_error &e, const std::string &message = {
 void add_read(nanobind::module_ &m);      // read.cpp: _read_path, _read_bytes
 void add_inspect(nanobind::module_ &m);   // inspect.cpp: _info, _ChunkWalker
 void add_write(nanobind::module_ &m);     // write.cpp: _write
+void add_textures(nanobind::module_ &m);  // textures.cpp: _find_texture, _NO_MATERIAL_COLOR
 
 }  // namespace lib3dsc_py
 

@@ -73,3 +73,18 @@ def test_trimesh_textures_found_ignoring_case():
     found = {os.path.basename(lib3dsc.trimesh.find_texture(data_path("assimp/models/3DS"), n)) for n in stored}
     assert found <= set(os.listdir(data_path("assimp/models/3DS")))
     assert lib3dsc.trimesh.find_texture(data_path("assimp/models/3DS"), "no-such.jpg") is None
+
+
+def test_find_texture_is_the_scene_layers_rule(tmp_path):
+    (tmp_path / "model").mkdir()
+    (tmp_path / "tex").mkdir()
+    (tmp_path / "model" / "image1.jpg").write_bytes(b"x")
+    (tmp_path / "tex" / "Wall.PNG").write_bytes(b"x")
+    (tmp_path / "secret.png").write_bytes(b"x")
+    model, tex = str(tmp_path / "model"), str(tmp_path / "tex")
+    assert lib3dsc.find_texture(model, "C:\\MAPS\\IMAGE1.JPG") == model + "/image1.jpg"
+    assert lib3dsc.find_texture(model, "wall.png", [tex]) == tex + "/Wall.PNG"
+    with pytest.warns(lib3dsc.ParseWarning, match=r"texture 'secret.png' not found in '.*model', '.*tex'"):
+        assert lib3dsc.find_texture(model, "../secret.png", [tex]) is None
+    with pytest.warns(lib3dsc.ParseWarning, match="names no file"):
+        assert lib3dsc.find_texture(model, "maps/..") is None
