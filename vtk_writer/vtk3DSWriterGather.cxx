@@ -36,13 +36,6 @@ namespace vtk3dsw
 namespace
 {
 
-// A polydata to write and the name its container gives it (may be empty).
-struct Leaf
-{
-  vtkDataObject* data;
-  std::string name;
-};
-
 std::string MetaName(vtkInformation* meta)
 {
   return meta && meta->Has(vtkCompositeDataSet::NAME()) ? meta->Get(vtkCompositeDataSet::NAME())
@@ -81,6 +74,8 @@ void AddPartitions(vtkPartitionedDataSet* pds, const std::string& name, std::vec
     }
   }
 }
+
+} // namespace
 
 bool Leaves(vtkDataObject* input, std::vector<Leaf>& leaves)
 {
@@ -124,6 +119,9 @@ bool Leaves(vtkDataObject* input, std::vector<Leaf>& leaves)
   }
   return true;
 }
+
+namespace
+{
 
 std::string FieldString(vtkFieldData* fd, const char* name)
 {

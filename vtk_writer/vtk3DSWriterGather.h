@@ -7,6 +7,7 @@
 #include "vtk3DSWriterScene.h"
 
 #include <string>
+#include <vector>
 
 class vtkDataObject;
 
@@ -18,6 +19,19 @@ struct GatherOptions
   bool longNames = false;
   std::string colorArray; // empty: the active cell scalars
 };
+
+// A dataset to write and the name its container gives it (the assembly node's
+// label, else the block's NAME; may be empty: then field data ObjectName).
+struct Leaf
+{
+  vtkDataObject* data;
+  std::string name;
+};
+
+// The input's datasets in writing order with their container names; false
+// for an input of another type.  Gather writes these; the ParaView plugin's
+// parallel writer regroups them, named, before gathering them to one rank.
+bool Leaves(vtkDataObject* input, std::vector<Leaf>& leaves);
 
 // Fills out from input (polydata, partitioned dataset, collection or
 // multiblock).  false with error set when the input cannot be written.

@@ -1,22 +1,7 @@
 <ServerManagerConfiguration>
-  <ProxyGroup name="writers">
-    <!-- File > Save Data offers it for .3ds; paraview.simple: SaveData("x.3ds", proxy) -->
-    <WriterProxy name="lib3dscWriter" class="vtk3DSWriter" label="Autodesk 3DS Writer">
-      <Documentation short_help="Writes Autodesk 3D Studio .3ds files.">
-        One 3DS mesh object per polydata partition (or block), named after its assembly node,
-        block name or ObjectName field; polygons and strips as triangles, texture coordinates,
-        the reader's materials (else one per cell colour, else one default material). Meshes
-        over 65535 vertices or faces are split into objects name.1, name.2, ...
-      </Documentation>
-      <InputProperty name="Input" command="SetInputConnection">
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData" />
-          <DataType value="vtkPartitionedDataSet" />
-          <DataType value="vtkPartitionedDataSetCollection" />
-          <DataType value="vtkMultiBlockDataSet" />
-        </DataTypeDomain>
-        <Documentation>The data to write.</Documentation>
-      </InputProperty>
+  <ProxyGroup name="internal_writers">
+    <!-- vtk3DSWriter itself; lib3dscWriter runs it on the rank that writes -->
+    <WriterProxy name="lib3dscWriterCore" class="vtk3DSWriter" label="Autodesk 3DS Writer">
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
         <Documentation>The .3ds file to write.</Documentation>
       </StringVectorProperty>
@@ -34,11 +19,46 @@
           reader's material table; empty: the active cell scalars.
         </Documentation>
       </StringVectorProperty>
+    </WriterProxy>
+  </ProxyGroup>
+  <ProxyGroup name="writers">
+    <!-- File > Save Data offers it for .3ds in serial and parallel sessions;
+         paraview.simple: SaveData("x.3ds", proxy).  vtk3DSParallelWriter gathers every
+         rank's blocks to rank 0, which writes the one file. -->
+    <PSWriterProxy name="lib3dscWriter" class="vtk3DSParallelWriter" file_name_method="SetFileName"
+                   base_proxygroup="internal_writers" base_proxyname="ParallelSerialWriter"
+                   label="Autodesk 3DS Writer">
+      <Documentation short_help="Writes Autodesk 3D Studio .3ds files.">
+        One 3DS mesh object per polydata partition (or block), named after its assembly node,
+        block name or ObjectName field; polygons and strips as triangles, texture coordinates,
+        the reader's materials (else one per cell colour, else one default material). Meshes
+        over 65535 vertices or faces are split into objects name.1, name.2, ... In a parallel
+        session every rank's blocks are gathered to rank 0, which writes one file.
+      </Documentation>
+      <SubProxy>
+        <Proxy name="Writer" proxygroup="internal_writers" proxyname="lib3dscWriterCore" />
+        <ExposedProperties>
+          <Property name="LongNames" />
+          <Property name="ColorArrayName" />
+        </ExposedProperties>
+      </SubProxy>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+          <DataType value="vtkPartitionedDataSet" />
+          <DataType value="vtkPartitionedDataSetCollection" />
+          <DataType value="vtkMultiBlockDataSet" />
+        </DataTypeDomain>
+        <Documentation>The data to write.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The .3ds file to write.</Documentation>
+      </StringVectorProperty>
       <Hints>
         <Property name="Input" show="0" />
         <Property name="FileName" show="0" />
         <WriterFactory extensions="3ds" file_description="3D Studio Files" />
       </Hints>
-    </WriterProxy>
+    </PSWriterProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -1,14 +1,15 @@
 # The reader's own sources (vtk_reader/), compiled here against ParaView's VTK. The export shim
 # vtk3DSReaderExport.h picks this module's generated header when LIB3DSC_VTK_PARAVIEW is set;
 # PUBLIC so the client-server wrappers compiled from the header see it too.
-# The writer's (vtk_writer/) too, in the same module: File > Save Data offers .3ds.
+# The writer's (vtk_writer/) too, in the same module: File > Save Data offers .3ds, through
+# vtk3DSParallelWriter (ParaView's vtkParallelSerialWriter, one file on rank 0; plugin only).
 set(reader_dir "${PROJECT_SOURCE_DIR}/vtk_reader")
 set(writer_dir "${PROJECT_SOURCE_DIR}/vtk_writer")
 include("${reader_dir}/sources.cmake")
 include("${writer_dir}/sources.cmake")
 vtk_module_add_module(lib3dsc::lib3dscPVReader
-  SOURCES ${LIB3DSC_VTK_READER_SOURCES} ${LIB3DSC_VTK_WRITER_SOURCES}
-  HEADERS ${LIB3DSC_VTK_READER_CLASS} ${LIB3DSC_VTK_WRITER_CLASS}
+  SOURCES ${LIB3DSC_VTK_READER_SOURCES} ${LIB3DSC_VTK_WRITER_SOURCES} vtk3DSParallelWriter.cxx
+  HEADERS ${LIB3DSC_VTK_READER_CLASS} ${LIB3DSC_VTK_WRITER_CLASS} vtk3DSParallelWriter.h
   PRIVATE_HEADERS "${reader_dir}/vtk3DSReaderExport.h" ${LIB3DSC_VTK_READER_PARTS}
                   "${writer_dir}/vtk3DSWriterExport.h" ${LIB3DSC_VTK_WRITER_PARTS})
 vtk_module_include(lib3dsc::lib3dscPVReader PUBLIC "$<BUILD_INTERFACE:${reader_dir}>"

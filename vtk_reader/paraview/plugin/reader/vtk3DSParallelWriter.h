@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtk3DSParallelWriter
+ * @brief   vtk3DSWriter in a parallel ParaView session: one .3ds file on rank 0
+ *
+ * ParaView's vtkParallelSerialWriter gathers each rank's data to rank 0 and
+ * runs the serial writer (here vtk3DSWriter) there, but it writes every block
+ * of a composite input to a file of its own.  This subclass first turns each
+ * rank's input into one vtkPartitionedDataSet, a partition per non-empty
+ * dataset in vtk3DSWriter's order, each named (field data "ObjectName") by
+ * the writer's rule (assembly node, block name, else its own ObjectName), so
+ * that the gathered partitions, grouped by a vtkGroupDataSetsFilter on rank
+ * 0, become one file holding every rank's objects: rank 0's first, then rank
+ * 1's, ...  Serial sessions take the same path with one rank.
+ */
+#ifndef vtk3DSParallelWriter_h
+#define vtk3DSParallelWriter_h
+
+#include "lib3dscPVReaderModule.h" // For export macro
+#include "vtkParallelSerialWriter.h"
+
+class LIB3DSCPVREADER_EXPORT vtk3DSParallelWriter : public vtkParallelSerialWriter
+{
+public:
+  static vtk3DSParallelWriter* New();
+  vtkTypeMacro(vtk3DSParallelWriter, vtkParallelSerialWriter);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+protected:
+  vtk3DSParallelWriter();
+  ~vtk3DSParallelWriter() override = default;
+
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+private:
+  vtk3DSParallelWriter(const vtk3DSParallelWriter&) = delete;
+  void operator=(const vtk3DSParallelWriter&) = delete;
+};
+
+#endif
