@@ -92,12 +92,25 @@ add_test(NAME paraview:save
   COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_save.py" "${pv_plugin}" "${CMAKE_CURRENT_BINARY_DIR}/save"
           "${pv_data}/assimp/models/3DS/test1.3ds" "${pv_data}/secondreality/VISU/C/CITY.3DS"
           "${pv_data}/assimp/models/3DS/cube_with_diffuse_texture.3DS")
+# ... and on two ranks (oversubscribed), each holding its share: one file on rank 0 with every
+# object once, valid, and read back as the serial save (check_save_mpi.py).
+if(TARGET 3dsc)
+  add_test(NAME paraview:save-mpi2
+    COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_save_mpi.py" 2 "${pv_plugin}" $<TARGET_FILE:3dsc>
+            "${CMAKE_CURRENT_BINARY_DIR}/save-mpi2"
+            "${pv_data}/assimp/models/3DS/test1.3ds" "${pv_data}/secondreality/VISU/C/CITY.3DS"
+            "${pv_data}/assimp/models/3DS/cube_with_diffuse_texture.3DS"
+            -- "${LIB3DSC_MPIEXEC}" --oversubscribe -np 2 -x PYTHONPATH -x HWLOC_COMPONENTS "${pv_pvbatch}")
+  set_tests_properties(paraview:save-mpi2 PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  set(pv_save_mpi_tests paraview:save-mpi2)
+endif()
 
 # Animated files (Keyframer placement): the frames as time steps, stepped through against lib3ds
 # 1.3's evaluation (tests/peers/probe_lib3ds_eval, defined later in tests/: the peers are
 # required where this test is registered).
 set(pv_tests paraview:read paraview:plugin-path paraview:save paraview:mpi2 paraview:mpi3 paraview:render paraview:gui
-  ${pv_material_tests})
+  ${pv_material_tests} ${pv_save_mpi_tests})
 if(LIB3DSC_REQUIRE_PEERS)
   add_test(NAME paraview:animate
     COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_animate.py" "${pv_plugin}" $<TARGET_FILE:probe_lib3ds_eval>
