@@ -63,14 +63,15 @@ std::map<unsigned, std::string> AssemblyNames(vtkDataAssembly* assembly)
   return names;
 }
 
-void AddPartitions(vtkPartitionedDataSet* pds, const std::string& name, std::vector<Leaf>& leaves)
+void AddPartitions(
+  vtkPartitionedDataSet* pds, const std::string& name, unsigned block, std::vector<Leaf>& leaves)
 {
   for (unsigned j = 0; pds && j < pds->GetNumberOfPartitions(); ++j)
   {
     if (vtkDataObject* part = pds->GetPartitionAsDataObject(j))
     {
       const std::string own = pds->HasMetaData(j) ? MetaName(pds->GetMetaData(j)) : std::string();
-      leaves.push_back({ part, name.empty() ? own : name });
+      leaves.push_back({ part, name.empty() ? own : name, block, j });
     }
   }
 }
@@ -94,12 +95,12 @@ bool Leaves(vtkDataObject* input, std::vector<Leaf>& leaves)
       {
         name = MetaName(pdc->GetMetaData(i));
       }
-      AddPartitions(pdc->GetPartitionedDataSet(i), name, leaves);
+      AddPartitions(pdc->GetPartitionedDataSet(i), name, i, leaves);
     }
   }
   else if (auto* pds = vtkPartitionedDataSet::SafeDownCast(input))
   {
-    AddPartitions(pds, std::string(), leaves);
+    AddPartitions(pds, std::string(), 0, leaves);
   }
   else if (auto* mb = vtkMultiBlockDataSet::SafeDownCast(input))
   {
@@ -107,10 +108,12 @@ bool Leaves(vtkDataObject* input, std::vector<Leaf>& leaves)
     it.TakeReference(mb->NewTreeIterator());
     it->VisitOnlyLeavesOn();
     it->TraverseSubTreeOn();
+    unsigned block = 0;
     for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
     {
       leaves.push_back({ it->GetCurrentDataObject(),
-        it->HasCurrentMetaData() ? MetaName(it->GetCurrentMetaData()) : std::string() });
+        it->HasCurrentMetaData() ? MetaName(it->GetCurrentMetaData()) : std::string(), block++,
+        0 });
     }
   }
   else

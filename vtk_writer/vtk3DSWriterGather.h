@@ -26,6 +26,10 @@ struct Leaf
 {
   vtkDataObject* data;
   std::string name;
+  // Where it sits in the input: the collection's dataset (the multiblock's leaf, in
+  // order) and its partition; the same on every rank of a distributed input.
+  unsigned block = 0;
+  unsigned partition = 0;
 };
 
 // The input's datasets in writing order with their container names; false

@@ -1,7 +1,9 @@
 # python3 check_save_mpi.py N PLUGIN 3DSC OUT_DIR FILE... -- MPIEXEC... PVBATCH
 # File > Save Data as .3ds on N ranks against the serial save: pv_save_mpi.py saves each FILE on
 # N ranks (pvbatch --symmetric under MPIEXEC) and on one, `3dsc validate --strict` passes every
-# N-rank file, and pv_save_mpi.py compare reads both back: every object once, the same geometry.
+# N-rank file, the N-rank file is byte for byte the serial one (the objects gathered back into
+# the serial order), and pv_save_mpi.py compare reads both back: every object once, the same
+# geometry.
 import glob
 import os
 import subprocess
@@ -30,6 +32,10 @@ def main(argv):
         sys.exit("FAIL: %d files saved on %s ranks, expected %d" % (len(written), ranks, 2 * len(files)))
     for path in written:
         run([tool, "validate", "--strict", path])
+        serial = path[:-len("-np%s.3ds" % ranks)] + "-np1.3ds"
+        with open(path, "rb") as a, open(serial, "rb") as b:
+            if a.read() != b.read():
+                sys.exit("FAIL: %s differs from the serial save %s" % (path, serial))
     run([pvbatch, script, "compare", plugin, out_dir, ranks] + files)
 
 

@@ -3,34 +3,88 @@
 
 #include "vtk3DSWriterGather.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkDataSet.h"
 #include "vtkFieldData.h"
-#include "vtkGroupDataSetsFilter.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetAlgorithm.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
+#include <algorithm>
+#include <utility>
 #include <vector>
+
+namespace
+{
+// Field data of each regrouped partition: its place in the input (Leaf::block, ::partition),
+// the same on every rank (a distributed reader's ranks hold the same blocks, most empty).
+const char* const LeafPlaceArray = "lib3dscLeafPlace";
+
+using Place = std::pair<vtkIdType, vtkIdType>;
+
+Place LeafPlace(vtkDataObject* data)
+{
+  auto* a = vtkIdTypeArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(LeafPlaceArray));
+  return a && a->GetNumberOfValues() == 2 ? Place(a->GetValue(0), a->GetValue(1)) : Place(-1, -1);
+}
+}
+
+// Rank 0's post-gather step: the gathered partitions (one input connection each) as one
+// partitioned dataset in the input's order, so the file lists the objects as a serial save.
+class vtk3DSLeafOrder : public vtkPartitionedDataSetAlgorithm
+{
+public:
+  static vtk3DSLeafOrder* New();
+  vtkTypeMacro(vtk3DSLeafOrder, vtkPartitionedDataSetAlgorithm);
+
+protected:
+  int FillInputPortInformation(int, vtkInformation* info) override
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+    info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1);
+    return 1;
+  }
+
+  int RequestData(vtkInformation*, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override
+  {
+    std::vector<std::pair<Place, vtkDataObject*>> parts;
+    for (int i = 0; i < inputVector[0]->GetNumberOfInformationObjects(); ++i)
+    {
+      vtkDataObject* part = vtkDataObject::GetData(inputVector[0], i);
+      parts.emplace_back(LeafPlace(part), part);
+    }
+    std::stable_sort(parts.begin(), parts.end(),
+      [](const std::pair<Place, vtkDataObject*>& a, const std::pair<Place, vtkDataObject*>& b)
+      { return a.first < b.first; });
+    auto* output = vtkPartitionedDataSet::GetData(outputVector, 0);
+    for (const auto& part : parts)
+    {
+      output->SetPartition(output->GetNumberOfPartitions(), part.second);
+    }
+    return 1;
+  }
+};
+vtkStandardNewMacro(vtk3DSLeafOrder);
 
 vtkStandardNewMacro(vtk3DSParallelWriter);
 
 vtk3DSParallelWriter::vtk3DSParallelWriter()
 {
-  // Rank 0 receives partitioned datasets; their partitions, in rank order, become
-  // one partitioned dataset again (vtk3DSWriter: one object per partition).
-  vtkNew<vtkGroupDataSetsFilter> group;
-  group->SetOutputTypeToPartitionedDataSet();
-  this->SetPostGatherHelper(group);
+  vtkNew<vtk3DSLeafOrder> order;
+  this->SetPostGatherHelper(order);
 }
 
 namespace
 {
-// One partition per non-empty dataset of input, named in field data ObjectName (a
-// copy of the field data: the input is left as it is).
+// One partition per non-empty dataset of input, named in field data ObjectName and
+// placed in LeafPlaceArray (a copy of the field data: the input is left as it is).
 vtkSmartPointer<vtkPartitionedDataSet> NamedPartitions(vtkDataObject* input)
 {
   auto out = vtkSmartPointer<vtkPartitionedDataSet>::New();
@@ -49,16 +103,21 @@ vtkSmartPointer<vtkPartitionedDataSet> NamedPartitions(vtkDataObject* input)
     vtkSmartPointer<vtkDataSet> copy;
     copy.TakeReference(ds->NewInstance());
     copy->ShallowCopy(ds);
+    vtkNew<vtkFieldData> fields;
+    fields->ShallowCopy(ds->GetFieldData());
     if (!leaf.name.empty())
     {
-      vtkNew<vtkFieldData> fields;
-      fields->ShallowCopy(ds->GetFieldData());
       vtkNew<vtkStringArray> name;
       name->SetName("ObjectName");
       name->InsertNextValue(leaf.name);
       fields->AddArray(name);
-      copy->SetFieldData(fields);
     }
+    vtkNew<vtkIdTypeArray> place;
+    place->SetName(LeafPlaceArray);
+    place->InsertNextValue(vtkIdType(leaf.block));
+    place->InsertNextValue(vtkIdType(leaf.partition));
+    fields->AddArray(place);
+    copy->SetFieldData(fields);
     out->SetPartition(out->GetNumberOfPartitions(), copy);
   }
   return out;

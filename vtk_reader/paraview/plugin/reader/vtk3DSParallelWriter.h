@@ -7,11 +7,12 @@
  * runs the serial writer (here vtk3DSWriter) there, but it writes every block
  * of a composite input to a file of its own.  This subclass first turns each
  * rank's input into one vtkPartitionedDataSet, a partition per non-empty
- * dataset in vtk3DSWriter's order, each named (field data "ObjectName") by
- * the writer's rule (assembly node, block name, else its own ObjectName), so
- * that the gathered partitions, grouped by a vtkGroupDataSetsFilter on rank
- * 0, become one file holding every rank's objects: rank 0's first, then rank
- * 1's, ...  Serial sessions take the same path with one rank.
+ * dataset, each named (field data "ObjectName") by the writer's rule
+ * (assembly node, block name, else its own ObjectName) and numbered by its
+ * place among the input's datasets (the same on every rank).  Rank 0 puts
+ * the gathered partitions back in that order, and vtk3DSWriter writes them
+ * as one file: every rank's objects, in the order of a serial save.  Serial
+ * sessions take the same path with one rank.
  */
 #ifndef vtk3DSParallelWriter_h
 #define vtk3DSParallelWriter_h
