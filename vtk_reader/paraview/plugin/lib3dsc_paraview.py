@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Show a 3DS scene read by the lib3dsc ParaView plugin with its materials (pvpython, pvbatch).
 
-Installed next to the plugin (lib3dsc.so); ParaView's Python comes with Debian's python3-paraview.
+Installed in python/ below the plugin's folder (lib3dsc.so); ParaView's Python comes with Debian's python3-paraview.
 
-    import sys; sys.path.insert(0, "<the plugin's folder>")
+    import sys; sys.path.insert(0, "<the plugin's folder>/python")
     import lib3dsc_paraview
     from paraview import simple
     lib3dsc_paraview.load_plugin()
@@ -24,7 +24,7 @@ COLOR_ARRAY = "MaterialColor"
 
 def load_plugin(remote=False):
     """Loads the plugin installed beside this file."""
-    simple.LoadPlugin(os.path.join(os.path.dirname(os.path.abspath(__file__)), "lib3dsc.so"),
+    simple.LoadPlugin(os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "lib3dsc.so"),
                       remote=remote)
 
 

@@ -1,6 +1,6 @@
-# with_xvfb.py [mpirun -np N] pvbatch pv_materials.py HELPER_DIR colors 3DSC MODEL OUT.png
-# with_xvfb.py pvbatch pv_materials.py HELPER_DIR texture MODEL OUT.png
-# lib3dsc_paraview.show_scene (HELPER_DIR: the plugin's folder, the helper beside it), checked by
+# with_xvfb.py [mpirun -np N] pvbatch pv_materials.py PLUGIN_DIR colors 3DSC MODEL OUT.png
+# with_xvfb.py pvbatch pv_materials.py PLUGIN_DIR texture MODEL OUT.png
+# lib3dsc_paraview.show_scene (PLUGIN_DIR: the plugin's folder, the helper in its python/), checked by
 # its pixels, unlit so that a pixel is exactly the colour or texel drawn there:
 # - colors: each material's faces (a Threshold of MaterialIndex per material, drawn in an ID
 #   colour in a second rendering of the same view) show that material's diffuse colour, read
@@ -243,8 +243,8 @@ def check_texture(helper, model, out):
 
 
 def main():
-    helper_dir, mode = sys.argv[1], sys.argv[2]
-    sys.path.insert(0, helper_dir)
+    plugin_dir, mode = sys.argv[1], sys.argv[2]
+    sys.path.insert(0, os.path.join(plugin_dir, "python"))
     import lib3dsc_paraview
     lib3dsc_paraview.load_plugin()
     pvtest.load_plugin("-")

@@ -27,7 +27,7 @@ def main():
     parser.add_argument("--min-textured", type=float, default=0.3)
     args = parser.parse_args()
 
-    sys.path.insert(0, os.path.dirname(os.path.abspath(args.plugin)))
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(args.plugin)), "python"))
     import lib3dsc_paraview
     pvtest.load_plugin(args.plugin)
     reader = pvtest.open_3ds(args.model)
