@@ -109,8 +109,21 @@ endif()
 # Animated files (Keyframer placement): the frames as time steps, stepped through against lib3ds
 # 1.3's evaluation (tests/peers/probe_lib3ds_eval, defined later in tests/: the peers are
 # required where this test is registered).
+# Client/server: a pvpython client (from the unpacked python3-paraview) of a 2-rank pvserver on
+# the loopback address reads the whole scene and saves the serial save's bytes.
+if(TARGET 3dsc)
+  add_test(NAME paraview:client-server
+    COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_client_server.py"
+            "${LIB3DSC_PV_PYTHON_ROOT}/usr/bin/pvpython" "${pv_pvbatch}" $<TARGET_FILE:3dsc>
+            "${pv_data}/secondreality/VISU/C/CITY.3DS" "${CMAKE_CURRENT_BINARY_DIR}/client-server"
+            -- "${LIB3DSC_MPIEXEC}" --oversubscribe -np 2 -x PYTHONPATH -x PV_PLUGIN_PATH
+            "$<TARGET_FILE:ParaView::pvserver>")
+  set_tests_properties(paraview:client-server PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;PV_PLUGIN_PATH=$<TARGET_FILE_DIR:lib3dsc>")
+  set(pv_client_server_tests paraview:client-server)
+endif()
 set(pv_tests paraview:read paraview:plugin-path paraview:save paraview:mpi2 paraview:mpi3 paraview:render paraview:gui
-  ${pv_material_tests} ${pv_save_mpi_tests})
+  ${pv_material_tests} ${pv_save_mpi_tests} ${pv_client_server_tests})
 if(LIB3DSC_REQUIRE_PEERS)
   add_test(NAME paraview:animate
     COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_animate.py" "${pv_plugin}" $<TARGET_FILE:probe_lib3ds_eval>
