@@ -123,7 +123,8 @@ void AddAppearance(std::vector<vtkSmartPointer<vtkPolyData>>& parts, const Appea
       {
         colors = ColorsOf(index, *look.colors);
       }
-      part->GetCellData()->AddArray(colors);
+      // the active scalars: ParaView's Show (File > Open + Apply) then colours by it
+      part->GetCellData()->SetScalars(colors);
     }
     if (look.textures)
     {

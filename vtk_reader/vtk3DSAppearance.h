@@ -46,7 +46,7 @@ struct Appearance
 // parts with the appearance arrays: each non-null part is replaced by a
 // shallow copy (a part may be a cached mesh, which stays unchanged) with
 // cell data "MaterialColor" (3 x unsigned char per face, from
-// "MaterialIndex") and field data "TextureFile" (one string: the texture of
+// "MaterialIndex"; the cell data's active scalars) and field data "TextureFile" (one string: the texture of
 // the lowest-numbered material of the part's faces that has one found, or
 // empty) and "TextureMaterial" (that material's index, or -1).  Parts that
 // share their "MaterialIndex" array (instances) share one colour array.
