@@ -17,9 +17,10 @@ endif()
 set(VTK_DIR "${ParaView_DIR}/vtk")
 
 lib3dsc_pv_predeclare_python_targets("${ParaView_DIR}")
-# Only what a server-side reader needs; the full set (no COMPONENTS) requires Qt5 development files.
+# What a server-side reader and a representation need; the full set (no COMPONENTS) requires Qt5
+# development files.
 find_package(ParaView 5.11 REQUIRED
-  COMPONENTS RemotingCore RemotingServerManager ProcessXML WrapClientServer)
+  COMPONENTS RemotingCore RemotingServerManager RemotingViews ProcessXML WrapClientServer)
 if(NOT VTK_VERSION VERSION_GREATER_EQUAL 9.2)
   message(FATAL_ERROR "ParaView plugin: expected ParaView's VTK 9.2, got ${VTK_VERSION} from ${VTK_DIR}")
 endif()

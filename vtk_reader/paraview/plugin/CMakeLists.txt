@@ -1,11 +1,12 @@
 # The plugin is named lib3dsc, so it lands in <libdir>/paraview-5.11/plugins/lib3dsc/lib3dsc.so.
 paraview_add_plugin(lib3dsc
   VERSION "${PROJECT_VERSION}"
-  MODULES lib3dsc::lib3dscPVReader
+  MODULES lib3dsc::lib3dscPVReader lib3dsc::lib3dscPVViews
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/reader/vtk.module"
-  SERVER_MANAGER_XML lib3dsc_readers.xml lib3dsc_writers.xml)
+               "${CMAKE_CURRENT_SOURCE_DIR}/views/vtk.module"
+  SERVER_MANAGER_XML lib3dsc_readers.xml lib3dsc_writers.xml lib3dsc_representations.xml)
 # The generated plugin and client-server wrapper sources build warning-free too.
-foreach(target lib3dsc lib3dscPVReaderCS)
+foreach(target lib3dsc lib3dscPVReaderCS lib3dscPVViewsCS)
   target_compile_options(${target} PRIVATE ${LIB3DSC_CXX_WARNINGS})
 endforeach()
 # The pvpython helper (lib3dsc_paraview.show_scene) sits next to the plugin, in the build tree

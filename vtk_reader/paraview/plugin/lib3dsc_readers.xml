@@ -82,6 +82,9 @@
       </IntVectorProperty>
       <Hints>
         <ReaderFactory extensions="3ds prj mli" file_description="3D Studio files" />
+        <!-- lib3dsc_representations.xml: MaterialColor (the active cell scalars, which Show
+             colours by) drawn as the colours themselves -->
+        <RepresentationType view="RenderView" type="3DS Materials" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>
