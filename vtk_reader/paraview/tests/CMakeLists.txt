@@ -10,6 +10,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(LIB3DSC_XVFB Xvfb REQUIRED)
 find_program(LIB3DSC_MPIEXEC NAMES mpiexec mpirun REQUIRED)
 find_program(LIB3DSC_READELF NAMES readelf llvm-readelf REQUIRED)
+find_program(LIB3DSC_PARAVIEW_GUI paraview REQUIRED)
 # Debian's ParaView renders through GLX only, so pictures need an X server: a private Xvfb.
 set(pv_xvfb "${Python3_EXECUTABLE}" "${pv_scripts}/with_xvfb.py")
 
@@ -71,7 +72,20 @@ if(TARGET 3dsc)
             "${CMAKE_CURRENT_BINARY_DIR}/material-colors-mpi2.png")
   set_tests_properties(paraview:material-colors-mpi2 PROPERTIES
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-  list(APPEND pv_material_tests paraview:material-colors paraview:material-colors-mpi2)
+  # File > Open + Apply without any step of the user's: plain Show picks the reader's hinted
+  # "3DS Materials" type colouring by MaterialColor directly; in pvbatch and in the Qt GUI.
+  add_test(NAME paraview:show-materials
+    COMMAND ${pv_xvfb} "${pv_pvbatch}" "${pv_materials}" "$<TARGET_FILE_DIR:lib3dsc>" show
+            $<TARGET_FILE:3dsc> "${pv_data}/assimp/models/3DS/cubes_with_alpha.3DS"
+            "${CMAKE_CURRENT_BINARY_DIR}/show-materials.png")
+  add_test(NAME paraview:gui-materials
+    COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_gui.py" "${LIB3DSC_PARAVIEW_GUI}"
+            "--run=${pv_materials}" "$<TARGET_FILE_DIR:lib3dsc>" show $<TARGET_FILE:3dsc>
+            "${pv_data}/assimp/models/3DS/cubes_with_alpha.3DS" "${CMAKE_CURRENT_BINARY_DIR}/gui-materials.png")
+  set_tests_properties(paraview:gui-materials PROPERTIES
+    ENVIRONMENT_MODIFICATION "PV_PLUGIN_PATH=set:$<TARGET_FILE_DIR:lib3dsc>")
+  list(APPEND pv_material_tests paraview:material-colors paraview:material-colors-mpi2
+    paraview:show-materials paraview:gui-materials)
 endif()
 add_test(NAME paraview:texture
   COMMAND ${pv_xvfb} "${pv_pvbatch}" "${pv_materials}" "$<TARGET_FILE_DIR:lib3dsc>" texture
@@ -79,7 +93,6 @@ add_test(NAME paraview:texture
 list(APPEND pv_material_tests paraview:texture)
 
 # The Qt GUI itself (what File > Open uses), plugin from PV_PLUGIN_PATH.
-find_program(LIB3DSC_PARAVIEW_GUI paraview REQUIRED)
 add_test(NAME paraview:gui
   COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_gui.py" "${LIB3DSC_PARAVIEW_GUI}"
           - "${pv_data}" "${pv_expected}" "${pv_data}/assimp/models/3DS/cube_with_diffuse_texture.3DS"

@@ -1,14 +1,14 @@
-# paraview --script=pv_gui_script.py: runs pv_read.py inside the Qt GUI client. --script passes no
-# arguments, defines no __file__, and the GUI's exit status ignores the script, so the arguments
-# come in LIB3DSC_PV_ARGS (one per line), this directory in LIB3DSC_PV_SCRIPTS, and the report
-# goes to the file LIB3DSC_PV_REPORT.
+# paraview --script=pv_gui_script.py: runs the script LIB3DSC_PV_RUN (pv_read.py, say) inside the
+# Qt GUI client. --script passes no arguments, defines no __file__, and the GUI's exit status
+# ignores the script, so the arguments come in LIB3DSC_PV_ARGS (one per line), this directory in
+# LIB3DSC_PV_SCRIPTS, and the report goes to the file LIB3DSC_PV_REPORT.
 import os
 import runpy
 import sys
 
 here = os.environ["LIB3DSC_PV_SCRIPTS"]
 sys.path.insert(0, here)
-sys.argv = [os.path.join(here, "pv_read.py")] + os.environ["LIB3DSC_PV_ARGS"].split("\n")
+sys.argv = [os.environ["LIB3DSC_PV_RUN"]] + os.environ["LIB3DSC_PV_ARGS"].split("\n")
 with open(os.environ["LIB3DSC_PV_REPORT"], "w") as report:
     sys.stdout = report
     try:

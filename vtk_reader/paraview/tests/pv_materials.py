@@ -1,5 +1,6 @@
 # with_xvfb.py [mpirun -np N] pvbatch pv_materials.py HELPER_DIR colors 3DSC MODEL OUT.png
 # with_xvfb.py pvbatch pv_materials.py HELPER_DIR texture MODEL OUT.png
+# with_xvfb.py pvbatch pv_materials.py HELPER_DIR show 3DSC MODEL OUT.png (check_gui.py: in the GUI)
 # lib3dsc_paraview.show_scene (HELPER_DIR: the plugin's folder, the helper beside it), checked by
 # its pixels, unlit so that a pixel is exactly the colour or texel drawn there:
 # - colors: each material's faces (a Threshold of MaterialIndex per material, drawn in an ID
@@ -7,7 +8,9 @@
 #   from `3DSC dump MODEL` (the edited colour over the linear one, as 3D Studio keeps both);
 # - texture: in a parallel view of the model, every pixel inside a face (away from its edges)
 #   shows the texel its texture coordinates give, sampled here from the texture file itself
-#   through a ray cast of our own; the same comparison with V flipped must fail.
+#   through a ray cast of our own; the same comparison with V flipped must fail;
+# - show: as colors, drawn by plain Show (what File > Open + Apply does): it must colour by the
+#   cell array MaterialColor itself, and with MaterialColors off by no array.
 import math
 import os
 import re
@@ -55,8 +58,13 @@ def dump_diffuse(tool, model):
     return colors
 
 
+IN_GUI = "LIB3DSC_PV_RUN" in os.environ  # set by pv_gui_script.py
+
+
 def new_view():
     view = simple.CreateView("RenderView")
+    if IN_GUI:  # the GUI renders a view only in a layout
+        simple.AssignViewToLayout(view)
     view.OrientationAxesVisibility = 0
     view.UseColorPaletteForBackground = 0
     view.Background = [c / 255.0 for c in BACKGROUND]
@@ -79,7 +87,54 @@ def inside(image, k):
     return all(image[(j + dj) * SIZE[0] + i + di] == image[k] for dj in (-1, 0, 1) for di in (-1, 0, 1))
 
 
-def check_colors(helper, tool, model, out):
+def show_plain(reader, view, lit):
+    """Show's own default representation, only the lighting set: the reader's hint picks the
+    "3DS Materials" type, which colours by MaterialColor (the active cell scalars) directly
+    although Map Scalars stays on, as ParaView 5.11 sets it for any new representation."""
+    rep = simple.Show(reader, view)
+    coloring = list(rep.ColorArrayName)
+    print("Show: %s, colours by %s, MapScalars %d" % (rep.Representation, coloring, rep.MapScalars),
+          flush=True)
+    check(coloring == ["CELLS", "MaterialColor"], "Show colours by %s, not MaterialColor" % coloring)
+    check(rep.Representation == "3DS Materials", "Show picks %s, not 3DS Materials" % rep.Representation)
+    check(rep.MapScalars == 1, "Map Scalars is off: the check would not show the type's effect")
+    if not lit:
+        rep.Ambient, rep.Diffuse, rep.Specular = 1.0, 0.0, 0.0
+    return [rep]
+
+
+def check_no_default_coloring(model):
+    """MaterialColors off: no active cell scalars, so Show colours by no array."""
+    reader = pvtest.open_3ds(model, MaterialColors=0)
+    rep = simple.Show(reader, new_view())
+    coloring = list(rep.ColorArrayName)
+    print("MaterialColors off: Show colours by %s" % coloring, flush=True)
+    check(not coloring[1], "MaterialColors off, yet Show colours by %s" % coloring)
+    simple.Delete(reader)
+
+
+def check_mapped_differ(tool, model, out):
+    """The same scene as plain "Surface" with Map Scalars on: the colour map, not the diffuse
+    colours (so the "3DS Materials" check above can fail)."""
+    expected = set(dump_diffuse(tool, model).values())
+    reader = pvtest.open_3ds(model)
+    view = new_view()
+    rep = simple.Show(reader, view)
+    rep.SetRepresentationType("Surface")
+    rep.Ambient, rep.Diffuse, rep.Specular = 1.0, 0.0, 0.0
+    view.CameraPosition, view.CameraFocalPoint, view.CameraViewUp = CAMERA
+    view.ResetCamera()
+    image = screenshot(view, out)
+    drawn = [p for p in image if p != BACKGROUND]
+    diffuse = sum(1 for p in drawn if any(max(abs(p[c] - e[c]) for c in range(3)) <= 2 for e in expected))
+    print("Surface, Map Scalars on: %d of %d pixels in a diffuse colour" % (diffuse, len(drawn)), flush=True)
+    check(len(drawn) >= 1000 and diffuse <= 0.1 * len(drawn),
+          "Surface with Map Scalars on shows the diffuse colours too (%d of %d)" % (diffuse, len(drawn)))
+    simple.Delete(rep)
+    simple.Delete(reader)
+
+
+def check_colors(helper, tool, model, out, draw=None):
     expected_by_name = dump_diffuse(tool, model)
     reader = pvtest.open_3ds(model)
     pdc = pvtest.local_output(reader)
@@ -97,7 +152,7 @@ def check_colors(helper, tool, model, out):
     check(len(set(expected.values())) >= 3, "%s: fewer than 3 distinct diffuse colours" % model)
 
     view = new_view()
-    shown = helper.show_scene(reader, view, lit=False)
+    shown = (draw or helper.show_scene)(reader, view, lit=False)
     view.CameraPosition, view.CameraFocalPoint, view.CameraViewUp = CAMERA
     view.ResetCamera()
     image = screenshot(view, out)
@@ -246,10 +301,15 @@ def main():
     helper_dir, mode = sys.argv[1], sys.argv[2]
     sys.path.insert(0, helper_dir)
     import lib3dsc_paraview
-    lib3dsc_paraview.load_plugin()
+    if not IN_GUI:  # the GUI loads it from PV_PLUGIN_PATH
+        lib3dsc_paraview.load_plugin()
     pvtest.load_plugin("-")
     if mode == "colors":
         check_colors(lib3dsc_paraview, *sys.argv[3:6])
+    elif mode == "show":
+        check_no_default_coloring(sys.argv[4])
+        check_mapped_differ(sys.argv[3], sys.argv[4], os.path.splitext(sys.argv[5])[0] + "-mapped.png")
+        check_colors(lib3dsc_paraview, *sys.argv[3:6], draw=show_plain)
     elif mode == "texture":
         check_texture(lib3dsc_paraview, *sys.argv[3:5])
     else:
