@@ -44,8 +44,9 @@
  * by default; on in the ParaView plugin).  MaterialColors adds cell data
  * "MaterialColor" to every partition: each face's diffuse colour, 3 x
  * unsigned char 0..255, (150, 150, 150) for a face without a material or
- * with one the file does not define; shown with scalar mapping off (ParaView:
- * Map Scalars off) it draws the materials.  ResolveTextures adds field data
+ * with one the file does not define; the cell data's active scalars, so that
+ * ParaView's Show colours by it; shown with scalar mapping off (the plugin's
+ * "3DS Materials" representation) it draws the materials.  ResolveTextures adds field data
  * "TextureFile" (one string: the full path of the texture file of the
  * lowest-numbered material of the partition's faces whose texture map is
  * found, else empty) and "TextureMaterial" (that material, or -1) to every
@@ -170,7 +171,8 @@ public:
   ///@{
   /**
    * Cell data "MaterialColor": each face's diffuse colour (unsigned char
-   * RGB; (150, 150, 150) without a defined material).  Default off.
+   * RGB; (150, 150, 150) without a defined material), the cell data's
+   * active scalars.  Default off.
    */
   vtkSetMacro(MaterialColors, bool);
   vtkGetMacro(MaterialColors, bool);
