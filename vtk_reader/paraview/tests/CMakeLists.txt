@@ -126,11 +126,12 @@ set_property(TEST ${pv_tests} APPEND PROPERTY ENVIRONMENT_MODIFICATION
   "PYTHONPATH=path_list_prepend:${pv_pythonpath}" "${pv_no_x_probe}")
 set_tests_properties(${pv_tests} PROPERTIES TIMEOUT 300)
 
-# The plugin and its module library link ParaView's VTK (libvtk*-pv5.11) and never the system
+# The plugin and its module libraries link ParaView's VTK (libvtk*-pv5.11) and never the system
 # VTK 9.1 (libvtk*-9.1): both define the same classes, so one process must not load both.
 add_test(NAME paraview:links
   COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_links.py" "${LIB3DSC_READELF}"
-          "${pv_plugin}" "$<TARGET_FILE:lib3dsc::lib3dscPVReader>")
+          "${pv_plugin}" "$<TARGET_FILE:lib3dsc::lib3dscPVReader>"
+          "$<TARGET_FILE:lib3dsc::lib3dscPVViews>")
 
 # ... and the guard does catch a library that loads the system VTK, where that VTK is installed.
 set(pv_system_vtk "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libvtkCommonDataModel-9.1.so.1")
@@ -159,7 +160,8 @@ if(TARGET 3dsc)  # the helper as installed, loading the installed plugin beside 
 endif()
 add_test(NAME paraview:installed-links
   COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_links.py" "${LIB3DSC_READELF}"
-          "${pv_installed}/lib3dsc.so" "${pv_installed}/liblib3dscPVReader.so")
+          "${pv_installed}/lib3dsc.so" "${pv_installed}/liblib3dscPVReader.so"
+          "${pv_installed}/liblib3dscPVViews.so")
 set_tests_properties(paraview:installed paraview:installed-links PROPERTIES FIXTURES_REQUIRED lib3dsc_prefix)
 set_tests_properties(paraview:installed PROPERTIES
   ENVIRONMENT_MODIFICATION "PV_PLUGIN_PATH=set:${pv_installed};PYTHONPATH=path_list_prepend:${pv_pythonpath};${pv_no_x_probe}")
