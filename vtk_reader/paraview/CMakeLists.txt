@@ -19,8 +19,19 @@ set(VTK_DIR "${ParaView_DIR}/vtk")
 lib3dsc_pv_predeclare_python_targets("${ParaView_DIR}")
 # What a server-side reader, writer (VTKExtensionsIOCore: vtkParallelSerialWriter) and
 # representation (RemotingViews) need; the full set (no COMPONENTS) requires Qt5 development files.
+# Debian's paraview-config asks its VTK for the component by its old name ('vtkm'): a
+# deprecation warning about their files, silenced for this call only.
+if(DEFINED CMAKE_WARN_DEPRECATED)
+  set(lib3dsc_warn_deprecated "${CMAKE_WARN_DEPRECATED}")
+endif()
+set(CMAKE_WARN_DEPRECATED OFF)
 find_package(ParaView 5.11 REQUIRED
   COMPONENTS RemotingCore RemotingServerManager RemotingViews ProcessXML WrapClientServer VTKExtensionsIOCore)
+if(DEFINED lib3dsc_warn_deprecated)
+  set(CMAKE_WARN_DEPRECATED "${lib3dsc_warn_deprecated}")
+else()
+  unset(CMAKE_WARN_DEPRECATED)
+endif()
 if(NOT VTK_VERSION VERSION_GREATER_EQUAL 9.2)
   message(FATAL_ERROR "ParaView plugin: expected ParaView's VTK 9.2, got ${VTK_VERSION} from ${VTK_DIR}")
 endif()
