@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// bench_vtk_reader [--as-stored] [--threads N] [--steps N] FILE: vtk3DSReader to a complete
-// collection (smoothing-group normals and TCoords on), then prints counts,
+// bench_vtk_reader [--as-stored] [--paraview] [--threads N] [--steps N] FILE: vtk3DSReader to a
+// complete collection (smoothing-group normals and TCoords on), then prints counts,
 // bounds and the output's size.  --as-stored reads the file's vertices (as
 // VTK's importer does); the default places by the keyframer.  --steps N then
 // asks for N new time steps (fractional frames across the segment) and adds
 // the first update's and the median step's wall and user time, and how often
-// the file was read.
+// the file was read.  --paraview also turns on what the ParaView plugin turns on
+// (MaterialColors, ResolveTextures): the reader as ParaView runs it.
 #include "vtk3DSReader.h"
 
 #include "vtkInformation.h"
@@ -55,13 +56,15 @@ double Median(std::vector<double> v)
 
 int main(int argc, char** argv)
 {
-  bool asStored = false;
+  bool asStored = false, paraview = false;
   int steps = 0, threads = 0; // threads: NumberOfThreads (0: the reader's default)
   const char* file = nullptr;
   for (int i = 1; i < argc; ++i)
   {
     if (std::strcmp(argv[i], "--as-stored") == 0)
       asStored = true;
+    else if (std::strcmp(argv[i], "--paraview") == 0)
+      paraview = true;
     else if (std::strcmp(argv[i], "--steps") == 0 && i + 1 < argc)
       steps = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc)
@@ -73,7 +76,7 @@ int main(int argc, char** argv)
   }
   if (!file || steps < 0)
   {
-    std::fprintf(stderr, "usage: bench_vtk_reader [--as-stored] [--threads N] [--steps N] FILE\n");
+    std::fprintf(stderr, "usage: bench_vtk_reader [--as-stored] [--paraview] [--threads N] [--steps N] FILE\n");
     return 2;
   }
   vtkNew<vtk3DSReader> reader;
@@ -82,6 +85,11 @@ int main(int argc, char** argv)
   reader->SetNumberOfThreads(threads);
   if (asStored)
     reader->SetPlacementToAsStored();
+  if (paraview)
+  {
+    reader->MaterialColorsOn();
+    reader->ResolveTexturesOn();
+  }
   const Clock start = Clock::Now();
   reader->Update();
   const Clock first = Clock::Now() - start;

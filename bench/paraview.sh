@@ -18,7 +18,7 @@ export PV_PLUGIN_PATH=$build/lib/paraview-5.11/plugins/lib3dsc
 export PYTHONPATH=$build/python3-paraview/root/usr/lib/python3/dist-packages
 export HWLOC_COMPONENTS=-gl XDG_RUNTIME_DIR=$work/xdg LIB3DSC_PV_FILE=$file
 for ((i = 1; i <= runs; i++)); do
-  "$build/bench/bench_vtk_reader" --steps 1 "$file" >> "$work/reader.jsonl"
+  "$build/bench/bench_vtk_reader" --paraview --steps 1 "$file" >> "$work/reader.jsonl"
   LIB3DSC_PV_REPORT=$work/one.json pvbatch "$here/pv_ready.py" && cat "$work/one.json" >> "$work/pvbatch.jsonl"
   LIB3DSC_PV_REPORT=$work/one.json python3 "$here/../vtk_reader/paraview/tests/with_xvfb.py" \
     paraview "--script=$here/pv_ready.py" --exit && cat "$work/one.json" >> "$work/gui.jsonl"
@@ -35,8 +35,8 @@ g_open, g_render, g_first = med("gui", "open_update_s"), med("gui", "render_s"),
 text = "\n".join([
     "## ParaView open to ready (%.0f MB file)" % (os.path.getsize(path) / 1e6), "",
     "`bench/paraview.sh`: medians of %s runs, each in a fresh process; the reader alone is "
-    "`bench_vtk_reader`'s first update (Keyframer placement, normals and TCoords, as ParaView "
-    "reads it).  The GUI runs under Xvfb with Mesa's software OpenGL." % runs, "",
+    "`bench_vtk_reader --paraview`'s first update (Keyframer placement, normals, TCoords, material "
+    "colours and texture lookup, as the ParaView plugin reads it).  The GUI runs under Xvfb with Mesa's software OpenGL." % runs, "",
     "| | time |", "|---|---:|",
     "| vtk3DSReader alone | %.3f s |" % reader,
     "| pvbatch OpenDataFile + UpdatePipeline | %.3f s |" % ou,
