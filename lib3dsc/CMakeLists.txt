@@ -56,6 +56,11 @@ if(LIB3DSC_BUILD_TOOLS)
     tools/feed.c
     tools/json.c)
   target_link_libraries(3dsc PRIVATE lib3dsc::core)
+  # feed.c: on Linux a second thread maps the next window's pages while the parser reads
+  find_package(Threads)
+  if(Threads_FOUND)
+    target_link_libraries(3dsc PRIVATE Threads::Threads)
+  endif()
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(3dsc PRIVATE ${LIB3DSC_CORE_WARNINGS})
   endif()

@@ -2,6 +2,7 @@
 /* Files into the parser, problems into text.  Streams: memory does not
  * grow with the file. */
 #define _POSIX_C_SOURCE 200809L /* fileno, mmap, sigsetjmp */
+#define _DEFAULT_SOURCE         /* madvise, MADV_POPULATE_READ (Linux) */
 
 #include <errno.h>
 #include <setjmp.h>
@@ -69,9 +70,12 @@ static int feed_stream(const feed_options *opt, FILE *f, unsigned char *buf, lib
 
 /* A regular file is read through windows mapped in turn: the parser reads
  * the page cache itself, without read()'s copy, in about the floor's time,
- * and memory stays at one window.  A file cut short while mapped would
- * raise SIGBUS: that ends the feed (-3). */
-#define WINDOW ((size_t)4 << 20)
+ * and memory stays at two windows.  Mapping the pages is most of what is
+ * left (kernel time): on Linux a second thread populates the next window's
+ * page tables (MADV_POPULATE_READ, which fails rather than raising SIGBUS)
+ * while the parser reads this one.  A file cut short while mapped raises
+ * SIGBUS in the parser's thread: that ends the feed (-3). */
+#define WINDOW ((size_t)2 << 20)
 
 static sigjmp_buf *window_gone;
 
@@ -81,14 +85,91 @@ static void on_sigbus(int sig)
     siglongjmp(*window_gone, 1);
 }
 
+#if defined(__linux__) && defined(MADV_POPULATE_READ)
+#include <pthread.h>
+#define HAVE_PREFAULT 1
+
+/* The populating thread's one job at a time: a window, or quit. */
+typedef struct {
+    pthread_mutex_t lock;
+    pthread_cond_t changed;
+    void *addr;          /* the window to populate, NULL when idle */
+    size_t size;
+    int quit;
+} prefault;
+
+static void *prefault_main(void *arg)
+{
+    prefault *pf = (prefault *)arg;
+    pthread_mutex_lock(&pf->lock);
+    for (;;) {
+        while (!pf->addr && !pf->quit)
+            pthread_cond_wait(&pf->changed, &pf->lock);
+        if (pf->quit)
+            break;
+        {
+            void *addr = pf->addr;
+            size_t size = pf->size;
+            pthread_mutex_unlock(&pf->lock);
+            (void)madvise(addr, size, MADV_POPULATE_READ);  /* a failure only costs speed */
+            pthread_mutex_lock(&pf->lock);
+        }
+        pf->addr = NULL;
+        pthread_cond_broadcast(&pf->changed);
+    }
+    pthread_mutex_unlock(&pf->lock);
+    return NULL;
+}
+
+/* Waits until the thread is idle (it never holds a window past this). */
+static void prefault_wait(prefault *pf)
+{
+    pthread_mutex_lock(&pf->lock);
+    while (pf->addr)
+        pthread_cond_wait(&pf->changed, &pf->lock);
+    pthread_mutex_unlock(&pf->lock);
+}
+
+static void prefault_give(prefault *pf, void *addr, size_t size)
+{
+    pthread_mutex_lock(&pf->lock);
+    pf->addr = addr;
+    pf->size = size;
+    pthread_cond_broadcast(&pf->changed);
+    pthread_mutex_unlock(&pf->lock);
+}
+#endif
+
+/* The window at `at`, or NULL (errno set). */
+static unsigned char *map_window(int fd, off_t size, off_t at, size_t *n)
+{
+    void *w;
+    *n = (size_t)(size - at) < WINDOW ? (size_t)(size - at) : WINDOW;
+    w = mmap(NULL, *n, PROT_READ, MAP_PRIVATE, fd, at);
+    if (w == MAP_FAILED)
+        return NULL;
+    posix_madvise(w, *n, POSIX_MADV_SEQUENTIAL);
+    return (unsigned char *)w;
+}
+
 static int feed_mapped(const feed_options *opt, int fd, off_t size, lib3dsc_parser *p, lib3dsc_status *status)
 {
     sigjmp_buf jump;
     struct sigaction bus, old_bus;
-    unsigned char *volatile window = NULL;
-    volatile size_t mapped = 0;
+    /* this window and the next, kept for the unmapping after a SIGBUS */
+    unsigned char *volatile window = NULL, *volatile next = NULL;
+    volatile size_t mapped = 0, next_mapped = 0;
     volatile off_t at = 0;
     volatile int rc = 0;
+#ifdef HAVE_PREFAULT
+    prefault pf;
+    pthread_t thread;
+    int threaded;
+    memset(&pf, 0, sizeof pf);
+    pthread_mutex_init(&pf.lock, NULL);
+    pthread_cond_init(&pf.changed, NULL);
+    threaded = size > (off_t)WINDOW && pthread_create(&thread, NULL, prefault_main, &pf) == 0;
+#endif
     memset(&bus, 0, sizeof bus);
     bus.sa_handler = on_sigbus;
     sigemptyset(&bus.sa_mask);
@@ -98,25 +179,53 @@ static int feed_mapped(const feed_options *opt, int fd, off_t size, lib3dsc_pars
     if (sigsetjmp(jump, 1) != 0) {
         rc = -3;
     } else {
-        for (; at < size && rc == 0 && !stopped(*status); at += (off_t)mapped) {
-            size_t n = (size_t)(size - at) < WINDOW ? (size_t)(size - at) : WINDOW, piece;
-            void *w = mmap(NULL, n, PROT_READ, MAP_PRIVATE, fd, at);
-            if (w == MAP_FAILED) {
-                rc = -1;
-                break;
+        size_t n;
+        window = map_window(fd, size, 0, &n);
+        mapped = n;
+        if (!window)
+            rc = -1;
+        while (window && rc == 0 && !stopped(*status)) {
+            size_t piece;
+            if (at + (off_t)mapped < size) {
+                next = map_window(fd, size, at + (off_t)mapped, &n);
+                next_mapped = n;
+                if (!next)
+                    rc = -1;
+#ifdef HAVE_PREFAULT
+                else if (threaded)
+                    prefault_give(&pf, next, n);
+#endif
             }
-            window = (unsigned char *)w;
-            mapped = n;
-            posix_madvise(w, n, POSIX_MADV_SEQUENTIAL);
-            for (piece = 0; piece < n && rc == 0 && !stopped(*status); piece += opt->chunk_size)
-                rc = feed_piece(opt, window + piece, n - piece < opt->chunk_size ? n - piece : opt->chunk_size,
-                                p, status);
-            munmap(w, n);
-            window = NULL;
+            for (piece = 0; piece < mapped && rc == 0 && !stopped(*status); piece += opt->chunk_size)
+                rc = feed_piece(opt, window + piece,
+                                mapped - piece < opt->chunk_size ? mapped - piece : opt->chunk_size, p, status);
+#ifdef HAVE_PREFAULT
+            if (threaded)
+                prefault_wait(&pf);
+#endif
+            munmap(window, mapped);
+            at += (off_t)mapped;
+            window = next;
+            mapped = next_mapped;
+            next = NULL;
         }
     }
+#ifdef HAVE_PREFAULT
+    if (threaded) {
+        prefault_wait(&pf);
+        pthread_mutex_lock(&pf.lock);
+        pf.quit = 1;
+        pthread_cond_broadcast(&pf.changed);
+        pthread_mutex_unlock(&pf.lock);
+        pthread_join(thread, NULL);
+    }
+    pthread_cond_destroy(&pf.changed);
+    pthread_mutex_destroy(&pf.lock);
+#endif
     if (window)
         munmap(window, mapped);
+    if (next)
+        munmap(next, next_mapped);
     sigaction(SIGBUS, &old_bus, NULL);
     window_gone = NULL;
     return rc;
