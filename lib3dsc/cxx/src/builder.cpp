@@ -401,7 +401,7 @@ void SceneBuilder::note(std::string text)
 void SceneBuilder::start_mesh()
 {
     in_mesh_ = true;
-    mesh_ = Mesh();
+    recycle_mesh();
     mesh_.name = object_name_;
     points_filled_ = uvs_filled_ = faces_filled_ = 0;
     group_material_ = -1;
@@ -443,11 +443,31 @@ void SceneBuilder::finish_mesh()
         m.smoothing.resize(kept);
         m.face_material.resize(kept);
     }
-    if (opt_.on_mesh)
+    if (opt_.on_mesh) {
         opt_.on_mesh(m);
-    else
+        recycle_mesh();
+    } else {
         scene_.meshes.push_back(std::move(m));
-    mesh_ = Mesh();
+        mesh_ = Mesh();
+    }
+}
+
+// The next mesh starts with this one's buffers (what on_mesh left of them):
+// fresh ones per object would be paged in again, object after object.
+void SceneBuilder::recycle_mesh()
+{
+    Mesh next;
+    next.points.swap(mesh_.points);
+    next.uvs.swap(mesh_.uvs);
+    next.faces.swap(mesh_.faces);
+    next.smoothing.swap(mesh_.smoothing);
+    next.face_material.swap(mesh_.face_material);
+    next.points.clear();
+    next.uvs.clear();
+    next.faces.clear();
+    next.smoothing.clear();
+    next.face_material.clear();
+    mesh_ = std::move(next);
 }
 
 // The keyframer keeps the whole node; Scene::nodes its older, track-less view.

@@ -46,6 +46,7 @@ private:
     void note(std::string text);
     void start_mesh();
     void finish_mesh();
+    void recycle_mesh();
     void finish_node();
     int32_t material_index(const char *name);
     void commit_material();

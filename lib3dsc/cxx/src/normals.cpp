@@ -67,8 +67,18 @@ void smooth_normals(const Mesh &mesh, SmoothNormals &out)
     out.corners.resize(nf * 3);
 
     // Unnormalised face normals: twice the area, so larger faces weigh more.
-    std::vector<float> fn(nf * 3);
-    std::vector<uint32_t> start(nv + 1, 0);
+    // A vertex whose faces all have one nonzero mask (most of them) is one
+    // group: its normal is summed in face order straight into the output.
+    // The others go through the corner-by-vertex grouping below.
+    enum : uint8_t { unused = 0, one_group = 1, grouped = 2 };
+    SmoothNormals::Work &w = out.work;
+    std::vector<float> &fn = w.face_normals;
+    std::vector<uint32_t> &vertex_mask = w.vertex_mask, &start = w.start, &by_vertex = w.by_vertex,
+                          &fill = w.fill;
+    std::vector<uint8_t> &state = w.vertex_state;
+    fn.resize(nf * 3);
+    vertex_mask.resize(nv);
+    state.assign(nv, unused);
     for (size_t f = 0; f < nf; ++f) {
         const Face &fc = mesh.faces[f];
         if (fc.a >= nv || fc.b >= nv || fc.c >= nv)
@@ -79,46 +89,65 @@ void smooth_normals(const Mesh &mesh, SmoothNormals &out)
         fn[3 * f + 0] = e1[1] * e2[2] - e1[2] * e2[1];
         fn[3 * f + 1] = e1[2] * e2[0] - e1[0] * e2[2];
         fn[3 * f + 2] = e1[0] * e2[1] - e1[1] * e2[0];
-        ++start[fc.a + 1];
-        ++start[fc.b + 1];
-        ++start[fc.c + 1];
+        const uint32_t m = face_mask(mesh, f);
+        for (uint32_t v : {fc.a, fc.b, fc.c}) {
+            if (state[v] == unused && m != 0) {
+                state[v] = one_group;
+                vertex_mask[v] = m;
+            } else if (state[v] != one_group || vertex_mask[v] != m) {
+                state[v] = grouped;
+            }
+        }
     }
-    // Corners by vertex (counting sort).
+    // One-group vertices summed; the others' corners counted.
+    start.assign(nv + 1, 0);
+    bool any_grouped = false;
+    for (size_t f = 0; f < nf; ++f) {
+        const Face &fc = mesh.faces[f];
+        const float *n = &fn[3 * f];
+        const uint32_t corner[3] = {fc.a, fc.b, fc.c};
+        for (size_t i = 0; i < 3; ++i) {
+            const uint32_t v = corner[i];
+            if (state[v] == one_group) {
+                float *s = &out.normals[3 * size_t(v)];
+                s[0] += n[0];
+                s[1] += n[1];
+                s[2] += n[2];
+                out.corners[3 * f + i] = v;
+            } else {
+                ++start[v + 1];
+                any_grouped = true;
+            }
+        }
+    }
+    for (size_t v = 0; v < nv; ++v) {
+        if (state[v] == one_group) {
+            float *s = &out.normals[3 * v];
+            const float sum[3] = {s[0], s[1], s[2]};
+            s[0] = s[1] = s[2] = 0.0f;
+            set_unit(s, sum);
+        }
+    }
+    if (!any_grouped)
+        return;
+    // The grouped vertices' corners by vertex, in face order (counting sort).
     for (size_t v = 0; v < nv; ++v)
         start[v + 1] += start[v];
-    std::vector<uint32_t> by_vertex(nf * 3);
-    {
-        std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-        for (size_t f = 0; f < nf; ++f) {
-            const Face &fc = mesh.faces[f];
-            by_vertex[fill[fc.a]++] = uint32_t(3 * f + 0);
-            by_vertex[fill[fc.b]++] = uint32_t(3 * f + 1);
-            by_vertex[fill[fc.c]++] = uint32_t(3 * f + 2);
-        }
+    by_vertex.resize(start[nv]);
+    fill.assign(start.begin(), start.end() - 1);
+    for (size_t f = 0; f < nf; ++f) {
+        const Face &fc = mesh.faces[f];
+        const uint32_t corner[3] = {fc.a, fc.b, fc.c};
+        for (uint32_t i = 0; i < 3; ++i)
+            if (state[corner[i]] == grouped)
+                by_vertex[fill[corner[i]]++] = uint32_t(3 * f + i);
     }
 
     VertexGroups g;
     for (size_t v = 0; v < nv; ++v) {
         const uint32_t first = start[v], last = start[v + 1];
-        if (first == last)
+        if (state[v] != grouped)
             continue;
-        // Most vertices sit inside one smoothing group: one normal, no split.
-        const uint32_t m0 = face_mask(mesh, by_vertex[first] / 3);
-        bool one_group = m0 != 0;
-        for (uint32_t k = first + 1; k < last && one_group; ++k)
-            one_group = face_mask(mesh, by_vertex[k] / 3) == m0;
-        if (one_group) {
-            float s[3] = {0, 0, 0};
-            for (uint32_t k = first; k < last; ++k) {
-                const float *n = &fn[3 * size_t(by_vertex[k] / 3)];
-                s[0] += n[0];
-                s[1] += n[1];
-                s[2] += n[2];
-                out.corners[by_vertex[k]] = uint32_t(v);
-            }
-            set_unit(&out.normals[3 * v], s);
-            continue;
-        }
         g.mask.clear();
         g.merged.clear();
         g.sum.clear();

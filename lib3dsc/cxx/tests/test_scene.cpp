@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -255,6 +258,98 @@ void check_smoothing()
               "vertex 3: -z and -x apart");
 }
 
+// scene.hpp's smoothing rule stated directly, as an oracle for every mesh of
+// every data file: at a vertex, corners whose masks share a bit (through any
+// chain of corners) are one group, a mask-0 corner is one alone; the group of
+// the vertex's first corner (face order) keeps the vertex, each other group
+// is a new point, in vertex order and then first-corner order; a group's
+// normal is the normalised sum of its faces' cross products.  One
+// SmoothNormals serves every mesh, as the readers use it.
+void check_normals_oracle(const std::string &data)
+{
+    lib3dsc::SmoothNormals n;
+    size_t meshes = 0, points = 0, split = 0, normals = 0;
+    for (const t3::Expected &e : t3::read_expected(data)) {
+        lib3dsc::Scene scene;
+        if (!lib3dsc::read_path(data + "/" + e.file(), scene).ok)
+            continue;
+        for (const lib3dsc::Mesh &m : scene.meshes) {
+            const size_t nv = m.vertex_count(), nf = m.face_count();
+            std::vector<std::vector<uint32_t>> at(nv);  // per vertex, its corners in face order
+            for (size_t f = 0; f < nf; ++f) {
+                const uint32_t c[3] = {m.faces[f].a, m.faces[f].b, m.faces[f].c};
+                for (uint32_t i = 0; i < 3; ++i)
+                    at[c[i]].push_back(uint32_t(3 * f + i));
+            }
+            std::vector<uint32_t> source(nv), corners(3 * nf);
+            for (size_t v = 0; v < nv; ++v)
+                source[v] = uint32_t(v);
+            std::vector<double> sums(3 * nv, 0.0);
+            auto mask = [&](uint32_t corner) { return m.smoothing[corner / 3]; };
+            for (size_t v = 0; v < nv; ++v) {
+                const std::vector<uint32_t> &list = at[v];
+                std::vector<size_t> group(list.size());
+                for (size_t i = 0; i < list.size(); ++i)
+                    group[i] = i;
+                // label propagation until no shared bit joins two labels
+                for (bool changed = true; changed;) {
+                    changed = false;
+                    for (size_t i = 0; i < list.size(); ++i)
+                        for (size_t j = 0; j < list.size(); ++j)
+                            if ((mask(list[i]) & mask(list[j])) && group[j] < group[i]) {
+                                group[i] = group[j];
+                                changed = true;
+                            }
+                }
+                std::vector<size_t> point_of(list.size(), SIZE_MAX);
+                for (size_t i = 0; i < list.size(); ++i) {
+                    size_t &pt = point_of[group[i]];
+                    if (pt == SIZE_MAX) {
+                        pt = i == 0 ? v : source.size();
+                        if (i != 0) {
+                            source.push_back(uint32_t(v));
+                            sums.insert(sums.end(), 3, 0.0);
+                        }
+                    }
+                    corners[list[i]] = uint32_t(pt);
+                    const lib3dsc::Face &fc = m.faces[list[i] / 3];
+                    const float *a = &m.points[3 * fc.a], *b = &m.points[3 * fc.b], *c = &m.points[3 * fc.c];
+                    // float cross products, as a float reader must form them (a
+                    // tiny face's differ from double's); the sums in double
+                    const float e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+                    const float e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+                    sums[3 * pt + 0] += double(e1[1] * e2[2] - e1[2] * e2[1]);
+                    sums[3 * pt + 1] += double(e1[2] * e2[0] - e1[0] * e2[2]);
+                    sums[3 * pt + 2] += double(e1[0] * e2[1] - e1[1] * e2[0]);
+                }
+            }
+            lib3dsc::smooth_normals(m, n);
+            const std::string what = e.file() + " " + m.name;
+            t3::check(n.point_source == source, what + ": points as the rule splits them");
+            t3::check(n.corners == corners, what + ": corners as the rule groups them");
+            t3::check_eq(n.normals.size(), 3 * source.size(), what + ": a normal per point");
+            bool near = n.normals.size() == sums.size();
+            for (size_t p = 0; near && p < source.size(); ++p) {
+                const double *s = &sums[3 * p];
+                const double len = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+                if (len < 1e-12)
+                    continue;  // unused or degenerate: the sum's direction means nothing
+                for (int i = 0; i < 3; ++i)
+                    near = near && std::fabs(double(n.normals[3 * p + size_t(i)]) - s[i] / len) < 1e-4;
+                ++normals;
+            }
+            t3::check(near, what + ": normals within 1e-4 of the rule's");
+            ++meshes;
+            points += nv;
+            split += source.size() - nv;
+        }
+    }
+    t3::check(meshes > 250 && split > 10000, "the oracle saw many meshes and split points: " +
+                                                std::to_string(meshes) + ", " + std::to_string(split));
+    std::printf("normals oracle: %zu meshes, %zu vertices, %zu split points, %zu normals compared\n", meshes,
+                points, split, normals);
+}
+
 // The exporter dialect (lists beside the face array, data/dialects/, made by
 // tests/make_dialects.py): the same meshes as the original file, smoothing
 // masks, face materials and smooth normals included, with one warning per
@@ -341,6 +436,7 @@ int main(int argc, char **argv)
     check_errors(data);
     check_smoothing();
     check_dialects(data);
+    check_normals_oracle(data);
     check_rules();
     return t3::finish("test_scene");
 }

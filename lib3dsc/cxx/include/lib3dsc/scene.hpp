@@ -282,6 +282,14 @@ struct SmoothNormals {
     std::vector<float> normals;          // x y z per output point (unit, or 0 for unused vertices
                                          // and degenerate faces)
     std::vector<uint32_t> corners;       // 3 per face: output point of corners a, b, c
+    // smooth_normals's own buffers, kept so that a SmoothNormals reused
+    // across meshes allocates (and pages in) nothing new; their contents
+    // mean nothing to the caller.
+    struct Work {
+        std::vector<float> face_normals;
+        std::vector<uint32_t> vertex_mask, start, by_vertex, fill;
+        std::vector<uint8_t> vertex_state;
+    } work;
 };
 // Fills out (its previous contents are replaced; reusing one SmoothNormals
 // across meshes saves allocations).  A mesh whose smoothing vector is
