@@ -93,6 +93,17 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
     "${lib3dsc_data}/secondreality/VISU/C/FLY.3DS")
   set_tests_properties(vtk:range-cache PROPERTIES LABELS adapter)
 
+  # The slab memory of the reader's large arrays.
+  find_package(Threads REQUIRED)
+  add_executable(test_array_memory tests/test_array_memory.cxx)
+  target_link_libraries(test_array_memory PRIVATE lib3dsc_testkit
+    lib3dsc::VTKReader lib3dsc::cxx VTK::CommonCore Threads::Threads)
+  target_include_directories(test_array_memory PRIVATE "${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests"
+    "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_options(test_array_memory PRIVATE ${LIB3DSC_CXX_WARNINGS})
+  add_test(NAME vtk:array-memory COMMAND test_array_memory)
+  set_tests_properties(vtk:array-memory PROPERTIES LABELS adapter)
+
   # Each damaged file: the core's message (offset and chunk path), no output, no crash.
   file(GLOB_RECURSE lib3dsc_invalid RELATIVE "${lib3dsc_data}" "${lib3dsc_data}/invalid/*")
   foreach(f ${lib3dsc_invalid})

@@ -6,6 +6,7 @@ set(_reader_dir "${CMAKE_CURRENT_LIST_DIR}")
 set(LIB3DSC_VTK_READER_SOURCES
   "${_reader_dir}/vtk3DSReader.cxx"
   "${_reader_dir}/vtk3DSAppearance.cxx"
+  "${_reader_dir}/vtk3DSArrayMemory.cxx"
   "${_reader_dir}/vtk3DSAssembly.cxx"
   "${_reader_dir}/vtk3DSFieldData.cxx"
   "${_reader_dir}/vtk3DSMesh.cxx"
@@ -15,6 +16,7 @@ set(LIB3DSC_VTK_READER_SOURCES
 set(LIB3DSC_VTK_READER_CLASS "${_reader_dir}/vtk3DSReader.h")
 set(LIB3DSC_VTK_READER_PARTS
   "${_reader_dir}/vtk3DSAppearance.h"
+  "${_reader_dir}/vtk3DSArrayMemory.h"
   "${_reader_dir}/vtk3DSArrays.h"
   "${_reader_dir}/vtk3DSAssembly.h"
   "${_reader_dir}/vtk3DSFieldData.h"

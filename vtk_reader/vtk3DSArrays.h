@@ -12,6 +12,8 @@
 
 #include "lib3dsc/text.hpp"
 
+#include "vtk3DSArrayMemory.h"
+
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -26,6 +28,26 @@ inline vtkSmartPointer<ArrayT> NewArray(const char* name, int components, vtkIdT
   a->SetName(name);
   a->SetNumberOfComponents(components);
   a->SetNumberOfTuples(tuples);
+  return a;
+}
+
+// The same, its values (not initialised) cut from memory when memory takes
+// an array that size (vtk3DSArrayMemory.h); from VTK's allocation otherwise.
+template <class ArrayT>
+vtkSmartPointer<ArrayT> NewArray(const char* name, int components, vtkIdType tuples, ArrayMemory* memory)
+{
+  using Value = typename ArrayT::ValueType;
+  const size_t values = size_t(components) * size_t(tuples);
+  void* p = memory ? memory->Allocate(values * sizeof(Value)) : nullptr;
+  if (!p)
+  {
+    return NewArray<ArrayT>(name, components, tuples);
+  }
+  auto a = vtkSmartPointer<ArrayT>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetArray(static_cast<Value*>(p), vtkIdType(values), 0, ArrayT::VTK_DATA_ARRAY_USER_DEFINED);
+  a->SetArrayFreeFunction(&ArrayMemory::Release);
   return a;
 }
 

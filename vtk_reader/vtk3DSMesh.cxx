@@ -19,7 +19,7 @@ namespace vtk3ds
 {
 
 vtkSmartPointer<vtkPolyData> MeshToPolyData(
-  const lib3dsc::Mesh& mesh, bool withNormals, lib3dsc::SmoothNormals& sn)
+  const lib3dsc::Mesh& mesh, bool withNormals, lib3dsc::SmoothNormals& sn, ArrayMemory* memory)
 {
   const vtkIdType nv = vtkIdType(mesh.vertex_count());
   const vtkIdType nf = vtkIdType(mesh.face_count());
@@ -31,7 +31,7 @@ vtkSmartPointer<vtkPolyData> MeshToPolyData(
   const vtkIdType np = withNormals ? vtkIdType(sn.point_source.size()) : nv;
 
   auto poly = vtkSmartPointer<vtkPolyData>::New();
-  auto xyz = NewArray<vtkFloatArray>("Points", 3, np);
+  auto xyz = NewArray<vtkFloatArray>("Points", 3, np, memory);
   float* p = xyz->GetPointer(0);
   std::copy(mesh.points.begin(), mesh.points.end(), p);
   for (vtkIdType i = nv; i < np; ++i)
@@ -44,7 +44,7 @@ vtkSmartPointer<vtkPolyData> MeshToPolyData(
 
   if (hasUV)
   {
-    auto uv = NewArray<vtkFloatArray>("TCoords", 2, np);
+    auto uv = NewArray<vtkFloatArray>("TCoords", 2, np, memory);
     float* t = uv->GetPointer(0);
     std::copy(mesh.uvs.begin(), mesh.uvs.end(), t);
     for (vtkIdType i = nv; i < np; ++i)
@@ -55,14 +55,14 @@ vtkSmartPointer<vtkPolyData> MeshToPolyData(
   }
   if (withNormals)
   {
-    auto n = NewArray<vtkFloatArray>("Normals", 3, np);
+    auto n = NewArray<vtkFloatArray>("Normals", 3, np, memory);
     std::copy(sn.normals.begin(), sn.normals.end(), n->GetPointer(0));
     poly->GetPointData()->SetNormals(n);
   }
 
   // Indices stay far below 2^31 (65535 vertices, at most three copies each).
-  auto offsets = NewArray<vtkTypeInt32Array>("offsets", 1, nf + 1);
-  auto conn = NewArray<vtkTypeInt32Array>("connectivity", 1, 3 * nf);
+  auto offsets = NewArray<vtkTypeInt32Array>("offsets", 1, nf + 1, memory);
+  auto conn = NewArray<vtkTypeInt32Array>("connectivity", 1, 3 * nf, memory);
   int32_t* o = offsets->GetPointer(0);
   int32_t* c = conn->GetPointer(0);
   for (vtkIdType f = 0; f <= nf; ++f)
@@ -87,11 +87,11 @@ vtkSmartPointer<vtkPolyData> MeshToPolyData(
   polys->SetData(offsets, conn);
   poly->SetPolys(polys);
 
-  auto material = NewArray<vtkIntArray>("MaterialIndex", 1, nf);
+  auto material = NewArray<vtkIntArray>("MaterialIndex", 1, nf, memory);
   std::copy(mesh.face_material.begin(), mesh.face_material.end(), material->GetPointer(0));
-  auto smoothing = NewArray<vtkUnsignedIntArray>("SmoothingGroups", 1, nf);
+  auto smoothing = NewArray<vtkUnsignedIntArray>("SmoothingGroups", 1, nf, memory);
   std::copy(mesh.smoothing.begin(), mesh.smoothing.end(), smoothing->GetPointer(0));
-  auto flags = NewArray<vtkUnsignedShortArray>("EdgeFlags", 1, nf);
+  auto flags = NewArray<vtkUnsignedShortArray>("EdgeFlags", 1, nf, memory);
   unsigned short* fl = flags->GetPointer(0);
   for (vtkIdType f = 0; f < nf; ++f)
   {

@@ -142,16 +142,16 @@ void PlacePartitions(SceneCache& c, const lib3dsc::Placement& at, int piece, int
         last.transform = d.transform;
         last.mesh = d.mesh;
         AddSlices(slices, from->GetPointer(0), xyz->GetPointer(0), size_t(np), &last.transform, false);
-        const std::vector<float>& normals = c.normals[d.mesh];
-        if (normals.empty())
+        auto* normals = vtkFloatArray::SafeDownCast(base->GetPointData()->GetNormals());
+        if (!normals)
         {
           last.normals = nullptr;
         }
         else
         {
-          last.normals = WritableArray(last.normals, "Normals", vtkIdType(normals.size() / 3));
-          AddSlices(slices, normals.data(), last.normals->GetPointer(0), normals.size() / 3,
-            &last.transform, true);
+          const vtkIdType nn = normals->GetNumberOfTuples();
+          last.normals = WritableArray(last.normals, "Normals", nn);
+          AddSlices(slices, normals->GetPointer(0), last.normals->GetPointer(0), size_t(nn), &last.transform, true);
         }
         xyz->Modified();
         last.points->Modified();

@@ -208,12 +208,14 @@ int vtk3DSReader::RequestData(
     // Per mesh index; on_mesh may run on several threads (ReadShare).
     std::mutex lock;
     std::vector<vtkSmartPointer<vtkPolyData>> mine;
+    vtk3ds::ArrayMemory memory;
     opt.on_mesh = [&](lib3dsc::Mesh& m) {
       static thread_local lib3dsc::SmoothNormals scratch;
       vtkSmartPointer<vtkPolyData> pd;
       if (pieces == 1 || m.index % unsigned(pieces) == unsigned(piece) || !streamedShare.whole)
       {
-        pd = vtk3ds::MeshToPolyData(m, this->ComputeNormals, scratch);
+        pd = vtk3ds::MeshToPolyData(m, this->ComputeNormals, scratch, &memory);
+        vtk3ds::FillRangeCaches(pd); // while its arrays are still in the cache
       }
       std::lock_guard<std::mutex> hold(lock);
       if (mine.size() <= m.index)

@@ -3,6 +3,7 @@
 
 #include "vtk3DSFieldData.h"
 #include "vtk3DSMesh.h"
+#include "vtk3DSRangeCache.h"
 
 #include "vtkPointData.h"
 
@@ -365,46 +366,31 @@ bool SceneCache::Read(const ReadKey& readKey, vtkAlgorithm* self)
   // Per mesh index; on_mesh may run on several threads (ReadShare).
   std::mutex lock;
   std::vector<vtkSmartPointer<vtkPolyData>> read;
-  std::vector<std::vector<float>> readNormals;
+  ArrayMemory memory;
   opt.on_mesh = [&](lib3dsc::Mesh& m) {
     static thread_local lib3dsc::SmoothNormals scratch;
-    vtkSmartPointer<vtkPolyData> pd = MeshToPolyData(m, readKey.withNormals, scratch);
-    // The polydata's normals and the vector place_normals reads are one copy.
-    std::vector<float> n;
-    if (auto* na = vtkFloatArray::SafeDownCast(pd->GetPointData()->GetNormals()))
-    {
-      n = std::move(scratch.normals);
-      na->SetArray(n.data(), vtkIdType(n.size()), 1);
-    }
+    vtkSmartPointer<vtkPolyData> pd = MeshToPolyData(m, readKey.withNormals, scratch, &memory);
+    FillRangeCaches(pd); // while its arrays are still in the cache
     std::lock_guard<std::mutex> hold(lock);
     if (read.size() <= m.index)
     {
       read.resize(m.index + 1);
-      readNormals.resize(m.index + 1);
     }
     read[m.index] = pd;
-    readNormals[m.index] = std::move(n); // the vector's buffer moves with it
   };
   c->result = ReadShare(self, readKey.fileName.c_str(), readKey.piece, readKey.pieces, readKey.threads, c->scene,
-    opt, c->share,
-    [&] {
-      read.clear();
-      readNormals.clear();
-    });
+    opt, c->share, [&] { read.clear(); });
   if (!c->result)
   {
     c->meshes.clear();
-    c->normals.clear();
     return false;
   }
   // Meshes by whole-file index, another piece's left null.
   const size_t count = c->share.refs.size();
   c->meshes.assign(count, nullptr);
-  c->normals.assign(count, std::vector<float>());
   for (size_t i = 0; i < read.size() && i < count; ++i)
   {
     c->meshes[i] = read[i];
-    c->normals[i] = std::move(readNormals[i]);
   }
   c->reversed.resize(c->meshes.size());
   c->materials = MaterialTable(c->scene.materials);

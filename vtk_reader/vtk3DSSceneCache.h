@@ -16,7 +16,6 @@
 #include <lib3dsc/scene.hpp>
 
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -84,9 +83,6 @@ struct SceneCache
   Share share;          // which meshes this piece holds
   std::vector<vtkSmartPointer<vtkPolyData>> meshes; // per mesh; null where another piece's
   std::vector<vtkSmartPointer<vtkCellArray>> reversed; // per mesh, made when a mirror needs it
-  // Per mesh, the polydata's normals (a deque: its elements never move, the
-  // polydata's arrays point into them).
-  std::deque<std::vector<float>> normals;
   vtkSmartPointer<vtkFieldData> materials; // the material table, on every mesh too
   std::unique_ptr<lib3dsc::Placer> placer;
   std::unique_ptr<lib3dsc::KeyframerTree> tree;
