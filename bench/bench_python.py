@@ -3,11 +3,12 @@
 scene layer building the same meshes (bench_placement placed: read with the
 meshes kept, Placer, every drawn mesh placed once).
 
-    bench/bench_python.py --build build/bench-py [--objects 153] [--runs 5]
+    bench/bench_python.py --build build/bench-py [--objects 153] [--runs 5] [--json OUT]
 
 Needs a tree configured with -DLIB3DSC_BUILD_BENCH=ON -DLIB3DSC_BUILD_PYTHON=ON and
 run with the venv's python (build/venv/bin/python).  Each measurement is its own
-process (peak RSS from getrusage); prints a Markdown table for bench/RESULTS.md.
+process (peak RSS from getrusage); prints a Markdown table for bench/RESULTS.md,
+and with --json writes the figures (bench/run.sh hands them to report.py).
 """
 import argparse
 import json
@@ -53,6 +54,7 @@ def main():
     ap.add_argument("--build", required=True)
     ap.add_argument("--objects", type=int, default=153)   # 153 x 65532 = 10.03 M vertices
     ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--json", help="write the medians and ratios here")
     a = ap.parse_args()
     os.makedirs("bench/out", exist_ok=True)
     path = f"bench/out/python-{a.objects}.3ds"
@@ -80,6 +82,17 @@ def main():
         print(f"| lib3dsc.read(placement=\"{key}\") | {ms:.0f} ms | {ms / cxx_ms:.2f} | {peak:.0f} MiB | "
               f"{rows[key][0]['array_mib']:.0f} MiB | {peak - rows[key][0]['array_mib'] - base:.0f} MiB |")
     print(f"\n(import lib3dsc alone: {base:.0f} MiB peak RSS)")
+    if a.json:
+        summary = {"file": path, "bytes": os.path.getsize(path), "runs": a.runs,
+                   "vertices": rows["keyframer"][0]["vertices"], "faces": rows["keyframer"][0]["faces"],
+                   "meshes": rows["keyframer"][0]["meshes"], "cxx_ms": cxx_ms, "cxx_peak_mib": cxx_peak,
+                   "import_peak_mib": base}
+        for key in ("keyframer", "as_stored"):
+            ms = statistics.median(r["ms"] for r in rows[key])
+            summary[key] = {"ms": ms, "ratio": ms / cxx_ms, "peak_mib": max(r["peak_mib"] for r in rows[key]),
+                            "array_mib": rows[key][0]["array_mib"]}
+        with open(a.json, "w") as f:
+            json.dump(summary, f)
 
 
 if __name__ == "__main__":

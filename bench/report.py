@@ -2,11 +2,13 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Turn bench/run.sh's measurements into the markdown of bench/RESULTS.md.
 
-report.py --env ENV.json --out RESULTS.md RUN.json...
+report.py --env ENV.json --out RESULTS.md [--python PYTHON.json] RUN.json...
 
 Each RUN.json (written by run.sh) names the file, gen3ds's expected counts,
 the hyperfine export and the peak RSS of each reader.  hyperfine commands
 are named "<reader>#<round>"; the times of all rounds are pooled.
+PYTHON.json is bench_python.py's --json: the Python package against the C++
+scene layer, in its own section and in the targets.
 """
 import argparse
 import json
@@ -30,6 +32,8 @@ TARGET_LIB3DS = 10.0    # at least 10x faster than lib3ds 1.3
 TARGET_RSS_MB = 8.0     # peak RSS under 8 MB
 TARGET_VTK_SPEEDUP = 5.0  # vtk3DSReader at least 5x faster than vtk3DSImporter
 TARGET_VTK_RSS = 1.5      # vtk3DSReader peak RSS at most 1.5x its output data
+TARGET_OPENMESH_PLY = 1.0  # OpenMesh reading 3DS no slower than reading binary PLY
+TARGET_PYTHON = 1.5        # lib3dsc.read at most 1.5x the C++ scene layer building the same meshes
 
 
 def round_medians(hyperfine, reader):
@@ -111,15 +115,19 @@ OPENMESH_READERS = [
 ]
 
 
+def openmesh_medians(run):
+    with open(run["openmesh"]["hyperfine"]) as f:
+        times = pooled_times(json.load(f))
+    return times, {k: statistics.median(v) for k, v in times.items()}
+
+
 def openmesh_section(run):
     """OpenMesh reading the same geometry as 3DS, binary PLY and OM; the
     target: the 3DS read no slower than the binary PLY read."""
     om = run.get("openmesh")
     if not om:
         return []
-    with open(om["hyperfine"]) as f:
-        times = pooled_times(json.load(f))
-    med = {k: statistics.median(v) for k, v in times.items()}
+    times, med = openmesh_medians(run)
     exp, counts = run["expected"], om["counts"]
     lines = ["OpenMesh 9.0 `read_mesh` into a `TriMesh`, default options (`bench_openmesh`), "
              "%d rounds x %d runs, its own interleaved hyperfine run.  The mesh: %s vertices, "
@@ -181,7 +189,29 @@ def vtk_section(run, med, rss):
     return lines
 
 
-def targets(run, med, rss):
+def python_section(py):
+    """The Python package reading a generated file, against the C++ scene
+    layer building the same drawn meshes (bench_python.py)."""
+    lines = ["Python: `lib3dsc.read` on `%s` (%.0f MB, %s vertices, %s faces, %d meshes), each "
+             "read in a fresh interpreter, interleaved with `bench_placement placed` (the C++ "
+             "scene layer: read with the meshes kept, Placer, every drawn mesh placed once); "
+             "`bench/bench_python.py`, medians of %d runs." % (
+                 py["file"], py["bytes"] / 1e6, fmt_int(py["vertices"]), fmt_int(py["faces"]),
+                 py["meshes"], py["runs"]), "",
+             "| reader | median | / C++ | peak RSS | numpy arrays | peak - arrays - import |",
+             "|---|---:|---:|---:|---:|---:|",
+             "| C++ scene layer (read, Placer, place all) | %s | 1.00 | %.0f MiB | | |" % (
+                 fmt_time(py["cxx_ms"] / 1e3), py["cxx_peak_mib"])]
+    for key in ("keyframer", "as_stored"):
+        r = py[key]
+        lines.append('| `lib3dsc.read(placement="%s")` | %s | %.2f | %.0f MiB | %.0f MiB | %.0f MiB |' % (
+            key, fmt_time(r["ms"] / 1e3), r["ratio"], r["peak_mib"], r["array_mib"],
+            r["peak_mib"] - r["array_mib"] - py["import_peak_mib"]))
+    lines += ["", "(`import lib3dsc` alone: %.0f MiB peak RSS.)" % py["import_peak_mib"], ""]
+    return lines
+
+
+def targets(run, med, rss, py):
     r_floor = med["3dsc"] / med["floor"] if "floor" in med else None
     r_vtk = med["vtkreader"] / med["floor"] if "floor" in med and "vtkreader" in med else None
     r_sum = med["3dsc"] / med["readsum"]
@@ -200,6 +230,25 @@ def targets(run, med, rss):
     if r_vtk is not None:
         rows.append("| vtk3DSReader within %.0fx of the read floor | %.1fx | %s |" % (
             TARGET_VTK_FLOOR, r_vtk, verdict(r_vtk <= TARGET_VTK_FLOOR)))
+    vtk = run.get("vtk")
+    if vtk and "vtkreader" in med and "vtkimporter" in med:
+        speedup = med["vtkimporter"] / med["vtkreader"]
+        ratio = rss["vtkreader"] / vtk["reader"]["data_kib"]
+        rows.append("| vtk3DSReader at least %.0fx faster than vtk3DSImporter | %.1fx | %s |" % (
+            TARGET_VTK_SPEEDUP, speedup, verdict(speedup >= TARGET_VTK_SPEEDUP)))
+        rows.append("| vtk3DSReader peak RSS at most %.1fx its output | %.2fx | %s |" % (
+            TARGET_VTK_RSS, ratio, verdict(ratio <= TARGET_VTK_RSS)))
+    if run.get("openmesh"):
+        om = openmesh_medians(run)[1]
+        ratio = om["om3ds"] / om["omply"]
+        rows.append("| OpenMesh: 3DS no slower than binary PLY | %.2fx | %s |" % (
+            ratio, verdict(ratio <= TARGET_OPENMESH_PLY)))
+    if py:
+        for key in ("keyframer", "as_stored"):
+            r = py[key]["ratio"]
+            rows.append('| Python `lib3dsc.read(placement="%s")` at most %.1fx the C++ scene layer '
+                        '(%.0f MB file) | %.2fx | %s |' % (key, TARGET_PYTHON, py["bytes"] / 1e6, r,
+                                                          verdict(r <= TARGET_PYTHON)))
     return [
         "Targets%s:" % size_note,
         "",
@@ -210,7 +259,7 @@ def targets(run, med, rss):
             TARGET_READSUM, r_sum, verdict(r_sum <= TARGET_READSUM)),
         "| at least %.0fx faster than lib3ds 1.3 | %.1fx | %s |" % (
             TARGET_LIB3DS, r_lib, verdict(r_lib >= TARGET_LIB3DS)),
-        "| peak RSS under %.0f MB | %.1f MB | %s |" % (
+        "| 3dsc peak RSS under %.0f MB | %.1f MB | %s |" % (
             TARGET_RSS_MB, rss_mb, verdict(rss_mb < TARGET_RSS_MB)),
         "",
     ]
@@ -220,6 +269,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--env", required=True)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--python", help="bench_python.py --json output")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
     with open(args.env) as f:
@@ -246,7 +296,12 @@ def main():
         out += vtk_section(run, med, rss)
         if largest is None or run["expected"]["bytes"] > largest[0]["expected"]["bytes"]:
             largest = (run, med, rss)
-    out += targets(*largest)
+    py = None
+    if args.python:
+        with open(args.python) as f:
+            py = json.load(f)
+        out += python_section(py)
+    out += targets(*largest, py)
     text = "\n".join(out)
     with open(args.out, "w") as f:
         f.write(text)

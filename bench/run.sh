@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Benchmark `3dsc info --json`, the VTK readers, lib3ds 1.3 and assimp against
-# the read floor (dd into a 64 KiB buffer) and a read-and-sum baseline on
-# generated files; writes a markdown table and prints it.
+# the read floor (dd into a 64 KiB buffer) on generated files, then OpenMesh,
+# placement, ParaView and Python; writes the markdown of RESULTS.md, prints it.
 #
 # Usage: bench/run.sh [--quick] [--sizes "40 400"] [--rounds N] [--runs N] [--output FILE]
 #   default: 40 MB and 400 MB files, results in bench/RESULTS.md
@@ -32,13 +32,16 @@ scripts/deps.sh core bench
 scripts/deps.sh openmesh   # OpenMesh: bench_openmesh (3DS through lib3dsc::openmesh, PLY, OM)
 scripts/deps.sh vtk        # VTK: bench_vtk_reader (vtk3DSReader), bench_vtk_importer (vtk3DSImporter)
 scripts/deps.sh paraview   # ParaView: pvbatch and the GUI opening the file (bench/paraview.sh)
+scripts/deps.sh python     # Python: lib3dsc.read against the C++ scene layer (bench/bench_python.py)
+[ -x build/venv/bin/python ] || /usr/bin/python3 -m venv build/venv
+build/venv/bin/pip install -q -r python/requirements-test.txt
 
 build=build/bench
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLIB3DSC_BUILD_BENCH=ON \
-  -DLIB3DSC_BUILD_OPENMESH=ON -DLIB3DSC_BUILD_VTK=ON -DLIB3DSC_BUILD_PARAVIEW=ON >/dev/null
+  -DLIB3DSC_BUILD_OPENMESH=ON -DLIB3DSC_BUILD_VTK=ON -DLIB3DSC_BUILD_PARAVIEW=ON -DLIB3DSC_BUILD_PYTHON=ON >/dev/null
 # only what is measured: the rest of the tree need not build for a benchmark
 cmake --build "$build" --target 3dsc gen3ds bench_readsum bench_lib3ds bench_assimp bench_openmesh \
-  bench_vtk_reader bench_vtk_importer lib3dsc
+  bench_vtk_reader bench_vtk_importer bench_placement lib3dsc_python lib3dsc
 
 tool=$PWD/$build/lib3dsc/3dsc
 gen=$PWD/$build/bench/gen3ds
@@ -185,6 +188,9 @@ bench/paraview.sh "$build" "$out/bench-${largest}mb.3ds" "$out/paraview.md"
 echo "==== ParaView on 1 and 2 ranks, and client/server (bench/paraview_mpi.sh, on the largest file)"
 bench/paraview_mpi.sh "$build" "$out/bench-${largest}mb.3ds" "$out/paraview_mpi.md"
 
+echo "==== Python lib3dsc.read against the C++ scene layer (bench/bench_python.py)"
+build/venv/bin/python bench/bench_python.py --build "$build" --json "$out/python.json"
+
 echo "==== results ($output)"
-python3 bench/report.py --env "$out/env.json" --out "$output" "${run_files[@]}"
+python3 bench/report.py --env "$out/env.json" --out "$output" --python "$out/python.json" "${run_files[@]}"
 { echo; cat "$out/placement.md"; echo; cat "$out/paraview.md"; echo; cat "$out/paraview_mpi.md"; } >> "$output"
