@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtk3DSSceneImporter.h"
 
-#include "vtk3DSFieldData.h"       // vtk_reader: PoseCamerasAndLights
 #include "vtk3DSImportMaterials.h"
 #include "vtk3DSImportParts.h"
 #include "vtk3DSImportViews.h"
@@ -21,6 +20,7 @@
 #include "vtkRenderer.h"
 
 #include <lib3dsc/placement.hpp>
+#include <lib3dsc/posing.hpp>
 #include <lib3dsc/text.hpp>
 #include <lib3dsc/texture.hpp>
 
@@ -63,6 +63,7 @@ struct vtk3DSSceneImporter::Internals
   lib3dsc::Scene scene; // its meshes dropped once converted
   std::unique_ptr<lib3dsc::Placer> placer;
   std::unique_ptr<lib3dsc::KeyframerTree> tree;
+  lib3dsc::CameraLightNodes cameraLightNodes;
   std::vector<std::vector<MeshPart>> parts; // per mesh
   std::vector<vtk3ds::ImportedMaterial> materials;
   vtkSmartPointer<vtkProperty> defaultProperty;
@@ -92,6 +93,7 @@ struct vtk3DSSceneImporter::Internals
     this->scene = lib3dsc::Scene();
     this->placer.reset();
     this->tree.reset();
+    this->cameraLightNodes = lib3dsc::CameraLightNodes();
     this->parts.clear();
     this->materials.clear();
     this->instances.clear();
@@ -167,13 +169,13 @@ struct vtk3DSSceneImporter::Internals
         actor->SetVisibility(d.hidden ? 0 : 1);
       }
     }
-    const vtk3ds::PosedCamerasAndLights posed =
-      vtk3ds::PoseCamerasAndLights(this->scene, this->tree->evaluate(frame));
+    const lib3dsc::PosedCamerasAndLights posed =
+      lib3dsc::pose_cameras_and_lights(this->scene, this->cameraLightNodes, this->tree->evaluate(frame));
     for (size_t c = 0; c < this->cameras.size(); ++c)
       // The FOV track's angle, else 2400 / lens: the reader's rule (vtk_importer/README.md).
-      vtk3ds::SetCamera(this->cameras[c], posed.cams[c], double(posed.fovs[c]));
+      vtk3ds::SetCamera(this->cameras[c], posed.cameras[c], posed.camera_fov[c]);
     for (size_t l = 0; l < this->lights.size(); ++l)
-      vtk3ds::SetLight(this->lights[l], posed.lights[l], posed.lightHidden[l] != 0);
+      vtk3ds::SetLight(this->lights[l], posed.lights[l], posed.light_hidden[l]);
     return at.warnings;
   }
 
@@ -267,6 +269,7 @@ int vtk3DSSceneImporter::ImportBegin()
     in.warnings.push_back(lib3dsc::to_utf8(w));
   in.placer.reset(new lib3dsc::Placer(in.scene));
   in.tree.reset(new lib3dsc::KeyframerTree(in.scene.keyframer));
+  in.cameraLightNodes = lib3dsc::camera_light_nodes(in.scene);
   for (const std::string& w : in.placer->warnings())
     in.warnings.push_back(lib3dsc::to_utf8(w));
   lib3dsc::SmoothNormals sn;

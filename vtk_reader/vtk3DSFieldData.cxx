@@ -112,74 +112,15 @@ void AddSceneArrays(vtkFieldData* fd, const lib3dsc::Scene& scene,
   fd->AddArray(StringColumn("Warnings", scene.warnings, [](const std::string& w) { return w; }));
 }
 
-PosedCamerasAndLights PoseCamerasAndLights(
-  const lib3dsc::Scene& scene, const std::vector<lib3dsc::NodePose>& poses)
+void AddPosedArrays(vtkFieldData* fd, const lib3dsc::Scene& scene, const lib3dsc::PosedCamerasAndLights& posed)
 {
-  PosedCamerasAndLights out;
-  out.lights = scene.lights;
-  out.cams = scene.cameras;
-  out.fovs.resize(out.cams.size());
-  for (size_t c = 0; c < out.cams.size(); ++c)
-    out.fovs[c] = float(lib3dsc::camera_fov_of_lens(double(out.cams[c].lens)));
-  out.camHidden.assign(out.cams.size(), 0);
-  out.lightHidden.assign(out.lights.size(), 0);
-  auto at = [](const lib3dsc::NodePose& p) {
-    return lib3dsc::Vec3{ { float(p.world[3]), float(p.world[7]), float(p.world[11]) } };
-  };
-  const auto& nodes = scene.keyframer.nodes;
-  for (size_t i = 0; i < nodes.size() && i < poses.size(); ++i)
-  {
-    const lib3dsc::NodePose& pose = poses[i];
-    const uint16_t kind = nodes[i].chunk_id;
-    for (size_t c = 0; c < out.cams.size(); ++c)
-    {
-      lib3dsc::Camera& cam = out.cams[c];
-      if (cam.name != nodes[i].name)
-        continue;
-      if (kind == LIB3DSC_CHUNK_CAMERA_NODE_TAG)
-      {
-        cam.position = at(pose);
-        if (pose.roll)
-          cam.roll = float(*pose.roll);
-        if (pose.fov)
-        {
-          out.fovs[c] = float(*pose.fov);
-          cam.lens = float(lib3dsc::camera_lens_of_fov(*pose.fov));
-        }
-        out.camHidden[c] = pose.hidden ? 1 : 0;
-      }
-      else if (kind == LIB3DSC_CHUNK_TARGET_NODE_TAG)
-        cam.target = at(pose);
-    }
-    for (size_t l = 0; l < out.lights.size(); ++l)
-    {
-      lib3dsc::Light& light = out.lights[l];
-      if (light.name != nodes[i].name)
-        continue;
-      if (kind == LIB3DSC_CHUNK_LIGHT_NODE_TAG || kind == LIB3DSC_CHUNK_SPOTLIGHT_NODE_TAG)
-      {
-        light.position = at(pose);
-        if (pose.color)
-          light.color = { { float((*pose.color)[0]), float((*pose.color)[1]), float((*pose.color)[2]) } };
-        if (pose.hotspot)
-          light.hotspot = float(*pose.hotspot);
-        if (pose.falloff)
-          light.falloff = float(*pose.falloff);
-        out.lightHidden[l] = pose.hidden ? 1 : 0;
-      }
-      else if (kind == LIB3DSC_CHUNK_L_TARGET_NODE_TAG)
-        light.target = at(pose);
-    }
-  }
-  return out;
-}
-
-void AddPosedArrays(vtkFieldData* fd, const lib3dsc::Scene& scene, const PosedCamerasAndLights& posed)
-{
-  AddSceneArrays(fd, scene, posed.lights, posed.cams);
-  fd->AddArray(ValueColumn<vtkFloatArray>("CameraFOVs", posed.fovs));
-  fd->AddArray(ValueColumn<vtkUnsignedCharArray>("CameraHidden", posed.camHidden));
-  fd->AddArray(ValueColumn<vtkUnsignedCharArray>("LightHidden", posed.lightHidden));
+  AddSceneArrays(fd, scene, posed.lights, posed.cameras);
+  const std::vector<float> fovs(posed.camera_fov.begin(), posed.camera_fov.end());
+  fd->AddArray(ValueColumn<vtkFloatArray>("CameraFOVs", fovs));
+  const std::vector<unsigned char> camHidden(posed.camera_hidden.begin(), posed.camera_hidden.end());
+  fd->AddArray(ValueColumn<vtkUnsignedCharArray>("CameraHidden", camHidden));
+  const std::vector<unsigned char> lightHidden(posed.light_hidden.begin(), posed.light_hidden.end());
+  fd->AddArray(ValueColumn<vtkUnsignedCharArray>("LightHidden", lightHidden));
 }
 
 } // namespace vtk3ds

@@ -197,7 +197,7 @@ int vtk3DSReader::RequestData(
   lib3dsc::Scene streamed;
   const lib3dsc::Scene* scene = &streamed;
   lib3dsc::ReadResult result;
-  vtk3ds::PosedCamerasAndLights posed;
+  lib3dsc::PosedCamerasAndLights posed;
   bool isPosed = false;
   vtk3ds::Share streamedShare;
   const vtk3ds::Share* share = &streamedShare;
@@ -284,7 +284,7 @@ int vtk3DSReader::RequestData(
     if (!stored)
     {
       const double t = at.frame;
-      posed = vtk3ds::PoseCamerasAndLights(*scene, c.tree->evaluate(t));
+      posed = lib3dsc::pose_cameras_and_lights(*scene, lib3dsc::camera_light_nodes(*scene), c.tree->evaluate(t));
       isPosed = true;
       for (const std::string& w : at.warnings)
       {

@@ -10,14 +10,6 @@ namespace gltf {
 
 namespace {
 
-int find_node(const Keyframer &kf, uint16_t kind, const std::string &name)
-{
-    for (size_t i = 0; i < kf.nodes.size(); ++i)
-        if (kf.nodes[i].chunk_id == kind && kf.nodes[i].name == name)
-            return int(i);
-    return -1;
-}
-
 std::array<double, 3> origin_of(const Mat4 &world) { return {{world[3], world[7], world[11]}}; }
 std::array<double, 3> vec(const Vec3 &v) { return {{double(v[0]), double(v[1]), double(v[2])}}; }
 
@@ -31,22 +23,10 @@ Trs rigid(const Mat4 &m)
 
 }  // namespace
 
-Links link_nodes(const Scene &scene)
+Poser::Poser(const Scene &scene, const KeyframerTree &tree)
+    : scene_(scene), tree_(tree), links_(camera_light_nodes(scene))
 {
-    const Keyframer &kf = scene.keyframer;
-    Links l;
-    for (const Camera &c : scene.cameras) {
-        l.camera.push_back(find_node(kf, LIB3DSC_CHUNK_CAMERA_NODE_TAG, c.name));
-        l.camera_target.push_back(find_node(kf, LIB3DSC_CHUNK_TARGET_NODE_TAG, c.name));
-    }
-    for (const Light &li : scene.lights) {
-        l.light.push_back(find_node(kf, li.spot ? LIB3DSC_CHUNK_SPOTLIGHT_NODE_TAG : LIB3DSC_CHUNK_LIGHT_NODE_TAG, li.name));
-        l.light_target.push_back(li.spot ? find_node(kf, LIB3DSC_CHUNK_L_TARGET_NODE_TAG, li.name) : -1);
-    }
-    return l;
 }
-
-Poser::Poser(const Scene &scene, const KeyframerTree &tree) : scene_(scene), tree_(tree), links_(link_nodes(scene)) {}
 
 Mat4 Poser::camera_matrix(size_t c, const std::vector<NodePose> &poses) const
 {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lib3dsc/keyframer.hpp"
+#include "lib3dsc/posing.hpp"
 #include "lib3dsc/scene.hpp"
 
 namespace lib3dsc {
@@ -18,13 +19,6 @@ struct Trs {
     Quat rotation;
     std::array<double, 3> scale{{1, 1, 1}};
 };
-
-// Which keyframer nodes animate each camera and light (index into
-// Keyframer::nodes, -1 for none): the first node of the matching kind and name.
-struct Links {
-    std::vector<int> camera, camera_target, light, light_target;
-};
-Links link_nodes(const Scene &scene);
 
 // A glTF node the keyframer drives.
 struct Driven {
@@ -47,14 +41,14 @@ public:
     // A camera's horizontal field of view at t (FOV track, else the lens), degrees.
     double camera_hfov(size_t camera, const std::vector<NodePose> &poses) const;
     std::vector<NodePose> poses(double t) const { return tree_.evaluate(t); }
-    const Links &links() const { return links_; }
+    const CameraLightNodes &links() const { return links_; }
     Mat4 camera_matrix(size_t camera, const std::vector<NodePose> &poses) const;
     Mat4 light_matrix(size_t light, const std::vector<NodePose> &poses) const;
 
 private:
     const Scene &scene_;
     const KeyframerTree &tree_;
-    Links links_;
+    CameraLightNodes links_;  // the scene layer's rule (lib3dsc/posing.hpp)
 };
 
 }  // namespace gltf

@@ -3,11 +3,12 @@ enable_language(CXX)
 
 # By job: the model's queries, the event-to-scene builder, the sources (one
 # read loop for paths, streams and buffers), smoothing-group normals, and the
-# keyframer (tracks and their splines; the node tree and matrices), and placement;
+# keyframer (tracks and their splines; the node tree and matrices), placement and the
+# posing of cameras and lights;
 # reading a share: the seekable file, the index pass, rank assignment, decoding chosen objects;
 # the string rule and the texture lookup rule every adapter follows.
 add_library(lib3dsc_cxx STATIC src/scene.cpp src/builder.cpp src/sources.cpp src/normals.cpp
-  src/keyframer.cpp src/keyframer_tracks.cpp src/placement.cpp
+  src/keyframer.cpp src/keyframer_tracks.cpp src/placement.cpp src/posing.cpp
   src/seekable_file.cpp src/index.cpp src/ranks.cpp src/objects.cpp
   src/text.cpp src/texture.cpp)
 add_library(lib3dsc::cxx ALIAS lib3dsc_cxx)

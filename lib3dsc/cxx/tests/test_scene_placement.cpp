@@ -4,11 +4,13 @@
 // transpose, and every data file with drawn counts in data/expected.jsonl
 // (lib3ds 1.3's evaluation at the segment start): the same drawn nodes,
 // vertices and faces, and bounds within 1e-5 of the drawn scene's diagonal.
-// Also the builder's Scene::keyframer against the core's summary.
+// Also the builder's Scene::keyframer against the core's summary, and
+// posing.hpp's cameras and lights on a hand-built keyframer.
 //
 //     test_scene_placement DATA_DIR
 #include <lib3dsc/lib3dsc_stdio.h>
 #include <lib3dsc/placement.hpp>
+#include <lib3dsc/posing.hpp>
 
 #include <cfloat>
 #include <cmath>
@@ -299,6 +301,91 @@ void city(const std::string &data)
     t3::check(instances >= 21, "CITY.3DS: instance names on the copies");
 }
 
+// posing.hpp's rule on a hand-built keyframer: the first node of a camera's
+// or light's name and kind moves it (a second camera node of the same name,
+// and an omni light node named like the spot, move nothing); targets from
+// their own node kinds; tracks give roll, FOV (lens = 2400 / FOV), colour,
+// cones and hide; an object without a node stays as stored.
+void posing()
+{
+    tk_buf b;
+    tk_init(&b);
+    tk_begin(&b, LIB3DSC_CHUNK_M3DMAGIC);
+    tk_begin(&b, LIB3DSC_CHUNK_MDATA);
+    auto object = [&](const char *name, unsigned kind, const std::vector<float> &values, const std::vector<float> *spot) {
+        tk_begin(&b, LIB3DSC_CHUNK_NAMED_OBJECT);
+        tk_str(&b, name);
+        tk_begin(&b, kind);
+        for (float v : values)
+            tk_f32(&b, v);
+        if (spot)
+            t3::put_floats(b, LIB3DSC_CHUNK_DL_SPOTLIGHT, *spot);
+        tk_end(&b);
+        tk_end(&b);
+    };
+    object("Cam", LIB3DSC_CHUNK_N_CAMERA, {0, -10, 0, 0, 0, 0, 5, 50}, nullptr);  // position, target, roll, lens
+    object("Still", LIB3DSC_CHUNK_N_CAMERA, {1, 1, 1, 2, 2, 2, 0, 35}, nullptr);
+    const std::vector<float> cone = {0, 0, 0, 10, 15};                            // target, hotspot, falloff
+    object("Spot", LIB3DSC_CHUNK_N_DIRECT_LIGHT, {0, 0, 10}, &cone);
+    object("Omni", LIB3DSC_CHUNK_N_DIRECT_LIGHT, {3, 3, 3}, nullptr);
+    tk_end(&b);
+    tk_begin(&b, LIB3DSC_CHUNK_KFDATA);
+    t3::put_segment(b, 0, 10);
+    t3::begin_node(b, LIB3DSC_CHUNK_CAMERA_NODE_TAG, 0, "Cam");
+    t3::put_track(b, LIB3DSC_CHUNK_POS_TRACK_TAG, {0}, {1, 2, 3});
+    t3::put_track(b, LIB3DSC_CHUNK_FOV_TRACK_TAG, {0}, {60});
+    t3::put_track(b, LIB3DSC_CHUNK_ROLL_TRACK_TAG, {0}, {30});
+    tk_end(&b);
+    t3::begin_node(b, LIB3DSC_CHUNK_TARGET_NODE_TAG, 1, "Cam");
+    t3::put_track(b, LIB3DSC_CHUNK_POS_TRACK_TAG, {0}, {4, 5, 6});
+    tk_end(&b);
+    t3::begin_node(b, LIB3DSC_CHUNK_CAMERA_NODE_TAG, 2, "Cam");  // a second of that name: moves nothing
+    t3::put_track(b, LIB3DSC_CHUNK_POS_TRACK_TAG, {0}, {9, 9, 9});
+    t3::put_track(b, LIB3DSC_CHUNK_FOV_TRACK_TAG, {0}, {20});
+    tk_end(&b);
+    t3::begin_node(b, LIB3DSC_CHUNK_LIGHT_NODE_TAG, 3, "Spot");  // an omni node: not the spot's
+    t3::put_track(b, LIB3DSC_CHUNK_POS_TRACK_TAG, {0}, {8, 8, 8});
+    tk_end(&b);
+    t3::begin_node(b, LIB3DSC_CHUNK_SPOTLIGHT_NODE_TAG, 4, "Spot");
+    t3::put_track(b, LIB3DSC_CHUNK_POS_TRACK_TAG, {0}, {7, 8, 9});
+    t3::put_track(b, LIB3DSC_CHUNK_COL_TRACK_TAG, {0}, {1, 0, 0.5f});
+    t3::put_track(b, LIB3DSC_CHUNK_HOT_TRACK_TAG, {0}, {20});
+    t3::put_track(b, LIB3DSC_CHUNK_FALL_TRACK_TAG, {0}, {40});
+    t3::put_track(b, LIB3DSC_CHUNK_HIDE_TRACK_TAG, {0}, {});
+    tk_end(&b);
+    t3::begin_node(b, LIB3DSC_CHUNK_L_TARGET_NODE_TAG, 5, "Spot");
+    t3::put_track(b, LIB3DSC_CHUNK_POS_TRACK_TAG, {0}, {-1, -2, -3});
+    tk_end(&b);
+    t3::begin_node(b, LIB3DSC_CHUNK_LIGHT_NODE_TAG, 6, "Omni");
+    t3::put_track(b, LIB3DSC_CHUNK_POS_TRACK_TAG, {0}, {0, 0, 5});
+    tk_end(&b);
+    tk_end(&b);
+    tk_end(&b);
+    const std::vector<uint8_t> bytes = t3::take_bytes(b);
+    Scene scene;
+    t3::check(read_buffer(bytes.data(), bytes.size(), scene).ok, "posing: the hand-built file reads");
+    const CameraLightNodes nodes = camera_light_nodes(scene);
+    t3::check(nodes.camera == std::vector<int32_t>{0, -1} && nodes.camera_target == std::vector<int32_t>{1, -1},
+              "posing: Cam by nodes 0 and 1, Still by none");
+    t3::check(nodes.light == std::vector<int32_t>{4, 6} && nodes.light_target == std::vector<int32_t>{5, -1},
+              "posing: Spot by its spotlight node 4 and target 5, Omni by node 6");
+    const KeyframerTree tree(scene.keyframer);
+    const PosedCamerasAndLights at = pose_cameras_and_lights(scene, nodes, tree.evaluate(0));
+    const Camera &cam = at.cameras[0];
+    t3::check(cam.position == Vec3{{1, 2, 3}} && cam.target == Vec3{{4, 5, 6}}, "posing: Cam at its nodes");
+    t3::check_near(cam.roll, 30, 0, "posing: Cam's roll track");
+    t3::check_near(at.camera_fov[0], 60, 0, "posing: Cam's FOV track, not the second node's");
+    t3::check_near(cam.lens, 40, 1e-5, "posing: Cam's lens = 2400 / 60");
+    t3::check(at.cameras[1].position == Vec3{{1, 1, 1}} && at.cameras[1].lens == 35.0f, "posing: Still as stored");
+    t3::check_near(at.camera_fov[1], 2400.0 / 35.0, 1e-5, "posing: Still's FOV from its lens");
+    const Light &spot = at.lights[0];
+    t3::check(spot.position == Vec3{{7, 8, 9}} && spot.target == Vec3{{-1, -2, -3}}, "posing: Spot at its nodes");
+    t3::check(spot.color == Rgb{{1, 0, 0.5f}} && spot.hotspot == 20.0f && spot.falloff == 40.0f,
+              "posing: Spot's colour and cone tracks");
+    t3::check(at.light_hidden[0] && !at.light_hidden[1] && !at.camera_hidden[0], "posing: Spot hidden by its hide track");
+    t3::check(at.lights[1].position == Vec3{{0, 0, 5}}, "posing: Omni at its node");
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -310,6 +397,7 @@ int main(int argc, char **argv)
     hand_built();
     hand_bytes();
     points_and_normals();
+    posing();
     reference(argv[1]);
     city(argv[1]);
     return t3::finish("test_scene_placement");

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: BSD-3-Clause
+//
+// lib3dsc posing (C++17, scene layer): where the keyframer puts the cameras
+// and lights at a time, and what their tracks say then.  placement.hpp does
+// the same for meshes.  One rule for every adapter (the VTK reader and
+// importer, glTF export).
+//
+//     lib3dsc::KeyframerTree tree(scene.keyframer);
+//     lib3dsc::CameraLightNodes nodes = lib3dsc::camera_light_nodes(scene);
+//     lib3dsc::PosedCamerasAndLights at =
+//         lib3dsc::pose_cameras_and_lights(scene, nodes, tree.evaluate(frame));
+//
+// Which node moves which object.  A camera is moved by the first camera node
+// (0xB003) of its name, its target by the first camera target node (0xB004)
+// of that name; an omni light by the first omni node (0xB005), a spot by the
+// first spotlight node (0xB007) and its target by the first light target
+// node (0xB006), in file order and by exact name (lib3ds 1.3 too takes the
+// first node of the object's name and node type, lib3ds_file_node_by_name).
+// A later node of the same name and kind moves nothing (3D Studio names are
+// unique; a damaged file may repeat one).
+//
+// This header is a public, installed API, versioned with the project: it is
+// extended, not broken.
+#ifndef LIB3DSC_POSING_HPP
+#define LIB3DSC_POSING_HPP
+
+#include <cstdint>
+#include <vector>
+
+#include "lib3dsc/keyframer.hpp"
+#include "lib3dsc/scene.hpp"
+
+namespace lib3dsc {
+
+// Per Scene::cameras and Scene::lights, the node that moves each (index into
+// Keyframer::nodes), or -1 for none.  light_target is -1 for omni lights.
+struct CameraLightNodes {
+    std::vector<int32_t> camera, camera_target;
+    std::vector<int32_t> light, light_target;
+};
+CameraLightNodes camera_light_nodes(const Scene &scene);
+
+// The scene's cameras and lights at one time, in the scene's order.
+struct PosedCamerasAndLights {
+    std::vector<Camera> cameras;
+    std::vector<Light> lights;
+    std::vector<double> camera_fov;   // degrees: the FOV track's, else camera_fov_of_lens(lens)
+    std::vector<bool> camera_hidden;  // by the camera node's hide track (0xB029)
+    std::vector<bool> light_hidden;   // by the light node's hide track
+};
+
+// Positions and targets are their nodes' world origins (NodePose::world);
+// roll, FOV (and the lens, camera_lens_of_fov), colour, hotspot and falloff
+// come from the nodes' tracks where they have them; everything else, and
+// every object without a node, is as stored.  poses: KeyframerTree::evaluate
+// at the time, for scene's keyframer.
+PosedCamerasAndLights pose_cameras_and_lights(const Scene &scene, const CameraLightNodes &nodes,
+                                              const std::vector<NodePose> &poses);
+
+}  // namespace lib3dsc
+
+#endif  // LIB3DSC_POSING_HPP
