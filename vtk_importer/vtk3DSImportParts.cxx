@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtk3DSImportParts.h"
 
+#include "vtk3DSArrayNames.h" // vtk_reader: the reader's array names
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -16,7 +18,7 @@ namespace vtk3ds
 std::vector<std::pair<int, vtkSmartPointer<vtkPolyData>>> SplitByMaterial(vtkPolyData* poly)
 {
   std::vector<std::pair<int, vtkSmartPointer<vtkPolyData>>> parts;
-  vtkDataArray* material = poly->GetCellData()->GetArray("MaterialIndex");
+  vtkDataArray* material = poly->GetCellData()->GetArray(vtk3ds::names::MaterialIndex);
   const vtkIdType n = poly->GetNumberOfCells();
   std::map<int, std::vector<vtkIdType>> faces;
   for (vtkIdType f = 0; f < n; ++f)

@@ -17,6 +17,7 @@ set(LIB3DSC_VTK_READER_CLASS "${_reader_dir}/vtk3DSReader.h")
 set(LIB3DSC_VTK_READER_PARTS
   "${_reader_dir}/vtk3DSAppearance.h"
   "${_reader_dir}/vtk3DSArrayMemory.h"
+  "${_reader_dir}/vtk3DSArrayNames.h"
   "${_reader_dir}/vtk3DSArrays.h"
   "${_reader_dir}/vtk3DSAssembly.h"
   "${_reader_dir}/vtk3DSFieldData.h"

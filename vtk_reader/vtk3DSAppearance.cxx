@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtk3DSAppearance.h"
 
+#include "vtk3DSArrayNames.h"
 #include "vtk3DSArrays.h"
 
 #include "vtkCellData.h"
@@ -115,7 +116,7 @@ void AddAppearance(std::vector<vtkSmartPointer<vtkPolyData>>& parts, const Appea
     auto copy = vtkSmartPointer<vtkPolyData>::New();
     copy->ShallowCopy(part);
     part = copy;
-    auto* index = vtkIntArray::SafeDownCast(part->GetCellData()->GetArray("MaterialIndex"));
+    auto* index = vtkIntArray::SafeDownCast(part->GetCellData()->GetArray(vtk3ds::names::MaterialIndex));
     if (look.colors && index)
     {
       vtkSmartPointer<vtkUnsignedCharArray>& colors = shared[index];

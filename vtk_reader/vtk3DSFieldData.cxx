@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtk3DSFieldData.h"
 
+#include "vtk3DSArrayNames.h"
 #include "vtk3DSArrays.h"
 
 #include "vtkIntArray.h"
@@ -15,19 +16,19 @@ vtkSmartPointer<vtkFieldData> MaterialTable(const std::vector<lib3dsc::Material>
 {
   auto fd = vtkSmartPointer<vtkFieldData>::New();
   using M = lib3dsc::Material;
-  fd->AddArray(StringColumn("MaterialNames", mats, [](const M& m) { return m.name; }));
-  fd->AddArray(FloatColumn("MaterialAmbient", 3, mats, [](const M& m) { return m.ambient.data(); }));
-  fd->AddArray(FloatColumn("MaterialDiffuse", 3, mats, [](const M& m) { return m.diffuse.data(); }));
-  fd->AddArray(FloatColumn("MaterialSpecular", 3, mats, [](const M& m) { return m.specular.data(); }));
-  fd->AddArray(FloatColumn("MaterialShininess", 1, mats, [](const M& m) { return &m.shininess; }));
+  fd->AddArray(StringColumn(vtk3ds::names::MaterialNames, mats, [](const M& m) { return m.name; }));
+  fd->AddArray(FloatColumn(vtk3ds::names::MaterialAmbient, 3, mats, [](const M& m) { return m.ambient.data(); }));
+  fd->AddArray(FloatColumn(vtk3ds::names::MaterialDiffuse, 3, mats, [](const M& m) { return m.diffuse.data(); }));
+  fd->AddArray(FloatColumn(vtk3ds::names::MaterialSpecular, 3, mats, [](const M& m) { return m.specular.data(); }));
+  fd->AddArray(FloatColumn(vtk3ds::names::MaterialShininess, 1, mats, [](const M& m) { return &m.shininess; }));
   fd->AddArray(FloatColumn(
-    "MaterialShininessStrength", 1, mats, [](const M& m) { return &m.shininess_strength; }));
+    vtk3ds::names::MaterialShininessStrength, 1, mats, [](const M& m) { return &m.shininess_strength; }));
   fd->AddArray(
-    FloatColumn("MaterialTransparency", 1, mats, [](const M& m) { return &m.transparency; }));
+    FloatColumn(vtk3ds::names::MaterialTransparency, 1, mats, [](const M& m) { return &m.transparency; }));
   fd->AddArray(
-    FloatColumn("MaterialSelfIllumination", 1, mats, [](const M& m) { return &m.self_illum; }));
-  auto twoSided = NewArray<vtkUnsignedCharArray>("MaterialTwoSided", 1, vtkIdType(mats.size()));
-  auto shading = NewArray<vtkIntArray>("MaterialShading", 1, vtkIdType(mats.size()));
+    FloatColumn(vtk3ds::names::MaterialSelfIllumination, 1, mats, [](const M& m) { return &m.self_illum; }));
+  auto twoSided = NewArray<vtkUnsignedCharArray>(vtk3ds::names::MaterialTwoSided, 1, vtkIdType(mats.size()));
+  auto shading = NewArray<vtkIntArray>(vtk3ds::names::MaterialShading, 1, vtkIdType(mats.size()));
   for (size_t i = 0; i < mats.size(); ++i)
   {
     twoSided->SetValue(vtkIdType(i), mats[i].two_sided ? 1 : 0);
@@ -53,22 +54,22 @@ vtkSmartPointer<vtkFieldData> MaterialTable(const std::vector<lib3dsc::Material>
       maps.push_back({ int(i), &m });
     }
   }
-  auto owner = NewArray<vtkIntArray>("MapMaterial", 1, vtkIdType(maps.size()));
-  auto tiling = NewArray<vtkIntArray>("MapTiling", 1, vtkIdType(maps.size()));
+  auto owner = NewArray<vtkIntArray>(vtk3ds::names::MapMaterial, 1, vtkIdType(maps.size()));
+  auto tiling = NewArray<vtkIntArray>(vtk3ds::names::MapTiling, 1, vtkIdType(maps.size()));
   for (size_t i = 0; i < maps.size(); ++i)
   {
     owner->SetValue(vtkIdType(i), maps[i].material);
     tiling->SetValue(vtkIdType(i), maps[i].map->tiling);
   }
   fd->AddArray(owner);
-  fd->AddArray(StringColumn("MapKind", maps, [](const MapRow& r) { return r.map->kind; }));
-  fd->AddArray(StringColumn("MapFileName", maps, [](const MapRow& r) { return r.map->file_name; }));
-  fd->AddArray(FloatColumn("MapAmount", 1, maps, [](const MapRow& r) { return &r.map->amount; }));
-  fd->AddArray(FloatColumn("MapUScale", 1, maps, [](const MapRow& r) { return &r.map->u_scale; }));
-  fd->AddArray(FloatColumn("MapVScale", 1, maps, [](const MapRow& r) { return &r.map->v_scale; }));
-  fd->AddArray(FloatColumn("MapUOffset", 1, maps, [](const MapRow& r) { return &r.map->u_offset; }));
-  fd->AddArray(FloatColumn("MapVOffset", 1, maps, [](const MapRow& r) { return &r.map->v_offset; }));
-  fd->AddArray(FloatColumn("MapRotation", 1, maps, [](const MapRow& r) { return &r.map->rotation; }));
+  fd->AddArray(StringColumn(vtk3ds::names::MapKind, maps, [](const MapRow& r) { return r.map->kind; }));
+  fd->AddArray(StringColumn(vtk3ds::names::MapFileName, maps, [](const MapRow& r) { return r.map->file_name; }));
+  fd->AddArray(FloatColumn(vtk3ds::names::MapAmount, 1, maps, [](const MapRow& r) { return &r.map->amount; }));
+  fd->AddArray(FloatColumn(vtk3ds::names::MapUScale, 1, maps, [](const MapRow& r) { return &r.map->u_scale; }));
+  fd->AddArray(FloatColumn(vtk3ds::names::MapVScale, 1, maps, [](const MapRow& r) { return &r.map->v_scale; }));
+  fd->AddArray(FloatColumn(vtk3ds::names::MapUOffset, 1, maps, [](const MapRow& r) { return &r.map->u_offset; }));
+  fd->AddArray(FloatColumn(vtk3ds::names::MapVOffset, 1, maps, [](const MapRow& r) { return &r.map->v_offset; }));
+  fd->AddArray(FloatColumn(vtk3ds::names::MapRotation, 1, maps, [](const MapRow& r) { return &r.map->rotation; }));
   fd->AddArray(tiling);
   return fd;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtk3DSMesh.h"
 
+#include "vtk3DSArrayNames.h"
 #include "vtk3DSArrays.h"
 
 #include "vtkCellArray.h"
@@ -44,7 +45,7 @@ vtkSmartPointer<vtkPolyData> MeshToPolyData(
 
   if (hasUV)
   {
-    auto uv = NewArray<vtkFloatArray>("TCoords", 2, np, memory);
+    auto uv = NewArray<vtkFloatArray>(vtk3ds::names::TCoords, 2, np, memory);
     float* t = uv->GetPointer(0);
     std::copy(mesh.uvs.begin(), mesh.uvs.end(), t);
     for (vtkIdType i = nv; i < np; ++i)
@@ -87,11 +88,11 @@ vtkSmartPointer<vtkPolyData> MeshToPolyData(
   polys->SetData(offsets, conn);
   poly->SetPolys(polys);
 
-  auto material = NewArray<vtkIntArray>("MaterialIndex", 1, nf, memory);
+  auto material = NewArray<vtkIntArray>(vtk3ds::names::MaterialIndex, 1, nf, memory);
   std::copy(mesh.face_material.begin(), mesh.face_material.end(), material->GetPointer(0));
-  auto smoothing = NewArray<vtkUnsignedIntArray>("SmoothingGroups", 1, nf, memory);
+  auto smoothing = NewArray<vtkUnsignedIntArray>(vtk3ds::names::SmoothingGroups, 1, nf, memory);
   std::copy(mesh.smoothing.begin(), mesh.smoothing.end(), smoothing->GetPointer(0));
-  auto flags = NewArray<vtkUnsignedShortArray>("EdgeFlags", 1, nf, memory);
+  auto flags = NewArray<vtkUnsignedShortArray>(vtk3ds::names::EdgeFlags, 1, nf, memory);
   unsigned short* fl = flags->GetPointer(0);
   for (vtkIdType f = 0; f < nf; ++f)
   {
@@ -103,10 +104,10 @@ vtkSmartPointer<vtkPolyData> MeshToPolyData(
   cd->AddArray(flags);
 
   vtkFieldData* fd = poly->GetFieldData();
-  auto name = NewStrings("ObjectName", 1);
+  auto name = NewStrings(vtk3ds::names::ObjectName, 1);
   name->SetValue(0, lib3dsc::to_utf8(mesh.name));
   fd->AddArray(name);
-  auto matrix = NewArray<vtkFloatArray>("MeshMatrix", 12, 1);
+  auto matrix = NewArray<vtkFloatArray>(vtk3ds::names::MeshMatrix, 12, 1);
   std::copy(mesh.matrix.begin(), mesh.matrix.end(), matrix->GetPointer(0));
   fd->AddArray(matrix);
   return poly;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtk3DSPlacement.h"
 
+#include "vtk3DSArrayNames.h"
 #include "vtk3DSArrays.h"
 
 #include "vtkDoubleArray.h"
@@ -184,7 +185,7 @@ void PlacePartitions(SceneCache& c, const lib3dsc::Placement& at, int piece, int
     auto index = NewArray<vtkIntArray>("NodeIndex", 1, 1);
     index->SetValue(0, d.node);
     fd->AddArray(index);
-    auto matrix = NewArray<vtkDoubleArray>("NodeMatrix", 16, 1);
+    auto matrix = NewArray<vtkDoubleArray>(vtk3ds::names::NodeMatrix, 16, 1);
     std::copy(d.transform.begin(), d.transform.end(), matrix->GetPointer(0));
     fd->AddArray(matrix);
     out.parts.push_back(pd);

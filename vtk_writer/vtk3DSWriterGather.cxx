@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtk3DSWriterGather.h"
 
+#include "vtk3DSArrayNames.h" // vtk_reader: the reader's array names
 #include "vtk3DSWriterNames.h"
 
 #include "lib3dsc/lib3dsc.h"
@@ -161,7 +162,7 @@ uint16_t MapChunkId(const std::string& kind)
 std::vector<OutMaterial> MaterialTable(vtkFieldData* fd)
 {
   std::vector<OutMaterial> table;
-  auto* names = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray("MaterialNames")) : nullptr;
+  auto* names = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(vtk3ds::names::MaterialNames)) : nullptr;
   if (!names)
   {
     return table;
@@ -171,21 +172,21 @@ std::vector<OutMaterial> MaterialTable(vtkFieldData* fd)
   {
     OutMaterial& m = table[size_t(i)];
     m.name = names->GetValue(i);
-    m.ambient = FieldColour(fd, "MaterialAmbient", i);
-    m.diffuse = FieldColour(fd, "MaterialDiffuse", i);
-    m.specular = FieldColour(fd, "MaterialSpecular", i);
-    m.shininess = float(FieldValue(fd, "MaterialShininess", i, 0, 0));
-    m.shininessStrength = float(FieldValue(fd, "MaterialShininessStrength", i, 0, 0));
-    m.transparency = float(FieldValue(fd, "MaterialTransparency", i, 0, 0));
-    m.selfIllum = float(FieldValue(fd, "MaterialSelfIllumination", i, 0, 0));
-    m.twoSided = FieldValue(fd, "MaterialTwoSided", i, 0, 0) != 0;
-    m.shading = uint16_t(FieldValue(fd, "MaterialShading", i, 0, 0));
+    m.ambient = FieldColour(fd, vtk3ds::names::MaterialAmbient, i);
+    m.diffuse = FieldColour(fd, vtk3ds::names::MaterialDiffuse, i);
+    m.specular = FieldColour(fd, vtk3ds::names::MaterialSpecular, i);
+    m.shininess = float(FieldValue(fd, vtk3ds::names::MaterialShininess, i, 0, 0));
+    m.shininessStrength = float(FieldValue(fd, vtk3ds::names::MaterialShininessStrength, i, 0, 0));
+    m.transparency = float(FieldValue(fd, vtk3ds::names::MaterialTransparency, i, 0, 0));
+    m.selfIllum = float(FieldValue(fd, vtk3ds::names::MaterialSelfIllumination, i, 0, 0));
+    m.twoSided = FieldValue(fd, vtk3ds::names::MaterialTwoSided, i, 0, 0) != 0;
+    m.shading = uint16_t(FieldValue(fd, vtk3ds::names::MaterialShading, i, 0, 0));
   }
-  auto* kinds = vtkStringArray::SafeDownCast(fd->GetAbstractArray("MapKind"));
-  auto* files = vtkStringArray::SafeDownCast(fd->GetAbstractArray("MapFileName"));
+  auto* kinds = vtkStringArray::SafeDownCast(fd->GetAbstractArray(vtk3ds::names::MapKind));
+  auto* files = vtkStringArray::SafeDownCast(fd->GetAbstractArray(vtk3ds::names::MapFileName));
   for (vtkIdType r = 0; kinds && files && r < kinds->GetNumberOfValues() && r < files->GetNumberOfValues(); ++r)
   {
-    const double owner = FieldValue(fd, "MapMaterial", r, 0, -1);
+    const double owner = FieldValue(fd, vtk3ds::names::MapMaterial, r, 0, -1);
     OutMap map;
     map.chunkId = MapChunkId(kinds->GetValue(r));
     if (owner < 0 || owner >= double(table.size()) || !map.chunkId)
@@ -193,13 +194,13 @@ std::vector<OutMaterial> MaterialTable(vtkFieldData* fd)
       continue;
     }
     map.fileName = files->GetValue(r);
-    map.amount = float(FieldValue(fd, "MapAmount", r, 0, 1));
-    map.uScale = float(FieldValue(fd, "MapUScale", r, 0, 1));
-    map.vScale = float(FieldValue(fd, "MapVScale", r, 0, 1));
-    map.uOffset = float(FieldValue(fd, "MapUOffset", r, 0, 0));
-    map.vOffset = float(FieldValue(fd, "MapVOffset", r, 0, 0));
-    map.rotation = float(FieldValue(fd, "MapRotation", r, 0, 0));
-    map.tiling = uint16_t(FieldValue(fd, "MapTiling", r, 0, 0));
+    map.amount = float(FieldValue(fd, vtk3ds::names::MapAmount, r, 0, 1));
+    map.uScale = float(FieldValue(fd, vtk3ds::names::MapUScale, r, 0, 1));
+    map.vScale = float(FieldValue(fd, vtk3ds::names::MapVScale, r, 0, 1));
+    map.uOffset = float(FieldValue(fd, vtk3ds::names::MapUOffset, r, 0, 0));
+    map.vOffset = float(FieldValue(fd, vtk3ds::names::MapVOffset, r, 0, 0));
+    map.rotation = float(FieldValue(fd, vtk3ds::names::MapRotation, r, 0, 0));
+    map.tiling = uint16_t(FieldValue(fd, vtk3ds::names::MapTiling, r, 0, 0));
     table[size_t(owner)].maps.push_back(map);
   }
   return table;
@@ -340,11 +341,11 @@ void FaceMaterials(vtkPolyData* pd, const Triangles& t, const GatherOptions& opt
   Materials& materials, OutObject& o)
 {
   vtkFieldData* fd = pd->GetFieldData();
-  vtkDataArray* index = pd->GetCellData()->GetArray("MaterialIndex");
+  vtkDataArray* index = pd->GetCellData()->GetArray(vtk3ds::names::MaterialIndex);
   const std::vector<OutMaterial> table = MaterialTable(fd);
   o.faceMaterials.resize(t.cells.size(), LIB3DSC_NO_MATERIAL);
   // The reader's faces without a material (-1) stay without one, even where no table has rows.
-  if (index && fd->GetAbstractArray("MaterialNames"))
+  if (index && fd->GetAbstractArray(vtk3ds::names::MaterialNames))
   {
     std::vector<uint16_t> global(table.size(), LIB3DSC_NO_MATERIAL);
     std::vector<bool> added(table.size(), false);
@@ -426,7 +427,7 @@ bool Convert(vtkPolyData* pd, const GatherOptions& options, Materials& materials
   vtkDataArray* tc = pd->GetPointData()->GetTCoords();
   if (!tc)
   {
-    tc = pd->GetPointData()->GetArray("TCoords");
+    tc = pd->GetPointData()->GetArray(vtk3ds::names::TCoords);
   }
   if (tc && tc->GetNumberOfTuples() == np)
   {
@@ -450,12 +451,12 @@ bool Convert(vtkPolyData* pd, const GatherOptions& options, Materials& materials
     warnings.push_back(o.name + ": " + Count(t.degenerate, "degenerate strip triangle") + " dropped");
   }
   FaceMaterials(pd, t, options, materials, o);
-  o.smoothing = PerTriangle<uint32_t>(pd, "SmoothingGroups", t);
-  o.edgeFlags = PerTriangle<uint16_t>(pd, "EdgeFlags", t);
+  o.smoothing = PerTriangle<uint32_t>(pd, vtk3ds::names::SmoothingGroups, t);
+  o.edgeFlags = PerTriangle<uint16_t>(pd, vtk3ds::names::EdgeFlags, t);
   // The stored frame (AsStored output); a placed partition's points are no longer in it.
   vtkFieldData* fd = pd->GetFieldData();
-  vtkDataArray* matrix = fd->GetArray("MeshMatrix");
-  if (matrix && matrix->GetNumberOfValues() == 12 && !fd->GetArray("NodeMatrix"))
+  vtkDataArray* matrix = fd->GetArray(vtk3ds::names::MeshMatrix);
+  if (matrix && matrix->GetNumberOfValues() == 12 && !fd->GetArray(vtk3ds::names::NodeMatrix))
   {
     o.hasMatrix = true;
     for (vtkIdType k = 0; k < 12; ++k)
@@ -485,7 +486,7 @@ bool Gather(vtkDataObject* input, const GatherOptions& options, OutScene& out, s
     std::string name = leaf.name;
     if (name.empty() && leaf.data)
     {
-      name = FieldString(leaf.data->GetFieldData(), "ObjectName");
+      name = FieldString(leaf.data->GetFieldData(), vtk3ds::names::ObjectName);
     }
     if (name.empty())
     {
