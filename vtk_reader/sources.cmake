@@ -11,6 +11,7 @@ set(LIB3DSC_VTK_READER_SOURCES
   "${_reader_dir}/vtk3DSFieldData.cxx"
   "${_reader_dir}/vtk3DSMesh.cxx"
   "${_reader_dir}/vtk3DSPlacement.cxx"
+  "${_reader_dir}/vtk3DSPoints.cxx"
   "${_reader_dir}/vtk3DSRangeCache.cxx"
   "${_reader_dir}/vtk3DSSceneCache.cxx")
 set(LIB3DSC_VTK_READER_CLASS "${_reader_dir}/vtk3DSReader.h")
@@ -22,7 +23,9 @@ set(LIB3DSC_VTK_READER_PARTS
   "${_reader_dir}/vtk3DSAssembly.h"
   "${_reader_dir}/vtk3DSFieldData.h"
   "${_reader_dir}/vtk3DSMesh.h"
+  "${_reader_dir}/vtk3DSParallel.h"
   "${_reader_dir}/vtk3DSPlacement.h"
+  "${_reader_dir}/vtk3DSPoints.h"
   "${_reader_dir}/vtk3DSRangeCache.h"
   "${_reader_dir}/vtk3DSSceneCache.h")
 unset(_reader_dir)

@@ -3,13 +3,13 @@
 
 #include "vtk3DSArrayNames.h"
 #include "vtk3DSArrays.h"
+#include "vtk3DSPoints.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkUnsignedIntArray.h"
 #include "vtkUnsignedShortArray.h"
@@ -39,7 +39,7 @@ vtkSmartPointer<vtkPolyData> MeshToPolyData(
   {
     std::memcpy(p + 3 * i, &mesh.points[3 * size_t(sn.point_source[size_t(i)])], 3 * sizeof(float));
   }
-  vtkNew<vtkPoints> points;
+  vtkNew<vtk3DSPoints> points; // bounds from the range caches
   points->SetData(xyz);
   poly->SetPoints(points);
 

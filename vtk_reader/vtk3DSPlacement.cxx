@@ -3,6 +3,7 @@
 
 #include "vtk3DSArrayNames.h"
 #include "vtk3DSArrays.h"
+#include "vtk3DSPoints.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkIntArray.h"
@@ -137,7 +138,7 @@ void PlacePartitions(SceneCache& c, const lib3dsc::Placement& at, int piece, int
           ownPoints ? vtkFloatArray::SafeDownCast(last.points->GetData()) : nullptr, "Points", np);
         if (!ownPoints || xyz != last.points->GetData())
         {
-          last.points = vtkSmartPointer<vtkPoints>::New();
+          last.points = vtkSmartPointer<vtk3DSPoints>::New();
           last.points->SetData(xyz);
         }
         last.transform = d.transform;

@@ -19,6 +19,7 @@
 #include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
+#include <vtkTypeTraits.h>
 
 #include <algorithm>
 #include <cmath>
@@ -51,19 +52,24 @@ struct Ranges
     r[0] = std::min(r[0], v);
     r[1] = std::max(r[1], v);
   }
+  // o's range into r, unless o found nothing (its sentinels, low above high)
+  void WidenBy(double r[2], const double o[2])
+  {
+    if (o[0] <= o[1])
+    {
+      Widen(r, o[0]);
+      Widen(r, o[1]);
+    }
+  }
   void Merge(const Ranges& o, int nc)
   {
     for (int c = 0; c < nc; ++c)
     {
-      Widen(all[c], o.all[c][0]);
-      Widen(all[c], o.all[c][1]);
-      Widen(finite[c], o.finite[c][0]);
-      Widen(finite[c], o.finite[c][1]);
+      WidenBy(all[c], o.all[c]);
+      WidenBy(finite[c], o.finite[c]);
     }
-    Widen(norm, o.norm[0]);
-    Widen(norm, o.norm[1]);
-    Widen(finiteNorm, o.finiteNorm[0]);
-    Widen(finiteNorm, o.finiteNorm[1]);
+    WidenBy(norm, o.norm);
+    WidenBy(finiteNorm, o.finiteNorm);
   }
 };
 
@@ -168,19 +174,28 @@ void ScanBlock(const T* v, vtkIdType begin, vtkIdType end, int nc, Ranges& r)
 }
 
 template <typename T>
-Ranges Compute(const T* v, vtkIdType tuples, int nc)
+Ranges Compute(const T* v, vtkIdType tuples, int nc, bool parallel)
 {
   // Blocks of about 64 K values: big enough to amortise a task, small
   // enough to spread an array over every core.
   const vtkIdType block = std::max<vtkIdType>(1, (vtkIdType(1) << 16) / nc);
   const vtkIdType blocks = (tuples + block - 1) / block;
   std::vector<Ranges> part(static_cast<size_t>(blocks));
-  vtkSMPTools::For(0, blocks, 1, [&](vtkIdType first, vtkIdType last) {
+  auto scan = [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType b = first; b < last; ++b)
     {
       ScanBlock(v, b * block, std::min(tuples, (b + 1) * block), nc, part[static_cast<size_t>(b)]);
     }
-  });
+  };
+  if (parallel)
+  {
+    vtkSMPTools::For(0, blocks, 1, scan);
+  }
+  else
+  {
+    scan(0, blocks);
+  }
+  // the same blocks merged in the same order: serial and parallel agree bit for bit
   Ranges total;
   for (const Ranges& p : part)
   {
@@ -200,14 +215,8 @@ void Store(vtkInformation* info, vtkInformationInformationVectorKey* key, const 
   info->Set(key, perComponent);
 }
 
-bool Current(vtkDataArray* a)
-{
-  vtkInformation* info = a->HasInformation() ? a->GetInformation() : nullptr;
-  return info && info->Has(vtkDataArray::L2_NORM_FINITE_RANGE()) && a->GetMTime() <= info->GetMTime();
-}
-
 template <typename T>
-bool FillAs(vtkDataArray* a)
+bool FillAs(vtkDataArray* a, bool parallel)
 {
   auto* typed = vtkAOSDataArrayTemplate<T>::FastDownCast(a);
   if (!typed)
@@ -215,13 +224,25 @@ bool FillAs(vtkDataArray* a)
     return false;
   }
   const int nc = a->GetNumberOfComponents();
-  Ranges r = Compute(typed->GetPointer(0), a->GetNumberOfTuples(), nc);
+  const vtkIdType tuples = a->GetNumberOfTuples();
+  Ranges r = Compute(typed->GetPointer(0), tuples, nc, parallel);
   for (double* n : { r.norm, r.finiteNorm })
   {
-    if (n[0] <= n[1]) // found: the cache holds norms, the scan squared ones
+    if (n[0] <= n[1] || tuples > 0) // the cache holds norms, the scan squared ones
     {
-      n[0] = std::sqrt(n[0]);
+      n[0] = std::sqrt(n[0]); // as VTK: sqrt of its sentinels where no norm counts
       n[1] = std::sqrt(n[1]);
+    }
+  }
+  for (int c = 0; c < nc && tuples > 0; ++c)
+  {
+    for (double* range : { r.all[c], r.finite[c] })
+    {
+      if (range[0] > range[1]) // nothing counted (NaN only): VTK's sentinels are the type's
+      {
+        range[0] = double(vtkTypeTraits<T>::Max());
+        range[1] = double(vtkTypeTraits<T>::Min());
+      }
     }
   }
   vtkInformation* info = a->GetInformation();
@@ -232,48 +253,56 @@ bool FillAs(vtkDataArray* a)
   return true;
 }
 
-void FillFields(vtkFieldData* fd)
+void FillFields(vtkFieldData* fd, bool parallel)
 {
   for (int i = 0; fd && i < fd->GetNumberOfArrays(); ++i)
   {
-    vtk3ds::FillRangeCaches(fd->GetArray(i)); // NULL for string arrays
+    vtk3ds::FillRangeCaches(fd->GetArray(i), parallel); // NULL for string arrays
   }
 }
 
-void FillDataSet(vtkDataSet* ds)
+void FillDataSet(vtkDataSet* ds, bool parallel)
 {
   if (auto* ps = vtkPointSet::SafeDownCast(ds))
   {
     if (ps->GetPoints())
     {
-      vtk3ds::FillRangeCaches(ps->GetPoints()->GetData());
+      vtk3ds::FillRangeCaches(ps->GetPoints()->GetData(), parallel);
     }
   }
-  FillFields(ds->GetPointData());
-  FillFields(ds->GetCellData());
-  FillFields(ds->GetFieldData());
+  FillFields(ds->GetPointData(), parallel);
+  FillFields(ds->GetCellData(), parallel);
+  FillFields(ds->GetFieldData(), parallel);
 }
 }
 
 namespace vtk3ds
 {
-void FillRangeCaches(vtkDataArray* a)
+void FillRangeCaches(vtkDataArray* a, bool parallel)
 {
-  if (!a || a->GetNumberOfComponents() > MaxComponents || Current(a))
+  if (!a || a->GetNumberOfComponents() > MaxComponents || RangeCachesCurrent(a))
   {
     return;
   }
   // the types the reader makes; any other array is left to VTK
-  FillAs<float>(a) || FillAs<double>(a) || FillAs<int>(a) || FillAs<unsigned int>(a) ||
-    FillAs<unsigned short>(a) || FillAs<short>(a) || FillAs<unsigned char>(a) ||
-    FillAs<long long>(a) || FillAs<long>(a) || FillAs<unsigned long long>(a) || FillAs<unsigned long>(a);
+  const bool p = parallel;
+  FillAs<float>(a, p) || FillAs<double>(a, p) || FillAs<int>(a, p) || FillAs<unsigned int>(a, p) ||
+    FillAs<unsigned short>(a, p) || FillAs<short>(a, p) || FillAs<unsigned char>(a, p) ||
+    FillAs<long long>(a, p) || FillAs<long>(a, p) || FillAs<unsigned long long>(a, p) ||
+    FillAs<unsigned long>(a, p);
 }
 
-void FillRangeCaches(vtkDataObject* output)
+bool RangeCachesCurrent(vtkDataArray* a)
+{
+  vtkInformation* info = a->HasInformation() ? a->GetInformation() : nullptr;
+  return info && info->Has(vtkDataArray::L2_NORM_FINITE_RANGE()) && a->GetMTime() <= info->GetMTime();
+}
+
+void FillRangeCaches(vtkDataObject* output, bool parallel)
 {
   if (auto* ds = vtkDataSet::SafeDownCast(output))
   {
-    FillDataSet(ds);
+    FillDataSet(ds, parallel);
     return;
   }
   auto* cds = vtkCompositeDataSet::SafeDownCast(output);
@@ -281,14 +310,14 @@ void FillRangeCaches(vtkDataObject* output)
   {
     return;
   }
-  FillFields(cds->GetFieldData());
+  FillFields(cds->GetFieldData(), parallel);
   vtkSmartPointer<vtkCompositeDataIterator> it;
   it.TakeReference(cds->NewIterator());
   for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
   {
     if (auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
     {
-      FillDataSet(ds);
+      FillDataSet(ds, parallel);
     }
   }
 }

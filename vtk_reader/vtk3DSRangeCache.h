@@ -18,11 +18,16 @@ namespace vtk3ds
 {
 // Fill a's four range caches (no-op for an array whose caches are current).
 // Call after the last change to a's values: a later Modified() drops them.
-void FillRangeCaches(vtkDataArray* a);
+// parallel: over vtkSMPTools' threads; false for a caller that is already
+// one of several threads.
+void FillRangeCaches(vtkDataArray* a, bool parallel = true);
 
 // Every data array of a data set or composite data set: points, point,
 // cell and field data, of every leaf.
-void FillRangeCaches(vtkDataObject* output);
+void FillRangeCaches(vtkDataObject* output, bool parallel = true);
+
+// Whether a's four range caches are filled and no change came after them.
+bool RangeCachesCurrent(vtkDataArray* a);
 }
 
 #endif

@@ -4,6 +4,7 @@
 // without them (per component, finite, L2 norm, finite L2 norm).  Hand-made
 // arrays with NaN, infinities, one component and no tuples first; then every
 // data file, and an animated one after a change of time step.
+#include "vtk3DSPoints.h"
 #include "vtk3DSRangeCache.h"
 #include "vtk3DSReader.h"
 
@@ -24,7 +25,9 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedShortArray.h"
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -35,7 +38,7 @@
 
 namespace
 {
-int checkedArrays = 0;
+int checkedArrays = 0, checkedBounds = 0;
 
 // a's values in a new array of its type, without its information
 vtkSmartPointer<vtkDataArray> Copy(vtkDataArray* a)
@@ -50,6 +53,12 @@ vtkSmartPointer<vtkDataArray> Copy(vtkDataArray* a)
       size_t(a->GetNumberOfValues()) * size_t(a->GetDataTypeSize()));
   }
   return b;
+}
+
+// equal, or both NaN (VTK's norm range where no norm counts)
+bool Same(double x, double y)
+{
+  return x == y || (std::isnan(x) && std::isnan(y));
 }
 
 // a's caches are there and hold what VTK computes for the same values
@@ -72,11 +81,22 @@ void Compare(vtkDataArray* a, const std::string& what)
     a->GetFiniteRange(f, c);
     fresh->GetRange(rr, c);
     fresh->GetFiniteRange(ff, c);
-    same = same && r[0] == rr[0] && r[1] == rr[1] && f[0] == ff[0] && f[1] == ff[1];
+    same = same && Same(r[0], rr[0]) && Same(r[1], rr[1]) && Same(f[0], ff[0]) && Same(f[1], ff[1]);
   }
   // still the cache answering, not a recomputation
   t3::check(same && info->Has(vtkAbstractArray::PER_COMPONENT()), what + ": cached ranges equal VTK's");
   ++checkedArrays;
+}
+
+// points' bounds as plain vtkPoints compute them from the same values
+bool SameBounds(vtkPoints* points)
+{
+  vtkNew<vtkPoints> plain;
+  plain->SetData(Copy(points->GetData()));
+  double got[6], want[6];
+  points->GetBounds(got);
+  plain->GetBounds(want);
+  return std::equal(got, got + 6, want);
 }
 
 void CompareFields(vtkFieldData* fd, const std::string& what)
@@ -106,6 +126,9 @@ void CompareOutput(vtkPartitionedDataSetCollection* out, const std::string& what
     if (ps->GetPoints())
     {
       Compare(ps->GetPoints()->GetData(), part + " points");
+      t3::check(ps->GetPoints()->IsA("vtk3DSPoints") && SameBounds(ps->GetPoints()),
+        part + ": bounds from the caches, equal to vtkPoints' own");
+      ++checkedBounds;
     }
     CompareFields(ps->GetPointData(), part);
     CompareFields(ps->GetCellData(), part);
@@ -145,6 +168,28 @@ void CheckHandMade()
     Compare(a, "no tuples");
   }
   {
+    vtkNew<vtkFloatArray> a;
+    a->SetNumberOfComponents(3);
+    a->SetNumberOfTuples(2);
+    std::fill(a->GetPointer(0), a->GetPointer(0) + 6, nan);
+    vtk3ds::FillRangeCaches(a);
+    Compare(a, "only NaN");
+  }
+  {
+    vtkNew<vtkFloatArray> a; // the first blocks NaN only, then values: merged over the blocks
+    a->SetNumberOfComponents(3);
+    a->SetNumberOfTuples(60000);
+    for (vtkIdType i = 0; i < 180000; ++i)
+    {
+      a->SetValue(i, i < 150000 ? nan : float(i % 977) - 400);
+    }
+    vtk3ds::FillRangeCaches(a);
+    Compare(a, "NaN blocks, then values");
+    double r[2];
+    a->GetRange(r, 1);
+    t3::check(r[0] >= -400 && r[1] <= 576, "NaN blocks leave the range to the values");
+  }
+  {
     vtkNew<vtkIntArray> a;
     a->SetNumberOfTuples(3);
     a->SetValue(0, -5);
@@ -179,6 +224,36 @@ void CheckHandMade()
     a->GetRange(r, 0);
     t3::check(r[1] == 5000, "a modified array's range is computed again");
   }
+}
+
+// vtk3DSPoints: bounds from current caches; vtkPoints' own where the caches
+// are stale or hold an infinity, or the points hold only NaN.
+void CheckPointsBounds()
+{
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  auto make = [](std::initializer_list<float> xyz) {
+    vtkNew<vtkFloatArray> a;
+    a->SetNumberOfComponents(3);
+    for (float v : xyz)
+      a->InsertNextValue(v);
+    auto p = vtkSmartPointer<vtk3DSPoints>::New();
+    p->SetData(a);
+    vtk3ds::FillRangeCaches(a);
+    return p;
+  };
+  auto p = make({ 1, 2, 3, -4, 5, 6, 7, -8, nan });
+  double b[6];
+  p->GetBounds(b);
+  t3::check(b[0] == -4 && b[1] == 7 && b[2] == -8 && b[3] == 5 && b[4] == 3 && b[5] == 6 && SameBounds(p),
+    "bounds from the caches, NaN left out as vtkPoints does");
+  p->GetData()->SetComponent(0, 0, 100);
+  p->GetData()->Modified(); // stale caches: computed again
+  p->GetBounds(b);
+  t3::check(b[1] == 100 && SameBounds(p), "a changed point array's bounds are computed again");
+  auto q = make({ 1, 2, 3, inf, 5, 6 });
+  t3::check(SameBounds(q), "with an infinity, vtkPoints' own bounds");
+  auto n = make({ nan, nan, nan });
+  t3::check(SameBounds(n), "only NaN: vtkPoints' own bounds");
 }
 
 void CheckFiles(const std::string& data)
@@ -247,8 +322,10 @@ int main(int argc, char** argv)
     return 2;
   }
   CheckHandMade();
+  CheckPointsBounds();
   CheckFiles(argv[1]);
   CheckTimeStep(argv[2]);
   t3::check(checkedArrays > 1000, "arrays compared: " + std::to_string(checkedArrays));
+  t3::check(checkedBounds > 300, "bounds compared: " + std::to_string(checkedBounds));
   return t3::finish("test_range_cache");
 }
