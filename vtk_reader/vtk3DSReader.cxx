@@ -6,6 +6,7 @@
 // vtk3DSFieldData (materials, cameras, lights), vtk3DSAppearance (material
 // colours, texture files).
 #include "vtk3DSReader.h"
+#include "vtk3DSParallel.h"
 #include "vtk3DSRangeCache.h"
 
 #include "vtk3DSAppearance.h"
@@ -175,6 +176,13 @@ int vtk3DSReader::RequestInformation(
 int vtk3DSReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
+  int status = 0;
+  vtk3ds::OnEveryCore(this->NumberOfThreads, [&] { status = this->ReadOutput(outputVector); });
+  return status;
+}
+
+int vtk3DSReader::ReadOutput(vtkInformationVector* outputVector)
+{
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPartitionedDataSetCollection* output = vtkPartitionedDataSetCollection::GetData(outInfo);
   this->MaterialTextureFiles->SetNumberOfValues(0);
@@ -215,7 +223,7 @@ int vtk3DSReader::RequestData(
       if (pieces == 1 || m.index % unsigned(pieces) == unsigned(piece) || !streamedShare.whole)
       {
         pd = vtk3ds::MeshToPolyData(m, this->ComputeNormals, scratch, &memory);
-        vtk3ds::FillRangeCaches(pd); // while its arrays are still in the cache
+        vtk3ds::FillRangeCaches(pd, false); // while its arrays are still in the cache (serial: a read thread)
       }
       std::lock_guard<std::mutex> hold(lock);
       if (mine.size() <= m.index)

@@ -230,6 +230,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
+  int ReadOutput(vtkInformationVector* outputVector); // RequestData's work
   vtk3DSReader(const vtk3DSReader&) = delete;
   void operator=(const vtk3DSReader&) = delete;
 

@@ -370,7 +370,7 @@ bool SceneCache::Read(const ReadKey& readKey, vtkAlgorithm* self)
   opt.on_mesh = [&](lib3dsc::Mesh& m) {
     static thread_local lib3dsc::SmoothNormals scratch;
     vtkSmartPointer<vtkPolyData> pd = MeshToPolyData(m, readKey.withNormals, scratch, &memory);
-    FillRangeCaches(pd); // while its arrays are still in the cache
+    FillRangeCaches(pd, false); // while its arrays are still in the cache (serial: a read thread)
     std::lock_guard<std::mutex> hold(lock);
     if (read.size() <= m.index)
     {
