@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The reader's slab memory for large arrays (vtk3DSArrayMemory.h): what it
 // declines, arrays that are aligned, disjoint and keep their values, a slab
-// unmapped exactly when its last array and its allocator are gone, an array
-// VTK grows out of its slab, and two threads cutting one allocator at once.
+// unmapped (by /proc/self/maps) exactly when its last array and its
+// allocator are gone, an array VTK grows out of its slab, and two threads
+// cutting one allocator at once.
 #include "vtk3DSArrayMemory.h"
 #include "vtk3DSArrays.h"
 
@@ -11,14 +12,13 @@
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
+#include <cstdio>
+#include <fstream>
 #include <memory>
 #include <set>
 #include <string>
-#include <sys/mman.h>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 #include "test_support.hpp"
@@ -32,11 +32,20 @@ uintptr_t SlabOf(const void* p)
   return reinterpret_cast<uintptr_t>(p) & ~uintptr_t(ArrayMemory::SlabBytes - 1);
 }
 
-// msync fails with ENOMEM on an address no mapping holds.
+// Whether a mapping of the process (/proc/self/maps) holds the address.
 bool Mapped(uintptr_t slab)
 {
-  errno = 0;
-  return msync(reinterpret_cast<void*>(slab), size_t(sysconf(_SC_PAGESIZE)), MS_ASYNC) == 0;
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line))
+  {
+    unsigned long long from = 0, to = 0;
+    if (std::sscanf(line.c_str(), "%llx-%llx", &from, &to) == 2 && from <= slab && slab < to)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 // Fills a with a pattern of its own and says whether it still holds it.
