@@ -4,6 +4,7 @@
 #include "vtk3DSArrayNames.h"
 #include "vtk3DSArrays.h"
 #include "vtk3DSPoints.h"
+#include "vtk3DSRangeCache.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -111,6 +112,24 @@ vtkSmartPointer<vtkPolyData> MeshToPolyData(
   std::copy(mesh.matrix.begin(), mesh.matrix.end(), matrix->GetPointer(0));
   fd->AddArray(matrix);
   return poly;
+}
+
+vtkSmartPointer<vtkPolyData> MeshCollector::Convert(const lib3dsc::Mesh& m)
+{
+  static thread_local lib3dsc::SmoothNormals scratch;
+  vtkSmartPointer<vtkPolyData> pd = MeshToPolyData(m, this->WithNormals, scratch, &this->Memory);
+  FillRangeCaches(pd, false); // serial: the caller is one of the read's threads
+  return pd;
+}
+
+void MeshCollector::Store(uint32_t index, vtkSmartPointer<vtkPolyData> pd)
+{
+  std::lock_guard<std::mutex> hold(this->Lock);
+  if (this->Collected.size() <= index)
+  {
+    this->Collected.resize(size_t(index) + 1);
+  }
+  this->Collected[index] = std::move(pd);
 }
 
 } // namespace vtk3ds

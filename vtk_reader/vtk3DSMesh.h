@@ -9,6 +9,10 @@
 
 #include <lib3dsc/scene.hpp>
 
+#include <cstdint>
+#include <mutex>
+#include <vector>
+
 #include "vtk3DSArrayMemory.h"
 
 namespace vtk3ds
@@ -20,6 +24,31 @@ namespace vtk3ds
 // memory when given.
 vtkSmartPointer<vtkPolyData> MeshToPolyData(
   const lib3dsc::Mesh& mesh, bool withNormals, lib3dsc::SmoothNormals& sn, ArrayMemory* memory = nullptr);
+
+// One read's meshes as polydata, by mesh index, from ReadOptions::on_mesh,
+// which may run on several threads at once (vtk3DSSceneCache.h, ReadShare).
+class MeshCollector
+{
+public:
+  explicit MeshCollector(bool withNormals)
+    : WithNormals(withNormals)
+  {
+  }
+  // m as polydata (MeshToPolyData with the calling thread's own scratch,
+  // its large arrays from this read's memory), its range caches filled while
+  // its arrays are still in the cache.  Safe from several threads at once.
+  vtkSmartPointer<vtkPolyData> Convert(const lib3dsc::Mesh& m);
+  // pd (null: a mesh this read does not keep) as mesh index's.
+  void Store(uint32_t index, vtkSmartPointer<vtkPolyData> pd);
+  // What was stored: per mesh index, null where nothing was.
+  std::vector<vtkSmartPointer<vtkPolyData>>& Meshes() { return this->Collected; }
+
+private:
+  bool WithNormals;
+  ArrayMemory Memory;
+  std::mutex Lock;
+  std::vector<vtkSmartPointer<vtkPolyData>> Collected;
+};
 
 } // namespace vtk3ds
 

@@ -39,7 +39,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -213,28 +212,15 @@ int vtk3DSReader::ReadOutput(vtkInformationVector* outputVector)
   {
     lib3dsc::ReadOptions opt;
     opt.strict = this->Strict;
-    // Per mesh index; on_mesh may run on several threads (ReadShare).
-    std::mutex lock;
-    std::vector<vtkSmartPointer<vtkPolyData>> mine;
-    vtk3ds::ArrayMemory memory;
+    vtk3ds::MeshCollector collect(this->ComputeNormals != 0);
     opt.on_mesh = [&](lib3dsc::Mesh& m) {
-      static thread_local lib3dsc::SmoothNormals scratch;
-      vtkSmartPointer<vtkPolyData> pd;
-      if (pieces == 1 || m.index % unsigned(pieces) == unsigned(piece) || !streamedShare.whole)
-      {
-        pd = vtk3ds::MeshToPolyData(m, this->ComputeNormals, scratch, &memory);
-        vtk3ds::FillRangeCaches(pd, false); // while its arrays are still in the cache (serial: a read thread)
-      }
-      std::lock_guard<std::mutex> hold(lock);
-      if (mine.size() <= m.index)
-      {
-        mine.resize(m.index + 1);
-      }
-      mine[m.index] = pd;
+      const bool kept = pieces == 1 || m.index % unsigned(pieces) == unsigned(piece) || !streamedShare.whole;
+      collect.Store(m.index, kept ? collect.Convert(m) : nullptr);
     };
     ++this->NumberOfFileReads;
     result = vtk3ds::ReadShare(this, this->FileName, piece, pieces, this->NumberOfThreads, streamed, opt,
-      streamedShare, [&] { mine.clear(); });
+      streamedShare, [&] { collect.Meshes().clear(); });
+    const std::vector<vtkSmartPointer<vtkPolyData>>& mine = collect.Meshes();
     for (const lib3dsc::MeshRef& ref : streamedShare.refs)
     {
       names.push_back(lib3dsc::to_utf8(ref.name));
@@ -292,7 +278,7 @@ int vtk3DSReader::ReadOutput(vtkInformationVector* outputVector)
     if (!stored)
     {
       const double t = at.frame;
-      posed = lib3dsc::pose_cameras_and_lights(*scene, lib3dsc::camera_light_nodes(*scene), c.tree->evaluate(t));
+      posed = lib3dsc::pose_cameras_and_lights(*scene, c.cameraLightNodes, c.tree->evaluate(t));
       isPosed = true;
       for (const std::string& w : at.warnings)
       {

@@ -3,7 +3,6 @@
 
 #include "vtk3DSFieldData.h"
 #include "vtk3DSMesh.h"
-#include "vtk3DSRangeCache.h"
 
 #include "vtkPointData.h"
 
@@ -12,7 +11,6 @@
 #include <algorithm>
 #include <exception>
 #include <functional>
-#include <mutex>
 #include <thread>
 #include <sys/stat.h>
 
@@ -363,23 +361,11 @@ bool SceneCache::Read(const ReadKey& readKey, vtkAlgorithm* self)
   SceneCache* c = this;
   lib3dsc::ReadOptions opt;
   opt.strict = readKey.strict;
-  // Per mesh index; on_mesh may run on several threads (ReadShare).
-  std::mutex lock;
-  std::vector<vtkSmartPointer<vtkPolyData>> read;
-  ArrayMemory memory;
-  opt.on_mesh = [&](lib3dsc::Mesh& m) {
-    static thread_local lib3dsc::SmoothNormals scratch;
-    vtkSmartPointer<vtkPolyData> pd = MeshToPolyData(m, readKey.withNormals, scratch, &memory);
-    FillRangeCaches(pd, false); // while its arrays are still in the cache (serial: a read thread)
-    std::lock_guard<std::mutex> hold(lock);
-    if (read.size() <= m.index)
-    {
-      read.resize(m.index + 1);
-    }
-    read[m.index] = pd;
-  };
+  MeshCollector collect(readKey.withNormals);
+  opt.on_mesh = [&](lib3dsc::Mesh& m) { collect.Store(m.index, collect.Convert(m)); };
   c->result = ReadShare(self, readKey.fileName.c_str(), readKey.piece, readKey.pieces, readKey.threads, c->scene,
-    opt, c->share, [&] { read.clear(); });
+    opt, c->share, [&] { collect.Meshes().clear(); });
+  const std::vector<vtkSmartPointer<vtkPolyData>>& read = collect.Meshes();
   if (!c->result)
   {
     c->meshes.clear();
@@ -403,6 +389,7 @@ bool SceneCache::Read(const ReadKey& readKey, vtkAlgorithm* self)
   }
   c->placer.reset(new lib3dsc::Placer(c->scene.keyframer, c->share.refs));
   c->tree.reset(new lib3dsc::KeyframerTree(c->scene.keyframer));
+  c->cameraLightNodes = lib3dsc::camera_light_nodes(c->scene);
   return true;
 }
 

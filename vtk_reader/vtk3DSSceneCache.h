@@ -13,6 +13,7 @@
 #include "vtkSmartPointer.h"
 
 #include <lib3dsc/placement.hpp>
+#include <lib3dsc/posing.hpp>
 #include <lib3dsc/scene.hpp>
 
 #include <cstdint>
@@ -86,6 +87,7 @@ struct SceneCache
   vtkSmartPointer<vtkFieldData> materials; // the material table, on every mesh too
   std::unique_ptr<lib3dsc::Placer> placer;
   std::unique_ptr<lib3dsc::KeyframerTree> tree;
+  lib3dsc::CameraLightNodes cameraLightNodes; // which nodes move the cameras and lights
   // Per drawn instance, what the last update placed: a node that has not moved
   // since shares those arrays again; a moved one is placed into them when
   // nothing else holds them (vtk3DSPlacement).
