@@ -116,12 +116,9 @@ void AddSceneArrays(vtkFieldData* fd, const lib3dsc::Scene& scene,
 void AddPosedArrays(vtkFieldData* fd, const lib3dsc::Scene& scene, const lib3dsc::PosedCamerasAndLights& posed)
 {
   AddSceneArrays(fd, scene, posed.lights, posed.cameras);
-  const std::vector<float> fovs(posed.camera_fov.begin(), posed.camera_fov.end());
-  fd->AddArray(ValueColumn<vtkFloatArray>("CameraFOVs", fovs));
-  const std::vector<unsigned char> camHidden(posed.camera_hidden.begin(), posed.camera_hidden.end());
-  fd->AddArray(ValueColumn<vtkUnsignedCharArray>("CameraHidden", camHidden));
-  const std::vector<unsigned char> lightHidden(posed.light_hidden.begin(), posed.light_hidden.end());
-  fd->AddArray(ValueColumn<vtkUnsignedCharArray>("LightHidden", lightHidden));
+  fd->AddArray(ValueColumn<vtkFloatArray>("CameraFOVs", posed.camera_fov));
+  fd->AddArray(ValueColumn<vtkUnsignedCharArray>("CameraHidden", posed.camera_hidden));
+  fd->AddArray(ValueColumn<vtkUnsignedCharArray>("LightHidden", posed.light_hidden));
 }
 
 } // namespace vtk3ds
