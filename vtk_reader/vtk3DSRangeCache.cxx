@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
@@ -113,7 +114,8 @@ void Scan(const T* v, vtkIdType begin, vtkIdType end, int nc, Ranges& r)
 // step's cost): false, with r unchanged, when the block holds a value that is
 // not finite, which Scan then takes.  Ties keep the earlier value, as
 // std::min / std::max in Scan do, so the results are Scan's bit for bit.
-// Integer tuples take it too (never NaN or infinite: it never fails).
+// Integer tuples take it (never NaN or infinite: it never fails); float
+// tuples ScanFiniteFloat, its results in fewer steps.
 template <int NC, typename T>
 bool ScanFinite(const T* v, vtkIdType begin, vtkIdType end, Ranges& r)
 {
@@ -157,6 +159,131 @@ bool ScanFinite(const T* v, vtkIdType begin, vtkIdType end, Ranges& r)
   return true;
 }
 
+// The first zero of component c in the block (0.0 if none): which of +0 and
+// -0 a min or max of zero is, as the sequential scan keeps the first.
+template <int NC>
+double FirstZero(const float* v, vtkIdType begin, vtkIdType end, int c)
+{
+  for (vtkIdType t = begin; t < end; ++t)
+  {
+    if (v[t * NC + c] == 0.0f)
+    {
+      return double(v[t * NC + c]);
+    }
+  }
+  return 0.0;
+}
+
+// ScanFinite's results for float tuples, 8 tuples a step in lanes the
+// compiler turns into vector compares and selects.  The lanes find the same
+// values in another order; for finite values only the sign of a zero could
+// tell, and that is taken from the block's first zero, as Scan takes it.
+// The squared norms are summed per tuple in Scan's order, so they are its
+// own; none is -0 or NaN, and their min and max are order-free.
+template <int NC>
+bool ScanFiniteFloat(const float* v, vtkIdType begin, vtkIdType end, Ranges& r)
+{
+  constexpr int Lanes = 8, W = Lanes * NC;
+  const float inf = std::numeric_limits<float>::infinity();
+  float lo[W], hi[W], bad[W];
+  double nlo[Lanes], nhi[Lanes];
+  for (int k = 0; k < W; ++k)
+  {
+    lo[k] = inf;
+    hi[k] = -inf;
+    bad[k] = 0.0f;
+  }
+  for (int j = 0; j < Lanes; ++j)
+  {
+    nlo[j] = double(inf);
+    nhi[j] = -double(inf);
+  }
+  vtkIdType t = begin;
+  for (; t + Lanes <= end; t += Lanes)
+  {
+    const float* x = v + t * NC;
+    double squares[W];
+    for (int k = 0; k < W; ++k)
+    {
+      bad[k] += x[k] - x[k]; // 0 for a finite value, NaN otherwise
+      lo[k] = x[k] < lo[k] ? x[k] : lo[k];
+      hi[k] = hi[k] < x[k] ? x[k] : hi[k];
+      squares[k] = double(x[k]) * double(x[k]);
+    }
+    for (int j = 0; j < Lanes; ++j)
+    {
+      double squared = squares[j * NC];
+      for (int c = 1; c < NC; ++c)
+      {
+        squared += squares[j * NC + c];
+      }
+      nlo[j] = squared < nlo[j] ? squared : nlo[j];
+      nhi[j] = nhi[j] < squared ? squared : nhi[j];
+    }
+  }
+  for (; t < end; ++t) // the last tuples into lane 0
+  {
+    double squared = 0;
+    for (int c = 0; c < NC; ++c)
+    {
+      const float f = v[t * NC + c];
+      bad[c] += f - f;
+      lo[c] = f < lo[c] ? f : lo[c];
+      hi[c] = hi[c] < f ? f : hi[c];
+      squared += double(f) * double(f);
+    }
+    nlo[0] = squared < nlo[0] ? squared : nlo[0];
+    nhi[0] = nhi[0] < squared ? squared : nhi[0];
+  }
+  for (int k = 0; k < W; ++k)
+  {
+    if (bad[k] != 0.0f)
+    {
+      return false;
+    }
+  }
+  if (t == begin)
+  {
+    return true; // no tuples
+  }
+  for (int c = 0; c < NC; ++c)
+  {
+    float l = lo[c], h = hi[c];
+    for (int j = 1; j < Lanes; ++j)
+    {
+      l = std::min(l, lo[j * NC + c]);
+      h = std::max(h, hi[j * NC + c]);
+    }
+    double dl = l == 0.0f ? FirstZero<NC>(v, begin, end, c) : double(l);
+    double dh = h == 0.0f ? FirstZero<NC>(v, begin, end, c) : double(h);
+    // after what r held, as the sequential scan would start from it
+    r.all[c][0] = r.finite[c][0] = dl < r.all[c][0] ? dl : r.all[c][0];
+    r.all[c][1] = r.finite[c][1] = r.all[c][1] < dh ? dh : r.all[c][1];
+  }
+  double nl = nlo[0], nh = nhi[0];
+  for (int j = 1; j < Lanes; ++j)
+  {
+    nl = std::min(nl, nlo[j]);
+    nh = std::max(nh, nhi[j]);
+  }
+  r.norm[0] = r.finiteNorm[0] = nl < r.norm[0] ? nl : r.norm[0];
+  r.norm[1] = r.finiteNorm[1] = r.norm[1] < nh ? nh : r.norm[1];
+  return true;
+}
+
+template <int NC, typename T>
+bool ScanFiniteAny(const T* v, vtkIdType begin, vtkIdType end, Ranges& r)
+{
+  if constexpr (std::is_same<T, float>::value)
+  {
+    return ScanFiniteFloat<NC>(v, begin, end, r);
+  }
+  else
+  {
+    return ScanFinite<NC>(v, begin, end, r);
+  }
+}
+
 // Float and integer tuples of 1-3 components in one pass when they can;
 // double (whose squares ScanFinite's float check cannot vouch for) and wider
 // tuples by Scan.
@@ -165,8 +292,8 @@ void ScanBlock(const T* v, vtkIdType begin, vtkIdType end, int nc, Ranges& r)
 {
   const bool fast = std::is_integral<T>::value || std::is_same<T, float>::value;
   const bool done = fast &&
-    ((nc == 3 && ScanFinite<3>(v, begin, end, r)) || (nc == 2 && ScanFinite<2>(v, begin, end, r)) ||
-      (nc == 1 && ScanFinite<1>(v, begin, end, r)));
+    ((nc == 3 && ScanFiniteAny<3>(v, begin, end, r)) || (nc == 2 && ScanFiniteAny<2>(v, begin, end, r)) ||
+      (nc == 1 && ScanFiniteAny<1>(v, begin, end, r)));
   if (!done)
   {
     Scan(v, begin, end, nc, r);

@@ -55,7 +55,8 @@ vtkSmartPointer<vtkDataArray> Copy(vtkDataArray* a)
   return b;
 }
 
-// equal, or both NaN (VTK's norm range where no norm counts)
+// equal, or both NaN (VTK's norm range where no norm counts); not a zero's
+// sign, which VTK's own finite ranges leave to its threads' merge order
 bool Same(double x, double y)
 {
   return x == y || (std::isnan(x) && std::isnan(y));
@@ -188,6 +189,26 @@ void CheckHandMade()
     double r[2];
     a->GetRange(r, 1);
     t3::check(r[0] >= -400 && r[1] <= 576, "NaN blocks leave the range to the values");
+  }
+  for (int first : { 3, 37, 98 }) // the sign of a zero min or max: the first zero's, as a sequential scan keeps it
+  {
+    vtkNew<vtkFloatArray> a;
+    a->SetNumberOfComponents(3);
+    a->SetNumberOfTuples(100);
+    for (vtkIdType i = 0; i < 100; ++i)
+    {
+      const bool neg = first != 37; // the first zero is -0 but at 37
+      a->SetComponent(i, 0, i == first ? (neg ? -0.f : 0.f) : i == first + 1 ? (neg ? 0.f : -0.f) : float(i % 7 + 1));
+      a->SetComponent(i, 1, i == first ? (neg ? 0.f : -0.f) : i == first + 1 ? (neg ? -0.f : 0.f) : -float(i % 5 + 1));
+      a->SetComponent(i, 2, float(i) - 50);
+    }
+    vtk3ds::FillRangeCaches(a);
+    Compare(a, "signed zeros, the first at " + std::to_string(first));
+    double r[2], s[2];
+    a->GetRange(r, 0);
+    a->GetRange(s, 1);
+    t3::check(r[0] == 0 && std::signbit(r[0]) == (first != 37) && s[1] == 0 && std::signbit(s[1]) == (first == 37),
+      "signed zeros, the first at " + std::to_string(first) + ": min and max keep the first zero's sign");
   }
   {
     vtkNew<vtkIntArray> a;
