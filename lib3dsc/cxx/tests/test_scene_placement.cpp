@@ -14,6 +14,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 
 #include "placement_support.hpp"
 #include "test_support.hpp"
@@ -148,6 +149,49 @@ void points_and_normals()
     place_normals({1, 0, 0}, r, nout);
     t3::check_near(nout[0], 0, 1e-12, "rotated normal x");
     t3::check_near(nout[1], 1, 1e-12, "rotated normal y");
+}
+
+// place_points and place_normals against their formulas (double arithmetic,
+// one triple at a time, rounded to float once), bit for bit: the contract a
+// faster version must keep.  Counts of 0 to 600, zero, tiny, huge and NaN
+// normals, a rotating, shearing transform.
+void formulas_bit_for_bit()
+{
+    const Mat4 t{{0.8, -0.6, 0.3, 12.5, 0.6, 0.8, -0.25, -3, 0.1, 0.2, 1.7, 0.125, 0, 0, 0, 1}};
+    const Mat4 inv = mat4_inverse(t);
+    size_t wrong = 0, values = 0;
+    for (size_t count : {0, 1, 7, 255, 256, 257, 600}) {
+        std::vector<float> in(3 * count), pts(3 * count), nrm(3 * count);
+        uint32_t seed = 12345;
+        for (float &f : in) {
+            seed = seed * 1664525u + 1013904223u;
+            f = float(int32_t(seed >> 8) - (1 << 23)) / 4096.0f;
+        }
+        for (size_t i = 0; i + 2 < in.size(); i += 3 * 5)   // a zero normal every 5th
+            in[i] = in[i + 1] = in[i + 2] = 0;
+        if (count > 100) {
+            in[3 * 99] = 1e-30f;    // squares underflow: zero length
+            in[3 * 98 + 1] = std::nanf("");
+            in[3 * 97 + 2] = 3e38f; // squares overflow float, not double
+        }
+        place_points(in.data(), count, t, pts.data());
+        place_normals(in.data(), count, t, nrm.data());
+        for (size_t k = 0; k < 3 * count; k += 3) {
+            double v[3];
+            for (size_t r = 0; r < 3; ++r) {
+                const float p = float(t[r * 4] * in[k] + t[r * 4 + 1] * in[k + 1] + t[r * 4 + 2] * in[k + 2] + t[r * 4 + 3]);
+                wrong += std::memcmp(&p, &pts[k + r], sizeof p) != 0;
+                v[r] = inv[r] * in[k] + inv[4 + r] * in[k + 1] + inv[8 + r] * in[k + 2];
+            }
+            const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+            for (size_t r = 0; r < 3; ++r) {
+                const float q = len > 0 ? float(v[r] / len) : 0.0f;
+                wrong += std::memcmp(&q, &nrm[k + r], sizeof q) != 0;
+            }
+            values += 6;
+        }
+    }
+    t3::check_eq(wrong, size_t(0), "every placed value as its formula gives it (" + std::to_string(values) + ")");
 }
 
 // The bytes tests/check_cli.py gives 3dsc info (lib3ds draws them the same):
@@ -397,6 +441,7 @@ int main(int argc, char **argv)
     hand_built();
     hand_bytes();
     points_and_normals();
+    formulas_bit_for_bit();
     posing();
     reference(argv[1]);
     city(argv[1]);
