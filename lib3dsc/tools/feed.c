@@ -89,12 +89,15 @@ static void on_sigbus(int sig)
 #include <pthread.h>
 #define HAVE_PREFAULT 1
 
-/* The populating thread's one job at a time: a window, or quit. */
+/* The populating thread's jobs: the newest window given, or quit.  The
+ * parser does not wait for it: a window it reaches first it maps itself by
+ * faulting, and the two share the work. */
 typedef struct {
     pthread_mutex_t lock;
     pthread_cond_t changed;
-    void *addr;          /* the window to populate, NULL when idle */
+    void *addr;          /* the window to populate next, NULL when none */
     size_t size;
+    int busy;            /* populating a window taken */
     int quit;
 } prefault;
 
@@ -110,22 +113,27 @@ static void *prefault_main(void *arg)
         {
             void *addr = pf->addr;
             size_t size = pf->size;
+            pf->addr = NULL;
+            pf->busy = 1;
             pthread_mutex_unlock(&pf->lock);
-            (void)madvise(addr, size, MADV_POPULATE_READ);  /* a failure only costs speed */
+            /* A failure only costs speed; so does a window unmapped meanwhile
+             * (ENOMEM), or the address mapped again to the next one. */
+            (void)madvise(addr, size, MADV_POPULATE_READ);
             pthread_mutex_lock(&pf->lock);
+            pf->busy = 0;
         }
-        pf->addr = NULL;
         pthread_cond_broadcast(&pf->changed);
     }
     pthread_mutex_unlock(&pf->lock);
     return NULL;
 }
 
-/* Waits until the thread is idle (it never holds a window past this). */
+/* Waits until the thread is idle. */
 static void prefault_wait(prefault *pf)
 {
     pthread_mutex_lock(&pf->lock);
-    while (pf->addr)
+    pf->addr = NULL;
+    while (pf->busy)
         pthread_cond_wait(&pf->changed, &pf->lock);
     pthread_mutex_unlock(&pf->lock);
 }
@@ -199,10 +207,6 @@ static int feed_mapped(const feed_options *opt, int fd, off_t size, lib3dsc_pars
             for (piece = 0; piece < mapped && rc == 0 && !stopped(*status); piece += opt->chunk_size)
                 rc = feed_piece(opt, window + piece,
                                 mapped - piece < opt->chunk_size ? mapped - piece : opt->chunk_size, p, status);
-#ifdef HAVE_PREFAULT
-            if (threaded)
-                prefault_wait(&pf);
-#endif
             munmap(window, mapped);
             at += (off_t)mapped;
             window = next;
