@@ -37,13 +37,13 @@ TARGET_PYTHON = 1.5        # lib3dsc.read at most 1.5x the C++ scene layer build
 
 
 def round_medians(hyperfine, reader):
-    """Median time of reader in each round, in round order."""
+    """Median time of reader in each round (over its turns in the round), in round order."""
     out = {}
     for r in hyperfine["results"]:
         name, _, rnd = r["command"].partition("#")
         if name == reader:
-            out[int(rnd or 0)] = statistics.median(r["times"])
-    return [out[k] for k in sorted(out)]
+            out.setdefault(int(rnd or 0), []).extend(r["times"])
+    return [statistics.median(out[k]) for k in sorted(out)]
 
 
 def pooled_times(hyperfine):
@@ -76,9 +76,11 @@ def section(run, env):
     lines.append("")
     lines.append("%s objects, %s vertices, %s faces, %s texture coordinates, %d materials, "
                  "%d keyframer nodes.  %d rounds x %d runs per reader (after 1 warm-up run "
-                 "per round)." % (fmt_int(exp["objects"]), fmt_int(exp["vertices"]),
-                                  fmt_int(exp["faces"]), fmt_int(exp["texcoords"]),
-                                  exp["materials"], exp["kf_nodes"], run["rounds"], run["runs"]))
+                 "per round)%s." % (fmt_int(exp["objects"]), fmt_int(exp["vertices"]),
+                                    fmt_int(exp["faces"]), fmt_int(exp["texcoords"]),
+                                    exp["materials"], exp["kf_nodes"], run["rounds"], run["runs"],
+                                    "; dd, 3dsc and readsum %d times in turn in each round" % run["fast_turns"]
+                                    if run.get("fast_turns", 1) > 1 else ""))
     lines.append("")
     floor = med.get("floor")
     lines.append("| reader | median | min | max | runs | x floor | x 3dsc | x readsum | MB/s | peak RSS |")

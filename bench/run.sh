@@ -95,17 +95,22 @@ for mb in "${sizes[@]}"; do
 
   # Slow peers on big files: fewer runs per round, same session for all.
   if [ "$mb" -ge 100 ]; then r=${rounds:-6}; k=${runs:-2}; else r=${rounds:-6}; k=${runs:-5}; fi
+  # The floor, 3dsc and readsum take 50-100 ms on 400 MB, the peers seconds: the three
+  # fast ones go $turns times in turn per round, for as many runs as their noise needs.
+  turns=${fast_turns:-5}
   cmds=()
   for ((i = 1; i <= r; i++)); do
-    cmds+=(-n "floor#$i" "dd if=$file of=/dev/null bs=64k status=none"
-           -n "3dsc#$i" "$tool info --json $file"
-           -n "readsum#$i" "$readsum $file"
-           -n "lib3ds#$i" "$lib3ds $file"
+    for ((j = 1; j <= turns; j++)); do
+      cmds+=(-n "floor#$i" "dd if=$file of=/dev/null bs=64k status=none"
+             -n "3dsc#$i" "$tool info --json $file"
+             -n "readsum#$i" "$readsum $file")
+    done
+    cmds+=(-n "lib3ds#$i" "$lib3ds $file"
            -n "assimp#$i" "$assimp $file"
            -n "vtkreader#$i" "$vtkreader $file"
            -n "vtkimporter#$i" "$vtkimporter $file")
   done
-  echo "==== $name: hyperfine, $r rounds x $k runs per reader"
+  echo "==== $name: hyperfine, $r rounds x $k runs per reader ($turns x for dd, 3dsc, readsum)"
   hyperfine -N --warmup 1 --runs "$k" --style basic \
     --export-json "$out/$name.hyperfine.json" "${cmds[@]}"
 
@@ -129,7 +134,7 @@ for mb in "${sizes[@]}"; do
   python3 - "$out/$name.run.json" <<EOF
 import json, sys
 json.dump({"name": "$name", "expected": json.load(open("$out/$name.json")),
-           "hyperfine": "$out/$name.hyperfine.json", "rounds": $r, "runs": $k,
+           "hyperfine": "$out/$name.hyperfine.json", "rounds": $r, "runs": $k, "fast_turns": $turns,
            "diff_ok": $( $diff_ok && echo True || echo False ),
            "rss_kib": {"floor": ${rss[floor]}, "3dsc": ${rss[3dsc]}, "readsum": ${rss[readsum]},
                        "lib3ds": ${rss[lib3ds]}, "assimp": ${rss[assimp]},
