@@ -22,6 +22,10 @@
 #include <vtkTypeTraits.h>
 
 #include <algorithm>
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define RANGE_X86_AVX2 1
+#include <immintrin.h>
+#endif
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -174,6 +178,66 @@ double FirstZero(const float* v, vtkIdType begin, vtkIdType end, int c)
   return 0.0;
 }
 
+#ifdef RANGE_X86_AVX2
+// Float triples 4 at a time, x, y and z each in a vector: their min, max,
+// bad sum and squared norms' min and max (as ScanFiniteFloat's lanes keep
+// them) into lane 0 of lo, hi, bad, nlo and nhi.  Returns the tuples it
+// took (a multiple of 4).
+__attribute__((target("avx2"))) vtkIdType ScanTriplesAvx2(
+  const float* v, vtkIdType begin, vtkIdType end, float* lo, float* hi, float* bad, double* nlo, double* nhi)
+{
+  const float inf = std::numeric_limits<float>::infinity();
+  __m128 vlo[3], vhi[3], vbad[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    vlo[c] = _mm_set1_ps(inf);
+    vhi[c] = _mm_set1_ps(-inf);
+    vbad[c] = _mm_setzero_ps();
+  }
+  __m256d vnlo = _mm256_set1_pd(double(inf)), vnhi = _mm256_set1_pd(-double(inf));
+  vtkIdType t = begin;
+  for (; t + 4 <= end; t += 4)
+  {
+    const float* p = v + 3 * t;
+    const __m128 f[3] = { _mm_setr_ps(p[0], p[3], p[6], p[9]), _mm_setr_ps(p[1], p[4], p[7], p[10]),
+      _mm_setr_ps(p[2], p[5], p[8], p[11]) };
+    const __m256d x = _mm256_cvtps_pd(f[0]), y = _mm256_cvtps_pd(f[1]), z = _mm256_cvtps_pd(f[2]);
+    const __m256d squared =
+      _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y)), _mm256_mul_pd(z, z));
+    for (int c = 0; c < 3; ++c)
+    {
+      vbad[c] = _mm_add_ps(vbad[c], _mm_sub_ps(f[c], f[c]));
+      vlo[c] = _mm_min_ps(f[c], vlo[c]);
+      vhi[c] = _mm_max_ps(f[c], vhi[c]);
+    }
+    vnlo = _mm256_min_pd(squared, vnlo);
+    vnhi = _mm256_max_pd(squared, vnhi);
+  }
+  alignas(32) float fl[3][4], fh[3][4], fb[3][4];
+  alignas(32) double dl[4], dh[4];
+  for (int c = 0; c < 3; ++c)
+  {
+    _mm_store_ps(fl[c], vlo[c]);
+    _mm_store_ps(fh[c], vhi[c]);
+    _mm_store_ps(fb[c], vbad[c]);
+  }
+  _mm256_store_pd(dl, vnlo);
+  _mm256_store_pd(dh, vnhi);
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      lo[c] = std::min(lo[c], fl[c][i]);
+      hi[c] = std::max(hi[c], fh[c][i]);
+      bad[c] += fb[c][i];
+    }
+    nlo[0] = std::min(nlo[0], dl[i]);
+    nhi[0] = std::max(nhi[0], dh[i]);
+  }
+  return t - begin;
+}
+#endif
+
 // ScanFinite's results for float tuples, 8 tuples a step in lanes the
 // compiler turns into vector compares and selects.  The lanes find the same
 // values in another order; for finite values only the sign of a zero could
@@ -199,6 +263,12 @@ bool ScanFiniteFloat(const float* v, vtkIdType begin, vtkIdType end, Ranges& r)
     nhi[j] = -double(inf);
   }
   vtkIdType t = begin;
+#ifdef RANGE_X86_AVX2
+  if (NC == 3 && __builtin_cpu_supports("avx2"))
+  {
+    t += ScanTriplesAvx2(v, begin, end, lo, hi, bad, nlo, nhi);
+  }
+#endif
   for (; t + Lanes <= end; t += Lanes)
   {
     const float* x = v + t * NC;
@@ -271,12 +341,38 @@ bool ScanFiniteFloat(const float* v, vtkIdType begin, vtkIdType end, Ranges& r)
   return true;
 }
 
+// On x86-64 with GCC, the float scans are built twice, for AVX2 and for any
+// CPU, and the loader picks one; triples take ScanTriplesAvx2 on AVX2.  No
+// FMA, and the squared norms get Scan's operations in its order: the
+// results are the same bit for bit on every CPU.
+#ifdef RANGE_X86_AVX2
+#define VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define VECTOR_CLONES
+#endif
+
+VECTOR_CLONES bool ScanFloats1(const float* v, vtkIdType begin, vtkIdType end, Ranges& r)
+{
+  return ScanFiniteFloat<1>(v, begin, end, r);
+}
+
+VECTOR_CLONES bool ScanFloats2(const float* v, vtkIdType begin, vtkIdType end, Ranges& r)
+{
+  return ScanFiniteFloat<2>(v, begin, end, r);
+}
+
+VECTOR_CLONES bool ScanFloats3(const float* v, vtkIdType begin, vtkIdType end, Ranges& r)
+{
+  return ScanFiniteFloat<3>(v, begin, end, r);
+}
+
 template <int NC, typename T>
 bool ScanFiniteAny(const T* v, vtkIdType begin, vtkIdType end, Ranges& r)
 {
   if constexpr (std::is_same<T, float>::value)
   {
-    return ScanFiniteFloat<NC>(v, begin, end, r);
+    return NC == 1 ? ScanFloats1(v, begin, end, r)
+                   : NC == 2 ? ScanFloats2(v, begin, end, r) : ScanFloats3(v, begin, end, r);
   }
   else
   {
