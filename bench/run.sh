@@ -3,7 +3,7 @@
 # the read floor (dd into a 64 KiB buffer) on generated files, then OpenMesh,
 # placement, ParaView and Python; writes the markdown of RESULTS.md, prints it.
 #
-# Usage: bench/run.sh [--quick] [--sizes "40 400"] [--rounds N] [--runs N] [--output FILE]
+# Usage: bench/run.sh [--quick] [--sizes "40 400"] [--rounds N] [--runs N] [--fast-turns N] [--output FILE]
 #   default: 40 MB and 400 MB files, results in bench/RESULTS.md
 #   --quick: one 20 MB file, results in bench/out/RESULTS-quick.md
 set -euo pipefail
@@ -14,6 +14,7 @@ usage() { sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//' >&2; exit "${1:-2}"; }
 sizes=(40 400)
 rounds=""
 runs=""
+turns=5
 output=bench/RESULTS.md
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -21,6 +22,7 @@ while [ $# -gt 0 ]; do
     --sizes) [ $# -ge 2 ] || usage; read -r -a sizes <<< "$2"; shift ;;
     --rounds) [ $# -ge 2 ] || usage; rounds=$2; shift ;;
     --runs) [ $# -ge 2 ] || usage; runs=$2; shift ;;
+    --fast-turns) [ $# -ge 2 ] || usage; turns=$2; shift ;;
     --output) [ $# -ge 2 ] || usage; output=$2; shift ;;
     -h|--help) usage 0 ;;
     *) echo "run.sh: unknown argument $1" >&2; usage ;;
@@ -97,7 +99,6 @@ for mb in "${sizes[@]}"; do
   if [ "$mb" -ge 100 ]; then r=${rounds:-6}; k=${runs:-2}; else r=${rounds:-6}; k=${runs:-5}; fi
   # The floor, 3dsc and readsum take 50-100 ms on 400 MB, the peers seconds: the three
   # fast ones go $turns times in turn per round, for as many runs as their noise needs.
-  turns=${fast_turns:-5}
   cmds=()
   for ((i = 1; i <= r; i++)); do
     for ((j = 1; j <= turns; j++)); do
