@@ -19,12 +19,12 @@ export PV_PLUGIN_PATH=$build/lib/paraview-5.11/plugins/lib3dsc
 export PYTHONPATH=$build/python3-paraview/root/usr/lib/python3/dist-packages
 export HWLOC_COMPONENTS=-gl XDG_RUNTIME_DIR=$work/xdg LIB3DSC_PV_FILE=$file
 # Every timed process starts after the same pause.  A VM that reports freed memory to its
-# host (virtio-balloon free page reporting, 2 s after the free) hands a process that
-# allocates later fresh host pages, whose first touch costs several times a recycled
-# page's: pvbatch allocates 1.5-2 s after its start, a bare reader within 0.1 s.  The
-# pause gives each the same memory; the reader is also timed at once after another
-# process ("hot"), to show what the pause costs it.
-settle=${LIB3DSC_BENCH_SETTLE_S:-3} gui_runs=${LIB3DSC_BENCH_GUI_RUNS:-3}
+# host (virtio-balloon free page reporting) hands a process that allocates a few seconds
+# after another process freed its memory fresh host pages, whose first touch costs
+# several times a recycled page's: pvbatch allocates 2 s after its start, a bare reader
+# within 0.1 s.  After a 10 s pause both get fresh pages; the reader is also timed at once
+# after another process ("hot"), to show what the pause costs it.
+settle=${LIB3DSC_BENCH_SETTLE_S:-10} gui_runs=${LIB3DSC_BENCH_GUI_RUNS:-3}
 for ((i = 1; i <= runs; i++)); do
   sleep "$settle"
   "$build/bench/bench_vtk_reader" --paraview --steps 1 "$file" >> "$work/reader.jsonl"
@@ -51,10 +51,10 @@ text = "\n".join([
     "`bench/paraview.sh`: medians of %s runs (the GUI: %s), each in a fresh process; the reader alone is "
     "`bench_vtk_reader --paraview`'s first update (Keyframer placement, normals, TCoords, material "
     "colours and texture lookup, as the ParaView plugin reads it).  Each timed process starts after "
-    "a %s s pause, so that each gets the same memory: this VM hands memory freed 2 s before to "
-    "its host, and pvbatch allocates 1.5-2 s after it starts (bench/README.md); the reader "
-    "is also timed at once after another process (hot).  The GUI runs under Xvfb with Mesa's "
-    "software OpenGL." % (runs, min(int(gui_runs), int(runs)), settle), "",
+    "a %s s pause, so that each gets the same memory: this VM hands freed memory back to its "
+    "host within seconds, and pvbatch allocates 2 s after it starts (bench/README.md); the "
+    "reader is also timed at once after another process (hot).  The GUI runs under Xvfb with "
+    "Mesa's software OpenGL." % (runs, min(int(gui_runs), int(runs)), settle), "",
     "| | time |", "|---|---:|",
     "| vtk3DSReader alone | %.3f s |" % reader,
     "| vtk3DSReader alone, hot | %.3f s |" % reader_hot,
