@@ -29,6 +29,7 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#include <unordered_set>
 #include <vector>
 
 namespace
@@ -476,26 +477,72 @@ bool FillAs(vtkDataArray* a, bool parallel)
   return true;
 }
 
-void FillFields(vtkFieldData* fd, bool parallel)
+// The arrays of an output whose caches are not current, each once (field
+// arrays such as the material table are shared by many partitions).
+struct Pending
 {
-  for (int i = 0; fd && i < fd->GetNumberOfArrays(); ++i)
+  std::vector<vtkDataArray*> arrays;
+  std::unordered_set<vtkDataArray*> seen;
+  void Add(vtkDataArray* a) // NULL for string arrays
   {
-    vtk3ds::FillRangeCaches(fd->GetArray(i), parallel); // NULL for string arrays
-  }
-}
-
-void FillDataSet(vtkDataSet* ds, bool parallel)
-{
-  if (auto* ps = vtkPointSet::SafeDownCast(ds))
-  {
-    if (ps->GetPoints())
+    if (a && !vtk3ds::RangeCachesCurrent(a) && seen.insert(a).second)
     {
-      vtk3ds::FillRangeCaches(ps->GetPoints()->GetData(), parallel);
+      arrays.push_back(a);
     }
   }
-  FillFields(ds->GetPointData(), parallel);
-  FillFields(ds->GetCellData(), parallel);
-  FillFields(ds->GetFieldData(), parallel);
+  void AddFields(vtkFieldData* fd)
+  {
+    for (int i = 0; fd && i < fd->GetNumberOfArrays(); ++i)
+    {
+      this->Add(fd->GetArray(i));
+    }
+  }
+  void AddDataSet(vtkDataSet* ds)
+  {
+    if (auto* ps = vtkPointSet::SafeDownCast(ds))
+    {
+      this->Add(ps->GetPoints() ? ps->GetPoints()->GetData() : nullptr);
+    }
+    this->AddFields(ds->GetPointData());
+    this->AddFields(ds->GetCellData());
+    this->AddFields(ds->GetFieldData());
+  }
+};
+
+// Arrays of this many values and more are scanned block by block over the
+// threads; smaller ones whole, an array per task, in one parallel loop: on
+// ParaView's STDThread backend starting a loop costs more than scanning a
+// small array, and an output has an array or more per partition.
+constexpr vtkIdType BlockScanFrom = vtkIdType(1) << 20;
+
+void FillPending(const std::vector<vtkDataArray*>& arrays, bool parallel)
+{
+  std::vector<vtkDataArray*> whole;
+  for (vtkDataArray* a : arrays)
+  {
+    if (parallel && a->GetNumberOfValues() >= BlockScanFrom)
+    {
+      vtk3ds::FillRangeCaches(a, true);
+    }
+    else
+    {
+      whole.push_back(a);
+    }
+  }
+  auto fill = [&whole](vtkIdType first, vtkIdType last) {
+    for (vtkIdType i = first; i < last; ++i)
+    {
+      vtk3ds::FillRangeCaches(whole[static_cast<size_t>(i)], false);
+    }
+  };
+  if (parallel && whole.size() > 1)
+  {
+    vtkSMPTools::For(0, vtkIdType(whole.size()), 1, fill);
+  }
+  else
+  {
+    fill(0, vtkIdType(whole.size()));
+  }
 }
 }
 
@@ -523,25 +570,24 @@ bool RangeCachesCurrent(vtkDataArray* a)
 
 void FillRangeCaches(vtkDataObject* output, bool parallel)
 {
+  Pending pending;
   if (auto* ds = vtkDataSet::SafeDownCast(output))
   {
-    FillDataSet(ds, parallel);
-    return;
+    pending.AddDataSet(ds);
   }
-  auto* cds = vtkCompositeDataSet::SafeDownCast(output);
-  if (!cds)
+  else if (auto* cds = vtkCompositeDataSet::SafeDownCast(output))
   {
-    return;
-  }
-  FillFields(cds->GetFieldData(), parallel);
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(cds->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    if (auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
+    pending.AddFields(cds->GetFieldData());
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cds->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
     {
-      FillDataSet(ds, parallel);
+      if (auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        pending.AddDataSet(leaf);
+      }
     }
   }
+  FillPending(pending.arrays, parallel);
 }
 }
