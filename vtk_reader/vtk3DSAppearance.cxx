@@ -64,21 +64,51 @@ std::vector<std::string> TextureFiles(const std::vector<lib3dsc::Material>& mats
 namespace
 {
 
-vtkSmartPointer<vtkUnsignedCharArray> ColorsOf(vtkIntArray* index, const std::vector<Rgb8>& colors)
+// Each face's material colour into out (3 per face), over faces [begin, end).
+void ColorFaces(const int* m, vtkIdType begin, vtkIdType end, const std::vector<Rgb8>& colors, unsigned char* rgb)
 {
-  const vtkIdType n = index->GetNumberOfTuples();
-  auto out = NewArray<vtkUnsignedCharArray>("MaterialColor", 3, n);
-  const int* m = index->GetPointer(0);
-  unsigned char* rgb = out->GetPointer(0);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType f = begin; f < end; ++f)
+  for (vtkIdType f = begin; f < end; ++f)
+  {
+    const unsigned char* c =
+      m[f] >= 0 && size_t(m[f]) < colors.size() ? colors[size_t(m[f])].data() : DefaultFaceColor;
+    std::copy(c, c + 3, rgb + 3 * f);
+  }
+}
+
+// Meshes of this many faces and more are coloured in slices over the
+// threads; smaller ones whole, a mesh per task, in one parallel loop (on
+// ParaView's STDThread backend starting a loop costs more than a small
+// mesh's colours).
+constexpr vtkIdType SlicedFrom = vtkIdType(1) << 20;
+
+// The colours of every index array in indexes (3 per face), into colours.
+void ColorsOf(const std::vector<vtkIntArray*>& indexes, const std::vector<Rgb8>& colors,
+  std::vector<vtkSmartPointer<vtkUnsignedCharArray>>& out)
+{
+  std::vector<size_t> whole;
+  for (size_t i = 0; i < indexes.size(); ++i)
+  {
+    const vtkIdType n = indexes[i]->GetNumberOfTuples();
+    out.push_back(NewArray<vtkUnsignedCharArray>("MaterialColor", 3, n));
+    if (n >= SlicedFrom)
     {
-      const unsigned char* c =
-        m[f] >= 0 && size_t(m[f]) < colors.size() ? colors[size_t(m[f])].data() : DefaultFaceColor;
-      std::copy(c, c + 3, rgb + 3 * f);
+      const int* m = indexes[i]->GetPointer(0);
+      unsigned char* rgb = out.back()->GetPointer(0);
+      vtkSMPTools::For(
+        0, n, [&](vtkIdType begin, vtkIdType end) { ColorFaces(m, begin, end, colors, rgb); });
+    }
+    else
+    {
+      whole.push_back(i);
+    }
+  }
+  vtkSMPTools::For(0, vtkIdType(whole.size()), 1, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType w = first; w < last; ++w)
+    {
+      const size_t i = whole[size_t(w)];
+      ColorFaces(indexes[i]->GetPointer(0), 0, indexes[i]->GetNumberOfTuples(), colors, out[i]->GetPointer(0));
     }
   });
-  return out;
 }
 
 // The lowest-numbered material of the faces with a texture file, or -1.
@@ -106,7 +136,9 @@ void AddAppearance(std::vector<vtkSmartPointer<vtkPolyData>>& parts, const Appea
   {
     return;
   }
-  std::map<vtkIntArray*, vtkSmartPointer<vtkUnsignedCharArray>> shared;
+  // The colours of each material index array (a mesh drawn twice shares one), all at once.
+  std::vector<vtkIntArray*> indexes;
+  std::map<vtkIntArray*, size_t> slot;
   for (vtkSmartPointer<vtkPolyData>& part : parts)
   {
     if (!part)
@@ -117,15 +149,27 @@ void AddAppearance(std::vector<vtkSmartPointer<vtkPolyData>>& parts, const Appea
     copy->ShallowCopy(part);
     part = copy;
     auto* index = vtkIntArray::SafeDownCast(part->GetCellData()->GetArray(vtk3ds::names::MaterialIndex));
+    if (look.colors && index && slot.emplace(index, indexes.size()).second)
+    {
+      indexes.push_back(index);
+    }
+  }
+  std::vector<vtkSmartPointer<vtkUnsignedCharArray>> colors;
+  if (look.colors)
+  {
+    ColorsOf(indexes, *look.colors, colors);
+  }
+  for (vtkSmartPointer<vtkPolyData>& part : parts)
+  {
+    if (!part)
+    {
+      continue;
+    }
+    auto* index = vtkIntArray::SafeDownCast(part->GetCellData()->GetArray(vtk3ds::names::MaterialIndex));
     if (look.colors && index)
     {
-      vtkSmartPointer<vtkUnsignedCharArray>& colors = shared[index];
-      if (!colors)
-      {
-        colors = ColorsOf(index, *look.colors);
-      }
       // the active scalars: ParaView's Show (File > Open + Apply) then colours by it
-      part->GetCellData()->SetScalars(colors);
+      part->GetCellData()->SetScalars(colors[slot[index]]);
     }
     if (look.textures)
     {
