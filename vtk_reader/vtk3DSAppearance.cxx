@@ -3,6 +3,7 @@
 
 #include "vtk3DSArrayNames.h"
 #include "vtk3DSArrays.h"
+#include "vtk3DSParallel.h"
 
 #include "vtkCellData.h"
 #include "vtkFieldData.h"
@@ -75,40 +76,24 @@ void ColorFaces(const int* m, vtkIdType begin, vtkIdType end, const std::vector<
   }
 }
 
-// Meshes of this many faces and more are coloured in slices over the
-// threads; smaller ones whole, a mesh per task, in one parallel loop (on
-// ParaView's STDThread backend starting a loop costs more than a small
-// mesh's colours).
-constexpr vtkIdType SlicedFrom = vtkIdType(1) << 20;
-
-// The colours of every index array in indexes (3 per face), into colours.
+// The colours of every index array in indexes (3 per face), into out.
 void ColorsOf(const std::vector<vtkIntArray*>& indexes, const std::vector<Rgb8>& colors,
   std::vector<vtkSmartPointer<vtkUnsignedCharArray>>& out)
 {
-  std::vector<size_t> whole;
-  for (size_t i = 0; i < indexes.size(); ++i)
+  for (vtkIntArray* index : indexes)
   {
-    const vtkIdType n = indexes[i]->GetNumberOfTuples();
-    out.push_back(NewArray<vtkUnsignedCharArray>("MaterialColor", 3, n));
-    if (n >= SlicedFrom)
-    {
-      const int* m = indexes[i]->GetPointer(0);
-      unsigned char* rgb = out.back()->GetPointer(0);
-      vtkSMPTools::For(
-        0, n, [&](vtkIdType begin, vtkIdType end) { ColorFaces(m, begin, end, colors, rgb); });
-    }
-    else
-    {
-      whole.push_back(i);
-    }
+    out.push_back(NewArray<vtkUnsignedCharArray>("MaterialColor", 3, index->GetNumberOfTuples()));
   }
-  vtkSMPTools::For(0, vtkIdType(whole.size()), 1, [&](vtkIdType first, vtkIdType last) {
-    for (vtkIdType w = first; w < last; ++w)
-    {
-      const size_t i = whole[size_t(w)];
-      ColorFaces(indexes[i]->GetPointer(0), 0, indexes[i]->GetNumberOfTuples(), colors, out[i]->GetPointer(0));
-    }
-  });
+  auto faces = [&](size_t i, vtkIdType begin, vtkIdType end) {
+    ColorFaces(indexes[i]->GetPointer(0), begin, end, colors, out[i]->GetPointer(0));
+  };
+  ForEachBySize(
+    indexes.size(), true, [&](size_t i) { return indexes[i]->GetNumberOfTuples(); },
+    [&](size_t i) {
+      vtkSMPTools::For(0, indexes[i]->GetNumberOfTuples(),
+        [&](vtkIdType begin, vtkIdType end) { faces(i, begin, end); });
+    },
+    [&](size_t i) { faces(i, 0, indexes[i]->GetNumberOfTuples()); });
 }
 
 // The lowest-numbered material of the faces with a texture file, or -1.
@@ -137,18 +122,19 @@ void AddAppearance(std::vector<vtkSmartPointer<vtkPolyData>>& parts, const Appea
     return;
   }
   // The colours of each material index array (a mesh drawn twice shares one), all at once.
-  std::vector<vtkIntArray*> indexes;
+  std::vector<vtkIntArray*> indexes, partIndex(parts.size(), nullptr);
   std::map<vtkIntArray*, size_t> slot;
-  for (vtkSmartPointer<vtkPolyData>& part : parts)
+  for (size_t p = 0; p < parts.size(); ++p)
   {
-    if (!part)
+    if (!parts[p])
     {
       continue;
     }
     auto copy = vtkSmartPointer<vtkPolyData>::New();
-    copy->ShallowCopy(part);
-    part = copy;
-    auto* index = vtkIntArray::SafeDownCast(part->GetCellData()->GetArray(vtk3ds::names::MaterialIndex));
+    copy->ShallowCopy(parts[p]);
+    parts[p] = copy;
+    vtkIntArray* index = partIndex[p] =
+      vtkIntArray::SafeDownCast(copy->GetCellData()->GetArray(vtk3ds::names::MaterialIndex));
     if (look.colors && index && slot.emplace(index, indexes.size()).second)
     {
       indexes.push_back(index);
@@ -159,13 +145,14 @@ void AddAppearance(std::vector<vtkSmartPointer<vtkPolyData>>& parts, const Appea
   {
     ColorsOf(indexes, *look.colors, colors);
   }
-  for (vtkSmartPointer<vtkPolyData>& part : parts)
+  for (size_t p = 0; p < parts.size(); ++p)
   {
+    vtkPolyData* part = parts[p];
+    vtkIntArray* index = partIndex[p];
     if (!part)
     {
       continue;
     }
-    auto* index = vtkIntArray::SafeDownCast(part->GetCellData()->GetArray(vtk3ds::names::MaterialIndex));
     if (look.colors && index)
     {
       // the active scalars: ParaView's Show (File > Open + Apply) then colours by it

@@ -16,9 +16,11 @@
 #include "vtkSMP.h"
 #include "vtkSMPTools.h"
 
+#include <cstddef>
 #include <cstring>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace vtk3ds
 {
@@ -39,6 +41,44 @@ void OnEveryCore(int threads, F&& update)
 #endif
   (void)threads;
   update();
+}
+
+// Items of very different sizes (an output's arrays, its meshes): one of
+// BigItem values or more runs alone, big(i) splitting it over the threads;
+// the others go whole, whole(i), an item per task in one vtkSMPTools loop,
+// because on ParaView's STDThread backend starting a loop costs more than a
+// small item's work.  parallel false: every item by whole(i), in order.
+constexpr vtkIdType BigItem = vtkIdType(1) << 20;
+
+template <class Size, class Big, class Whole>
+void ForEachBySize(size_t count, bool parallel, Size size, Big big, Whole whole)
+{
+  std::vector<size_t> small;
+  for (size_t i = 0; i < count; ++i)
+  {
+    if (parallel && size(i) >= BigItem)
+    {
+      big(i);
+    }
+    else
+    {
+      small.push_back(i);
+    }
+  }
+  auto run = [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType k = first; k < last; ++k)
+    {
+      whole(small[size_t(k)]);
+    }
+  };
+  if (parallel && small.size() > 1)
+  {
+    vtkSMPTools::For(0, vtkIdType(small.size()), 1, run);
+  }
+  else
+  {
+    run(0, vtkIdType(small.size()));
+  }
 }
 
 } // namespace vtk3ds

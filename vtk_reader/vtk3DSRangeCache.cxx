@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtk3DSRangeCache.h"
 
+#include "vtk3DSParallel.h"
+
 #include <vtkAOSDataArrayTemplate.h>
 #include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
@@ -509,41 +511,6 @@ struct Pending
   }
 };
 
-// Arrays of this many values and more are scanned block by block over the
-// threads; smaller ones whole, an array per task, in one parallel loop: on
-// ParaView's STDThread backend starting a loop costs more than scanning a
-// small array, and an output has an array or more per partition.
-constexpr vtkIdType BlockScanFrom = vtkIdType(1) << 20;
-
-void FillPending(const std::vector<vtkDataArray*>& arrays, bool parallel)
-{
-  std::vector<vtkDataArray*> whole;
-  for (vtkDataArray* a : arrays)
-  {
-    if (parallel && a->GetNumberOfValues() >= BlockScanFrom)
-    {
-      vtk3ds::FillRangeCaches(a, true);
-    }
-    else
-    {
-      whole.push_back(a);
-    }
-  }
-  auto fill = [&whole](vtkIdType first, vtkIdType last) {
-    for (vtkIdType i = first; i < last; ++i)
-    {
-      vtk3ds::FillRangeCaches(whole[static_cast<size_t>(i)], false);
-    }
-  };
-  if (parallel && whole.size() > 1)
-  {
-    vtkSMPTools::For(0, vtkIdType(whole.size()), 1, fill);
-  }
-  else
-  {
-    fill(0, vtkIdType(whole.size()));
-  }
-}
 }
 
 namespace vtk3ds
@@ -588,6 +555,9 @@ void FillRangeCaches(vtkDataObject* output, bool parallel)
       }
     }
   }
-  FillPending(pending.arrays, parallel);
+  const std::vector<vtkDataArray*>& arrays = pending.arrays;
+  ForEachBySize(
+    arrays.size(), parallel, [&](size_t i) { return arrays[i]->GetNumberOfValues(); },
+    [&](size_t i) { FillRangeCaches(arrays[i], true); }, [&](size_t i) { FillRangeCaches(arrays[i], false); });
 }
 }
