@@ -24,12 +24,16 @@ if(LIB3DSC_BUILD_TESTS)
 endif()
 
 add_subdirectory(lib3dsc)
+# 3dsc before the adapters: their tests are registered only where it is a target.
+if(LIB3DSC_BUILD_TOOLS)
+  add_subdirectory(tools/3dsc)
+endif()
 
 # C++ adapters: the scene layer they share (lib3dsc::cxx), then the VTK reader.
 if(LIB3DSC_BUILD_CXX OR LIB3DSC_BUILD_VTK OR LIB3DSC_BUILD_PARAVIEW OR LIB3DSC_BUILD_OPENMESH
    OR LIB3DSC_BUILD_MESHLAB OR LIB3DSC_BUILD_PYTHON)
   if(NOT TARGET lib3dsc_cxx)
-    add_subdirectory(lib3dsc/cxx)
+    add_subdirectory(scene)
   endif()
 endif()
 if(LIB3DSC_BUILD_VTK)
@@ -37,9 +41,9 @@ if(LIB3DSC_BUILD_VTK)
   add_subdirectory(vtk_importer)  # links vtk_reader's module
   add_subdirectory(vtk_writer)
 endif()
-# ParaView plugin: a sibling of vtk_reader (never its child), as it finds ParaView's own VTK.
+# ParaView plugin: its own folder, as it finds ParaView's own VTK.
 if(LIB3DSC_BUILD_PARAVIEW)
-  add_subdirectory(vtk_reader/paraview)
+  add_subdirectory(paraview)
 endif()
 
 if(LIB3DSC_BUILD_OPENMESH)
@@ -71,6 +75,10 @@ endif()
 # it is; after tests/, whose peer readers (assimp) its tests use.
 if(TARGET lib3dsc_cxx)
   add_subdirectory(gltf)
+endif()
+# The programs 3dsc convert runs: after the glTF exporter and the VTK reader they are built on.
+if(TARGET lib3dsc_cxx)
+  add_subdirectory(tools/convert)
 endif()
 
 # Hardening: the fuzz target's replay tests (any compiler) and libFuzzer

@@ -25,8 +25,8 @@ endfunction()
 
 lib3dsc_bench_exe(gen3ds)
 # its JSON line quotes the path as 3dsc does
-target_sources(gen3ds PRIVATE ${PROJECT_SOURCE_DIR}/lib3dsc/tools/json.c)
-target_include_directories(gen3ds PRIVATE ${PROJECT_SOURCE_DIR}/lib3dsc/tools)
+target_sources(gen3ds PRIVATE ${PROJECT_SOURCE_DIR}/tools/3dsc/json.c)
+target_include_directories(gen3ds PRIVATE ${PROJECT_SOURCE_DIR}/tools/3dsc)
 find_library(LIB3DSC_LIBM m)
 if(LIB3DSC_LIBM)
   target_link_libraries(gen3ds PRIVATE ${LIB3DSC_LIBM})

@@ -33,7 +33,7 @@ for ((i = 1; i <= runs; i++)); do
   LIB3DSC_PV_REPORT=$work/one.json pvbatch "$here/pv_ready.py" && cat "$work/one.json" >> "$work/pvbatch.jsonl"
   ((i <= gui_runs)) || continue
   sleep "$settle"
-  LIB3DSC_PV_REPORT=$work/one.json python3 "$here/../vtk_reader/paraview/tests/with_xvfb.py" \
+  LIB3DSC_PV_REPORT=$work/one.json python3 "$here/../paraview/tests/with_xvfb.py" \
     paraview "--script=$here/pv_ready.py" --exit && cat "$work/one.json" >> "$work/gui.jsonl"
 done
 

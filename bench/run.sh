@@ -45,7 +45,7 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLIB3DSC_BUILD_BENCH
 cmake --build "$build" --target 3dsc gen3ds bench_readsum bench_lib3ds bench_assimp bench_openmesh \
   bench_vtk_reader bench_vtk_importer bench_placement lib3dsc_python lib3dsc
 
-tool=$PWD/$build/lib3dsc/3dsc
+tool=$PWD/$build/bin/3dsc
 gen=$PWD/$build/bench/gen3ds
 readsum=$PWD/$build/bench/bench_readsum
 lib3ds=$PWD/$build/bench/bench_lib3ds

@@ -1,6 +1,6 @@
-# lib3dsc::gltf, glTF 2.0 export from the scene layer (no VTK), and the
-# 3dsc-gltf tool that `3dsc convert IN OUT.gltf|.glb` runs; built with the
-# scene layer.
+# lib3dsc::gltf, glTF 2.0 export from the scene layer (no VTK), which the
+# 3dsc-gltf tool (tools/convert) that `3dsc convert IN OUT.gltf|.glb` runs is
+# built on; built with the scene layer.
 enable_language(CXX)
 
 # By job: the JSON document, the buffer and accessors, meshes, materials and
@@ -13,15 +13,6 @@ target_include_directories(lib3dsc_gltf PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT
 target_link_libraries(lib3dsc_gltf PUBLIC lib3dsc::cxx)
 set_target_properties(lib3dsc_gltf PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_compile_options(lib3dsc_gltf PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
-
-add_executable(3dsc-gltf tools/3dsc_gltf.cpp)
-target_link_libraries(3dsc-gltf PRIVATE lib3dsc::gltf)
-target_compile_options(3dsc-gltf PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
-# next to 3dsc, which execs it
-if(TARGET 3dsc)
-  set_target_properties(3dsc-gltf PROPERTIES RUNTIME_OUTPUT_DIRECTORY "$<TARGET_FILE_DIR:3dsc>")
-endif()
-install(TARGETS 3dsc-gltf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_subdirectory(tests)

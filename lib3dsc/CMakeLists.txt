@@ -35,38 +35,11 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   if(LIB3DSC_WERROR)
     list(APPEND LIB3DSC_CORE_WARNINGS -Werror)
   endif()
+  # the C tools (tools/3dsc) build with the same warnings
+  set(LIB3DSC_CORE_WARNINGS ${LIB3DSC_CORE_WARNINGS} CACHE INTERNAL "warning flags of our C targets")
   target_compile_options(lib3dsc_core PRIVATE ${LIB3DSC_CORE_WARNINGS})
   # The core proper must not depend on a hosted C library.
   set_source_files_properties(${LIB3DSC_CORE_SOURCES} PROPERTIES COMPILE_OPTIONS -ffreestanding)
-endif()
-
-if(LIB3DSC_BUILD_TOOLS)
-  # main.c reads the command line; a file per command on top of feed.c
-  # (input, problems) and json.c; convert_exec.c runs 3dsc-convert (built
-  # with the VTK adapter) or says how to build it; drawn.c counts what the
-  # keyframer draws, for info.
-  add_executable(3dsc
-    tools/main.c
-    tools/info.c
-    tools/drawn.c
-    tools/dump.c
-    tools/validate.c
-    tools/copy.c
-    tools/convert_exec.c
-    tools/feed.c
-    tools/json.c)
-  target_link_libraries(3dsc PRIVATE lib3dsc::core)
-  # feed.c: on Linux a second thread maps the next window's pages while the parser reads
-  find_package(Threads)
-  if(Threads_FOUND)
-    target_link_libraries(3dsc PRIVATE Threads::Threads)
-  endif()
-  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(3dsc PRIVATE ${LIB3DSC_CORE_WARNINGS})
-  endif()
-  # so that an installed 3dsc finds a shared core in its own prefix
-  set_target_properties(3dsc PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-  install(TARGETS 3dsc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 # ---- install: library, headers, CMake package, pkg-config ----

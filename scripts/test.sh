@@ -93,7 +93,7 @@ s390=build/s390x
 cmake -S . -B $s390 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/s390x-linux-gnu.cmake -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build $s390 -j "$jobs"
 qemu="qemu-s390x -L /usr/s390x-linux-gnu"
-wrap $s390/3dsc-qemu "$qemu" "$PWD/$s390/lib3dsc/3dsc"
+wrap $s390/3dsc-qemu "$qemu" "$PWD/$s390/bin/3dsc"
 wrap $s390/firmware-qemu "$qemu" "$PWD/$s390/examples/firmware/firmware_host"
 # scripted tests run target programs themselves: run them through the wrappers
 run_ctest "s390x under qemu" $s390 --output-on-failure -j "$jobs" -E '^(tool:|install:|firmware:)'
@@ -104,7 +104,7 @@ n=0
 while IFS= read -r -d '' f; do
   for cmd in "info --json" dump; do
     # shellcheck disable=SC2086
-    if ! cmp -s <(build/test/lib3dsc/3dsc $cmd "$f" 2>&1; echo "exit $?") \
+    if ! cmp -s <(build/test/bin/3dsc $cmd "$f" 2>&1; echo "exit $?") \
                 <($s390/3dsc-qemu $cmd "$f" 2>&1; echo "exit $?"); then
       echo "s390x and x86-64 differ: 3dsc $cmd $f"; exit 1
     fi
@@ -146,7 +146,7 @@ valgrind $vg_opts build/test/tests/test_feed "${small[@]}" & feed_pid=$!
 # shellcheck disable=SC2086
 valgrind $vg_opts build/test/tests/test_writer "${small_good[@]}"
 wait $feed_pid
-wrap build/test/3dsc-valgrind valgrind "$vg_opts" "$PWD/build/test/lib3dsc/3dsc"
+wrap build/test/3dsc-valgrind valgrind "$vg_opts" "$PWD/build/test/bin/3dsc"
 python3 tests/check_reference.py build/test/3dsc-valgrind data & ref_pid=$!
 python3 tests/check_cli.py build/test/3dsc-valgrind data
 wait $ref_pid

@@ -21,7 +21,7 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   set(lib3dsc_data "${PROJECT_SOURCE_DIR}/data")
   set(work "${CMAKE_CURRENT_BINARY_DIR}/test-work")
   file(MAKE_DIRECTORY "${work}")
-  set(xvfb "${PROJECT_SOURCE_DIR}/vtk_reader/paraview/tests/with_xvfb.py")
+  set(xvfb "${PROJECT_SOURCE_DIR}/paraview/tests/with_xvfb.py")
   set(pyenv "PYTHONPATH=${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}")
   # What the importer makes, without rendering: counts, properties, time.
   add_test(NAME vtk:importer

@@ -1,5 +1,5 @@
 # vtk3DSReader against Debian's VTK 9.1 (libvtk9-dev), as a VTK module with
-# Python wrapping, plus the 3dsc-convert tool, tests and VTK bench harnesses.
+# Python wrapping, plus its tests and VTK bench harnesses.
 # The ParaView plugin compiles the same sources (sources.cmake).
 set(LIB3DSC_VTK_COMPONENTS CommonCore CommonDataModel CommonExecutionModel
   IOXML IOParallelXML IOLegacy IOPLY IOGeometry FiltersCore)
@@ -28,20 +28,6 @@ add_library(lib3dsc::vtk ALIAS VTKReader)
 configure_file(python/lib3dsc_vtk.py "${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}/lib3dsc/vtk.py" COPYONLY)
 install(FILES "${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}/lib3dsc/vtk.py"
   DESTINATION "${lib3dsc_python_dest}/lib3dsc")
-
-# ---- 3dsc-convert: next to 3dsc, which execs it for `3dsc convert` ----
-add_executable(3dsc-convert tools/3dsc_convert.cxx)
-target_link_libraries(3dsc-convert PRIVATE lib3dsc::VTKReader
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
-  VTK::IOXML VTK::IOParallelXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry)
-target_compile_options(3dsc-convert PRIVATE ${LIB3DSC_CXX_WARNINGS})
-vtk_module_autoinit(TARGETS 3dsc-convert MODULES VTK::CommonDataModel VTK::IOXML VTK::IOParallelXML)
-if(TARGET 3dsc)
-  set_target_properties(3dsc-convert PROPERTIES RUNTIME_OUTPUT_DIRECTORY "$<TARGET_FILE_DIR:3dsc>")
-endif()
-set_target_properties(3dsc-convert PROPERTIES
-  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-install(TARGETS 3dsc-convert RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # ---- benchmark harnesses (bench/run.sh), built here where VTK is found ----
 if(LIB3DSC_BUILD_BENCH)
@@ -73,7 +59,7 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_executable(test_vtk3ds_reader tests/test_vtk3ds_reader.cxx)
   target_link_libraries(test_vtk3ds_reader PRIVATE lib3dsc_testkit
     lib3dsc::VTKReader lib3dsc::cxx VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
-  target_include_directories(test_vtk3ds_reader PRIVATE "${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests")
+  target_include_directories(test_vtk3ds_reader PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests")
   target_compile_options(test_vtk3ds_reader PRIVATE ${LIB3DSC_CXX_WARNINGS})
   vtk_module_autoinit(TARGETS test_vtk3ds_reader MODULES VTK::CommonDataModel VTK::CommonExecutionModel)
   add_test(NAME vtk:reader COMMAND test_vtk3ds_reader "${lib3dsc_data}" "${lib3dsc_vtk_work}")
@@ -85,7 +71,7 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_executable(test_range_cache tests/test_range_cache.cxx)
   target_link_libraries(test_range_cache PRIVATE lib3dsc_testkit
     lib3dsc::VTKReader VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
-  target_include_directories(test_range_cache PRIVATE "${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests"
+  target_include_directories(test_range_cache PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests"
     "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_options(test_range_cache PRIVATE ${LIB3DSC_CXX_WARNINGS})
   vtk_module_autoinit(TARGETS test_range_cache MODULES VTK::CommonDataModel VTK::CommonExecutionModel)
@@ -98,7 +84,7 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_executable(test_array_memory tests/test_array_memory.cxx)
   target_link_libraries(test_array_memory PRIVATE lib3dsc_testkit
     lib3dsc::VTKReader lib3dsc::cxx VTK::CommonCore Threads::Threads)
-  target_include_directories(test_array_memory PRIVATE "${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests"
+  target_include_directories(test_array_memory PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests"
     "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_options(test_array_memory PRIVATE ${LIB3DSC_CXX_WARNINGS})
   add_test(NAME vtk:array-memory COMMAND test_array_memory)
@@ -118,7 +104,7 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   target_link_libraries(check_convert PRIVATE lib3dsc_testkit lib3dsc::VTKReader
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
     VTK::IOXML VTK::IOParallelXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry)
-  target_include_directories(check_convert PRIVATE "${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests")
+  target_include_directories(check_convert PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests")
   target_compile_options(check_convert PRIVATE ${LIB3DSC_CXX_WARNINGS})
   vtk_module_autoinit(TARGETS check_convert MODULES VTK::CommonDataModel VTK::IOXML VTK::IOParallelXML)
   if(TARGET 3dsc)

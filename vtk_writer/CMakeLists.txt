@@ -16,7 +16,7 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_executable(test_vtk3ds_writer tests/test_vtk3ds_writer.cxx)
   target_link_libraries(test_vtk3ds_writer PRIVATE lib3dsc_testkit lib3dsc::VTKWriter lib3dsc::VTKReader
     lib3dsc::cxx VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOCore)
-  target_include_directories(test_vtk3ds_writer PRIVATE "${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests")
+  target_include_directories(test_vtk3ds_writer PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests")
   target_compile_options(test_vtk3ds_writer PRIVATE ${LIB3DSC_CXX_WARNINGS})
   vtk_module_autoinit(TARGETS test_vtk3ds_writer MODULES VTK::CommonDataModel VTK::CommonExecutionModel)
   set(writer_tools "")

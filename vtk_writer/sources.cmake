@@ -1,5 +1,5 @@
 # vtk3DSWriter's sources, one definition for the VTK module (vtk_writer/module) and the
-# ParaView plugin's module (vtk_reader/paraview/plugin/reader), which compile them each against
+# ParaView plugin's module (paraview/plugin/reader), which compile them each against
 # their own VTK.  LIB3DSC_VTK_WRITER_CLASS: the class header (wrapped, installed); the other
 # headers are the class's parts, private to it.
 set(_writer_dir "${CMAKE_CURRENT_LIST_DIR}")

@@ -3,7 +3,7 @@
 # package-lock.json, installed by scripts/test.sh into build/npm) and read back
 # by assimp (test-only peer).
 add_executable(test_gltf test_gltf.cpp)
-target_include_directories(test_gltf PRIVATE ${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+target_include_directories(test_gltf PRIVATE ${PROJECT_SOURCE_DIR}/scene/tests ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 target_link_libraries(test_gltf PRIVATE lib3dsc::gltf lib3dsc_testkit)
 target_compile_options(test_gltf PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
 add_test(NAME gltf:unit COMMAND test_gltf ${PROJECT_SOURCE_DIR}/data)

@@ -14,7 +14,7 @@ find_library(LIB3DSC_PEER_ASSIMP NAMES assimp)
 # colours, textures, names, a failed open (no X server needed).
 add_executable(test_ml_plugin test_ml_plugin.cpp)
 target_link_libraries(test_ml_plugin PRIVATE lib3dsc::cxx lib3dsc_meshlab_sdk lib3dsc_testkit)
-target_include_directories(test_ml_plugin PRIVATE "${PROJECT_SOURCE_DIR}/lib3dsc/cxx/tests")
+target_include_directories(test_ml_plugin PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests")
 set_target_properties(test_ml_plugin PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
   BUILD_RPATH "${LIB3DSC_MESHLAB_LIBDIR}")
 target_compile_options(test_ml_plugin PRIVATE ${LIB3DSC_CXX_WARNINGS})
@@ -22,7 +22,7 @@ add_dependencies(test_ml_plugin lib3dsc_meshlab)
 add_test(NAME meshlab:plugin COMMAND test_ml_plugin $<TARGET_FILE:lib3dsc_meshlab> ${PROJECT_SOURCE_DIR}/data)
 set_tests_properties(meshlab:plugin PROPERTIES TIMEOUT 120 ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 
-set(ml_xvfb ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/vtk_reader/paraview/tests/with_xvfb.py)
+set(ml_xvfb ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/paraview/tests/with_xvfb.py)
 set(ml_args --server ${LIB3DSC_MESHLABSERVER} --plugin $<TARGET_FILE:lib3dsc_meshlab>
   --tool $<TARGET_FILE:3dsc> --data ${PROJECT_SOURCE_DIR}/data --work ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(ml_modes convert room stock invalid damaged)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // _info (the record `3dsc info --json` prints: the core's lib3dsc_summary
-// and the CLI's own drawn counter, lib3dsc/tools/drawn.c, compiled in) and
+// and the CLI's own drawn counter, tools/3dsc/drawn.c, compiled in) and
 // _ChunkWalker (the core's parser fed piece by piece; each chunk with its
 // decoded fields, for lib3dsc.iter_chunks).
 #include <cstring>

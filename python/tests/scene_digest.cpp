@@ -11,7 +11,7 @@
 // unsigned integer of its own width, floats by their bits, -0 as 0) of
 // value * (k + 1), modulo 2^64.  The last line: {"lib3ds_comparable": bool},
 // false where a drawing node or an ancestor starts moving after the segment
-// start (lib3ds 1.3's bounds differ there; see cxx/tests/test_scene_placement.cpp).
+// start (lib3ds 1.3's bounds differ there; see scene/tests/test_scene_placement.cpp).
 #include <cstdio>
 #include <cstring>
 #include <string>

@@ -196,7 +196,7 @@ set_tests_properties(paraview:installed PROPERTIES
 add_custom_target(pv-screenshot
   COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${pv_pythonpath}" HWLOC_COMPONENTS=-gl
           ${pv_xvfb} "${pv_pvbatch}" "${pv_scripts}/pv_render.py" "${pv_plugin}" "${pv_scene}"
-          "${PROJECT_SOURCE_DIR}/vtk_reader/paraview/screenshot.png" --camera ${pv_camera}
+          "${PROJECT_SOURCE_DIR}/paraview/screenshot.png" --camera ${pv_camera}
           --size 640 480
   DEPENDS lib3dsc
   VERBATIM)
