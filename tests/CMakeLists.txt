@@ -156,3 +156,10 @@ if(LIB3DSC_BUILD_EXAMPLES AND LIB3DSC_BUILD_TOOLS AND LIB3DSC_HAVE_PEERS)
             $<TARGET_FILE:write_scene> $<TARGET_FILE:3dsc> $<TARGET_FILE:probe_lib3ds>
             $<TARGET_FILE:probe_assimp> ${CMAKE_CURRENT_BINARY_DIR}/example-work)
 endif()
+
+# The include rule of docs/architecture.md over every tracked source file, and
+# the check itself on a planted tree (it must find what is planted).
+add_test(NAME house:includes
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py ${PROJECT_SOURCE_DIR})
+add_test(NAME house:includes:self-test
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py --self-test)
