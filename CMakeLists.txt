@@ -37,8 +37,9 @@ if(LIB3DSC_BUILD_CXX OR LIB3DSC_BUILD_VTK OR LIB3DSC_BUILD_PARAVIEW OR LIB3DSC_B
   endif()
 endif()
 if(LIB3DSC_BUILD_VTK)
+  add_subdirectory(vtk_common)  # what the VTK adapters share, linked into each
   add_subdirectory(vtk_reader)
-  add_subdirectory(vtk_importer)  # links vtk_reader's module
+  add_subdirectory(vtk_importer)
   add_subdirectory(vtk_writer)
 endif()
 # ParaView plugin: its own folder, as it finds ParaView's own VTK.

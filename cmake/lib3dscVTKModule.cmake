@@ -76,7 +76,7 @@ endfunction()
 #   EXPORT_HEADER <header> SOURCES ... CLASS ... PARTS ...): in a module/CMakeLists.txt, the
 # module of one class (vtk_reader/, vtk_writer/): the class headers CLASS (wrapped, installed)
 # with its private PARTS; EXPORT_HEADER installed, not wrapped (no class); DIR on the include
-# path; the scene layer linked in (static, so kept out of the export set); the library named
+# path; the scene layer and vtk_common linked in (static, so kept out of the export set); the library named
 # lib<OUTPUT_NAME>.so and versioned with the project here (vtk_module_build(SOVERSION 0) would
 # take 0 as "none").
 function(lib3dsc_vtk_class_module module)
@@ -87,7 +87,7 @@ function(lib3dsc_vtk_class_module module)
     PRIVATE_HEADERS ${arg_PARTS}
     NOWRAP_HEADERS "${arg_EXPORT_HEADER}")
   vtk_module_include(${module} PUBLIC "$<BUILD_INTERFACE:${arg_DIR}>")
-  vtk_module_link(${module} PRIVATE "$<BUILD_INTERFACE:lib3dsc::cxx>")
+  vtk_module_link(${module} PRIVATE "$<BUILD_INTERFACE:lib3dsc::cxx>" "$<BUILD_INTERFACE:lib3dsc::vtk_common>")
   vtk_module_compile_options(${module} PRIVATE ${LIB3DSC_CXX_WARNINGS})
   set_target_properties(${arg_TARGET} PROPERTIES OUTPUT_NAME ${arg_OUTPUT_NAME}
     VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

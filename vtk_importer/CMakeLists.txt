@@ -1,7 +1,6 @@
 # vtk3DSSceneImporter against Debian's VTK 9.1, as the VTK module
 # lib3dsc::VTKImporter with Python wrapping (lib3dsc.vtk), installed as the
 # find_package(lib3dsc) component vtkimporter; its tests render under Xvfb.
-# Added after vtk_reader/, whose module it links.
 set(LIB3DSC_VTK_COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMath
   IOImport IOImage RenderingCore RenderingOpenGL2)
 include(${PROJECT_SOURCE_DIR}/cmake/lib3dscVTKModule.cmake)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtk3DSImportParts.h"
 
-#include "vtk3DSArrayNames.h" // vtk_reader: the reader's array names
+#include "vtk3DSArrayNames.h" // vtk_common: the reader's array names
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"

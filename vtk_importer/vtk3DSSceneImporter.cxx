@@ -4,7 +4,7 @@
 #include "vtk3DSImportMaterials.h"
 #include "vtk3DSImportParts.h"
 #include "vtk3DSImportViews.h"
-#include "vtk3DSMesh.h"            // vtk_reader: MeshToPolyData
+#include "vtk3DSMesh.h"            // vtk_common: MeshToPolyData
 
 #include "vtkActor.h"
 #include "vtkCamera.h"

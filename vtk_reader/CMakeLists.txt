@@ -69,23 +69,21 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   # The range caches on every array the reader outputs (what spares ParaView
   # recomputing them), against VTK's own computation.
   add_executable(test_range_cache tests/test_range_cache.cxx)
-  target_link_libraries(test_range_cache PRIVATE lib3dsc_testkit
+  target_link_libraries(test_range_cache PRIVATE lib3dsc_testkit lib3dsc::vtk_common
     lib3dsc::VTKReader VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
-  target_include_directories(test_range_cache PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests"
-    "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_include_directories(test_range_cache PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests")
   target_compile_options(test_range_cache PRIVATE ${LIB3DSC_CXX_WARNINGS})
   vtk_module_autoinit(TARGETS test_range_cache MODULES VTK::CommonDataModel VTK::CommonExecutionModel)
   add_test(NAME vtk:range-cache COMMAND test_range_cache "${lib3dsc_data}"
     "${lib3dsc_data}/secondreality/VISU/C/FLY.3DS")
   set_tests_properties(vtk:range-cache PROPERTIES LABELS adapter)
 
-  # The slab memory of the reader's large arrays.
+  # The slab memory of the reader's large arrays (vtk_common).
   find_package(Threads REQUIRED)
   add_executable(test_array_memory tests/test_array_memory.cxx)
   target_link_libraries(test_array_memory PRIVATE lib3dsc_testkit
-    lib3dsc::VTKReader lib3dsc::cxx VTK::CommonCore Threads::Threads)
-  target_include_directories(test_array_memory PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests"
-    "${CMAKE_CURRENT_SOURCE_DIR}")
+    lib3dsc::vtk_common lib3dsc::cxx VTK::CommonCore Threads::Threads)
+  target_include_directories(test_array_memory PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests")
   target_compile_options(test_array_memory PRIVATE ${LIB3DSC_CXX_WARNINGS})
   add_test(NAME vtk:array-memory COMMAND test_array_memory)
   set_tests_properties(vtk:array-memory PROPERTIES LABELS adapter)

@@ -4,10 +4,10 @@
 #ifndef vtk3DSWriterGather_h
 #define vtk3DSWriterGather_h
 
+#include "vtk3DSLeaves.h" // vtk_common: the input's datasets
 #include "vtk3DSWriterScene.h"
 
 #include <string>
-#include <vector>
 
 class vtkDataObject;
 
@@ -20,25 +20,8 @@ struct GatherOptions
   std::string colorArray; // empty: the active cell scalars
 };
 
-// A dataset to write and the name its container gives it (the assembly node's
-// label, else the block's NAME; may be empty: then field data ObjectName).
-struct Leaf
-{
-  vtkDataObject* data;
-  std::string name;
-  // Where it sits in the input: the collection's dataset (the multiblock's leaf, in
-  // order) and its partition; the same on every rank of a distributed input.
-  unsigned block = 0;
-  unsigned partition = 0;
-};
-
-// The input's datasets in writing order with their container names; false
-// for an input of another type.  Gather writes these; the ParaView plugin's
-// parallel writer regroups them, named, before gathering them to one rank.
-bool Leaves(vtkDataObject* input, std::vector<Leaf>& leaves);
-
 // Fills out from input (polydata, partitioned dataset, collection or
-// multiblock).  false with error set when the input cannot be written.
+// multiblock), its Leaves in order.  false with error set when the input cannot be written.
 bool Gather(vtkDataObject* input, const GatherOptions& options, OutScene& out, std::string& error);
 
 } // namespace vtk3dsw

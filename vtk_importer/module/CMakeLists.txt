@@ -1,7 +1,6 @@
 # The module lib3dsc::VTKImporter (library lib3dscVTKImporter): vtk3DSSceneImporter
-# from vtk_importer/.  It builds on vtk_reader's parts (the mesh as polydata, the
-# posed cameras and lights) through lib3dsc::VTKReader, whose build tree puts
-# vtk_reader/ on the include path.
+# from vtk_importer/.  It builds on vtk_common (the mesh as polydata, the reader's
+# array names) and the scene layer (the posed cameras and lights).
 set(importer_dir "${CMAKE_CURRENT_SOURCE_DIR}/..")
 vtk_module_add_module(lib3dsc::VTKImporter
   SOURCES
@@ -15,11 +14,9 @@ vtk_module_add_module(lib3dsc::VTKImporter
     "${importer_dir}/vtk3DSImportParts.h"
     "${importer_dir}/vtk3DSImportViews.h")
 vtk_module_include(lib3dsc::VTKImporter PUBLIC "$<BUILD_INTERFACE:${importer_dir}>")
-# The reader's library (shared, installed beside this one); the scene layer
-# static, linked in, kept out of the export set as the reader keeps it.
-vtk_module_link(lib3dsc::VTKImporter PRIVATE lib3dsc::VTKReader "$<BUILD_INTERFACE:lib3dsc::cxx>")
+# The scene layer and vtk_common, static, linked in, kept out of the export set
+# as the reader keeps them.
+vtk_module_link(lib3dsc::VTKImporter PRIVATE "$<BUILD_INTERFACE:lib3dsc::cxx>" "$<BUILD_INTERFACE:lib3dsc::vtk_common>")
 vtk_module_compile_options(lib3dsc::VTKImporter PRIVATE ${LIB3DSC_CXX_WARNINGS})
-# Installed beside lib3dscVTK.so, which it finds there ($ORIGIN): a program's
-# own runpath does not reach the libraries its libraries need.
 set_target_properties(VTKImporter PROPERTIES OUTPUT_NAME 3dscVTKImporter
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} INSTALL_RPATH "$ORIGIN")
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtk3DSParallelWriter.h"
 
-#include "vtk3DSWriterGather.h"
+#include "vtk3DSLeaves.h" // vtk_common: the input's datasets in writing order
 
 #include "vtkAlgorithm.h"
 #include "vtkDataSet.h"

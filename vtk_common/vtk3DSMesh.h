@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// vtk3DSReader's parts: one mesh of the scene layer as vtkPolyData
+// vtk_common, what the VTK adapters share: one mesh of the scene layer as vtkPolyData
 // (internal, not installed).
 #ifndef vtk3DSMesh_h
 #define vtk3DSMesh_h

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// vtk3DSReader's parts: the points of its output (internal, not installed).
+// vtk_common, what the VTK adapters share: the points of its output (internal, not installed).
 //
 // vtkPoints computes its bounds in a pass of its own, one point at a time:
 // on a 400 MB file 0.64 s, almost all of what ParaView's GetDataInformation()

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// vtk3DSReader's parts: its vtkSMPTools loops on every core (internal, not
+// vtk_common, what the VTK adapters share: its vtkSMPTools loops on every core (internal, not
 // installed).
 //
 // The reader's loops (placing points and normals, filling range caches,

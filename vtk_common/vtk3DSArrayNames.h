@@ -3,7 +3,7 @@
 // writer takes a file's materials, meshes and matrices from them, the
 // importer its face materials): one definition, for the reader that makes
 // them and the readers of its output.  vtk3DSReader.h documents every array.
-// Header only: the writer includes it without linking the reader.
+// Header only.
 #ifndef vtk3DSArrayNames_h
 #define vtk3DSArrayNames_h
 

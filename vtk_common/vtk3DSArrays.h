@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// vtk3DSReader's parts: VTK arrays made from rows of the scene layer's
+// vtk_common, what the VTK adapters share: VTK arrays made from rows of the scene layer's
 // values (internal, not installed).
 #ifndef vtk3DSArrays_h
 #define vtk3DSArrays_h

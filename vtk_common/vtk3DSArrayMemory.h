@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// vtk3DSReader's parts: memory for a read's large output arrays (internal,
+// vtk_common, what the VTK adapters share: memory for a read's large output arrays (internal,
 // not installed).
 //
 // A 400 MB file makes about 700 MB of arrays of a megabyte or so each.
