@@ -180,6 +180,27 @@ int vtk3DSReader::RequestData(
   return status;
 }
 
+// One update's read: what the as-stored or the Keyframer path hands the
+// output's assembly.  Not copyable: scene and share may point into it.
+struct vtk3DSReader::Read
+{
+  Read() = default;
+  Read(const Read&) = delete;
+  void operator=(const Read&) = delete;
+
+  lib3dsc::Scene streamed; // as stored: the file's scene, its meshes not kept
+  const lib3dsc::Scene* scene = &streamed;
+  vtk3ds::Share streamedShare;
+  const vtk3ds::Share* share = &streamedShare;
+  lib3dsc::ReadResult result;
+  std::vector<vtkSmartPointer<vtkPolyData>> parts; // per partitioned dataset, null where this piece has none
+  std::vector<std::string> names;
+  std::vector<std::vector<unsigned>> byNode;
+  vtkSmartPointer<vtkFieldData> materials;
+  bool isPosed = false; // cameras and lights as the keyframer poses them at the time step
+  lib3dsc::PosedCamerasAndLights posed;
+};
+
 int vtk3DSReader::ReadOutput(vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -197,100 +218,113 @@ int vtk3DSReader::ReadOutput(vtkInformationVector* outputVector)
     piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
     pieces = std::max(1, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
   }
-  // As stored: streamed, each mesh converted as it comes and not kept.
-  std::vector<vtkSmartPointer<vtkPolyData>> parts;
-  std::vector<std::string> names;
-  std::vector<std::vector<unsigned>> byNode;
-  lib3dsc::Scene streamed;
-  const lib3dsc::Scene* scene = &streamed;
-  lib3dsc::ReadResult result;
-  lib3dsc::PosedCamerasAndLights posed;
-  bool isPosed = false;
-  vtk3ds::Share streamedShare;
-  const vtk3ds::Share* share = &streamedShare;
-  if (this->Placement == PLACEMENT_AS_STORED)
+  Read read;
+  const bool ok = this->Placement == PLACEMENT_AS_STORED
+    ? this->ReadAsStored(output, piece, pieces, read)
+    : this->ReadPlaced(outInfo, output, piece, pieces, read);
+  if (!ok)
   {
-    lib3dsc::ReadOptions opt;
-    opt.strict = this->Strict;
-    vtk3ds::MeshCollector collect(this->ComputeNormals != 0);
-    opt.on_mesh = [&](lib3dsc::Mesh& m) {
-      const bool kept = pieces == 1 || m.index % unsigned(pieces) == unsigned(piece) || !streamedShare.whole;
-      collect.Store(m.index, kept ? collect.Convert(m) : nullptr);
-    };
-    ++this->NumberOfFileReads;
-    result = vtk3ds::ReadShare(this, this->FileName, piece, pieces, this->NumberOfThreads, streamed, opt,
-      streamedShare, [&] { collect.Meshes().clear(); });
-    const std::vector<vtkSmartPointer<vtkPolyData>>& mine = collect.Meshes();
-    for (const lib3dsc::MeshRef& ref : streamedShare.refs)
-    {
-      names.push_back(lib3dsc::to_utf8(ref.name));
-    }
-    parts.assign(names.size(), nullptr);
-    for (size_t i = 0; i < mine.size() && i < parts.size(); ++i)
-    {
-      if (streamedShare.meshPiece[i] == piece)
-      {
-        parts[i] = mine[i];
-      }
-    }
-  }
-  else
-  {
-    this->UpdateCache(piece, pieces);
-    result = this->Cached->result;
-    share = &this->Cached->share;
-  }
-  if (!result)
-  {
-    output->Initialize();
-    vtkErrorMacro(<< "Cannot read " << this->FileName << ": " << result.message);
-    this->SetErrorCode(result.error.code == LIB3DSC_E_IO ? vtkErrorCode::CannotOpenFileError
-                                                         : vtkErrorCode::FileFormatError);
     return 0;
   }
+  this->AssembleOutput(output, read);
+  this->UpdateProgress(1.0);
+  return 1;
+}
 
-  vtkSmartPointer<vtkFieldData> materials;
-  if (this->Placement == PLACEMENT_AS_STORED)
+bool vtk3DSReader::ReadFailed(vtkPartitionedDataSetCollection* output, const Read& read)
+{
+  output->Initialize();
+  vtkErrorMacro(<< "Cannot read " << this->FileName << ": " << read.result.message);
+  this->SetErrorCode(read.result.error.code == LIB3DSC_E_IO ? vtkErrorCode::CannotOpenFileError
+                                                            : vtkErrorCode::FileFormatError);
+  return false;
+}
+
+bool vtk3DSReader::ReadAsStored(vtkPartitionedDataSetCollection* output, int piece, int pieces, Read& read)
+{
+  // Streamed, each mesh converted as it comes and not kept.
+  lib3dsc::ReadOptions opt;
+  opt.strict = this->Strict;
+  vtk3ds::MeshCollector collect(this->ComputeNormals != 0);
+  vtk3ds::Share& share = read.streamedShare;
+  opt.on_mesh = [&](lib3dsc::Mesh& m) {
+    const bool kept = pieces == 1 || m.index % unsigned(pieces) == unsigned(piece) || !share.whole;
+    collect.Store(m.index, kept ? collect.Convert(m) : nullptr);
+  };
+  ++this->NumberOfFileReads;
+  read.result = vtk3ds::ReadShare(this, this->FileName, piece, pieces, this->NumberOfThreads, read.streamed,
+    opt, share, [&] { collect.Meshes().clear(); });
+  const std::vector<vtkSmartPointer<vtkPolyData>>& mine = collect.Meshes();
+  for (const lib3dsc::MeshRef& ref : share.refs)
   {
-    materials = vtk3ds::MaterialTable(scene->materials);
-    byNode = vtk3ds::MeshesByNode(*scene, names);
+    read.names.push_back(lib3dsc::to_utf8(ref.name));
+  }
+  read.parts.assign(read.names.size(), nullptr);
+  for (size_t i = 0; i < mine.size() && i < read.parts.size(); ++i)
+  {
+    if (share.meshPiece[i] == piece)
+    {
+      read.parts[i] = mine[i];
+    }
+  }
+  if (!read.result)
+  {
+    return this->ReadFailed(output, read);
+  }
+  read.materials = vtk3ds::MaterialTable(read.scene->materials);
+  read.byNode = vtk3ds::MeshesByNode(*read.scene, read.names);
+  return true;
+}
+
+bool vtk3DSReader::ReadPlaced(vtkInformation* outInfo, vtkPartitionedDataSetCollection* output, int piece,
+  int pieces, Read& read)
+{
+  this->UpdateCache(piece, pieces);
+  read.result = this->Cached->result;
+  read.share = &this->Cached->share;
+  if (!read.result)
+  {
+    return this->ReadFailed(output, read);
+  }
+  Cache& c = *this->Cached;
+  read.scene = &c.scene;
+  read.materials = c.materials;
+  lib3dsc::PlaceOptions po;
+  if (c.placer->is_animated() && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    po.frame = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  const lib3dsc::Placement at = c.placer->place(po);
+  const bool stored = read.scene->keyframer.nodes.empty();
+  // The last output's partitions go first, so the arrays only the cache
+  // still holds can be written again.
+  output->Initialize();
+  vtk3ds::Partitions placed;
+  vtk3ds::PlacePartitions(c, at, piece, pieces, placed);
+  read.parts = std::move(placed.parts);
+  read.names = std::move(placed.names);
+  read.byNode = std::move(placed.byNode);
+  if (!stored)
+  {
+    const double t = at.frame;
+    read.posed = lib3dsc::pose_cameras_and_lights(*read.scene, c.cameraLightNodes, c.tree->evaluate(t));
+    read.isPosed = true;
+    for (const std::string& w : at.warnings)
+    {
+      vtkWarningMacro(<< this->FileName << ": " << w);
+    }
   }
   else
   {
-    Cache& c = *this->Cached;
-    scene = &c.scene;
-    materials = c.materials;
-    lib3dsc::PlaceOptions po;
-    if (c.placer->is_animated() && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-    {
-      po.frame = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-    }
-    const lib3dsc::Placement at = c.placer->place(po);
-    const bool stored = scene->keyframer.nodes.empty();
-    // The last output's partitions go first, so the arrays only the cache
-    // still holds can be written again.
-    output->Initialize();
-    vtk3ds::Partitions placed;
-    vtk3ds::PlacePartitions(c, at, piece, pieces, placed);
-    parts = std::move(placed.parts);
-    names = std::move(placed.names);
-    byNode = std::move(placed.byNode);
-    if (!stored)
-    {
-      const double t = at.frame;
-      posed = lib3dsc::pose_cameras_and_lights(*scene, c.cameraLightNodes, c.tree->evaluate(t));
-      isPosed = true;
-      for (const std::string& w : at.warnings)
-      {
-        vtkWarningMacro(<< this->FileName << ": " << w);
-      }
-    }
-    else
-    {
-      byNode = vtk3ds::MeshesByNode(*scene, names);
-    }
+    read.byNode = vtk3ds::MeshesByNode(*read.scene, read.names);
   }
+  return true;
+}
 
+void vtk3DSReader::AssembleOutput(vtkPartitionedDataSetCollection* output, Read& read)
+{
+  const lib3dsc::Scene* scene = read.scene;
+  std::vector<vtkSmartPointer<vtkPolyData>>& parts = read.parts; // dressed in place
   const std::vector<std::string> textureWarnings = Dress(*scene, parts, this->MaterialColors,
     this->ResolveTextures, this->FileName, this->TextureSearchPaths, this->MaterialTextureFiles);
   std::string said;
@@ -315,25 +349,25 @@ int vtk3DSReader::ReadOutput(vtkInformationVector* outputVector)
       if (this->Placement == PLACEMENT_AS_STORED) // the cache's meshes have it already
       {
         vtkFieldData* fd = parts[i]->GetFieldData();
-        for (int a = 0; a < materials->GetNumberOfArrays(); ++a)
+        for (int a = 0; a < read.materials->GetNumberOfArrays(); ++a)
         {
-          fd->AddArray(materials->GetAbstractArray(a));
+          fd->AddArray(read.materials->GetAbstractArray(a));
         }
       }
       pds->SetPartition(0, parts[i]);
     }
     output->SetPartitionedDataSet(unsigned(i), pds);
-    output->GetMetaData(unsigned(i))->Set(vtkCompositeDataSet::NAME(), names[i].c_str());
+    output->GetMetaData(unsigned(i))->Set(vtkCompositeDataSet::NAME(), read.names[i].c_str());
   }
   vtkNew<vtkDataAssembly> assembly;
-  vtk3ds::BuildAssembly(assembly, *scene, names, byNode);
+  vtk3ds::BuildAssembly(assembly, *scene, read.names, read.byNode);
   output->SetDataAssembly(assembly);
 
   vtkNew<vtkFieldData> fd;
-  fd->ShallowCopy(materials);
-  if (isPosed)
+  fd->ShallowCopy(read.materials);
+  if (read.isPosed)
   {
-    vtk3ds::AddPosedArrays(fd, *scene, posed);
+    vtk3ds::AddPosedArrays(fd, *scene, read.posed);
   }
   else
   {
@@ -342,7 +376,7 @@ int vtk3DSReader::ReadOutput(vtkInformationVector* outputVector)
   // What this piece's read took (an index pass, when there was one, not counted).
   auto bytesRead = vtkSmartPointer<vtkTypeUInt64Array>::New();
   bytesRead->SetName("BytesRead");
-  bytesRead->InsertNextValue(share->bytesRead);
+  bytesRead->InsertNextValue(read.share->bytesRead);
   fd->AddArray(bytesRead);
   output->SetFieldData(fd);
   // last: the caches hold only while no array changes
@@ -353,8 +387,6 @@ int vtk3DSReader::ReadOutput(vtkInformationVector* outputVector)
     vtkWarningMacro(<< this->FileName << ": " << scene->warning_count << " warning(s), the first: "
                     << scene->warnings.front());
   }
-  this->UpdateProgress(1.0);
-  return 1;
 }
 
 void vtk3DSReader::AddTextureSearchPath(const char* folder)

@@ -231,6 +231,15 @@ protected:
 
 private:
   int ReadOutput(vtkInformationVector* outputVector); // RequestData's work
+  // ReadOutput's parts: the file read as stored (streamed) or through the
+  // Keyframer cache, each false (error set, output emptied) when it cannot be
+  // read; then the output assembled from what either read.
+  struct Read;
+  bool ReadAsStored(vtkPartitionedDataSetCollection* output, int piece, int pieces, Read& read);
+  bool ReadPlaced(vtkInformation* outInfo, vtkPartitionedDataSetCollection* output, int piece, int pieces,
+    Read& read);
+  bool ReadFailed(vtkPartitionedDataSetCollection* output, const Read& read); // no output, the error
+  void AssembleOutput(vtkPartitionedDataSetCollection* output, Read& read);
   vtk3DSReader(const vtk3DSReader&) = delete;
   void operator=(const vtk3DSReader&) = delete;
 
