@@ -6,11 +6,11 @@ enable_language(CXX)
 # keyframer (tracks and their splines; the node tree and matrices), placement and the
 # posing of cameras and lights;
 # reading a share: the seekable file, the index pass, rank assignment, decoding chosen objects;
-# the string rule and the texture lookup rule every adapter follows.
+# the string rule and the texture lookup rule every adapter follows; the AVX2 check.
 add_library(lib3dsc_cxx STATIC src/scene.cpp src/builder.cpp src/sources.cpp src/normals.cpp
   src/keyframer.cpp src/keyframer_tracks.cpp src/placement.cpp src/posing.cpp
   src/seekable_file.cpp src/index.cpp src/ranks.cpp src/objects.cpp
-  src/text.cpp src/texture.cpp)
+  src/text.cpp src/texture.cpp src/cpu.cpp)
 add_library(lib3dsc::cxx ALIAS lib3dsc_cxx)
 target_include_directories(lib3dsc_cxx PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -23,11 +23,9 @@
 #include <vtkType.h>
 #include <vtkTypeTraits.h>
 
+#include <lib3dsc/cpu.hpp>
+
 #include <algorithm>
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define RANGE_X86_AVX2 1
-#include <immintrin.h>
-#endif
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -181,12 +179,12 @@ double FirstZero(const float* v, vtkIdType begin, vtkIdType end, int c)
   return 0.0;
 }
 
-#ifdef RANGE_X86_AVX2
+#ifdef LIB3DSC_X86_AVX2
 // Float triples 4 at a time, x, y and z each in a vector: their min, max,
 // bad sum and squared norms' min and max (as ScanFiniteFloat's lanes keep
 // them) into lane 0 of lo, hi, bad, nlo and nhi.  Returns the tuples it
 // took (a multiple of 4).
-__attribute__((target("avx2"))) vtkIdType ScanTriplesAvx2(
+LIB3DSC_AVX2 vtkIdType ScanTriplesAvx2(
   const float* v, vtkIdType begin, vtkIdType end, float* lo, float* hi, float* bad, double* nlo, double* nhi)
 {
   const float inf = std::numeric_limits<float>::infinity();
@@ -201,9 +199,8 @@ __attribute__((target("avx2"))) vtkIdType ScanTriplesAvx2(
   vtkIdType t = begin;
   for (; t + 4 <= end; t += 4)
   {
-    const float* p = v + 3 * t;
-    const __m128 f[3] = { _mm_setr_ps(p[0], p[3], p[6], p[9]), _mm_setr_ps(p[1], p[4], p[7], p[10]),
-      _mm_setr_ps(p[2], p[5], p[8], p[11]) };
+    __m128 f[3];
+    lib3dsc::load_triples4(v + 3 * t, f);
     const __m256d x = _mm256_cvtps_pd(f[0]), y = _mm256_cvtps_pd(f[1]), z = _mm256_cvtps_pd(f[2]);
     const __m256d squared =
       _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y)), _mm256_mul_pd(z, z));
@@ -266,8 +263,8 @@ bool ScanFiniteFloat(const float* v, vtkIdType begin, vtkIdType end, Ranges& r)
     nhi[j] = -double(inf);
   }
   vtkIdType t = begin;
-#ifdef RANGE_X86_AVX2
-  if (NC == 3 && __builtin_cpu_supports("avx2"))
+#ifdef LIB3DSC_X86_AVX2
+  if (NC == 3 && lib3dsc::cpu_has_avx2())
   {
     t += ScanTriplesAvx2(v, begin, end, lo, hi, bad, nlo, nhi);
   }
@@ -348,7 +345,7 @@ bool ScanFiniteFloat(const float* v, vtkIdType begin, vtkIdType end, Ranges& r)
 // CPU, and the loader picks one; triples take ScanTriplesAvx2 on AVX2.  No
 // FMA, and the squared norms get Scan's operations in its order: the
 // results are the same bit for bit on every CPU.
-#ifdef RANGE_X86_AVX2
+#ifdef LIB3DSC_X86_AVX2
 #define VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define VECTOR_CLONES

@@ -2,6 +2,7 @@
 // Placement: which node draws which mesh, where, at a time (contract in
 // placement.hpp).  The node tree and track math are keyframer*.cpp's.
 #include "lib3dsc/placement.hpp"
+#include "lib3dsc/cpu.hpp"
 
 #include <cmath>
 #include <map>
@@ -111,14 +112,10 @@ Placement Placer::place(const PlaceOptions &opt) const
     return out;
 }
 
-// On x86-64 with GCC, points and normals also have 4-lane AVX2 loops, taken
+// On x86-64 with GCC (LIB3DSC_X86_AVX2), points and normals also have 4-lane AVX2 loops, taken
 // at run time where the CPU has AVX2 (points 1.8x, normals 1.9x faster).  They
 // use no FMA, and each value gets the scalar code's operations in its
 // order: the results are the same bit for bit on every CPU.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define LIB3DSC_X86_AVX2 1
-#include <immintrin.h>
-#endif
 
 namespace {
 
@@ -145,14 +142,15 @@ struct Triples4 {
     __m256d x, y, z;
 };
 
-__attribute__((target("avx2"))) inline Triples4 load4(const float *p)
+LIB3DSC_AVX2 inline Triples4 load4(const float *p)
 {
-    return {_mm256_cvtps_pd(_mm_setr_ps(p[0], p[3], p[6], p[9])), _mm256_cvtps_pd(_mm_setr_ps(p[1], p[4], p[7], p[10])),
-            _mm256_cvtps_pd(_mm_setr_ps(p[2], p[5], p[8], p[11]))};
+    __m128 f[3];
+    lib3dsc::load_triples4(p, f);
+    return {_mm256_cvtps_pd(f[0]), _mm256_cvtps_pd(f[1]), _mm256_cvtps_pd(f[2])};
 }
 
 // rows[r] holds coordinate r of the 4 triples
-__attribute__((target("avx2"))) inline void store4(const __m128 rows[3], float *q)
+LIB3DSC_AVX2 inline void store4(const __m128 rows[3], float *q)
 {
     alignas(16) float f[3][4];
     for (size_t r = 0; r < 3; ++r)
@@ -166,7 +164,7 @@ __attribute__((target("avx2"))) inline void store4(const __m128 rows[3], float *
 
 // place_point on 4 points at a time.  Returns how many it placed (a
 // multiple of 4).
-__attribute__((target("avx2"))) size_t place_points_avx2(const float *p, size_t count, const Mat4 &t, float *out)
+LIB3DSC_AVX2 size_t place_points_avx2(const float *p, size_t count, const Mat4 &t, float *out)
 {
     __m256d m[12];   // m[4 * r + c]: t[4 * r + c] in every lane
     for (size_t i = 0; i < 12; ++i)
@@ -188,7 +186,7 @@ __attribute__((target("avx2"))) size_t place_points_avx2(const float *p, size_t 
 // place_normal on 4 normals at a time, x, y and z each in a vector of 4
 // doubles; a zero or NaN length masks the quotients to +0.  Returns how many
 // it placed (a multiple of 4).
-__attribute__((target("avx2"))) size_t place_normals_avx2(const float *n, size_t count, const Mat4 &inv, float *out)
+LIB3DSC_AVX2 size_t place_normals_avx2(const float *n, size_t count, const Mat4 &inv, float *out)
 {
     __m256d m[9];   // m[3 * c + r]: inv[4 * c + r] in every lane
     for (size_t c = 0; c < 3; ++c)
@@ -224,12 +222,8 @@ using OneTriple = void (*)(const float *, const Mat4 &, float *);
 void place_each(const float *in, size_t count, const Mat4 &m, float *out, WideLoop wide, OneTriple one)
 {
     size_t k = 0;
-#ifdef LIB3DSC_X86_AVX2
-    if (wide && __builtin_cpu_supports("avx2"))
+    if (wide && cpu_has_avx2())  // wide is null without LIB3DSC_X86_AVX2
         k = wide(in, count, m, out);
-#else
-    (void)wide;
-#endif
     for (; k < count; ++k)
         one(in + 3 * k, m, out + 3 * k);
 }
