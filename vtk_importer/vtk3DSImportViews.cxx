@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtk3DSImportViews.h"
 
+#include "lib3dsc/posing.hpp"
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace vtk3ds
@@ -24,16 +27,14 @@ void SetCamera(vtkCamera* cam, const lib3dsc::Camera& c, double viewAngle)
   const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
   cam->SetPosition(p[0], p[1], p[2]);
   // A camera at its target looks down -Z (3D Studio's default direction is undefined there).
+  const std::array<double, 3> view = len == 0 ? std::array<double, 3>{ { 0, 0, -1 } }
+                                              : std::array<double, 3>{ { d[0], d[1], d[2] } };
   if (len > 0)
     cam->SetFocalPoint(t[0], t[1], t[2]);
   else
     cam->SetFocalPoint(p[0], p[1], p[2] - 1.0);
-  // Z is up in 3D Studio; looking straight up or down, Y is.
-  const bool vertical = len > 0 && std::abs(d[2]) > 0.999999 * len;
-  if (vertical || len == 0)
-    cam->SetViewUp(0, 1, 0);
-  else
-    cam->SetViewUp(0, 0, 1);
+  const std::array<double, 3> up = lib3dsc::view_up(view); // Z, or Y looking straight up or down
+  cam->SetViewUp(up[0], up[1], up[2]);
   cam->OrthogonalizeViewUp();
   // 3DS roll turns the up vector towards the camera's left (lib3ds 1.3's
   // lib3ds_matrix_camera): vtkCamera::Roll turns it the other way.

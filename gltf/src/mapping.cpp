@@ -2,6 +2,7 @@
 // The mapping decisions of gltf.hpp: lens to field of view, spot cones,
 // texture transforms, materials, camera orientation.
 #include "lib3dsc/gltf.hpp"
+#include "lib3dsc/posing.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,19 +13,21 @@ namespace gltf {
 namespace {
 constexpr double pi = 3.14159265358979323846;
 double radians(double deg) { return deg * pi / 180.0; }
+// glTF needs an angle where a camera has none (posing.hpp's NaN fov, a lens of 0 or less).
+constexpr double fallback_hfov_deg = 45.0;
 double clamp01(double x) { return std::isfinite(x) ? std::min(1.0, std::max(0.0, x)) : 0.0; }
 }  // namespace
 
 double horizontal_fov_deg(double lens_mm)
 {
     if (!(lens_mm > 0) || !std::isfinite(lens_mm))
-        return 45.0;
+        return fallback_hfov_deg;
     return camera_fov_of_lens(lens_mm);  // the scene layer's rule
 }
 
 double yfov_from_horizontal(double hfov_deg)
 {
-    double h = std::min(179.0, std::max(0.01, std::isfinite(hfov_deg) ? hfov_deg : 45.0));
+    double h = std::min(179.0, std::max(0.01, std::isfinite(hfov_deg) ? hfov_deg : fallback_hfov_deg));
     return 2.0 * std::atan(std::tan(radians(h) / 2.0) / camera_aspect);
 }
 
@@ -92,7 +95,7 @@ Mat4 look_at(const V3 &eye, const V3 &target, double roll_deg)
     V3 f = sub(target, eye);
     double fl = length(f);
     f = fl > 0 && std::isfinite(fl) ? scaled(f, 1.0 / fl) : V3{{0, 1, 0}};   // 3DS's front view looks along +Y
-    V3 up_ref = std::fabs(f[2]) > 0.999999 ? V3{{0, 1, 0}} : V3{{0, 0, 1}};
+    V3 up_ref = view_up(f);  // the scene layer's rule (lib3dsc/posing.hpp)
     V3 r = cross(f, up_ref);
     r = scaled(r, 1.0 / length(r));
     V3 u = cross(r, f);

@@ -10,13 +10,10 @@ namespace gltf {
 
 namespace {
 
-std::array<double, 3> origin_of(const Mat4 &world) { return {{world[3], world[7], world[11]}}; }
-std::array<double, 3> vec(const Vec3 &v) { return {{double(v[0]), double(v[1]), double(v[2])}}; }
-
 Trs rigid(const Mat4 &m)
 {
     Trs t;
-    t.translation = origin_of(m);
+    t.translation = {{m[3], m[7], m[11]}};
     t.rotation = matrix_rotation(m);
     return t;
 }
@@ -28,43 +25,27 @@ Poser::Poser(const Scene &scene, const KeyframerTree &tree)
 {
 }
 
+// Where the scene layer poses them (lib3dsc/posing.hpp), in double precision.
 Mat4 Poser::camera_matrix(size_t c, const std::vector<NodePose> &poses) const
 {
-    const Camera &cam = scene_.cameras[c];
-    std::array<double, 3> eye = vec(cam.position), target = vec(cam.target);
-    double roll = cam.roll;
-    if (links_.camera[c] >= 0) {
-        const NodePose &p = poses[size_t(links_.camera[c])];
-        eye = origin_of(p.world);
-        if (p.roll)
-            roll = *p.roll;
-    }
-    if (links_.camera_target[c] >= 0)
-        target = origin_of(poses[size_t(links_.camera_target[c])].world);
-    return look_at(eye, target, roll);
+    const PosedCamera cam = pose_camera(scene_, links_, poses, c);
+    return look_at(cam.position, cam.target, cam.roll);
 }
 
 Mat4 Poser::light_matrix(size_t l, const std::vector<NodePose> &poses) const
 {
-    const Light &light = scene_.lights[l];
-    std::array<double, 3> eye = vec(light.position), target = vec(light.target);
-    if (links_.light[l] >= 0)
-        eye = origin_of(poses[size_t(links_.light[l])].world);
-    if (links_.light_target[l] >= 0)
-        target = origin_of(poses[size_t(links_.light_target[l])].world);
-    if (!light.spot) {
+    const PosedLight light = pose_light(scene_, links_, poses, l);
+    if (!scene_.lights[l].spot) {
         Mat4 m = mat4_identity();
-        m[3] = eye[0], m[7] = eye[1], m[11] = eye[2];
+        m[3] = light.position[0], m[7] = light.position[1], m[11] = light.position[2];
         return m;
     }
-    return look_at(eye, target, 0.0);
+    return look_at(light.position, light.target, 0.0);
 }
 
 double Poser::camera_hfov(size_t c, const std::vector<NodePose> &poses) const
 {
-    if (links_.camera[c] >= 0 && poses[size_t(links_.camera[c])].fov)
-        return *poses[size_t(links_.camera[c])].fov;
-    return horizontal_fov_deg(scene_.cameras[c].lens);
+    return pose_camera(scene_, links_, poses, c).fov;
 }
 
 std::vector<Trs> Poser::at(const std::vector<Driven> &driven, double t) const

@@ -38,7 +38,8 @@ public:
     Poser(const Scene &scene, const KeyframerTree &tree);
     // The TRS of each driven node at frame t, in order.
     std::vector<Trs> at(const std::vector<Driven> &driven, double t) const;
-    // A camera's horizontal field of view at t (FOV track, else the lens), degrees.
+    // A camera's horizontal field of view at t, degrees: PosedCamera::fov
+    // (NaN where it has none; yfov_from_horizontal writes 45 degrees then).
     double camera_hfov(size_t camera, const std::vector<NodePose> &poses) const;
     std::vector<NodePose> poses(double t) const { return tree_.evaluate(t); }
     const CameraLightNodes &links() const { return links_; }

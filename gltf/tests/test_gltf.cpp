@@ -208,6 +208,22 @@ void check_small_scene()
     t3::check_eq(total, glb.size(), "GLB length field");
 }
 
+// A camera's angle is the scene layer's PosedCamera::fov: with no angle (NaN,
+// a lens of 0) glTF writes 45 degrees; an infinite lens is 2400 / lens = 0
+// degrees, written as the narrowest yfov (0.01 degrees), as CameraFOVs gives 0.
+void check_lensless_cameras()
+{
+    Scene s = small_scene();
+    s.cameras[0].lens = 0;
+    gltf::Export e = gltf::export_scene(s, "mem/none.3ds", "out.gltf");
+    t3::check_near(number_after(e.json, "\"perspective\"", "yfov"), 2 * std::atan(0.75 * std::tan(22.5 * pi / 180)),
+                   1e-12, "lens 0: yfov from 45 degrees");
+    s.cameras[0].lens = std::numeric_limits<float>::infinity();
+    e = gltf::export_scene(s, "mem/none.3ds", "out.gltf");
+    t3::check_near(number_after(e.json, "\"perspective\"", "yfov"), 2 * std::atan(0.75 * std::tan(0.005 * pi / 180)),
+                   1e-12, "an infinite lens: 0 degrees, the narrowest yfov");
+}
+
 // RotatingCube.3DS at frame 37: the node's rotation is the keyframer's.
 void check_data_file(const std::string &data)
 {
@@ -329,6 +345,7 @@ int main(int argc, char **argv)
     }
     check_mappings();
     check_small_scene();
+    check_lensless_cameras();
     check_data_file(argv[1]);
     check_lens_rule(argv[1]);
     return t3::finish("gltf");

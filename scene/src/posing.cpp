@@ -2,6 +2,7 @@
 // Cameras and lights as the keyframer poses them (the rule is in posing.hpp).
 #include "lib3dsc/posing.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace lib3dsc {
@@ -21,9 +22,13 @@ const NodePose *pose_of(const std::vector<NodePose> &poses, int32_t node)
     return node >= 0 && size_t(node) < poses.size() ? &poses[size_t(node)] : nullptr;
 }
 
-Vec3 origin_of(const NodePose &p)
+std::array<double, 3> origin_of(const NodePose &p) { return {{p.world[3], p.world[7], p.world[11]}}; }
+std::array<double, 3> doubles(const Vec3 &v) { return {{double(v[0]), double(v[1]), double(v[2])}}; }
+Vec3 floats(const std::array<double, 3> &v) { return {{float(v[0]), float(v[1]), float(v[2])}}; }
+
+const NodePose *node_pose(const std::vector<NodePose> &poses, const std::vector<int32_t> &nodes, size_t i)
 {
-    return {{float(p.world[3]), float(p.world[7]), float(p.world[11])}};
+    return i < nodes.size() ? pose_of(poses, nodes[i]) : nullptr;
 }
 
 }  // namespace
@@ -43,47 +48,96 @@ CameraLightNodes camera_light_nodes(const Scene &scene)
     return n;
 }
 
+PosedCamera pose_camera(const Scene &scene, const CameraLightNodes &nodes, const std::vector<NodePose> &poses,
+                        size_t camera)
+{
+    const Camera &cam = scene.cameras[camera];
+    PosedCamera out;
+    out.position = doubles(cam.position);
+    out.target = doubles(cam.target);
+    out.roll = double(cam.roll);
+    out.lens = double(cam.lens);
+    out.fov = camera_fov_of_lens(out.lens);
+    if (const NodePose *p = node_pose(poses, nodes.camera, camera)) {
+        out.position = origin_of(*p);
+        if (p->roll)
+            out.roll = *p->roll;
+        if (p->fov) {
+            out.fov = *p->fov;
+            out.lens = camera_lens_of_fov(out.fov);
+        }
+        out.hidden = p->hidden;
+    }
+    if (const NodePose *p = node_pose(poses, nodes.camera_target, camera))
+        out.target = origin_of(*p);
+    return out;
+}
+
+PosedLight pose_light(const Scene &scene, const CameraLightNodes &nodes, const std::vector<NodePose> &poses,
+                      size_t light)
+{
+    const Light &l = scene.lights[light];
+    PosedLight out;
+    out.position = doubles(l.position);
+    out.target = doubles(l.target);
+    out.color = doubles(l.color);
+    out.hotspot = double(l.hotspot);
+    out.falloff = double(l.falloff);
+    if (const NodePose *p = node_pose(poses, nodes.light, light)) {
+        out.position = origin_of(*p);
+        if (p->color)
+            out.color = *p->color;
+        if (p->hotspot)
+            out.hotspot = *p->hotspot;
+        if (p->falloff)
+            out.falloff = *p->falloff;
+        out.hidden = p->hidden;
+    }
+    if (const NodePose *p = node_pose(poses, nodes.light_target, light))
+        out.target = origin_of(*p);
+    return out;
+}
+
 PosedCamerasAndLights pose_cameras_and_lights(const Scene &scene, const CameraLightNodes &nodes,
                                               const std::vector<NodePose> &poses)
 {
     PosedCamerasAndLights out;
     out.cameras = scene.cameras;
     out.lights = scene.lights;
-    out.camera_hidden.assign(out.cameras.size(), false);
-    out.light_hidden.assign(out.lights.size(), false);
     for (size_t c = 0; c < out.cameras.size(); ++c) {
+        const PosedCamera p = pose_camera(scene, nodes, poses, c);
         Camera &cam = out.cameras[c];
-        double fov = camera_fov_of_lens(double(cam.lens));
-        if (const NodePose *p = c < nodes.camera.size() ? pose_of(poses, nodes.camera[c]) : nullptr) {
-            cam.position = origin_of(*p);
-            if (p->roll)
-                cam.roll = float(*p->roll);
-            if (p->fov) {
-                fov = *p->fov;
-                cam.lens = float(camera_lens_of_fov(fov));
-            }
-            out.camera_hidden[c] = p->hidden;
+        if (node_pose(poses, nodes.camera, c)) {  // else as stored, bit for bit
+            cam.position = floats(p.position);
+            cam.roll = float(p.roll);
+            cam.lens = float(p.lens);
         }
-        if (const NodePose *p = c < nodes.camera_target.size() ? pose_of(poses, nodes.camera_target[c]) : nullptr)
-            cam.target = origin_of(*p);
-        out.camera_fov.push_back(fov);
+        if (node_pose(poses, nodes.camera_target, c))
+            cam.target = floats(p.target);
+        out.camera_fov.push_back(p.fov);
+        out.camera_hidden.push_back(p.hidden);
     }
     for (size_t l = 0; l < out.lights.size(); ++l) {
+        const PosedLight p = pose_light(scene, nodes, poses, l);
         Light &light = out.lights[l];
-        if (const NodePose *p = l < nodes.light.size() ? pose_of(poses, nodes.light[l]) : nullptr) {
-            light.position = origin_of(*p);
-            if (p->color)
-                light.color = {{float((*p->color)[0]), float((*p->color)[1]), float((*p->color)[2])}};
-            if (p->hotspot)
-                light.hotspot = float(*p->hotspot);
-            if (p->falloff)
-                light.falloff = float(*p->falloff);
-            out.light_hidden[l] = p->hidden;
+        if (node_pose(poses, nodes.light, l)) {
+            light.position = floats(p.position);
+            light.color = floats(p.color);
+            light.hotspot = float(p.hotspot);
+            light.falloff = float(p.falloff);
         }
-        if (const NodePose *p = l < nodes.light_target.size() ? pose_of(poses, nodes.light_target[l]) : nullptr)
-            light.target = origin_of(*p);
+        if (node_pose(poses, nodes.light_target, l))
+            light.target = floats(p.target);
+        out.light_hidden.push_back(p.hidden);
     }
     return out;
+}
+
+std::array<double, 3> view_up(const std::array<double, 3> &d)
+{
+    const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    const bool vertical = len > 0 && std::fabs(d[2]) > 0.999999 * len;
+    return vertical ? std::array<double, 3>{{0, 1, 0}} : std::array<double, 3>{{0, 0, 1}};
 }
 
 }  // namespace lib3dsc

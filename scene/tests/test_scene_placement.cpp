@@ -8,6 +8,7 @@
 // posing.hpp's cameras and lights on a hand-built keyframer.
 //
 //     test_scene_placement DATA_DIR
+#include <lib3dsc/cpu.hpp>
 #include <lib3dsc/lib3dsc_stdio.h>
 #include <lib3dsc/placement.hpp>
 #include <lib3dsc/posing.hpp>
@@ -428,6 +429,68 @@ void posing()
               "posing: Spot's colour and cone tracks");
     t3::check(at.light_hidden[0] && !at.light_hidden[1] && !at.camera_hidden[0], "posing: Spot hidden by its hide track");
     t3::check(at.lights[1].position == Vec3{{0, 0, 5}}, "posing: Omni at its node");
+
+    // The same in double precision (glTF export's): pose_camera, pose_light.
+    const std::vector<NodePose> poses = tree.evaluate(0);
+    const PosedCamera c0 = pose_camera(scene, nodes, poses, 0);
+    t3::check(c0.position == std::array<double, 3>{{1, 2, 3}} && c0.target == std::array<double, 3>{{4, 5, 6}},
+              "pose_camera: Cam at its nodes");
+    t3::check(c0.roll == 30 && c0.fov == 60 && c0.lens == 40 && !c0.hidden, "pose_camera: Cam's tracks, lens 2400 / 60");
+    const PosedCamera c1 = pose_camera(scene, nodes, poses, 1);
+    t3::check(c1.position == std::array<double, 3>{{1, 1, 1}} && c1.lens == 35, "pose_camera: Still as stored");
+    t3::check_near(c1.fov, 2400.0 / 35.0, 0, "pose_camera: Still's FOV from its lens");
+    const PosedLight l0 = pose_light(scene, nodes, poses, 0);
+    t3::check(l0.position == std::array<double, 3>{{7, 8, 9}} && l0.target == std::array<double, 3>{{-1, -2, -3}},
+              "pose_light: Spot at its nodes");
+    t3::check(l0.color == std::array<double, 3>{{1, 0, 0.5}} && l0.hotspot == 20 && l0.falloff == 40 && l0.hidden,
+              "pose_light: Spot's colour, cone and hide tracks");
+
+    // A lens of 0 gives no angle (NaN, which glTF writes as 45 degrees); a FOV track gives one.
+    Scene lensless;
+    lensless.cameras.resize(1);
+    lensless.cameras[0].name = "Zero";
+    const CameraLightNodes none = camera_light_nodes(lensless);
+    t3::check(std::isnan(pose_camera(lensless, none, {}, 0).fov), "pose_camera: lens 0, no track: NaN fov");
+    t3::check(std::isnan(pose_cameras_and_lights(lensless, none, {}).camera_fov[0]),
+              "pose_cameras_and_lights: lens 0, no track: NaN fov");
+    NodePose tracked;
+    tracked.fov = 45.0;
+    const CameraLightNodes byNode0{{0}, {-1}, {}, {}};
+    const PosedCamera z = pose_camera(lensless, byNode0, {tracked}, 0);
+    t3::check(z.fov == 45 && std::fabs(z.lens - 2400.0 / 45) < 1e-12, "pose_camera: lens 0 with a FOV track: the track's");
+}
+
+// The up vector of a view, before roll (the VTK importer's cameras, glTF's look_at).
+void view_up_rule()
+{
+    using V = std::array<double, 3>;
+    const V z{{0, 0, 1}}, y{{0, 1, 0}};
+    t3::check(view_up(V{{1, 2, 0}}) == z, "view_up: a level view: Z");
+    t3::check(view_up(V{{0.01, 0, 1}}) == z, "view_up: 0.57 degrees off vertical: still Z");
+    t3::check(view_up(V{{0, 0, -5}}) == y, "view_up: straight down: Y");
+    t3::check(view_up(V{{1e-4, 0, 2e4}}) == y, "view_up: within 0.999999 of straight up: Y");
+    t3::check(view_up(V{{0, 0, 0}}) == z, "view_up: no direction: Z");
+    t3::check(view_up(V{{NAN, 0, 1}}) == z, "view_up: a NaN direction: Z");
+}
+
+// The AVX2 guard and its check (lib3dsc/cpu.hpp): the CPU's answer, or false without the guard.
+void avx2_check()
+{
+#ifdef LIB3DSC_X86_AVX2
+    t3::check(cpu_has_avx2() == bool(__builtin_cpu_supports("avx2")), "cpu_has_avx2: the CPU's answer");
+    const float p[12] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+    if (cpu_has_avx2()) {
+        __m128 xyz[3];
+        load_triples4(p, xyz);
+        alignas(16) float got[3][4];
+        for (int c = 0; c < 3; ++c)
+            _mm_store_ps(got[c], xyz[c]);
+        t3::check(got[0][0] == 1 && got[0][3] == 10 && got[1][1] == 5 && got[2][2] == 9 && got[2][3] == 12,
+                  "load_triples4: x, y and z of 4 triples");
+    }
+#else
+    t3::check(!cpu_has_avx2(), "cpu_has_avx2: false without LIB3DSC_X86_AVX2");
+#endif
 }
 
 }  // namespace
@@ -443,6 +506,8 @@ int main(int argc, char **argv)
     points_and_normals();
     formulas_bit_for_bit();
     posing();
+    view_up_rule();
+    avx2_check();
     reference(argv[1]);
     city(argv[1]);
     return t3::finish("test_scene_placement");

@@ -24,6 +24,8 @@
 #ifndef LIB3DSC_POSING_HPP
 #define LIB3DSC_POSING_HPP
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -56,6 +58,38 @@ struct PosedCamerasAndLights {
 // at the time, for scene's keyframer.
 PosedCamerasAndLights pose_cameras_and_lights(const Scene &scene, const CameraLightNodes &nodes,
                                               const std::vector<NodePose> &poses);
+
+// One camera or light at a time, as pose_cameras_and_lights poses it, in
+// double precision (the nodes' world origins unrounded: what glTF export
+// writes; pose_cameras_and_lights stores these as the scene's floats).
+struct PosedCamera {
+    std::array<double, 3> position{{0, 0, 0}}, target{{0, 0, 0}};
+    double roll = 0;      // degrees
+    double lens = 0;      // mm: camera_lens_of_fov(fov) where the FOV track gives fov
+    // Horizontal, degrees: the FOV track's, else camera_fov_of_lens(lens), so
+    // NaN for a lens of 0 or less without a track: no angle (the VTK importer
+    // keeps vtkCamera's, glTF export writes 45 degrees).
+    double fov = 0;
+    bool hidden = false;
+};
+struct PosedLight {
+    std::array<double, 3> position{{0, 0, 0}}, target{{0, 0, 0}};
+    std::array<double, 3> color{{0, 0, 0}};
+    double hotspot = 0, falloff = 0;  // degrees
+    bool hidden = false;
+};
+// Scene::cameras[camera] and Scene::lights[light] at the time of poses.
+PosedCamera pose_camera(const Scene &scene, const CameraLightNodes &nodes, const std::vector<NodePose> &poses,
+                        size_t camera);
+PosedLight pose_light(const Scene &scene, const CameraLightNodes &nodes, const std::vector<NodePose> &poses,
+                      size_t light);
+
+// The up vector of a view along direction (a camera's or spot's target minus
+// its position), before roll: 3D Studio's +Z, or +Y where the view is within
+// 0.999999 of vertical (|z| > 0.999999 |direction|) and Z cannot be up.  A
+// zero or non-finite direction gives +Z; a caller with a default direction
+// for such a view (VTK's -Z, glTF's +Y) asks with that one.
+std::array<double, 3> view_up(const std::array<double, 3> &direction);
 
 }  // namespace lib3dsc
 
