@@ -48,28 +48,28 @@ CameraLightNodes camera_light_nodes(const Scene &scene)
     return n;
 }
 
+// The positions of an object and its target (Camera, Light) into out: their
+// nodes' world origins, else as stored.
+template <class Object, class Posed>
+void place_at_nodes(const Object &object, const NodePose *node, const NodePose *target, Posed &out)
+{
+    out.position = node ? origin_of(*node) : doubles(object.position);
+    out.target = target ? origin_of(*target) : doubles(object.target);
+}
+
 PosedCamera pose_camera(const Scene &scene, const CameraLightNodes &nodes, const std::vector<NodePose> &poses,
                         size_t camera)
 {
     const Camera &cam = scene.cameras[camera];
+    const NodePose *node = node_pose(poses, nodes.camera, camera);
+    const NodePose *target = node_pose(poses, nodes.camera_target, camera);
     PosedCamera out;
-    out.position = doubles(cam.position);
-    out.target = doubles(cam.target);
-    out.roll = double(cam.roll);
-    out.lens = double(cam.lens);
-    out.fov = camera_fov_of_lens(out.lens);
-    if (const NodePose *p = node_pose(poses, nodes.camera, camera)) {
-        out.position = origin_of(*p);
-        if (p->roll)
-            out.roll = *p->roll;
-        if (p->fov) {
-            out.fov = *p->fov;
-            out.lens = camera_lens_of_fov(out.fov);
-        }
-        out.hidden = p->hidden;
-    }
-    if (const NodePose *p = node_pose(poses, nodes.camera_target, camera))
-        out.target = origin_of(*p);
+    place_at_nodes(cam, node, target, out);
+    out.roll = node && node->roll ? *node->roll : double(cam.roll);
+    const bool tracked = node && node->fov;
+    out.fov = tracked ? *node->fov : camera_fov_of_lens(double(cam.lens));
+    out.lens = tracked ? camera_lens_of_fov(out.fov) : double(cam.lens);
+    out.hidden = node && node->hidden;
     return out;
 }
 
@@ -77,41 +77,29 @@ PosedLight pose_light(const Scene &scene, const CameraLightNodes &nodes, const s
                       size_t light)
 {
     const Light &l = scene.lights[light];
+    const NodePose *node = node_pose(poses, nodes.light, light);
+    const NodePose *target = node_pose(poses, nodes.light_target, light);
     PosedLight out;
-    out.position = doubles(l.position);
-    out.target = doubles(l.target);
-    out.color = doubles(l.color);
-    out.hotspot = double(l.hotspot);
-    out.falloff = double(l.falloff);
-    if (const NodePose *p = node_pose(poses, nodes.light, light)) {
-        out.position = origin_of(*p);
-        if (p->color)
-            out.color = *p->color;
-        if (p->hotspot)
-            out.hotspot = *p->hotspot;
-        if (p->falloff)
-            out.falloff = *p->falloff;
-        out.hidden = p->hidden;
-    }
-    if (const NodePose *p = node_pose(poses, nodes.light_target, light))
-        out.target = origin_of(*p);
+    place_at_nodes(l, node, target, out);
+    out.color = node && node->color ? *node->color : doubles(l.color);
+    out.hotspot = node && node->hotspot ? *node->hotspot : double(l.hotspot);
+    out.falloff = node && node->falloff ? *node->falloff : double(l.falloff);
+    out.hidden = node && node->hidden;
     return out;
 }
 
 PosedCamerasAndLights pose_cameras_and_lights(const Scene &scene, const CameraLightNodes &nodes,
                                               const std::vector<NodePose> &poses)
 {
+    // What no node moves stays as stored, bit for bit (not through a double).
     PosedCamerasAndLights out;
     out.cameras = scene.cameras;
     out.lights = scene.lights;
     for (size_t c = 0; c < out.cameras.size(); ++c) {
         const PosedCamera p = pose_camera(scene, nodes, poses, c);
         Camera &cam = out.cameras[c];
-        if (node_pose(poses, nodes.camera, c)) {  // else as stored, bit for bit
-            cam.position = floats(p.position);
-            cam.roll = float(p.roll);
-            cam.lens = float(p.lens);
-        }
+        if (node_pose(poses, nodes.camera, c))
+            cam.position = floats(p.position), cam.roll = float(p.roll), cam.lens = float(p.lens);
         if (node_pose(poses, nodes.camera_target, c))
             cam.target = floats(p.target);
         out.camera_fov.push_back(p.fov);
@@ -121,10 +109,8 @@ PosedCamerasAndLights pose_cameras_and_lights(const Scene &scene, const CameraLi
         const PosedLight p = pose_light(scene, nodes, poses, l);
         Light &light = out.lights[l];
         if (node_pose(poses, nodes.light, l)) {
-            light.position = floats(p.position);
-            light.color = floats(p.color);
-            light.hotspot = float(p.hotspot);
-            light.falloff = float(p.falloff);
+            light.position = floats(p.position), light.color = floats(p.color);
+            light.hotspot = float(p.hotspot), light.falloff = float(p.falloff);
         }
         if (node_pose(poses, nodes.light_target, l))
             light.target = floats(p.target);
