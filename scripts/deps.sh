@@ -24,7 +24,8 @@ for group in "$@"; do
     paraview) pkgs+=(paraview paraview-dev xvfb xauth openmpi-bin) ;;
     # MeshLab 2020.09 and what its IO plugin's build (headers via apt-get source) and tests need
     meshlab) pkgs+=(meshlab qtbase5-dev libqt5opengl5-dev libglew-dev libeigen3-dev dpkg-dev xz-utils xvfb xauth libgl1-mesa-dri) ;;
-    hardening) pkgs+=(clang llvm valgrind qemu-user gcc-s390x-linux-gnu g++-s390x-linux-gnu libc6-dev-s390x-cross gcc-arm-none-eabi binutils-arm-none-eabi) ;;
+    # qemu-system-arm: the firmware example run bare metal on emulated Cortex-M4 and M0 boards
+    hardening) pkgs+=(clang llvm valgrind qemu-user gcc-s390x-linux-gnu g++-s390x-linux-gnu libc6-dev-s390x-cross gcc-arm-none-eabi binutils-arm-none-eabi qemu-system-arm) ;;
     # scripts/fresh-check.sh: a bare Debian root to run demo.sh and test.sh in (gpg, a
     # Recommends of mmdebstrap, lets it write the signed-by of the root's sources)
     fresh) pkgs+=(mmdebstrap debian-archive-keyring gpg git) ;;

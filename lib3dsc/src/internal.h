@@ -8,6 +8,64 @@
 
 #define LIB3DSC_NO_INFO 0xFFFFu
 
+/* Message texts; "" without names (config.h), so none is stored. */
+#ifdef LIB3DSC_NO_NAMES
+#define LIB3DSC__MSG(text) ""
+#else
+#define LIB3DSC__MSG(text) text
+#endif
+
+/* The geometry profile (config.h) keeps the chunks, parent sets and
+ * layouts whose probe below is defined: LIB3DSC__KEPT(kind, NAME) is 1 for
+ * those, else 0, and LIB3DSC__IF_KEPT(kind, NAME, m)(args) is m(args) or
+ * nothing.  (A defined probe expands to two items, which moves 1 into the
+ * second place.) */
+#ifdef LIB3DSC_PROFILE_GEOMETRY
+#define LIB3DSC__GEO_CHUNK_M3DMAGIC ~, 1
+#define LIB3DSC__GEO_CHUNK_CMAGIC ~, 1
+#define LIB3DSC__GEO_CHUNK_MLIBMAGIC ~, 1
+#define LIB3DSC__GEO_CHUNK_MDATA ~, 1
+#define LIB3DSC__GEO_CHUNK_NAMED_OBJECT ~, 1
+#define LIB3DSC__GEO_CHUNK_N_TRI_OBJECT ~, 1
+#define LIB3DSC__GEO_CHUNK_POINT_ARRAY ~, 1
+#define LIB3DSC__GEO_CHUNK_TEX_VERTS ~, 1
+#define LIB3DSC__GEO_CHUNK_MESH_MATRIX ~, 1
+#define LIB3DSC__GEO_CHUNK_FACE_ARRAY ~, 1
+#define LIB3DSC__GEO_CHUNK_MSH_MAT_GROUP ~, 1
+#define LIB3DSC__GEO_CHUNK_SMOOTH_GROUP ~, 1
+/* the parent sets of those chunks */
+#define LIB3DSC__GEO_SET_ROOT ~, 1
+#define LIB3DSC__GEO_SET_MAIN_PRJ ~, 1
+#define LIB3DSC__GEO_SET_MDATA ~, 1
+#define LIB3DSC__GEO_SET_OBJECT ~, 1
+#define LIB3DSC__GEO_SET_MESH ~, 1
+#define LIB3DSC__GEO_SET_FACES ~, 1
+/* their layouts, and OPAQUE (what an unknown chunk is read as) */
+#define LIB3DSC__GEO_LAYOUT_CONTAINER ~, 1
+#define LIB3DSC__GEO_LAYOUT_OPAQUE ~, 1
+#define LIB3DSC__GEO_LAYOUT_NAMED ~, 1
+#define LIB3DSC__GEO_LAYOUT_MATRIX ~, 1
+#define LIB3DSC__GEO_LAYOUT_POINT_ARRAY ~, 1
+#define LIB3DSC__GEO_LAYOUT_FACE_ARRAY ~, 1
+#define LIB3DSC__GEO_LAYOUT_MAT_GROUP ~, 1
+#define LIB3DSC__GEO_LAYOUT_TEX_VERTS ~, 1
+#define LIB3DSC__GEO_LAYOUT_SMOOTH_GROUP ~, 1
+#define LIB3DSC__SECOND(a, b, ...) b
+#define LIB3DSC__PROBE(x) LIB3DSC__SECOND(x, 0, ~)
+#define LIB3DSC__KEPT(kind, name) LIB3DSC__PROBE(LIB3DSC__GEO_##kind##_##name)
+/* no track layout: the key decoder is left out */
+#define LIB3DSC__TRACKS 0
+#else
+#define LIB3DSC__KEPT(kind, name) 1
+#define LIB3DSC__TRACKS 1
+#endif
+#define LIB3DSC__CAT_(a, b) a##b
+#define LIB3DSC__CAT(a, b) LIB3DSC__CAT_(a, b)
+#define LIB3DSC__DROP(...)
+#define LIB3DSC__WHEN_0(m) LIB3DSC__DROP
+#define LIB3DSC__WHEN_1(m) m
+#define LIB3DSC__IF_KEPT(kind, name, m) LIB3DSC__CAT(LIB3DSC__WHEN_, LIB3DSC__KEPT(kind, name))(m)
+
 /* -ffreestanding turns memcpy into a real call; the builtin keeps the
  * 4-byte float copies inline. */
 #if defined(__GNUC__) || defined(__clang__)

@@ -40,6 +40,7 @@
 #include <stdint.h>
 
 #include "lib3dsc/chunks.h"
+#include "lib3dsc/config.h"  /* build-time profile: what the decoder decodes */
 
 #define LIB3DSC_VERSION_MAJOR 0
 #define LIB3DSC_VERSION_MINOR 1
@@ -124,7 +125,7 @@ typedef struct lib3dsc_chunk_info {
     uint16_t id;
     uint8_t layout;      /* lib3dsc_layout */
     uint8_t parents;     /* lib3dsc_parents */
-    const char *name;    /* "POINT_ARRAY"; static */
+    const char *name;    /* "POINT_ARRAY"; static (LIB3DSC_NO_NAMES: "4110") */
 } lib3dsc_chunk_info;
 
 /* A chunk as the parser sees it. */
@@ -263,7 +264,7 @@ typedef struct lib3dsc_error {
     uint16_t depth;          /* entries used in path */
     uint16_t path[LIB3DSC_MAX_DEPTH + 1];
     uint32_t detail;         /* the offending count, index or length; 0 if none */
-    const char *message;     /* static text, never NULL */
+    const char *message;     /* static text, never NULL ("" with LIB3DSC_NO_NAMES) */
 } lib3dsc_error;
 
 typedef enum lib3dsc_event_type {
@@ -397,21 +398,27 @@ LIB3DSC_API uint32_t lib3dsc_offset(const lib3dsc_parser *p);
 
 LIB3DSC_API void *lib3dsc_user(const lib3dsc_parser *p);
 
-/* Short static description of a status code. */
+/* Short static description of a status code ("" with LIB3DSC_NO_NAMES). */
 LIB3DSC_API const char *lib3dsc_strerror(lib3dsc_status status);
 
 /* Write "offset N (0xHEX): 4D4D/3D3D/4000: message" into buf (always
- * NUL-terminated when n > 0).  Returns the length it needed, as snprintf. */
+ * NUL-terminated when n > 0).  Returns the length it needed, as snprintf.
+ * An empty message (LIB3DSC_NO_NAMES) is written as "error -6", the code. */
 LIB3DSC_API size_t lib3dsc_format_error(const lib3dsc_error *e, char *buf, size_t n);
 
 /* Write a chunk path "4D4D/3D3D/4000" into buf, as above. */
 LIB3DSC_API size_t lib3dsc_format_path(const uint16_t *ids, size_t count, char *buf, size_t n);
 
-/* The table entry of a known id, or NULL. */
+/* The options the library was built with (config.h): LIB3DSC_CONFIG_*
+ * bits, 0 for the full profile with names.  Compare with LIB3DSC_CONFIG. */
+LIB3DSC_API unsigned lib3dsc_config(void);
+
+/* The table entry of a known id, or NULL (of the ids the profile knows). */
 LIB3DSC_API const lib3dsc_chunk_info *lib3dsc_chunk_lookup(uint16_t id);
 /* The whole table, count entries, in chunks.h order. */
 LIB3DSC_API const lib3dsc_chunk_info *lib3dsc_chunk_table(size_t *count);
-/* "POINT_ARRAY", or "UNKNOWN" for an unknown id. */
+/* "POINT_ARRAY", or "UNKNOWN" for an unknown id (LIB3DSC_NO_NAMES: the
+ * id in hex, "4110"). */
 LIB3DSC_API const char *lib3dsc_chunk_name(uint16_t id);
 /* Whether known chunk id may stand inside parent_id (0 = as the first chunk). */
 LIB3DSC_API int lib3dsc_chunk_allowed_in(uint16_t id, uint16_t parent_id);
@@ -421,7 +428,8 @@ LIB3DSC_API int lib3dsc_chunk_allowed_in(uint16_t id, uint16_t parent_id);
  * (4100) nor an array (4120). */
 LIB3DSC_API int lib3dsc_start_allowed_in(uint16_t id, uint16_t parent_id);
 /* For a map or mask block (LIB3DSC_MAP_LIST in chunks.h) its label,
- * "texture1", "bump", "opacity_mask", ...; NULL for any other id. */
+ * "texture1", "bump", "opacity_mask", ... ("" with LIB3DSC_NO_NAMES);
+ * NULL for any other id. */
 LIB3DSC_API const char *lib3dsc_map_kind(uint16_t id);
 
 /* ---- skipping by seek, and parsing one chunk of a file ------------------
