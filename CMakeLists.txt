@@ -18,6 +18,23 @@ option(LIB3DSC_BUILD_PYTHON "Build the Python module lib3dsc (nanobind) and its 
 option(LIB3DSC_BUILD_BENCH "Build the benchmark generator and peer harnesses" OFF)
 option(LIB3DSC_WITH_STDIO "Include the FILE*/path helpers (hosted builds)" ON)
 option(LIB3DSC_WERROR "Treat warnings as errors in the core" ON)
+# Build-time profile of the core (lib3dsc/include/lib3dsc/config.h): what the decoder decodes.
+set(LIB3DSC_PROFILE full CACHE STRING "What the core decodes: full (every chunk) or geometry (meshes only)")
+set_property(CACHE LIB3DSC_PROFILE PROPERTY STRINGS full geometry)
+option(LIB3DSC_NAMES "Chunk names and message texts in the core" ON)
+if(NOT LIB3DSC_PROFILE MATCHES "^(full|geometry)$")
+  message(FATAL_ERROR "LIB3DSC_PROFILE is full or geometry, not ${LIB3DSC_PROFILE}")
+endif()
+# The desktop tools and the adapters read every chunk and print names.
+if(NOT LIB3DSC_PROFILE STREQUAL "full" OR NOT LIB3DSC_NAMES)
+  foreach(opt LIB3DSC_BUILD_TOOLS LIB3DSC_BUILD_CXX LIB3DSC_BUILD_VTK LIB3DSC_BUILD_PARAVIEW LIB3DSC_BUILD_OPENMESH
+              LIB3DSC_BUILD_MESHLAB LIB3DSC_BUILD_PYTHON LIB3DSC_BUILD_BENCH)
+    if(${opt})
+      message(FATAL_ERROR "${opt} needs the full profile with names (LIB3DSC_PROFILE=full, LIB3DSC_NAMES=ON); "
+                          "configure a build of the core alone with -D${opt}=OFF")
+    endif()
+  endforeach()
+endif()
 
 if(LIB3DSC_BUILD_TESTS)
   include(CTest)

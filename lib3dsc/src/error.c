@@ -4,6 +4,10 @@
 
 const char *lib3dsc_strerror(lib3dsc_status status)
 {
+#ifdef LIB3DSC_NO_NAMES
+    (void)status;
+    return "";
+#else
     switch (status) {
     case LIB3DSC_OK: return "ok";
     case LIB3DSC_NEED_MORE: return "more input needed";
@@ -28,6 +32,7 @@ const char *lib3dsc_strerror(lib3dsc_status status)
     case LIB3DSC_E_MEMORY: return "out of memory";
     default: return "unknown status";
     }
+#endif
 }
 
 /* A bounded string builder that counts what it would have written. */
@@ -93,6 +98,7 @@ size_t lib3dsc_format_path(const uint16_t *ids, size_t count, char *buf, size_t 
 
 size_t lib3dsc_format_error(const lib3dsc_error *e, char *buf, size_t n)
 {
+    const char *msg;
     sink s;
     s.buf = buf;
     s.cap = buf ? n : 0;
@@ -110,6 +116,12 @@ size_t lib3dsc_format_error(const lib3dsc_error *e, char *buf, size_t n)
         put_str(&s, "-");
     }
     put_str(&s, ": ");
-    put_str(&s, e->message ? e->message : lib3dsc_strerror(e->code));
+    msg = e->message ? e->message : lib3dsc_strerror(e->code);
+    if (*msg) {
+        put_str(&s, msg);
+    } else { /* no texts (LIB3DSC_NO_NAMES): the code */
+        put_str(&s, e->code < 0 ? "error -" : "error ");
+        put_uint(&s, e->code < 0 ? (uint32_t)-(int32_t)e->code : (uint32_t)e->code, 10, 1);
+    }
     return done(&s);
 }

@@ -85,12 +85,14 @@ enum lib3dsc__array_kind {
 
 typedef struct lib3dsc__layout {
     const char *fields;  /* field letters, see layout.c */
+    const uint8_t *offsets; /* of each field in lib3dsc_value */
     uint8_t array;       /* enum lib3dsc__array_kind */
     uint8_t children;    /* sub-chunks follow the data */
     uint8_t value;       /* a VALUE event is emitted */
-    uint8_t offsets[LIB3DSC__MAX_FIELDS]; /* of each field in lib3dsc_value */
 } lib3dsc__layout;
 
+/* Rows of the layouts the profile leaves out (no chunk it knows has them)
+ * are all zero. */
 extern const lib3dsc__layout lib3dsc__layouts[LIB3DSC_LAYOUT_COUNT_];
 /* bytes per array element in the file (0: keys, variable) */
 extern const uint8_t lib3dsc__elem_file_size[LIB3DSC__A_COUNT_];

@@ -60,6 +60,10 @@ static float rdf(const uint8_t *b)
     return f;
 }
 
+/* The field letters only layouts of the full profile have. */
+#define FULL_FIELDS LIB3DSC__TRACKS
+
+#if FULL_FIELDS
 static double rdd(const uint8_t *b)
 {
     uint64_t u = (uint64_t)rd32(b) | ((uint64_t)rd32(b + 4) << 32);
@@ -67,6 +71,7 @@ static double rdd(const uint8_t *b)
     LIB3DSC_MEMCPY(&d, &u, sizeof d);
     return d;
 }
+#endif
 
 static size_t min_size(size_t a, size_t b)
 {
@@ -113,14 +118,32 @@ static void load_chunk(lib3dsc_parser *ps, unsigned level)
     ps->chunk_.info = lib3dsc__info_at(f->info_index);
 }
 
-static void fill_error(const lib3dsc_parser *ps, lib3dsc_error *e, lib3dsc_status code,
-                       const char *msg, uint32_t offset, uint32_t detail, long child)
+/* Message texts are arguments of fill_error, fail, problem and bad_start;
+ * without names (config.h) the macros below drop them before compiling,
+ * so no text is stored and no argument passed. */
+#ifdef LIB3DSC_NO_NAMES
+#define MSG_PARAM
+#define MSG_ARG(msg)
+#define MSG_VALUE ""
+#else
+#define MSG_PARAM const char *msg,
+#define MSG_ARG(msg) msg,
+#define MSG_VALUE msg
+#endif
+#define fill_error(ps, e, code, msg, offset, detail, child) \
+    fill_error_(ps, e, code, MSG_ARG(msg) offset, detail, child)
+#define fail(ps, code, msg, offset, detail, child) fail_(ps, code, MSG_ARG(msg) offset, detail, child)
+#define problem(ps, code, msg, offset, detail, child) problem_(ps, code, MSG_ARG(msg) offset, detail, child)
+#define bad_start(ps, code, msg, a, detail) bad_start_(ps, code, MSG_ARG(msg) a, detail)
+
+static void fill_error_(const lib3dsc_parser *ps, lib3dsc_error *e, lib3dsc_status code,
+                        MSG_PARAM uint32_t offset, uint32_t detail, long child)
 {
     unsigned i;
     e->code = code;
     e->offset = offset;
     e->detail = detail;
-    e->message = msg;
+    e->message = MSG_VALUE;
     for (i = 0; i < ps->depth_; i++)
         e->path[i] = ps->stack_[i].id;
     e->depth = ps->depth_;
@@ -133,8 +156,8 @@ static void fill_error(const lib3dsc_parser *ps, lib3dsc_error *e, lib3dsc_statu
     }
 }
 
-static int fail(lib3dsc_parser *ps, lib3dsc_status code, const char *msg, uint32_t offset,
-                uint32_t detail, long child)
+static int fail_(lib3dsc_parser *ps, lib3dsc_status code, MSG_PARAM uint32_t offset,
+                 uint32_t detail, long child)
 {
     fill_error(ps, &ps->error_, code, msg, offset, detail, child);
     ps->status_ = code;
@@ -179,8 +202,8 @@ static int after(lib3dsc_parser *ps, lib3dsc_action a)
  * go on, or the failure.  The warning is built in the event's union, over
  * whatever an event still to come keeps there (the value of PH_VALUE); those
  * bytes are saved and put back, so a warning can be raised anywhere. */
-static int problem(lib3dsc_parser *ps, lib3dsc_status code, const char *msg, uint32_t offset,
-                   uint32_t detail, long child)
+static int problem_(lib3dsc_parser *ps, lib3dsc_status code, MSG_PARAM uint32_t offset,
+                    uint32_t detail, long child)
 {
     uint8_t saved[sizeof(lib3dsc_error)];
     lib3dsc_action a;
@@ -218,13 +241,19 @@ static void decode_value(lib3dsc_parser *ps, unsigned layout, lib3dsc_value *v)
     for (i = 0; d->fields[i]; i++) {
         uint8_t *dst = (uint8_t *)v + d->offsets[i];
         switch (d->fields[i]) {
+#if FULL_FIELDS
         case 'b': *dst = *s; break;
         case 'w': { uint16_t w = rd16(s); LIB3DSC_MEMCPY(dst, &w, sizeof w); break; }
+#endif
         case 'c': { uint32_t c = rd16(s); LIB3DSC_MEMCPY(dst, &c, sizeof c); break; }
+#if FULL_FIELDS
         case 'd': { uint32_t u = rd32(s); LIB3DSC_MEMCPY(dst, &u, sizeof u); break; }
+#endif
         case 'f': { float f = rdf(s); LIB3DSC_MEMCPY(dst, &f, sizeof f); break; }
+#if FULL_FIELDS
         case 'D': { double x = rdd(s); LIB3DSC_MEMCPY(dst, &x, sizeof x); break; }
         case 'n': LIB3DSC_MEMCPY(dst, s, 12); s += 12; continue; /* with the added NUL */
+#endif
         default: { /* z: the gathered copy is NUL-terminated */
             const char *str = (const char *)s;
             LIB3DSC_MEMCPY(dst, &str, sizeof str);
@@ -242,8 +271,10 @@ static void decode_value(lib3dsc_parser *ps, unsigned layout, lib3dsc_value *v)
 
 static uint32_t batch_capacity(const lib3dsc_parser *ps, unsigned kind)
 {
+#if LIB3DSC__TRACKS
     if (kind == LIB3DSC__A_KEY && ps->chunk_.id == LIB3DSC_CHUNK_MORPH_TRACK_TAG)
         return 1; /* the key's name follows it in the batch buffer */
+#endif
     return ps->batch_size_ / elem_out_size[kind];
 }
 
@@ -263,8 +294,10 @@ static void after_data(lib3dsc_parser *ps)
 /* The number of elements an array layout's decoded value announces. */
 static uint32_t announced_count(const lib3dsc_parser *ps, unsigned layout, const lib3dsc_value *v)
 {
+#if LIB3DSC__TRACKS
     if (layout == LIB3DSC_LAYOUT_TRACK)
         return v->track.count;
+#endif
     if (layout == LIB3DSC_LAYOUT_SMOOTH_GROUP)
         return room(ps) / 4u; /* no count stored: one per face to the end */
     if (layout == LIB3DSC_LAYOUT_MAT_GROUP)
@@ -308,9 +341,11 @@ static int fields_done(lib3dsc_parser *ps)
         v->count = total;
     left = room(ps);
     min_elem = lib3dsc__elem_file_size[d->array];
+#if LIB3DSC__TRACKS
     if (d->array == LIB3DSC__A_KEY)
         min_elem = lib3dsc__key_file_size(ps->chunk_.id, 0) /* no spline data; a morph name's NUL */
                    + (ps->chunk_.id == LIB3DSC_CHUNK_MORPH_TRACK_TAG);
+#endif
     if (total > left / min_elem) {
         if (recoverable(layout, left)) {
             /* v is kept through the warning (problem saves it) */
@@ -623,8 +658,10 @@ static int step_fields(lib3dsc_parser *ps, cursor *c)
         ps->fill_ += (uint32_t)k;
         advance(ps, c, k);
         if (ps->fill_ - ps->field_start_ == size) {
+#if FULL_FIELDS
             if (f == 'n')
                 ps->scratch_.b[ps->fill_++] = 0;
+#endif
             ps->field_++;
             ps->field_start_ = ps->fill_;
         }
@@ -689,7 +726,6 @@ static int check_indices(lib3dsc_parser *ps, uint32_t first, uint32_t n)
     const uint16_t *v = (const uint16_t *)(const void *)ps->batch_;
     size_t i, count, step;
     uint32_t limit;
-    const char *msg;
     /* the mesh's faces so far: check_mesh_counts checks every point array
      * that follows against them (a second one may hold fewer vertices), and
      * the mesh's end them when no point array came */
@@ -704,11 +740,9 @@ static int check_indices(lib3dsc_parser *ps, uint32_t first, uint32_t n)
     if (layout == LIB3DSC_LAYOUT_FACE_ARRAY && ps->mesh_vertices_ != UNKNOWN_COUNT) {
         limit = ps->mesh_vertices_;
         step = 4;
-        msg = "face index beyond the vertex count";
     } else if (layout == LIB3DSC_LAYOUT_MAT_GROUP && ps->mesh_faces_ != UNKNOWN_COUNT) {
         limit = ps->mesh_faces_;
         step = 1;
-        msg = "face-material entry beyond the face count";
     } else {
         return 0;
     }
@@ -718,7 +752,9 @@ static int check_indices(lib3dsc_parser *ps, uint32_t first, uint32_t n)
     for (i = 0; i < count; i++) {
         if ((step == 1 || i % 4 != 3) && v[i] >= limit) {
             ps->note_ |= NOTE_INDEX;
-            return problem(ps, LIB3DSC_E_INDEX, msg,
+            return problem(ps, LIB3DSC_E_INDEX,
+                           step == 4 ? "face index beyond the vertex count"
+                                     : "face-material entry beyond the face count",
                            ps->array_start_ + (uint32_t)((first + i / step) * (step == 4 ? 8u : 2u)),
                            v[i], NO_CHILD);
         }
@@ -746,6 +782,7 @@ static int flush_batch(lib3dsc_parser *ps)
     return after(ps, emit(ps, LIB3DSC_EV_ARRAY, &ps->chunk_));
 }
 
+#if LIB3DSC__TRACKS
 static void finish_key(lib3dsc_parser *ps)
 {
     ps->batch_fill_++;
@@ -830,6 +867,8 @@ static int step_keys(lib3dsc_parser *ps, cursor *c)
     return 1;
 }
 
+#endif /* LIB3DSC__TRACKS */
+
 static int step_array(lib3dsc_parser *ps, cursor *c)
 {
     unsigned kind = lib3dsc__layouts[layout_of(ps)].array, m;
@@ -840,8 +879,10 @@ static int step_array(lib3dsc_parser *ps, cursor *c)
         after_data(ps);
         return 1;
     }
+#if LIB3DSC__TRACKS
     if (kind == LIB3DSC__A_KEY)
         return step_keys(ps, c);
+#endif
     if (c->n == 0)
         return 0;
     es = lib3dsc__elem_file_size[kind];
@@ -987,7 +1028,7 @@ lib3dsc_status lib3dsc_init(lib3dsc_parser *p, const lib3dsc_options *opt, lib3d
     p->max_depth_ = LIB3DSC_MAX_DEPTH;
     p->mesh_vertices_ = UNKNOWN_COUNT;
     p->mesh_faces_ = UNKNOWN_COUNT;
-    p->error_.message = "no error";
+    p->error_.message = LIB3DSC__MSG("no error");
     if (opt) {
         p->flags_ = opt->flags;
         if (opt->max_depth > LIB3DSC_MAX_DEPTH) {
@@ -1116,8 +1157,8 @@ lib3dsc_status lib3dsc_skip(lib3dsc_parser *p, uint32_t n)
 }
 
 /* Fails on ancestor a (not yet pushed), naming it in the path. */
-static lib3dsc_status bad_start(lib3dsc_parser *ps, lib3dsc_status code, const char *msg,
-                                const lib3dsc_span *a, uint32_t detail)
+static lib3dsc_status bad_start_(lib3dsc_parser *ps, lib3dsc_status code, MSG_PARAM
+                                 const lib3dsc_span *a, uint32_t detail)
 {
     ps->pos_ = a->offset + 6u; /* fill_error takes the child's header from here */
     return (lib3dsc_status)fail(ps, code, msg, a->offset, detail, a->id);

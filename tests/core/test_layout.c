@@ -3,8 +3,9 @@
  * The payload layouts (layout.c) against lib3dsc_value: every layout has a
  * row; its letters are known ones; each field lands inside the member the
  * layout decodes into (chunks.h names it), with the size its letter
- * decodes to, in file order and without overlapping another field; offsets
- * past the last field are unused.
+ * decodes to, in file order and without overlapping another field.  A
+ * profile that leaves a layout out (no chunk it knows has it) leaves its
+ * row all zero.
  */
 #include <stddef.h>
 #include <stdio.h>
@@ -75,11 +76,19 @@ static size_t letter_align(char f)
 static void check_layout(unsigned layout, size_t m_offset, size_t m_size, int has_fields)
 {
     const lib3dsc__layout *d = &lib3dsc__layouts[layout];
-    size_t n, i, end = m_offset;
-    CHECK(d->fields != NULL);
-    if (!d->fields)
+    size_t n, i, end = m_offset, k, table_size;
+    const lib3dsc_chunk_info *table = lib3dsc_chunk_table(&table_size);
+    int used = 0;
+    for (k = 0; k < table_size; k++)
+        used |= table[k].layout == layout;
+    if (!d->fields) {
+        /* left out: no chunk of the table has it (OPAQUE is what an unknown chunk is read as) */
+        CHECK(!used && layout != LIB3DSC_LAYOUT_OPAQUE);
+        CHECK(d->offsets == NULL && d->array == 0 && d->children == 0 && d->value == 0);
         return;
+    }
     n = strlen(d->fields);
+    CHECK_EQ_INT(d->offsets != NULL, n > 0);
     CHECK(n <= LIB3DSC__MAX_FIELDS);
     CHECK_EQ_INT(n > 0, has_fields);
     CHECK_EQ_INT(d->value, has_fields || d->array != LIB3DSC__A_NONE);
@@ -96,8 +105,6 @@ static void check_layout(unsigned layout, size_t m_offset, size_t m_size, int ha
         end = d->offsets[i] + size;
         CHECK_EQ_INT(d->offsets[i] % letter_align(d->fields[i]), 0);
     }
-    for (; i < LIB3DSC__MAX_FIELDS; i++)
-        CHECK_EQ_INT(d->offsets[i], 0);
 }
 
 static void test_layouts(void)
@@ -133,6 +140,8 @@ static void test_file_sizes(void)
     for (i = 0; i < sizeof sums / sizeof sums[0]; i++) {
         const char *f = lib3dsc__layouts[sums[i].layout].fields;
         unsigned total = 0;
+        if (!f)
+            continue; /* left out of the profile */
         for (k = 0; f[k]; k++)
             total += lib3dsc__field_size(f[k]);
         CHECK_EQ_INT(total, sums[i].bytes);
