@@ -12,21 +12,65 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
-  add_executable(firmware_cm4 main_cortexm.c startup_cortexm.c)
-  # libgcc after the core: it supplies the division helpers the core calls
-  target_link_libraries(firmware_cm4 PRIVATE firmware_stats lib3dsc::core gcc)
-  target_compile_options(firmware_cm4 PRIVATE ${firmware_warnings} -ffreestanding)
+  # The board: the toolchain file names the core (cm4: an STM32F4, QEMU's
+  # netduinoplus2; cm0: an nRF51, QEMU's microbit).
+  set(LIB3DSC_FIRMWARE_CORE cm4 CACHE STRING "Core of the firmware image: cm4 (STM32F4) or cm0 (nRF51)")
+  set_property(CACHE LIB3DSC_FIRMWARE_CORE PROPERTY STRINGS cm4 cm0)
+  if(LIB3DSC_FIRMWARE_CORE STREQUAL "cm4")
+    set(fw_board board_stm32f4.c)
+    set(fw_ld ${CMAKE_CURRENT_SOURCE_DIR}/cortex-m4.ld)
+  elseif(LIB3DSC_FIRMWARE_CORE STREQUAL "cm0")
+    set(fw_board board_nrf51.c)
+    set(fw_ld ${CMAKE_CURRENT_SOURCE_DIR}/cortex-m0.ld)
+  else()
+    message(FATAL_ERROR "LIB3DSC_FIRMWARE_CORE is cm4 or cm0, not ${LIB3DSC_FIRMWARE_CORE}")
+  endif()
   # Per-function stack use and the call graph, summed by check_sizes.py.
   set(stack_info -fstack-usage -fcallgraph-info=su)
   target_compile_options(lib3dsc_core PRIVATE ${stack_info})
   target_compile_options(firmware_stats PRIVATE ${stack_info})
-  target_compile_options(firmware_cm4 PRIVATE ${stack_info})
   # memcpy's and memset's loops must not be turned back into calls to themselves
   set_source_files_properties(startup_cortexm.c PROPERTIES COMPILE_OPTIONS -fno-tree-loop-distribute-patterns)
-  target_link_options(firmware_cm4 PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/cortex-m4.ld
-                      -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/firmware_cm4.map)
-  set_target_properties(firmware_cm4 PROPERTIES SUFFIX .elf
-                        LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cortex-m4.ld)
+
+  # firmware_image(NAME STATS CORE): NAME.elf, the example over the core library CORE
+  function(firmware_image name stats core)
+    add_executable(${name} main_cortexm.c startup_cortexm.c ${fw_board})
+    # libgcc after the core: it supplies the division helpers the core calls
+    target_link_libraries(${name} PRIVATE ${stats} ${core} gcc)
+    target_compile_options(${name} PRIVATE ${firmware_warnings} -ffreestanding ${stack_info})
+    target_link_options(${name} PRIVATE -T${fw_ld} -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map)
+    set_target_properties(${name} PROPERTIES SUFFIX .elf LINK_DEPENDS ${fw_ld})
+  endfunction()
+  # The example over the core as configured (LIB3DSC_PROFILE, LIB3DSC_NAMES).
+  firmware_image(firmware_${LIB3DSC_FIRMWARE_CORE} firmware_stats lib3dsc::core)
+
+  # The decoder again in each profile, with and without names, for the
+  # budgets (check_sizes.py) and the runs under QEMU: firmware_<core>_<variant>.
+  set(fw_variants full full_nonames geometry geometry_nonames)
+  set(fw_defs_full "")
+  set(fw_defs_full_nonames LIB3DSC_NO_NAMES)
+  set(fw_defs_geometry LIB3DSC_PROFILE_GEOMETRY)
+  set(fw_defs_geometry_nonames LIB3DSC_PROFILE_GEOMETRY LIB3DSC_NO_NAMES)
+  set(fw_decoder reader layout table error pull)
+  list(TRANSFORM fw_decoder PREPEND ${PROJECT_SOURCE_DIR}/lib3dsc/src/)
+  list(TRANSFORM fw_decoder APPEND .c)
+  set(fw_images "")
+  foreach(v ${fw_variants})
+    add_library(lib3dsc_${v} STATIC ${fw_decoder})
+    target_include_directories(lib3dsc_${v} PUBLIC ${PROJECT_SOURCE_DIR}/lib3dsc/include)
+    target_compile_definitions(lib3dsc_${v} PUBLIC LIB3DSC_STATIC ${fw_defs_${v}})
+    target_compile_options(lib3dsc_${v} PRIVATE $<TARGET_PROPERTY:lib3dsc_core,COMPILE_OPTIONS> -ffreestanding)
+    set_target_properties(lib3dsc_${v} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                          C_VISIBILITY_PRESET hidden)
+    add_library(firmware_stats_${v} STATIC model_stats.c)
+    target_link_libraries(firmware_stats_${v} PUBLIC lib3dsc_${v})
+    target_include_directories(firmware_stats_${v} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_options(firmware_stats_${v} PRIVATE ${firmware_warnings} -ffreestanding ${stack_info})
+    set_target_properties(firmware_stats_${v} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+    firmware_image(firmware_${LIB3DSC_FIRMWARE_CORE}_${v} firmware_stats_${v} lib3dsc_${v})
+    list(APPEND fw_images firmware_${LIB3DSC_FIRMWARE_CORE}_${v})
+  endforeach()
+  add_custom_target(firmware_variants DEPENDS ${fw_images})
 elseif(BUILD_TESTING)
   add_executable(firmware_host main_host.c)
   target_link_libraries(firmware_host PRIVATE firmware_stats)

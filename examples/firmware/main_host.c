@@ -30,7 +30,8 @@ static int report(const char *path)
     else
         printf("\"bbox\": null");
     if (s->status != 0)
-        printf(", \"error_offset\": %lu, \"error\": \"%s\"", (unsigned long)s->error_offset, s->error);
+        printf(", \"status\": %ld, \"error_offset\": %lu, \"error\": \"%s\"", (long)s->status,
+               (unsigned long)s->error_offset, s->error);
     printf("}\n");
     return s->status == 0 ? 0 : 1;
 }

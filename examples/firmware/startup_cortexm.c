@@ -10,6 +10,8 @@ extern uint32_t _sidata, _sdata, _edata, _sbss, _ebss, _estack;
 int main(void);
 void Reset_Handler(void);
 void Default_Handler(void);
+/* main_cortexm.c reports a fault over the UART; without it, the default */
+void HardFault_Handler(void) __attribute__((weak, alias("Default_Handler")));
 void *memcpy(void *dst, const void *src, size_t n);
 void *memset(void *dst, int c, size_t n);
 
@@ -51,5 +53,5 @@ void Default_Handler(void)
 /* Initial stack pointer, reset, then NMI, HardFault and the other faults. */
 __attribute__((section(".isr_vector"), used)) static void (*const vectors[])(void) = {
     (void (*)(void))(uintptr_t)&_estack, Reset_Handler,
-    Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler,
+    Default_Handler, HardFault_Handler, Default_Handler, Default_Handler, Default_Handler,
 };
