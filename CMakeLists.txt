@@ -38,6 +38,8 @@ endif()
 
 if(LIB3DSC_BUILD_TESTS)
   include(CTest)
+elseif(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  enable_testing()  # the firmware's budgets and its runs under QEMU (examples/firmware)
 endif()
 
 add_subdirectory(lib3dsc)

@@ -71,6 +71,54 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
     list(APPEND fw_images firmware_${LIB3DSC_FIRMWARE_CORE}_${v})
   endforeach()
   add_custom_target(firmware_variants DEPENDS ${fw_images})
+
+  # The budgets of this core (check_sizes.py), and the images run on the
+  # emulated board (check_qemu.py, ctest in this build directory).
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  add_test(NAME firmware:sizes
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_sizes.py ${PROJECT_BINARY_DIR})
+  find_program(LIB3DSC_QEMU_SYSTEM_ARM qemu-system-arm)
+  set(LIB3DSC_FIRMWARE_REFERENCE "" CACHE FILEPATH
+      "firmware_host of a host build: the damaged file's error code and offset must be its")
+  if(LIB3DSC_QEMU_SYSTEM_ARM)
+    if(LIB3DSC_FIRMWARE_CORE STREQUAL "cm4")
+      set(fw_qemu --board netduinoplus2)
+      set(fw_unaligned loads)
+    else()
+      set(fw_qemu --board microbit)
+      set(fw_unaligned faults)
+    endif()
+    set(fw_check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_qemu.py ${fw_qemu})
+    set(fw_data ${PROJECT_SOURCE_DIR}/data)
+    # every file of expected.jsonl up to 21000 bytes, one large mesh, the small
+    # refused inputs and (with the host reference) a damaged file
+    set(fw_all --small 21000 ${fw_data} threejs/portalgun/portalgun.3ds invalid/not-3ds/PAM.PRJ
+        invalid/not-3ds/countries.prj invalid/assimp/empty.3ds)
+    set(fw_some --small 8000 ${fw_data} invalid/not-3ds/PAM.PRJ)
+    set(fw_ref "")
+    if(LIB3DSC_FIRMWARE_REFERENCE)
+      set(fw_ref --reference ${LIB3DSC_FIRMWARE_REFERENCE})
+      list(APPEND fw_all invalid/utf8-mangled/portalgun.3ds)
+    else()
+      message(STATUS "firmware:qemu tests without LIB3DSC_FIRMWARE_REFERENCE: no damaged file, no host comparison")
+    endif()
+    set(fw_img ${CMAKE_CURRENT_BINARY_DIR}/firmware_${LIB3DSC_FIRMWARE_CORE})
+    foreach(run "full;full;fw_all" "geometry_nonames;geometry;fw_all" "full_nonames;full;fw_some"
+                "geometry;geometry;fw_some")
+      list(GET run 0 v)
+      list(GET run 1 profile)
+      list(GET run 2 files)
+      add_test(NAME firmware:qemu:${v}
+        COMMAND ${fw_check} --profile ${profile} ${fw_ref} --json ${CMAKE_CURRENT_BINARY_DIR}/qemu-${v}.json
+                ${fw_img}_${v}.elf ${${files}})
+      set_tests_properties(firmware:qemu:${v} PROPERTIES TIMEOUT 180 LABELS qemu)
+    endforeach()
+    add_test(NAME firmware:qemu:unaligned
+      COMMAND ${fw_check} --unaligned ${fw_unaligned} ${fw_img}.elf)
+    set_tests_properties(firmware:qemu:unaligned PROPERTIES TIMEOUT 60 LABELS qemu)
+  else()
+    message(STATUS "qemu-system-arm not found: no firmware:qemu tests")
+  endif()
 elseif(BUILD_TESTING)
   add_executable(firmware_host main_host.c)
   target_link_libraries(firmware_host PRIVATE firmware_stats)

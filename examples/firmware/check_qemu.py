@@ -9,7 +9,8 @@ objects, chunks and warnings too.  Prints the instructions per input byte
 spent in model_stats_byte (the decoder and the example's callback).
 
 Usage: check_qemu.py --board netduinoplus2|microbit [--profile full|geometry]
-                     [--reference FIRMWARE_HOST] [--json OUT] ELF DATA_DIR FILE...
+                     [--reference FIRMWARE_HOST] [--json OUT] [--small BYTES]
+                     ELF DATA_DIR [FILE...]
        check_qemu.py --board B --unaligned faults|loads ELF
 FILE is relative to DATA_DIR.  Exits non-zero on any mismatch, a fault
 (HardFault, which an unaligned load is on ARMv6-M), no answer, or when the
@@ -148,6 +149,7 @@ def main():
     ap.add_argument("--json")
     ap.add_argument("--timeout", type=float, default=170.0)
     ap.add_argument("--unaligned", choices=["faults", "loads"])
+    ap.add_argument("--small", type=int, default=0, help="also every file of expected.jsonl up to this many bytes")
     ap.add_argument("elf")
     ap.add_argument("data", nargs="?")
     ap.add_argument("files", nargs="*")
@@ -162,13 +164,16 @@ def main():
         print(f"{a.board}: a 32-bit load at an odd address "
               + ("faults" if word is None else f"reads 0x{word:08X}") + (" as it must" if word == want else ": FAIL"))
         return 0 if word == want else 1
-    if not a.data or not a.files:
+    if not a.data or not (a.files or a.small):
         ap.error("ELF DATA_DIR FILE... needed")
 
-    expected = {}
+    expected, small = {}, []
     for line in open(os.path.join(a.data, "expected.jsonl")):
         e = json.loads(line)
         expected[e["file"]] = e
+        if os.path.getsize(os.path.join(a.data, e["file"])) <= a.small:
+            small.append(e["file"])
+    a.files = small + [f for f in a.files if f not in small]
     failures, results, done = [], {}, 0
     start = time.monotonic()
     dev = Device(a.board, a.elf, a.timeout)

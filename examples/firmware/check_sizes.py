@@ -1,28 +1,50 @@
 #!/usr/bin/env python3
-"""Sizes of the core on Cortex-M, from a build with the arm-none-eabi
-toolchain file, checked against the firmware budget:
+"""Sizes of the decoder on Cortex-M, per profile, from cross builds with the
+arm-none-eabi toolchain files (build/cm4, build/cm0: each builds the decoder
+in every profile, examples/firmware/CMakeLists.txt), checked against the
+firmware budget:
 
-  .text of the decoder (reader, layout, table, error, pull)   <= 16 KiB
-  .data + .bss of the whole core library                       == 0
-  sizeof(lib3dsc_parser) (the example's static fw_parser)      <= 1 KiB
-  deepest decoder stack (lib3dsc_feed and the other entry
-  points, the event callback's own use apart)                  <= 512 B
+  decoder .text + .rodata at -Os (reader, layout, table, error, pull)
+      full, without names      <= 13312 B (Cortex-M4), 14336 B (Cortex-M0+)
+      geometry, without names  <=  8192 B (M4), 9216 B (M0+)
+      full with names: .text   <= 16384 B
+  deepest decoder stack (any entry point, the callback's own use apart),
+      every profile            <= 364 B (M4), 424 B (M0+)
+  sizeof(lib3dsc_parser) (the example's static fw_parser)   <= 848 B
+  .data + .bss of the decoder                               == 0
 
 The stack figure sums, along every call path, the frame sizes gcc reports
 with -fstack-usage; the paths come from -fcallgraph-info=su.  A cycle in
 the graph (recursion) or a frame gcc cannot bound fails the check.
 
-Usage: check_sizes.py BUILD_DIR [--markdown]"""
+Usage: check_sizes.py BUILD_DIR... [--readme README.md (--write | --check)]
+--write replaces the block between the README's check_sizes.py markers
+with the tables of these builds and the instructions per byte their
+firmware:qemu runs measured (qemu-*.json); --check fails when the block
+differs from what --write would write."""
 import glob
+import json
 import os
 import re
 import subprocess
 import sys
 
 DECODER = {"reader", "layout", "table", "error", "pull"}
-LIMITS = {"text": 16 * 1024, "data_bss": 0, "parser": 1024, "stack": 512}
+VARIANTS = ["full", "full_nonames", "geometry", "geometry_nonames"]
+CORES = {"cm4": "Cortex-M4", "cm0": "Cortex-M0+"}
+# decoder .text + .rodata per core and variant (None: no limit)
+BUDGET = {"cm4": {"full_nonames": 13312, "geometry_nonames": 8192},
+          "cm0": {"full_nonames": 14336, "geometry_nonames": 9216}}
+TEXT_LIMIT = {"full": 16384}   # the limit before the profiles
+STACK = {"cm4": 364, "cm0": 424}
+PARSER = 848
 ENTRIES = ["lib3dsc_feed", "lib3dsc_finish", "lib3dsc_parse_buffer", "lib3dsc_parse_reader",
            "lib3dsc_init", "lib3dsc_format_error"]
+BEGIN = "<!-- check_sizes.py: begin (generated: check_sizes.py build/cm4 build/cm0 --readme README.md --write) -->"
+END = "<!-- check_sizes.py: end -->"
+# the files the README reports instructions per byte for
+IPB_FILES = [("mesh-heavy", "threejs/portalgun/portalgun.3ds"),
+             ("keyframer-heavy", "assimp/models/3DS/RotatingCube.3DS")]
 
 
 def sections(size_tool, path):
@@ -113,86 +135,212 @@ def to_callback(fn, frames, calls, by_name, stack=()):
     return frames[fn] + max(reach) if reach else None
 
 
-def main():
-    if len(sys.argv) not in (2, 3):
-        print(__doc__)
-        return 2
-    build = sys.argv[1]
-    lib = os.path.join(build, "lib3dsc", "lib3dsc.a")
-    elf = os.path.join(build, "examples", "firmware", "firmware_cm4.elf")
-    size_tool, nm = "arm-none-eabi-size", "arm-none-eabi-nm"
-    failures = []
-
-    objs = sections(size_tool, lib)
-    dec = {s: sum(objs[o].get(s, 0) for o in objs if o in DECODER) for s in (".text", ".rodata")}
-    rest = sorted(o for o in objs if o not in DECODER)
-    data_bss = sum(objs[o].get(".data", 0) + objs[o].get(".bss", 0) for o in objs)
-    missing = DECODER - set(objs)
-    if missing:
-        failures.append(f"decoder objects not in the library: {sorted(missing)}")
-
-    parser = None
-    for line in subprocess.run([nm, "-S", elf], capture_output=True, text=True, check=True).stdout.splitlines():
-        f = line.split()
-        if len(f) == 4 and f[3] == "fw_parser":
-            parser = int(f[1], 16)
-    image = sections(size_tool, elf)
-    image = image[next(iter(image))]
-
-    ci = glob.glob(os.path.join(build, "lib3dsc", "**", "*.ci"), recursive=True)
-    ci += glob.glob(os.path.join(build, "examples", "firmware", "**", "*.ci"), recursive=True)
+def stack_figures(ci):
+    """The decoder's deepest stack (any entry point), its path, and the
+    firmware's worst case from main (the callback included)."""
     frames, calls, quals = call_graph(ci)
     unbounded = sorted(k for k, q in quals.items() if q != "static")
     by_name = resolve(frames)
     unknown = set()
     callback = next((k for k in frames if k.endswith(":on_event")), None)
-    try:
-        lib_stack, lib_path = deepest("lib3dsc_feed", frames, calls, by_name, None, [], unknown)
-        other = {e: deepest(e, frames, calls, by_name, None, [], unknown)[0] for e in ENTRIES if e in frames}
-        cb_stack, cb_path = deepest(callback, frames, calls, by_name, None, [], unknown) if callback else (0, [])
-        fw_stack, fw_path = deepest("main", frames, calls, by_name, callback, [], unknown)
-        at_callback = to_callback("lib3dsc_feed", frames, calls, by_name)
-    except RuntimeError as e:
-        failures.append(str(e))
-        lib_stack, lib_path, other, cb_stack, fw_stack, fw_path, at_callback = 0, [], {}, 0, 0, [], None
-    if unbounded:
-        failures.append(f"frames gcc cannot bound: {unbounded}")
+    feed, path = deepest("lib3dsc_feed", frames, calls, by_name, None, [], unknown)
+    other = {e: deepest(e, frames, calls, by_name, None, [], unknown) for e in ENTRIES if e in frames}
+    worst = max([(feed, path)] + list(other.values()))
+    fw = deepest("main", frames, calls, by_name, callback, [], unknown)
+    return {"stack": worst[0], "path": worst[1], "feed": feed, "firmware": fw[0], "firmware_path": fw[1],
+            "at_callback": to_callback("lib3dsc_feed", frames, calls, by_name), "unbounded": unbounded,
+            "unknown": sorted(unknown)}
 
-    figures = [
-        ("decoder .text (reader, layout, table, error, pull)", dec[".text"], LIMITS["text"]),
-        ("decoder .rodata (chunk table, names, layouts, messages)", dec[".rodata"], None),
-        ("core library .data + .bss (every object)", data_bss, LIMITS["data_bss"]),
-        ("sizeof(lib3dsc_parser)", parser, LIMITS["parser"]),
-        ("deepest decoder stack, any entry point (callback apart)", max([lib_stack] + list(other.values())),
-         LIMITS["stack"]),
-        ("  under lib3dsc_feed", lib_stack, None),
-        ("  in use when the callback is entered from lib3dsc_feed", at_callback, None),
-        ("the example's callback (on_event and its callees)", cb_stack, None),
-        ("firmware image main() worst case, callback included", fw_stack, None),
-        ("firmware image flash (.isr_vector + .text incl. rodata)",
-         image.get(".isr_vector", 0) + image.get(".text", 0), None),
-        ("firmware image RAM (.data + .bss, parser and results)", image.get(".data", 0) + image.get(".bss", 0), None),
-    ]
-    md = "--markdown" in sys.argv
-    if md:
-        print("| figure | bytes | limit |\n|---|---:|---:|")
-    for name, value, limit in figures:
-        ok = value is not None and (limit is None or value <= limit)
-        if not ok:
-            failures.append(f"{name}: {value} (limit {limit})")
-        lim = "" if limit is None else str(limit)
-        print(f"| {name} | {value} | {lim} |" if md else f"{name:58} {value!s:>7} {lim:>7}")
-    for o in rest:
-        print(f"{'(not decoder) ' + o + ' .text/.rodata':58} {objs[o].get('.text', 0):>7} {objs[o].get('.rodata', 0):>7}")
-    print("deepest decoder path: " + " -> ".join(lib_path))
-    print("other entry points: " + ", ".join(f"{e} {v}" for e, v in other.items()))
-    print("firmware path: " + " -> ".join(fw_path))
-    if unknown:
-        print("counted as 0 (leaf routines outside the build): " + ", ".join(sorted(unknown)))
+
+def core_of(build):
+    for line in open(os.path.join(build, "CMakeCache.txt")):
+        if line.startswith("LIB3DSC_FIRMWARE_CORE:"):
+            return line.split("=", 1)[1].strip()
+    raise RuntimeError(f"{build}: not a cross build of the firmware (no LIB3DSC_FIRMWARE_CORE)")
+
+
+def measure(build):
+    """Every figure of one cross build, per variant, and its failures."""
+    core = core_of(build)
+    fw = os.path.join(build, "examples", "firmware")
+    size_tool, nm = "arm-none-eabi-size", "arm-none-eabi-nm"
+    out, failures = {"core": core, "variants": {}}, []
+    for v in VARIANTS:
+        objs = sections(size_tool, os.path.join(fw, f"liblib3dsc_{v}.a"))
+        missing = DECODER - set(objs)
+        if missing:
+            failures.append(f"{core} {v}: decoder objects not in the library: {sorted(missing)}")
+        text = sum(objs[o].get(".text", 0) for o in objs if o in DECODER)
+        rodata = sum(objs[o].get(".rodata", 0) for o in objs if o in DECODER)
+        data_bss = sum(objs[o].get(".data", 0) + objs[o].get(".bss", 0) for o in objs)
+        elf = os.path.join(fw, f"firmware_{core}_{v}.elf")
+        parser = None
+        for line in subprocess.run([nm, "-S", elf], capture_output=True, text=True, check=True).stdout.splitlines():
+            f = line.split()
+            if len(f) == 4 and f[3] == "fw_parser":
+                parser = int(f[1], 16)
+        image = sections(size_tool, elf)
+        image = image[next(iter(image))]
+        ci = []
+        for target in (f"lib3dsc_{v}", f"firmware_stats_{v}", f"firmware_{core}_{v}"):
+            ci += glob.glob(os.path.join(fw, "CMakeFiles", target + ".dir", "**", "*.ci"), recursive=True)
+        try:
+            st = stack_figures(ci)
+        except RuntimeError as e:
+            failures.append(f"{core} {v}: {e}")
+            st = {"stack": None, "path": [], "feed": None, "firmware": None, "firmware_path": [],
+                  "at_callback": None, "unbounded": [], "unknown": []}
+        if st["unbounded"]:
+            failures.append(f"{core} {v}: frames gcc cannot bound: {st['unbounded']}")
+        rec = {"text": text, "rodata": rodata, "sum": text + rodata, "data_bss": data_bss, "parser": parser,
+               "flash": image.get(".isr_vector", 0) + image.get(".text", 0),
+               "ram": image.get(".data", 0) + image.get(".bss", 0), **st}
+        out["variants"][v] = rec
+        budget = BUDGET[core].get(v)
+        if budget is not None and rec["sum"] > budget:
+            failures.append(f"{core} {v}: decoder .text + .rodata {rec['sum']} > {budget}")
+        if v in TEXT_LIMIT and text > TEXT_LIMIT[v]:
+            failures.append(f"{core} {v}: decoder .text {text} > {TEXT_LIMIT[v]}")
+        if rec["stack"] is None or rec["stack"] > STACK[core]:
+            failures.append(f"{core} {v}: deepest decoder stack {rec['stack']} > {STACK[core]}")
+        if parser is None or parser > PARSER:
+            failures.append(f"{core} {v}: sizeof(lib3dsc_parser) {parser} > {PARSER}")
+        if data_bss != 0:
+            failures.append(f"{core} {v}: .data + .bss {data_bss} != 0")
+    # the writer and the other objects of the configured core, for reference
+    lib = sections(size_tool, os.path.join(build, "lib3dsc", "lib3dsc.a"))
+    out["others"] = {o: (lib[o].get(".text", 0), lib[o].get(".rodata", 0)) for o in sorted(lib) if o not in DECODER}
+    # instructions per byte from the firmware:qemu runs, when there
+    out["ipb"] = {}
+    for v in VARIANTS:
+        path = os.path.join(fw, f"qemu-{v}.json")
+        if os.path.exists(path):
+            runs = json.load(open(path))
+            out["ipb"][v] = {f: runs[f]["instructions_per_byte"] for _, f in IPB_FILES if f in runs}
+    return out, failures
+
+
+def limit_text(core, v):
+    b = BUDGET[core].get(v)
+    if b is not None:
+        return f"<= {b}"
+    if v in TEXT_LIMIT:
+        return f".text <= {TEXT_LIMIT[v]}"
+    return ""
+
+
+def readme_block(builds):
+    """The README's generated tables, for builds in core order (cm4, cm0)."""
+    label = {"full": "`full`", "full_nonames": "`full`, no names", "geometry": "`geometry`",
+             "geometry_nonames": "`geometry`, no names"}
+    lines = [BEGIN, "",
+             "Decoder (reader, layout, table, error, pull) at `-Os`, gcc "
+             + subprocess.run(["arm-none-eabi-gcc", "-dumpversion"], capture_output=True, text=True).stdout.strip()
+             + "; `.text + .rodata`, its limit, and the deepest stack of any entry point (the callback's own "
+             "use apart):", "",
+             "| profile | " + " | ".join(f"{CORES[b['core']]} .text + .rodata | limit | stack" for b in builds) + " |",
+             "|---|" + "---:|---:|---:|" * len(builds)]
+    for v in VARIANTS:
+        cells = []
+        for b in builds:
+            r = b["variants"][v]
+            cells += [f"{r['text']} + {r['rodata']} = {r['sum']}", limit_text(b["core"], v), str(r["stack"])]
+        lines.append(f"| {label[v]} | " + " | ".join(cells) + " |")
+    lines += ["", "Every profile: `sizeof(lib3dsc_parser)` "
+              + ", ".join(f"{b['variants']['full']['parser']} B ({CORES[b['core']]})" for b in builds)
+              + f" (limit {PARSER}), no `.data` or `.bss`; stack limits "
+              + ", ".join(f"{STACK[b['core']]} B ({CORES[b['core']]})" for b in builds) + ".", ""]
+    lines += ["The firmware image (`firmware_<core>_<profile>.elf`: the example, the UART and the decoder):", "",
+              "| profile | " + " | ".join(f"{CORES[b['core']]} flash / RAM | main() stack" for b in builds) + " |",
+              "|---|" + "---:|---:|" * len(builds)]
+    for v in VARIANTS:
+        cells = []
+        for b in builds:
+            r = b["variants"][v]
+            cells += [f"{r['flash']} / {r['ram']}", str(r["firmware"])]
+        lines.append(f"| {label[v]} | " + " | ".join(cells) + " |")
+    lines += ["", "Deepest decoder path (`full`, " + CORES[builds[0]["core"]] + "): "
+              + " → ".join(builds[0]["variants"]["full"]["path"]) + ".", ""]
+    lines += ["Instructions per input byte in `model_stats_byte` (the decoder and the example's callback, a byte "
+              "at a time), counted by QEMU's `-icount`:", "",
+              "| profile | " + " | ".join(f"{CORES[b['core']]} {kind}" for b in builds for kind, _ in IPB_FILES)
+              + " |", "|---|" + "---:|" * (len(builds) * len(IPB_FILES))]
+    for v in VARIANTS:
+        cells = []
+        for b in builds:
+            for _, f in IPB_FILES:
+                x = b["ipb"].get(v, {}).get(f)
+                cells.append("?" if x is None else f"{x:.0f}")
+        if any(c != "?" for c in cells):
+            lines.append(f"| {label[v]} | " + " | ".join(cells) + " |")
+    lines += ["", "(" + ", ".join(f"{kind}: `data/{f}`" for kind, f in IPB_FILES) + ".)", "", END]
+    return "\n".join(lines) + "\n"
+
+
+def print_build(b):
+    core = CORES[b["core"]]
+    print(f"== {core}")
+    print(f"{'profile':18} {'.text':>7} {'.rodata':>7} {'sum':>7} {'limit':>14} {'stack':>6} {'parser':>6} "
+          f"{'flash':>6} {'RAM':>6} {'main()':>6}")
+    for v in VARIANTS:
+        r = b["variants"][v]
+        print(f"{v:18} {r['text']:>7} {r['rodata']:>7} {r['sum']:>7} {limit_text(b['core'], v):>14} "
+              f"{r['stack']!s:>6} {r['parser']!s:>6} {r['flash']:>6} {r['ram']:>6} {r['firmware']!s:>6}")
+    full = b["variants"]["full"]
+    print("deepest decoder path (full): " + " -> ".join(full["path"]))
+    print(f"in use when the callback is entered from lib3dsc_feed (full): {full['at_callback']}")
+    print("firmware path (full): " + " -> ".join(full["firmware_path"]))
+    if full["unknown"]:
+        print("counted as 0 (leaf routines outside the build): " + ", ".join(full["unknown"]))
+    for o, (t, r) in b["others"].items():
+        print(f"(not decoder) {o} .text/.rodata {t} {r}")
+    for v, files in b["ipb"].items():
+        for f, x in files.items():
+            print(f"instructions/byte {v} {f}: {x:.1f}")
+
+
+def main():
+    args = sys.argv[1:]
+    readme, mode = None, None
+    if "--readme" in args:
+        i = args.index("--readme")
+        readme = args[i + 1]
+        del args[i:i + 2]
+        for m in ("--write", "--check"):
+            if m in args:
+                mode = m
+                args.remove(m)
+        if mode is None:
+            print(__doc__)
+            return 2
+    if not args or any(a.startswith("-") for a in args):
+        print(__doc__)
+        return 2
+    builds, failures = [], []
+    for build in args:
+        b, f = measure(build)
+        builds.append(b)
+        failures += f
+        print_build(b)
+    builds.sort(key=lambda b: list(CORES).index(b["core"]))
+    if readme:
+        text = open(readme).read()
+        if BEGIN not in text or END not in text:
+            failures.append(f"{readme}: no check_sizes.py markers")
+        else:
+            block = readme_block(builds)
+            new = text[:text.index(BEGIN)] + block + text[text.index(END) + len(END) + 1:]
+            if mode == "--write":
+                with open(readme, "w") as f:
+                    f.write(new)
+                print(f"{readme}: tables written")
+            elif new != text:
+                failures.append(f"{readme}: its tables differ from the build (run with --write)")
+            if "?" in block.split("Instructions per input byte")[1]:
+                failures.append(f"{readme}: instructions per byte missing (run ctest -L qemu in each build first)")
     for f in failures:
         print("FAIL " + f)
-    print(f"{len(failures)} of {len([f for f in figures if f[2] is not None])} limits exceeded"
-          if failures else "every figure within its limit")
+    print(f"{len(failures)} failures" if failures else "every figure within its limit")
     return 1 if failures else 0
 
 

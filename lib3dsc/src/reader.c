@@ -136,8 +136,15 @@ static void load_chunk(lib3dsc_parser *ps, unsigned level)
 #define problem(ps, code, msg, offset, detail, child) problem_(ps, code, MSG_ARG(msg) offset, detail, child)
 #define bad_start(ps, code, msg, a, detail) bad_start_(ps, code, MSG_ARG(msg) a, detail)
 
-static void fill_error_(const lib3dsc_parser *ps, lib3dsc_error *e, lib3dsc_status code,
-                        MSG_PARAM uint32_t offset, uint32_t detail, long child)
+/* Inlined into its two callers: as a call of its own it would add a frame
+ * to the deepest path (problem() failing in strict mode). */
+#if defined(__GNUC__) || defined(__clang__)
+#define ALWAYS_INLINE __inline__ __attribute__((always_inline))
+#else
+#define ALWAYS_INLINE
+#endif
+static ALWAYS_INLINE void fill_error_(const lib3dsc_parser *ps, lib3dsc_error *e, lib3dsc_status code,
+                                      MSG_PARAM uint32_t offset, uint32_t detail, long child)
 {
     unsigned i;
     e->code = code;
@@ -202,6 +209,13 @@ static int after(lib3dsc_parser *ps, lib3dsc_action a)
  * go on, or the failure.  The warning is built in the event's union, over
  * whatever an event still to come keeps there (the value of PH_VALUE); those
  * bytes are saved and put back, so a warning can be raised anywhere. */
+/* A callback that stops on a warning: problem() returns this, every caller
+ * passes it straight up, and feed or finish records the stop (stopped())
+ * with the parser as problem() left it.  Recording it there keeps
+ * problem()'s copy of the union off the stack meanwhile: it is the deepest
+ * frame of the decoder. */
+#define STOP_PENDING (-0x7FFF)
+
 static int problem_(lib3dsc_parser *ps, lib3dsc_status code, MSG_PARAM uint32_t offset,
                     uint32_t detail, long child)
 {
@@ -213,9 +227,13 @@ static int problem_(lib3dsc_parser *ps, lib3dsc_status code, MSG_PARAM uint32_t 
     fill_error(ps, &ps->event_.u.warning, code, msg, offset, detail, child);
     a = emit(ps, LIB3DSC_EV_WARNING, ps->depth_ ? &ps->chunk_ : NULL);
     LIB3DSC_MEMCPY(&ps->event_.u, saved, sizeof saved);
-    if (a == LIB3DSC_STOP)
-        return stopped(ps);
-    return 0;
+    return a == LIB3DSC_STOP ? STOP_PENDING : 0;
+}
+
+/* r, or the stop problem() left pending, recorded. */
+static int settle(lib3dsc_parser *ps, int r)
+{
+    return r == STOP_PENDING ? stopped(ps) : r;
 }
 
 /* ---- values ------------------------------------------------------------- */
@@ -1072,7 +1090,7 @@ lib3dsc_status lib3dsc_feed(lib3dsc_parser *p, const void *data, size_t len, siz
     if (consumed)
         *consumed = len - c.n;
     if (r < 0)
-        return (lib3dsc_status)r;
+        return (lib3dsc_status)settle(p, r);
     if (p->halt_) {
         p->halt_ = 0;
         return LIB3DSC_SUSPENDED;
@@ -1107,7 +1125,7 @@ lib3dsc_status lib3dsc_finish(lib3dsc_parser *p)
         } while (r > 0);
         p->halt_ = 0;
         if (r < 0)
-            return (lib3dsc_status)r;
+            return (lib3dsc_status)settle(p, r);
     }
     if (p->phase_ == PH_DONE) {
         p->phase_ = PH_FINISHED;
@@ -1127,10 +1145,10 @@ lib3dsc_status lib3dsc_finish(lib3dsc_parser *p)
         int r = problem(p, LIB3DSC_E_TRUNCATED, "input ends before the root chunk's stated end",
                         p->pos_, top(p)->end, NO_CHILD);
         if (r < 0)
-            return (lib3dsc_status)r;
+            return (lib3dsc_status)settle(p, r);
         while (p->depth_ > p->base_depth_) {
             if ((r = report_faces_without_vertices(p)) < 0 || (r = close_top(p)) < 0)
-                return (lib3dsc_status)r;
+                return (lib3dsc_status)settle(p, r);
         }
         p->phase_ = PH_FINISHED;
         return LIB3DSC_OK;
