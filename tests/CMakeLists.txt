@@ -35,6 +35,14 @@ add_test(NAME core:test_partial COMMAND test_partial ${LIB3DSC_ALL_PATHS})
 
 # The writer: refusals, the splitter, and a byte-exact round trip of every
 # well-formed file under each length strategy.
+# Under the geometry profile these suites are left out (their cases are of
+# materials, cameras, the keyframer ...); test_profiles checks its events
+# against the full profile's instead.
+set(LIB3DSC_FULL_ONLY "")
+if(LIB3DSC_PROFILE STREQUAL "geometry")
+  set(LIB3DSC_FULL_ONLY DISABLED)
+endif()
+
 lib3dsc_core_test(test_writer)
 set(LIB3DSC_GOOD_PATHS ${LIB3DSC_GOOD_DATA})
 list(TRANSFORM LIB3DSC_GOOD_PATHS PREPEND ${LIB3DSC_DATA}/)
@@ -51,6 +59,38 @@ foreach(t test_chunks test_malformed test_api test_placement)
   lib3dsc_core_test(${t})
   add_test(NAME core:${t} COMMAND ${t})
 endforeach()
+if(LIB3DSC_FULL_ONLY)
+  set_tests_properties(core:test_writer core:test_summary core:test_repair core:test_malformed core:test_api
+                       core:test_placement PROPERTIES DISABLED ON)
+endif()
+
+# The geometry profile's events against the full profile's, for every data
+# file, the fuzz seeds and regressions, whatever the build's profile: the
+# test compiles the decoder in both (and without names) itself.
+set(LIB3DSC_DECODER_SOURCES reader layout table error pull)
+list(TRANSFORM LIB3DSC_DECODER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/lib3dsc/src/)
+list(TRANSFORM LIB3DSC_DECODER_SOURCES APPEND .c)
+foreach(variant "full;full_" "geometry;geo_;LIB3DSC_PROFILE_GEOMETRY" "nonames;nn_;LIB3DSC_NO_NAMES")
+  list(GET variant 0 name)
+  list(GET variant 1 prefix)
+  set(defs "")
+  list(LENGTH variant n)
+  if(n GREATER 2)
+    list(GET variant 2 defs)
+  endif()
+  add_library(test_profiles_${name} STATIC ${LIB3DSC_DECODER_SOURCES})
+  target_include_directories(test_profiles_${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib3dsc/include)
+  target_compile_definitions(test_profiles_${name} PRIVATE LIB3DSC_STATIC TEST_PROFILES_PREFIX=${prefix} ${defs})
+  target_compile_options(test_profiles_${name} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/core/test_profiles_rename.h)
+  set_target_properties(test_profiles_${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+endforeach()
+add_executable(test_profiles core/test_profiles.c ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_digest.c)
+target_include_directories(test_profiles PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
+target_link_libraries(test_profiles PRIVATE test_profiles_full test_profiles_geometry test_profiles_nonames
+                      lib3dsc_testkit)
+set(LIB3DSC_ALL_AND_FUZZ ${LIB3DSC_ALL_PATHS} ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus
+    ${PROJECT_SOURCE_DIR}/tests/fuzz/regressions ${PROJECT_BINARY_DIR}/tests/fuzz/merged)
+add_test(NAME core:test_profiles COMMAND test_profiles ${LIB3DSC_ALL_AND_FUZZ})
 
 # The layouts are internal data: the test builds layout.c in, so it reads
 # them whether the core is a static or a shared library.

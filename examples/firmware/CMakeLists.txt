@@ -90,27 +90,35 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
     endif()
     set(fw_check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_qemu.py ${fw_qemu})
     set(fw_data ${PROJECT_SOURCE_DIR}/data)
-    # every file of expected.jsonl up to 21000 bytes, one large mesh, the small
-    # refused inputs and (with the host reference) a damaged file
-    set(fw_all --small 21000 ${fw_data} threejs/portalgun/portalgun.3ds invalid/not-3ds/PAM.PRJ
-        invalid/not-3ds/countries.prj invalid/assimp/empty.3ds)
-    set(fw_some --small 8000 ${fw_data} invalid/not-3ds/PAM.PRJ)
+    # The emulator takes a byte per handover between its threads (the
+    # STM32's UART holds one byte, the nRF51's six): 3-15 KB/s on a busy
+    # 2-core host.  So: the files of expected.jsonl up to 6000 bytes, one
+    # large mesh, the small refused inputs and (with the host reference) a
+    # damaged file (truncated in a point array by the cut to 16 KiB); fewer
+    # for the profiles in between.
+    set(fw_full_small 6000)
+    set(fw_full threejs/portalgun/portalgun.3ds invalid/not-3ds/PAM.PRJ invalid/not-3ds/countries.prj
+        invalid/assimp/empty.3ds)
+    set(fw_geometry_small 6000)
+    set(fw_geometry invalid/not-3ds/PAM.PRJ)
+    set(fw_some_small 4000)
+    set(fw_some invalid/not-3ds/PAM.PRJ)
     set(fw_ref "")
     if(LIB3DSC_FIRMWARE_REFERENCE)
       set(fw_ref --reference ${LIB3DSC_FIRMWARE_REFERENCE})
-      list(APPEND fw_all invalid/utf8-mangled/portalgun.3ds)
+      list(APPEND fw_geometry invalid/assimp-history/pyramob@a8a1ca98.3DS@16384)
     else()
       message(STATUS "firmware:qemu tests without LIB3DSC_FIRMWARE_REFERENCE: no damaged file, no host comparison")
     endif()
     set(fw_img ${CMAKE_CURRENT_BINARY_DIR}/firmware_${LIB3DSC_FIRMWARE_CORE})
-    foreach(run "full;full;fw_all" "geometry_nonames;geometry;fw_all" "full_nonames;full;fw_some"
+    foreach(run "full;full;fw_full" "geometry_nonames;geometry;fw_geometry" "full_nonames;full;fw_some"
                 "geometry;geometry;fw_some")
       list(GET run 0 v)
       list(GET run 1 profile)
       list(GET run 2 files)
       add_test(NAME firmware:qemu:${v}
         COMMAND ${fw_check} --profile ${profile} ${fw_ref} --json ${CMAKE_CURRENT_BINARY_DIR}/qemu-${v}.json
-                ${fw_img}_${v}.elf ${${files}})
+                --small ${${files}_small} ${fw_img}_${v}.elf ${fw_data} ${${files}})
       set_tests_properties(firmware:qemu:${v} PROPERTIES TIMEOUT 180 LABELS qemu)
     endforeach()
     add_test(NAME firmware:qemu:unaligned

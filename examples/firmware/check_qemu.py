@@ -12,7 +12,8 @@ Usage: check_qemu.py --board netduinoplus2|microbit [--profile full|geometry]
                      [--reference FIRMWARE_HOST] [--json OUT] [--small BYTES]
                      ELF DATA_DIR [FILE...]
        check_qemu.py --board B --unaligned faults|loads ELF
-FILE is relative to DATA_DIR.  Exits non-zero on any mismatch, a fault
+FILE is relative to DATA_DIR; FILE@N sends its first N bytes only (a file
+cut short).  Exits non-zero on any mismatch, a fault
 (HardFault, which an unaligned load is on ARMv6-M), no answer, or when the
 run passes --timeout seconds.  --unaligned asks the firmware for a 32-bit
 load from an odd address and requires that it faults (the M0 board) or
@@ -24,6 +25,7 @@ import os
 import struct
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 
@@ -136,8 +138,11 @@ class Device:
         self.proc.wait()
 
 
-def host_reference(exe, path):
-    out = subprocess.run([exe, path], capture_output=True, text=True)
+def host_reference(exe, data):
+    with tempfile.NamedTemporaryFile(suffix=".3ds") as f:
+        f.write(data)
+        f.flush()
+        out = subprocess.run([exe, f.name], capture_output=True, text=True)
     return json.loads(out.stdout)
 
 
@@ -179,12 +184,16 @@ def main():
     dev = Device(a.board, a.elf, a.timeout)
     try:
         for name in a.files:
-            path = os.path.join(a.data, name)
-            data = open(path, "rb").read()
+            path, _, cut = name.rpartition("@")
+            if not cut.isdigit():
+                path, cut = name, ""
+            data = open(os.path.join(a.data, path), "rb").read()
+            if cut:
+                data = data[:int(cut)]
             t0 = time.monotonic()
             got = dev.send_file(data)
             bad = []
-            exp = expected.get(name)
+            exp = None if cut else expected.get(name)
             if exp is None and a.reference is None:
                 bad.append("neither in expected.jsonl nor checked against the host")
             if exp is not None:
@@ -194,11 +203,14 @@ def main():
                 if (gb is None) != (eb is None) or (gb and not all(close(x, y) for x, y in zip(gb, eb))):
                     bad.append(f"bbox: {gb} != {eb}")
             if a.reference:
-                ref = host_reference(a.reference, path)
+                ref = host_reference(a.reference, data)
                 keys = ["ok", "meshes", "vertices", "faces"]
                 if a.profile == "full":  # the geometry profile does not open other chunks' sub-chunks
                     keys += ["objects", "chunks", "warning_count"]
                 bad += [f"{k}: {got[k]!r} != host {ref[k]!r}" for k in keys if got[k] != ref[k]]
+                gb, rb = got["bbox"], ref["bbox"]
+                if (gb is None) != (rb is None) or (gb and not all(close(x, y) for x, y in zip(gb, rb))):
+                    bad.append(f"bbox: {gb} != host {rb}")
                 if not ref["ok"] and (got["status"], got["error_offset"]) != (ref["status"], ref["error_offset"]):
                     bad.append(f"error {got['status']} at {got['error_offset']} != host {ref['status']} "
                                f"at {ref['error_offset']}")

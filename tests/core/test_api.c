@@ -744,6 +744,12 @@ static void test_strerror(void)
     const char *s[20];
     int code, i, j, n = 0;
     CASE_BEGIN;
+    if (!TK_NAMES) { /* no texts: "" for every code */
+        for (code = -99; code <= 99; code++)
+            CHECK_EQ_STR(lib3dsc_strerror((lib3dsc_status)code), "");
+        CASE_END("lib3dsc_strerror");
+        return;
+    }
     for (code = LIB3DSC_E_IO; code <= LIB3DSC_DONE; code++) {
         s[n] = lib3dsc_strerror((lib3dsc_status)code);
         CHECK(s[n] != NULL && s[n][0] != 0);
@@ -850,7 +856,7 @@ static void test_format(void)
     lib3dsc_format_error(&e, buf, sizeof buf);
     {
         char want[200];
-        snprintf(want, sizeof want, "offset 0 (0x0): -: %s", lib3dsc_strerror(LIB3DSC_E_TRUNCATED));
+        snprintf(want, sizeof want, "offset 0 (0x0): -: %s", TK_TEXT(lib3dsc_strerror(LIB3DSC_E_TRUNCATED), "error -6"));
         CHECK_EQ_STR(buf, want);
     }
     /* no error: an empty string */
@@ -864,8 +870,9 @@ static void test_format(void)
         lib3dsc_init(&p, NULL, ignore_event, NULL);
         CHECK_EQ_INT(lib3dsc_parse_buffer(&p, root0, sizeof root0), LIB3DSC_E_HEADER);
         lib3dsc_format_error(lib3dsc_last_error(&p), buf, sizeof buf);
-        CHECK_EQ_STR(buf, "offset 0 (0x0): 4D4D: chunk length under 6");
-        check_bounded("offset 0 (0x0): 4D4D: chunk length under 6", fmt_error, lib3dsc_last_error(&p));
+        CHECK_EQ_STR(buf, TK_TEXT("offset 0 (0x0): 4D4D: chunk length under 6", "offset 0 (0x0): 4D4D: error -4"));
+        check_bounded(TK_TEXT("offset 0 (0x0): 4D4D: chunk length under 6", "offset 0 (0x0): 4D4D: error -4"),
+                      fmt_error, lib3dsc_last_error(&p));
     }
     CASE_END("format_error and format_path");
 }
@@ -1218,7 +1225,7 @@ static void test_table(void)
     const lib3dsc_chunk_info *t = lib3dsc_chunk_table(&n);
     CASE_BEGIN;
     CHECK(t != NULL && n > 200);
-    CHECK_EQ_STR(lib3dsc_chunk_name(0x4110), "POINT_ARRAY");
+    CHECK_EQ_STR(lib3dsc_chunk_name(0x4110), TK_TEXT("POINT_ARRAY", "4110"));
     CHECK_EQ_STR(lib3dsc_chunk_name(0x0999), "UNKNOWN");
     CHECK(lib3dsc_chunk_lookup(0x0999) == NULL);
     CHECK(lib3dsc_chunk_lookup(0x4D4D) != NULL && lib3dsc_chunk_lookup(0x4D4D)->id == 0x4D4D);

@@ -875,7 +875,7 @@ static void test_objects_meshes(void)
         CHECK_EQ_INT(r->chunk.offset, 0);
         CHECK_EQ_INT(r->chunk.length, b.len);
         CHECK_EQ_INT(r->chunk.depth, 0);
-        CHECK_EQ_STR(r->chunk.info ? r->chunk.info->name : NULL, "M3DMAGIC");
+        CHECK_EQ_STR(r->chunk.info ? r->chunk.info->name : NULL, TK_TEXT("M3DMAGIC", "4D4D"));
         r = BEGIN(&R, 0x3D3D, 0);
         CHECK_EQ_INT(r->chunk.parent_id, 0x4D4D);
         CHECK_EQ_INT(r->chunk.offset, o_mdata);
@@ -1690,7 +1690,7 @@ static void test_prj_mli(void)
     CHECK_EQ_INT(r->chunk.depth, 0);
     CHECK_EQ_INT(r->chunk.parent_id, 0);
     CHECK_EQ_INT(r->chunk.length, b.len);
-    CHECK_EQ_STR(r->chunk.info ? r->chunk.info->name : NULL, "CMAGIC");
+    CHECK_EQ_STR(r->chunk.info ? r->chunk.info->name : NULL, TK_TEXT("CMAGIC", "C23D"));
     CHECK_EQ_INT(BEGIN(&R, 0x3D3D, 0)->chunk.parent_id, 0xC23D);
     CHECK_EQ_INT(BEGIN(&R, 0xB000, 0)->chunk.parent_id, 0xC23D);
     CHECK_EQ_INT(VAL(&R, 0x3D3E)->u32, 3);
@@ -1726,7 +1726,7 @@ static void test_prj_mli(void)
     r = BEGIN(&R, 0x3DAA, 0);
     CHECK_EQ_INT(r->chunk.depth, 0);
     CHECK_EQ_INT(r->chunk.length, b.len);
-    CHECK_EQ_STR(r->chunk.info ? r->chunk.info->name : NULL, "MLIBMAGIC");
+    CHECK_EQ_STR(r->chunk.info ? r->chunk.info->name : NULL, TK_TEXT("MLIBMAGIC", "3DAA"));
     CHECK_EQ_INT(BEGIN(&R, 0xAFFF, 0)->chunk.parent_id, 0x3DAA);
     CHECK_EQ_INT(BEGIN(&R, 0xAFFF, 1)->chunk.parent_id, 0x3DAA);
     CHECK_EQ_INT(BEGIN(&R, 0xAFFF, 1)->chunk.depth, 1);
@@ -1877,22 +1877,48 @@ static const lib3dsc_chunk_info *list_find(unsigned id)
     return NULL;
 }
 
+/* The rows of LIB3DSC_CHUNK_LIST the profile keeps (config.h), in order. */
+static size_t kept_rows(const lib3dsc_chunk_info **out)
+{
+#define X_GEO_ID(name) LIB3DSC_CHUNK_##name,
+    static const unsigned geometry[] = { LIB3DSC_GEOMETRY_LIST(X_GEO_ID) };
+#undef X_GEO_ID
+    size_t i, k, n = 0;
+    for (i = 0; i < N_ROWS; i++) {
+        int keep = TK_FULL;
+        for (k = 0; k < sizeof geometry / sizeof geometry[0]; k++)
+            keep |= list_rows[i].id == geometry[k];
+        if (keep)
+            out[n++] = &list_rows[i];
+    }
+    return n;
+}
+
+/* A table entry's name: the list's, or (no names) the id in hex. */
+static const char *row_name(const lib3dsc_chunk_info *row, char *hex)
+{
+    snprintf(hex, 8, "%04X", row->id);
+    return TK_TEXT(row->name, hex);
+}
+
 static void test_table_api(void)
 {
-    size_t n, i, j;
-    const lib3dsc_chunk_info *t = lib3dsc_chunk_table(&n);
+    size_t n, i, j, n_kept;
+    const lib3dsc_chunk_info *t = lib3dsc_chunk_table(&n), *kept[N_ROWS];
     int dup = 0, bad = 0, wrong_lookup = 0;
     unsigned id;
+    char hex[8];
+    n_kept = kept_rows(kept);
     CHECK(t != NULL);
-    CHECK_EQ_INT(n, N_ROWS);
-    CHECK(n >= 203); /* everything the first table had is still there */
+    CHECK_EQ_INT(n, n_kept);
+    CHECK(n >= (TK_FULL ? 203 : 12)); /* everything the first table had is still there */
     CHECK(lib3dsc_chunk_table(NULL) == t);
-    for (i = 0; i < n && i < N_ROWS; i++) {
+    for (i = 0; i < n && i < n_kept; i++) {
         for (j = i + 1; j < n; j++)
             dup += t[i].id == t[j].id;
         /* the entry is the list's row; lookup finds the entry itself */
-        bad += t[i].id != list_rows[i].id || t[i].layout != list_rows[i].layout ||
-               t[i].parents != list_rows[i].parents || strcmp(t[i].name, list_rows[i].name) != 0;
+        bad += t[i].id != kept[i]->id || t[i].layout != kept[i]->layout ||
+               t[i].parents != kept[i]->parents || strcmp(t[i].name, row_name(kept[i], hex)) != 0;
         bad += lib3dsc_chunk_lookup(t[i].id) != &t[i];
         bad += strcmp(lib3dsc_chunk_name(t[i].id), t[i].name) != 0;
         bad += t[i].layout >= LIB3DSC_LAYOUT_COUNT_ || t[i].parents >= LIB3DSC_PARENTS_COUNT_;
@@ -1903,6 +1929,8 @@ static void test_table_api(void)
     /* every other id is unknown to every function */
     for (id = 0; id <= 0xFFFF; id++) {
         const lib3dsc_chunk_info *row = list_find(id);
+        if (row && lib3dsc_chunk_lookup((uint16_t)id) == NULL && !TK_FULL)
+            row = NULL; /* left out of the profile: unknown */
         const lib3dsc_chunk_info *c = lib3dsc_chunk_lookup((uint16_t)id);
         if (row) {
             wrong_lookup += c == NULL || c->id != id;
@@ -1914,10 +1942,10 @@ static void test_table_api(void)
         }
     }
     CHECK_EQ_INT(wrong_lookup, 0);
-    CHECK_EQ_STR(lib3dsc_chunk_name(0x4110), "POINT_ARRAY");
+    CHECK_EQ_STR(lib3dsc_chunk_name(0x4110), TK_TEXT("POINT_ARRAY", "4110"));
     CHECK_EQ_STR(lib3dsc_chunk_name(0x1234), "UNKNOWN");
-    CHECK_EQ_STR(lib3dsc_chunk_name(0x4D4D), "M3DMAGIC");
-    CHECK_EQ_STR(lib3dsc_chunk_name(0xA354), "MAT_MAP_USCALE");
+    CHECK_EQ_STR(lib3dsc_chunk_name(0x4D4D), TK_TEXT("M3DMAGIC", "4D4D"));
+    CHECK_EQ_STR(lib3dsc_chunk_name(0xA354), TK_FULL ? TK_TEXT("MAT_MAP_USCALE", "A354") : "UNKNOWN");
     CHECK(lib3dsc_chunk_lookup(0x1234) == NULL);
     CHECK(lib3dsc_chunk_lookup(0xFFFF) == NULL);
     {
@@ -1927,7 +1955,14 @@ static void test_table_api(void)
             CHECK_EQ_INT(c->id, 0x4110);
             CHECK_EQ_INT(c->layout, LIB3DSC_LAYOUT_POINT_ARRAY);
             CHECK_EQ_INT(c->parents, LIB3DSC_PARENTS_MESH);
-            CHECK_EQ_STR(c->name, "POINT_ARRAY");
+            CHECK_EQ_STR(c->name, TK_TEXT("POINT_ARRAY", "4110"));
+        }
+        if (!TK_FULL) {
+            /* no keyframer, no DOUBLE_PERCENTAGE, and the kept ones: the list's */
+            CHECK(lib3dsc_chunk_lookup(0xB021) == NULL && lib3dsc_chunk_lookup(0x0032) == NULL);
+            CHECK_EQ_INT(lib3dsc_config(), LIB3DSC_CONFIG);
+            CHECK(LIB3DSC_CONFIG & LIB3DSC_CONFIG_GEOMETRY);
+            return;
         }
         c = lib3dsc_chunk_lookup(0xB021);
         CHECK(c != NULL && c->layout == LIB3DSC_LAYOUT_TRACK && c->parents == LIB3DSC_PARENTS_NODE);
@@ -2234,6 +2269,13 @@ static void test_every_entry(void)
 
 int main(void)
 {
+    CHECK_EQ_INT(lib3dsc_config(), LIB3DSC_CONFIG);
+    if (!TK_FULL) {
+        /* the geometry profile: its table; test_profiles compares its
+         * events with the full profile's */
+        test_table_api();
+        return tk_finish("test_chunks");
+    }
     test_colours_percents();
     test_editor();
     test_objects_meshes();

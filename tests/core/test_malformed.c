@@ -338,10 +338,14 @@ static void check_suspend_each(const tk_buf *b, uint32_t flags)
 
 /* ---- expectations ------------------------------------------------------- */
 
-static void want_text(char *buf, size_t n, uint32_t offset, const char *path, const char *msg)
+/* Without names (LIB3DSC_NO_NAMES) the message is the code. */
+static void want_text(char *buf, size_t n, uint32_t offset, const char *path, lib3dsc_status code,
+                      const char *msg)
 {
+    char coded[32];
+    snprintf(coded, sizeof coded, "error %d", (int)code);
     snprintf(buf, n, "offset %lu (0x%lX): %s: %s", (unsigned long)offset, (unsigned long)offset,
-             path, msg);
+             path, TK_NAMES ? msg : coded);
 }
 
 /* The parse failed with code at offset; path as "4D4D/3D3D" ("-" for none). */
@@ -353,7 +357,7 @@ static void expect_error(const lib3dsc_parser *p, lib3dsc_status st, lib3dsc_sta
     CHECK_EQ_INT(st, code);
     CHECK_EQ_INT(e->code, code);
     CHECK_EQ_INT(e->offset, offset);
-    want_text(want, sizeof want, offset, path, msg);
+    want_text(want, sizeof want, offset, path, code, msg);
     lib3dsc_format_error(e, got, sizeof got);
     CHECK_EQ_STR(got, want);
     lib3dsc_format_path(e->path, e->depth, got, sizeof got);
@@ -372,7 +376,7 @@ static void expect_warning(const rev *w, lib3dsc_status code, uint32_t offset, c
     CHECK_EQ_INT(w->type, LIB3DSC_EV_WARNING);
     CHECK_EQ_INT(w->code, code);
     CHECK_EQ_INT(w->offset, offset);
-    want_text(want, sizeof want, offset, path, msg);
+    want_text(want, sizeof want, offset, path, code, msg);
     CHECK_EQ_STR(w->text, want);
     CHECK_EQ_STR(w->path, strcmp(path, "-") == 0 ? "" : path);
 }
@@ -1201,7 +1205,7 @@ static void test_warning_keeps_pending_value(void)
     tk_u32(&b, 0x11); tk_u32(&b, 0x22); tk_u32(&b, 0x44);
     close_all(&b);
     same_log_suspended(&b, &l);
-    line_after(&l, "smoothing groups do not match the face count", line, sizeof line);
+    line_after(&l, TK_TEXT("smoothing groups do not match the face count", "error -8"), line, sizeof line);
     CHECK(strstr(line, "4150@") != NULL && strstr(line, " VALUE bytes=count=3") != NULL);
     CHECK(strstr(l.text, "4150@") && strstr(strstr(l.text, "4150@"), "ARRAY first=0 count=3 total=3") != NULL);
     tk_log_free(&l);
@@ -1218,7 +1222,8 @@ static void test_warning_keeps_pending_value(void)
     put_points(&b, 4);
     close_all(&b);
     same_log_suspended(&b, &l);
-    line_after(&l, "faces before this point array use vertices beyond its count", line, sizeof line);
+    line_after(&l, TK_TEXT("faces before this point array use vertices beyond its count", "error -10"), line,
+               sizeof line);
     CHECK(strstr(line, "4110@") != NULL && strstr(line, " VALUE bytes=count=4") != NULL);
     CHECK(strstr(l.text, "ARRAY first=0 count=4 total=4") != NULL);
     tk_log_free(&l);
@@ -1237,7 +1242,7 @@ static void test_warning_keeps_pending_value(void)
     tk_u32(&b, 1234567u);
     close_all(&b);
     same_log_suspended(&b, &l);
-    line_after(&l, "string longer than the parser's buffer; cut", line, sizeof line);
+    line_after(&l, TK_TEXT("string longer than the parser's buffer; cut", "error -9"), line, sizeof line);
     CHECK(strstr(line, "B00A@") != NULL && strstr(line, " VALUE rev=5 name=\"kkk") != NULL);
     CHECK(strstr(line, "\" len=1234567") != NULL);
     tk_log_free(&l);
@@ -1422,7 +1427,8 @@ static void test_depth(void)
         CHECK(r.ev[i].depth <= 2);
     /* with the limit at its maximum the same */
     CHECK_EQ_INT(run_opt(&r, &p, b.data, b.len, 0, LIB3DSC_MAX_DEPTH, 0), LIB3DSC_OK);
-    want_text(want, sizeof want, 12, "4D4D/3D3D/3D3D", "known chunk where it may not stand; kept as unknown");
+    want_text(want, sizeof want, 12, "4D4D/3D3D/3D3D", LIB3DSC_E_PARENT,
+              "known chunk where it may not stand; kept as unknown");
     CHECK_EQ_STR(warning_n(&r, 0)->text, want);
     tk_free(&b);
     rec_free(&r);
@@ -2057,7 +2063,7 @@ static void smoke_props(const rec *r, const lib3dsc_parser *p, lib3dsc_status st
         char msg[300];
         smoke_check(e->code == st, iter, "last_error code = status");
         smoke_check(e->offset <= len, iter, "error offset within the input");
-        smoke_check(e->message && e->message[0], iter, "error message");
+        smoke_check(e->message && (e->message[0] || !TK_NAMES), iter, "error message");
         smoke_check(e->depth <= LIB3DSC_MAX_DEPTH + 1, iter, "error path depth");
         smoke_check(lib3dsc_format_error(e, msg, sizeof msg) > 0 && msg[0], iter, "formatted error");
     }

@@ -575,7 +575,7 @@ static void test_out_of_memory(void)
     CHECK_EQ_INT(survey(b.data, b.len, 0, &s), LIB3DSC_E_STOPPED);
     CHECK_EQ_INT(lib3dsc_survey_end(&s), LIB3DSC_E_MEMORY);
     lib3dsc_survey_free(&s);
-    CHECK_EQ_STR(lib3dsc_strerror(LIB3DSC_E_MEMORY), "out of memory");
+    CHECK_EQ_STR(lib3dsc_strerror(LIB3DSC_E_MEMORY), TK_TEXT("out of memory", ""));
     tk_free(&b);
     CASE_END("out of memory");
 }

@@ -305,16 +305,24 @@ static lib3dsc_status one_face(lib3dsc_writer *w, uint16_t a_, uint16_t b_, uint
     } while (0)
 
 typedef struct beside_seen {
-    int dialect_warnings, typed_lists;
+    int dialect_warnings, typed_lists, misplaced;
     uint32_t mask;
 } beside_seen;
 
 static lib3dsc_action on_beside(void *user, const lib3dsc_event *ev)
 {
     beside_seen *b = (beside_seen *)user;
-    if (ev->type == LIB3DSC_EV_WARNING)
+    /* the dialect's warning names it; without texts, it is the E_PARENT
+     * warning before a list that comes typed */
+    if (ev->type == LIB3DSC_EV_WARNING && TK_NAMES)
         b->dialect_warnings += ev->u.warning.code == LIB3DSC_E_PARENT &&
                                strstr(ev->u.warning.message, "exporter dialect") != NULL;
+    if (ev->type == LIB3DSC_EV_WARNING && !TK_NAMES)
+        b->misplaced = ev->u.warning.code == LIB3DSC_E_PARENT;
+    if (ev->type == LIB3DSC_EV_BEGIN && !TK_NAMES) {
+        b->dialect_warnings += b->misplaced && ev->chunk->info != NULL;
+        b->misplaced = 0;
+    }
     if (ev->type == LIB3DSC_EV_ARRAY && ev->chunk->id == LIB3DSC_CHUNK_SMOOTH_GROUP &&
         ev->chunk->parent_id == LIB3DSC_CHUNK_N_TRI_OBJECT) {
         b->typed_lists++;

@@ -15,6 +15,22 @@
 extern "C" {
 #endif
 
+/* The build-time options of the core (config.h), for checks that depend on
+ * them: names and message texts (TK_NAMES), every chunk decoded (TK_FULL,
+ * not the geometry profile). */
+#ifdef LIB3DSC_NO_NAMES
+#define TK_NAMES 0
+#else
+#define TK_NAMES 1
+#endif
+#ifdef LIB3DSC_PROFILE_GEOMETRY
+#define TK_FULL 0
+#else
+#define TK_FULL 1
+#endif
+/* A message or name as the core gives it: text, or (no names) the other. */
+#define TK_TEXT(text, nameless) (TK_NAMES ? (text) : (nameless))
+
 extern int tk_failures;
 extern unsigned long tk_checks; /* every CHECK counts, so suites can report how many ran */
 

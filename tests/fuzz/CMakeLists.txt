@@ -33,9 +33,17 @@ endforeach()
 
 if(BUILD_TESTING)
   set(dir ${CMAKE_CURRENT_SOURCE_DIR})
-  add_test(NAME fuzz:corpus COMMAND fuzz_replay ${dir}/corpus ${LIB3DSC_FUZZ_MERGED})
-  add_test(NAME fuzz:regressions COMMAND fuzz_replay --expect ${dir}/regressions/expected.txt)
-  add_test(NAME fuzz:dict COMMAND fuzz_replay --check-dict ${dir}/3ds.dict)
+  # The targets tell warnings apart by their texts: not without names.  The
+  # regressions' recorded outcomes and the dictionary are the full profile's.
+  if(LIB3DSC_NAMES)
+    add_test(NAME fuzz:corpus COMMAND fuzz_replay ${dir}/corpus ${LIB3DSC_FUZZ_MERGED})
+  endif()
+  if(LIB3DSC_NAMES AND LIB3DSC_PROFILE STREQUAL "full")
+    add_test(NAME fuzz:regressions COMMAND fuzz_replay --expect ${dir}/regressions/expected.txt)
+    add_test(NAME fuzz:dict COMMAND fuzz_replay --check-dict ${dir}/3ds.dict)
+  elseif(LIB3DSC_NAMES)
+    add_test(NAME fuzz:regressions COMMAND fuzz_replay ${dir}/regressions)  # the invariants only
+  endif()
 endif()
 
 if(LIB3DSC_BUILD_FUZZ)

@@ -110,7 +110,11 @@ static void check_begin(run *r, const lib3dsc_chunk *c, uint32_t pos)
      * of a list beside its mesh's face array, which is typed after the
      * warning that names it */
     if (lib3dsc_chunk_lookup(c->id) && !lib3dsc_chunk_allowed_in(c->id, c->parent_id)) {
+#ifdef LIB3DSC_NO_NAMES
+        int dialect = c->info != NULL; /* no text names the dialect: its placement is checked */
+#else
         int dialect = r->dialect_at == c->offset + 1u;
+#endif
         REQUIRE((c->info != NULL) == dialect);
         if (dialect)
             REQUIRE(c->parent_id == LIB3DSC_CHUNK_N_TRI_OBJECT &&
@@ -236,8 +240,13 @@ static void check_error(const lib3dsc_error *e, size_t input_size)
     char line[320];
     size_t need;
     REQUIRE(e->code < 0);
+#ifdef LIB3DSC_NO_NAMES
+    REQUIRE(e->message != NULL && e->message[0] == 0); /* no texts: the code is printed */
+    REQUIRE(lib3dsc_strerror(e->code) != NULL);
+#else
     REQUIRE(e->message != NULL && e->message[0] != 0);
     REQUIRE(lib3dsc_strerror(e->code) != NULL && lib3dsc_strerror(e->code)[0] != 0);
+#endif
     REQUIRE(e->depth <= LIB3DSC_MAX_DEPTH + 1);
     REQUIRE(e->offset <= input_size);
     need = lib3dsc_format_error(e, line, sizeof line);
