@@ -54,7 +54,8 @@ CC=clang CXX=clang++ cmake -S . -B build/clang -G Ninja -DCMAKE_BUILD_TYPE=Debug
 cmake --build build/clang -j "$jobs"
 run_ctest "clang ASan+UBSan" build/clang --output-on-failure -j "$jobs"
 
-# ---- hardening: fuzzing, big-endian, Cortex-M, valgrind (tests/fuzz,
+# ---- hardening: fuzzing, big-endian, Cortex-M (built, and run under
+# qemu-system-arm), valgrind (tests/fuzz,
 # cmake/toolchains, examples/firmware; see tests/fuzz/README.md and examples/firmware/README.md)
 scripts/deps.sh hardening
 # wrap OUT CMD...: OUT becomes a program that runs CMD with its arguments,
@@ -75,12 +76,18 @@ if command -v clang >/dev/null; then
   # every run, so a finding is a defect of that tree that a rerun finds again,
   # never a chance failure.
   # Long runs: tests/fuzz/README.md.
-  for run in "fuzz_reader 750000" "fuzz_writer 500000"; do
-    target=${run% *} runs=${run#* }
-    rm -rf "build/fuzz/smoke-$target" && mkdir -p "build/fuzz/smoke-$target/corpus"
-    setarch "$(uname -m)" -R build/fuzz/tests/fuzz/$target -seed=1 -runs="$runs" -reload=0 -max_len=8192 -dict=tests/fuzz/3ds.dict \
-      -print_final_stats=1 -artifact_prefix="build/fuzz/smoke-$target/" "build/fuzz/smoke-$target/corpus" \
-      tests/fuzz/corpus build/fuzz/tests/fuzz/merged tests/fuzz/regressions
+  # The same targets over the geometry profile (LIB3DSC_PROFILE=geometry), fewer runs.
+  CC=clang cmake -S . -B build/fuzz-geometry -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIB3DSC_BUILD_FUZZ=ON \
+    -DLIB3DSC_PROFILE=geometry -DLIB3DSC_BUILD_TOOLS=OFF -DCMAKE_C_FLAGS="$san -g" \
+    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
+  cmake --build build/fuzz-geometry -j "$jobs" --target fuzz_reader fuzz_writer
+  for run in "fuzz 750000 fuzz_reader" "fuzz 500000 fuzz_writer" "fuzz-geometry 200000 fuzz_reader" \
+             "fuzz-geometry 120000 fuzz_writer"; do
+    read -r dir runs target <<<"$run"
+    rm -rf "build/$dir/smoke-$target" && mkdir -p "build/$dir/smoke-$target/corpus"
+    setarch "$(uname -m)" -R build/$dir/tests/fuzz/$target -seed=1 -runs="$runs" -reload=0 -max_len=8192 -dict=tests/fuzz/3ds.dict \
+      -print_final_stats=1 -artifact_prefix="build/$dir/smoke-$target/" "build/$dir/smoke-$target/corpus" \
+      tests/fuzz/corpus build/$dir/tests/fuzz/merged tests/fuzz/regressions
   done
 else
   echo "clang not found: no fuzz smoke"
@@ -113,13 +120,30 @@ while IFS= read -r -d '' f; do
 done < <(find data -type f \( -iname '*.3ds' -o -iname '*.prj' -o -iname '*.mli' \) -print0 | sort -z)
 echo "3dsc info --json and dump identical on s390x and x86-64 for $n data files"
 
-# 6. Cortex-M4: the core alone and the firmware example, and the budget
-#    (.text, .data + .bss, parser size, worst-case stack).
-step "Cortex-M4 build and size budget"
-cmake -S . -B build/cm4 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/arm-none-eabi-cortex-m4.cmake \
-  -DCMAKE_BUILD_TYPE=MinSizeRel
-cmake --build build/cm4 -j "$jobs" --target lib3dsc_core firmware_cm4
-python3 examples/firmware/check_sizes.py build/cm4
+# 6. Cortex-M4 and Cortex-M0+: the core alone and the firmware example, the
+#    decoder in every profile and its budget (.text + .rodata, stack, parser
+#    size, .data + .bss: firmware:sizes), and the example run bare metal on
+#    QEMU's netduinoplus2 (STM32F405) and microbit (nRF51): files streamed
+#    over the emulated UART a byte at a time, the answers checked against
+#    data/expected.jsonl and the host's firmware_host (firmware:qemu:*, -icount,
+#    under 3 minutes a board).  Then the README's generated tables against both.
+step "the core's tests in the other profiles (geometry, no names) on the host"
+for profile in geometry:OFF geometry:ON full:OFF; do
+  dir="build/profile-${profile%:*}-names${profile#*:}"
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIB3DSC_BUILD_TOOLS=OFF \
+    -DLIB3DSC_PROFILE="${profile%:*}" -DLIB3DSC_NAMES="${profile#*:}"
+  cmake --build "$dir" -j "$jobs"
+  run_ctest "${profile%:*}, names ${profile#*:}" "$dir" --output-on-failure -j "$jobs" -R '^(core:|feed:|fuzz:|firmware:host)'
+done
+step "Cortex-M4 and Cortex-M0+ builds, budgets, the firmware under QEMU"
+for core in cm4:m4 cm0:m0plus; do
+  cmake -S . -B "build/${core%:*}" -G Ninja -DCMAKE_TOOLCHAIN_FILE="cmake/toolchains/arm-none-eabi-cortex-${core#*:}.cmake" \
+    -DCMAKE_BUILD_TYPE=MinSizeRel -DLIB3DSC_FIRMWARE_REFERENCE="$PWD/build/test/examples/firmware/firmware_host"
+  cmake --build "build/${core%:*}" -j "$jobs" --target lib3dsc_core "firmware_${core%:*}" firmware_variants
+done
+run_ctest "Cortex-M4, netduinoplus2 under qemu" build/cm4 --output-on-failure -j 2
+run_ctest "Cortex-M0+, microbit under qemu" build/cm0 --output-on-failure -j 2
+python3 examples/firmware/check_sizes.py build/cm4 build/cm0 --readme examples/firmware/README.md --check
 
 # 7. valgrind memcheck on the main build: the core's unit tests, the fuzz
 #    replays, test_feed and test_writer on the data files under 16 KiB (a
@@ -137,7 +161,7 @@ memcheck() {   # memcheck NAME CTEST-ARGS...
      --overwrite MemoryCheckCommand="$(command -v valgrind)" --overwrite MemoryCheckCommandOptions="$vg_opts" "$@" ||
     { cat build/test/Testing/Temporary/MemoryChecker.*.log; exit 1; }
 }
-memcheck "core and fuzz tests" -R '^(core:test_|core:header_cxx$|fuzz:)' -E '^core:test_writer$'
+memcheck "core and fuzz tests" -R '^(core:test_|core:header_cxx$|fuzz:)' -E '^core:test_(writer|profiles)$'
 memcheck "adapter tests" -L adapter --no-tests=ignore
 mapfile -d '' small < <(find data -type f -size -16k \( -iname '*.3ds' -o -iname '*.prj' \) -print0 | sort -z)
 mapfile -d '' small_good < <(printf '%s\0' "${small[@]}" | grep -zv '^data/invalid/')
