@@ -97,10 +97,12 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
     # damaged file (truncated in a point array by the cut to 16 KiB); fewer
     # for the profiles in between.
     set(fw_full_small 6000)
-    set(fw_full threejs/portalgun/portalgun.3ds invalid/not-3ds/PAM.PRJ invalid/not-3ds/countries.prj
-        invalid/assimp/empty.3ds)
+    # (stall.3ds, 19 KB of mesh, and RotatingCube.3DS, 5 KB mostly keys, give
+    # the instructions per byte of the README)
+    set(fw_full misc-github/kjetilos_3ds-parser/stall.3ds threejs/portalgun/portalgun.3ds
+        invalid/not-3ds/PAM.PRJ invalid/not-3ds/countries.prj invalid/assimp/empty.3ds)
     set(fw_geometry_small 6000)
-    set(fw_geometry invalid/not-3ds/PAM.PRJ)
+    set(fw_geometry misc-github/kjetilos_3ds-parser/stall.3ds invalid/not-3ds/PAM.PRJ)
     set(fw_some_small 4000)
     set(fw_some invalid/not-3ds/PAM.PRJ)
     set(fw_ref "")

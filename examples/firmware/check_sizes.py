@@ -43,7 +43,7 @@ ENTRIES = ["lib3dsc_feed", "lib3dsc_finish", "lib3dsc_parse_buffer", "lib3dsc_pa
 BEGIN = "<!-- check_sizes.py: begin (generated: check_sizes.py build/cm4 build/cm0 --readme README.md --write) -->"
 END = "<!-- check_sizes.py: end -->"
 # the files the README reports instructions per byte for
-IPB_FILES = [("mesh-heavy", "threejs/portalgun/portalgun.3ds"),
+IPB_FILES = [("mesh-heavy", "misc-github/kjetilos_3ds-parser/stall.3ds"),
              ("keyframer-heavy", "assimp/models/3DS/RotatingCube.3DS")]
 
 
