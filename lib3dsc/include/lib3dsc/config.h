@@ -28,8 +28,9 @@
  *     lib3dsc_chunk_allowed_in.
  *
  * LIB3DSC_NO_NAMES
- *     Leaves out the chunk names and every message text (codes, offsets,
- *     details and paths stay):
+ *     Leaves out the chunk names and the parser's message texts (codes,
+ *     offsets, details and paths stay; the writer, not part of a decoding
+ *     firmware, keeps its messages):
  *       lib3dsc_chunk_name(id)  the id in hex, "4D4D" (of a known chunk;
  *                               "UNKNOWN" for any other id); info->name too
  *       lib3dsc_map_kind(id)    "" for a map or mask block, NULL otherwise
