@@ -67,6 +67,7 @@ endif()
 # The geometry profile's events against the full profile's, for every data
 # file, the fuzz seeds and regressions, whatever the build's profile: the
 # test compiles the decoder in both (and without names) itself.
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")  # -include; dirent.h
 set(LIB3DSC_DECODER_SOURCES reader layout table error pull)
 list(TRANSFORM LIB3DSC_DECODER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/lib3dsc/src/)
 list(TRANSFORM LIB3DSC_DECODER_SOURCES APPEND .c)
@@ -91,6 +92,7 @@ target_link_libraries(test_profiles PRIVATE test_profiles_full test_profiles_geo
 set(LIB3DSC_ALL_AND_FUZZ ${LIB3DSC_ALL_PATHS} ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus
     ${PROJECT_SOURCE_DIR}/tests/fuzz/regressions ${PROJECT_BINARY_DIR}/tests/fuzz/merged)
 add_test(NAME core:test_profiles COMMAND test_profiles ${LIB3DSC_ALL_AND_FUZZ})
+endif()
 
 # The layouts are internal data: the test builds layout.c in, so it reads
 # them whether the core is a static or a shared library.
