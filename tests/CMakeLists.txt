@@ -47,7 +47,7 @@ add_test(NAME core:test_summary COMMAND test_summary ${LIB3DSC_DATA})
 lib3dsc_core_test(test_repair)
 add_test(NAME core:test_repair COMMAND test_repair ${LIB3DSC_GOOD_PATHS})
 
-foreach(t test_chunks test_malformed test_api test_placement)
+foreach(t test_chunks test_malformed test_api test_placement test_testkit)
   lib3dsc_core_test(${t})
   add_test(NAME core:${t} COMMAND ${t})
 endforeach()

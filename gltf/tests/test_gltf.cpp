@@ -331,5 +331,5 @@ int main(int argc, char **argv)
     check_small_scene();
     check_data_file(argv[1]);
     check_lens_rule(argv[1]);
-    return t3::finish("gltf");
+    return tk_finish("gltf");
 }

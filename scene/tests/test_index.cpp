@@ -329,5 +329,5 @@ int main(int argc, char **argv)
     check_refusals(data + "/secondreality/VISU/C/CITY.3DS");
     if (argc > 3)
         check_generated(argv[3], argv[2]);
-    return t3::finish("test_index");
+    return tk_finish("test_index");
 }

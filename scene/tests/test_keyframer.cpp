@@ -466,5 +466,5 @@ int main()
     test_ids_cycles_unknown();
     test_current_frame();
     test_from_core();
-    return t3::finish("test_keyframer");
+    return tk_finish("test_keyframer");
 }

@@ -397,5 +397,5 @@ int main(int argc, char **argv)
     t3::check(tot.tick_files >= 5, "files with the current frame in ticks");
     t3::check(tot.files >= 20, "at least 20 files with a keyframer");
     t3::check_eq(tot.unmatched, 0, "every lib3ds node matched");
-    return t3::finish("test_keyframer_peer");
+    return tk_finish("test_keyframer_peer");
 }

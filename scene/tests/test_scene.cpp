@@ -438,5 +438,5 @@ int main(int argc, char **argv)
     check_dialects(data);
     check_normals_oracle(data);
     check_rules();
-    return t3::finish("test_scene");
+    return tk_finish("test_scene");
 }

@@ -445,5 +445,5 @@ int main(int argc, char **argv)
     posing();
     reference(argv[1]);
     city(argv[1]);
-    return t3::finish("test_scene_placement");
+    return tk_finish("test_scene_placement");
 }

@@ -45,16 +45,6 @@ inline bool check_near(double got, double want, double tol, const std::string &w
     return check(std::fabs(got - want) <= tol, s.str());
 }
 
-// tk_finish's tally and status; a run without a single check fails too.
-inline int finish(const char *name)
-{
-    if (tk_checks == 0) {
-        std::fprintf(stderr, "%s: no checks ran\n", name);
-        return EXIT_FAILURE;
-    }
-    return tk_finish(name);
-}
-
 // One line of data/expected.jsonl, read by key (numbers, arrays of numbers,
 // strings, null).  Enough for the flat objects that file holds.
 struct Expected {

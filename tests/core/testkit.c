@@ -10,6 +10,11 @@ unsigned long tk_checks = 0;
 
 int tk_finish(const char *suite)
 {
+    /* a suite that ran no check tested nothing: its arguments or its loop are wrong */
+    if (tk_checks == 0) {
+        fprintf(stderr, "%s: no checks ran\n", suite);
+        return EXIT_FAILURE;
+    }
     if (tk_failures) {
         fprintf(stderr, "%s: %d of %lu checks failed\n", suite, tk_failures, tk_checks);
         return EXIT_FAILURE;

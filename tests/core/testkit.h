@@ -65,7 +65,8 @@ extern unsigned long tk_checks; /* every CHECK counts, so suites can report how 
             fprintf(stderr, "  ^ in case: %s\n", name); \
     } while (0)
 
-/* Prints the tally and returns the process exit status. */
+/* Prints the tally and returns the process exit status: failure when a
+ * check failed or when none ran. */
 int tk_finish(const char *suite);
 
 /* ---- byte builder: nested chunks with lengths patched on close ---- */

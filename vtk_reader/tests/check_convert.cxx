@@ -132,7 +132,7 @@ int CheckFormat(const std::string& tool, const std::string& in, const std::strin
   else if (auto* pd = vtkPolyData::SafeDownCast(back))
     got.Add(pd);
   if (!t3::check(got.blocks > 0, "." + ext + " reads back"))
-    return t3::finish("check_convert");
+    return tk_finish("check_convert");
 
   const bool whole = ext == "vtpc" || ext == "vtm";
   t3::check_eq(got.blocks, whole ? want.blocks : 1L, "." + ext + " blocks");
@@ -164,7 +164,7 @@ int CheckFormat(const std::string& tool, const std::string& in, const std::strin
         ".vtpc keeps partition names");
     }
   }
-  return t3::finish("check_convert");
+  return tk_finish("check_convert");
 }
 
 // The totals of a vtk3DSReader run (placement and frame as `convert` is told).
@@ -250,7 +250,7 @@ int CheckPlacement(const std::string& tool, const std::string& data, const std::
     t3::check(r.status == 2 && r.output.find("usage: 3dsc convert") != std::string::npos,
       std::string("convert ") + bad + ": exits 2 with the usage (" + r.output + ")");
   }
-  return t3::finish("check_convert");
+  return tk_finish("check_convert");
 }
 
 int CheckErrors(const std::string& tool, const std::string& data, const std::string& work)
@@ -274,7 +274,7 @@ int CheckErrors(const std::string& tool, const std::string& data, const std::str
     work + "/alone/3dsc' convert a.3ds b.vtp");
   t3::check(r.status == 2 && r.output.find("-DLIB3DSC_BUILD_VTK=ON") != std::string::npos,
     "3dsc alone explains: " + r.output);
-  return t3::finish("check_convert");
+  return tk_finish("check_convert");
 }
 
 } // namespace

@@ -188,5 +188,5 @@ int main()
   CheckDeclined();
   CheckSlabs();
   CheckThreads();
-  return t3::finish("test_array_memory");
+  return tk_finish("test_array_memory");
 }

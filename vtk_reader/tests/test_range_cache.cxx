@@ -348,5 +348,5 @@ int main(int argc, char** argv)
   CheckTimeStep(argv[2]);
   t3::check(checkedArrays > 1000, "arrays compared: " + std::to_string(checkedArrays));
   t3::check(checkedBounds > 300, "bounds compared: " + std::to_string(checkedBounds));
-  return t3::finish("test_range_cache");
+  return tk_finish("test_range_cache");
 }

@@ -1393,5 +1393,5 @@ int main(int argc, char** argv)
   CheckKeyframerReuse(data);
   CheckCamerasAndLights(data, work);
   CheckMirroredFile(data);
-  return t3::finish("test_vtk3ds_reader");
+  return tk_finish("test_vtk3ds_reader");
 }

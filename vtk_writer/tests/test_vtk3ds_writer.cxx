@@ -691,5 +691,5 @@ int main(int argc, char** argv)
   TestErrors(work);
   TestSplit(work);
   TestRoundTrip(data, work);
-  return t3::finish("test_vtk3ds_writer");
+  return tk_finish("test_vtk3ds_writer");
 }
