@@ -22,6 +22,10 @@ option(LIB3DSC_WERROR "Treat warnings as errors in the core" ON)
 if(LIB3DSC_BUILD_TESTS)
   include(CTest)
 endif()
+# The peer readers (lib3ds, assimp) and the list of tests not registered.
+if(LIB3DSC_BUILD_TESTS OR LIB3DSC_BUILD_BENCH)
+  include(cmake/lib3dscPeers.cmake)
+endif()
 
 add_subdirectory(lib3dsc)
 # 3dsc before the adapters: their tests are registered only where it is a target.
@@ -88,4 +92,8 @@ if((LIB3DSC_BUILD_TESTS AND BUILD_TESTING) OR LIB3DSC_BUILD_FUZZ)
 endif()
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic" OR (LIB3DSC_BUILD_TESTS AND BUILD_TESTING))
   add_subdirectory(examples/firmware)
+endif()
+
+if(COMMAND lib3dsc_report_skipped_tests)
+  lib3dsc_report_skipped_tests()
 endif()

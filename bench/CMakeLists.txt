@@ -2,12 +2,8 @@
 # The peers (lib3ds 1.3, assimp) are linked into these executables only,
 # never into lib3dsc.  bench/run.sh drives the measurements.
 
-find_path(LIB3DSC_LIB3DS_INCLUDE_DIR lib3ds/file.h)
-find_library(LIB3DSC_LIB3DS_LIBRARY NAMES 3ds)
-find_path(LIB3DSC_ASSIMP_INCLUDE_DIR assimp/cimport.h)
-find_library(LIB3DSC_ASSIMP_LIBRARY NAMES assimp)
-if(NOT LIB3DSC_LIB3DS_INCLUDE_DIR OR NOT LIB3DSC_LIB3DS_LIBRARY
-   OR NOT LIB3DSC_ASSIMP_INCLUDE_DIR OR NOT LIB3DSC_ASSIMP_LIBRARY)
+# (found by cmake/lib3dscPeers.cmake)
+if(NOT LIB3DSC_HAVE_PEERS)
   message(FATAL_ERROR "LIB3DSC_BUILD_BENCH needs lib3ds 1.3 and assimp "
                       "(Debian: scripts/deps.sh bench)")
 endif()
@@ -37,12 +33,10 @@ lib3dsc_bench_exe(bench_readsum)
 target_compile_definitions(bench_readsum PRIVATE _POSIX_C_SOURCE=200809L)
 
 lib3dsc_bench_exe(bench_lib3ds)
-target_include_directories(bench_lib3ds SYSTEM PRIVATE ${LIB3DSC_LIB3DS_INCLUDE_DIR})
-target_link_libraries(bench_lib3ds PRIVATE ${LIB3DSC_LIB3DS_LIBRARY})
+target_link_libraries(bench_lib3ds PRIVATE lib3dsc::peer_lib3ds)
 
 lib3dsc_bench_exe(bench_assimp)
-target_include_directories(bench_assimp SYSTEM PRIVATE ${LIB3DSC_ASSIMP_INCLUDE_DIR})
-target_link_libraries(bench_assimp PRIVATE ${LIB3DSC_ASSIMP_LIBRARY})
+target_link_libraries(bench_assimp PRIVATE lib3dsc::peer_assimp)
 
 # OpenMesh reading the same geometry as .3ds (lib3dsc's module), binary PLY
 # and OM (OpenMesh's readers), when the module is built.
@@ -75,7 +69,9 @@ endif()
 # Smoke test: a small generated file, and every reader agrees with the
 # generator's counts and bounding box.
 find_package(Python3 COMPONENTS Interpreter)
-if(TARGET 3dsc AND Python3_Interpreter_FOUND)
+if(TARGET 3dsc AND NOT Python3_Interpreter_FOUND)
+  lib3dsc_test_skipped(bench:smoke "no Python 3 interpreter found")
+elseif(TARGET 3dsc)
   add_test(NAME bench:smoke
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_counts.py
             --gen3ds $<TARGET_FILE:gen3ds>

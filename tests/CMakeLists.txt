@@ -5,6 +5,11 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_library(lib3dsc_testkit STATIC core/testkit.c)
 target_link_libraries(lib3dsc_testkit PUBLIC lib3dsc::core)
 target_include_directories(lib3dsc_testkit PUBLIC core)
+# What the C++ tests of the scene layer and the adapters include beside the
+# testkit: checks with messages, data/expected.jsonl, built scenes (support/).
+add_library(lib3dsc_test_support INTERFACE)
+target_include_directories(lib3dsc_test_support INTERFACE support)
+target_link_libraries(lib3dsc_test_support INTERFACE lib3dsc_testkit)
 
 function(lib3dsc_core_test name)
   add_executable(${name} core/${name}.c)
@@ -78,6 +83,8 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT BUILD_SHARED_LIBS
     add_test(NAME core:symbols
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.py
               ${LIB3DSC_NM} $<TARGET_FILE:lib3dsc_core>)
+  else()
+    lib3dsc_test_skipped(core:symbols "nm (or llvm-nm) not found")
   endif()
 endif()
 
@@ -98,33 +105,19 @@ if(CMAKE_CXX_COMPILER)
   add_test(NAME core:header_cxx COMMAND test_header_cxx ${LIB3DSC_DATA}/assimp/models/3DS/test1.3ds)
 endif()
 
-# Peer readers (test-only): lib3ds 1.3 and assimp check the files we write.
-find_path(LIB3DSC_PEER_LIB3DS_INCLUDE lib3ds/file.h)
-find_library(LIB3DSC_PEER_LIB3DS NAMES 3ds)
-find_path(LIB3DSC_PEER_ASSIMP_INCLUDE assimp/cimport.h)
-find_library(LIB3DSC_PEER_ASSIMP NAMES assimp)
-if(LIB3DSC_PEER_LIB3DS AND LIB3DSC_PEER_LIB3DS_INCLUDE AND LIB3DSC_PEER_ASSIMP AND LIB3DSC_PEER_ASSIMP_INCLUDE)
+# Peer readers (test-only, found by cmake/lib3dscPeers.cmake): lib3ds 1.3 and
+# assimp check the files we write, through these probes.
+if(LIB3DSC_HAVE_PEERS)
   add_executable(probe_lib3ds peers/probe_lib3ds.c)
-  target_include_directories(probe_lib3ds SYSTEM PRIVATE ${LIB3DSC_PEER_LIB3DS_INCLUDE})
-  target_link_libraries(probe_lib3ds PRIVATE ${LIB3DSC_PEER_LIB3DS})
+  target_link_libraries(probe_lib3ds PRIVATE lib3dsc::peer_lib3ds)
   add_executable(probe_assimp peers/probe_assimp.c)
-  target_include_directories(probe_assimp SYSTEM PRIVATE ${LIB3DSC_PEER_ASSIMP_INCLUDE})
-  target_link_libraries(probe_assimp PRIVATE ${LIB3DSC_PEER_ASSIMP})
-  set(LIB3DSC_HAVE_PEERS ON)
-elseif(LIB3DSC_REQUIRE_PEERS)
-  message(FATAL_ERROR "lib3ds and assimp are needed for the peer tests (Debian: scripts/deps.sh bench)")
+  target_link_libraries(probe_assimp PRIVATE lib3dsc::peer_assimp)
 endif()
-
-# The scene layer's keyframer against lib3ds 1.3's evaluation (test-only peer).
+# lib3ds 1.3's keyframer evaluation, the reference of the scene layer's
+# (cxx:keyframer_lib3ds, scene/) and of the adapters' animated placement.
 if(LIB3DSC_HAVE_PEERS AND TARGET lib3dsc_cxx)
   add_executable(probe_lib3ds_eval peers/probe_lib3ds_eval.c)
-  target_include_directories(probe_lib3ds_eval SYSTEM PRIVATE ${LIB3DSC_PEER_LIB3DS_INCLUDE})
-  target_link_libraries(probe_lib3ds_eval PRIVATE ${LIB3DSC_PEER_LIB3DS} m)
-  add_executable(test_keyframer_peer ${PROJECT_SOURCE_DIR}/scene/tests/test_keyframer_peer.cpp)
-  target_link_libraries(test_keyframer_peer PRIVATE lib3dsc::cxx lib3dsc_testkit)
-  target_compile_options(test_keyframer_peer PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
-  add_test(NAME cxx:keyframer_lib3ds COMMAND test_keyframer_peer $<TARGET_FILE:probe_lib3ds_eval> ${LIB3DSC_DATA})
-  set_tests_properties(cxx:keyframer_lib3ds PROPERTIES LABELS peer)
+  target_link_libraries(probe_lib3ds_eval PRIVATE lib3dsc::peer_lib3ds m)
 endif()
 
 # data/dialects/ is what tests/make_dialects.py makes from its origins.
@@ -141,7 +134,9 @@ if(LIB3DSC_BUILD_TOOLS)
             $<TARGET_FILE:3dsc> ${LIB3DSC_DATA} ${CMAKE_CURRENT_BINARY_DIR}/copy-work
             $<$<BOOL:${LIB3DSC_HAVE_PEERS}>:$<TARGET_FILE:probe_lib3ds>>)
 endif()
-if(LIB3DSC_BUILD_TOOLS AND LIB3DSC_HAVE_PEERS)
+if(LIB3DSC_BUILD_TOOLS AND NOT LIB3DSC_HAVE_PEERS)
+  lib3dsc_peer_missing(tool:repair_peers "${LIB3DSC_PEERS_WHAT}")
+elseif(LIB3DSC_BUILD_TOOLS)
   # Damaged data files, repaired: strict-valid, and read by lib3ds and assimp
   # with the counts 3dsc info gives.
   add_test(NAME tool:repair_peers
@@ -150,7 +145,9 @@ if(LIB3DSC_BUILD_TOOLS AND LIB3DSC_HAVE_PEERS)
             ${LIB3DSC_DATA} ${CMAKE_CURRENT_BINARY_DIR}/repair-peers-work)
   set_tests_properties(tool:repair_peers PROPERTIES LABELS peer)
 endif()
-if(LIB3DSC_BUILD_EXAMPLES AND LIB3DSC_BUILD_TOOLS AND LIB3DSC_HAVE_PEERS)
+if(LIB3DSC_BUILD_EXAMPLES AND LIB3DSC_BUILD_TOOLS AND NOT LIB3DSC_HAVE_PEERS)
+  lib3dsc_peer_missing(example:write_scene "${LIB3DSC_PEERS_WHAT}")
+elseif(LIB3DSC_BUILD_EXAMPLES AND LIB3DSC_BUILD_TOOLS)
   add_test(NAME example:write_scene
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_example.py
             $<TARGET_FILE:write_scene> $<TARGET_FILE:3dsc> $<TARGET_FILE:probe_lib3ds>

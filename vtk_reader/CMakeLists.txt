@@ -57,9 +57,8 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   file(MAKE_DIRECTORY "${lib3dsc_vtk_work}")
 
   add_executable(test_vtk3ds_reader tests/test_vtk3ds_reader.cxx)
-  target_link_libraries(test_vtk3ds_reader PRIVATE lib3dsc_testkit
+  target_link_libraries(test_vtk3ds_reader PRIVATE lib3dsc_test_support
     lib3dsc::VTKReader lib3dsc::cxx VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
-  target_include_directories(test_vtk3ds_reader PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests")
   target_compile_options(test_vtk3ds_reader PRIVATE ${LIB3DSC_CXX_WARNINGS})
   vtk_module_autoinit(TARGETS test_vtk3ds_reader MODULES VTK::CommonDataModel VTK::CommonExecutionModel)
   add_test(NAME vtk:reader COMMAND test_vtk3ds_reader "${lib3dsc_data}" "${lib3dsc_vtk_work}")
@@ -69,10 +68,9 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   # The range caches on every array the reader outputs (what spares ParaView
   # recomputing them), against VTK's own computation.
   add_executable(test_range_cache tests/test_range_cache.cxx)
-  target_link_libraries(test_range_cache PRIVATE lib3dsc_testkit
+  target_link_libraries(test_range_cache PRIVATE lib3dsc_test_support
     lib3dsc::VTKReader VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
-  target_include_directories(test_range_cache PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests"
-    "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_include_directories(test_range_cache PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_options(test_range_cache PRIVATE ${LIB3DSC_CXX_WARNINGS})
   vtk_module_autoinit(TARGETS test_range_cache MODULES VTK::CommonDataModel VTK::CommonExecutionModel)
   add_test(NAME vtk:range-cache COMMAND test_range_cache "${lib3dsc_data}"
@@ -82,10 +80,9 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   # The slab memory of the reader's large arrays.
   find_package(Threads REQUIRED)
   add_executable(test_array_memory tests/test_array_memory.cxx)
-  target_link_libraries(test_array_memory PRIVATE lib3dsc_testkit
+  target_link_libraries(test_array_memory PRIVATE lib3dsc_test_support
     lib3dsc::VTKReader lib3dsc::cxx VTK::CommonCore Threads::Threads)
-  target_include_directories(test_array_memory PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests"
-    "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_include_directories(test_array_memory PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_options(test_array_memory PRIVATE ${LIB3DSC_CXX_WARNINGS})
   add_test(NAME vtk:array-memory COMMAND test_array_memory)
   set_tests_properties(vtk:array-memory PROPERTIES LABELS adapter)
@@ -101,10 +98,9 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
 
   # `3dsc convert` for each output format, read back with VTK's readers.
   add_executable(check_convert tests/check_convert.cxx)
-  target_link_libraries(check_convert PRIVATE lib3dsc_testkit lib3dsc::VTKReader
+  target_link_libraries(check_convert PRIVATE lib3dsc_test_support lib3dsc::VTKReader
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
     VTK::IOXML VTK::IOParallelXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry)
-  target_include_directories(check_convert PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests")
   target_compile_options(check_convert PRIVATE ${LIB3DSC_CXX_WARNINGS})
   vtk_module_autoinit(TARGETS check_convert MODULES VTK::CommonDataModel VTK::IOXML VTK::IOParallelXML)
   if(TARGET 3dsc)

@@ -14,17 +14,16 @@ add_library(lib3dsc::vtkwriter ALIAS VTKWriter)
 # ---- tests ----
 if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_executable(test_vtk3ds_writer tests/test_vtk3ds_writer.cxx)
-  target_link_libraries(test_vtk3ds_writer PRIVATE lib3dsc_testkit lib3dsc::VTKWriter lib3dsc::VTKReader
+  target_link_libraries(test_vtk3ds_writer PRIVATE lib3dsc_test_support lib3dsc::VTKWriter lib3dsc::VTKReader
     lib3dsc::cxx VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOCore)
-  target_include_directories(test_vtk3ds_writer PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests")
   target_compile_options(test_vtk3ds_writer PRIVATE ${LIB3DSC_CXX_WARNINGS})
   vtk_module_autoinit(TARGETS test_vtk3ds_writer MODULES VTK::CommonDataModel VTK::CommonExecutionModel)
   set(writer_tools "")
   if(TARGET 3dsc)
     list(APPEND writer_tools --3dsc $<TARGET_FILE:3dsc>)
   endif()
-  # The peer probes are defined later, in tests/: required where they are asked for.
-  if(LIB3DSC_REQUIRE_PEERS)
+  # The peer probes are defined later, in tests/ (cmake/lib3dscPeers.cmake found the peers).
+  if(LIB3DSC_HAVE_PEERS)
     list(APPEND writer_tools --lib3ds $<TARGET_FILE:probe_lib3ds> --assimp $<TARGET_FILE:probe_assimp>)
   endif()
   # Its written files stay in test-work/ for a look.

@@ -3,18 +3,18 @@
 # package-lock.json, installed by scripts/test.sh into build/npm) and read back
 # by assimp (test-only peer).
 add_executable(test_gltf test_gltf.cpp)
-target_include_directories(test_gltf PRIVATE ${PROJECT_SOURCE_DIR}/scene/tests ${CMAKE_CURRENT_SOURCE_DIR}/../src)
-target_link_libraries(test_gltf PRIVATE lib3dsc::gltf lib3dsc_testkit)
+target_include_directories(test_gltf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+target_link_libraries(test_gltf PRIVATE lib3dsc::gltf lib3dsc_test_support)
 target_compile_options(test_gltf PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
 add_test(NAME gltf:unit COMMAND test_gltf ${PROJECT_SOURCE_DIR}/data)
 set_tests_properties(gltf:unit PROPERTIES LABELS adapter)
 
-# tests/ found the peers (its probe_assimp exists)
-if(TARGET probe_assimp)
+if(NOT LIB3DSC_HAVE_PEERS)
+  lib3dsc_peer_missing(gltf:export "${LIB3DSC_PEERS_WHAT}")
+else()
   find_package(Python3 COMPONENTS Interpreter REQUIRED)
   add_executable(probe_gltf_assimp probe_gltf_assimp.c)
-  target_include_directories(probe_gltf_assimp SYSTEM PRIVATE ${LIB3DSC_PEER_ASSIMP_INCLUDE})
-  target_link_libraries(probe_gltf_assimp PRIVATE ${LIB3DSC_PEER_ASSIMP})
+  target_link_libraries(probe_gltf_assimp PRIVATE lib3dsc::peer_assimp)
   # node and the validator's node_modules: scripts/test.sh runs `npm ci` into build/npm.
   set(LIB3DSC_GLTF_NODE_MODULES "${PROJECT_SOURCE_DIR}/build/npm/node_modules" CACHE PATH
       "node_modules holding gltf-validator (scripts/test.sh installs it there)")

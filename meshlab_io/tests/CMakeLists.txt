@@ -5,16 +5,11 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(LIB3DSC_MESHLABSERVER meshlabserver REQUIRED)
 find_program(LIB3DSC_XVFB Xvfb REQUIRED)
-find_path(LIB3DSC_PEER_LIB3DS_INCLUDE lib3ds/file.h)
-find_library(LIB3DSC_PEER_LIB3DS NAMES 3ds)
-find_path(LIB3DSC_PEER_ASSIMP_INCLUDE assimp/cimport.h)
-find_library(LIB3DSC_PEER_ASSIMP NAMES assimp)
 
 # The plugin loaded as MeshLab loads it, opening into a MeshDocument: layers,
 # colours, textures, names, a failed open (no X server needed).
 add_executable(test_ml_plugin test_ml_plugin.cpp)
-target_link_libraries(test_ml_plugin PRIVATE lib3dsc::cxx lib3dsc_meshlab_sdk lib3dsc_testkit)
-target_include_directories(test_ml_plugin PRIVATE "${PROJECT_SOURCE_DIR}/scene/tests")
+target_link_libraries(test_ml_plugin PRIVATE lib3dsc::cxx lib3dsc_meshlab_sdk lib3dsc_test_support)
 set_target_properties(test_ml_plugin PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
   BUILD_RPATH "${LIB3DSC_MESHLAB_LIBDIR}")
 target_compile_options(test_ml_plugin PRIVATE ${LIB3DSC_CXX_WARNINGS})
@@ -26,11 +21,11 @@ set(ml_xvfb ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/paraview/tests/with_xvfb
 set(ml_args --server ${LIB3DSC_MESHLABSERVER} --plugin $<TARGET_FILE:lib3dsc_meshlab>
   --tool $<TARGET_FILE:3dsc> --data ${PROJECT_SOURCE_DIR}/data --work ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(ml_modes convert room stock invalid damaged)
-if(LIB3DSC_PEER_LIB3DS AND LIB3DSC_PEER_LIB3DS_INCLUDE AND LIB3DSC_PEER_ASSIMP AND LIB3DSC_PEER_ASSIMP_INCLUDE)
+if(LIB3DSC_HAVE_PEERS)
   list(APPEND ml_modes roundtrip)
   list(APPEND ml_args --probe-lib3ds $<TARGET_FILE:probe_lib3ds> --probe-assimp $<TARGET_FILE:probe_assimp>)
-elseif(LIB3DSC_REQUIRE_PEERS)
-  message(FATAL_ERROR "lib3ds and assimp are needed for meshlab:roundtrip (Debian: scripts/deps.sh bench)")
+else()
+  lib3dsc_peer_missing(meshlab:roundtrip "${LIB3DSC_PEERS_WHAT}")
 endif()
 set(ml_tests "")
 foreach(mode ${ml_modes})

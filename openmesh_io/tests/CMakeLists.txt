@@ -12,7 +12,6 @@ endif()
 
 add_executable(test_om_read test_om_read.cc reference.cc)
 target_link_libraries(test_om_read PRIVATE lib3dsc::openmesh lib3dsc::core lib3dsc_testkit)
-target_include_directories(test_om_read PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 set_target_properties(test_om_read PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_compile_options(test_om_read PRIVATE ${om_test_warnings})
 
@@ -67,7 +66,6 @@ target_link_libraries(test_om_link_static PRIVATE lib3dsc_openmesh_static)
 # and reassembled.
 add_executable(test_om_write test_om_write.cc reference.cc)
 target_link_libraries(test_om_write PRIVATE lib3dsc::openmesh lib3dsc::core lib3dsc_testkit)
-target_include_directories(test_om_write PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 set_target_properties(test_om_write PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_compile_options(test_om_write PRIVATE ${om_test_warnings})
 foreach(mode api big)
@@ -79,14 +77,14 @@ endforeach()
 set_tests_properties(om:write:api om:write:big PROPERTIES LABELS adapter)
 
 # Written files read by 3dsc, lib3ds 1.3 and assimp (the probes of tests/,
-# found by the same cached look-ups), and the decimate example on a real file.
-find_package(Python3 COMPONENTS Interpreter)
-find_path(LIB3DSC_PEER_LIB3DS_INCLUDE lib3ds/file.h)
-find_library(LIB3DSC_PEER_LIB3DS NAMES 3ds)
-find_path(LIB3DSC_PEER_ASSIMP_INCLUDE assimp/cimport.h)
-find_library(LIB3DSC_PEER_ASSIMP NAMES assimp)
-if(LIB3DSC_BUILD_TOOLS AND Python3_Interpreter_FOUND AND LIB3DSC_PEER_LIB3DS AND LIB3DSC_PEER_LIB3DS_INCLUDE
-   AND LIB3DSC_PEER_ASSIMP AND LIB3DSC_PEER_ASSIMP_INCLUDE)
+# cmake/lib3dscPeers.cmake), and the decimate example on a real file.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+if(LIB3DSC_BUILD_TOOLS AND NOT LIB3DSC_HAVE_PEERS)
+  lib3dsc_peer_missing(om:write:peers "${LIB3DSC_PEERS_WHAT}")
+  if(LIB3DSC_BUILD_EXAMPLES)
+    lib3dsc_peer_missing(om:example:decimate "${LIB3DSC_PEERS_WHAT}")
+  endif()
+elseif(LIB3DSC_BUILD_TOOLS)
   file(MAKE_DIRECTORY ${om_work}/write-peers)
   add_test(NAME om:write:peers
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_om_write.py peers
@@ -100,9 +98,12 @@ if(LIB3DSC_BUILD_TOOLS AND Python3_Interpreter_FOUND AND LIB3DSC_PEER_LIB3DS AND
   endif()
 endif()
 
-# Debian's prebuilt OpenMesh-mconvert with the module preloaded.
+# Debian's prebuilt OpenMesh-mconvert (a peer reader: OpenMesh's own program)
+# with the module preloaded.
 find_program(LIB3DSC_OM_MCONVERT OpenMesh-mconvert)
-if(LIB3DSC_OM_MCONVERT AND Python3_Interpreter_FOUND AND LIB3DSC_BUILD_TOOLS)
+if(LIB3DSC_BUILD_TOOLS AND NOT LIB3DSC_OM_MCONVERT)
+  lib3dsc_peer_missing(om:mconvert "OpenMesh-mconvert (Debian: libopenmesh-apps)")
+elseif(LIB3DSC_BUILD_TOOLS)
   add_test(NAME om:mconvert
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_mconvert.py
             ${LIB3DSC_OM_MCONVERT} $<TARGET_FILE:lib3dsc_openmesh_module> $<TARGET_FILE:3dsc>

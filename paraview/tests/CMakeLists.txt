@@ -120,8 +120,7 @@ if(TARGET 3dsc)
 endif()
 
 # Animated files (Keyframer placement): the frames as time steps, stepped through against lib3ds
-# 1.3's evaluation (tests/peers/probe_lib3ds_eval, defined later in tests/: the peers are
-# required where this test is registered).
+# 1.3's evaluation (tests/peers/probe_lib3ds_eval, defined later in tests/).
 # Client/server: a pvpython client (from the unpacked python3-paraview) of a 2-rank pvserver on
 # the loopback address reads the whole scene and saves the serial save's bytes.
 if(TARGET 3dsc)
@@ -137,7 +136,9 @@ if(TARGET 3dsc)
 endif()
 set(pv_tests paraview:read paraview:plugin-path paraview:save paraview:mpi2 paraview:mpi3 paraview:render paraview:gui
   ${pv_material_tests} ${pv_save_mpi_tests} ${pv_client_server_tests})
-if(LIB3DSC_REQUIRE_PEERS)
+if(NOT LIB3DSC_HAVE_PEERS)
+  lib3dsc_peer_missing(paraview:animate "${LIB3DSC_PEERS_WHAT}")
+else()
   add_test(NAME paraview:animate
     COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_animate.py" "${pv_plugin}" $<TARGET_FILE:probe_lib3ds_eval>
             "${pv_data}" "${pv_expected}" "${pv_data}/assimp/models/3DS/RotatingCube.3DS"
@@ -166,6 +167,8 @@ if(EXISTS "${pv_system_vtk}")
     COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_links.py" "${LIB3DSC_READELF}" "${pv_system_vtk}")
   set_tests_properties(paraview:links-catches-9.1 PROPERTIES
     PASS_REGULAR_EXPRESSION "FAIL: [^\n]* loads the system VTK 9\\.1: libvtkCommonCore-9\\.1\\.so")
+else()
+  lib3dsc_test_skipped(paraview:links-catches-9.1 "the system VTK 9.1 (${pv_system_vtk}) not installed")
 endif()
 
 # cmake --install puts the plugin in <prefix>/lib/paraview-5.11/plugins/lib3dsc/, where it finds
