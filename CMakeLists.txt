@@ -24,7 +24,7 @@ if(LIB3DSC_BUILD_TESTS)
 endif()
 # The peer readers (lib3ds, assimp) and the list of tests not registered.
 if(LIB3DSC_BUILD_TESTS OR LIB3DSC_BUILD_BENCH)
-  include(cmake/lib3dscPeers.cmake)
+  include(cmake/lib3dscTests.cmake)
 endif()
 
 add_subdirectory(lib3dsc)

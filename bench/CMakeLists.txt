@@ -2,7 +2,7 @@
 # The peers (lib3ds 1.3, assimp) are linked into these executables only,
 # never into lib3dsc.  bench/run.sh drives the measurements.
 
-# (found by cmake/lib3dscPeers.cmake)
+# (found by cmake/lib3dscTests.cmake)
 if(NOT LIB3DSC_HAVE_PEERS)
   message(FATAL_ERROR "LIB3DSC_BUILD_BENCH needs lib3ds 1.3 and assimp "
                       "(Debian: scripts/deps.sh bench)")
@@ -81,4 +81,5 @@ elseif(TARGET 3dsc)
             --readsum $<TARGET_FILE:bench_readsum>
             --workdir ${CMAKE_CURRENT_BINARY_DIR}/smoke
             --objects 3)
+  lib3dsc_python_tests(bench:smoke)
 endif()

@@ -10,8 +10,8 @@ Existing-file mode (bench/run.sh):
 
 Counts must match exactly, the bounding box within float tolerance.
 assimp is held to its own terms: its 3DS loader stores three vertices per
-face and splits each mesh by material.  Prints "N passed, M failed"; exits 1
-on any failure.
+face and splits each mesh by material.  Exits 1 on any failure, or when no
+check ran (tests/support/checking.py on PYTHONPATH).
 """
 import argparse
 import hashlib
@@ -20,30 +20,22 @@ import os
 import subprocess
 import sys
 
+from checking import Checks
+
 TIMEOUT = 1800
 
 
-class Checker:
-    def __init__(self):
-        self.passed = 0
-        self.failed = 0
-
-    def check(self, ok, what, detail=""):
-        if ok:
-            self.passed += 1
-        else:
-            self.failed += 1
-            print("FAIL %s%s" % (what, (": " + detail) if detail else ""))
-        return ok
+class Checker(Checks):
+    """The shared tally, with comparisons that show both sides."""
 
     def equal(self, what, got, want):
-        return self.check(got == want, what, "got %r, want %r" % (got, want))
+        return self(got == want, what, "got %r, want %r" % (got, want))
 
     def bbox(self, what, got, want):
         if got is None or want is None or len(got) != 6 or len(want) != 6:
-            return self.check(got == want, what, "got %r, want %r" % (got, want))
+            return self(got == want, what, "got %r, want %r" % (got, want))
         bad = [i for i in range(6) if abs(got[i] - want[i]) > 1e-5 * max(1.0, abs(want[i]))]
-        return self.check(not bad, what, "got %r, want %r" % (got, want))
+        return self(not bad, what, "got %r, want %r" % (got, want))
 
 
 def run_json(cmd, chk, what):
@@ -52,15 +44,15 @@ def run_json(cmd, chk, what):
         p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                            timeout=TIMEOUT)
     except (OSError, subprocess.TimeoutExpired) as e:
-        chk.check(False, what, "could not run %s: %s" % (cmd[0], e))
+        chk(False, what, "could not run %s: %s" % (cmd[0], e))
         return None
-    if not chk.check(p.returncode == 0, what + " exit status",
+    if not chk(p.returncode == 0, what + " exit status",
                      "%d, stderr: %s" % (p.returncode, p.stderr.decode(errors="replace").strip())):
         return None
     try:
         return json.loads(p.stdout.decode())
     except ValueError as e:
-        chk.check(False, what + " output", "not JSON (%s): %r" % (e, p.stdout[:200]))
+        chk(False, what + " output", "not JSON (%s): %r" % (e, p.stdout[:200]))
         return None
 
 
@@ -97,7 +89,7 @@ def check_file(args, chk, path, exp, name):
         chk.bbox(tag + " bbox", got.get("bbox"), exp["bbox"])
     p = subprocess.run([args.tool, "validate", "--strict", path], stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, timeout=TIMEOUT)
-    chk.check(p.returncode == 0, "%s: 3dsc validate --strict" % name,
+    chk(p.returncode == 0, "%s: 3dsc validate --strict" % name,
               p.stdout.decode(errors="replace").strip())
 
     if args.lib3ds:
@@ -163,7 +155,7 @@ def main():
         # objects at the 16-bit limits, two materials each
         path, exp = generate(args, chk, "smoke", ["--objects", str(args.objects)])
         if exp is not None:
-            chk.check(exp["vertices"] == 65532 * args.objects and exp["faces"] == 65278 * args.objects,
+            chk(exp["vertices"] == 65532 * args.objects and exp["faces"] == 65278 * args.objects,
                       "gen3ds: default objects hold 65532 vertices and 65278 faces", repr(exp))
             check_file(args, chk, path, exp, "smoke")
         # one band per tile: a single material group per mesh
@@ -176,14 +168,13 @@ def main():
         path, exp = generate(args, chk, "size5", ["--size-mb", "5"])
         if exp is not None:
             per_object = exp["bytes"] / exp["objects"]
-            chk.check(abs(exp["bytes"] - 5e6) <= per_object / 2 + 1, "gen3ds --size-mb 5 near 5 MB",
+            chk(abs(exp["bytes"] - 5e6) <= per_object / 2 + 1, "gen3ds --size-mb 5 near 5 MB",
                       "%d bytes, %d objects" % (exp["bytes"], exp["objects"]))
             again, exp2 = generate(args, chk, "size5-again", ["--objects", str(exp["objects"])])
             if exp2 is not None:
                 chk.equal("gen3ds output is deterministic", file_digest(again)[0], file_digest(path)[0])
 
-    print("%d passed, %d failed" % (chk.passed, chk.failed))
-    return 1 if chk.failed else 0
+    return chk.finish("check_counts")
 
 
 if __name__ == "__main__":

@@ -8,7 +8,8 @@ bench_vtk_reader must give every mesh with all its faces, a point per vertex
 at least (splits add points), TCoords and normals on every point, the exact
 bounding box and its output size.  bench_vtk_importer (VTK's vtk3DSImporter)
 is held to what it does: one actor per mesh, normals, no texture coordinates,
-the same bounding box.  Prints "N passed, M failed"; exits 1 on any failure.
+the same bounding box.  Exits 1 on any failure, or when no check ran
+(tests/support/checking.py on PYTHONPATH).
 """
 import argparse
 import json
@@ -16,16 +17,9 @@ import os
 import subprocess
 import sys
 
-failed = passed = 0
+from checking import Checks
 
-
-def check(ok, what, detail=""):
-    global failed, passed
-    if ok:
-        passed += 1
-    else:
-        failed += 1
-        print("FAIL %s%s" % (what, ": " + detail if detail else ""))
+check = Checks()
 
 
 def run_json(cmd):
@@ -75,8 +69,7 @@ def main():
     check(imp.get("normals") == imp.get("points") and imp.get("points", 0) > 0, "importer normals")
     check(imp.get("tcoords") == 0, "importer drops texture coordinates (as documented)")
     check(same_box(imp.get("bbox"), exp["bbox"]), "importer bbox", "%r vs %r" % (imp.get("bbox"), exp["bbox"]))
-    print("%d passed, %d failed" % (passed, failed))
-    return 1 if failed else 0
+    return check.finish("check_vtk")
 
 
 if __name__ == "__main__":

@@ -89,7 +89,7 @@ for mb in "${sizes[@]}"; do
 
   echo "==== $name: differential check (3dsc, lib3ds, assimp against gen3ds)"
   diff_ok=true
-  if ! python3 bench/check_counts.py --file "$file" --expected "$out/$name.json" \
+  if ! PYTHONPATH="$PWD/tests/support" python3 bench/check_counts.py --file "$file" --expected "$out/$name.json" \
        --3dsc "$tool" --lib3ds "$lib3ds" --assimp "$assimp" --readsum "$readsum"; then
     diff_ok=false
     echo "WARNING: $name: a reader disagrees with gen3ds (see FAIL lines above)" >&2

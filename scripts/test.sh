@@ -17,13 +17,17 @@ mkdir -p build/npm
 cp gltf/tests/package.json gltf/tests/package-lock.json build/npm/
 (cd build/npm && npm ci --no-audit --no-fund --loglevel=error)
 
+# The scripted tests run here directly import the shared check tally.
+export PYTHONPATH="$PWD/tests/support${PYTHONPATH:+:$PYTHONPATH}"
+
 step() { printf '\n==== %s\n' "$*"; }
 ctest_summaries=()
 # run_ctest NAME DIR CTEST-ARGS...: ctest in DIR; its summary line is repeated at the end.
+# A run that selects no test fails (--no-tests=error): a filter that matches nothing tests nothing.
 run_ctest() {
   local name=$1 dir=$2 status=0
   shift 2
-  (cd "$dir" && ctest "$@") 2>&1 | tee "$dir/ctest-output.txt" || status=$?
+  (cd "$dir" && ctest --no-tests=error "$@") 2>&1 | tee "$dir/ctest-output.txt" || status=$?
   ctest_summaries+=("$name: $(grep -E '^[0-9]+% tests passed' "$dir/ctest-output.txt" | tail -n 1)")
   return $status
 }
@@ -138,7 +142,7 @@ memcheck() {   # memcheck NAME CTEST-ARGS...
     { cat build/test/Testing/Temporary/MemoryChecker.*.log; exit 1; }
 }
 memcheck "core and fuzz tests" -R '^(core:test_|core:header_cxx$|fuzz:)' -E '^core:test_writer$'
-memcheck "adapter tests" -L adapter --no-tests=ignore
+memcheck "adapter tests" -L adapter   # build/test has every adapter: none selected is an error
 mapfile -d '' small < <(find data -type f -size -16k \( -iname '*.3ds' -o -iname '*.prj' \) -print0 | sort -z)
 mapfile -d '' small_good < <(printf '%s\0' "${small[@]}" | grep -zv '^data/invalid/')
 # shellcheck disable=SC2086

@@ -72,7 +72,11 @@ if(LIB3DSC_BUILD_TOOLS)
   add_test(NAME tool:cli
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.py
             $<TARGET_FILE:3dsc> ${LIB3DSC_DATA})
+  lib3dsc_python_tests(tool:cli)
 endif()
+# The scripted tests' check tally itself: no checks, or a failed one, fails.
+add_test(NAME support:checking COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_checking.py)
+lib3dsc_python_tests(support:checking)
 
 # The core's objects need nothing from a C library but memcpy, and hold no
 # writable globals.  Sanitizer builds add runtime imports of their own.
@@ -105,7 +109,7 @@ if(CMAKE_CXX_COMPILER)
   add_test(NAME core:header_cxx COMMAND test_header_cxx ${LIB3DSC_DATA}/assimp/models/3DS/test1.3ds)
 endif()
 
-# Peer readers (test-only, found by cmake/lib3dscPeers.cmake): lib3ds 1.3 and
+# Peer readers (test-only, found by cmake/lib3dscTests.cmake): lib3ds 1.3 and
 # assimp check the files we write, through these probes.
 if(LIB3DSC_HAVE_PEERS)
   add_executable(probe_lib3ds peers/probe_lib3ds.c)
@@ -133,6 +137,7 @@ if(LIB3DSC_BUILD_TOOLS)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_copy.py
             $<TARGET_FILE:3dsc> ${LIB3DSC_DATA} ${CMAKE_CURRENT_BINARY_DIR}/copy-work
             $<$<BOOL:${LIB3DSC_HAVE_PEERS}>:$<TARGET_FILE:probe_lib3ds>>)
+  lib3dsc_python_tests(tool:copy)
 endif()
 if(LIB3DSC_BUILD_TOOLS AND NOT LIB3DSC_HAVE_PEERS)
   lib3dsc_peer_missing(tool:repair_peers "${LIB3DSC_PEERS_WHAT}")
@@ -144,6 +149,7 @@ elseif(LIB3DSC_BUILD_TOOLS)
             $<TARGET_FILE:3dsc> $<TARGET_FILE:probe_lib3ds> $<TARGET_FILE:probe_assimp>
             ${LIB3DSC_DATA} ${CMAKE_CURRENT_BINARY_DIR}/repair-peers-work)
   set_tests_properties(tool:repair_peers PROPERTIES LABELS peer)
+  lib3dsc_python_tests(tool:repair_peers)
 endif()
 if(LIB3DSC_BUILD_EXAMPLES AND LIB3DSC_BUILD_TOOLS AND NOT LIB3DSC_HAVE_PEERS)
   lib3dsc_peer_missing(example:write_scene "${LIB3DSC_PEERS_WHAT}")
@@ -152,4 +158,5 @@ elseif(LIB3DSC_BUILD_EXAMPLES AND LIB3DSC_BUILD_TOOLS)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_example.py
             $<TARGET_FILE:write_scene> $<TARGET_FILE:3dsc> $<TARGET_FILE:probe_lib3ds>
             $<TARGET_FILE:probe_assimp> ${CMAKE_CURRENT_BINARY_DIR}/example-work)
+  lib3dsc_python_tests(example:write_scene)
 endif()

@@ -8,21 +8,16 @@ import struct
 import subprocess
 import sys
 
+from checking import Checks
+
 tool, data = sys.argv[1], sys.argv[2]
-failures = passed = 0
 
 
 def run(args, stdin=None):
     return subprocess.run([tool] + args, capture_output=True, input=stdin)
 
 
-def check(cond, what):
-    global failures, passed
-    if cond:
-        passed += 1
-    else:
-        failures += 1
-        print("FAIL", what)
+check = Checks()
 
 
 peili = f"{data}/secondreality/3DS/PEILI.PRJ"
@@ -138,5 +133,4 @@ t = run(["info", "-"], stdin=scene).stdout.decode()
 check("drawn:       2 nodes, 10 vertices, 4 faces (at the segment start)" in t and
       "current frame 101 (stored 16160, in ticks)" in t, f"info text: drawn and current frame: {t!r}")
 
-print(f"{passed} passed, {failures} failed")
-sys.exit(1 if failures else 0)
+sys.exit(check.finish("3dsc cli"))

@@ -239,7 +239,8 @@ def main():
     check(run(tool, "repair", "--strict", src, out).returncode == 2, "repair --strict is a usage error")
     print("%d byte-identical copies, %d byte-identical repairs, %d repairs, %d checks, %d failed"
           % (copied, exact, repaired, check.count, check.failures))
-    return 1 if check.failures or exact == 0 or copied == 0 else 0
+    check(copied > 0 and exact > 0, "some files copied and some repaired byte for byte")
+    return check.finish("3dsc copy and repair")
 
 
 if __name__ == "__main__":

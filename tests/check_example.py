@@ -9,14 +9,9 @@ import os
 import subprocess
 import sys
 
-failures = 0
+from checking import Checks
 
-
-def check(cond, what):
-    global failures
-    if not cond:
-        failures += 1
-        print("FAIL:", what)
+check = Checks()
 
 
 def peer(probe, path):
@@ -75,8 +70,8 @@ def main():
         chans = {c["node"]: (c["pos_keys"], c["rot_keys"]) for c in d["channels"]}
         check(chans.get("Box") == (2, 2) and chans.get("Camera01", (0,))[0] == 3,
               "assimp animation channels: %s" % d["channels"])
-    print("write_scene: %d bytes, %d failures" % (len(cat.stdout), failures))
-    return 1 if failures else 0
+    print("write_scene: %d bytes" % len(cat.stdout))
+    return check.finish("write_scene")
 
 
 if __name__ == "__main__":

@@ -186,7 +186,7 @@ def main():
     print("refused by the parser (and by repair): %s" % ", ".join("%s %d" % kv for kv in sorted(refused.items())))
     print("%d repaired, %d refused, %d checks, %d failed"
           % (sum(repaired.values()), sum(refused.values()), check.count, check.failures))
-    return 1 if check.failures else 0
+    return check.finish("repair peers")
 
 
 if __name__ == "__main__":

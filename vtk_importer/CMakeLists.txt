@@ -31,4 +31,5 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
     COMMAND ${Python3_EXECUTABLE} "${xvfb}" ${Python3_EXECUTABLE}
             "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_importer_render.py" "${lib3dsc_data}" "${work}")
   set_tests_properties(vtk:importer vtk:importer-render PROPERTIES ENVIRONMENT "${pyenv}")
+  lib3dsc_python_tests(vtk:importer vtk:importer-render)
 endif()

@@ -47,6 +47,7 @@ if(LIB3DSC_BUILD_BENCH)
       COMMAND ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/bench/check_vtk.py"
               --gen3ds $<TARGET_FILE:gen3ds> --reader $<TARGET_FILE:bench_vtk_reader>
               --importer $<TARGET_FILE:bench_vtk_importer> --workdir "${PROJECT_BINARY_DIR}/bench/vtk-smoke")
+    lib3dsc_python_tests(bench:vtk-smoke)
   endif()
 endif()
 
@@ -123,12 +124,13 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
     COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_python.py" "${lib3dsc_data}")
   set_tests_properties(vtk:python PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}")
+  lib3dsc_python_tests(vtk:python)
   # The prefix is the install tests' (tests/install: install:prefix, and the C++ consumer
   # install:consumer:vtk).
   add_test(NAME vtk:install
     COMMAND ${CMAKE_COMMAND} -DPREFIX=${LIB3DSC_INSTALL_TEST_PREFIX} -DWORK=${lib3dsc_vtk_work}/install
             -DPYTHON=${Python3_EXECUTABLE} -DPYDEST=${lib3dsc_python_dest} -DDATA=${lib3dsc_data}
-            -DTEST=${CMAKE_CURRENT_SOURCE_DIR}/tests/test_python.py
+            -DTEST=${CMAKE_CURRENT_SOURCE_DIR}/tests/test_python.py -DSUPPORT=${LIB3DSC_TEST_SUPPORT_DIR}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.cmake)
   set_tests_properties(vtk:install PROPERTIES FIXTURES_REQUIRED lib3dsc_prefix)
 endif()

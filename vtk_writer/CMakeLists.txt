@@ -22,7 +22,7 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   if(TARGET 3dsc)
     list(APPEND writer_tools --3dsc $<TARGET_FILE:3dsc>)
   endif()
-  # The peer probes are defined later, in tests/ (cmake/lib3dscPeers.cmake found the peers).
+  # The peer probes are defined later, in tests/ (cmake/lib3dscTests.cmake found the peers).
   if(LIB3DSC_HAVE_PEERS)
     list(APPEND writer_tools --lib3ds $<TARGET_FILE:probe_lib3ds> --assimp $<TARGET_FILE:probe_assimp>)
   endif()

@@ -25,4 +25,5 @@ else()
            --probe $<TARGET_FILE:probe_gltf_assimp> --node ${LIB3DSC_NODE}
            --validate ${CMAKE_CURRENT_SOURCE_DIR}/validate.js --node-modules ${LIB3DSC_GLTF_NODE_MODULES})
   set_tests_properties(gltf:export PROPERTIES LABELS peer)
+  lib3dsc_python_tests(gltf:export)
 endif()

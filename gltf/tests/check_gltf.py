@@ -12,8 +12,7 @@ import pathlib
 import subprocess
 import sys
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "tests"))
-from checking import Checks  # noqa: E402
+from checking import Checks
 
 
 def run(args):

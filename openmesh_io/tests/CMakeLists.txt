@@ -77,7 +77,7 @@ endforeach()
 set_tests_properties(om:write:api om:write:big PROPERTIES LABELS adapter)
 
 # Written files read by 3dsc, lib3ds 1.3 and assimp (the probes of tests/,
-# cmake/lib3dscPeers.cmake), and the decimate example on a real file.
+# cmake/lib3dscTests.cmake), and the decimate example on a real file.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 if(LIB3DSC_BUILD_TOOLS AND NOT LIB3DSC_HAVE_PEERS)
   lib3dsc_peer_missing(om:write:peers "${LIB3DSC_PEERS_WHAT}")
@@ -95,7 +95,9 @@ elseif(LIB3DSC_BUILD_TOOLS)
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_om_write.py decimate
               $<TARGET_FILE:openmesh_decimate> $<TARGET_FILE:3dsc> $<TARGET_FILE:probe_lib3ds>
               ${LIB3DSC_DATA}/irrlicht/media/sphere.3ds ${om_work}/sphere-2000.3ds 2000)
+    lib3dsc_python_tests(om:example:decimate)
   endif()
+  lib3dsc_python_tests(om:write:peers)
 endif()
 
 # Debian's prebuilt OpenMesh-mconvert (a peer reader: OpenMesh's own program)
@@ -108,4 +110,5 @@ elseif(LIB3DSC_BUILD_TOOLS)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_mconvert.py
             ${LIB3DSC_OM_MCONVERT} $<TARGET_FILE:lib3dsc_openmesh_module> $<TARGET_FILE:3dsc>
             ${LIB3DSC_DATA} ${om_work}/mconvert)
+  lib3dsc_python_tests(om:mconvert)
 endif()

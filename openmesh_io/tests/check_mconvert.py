@@ -21,7 +21,8 @@ import math
 import os
 import sys
 
-from checks import Checks, run
+from checking import Checks
+from run_preloaded import run
 
 READ_FILES = ["assimp/models/3DS/test1.3ds", "assimp/models/3DS/cubes_with_alpha.3DS"]
 check = Checks()

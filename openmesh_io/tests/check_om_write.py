@@ -15,7 +15,8 @@ import json
 import os
 import sys
 
-from checks import Checks, run as run_list
+from checking import Checks
+from run_preloaded import run as run_list
 
 check = Checks()
 

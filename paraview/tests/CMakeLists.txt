@@ -152,6 +152,7 @@ set(pv_no_x_probe "HWLOC_COMPONENTS=set:-gl")
 set_property(TEST ${pv_tests} APPEND PROPERTY ENVIRONMENT_MODIFICATION
   "PYTHONPATH=path_list_prepend:${pv_pythonpath}" "${pv_no_x_probe}")
 set_tests_properties(${pv_tests} PROPERTIES TIMEOUT 300)
+lib3dsc_python_tests(${pv_tests})
 
 # The plugin and its module libraries link ParaView's VTK (libvtk*-pv5.11) and never the system
 # VTK 9.1 (libvtk*-9.1): both define the same classes, so one process must not load both.
@@ -186,6 +187,7 @@ if(TARGET 3dsc)  # the helper as installed, loading the installed plugin beside 
             "${CMAKE_CURRENT_BINARY_DIR}/installed-colors.png")
   set_tests_properties(paraview:installed-helper PROPERTIES FIXTURES_REQUIRED lib3dsc_prefix
     ENVIRONMENT_MODIFICATION "PYTHONPATH=path_list_prepend:${pv_pythonpath};${pv_no_x_probe}")
+  lib3dsc_python_tests(paraview:installed-helper)
 endif()
 add_test(NAME paraview:installed-links
   COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_links.py" "${LIB3DSC_READELF}"
@@ -194,6 +196,7 @@ add_test(NAME paraview:installed-links
 set_tests_properties(paraview:installed paraview:installed-links PROPERTIES FIXTURES_REQUIRED lib3dsc_prefix)
 set_tests_properties(paraview:installed PROPERTIES
   ENVIRONMENT_MODIFICATION "PV_PLUGIN_PATH=set:${pv_installed};PYTHONPATH=path_list_prepend:${pv_pythonpath};${pv_no_x_probe}")
+lib3dsc_python_tests(paraview:installed)
 
 # The same target for the regenerated README picture: cmake --build <dir> --target pv-screenshot
 add_custom_target(pv-screenshot

@@ -1,21 +1,14 @@
 # Shared by the pvbatch test scripts: plugin loading, opening through the reader factory and
 # the reader's local output.
-import sys
-
+from checking import Checks
 from paraview import servermanager, simple
 from paraview.simple import LoadPlugin, OpenDataFile
 
 READER_XML_NAME = "lib3dscReader"
 
-
-def fail(message):
-    print("FAIL: " + message, flush=True)
-    sys.exit(1)
-
-
-def check(condition, message):
-    if not condition:
-        fail(message)
+# A failed check ends the script: what follows uses what it checked.
+checks = Checks()
+check = checks.require
 
 
 def load_plugin(arg):

@@ -14,14 +14,13 @@ import shutil
 import struct
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "vtk_reader", "tests"))
-from checks import Checks  # noqa: E402
-from lib3dsc.vtk import vtk3DSReader, vtk3DSSceneImporter  # noqa: E402
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401,E402  (the mappers' render module)
-from vtkmodules.vtkCommonCore import reference, vtkCommand, vtkDoubleArray, vtkOutputWindow  # noqa: E402
-from vtkmodules.vtkRenderingCore import vtkProp, vtkRenderWindow, vtkTexture  # noqa: E402
-from vtkmodules.util.misc import calldata_type  # noqa: E402
-from vtkmodules.util.vtkConstants import VTK_STRING  # noqa: E402
+from checking import Checks
+from lib3dsc.vtk import vtk3DSReader, vtk3DSSceneImporter
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the mappers' render module)
+from vtkmodules.vtkCommonCore import reference, vtkCommand, vtkDoubleArray, vtkOutputWindow
+from vtkmodules.vtkRenderingCore import vtkProp, vtkRenderWindow, vtkTexture
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
 
 check = Checks()
 
@@ -342,8 +341,7 @@ def main(data, work):
     animated_ship(data)
     spot_lights(data)
     damaged(data)
-    print("test_importer: %d checks, %d failed" % (check.count, len(check.failures)))
-    return 1 if check.failures or not check.count else 0
+    return check.finish("test_importer")
 
 
 if __name__ == "__main__":

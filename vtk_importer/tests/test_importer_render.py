@@ -16,14 +16,13 @@ import sys
 
 import numpy
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "vtk_reader", "tests"))
-from checks import Checks  # noqa: E402
-from lib3dsc.vtk import vtk3DSReader, vtk3DSSceneImporter  # noqa: E402
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401,E402
-from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
-from vtkmodules.vtkCommonCore import vtkOutputWindow  # noqa: E402
-from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter  # noqa: E402
-from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkWindowToImageFilter  # noqa: E402
+from checking import Checks
+from lib3dsc.vtk import vtk3DSReader, vtk3DSSceneImporter
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkOutputWindow
+from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkWindowToImageFilter
 
 check = Checks()
 BACKGROUND = (0.1, 0.2, 0.3)
@@ -365,8 +364,7 @@ def main(data, work, picture=None):
     textured(data, shifted, u_offset=0.25, what="U offset 0.25")
     camera_view(data)
     animated(data)
-    print("test_importer_render: %d checks, %d failed" % (check.count, len(check.failures)))
-    return 1 if check.failures or not check.count else 0
+    return check.finish("test_importer_render")
 
 
 if __name__ == "__main__":

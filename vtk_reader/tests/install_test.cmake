@@ -18,7 +18,8 @@ string(FIND "${where}" "${PREFIX}/" at)
 if(rc OR NOT at EQUAL 0)
   message(FATAL_ERROR "import from the install tree failed (${rc}): ${where} ${err}")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH "PYTHONPATH=${PREFIX}/${PYDEST}"
+# SUPPORT: the tests' check tally (tests/support), after the install tree
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH "PYTHONPATH=${PREFIX}/${PYDEST}:${SUPPORT}"
     ${PYTHON} "${TEST}" "${DATA}" RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "test_python.py against the install tree failed: ${rc}")

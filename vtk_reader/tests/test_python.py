@@ -9,7 +9,7 @@ import os
 import sys
 import tempfile
 
-from checks import Checks
+from checking import Checks
 from lib3dsc.vtk import vtk3DSReader, vtk3DSWriter
 from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow
 from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet
@@ -133,8 +133,7 @@ def main(data):
               and all(a.GetPoint(k) == b.GetPoint(k) for k in range(a.GetNumberOfPoints())),
               "writer: %s points and faces" % name)
 
-    print("test_python: %d checks, %d failed (%s)" % (check.count, len(check.failures), vtk3DSReader.__module__))
-    return 1 if check.failures or not check.count else 0
+    return check.finish("test_python (%s)" % vtk3DSReader.__module__)
 
 
 if __name__ == "__main__":

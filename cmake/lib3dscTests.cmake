@@ -1,5 +1,6 @@
-# The peer readers the tests and benchmarks check our files with (test-only,
-# never linked into lib3dsc): lib3ds 1.3 and assimp, found once for the tree.
+# What the tests of every layer share.  The peer readers the tests and
+# benchmarks check our files with (test-only, never linked into lib3dsc):
+# lib3ds 1.3 and assimp, found once for the tree.
 #   LIB3DSC_HAVE_PEERS                   both found (with LIB3DSC_REQUIRE_PEERS, or an error)
 #   lib3dsc::peer_lib3ds, ::peer_assimp  their headers and library, to link
 # And how a test that is not registered says so:
@@ -7,7 +8,18 @@
 #                                          at the end of the configure
 #   lib3dsc_peer_missing(<test> <what>)    a configure error with LIB3DSC_REQUIRE_PEERS,
 #                                          else lib3dsc_test_skipped
+# And the scripted tests' shared check tally (tests/support/checking.py):
+#   lib3dsc_python_tests(<test>...)        puts tests/support on their PYTHONPATH
 include_guard(GLOBAL)
+
+set(LIB3DSC_TEST_SUPPORT_DIR "${CMAKE_CURRENT_LIST_DIR}/../tests/support")
+get_filename_component(LIB3DSC_TEST_SUPPORT_DIR "${LIB3DSC_TEST_SUPPORT_DIR}" ABSOLUTE)
+# Appended after what ENVIRONMENT or ENVIRONMENT_MODIFICATION already set
+# (ParaView's python, the build tree's packages), which come first.
+function(lib3dsc_python_tests)
+  set_property(TEST ${ARGN} APPEND PROPERTY ENVIRONMENT_MODIFICATION
+    "PYTHONPATH=path_list_append:${LIB3DSC_TEST_SUPPORT_DIR}")
+endfunction()
 
 function(lib3dsc_test_skipped name reason)
   set_property(GLOBAL APPEND PROPERTY LIB3DSC_SKIPPED_TESTS "${name}: ${reason}")

@@ -1,12 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""What the OpenMesh module's scripted tests share: the project's check
-tally (tests/checking.py) and a subprocess runner."""
+"""The OpenMesh module's scripted tests run their programs with LD_PRELOAD
+set exactly as they ask (the module preloaded into mconvert, or nothing)."""
 import os
 import subprocess
-import sys
-
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests"))
-from checking import Checks  # noqa: E402,F401  (re-exported)
 
 
 def run(cmd, preload=None):
