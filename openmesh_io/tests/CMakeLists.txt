@@ -104,7 +104,7 @@ endif()
 # with the module preloaded.
 find_program(LIB3DSC_OM_MCONVERT OpenMesh-mconvert)
 if(LIB3DSC_BUILD_TOOLS AND NOT LIB3DSC_OM_MCONVERT)
-  lib3dsc_peer_missing(om:mconvert "OpenMesh-mconvert (Debian: libopenmesh-apps)")
+  lib3dsc_peer_missing(om:mconvert "OpenMesh-mconvert")
 elseif(LIB3DSC_BUILD_TOOLS)
   add_test(NAME om:mconvert
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_mconvert.py
