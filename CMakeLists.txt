@@ -41,6 +41,10 @@ if(LIB3DSC_BUILD_TESTS)
 elseif(CMAKE_SYSTEM_NAME STREQUAL "Generic")
   enable_testing()  # the firmware's budgets and its runs under QEMU (examples/firmware)
 endif()
+# The peer readers (lib3ds, assimp) and the list of tests not registered.
+if(LIB3DSC_BUILD_TESTS OR LIB3DSC_BUILD_BENCH)
+  include(cmake/lib3dscTests.cmake)
+endif()
 
 add_subdirectory(lib3dsc)
 # 3dsc before the adapters: their tests are registered only where it is a target.
@@ -108,4 +112,8 @@ if((LIB3DSC_BUILD_TESTS AND BUILD_TESTING) OR LIB3DSC_BUILD_FUZZ)
 endif()
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic" OR (LIB3DSC_BUILD_TESTS AND BUILD_TESTING))
   add_subdirectory(examples/firmware)
+endif()
+
+if(COMMAND lib3dsc_report_skipped_tests)
+  lib3dsc_report_skipped_tests()
 endif()

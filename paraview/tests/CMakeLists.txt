@@ -120,8 +120,7 @@ if(TARGET 3dsc)
 endif()
 
 # Animated files (Keyframer placement): the frames as time steps, stepped through against lib3ds
-# 1.3's evaluation (tests/peers/probe_lib3ds_eval, defined later in tests/: the peers are
-# required where this test is registered).
+# 1.3's evaluation (tests/peers/probe_lib3ds_eval, defined later in tests/).
 # Client/server: a pvpython client (from the unpacked python3-paraview) of a 2-rank pvserver on
 # the loopback address reads the whole scene and saves the serial save's bytes.
 if(TARGET 3dsc)
@@ -137,7 +136,9 @@ if(TARGET 3dsc)
 endif()
 set(pv_tests paraview:read paraview:plugin-path paraview:save paraview:mpi2 paraview:mpi3 paraview:render paraview:gui
   ${pv_material_tests} ${pv_save_mpi_tests} ${pv_client_server_tests})
-if(LIB3DSC_REQUIRE_PEERS)
+if(NOT LIB3DSC_HAVE_PEERS)
+  lib3dsc_peer_missing(paraview:animate "${LIB3DSC_PEERS_WHAT}")
+else()
   add_test(NAME paraview:animate
     COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_animate.py" "${pv_plugin}" $<TARGET_FILE:probe_lib3ds_eval>
             "${pv_data}" "${pv_expected}" "${pv_data}/assimp/models/3DS/RotatingCube.3DS"
@@ -151,6 +152,7 @@ set(pv_no_x_probe "HWLOC_COMPONENTS=set:-gl")
 set_property(TEST ${pv_tests} APPEND PROPERTY ENVIRONMENT_MODIFICATION
   "PYTHONPATH=path_list_prepend:${pv_pythonpath}" "${pv_no_x_probe}")
 set_tests_properties(${pv_tests} PROPERTIES TIMEOUT 300)
+lib3dsc_python_tests(${pv_tests})
 
 # The plugin and its module libraries link ParaView's VTK (libvtk*-pv5.11) and never the system
 # VTK 9.1 (libvtk*-9.1): both define the same classes, so one process must not load both.
@@ -166,6 +168,8 @@ if(EXISTS "${pv_system_vtk}")
     COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_links.py" "${LIB3DSC_READELF}" "${pv_system_vtk}")
   set_tests_properties(paraview:links-catches-9.1 PROPERTIES
     PASS_REGULAR_EXPRESSION "FAIL: [^\n]* loads the system VTK 9\\.1: libvtkCommonCore-9\\.1\\.so")
+else()
+  lib3dsc_test_skipped(paraview:links-catches-9.1 "the system VTK 9.1 (${pv_system_vtk}) not installed")
 endif()
 
 # cmake --install puts the plugin in <prefix>/lib/paraview-5.11/plugins/lib3dsc/, where it finds
@@ -183,6 +187,7 @@ if(TARGET 3dsc)  # the helper as installed, loading the installed plugin beside 
             "${CMAKE_CURRENT_BINARY_DIR}/installed-colors.png")
   set_tests_properties(paraview:installed-helper PROPERTIES FIXTURES_REQUIRED lib3dsc_prefix
     ENVIRONMENT_MODIFICATION "PYTHONPATH=path_list_prepend:${pv_pythonpath};${pv_no_x_probe}")
+  lib3dsc_python_tests(paraview:installed-helper)
 endif()
 add_test(NAME paraview:installed-links
   COMMAND "${Python3_EXECUTABLE}" "${pv_scripts}/check_links.py" "${LIB3DSC_READELF}"
@@ -191,6 +196,7 @@ add_test(NAME paraview:installed-links
 set_tests_properties(paraview:installed paraview:installed-links PROPERTIES FIXTURES_REQUIRED lib3dsc_prefix)
 set_tests_properties(paraview:installed PROPERTIES
   ENVIRONMENT_MODIFICATION "PV_PLUGIN_PATH=set:${pv_installed};PYTHONPATH=path_list_prepend:${pv_pythonpath};${pv_no_x_probe}")
+lib3dsc_python_tests(paraview:installed)
 
 # The same target for the regenerated README picture: cmake --build <dir> --target pv-screenshot
 add_custom_target(pv-screenshot

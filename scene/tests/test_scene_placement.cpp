@@ -510,5 +510,5 @@ int main(int argc, char **argv)
     avx2_check();
     reference(argv[1]);
     city(argv[1]);
-    return t3::finish("test_scene_placement");
+    return tk_finish("test_scene_placement");
 }
