@@ -8,6 +8,7 @@ set(LIB3DSC_CORE_SOURCES
   src/error.c
   src/pull.c
   src/summary.c
+  src/info.c
   src/repair.c)
 set(LIB3DSC_SOURCES ${LIB3DSC_CORE_SOURCES})
 if(LIB3DSC_WITH_STDIO)

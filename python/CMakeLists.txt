@@ -17,12 +17,9 @@ if(NOT nb_rc EQUAL 0)
 endif()
 find_package(nanobind CONFIG REQUIRED)
 
-# drawn.c: the drawn counts of `3dsc info`, the same source, for lib3dsc.info().
 nanobind_add_module(lib3dsc_python NB_STATIC
-  src/module.cpp src/read.cpp src/drawn_scene.cpp src/inspect.cpp src/write.cpp src/textures.cpp
-  ${PROJECT_SOURCE_DIR}/tools/3dsc/drawn.c)
+  src/module.cpp src/read.cpp src/drawn_scene.cpp src/inspect.cpp src/write.cpp src/textures.cpp)
 set_target_properties(lib3dsc_python PROPERTIES OUTPUT_NAME _lib3dsc CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
-target_include_directories(lib3dsc_python PRIVATE ${PROJECT_SOURCE_DIR}/tools/3dsc)
 target_link_libraries(lib3dsc_python PRIVATE lib3dsc::cxx lib3dsc::core)
 target_compile_options(lib3dsc_python PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${LIB3DSC_CXX_WARNINGS}>)
 

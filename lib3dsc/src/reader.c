@@ -498,7 +498,7 @@ static int step_header(lib3dsc_parser *ps, cursor *c)
     length = rd32(ps->hdr_ + 2);
     offset = ps->pos_ - 6u;
     if (!parent) {
-        if (id != LIB3DSC_CHUNK_M3DMAGIC && id != LIB3DSC_CHUNK_CMAGIC && id != LIB3DSC_CHUNK_MLIBMAGIC)
+        if (!lib3dsc_is_root_id(id))
             return fail(ps, LIB3DSC_E_NOT_3DS, "first chunk is not a 3DS, .prj or .mli root", offset, id, id);
         if (length < 6)
             return fail(ps, LIB3DSC_E_HEADER, "chunk length under 6", offset, length, id);
@@ -1142,8 +1142,7 @@ lib3dsc_status lib3dsc_start_inside(lib3dsc_parser *p, const lib3dsc_span *ances
     for (i = 0; i < count; i++) {
         const lib3dsc_span *a = &ancestors[i];
         uint16_t index = lib3dsc__lookup_index(a->id);
-        if (i == 0 && ((a->id != LIB3DSC_CHUNK_M3DMAGIC && a->id != LIB3DSC_CHUNK_CMAGIC &&
-                        a->id != LIB3DSC_CHUNK_MLIBMAGIC) || a->offset != 0))
+        if (i == 0 && (!lib3dsc_is_root_id(a->id) || a->offset != 0))
             return bad_start(p, LIB3DSC_E_NOT_3DS, "first ancestor is not a root chunk at offset 0", a, a->id);
         if (a->length < 6)
             return bad_start(p, LIB3DSC_E_HEADER, "ancestor length under 6", a, a->length);

@@ -246,11 +246,6 @@ uint64_t lib3dsc_chunk_size(uint16_t id, const lib3dsc_value *v, uint64_t extra)
 
 /* ---- chunks -------------------------------------------------------------- */
 
-static int is_root(uint16_t id)
-{
-    return id == LIB3DSC_CHUNK_M3DMAGIC || id == LIB3DSC_CHUNK_CMAGIC || id == LIB3DSC_CHUNK_MLIBMAGIC;
-}
-
 static void reset_mesh(lib3dsc_writer *w)
 {
     w->mesh_vertices_ = w->mesh_faces_ = UNKNOWN_COUNT;
@@ -269,7 +264,7 @@ lib3dsc_status lib3dsc_write_begin(lib3dsc_writer *w, uint16_t id, uint64_t leng
     if (w->depth_ == 0) {
         if (w->pos_ != 0)
             return wfail(w, LIB3DSC_E_STATE, "the root chunk is already written", id);
-        if (!is_root(id))
+        if (!lib3dsc_is_root_id(id))
             return wfail(w, LIB3DSC_E_NOT_3DS, "first chunk must be 4D4D, C23D or 3DAA", id);
     } else {
         const lib3dsc__layout *d = open_layout(w);

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// _info (the record `3dsc info --json` prints: the core's lib3dsc_summary
-// and the CLI's own drawn counter, tools/3dsc/drawn.c, compiled in) and
+// _info (the record `3dsc info --json` prints: the core's lib3dsc_info) and
 // _ChunkWalker (the core's parser fed piece by piece; each chunk with its
 // decoded fields, for lib3dsc.iter_chunks).
+#include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,16 +14,10 @@
 #include "lib3dsc/lib3dsc.h"
 #include "lib3dsc/lib3dsc_stdio.h"
 
-extern "C" {
-#include "drawn.h"
-}
-
 namespace nb = nanobind;
 
 namespace lib3dsc_py {
 namespace {
-
-constexpr size_t kListedWarnings = 100;   // as 3dsc info
 
 std::string format_error(const lib3dsc_error &e)
 {
@@ -31,37 +26,39 @@ std::string format_error(const lib3dsc_error &e)
     return line;
 }
 
-struct InfoState {
-    lib3dsc_summary summary;
-    drawn counter;
-    std::vector<std::string> warnings;
-};
+// The info record's memory (lib3dsc_grow_fn).
+void *grow_memory(void *, void *p, size_t size)
+{
+    if (size == 0) {
+        std::free(p);
+        return nullptr;
+    }
+    return std::realloc(p, size);
+}
 
 lib3dsc_action info_event(void *user, const lib3dsc_event *ev)
 {
-    auto *in = static_cast<InfoState *>(user);
-    if (ev->type == LIB3DSC_EV_WARNING && in->warnings.size() < kListedWarnings)
-        in->warnings.push_back(format_error(ev->u.warning));
-    drawn_event(&in->counter, ev);
-    return lib3dsc_summary_event(&in->summary, ev);
+    return lib3dsc_info_event(static_cast<lib3dsc_info *>(user), ev);
 }
 
 nb::object root_name(uint16_t id)
 {
-    switch (id) {
-    case 0x4D4D: return nb::str("3ds");
-    case 0xC23D: return nb::str("prj");
-    case 0x3DAA: return nb::str("mli");
-    default: return nb::none();
-    }
+    const char *name = lib3dsc_root_name(id);
+    return name ? nb::object(nb::str(name)) : nb::none();
 }
 
 nb::dict info(const std::string &path, bool strict)
 {
-    InfoState in;
-    lib3dsc_summary_init(&in.summary);
-    drawn_init(&in.counter);
-    lib3dsc_parser p;
+    // the record and the parser are large: on the heap, not the thread's stack
+    struct Info {
+        lib3dsc_info record;
+        lib3dsc_parser parser;
+        ~Info() { lib3dsc_info_free(&record); }
+    };
+    auto state = std::make_unique<Info>();
+    lib3dsc_info &in = state->record;
+    lib3dsc_parser &p = state->parser;
+    lib3dsc_info_init(&in, grow_memory, nullptr);
     lib3dsc_options opt{};
     opt.flags = strict ? LIB3DSC_STRICT : 0u;
     lib3dsc_init(&p, &opt, info_event, &in);
@@ -69,6 +66,7 @@ nb::dict info(const std::string &path, bool strict)
     {
         nb::gil_scoped_release unlocked;
         status = lib3dsc_parse_path(&p, path.c_str());
+        lib3dsc_info_end(&in);
     }
     const lib3dsc_summary &s = in.summary;
     nb::dict d;
@@ -93,31 +91,27 @@ nb::dict info(const std::string &path, bool strict)
     d["bbox"] = s.has_bbox ? nb::object(nb::make_tuple(s.bbox[0], s.bbox[1], s.bbox[2], s.bbox[3], s.bbox[4],
                                                        s.bbox[5]))
                            : nb::none();
-    if (in.counter.failed) {
+    if (!in.drawn_known) {
         d["drawn_nodes"] = d["drawn_vertices"] = d["drawn_faces"] = nb::none();
     } else {
-        const drawn_totals t = drawn_count(&in.counter);
-        d["drawn_nodes"] = t.nodes;
-        d["drawn_vertices"] = t.vertices;
-        d["drawn_faces"] = t.faces;
+        d["drawn_nodes"] = in.drawn_nodes;
+        d["drawn_vertices"] = in.drawn_vertices;
+        d["drawn_faces"] = in.drawn_faces;
     }
-    double frame = 0;
-    int ticks = 0;
-    if (drawn_current_frame(&in.counter, &frame, &ticks)) {
-        d["current_frame"] = frame;
-        d["current_frame_raw"] = in.counter.current_raw;
-        d["current_frame_in_ticks"] = bool(ticks);
+    if (in.has_current_frame) {
+        d["current_frame"] = in.current_frame;
+        d["current_frame_raw"] = in.current_frame_raw;
+        d["current_frame_in_ticks"] = bool(in.current_frame_in_ticks);
     } else {
         d["current_frame"] = d["current_frame_raw"] = nb::none();
         d["current_frame_in_ticks"] = false;
     }
-    drawn_free(&in.counter);
     d["chunks"] = s.chunks;
     d["unknown_chunks"] = s.unknown_chunks;
     d["warning_count"] = s.warnings;
     nb::list warnings;
-    for (const std::string &w : in.warnings)
-        warnings.append(to_str(w));
+    for (size_t i = 0; i < in.warnings_kept; i++)
+        warnings.append(to_str(lib3dsc_info_warning(&in, i)));
     d["warnings"] = warnings;
     if (status < 0) {
         const lib3dsc_error *e = lib3dsc_last_error(&p);

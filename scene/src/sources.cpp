@@ -162,13 +162,7 @@ ReadResult read_source(Source &src, Scene &scene, const ReadOptions &opt)
 
 bool can_read(const void *head, size_t size)
 {
-    if (size < 6)
-        return false;
-    const uint8_t *b = static_cast<const uint8_t *>(head);
-    uint16_t id = uint16_t(b[0] | b[1] << 8);
-    uint32_t len = uint32_t(b[2]) | uint32_t(b[3]) << 8 | uint32_t(b[4]) << 16 | uint32_t(b[5]) << 24;
-    return (id == LIB3DSC_CHUNK_M3DMAGIC || id == LIB3DSC_CHUNK_CMAGIC || id == LIB3DSC_CHUNK_MLIBMAGIC) &&
-           len >= 6;
+    return lib3dsc_is_root_header(head, size) != 0;
 }
 
 ReadResult read_buffer(const void *data, size_t size, Scene &scene, const ReadOptions &opt)

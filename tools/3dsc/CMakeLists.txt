@@ -1,11 +1,10 @@
 # The 3dsc command-line tool: C on the core alone.  main.c reads the command
 # line; a file per command on top of feed.c (input, problems) and json.c;
 # convert_exec.c runs 3dsc-gltf or 3dsc-convert (tools/convert) or says how to
-# build them; drawn.c counts what the keyframer draws, for info.
+# build them.
 add_executable(3dsc
   main.c
   info.c
-  drawn.c
   dump.c
   validate.c
   copy.c

@@ -25,17 +25,6 @@
 
 #include "commands.h"
 
-/* The survey's memory (lib3dsc_grow_fn). */
-static void *grow_memory(void *ctx, void *p, size_t size)
-{
-    (void)ctx;
-    if (size == 0) {
-        free(p);
-        return NULL;
-    }
-    return realloc(p, size);
-}
-
 static lib3dsc_action survey_event(void *user, const lib3dsc_event *ev)
 {
     return lib3dsc_survey_event((lib3dsc_survey *)user, ev);

@@ -278,6 +278,16 @@ int feed_path(const feed_options *opt, const char *path, lib3dsc_event_fn fn, vo
     return io_error ? EXIT_USAGE : 0;
 }
 
+void *grow_memory(void *ctx, void *p, size_t size)
+{
+    (void)ctx;
+    if (size == 0) {
+        free(p);
+        return NULL;
+    }
+    return realloc(p, size);
+}
+
 void problem_text(const lib3dsc_error *e, char line[PROBLEM_MAX])
 {
     lib3dsc_format_error(e, line, PROBLEM_MAX);

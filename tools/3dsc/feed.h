@@ -38,6 +38,10 @@ int parse_chunk_size(const char *text, size_t *size);
 int feed_path(const feed_options *opt, const char *path, lib3dsc_event_fn fn, void *user,
               lib3dsc_parser *p, lib3dsc_status *status);
 
+/* realloc and free as a lib3dsc_grow_fn (ctx unused): the memory of the
+ * records that keep some (info, the repair survey). */
+void *grow_memory(void *ctx, void *p, size_t size);
+
 /* e as one line of text. */
 void problem_text(const lib3dsc_error *e, char line[PROBLEM_MAX]);
 

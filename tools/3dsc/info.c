@@ -1,57 +1,26 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
-/* 3dsc info: the library's summary (lib3dsc_summary) as text or JSON, with
- * the first warnings' texts. */
+/* 3dsc info: the library's info record (lib3dsc_info: the summary, the
+ * drawn counts, the first warnings' texts) as text or JSON. */
 #include <stdio.h>
 #include <string.h>
 
 #include "commands.h"
-#include "drawn.h"
 #include "json.h"
-
-#define MAX_LISTED_WARNINGS 100
-
-typedef struct info {
-    lib3dsc_summary summary;
-    drawn drawn;
-    char warnings[MAX_LISTED_WARNINGS][PROBLEM_MAX];
-} info;
 
 static lib3dsc_action info_event(void *user, const lib3dsc_event *ev)
 {
-    info *in = (info *)user;
-    if (ev->type == LIB3DSC_EV_WARNING && in->summary.warnings < MAX_LISTED_WARNINGS)
-        problem_text(&ev->u.warning, in->warnings[in->summary.warnings]);
-    drawn_event(&in->drawn, ev);
-    return lib3dsc_summary_event(&in->summary, ev);
+    return lib3dsc_info_event((lib3dsc_info *)user, ev);
 }
 
-static const char *root_name(uint16_t id)
-{
-    switch (id) {
-    case LIB3DSC_CHUNK_M3DMAGIC: return "3ds";
-    case LIB3DSC_CHUNK_CMAGIC: return "prj";
-    case LIB3DSC_CHUNK_MLIBMAGIC: return "mli";
-    default: return NULL;
-    }
-}
-
-static unsigned long listed(const lib3dsc_summary *s)
-{
-    return s->warnings < MAX_LISTED_WARNINGS ? (unsigned long)s->warnings : MAX_LISTED_WARNINGS;
-}
-
-static void print_json(const info *in, const char *path, int ok, const char *err)
+static void print_json(const lib3dsc_info *in, const char *path, int ok, const char *err)
 {
     const lib3dsc_summary *s = &in->summary;
-    drawn_totals dt = drawn_count(&in->drawn);
-    double frame;
-    int ticks;
-    unsigned long i;
+    size_t i;
     printf("{\"file\": ");
     json_string(path);
     printf(", \"ok\": %s, \"root\": ", ok ? "true" : "false");
-    if (root_name(s->root))
-        json_string(root_name(s->root));
+    if (lib3dsc_root_name(s->root))
+        json_string(lib3dsc_root_name(s->root));
     else
         printf("null");
     if (s->has_version) printf(", \"version\": %lu", (unsigned long)s->version);
@@ -74,23 +43,25 @@ static void print_json(const info *in, const char *path, int ok, const char *err
                s->bbox[2], s->bbox[3], s->bbox[4], s->bbox[5]);
     else
         printf(", \"bbox\": null");
-    if (in->drawn.failed)
+    if (!in->drawn_known)
         printf(", \"drawn_nodes\": null, \"drawn_vertices\": null, \"drawn_faces\": null");
     else
         printf(", \"drawn_nodes\": %llu, \"drawn_vertices\": %llu, \"drawn_faces\": %llu",
-               (unsigned long long)dt.nodes, (unsigned long long)dt.vertices, (unsigned long long)dt.faces);
-    if (drawn_current_frame(&in->drawn, &frame, &ticks))
-        printf(", \"current_frame\": %.9g, \"current_frame_raw\": %lu, \"current_frame_in_ticks\": %s", frame,
-               (unsigned long)in->drawn.current_raw, ticks ? "true" : "false");
+               (unsigned long long)in->drawn_nodes, (unsigned long long)in->drawn_vertices,
+               (unsigned long long)in->drawn_faces);
+    if (in->has_current_frame)
+        printf(", \"current_frame\": %.9g, \"current_frame_raw\": %lu, \"current_frame_in_ticks\": %s",
+               in->current_frame, (unsigned long)in->current_frame_raw,
+               in->current_frame_in_ticks ? "true" : "false");
     else
         printf(", \"current_frame\": null, \"current_frame_raw\": null, \"current_frame_in_ticks\": false");
     printf(", \"chunks\": %llu, \"unknown_chunks\": %llu, \"warning_count\": %llu, \"warnings\": [",
            (unsigned long long)s->chunks, (unsigned long long)s->unknown_chunks,
            (unsigned long long)s->warnings);
-    for (i = 0; i < listed(s); i++) {
+    for (i = 0; i < in->warnings_kept; i++) {
         if (i)
             printf(", ");
-        json_string(in->warnings[i]);
+        json_string(lib3dsc_info_warning(in, i));
     }
     printf("]");
     if (err) {
@@ -100,15 +71,12 @@ static void print_json(const info *in, const char *path, int ok, const char *err
     printf("}\n");
 }
 
-static void print_text(const info *in, const char *path)
+static void print_text(const lib3dsc_info *in, const char *path)
 {
     const lib3dsc_summary *s = &in->summary;
-    drawn_totals dt = drawn_count(&in->drawn);
-    double frame;
-    int ticks;
-    unsigned long i;
+    size_t i;
     printf("file:        %s\n", path);
-    printf("root:        %s\n", root_name(s->root) ? root_name(s->root) : "-");
+    printf("root:        %s\n", lib3dsc_root_name(s->root) ? lib3dsc_root_name(s->root) : "-");
     if (s->has_version) printf("version:     %lu\n", (unsigned long)s->version);
     if (s->has_mesh_version) printf("mesh version: %lu\n", (unsigned long)s->mesh_version);
     printf("objects:     %llu (%llu meshes, %llu cameras, %llu lights, %llu spotlights)\n",
@@ -124,40 +92,41 @@ static void print_text(const info *in, const char *path)
            (unsigned long long)s->kf_keys);
     if (s->has_frames)
         printf(", frames %lu..%lu", (unsigned long)s->frames[0], (unsigned long)s->frames[1]);
-    if (drawn_current_frame(&in->drawn, &frame, &ticks))
-        printf(", current frame %.9g (stored %lu%s)", frame, (unsigned long)in->drawn.current_raw,
-               ticks ? ", in ticks" : "");
+    if (in->has_current_frame)
+        printf(", current frame %.9g (stored %lu%s)", in->current_frame, (unsigned long)in->current_frame_raw,
+               in->current_frame_in_ticks ? ", in ticks" : "");
     printf("\n");
-    if (in->drawn.failed)
+    if (!in->drawn_known)
         printf("drawn:       unknown (out of memory)\n");
     else
         printf("drawn:       %llu nodes, %llu vertices, %llu faces (at the segment start)\n",
-               (unsigned long long)dt.nodes, (unsigned long long)dt.vertices, (unsigned long long)dt.faces);
+               (unsigned long long)in->drawn_nodes, (unsigned long long)in->drawn_vertices,
+               (unsigned long long)in->drawn_faces);
     if (s->has_bbox)
         printf("bbox:        %.9g %.9g %.9g .. %.9g %.9g %.9g\n", s->bbox[0], s->bbox[1],
                s->bbox[2], s->bbox[3], s->bbox[4], s->bbox[5]);
     printf("chunks:      %llu (%llu unknown)\n", (unsigned long long)s->chunks,
            (unsigned long long)s->unknown_chunks);
-    for (i = 0; i < listed(s); i++)
-        printf("warning:     %s\n", in->warnings[i]);
-    if (s->warnings > MAX_LISTED_WARNINGS)
-        printf("warning:     ... %llu more\n", (unsigned long long)(s->warnings - MAX_LISTED_WARNINGS));
+    for (i = 0; i < in->warnings_kept; i++)
+        printf("warning:     %s\n", lib3dsc_info_warning(in, i));
+    if (s->warnings > in->warnings_kept)
+        printf("warning:     ... %llu more\n", (unsigned long long)(s->warnings - in->warnings_kept));
 }
 
 int cmd_info(const feed_options *opt, int json, const char *path)
 {
-    static info in; /* the warnings' texts: 25 KiB */
+    lib3dsc_info in;
     lib3dsc_parser p;
     lib3dsc_status status;
     char err[PROBLEM_MAX];
     int rc;
-    lib3dsc_summary_init(&in.summary);
-    drawn_init(&in.drawn);
+    lib3dsc_info_init(&in, grow_memory, NULL);
     rc = feed_path(opt, path, info_event, &in, &p, &status);
     if (rc) {
-        drawn_free(&in.drawn);
+        lib3dsc_info_free(&in);
         return rc;
     }
+    lib3dsc_info_end(&in);
     if (status < 0)
         problem_text(lib3dsc_last_error(&p), err);
     if (json)
@@ -166,6 +135,6 @@ int cmd_info(const feed_options *opt, int json, const char *path)
         print_text(&in, path);
     if (status < 0)
         fprintf(stderr, "3dsc: %s: %s\n", path, err);
-    drawn_free(&in.drawn);
+    lib3dsc_info_free(&in);
     return status < 0 ? EXIT_INVALID : 0;
 }

@@ -420,6 +420,15 @@ LIB3DSC_API int lib3dsc_chunk_allowed_in(uint16_t id, uint16_t parent_id);
  * known chunk placed there whose layout has sub-chunks, neither a mesh
  * (4100) nor an array (4120). */
 LIB3DSC_API int lib3dsc_start_allowed_in(uint16_t id, uint16_t parent_id);
+/* Whether id may be a file's first chunk: a 3DS file (M3DMAGIC 4D4D), a
+ * project (CMAGIC C23D) or a material library (MLIBMAGIC 3DAA), the
+ * chunks.h rows whose parents are ROOT.  The reader and the writer accept
+ * no other. */
+LIB3DSC_API int lib3dsc_is_root_id(uint16_t id);
+/* Whether the first size bytes of a file start as a file the reader takes:
+ * a whole chunk header (6 bytes) with a root id (lib3dsc_is_root_id) and a
+ * length of at least 6.  For guessing a file's type from its head. */
+LIB3DSC_API int lib3dsc_is_root_header(const void *head, size_t size);
 /* For a map or mask block (LIB3DSC_MAP_LIST in chunks.h) its label,
  * "texture1", "bump", "opacity_mask", ...; NULL for any other id. */
 LIB3DSC_API const char *lib3dsc_map_kind(uint16_t id);
@@ -784,6 +793,115 @@ LIB3DSC_API void lib3dsc_summary_init(lib3dsc_summary *s);
  * else LIB3DSC_CONTINUE. */
 LIB3DSC_API lib3dsc_action lib3dsc_summary_event(lib3dsc_summary *s, const lib3dsc_event *ev);
 
+/* Memory for the records that keep some (the info record, the repair
+ * survey), as realloc: ptr NULL allocates, size 0 frees ptr (the result is
+ * then ignored); NULL on failure, ptr left intact.  The survey's memory
+ * needs no alignment beyond uint32_t, the info record's that of size_t and
+ * uint64_t (malloc's is enough for both). */
+typedef void *(*lib3dsc_grow_fn)(void *ctx, void *ptr, size_t size);
+
+/* ======================================================================
+ * Info: the record `3dsc info` prints and Python's lib3dsc.info() returns
+ *
+ * The summary, plus what the keyframer draws at the segment start, its
+ * current frame and the texts of the first warnings.  A caller-owned record
+ * like the summary, but it keeps a few bytes per mesh and per keyframer node
+ * (names and counts, never anything per vertex or face), which it asks of a
+ * caller-given lib3dsc_grow_fn: the core has no
+ * allocator of its own.
+ *
+ *     static lib3dsc_action on_event(void *user, const lib3dsc_event *ev) {
+ *         return lib3dsc_info_event((lib3dsc_info *)user, ev);
+ *     }
+ *     lib3dsc_info in;
+ *     lib3dsc_info_init(&in, my_realloc, NULL);
+ *     lib3dsc_init(&p, NULL, on_event, &in);   ... feed, finish ...
+ *     lib3dsc_info_end(&in);                    ... read in.drawn_*, ...
+ *     lib3dsc_info_free(&in);
+ *
+ * Drawn: object nodes (B002, not $$$DUMMY) whose name is a mesh's (the
+ * first mesh of that name) and that are not hidden at the segment start,
+ * each counting its mesh's vertices and faces (instances count once per
+ * node), plus every mesh no object node names, counted as stored.  A file
+ * without keyframer nodes draws every mesh.  The scene layer's Placer
+ * agrees.  Hidden at the segment start: the node's last hide track (B029)
+ * has an odd number of keys at or before it (each key toggles; a key on
+ * the frame of the one before it replaces it).  The segment start is
+ * KFSEG's as known when the hide track arrives (KFSEG precedes the nodes
+ * in files as 3D Studio writes them), else 0.  Morph tracks are not
+ * followed: a node counts its own mesh.
+ *
+ * Current frame: KFCURTIME in frames.  3ds Max writes it in ticks (160 per
+ * frame), seen as a multiple of 160 past the segment's end (the scene
+ * layer's Keyframer::current_frame() reads it the same way).
+ * ====================================================================== */
+
+/* Warnings whose texts the record keeps, the first ones. */
+#define LIB3DSC_INFO_WARNINGS 100
+
+typedef struct lib3dsc_info_mesh_ {
+    size_t name_;               /* offset in text_ */
+    uint64_t vertices_, faces_;
+} lib3dsc_info_mesh_;
+
+typedef struct lib3dsc_info_node_ {
+    size_t name_;               /* offset in text_; (size_t)-1 none yet */
+    uint8_t draws_;             /* an object node, not $$$DUMMY */
+    uint8_t hidden_;            /* at the segment start */
+} lib3dsc_info_node_;
+
+typedef struct lib3dsc_info {
+    lib3dsc_summary summary;
+    /* set by lib3dsc_info_end */
+    uint8_t drawn_known;        /* 0: out of memory, the drawn counts are unknown (0) */
+    uint8_t has_current_frame;  /* a KFCURTIME came: the current_frame fields are set */
+    uint8_t current_frame_in_ticks; /* current_frame_raw was read as ticks */
+    uint64_t drawn_nodes, drawn_vertices, drawn_faces;
+    double current_frame;       /* in frames */
+    uint32_t current_frame_raw; /* as stored */
+    /* texts kept, up to LIB3DSC_INFO_WARNINGS (fewer when out of memory) */
+    size_t warnings_kept;
+    /* --- private bits follow --- */
+    lib3dsc_grow_fn grow_;
+    void *ctx_;
+    uint8_t failed_;            /* out of memory */
+    char *text_;                /* names and warning texts, each NUL-ended */
+    size_t text_used_, text_room_;
+    lib3dsc_info_mesh_ *meshes_;
+    size_t mesh_count_, mesh_room_;
+    lib3dsc_info_node_ *nodes_;
+    size_t node_count_, node_room_;
+    size_t warning_at_[LIB3DSC_INFO_WARNINGS]; /* offsets in text_ */
+    char object_[LIB3DSC_SCRATCH_SIZE];        /* the last NAMED_OBJECT's name */
+    uint8_t in_node_, in_hide_, have_last_frame_, has_segment_;
+    uint32_t segment_start_, segment_end_, last_frame_;
+    unsigned long toggles_;
+} lib3dsc_info;
+
+/* Prepare in; grow (called with ctx) gives it memory.  grow may be NULL:
+ * then the drawn counts are unknown and no texts are kept. */
+LIB3DSC_API void lib3dsc_info_init(lib3dsc_info *in, lib3dsc_grow_fn grow, void *ctx);
+
+/* Add one event (it goes to the summary too).  Returns what
+ * lib3dsc_summary_event returns. */
+LIB3DSC_API lib3dsc_action lib3dsc_info_event(lib3dsc_info *in, const lib3dsc_event *ev);
+
+/* After the parse (finished or failed): set the drawn counts and the
+ * current frame.  Counting needs memory once more (an index per mesh);
+ * without it drawn_known is 0. */
+LIB3DSC_API void lib3dsc_info_end(lib3dsc_info *in);
+
+/* The text of kept warning i (< warnings_kept), as lib3dsc_format_error
+ * writes it; valid until lib3dsc_info_free. */
+LIB3DSC_API const char *lib3dsc_info_warning(const lib3dsc_info *in, size_t i);
+
+/* The short name of a root chunk id: "3ds" (4D4D), "prj" (C23D), "mli"
+ * (3DAA); NULL for any other id. */
+LIB3DSC_API const char *lib3dsc_root_name(uint16_t id);
+
+/* Give back the record's memory; in is then as after init. */
+LIB3DSC_API void lib3dsc_info_free(lib3dsc_info *in);
+
 /* ======================================================================
  * Repair: copy a file the lenient parser accepts so that the strict one does
  *
@@ -823,11 +941,6 @@ LIB3DSC_API lib3dsc_action lib3dsc_summary_event(lib3dsc_summary *s, const lib3d
  * (so the output may be a pipe) unless lib3dsc_repair_patches says it
  * patches them: then the writer needs a seek callback.
  * ====================================================================== */
-
-/* Memory for the survey, as realloc: ptr NULL allocates, size 0 frees ptr
- * (the result is then ignored); NULL on failure, ptr left intact.  The
- * memory needs no alignment beyond uint32_t. */
-typedef void *(*lib3dsc_grow_fn)(void *ctx, void *ptr, size_t size);
 
 typedef struct lib3dsc_face_fix_ {
     uint32_t offset;            /* of the FACE_ARRAY chunk */
