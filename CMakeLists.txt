@@ -1,5 +1,18 @@
 cmake_minimum_required(VERSION 3.16)
-project(lib3dsc VERSION 0.1.0 LANGUAGES C)
+# The version's one home is lib3dsc.h (LIB3DSC_VERSION_MAJOR/MINOR/PATCH);
+# pyproject.toml reads it there too, and the test version:sources checks them.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/lib3dsc/include/lib3dsc/lib3dsc.h" lib3dsc_version_defines
+  REGEX "^#define LIB3DSC_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
+set(lib3dsc_version "")
+foreach(part MAJOR MINOR PATCH)
+  string(REGEX MATCH "LIB3DSC_VERSION_${part} ([0-9]+)" found "${lib3dsc_version_defines}")
+  if(NOT found)
+    message(FATAL_ERROR "lib3dsc.h defines no LIB3DSC_VERSION_${part}")
+  endif()
+  list(APPEND lib3dsc_version ${CMAKE_MATCH_1})
+endforeach()
+string(REPLACE ";" "." lib3dsc_version "${lib3dsc_version}")
+project(lib3dsc VERSION ${lib3dsc_version} LANGUAGES C)
 
 include(GNUInstallDirs)
 include(CMakeDependentOption)
@@ -69,6 +82,13 @@ endif()
 
 if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   add_subdirectory(tests)
+  # Facts with one home and copies elsewhere: the copies must agree with it.
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  add_test(NAME version:sources
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_version.py
+            ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
+  add_test(NAME bench:readme_figures
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/report.py --check-readmes)
 endif()
 
 # glTF export (lib3dsc::gltf, 3dsc-gltf): on the scene layer only, so built whenever

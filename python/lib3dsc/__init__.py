@@ -29,7 +29,7 @@ from ._scene import (Camera, Error, Light, Map, Material, Mesh, Node, ParseWarni
 
 __all__ = ["read", "info", "iter_chunks", "write", "find_texture", "Error", "ParseWarning", "Scene",
            "Mesh", "Material", "Map", "Light", "Camera", "Node", "Track"]
-__version__ = "0.1.0"
+__version__: str = _lib3dsc.__version__  # lib3dsc.h's LIB3DSC_VERSION_*
 
 Source = Union[str, "os.PathLike[str]", bytes, bytearray, memoryview, BinaryIO]
 _PIECE = 1 << 16

@@ -2,6 +2,7 @@
 // lib3dsc._lib3dsc: the native half of the Python package (python/lib3dsc
 // wraps it).  Names become str by the scene layer's string rule (text.hpp).
 #include <cstring>
+#include <string>
 
 #include <Python.h>
 
@@ -48,6 +49,9 @@ nb::dict error_dict(const lib3dsc_error &e, const std::string &message)
 NB_MODULE(_lib3dsc, m)
 {
     m.doc() = "lib3dsc's native module: use the lib3dsc package, not this.";
+    // the package's version: the core's, compiled in
+    m.attr("__version__") = std::to_string(LIB3DSC_VERSION_MAJOR) + "." + std::to_string(LIB3DSC_VERSION_MINOR) +
+                            "." + std::to_string(LIB3DSC_VERSION_PATCH);
     lib3dsc_py::add_read(m);
     lib3dsc_py::add_inspect(m);
     lib3dsc_py::add_write(m);

@@ -1,5 +1,7 @@
 """lib3dsc.info equals `3dsc info --json`; lib3dsc.iter_chunks walks every chunk."""
 import json
+import os
+import re
 import subprocess
 import warnings
 
@@ -28,6 +30,16 @@ def test_info_is_the_cli_record(rel):
             assert list(value) == want
         else:
             assert value == want, key
+
+
+def test_version_is_the_core_header():
+    header = os.path.join(os.path.dirname(__file__), "..", "..", "lib3dsc", "include", "lib3dsc", "lib3dsc.h")
+    with open(header) as f:
+        text = f.read()
+    parts = [re.search(rf"^#define LIB3DSC_VERSION_{p} (\d+)$", text, re.MULTILINE).group(1)
+             for p in ("MAJOR", "MINOR", "PATCH")]
+    assert lib3dsc.__version__ == ".".join(parts)
+    assert re.fullmatch(r"\d+\.\d+\.\d+", lib3dsc.__version__)
 
 
 @by_file()
