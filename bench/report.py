@@ -3,17 +3,28 @@
 """Turn bench/run.sh's measurements into the markdown of bench/RESULTS.md.
 
 report.py --env ENV.json --out RESULTS.md [--python PYTHON.json] RUN.json...
+report.py --readmes [--results RESULTS.md]        (rewrite the READMEs' figures)
+report.py --check-readmes [--results RESULTS.md]  (fail if they differ; ctest)
 
 Each RUN.json (written by run.sh) names the file, gen3ds's expected counts,
 the hyperfine export and the peak RSS of each reader.  hyperfine commands
 are named "<reader>#<round>"; the times of all rounds are pooled.
 PYTHON.json is bench_python.py's --json: the Python package against the C++
 scene layer, in its own section and in the targets.
+
+The READMEs quote RESULTS.md's figures in blocks this script writes, from the
+finished RESULTS.md (run.sh calls --readmes last):
+<!-- bench figures: begin NAME --> ... <!-- bench figures: end -->, NAME one
+of README_BLOCKS.  Never edit inside a block by hand.
 """
 import argparse
+import difflib
 import json
+import os
+import re
 import statistics
 import sys
+from decimal import ROUND_HALF_UP, Decimal
 
 READERS = [
     ("floor", "`dd bs=64k` to /dev/null (the read floor)"),
@@ -267,7 +278,213 @@ def targets(run, med, rss, py):
     ]
 
 
+# ---- the READMEs' figures, read back from RESULTS.md ----
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RESULTS = os.path.join(ROOT, "bench", "RESULTS.md")
+README_FILES = ["README.md", "vtk_reader/README.md"]
+BLOCK = re.compile(r"(<!-- bench figures: begin (\w+) -->)(.*?)(<!-- bench figures: end -->)", re.S)
+
+
+def cells(line):
+    return [c.strip() for c in line.strip().strip("|").split("|")]
+
+
+def row(lines, first):
+    """The cells of the first table row whose first cell starts with first."""
+    for line in lines:
+        if line.startswith("|") and cells(line)[0].startswith(first):
+            return cells(line)
+    raise SystemExit("RESULTS.md: no table row %r" % first)
+
+
+# Figures as RESULTS.md states them (Decimal: rounding its text half up, as by hand).
+def seconds(text):
+    value, unit = re.match(r"([\d.]+) (ms|s)\b", text).groups()
+    return Decimal(value) / (1000 if unit == "ms" else 1)
+
+
+def megabytes(text):
+    return Decimal(re.match(r"([\d.]+) MB", text).group(1))
+
+
+def number_after(text, label):
+    m = re.search(re.escape(label) + r"\**([\d.]+)", text)
+    if not m:
+        raise SystemExit("RESULTS.md: no figure after %r" % label)
+    return Decimal(m.group(1))
+
+
+def significant(d, digits):
+    """d to digits significant digits, half up, trailing zeros kept."""
+    return d.quantize(Decimal(1).scaleb(d.adjusted() - digits + 1), ROUND_HALF_UP)
+
+
+def whole(d):
+    return d.quantize(Decimal(1), ROUND_HALF_UP)
+
+
+def section_of(text, heading):
+    """The text under the heading that starts with heading, up to the next of its level or higher."""
+    m = re.search(r"^%s.*$" % re.escape(heading), text, re.M)
+    if not m:
+        raise SystemExit("RESULTS.md: no section %r" % heading)
+    rest = text[m.end():]
+    end = re.search(r"^#{1,%d} " % len(heading.split(" ")[0]), rest, re.M)
+    return rest[:end.start() if end else len(rest)]
+
+
+def fig_time(s):
+    """Whole milliseconds under a second (81 ms, 533 ms), else three significant digits (3.81 s)."""
+    return "%s ms" % whole(s * 1000) if s < 1 else "%s s" % significant(s, 3)
+
+
+def fig_ratio(r):
+    """Whole from 10 up (47, 200), else two significant digits (1.9)."""
+    return str(whole(r)) if r >= 10 else str(significant(r, 2))
+
+
+def fig_mb(text):
+    return "%s MB" % whole(megabytes(text))
+
+
+def readme_figures(text):
+    """The figures the READMEs quote, from RESULTS.md's text (the largest file's section)."""
+    files = re.findall(r"^### bench-(\d+)mb: ([\d,]+) bytes", text, re.M)
+    mb = max(files, key=lambda f: int(f[1].replace(",", "")))[0]
+    big = section_of(text, "### bench-%smb:" % mb)
+    lines = big.splitlines()
+    f = {"file_mb": mb}
+    counts = re.search(r"^(\d+) objects, ([\d,]+) vertices, ([\d,]+) faces", big, re.M)
+    f["meshes"] = counts.group(1)
+    f["vertices_m"] = significant(Decimal(counts.group(2).replace(",", "")) / 10**6, 3)
+    f["faces_m"] = significant(Decimal(counts.group(3).replace(",", "")) / 10**6, 4)
+    dd, tool, readsum = row(lines, "`dd"), row(lines, "`3dsc info"), row(lines, "`bench_readsum")
+    lib3ds, assimp = row(lines, "`bench_lib3ds"), row(lines, "`bench_assimp")
+    vtk, importer = row(lines, "`bench_vtk_reader"), row(lines, "`bench_vtk_importer")
+    f["dd"], f["tool"], f["readsum"] = (fig_time(seconds(r[1])) for r in (dd, tool, readsum))
+    f["tool_rss"] = tool[-1]
+    f["tool_x_floor"], f["tool_x_readsum"] = tool[5], tool[7]
+    f["lib3ds"], f["lib3ds_rss"] = fig_time(seconds(lib3ds[1])), fig_mb(lib3ds[-1])
+    f["assimp"] = fig_time(seconds(assimp[1]))
+    f["assimp_version"] = re.search(r"\(assimp ([\d.]+)", assimp[0]).group(1)
+    f["lib3ds_x"] = fig_ratio(number_after(big, "lib3ds / 3dsc = "))
+    f["assimp_x"] = fig_ratio(number_after(big, "assimp / 3dsc = "))
+    f["vtk"], f["vtk_rss"] = fig_time(seconds(vtk[1])), fig_mb(vtk[-1])
+    f["vtk_x_floor"] = significant(Decimal(vtk[5]), 2)
+    f["importer"] = fig_time(seconds(importer[1]))
+    f["importer_x"] = fig_ratio(number_after(big, "vtk3DSImporter / vtk3DSReader = "))
+    vtk_table = row(lines, "vtk3DSReader")
+    f["vtk_output"], f["vtk_rss_x"] = fig_mb(vtk_table[3]), vtk_table[4]
+    om, ply = row(lines, "`.3ds` through"), row(lines, "binary `.ply`")
+    f["openmesh"], f["ply"], f["openmesh_x_ply"] = fig_time(seconds(om[2])), fig_time(seconds(ply[2])), om[6]
+
+    placement = section_of(text, "## vtk3DSReader placement")
+    keyframer = row(placement.splitlines(), "Keyframer")
+    f["first_update"], f["time_step"] = fig_time(seconds(keyframer[1])), fig_time(seconds(keyframer[2]))
+    f["time_step_x"] = number_after(placement, "New time step / first update: ")
+    f["placement_x"] = number_after(placement, "Keyframer / AsStored, first update: ")
+    f["placement_static_x"] = number_after(placement, "static file ")
+    f["placement_rss_x"] = number_after(placement, "Peak RSS / output: ")
+
+    pv = section_of(text, "## ParaView open to ready")
+    pv_lines = pv.splitlines()
+    f["pv_ready"] = fig_time(seconds(row(pv_lines, "pvbatch ready")[1]))
+    f["pv_alone"] = fig_time(seconds(row(pv_lines, "vtk3DSReader alone")[1]))
+    f["pv_alone_hot"] = fig_time(seconds(row(pv_lines, "vtk3DSReader alone, hot")[1]))
+    f["pv_x"] = number_after(pv, "pvbatch ready / reader alone: ")
+
+    mpi = section_of(text, "## ParaView on several ranks").splitlines()
+    one, two = row(mpi, "mpiexec -np 1"), row(mpi, "mpiexec -np 2")
+    f["mpi1"], f["mpi2"] = fig_time(seconds(one[3])), fig_time(seconds(two[3]))
+    f["mpi2_share"] = re.search(r"\((\d+%)\)", two[4]).group(1)
+    f["mpi_x"] = fig_ratio(seconds(one[3]) / seconds(two[3]))
+
+    py = re.search(r"^Python: `lib3dsc.read` on .*\((\d+) MB, ([\d,]+) vertices", text, re.M)
+    f["py_file_mb"] = py.group(1)
+    f["py_vertices_m"] = whole(Decimal(py.group(2).replace(",", "")) / 10**6)
+    all_lines = text.splitlines()
+    f["py_cxx"] = fig_time(seconds(row(all_lines, "C++ scene layer")[1]))
+    py_read = row(all_lines, '`lib3dsc.read(placement="keyframer")`')
+    f["py_read"], f["py_x"] = fig_time(seconds(py_read[1])), py_read[2]
+    return f
+
+
+README_BLOCKS = {
+    # README.md, "Figures"
+    "summary": """
+Measured by `bench/run.sh` on a 2-core VM, on a generated %(file_mb)s MB file (%(meshes)s meshes,
+%(vertices_m)s M vertices, %(faces_m)s M faces); method and full tables in [bench/README.md](bench/README.md)
+and [bench/RESULTS.md](bench/RESULTS.md).
+
+| what | lib3dsc | against | ratio |
+|---|---:|---|---:|
+| `3dsc info --json` (decodes every vertex) | %(tool)s, %(tool_rss)s | read and sum every byte: %(readsum)s; `dd` (the read floor): %(dd)s | %(tool_x_readsum)sx; %(tool_x_floor)sx |
+| the same | | lib3ds 1.3: %(lib3ds)s, %(lib3ds_rss)s; assimp %(assimp_version)s: %(assimp)s | %(lib3ds_x)sx, %(assimp_x)sx faster |
+| `vtk3DSReader`, normals and TCoords (both cores) | %(vtk)s, %(vtk_rss)s | `dd`: %(dd)s; VTK's `vtk3DSImporter`: %(importer)s | %(vtk_x_floor)sx the floor; %(importer_x)sx faster |
+| a new time step (every vertex moved) | %(time_step)s | the first update: %(first_update)s | %(time_step_x)sx |
+| ParaView ready (pvbatch open, update, `GetDataInformation()`) | %(pv_ready)s | the reader alone (as the plugin runs it), both on fresh memory: %(pv_alone)s (%(pv_alone_hot)s on recycled memory) | %(pv_x)sx |
+| the same on 2 MPI ranks (`mpiexec -np 2 pvbatch`) | %(mpi2)s, each rank reading %(mpi2_share)s | 1 rank: %(mpi1)s | %(mpi_x)sx faster |
+| Python `lib3dsc.read` (%(py_file_mb)s MB, %(py_vertices_m)s M vertices) | %(py_read)s | the C++ scene layer building the same meshes: %(py_cxx)s | %(py_x)sx |
+| OpenMesh `read_mesh` into a `TriMesh` | %(openmesh)s | the same mesh as binary PLY: %(ply)s | %(openmesh_x_ply)sx |
+""",
+    # vtk_reader/README.md, Keyframer placement
+    "placement": """one read %(placement_x)sx
+  AsStored's (%(placement_static_x)sx on a static copy), a new time step %(time_step)s, %(time_step_x)s of the first read's
+  wall time (every vertex moved), peak RSS %(placement_rss_x)sx the output.""",
+    # vtk_reader/README.md, performance
+    "vtk_reader": """On the benchmark's %(file_mb)s MB file (`bench/RESULTS.md`: %(meshes)s meshes, %(vertices_m)s M vertices, %(faces_m)s M
+faces) the reader builds the complete collection, normals and TCoords included, in %(vtk)s
+(median; %(vtk_x_floor)sx the `dd` read floor) against %(importer)s for VTK's `vtk3DSImporter` (`Read()` and
+the mapper updates, its normals on, no texture coordinates): %(importer_x)sx faster. Its peak RSS is
+%(vtk_rss)s for %(vtk_output)s of output arrays (%(vtk_rss_x)sx): the scene layer hands over one object at a
+time, so the file's geometry is never held twice.""",
+}
+
+
+def rewrite_readme(text, figures, where):
+    def fill(m):
+        if m.group(2) not in README_BLOCKS:
+            raise SystemExit("%s: no bench figures block named %r" % (where, m.group(2)))
+        return m.group(1) + README_BLOCKS[m.group(2)] % figures + m.group(4)
+    return BLOCK.sub(fill, text)
+
+
+def readmes(results, check):
+    with open(results) as f:
+        figures = readme_figures(f.read())
+    stale = 0
+    for rel in README_FILES:
+        path = os.path.join(ROOT, rel)
+        with open(path) as f:
+            old = f.read()
+        if not BLOCK.search(old):
+            raise SystemExit("%s: no bench figures block" % rel)
+        new = rewrite_readme(old, figures, rel)
+        if new == old:
+            continue
+        if check:
+            stale += 1
+            sys.stdout.writelines(difflib.unified_diff(old.splitlines(True), new.splitlines(True),
+                                                       rel + " (committed)", rel + " (from RESULTS.md)"))
+        else:
+            with open(path, "w") as f:
+                f.write(new)
+            print("report.py: %s: figures from %s" % (rel, os.path.relpath(results, ROOT)))
+    if check and stale:
+        print("report.py: %d README(s) differ from bench/RESULTS.md: run bench/report.py --readmes" % stale)
+        return 1
+    return 0
+
+
 def main():
+    if "--readmes" in sys.argv[1:] or "--check-readmes" in sys.argv[1:]:
+        ap = argparse.ArgumentParser()
+        ap.add_argument("--readmes", action="store_true")
+        ap.add_argument("--check-readmes", action="store_true")
+        ap.add_argument("--results", default=RESULTS)
+        args = ap.parse_args()
+        return readmes(args.results, args.check_readmes)
     ap = argparse.ArgumentParser()
     ap.add_argument("--env", required=True)
     ap.add_argument("--out", required=True)

@@ -200,3 +200,7 @@ build/venv/bin/python bench/bench_python.py --build "$build" --json "$out/python
 echo "==== results ($output)"
 python3 bench/report.py --env "$out/env.json" --out "$output" --python "$out/python.json" "${run_files[@]}"
 { echo; cat "$out/placement.md"; echo; cat "$out/paraview.md"; echo; cat "$out/paraview_mpi.md"; } >> "$output"
+# The READMEs quote the committed results: their figure blocks follow only bench/RESULTS.md.
+if [ "$output" = bench/RESULTS.md ]; then
+  python3 bench/report.py --readmes
+fi
