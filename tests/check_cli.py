@@ -8,6 +8,8 @@ import struct
 import subprocess
 import sys
 
+from chunks3ds import ID, chunk
+
 tool, data = sys.argv[1], sys.argv[2]
 failures = passed = 0
 
@@ -103,30 +105,30 @@ for root, _, files in os.walk(bad_dir):
 # nodes, one hidden by a hide key at the segment start, one with two hide keys
 # on that frame (the second replaces the first: still hidden); a $$$DUMMY; mesh
 # B (4 vertices, 2 faces) no node names, drawn as stored; KFCURTIME in ticks.
-def chunk(cid, body):
-    return struct.pack("<HI", cid, 6 + len(body)) + body
-
-
 def mesh(name, points, faces):
     pts = struct.pack("<H", len(points)) + b"".join(struct.pack("<3f", *p) for p in points)
     fcs = struct.pack("<H", len(faces)) + b"".join(struct.pack("<4H", *f, 7) for f in faces)
-    return chunk(0x4000, name + b"\0" + chunk(0x4100, chunk(0x4110, pts) + chunk(0x4120, fcs)))
+    mesh = chunk(ID.N_TRI_OBJECT, chunk(ID.POINT_ARRAY, pts), chunk(ID.FACE_ARRAY, fcs))
+    return chunk(ID.NAMED_OBJECT, name + b"\0", mesh)
 
 
 def node(ident, name, hide_frames=None, instance=None):
-    body = chunk(0xB030, struct.pack("<H", ident)) + chunk(0xB010, name + b"\0" + struct.pack("<HHH", 0, 0, 0xFFFF))
+    body = chunk(ID.NODE_ID, struct.pack("<H", ident)) + \
+        chunk(ID.NODE_HDR, name + b"\0" + struct.pack("<HHH", 0, 0, 0xFFFF))
     if instance:
-        body += chunk(0xB011, instance + b"\0")
+        body += chunk(ID.INSTANCE_NAME, instance + b"\0")
     if hide_frames is not None:
         keys = b"".join(struct.pack("<IH", f, 0) for f in hide_frames)
-        body += chunk(0xB029, struct.pack("<HIII", 0, 0, 0, len(hide_frames)) + keys)
-    return chunk(0xB002, body)
+        body += chunk(ID.HIDE_TRACK_TAG, struct.pack("<HIII", 0, 0, 0, len(hide_frames)) + keys)
+    return chunk(ID.OBJECT_NODE_TAG, body)
 
 
-scene = chunk(0x4D4D, chunk(0x3D3D, mesh(b"A", [(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(0, 1, 2)]) +
-                                  mesh(b"B", [(0, 0, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0)], [(0, 1, 2), (1, 3, 2)])) +
-              chunk(0xB000, chunk(0xB008, struct.pack("<II", 0, 100)) + chunk(0xB009, struct.pack("<I", 101 * 160)) +
-                    node(0, b"A") + node(1, b"A", [0], b"copy") + node(2, b"A", [0, 0]) + node(3, b"$$$DUMMY") +
+scene = chunk(ID.M3DMAGIC,
+              chunk(ID.MDATA, mesh(b"A", [(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(0, 1, 2)]),
+                    mesh(b"B", [(0, 0, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0)], [(0, 1, 2), (1, 3, 2)])),
+              chunk(ID.KFDATA, chunk(ID.KFSEG, struct.pack("<II", 0, 100)),
+                    chunk(ID.KFCURTIME, struct.pack("<I", 101 * 160)),
+                    node(0, b"A"), node(1, b"A", [0], b"copy"), node(2, b"A", [0, 0]), node(3, b"$$$DUMMY"),
                     node(4, b"A", [5])))
 r = run(["info", "--json", "-"], stdin=scene)
 j = json.loads(r.stdout)

@@ -15,6 +15,7 @@ import subprocess
 import sys
 
 from checking import Checks
+from chunks3ds import ID, chunk, f32, strz, u16, u32
 
 check = Checks()
 
@@ -34,27 +35,6 @@ COUNTS = ("objects", "meshes", "vertices", "faces", "texcoords", "materials", "c
 
 # ---- hand-made damaged files -------------------------------------------------
 
-def chunk(cid, *parts):
-    payload = b"".join(parts)
-    return struct.pack("<HI", cid, 6 + len(payload)) + payload
-
-
-def u16(*v):
-    return struct.pack("<%dH" % len(v), *v)
-
-
-def u32(*v):
-    return struct.pack("<%dI" % len(v), *v)
-
-
-def f32(*v):
-    return struct.pack("<%df" % len(v), *v)
-
-
-def strz(s):
-    return s.encode() + b"\0"
-
-
 def scene(points=None, faces=None, groups=None, smooth=None, extra_mdata=b"", extra_mesh=b"",
           point_excess=b"", counts=(None, None, None), vertices=True):
     """A quad (4 vertices, 2 faces) with UVs, a material list and smoothing.
@@ -67,19 +47,19 @@ def scene(points=None, faces=None, groups=None, smooth=None, extra_mdata=b"", ex
     smooth = smooth if smooth is not None else [1, 1]
     npoints, nuvs = (len(points) if c is None else c for c in counts[:2])
     nfaces = counts[2]
-    pts = chunk(0x4110, u16(npoints), *[f32(*p) for p in points], point_excess)
-    uvs = chunk(0x4140, u16(nuvs), *[f32(p[0], p[1]) for p in points])
-    matlist = chunk(0x4130, strz("red"), u16(len(groups)), u16(*groups) if groups else b"")
-    sm = chunk(0x4150, u32(*smooth) if smooth else b"")
+    pts = chunk(ID.POINT_ARRAY, u16(npoints), *[f32(*p) for p in points], point_excess)
+    uvs = chunk(ID.TEX_VERTS, u16(nuvs), *[f32(p[0], p[1]) for p in points])
+    matlist = chunk(ID.MSH_MAT_GROUP, strz("red"), u16(len(groups)), u16(*groups) if groups else b"")
+    sm = chunk(ID.SMOOTH_GROUP, u32(*smooth) if smooth else b"")
     if nfaces is None:
-        fcs = chunk(0x4120, u16(len(faces)), *[u16(*f) for f in faces], matlist, sm)
+        fcs = chunk(ID.FACE_ARRAY, u16(len(faces)), *[u16(*f) for f in faces], matlist, sm)
     else:
-        fcs = chunk(0x4120, u16(nfaces), *[u16(*f) for f in faces])
-    mesh = chunk(0x4100, pts, uvs, fcs, extra_mesh) if vertices else chunk(0x4100, fcs, extra_mesh)
-    obj = chunk(0x4000, strz("quad"), mesh)
-    mat = chunk(0xAFFF, chunk(0xA000, strz("red")), chunk(0xA020, chunk(0x0010, f32(1, 0, 0))))
-    mdata = chunk(0x3D3D, chunk(0x3D3E, u32(3)), mat, extra_mdata, obj)
-    return chunk(0x4D4D, chunk(0x0002, u32(3)), mdata)
+        fcs = chunk(ID.FACE_ARRAY, u16(nfaces), *[u16(*f) for f in faces])
+    mesh = chunk(ID.N_TRI_OBJECT, pts, uvs, fcs, extra_mesh) if vertices else chunk(ID.N_TRI_OBJECT, fcs, extra_mesh)
+    obj = chunk(ID.NAMED_OBJECT, strz("quad"), mesh)
+    mat = chunk(ID.MAT_ENTRY, chunk(ID.MAT_NAME, strz("red")), chunk(ID.MAT_DIFFUSE, chunk(ID.COLOR_F, f32(1, 0, 0))))
+    mdata = chunk(ID.MDATA, chunk(ID.MESH_VERSION, u32(3)), mat, extra_mdata, obj)
+    return chunk(ID.M3DMAGIC, chunk(ID.M3D_VERSION, u32(3)), mdata)
 
 
 def damaged_files():
@@ -93,8 +73,8 @@ def damaged_files():
         "bad-face": (scene(faces=[(0, 1, 9, 7), (0, 2, 3, 7)]), {"faces": -1}),
         "bad-material-entry": (scene(groups=[0, 5]), {}),
         "excess-bytes": (scene(point_excess=b"\1\2\3"), {}),
-        "short-chunk": (scene(extra_mdata=chunk(0x0100, b"\0\0")), {"chunks": -1}),
-        "misplaced-chunk": (scene(extra_mdata=chunk(0x4110, u16(0))), {"chunks": -1}),
+        "short-chunk": (scene(extra_mdata=chunk(ID.MASTER_SCALE, b"\0\0")), {"chunks": -1}),
+        "misplaced-chunk": (scene(extra_mdata=chunk(ID.POINT_ARRAY, u16(0))), {"chunks": -1}),
         "truncated-root": (bytes(truncated), {}),
         "trailing-bytes": (base + b"\0\0\0\0\0\0\0", {}),
         # counts overwritten by 0xFFFF: recovered from the length, nothing lost
@@ -223,8 +203,8 @@ def main():
     d = run(tool, "dump", out).stdout.decode()
     check("MSH_MAT_GROUP" in d and "count 1" in d, "bad-face: repaired material list has the one kept face")
     # 0032 is never written: a well-formed file holding one gets 0031
-    mat = chunk(0xAFFF, chunk(0xA000, strz("m")), chunk(0xA040, chunk(0x0032, struct.pack("<d", 0.25))))
-    blob = chunk(0x4D4D, chunk(0x0002, u32(3)), chunk(0x3D3D, chunk(0x3D3E, u32(3)), mat))
+    mat = chunk(ID.MAT_ENTRY, chunk(ID.MAT_NAME, strz("m")), chunk(ID.MAT_SHININESS, chunk(ID.DOUBLE_PERCENTAGE, struct.pack("<d", 0.25))))
+    blob = chunk(ID.M3DMAGIC, chunk(ID.M3D_VERSION, u32(3)), chunk(ID.MDATA, chunk(ID.MESH_VERSION, u32(3)), mat))
     src = os.path.join(work, "double-percent.3ds")
     with open(src, "wb") as f:
         f.write(blob)
@@ -232,8 +212,8 @@ def main():
     r = run(tool, "repair", src, out)
     check(r.returncode == 0 and b"0031" in r.stderr, "double-percent: repair says it converted 0032")
     got = open(out, "rb").read() if r.returncode == 0 else b""
-    want = chunk(0x4D4D, chunk(0x0002, u32(3)), chunk(0x3D3D, chunk(0x3D3E, u32(3)),
-                 chunk(0xAFFF, chunk(0xA000, strz("m")), chunk(0xA040, chunk(0x0031, f32(0.25))))))
+    want = chunk(ID.M3DMAGIC, chunk(ID.M3D_VERSION, u32(3)), chunk(ID.MDATA, chunk(ID.MESH_VERSION, u32(3)),
+                 chunk(ID.MAT_ENTRY, chunk(ID.MAT_NAME, strz("m")), chunk(ID.MAT_SHININESS, chunk(ID.FLOAT_PERCENTAGE, f32(0.25))))))
     check(got == want, "double-percent: 0032 became 0031 with the same value and every length fits")
     check(run(tool, "copy", "--patch", src, out).returncode == 2, "copy --patch is a usage error (repair --patch)")
     check(run(tool, "repair", "--strict", src, out).returncode == 2, "repair --strict is a usage error")

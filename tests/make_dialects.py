@@ -11,49 +11,42 @@ usage: make_dialects.py [--materials] IN OUT
 import struct
 import sys
 
-CONTAINERS = {0x4D4D, 0x3D3D, 0xC23D, 0x4100}
-MOVED = {0x4150}
+sys.dont_write_bytecode = True   # no __pycache__ in the source tree
+from chunks3ds import ID, chunk, chunks  # noqa: E402
 
-
-def chunks(b, off, end):
-    """(id, offset, length) of the chunks in b[off:end]."""
-    while off + 6 <= end:
-        cid, length = struct.unpack_from("<HI", b, off)
-        if length < 6 or off + length > end:
-            raise ValueError("bad chunk %04X at %d" % (cid, off))
-        yield cid, off, length
-        off += length
+CONTAINERS = {ID.M3DMAGIC, ID.MDATA, ID.CMAGIC, ID.N_TRI_OBJECT}
+MOVED = {ID.SMOOTH_GROUP}
 
 
 def rewrite(b, off, end):
     """The bytes of b[off:end] with the moved lists taken out of each face array."""
     out = bytearray()
     for cid, at, length in chunks(b, off, end):
-        if cid == 0x4000:
+        if cid == ID.NAMED_OBJECT:
             name_end = b.index(0, at + 6) + 1
             body = b[at + 6:name_end] + rewrite(b, name_end, at + length)
         elif cid in CONTAINERS:
             body = rewrite(b, at + 6, at + length)
-        elif cid == 0x4120:
+        elif cid == ID.FACE_ARRAY:
             count = struct.unpack_from("<H", b, at + 6)[0]
             data_end = at + 8 + 8 * count
             kept, moved = bytearray(), bytearray()
             for sub, sat, slen in chunks(b, data_end, at + length):
                 (moved if sub in MOVED else kept).extend(b[sat:sat + slen])
             face = b[at + 6:data_end] + kept
-            out += struct.pack("<HI", cid, 6 + len(face)) + face + moved
+            out += chunk(cid, face) + moved
             continue
         else:
             out += b[at:at + length]
             continue
-        out += struct.pack("<HI", cid, 6 + len(body)) + body
+        out += chunk(cid, body)
     return bytes(out)
 
 
 # data/dialects/ file: (origin in data/, lists moved)
 MADE = {
-    "dialects/shield-smoothing-beside.3DS": ("misc-github/PlayeRom_OpenGLFramework-3dsLoader/shield.3DS", {0x4150}),
-    "dialects/room-lists-beside.3ds": ("irrlicht/media/room.3ds", {0x4150, 0x4130}),
+    "dialects/shield-smoothing-beside.3DS": ("misc-github/PlayeRom_OpenGLFramework-3dsLoader/shield.3DS", {ID.SMOOTH_GROUP}),
+    "dialects/room-lists-beside.3ds": ("irrlicht/media/room.3ds", {ID.SMOOTH_GROUP, ID.MSH_MAT_GROUP}),
 }
 
 
@@ -86,7 +79,7 @@ def main(argv):
     if len(argv) == 2 and argv[0] == "--check":
         sys.exit(check(argv[1]))
     if argv and argv[0] == "--materials":
-        MOVED.add(0x4130)
+        MOVED.add(ID.MSH_MAT_GROUP)
         argv = argv[1:]
     if len(argv) != 2:
         sys.exit(__doc__)

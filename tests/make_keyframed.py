@@ -17,13 +17,11 @@ import struct
 import sys
 
 sys.dont_write_bytecode = True   # no __pycache__ in the source tree
-from make_dialects import check_made, chunks  # noqa: E402
+from chunks3ds import HEADER, ID, chunk, chunks, f32  # noqa: E402
+from make_dialects import check_made  # noqa: E402
 
-POS, ROT, SCL, MORPH, HIDE = 0xB020, 0xB021, 0xB022, 0xB026, 0xB029
-
-
-def chunk(cid, body):
-    return struct.pack("<HI", cid, 6 + len(body)) + body
+POS, ROT, SCL, MORPH, HIDE = (ID.POS_TRACK_TAG, ID.ROT_TRACK_TAG, ID.SCL_TRACK_TAG, ID.MORPH_TRACK_TAG,
+                              ID.HIDE_TRACK_TAG)
 
 
 def track(flags, keys):
@@ -47,22 +45,22 @@ def node(b, at, length, index, end, hide, morph, mirror):
     """One object node with its tracks animated (node index moves it its own way)."""
     out, name = b"", None
     for cid, sat, slen in chunks(b, at + 6, at + length):
-        if cid == 0xB010:
+        if cid == ID.NODE_HDR:
             name = b[sat + 6:b.index(0, sat + 6)].decode("latin-1")
         if cid == POS:
             flags, value = first_key(b, sat)
             x, y, z = struct.unpack("<3f", value)
             d = 10.0 + 5.0 * index
-            out += chunk(POS, track(flags, [(0, value), (end // 2, struct.pack("<3f", x, y, z + d)),
-                                            (end, struct.pack("<3f", x + d, y, z))]))
+            out += chunk(POS, track(flags, [(0, value), (end // 2, f32(x, y, z + d)),
+                                            (end, f32(x + d, y, z))]))
         elif cid == ROT:
             flags, value = first_key(b, sat)
             # Keys are relative: the second turns a further 0.3 + 0.05 * index rad about the vertical.
-            out += chunk(ROT, track(flags, [(0, value), (end, struct.pack("<4f", 0.3 + 0.05 * index, 0, 0, 1))]))
+            out += chunk(ROT, track(flags, [(0, value), (end, f32(0.3 + 0.05 * index, 0, 0, 1))]))
         elif cid == SCL and name == mirror:
             flags, value = first_key(b, sat)
             x, y, z = struct.unpack("<3f", value)
-            out += chunk(SCL, track(flags, [(0, struct.pack("<3f", -x, y, z))]))
+            out += chunk(SCL, track(flags, [(0, f32(-x, y, z))]))
         else:
             out += b[sat:sat + slen]
     if name == hide:
@@ -72,26 +70,26 @@ def node(b, at, length, index, end, hide, morph, mirror):
     if morph and name == morph[0]:
         target = morph[1].encode("latin-1") + b"\0"
         out += chunk(MORPH, track(0, [(0, target), (2 * end // 3, name.encode("latin-1") + b"\0")]))
-    return chunk(0xB002, out)
+    return chunk(ID.OBJECT_NODE_TAG, out)
 
 
 def rewrite(b, hide, morph, mirror):
-    root, root_len = struct.unpack_from("<HI", b, 0)
+    root, root_len = HEADER.unpack_from(b, 0)
     body, nodes = b"", 0
     for cid, at, length in chunks(b, 6, root_len):
-        if cid != 0xB000:
+        if cid != ID.KFDATA:
             body += b[at:at + length]
             continue
         kf, end = b"", None
         for sub, sat, slen in chunks(b, at + 6, at + length):
-            if sub == 0xB008:
+            if sub == ID.KFSEG:
                 end = struct.unpack_from("<I", b, sat + 10)[0]
-            if sub == 0xB002:
+            if sub == ID.OBJECT_NODE_TAG:
                 kf += node(b, sat, slen, nodes, end, hide, morph, mirror)
                 nodes += 1
             else:
                 kf += b[sat:sat + slen]
-        body += chunk(0xB000, kf)
+        body += chunk(ID.KFDATA, kf)
     return chunk(root, body)
 
 
