@@ -203,7 +203,8 @@ def main():
     d = run(tool, "dump", out).stdout.decode()
     check("MSH_MAT_GROUP" in d and "count 1" in d, "bad-face: repaired material list has the one kept face")
     # 0032 is never written: a well-formed file holding one gets 0031
-    mat = chunk(ID.MAT_ENTRY, chunk(ID.MAT_NAME, strz("m")), chunk(ID.MAT_SHININESS, chunk(ID.DOUBLE_PERCENTAGE, struct.pack("<d", 0.25))))
+    mat = chunk(ID.MAT_ENTRY, chunk(ID.MAT_NAME, strz("m")),
+                chunk(ID.MAT_SHININESS, chunk(ID.DOUBLE_PERCENTAGE, struct.pack("<d", 0.25))))
     blob = chunk(ID.M3DMAGIC, chunk(ID.M3D_VERSION, u32(3)), chunk(ID.MDATA, chunk(ID.MESH_VERSION, u32(3)), mat))
     src = os.path.join(work, "double-percent.3ds")
     with open(src, "wb") as f:
@@ -213,7 +214,8 @@ def main():
     check(r.returncode == 0 and b"0031" in r.stderr, "double-percent: repair says it converted 0032")
     got = open(out, "rb").read() if r.returncode == 0 else b""
     want = chunk(ID.M3DMAGIC, chunk(ID.M3D_VERSION, u32(3)), chunk(ID.MDATA, chunk(ID.MESH_VERSION, u32(3)),
-                 chunk(ID.MAT_ENTRY, chunk(ID.MAT_NAME, strz("m")), chunk(ID.MAT_SHININESS, chunk(ID.FLOAT_PERCENTAGE, f32(0.25))))))
+                 chunk(ID.MAT_ENTRY, chunk(ID.MAT_NAME, strz("m")),
+                       chunk(ID.MAT_SHININESS, chunk(ID.FLOAT_PERCENTAGE, f32(0.25))))))
     check(got == want, "double-percent: 0032 became 0031 with the same value and every length fits")
     check(run(tool, "copy", "--patch", src, out).returncode == 2, "copy --patch is a usage error (repair --patch)")
     check(run(tool, "repair", "--strict", src, out).returncode == 2, "repair --strict is a usage error")

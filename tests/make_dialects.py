@@ -45,7 +45,8 @@ def rewrite(b, off, end):
 
 # data/dialects/ file: (origin in data/, lists moved)
 MADE = {
-    "dialects/shield-smoothing-beside.3DS": ("misc-github/PlayeRom_OpenGLFramework-3dsLoader/shield.3DS", {ID.SMOOTH_GROUP}),
+    "dialects/shield-smoothing-beside.3DS": ("misc-github/PlayeRom_OpenGLFramework-3dsLoader/shield.3DS",
+                                             {ID.SMOOTH_GROUP}),
     "dialects/room-lists-beside.3ds": ("irrlicht/media/room.3ds", {ID.SMOOTH_GROUP, ID.MSH_MAT_GROUP}),
 }
 
