@@ -24,9 +24,8 @@ function(lib3dsc_bench_exe name)
 endfunction()
 
 lib3dsc_bench_exe(gen3ds)
-# its JSON line quotes the path as 3dsc does
-target_sources(gen3ds PRIVATE ${PROJECT_SOURCE_DIR}/tools/3dsc/json.c)
-target_include_directories(gen3ds PRIVATE ${PROJECT_SOURCE_DIR}/tools/3dsc)
+# writes through the core's writer
+target_link_libraries(gen3ds PRIVATE lib3dsc::core)
 find_library(LIB3DSC_LIBM m)
 if(LIB3DSC_LIBM)
   target_link_libraries(gen3ds PRIVATE ${LIB3DSC_LIBM})

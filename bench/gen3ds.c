@@ -4,24 +4,23 @@
  *
  * The scene is a terrain cut into square tiles, one mesh object per tile,
  * each tile as close to the 16-bit vertex and face limits as a grid allows
- * (the way exporters split big meshes).  Every chunk length is computed
- * from the counts before anything is written, so the file is streamed out
- * through a small buffer whatever its size.  Output is a pure function of
- * the options (fixed seed by default).
+ * (the way exporters split big meshes).  Written through the core's writer
+ * (lib3dsc_write_*), which patches each chunk's length at its end, so the
+ * file goes out through small buffers whatever its size.  Output is a pure
+ * function of the options (fixed seed by default).
  *
  * Prints one JSON line with the counts a reader must find, in the terms of
- * `3dsc info --json` (plus material_groups and bytes).
+ * `3dsc info --json` (plus material_groups, bytes and seed).
  */
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "json.h"
-
-#define CH 6u /* chunk header: u16 id, u32 length */
+#include "lib3dsc/lib3dsc.h"
 
 /* Each tile is `strips` bands of two vertex rows; bands do not share
  * vertices (as at a smoothing or UV seam), which keeps both the vertex
@@ -63,90 +62,144 @@ typedef struct params {
     uint32_t seed;
 } params;
 
-/* ---- output ------------------------------------------------------------ */
+/* ---- output: the core's writer ------------------------------------------ */
 
-typedef struct writer {
-    FILE *f;
-    unsigned char buf[1u << 16];
-    size_t n;
-    uint64_t total;
-    unsigned long chunks;
-    int failed;
-} writer;
+/* Every length is patched at its chunk's end through the seek callback, so
+ * the writer computes them all; sizes wanted before writing (the object
+ * count for --size-mb, the 4 GiB check) come from writing into a sink that
+ * discards. */
+typedef struct out {
+    lib3dsc_writer w;
+    FILE *f;                    /* NULL: discard (measuring) */
+    unsigned long chunks;       /* chunks begun */
+} out;
 
-static void w_flush(writer *w)
+static int out_write(void *ctx, const void *data, size_t n)
 {
-    if (w->n && fwrite(w->buf, 1, w->n, w->f) != w->n)
-        w->failed = 1;
-    w->n = 0;
+    out *o = (out *)ctx;
+    return o->f && fwrite(data, 1, n, o->f) != n;
 }
 
-static void w_room(writer *w, size_t k)
+static int out_seek(void *ctx, uint64_t offset)
 {
-    if (w->n + k > sizeof w->buf)
-        w_flush(w);
+    out *o = (out *)ctx;
+    return o->f && (offset > (uint64_t)LONG_MAX || fseek(o->f, (long)offset, SEEK_SET) != 0);
 }
 
-static void w_u8(writer *w, uint8_t v)
+static void out_init(out *o, FILE *f)
 {
-    w_room(w, 1);
-    w->buf[w->n++] = v;
-    w->total++;
+    o->f = f;
+    o->chunks = 0;
+    lib3dsc_writer_init(&o->w, out_write, out_seek, o);
 }
 
-static void w_u16(writer *w, uint16_t v)
+/* Errors are sticky: main checks lib3dsc_writer_error once, at the end. */
+static void begin(out *o, uint16_t id, const lib3dsc_value *v)
 {
-    w_room(w, 2);
-    w->buf[w->n++] = (unsigned char)(v & 0xFFu);
-    w->buf[w->n++] = (unsigned char)(v >> 8);
-    w->total += 2;
+    o->chunks++;
+    lib3dsc_write_begin(&o->w, id, LIB3DSC_LENGTH_PATCH);
+    if (v)
+        lib3dsc_write_value(&o->w, v);
 }
 
-static void w_u32(writer *w, uint32_t v)
+static void end(out *o)
 {
-    w_room(w, 4);
-    w->buf[w->n++] = (unsigned char)(v & 0xFFu);
-    w->buf[w->n++] = (unsigned char)((v >> 8) & 0xFFu);
-    w->buf[w->n++] = (unsigned char)((v >> 16) & 0xFFu);
-    w->buf[w->n++] = (unsigned char)(v >> 24);
-    w->total += 4;
+    lib3dsc_write_end(&o->w);
 }
 
-static void w_f32(writer *w, float f)
+static void leaf(out *o, uint16_t id, const lib3dsc_value *v)
 {
-    uint32_t u;
-    memcpy(&u, &f, sizeof u);
-    w_u32(w, u);
+    o->chunks++;
+    lib3dsc_write_chunk(&o->w, id, v);
 }
 
-static void w_strz(writer *w, const char *s)
+static void leaf_u16(out *o, uint16_t id, uint16_t x)
 {
-    do
-        w_u8(w, (uint8_t)*s);
-    while (*s++);
+    lib3dsc_value v;
+    v.u16 = x;
+    leaf(o, id, &v);
 }
 
-static void w_chunk(writer *w, uint16_t id, uint64_t length)
+static void leaf_u32(out *o, uint16_t id, uint32_t x)
 {
-    w_u16(w, id);
-    w_u32(w, (uint32_t)length);
-    w->chunks++;
+    lib3dsc_value v;
+    v.u32 = x;
+    leaf(o, id, &v);
 }
 
-/* ---- sizes (whole chunks, header included) ------------------------------ */
-
-static uint64_t strz_size(const char *s)
+static void leaf_str(out *o, uint16_t id, const char *s)
 {
-    return (uint64_t)strlen(s) + 1u;
+    lib3dsc_value v;
+    v.str = s;
+    leaf(o, id, &v);
 }
 
-static uint64_t material_size(const material *m)
+/* An array chunk's elements, handed to the writer a batch at a time. */
+#define BATCH 4096u
+typedef enum element_type { F32, U16, U32 } element_type;
+typedef struct elements {
+    lib3dsc_writer *w;
+    element_type type;
+    unsigned width;             /* values per element */
+    uint32_t first, n;
+    float f32[3 * BATCH];
+    uint16_t u16[4 * BATCH];
+    uint32_t u32[BATCH];
+} elements;
+
+static elements *elements_of(out *o, element_type type, unsigned width)
 {
-    uint64_t colour = CH + CH + 3u;   /* A010/A020/A030 holding 0011 */
-    uint64_t percent = CH + CH + 2u;  /* A040 holding 0030 */
-    uint64_t texmap = CH + (CH + 2u) + (CH + strz_size(m->map));
-    return CH + (CH + strz_size(m->name)) + 3u * colour + percent + texmap;
+    static elements e;          /* 96 KiB: not on the stack */
+    e.w = &o->w;
+    e.type = type;
+    e.width = width;
+    e.first = e.n = 0;
+    return &e;
 }
+
+static void elements_flush(elements *e)
+{
+    lib3dsc_array a;
+    if (!e->n)
+        return;
+    a.first = e->first;
+    a.count = e->n;
+    a.total = 0;
+    if (e->type == F32)
+        a.data.f32 = e->f32;
+    else if (e->type == U16)
+        a.data.u16 = e->u16;
+    else
+        a.data.u32 = e->u32;
+    lib3dsc_write_array(e->w, &a);
+    e->first += e->n;
+    e->n = 0;
+}
+
+/* where the next element's values go */
+static size_t next_element(elements *e)
+{
+    if (e->n == BATCH)
+        elements_flush(e);
+    return (size_t)e->width * e->n++;
+}
+
+static void put_f32(elements *e, const float *v)
+{
+    memcpy(e->f32 + next_element(e), v, e->width * sizeof *v);
+}
+
+static void put_u16(elements *e, const uint16_t *v)
+{
+    memcpy(e->u16 + next_element(e), v, e->width * sizeof *v);
+}
+
+static void put_u32(elements *e, uint32_t v)
+{
+    e->u32[next_element(e)] = v;
+}
+
+/* ---- layout ------------------------------------------------------------- */
 
 typedef struct object_layout {
     uint32_t vertices, faces;
@@ -174,62 +227,6 @@ static void object_name(uint32_t index, char *buf)
     sprintf(buf, index < 10000u ? "Tile%04u" : "T%08u", (unsigned)index);
 }
 
-static uint64_t faces_size(const object_layout *o)
-{
-    uint64_t s = CH + 2u + 8u * (uint64_t)o->faces;
-    int g;
-    for (g = 0; g < 2; g++)
-        if (o->group_faces[g])
-            s += CH + strz_size(o->group_mat[g]->name) + 2u + 2u * (uint64_t)o->group_faces[g];
-    return s + CH + 4u * (uint64_t)o->faces;
-}
-
-static uint64_t mesh_size(const object_layout *o)
-{
-    return CH + (CH + 2u + 12u * (uint64_t)o->vertices) + (CH + 2u + 8u * (uint64_t)o->vertices) +
-           (CH + 48u) + faces_size(o);
-}
-
-static uint64_t object_size(const params *p, uint32_t index)
-{
-    object_layout o;
-    char name[16];
-    layout_object(p, index, &o);
-    object_name(index, name);
-    return CH + strz_size(name) + mesh_size(&o);
-}
-
-static uint64_t track_size(uint32_t keys, uint32_t floats)
-{
-    return CH + 2u + 8u + 4u + (uint64_t)keys * (4u + 2u + 4u * floats);
-}
-
-static uint64_t node_size(uint32_t index)
-{
-    char name[16];
-    object_name(index, name);
-    return CH + (CH + 2u) + (CH + strz_size(name) + 6u) + (CH + 12u) + track_size(POS_KEYS, 3) +
-           track_size(ROT_KEYS, 4) + track_size(SCL_KEYS, 3);
-}
-
-typedef struct sizes {
-    uint64_t materials, objects, nodes, mdata, kf, root;
-} sizes;
-
-static void compute_sizes(const params *p, sizes *s)
-{
-    uint32_t i;
-    memset(s, 0, sizeof *s);
-    for (i = 0; i < MATERIAL_COUNT; i++)
-        s->materials += material_size(&materials[i]);
-    for (i = 0; i < p->objects; i++) {
-        s->objects += object_size(p, i);
-        s->nodes += node_size(i);
-    }
-    s->mdata = CH + (CH + 4u) + (CH + 4u) + s->materials + s->objects;
-    s->kf = CH + (CH + 2u + strz_size(kf_name) + 4u) + (CH + 8u) + s->nodes;
-    s->root = CH + (CH + 4u) + s->mdata + s->kf;
-}
 
 /* ---- geometry ------------------------------------------------------------ */
 
@@ -276,191 +273,253 @@ static uint32_t tiles_across(uint32_t objects)
     return t ? t : 1u;
 }
 
+
 /* ---- writing --------------------------------------------------------------- */
 
-static void write_colour(writer *w, uint16_t id, const uint8_t *rgb)
+static void write_colour(out *o, uint16_t id, const uint8_t *rgb)
 {
-    w_chunk(w, id, CH + CH + 3u);
-    w_chunk(w, 0x0011, CH + 3u);
-    w_u8(w, rgb[0]);
-    w_u8(w, rgb[1]);
-    w_u8(w, rgb[2]);
+    lib3dsc_value v;
+    memcpy(v.color_24, rgb, 3);
+    begin(o, id, NULL);
+    leaf(o, LIB3DSC_CHUNK_COLOR_24, &v);
+    end(o);
 }
 
-static void write_material(writer *w, const material *m)
+static void write_material(out *o, const material *m)
 {
     uint8_t ambient[3], specular[3] = { 229, 229, 229 };
     int k;
     for (k = 0; k < 3; k++)
         ambient[k] = (uint8_t)(m->diffuse[k] / 3u);
-    w_chunk(w, 0xAFFF, material_size(m));
-    w_chunk(w, 0xA000, CH + strz_size(m->name));
-    w_strz(w, m->name);
-    write_colour(w, 0xA010, ambient);
-    write_colour(w, 0xA020, m->diffuse);
-    write_colour(w, 0xA030, specular);
-    w_chunk(w, 0xA040, CH + CH + 2u);
-    w_chunk(w, 0x0030, CH + 2u);
-    w_u16(w, m->shininess);
-    w_chunk(w, 0xA200, CH + (CH + 2u) + (CH + strz_size(m->map)));
-    w_chunk(w, 0x0030, CH + 2u); /* map strength */
-    w_u16(w, 100);
-    w_chunk(w, 0xA300, CH + strz_size(m->map));
-    w_strz(w, m->map);
+    begin(o, LIB3DSC_CHUNK_MAT_ENTRY, NULL);
+    leaf_str(o, LIB3DSC_CHUNK_MAT_NAME, m->name);
+    write_colour(o, LIB3DSC_CHUNK_MAT_AMBIENT, ambient);
+    write_colour(o, LIB3DSC_CHUNK_MAT_DIFFUSE, m->diffuse);
+    write_colour(o, LIB3DSC_CHUNK_MAT_SPECULAR, specular);
+    begin(o, LIB3DSC_CHUNK_MAT_SHININESS, NULL);
+    leaf_u16(o, LIB3DSC_CHUNK_INT_PERCENTAGE, m->shininess);
+    end(o);
+    begin(o, LIB3DSC_CHUNK_MAT_TEXMAP, NULL);
+    leaf_u16(o, LIB3DSC_CHUNK_INT_PERCENTAGE, 100); /* map strength */
+    leaf_str(o, LIB3DSC_CHUNK_MAT_MAPNAME, m->map);
+    end(o);
+    end(o);
 }
 
 /* X, Y, Z axes and origin: vertices are stored in world space */
 static const float identity[12] = { 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0 };
 
-static void write_object(writer *w, const params *p, uint32_t index, bbox *box)
+static void write_object(out *o, const params *p, uint32_t index, bbox *box)
 {
-    object_layout o;
+    object_layout ol;
     char name[16];
     uint32_t across = tiles_across(p->objects);
     uint32_t tx = index % across, ty = index / across;
     uint32_t C = p->columns, R = p->strips, s, r, c;
     double dx = TILE_SIZE / (double)(C - 1u), dy = TILE_SIZE / (double)R;
+    lib3dsc_value v;
+    elements *e;
     int g;
 
-    layout_object(p, index, &o);
+    layout_object(p, index, &ol);
     object_name(index, name);
-    w_chunk(w, 0x4000, object_size(p, index));
-    w_strz(w, name);
-    w_chunk(w, 0x4100, mesh_size(&o));
+    v.str = name;
+    begin(o, LIB3DSC_CHUNK_NAMED_OBJECT, &v);
+    begin(o, LIB3DSC_CHUNK_N_TRI_OBJECT, NULL);
 
-    w_chunk(w, 0x4110, CH + 2u + 12u * (uint64_t)o.vertices);
-    w_u16(w, (uint16_t)o.vertices);
+    v.count = ol.vertices;
+    begin(o, LIB3DSC_CHUNK_POINT_ARRAY, &v);
+    e = elements_of(o, F32, 3);
     for (s = 0; s < R; s++)
         for (r = 0; r < 2u; r++)
             for (c = 0; c < C; c++) {
                 uint32_t gx = tx * (C - 1u) + c, gy = ty * R + s + r;
-                float v[3];
-                v[0] = (float)(gx * dx);
-                v[1] = (float)(gy * dy);
-                v[2] = height(p->seed, gx * dx, gy * dy, gx, gy);
-                bbox_add(box, v);
-                w_f32(w, v[0]);
-                w_f32(w, v[1]);
-                w_f32(w, v[2]);
+                float pt[3];
+                pt[0] = (float)(gx * dx);
+                pt[1] = (float)(gy * dy);
+                pt[2] = height(p->seed, gx * dx, gy * dy, gx, gy);
+                bbox_add(box, pt);
+                put_f32(e, pt);
             }
+    elements_flush(e);
+    end(o);
 
-    w_chunk(w, 0x4140, CH + 2u + 8u * (uint64_t)o.vertices);
-    w_u16(w, (uint16_t)o.vertices);
+    v.count = ol.vertices;
+    begin(o, LIB3DSC_CHUNK_TEX_VERTS, &v);
+    e = elements_of(o, F32, 2);
     for (s = 0; s < R; s++)
         for (r = 0; r < 2u; r++)
             for (c = 0; c < C; c++) {
-                w_f32(w, (float)c / (float)(C - 1u));
-                w_f32(w, (float)(s + r) / (float)R);
+                float uv[2];
+                uv[0] = (float)c / (float)(C - 1u);
+                uv[1] = (float)(s + r) / (float)R;
+                put_f32(e, uv);
             }
+    elements_flush(e);
+    end(o);
 
-    w_chunk(w, 0x4160, CH + 48u);
-    for (c = 0; c < 12u; c++)
-        w_f32(w, identity[c]);
+    memcpy(v.matrix, identity, sizeof identity);
+    leaf(o, LIB3DSC_CHUNK_MESH_MATRIX, &v);
 
-    w_chunk(w, 0x4120, faces_size(&o));
-    w_u16(w, (uint16_t)o.faces);
+    v.count = ol.faces;
+    begin(o, LIB3DSC_CHUNK_FACE_ARRAY, &v);
+    e = elements_of(o, U16, 4);
     for (s = 0; s < R; s++) {
         uint32_t base = s * 2u * C;
         for (c = 0; c + 1u < C; c++) {
             uint32_t tl = base + c, tr = tl + 1u, bl = tl + C, br = bl + 1u;
             /* edge bits: 4 AB, 2 BC, 1 CA visible; the diagonal is hidden */
-            w_u16(w, (uint16_t)tl); w_u16(w, (uint16_t)tr); w_u16(w, (uint16_t)br); w_u16(w, 6);
-            w_u16(w, (uint16_t)tl); w_u16(w, (uint16_t)br); w_u16(w, (uint16_t)bl); w_u16(w, 3);
+            uint16_t upper[4], lower[4];
+            upper[0] = (uint16_t)tl, upper[1] = (uint16_t)tr, upper[2] = (uint16_t)br, upper[3] = 6;
+            lower[0] = (uint16_t)tl, lower[1] = (uint16_t)br, lower[2] = (uint16_t)bl, lower[3] = 3;
+            put_u16(e, upper);
+            put_u16(e, lower);
         }
     }
+    elements_flush(e);
     /* material A on even strips, B on odd ones: interleaved face lists */
     for (g = 0; g < 2; g++) {
         uint32_t per_strip = 2u * (C - 1u), f;
-        if (!o.group_faces[g])
+        if (!ol.group_faces[g])
             continue;
-        w_chunk(w, 0x4130, CH + strz_size(o.group_mat[g]->name) + 2u + 2u * (uint64_t)o.group_faces[g]);
-        w_strz(w, o.group_mat[g]->name);
-        w_u16(w, (uint16_t)o.group_faces[g]);
+        v.mat_group.name = ol.group_mat[g]->name;
+        v.mat_group.count = ol.group_faces[g];
+        begin(o, LIB3DSC_CHUNK_MSH_MAT_GROUP, &v);
+        e = elements_of(o, U16, 1);
         for (s = (uint32_t)g; s < R; s += 2u)
-            for (f = 0; f < per_strip; f++)
-                w_u16(w, (uint16_t)(s * per_strip + f));
+            for (f = 0; f < per_strip; f++) {
+                uint16_t face = (uint16_t)(s * per_strip + f);
+                put_u16(e, &face);
+            }
+        elements_flush(e);
+        end(o);
     }
-    w_chunk(w, 0x4150, CH + 4u * (uint64_t)o.faces);
+    v.count = ol.faces;
+    begin(o, LIB3DSC_CHUNK_SMOOTH_GROUP, &v);
+    e = elements_of(o, U32, 1);
     for (s = 0; s < R; s++)
         for (c = 0; c < 2u * (C - 1u); c++)
-            w_u32(w, (s & 1u) ? 0x2u : 0x1u);
+            put_u32(e, (s & 1u) ? 0x2u : 0x1u);
+    elements_flush(e);
+    end(o);
+    end(o); /* FACE_ARRAY */
+    end(o); /* N_TRI_OBJECT */
+    end(o); /* NAMED_OBJECT */
 }
 
-static void write_key_head(writer *w, uint32_t frame)
+/* A track of count keys (no tension/continuity/bias/ease): key k at
+ * frames[k] holds values[k]. */
+static void write_track(out *o, uint16_t id, uint32_t count, const uint32_t *frames,
+                        const float (*values)[4])
 {
-    w_u32(w, frame);
-    w_u16(w, 0); /* no tension/continuity/bias/ease */
+    lib3dsc_key keys[3];
+    lib3dsc_value v;
+    lib3dsc_array a;
+    uint32_t k;
+    memset(keys, 0, sizeof keys);
+    for (k = 0; k < count; k++) {
+        keys[k].frame = frames[k];
+        memcpy(keys[k].value, values[k], sizeof keys[k].value);
+    }
+    memset(&v, 0, sizeof v);
+    v.track.count = count;
+    begin(o, id, &v);
+    a.first = 0;
+    a.count = a.total = count;
+    a.data.keys = keys;
+    lib3dsc_write_array(&o->w, &a);
+    end(o);
 }
 
-static void write_track_head(writer *w, uint16_t id, uint32_t keys, uint32_t floats)
+static void write_node(out *o, uint32_t index)
 {
-    w_chunk(w, id, track_size(keys, floats));
-    w_u16(w, 0);
-    w_u32(w, 0);
-    w_u32(w, 0);
-    w_u32(w, keys);
-}
-
-static void write_node(writer *w, uint32_t index)
-{
+    static const uint32_t three[3] = { 0, FRAMES_END / 2u, FRAMES_END }, two[2] = { 0, FRAMES_END };
+    /* rotations: the angle, then the axis */
+    static const float rot[3][4] = { { 0.0f, 0, 0, 1.0f }, { 0.05f, 0, 0, 1.0f }, { -0.05f, 0, 0, 1.0f } };
+    static const float scl[2][4] = { { 1.0f, 1.0f, 1.0f, 0 }, { 1.0f, 1.0f, 1.02f, 0 } };
+    float pos[3][4] = { { 0, 0, 0, 0 }, { 0, 0, 0, 0 }, { 0, 0, 0, 0 } };
     char name[16];
-    float lift = 1.0f + (float)(index % 7u) * 0.5f;
+    lib3dsc_value v;
+    pos[1][2] = 1.0f + (float)(index % 7u) * 0.5f;
     object_name(index, name);
-    w_chunk(w, 0xB002, node_size(index));
-    w_chunk(w, 0xB030, CH + 2u);
-    w_u16(w, (uint16_t)index);
-    w_chunk(w, 0xB010, CH + strz_size(name) + 6u);
-    w_strz(w, name);
-    w_u16(w, 0);
-    w_u16(w, 0);
-    w_u16(w, 0xFFFF);
+    begin(o, LIB3DSC_CHUNK_OBJECT_NODE_TAG, NULL);
+    leaf_u16(o, LIB3DSC_CHUNK_NODE_ID, (uint16_t)index);
+    v.node_hdr.name = name;
+    v.node_hdr.flags1 = v.node_hdr.flags2 = 0;
+    v.node_hdr.parent = 0xFFFF;
+    leaf(o, LIB3DSC_CHUNK_NODE_HDR, &v);
     /* pivot and first keys at the origin: the vertices are stored in world
      * space with an identity mesh matrix */
-    w_chunk(w, 0xB013, CH + 12u);
-    w_f32(w, 0.0f); w_f32(w, 0.0f); w_f32(w, 0.0f);
-
-    write_track_head(w, 0xB020, POS_KEYS, 3);
-    write_key_head(w, 0); w_f32(w, 0.0f); w_f32(w, 0.0f); w_f32(w, 0.0f);
-    write_key_head(w, FRAMES_END / 2u); w_f32(w, 0.0f); w_f32(w, 0.0f); w_f32(w, lift);
-    write_key_head(w, FRAMES_END); w_f32(w, 0.0f); w_f32(w, 0.0f); w_f32(w, 0.0f);
-
-    write_track_head(w, 0xB021, ROT_KEYS, 4);
-    write_key_head(w, 0); w_f32(w, 0.0f); w_f32(w, 0.0f); w_f32(w, 0.0f); w_f32(w, 1.0f);
-    write_key_head(w, FRAMES_END / 2u); w_f32(w, 0.05f); w_f32(w, 0.0f); w_f32(w, 0.0f); w_f32(w, 1.0f);
-    write_key_head(w, FRAMES_END); w_f32(w, -0.05f); w_f32(w, 0.0f); w_f32(w, 0.0f); w_f32(w, 1.0f);
-
-    write_track_head(w, 0xB022, SCL_KEYS, 3);
-    write_key_head(w, 0); w_f32(w, 1.0f); w_f32(w, 1.0f); w_f32(w, 1.0f);
-    write_key_head(w, FRAMES_END); w_f32(w, 1.0f); w_f32(w, 1.0f); w_f32(w, 1.02f);
+    memset(&v, 0, sizeof v);
+    leaf(o, LIB3DSC_CHUNK_PIVOT, &v);
+    write_track(o, LIB3DSC_CHUNK_POS_TRACK_TAG, POS_KEYS, three, (const float (*)[4])pos);
+    write_track(o, LIB3DSC_CHUNK_ROT_TRACK_TAG, ROT_KEYS, three, rot);
+    write_track(o, LIB3DSC_CHUNK_SCL_TRACK_TAG, SCL_KEYS, two, scl);
+    end(o);
 }
 
-static int write_file(writer *w, const params *p, const sizes *sz, bbox *box)
+static void write_file(out *o, const params *p, bbox *box)
 {
     uint32_t i;
-    w_chunk(w, 0x4D4D, sz->root);
-    w_chunk(w, 0x0002, CH + 4u);
-    w_u32(w, 3);
-    w_chunk(w, 0x3D3D, sz->mdata);
-    w_chunk(w, 0x3D3E, CH + 4u);
-    w_u32(w, 3);
-    w_chunk(w, 0x0100, CH + 4u);
-    w_f32(w, 1.0f);
+    lib3dsc_value v;
+    begin(o, LIB3DSC_CHUNK_M3DMAGIC, NULL);
+    leaf_u32(o, LIB3DSC_CHUNK_M3D_VERSION, 3);
+    begin(o, LIB3DSC_CHUNK_MDATA, NULL);
+    leaf_u32(o, LIB3DSC_CHUNK_MESH_VERSION, 3);
+    v.f32 = 1.0f;
+    leaf(o, LIB3DSC_CHUNK_MASTER_SCALE, &v);
     for (i = 0; i < MATERIAL_COUNT; i++)
-        write_material(w, &materials[i]);
+        write_material(o, &materials[i]);
     for (i = 0; i < p->objects; i++)
-        write_object(w, p, i, box);
-    w_chunk(w, 0xB000, sz->kf);
-    w_chunk(w, 0xB00A, CH + 2u + strz_size(kf_name) + 4u);
-    w_u16(w, 5);
-    w_strz(w, kf_name);
-    w_u32(w, FRAMES_END);
-    w_chunk(w, 0xB008, CH + 8u);
-    w_u32(w, 0);
-    w_u32(w, FRAMES_END);
+        write_object(o, p, i, box);
+    end(o);
+    begin(o, LIB3DSC_CHUNK_KFDATA, NULL);
+    v.kfhdr.revision = 5;
+    v.kfhdr.name = kf_name;
+    v.kfhdr.anim_length = FRAMES_END;
+    leaf(o, LIB3DSC_CHUNK_KFHDR, &v);
+    v.kfseg.start = 0;
+    v.kfseg.end = FRAMES_END;
+    leaf(o, LIB3DSC_CHUNK_KFSEG, &v);
     for (i = 0; i < p->objects; i++)
-        write_node(w, i);
-    w_flush(w);
-    return w->failed ? -1 : 0;
+        write_node(o, i);
+    end(o);
+    end(o);
+}
+
+/* ---- sizes, by writing into a sink that discards ------------------------- */
+
+static out measuring;  /* a writer is 1 KiB: not on the stack */
+
+/* Bytes of the file without its objects and nodes. */
+static uint64_t frame_bytes(const params *p)
+{
+    params none = *p;
+    bbox box;
+    none.objects = 0;
+    memset(&box, 0, sizeof box);
+    out_init(&measuring, NULL);
+    write_file(&measuring, &none, &box);
+    return lib3dsc_writer_offset(&measuring.w);
+}
+
+/* Bytes object index and its node add to the file. */
+static uint64_t object_bytes(const params *p, uint32_t index)
+{
+    bbox box;
+    uint64_t before_object, after_object, before_node;
+    memset(&box, 0, sizeof box);
+    out_init(&measuring, NULL);
+    begin(&measuring, LIB3DSC_CHUNK_M3DMAGIC, NULL);
+    begin(&measuring, LIB3DSC_CHUNK_MDATA, NULL);
+    before_object = lib3dsc_writer_offset(&measuring.w);
+    write_object(&measuring, p, index, &box);
+    after_object = lib3dsc_writer_offset(&measuring.w);
+    end(&measuring);
+    begin(&measuring, LIB3DSC_CHUNK_KFDATA, NULL);
+    before_node = lib3dsc_writer_offset(&measuring.w);
+    write_node(&measuring, index);
+    return (after_object - before_object) + (lib3dsc_writer_offset(&measuring.w) - before_node);
 }
 
 /* ---- command line ----------------------------------------------------------- */
@@ -490,13 +549,14 @@ static int parse_u32(const char *s, uint32_t *out)
 int main(int argc, char **argv)
 {
     params p;
-    sizes sz;
     bbox box;
     uint32_t size_mb = 0, i;
     const char *out_path = NULL;
-    static writer w;
+    static out o;
+    static char buf[1u << 16];
+    const lib3dsc_error *err;
     int a;
-    uint64_t vertices = 0, faces = 0, groups = 0;
+    uint64_t vertices = 0, faces = 0, groups = 0, total;
 
     memset(&p, 0, sizeof p);
     p.strips = DEFAULT_STRIPS;
@@ -534,13 +594,12 @@ int main(int argc, char **argv)
     }
     if (size_mb) {
         /* grow the scene until it reaches the target */
-        uint64_t target = (uint64_t)size_mb * 1000000u, total;
+        uint64_t target = (uint64_t)size_mb * 1000000u;
         params q = p;
         q.objects = 0;
-        compute_sizes(&q, &sz);
-        total = sz.root;
+        total = frame_bytes(&q);
         while (total < target && q.objects < 0xFFFEu) {
-            uint64_t more = object_size(&q, q.objects) + node_size(q.objects);
+            uint64_t more = object_bytes(&q, q.objects);
             if (total + more > target && total + more - target > target - total && q.objects > 0)
                 break; /* closer without it */
             total += more;
@@ -552,49 +611,59 @@ int main(int argc, char **argv)
         fprintf(stderr, "gen3ds: at most 65534 objects (node ids are 16-bit)\n");
         return 2;
     }
-    compute_sizes(&p, &sz);
-    if (sz.root > 0xFFFFFFFFu) {
-        fprintf(stderr, "gen3ds: %llu bytes do not fit a 32-bit chunk length\n",
-                (unsigned long long)sz.root);
+    total = frame_bytes(&p);
+    for (i = 0; i < p.objects && total <= 0xFFFFFFFFu; i++)
+        total += object_bytes(&p, i);
+    if (total > 0xFFFFFFFFu) {
+        fprintf(stderr, "gen3ds: %s%llu bytes do not fit a 32-bit chunk length\n",
+                i < p.objects ? "over " : "", (unsigned long long)total);
         return 2;
     }
 
-    w.f = fopen(out_path, "wb");
-    if (!w.f) {
+    out_init(&o, fopen(out_path, "wb"));
+    if (!o.f) {
         fprintf(stderr, "gen3ds: %s: %s\n", out_path, strerror(errno));
         return 2;
     }
+    setvbuf(o.f, buf, _IOFBF, sizeof buf);
     memset(&box, 0, sizeof box);
-    if (write_file(&w, &p, &sz, &box) != 0 || fclose(w.f) != 0) {
+    write_file(&o, &p, &box);
+    err = lib3dsc_writer_error(&o.w);
+    if (err->code != LIB3DSC_OK) {
+        char text[256];
+        lib3dsc_format_error(err, text, sizeof text);
+        fprintf(stderr, "gen3ds: %s: %s\n", out_path, text);
+        fclose(o.f);
+        return err->code == LIB3DSC_E_IO ? 2 : 3;
+    }
+    if (fclose(o.f) != 0) {
         fprintf(stderr, "gen3ds: %s: write error\n", out_path);
         return 2;
     }
-    if (w.total != sz.root) {
-        fprintf(stderr, "gen3ds: internal error: wrote %llu bytes, planned %llu\n",
-                (unsigned long long)w.total, (unsigned long long)sz.root);
+    if (lib3dsc_writer_offset(&o.w) != total) {
+        fprintf(stderr, "gen3ds: internal error: wrote %llu bytes, measured %llu\n",
+                (unsigned long long)lib3dsc_writer_offset(&o.w), (unsigned long long)total);
         return 3;
     }
     for (i = 0; i < p.objects; i++) {
-        object_layout o;
-        layout_object(&p, i, &o);
-        vertices += o.vertices;
-        faces += o.faces;
-        groups += (o.group_faces[0] != 0) + (o.group_faces[1] != 0);
+        object_layout ol;
+        layout_object(&p, i, &ol);
+        vertices += ol.vertices;
+        faces += ol.faces;
+        groups += (ol.group_faces[0] != 0) + (ol.group_faces[1] != 0);
     }
-    fputs("{\"file\": ", stdout);
-    json_string(out_path);
-    printf(", \"bytes\": %llu, \"version\": 3, \"mesh_version\": 3, "
+    printf("{\"bytes\": %llu, \"version\": 3, \"mesh_version\": 3, "
            "\"objects\": %lu, \"meshes\": %lu, \"vertices\": %llu, \"faces\": %llu, "
            "\"texcoords\": %llu, \"materials\": %lu, \"maps\": %lu, \"kf_nodes\": %lu, "
            "\"kf_keys\": %llu, \"frames\": [0, %u], "
            "\"bbox\": [%.9g, %.9g, %.9g, %.9g, %.9g, %.9g], \"chunks\": %lu, "
            "\"material_groups\": %llu, \"seed\": %lu}\n",
-           (unsigned long long)w.total, (unsigned long)p.objects,
+           (unsigned long long)total, (unsigned long)p.objects,
            (unsigned long)p.objects, (unsigned long long)vertices, (unsigned long long)faces,
            (unsigned long long)vertices, (unsigned long)MATERIAL_COUNT,
            (unsigned long)MATERIAL_COUNT, (unsigned long)p.objects,
            (unsigned long long)p.objects * (POS_KEYS + ROT_KEYS + SCL_KEYS), FRAMES_END,
-           box.lo[0], box.lo[1], box.lo[2], box.hi[0], box.hi[1], box.hi[2], w.chunks,
+           box.lo[0], box.lo[1], box.lo[2], box.hi[0], box.hi[1], box.hi[2], o.chunks,
            (unsigned long long)groups, (unsigned long)p.seed);
     return 0;
 }

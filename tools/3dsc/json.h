@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
-/* JSON output shared by 3dsc and bench/gen3ds. */
+/* JSON output of 3dsc. */
 #ifndef LIB3DSC_TOOL_JSON_H
 #define LIB3DSC_TOOL_JSON_H
 
