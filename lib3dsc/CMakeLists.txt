@@ -9,6 +9,7 @@ set(LIB3DSC_CORE_SOURCES
   src/pull.c
   src/summary.c
   src/info.c
+  src/probe.c
   src/repair.c)
 set(LIB3DSC_SOURCES ${LIB3DSC_CORE_SOURCES})
 if(LIB3DSC_WITH_STDIO)

@@ -106,16 +106,6 @@ int lib3dsc_is_root_id(uint16_t id)
     return lib3dsc_chunk_allowed_in(id, 0);
 }
 
-int lib3dsc_is_root_header(const void *head, size_t size)
-{
-    const uint8_t *b = (const uint8_t *)head;
-    uint32_t length;
-    if (!b || size < 6)
-        return 0;
-    length = (uint32_t)b[2] | (uint32_t)b[3] << 8 | (uint32_t)b[4] << 16 | (uint32_t)b[5] << 24;
-    return lib3dsc_is_root_id((uint16_t)(b[0] | b[1] << 8)) && length >= 6;
-}
-
 int lib3dsc_start_allowed_in(uint16_t id, uint16_t parent_id)
 {
     const lib3dsc_chunk_info *info = lib3dsc_chunk_lookup(id);
