@@ -113,27 +113,6 @@ static void leaf(out *o, uint16_t id, const lib3dsc_value *v)
     lib3dsc_write_chunk(&o->w, id, v);
 }
 
-static void leaf_u16(out *o, uint16_t id, uint16_t x)
-{
-    lib3dsc_value v;
-    v.u16 = x;
-    leaf(o, id, &v);
-}
-
-static void leaf_u32(out *o, uint16_t id, uint32_t x)
-{
-    lib3dsc_value v;
-    v.u32 = x;
-    leaf(o, id, &v);
-}
-
-static void leaf_str(out *o, uint16_t id, const char *s)
-{
-    lib3dsc_value v;
-    v.str = s;
-    leaf(o, id, &v);
-}
-
 /* An array chunk's elements, handed to the writer a batch at a time. */
 #define BATCH 4096u
 typedef enum element_type { F32, U16, U32 } element_type;
@@ -292,16 +271,16 @@ static void write_material(out *o, const material *m)
     for (k = 0; k < 3; k++)
         ambient[k] = (uint8_t)(m->diffuse[k] / 3u);
     begin(o, LIB3DSC_CHUNK_MAT_ENTRY, NULL);
-    leaf_str(o, LIB3DSC_CHUNK_MAT_NAME, m->name);
+    leaf(o, LIB3DSC_CHUNK_MAT_NAME, &(lib3dsc_value){ .str = m->name });
     write_colour(o, LIB3DSC_CHUNK_MAT_AMBIENT, ambient);
     write_colour(o, LIB3DSC_CHUNK_MAT_DIFFUSE, m->diffuse);
     write_colour(o, LIB3DSC_CHUNK_MAT_SPECULAR, specular);
     begin(o, LIB3DSC_CHUNK_MAT_SHININESS, NULL);
-    leaf_u16(o, LIB3DSC_CHUNK_INT_PERCENTAGE, m->shininess);
+    leaf(o, LIB3DSC_CHUNK_INT_PERCENTAGE, &(lib3dsc_value){ .u16 = m->shininess });
     end(o);
     begin(o, LIB3DSC_CHUNK_MAT_TEXMAP, NULL);
-    leaf_u16(o, LIB3DSC_CHUNK_INT_PERCENTAGE, 100); /* map strength */
-    leaf_str(o, LIB3DSC_CHUNK_MAT_MAPNAME, m->map);
+    leaf(o, LIB3DSC_CHUNK_INT_PERCENTAGE, &(lib3dsc_value){ .u16 = 100 }); /* map strength */
+    leaf(o, LIB3DSC_CHUNK_MAT_MAPNAME, &(lib3dsc_value){ .str = m->map });
     end(o);
     end(o);
 }
@@ -443,7 +422,7 @@ static void write_node(out *o, uint32_t index)
     pos[1][2] = 1.0f + (float)(index % 7u) * 0.5f;
     object_name(index, name);
     begin(o, LIB3DSC_CHUNK_OBJECT_NODE_TAG, NULL);
-    leaf_u16(o, LIB3DSC_CHUNK_NODE_ID, (uint16_t)index);
+    leaf(o, LIB3DSC_CHUNK_NODE_ID, &(lib3dsc_value){ .u16 = (uint16_t)index });
     v.node_hdr.name = name;
     v.node_hdr.flags1 = v.node_hdr.flags2 = 0;
     v.node_hdr.parent = 0xFFFF;
@@ -463,11 +442,10 @@ static void write_file(out *o, const params *p, bbox *box)
     uint32_t i;
     lib3dsc_value v;
     begin(o, LIB3DSC_CHUNK_M3DMAGIC, NULL);
-    leaf_u32(o, LIB3DSC_CHUNK_M3D_VERSION, 3);
+    leaf(o, LIB3DSC_CHUNK_M3D_VERSION, &(lib3dsc_value){ .u32 = 3 });
     begin(o, LIB3DSC_CHUNK_MDATA, NULL);
-    leaf_u32(o, LIB3DSC_CHUNK_MESH_VERSION, 3);
-    v.f32 = 1.0f;
-    leaf(o, LIB3DSC_CHUNK_MASTER_SCALE, &v);
+    leaf(o, LIB3DSC_CHUNK_MESH_VERSION, &(lib3dsc_value){ .u32 = 3 });
+    leaf(o, LIB3DSC_CHUNK_MASTER_SCALE, &(lib3dsc_value){ .f32 = 1.0f });
     for (i = 0; i < MATERIAL_COUNT; i++)
         write_material(o, &materials[i]);
     for (i = 0; i < p->objects; i++)
