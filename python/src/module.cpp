@@ -50,8 +50,9 @@ NB_MODULE(_lib3dsc, m)
 {
     m.doc() = "lib3dsc's native module: use the lib3dsc package, not this.";
     // the package's version: the core's, compiled in
-    m.attr("__version__") = std::to_string(LIB3DSC_VERSION_MAJOR) + "." + std::to_string(LIB3DSC_VERSION_MINOR) +
-                            "." + std::to_string(LIB3DSC_VERSION_PATCH);
+    const std::string version = std::to_string(LIB3DSC_VERSION_MAJOR) + "." +
+                                std::to_string(LIB3DSC_VERSION_MINOR) + "." + std::to_string(LIB3DSC_VERSION_PATCH);
+    m.attr("__version__") = nb::str(version.c_str());
     lib3dsc_py::add_read(m);
     lib3dsc_py::add_inspect(m);
     lib3dsc_py::add_write(m);
