@@ -131,6 +131,19 @@ static void begin(lib3dsc_info *in, const lib3dsc_chunk *c)
     }
 }
 
+/* The segment and the current frame: kept without memory too. */
+static void keep_time(lib3dsc_info *in, const lib3dsc_chunk *c, const lib3dsc_value *v)
+{
+    if (c->id == LIB3DSC_CHUNK_KFSEG) {
+        in->has_segment_ = 1;
+        in->segment_start_ = v->kfseg.start;
+        in->segment_end_ = v->kfseg.end;
+    } else if (c->id == LIB3DSC_CHUNK_KFCURTIME) {
+        in->has_current_frame = 1;
+        in->current_frame_raw = v->u32;
+    }
+}
+
 static void value(lib3dsc_info *in, const lib3dsc_chunk *c, const lib3dsc_value *v)
 {
     lib3dsc_info_mesh_ *m = in->mesh_count_ ? &in->meshes_[in->mesh_count_ - 1] : NULL;
@@ -145,15 +158,6 @@ static void value(lib3dsc_info *in, const lib3dsc_chunk *c, const lib3dsc_value 
             in->object_[k] = v->str[k];
         in->object_[k] = 0;
         break;
-    case LIB3DSC_CHUNK_KFSEG:
-        in->has_segment_ = 1;
-        in->segment_start_ = v->kfseg.start;
-        in->segment_end_ = v->kfseg.end;
-        break;
-    case LIB3DSC_CHUNK_KFCURTIME:
-        in->has_current_frame = 1;
-        in->current_frame_raw = v->u32;
-        break;
     case LIB3DSC_CHUNK_NODE_HDR:
         if (n && n->name_ == NO_NAME) {
             n->name_ = keep_text(in, v->node_hdr.name);
@@ -162,6 +166,7 @@ static void value(lib3dsc_info *in, const lib3dsc_chunk *c, const lib3dsc_value 
         }
         break;
     default:
+        keep_time(in, c, v);
         break;
     }
 }
@@ -221,6 +226,8 @@ lib3dsc_action lib3dsc_info_event(lib3dsc_info *in, const lib3dsc_event *ev)
         keep_warning(in, &ev->u.warning);
     if (!in->failed_)
         track(in, ev);
+    else if (ev->type == LIB3DSC_EV_VALUE)
+        keep_time(in, ev->chunk, &ev->u.value);
     return lib3dsc_summary_event(&in->summary, ev);
 }
 

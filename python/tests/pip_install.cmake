@@ -26,6 +26,11 @@ run("${WORK}/venv/bin/python" -c "import importlib.metadata as m\nprint(m.requir
 if(NOT out MATCHES "^\\['numpy'\\]")
   message(FATAL_ERROR "requirements: ${out}")
 endif()
+# the wheel's version (pyproject.toml's, read from lib3dsc.h) is the module's
+run("${WORK}/venv/bin/python" -c "import importlib.metadata as m, lib3dsc\nprint(m.version('lib3dsc') == lib3dsc.__version__, lib3dsc.__version__)")
+if(NOT out MATCHES "^True [0-9]+\\.[0-9]+\\.[0-9]+")
+  message(FATAL_ERROR "the package's version is not the module's: ${out}")
+endif()
 run("${WORK}/venv/bin/python" -c "import lib3dsc, os\nprint(sorted(os.listdir(os.path.dirname(lib3dsc.__file__))))")
 message(STATUS "installed: ${out}")
 if(out MATCHES "vtk|\\.a'|include")

@@ -879,7 +879,8 @@ typedef struct lib3dsc_info {
 } lib3dsc_info;
 
 /* Prepare in; grow (called with ctx) gives it memory.  grow may be NULL:
- * then the drawn counts are unknown and no texts are kept. */
+ * then the drawn counts are unknown and no texts are kept (the summary and
+ * the current frame need no memory). */
 LIB3DSC_API void lib3dsc_info_init(lib3dsc_info *in, lib3dsc_grow_fn grow, void *ctx);
 
 /* Add one event (it goes to the summary too).  Returns what
