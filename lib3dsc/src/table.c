@@ -234,6 +234,11 @@ int lib3dsc_chunk_allowed_in(uint16_t id, uint16_t parent_id)
     return info != NULL && lib3dsc__parent_ok(info->parents, parent_id);
 }
 
+int lib3dsc_is_root_id(uint16_t id)
+{
+    return lib3dsc_chunk_allowed_in(id, 0);
+}
+
 int lib3dsc_start_allowed_in(uint16_t id, uint16_t parent_id)
 {
     const lib3dsc_chunk_info *info = lib3dsc_chunk_lookup(id);
