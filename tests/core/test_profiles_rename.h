@@ -24,6 +24,7 @@
 #define lib3dsc_format_error TP_CAT(TEST_PROFILES_PREFIX, lib3dsc_format_error)
 #define lib3dsc_format_path TP_CAT(TEST_PROFILES_PREFIX, lib3dsc_format_path)
 #define lib3dsc_init TP_CAT(TEST_PROFILES_PREFIX, lib3dsc_init)
+#define lib3dsc_is_root_id TP_CAT(TEST_PROFILES_PREFIX, lib3dsc_is_root_id)
 #define lib3dsc_last_error TP_CAT(TEST_PROFILES_PREFIX, lib3dsc_last_error)
 #define lib3dsc_map_kind TP_CAT(TEST_PROFILES_PREFIX, lib3dsc_map_kind)
 #define lib3dsc_offset TP_CAT(TEST_PROFILES_PREFIX, lib3dsc_offset)
