@@ -2,25 +2,7 @@
 # the firmware example), freestanding, size-optimised.
 #   cmake -B build/cm4 -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/arm-none-eabi-cortex-m4.cmake \
 #         -DCMAKE_BUILD_TYPE=MinSizeRel
-set(CMAKE_SYSTEM_NAME Generic)
-set(CMAKE_SYSTEM_PROCESSOR arm)
-
-set(CMAKE_C_COMPILER arm-none-eabi-gcc)
-set(CMAKE_AR arm-none-eabi-ar CACHE FILEPATH "")
-set(CMAKE_RANLIB arm-none-eabi-ranlib CACHE FILEPATH "")
-# No C library to link a test program against: probe by compiling only.
-set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
-
-set(CMAKE_C_FLAGS_INIT "-mcpu=cortex-m4 -mthumb -ffreestanding -ffunction-sections -fdata-sections")
-set(CMAKE_EXE_LINKER_FLAGS_INIT "-nostdlib -Wl,--gc-sections")
-
-# A microcontroller has no files: no stdio helpers, no tool, no host tests.
-set(LIB3DSC_WITH_STDIO OFF CACHE BOOL "")
-set(LIB3DSC_BUILD_TOOLS OFF CACHE BOOL "")
-set(LIB3DSC_BUILD_TESTS OFF CACHE BOOL "")
+set(LIB3DSC_ARM_CPU cortex-m4)
 # the board of the firmware example: an STM32F4 (QEMU netduinoplus2)
-set(LIB3DSC_FIRMWARE_CORE cm4 CACHE STRING "")
-
-set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
-set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
-set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
+set(LIB3DSC_ARM_FIRMWARE_CORE cm4)
+include(${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi.cmake)
