@@ -19,14 +19,14 @@ find_package(nanobind CONFIG REQUIRED)
 
 # drawn.c: the drawn counts of `3dsc info`, the same source, for lib3dsc.info().
 nanobind_add_module(lib3dsc_python NB_STATIC
-  src/module.cpp src/read.cpp src/drawn_scene.cpp src/inspect.cpp src/write.cpp src/textures.cpp
+  src/module.cpp src/read.cpp src/drawn_scene.cpp src/inspect.cpp src/write.cpp src/textures.cpp src/keyframer.cpp
   ${PROJECT_SOURCE_DIR}/tools/3dsc/drawn.c)
 set_target_properties(lib3dsc_python PROPERTIES OUTPUT_NAME _lib3dsc CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_include_directories(lib3dsc_python PRIVATE ${PROJECT_SOURCE_DIR}/tools/3dsc)
 target_link_libraries(lib3dsc_python PRIVATE lib3dsc::cxx lib3dsc::core)
 target_compile_options(lib3dsc_python PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${LIB3DSC_CXX_WARNINGS}>)
 
-set(lib3dsc_py_files __init__.py __init__.pyi _lib3dsc.pyi _scene.py meshio.py trimesh.py py.typed)
+set(lib3dsc_py_files __init__.py __init__.pyi _lib3dsc.pyi _scene.py meshio.py trimesh.py keyframer.py shading.py py.typed)
 if(SKBUILD)
   install(TARGETS lib3dsc_python LIBRARY DESTINATION lib3dsc COMPONENT python)
 else()

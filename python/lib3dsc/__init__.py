@@ -26,9 +26,11 @@ import numpy as np
 from . import _lib3dsc
 from ._scene import (Camera, Error, Light, Map, Material, Mesh, Node, ParseWarning, Scene, Track,
                      scene_from_dict)
+from .keyframer import Keyframer
+from .shading import smooth_normals, uv_transform
 
 __all__ = ["read", "info", "iter_chunks", "write", "find_texture", "Error", "ParseWarning", "Scene",
-           "Mesh", "Material", "Map", "Light", "Camera", "Node", "Track"]
+           "Mesh", "Material", "Map", "Light", "Camera", "Node", "Track", "Keyframer", "smooth_normals", "uv_transform"]
 __version__ = "0.1.0"
 
 Source = Union[str, "os.PathLike[str]", bytes, bytearray, memoryview, BinaryIO]
@@ -52,7 +54,8 @@ def read(source: Source, *, strict: bool = False, placement: str = "keyframer",
         included, hidden ones left out; "as_stored": each mesh once, its
         vertices as the file stores them.
     The GIL is released while the file is parsed.  Raises lib3dsc.Error
-    (with code, offset, chunk_path) for a file that cannot be read.
+    (with code, offset, chunk_path) for a file that cannot be read; in
+    lenient mode its `scene` is what was read before the damage.
     """
     if _is_path(source):
         d = _lib3dsc._read_path(os.fspath(source), strict, placement, frame)
@@ -60,7 +63,10 @@ def read(source: Source, *, strict: bool = False, placement: str = "keyframer",
         data = source.read() if hasattr(source, "read") else source
         d = _lib3dsc._read_bytes(bytes(data), strict, placement, frame)
     if d["error"] is not None:
-        raise Error.from_dict(d["error"])
+        err = Error.from_dict(d["error"])
+        if not strict:
+            err.scene = scene_from_dict(d, placement)   # what lenient reading kept
+        raise err
     scene = scene_from_dict(d, placement)
     for w in scene.warnings:
         _warnings.warn(w, ParseWarning, stacklevel=2)

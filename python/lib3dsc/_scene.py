@@ -11,8 +11,12 @@ class Error(ValueError):
     """A file lib3dsc cannot read (or a scene it cannot write).
 
     code: the core's status code (negative); offset: the byte offset where the
-    problem was found; chunk_path: the ids of the open chunks, root first.
+    problem was found; chunk_path: the ids of the open chunks, root first;
+    scene: from a lenient read, the Scene of what was read before the damage
+    (else None).
     """
+
+    scene: Optional["Scene"] = None
 
     def __init__(self, message: str, code: int = 0, offset: int = 0, chunk_path: Tuple[int, ...] = ()):
         super().__init__(message)
@@ -118,7 +122,11 @@ class Track:
     flags: int
     frames: np.ndarray          # (K,) uint32
     values: np.ndarray          # (K, 4) float32: see lib3dsc_key
-    morph_names: List[str]
+    morph_names: List[str]      # morph tracks: one per key
+    # per key: which of TCB/ease were stored (LIB3DSC_KEY_*), tension continuity bias, ease_to ease_from
+    spline_flags: np.ndarray = field(default_factory=lambda: np.zeros(0, np.uint16))   # (K,) uint16
+    tcb: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), np.float32))      # (K, 3) float32
+    ease: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.float32))     # (K, 2) float32
 
 
 @dataclass

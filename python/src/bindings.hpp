@@ -24,6 +24,7 @@ void add_read(nanobind::module_ &m);      // read.cpp: _read_path, _read_bytes
 void add_inspect(nanobind::module_ &m);   // inspect.cpp: _info, _ChunkWalker
 void add_write(nanobind::module_ &m);     // write.cpp: _write
 void add_textures(nanobind::module_ &m);  // textures.cpp: _find_texture, _NO_MATERIAL_COLOR
+void add_keyframer(nanobind::module_ &m); // keyframer.cpp: _Keyframer, _smooth_normals
 
 }  // namespace lib3dsc_py
 

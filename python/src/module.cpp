@@ -52,4 +52,5 @@ NB_MODULE(_lib3dsc, m)
     lib3dsc_py::add_inspect(m);
     lib3dsc_py::add_write(m);
     lib3dsc_py::add_textures(m);
+    lib3dsc_py::add_keyframer(m);
 }

@@ -8,6 +8,7 @@
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 
+#include "arrays.hpp"
 #include "bindings.hpp"
 #include "drawn_scene.hpp"
 
@@ -15,25 +16,6 @@ namespace nb = nanobind;
 
 namespace lib3dsc_py {
 namespace {
-
-// A numpy array owning the vector's buffer (rows x cols, or rows alone).
-template <class T>
-nb::object array_of(std::vector<T> &&v, size_t cols)
-{
-    auto *held = new std::vector<T>(std::move(v));
-    if (held->empty())
-        held->reserve(1);   // a valid data pointer for a (0, cols) array
-    nb::capsule owner(held, [](void *p) noexcept { delete static_cast<std::vector<T> *>(p); });
-    const size_t rows = cols ? held->size() / cols : held->size();
-    const size_t shape[2] = {rows, cols};
-    return nb::ndarray<nb::numpy, T>(held->data(), cols ? 2 : 1, shape, owner).cast();
-}
-
-template <class T, size_t N>
-nb::object array_copy(const std::array<T, N> &a, size_t cols)
-{
-    return array_of(std::vector<T>(a.begin(), a.end()), cols);
-}
 
 nb::list str_list(const std::vector<std::string> &v)
 {
@@ -135,12 +117,17 @@ nb::dict camera_dict(const lib3dsc::Camera &c)
 nb::dict track_dict(const lib3dsc::Track &t)
 {
     std::vector<uint32_t> frames;
-    std::vector<float> values;
+    std::vector<float> values, tcb, ease;
+    std::vector<uint16_t> spline_flags;
     nb::list morph;
+    const bool morph_track = t.chunk_id == LIB3DSC_CHUNK_MORPH_TRACK_TAG;
     for (const lib3dsc::Key &k : t.keys) {
         frames.push_back(k.frame);
         values.insert(values.end(), k.value.begin(), k.value.end());
-        if (!k.morph_name.empty())
+        spline_flags.push_back(k.spline_flags);
+        tcb.insert(tcb.end(), {k.tension, k.continuity, k.bias});
+        ease.insert(ease.end(), {k.ease_to, k.ease_from});
+        if (morph_track || !k.morph_name.empty())
             morph.append(to_str(k.morph_name));
     }
     nb::dict d;
@@ -149,6 +136,9 @@ nb::dict track_dict(const lib3dsc::Track &t)
     d["frames"] = array_of(std::move(frames), 0);
     d["values"] = array_of(std::move(values), 4);
     d["morph_names"] = morph;
+    d["spline_flags"] = array_of(std::move(spline_flags), 0);
+    d["tcb"] = array_of(std::move(tcb), 3);
+    d["ease"] = array_of(std::move(ease), 2);
     return d;
 }
 

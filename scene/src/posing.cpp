@@ -2,6 +2,7 @@
 // Cameras and lights as the keyframer poses them (the rule is in posing.hpp).
 #include "lib3dsc/posing.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace lib3dsc {
@@ -84,6 +85,36 @@ PosedCamerasAndLights pose_cameras_and_lights(const Scene &scene, const CameraLi
             light.target = origin_of(*p);
     }
     return out;
+}
+
+Mat4 camera_frame(const Vec3 &position, const Vec3 &target, double roll_degrees)
+{
+    using V = std::array<double, 3>;
+    auto cross = [](const V &a, const V &b) {
+        return V{{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+    };
+    auto unit = [](V a) {
+        const double n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+        for (double &x : a)
+            x /= n;
+        return a;
+    };
+    V d{{double(target[0]) - position[0], double(target[1]) - position[1], double(target[2]) - position[2]}};
+    const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    const V forward = len > 0 ? V{{d[0] / len, d[1] / len, d[2] / len}} : V{{0, 0, -1}};
+    const bool vertical = len == 0 || std::abs(forward[2]) > 0.999999;
+    const V up0 = vertical ? V{{0, 1, 0}} : V{{0, 0, 1}};
+    const V right = unit(cross(forward, up0));
+    const V up = cross(right, forward);
+    const double a = roll_degrees * std::acos(-1.0) / 180.0, c = std::cos(a), s = std::sin(a);
+    // rolled by -roll about the view direction: up goes towards -right
+    V r, u;
+    for (int k = 0; k < 3; ++k) {
+        r[k] = right[k] * c + up[k] * s;
+        u[k] = up[k] * c - right[k] * s;
+    }
+    return {{r[0], u[0], -forward[0], double(position[0]), r[1], u[1], -forward[1], double(position[1]),
+             r[2], u[2], -forward[2], double(position[2]), 0, 0, 0, 1}};
 }
 
 }  // namespace lib3dsc

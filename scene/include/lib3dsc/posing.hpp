@@ -57,6 +57,14 @@ struct PosedCamerasAndLights {
 PosedCamerasAndLights pose_cameras_and_lights(const Scene &scene, const CameraLightNodes &nodes,
                                               const std::vector<NodePose> &poses);
 
+// The frame of a camera (or spotlight) at position looking at target: columns
+// right, up, backwards (the view direction negated), position, row-major as
+// Mat4.  Up is +Z (+Y when looking straight up or down); roll (degrees) turns
+// the up vector towards the camera's left, as lib3ds 1.3's
+// lib3ds_matrix_camera (the VTK importer's camera does the same).  A target
+// at the position looks down -Z.
+Mat4 camera_frame(const Vec3 &position, const Vec3 &target, double roll_degrees);
+
 }  // namespace lib3dsc
 
 #endif  // LIB3DSC_POSING_HPP
