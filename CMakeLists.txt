@@ -15,6 +15,7 @@ option(LIB3DSC_BUILD_OPENMESH "Build the OpenMesh IO module" OFF)
 option(LIB3DSC_BUILD_MESHLAB "Build the MeshLab 2020.09 IO plugin" OFF)
 option(LIB3DSC_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
 option(LIB3DSC_BUILD_PYTHON "Build the Python module lib3dsc (nanobind) and its tests" OFF)
+option(LIB3DSC_REQUIRE_BLENDER "Fail when Blender is missing for the add-on's tests (with LIB3DSC_BUILD_PYTHON)" OFF)
 option(LIB3DSC_BUILD_BENCH "Build the benchmark generator and peer harnesses" OFF)
 option(LIB3DSC_WITH_STDIO "Include the FILE*/path helpers (hosted builds)" ON)
 option(LIB3DSC_WERROR "Treat warnings as errors in the core" ON)
@@ -56,6 +57,9 @@ endif()
 
 if(LIB3DSC_BUILD_PYTHON)
   add_subdirectory(python)
+  if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
+    add_subdirectory(blender)   # the add-on's tests, on the package laid out above
+  endif()
 endif()
 
 if(LIB3DSC_BUILD_BENCH)

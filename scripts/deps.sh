@@ -25,8 +25,9 @@ for group in "$@"; do
     # MeshLab 2020.09 and what its IO plugin's build (headers via apt-get source) and tests need
     meshlab) pkgs+=(meshlab qtbase5-dev libqt5opengl5-dev libglew-dev libeigen3-dev dpkg-dev xz-utils xvfb xauth libgl1-mesa-dri) ;;
     # Debian's Blender (3.4) and the numpy the package needs in its Python (Blender does not
-    # pull it in); xvfb, xauth, libgl1-mesa-dri: the README's Workbench render
-    blender) pkgs+=(blender python3-numpy python3-pip xvfb xauth libgl1-mesa-dri) ;;
+    # pull it in); python3-venv, python3-dev, build-essential, cmake, ninja-build: blender/install.sh
+    # builds the package for Blender's Python; xvfb, xauth, libgl1-mesa-dri: the README's render
+    blender) pkgs+=(blender python3-numpy python3-venv python3-dev build-essential cmake ninja-build xvfb xauth libgl1-mesa-dri) ;;
     hardening) pkgs+=(clang llvm valgrind qemu-user gcc-s390x-linux-gnu g++-s390x-linux-gnu libc6-dev-s390x-cross gcc-arm-none-eabi binutils-arm-none-eabi) ;;
     # scripts/fresh-check.sh: a bare Debian root to run demo.sh and test.sh in (gpg, a
     # Recommends of mmdebstrap, lets it write the signed-by of the root's sources)

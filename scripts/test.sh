@@ -10,6 +10,7 @@ scripts/deps.sh vtk        # vtk3DSReader and 3dsc convert, main build only
 scripts/deps.sh paraview   # the ParaView plugin and its pvbatch/MPI/Xvfb tests, main build only
 scripts/deps.sh meshlab    # the MeshLab plugin and its meshlabserver/Xvfb tests, main build only
 scripts/deps.sh python     # the Python package: a venv from Debian's python3 with the pinned test packages
+scripts/deps.sh blender    # Blender and what blender/install.sh needs: the add-on's tests, main build only
 [ -x build/venv/bin/python ] || /usr/bin/python3 -m venv build/venv
 build/venv/bin/pip install -q -r python/requirements-test.txt
 scripts/deps.sh gltf       # node and npm for Khronos' glTF validator (test-only), pinned by its lock file
@@ -32,7 +33,7 @@ run_ctest() {
 step "gcc build and tests"
 cmake -S . -B build/test -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIB3DSC_BUILD_BENCH=ON -DLIB3DSC_REQUIRE_PEERS=ON \
   -DLIB3DSC_BUILD_OPENMESH=ON -DLIB3DSC_BUILD_VTK=ON -DLIB3DSC_BUILD_PARAVIEW=ON \
-  -DLIB3DSC_BUILD_MESHLAB=ON -DLIB3DSC_BUILD_PYTHON=ON
+  -DLIB3DSC_BUILD_MESHLAB=ON -DLIB3DSC_BUILD_PYTHON=ON -DLIB3DSC_REQUIRE_BLENDER=ON
 cmake --build build/test -j "$jobs"
 run_ctest "gcc" build/test --output-on-failure -j "$jobs"
 

@@ -1,0 +1,23 @@
+# The Blender add-on's headless tests, on the package this build lays out in
+# ${CMAKE_BINARY_DIR}/python (built for build/venv's Python: Debian's 3.11, the
+# one Debian's Blender embeds).  Not labelled `adapter`: no valgrind over Blender.
+find_program(LIB3DSC_BLENDER blender)
+if(NOT LIB3DSC_BLENDER)
+  if(LIB3DSC_REQUIRE_BLENDER)
+    message(FATAL_ERROR "Blender not found for the add-on's tests (Debian: scripts/deps.sh blender)")
+  endif()
+  message(STATUS "Blender not found: no blender:* tests")
+  return()
+endif()
+set(bl ${LIB3DSC_BLENDER} -b --factory-startup --python-exit-code 1 --python)
+add_test(NAME blender:import
+  COMMAND ${bl} ${CMAKE_CURRENT_SOURCE_DIR}/tests/import_data.py --
+          ${PROJECT_SOURCE_DIR}/data ${CMAKE_BINARY_DIR}/python ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(blender:import PROPERTIES TIMEOUT 900 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+# install.sh into folders of this build (pip builds the package from the tree:
+# the package registry or pip's cache), then a Blender with those preferences.
+set(user ${CMAKE_CURRENT_BINARY_DIR}/user)
+add_test(NAME blender:install
+  COMMAND sh -c "rm -rf '${user}' && '${CMAKE_CURRENT_SOURCE_DIR}/install.sh' '${LIB3DSC_BLENDER}' && '${LIB3DSC_BLENDER}' -b --python-exit-code 1 --python '${CMAKE_CURRENT_SOURCE_DIR}/tests/installed.py' -- '${PROJECT_SOURCE_DIR}/data/irrlicht/media/room.3ds' '${user}/scripts'")
+set_tests_properties(blender:install PROPERTIES TIMEOUT 1200 RUN_SERIAL ON
+  ENVIRONMENT "BLENDER_USER_SCRIPTS=${user}/scripts;BLENDER_USER_CONFIG=${user}/config;PYTHONDONTWRITEBYTECODE=1")

@@ -1,0 +1,81 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""File > Import > 3D Studio (.3ds, .prj) on lib3dsc (the Python package
+`lib3dsc`, which holds every format rule; this add-on only builds Blender
+data).  Export plugs in beside it: an ExportHelper operator in
+export_3ds.py added to OPERATORS and the export menu."""
+
+bl_info = {
+    "name": "3D Studio (.3ds) via lib3dsc",
+    "author": "the lib3dsc developers",
+    "version": (0, 1, 0),
+    "blender": (3, 4, 0),
+    "location": "File > Import > 3D Studio (.3ds, .prj)",
+    "description": "Import 3D Studio scenes with the keyframer's animation as lib3dsc evaluates it",
+    "category": "Import-Export",
+}
+
+import bpy
+from bpy.props import BoolProperty, EnumProperty, FloatProperty, StringProperty
+from bpy_extras.io_utils import ImportHelper, orientation_helper
+
+
+@orientation_helper(axis_forward="Y", axis_up="Z")
+class ImportLib3dsc(bpy.types.Operator, ImportHelper):
+    """Import a 3D Studio .3ds or .prj file (lib3dsc)"""
+    bl_idname = "import_scene.lib3dsc_3ds"
+    bl_label = "Import 3D Studio"
+    bl_options = {"REGISTER", "UNDO", "PRESET"}
+
+    filename_ext = ".3ds"
+    filter_glob: StringProperty(default="*.3ds;*.3DS;*.prj;*.PRJ", options={"HIDDEN"})
+
+    global_scale: FloatProperty(name="Scale", description="Scale the whole scene by this", default=1.0,
+                                min=1e-6, max=1e6, soft_min=0.001, soft_max=1000.0)
+    use_master_scale: BoolProperty(
+        name="Apply Master Scale",
+        description="Multiply by the file's MASTER_SCALE (the length of one 3D Studio unit)", default=False)
+    placement: EnumProperty(
+        name="Placement",
+        items=(("KEYFRAMER", "Keyframer", "Objects, hierarchy and animation as 3D Studio's keyframer plays them"),
+               ("AS_STORED", "As Stored", "Each mesh once, where the file stores it; no hierarchy, no animation")),
+        default="KEYFRAMER")
+    use_animation: BoolProperty(name="Animation",
+                                description="Key every node over the segment (else the segment start only)",
+                                default=True)
+    image_search_paths: StringProperty(
+        name="Image Search Paths",
+        description="Folders to look for texture files in after the model's own, separated by ';'", default="")
+
+    def execute(self, context):
+        from . import import_3ds
+        return import_3ds.load_operator(self, context, self.filepath, **self.as_keywords(
+            ignore=("filepath", "filter_glob", "check_existing")))
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        for prop in ("global_scale", "use_master_scale", "axis_forward", "axis_up", "placement", "use_animation",
+                     "image_search_paths"):
+            layout.prop(self, prop)
+
+
+def menu_import(self, context):
+    self.layout.operator(ImportLib3dsc.bl_idname, text="3D Studio (.3ds, .prj)")
+
+
+OPERATORS = (ImportLib3dsc,)
+MENUS = ((bpy.types.TOPBAR_MT_file_import, menu_import),)
+
+
+def register():
+    for cls in OPERATORS:
+        bpy.utils.register_class(cls)
+    for menu, func in MENUS:
+        menu.append(func)
+
+
+def unregister():
+    for menu, func in MENUS:
+        menu.remove(func)
+    for cls in reversed(OPERATORS):
+        bpy.utils.unregister_class(cls)

@@ -1,0 +1,195 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Headless: blender -b --factory-startup --python-exit-code 1 --python import_data.py --
+DATA PACKAGE_DIR ADDON_DIR [FILE...].
+
+Imports every file of DATA/expected.jsonl through File > Import's operator and
+checks it against lib3dsc itself: object, mesh, material, camera and light
+counts; every drawing's evaluated world-space vertices (Blender's depsgraph)
+at the segment start, middle and end against lib3dsc.read(frame=f) within
+1e-5 of the placed scene's diagonal (or a float32 step at its largest
+coordinate where that is more); hidden nodes hidden; instances sharing one
+mesh datablock.  Then a damaged file imports with a warning, and a file that
+is no 3DS file fails with lib3dsc's message, no traceback."""
+import json
+import os
+import sys
+import time
+import warnings
+
+argv = sys.argv[sys.argv.index("--") + 1:]
+DATA, PACKAGE, ADDON = argv[:3]
+sys.path[:0] = [PACKAGE, ADDON]
+
+import bpy  # noqa: E402
+import numpy as np  # noqa: E402
+
+import io_scene_3ds_lib3dsc  # noqa: E402
+import lib3dsc  # noqa: E402
+from io_scene_3ds_lib3dsc import import_3ds  # noqa: E402
+
+io_scene_3ds_lib3dsc.register()
+failures = []
+worst = {"ratio": 0.0, "file": None}
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(f"{current}: {what}")
+        print("FAIL", current, what, flush=True)
+
+
+def clear():
+    for coll in (bpy.data.objects, bpy.data.meshes, bpy.data.materials, bpy.data.cameras, bpy.data.lights,
+                 bpy.data.actions, bpy.data.images, bpy.data.shape_keys):
+        bpy.data.batch_remove(list(coll))
+
+
+def read(path, **kw):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", lib3dsc.ParseWarning)
+        return lib3dsc.read(path, **kw)
+
+
+def tolerance(placed):
+    pts = [m.points for m in placed.meshes if len(m.points)]
+    if not pts:
+        return 1.0, 1.0
+    p = np.concatenate(pts).astype(np.float64)
+    diag = float(np.linalg.norm(p.max(axis=0) - p.min(axis=0))) or 1.0
+    return max(1e-5 * diag, float(np.spacing(np.float32(np.abs(p).max())))), diag
+
+
+def world_vertices(obj, depsgraph):
+    ev = obj.evaluated_get(depsgraph)
+    me = ev.to_mesh()
+    co = np.empty(3 * len(me.vertices), dtype=np.float32)
+    me.vertices.foreach_get("co", co)
+    ev.to_mesh_clear()
+    m = np.array(ev.matrix_world, dtype=np.float64)
+    return co.reshape(-1, 3).astype(np.float64) @ m[:3, :3].T + m[:3, 3]
+
+
+def check_file(path):
+    stored = read(path, placement="as_stored")
+    kf = lib3dsc.Keyframer(stored)
+    clear()
+    check(bpy.ops.import_scene.lib3dsc_3ds(filepath=path) == {"FINISHED"}, "operator did not finish")
+    objs = list(bpy.data.objects)
+    by = {}
+    for o in objs:
+        for k in ("node", "mesh", "camera", "light"):
+            if "lib3dsc_" + k in o:
+                by[(k, o["lib3dsc_" + k])] = o
+    frames0 = [kf.frames[0]]
+    drawn = kf.drawn(frames0) if stored.nodes else None
+    n_mesh_objs = len(drawn.node) if drawn is not None else len(stored.meshes)
+    check(sum(o.type == "MESH" for o in objs) == n_mesh_objs, "mesh object count")
+    empties = sum(1 for i, n in enumerate(stored.nodes) if n.chunk_id == 0xB002
+                  and (drawn is None or i not in set(drawn.node.tolist())))
+    check(sum(o.type == "EMPTY" for o in objs) == empties, "empty count")
+    check(sum(o.type == "CAMERA" for o in objs) == len(stored.cameras), "camera count")
+    check(sum(o.type == "LIGHT" for o in objs) == len(stored.lights), "light count")
+    morphs = 0
+    if drawn is not None:
+        full = kf.drawn(range(int(kf.frames[0]), int(kf.frames[1]) + 1))
+        by_mesh = {}
+        for d, n in enumerate(full.node):
+            if n < 0:
+                continue
+            if len(set(full.mesh[:, d].tolist())) > 1:
+                morphs += 1
+                check(by[("node", int(n))].data.shape_keys is not None, "morph without shape keys")
+            else:
+                by_mesh.setdefault(int(full.node_mesh[d]), set()).add(by[("node", int(n))].data.name)
+        for m, names in by_mesh.items():
+            check(len(names) == 1, f"instances of mesh {m} do not share one datablock")
+    check(len(bpy.data.meshes) == len(stored.meshes) + morphs, "mesh datablock count")
+    no_material = any((m.face_material < 0).any() for m in stored.meshes)
+    check(len(bpy.data.materials) == len(stored.materials) + no_material, "material count")
+    # each stored mesh's datablock: its vertices, its faces less the degenerate ones
+    node_mesh = dict(zip(drawn.node.tolist(), drawn.node_mesh.tolist())) if drawn is not None else {}
+    for o in objs:
+        if o.type != "MESH":
+            continue
+        m = o["lib3dsc_mesh"] if "lib3dsc_mesh" in o else node_mesh[o["lib3dsc_node"]]
+        f = stored.meshes[m].faces
+        kept = int(((f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])).sum())
+        check(len(o.data.vertices) == len(stored.meshes[m].points), f"mesh {m} vertex count")
+        check(len(o.data.polygons) == kept, f"mesh {m} face count")
+    # placement at the segment start, middle and end
+    a, b = kf.frames
+    scene = bpy.context.scene
+    for f in sorted({a, float(np.floor((a + b) / 2)), b}):
+        scene.frame_set(int(f))
+        dg = bpy.context.evaluated_depsgraph_get()
+        placed = read(path, frame=f) if stored.nodes else stored
+        tol, diag = tolerance(placed)
+        for m in placed.meshes:
+            o = by.get(("node", m.node)) if m.node >= 0 else by.get(("mesh", m.mesh_index))
+            if o is None:
+                check(False, f"no object for node {m.node} mesh {m.mesh_index}")
+                continue
+            check(not o.hide_viewport, f"{o.name} hidden at {f}")
+            got = world_vertices(o, dg)
+            dev = float(np.abs(got - m.points).max(initial=0.0))
+            if dev / diag > worst["ratio"]:
+                worst.update(ratio=dev / diag, file=current, frame=f, object=o.name)
+            check(dev <= tol, f"{o.name} at frame {f}: {dev:.3g} off (tolerance {tol:.3g})")
+        if drawn is not None:
+            at = kf.drawn(f)
+            for d, n in enumerate(at.node):
+                if n >= 0 and at.hidden[0, d]:
+                    check(by[("node", int(n))].hide_viewport, f"node {n} not hidden at {f}")
+        cams, _lights = kf.views(f)
+        for c in range(len(stored.cameras)):
+            mw = np.array(by[("camera", c)].matrix_world)
+            check(np.abs(mw[:3, 3] - cams.position[0, c]).max() <= tol, f"camera {c} position at {f}")
+            check(np.abs(mw[:3, :3] - cams.frame[0, c, :3, :3]).max() <= 1e-5, f"camera {c} orientation at {f}")
+    return len(objs)
+
+
+rows = [json.loads(line) for line in open(os.path.join(DATA, "expected.jsonl"))]
+files = argv[3:] or [os.path.join(DATA, r["file"]) for r in rows]
+t0 = time.perf_counter()
+total = 0
+for current in files:
+    total += check_file(current)
+
+# a damaged file: what lenient reading keeps, with a warning naming the offset
+current = "invalid/assimp-history/pyramob@a8a1ca98.3DS"
+clear()
+rep = import_3ds.Reporter()
+objs = import_3ds.load(bpy.context, os.path.join(DATA, current), report=rep)
+meshes = [o for o in objs if o.type == "MESH"]
+check(len(meshes) == 1 and len(meshes[0].data.vertices) == 18876, "damaged file's mesh")
+check(any(level == "WARNING" and "offset 693758" in msg for level, msg in rep.items), "damaged file's warning")
+
+# not a 3DS file: the operator cancels with lib3dsc's message in the report list, no traceback
+current = "invalid/not-3ds/countries.prj"
+clear()
+
+
+class FakeOperator:
+    def __init__(self):
+        self.reports = []
+
+    def report(self, levels, message):
+        self.reports.append((levels, message))
+
+
+op = FakeOperator()
+check(import_3ds.load_operator(op, bpy.context, os.path.join(DATA, current)) == {"CANCELLED"}, "not cancelled")
+check(len(op.reports) == 1 and op.reports[0][0] == {"ERROR"} and "offset 0 (0x0)" in op.reports[0][1],
+      f"error report: {op.reports}")
+try:   # from a script, bpy.ops turns an operator's error report into a RuntimeError
+    bpy.ops.import_scene.lib3dsc_3ds(filepath=os.path.join(DATA, current))
+    check(False, "the operator reported no error")
+except RuntimeError as e:
+    check(str(e).startswith("Error: countries.prj: offset 0 (0x0): 4547:"), f"operator error: {e}")
+check(not bpy.data.objects, "objects made from a file that is no 3DS file")
+
+print(f"blender import: {len(files)} files, {total} objects, worst deviation {worst['ratio']:.3g} of the diagonal "
+      f"({worst.get('file')} frame {worst.get('frame')} {worst.get('object')}), {time.perf_counter() - t0:.1f} s")
+if failures:
+    print(f"{len(failures)} failures")
+    sys.exit(1)
