@@ -11,6 +11,10 @@ from . import _lib3dsc
 from ._scene import Map, Mesh
 
 
+# The colour of faces without a material (or with one named, never defined), 0..1.
+NO_MATERIAL_COLOR: Tuple[float, float, float] = tuple(c / 255.0 for c in _lib3dsc._NO_MATERIAL_COLOR)  # type: ignore
+
+
 @dataclass
 class SmoothNormals:
     """A mesh's smoothing-group normals: one normal per (vertex, group)."""
