@@ -30,6 +30,7 @@ from io_scene_3ds_lib3dsc import import_3ds  # noqa: E402
 io_scene_3ds_lib3dsc.register()
 failures = []
 worst = {"ratio": 0.0, "file": None}
+worst_diag = {"ratio": 0.0, "file": None}   # among files whose tolerance is 1e-5 of the diagonal
 
 
 def check(cond, what):
@@ -132,8 +133,9 @@ def check_file(path):
             check(not o.hide_viewport, f"{o.name} hidden at {f}")
             got = world_vertices(o, dg)
             dev = float(np.abs(got - m.points).max(initial=0.0))
-            if dev / diag > worst["ratio"]:
-                worst.update(ratio=dev / diag, file=current, frame=f, object=o.name)
+            for w in (worst, worst_diag) if tol == 1e-5 * diag else (worst,):
+                if dev / diag > w["ratio"]:
+                    w.update(ratio=dev / diag, file=current, frame=f, object=o.name)
             check(dev <= tol, f"{o.name} at frame {f}: {dev:.3g} off (tolerance {tol:.3g})")
         if drawn is not None:
             at = kf.drawn(f)
@@ -145,7 +147,36 @@ def check_file(path):
             mw = np.array(by[("camera", c)].matrix_world)
             check(np.abs(mw[:3, 3] - cams.position[0, c]).max() <= tol, f"camera {c} position at {f}")
             check(np.abs(mw[:3, :3] - cams.frame[0, c, :3, :3]).max() <= 1e-5, f"camera {c} orientation at {f}")
+    if os.path.relpath(path, DATA) in EVERY_FRAME:
+        check_every_frame(path, stored, kf, by)
     return len(objs)
+
+
+# animated files checked at every integer frame of the segment, not only three
+EVERY_FRAME = {"keyframed/PXLSHIP-animated.3DS", "secondreality/3DS/PASKA2.3DS", "secondreality/3DS/UUSALKU.3DS"}
+
+
+def check_every_frame(path, stored, kf, by):
+    a, b = int(kf.frames[0]), int(kf.frames[1])
+    frames = list(range(a, b + 1))
+    drawn = kf.drawn(frames)
+    tol, diag = tolerance(read(path))
+    scene = bpy.context.scene
+    worst_here = 0.0
+    for k, f in enumerate(frames):
+        scene.frame_set(f)
+        dg = bpy.context.evaluated_depsgraph_get()
+        for d, n in enumerate(drawn.node):
+            o = by[("node", int(n))] if n >= 0 else by[("mesh", int(drawn.mesh[k, d]))]
+            check(bool(o.hide_viewport) == bool(drawn.hidden[k, d]), f"{o.name} visibility at {f}")
+            if drawn.hidden[k, d]:
+                continue
+            p = stored.meshes[int(drawn.mesh[k, d])].points.astype(np.float64)
+            t = drawn.transform[k, d]
+            dev = float(np.abs(world_vertices(o, dg) - (p @ t[:3, :3].T + t[:3, 3])).max(initial=0.0))
+            worst_here = max(worst_here, dev / diag)
+            check(dev <= tol, f"{o.name} at frame {f}: {dev:.3g} off (tolerance {tol:.3g})")
+    print(f"{os.path.relpath(path, DATA)}: every frame {a}..{b}, worst {worst_here:.3g} of the diagonal", flush=True)
 
 
 rows = [json.loads(line) for line in open(os.path.join(DATA, "expected.jsonl"))]
@@ -189,7 +220,8 @@ except RuntimeError as e:
 check(not bpy.data.objects, "objects made from a file that is no 3DS file")
 
 print(f"blender import: {len(files)} files, {total} objects, worst deviation {worst['ratio']:.3g} of the diagonal "
-      f"({worst.get('file')} frame {worst.get('frame')} {worst.get('object')}), {time.perf_counter() - t0:.1f} s")
+      f"({worst.get('file')} frame {worst.get('frame')} {worst.get('object')}); where 1e-5 of the diagonal is above "
+      f"float32's step: {worst_diag['ratio']:.3g} ({worst_diag.get('file')}); {time.perf_counter() - t0:.1f} s")
 if failures:
     print(f"{len(failures)} failures")
     sys.exit(1)
