@@ -42,6 +42,12 @@ class ImportLib3dsc(bpy.types.Operator, ImportHelper):
     use_animation: BoolProperty(name="Animation",
                                 description="Key every node over the segment (else the segment start only)",
                                 default=True)
+    smoothing: EnumProperty(
+        name="Smoothing",
+        items=(("NORMALS", "Custom Normals", "Smoothing groups as custom split normals: 3D Studio's normals exactly"),
+               ("SHARP_EDGES", "Sharp Edges", "Edges between faces sharing no smoothing group sharp, Blender's "
+                "normals between (faster on large meshes)")),
+        default="NORMALS")
     image_search_paths: StringProperty(
         name="Image Search Paths",
         description="Folders to look for texture files in after the model's own, separated by ';'", default="")
@@ -55,7 +61,7 @@ class ImportLib3dsc(bpy.types.Operator, ImportHelper):
         layout = self.layout
         layout.use_property_split = True
         for prop in ("global_scale", "use_master_scale", "axis_forward", "axis_up", "placement", "use_animation",
-                     "image_search_paths"):
+                     "smoothing", "image_search_paths"):
             layout.prop(self, prop)
 
 

@@ -150,12 +150,13 @@ def make_material(mat, model_dir, search_path, report):
 
 # ---- meshes
 
-def make_mesh(name, mesh, local, materials, default_material):
+def make_mesh(name, mesh, local, materials, default_material, smoothing="NORMALS"):
     """A mesh datablock: the stored vertices through `local` (4x4), triangles with
     two or three equal corners left out (Blender polygons need distinct
     vertices), UVs, material slots and the smoothing groups as custom split
-    normals (exact 3D Studio normals; sharp edges would only approximate
-    groups that meet at a vertex).  Returns (datablock, faces kept)."""
+    normals ("NORMALS": the 3D Studio normals exactly) or as sharp edges
+    ("SHARP_EDGES": Blender's own angle-weighted normals between them, about
+    a second less per 65536-vertex mesh).  Returns (datablock, faces kept)."""
     pts = mesh.points.astype(np.float64) @ local[:3, :3].T + local[:3, 3]
     faces = mesh.faces
     keep = (faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) & (faces[:, 0] != faces[:, 2])
@@ -180,7 +181,18 @@ def make_mesh(name, mesh, local, materials, default_material):
         slot = np.searchsorted(np.asarray(used), fm).astype(np.int32)
         me.polygons.foreach_set("material_index", slot)
     me.update(calc_edges=True)
-    if nf:
+    if nf and smoothing == "SHARP_EDGES":
+        edges, sharp = lib3dsc.shading.sharp_edges(mesh)
+        ev = np.empty(2 * len(me.edges), dtype=np.int64)
+        me.edges.foreach_get("vertices", ev)
+        ev = np.sort(ev.reshape(-1, 2), axis=1)
+        n = max(len(mesh.points), 1)
+        at = np.searchsorted(edges[:, 0].astype(np.int64) * n + edges[:, 1], ev[:, 0] * n + ev[:, 1])
+        me.edges.foreach_set("use_edge_sharp", sharp[np.minimum(at, len(sharp) - 1)])
+        me.polygons.foreach_set("use_smooth", np.ones(nf, dtype=bool))
+        me.use_auto_smooth = True
+        me.auto_smooth_angle = math.pi
+    elif nf:
         sn = lib3dsc.smooth_normals(mesh)
         normals = sn.normals[sn.corners[keep]].reshape(-1, 3).astype(np.float64)
         normals = normals @ np.linalg.inv(local[:3, :3])   # inverse transpose, row vectors
@@ -315,7 +327,7 @@ def _unscaled(mats):
 
 
 def load(context, filepath, *, global_scale=1.0, use_master_scale=False, axis_forward="Y", axis_up="Z",
-         placement="KEYFRAMER", use_animation=True, image_search_paths="", report=None):
+         placement="KEYFRAMER", use_animation=True, smoothing="NORMALS", image_search_paths="", report=None):
     """Import filepath into context.scene's collection.  report(level, message).
     Returns the objects made.  Raises lib3dsc.Error for a file nothing can be read from."""
     report = report or Reporter()
@@ -372,7 +384,8 @@ def load(context, filepath, *, global_scale=1.0, use_master_scale=False, axis_fo
     def datablock(m):
         if m not in datablocks:
             local = kf.mesh_local(m) if m in drawn_meshes else stored_identity
-            datablocks[m] = make_mesh(scene.meshes[m].name, scene.meshes[m], local, materials, default_material)[0]
+            datablocks[m] = make_mesh(scene.meshes[m].name, scene.meshes[m], local, materials, default_material,
+                                      smoothing)[0]
             progress()
         return datablocks[m]
 

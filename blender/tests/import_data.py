@@ -186,6 +186,19 @@ total = 0
 for current in files:
     total += check_file(current)
 
+# Smoothing: Sharp Edges: each mesh's sharp edges are the package's
+current = "assimp/models/3DS/fels.3ds"
+clear()
+import_3ds.load(bpy.context, os.path.join(DATA, current), smoothing="SHARP_EDGES")
+for m in read(os.path.join(DATA, current), placement="as_stored").meshes:
+    me = bpy.data.meshes[m.name]
+    flags = np.zeros(len(me.edges), dtype=bool)
+    me.edges.foreach_get("use_edge_sharp", flags)
+    edges, sharp = lib3dsc.shading.sharp_edges(m)
+    check(len(me.edges) == len(edges) and int(flags.sum()) == int(sharp.sum()) > 0,
+          f"{m.name}: {int(flags.sum())} sharp edges of {len(me.edges)}, want {int(sharp.sum())} of {len(edges)}")
+    check(not me.has_custom_normals, f"{m.name}: custom normals with sharp edges")
+
 # a damaged file: what lenient reading keeps, with a warning naming the offset
 current = "invalid/assimp-history/pyramob@a8a1ca98.3DS"
 clear()

@@ -157,3 +157,25 @@ def test_damaged_file_keeps_what_was_read():
     with pytest.raises(lib3dsc.Error) as e:
         read_quiet(data_path("invalid/assimp-history/pyramob@a8a1ca98.3DS"), strict=True)
     assert e.value.scene is None
+
+
+@pytest.mark.parametrize("rel", ["secondreality/3DS/PASKA2.3DS", "misc-github/kjetilos_3ds-parser/stall.3ds",
+                                 "assimp/models/3DS/fels.3ds"])
+def test_sharp_edges_by_brute_force(rel):
+    s = read_quiet(data_path(rel), placement="as_stored")
+    sharp_total = 0
+    for m in s.meshes:
+        edges, sharp = lib3dsc.shading.sharp_edges(m)
+        faces_of = {}
+        for fi, f in enumerate(m.faces.tolist()):
+            for a, b in ((f[0], f[1]), (f[1], f[2]), (f[2], f[0])):
+                faces_of.setdefault((min(a, b), max(a, b)), []).append(int(m.smoothing[fi]))
+        assert [tuple(e) for e in edges.tolist()] == sorted(faces_of)
+        for e, flag in zip(edges.tolist(), sharp.tolist()):
+            masks = faces_of[tuple(e)]
+            shared = masks[0]
+            for x in masks[1:]:
+                shared &= x
+            assert flag == (len(masks) > 1 and (shared == 0 or min(masks) == 0))
+        sharp_total += int(sharp.sum())
+    assert sharp_total > 0
