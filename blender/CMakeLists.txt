@@ -21,3 +21,15 @@ add_test(NAME blender:install
   COMMAND sh -c "rm -rf '${user}' && '${CMAKE_CURRENT_SOURCE_DIR}/install.sh' '${LIB3DSC_BLENDER}' && '${LIB3DSC_BLENDER}' -b --python-exit-code 1 --python '${CMAKE_CURRENT_SOURCE_DIR}/tests/installed.py' -- '${PROJECT_SOURCE_DIR}/data/irrlicht/media/room.3ds' '${user}/scripts'")
 set_tests_properties(blender:install PROPERTIES TIMEOUT 1200 RUN_SERIAL ON
   ENVIRONMENT "BLENDER_USER_SCRIPTS=${user}/scripts;BLENDER_USER_CONFIG=${user}/config;PYTHONDONTWRITEBYTECODE=1")
+# Workbench needs an OpenGL context: under Xvfb.  blender/picture.png is this render.
+find_program(LIB3DSC_XVFB_RUN xvfb-run)
+if(LIB3DSC_XVFB_RUN)
+  add_test(NAME blender:render
+    COMMAND ${LIB3DSC_XVFB_RUN} -a ${bl} ${CMAKE_CURRENT_SOURCE_DIR}/tests/render.py --
+            ${CMAKE_BINARY_DIR}/python ${CMAKE_CURRENT_SOURCE_DIR}
+            ${PROJECT_SOURCE_DIR}/data/assimp/models/3DS/cube_with_diffuse_texture.3DS
+            ${CMAKE_CURRENT_BINARY_DIR}/picture.png)
+  set_tests_properties(blender:render PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+elseif(LIB3DSC_REQUIRE_BLENDER)
+  message(FATAL_ERROR "xvfb-run not found for blender:render (Debian: scripts/deps.sh blender)")
+endif()
