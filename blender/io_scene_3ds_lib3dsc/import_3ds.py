@@ -182,26 +182,30 @@ def make_mesh(name, mesh, local, materials, default_material, smoothing="NORMALS
         me.polygons.foreach_set("material_index", slot)
     me.update(calc_edges=True)
     if nf and smoothing == "SHARP_EDGES":
-        edges, sharp = lib3dsc.shading.sharp_edges(mesh)
-        ev = np.empty(2 * len(me.edges), dtype=np.int64)
-        me.edges.foreach_get("vertices", ev)
-        ev = np.sort(ev.reshape(-1, 2), axis=1)
-        n = max(len(mesh.points), 1)
-        at = np.searchsorted(edges[:, 0].astype(np.int64) * n + edges[:, 1], ev[:, 0] * n + ev[:, 1])
-        me.edges.foreach_set("use_edge_sharp", sharp[np.minimum(at, len(sharp) - 1)])
+        _edges, sharp, face_edges = lib3dsc.shading.sharp_edges(mesh)
+        loop_edge = np.empty(3 * nf, dtype=np.int32)
+        me.loops.foreach_get("edge_index", loop_edge)
+        flags = np.zeros(len(me.edges), dtype=bool)
+        flags[loop_edge] = sharp[face_edges[keep].ravel()]
+        me.edges.foreach_set("use_edge_sharp", flags)
         me.polygons.foreach_set("use_smooth", np.ones(nf, dtype=bool))
         me.use_auto_smooth = True
         me.auto_smooth_angle = math.pi
     elif nf:
         sn = lib3dsc.smooth_normals(mesh)
-        normals = sn.normals[sn.corners[keep]].reshape(-1, 3).astype(np.float64)
+        # one normal per vertex when no vertex splits: Blender takes those at half the cost
+        per_vertex = len(sn.normals) == len(pts)
+        normals = (sn.normals if per_vertex else sn.normals[sn.corners[keep]].reshape(-1, 3)).astype(np.float64)
         normals = normals @ np.linalg.inv(local[:3, :3])   # inverse transpose, row vectors
         length = np.linalg.norm(normals, axis=1)
         normals[length > 0] /= length[length > 0, None]
         me.polygons.foreach_set("use_smooth", np.ones(nf, dtype=bool))
         me.use_auto_smooth = True
         me.auto_smooth_angle = math.pi
-        me.normals_split_custom_set(normals.astype(np.float32))
+        if per_vertex:
+            me.normals_split_custom_set_from_vertices(normals.astype(np.float32))
+        else:
+            me.normals_split_custom_set(normals.astype(np.float32))
     return me, int(keep.sum())
 
 
@@ -447,7 +451,7 @@ def load(context, filepath, *, global_scale=1.0, use_master_scale=False, axis_fo
     make_views(scene, views, frames if kf is not None else [views.frames[0]], C, s, link, progress)
     if kf is not None:
         context.scene.frame_start, context.scene.frame_end = frames[0], frames[-1]
-        context.scene.frame_set(frames[0])
+        context.scene.frame_current = frames[0]   # no frame_set: Blender evaluates when it draws
     wm.progress_end()
     return objects
 

@@ -186,6 +186,35 @@ total = 0
 for current in files:
     total += check_file(current)
 
+# Custom Normals: each datablock's split normals are the package's smoothing normals
+# within 0.02: Blender merges the custom normals of a fan that differ by less than
+# acos(1 - 1e-4) = 0.014 rad (LNOR_SPACE_TRIGO_THRESHOLD); fels.3ds splits vertices, room.3ds not
+for current in ("assimp/models/3DS/fels.3ds", "irrlicht/media/room.3ds"):
+    clear()
+    path = os.path.join(DATA, current)
+    import_3ds.load(bpy.context, path)
+    stored = read(path, placement="as_stored")
+    kf = lib3dsc.Keyframer(stored)
+    drawn = kf.drawn(kf.frames[0])
+    node_mesh = dict(zip(drawn.node.tolist(), drawn.node_mesh.tolist()))
+    for o in bpy.data.objects:
+        if o.type != "MESH":
+            continue
+        m = o["lib3dsc_mesh"] if "lib3dsc_mesh" in o else node_mesh[o["lib3dsc_node"]]
+        mesh = stored.meshes[m]
+        local = kf.mesh_local(m) if "lib3dsc_node" in o else np.eye(4)
+        sn = lib3dsc.smooth_normals(mesh)
+        want = sn.normals[sn.corners].reshape(-1, 3).astype(np.float64) @ np.linalg.inv(local[:3, :3])
+        want /= np.maximum(np.linalg.norm(want, axis=1), 1e-30)[:, None]
+        o.data.calc_normals_split()
+        got = np.empty(3 * len(o.data.loops), dtype=np.float32)
+        o.data.loops.foreach_get("normal", got)
+        check(o.data.has_custom_normals and len(got) == want.size, f"{o.name}: custom normals")
+        if len(got) == want.size:
+            check(np.abs(got.reshape(-1, 3) - want).max() < 0.02, f"{o.name}: normals off by "
+                  f"{np.abs(got.reshape(-1, 3) - want).max():.3g}")
+    print(f"{current}: custom normals checked", flush=True)
+
 # Smoothing: Sharp Edges: each mesh's sharp edges are the package's
 current = "assimp/models/3DS/fels.3ds"
 clear()
@@ -194,7 +223,7 @@ for m in read(os.path.join(DATA, current), placement="as_stored").meshes:
     me = bpy.data.meshes[m.name]
     flags = np.zeros(len(me.edges), dtype=bool)
     me.edges.foreach_get("use_edge_sharp", flags)
-    edges, sharp = lib3dsc.shading.sharp_edges(m)
+    edges, sharp, _ = lib3dsc.shading.sharp_edges(m)
     check(len(me.edges) == len(edges) and int(flags.sum()) == int(sharp.sum()) > 0,
           f"{m.name}: {int(flags.sum())} sharp edges of {len(me.edges)}, want {int(sharp.sum())} of {len(edges)}")
     check(not me.has_custom_normals, f"{m.name}: custom normals with sharp edges")

@@ -41,25 +41,27 @@ def uv_transform(map: Map) -> Tuple[float, float, float, float, float, float]:
     return _lib3dsc._map_uv_transform(map.u_scale, map.v_scale, map.u_offset, map.v_offset, map.rotation)
 
 
-def sharp_edges(mesh: Mesh) -> Tuple[np.ndarray, np.ndarray]:
-    """The mesh's edges (E, 2) uint32 (vertex pairs, smaller first, sorted) and
+def sharp_edges(mesh: Mesh) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The mesh's edges (E, 2) uint32 (vertex pairs, smaller first, sorted),
     whether each is sharp (E,) bool: its faces share no smoothing bit (every
-    face's mask ANDed), or one of them has mask 0; a border edge is not sharp.
+    face's mask ANDed), or one of them has mask 0 (a border edge is not), and
+    each face's edges (M, 3) int64 as indices into them (corner a-b, b-c, c-a).
     What a viewer that smooths across unsharp edges needs; it differs from
     smooth_normals only where groups meet at a vertex through other faces."""
     f = np.asarray(mesh.faces, dtype=np.int64)
     s = np.asarray(mesh.smoothing, dtype=np.uint32)
     if not len(f):
-        return np.zeros((0, 2), np.uint32), np.zeros(0, bool)
-    pairs = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
+        return np.zeros((0, 2), np.uint32), np.zeros(0, bool), np.zeros((0, 3), np.int64)
+    pairs = np.stack([f, np.roll(f, -1, axis=1)], axis=2).reshape(-1, 2)   # face-major: a-b, b-c, c-a
     pairs.sort(axis=1)
-    masks = np.tile(s, 3)
     key = pairs[:, 0] * (int(f.max()) + 1) + pairs[:, 1]
     order = np.argsort(key, kind="stable")
-    key, masks = key[order], masks[order]
-    start = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
+    skey, masks = key[order], np.repeat(s, 3)[order]
+    start = np.flatnonzero(np.r_[True, skey[1:] != skey[:-1]])
     shared = np.bitwise_and.reduceat(masks, start)
-    count = np.diff(np.r_[start, len(key)])
+    count = np.diff(np.r_[start, len(skey)])
     flat = np.minimum.reduceat(masks, start) == 0
+    face_edges = np.empty(len(key), np.int64)
+    face_edges[order] = np.cumsum(np.r_[True, skey[1:] != skey[:-1]]) - 1
     edges = pairs[order][start].astype(np.uint32)
-    return edges, (count > 1) & ((shared == 0) | flat)
+    return edges, (count > 1) & ((shared == 0) | flat), face_edges.reshape(-1, 3)

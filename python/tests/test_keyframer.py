@@ -165,12 +165,15 @@ def test_sharp_edges_by_brute_force(rel):
     s = read_quiet(data_path(rel), placement="as_stored")
     sharp_total = 0
     for m in s.meshes:
-        edges, sharp = lib3dsc.shading.sharp_edges(m)
+        edges, sharp, face_edges = lib3dsc.shading.sharp_edges(m)
         faces_of = {}
         for fi, f in enumerate(m.faces.tolist()):
             for a, b in ((f[0], f[1]), (f[1], f[2]), (f[2], f[0])):
                 faces_of.setdefault((min(a, b), max(a, b)), []).append(int(m.smoothing[fi]))
         assert [tuple(e) for e in edges.tolist()] == sorted(faces_of)
+        for f, fe in zip(m.faces.tolist(), face_edges.tolist()):
+            assert [sorted(edges[i].tolist()) for i in fe] == [sorted((f[0], f[1])), sorted((f[1], f[2])),
+                                                               sorted((f[2], f[0]))]
         for e, flag in zip(edges.tolist(), sharp.tolist()):
             masks = faces_of[tuple(e)]
             shared = masks[0]
