@@ -28,6 +28,8 @@ import lib3dsc  # noqa: E402
 from io_scene_3ds_lib3dsc import import_3ds  # noqa: E402
 
 io_scene_3ds_lib3dsc.register()
+warnings.simplefilter("ignore", lib3dsc.ParseWarning)   # the reports are checked, not the warnings
+read = lib3dsc.read
 failures = []
 worst = {"ratio": 0.0, "file": None}
 worst_diag = {"ratio": 0.0, "file": None}   # among files whose tolerance is 1e-5 of the diagonal
@@ -43,12 +45,6 @@ def clear():
     for coll in (bpy.data.objects, bpy.data.meshes, bpy.data.materials, bpy.data.cameras, bpy.data.lights,
                  bpy.data.actions, bpy.data.images, bpy.data.shape_keys):
         bpy.data.batch_remove(list(coll))
-
-
-def read(path, **kw):
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", lib3dsc.ParseWarning)
-        return lib3dsc.read(path, **kw)
 
 
 def tolerance(placed):

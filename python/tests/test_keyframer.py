@@ -3,19 +3,12 @@ middle and end gives the points lib3dsc.read(placement="keyframer", frame=f)
 gives (the scene layer's own placement), its transform splits into the node's
 object matrix times the mesh's local one, cameras sit at their nodes' origins;
 the tracks' TCB and ease values; smoothing normals; Error.scene."""
-import warnings
-
 import numpy as np
 import pytest
 
 import lib3dsc
 from conftest import by_file, data_path
-
-
-def read_quiet(source, **kw):
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", lib3dsc.ParseWarning)
-        return lib3dsc.read(source, **kw)
+from test_read import read_quiet
 
 
 def diagonal(scene):
