@@ -352,6 +352,8 @@ def load(context, filepath, *, global_scale=1.0, use_master_scale=False, axis_fo
         return obj
 
     materials = [make_material(m, model_dir, search, report) for m in scene.materials]
+    for i, bm in enumerate(materials):
+        bm["lib3dsc_material"] = i
     default = []
 
     def default_material():
@@ -372,12 +374,15 @@ def load(context, filepath, *, global_scale=1.0, use_master_scale=False, axis_fo
             report("WARNING", w)
     total = len(scene.meshes) + len(scene.nodes) + len(scene.cameras) + len(scene.lights)
     wm.progress_begin(0, max(total, 1))
+    workspace = context.workspace   # None in background mode
     step = 0
 
     def progress():
         nonlocal step
         step += 1
         wm.progress_update(step)
+        if workspace is not None:
+            workspace.status_text_set(f"Importing {os.path.basename(filepath)}: {step} of {total}")
 
     # Mesh datablocks: drawn meshes in their object space (shared by every node drawing them),
     # the rest as stored.
@@ -453,6 +458,8 @@ def load(context, filepath, *, global_scale=1.0, use_master_scale=False, axis_fo
         context.scene.frame_start, context.scene.frame_end = frames[0], frames[-1]
         context.scene.frame_current = frames[0]   # no frame_set: Blender evaluates when it draws
     wm.progress_end()
+    if workspace is not None:
+        workspace.status_text_set(None)
     return objects
 
 
@@ -522,4 +529,8 @@ def load_operator(op, context, filepath, **options):
     except lib3dsc.Error as e:
         op.report({"ERROR"}, f"{os.path.basename(filepath)}: {e}")
         return {"CANCELLED"}
+    finally:   # whatever stopped the import, the progress and status text go
+        context.window_manager.progress_end()
+        if context.workspace is not None:
+            context.workspace.status_text_set(None)
     return {"FINISHED"}

@@ -113,6 +113,7 @@ def check_file(path):
         kept = int(((f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])).sum())
         check(len(o.data.vertices) == len(stored.meshes[m].points), f"mesh {m} vertex count")
         check(len(o.data.polygons) == kept, f"mesh {m} face count")
+    check_materials(path, stored)
     # placement at the segment start, middle and end
     a, b = kf.frames
     scene = bpy.context.scene
@@ -138,11 +139,24 @@ def check_file(path):
             for d, n in enumerate(at.node):
                 if n >= 0 and at.hidden[0, d]:
                     check(by[("node", int(n))].hide_viewport, f"node {n} not hidden at {f}")
-        cams, _lights = kf.views(f)
+        cams, lights = kf.views(f)
         for c in range(len(stored.cameras)):
-            mw = np.array(by[("camera", c)].matrix_world)
+            o = by[("camera", c)]
+            mw = np.array(o.matrix_world)
             check(np.abs(mw[:3, 3] - cams.position[0, c]).max() <= tol, f"camera {c} position at {f}")
             check(np.abs(mw[:3, :3] - cams.frame[0, c, :3, :3]).max() <= 1e-5, f"camera {c} orientation at {f}")
+            check(o.data.sensor_fit == "HORIZONTAL" and abs(np.degrees(o.data.angle) - cams.fov[0, c]) < 1e-3,
+                  f"camera {c} field of view at {f}: {np.degrees(o.data.angle)} for {cams.fov[0, c]}")
+        for li, light in enumerate(stored.lights):
+            o = by[("light", li)]
+            mw = np.array(o.matrix_world)
+            check(np.abs(mw[:3, 3] - lights.position[0, li]).max() <= tol, f"light {li} position at {f}")
+            check(o.data.type == ("SPOT" if light.spot else "POINT"), f"light {li} type")
+            check(np.allclose(o.data.color, lights.color[0, li], atol=1e-6), f"light {li} colour at {f}")
+            if light.spot:
+                check(abs(o.data.spot_size - np.radians(np.clip(lights.falloff[0, li], 1, 180))) < 1e-5,
+                      f"light {li} spot size at {f}")
+                check(np.abs(mw[:3, :3] - lights.frame[0, li, :3, :3]).max() <= 1e-5, f"spot {li} direction at {f}")
     if os.path.relpath(path, DATA) in EVERY_FRAME:
         check_every_frame(path, stored, kf, by)
     return len(objs)
@@ -173,6 +187,44 @@ def check_every_frame(path, stored, kf, by):
             worst_here = max(worst_here, dev / diag)
             check(dev <= tol, f"{o.name} at frame {f}: {dev:.3g} off (tolerance {tol:.3g})")
     print(f"{os.path.relpath(path, DATA)}: every frame {a}..{b}, worst {worst_here:.3g} of the diagonal", flush=True)
+
+
+def check_materials(path, stored):
+    """Principled values as the materials say; maps found by the texture rule, their
+    Mapping node the map's uv_transform."""
+    for bm in bpy.data.materials:
+        if "lib3dsc_material" not in bm:
+            continue
+        mat = stored.materials[bm["lib3dsc_material"]]
+        bsdf = bm.node_tree.nodes["Principled BSDF"]
+        want = mat.diffuse if mat.defined else lib3dsc.shading.NO_MATERIAL_COLOR
+        if not bsdf.inputs["Base Color"].is_linked:
+            check(np.allclose(bsdf.inputs["Base Color"].default_value[:3], want, atol=1e-6), f"{mat.name}: colour")
+        check(abs(bsdf.inputs["Roughness"].default_value - (1 - mat.shininess)) < 1e-6, f"{mat.name}: roughness")
+        if not bsdf.inputs["Alpha"].is_linked:
+            check(abs(bsdf.inputs["Alpha"].default_value - (1 - mat.transparency)) < 1e-6, f"{mat.name}: alpha")
+        check(abs(bsdf.inputs["Emission Strength"].default_value - mat.self_illum) < 1e-6, f"{mat.name}: emission")
+        check(bm.use_backface_culling == (not mat.two_sided), f"{mat.name}: two-sided")
+        images = {os.path.realpath(bpy.path.abspath(n.image.filepath)) for n in bm.node_tree.nodes
+                  if n.type == "TEX_IMAGE"}
+        mappings = [n for n in bm.node_tree.nodes if n.type == "MAPPING"]
+        for mp in mat.maps:
+            if mp.kind != "texture1" or not mp.file_name:
+                continue
+            found = lib3dsc.find_texture(os.path.dirname(path), mp.file_name)
+            found = found and os.path.realpath(found)
+            check((found in images) == (found is not None), f"{mat.name}: texture {mp.file_name} ({found}, {images})")
+            if found is None:
+                continue
+            want_uv = np.array(lib3dsc.uv_transform(mp))
+            ok = False
+            for n in mappings:
+                a = n.inputs["Rotation"].default_value[2]
+                sx, sy = n.inputs["Scale"].default_value[:2]
+                lx, ly = n.inputs["Location"].default_value[:2]
+                got = np.array([np.cos(a) * sx, -np.sin(a) * sy, lx, np.sin(a) * sx, np.cos(a) * sy, ly])
+                ok = ok or np.abs(got - want_uv).max() < 1e-5
+            check(ok, f"{mat.name}: no Mapping node gives {want_uv}")
 
 
 rows = [json.loads(line) for line in open(os.path.join(DATA, "expected.jsonl"))]
