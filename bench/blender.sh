@@ -11,13 +11,16 @@ cd "$(dirname "$0")/.."
 build=$1 size=${2:-100} runs=${3:-3}
 out=bench/out/blender
 mkdir -p "$out"
-cc -O2 -o "$out/gen3ds" bench/gen3ds.c tools/3dsc/json.c -Itools/3dsc -lm
-"$out/gen3ds" --size-mb "$size" "$out/scene.3ds" >"$out/scene.json"
-[ -s "$out/scene.obj" ] && [ "$out/scene.obj" -nt "$out/scene.3ds" ] ||
-  /usr/bin/python3 bench/bench_blender.py obj "$build/python" "$out/scene.3ds" "$out/scene.obj"
+# the files are kept between runs (gen3ds is deterministic; writing the OBJ takes minutes)
+if [ ! -s "$out/scene-$size.3ds" ]; then
+  cc -O2 -o "$out/gen3ds" bench/gen3ds.c tools/3dsc/json.c -Itools/3dsc -lm
+  "$out/gen3ds" --size-mb "$size" "$out/scene-$size.3ds" >"$out/scene-$size.json"
+fi
+[ -s "$out/scene-$size.obj" ] && [ "$out/scene-$size.obj" -nt "$out/scene-$size.3ds" ] ||
+  /usr/bin/python3 bench/bench_blender.py obj "$build/python" "$out/scene-$size.3ds" "$out/scene-$size.obj"
 : >"$out/times.txt"
 for _ in $(seq "$runs"); do
-  for spec in "scene.3ds NORMALS" "scene.3ds SHARP_EDGES" "scene.obj"; do
+  for spec in "scene-$size.3ds NORMALS" "scene-$size.3ds SHARP_EDGES" "scene-$size.obj"; do
     # shellcheck disable=SC2086
     set -- $spec
     blender -b --factory-startup --python bench/bench_blender.py -- time "$build/python" blender "$out/$1" ${2:-} 2>&1 |

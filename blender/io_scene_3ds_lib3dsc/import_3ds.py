@@ -182,12 +182,13 @@ def make_mesh(name, mesh, local, materials, default_material, smoothing="NORMALS
         me.polygons.foreach_set("material_index", slot)
     me.update(calc_edges=True)
     if nf and smoothing == "SHARP_EDGES":
-        _edges, sharp, face_edges = lib3dsc.shading.sharp_edges(mesh)
-        loop_edge = np.empty(3 * nf, dtype=np.int32)
-        me.loops.foreach_get("edge_index", loop_edge)
-        flags = np.zeros(len(me.edges), dtype=bool)
-        flags[loop_edge] = sharp[face_edges[keep].ravel()]
-        me.edges.foreach_set("use_edge_sharp", flags)
+        sharp = lib3dsc.shading.sharp_face_edges(mesh)[keep]
+        if sharp.any():
+            loop_edge = np.empty(3 * nf, dtype=np.int32)
+            me.loops.foreach_get("edge_index", loop_edge)
+            flags = np.zeros(len(me.edges), dtype=bool)
+            flags[loop_edge] = sharp.ravel()
+            me.edges.foreach_set("use_edge_sharp", flags)
         me.polygons.foreach_set("use_smooth", np.ones(nf, dtype=bool))
         me.use_auto_smooth = True
         me.auto_smooth_angle = math.pi

@@ -65,3 +65,13 @@ def sharp_edges(mesh: Mesh) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
     face_edges[order] = np.cumsum(np.r_[True, skey[1:] != skey[:-1]]) - 1
     edges = pairs[order][start].astype(np.uint32)
     return edges, (count > 1) & ((shared == 0) | flat), face_edges.reshape(-1, 3)
+
+
+def sharp_face_edges(mesh: Mesh) -> np.ndarray:
+    """(M, 3) bool: whether each face's edge a-b, b-c, c-a is sharp, by sharp_edges'
+    rule; a mesh whose faces all share one nonzero mask has none (not sorted)."""
+    s = np.asarray(mesh.smoothing)
+    if len(s) and s[0] != 0 and np.all(s == s[0]):
+        return np.zeros((len(s), 3), bool)
+    _, sharp, face_edges = sharp_edges(mesh)
+    return sharp[face_edges]

@@ -174,4 +174,13 @@ def test_sharp_edges_by_brute_force(rel):
                 shared &= x
             assert flag == (len(masks) > 1 and (shared == 0 or min(masks) == 0))
         sharp_total += int(sharp.sum())
+        assert np.array_equal(lib3dsc.shading.sharp_face_edges(m), sharp[face_edges])
     assert sharp_total > 0
+
+
+def test_sharp_face_edges_of_one_group():
+    s = read_quiet(data_path("irrlicht/media/room.3ds"), placement="as_stored")
+    one = [m for m in s.meshes if len(m.faces) and m.smoothing[0] != 0 and np.all(m.smoothing == m.smoothing[0])]
+    assert one
+    for m in one:
+        assert not lib3dsc.shading.sharp_face_edges(m).any() and not lib3dsc.shading.sharp_edges(m)[1].any()
