@@ -234,6 +234,31 @@ total = 0
 for current in files:
     total += check_file(current)
 
+# Options: scale and axes on every vertex, animation off, placement as stored
+current = "keyframed/PXLSHIP-animated.3DS"
+path = os.path.join(DATA, current)
+stored = read(path, placement="as_stored")
+from bpy_extras.io_utils import axis_conversion  # noqa: E402
+conv = np.array(axis_conversion(from_forward="-Z", from_up="Y").to_4x4()) @ np.diag([2.5, 2.5, 2.5, 1])
+clear()
+import_3ds.load(bpy.context, path, global_scale=2.5, axis_forward="-Z", axis_up="Y", use_animation=False)
+check(not bpy.data.actions or all(not a.fcurves or all(len(fc.keyframe_points) <= 1 for fc in a.fcurves)
+                                  for a in bpy.data.actions), "keys with animation off")
+dg = bpy.context.evaluated_depsgraph_get()
+placed = read(path)
+tol, diag = tolerance(placed)
+for m in placed.meshes:
+    o = next(o for o in bpy.data.objects if o.get("lib3dsc_node") == m.node)
+    want = m.points.astype(np.float64) @ conv[:3, :3].T
+    check(np.abs(world_vertices(o, dg) - want).max() <= 2.5 * tol, f"{o.name}: scaled and turned")
+clear()
+import_3ds.load(bpy.context, path, placement="AS_STORED")
+got = sorted((o["lib3dsc_mesh"], o) for o in bpy.data.objects if o.type == "MESH")
+check([m for m, _ in got] == list(range(len(stored.meshes))) and not bpy.data.actions, "as stored: a mesh each")
+dg = bpy.context.evaluated_depsgraph_get()
+for m, o in got:
+    check(np.abs(world_vertices(o, dg) - stored.meshes[m].points).max() <= tol, f"{o.name}: as stored")
+
 # Custom Normals: each datablock's split normals are the package's smoothing normals
 # within 0.02: Blender merges the custom normals of a fan that differ by less than
 # acos(1 - 1e-4) = 0.014 rad (LNOR_SPACE_TRIGO_THRESHOLD); fels.3ds splits vertices, room.3ds not
