@@ -184,3 +184,22 @@ def test_sharp_face_edges_of_one_group():
     assert one
     for m in one:
         assert not lib3dsc.shading.sharp_face_edges(m).any() and not lib3dsc.shading.sharp_edges(m)[1].any()
+
+
+def test_camera_roll_turns_up_to_the_left():
+    # CameraRollAnim.3ds rolls its camera from 0 to -77 degrees: a negative roll turns
+    # the up vector towards the camera's right (lib3ds_matrix_camera's sense), by the roll
+    s = read_quiet(data_path("assimp/models/3DS/CameraRollAnim.3ds"), placement="as_stored")
+    cams, _ = lib3dsc.Keyframer(s).views(range(0, 301, 50))
+    rolled = 0
+    for k in range(len(cams.roll)):
+        fr, roll = cams.frame[k, 0], np.radians(cams.roll[k, 0])
+        forward = -fr[:3, 2]
+        right0 = np.cross(forward, [0, 0, 1])
+        right0 /= np.linalg.norm(right0)
+        up0 = np.cross(right0, forward)
+        up = fr[:3, 1]
+        assert np.dot(up, up0) == pytest.approx(np.cos(roll), abs=1e-9)
+        assert np.dot(up, -right0) == pytest.approx(np.sin(roll), abs=1e-9)
+        rolled += abs(roll) > 1
+    assert rolled >= 4
