@@ -96,12 +96,20 @@ lib3dsc::KeyframerNode node_of(nb::handle d)
     return n;
 }
 
+// What cameras and lights have alike: a name, a position and a target.
+template <class T>
+T placed_view(nb::handle d)
+{
+    T v;
+    v.name = get<std::string>(d, "name");
+    v.position = floats<3>(d, "position");
+    v.target = floats<3>(d, "target");
+    return v;
+}
+
 lib3dsc::Camera camera_of(nb::handle d)
 {
-    lib3dsc::Camera c;
-    c.name = get<std::string>(d, "name");
-    c.position = floats<3>(d, "position");
-    c.target = floats<3>(d, "target");
+    auto c = placed_view<lib3dsc::Camera>(d);
     c.roll = get<float>(d, "roll");
     c.lens = get<float>(d, "lens");
     c.near_range = get<float>(d, "near_range");
@@ -111,14 +119,11 @@ lib3dsc::Camera camera_of(nb::handle d)
 
 lib3dsc::Light light_of(nb::handle d)
 {
-    lib3dsc::Light l;
-    l.name = get<std::string>(d, "name");
-    l.position = floats<3>(d, "position");
+    auto l = placed_view<lib3dsc::Light>(d);
     l.color = floats<3>(d, "color");
     l.multiplier = get<float>(d, "multiplier");
     l.off = get<bool>(d, "off");
     l.spot = get<bool>(d, "spot");
-    l.target = floats<3>(d, "target");
     l.hotspot = get<float>(d, "hotspot");
     l.falloff = get<float>(d, "falloff");
     return l;
