@@ -16,12 +16,9 @@ import warnings
 
 import bpy
 import numpy as np
-from mathutils import Matrix
 
 import lib3dsc
 
-OBJECT_NODE, CAMERA_NODE, TARGET_NODE, LIGHT_NODE, L_TARGET_NODE, SPOT_NODE = (0xB002, 0xB003, 0xB004, 0xB005,
-                                                                               0xB006, 0xB007)
 LIGHT_WATTS = 1000.0          # Blender energy of a light of multiplier 1 (3DS lights have no physical unit)
 MAX_REPORTED_WARNINGS = 20
 
@@ -411,9 +408,9 @@ def load(context, filepath, *, global_scale=1.0, use_master_scale=False, axis_fo
         by_node = {int(n): d for d, n in enumerate(drawn.node) if n >= 0}
         for i, node in enumerate(scene.nodes):
             progress()
-            if node.chunk_id != OBJECT_NODE:
+            if not kf.object_nodes[i]:
                 continue       # cameras, lights and their targets: below, from the posed views
-            name = node.instance or node.name if node.name == "$$$DUMMY" else (
+            name = node.instance or node.name if kf.dummies[i] else (
                 f"{node.name}.{node.instance}" if node.instance else node.name)
             d = by_node.get(i)
             if d is None:

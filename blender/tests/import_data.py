@@ -81,7 +81,7 @@ def check_file(path):
     drawn = kf.drawn(frames0) if stored.nodes else None
     n_mesh_objs = len(drawn.node) if drawn is not None else len(stored.meshes)
     check(sum(o.type == "MESH" for o in objs) == n_mesh_objs, "mesh object count")
-    empties = sum(1 for i, n in enumerate(stored.nodes) if n.chunk_id == 0xB002
+    empties = sum(1 for i in range(len(stored.nodes)) if kf.object_nodes[i]
                   and (drawn is None or i not in set(drawn.node.tolist())))
     check(sum(o.type == "EMPTY" for o in objs) == empties, "empty count")
     check(sum(o.type == "CAMERA" for o in objs) == len(stored.cameras), "camera count")

@@ -109,6 +109,8 @@ class Keyframer:
         lights = [dict(vars(x), color=list(x.color)) for x in scene.lights]
         self._kf = _lib3dsc._Keyframer([_node(n) for n in scene.nodes], scene.frames, meshes, cams, lights)
         t = self._kf.tree()
+        self.object_nodes: np.ndarray = t["object_nodes"].astype(bool)   # (N,) an object node (meshes, dummies)
+        self.dummies: np.ndarray = t["dummies"].astype(bool)   # (N,) a $$$DUMMY node (draws nothing)
         self.parents: np.ndarray = t["parents"]           # (N,) node index of each node's parent, -1 root
         self.ids: np.ndarray = t["ids"]                   # (N,) NODE_ID, or the sequence number
         self.warnings: List[str] = t["warnings"]          # unknown parents, cycles, duplicate ids

@@ -177,6 +177,13 @@ public:
             ids.push_back(int32_t(tree_->node_id(i)));
         }
         nb::dict d;
+        std::vector<uint8_t> objects, dummies;
+        for (const lib3dsc::KeyframerNode &n : scene_.keyframer.nodes) {
+            objects.push_back(n.chunk_id == LIB3DSC_CHUNK_OBJECT_NODE_TAG);
+            dummies.push_back(n.is_dummy());
+        }
+        d["object_nodes"] = array_of(std::move(objects), 0);
+        d["dummies"] = array_of(std::move(dummies), 0);
         d["parents"] = array_of(std::move(parents), 0);
         d["ids"] = array_of(std::move(ids), 0);
         nb::list w;

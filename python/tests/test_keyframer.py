@@ -65,6 +65,8 @@ def test_views_at_their_nodes(row):
     s = read_quiet(data_path(row["file"]), placement="as_stored")
     kf = lib3dsc.Keyframer(s)
     frames = sample_frames(kf)
+    assert kf.object_nodes.tolist() == [n.chunk_id == 0xB002 for n in s.nodes]
+    assert kf.dummies.tolist() == [n.name == "$$$DUMMY" for n in s.nodes]
     cams, lights = kf.views(frames)
     nodes = kf.evaluate(frames)
     assert cams.position.shape == (3, len(s.cameras), 3) and lights.position.shape == (3, len(s.lights), 3)
