@@ -5,7 +5,7 @@
 // (lib3ds 1.3's evaluation at the segment start): the same drawn nodes,
 // vertices and faces, and bounds within 1e-5 of the drawn scene's diagonal.
 // Also the builder's Scene::keyframer against the core's summary, and
-// posing.hpp's cameras and lights on a hand-built keyframer.
+// posing.hpp's cameras and lights on a hand-built keyframer, and camera_frame.
 //
 //     test_scene_placement DATA_DIR
 #include <lib3dsc/lib3dsc_stdio.h>
@@ -430,6 +430,26 @@ void posing()
     t3::check(at.lights[1].position == Vec3{{0, 0, 5}}, "posing: Omni at its node");
 }
 
+// camera_frame: looking along +Y from the origin, unrolled: right +X, up +Z, backwards -Y;
+// a roll of 90 degrees turns up to the camera's left (-X); straight down: up +Y.
+void camera_frames()
+{
+    auto column = [](const Mat4 &m, int c) { return std::array<double, 3>{{m[c], m[4 + c], m[8 + c]}}; };
+    auto near3 = [](const std::array<double, 3> &a, const std::array<double, 3> &b) {
+        return std::abs(a[0] - b[0]) < 1e-12 && std::abs(a[1] - b[1]) < 1e-12 && std::abs(a[2] - b[2]) < 1e-12;
+    };
+    const Mat4 f = camera_frame(Vec3{{0, 0, 0}}, Vec3{{0, 5, 0}}, 0);
+    t3::check(near3(column(f, 0), {{1, 0, 0}}) && near3(column(f, 1), {{0, 0, 1}}) && near3(column(f, 2), {{0, -1, 0}}),
+              "camera_frame: right, up, backwards");
+    const Mat4 r = camera_frame(Vec3{{1, 2, 3}}, Vec3{{1, 7, 3}}, 90);
+    t3::check(near3(column(r, 1), {{-1, 0, 0}}) && near3(column(r, 0), {{0, 0, 1}}), "camera_frame: roll 90 turns up left");
+    t3::check(near3(column(r, 3), {{1, 2, 3}}) && r[15] == 1, "camera_frame: the position");
+    const Mat4 d = camera_frame(Vec3{{0, 0, 9}}, Vec3{{0, 0, 0}}, 0);
+    t3::check(near3(column(d, 1), {{0, 1, 0}}) && near3(column(d, 2), {{0, 0, 1}}), "camera_frame: straight down, Y up");
+    const Mat4 z = camera_frame(Vec3{{4, 4, 4}}, Vec3{{4, 4, 4}}, 0);
+    t3::check(near3(column(z, 2), {{0, 0, 1}}), "camera_frame: at its target, looking down -Z");
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -443,6 +463,7 @@ int main(int argc, char **argv)
     points_and_normals();
     formulas_bit_for_bit();
     posing();
+    camera_frames();
     reference(argv[1]);
     city(argv[1]);
     return t3::finish("test_scene_placement");
