@@ -13,6 +13,7 @@ import dataclasses
 import math
 import os
 import warnings
+from types import SimpleNamespace
 
 import bpy
 import numpy as np
@@ -328,6 +329,31 @@ def _unscaled(mats):
     return out
 
 
+SAMPLE_CHUNK = 512   # frames per call to the scene layer: a long segment is never held in full detail
+
+
+def sample(kf, frames):
+    """The node and drawing samples the import uses, in pieces of SAMPLE_CHUNK
+    frames, keeping only world, object and hidden (nodes) and the mesh drawn
+    (drawings), so memory stays at about 260 bytes per node and frame."""
+    keep_nodes, keep_drawn = {"world": [], "object": [], "hidden": []}, {"mesh": [], "hidden": []}
+    drawn = None
+    warnings_seen = []
+    for k in range(0, len(frames), SAMPLE_CHUNK):
+        part = frames[k:k + SAMPLE_CHUNK]
+        n = kf.evaluate(part)
+        for key, acc in keep_nodes.items():
+            acc.append(getattr(n, key))
+        drawn = kf.drawn(part)
+        for key, acc in keep_drawn.items():
+            acc.append(getattr(drawn, key))
+        warnings_seen += drawn.warnings
+    nodes = SimpleNamespace(**{key: np.concatenate(acc) for key, acc in keep_nodes.items()})
+    drawn = SimpleNamespace(node=drawn.node, node_mesh=drawn.node_mesh, warnings=warnings_seen,
+                            **{key: np.concatenate(acc) for key, acc in keep_drawn.items()})
+    return nodes, drawn
+
+
 def load(context, filepath, *, global_scale=1.0, use_master_scale=False, axis_forward="Y", axis_up="Z",
          placement="KEYFRAMER", use_animation=True, smoothing="NORMALS", image_search_paths="", report=None):
     """Import filepath into context.scene's collection.  report(level, message).
@@ -366,8 +392,7 @@ def load(context, filepath, *, global_scale=1.0, use_master_scale=False, axis_fo
             report("WARNING", w)
         start, end = int(kf.frames[0]), int(kf.frames[1])
         frames = list(range(start, max(end, start) + 1)) if use_animation else [start]
-        nodes = kf.evaluate(frames)
-        drawn = kf.drawn(frames)
+        nodes, drawn = sample(kf, frames)
         for w in sorted(set(drawn.warnings)):
             report("WARNING", w)
     total = len(scene.meshes) + len(scene.nodes) + len(scene.cameras) + len(scene.lights)
