@@ -216,10 +216,9 @@ def decompose(mats):
     loc = mats[:, :3, 3].copy()
     m3 = mats[:, :3, :3]
     scale = np.linalg.norm(m3, axis=1)
-    scale[scale == 0] = 1.0
     neg = np.linalg.det(m3) < 0
     scale[neg] *= -1.0
-    r = m3 / scale[:, None, :]
+    r = m3 / np.where(scale == 0, 1.0, scale)[:, None, :]   # a zero scale keeps 0: any rotation rebuilds it
     q = np.empty((len(mats), 4))
     tr = r[:, 0, 0] + r[:, 1, 1] + r[:, 2, 2]
     for k in range(len(mats)):
@@ -461,10 +460,13 @@ def load(context, filepath, *, global_scale=1.0, use_master_scale=False, axis_fo
         # through the parents array, so resolve each object's matrix on its own
         for i, obj in blender.items():
             p = int(kf.parents[i])
-            if p >= 0 and p in blender:
+            # a parent scaled to nothing at some frame cannot carry its child: world keys then
+            if p >= 0 and p in blender and np.all(np.abs(np.linalg.det(matrices[p][:, :3, :3])) > 1e-300):
                 obj.parent = blender[p]
                 basis = np.linalg.inv(matrices[p]) @ matrices[i]
             else:
+                if p >= 0 and p in blender:
+                    report("WARNING", f"'{obj.name}': its parent '{blender[p].name}' scales to zero, not parented")
                 basis = C[None] @ matrices[i]
             key_transform(obj, frames, basis)
         for m in range(len(scene.meshes)):

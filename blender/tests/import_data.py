@@ -301,6 +301,19 @@ for m in read(os.path.join(DATA, current), placement="as_stored").meshes:
           f"{m.name}: {int(flags.sum())} sharp edges of {len(me.edges)}, want {int(sharp.sum())} of {len(edges)}")
     check(not me.has_custom_normals, f"{m.name}: custom normals with sharp edges")
 
+# decompose: T R S matrices with a mirror, a zero scale, half and whole turns rebuild in Blender
+current = "decompose"
+from mathutils import Matrix, Quaternion, Vector  # noqa: E402
+mats = []
+for axis, angle, sc in (((0, 0, 1), 0.3, (1, 2, 3)), ((1, 1, 0), np.pi, (-1, 2, 0.5)), ((0, 1, 0), 2 * np.pi, (0, 1, 1)),
+                        ((1, 2, 3), -2.0, (2, 2, 2))):
+    m = Matrix.LocRotScale((1, -2, 3), Quaternion(Vector(axis).normalized(), angle), sc)
+    mats.append(np.array(m))
+loc, quat, scale = import_3ds.decompose(np.array(mats))
+for k, m in enumerate(mats):
+    back = np.array(Matrix.LocRotScale(loc[k], Quaternion(quat[k]), scale[k]))
+    check(np.abs(back - m).max() < 1e-6, f"matrix {k} rebuilt {np.abs(back - m).max():.3g} off")
+
 # a damaged file: what lenient reading keeps, with a warning naming the offset
 current = "invalid/assimp-history/pyramob@a8a1ca98.3DS"
 clear()
