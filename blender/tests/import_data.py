@@ -259,6 +259,20 @@ dg = bpy.context.evaluated_depsgraph_get()
 for m, o in got:
     check(np.abs(world_vertices(o, dg) - stored.meshes[m].points).max() <= tol, f"{o.name}: as stored")
 
+# Image Search Paths: the model alone in a folder finds its texture in the folder given
+current = "image search paths"
+import shutil  # noqa: E402
+import tempfile  # noqa: E402
+with tempfile.TemporaryDirectory() as alone:
+    model = shutil.copy(os.path.join(DATA, "assimp/models/3DS/cube_with_diffuse_texture.3DS"), alone)
+    for search, found in (("", False), (os.path.join(DATA, "assimp/models/3DS"), True)):
+        clear()
+        rep = import_3ds.Reporter()
+        import_3ds.load(bpy.context, model, image_search_paths=search, report=rep)
+        images = [img for img in bpy.data.images if img.filepath]
+        check(bool(images) == found, f"search path {search!r}: images {[i.filepath for i in images]}")
+        check(found or any("TEST.PNG" in msg for _, msg in rep.items), f"no warning for the missing texture: {rep.items}")
+
 # Custom Normals: each datablock's split normals are the package's smoothing normals
 # within 0.02: Blender merges the custom normals of a fan that differ by less than
 # acos(1 - 1e-4) = 0.014 rad (LNOR_SPACE_TRIGO_THRESHOLD); fels.3ds splits vertices, room.3ds not
