@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The Blender add-on's import against Blender's own OBJ importer (wm.obj_import,
 # C++) on the same geometry: a gen3ds file, and its drawn meshes written as OBJ
-# (v, vt, f).  Each import in a fresh `blender -b --factory-startup`, timed
+# (v, vt, f; and again with the smoothing normals as vn).  Each import in a fresh `blender -b --factory-startup`, timed
 # inside Blender around the operator; the kinds alternate, RUNS rounds, medians.
 #   bench/blender.sh BUILD [SIZE_MB] [RUNS]
 # BUILD: a tree configured with -DLIB3DSC_BUILD_PYTHON=ON (the package in BUILD/python).
@@ -18,9 +18,12 @@ if [ ! -s "$out/scene-$size.3ds" ]; then
 fi
 [ -s "$out/scene-$size.obj" ] && [ "$out/scene-$size.obj" -nt "$out/scene-$size.3ds" ] ||
   /usr/bin/python3 bench/bench_blender.py obj "$build/python" "$out/scene-$size.3ds" "$out/scene-$size.obj"
+# the same with each corner's smoothing normal (vn), which Blender's OBJ importer sets as custom normals
+[ -s "$out/scene-$size-normals.obj" ] && [ "$out/scene-$size-normals.obj" -nt "$out/scene-$size.3ds" ] ||
+  /usr/bin/python3 bench/bench_blender.py obj "$build/python" "$out/scene-$size.3ds" "$out/scene-$size-normals.obj" normals
 : >"$out/times.txt"
 for _ in $(seq "$runs"); do
-  for spec in "scene-$size.3ds NORMALS" "scene-$size.3ds SHARP_EDGES" "scene-$size.obj"; do
+  for spec in "scene-$size.3ds NORMALS" "scene-$size.3ds SHARP_EDGES" "scene-$size.obj" "scene-$size-normals.obj"; do
     # shellcheck disable=SC2086
     set -- $spec
     blender -b --factory-startup --python bench/bench_blender.py -- time "$build/python" blender "$out/$1" ${2:-} 2>&1 |
@@ -36,6 +39,6 @@ for line in open(sys.argv[1]):
 med = {k: statistics.median(v) for k, v in times.items()}
 print(f"{sys.argv[2]} MB: " + ", ".join(f"{k} {v:.2f} s" for k, v in med.items()))
 for k in med:
-    if k != "obj":
-        print(f"{k} / obj = {med[k] / med['obj']:.2f}")
+    if not k.startswith("obj"):
+        print(f"{k} / obj = {med[k] / med['obj']:.2f}, / obj-normals = {med[k] / med['obj-normals']:.2f}")
 PY
