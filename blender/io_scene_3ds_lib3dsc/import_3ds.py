@@ -476,9 +476,9 @@ def load(context, filepath, *, global_scale=1.0, use_master_scale=False, axis_fo
                 if scene.meshes[m].hidden:
                     obj.hide_set(True)
 
-    # cameras and lights as posed (as stored without a keyframer, or with placement as stored)
-    views = kf if kf is not None else lib3dsc.Keyframer(scene)
-    make_views(scene, views, frames if kf is not None else [views.frames[0]], C, s, link, progress)
+    # cameras and lights as posed; with placement as stored (or no keyframer) as stored
+    views = kf if kf is not None else lib3dsc.Keyframer(dataclasses.replace(scene, nodes=[]))
+    make_views(scene, views, frames if kf is not None else [0.0], C, s, link, progress)
     if kf is not None:
         context.scene.frame_start, context.scene.frame_end = frames[0], frames[-1]
         context.scene.frame_current = frames[0]   # no frame_set: Blender evaluates when it draws

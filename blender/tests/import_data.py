@@ -258,6 +258,15 @@ check([m for m, _ in got] == list(range(len(stored.meshes))) and not bpy.data.ac
 dg = bpy.context.evaluated_depsgraph_get()
 for m, o in got:
     check(np.abs(world_vertices(o, dg) - stored.meshes[m].points).max() <= tol, f"{o.name}: as stored")
+# as stored, cameras are where the file stores them (TargetCameraAnim.3ds's node has moved it at frame 0)
+current = "assimp/models/3DS/TargetCameraAnim.3ds"
+path = os.path.join(DATA, current)
+clear()
+import_3ds.load(bpy.context, path, placement="AS_STORED")
+bpy.context.view_layer.update()   # load() itself leaves matrix_world to the depsgraph, as operators do
+cams = [o for o in bpy.data.objects if "lib3dsc_camera" in o]
+check(len(cams) == 1 and np.allclose(cams[0].matrix_world.translation, read(path).cameras[0].position, atol=1e-4),
+      "camera as stored")
 
 # Image Search Paths: the model alone in a folder finds its texture in the folder given
 current = "image search paths"
