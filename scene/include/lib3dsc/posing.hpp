@@ -91,6 +91,14 @@ PosedLight pose_light(const Scene &scene, const CameraLightNodes &nodes, const s
 // for such a view (VTK's -Z, glTF's +Y) asks with that one.
 std::array<double, 3> view_up(const std::array<double, 3> &direction);
 
+// The frame of a camera (or spotlight) at position looking at target: columns
+// right, up, backwards (the view direction negated), position, row-major as
+// Mat4.  Up is view_up's; roll (degrees) turns
+// the up vector towards the camera's left, as lib3ds 1.3's
+// lib3ds_matrix_camera (the VTK importer's camera does the same).  A target
+// at the position looks down -Z.
+Mat4 camera_frame(const Vec3 &position, const Vec3 &target, double roll_degrees);
+
 }  // namespace lib3dsc
 
 #endif  // LIB3DSC_POSING_HPP
