@@ -19,7 +19,7 @@ set_tests_properties(blender:import PROPERTIES TIMEOUT 900 ENVIRONMENT "PYTHONDO
 set(user ${CMAKE_CURRENT_BINARY_DIR}/user)
 add_test(NAME blender:install
   COMMAND sh -c "rm -rf '${user}' && '${CMAKE_CURRENT_SOURCE_DIR}/install.sh' '${LIB3DSC_BLENDER}' && '${LIB3DSC_BLENDER}' -b --python-exit-code 1 --python '${CMAKE_CURRENT_SOURCE_DIR}/tests/installed.py' -- '${PROJECT_SOURCE_DIR}/data/irrlicht/media/room.3ds' '${user}/scripts'")
-set_tests_properties(blender:install PROPERTIES TIMEOUT 1200 RUN_SERIAL ON
+set_tests_properties(blender:install PROPERTIES TIMEOUT 1200
   ENVIRONMENT "BLENDER_USER_SCRIPTS=${user}/scripts;BLENDER_USER_CONFIG=${user}/config;PYTHONDONTWRITEBYTECODE=1")
 # Workbench needs an OpenGL context: under Xvfb.  blender/picture.png is this render.
 find_program(LIB3DSC_XVFB_RUN xvfb-run)
