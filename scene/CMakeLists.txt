@@ -7,7 +7,7 @@ enable_language(CXX)
 # posing of cameras and lights;
 # reading a share: the seekable file, the index pass, rank assignment, decoding chosen objects;
 # the string rule and the texture lookup rule every adapter follows.
-add_library(lib3dsc_cxx STATIC src/scene.cpp src/builder.cpp src/sources.cpp src/normals.cpp
+add_library(lib3dsc_cxx STATIC src/scene.cpp src/builder.cpp src/forms.cpp src/sources.cpp src/normals.cpp
   src/keyframer.cpp src/keyframer_tracks.cpp src/placement.cpp src/posing.cpp
   src/seekable_file.cpp src/index.cpp src/ranks.cpp src/objects.cpp
   src/text.cpp src/texture.cpp)

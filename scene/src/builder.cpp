@@ -2,6 +2,7 @@
 // The builder: the core's events into meshes, materials, lights, cameras and
 // keyframer nodes (the contract is in scene.hpp, the class in builder.hpp).
 #include "builder.hpp"
+#include "values.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -21,39 +22,9 @@ std::string format_error(const lib3dsc_error &e)
 namespace {
 constexpr size_t kMaxWarnings = 100;
 
-bool is_color(uint16_t id)
-{
-    return id == LIB3DSC_CHUNK_COLOR_F || id == LIB3DSC_CHUNK_COLOR_24 ||
-           id == LIB3DSC_CHUNK_LIN_COLOR_F || id == LIB3DSC_CHUNK_LIN_COLOR_24;
-}
-
 bool is_track(uint16_t id)
 {
     return id >= LIB3DSC_CHUNK_POS_TRACK_TAG && id <= LIB3DSC_CHUNK_HIDE_TRACK_TAG;
-}
-
-bool is_percent(uint16_t id)
-{
-    return id == LIB3DSC_CHUNK_INT_PERCENTAGE || id == LIB3DSC_CHUNK_FLOAT_PERCENTAGE ||
-           id == LIB3DSC_CHUNK_DOUBLE_PERCENTAGE;
-}
-
-Rgb to_rgb(uint16_t id, const lib3dsc_value &v)
-{
-    if (id == LIB3DSC_CHUNK_COLOR_F || id == LIB3DSC_CHUNK_LIN_COLOR_F)
-        return {{v.color_f[0], v.color_f[1], v.color_f[2]}};
-    return {{v.color_24[0] / 255.0f, v.color_24[1] / 255.0f, v.color_24[2] / 255.0f}};
-}
-
-// Writers disagree on the float form's range; above 1 it can only be 0..100.
-float to_fraction(uint16_t id, const lib3dsc_value &v)
-{
-    double x = id == LIB3DSC_CHUNK_INT_PERCENTAGE ? v.u16 / 100.0
-             : id == LIB3DSC_CHUNK_FLOAT_PERCENTAGE ? double(v.f32)
-             : v.f64;
-    if (id != LIB3DSC_CHUNK_INT_PERCENTAGE && x > 1.0)
-        x /= 100.0;
-    return float(x);
 }
 
 // Copy array elements [first, first+count) into dst (n per element), as far
@@ -84,13 +55,15 @@ lib3dsc_action SceneBuilder::on_event(void *user, const lib3dsc_event *ev)
 lib3dsc_action SceneBuilder::handle(const lib3dsc_event &ev)
 {
     switch (ev.type) {
-    case LIB3DSC_EV_BEGIN: begin(*ev.chunk); break;
-    case LIB3DSC_EV_END: end(*ev.chunk); break;
+    case LIB3DSC_EV_BEGIN: begin(*ev.chunk); form_begin(*ev.chunk); break;
+    case LIB3DSC_EV_END: form_end(*ev.chunk); end(*ev.chunk); break;
     case LIB3DSC_EV_VALUE: value(*ev.chunk, ev.u.value); break;
     case LIB3DSC_EV_ARRAY: array(*ev.chunk, ev.u.array); break;
     case LIB3DSC_EV_WARNING: note(format_error(ev.u.warning)); break;
     case LIB3DSC_EV_RAW: break;
     }
+    if (ev.type == LIB3DSC_EV_VALUE || ev.type == LIB3DSC_EV_ARRAY || ev.type == LIB3DSC_EV_RAW)
+        form_event(ev);
     return LIB3DSC_CONTINUE;
 }
 
@@ -105,7 +78,44 @@ void SceneBuilder::begin(const lib3dsc_chunk &c)
     case LIB3DSC_CHUNK_NAMED_OBJECT:
         object_name_.clear();
         object_hidden_ = false;
+        object_flags_ = ObjectFlags();
+        object_made_ = Made::none;
         break;
+    case LIB3DSC_CHUNK_OBJ_VIS_LOFTER: object_flags_.lofter_visible = true; break;
+    case LIB3DSC_CHUNK_OBJ_DOESNT_CAST: object_flags_.no_cast = true; break;
+    case LIB3DSC_CHUNK_OBJ_MATTE: object_flags_.matte = true; break;
+    case LIB3DSC_CHUNK_OBJ_FAST: object_flags_.fast = true; break;
+    case LIB3DSC_CHUNK_OBJ_PROCEDURAL: object_flags_.procedural = true; break;
+    case LIB3DSC_CHUNK_OBJ_FROZEN: object_flags_.frozen = true; break;
+    case LIB3DSC_CHUNK_OBJ_DONT_RCVSHADOW: object_flags_.no_receive = true; break;
+    case LIB3DSC_CHUNK_DL_ATTENUATE: light_.attenuate = true; break;
+    case LIB3DSC_CHUNK_DL_RAYSHADE: light_.ray_shade = true; break;
+    case LIB3DSC_CHUNK_DL_SHADOWED: light_.shadowed = true; break;
+    case LIB3DSC_CHUNK_DL_SEE_CONE: light_.see_cone = true; break;
+    case LIB3DSC_CHUNK_DL_SPOT_RECTANGULAR: light_.rectangular = true; break;
+    case LIB3DSC_CHUNK_DL_SPOT_OVERSHOOT: light_.overshoot = true; break;
+    case LIB3DSC_CHUNK_CAM_SEE_CONE: camera_.see_cone = true; break;
+    case LIB3DSC_CHUNK_MAT_SELF_ILLUM: material_.self_illum_flag = true; break;
+    case LIB3DSC_CHUNK_MAT_DECAL: material_.decal = true; break;
+    case LIB3DSC_CHUNK_MAT_ADDITIVE: material_.additive = true; break;
+    case LIB3DSC_CHUNK_MAT_WIRE: material_.wire = true; break;
+    case LIB3DSC_CHUNK_MAT_FACEMAP: material_.face_map = true; break;
+    case LIB3DSC_CHUNK_MAT_XPFALLIN: material_.falloff_in = true; break;
+    case LIB3DSC_CHUNK_MAT_PHONGSOFT: material_.soften = true; break;
+    case LIB3DSC_CHUNK_MAT_WIREABS: material_.wire_absolute = true; break;
+    case LIB3DSC_CHUNK_MAT_USE_XPFALL: material_.use_falloff = true; break;
+    case LIB3DSC_CHUNK_MAT_USE_REFBLUR: material_.use_blur = true; break;
+    case LIB3DSC_CHUNK_USE_BIT_MAP: scene_.background.use_bitmap = true; break;
+    case LIB3DSC_CHUNK_USE_SOLID_BGND: scene_.background.use_solid = true; break;
+    case LIB3DSC_CHUNK_USE_V_GRADIENT: scene_.background.use_gradient = true; break;
+    case LIB3DSC_CHUNK_SOLID_BGND: scene_.background.has_solid = true; break;
+    case LIB3DSC_CHUNK_AMBIENT_LIGHT: scene_.has_ambient = true; break;
+    case LIB3DSC_CHUNK_USE_FOG: scene_.atmosphere.use_fog = true; break;
+    case LIB3DSC_CHUNK_FOG_BGND: scene_.atmosphere.fog_background = true; break;
+    case LIB3DSC_CHUNK_USE_LAYER_FOG: scene_.atmosphere.use_layer_fog = true; break;
+    case LIB3DSC_CHUNK_USE_DISTANCE_CUE: scene_.atmosphere.use_distance_cue = true; break;
+    case LIB3DSC_CHUNK_DCUE_BGND: scene_.atmosphere.cue_background = true; break;
+    case LIB3DSC_CHUNK_RAYSHADE: scene_.shadows.ray_shade = true; break;
     case LIB3DSC_CHUNK_OBJ_HIDDEN:
         object_hidden_ = true;
         break;
@@ -165,18 +175,26 @@ void SceneBuilder::begin(const lib3dsc_chunk &c)
 void SceneBuilder::end(const lib3dsc_chunk &c)
 {
     switch (c.id) {
+    case LIB3DSC_CHUNK_NAMED_OBJECT:
+        if (c.parent_id == LIB3DSC_CHUNK_MDATA)
+            finish_object();
+        break;
     case LIB3DSC_CHUNK_N_TRI_OBJECT:
         if (in_mesh_)
             finish_mesh();
         break;
     case LIB3DSC_CHUNK_N_DIRECT_LIGHT:
-        if (in_light_)
+        if (in_light_) {
             scene_.lights.push_back(std::move(light_));
+            object_made_ = Made::light;
+        }
         in_light_ = false;
         break;
     case LIB3DSC_CHUNK_N_CAMERA:
-        if (in_camera_)
+        if (in_camera_) {
             scene_.cameras.push_back(std::move(camera_));
+            object_made_ = Made::camera;
+        }
         in_camera_ = false;
         break;
     case LIB3DSC_CHUNK_MAT_ENTRY:
@@ -211,11 +229,11 @@ void SceneBuilder::end(const lib3dsc_chunk &c)
 void SceneBuilder::value(const lib3dsc_chunk &c, const lib3dsc_value &v)
 {
     const uint16_t id = c.id;
-    if (is_color(id)) {
+    if (is_color_chunk(id)) {
         color(c, v);
         return;
     }
-    if (is_percent(id)) {
+    if (is_percent_chunk(id)) {
         percent(c, v);
         return;
     }
@@ -250,6 +268,86 @@ void SceneBuilder::value(const lib3dsc_chunk &c, const lib3dsc_value &v)
     case LIB3DSC_CHUNK_SMOOTH_GROUP:
         mesh_.has_smoothing = true;
         break;
+    case LIB3DSC_CHUNK_POINT_FLAG_ARRAY:
+        if (in_mesh_)
+            mesh_.point_flags.assign(v.count, 0);
+        break;
+    case LIB3DSC_CHUNK_MESH_COLOR:
+        if (in_mesh_) {
+            mesh_.has_color = true;
+            mesh_.color = v.u8;
+        }
+        break;
+    case LIB3DSC_CHUNK_DL_LOCAL_SHADOW2:
+        light_.has_local_shadow = true;
+        light_.shadow_bias = v.shadow.bias;
+        light_.shadow_filter = v.shadow.filter;
+        light_.shadow_map_size = v.shadow.size;
+        break;
+    case LIB3DSC_CHUNK_DL_SPOT_PROJECTOR: light_.projector = v.str; break;
+    case LIB3DSC_CHUNK_DL_EXCLUDE: light_.excludes.push_back(v.str); break;
+    case LIB3DSC_CHUNK_DL_SPOT_ROLL: light_.spot_roll = v.f32; break;
+    case LIB3DSC_CHUNK_DL_SPOT_ASPECT: light_.spot_aspect = v.f32; break;
+    case LIB3DSC_CHUNK_DL_RAY_BIAS: light_.ray_bias = v.f32; break;
+    case LIB3DSC_CHUNK_DL_INNER_RANGE: light_.inner_range = v.f32; break;
+    case LIB3DSC_CHUNK_DL_OUTER_RANGE: light_.outer_range = v.f32; break;
+    case LIB3DSC_CHUNK_MAT_WIRE_SIZE: material_.wire_size = v.f32; break;
+    case LIB3DSC_CHUNK_MAT_MAP_TEXBLUR: if (in_map_) map_.blur = v.f32; break;
+    case LIB3DSC_CHUNK_MAT_MAP_COL1: if (in_map_) std::copy(v.color_24, v.color_24 + 3, map_.tint_1.begin()); break;
+    case LIB3DSC_CHUNK_MAT_MAP_COL2: if (in_map_) std::copy(v.color_24, v.color_24 + 3, map_.tint_2.begin()); break;
+    case LIB3DSC_CHUNK_MAT_MAP_RCOL: if (in_map_) std::copy(v.color_24, v.color_24 + 3, map_.red_tint.begin()); break;
+    case LIB3DSC_CHUNK_MAT_MAP_GCOL: if (in_map_) std::copy(v.color_24, v.color_24 + 3, map_.green_tint.begin()); break;
+    case LIB3DSC_CHUNK_MAT_MAP_BCOL: if (in_map_) std::copy(v.color_24, v.color_24 + 3, map_.blue_tint.begin()); break;
+    case LIB3DSC_CHUNK_BIT_MAP: scene_.background.bitmap = v.str; break;
+    case LIB3DSC_CHUNK_V_GRADIENT:
+        scene_.background.has_gradient = true;
+        scene_.background.gradient_position = v.gradient;
+        break;
+    case LIB3DSC_CHUNK_FOG: {
+        Atmosphere &a = scene_.atmosphere;
+        a.has_fog = true;
+        a.fog_near_plane = v.fog.near_plane;
+        a.fog_near_density = v.fog.near_density;
+        a.fog_far_plane = v.fog.far_plane;
+        a.fog_far_density = v.fog.far_density;
+        break;
+    }
+    case LIB3DSC_CHUNK_LAYER_FOG: {
+        Atmosphere &a = scene_.atmosphere;
+        a.has_layer_fog = true;
+        a.layer_near_y = v.layer_fog.near_y;
+        a.layer_far_y = v.layer_fog.far_y;
+        a.layer_density = v.layer_fog.density;
+        a.layer_flags = v.layer_fog.flags;
+        break;
+    }
+    case LIB3DSC_CHUNK_DISTANCE_CUE: {
+        Atmosphere &a = scene_.atmosphere;
+        a.has_distance_cue = true;
+        a.cue_near_plane = v.dcue.near_plane;
+        a.cue_near_dim = v.dcue.near_dim;
+        a.cue_far_plane = v.dcue.far_plane;
+        a.cue_far_dim = v.dcue.far_dim;
+        break;
+    }
+    case LIB3DSC_CHUNK_LO_SHADOW_BIAS: scene_.shadows.low_bias = v.f32; break;
+    case LIB3DSC_CHUNK_HI_SHADOW_BIAS: scene_.shadows.high_bias = v.f32; break;
+    case LIB3DSC_CHUNK_SHADOW_MAP_SIZE: scene_.shadows.map_size = v.u16; break;
+    case LIB3DSC_CHUNK_SHADOW_SAMPLES: scene_.shadows.samples = v.u16; break;
+    case LIB3DSC_CHUNK_SHADOW_RANGE: scene_.shadows.range = v.u32; break;
+    case LIB3DSC_CHUNK_SHADOW_FILTER: scene_.shadows.filter = v.f32; break;
+    case LIB3DSC_CHUNK_RAY_BIAS: scene_.shadows.ray_bias = v.f32; break;
+    case LIB3DSC_CHUNK_O_CONSTS:
+        scene_.has_o_consts = true;
+        std::copy(v.vec, v.vec + 3, scene_.o_consts.begin());
+        break;
+    case LIB3DSC_CHUNK_KFHDR:
+        scene_.keyframer.has_header = true;
+        scene_.keyframer.header_revision = v.kfhdr.revision;
+        scene_.keyframer.header_name = v.kfhdr.name;
+        scene_.keyframer.header_length = v.kfhdr.anim_length;
+        break;
+    case LIB3DSC_CHUNK_MORPH_SMOOTH: if (in_node_) node_.morph_smooth = v.f32; break;
     case LIB3DSC_CHUNK_MESH_MATRIX:
         if (in_mesh_) {
             std::copy(v.matrix, v.matrix + 12, mesh_.matrix.begin());
@@ -273,6 +371,7 @@ void SceneBuilder::value(const lib3dsc_chunk &c, const lib3dsc_value &v)
         camera_.lens = v.camera.lens;
         break;
     case LIB3DSC_CHUNK_CAM_RANGES:
+        camera_.has_ranges = true;
         camera_.near_range = v.range[0];
         camera_.far_range = v.range[1];
         break;
@@ -310,8 +409,10 @@ void SceneBuilder::value(const lib3dsc_chunk &c, const lib3dsc_value &v)
         }
         break;
     default:
-        if (in_track_ && id == track_.chunk_id)
+        if (in_track_ && id == track_.chunk_id) {
             track_.flags = v.track.flags;
+            track_.header_words = {{v.track.unknown[0], v.track.unknown[1]}};
+        }
         break;
     }
 }
@@ -345,6 +446,9 @@ void SceneBuilder::percent(const lib3dsc_chunk &c, const lib3dsc_value &v)
     case LIB3DSC_CHUNK_MAT_SHIN2PCT: material_.shininess_strength = f; break;
     case LIB3DSC_CHUNK_MAT_TRANSPARENCY: material_.transparency = f; break;
     case LIB3DSC_CHUNK_MAT_SELF_ILPCT: material_.self_illum = f; break;
+    case LIB3DSC_CHUNK_MAT_SHIN3PCT: material_.shininess_3 = f; break;
+    case LIB3DSC_CHUNK_MAT_XPFALL: material_.transparency_falloff = f; break;
+    case LIB3DSC_CHUNK_MAT_REFBLUR: material_.reflection_blur = f; break;
     default:
         if (in_map_ && c.parent_id == map_.chunk_id)
             map_.amount = f;
@@ -379,6 +483,9 @@ void SceneBuilder::array(const lib3dsc_chunk &c, const lib3dsc_array &a)
     }
     case LIB3DSC_CHUNK_SMOOTH_GROUP:
         copy_batch(mesh_.smoothing, 1, a, a.data.u32);
+        break;
+    case LIB3DSC_CHUNK_POINT_FLAG_ARRAY:
+        copy_batch(mesh_.point_flags, 1, a, a.data.u16);
         break;
     case LIB3DSC_CHUNK_MSH_MAT_GROUP:
         for (uint32_t i = 0; i < a.count; ++i) {
@@ -415,6 +522,9 @@ void SceneBuilder::finish_mesh()
     Mesh &m = mesh_;
     m.index = scene_.mesh_count++;
     m.hidden = object_hidden_;
+    m.object = object_flags_;
+    static_cast<ObjectForm &>(m.stored) = object_form_;   // completed at the object's end
+    object_made_ = Made::mesh;
     m.points.resize(points_filled_ * 3);
     m.faces.resize(faces_filled_);
     m.smoothing.resize(faces_filled_);

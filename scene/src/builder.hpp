@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <exception>
 #include <string>
+#include <vector>
 
 namespace lib3dsc::detail {
 
@@ -50,6 +51,27 @@ private:
     void finish_node();
     int32_t material_index(const char *name);
     void commit_material();
+
+    // How the file stored what the model holds (forms.cpp): the order of
+    // each modelled container's sub-chunks, the Chunks it does not name,
+    // and which colour or percent chunk each value came from.
+    struct Frame {
+        uint16_t id = 0;
+        ChunkForm *form = nullptr;     // a modelled container's form
+        HolderForm *holder = nullptr;  // ... that also holds colours or percents
+        Chunk *capture = nullptr;      // inside a chunk kept whole
+    };
+    void form_begin(const lib3dsc_chunk &c);
+    void form_event(const lib3dsc_event &ev);
+    void form_end(const lib3dsc_chunk &c);
+    void open_container(const lib3dsc_chunk &c, Frame &f);
+    void settle(uint16_t id, HolderForm &h);
+    void finish_object();
+    std::vector<Frame> frames_;
+    ObjectFlags object_flags_;
+    ObjectForm object_form_;
+    uint32_t objects_seen_ = 0;
+    enum class Made { none, mesh, light, camera } object_made_ = Made::none;
 
     Scene &scene_;
     const ReadOptions &opt_;

@@ -25,6 +25,21 @@ Key Key::from_core(const lib3dsc_key &k)
     return key;
 }
 
+lib3dsc_key Key::to_core() const
+{
+    lib3dsc_key k{};
+    k.frame = frame;
+    k.spline_flags = spline_flags;
+    k.tension = tension;
+    k.continuity = continuity;
+    k.bias = bias;
+    k.ease_to = ease_to;
+    k.ease_from = ease_from;
+    std::copy(value.begin(), value.end(), k.value);
+    k.morph_name = morph_name.c_str();
+    return k;
+}
+
 Quat quat_multiply(const Quat &a, const Quat &b)
 {
     return Quat{a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,

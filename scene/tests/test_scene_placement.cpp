@@ -85,7 +85,9 @@ void hand_built()
     // box2 and bad are named by the morph keys only: drawn as stored too.
     Placer placer(kf, meshes);
     t3::check(placer.is_animated(), "the morph track's keys on three frames: animated");
-    t3::check(!Placer(Keyframer{false, 0, 0, false, 0, {kf.nodes[0]}}, meshes).is_animated(),
+    Keyframer one_node;
+    one_node.nodes = {kf.nodes[0]};
+    t3::check(!Placer(one_node, meshes).is_animated(),
               "one key per track: not animated");
     Placement at = placer.place();
     t3::check_eq(at.frame, 2.0, "default frame: the segment start");

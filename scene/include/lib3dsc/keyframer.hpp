@@ -55,6 +55,7 @@
 #include <string>
 #include <vector>
 
+#include "lib3dsc/chunk.hpp"
 #include "lib3dsc/lib3dsc.h"
 
 namespace lib3dsc {
@@ -73,21 +74,11 @@ struct Quat {
 Quat quat_multiply(const Quat &a, const Quat &b);      // a * b (b applied first)
 Mat4 quat_matrix(const Quat &q);
 
-// One track key, as the core delivers it (lib3dsc_key) but owning its name.
-struct Key {
-    uint32_t frame = 0;
-    uint16_t spline_flags = 0;   // LIB3DSC_KEY_*: which TCB/ease values were stored
-    float tension = 0, continuity = 0, bias = 0;   // -1..1
-    float ease_to = 0, ease_from = 0;              // 0..1
-    std::array<float, 4> value{{0, 0, 0, 0}};      // see lib3dsc_key: xyz, angle + axis, value[0], rgb
-    std::string morph_name;                        // MORPH_TRACK_TAG keys only
-    static Key from_core(const lib3dsc_key &k);
-};
-
 // One track chunk (0xB020 POS_TRACK_TAG .. 0xB029 HIDE_TRACK_TAG).
 struct Track {
     uint16_t chunk_id = 0;       // LIB3DSC_CHUNK_POS_TRACK_TAG ...
     uint16_t flags = 0;          // the track header's flags (lib3dsc_value::track.flags)
+    std::array<uint32_t, 2> header_words{{0, 0}};  // the header's two words after the flags, as stored
     std::vector<Key> keys;       // in file order; evaluation sorts by frame, a later key
                                  // of the same frame replacing the earlier (as lib3ds)
     bool loops() const { return (flags & 3u) == 3u; }
@@ -105,7 +96,9 @@ struct KeyframerNode {
     std::array<float, 3> pivot{{0, 0, 0}};          // PIVOT (0xB013)
     bool has_bbox = false;
     std::array<float, 6> bbox{{0, 0, 0, 0, 0, 0}};  // BOUNDBOX (0xB014): min xyz, max xyz
+    float morph_smooth = 0;      // MORPH_SMOOTH (0xB015), degrees; written when stored or non-zero
     std::vector<Track> tracks;   // in file order; at most one of each kind is used (the last)
+    ChunkForm stored;            // the node chunk's sub-chunks as stored (chunk.hpp)
 
     bool is_dummy() const { return name == "$$$DUMMY"; }
     // An object node (0xB002) other than $$$DUMMY draws the mesh it names.
@@ -120,6 +113,11 @@ struct Keyframer {
     bool has_current_frame = false;        // KFCURTIME (0xB009)
     uint32_t current_frame_raw = 0;        // as stored
     std::vector<KeyframerNode> nodes;      // in file order
+    bool has_header = false;               // KFHDR (0xB00A): revision, file name, animation length
+    uint16_t header_revision = 0;
+    std::string header_name;
+    uint32_t header_length = 0;
+    ChunkForm stored;                      // KFDATA's sub-chunks as stored (chunk.hpp)
 
     // 3ds Max writes KFCURTIME in ticks (160 per frame): a multiple of 160
     // past the segment's end is read as ticks.

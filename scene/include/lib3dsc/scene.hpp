@@ -88,6 +88,12 @@ struct MapInfo {
     float u_offset = 0.0f, v_offset = 0.0f;  // 0xA358, 0xA35A, as stored
     float rotation = 0.0f;       // 0xA35C, degrees
     uint16_t tiling = 0;         // MAT_MAP_TILING (0xA351) flags, as stored
+    float blur = 0.0f;           // MAT_MAP_TEXBLUR (0xA353), as stored
+    // Tints, 24-bit as stored: 0xA360, 0xA362 (one-channel maps), 0xA364,
+    // 0xA366, 0xA368 (RGB maps).  Written when stored or not black.
+    std::array<uint8_t, 3> tint_1{{0, 0, 0}}, tint_2{{0, 0, 0}};
+    std::array<uint8_t, 3> red_tint{{0, 0, 0}}, green_tint{{0, 0, 0}}, blue_tint{{0, 0, 0}};
+    HolderForm stored;           // the block's sub-chunks; values[0]: the amount's form
 };
 
 // What a map's U/V scale, rotation and offset do to a vertex's (u, v), one rule
@@ -108,7 +114,25 @@ struct Material {
     bool two_sided = false;      // MAT_TWO_SIDE (0xA081) present
     // MAT_SHADING (0xA100), as stored: 0 wire, 1 flat, 2 Gouraud, 3 Phong, 4 metal.
     uint16_t shading = 0;
+    float shininess_3 = 0.0f;    // MAT_SHIN3PCT (0xA042), 0..1
+    float transparency_falloff = 0.0f;  // MAT_XPFALL (0xA052), 0..1
+    float reflection_blur = 0.0f;       // MAT_REFBLUR (0xA053), 0..1
+    float wire_size = 0.0f;      // MAT_WIRE_SIZE (0xA087); written when stored or non-zero
+    // Flag chunks, true when present: 0xA080 self-illumination on, 0xA082
+    // decal, 0xA083 additive, 0xA085 wire, 0xA088 face map, 0xA08A falloff
+    // inside, 0xA08C soften (Phong), 0xA08E wire in units, 0xA240 use
+    // falloff, 0xA250 use reflection blur.
+    bool self_illum_flag = false, decal = false, additive = false, wire = false;
+    bool face_map = false, falloff_in = false, soften = false, wire_absolute = false;
+    bool use_falloff = false, use_blur = false;
     std::vector<MapInfo> maps;   // in file order
+    // How it was stored (chunk.hpp): MAT_ENTRY's sub-chunks, and each
+    // colour and percent holder's.
+    struct Form {
+        ChunkForm entry;
+        HolderForm ambient, diffuse, specular, shininess, shininess_strength, shininess_3,
+            transparency, transparency_falloff, reflection_blur, self_illum;
+    } stored;
 
     // The first map block with this chunk id, or nullptr.  The pointer is
     // into maps: valid while the material lives and maps is not changed.
@@ -129,6 +153,27 @@ struct Face {
     uint16_t flags;              // bit 0 CA, 1 BC, 2 AB edge visible; 3, 4 U/V wrap
 };
 
+// The flag chunks of a NAMED_OBJECT (0x4000), true when present (OBJ_HIDDEN
+// is Mesh::hidden, Light::hidden, Camera::hidden).
+struct ObjectFlags {
+    bool lofter_visible = false;   // 0x4011
+    bool no_cast = false;          // 0x4012 OBJ_DOESNT_CAST
+    bool matte = false;            // 0x4013
+    bool fast = false;             // 0x4014
+    bool procedural = false;       // 0x4015
+    bool frozen = false;           // 0x4016
+    bool no_receive = false;       // 0x4017 OBJ_DONT_RCVSHADOW
+};
+
+// How an object was stored: its place among MDATA's objects (write_scene
+// writes objects in this order; new ones, kNewObject, after the others) and
+// its NAMED_OBJECT's sub-chunks.
+inline constexpr uint32_t kNewObject = 0xFFFFFFFFu;
+struct ObjectForm {
+    uint32_t position = kNewObject;
+    ChunkForm object;
+};
+
 // One N_TRI_OBJECT (0x4100).  The per-face vectors (smoothing,
 // face_material) have one entry per face, always; every face index is
 // below vertex_count().
@@ -145,6 +190,17 @@ struct Mesh {
     // X, Y, Z axes then the origin, 3 floats each; identity when absent.
     std::array<float, 12> matrix{{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}};
     bool hidden = false;         // OBJ_HIDDEN (0x4010) present
+    ObjectFlags object;          // its object's other flags
+    std::vector<uint16_t> point_flags;   // POINT_FLAG_ARRAY (0x4111), one per vertex, or empty
+    bool has_color = false;      // MESH_COLOR (0x4165)
+    uint8_t color = 0;
+    // How it was stored: the object, N_TRI_OBJECT's and FACE_ARRAY's
+    // sub-chunks, and the material of each face list (MSH_MAT_GROUP) in
+    // file order (write_scene lists each material's faces in rising order).
+    struct Form : ObjectForm {
+        ChunkForm mesh, faces;
+        std::vector<int32_t> groups;
+    } stored;
     size_t vertex_count() const { return points.size() / 3; }
     size_t face_count() const { return faces.size(); }
 };
@@ -159,6 +215,28 @@ struct Light {
     bool spot = false;           // has DL_SPOTLIGHT (0x4610); the fields below are its
     Vec3 target{{0, 0, 0}};
     float hotspot = 0.0f, falloff = 0.0f;  // cone angles, degrees
+    bool hidden = false;         // OBJ_HIDDEN (0x4010) present
+    ObjectFlags object;
+    // Flag chunks, true when present: 0x4625 attenuation on, 0x4627 ray-traced
+    // shadows, 0x4630 casts shadows, 0x4650 cone shown, 0x4651 rectangular
+    // spot, 0x4652 overshoot.
+    bool attenuate = false, ray_shade = false, shadowed = false;
+    bool see_cone = false, rectangular = false, overshoot = false;
+    bool has_local_shadow = false;       // DL_LOCAL_SHADOW2 (0x4641)
+    float shadow_bias = 0.0f, shadow_filter = 0.0f;
+    uint16_t shadow_map_size = 0;
+    std::string projector;       // DL_SPOT_PROJECTOR (0x4653) bitmap, or empty
+    std::vector<std::string> excludes;   // DL_EXCLUDE (0x4654) object names, in file order
+    // Written when stored or non-zero: 0x4656 roll (degrees), 0x4657
+    // aspect, 0x4658 ray bias, 0x4659 inner and 0x465A outer range.
+    float spot_roll = 0.0f, spot_aspect = 0.0f, ray_bias = 0.0f;
+    float inner_range = 0.0f, outer_range = 0.0f;
+    // How it was stored: N_DIRECT_LIGHT's sub-chunks (values[0]: the
+    // colour's form) and DL_SPOTLIGHT's.
+    struct Form : ObjectForm {
+        HolderForm light;
+        ChunkForm spot;
+    } stored;
 };
 
 // One N_CAMERA (0x4700).
@@ -168,6 +246,13 @@ struct Camera {
     float roll = 0.0f;           // degrees
     float lens = 0.0f;           // focal length, mm
     float near_range = 0.0f, far_range = 0.0f;  // CAM_RANGES (0x4720), 0 if absent
+    bool has_ranges = false;     // CAM_RANGES present
+    bool see_cone = false;       // CAM_SEE_CONE (0x4710) present
+    bool hidden = false;         // OBJ_HIDDEN (0x4010) present
+    ObjectFlags object;
+    struct Form : ObjectForm {
+        ChunkForm camera;        // N_CAMERA's sub-chunks
+    } stored;
 };
 
 // A camera's field of view (degrees, horizontal) from its lens (mm), and back:
@@ -193,12 +278,75 @@ struct Node {
     Vec3 pivot{{0, 0, 0}};       // PIVOT (0xB013)
 };
 
+// MDATA's background settings.  Colours 0..1 as Rgb elsewhere.
+struct Background {
+    std::string bitmap;          // BIT_MAP (0x1100), or empty
+    bool use_bitmap = false;     // USE_BIT_MAP (0x1101) present
+    bool has_solid = false;      // SOLID_BGND (0x1200)
+    Rgb solid{{0, 0, 0}};
+    bool use_solid = false;      // USE_SOLID_BGND (0x1201)
+    bool has_gradient = false;   // V_GRADIENT (0x1300): middle position, top, middle, bottom
+    float gradient_position = 0.0f;
+    std::array<Rgb, 3> gradient{{{{0, 0, 0}}, {{0, 0, 0}}, {{0, 0, 0}}}};
+    bool use_gradient = false;   // USE_V_GRADIENT (0x1301)
+};
+
+// FOG (0x2200), LAYER_FOG (0x2302), DISTANCE_CUE (0x2300) and their use flags.
+struct Atmosphere {
+    bool has_fog = false;
+    float fog_near_plane = 0, fog_near_density = 0, fog_far_plane = 0, fog_far_density = 0;
+    Rgb fog_color{{0, 0, 0}};
+    bool fog_background = false; // FOG_BGND (0x2210)
+    bool use_fog = false;        // USE_FOG (0x2201)
+    bool has_layer_fog = false;
+    float layer_near_y = 0, layer_far_y = 0, layer_density = 0;
+    uint32_t layer_flags = 0;
+    Rgb layer_color{{0, 0, 0}};
+    bool use_layer_fog = false;  // USE_LAYER_FOG (0x2303)
+    bool has_distance_cue = false;
+    float cue_near_plane = 0, cue_near_dim = 0, cue_far_plane = 0, cue_far_dim = 0;
+    bool cue_background = false; // DCUE_BGND (0x2310)
+    bool use_distance_cue = false;  // USE_DISTANCE_CUE (0x2301)
+};
+
+// MDATA's shadow settings (0x1400..0x1470), written when stored or non-zero.
+struct ShadowSettings {
+    float low_bias = 0, high_bias = 0;   // LO_SHADOW_BIAS, HI_SHADOW_BIAS
+    uint16_t map_size = 0, samples = 0;  // SHADOW_MAP_SIZE, SHADOW_SAMPLES
+    uint32_t range = 0;                  // SHADOW_RANGE
+    float filter = 0, ray_bias = 0;      // SHADOW_FILTER, RAY_BIAS
+    bool ray_shade = false;              // RAYSHADE present
+};
+
+// A NAMED_OBJECT without a mesh, light or camera, kept whole at its place
+// among the objects (ObjectForm::position).
+struct OtherObject {
+    uint32_t position = kNewObject;
+    Chunk chunk;
+};
+
 // Everything one read found.  Each read function resets it first.
 struct Scene {
     RootKind root = RootKind::unknown;
     uint32_t version = 0;        // M3D_VERSION (0x0002), 0 if absent
     uint32_t mesh_version = 0;   // MESH_VERSION (0x3D3E), 0 if absent
     float master_scale = 1.0f;   // MASTER_SCALE (0x0100), as stored
+    bool has_ambient = false;    // AMBIENT_LIGHT (0x2100)
+    Rgb ambient{{0, 0, 0}};
+    Background background;
+    Atmosphere atmosphere;
+    ShadowSettings shadows;
+    bool has_o_consts = false;   // O_CONSTS (0x1500)
+    Vec3 o_consts{{0, 0, 0}};
+    std::vector<OtherObject> other_objects;  // in file order
+    // How it was stored: the root's and MDATA's sub-chunks (viewports,
+    // default views, a project's shaper and lofter sections are Chunks in
+    // their extras) and the settings' holders.
+    struct Form {
+        ChunkForm root, mdata;
+        HolderForm ambient, solid, gradient, fog, layer_fog;
+        ChunkForm distance_cue;
+    } stored;
     std::vector<Material> materials;     // in file order, placeholders included
     std::vector<Light> lights;   // in file order
     std::vector<Camera> cameras; // in file order

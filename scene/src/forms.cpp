@@ -1,0 +1,372 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The builder's record of how the file stored what the model holds (the
+// contract is in chunk.hpp): each modelled container's sub-chunk order, the
+// chunks it does not name kept whole, the form of each colour and percent.
+#include "builder.hpp"
+#include "values.hpp"
+
+#include <algorithm>
+
+namespace lib3dsc::detail {
+
+namespace {
+
+bool is_node(uint16_t id)
+{
+    return id >= LIB3DSC_CHUNK_AMBIENT_NODE_TAG && id <= LIB3DSC_CHUNK_SPOTLIGHT_NODE_TAG;
+}
+
+bool is_root(uint16_t id)
+{
+    return id == LIB3DSC_CHUNK_M3DMAGIC || id == LIB3DSC_CHUNK_CMAGIC || id == LIB3DSC_CHUNK_MLIBMAGIC;
+}
+
+bool in_range(uint16_t id, uint16_t first, uint16_t last)
+{
+    return id >= first && id <= last;
+}
+
+// The chunks of a light the model names (in N_DIRECT_LIGHT and DL_SPOTLIGHT).
+bool light_field(uint16_t id)
+{
+    switch (id) {
+    case LIB3DSC_CHUNK_DL_OFF: case LIB3DSC_CHUNK_DL_ATTENUATE: case LIB3DSC_CHUNK_DL_RAYSHADE:
+    case LIB3DSC_CHUNK_DL_SHADOWED: case LIB3DSC_CHUNK_DL_LOCAL_SHADOW2: case LIB3DSC_CHUNK_DL_SEE_CONE:
+    case LIB3DSC_CHUNK_DL_SPOT_RECTANGULAR: case LIB3DSC_CHUNK_DL_SPOT_OVERSHOOT:
+    case LIB3DSC_CHUNK_DL_SPOT_PROJECTOR: case LIB3DSC_CHUNK_DL_EXCLUDE: case LIB3DSC_CHUNK_DL_SPOT_ROLL:
+    case LIB3DSC_CHUNK_DL_SPOT_ASPECT: case LIB3DSC_CHUNK_DL_RAY_BIAS: case LIB3DSC_CHUNK_DL_INNER_RANGE:
+    case LIB3DSC_CHUNK_DL_OUTER_RANGE: case LIB3DSC_CHUNK_DL_MULTIPLIER:
+        return true;
+    default:
+        return false;
+    }
+}
+
+// Whether the model names chunk id inside parent (else it is kept whole).
+// Colour and percent chunks never are: their holder settles them at its end.
+bool modelled(uint16_t parent, uint16_t id)
+{
+    if (is_root(parent))
+        return id == LIB3DSC_CHUNK_M3D_VERSION || id == LIB3DSC_CHUNK_MDATA || id == LIB3DSC_CHUNK_KFDATA ||
+               (parent == LIB3DSC_CHUNK_MLIBMAGIC && (id == LIB3DSC_CHUNK_MAT_ENTRY || id == LIB3DSC_CHUNK_MESH_VERSION));
+    if (map_kind_name(parent))
+        return id == LIB3DSC_CHUNK_MAT_MAPNAME || in_range(id, LIB3DSC_CHUNK_MAT_MAP_TILING, LIB3DSC_CHUNK_MAT_MAP_BCOL);
+    switch (parent) {
+    case LIB3DSC_CHUNK_MDATA:
+        switch (id) {
+        case LIB3DSC_CHUNK_MESH_VERSION: case LIB3DSC_CHUNK_MASTER_SCALE: case LIB3DSC_CHUNK_BIT_MAP:
+        case LIB3DSC_CHUNK_USE_BIT_MAP: case LIB3DSC_CHUNK_SOLID_BGND: case LIB3DSC_CHUNK_USE_SOLID_BGND:
+        case LIB3DSC_CHUNK_V_GRADIENT: case LIB3DSC_CHUNK_USE_V_GRADIENT: case LIB3DSC_CHUNK_O_CONSTS:
+        case LIB3DSC_CHUNK_AMBIENT_LIGHT: case LIB3DSC_CHUNK_FOG: case LIB3DSC_CHUNK_USE_FOG:
+        case LIB3DSC_CHUNK_DISTANCE_CUE: case LIB3DSC_CHUNK_USE_DISTANCE_CUE: case LIB3DSC_CHUNK_LAYER_FOG:
+        case LIB3DSC_CHUNK_USE_LAYER_FOG: case LIB3DSC_CHUNK_NAMED_OBJECT: case LIB3DSC_CHUNK_MAT_ENTRY:
+            return true;
+        default:
+            return in_range(id, LIB3DSC_CHUNK_LO_SHADOW_BIAS, LIB3DSC_CHUNK_RAYSHADE);
+        }
+    case LIB3DSC_CHUNK_KFDATA:
+        return id == LIB3DSC_CHUNK_KFHDR || id == LIB3DSC_CHUNK_KFSEG || id == LIB3DSC_CHUNK_KFCURTIME || is_node(id);
+    case LIB3DSC_CHUNK_NAMED_OBJECT:
+        return in_range(id, LIB3DSC_CHUNK_OBJ_HIDDEN, LIB3DSC_CHUNK_OBJ_DONT_RCVSHADOW) ||
+               id == LIB3DSC_CHUNK_N_TRI_OBJECT || id == LIB3DSC_CHUNK_N_DIRECT_LIGHT || id == LIB3DSC_CHUNK_N_CAMERA;
+    case LIB3DSC_CHUNK_N_TRI_OBJECT:
+        return id == LIB3DSC_CHUNK_POINT_ARRAY || id == LIB3DSC_CHUNK_POINT_FLAG_ARRAY ||
+               id == LIB3DSC_CHUNK_FACE_ARRAY || id == LIB3DSC_CHUNK_TEX_VERTS || id == LIB3DSC_CHUNK_MESH_MATRIX ||
+               id == LIB3DSC_CHUNK_MESH_COLOR;
+    case LIB3DSC_CHUNK_FACE_ARRAY:
+        return id == LIB3DSC_CHUNK_MSH_MAT_GROUP || id == LIB3DSC_CHUNK_SMOOTH_GROUP;
+    case LIB3DSC_CHUNK_N_DIRECT_LIGHT:
+        return id == LIB3DSC_CHUNK_DL_SPOTLIGHT || light_field(id);
+    case LIB3DSC_CHUNK_DL_SPOTLIGHT:
+        return light_field(id);
+    case LIB3DSC_CHUNK_N_CAMERA:
+        return id == LIB3DSC_CHUNK_CAM_SEE_CONE || id == LIB3DSC_CHUNK_CAM_RANGES;
+    case LIB3DSC_CHUNK_MAT_ENTRY:
+        return id == LIB3DSC_CHUNK_MAT_NAME || in_range(id, LIB3DSC_CHUNK_MAT_AMBIENT, LIB3DSC_CHUNK_MAT_REFBLUR) ||
+               in_range(id, LIB3DSC_CHUNK_MAT_SELF_ILLUM, LIB3DSC_CHUNK_MAT_WIREABS) ||
+               id == LIB3DSC_CHUNK_MAT_SHADING || id == LIB3DSC_CHUNK_MAT_USE_XPFALL ||
+               id == LIB3DSC_CHUNK_MAT_USE_REFBLUR || map_kind_name(id) != nullptr;
+    case LIB3DSC_CHUNK_FOG:
+        return id == LIB3DSC_CHUNK_FOG_BGND;
+    case LIB3DSC_CHUNK_DISTANCE_CUE:
+        return id == LIB3DSC_CHUNK_DCUE_BGND;
+    default:
+        if (is_node(parent))
+            return id == LIB3DSC_CHUNK_NODE_HDR || id == LIB3DSC_CHUNK_INSTANCE_NAME ||
+                   in_range(id, LIB3DSC_CHUNK_PIVOT, LIB3DSC_CHUNK_MORPH_SMOOTH) ||
+                   in_range(id, LIB3DSC_CHUNK_POS_TRACK_TAG, LIB3DSC_CHUNK_HIDE_TRACK_TAG) ||
+                   id == LIB3DSC_CHUNK_NODE_ID;
+        return false;
+    }
+}
+
+// Which chunk ids of a holder are its values: colours or percents.
+bool holds_percent(uint16_t holder)
+{
+    return map_kind_name(holder) != nullptr ||
+           in_range(holder, LIB3DSC_CHUNK_MAT_SHININESS, LIB3DSC_CHUNK_MAT_REFBLUR) ||
+           holder == LIB3DSC_CHUNK_MAT_SELF_ILPCT;
+}
+
+// The string members of a value, in the layout's order.
+std::vector<const char **> strings_of(uint16_t id, lib3dsc_value &v)
+{
+    const lib3dsc_chunk_info *info = lib3dsc_chunk_lookup(id);
+    if (!info)
+        return {};
+    switch (info->layout) {
+    case LIB3DSC_LAYOUT_STRZ: case LIB3DSC_LAYOUT_NAMED: return {&v.str};
+    case LIB3DSC_LAYOUT_MAT_GROUP: return {&v.mat_group.name};
+    case LIB3DSC_LAYOUT_KFHDR: return {&v.kfhdr.name};
+    case LIB3DSC_LAYOUT_NODE_HDR: return {&v.node_hdr.name};
+    case LIB3DSC_LAYOUT_BOXMAP: {
+        std::vector<const char **> all;
+        for (auto &s : v.boxmap)
+            all.push_back(&s);
+        return all;
+    }
+    default: return {};
+    }
+}
+
+}  // namespace
+
+void SceneBuilder::open_container(const lib3dsc_chunk &c, Frame &f)
+{
+    const uint16_t id = c.id;
+    if (c.depth == 0) {
+        f.form = &scene_.stored.root;
+        return;
+    }
+    if (map_kind_name(id) && in_material_) {
+        f.holder = &map_.stored;
+        return;
+    }
+    Material::Form &mf = material_.stored;
+    switch (id) {
+    case LIB3DSC_CHUNK_MDATA: f.form = &scene_.stored.mdata; return;
+    case LIB3DSC_CHUNK_KFDATA: f.form = &scene_.keyframer.stored; return;
+    case LIB3DSC_CHUNK_NAMED_OBJECT:
+        object_form_ = ObjectForm();
+        object_form_.position = objects_seen_++;
+        f.form = &object_form_.object;
+        return;
+    case LIB3DSC_CHUNK_N_TRI_OBJECT: f.form = &mesh_.stored.mesh; return;
+    case LIB3DSC_CHUNK_FACE_ARRAY: f.form = &mesh_.stored.faces; return;
+    case LIB3DSC_CHUNK_N_DIRECT_LIGHT: f.holder = &light_.stored.light; return;
+    case LIB3DSC_CHUNK_DL_SPOTLIGHT: f.form = &light_.stored.spot; return;
+    case LIB3DSC_CHUNK_N_CAMERA: f.form = &camera_.stored.camera; return;
+    case LIB3DSC_CHUNK_MAT_ENTRY: f.form = &mf.entry; return;
+    case LIB3DSC_CHUNK_MAT_AMBIENT: f.holder = &mf.ambient; return;
+    case LIB3DSC_CHUNK_MAT_DIFFUSE: f.holder = &mf.diffuse; return;
+    case LIB3DSC_CHUNK_MAT_SPECULAR: f.holder = &mf.specular; return;
+    case LIB3DSC_CHUNK_MAT_SHININESS: f.holder = &mf.shininess; return;
+    case LIB3DSC_CHUNK_MAT_SHIN2PCT: f.holder = &mf.shininess_strength; return;
+    case LIB3DSC_CHUNK_MAT_SHIN3PCT: f.holder = &mf.shininess_3; return;
+    case LIB3DSC_CHUNK_MAT_TRANSPARENCY: f.holder = &mf.transparency; return;
+    case LIB3DSC_CHUNK_MAT_XPFALL: f.holder = &mf.transparency_falloff; return;
+    case LIB3DSC_CHUNK_MAT_REFBLUR: f.holder = &mf.reflection_blur; return;
+    case LIB3DSC_CHUNK_MAT_SELF_ILPCT: f.holder = &mf.self_illum; return;
+    case LIB3DSC_CHUNK_AMBIENT_LIGHT: f.holder = &scene_.stored.ambient; return;
+    case LIB3DSC_CHUNK_SOLID_BGND: f.holder = &scene_.stored.solid; return;
+    case LIB3DSC_CHUNK_V_GRADIENT: f.holder = &scene_.stored.gradient; return;
+    case LIB3DSC_CHUNK_FOG: f.holder = &scene_.stored.fog; return;
+    case LIB3DSC_CHUNK_LAYER_FOG: f.holder = &scene_.stored.layer_fog; return;
+    case LIB3DSC_CHUNK_DISTANCE_CUE: f.form = &scene_.stored.distance_cue; return;
+    default:
+        if (is_node(id))
+            f.form = &node_.stored;
+        return;
+    }
+}
+
+void SceneBuilder::form_begin(const lib3dsc_chunk &c)
+{
+    Frame f;
+    f.id = c.id;
+    if (frames_.empty()) {
+        open_container(c, f);
+    } else {
+        Frame &parent = frames_.back();
+        ChunkForm *pf = parent.holder ? &parent.holder->chunks : parent.form;
+        if (parent.capture) {
+            parent.capture->children.emplace_back();
+            f.capture = &parent.capture->children.back();
+        } else if (pf) {
+            pf->order.push_back(c.id);
+            if (c.info && modelled(parent.id, c.id)) {
+                open_container(c, f);
+            } else {
+                pf->extras.emplace_back();
+                f.capture = &pf->extras.back();
+            }
+        }
+        if (f.capture)
+            f.capture->id = c.id;
+    }
+    if (f.holder)
+        *f.holder = HolderForm();
+    else if (f.form && c.id != LIB3DSC_CHUNK_NAMED_OBJECT)
+        *f.form = ChunkForm();
+    frames_.push_back(f);
+}
+
+void SceneBuilder::form_event(const lib3dsc_event &ev)
+{
+    if (frames_.empty() || !frames_.back().capture)
+        return;
+    Chunk &k = *frames_.back().capture;
+    switch (ev.type) {
+    case LIB3DSC_EV_VALUE: {
+        k.has_value = true;
+        k.value = ev.u.value;
+        for (const char **s : strings_of(k.id, k.value)) {
+            k.strings.emplace_back(*s ? *s : "");
+            *s = nullptr;
+        }
+        break;
+    }
+    case LIB3DSC_EV_ARRAY: {
+        const lib3dsc_array &a = ev.u.array;
+        k.element_count = a.total;
+        if (lib3dsc_chunk_lookup(k.id) && lib3dsc_chunk_lookup(k.id)->layout == LIB3DSC_LAYOUT_TRACK) {
+            for (uint32_t i = 0; i < a.count; ++i)
+                k.keys.push_back(Key::from_core(a.data.keys[i]));
+            break;
+        }
+        size_t per = 0;
+        switch (lib3dsc_chunk_lookup(k.id)->layout) {
+        case LIB3DSC_LAYOUT_POINT_ARRAY: per = 12; break;
+        case LIB3DSC_LAYOUT_TEX_VERTS: per = 8; break;
+        case LIB3DSC_LAYOUT_FACE_ARRAY: per = 8; break;
+        case LIB3DSC_LAYOUT_SMOOTH_GROUP: per = 4; break;
+        default: per = 2; break;
+        }
+        const uint8_t *p = static_cast<const uint8_t *>(static_cast<const void *>(a.data.u16));
+        k.elements.insert(k.elements.end(), p, p + size_t(a.count) * per);
+        break;
+    }
+    case LIB3DSC_EV_RAW:
+        k.raw.insert(k.raw.end(), ev.u.raw.bytes, ev.u.raw.bytes + ev.u.raw.size);
+        break;
+    default: break;
+    }
+}
+
+void SceneBuilder::form_end(const lib3dsc_chunk &c)
+{
+    if (frames_.empty())
+        return;
+    Frame f = frames_.back();
+    frames_.pop_back();
+    if (f.holder)
+        settle(c.id, *f.holder);
+}
+
+// A holder's values are its colour chunks (the "as edited" ones when it has
+// any, else the linear ones) or its percent chunks; a single value is the
+// last of them, as the builder's colour and percent rules take it.  The
+// others stay Chunks.
+void SceneBuilder::settle(uint16_t id, HolderForm &h)
+{
+    const bool percent = holds_percent(id);
+    std::vector<size_t> slot_of_extra;
+    size_t extra = 0;
+    for (size_t i = 0; i < h.chunks.order.size() && extra < h.chunks.extras.size(); ++i)
+        if (!modelled(id, h.chunks.order[i]) && h.chunks.order[i] == h.chunks.extras[extra].id) {
+            slot_of_extra.push_back(i);
+            ++extra;
+        }
+    bool any_edited = false;
+    for (size_t e = 0; e < slot_of_extra.size(); ++e)
+        any_edited = any_edited || (h.chunks.extras[e].has_value && is_edited_color(h.chunks.extras[e].id));
+    std::vector<size_t> picks;
+    for (size_t e = 0; e < slot_of_extra.size(); ++e) {
+        const Chunk &k = h.chunks.extras[e];
+        bool candidate = k.has_value && (percent ? is_percent_chunk(k.id)
+                                                 : is_color_chunk(k.id) && (!any_edited || is_edited_color(k.id)));
+        if (candidate)
+            picks.push_back(e);
+    }
+    if (id == LIB3DSC_CHUNK_V_GRADIENT) {
+        if (picks.size() > 3)
+            picks.resize(3);
+    } else if (picks.size() > 1) {
+        picks.erase(picks.begin(), picks.end() - 1);
+    }
+    for (size_t e : picks) {
+        const Chunk &k = h.chunks.extras[e];
+        ValueForm v;
+        v.chunk_id = k.id;
+        v.slot = uint32_t(slot_of_extra[e]);
+        v.stored = stored_value(k.id, k.value);
+        h.values.push_back(v);
+    }
+    // The scene's own holders take their values here (materials' and
+    // lights' come from the builder's colour and percent rules).
+    Background &bg = scene_.background;
+    Atmosphere &at = scene_.atmosphere;
+    for (size_t n = 0; n < picks.size(); ++n) {
+        const Chunk &k = h.chunks.extras[picks[n]];
+        Rgb rgb = is_color_chunk(k.id) ? to_rgb(k.id, k.value) : Rgb{{0, 0, 0}};
+        switch (id) {
+        case LIB3DSC_CHUNK_AMBIENT_LIGHT: scene_.ambient = rgb; break;
+        case LIB3DSC_CHUNK_SOLID_BGND: bg.solid = rgb; break;
+        case LIB3DSC_CHUNK_V_GRADIENT: bg.gradient[n] = rgb; break;
+        case LIB3DSC_CHUNK_FOG: at.fog_color = rgb; break;
+        case LIB3DSC_CHUNK_LAYER_FOG: at.layer_color = rgb; break;
+        default: break;
+        }
+    }
+    for (auto it = picks.rbegin(); it != picks.rend(); ++it)
+        h.chunks.extras.erase(h.chunks.extras.begin() + std::ptrdiff_t(*it));
+}
+
+// A NAMED_OBJECT's end: its flags and form go to the mesh, light or camera
+// it held, or it is kept whole.
+void SceneBuilder::finish_object()
+{
+    switch (object_made_) {
+    case Made::mesh:
+        if (!opt_.on_mesh && !scene_.meshes.empty())
+            static_cast<ObjectForm &>(scene_.meshes.back().stored) = object_form_;
+        break;
+    case Made::light: {
+        Light &l = scene_.lights.back();
+        l.hidden = object_hidden_;
+        l.object = object_flags_;
+        static_cast<ObjectForm &>(l.stored) = object_form_;
+        break;
+    }
+    case Made::camera: {
+        Camera &k = scene_.cameras.back();
+        k.hidden = object_hidden_;
+        k.object = object_flags_;
+        static_cast<ObjectForm &>(k.stored) = object_form_;
+        break;
+    }
+    case Made::none: {
+        OtherObject o;
+        o.position = object_form_.position;
+        o.chunk.id = LIB3DSC_CHUNK_NAMED_OBJECT;
+        o.chunk.has_value = true;
+        o.chunk.strings.push_back(object_name_);
+        size_t extra = 0;
+        for (uint16_t id : object_form_.object.order) {
+            if (in_range(id, LIB3DSC_CHUNK_OBJ_HIDDEN, LIB3DSC_CHUNK_OBJ_DONT_RCVSHADOW) &&
+                (extra >= object_form_.object.extras.size() || object_form_.object.extras[extra].id != id)) {
+                Chunk flag;
+                flag.id = id;
+                o.chunk.children.push_back(flag);
+            } else if (extra < object_form_.object.extras.size()) {
+                o.chunk.children.push_back(std::move(object_form_.object.extras[extra++]));
+            }
+        }
+        scene_.other_objects.push_back(std::move(o));
+        break;
+    }
+    }
+    object_made_ = Made::none;
+}
+
+}  // namespace lib3dsc::detail
