@@ -6,6 +6,7 @@
 #include "values.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace lib3dsc::detail {
 
@@ -129,6 +130,88 @@ std::vector<const char **> strings_of(uint16_t id, lib3dsc_value &v)
     }
 }
 
+// The value with every byte its layout does not use zeroed (the parser's
+// union keeps whatever an earlier chunk left there), so kept Chunks of equal
+// chunks compare equal byte for byte.
+lib3dsc_value clean_value(uint16_t id, const lib3dsc_value &in)
+{
+    lib3dsc_value v;
+    std::memset(&v, 0, sizeof v);
+    const lib3dsc_chunk_info *info = lib3dsc_chunk_lookup(id);
+    switch (info ? info->layout : 0) {
+    case LIB3DSC_LAYOUT_U8: v.u8 = in.u8; break;
+    case LIB3DSC_LAYOUT_U16: v.u16 = in.u16; break;
+    case LIB3DSC_LAYOUT_U32: v.u32 = in.u32; break;
+    case LIB3DSC_LAYOUT_FLOAT: case LIB3DSC_LAYOUT_GRADIENT: v.f32 = in.f32; break;
+    case LIB3DSC_LAYOUT_DOUBLE: v.f64 = in.f64; break;
+    case LIB3DSC_LAYOUT_COLOR_F: case LIB3DSC_LAYOUT_VECTOR: case LIB3DSC_LAYOUT_LIGHT:
+        std::memcpy(v.vec, in.vec, sizeof v.vec);
+        break;
+    case LIB3DSC_LAYOUT_COLOR_24: std::memcpy(v.color_24, in.color_24, 3); break;
+    case LIB3DSC_LAYOUT_RANGE: std::memcpy(v.range, in.range, sizeof v.range); break;
+    case LIB3DSC_LAYOUT_BOX: std::memcpy(v.box, in.box, sizeof v.box); break;
+    case LIB3DSC_LAYOUT_MATRIX: std::memcpy(v.matrix, in.matrix, sizeof v.matrix); break;
+    case LIB3DSC_LAYOUT_FOG: case LIB3DSC_LAYOUT_DCUE: std::memcpy(&v.fog, &in.fog, sizeof v.fog); break;
+    case LIB3DSC_LAYOUT_LAYER_FOG: std::memcpy(&v.layer_fog, &in.layer_fog, sizeof v.layer_fog); break;
+    case LIB3DSC_LAYOUT_SPOTLIGHT: std::memcpy(&v.spot, &in.spot, sizeof v.spot); break;
+    case LIB3DSC_LAYOUT_CAMERA: std::memcpy(&v.camera, &in.camera, sizeof v.camera); break;
+    case LIB3DSC_LAYOUT_LOCAL_SHADOW:
+        v.shadow.bias = in.shadow.bias;
+        v.shadow.filter = in.shadow.filter;
+        v.shadow.size = in.shadow.size;
+        break;
+    case LIB3DSC_LAYOUT_VIEW_LAYOUT: std::memcpy(v.view_layout, in.view_layout, sizeof v.view_layout); break;
+    case LIB3DSC_LAYOUT_VIEW_SIZE: std::memcpy(&v.view_size, &in.view_size, sizeof v.view_size); break;
+    case LIB3DSC_LAYOUT_VIEW_DATA: {
+        const auto &a = in.view_data;
+        auto &b = v.view_data;
+        b.flags = a.flags, b.axis_lock = a.axis_lock, b.x = a.x, b.y = a.y, b.w = a.w, b.h = a.h;
+        b.type = a.type, b.zoom = a.zoom, b.horiz_angle = a.horiz_angle, b.vert_angle = a.vert_angle;
+        std::memcpy(b.center, a.center, sizeof b.center);
+        std::memcpy(b.camera, a.camera, sizeof b.camera);
+        break;
+    }
+    case LIB3DSC_LAYOUT_VIEW_STD: std::memcpy(&v.view_std, &in.view_std, sizeof v.view_std); break;
+    case LIB3DSC_LAYOUT_VIEW_USER: std::memcpy(&v.view_user, &in.view_user, sizeof v.view_user); break;
+    case LIB3DSC_LAYOUT_TEXINFO: {
+        const auto &a = in.texinfo;
+        auto &b = v.texinfo;
+        b.map_type = a.map_type;
+        std::memcpy(b.tile, a.tile, sizeof b.tile);
+        std::memcpy(b.pos, a.pos, sizeof b.pos);
+        b.scale = a.scale;
+        std::memcpy(b.matrix, a.matrix, sizeof b.matrix);
+        std::memcpy(b.planar_size, a.planar_size, sizeof b.planar_size);
+        b.cylinder_height = a.cylinder_height;
+        break;
+    }
+    case LIB3DSC_LAYOUT_ACUBIC: std::memcpy(&v.acubic, &in.acubic, sizeof v.acubic); break;
+    case LIB3DSC_LAYOUT_KFHDR:
+        v.kfhdr.revision = in.kfhdr.revision;
+        v.kfhdr.anim_length = in.kfhdr.anim_length;
+        break;
+    case LIB3DSC_LAYOUT_KFSEG: v.kfseg = in.kfseg; break;
+    case LIB3DSC_LAYOUT_NODE_HDR:
+        v.node_hdr.flags1 = in.node_hdr.flags1;
+        v.node_hdr.flags2 = in.node_hdr.flags2;
+        v.node_hdr.parent = in.node_hdr.parent;
+        break;
+    case LIB3DSC_LAYOUT_MAT_GROUP: v.mat_group.count = in.mat_group.count; break;
+    case LIB3DSC_LAYOUT_TRACK:
+        v.track.flags = in.track.flags;
+        v.track.unknown[0] = in.track.unknown[0];
+        v.track.unknown[1] = in.track.unknown[1];
+        v.track.count = in.track.count;
+        break;
+    case LIB3DSC_LAYOUT_POINT_ARRAY: case LIB3DSC_LAYOUT_POINT_FLAGS: case LIB3DSC_LAYOUT_FACE_ARRAY:
+    case LIB3DSC_LAYOUT_TEX_VERTS: case LIB3DSC_LAYOUT_SMOOTH_GROUP:
+        v.count = in.count;
+        break;
+    default: break;   // strings only (STRZ, NAMED, BOXMAP): kept in Chunk::strings
+    }
+    return v;
+}
+
 }  // namespace
 
 void SceneBuilder::open_container(const lib3dsc_chunk &c, Frame &f)
@@ -194,8 +277,12 @@ void SceneBuilder::form_begin(const lib3dsc_chunk &c)
             f.capture = &parent.capture->children.back();
         } else if (pf) {
             pf->order.push_back(c.id);
+            const bool beside_faces = parent.id == LIB3DSC_CHUNK_N_TRI_OBJECT && c.info &&
+                                      (c.id == LIB3DSC_CHUNK_SMOOTH_GROUP || c.id == LIB3DSC_CHUNK_MSH_MAT_GROUP);
             if (c.info && modelled(parent.id, c.id)) {
                 open_container(c, f);
+            } else if (beside_faces) {
+                // the exporter dialect: the mesh's own list, written back inside its face array
             } else {
                 pf->extras.emplace_back();
                 f.capture = &pf->extras.back();
@@ -219,11 +306,10 @@ void SceneBuilder::form_event(const lib3dsc_event &ev)
     switch (ev.type) {
     case LIB3DSC_EV_VALUE: {
         k.has_value = true;
-        k.value = ev.u.value;
-        for (const char **s : strings_of(k.id, k.value)) {
+        lib3dsc_value v = ev.u.value;
+        for (const char **s : strings_of(k.id, v))
             k.strings.emplace_back(*s ? *s : "");
-            *s = nullptr;
-        }
+        k.value = clean_value(k.id, v);
         break;
     }
     case LIB3DSC_EV_ARRAY: {

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// write_scene: every data file read, written and read again gives the same
+// scene, field by field; a file the strict parser takes comes back byte for
+// byte, through a seekable sink and through a pipe-like one (planned lengths).
+#include "lib3dsc/write.hpp"
+#include "scene_fields.hpp"
+#include "test_support.hpp"
+
+#include <fstream>
+#include <iterator>
+
+namespace {
+
+std::vector<uint8_t> file_bytes(const std::string &path)
+{
+    std::ifstream in(path, std::ios::binary);
+    return std::vector<uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// A sink that cannot seek: the writer must plan its lengths.
+lib3dsc::WriteResult write_pipe(const lib3dsc::Scene &s, std::vector<uint8_t> &out)
+{
+    lib3dsc::WriteSink sink;
+    sink.write = [&](const void *d, size_t n) {
+        const uint8_t *p = static_cast<const uint8_t *>(d);
+        out.insert(out.end(), p, p + n);
+        return true;
+    };
+    return lib3dsc::write_scene(s, sink);
+}
+
+void round_trip(const std::string &data_dir, const std::string &file, int &same_scene, int &same_bytes, int &strict_files)
+{
+    const std::string path = data_dir + "/" + file;
+    const std::vector<uint8_t> input = file_bytes(path);
+    lib3dsc::Scene first;
+    if (!t3::check(bool(lib3dsc::read_buffer(input.data(), input.size(), first)), file + ": reads"))
+        return;
+    std::vector<uint8_t> written;
+    lib3dsc::WriteResult w = lib3dsc::write_buffer(first, written);
+    if (!t3::check(w.ok, file + ": writes: " + w.message))
+        return;
+    t3::check_eq(w.bytes, uint64_t(written.size()), file + ": bytes reported");
+    lib3dsc::Scene second;
+    lib3dsc::ReadResult r = lib3dsc::read_buffer(written.data(), written.size(), second);
+    t3::check(r.ok, file + ": the written file reads: " + r.message);
+    t3::check_eq(second.warning_count, size_t(0), file + ": the written file reads without warnings");
+    const std::string diff = t3::first_difference(first, second);
+    if (t3::check(diff.empty(), file + ": the same scene after writing: " + diff))
+        ++same_scene;
+    lib3dsc::Scene strict;
+    lib3dsc::ReadOptions so;
+    so.strict = true;
+    if (lib3dsc::read_buffer(input.data(), input.size(), strict, so)) {
+        ++strict_files;
+        if (t3::check(written == input, file + ": strict-valid, so written back byte-identical (" +
+                                            std::to_string(written.size()) + " vs " + std::to_string(input.size()) + " bytes)"))
+            ++same_bytes;
+        std::vector<uint8_t> piped;
+        lib3dsc::WriteResult p = write_pipe(first, piped);
+        t3::check(p.ok && piped == input, file + ": planned lengths into a pipe give the same bytes");
+    }
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: test_write DATA_DIR\n");
+        return 2;
+    }
+    const std::string data = argv[1];
+    int files = 0, same_scene = 0, same_bytes = 0, strict_files = 0;
+    for (const t3::Expected &row : t3::read_expected(data)) {
+        if (row.file().rfind("invalid/", 0) == 0)
+            continue;
+        ++files;
+        round_trip(data, row.file(), same_scene, same_bytes, strict_files);
+    }
+    t3::check(files >= 40, "data/expected.jsonl lists the data files");
+    std::printf("round trip: %d files, %d the same scene; %d strict-valid, %d byte-identical\n", files, same_scene,
+                strict_files, same_bytes);
+    return t3::finish("test_write");
+}
