@@ -264,6 +264,8 @@ void SceneBuilder::value(const lib3dsc_chunk &c, const lib3dsc_value &v)
         break;
     case LIB3DSC_CHUNK_MSH_MAT_GROUP:
         group_material_ = material_index(v.mat_group.name);
+        if (in_mesh_)
+            mesh_.stored.groups.push_back(group_material_);
         break;
     case LIB3DSC_CHUNK_SMOOTH_GROUP:
         mesh_.has_smoothing = true;

@@ -414,8 +414,13 @@ void SceneBuilder::finish_object()
 {
     switch (object_made_) {
     case Made::mesh:
-        if (!opt_.on_mesh && !scene_.meshes.empty())
-            static_cast<ObjectForm &>(scene_.meshes.back().stored) = object_form_;
+        // flags after the N_TRI_OBJECT count too (a mesh given to on_mesh has gone)
+        if (!opt_.on_mesh && !scene_.meshes.empty()) {
+            Mesh &m = scene_.meshes.back();
+            m.hidden = object_hidden_;
+            m.object = object_flags_;
+            static_cast<ObjectForm &>(m.stored) = object_form_;
+        }
         break;
     case Made::light: {
         Light &l = scene_.lights.back();
