@@ -546,12 +546,14 @@ void Emitter::material(const Material &m)
                 return false;
             leaf_str(c, m.name);
             return true;
-        case LIB3DSC_CHUNK_MAT_AMBIENT: case LIB3DSC_CHUNK_MAT_DIFFUSE: case LIB3DSC_CHUNK_MAT_SPECULAR:
-            if (!done.take(c))
+        case LIB3DSC_CHUNK_MAT_AMBIENT: case LIB3DSC_CHUNK_MAT_DIFFUSE: case LIB3DSC_CHUNK_MAT_SPECULAR: {
+            const Rgb &rgb = c == LIB3DSC_CHUNK_MAT_AMBIENT ? m.ambient : c == LIB3DSC_CHUNK_MAT_DIFFUSE ? m.diffuse : m.specular;
+            if ((!stored && !fresh && rgb == Rgb{{0, 0, 0}}) || !done.take(c))
                 return false;
             holder(c, c == LIB3DSC_CHUNK_MAT_AMBIENT ? f.ambient : c == LIB3DSC_CHUNK_MAT_DIFFUSE ? f.diffuse : f.specular,
-                   Value{true, c == LIB3DSC_CHUNK_MAT_AMBIENT ? m.ambient : c == LIB3DSC_CHUNK_MAT_DIFFUSE ? m.diffuse : m.specular, 0});
+                   Value{true, rgb, 0});
             return true;
+        }
         case LIB3DSC_CHUNK_MAT_WIRE_SIZE:
             if ((!stored && m.wire_size == 0) || !done.take(c))
                 return false;

@@ -5,6 +5,7 @@
 #ifndef LIB3DSC_SCENE_FIELDS_HPP
 #define LIB3DSC_SCENE_FIELDS_HPP
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -308,17 +309,22 @@ private:
     }
 };
 
-inline std::vector<std::string> fields_of(const lib3dsc::Scene &s)
+// forms false: the model's fields only, without how they were stored.
+inline std::vector<std::string> fields_of(const lib3dsc::Scene &s, bool forms = true)
 {
     Fields f;
     f.scene(s);
+    if (!forms)
+        f.lines.erase(std::remove_if(f.lines.begin(), f.lines.end(),
+                                     [](const std::string &l) { return l.find("stored") != std::string::npos; }),
+                      f.lines.end());
     return f.lines;
 }
 
 // The first line where the two differ, or "" when they are equal.
-inline std::string first_difference(const lib3dsc::Scene &a, const lib3dsc::Scene &b)
+inline std::string first_difference(const lib3dsc::Scene &a, const lib3dsc::Scene &b, bool forms = true)
 {
-    std::vector<std::string> x = fields_of(a), y = fields_of(b);
+    std::vector<std::string> x = fields_of(a, forms), y = fields_of(b, forms);
     for (size_t i = 0; i < x.size() && i < y.size(); ++i)
         if (x[i] != y[i])
             return x[i] + "  vs  " + y[i];

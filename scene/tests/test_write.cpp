@@ -45,13 +45,18 @@ void round_trip(const std::string &data_dir, const std::string &file, int &same_
     lib3dsc::ReadResult r = lib3dsc::read_buffer(written.data(), written.size(), second);
     t3::check(r.ok, file + ": the written file reads: " + r.message);
     t3::check_eq(second.warning_count, size_t(0), file + ": the written file reads without warnings");
-    const std::string diff = t3::first_difference(first, second);
-    if (t3::check(diff.empty(), file + ": the same scene after writing: " + diff))
-        ++same_scene;
     lib3dsc::Scene strict;
     lib3dsc::ReadOptions so;
     so.strict = true;
-    if (lib3dsc::read_buffer(input.data(), input.size(), strict, so)) {
+    const bool valid = lib3dsc::read_buffer(input.data(), input.size(), strict, so).ok;
+    // A damaged or dialect file is written well-formed: the same model, its forms normalised.
+    const std::string diff = t3::first_difference(first, second, valid);
+    if (t3::check(diff.empty(), file + ": the same scene after writing: " + diff))
+        ++same_scene;
+    if (!valid)
+        std::printf("%s: not strict-valid, written well-formed: same model %s, same forms %s\n", file.c_str(),
+                    diff.empty() ? "yes" : "no", t3::first_difference(first, second).empty() ? "yes" : "no");
+    if (valid) {
         ++strict_files;
         if (t3::check(written == input, file + ": strict-valid, so written back byte-identical (" +
                                             std::to_string(written.size()) + " vs " + std::to_string(input.size()) + " bytes)"))
