@@ -10,7 +10,7 @@ enable_language(CXX)
 add_library(lib3dsc_cxx STATIC src/scene.cpp src/builder.cpp src/forms.cpp src/sources.cpp src/normals.cpp
   src/keyframer.cpp src/keyframer_tracks.cpp src/placement.cpp src/posing.cpp
   src/seekable_file.cpp src/index.cpp src/ranks.cpp src/objects.cpp
-  src/text.cpp src/texture.cpp src/write.cpp)
+  src/text.cpp src/texture.cpp src/write.cpp src/names.cpp)
 add_library(lib3dsc::cxx ALIAS lib3dsc_cxx)
 target_include_directories(lib3dsc_cxx PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -87,4 +87,9 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   target_compile_options(test_write PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
   add_test(NAME cxx:write COMMAND test_write ${PROJECT_SOURCE_DIR}/data)
   set_tests_properties(cxx:write PROPERTIES LABELS adapter)
+  add_executable(test_write_edit tests/test_write_edit.cpp)
+  target_link_libraries(test_write_edit PRIVATE lib3dsc::cxx lib3dsc_testkit)
+  target_compile_options(test_write_edit PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+  add_test(NAME cxx:write_edit COMMAND test_write_edit ${PROJECT_SOURCE_DIR}/data)
+  set_tests_properties(cxx:write_edit PROPERTIES LABELS adapter)
 endif()

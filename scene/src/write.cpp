@@ -2,6 +2,7 @@
 // write_scene: the model walked into the core's writer (the contract is in
 // write.hpp; how forms are kept, in chunk.hpp).
 #include "lib3dsc/write.hpp"
+#include "lib3dsc/names.hpp"
 
 #include "builder.hpp"
 #include "values.hpp"
@@ -54,7 +55,7 @@ struct Value {
 class Emitter {
 public:
     // counting: no core writer, only the chunks that take a planned length are counted.
-    Emitter(lib3dsc_writer *w, const Scene &s) : w_(w), s_(s) {}
+    Emitter(lib3dsc_writer *w, const Scene &s, const WriteOptions &opt) : w_(w), s_(s), opt_(opt) {}
     uint32_t planned() const { return planned_; }
 
     void scene();
@@ -177,6 +178,7 @@ private:
 
     lib3dsc_writer *w_;
     const Scene &s_;
+    const WriteOptions &opt_;
     uint32_t planned_ = 0;
     // Objects in the order MDATA writes them, and the next one due.
     struct ObjectRef {
@@ -621,7 +623,7 @@ void Emitter::map(const MapInfo &m)
         case LIB3DSC_CHUNK_MAT_MAPNAME:
             if (!done.take(c))
                 return false;
-            leaf_str(c, m.file_name);
+            leaf_str(c, opt_.dos_texture_names ? dos_file_name(m.file_name) : m.file_name);
             return true;
         case LIB3DSC_CHUNK_MAT_MAP_TILING:
             if ((!stored && m.tiling == 0) || !done.take(c))
@@ -1141,14 +1143,14 @@ WriteResult write_scene(const Scene &scene, const WriteSink &sink, const WriteOp
     std::vector<uint32_t> plan;
     if (!patch) {
         // measure: count the chunks, then record their lengths, then write
-        Emitter counter(nullptr, scene);
+        Emitter counter(nullptr, scene, opt);
         counter.scene();
         plan.assign(counter.planned() + 1, 0);
         state.discard = true;
         lib3dsc_writer_init(&w, sink_write, nullptr, &state);
         lib3dsc_writer_plan(&w, LIB3DSC_PLAN_RECORD, plan.data(), uint32_t(plan.size()));
         try {
-            Emitter(&w, scene).scene();
+            Emitter(&w, scene, opt).scene();
         } catch (const Failure &) {
             return failed(w);
         }
@@ -1158,7 +1160,7 @@ WriteResult write_scene(const Scene &scene, const WriteSink &sink, const WriteOp
     if (!patch)
         lib3dsc_writer_plan(&w, LIB3DSC_PLAN_REPLAY, plan.data(), uint32_t(plan.size()));
     try {
-        Emitter(&w, scene).scene();
+        Emitter(&w, scene, opt).scene();
     } catch (const Failure &) {
         return failed(w);
     }

@@ -63,6 +63,9 @@ namespace lib3dsc {
 struct WriteOptions {
     enum class Lengths { automatic, planned, patched };
     Lengths lengths = Lengths::automatic;
+    // Map file names in their 8.3 form (dos_file_name, names.hpp), for 3D
+    // Studio on DOS; off: as the model holds them.
+    bool dos_texture_names = false;
 };
 
 // Where the bytes go.  write: take all size bytes, false on failure.  seek:
