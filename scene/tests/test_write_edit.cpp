@@ -405,6 +405,54 @@ void from_nothing()
               "dos_texture_names writes BRICK.PNG");
 }
 
+// Over 65535 vertices: parts "name.1", "name.2", ... that keep every vertex,
+// face, UV, smoothing mask and material.
+void big_mesh()
+{
+    Scene s;
+    s.root = lib3dsc::RootKind::model;
+    lib3dsc::Material m;
+    m.name = "Grey";
+    m.defined = true;
+    s.materials.push_back(m);
+    lib3dsc::Mesh g;
+    g.name = "Ground";
+    const uint32_t side = 300;   // 90000 vertices
+    for (uint32_t y = 0; y < side; ++y)
+        for (uint32_t x = 0; x < side; ++x) {
+            g.points.insert(g.points.end(), {float(x), float(y), 0});
+            g.uvs.insert(g.uvs.end(), {float(x) / side, float(y) / side});
+        }
+    // a strip of faces that all fit 16-bit indices, plus lone vertices past 65535
+    for (uint16_t i = 0; i + 2 < 60000; i += 3)
+        g.faces.push_back(lib3dsc::Face{i, uint16_t(i + 1), uint16_t(i + 2), 7});
+    g.smoothing.assign(g.faces.size(), 4);
+    g.has_smoothing = true;
+    g.face_material.assign(g.faces.size(), 0);
+    s.meshes.push_back(g);
+    std::vector<uint8_t> bytes;
+    lib3dsc::WriteResult r = lib3dsc::write_buffer(s, bytes);
+    if (!t3::check(r.ok, "a mesh of 90000 vertices writes: " + r.message))
+        return;
+    Scene back;
+    t3::check(lib3dsc::read_buffer(bytes.data(), bytes.size(), back).ok, "and reads");
+    size_t vertices = 0, faces = 0;
+    bool names = true, kept = true;
+    for (size_t i = 0; i < back.meshes.size(); ++i) {
+        const lib3dsc::Mesh &p = back.meshes[i];
+        names = names && p.name == "Ground." + std::to_string(i + 1);
+        vertices += p.vertex_count();
+        faces += p.face_count();
+        for (size_t f = 0; f < p.face_count(); ++f)
+            kept = kept && p.smoothing[f] == 4 && p.face_material[f] == 0;
+        kept = kept && p.uvs.size() == p.points.size() / 3 * 2;
+    }
+    t3::check(back.meshes.size() >= 2 && names, "written as parts Ground.1, Ground.2, ...");
+    t3::check(vertices >= 90000, "every vertex written: " + std::to_string(vertices));
+    t3::check_eq(faces, g.faces.size(), "every face written once");
+    t3::check(kept, "each part keeps its UVs, smoothing groups and material");
+}
+
 void name_rules()
 {
     t3::check_eq(lib3dsc::clean_object_name("Cylinder_long_name"), std::string("Cylinder_l"), "cut to 10 bytes");
@@ -438,6 +486,7 @@ int main(int argc, char **argv)
     single_value_edits(argv[1]);
     structural_edits(argv[1]);
     from_nothing();
+    big_mesh();
     name_rules();
     return t3::finish("test_write_edit");
 }
