@@ -67,6 +67,8 @@ private:
     void open_container(const lib3dsc_chunk &c, Frame &f);
     void settle(uint16_t id, HolderForm &h);
     void finish_object();
+    template <class T>
+    void adopt_object(T &held);
     std::vector<Frame> frames_;
     ObjectFlags object_flags_;
     ObjectForm object_form_;

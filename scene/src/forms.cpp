@@ -408,6 +408,15 @@ void SceneBuilder::settle(uint16_t id, HolderForm &h)
         h.chunks.extras.erase(h.chunks.extras.begin() + std::ptrdiff_t(*it));
 }
 
+// The object's flags and form, to the mesh, light or camera it held.
+template <class T>
+void SceneBuilder::adopt_object(T &held)
+{
+    held.hidden = object_hidden_;
+    held.object = object_flags_;
+    static_cast<ObjectForm &>(held.stored) = object_form_;
+}
+
 // A NAMED_OBJECT's end: its flags and form go to the mesh, light or camera
 // it held, or it is kept whole.
 void SceneBuilder::finish_object()
@@ -415,27 +424,11 @@ void SceneBuilder::finish_object()
     switch (object_made_) {
     case Made::mesh:
         // flags after the N_TRI_OBJECT count too (a mesh given to on_mesh has gone)
-        if (!opt_.on_mesh && !scene_.meshes.empty()) {
-            Mesh &m = scene_.meshes.back();
-            m.hidden = object_hidden_;
-            m.object = object_flags_;
-            static_cast<ObjectForm &>(m.stored) = object_form_;
-        }
+        if (!opt_.on_mesh && !scene_.meshes.empty())
+            adopt_object(scene_.meshes.back());
         break;
-    case Made::light: {
-        Light &l = scene_.lights.back();
-        l.hidden = object_hidden_;
-        l.object = object_flags_;
-        static_cast<ObjectForm &>(l.stored) = object_form_;
-        break;
-    }
-    case Made::camera: {
-        Camera &k = scene_.cameras.back();
-        k.hidden = object_hidden_;
-        k.object = object_flags_;
-        static_cast<ObjectForm &>(k.stored) = object_form_;
-        break;
-    }
+    case Made::light: adopt_object(scene_.lights.back()); break;
+    case Made::camera: adopt_object(scene_.cameras.back()); break;
     case Made::none: {
         OtherObject o;
         o.position = object_form_.position;

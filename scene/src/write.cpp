@@ -149,6 +149,22 @@ private:
         }
     }
 
+    // A flag chunk, written when set; a float chunk, when stored or off its default; each once.
+    bool flag_item(uint16_t c, bool on, Done &done)
+    {
+        if (!on || !done.take(c))
+            return false;
+        leaf(c);
+        return true;
+    }
+    bool float_item(uint16_t c, float x, float def, bool stored, Done &done)
+    {
+        if ((!stored && x == def) || !done.take(c))
+            return false;
+        leaf_f32(c, x);
+        return true;
+    }
+
     void chunk(const Chunk &k);
     void value(const Value &v, const ValueForm *form);
     // A container's sub-chunks: the stored order (value slots, then the
@@ -364,18 +380,8 @@ bool Emitter::mdata_item(uint16_t c, bool stored, Done &done)
     const Background &bg = s_.background;
     const Atmosphere &at = s_.atmosphere;
     const ShadowSettings &sh = s_.shadows;
-    auto flag = [&](bool on) {
-        if (!on || !done.take(c))
-            return false;
-        leaf(c);
-        return true;
-    };
-    auto f32 = [&](float x, float def) {
-        if ((!stored && x == def) || !done.take(c))
-            return false;
-        leaf_f32(c, x);
-        return true;
-    };
+    auto flag = [&](bool on) { return flag_item(c, on, done); };
+    auto f32 = [&](float x, float def) { return float_item(c, x, def, stored, done); };
     switch (c) {
     case LIB3DSC_CHUNK_MESH_VERSION:
         if ((!stored && !s_.mesh_version) || !done.take(c))
@@ -556,11 +562,7 @@ void Emitter::material(const Material &m)
                    Value{true, rgb, 0});
             return true;
         }
-        case LIB3DSC_CHUNK_MAT_WIRE_SIZE:
-            if ((!stored && m.wire_size == 0) || !done.take(c))
-                return false;
-            leaf_f32(c, m.wire_size);
-            return true;
+        case LIB3DSC_CHUNK_MAT_WIRE_SIZE: return float_item(c, m.wire_size, 0, stored, done);
         case LIB3DSC_CHUNK_MAT_SHADING:
             if ((!stored && m.shading == 0) || !done.take(c))
                 return false;
@@ -577,12 +579,8 @@ void Emitter::material(const Material &m)
                 return true;
             }
         for (const auto &fl : flags)
-            if (fl.first == c) {
-                if (!fl.second || !done.take(c))
-                    return false;
-                leaf(c);
-                return true;
-            }
+            if (fl.first == c)
+                return flag_item(c, fl.second, done);
         if (map_kind_name(c) && next_map < m.maps.size()) {
             map(m.maps[next_map++]);
             return true;
@@ -606,12 +604,6 @@ void Emitter::map(const MapInfo &m)
 {
     begin(m.chunk_id);
     Done done;
-    auto f32 = [&](uint16_t c, float x, float def, bool stored) {
-        if ((!stored && x == def) || !done.take(c))
-            return false;
-        leaf_f32(c, x);
-        return true;
-    };
     auto tint = [&](uint16_t c, const std::array<uint8_t, 3> &t, bool stored) {
         if ((!stored && t[0] == 0 && t[1] == 0 && t[2] == 0) || !done.take(c))
             return false;
@@ -630,12 +622,12 @@ void Emitter::map(const MapInfo &m)
                 return false;
             leaf_u16(c, m.tiling);
             return true;
-        case LIB3DSC_CHUNK_MAT_MAP_TEXBLUR: return f32(c, m.blur, 0, stored);
-        case LIB3DSC_CHUNK_MAT_MAP_USCALE: return f32(c, m.u_scale, 1, stored);
-        case LIB3DSC_CHUNK_MAT_MAP_VSCALE: return f32(c, m.v_scale, 1, stored);
-        case LIB3DSC_CHUNK_MAT_MAP_UOFFSET: return f32(c, m.u_offset, 0, stored);
-        case LIB3DSC_CHUNK_MAT_MAP_VOFFSET: return f32(c, m.v_offset, 0, stored);
-        case LIB3DSC_CHUNK_MAT_MAP_ANG: return f32(c, m.rotation, 0, stored);
+        case LIB3DSC_CHUNK_MAT_MAP_TEXBLUR: return float_item(c, m.blur, 0, stored, done);
+        case LIB3DSC_CHUNK_MAT_MAP_USCALE: return float_item(c, m.u_scale, 1, stored, done);
+        case LIB3DSC_CHUNK_MAT_MAP_VSCALE: return float_item(c, m.v_scale, 1, stored, done);
+        case LIB3DSC_CHUNK_MAT_MAP_UOFFSET: return float_item(c, m.u_offset, 0, stored, done);
+        case LIB3DSC_CHUNK_MAT_MAP_VOFFSET: return float_item(c, m.v_offset, 0, stored, done);
+        case LIB3DSC_CHUNK_MAT_MAP_ANG: return float_item(c, m.rotation, 0, stored, done);
         case LIB3DSC_CHUNK_MAT_MAP_COL1: return tint(c, m.tint_1, stored);
         case LIB3DSC_CHUNK_MAT_MAP_COL2: return tint(c, m.tint_2, stored);
         case LIB3DSC_CHUNK_MAT_MAP_RCOL: return tint(c, m.red_tint, stored);
@@ -918,18 +910,8 @@ void Emitter::light(const Light &l)
 
 bool Emitter::light_item(const Light &l, uint16_t c, bool stored, Done &done)
 {
-    auto flag = [&](bool on) {
-        if (!on || !done.take(c))
-            return false;
-        leaf(c);
-        return true;
-    };
-    auto f32 = [&](float x, float def) {
-        if ((!stored && x == def) || !done.take(c))
-            return false;
-        leaf_f32(c, x);
-        return true;
-    };
+    auto flag = [&](bool on) { return flag_item(c, on, done); };
+    auto f32 = [&](float x, float def) { return float_item(c, x, def, stored, done); };
     switch (c) {
     case LIB3DSC_CHUNK_DL_OFF: return flag(l.off);
     case LIB3DSC_CHUNK_DL_ATTENUATE: return flag(l.attenuate);
@@ -1069,11 +1051,7 @@ void Emitter::node(const KeyframerNode &n)
             std::copy(n.bbox.begin(), n.bbox.end(), v.box);
             leaf(c, &v);
             return true;
-        case LIB3DSC_CHUNK_MORPH_SMOOTH:
-            if ((!stored && n.morph_smooth == 0) || !done.take(c))
-                return false;
-            leaf_f32(c, n.morph_smooth);
-            return true;
+        case LIB3DSC_CHUNK_MORPH_SMOOTH: return float_item(c, n.morph_smooth, 0, stored, done);
         default:
             if (!in_range(c, LIB3DSC_CHUNK_POS_TRACK_TAG, LIB3DSC_CHUNK_HIDE_TRACK_TAG) ||
                 next_track == n.tracks.size())
