@@ -125,6 +125,13 @@ if(LIB3DSC_HAVE_PEERS AND TARGET lib3dsc_cxx)
   target_compile_options(test_keyframer_peer PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
   add_test(NAME cxx:keyframer_lib3ds COMMAND test_keyframer_peer $<TARGET_FILE:probe_lib3ds_eval> ${LIB3DSC_DATA})
   set_tests_properties(cxx:keyframer_lib3ds PROPERTIES LABELS peer)
+  # What lib3ds and assimp read of files write_scene wrote.
+  add_executable(test_write_peers ${PROJECT_SOURCE_DIR}/scene/tests/test_write_peers.cpp)
+  target_link_libraries(test_write_peers PRIVATE lib3dsc::cxx lib3dsc_testkit)
+  target_compile_options(test_write_peers PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+  add_test(NAME cxx:write_peers COMMAND test_write_peers $<TARGET_FILE:probe_lib3ds> $<TARGET_FILE:probe_assimp>
+           ${LIB3DSC_DATA} ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(cxx:write_peers PROPERTIES LABELS peer)
 endif()
 
 # data/dialects/ is what tests/make_dialects.py makes from its origins.
