@@ -109,27 +109,6 @@ bool holds_percent(uint16_t holder)
            holder == LIB3DSC_CHUNK_MAT_SELF_ILPCT;
 }
 
-// The string members of a value, in the layout's order.
-std::vector<const char **> strings_of(uint16_t id, lib3dsc_value &v)
-{
-    const lib3dsc_chunk_info *info = lib3dsc_chunk_lookup(id);
-    if (!info)
-        return {};
-    switch (info->layout) {
-    case LIB3DSC_LAYOUT_STRZ: case LIB3DSC_LAYOUT_NAMED: return {&v.str};
-    case LIB3DSC_LAYOUT_MAT_GROUP: return {&v.mat_group.name};
-    case LIB3DSC_LAYOUT_KFHDR: return {&v.kfhdr.name};
-    case LIB3DSC_LAYOUT_NODE_HDR: return {&v.node_hdr.name};
-    case LIB3DSC_LAYOUT_BOXMAP: {
-        std::vector<const char **> all;
-        for (auto &s : v.boxmap)
-            all.push_back(&s);
-        return all;
-    }
-    default: return {};
-    }
-}
-
 // The value with every byte its layout does not use zeroed (the parser's
 // union keeps whatever an earlier chunk left there), so kept Chunks of equal
 // chunks compare equal byte for byte.
@@ -307,29 +286,22 @@ void SceneBuilder::form_event(const lib3dsc_event &ev)
     case LIB3DSC_EV_VALUE: {
         k.has_value = true;
         lib3dsc_value v = ev.u.value;
-        for (const char **s : strings_of(k.id, v))
+        for (const char **s : string_members(k.id, v))
             k.strings.emplace_back(*s ? *s : "");
         k.value = clean_value(k.id, v);
         break;
     }
     case LIB3DSC_EV_ARRAY: {
+        // what arrived (a damaged chunk's count may promise more)
         const lib3dsc_array &a = ev.u.array;
-        k.element_count = a.total;
-        if (lib3dsc_chunk_lookup(k.id) && lib3dsc_chunk_lookup(k.id)->layout == LIB3DSC_LAYOUT_TRACK) {
+        k.element_count += a.count;
+        if (lib3dsc_chunk_lookup(k.id)->layout == LIB3DSC_LAYOUT_TRACK) {
             for (uint32_t i = 0; i < a.count; ++i)
                 k.keys.push_back(Key::from_core(a.data.keys[i]));
             break;
         }
-        size_t per = 0;
-        switch (lib3dsc_chunk_lookup(k.id)->layout) {
-        case LIB3DSC_LAYOUT_POINT_ARRAY: per = 12; break;
-        case LIB3DSC_LAYOUT_TEX_VERTS: per = 8; break;
-        case LIB3DSC_LAYOUT_FACE_ARRAY: per = 8; break;
-        case LIB3DSC_LAYOUT_SMOOTH_GROUP: per = 4; break;
-        default: per = 2; break;
-        }
         const uint8_t *p = static_cast<const uint8_t *>(static_cast<const void *>(a.data.u16));
-        k.elements.insert(k.elements.end(), p, p + size_t(a.count) * per);
+        k.elements.insert(k.elements.end(), p, p + size_t(a.count) * element_bytes(k.id));
         break;
     }
     case LIB3DSC_EV_RAW:

@@ -7,6 +7,8 @@
 
 #include "lib3dsc/scene.hpp"
 
+#include <vector>
+
 namespace lib3dsc::detail {
 
 inline bool is_color_chunk(uint16_t id)
@@ -63,6 +65,51 @@ inline std::array<double, 3> stored_value(uint16_t id, const lib3dsc_value &v)
     if (id == LIB3DSC_CHUNK_INT_PERCENTAGE)
         return {{double(v.u16), 0, 0}};
     return {{id == LIB3DSC_CHUNK_FLOAT_PERCENTAGE ? double(v.f32) : v.f64, 0, 0}};
+}
+
+// The string members of a value of chunk id, in the layout's order (a kept
+// Chunk holds them apart, in Chunk::strings).
+inline std::vector<const char **> string_members(uint16_t id, lib3dsc_value &v)
+{
+    const lib3dsc_chunk_info *info = lib3dsc_chunk_lookup(id);
+    switch (info ? info->layout : 0) {
+    case LIB3DSC_LAYOUT_STRZ: case LIB3DSC_LAYOUT_NAMED: return {&v.str};
+    case LIB3DSC_LAYOUT_MAT_GROUP: return {&v.mat_group.name};
+    case LIB3DSC_LAYOUT_KFHDR: return {&v.kfhdr.name};
+    case LIB3DSC_LAYOUT_NODE_HDR: return {&v.node_hdr.name};
+    case LIB3DSC_LAYOUT_BOXMAP: {
+        std::vector<const char **> all;
+        for (auto &s : v.boxmap)
+            all.push_back(&s);
+        return all;
+    }
+    default: return {};
+    }
+}
+
+// Bytes of one array element in lib3dsc_array's form; 0 for layouts
+// without elements (and for tracks, whose elements are keys).
+inline size_t element_bytes(uint16_t id)
+{
+    const lib3dsc_chunk_info *info = lib3dsc_chunk_lookup(id);
+    switch (info ? info->layout : 0) {
+    case LIB3DSC_LAYOUT_POINT_ARRAY: return 12;
+    case LIB3DSC_LAYOUT_TEX_VERTS: case LIB3DSC_LAYOUT_FACE_ARRAY: return 8;
+    case LIB3DSC_LAYOUT_SMOOTH_GROUP: return 4;
+    case LIB3DSC_LAYOUT_POINT_FLAGS: case LIB3DSC_LAYOUT_MAT_GROUP: return 2;
+    default: return 0;
+    }
+}
+
+// The value's element count member, for array layouts (nullptr otherwise).
+inline uint32_t *element_count_member(uint16_t id, lib3dsc_value &v)
+{
+    const lib3dsc_chunk_info *info = lib3dsc_chunk_lookup(id);
+    switch (info ? info->layout : 0) {
+    case LIB3DSC_LAYOUT_MAT_GROUP: return &v.mat_group.count;
+    case LIB3DSC_LAYOUT_TRACK: return &v.track.count;
+    default: return element_bytes(id) ? &v.count : nullptr;
+    }
 }
 
 }  // namespace lib3dsc::detail

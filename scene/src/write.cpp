@@ -69,6 +69,7 @@ private:
     void begin(uint16_t id, const lib3dsc_value *v = nullptr)
     {
         ++planned_;
+        open_.push_back(id);
         if (!w_)
             return;
         check(lib3dsc_write_begin(w_, id, LIB3DSC_LENGTH_PATCH));
@@ -77,6 +78,7 @@ private:
     }
     void end()
     {
+        open_.pop_back();
         if (w_)
             check(lib3dsc_write_end(w_));
     }
@@ -196,6 +198,7 @@ private:
     const Scene &s_;
     const WriteOptions &opt_;
     uint32_t planned_ = 0;
+    std::vector<uint16_t> open_;   // ids of the chunks begun and not ended
     // Objects in the order MDATA writes them, and the next one due.
     struct ObjectRef {
         uint32_t position;
@@ -208,30 +211,30 @@ private:
 
 void Emitter::chunk(const Chunk &k)
 {
+    const lib3dsc_chunk_info *info = lib3dsc_chunk_lookup(k.id);
+    const bool typed = info && lib3dsc_chunk_allowed_in(k.id, open_.empty() ? 0 : open_.back());
+    const bool has_fields = typed && info->layout != LIB3DSC_LAYOUT_CONTAINER && info->layout != LIB3DSC_LAYOUT_FLAG &&
+                            info->layout != LIB3DSC_LAYOUT_OPAQUE;
+    if (has_fields && !k.has_value)
+        return;   // its fields never arrived (a damaged file): nothing to write
     lib3dsc_value v = k.value;
-    if (k.has_value) {
-        // the strings back into the value's members, in layout order
-        const lib3dsc_chunk_info *info = lib3dsc_chunk_lookup(k.id);
-        std::vector<const char **> slots;
-        switch (info ? info->layout : 0) {
-        case LIB3DSC_LAYOUT_STRZ: case LIB3DSC_LAYOUT_NAMED: slots = {&v.str}; break;
-        case LIB3DSC_LAYOUT_MAT_GROUP: slots = {&v.mat_group.name}; break;
-        case LIB3DSC_LAYOUT_KFHDR: slots = {&v.kfhdr.name}; break;
-        case LIB3DSC_LAYOUT_NODE_HDR: slots = {&v.node_hdr.name}; break;
-        case LIB3DSC_LAYOUT_BOXMAP:
-            for (auto &s : v.boxmap)
-                slots.push_back(&s);
-            break;
-        default: break;
-        }
+    uint16_t id = k.id;
+    if (has_fields) {
+        std::vector<const char **> slots = string_members(id, v);
         for (size_t i = 0; i < slots.size(); ++i)
             *slots[i] = i < k.strings.size() ? k.strings[i].c_str() : "";
+        if (uint32_t *count = element_count_member(id, v))
+            *count = k.element_count;
+        if (id == LIB3DSC_CHUNK_DOUBLE_PERCENTAGE) {   // the writer takes the standard form only
+            id = LIB3DSC_CHUNK_FLOAT_PERCENTAGE;
+            v.f32 = float(k.value.f64);
+        }
     }
-    begin(k.id, k.has_value ? &v : nullptr);
-    if (!k.keys.empty())
+    begin(id, has_fields ? &v : nullptr);
+    if (has_fields && !k.keys.empty())
         keys(k.keys);
-    else if (k.element_count)
-        elements(k.elements.data(), k.element_count, uint32_t(k.elements.size() / k.element_count));
+    else if (has_fields && k.element_count)
+        elements(k.elements.data(), k.element_count, uint32_t(element_bytes(id)));
     if (!k.raw.empty() && w_)
         check(lib3dsc_write_raw(w_, k.raw.data(), k.raw.size()));
     for (const Chunk &c : k.children)
