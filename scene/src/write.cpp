@@ -262,9 +262,14 @@ void Emitter::walk(const ChunkForm &f, const std::vector<uint16_t> &canonical, I
         if (extra < f.extras.size() && f.extras[extra].id == id)
             chunk(f.extras[extra++]);
     }
-    for (size_t n = 0; n < value_done.size(); ++n)
-        if (!value_done[n])
-            value((*values)[n], h && n < h->values.size() ? &h->values[n] : nullptr);
+    // A value the holder did not store: a new holder's, or one set since (a read
+    // holder without a value chunk leaves the model's value at 0).
+    for (size_t n = 0; n < value_done.size(); ++n) {
+        const Value &v = (*values)[n];
+        const bool zero = v.color ? v.rgb == Rgb{{0, 0, 0}} : v.fraction == 0;
+        if (!value_done[n] && (f.order.empty() || n < h->values.size() || !zero))
+            value(v, n < h->values.size() ? &h->values[n] : nullptr);
+    }
     for (uint16_t id : canonical)
         while (item(id, false)) {
         }
