@@ -264,8 +264,10 @@ void SceneBuilder::value(const lib3dsc_chunk &c, const lib3dsc_value &v)
         break;
     case LIB3DSC_CHUNK_MSH_MAT_GROUP:
         group_material_ = material_index(v.mat_group.name);
-        if (in_mesh_)
+        if (in_mesh_) {
             mesh_.stored.groups.push_back(group_material_);
+            group_faces_.emplace_back();
+        }
         break;
     case LIB3DSC_CHUNK_SMOOTH_GROUP:
         mesh_.has_smoothing = true;
@@ -490,6 +492,8 @@ void SceneBuilder::array(const lib3dsc_chunk &c, const lib3dsc_array &a)
         copy_batch(mesh_.point_flags, 1, a, a.data.u16);
         break;
     case LIB3DSC_CHUNK_MSH_MAT_GROUP:
+        if (!group_faces_.empty())
+            group_faces_.back().insert(group_faces_.back().end(), a.data.u16, a.data.u16 + a.count);
         for (uint32_t i = 0; i < a.count; ++i) {
             uint16_t f = a.data.u16[i];
             if (f < mesh_.face_material.size())
@@ -514,6 +518,7 @@ void SceneBuilder::start_mesh()
     mesh_.name = object_name_;
     points_filled_ = uvs_filled_ = faces_filled_ = 0;
     group_material_ = -1;
+    group_faces_.clear();
 }
 
 // Keep only what arrived whole and consistent; a damaged file must not
@@ -548,6 +553,9 @@ void SceneBuilder::finish_mesh()
         m.face_material[kept] = m.face_material[f];
         ++kept;
     }
+    if (kept == m.faces.size())
+        keep_irregular_groups(m);
+    group_faces_.clear();
     if (kept != m.faces.size()) {
         note("mesh '" + m.name + "': " + std::to_string(m.faces.size() - kept) +
              " faces index missing vertices, dropped");
@@ -562,6 +570,22 @@ void SceneBuilder::finish_mesh()
         scene_.meshes.push_back(std::move(m));
         mesh_ = Mesh();
     }
+}
+
+// The face lists as stored, when write_scene's form (each list's faces
+// rising, each face in one list) would not give them back.
+void SceneBuilder::keep_irregular_groups(Mesh &m)
+{
+    std::vector<uint8_t> listed(m.faces.size(), 0);
+    bool irregular = false;
+    for (const std::vector<uint16_t> &list : group_faces_)
+        for (size_t i = 0; i < list.size() && !irregular; ++i) {
+            irregular = (i > 0 && list[i] <= list[i - 1]) || list[i] >= listed.size() || listed[list[i]];
+            if (!irregular)
+                listed[list[i]] = 1;
+        }
+    if (irregular)
+        m.stored.group_faces = group_faces_;
 }
 
 // The next mesh starts with this one's buffers (what on_mesh left of them):

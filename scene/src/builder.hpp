@@ -48,6 +48,7 @@ private:
     void start_mesh();
     void finish_mesh();
     void recycle_mesh();
+    void keep_irregular_groups(Mesh &m);
     void finish_node();
     int32_t material_index(const char *name);
     void commit_material();
@@ -85,6 +86,7 @@ private:
     Mesh mesh_;
     size_t points_filled_ = 0, uvs_filled_ = 0, faces_filled_ = 0;
     int32_t group_material_ = -1;
+    std::vector<std::vector<uint16_t>> group_faces_;   // the open mesh's face lists as stored
     bool edited_color_ = false;
     bool in_material_ = false, in_map_ = false;
     Material material_;

@@ -558,7 +558,7 @@ void Emitter::material(const Material &m)
     auto item = [&](uint16_t c, bool stored) {
         switch (c) {
         case LIB3DSC_CHUNK_MAT_NAME:
-            if (!done.take(c))
+            if ((!stored && !fresh && m.name.empty()) || !done.take(c))
                 return false;
             leaf_str(c, m.name);
             return true;
@@ -621,7 +621,7 @@ void Emitter::map(const MapInfo &m)
     auto item = [&](uint16_t c, bool stored) {
         switch (c) {
         case LIB3DSC_CHUNK_MAT_MAPNAME:
-            if (!done.take(c))
+            if ((!stored && !m.stored.chunks.order.empty() && m.file_name.empty()) || !done.take(c))
                 return false;
             leaf_str(c, opt_.dos_texture_names ? dos_file_name(m.file_name) : m.file_name);
             return true;
@@ -792,6 +792,21 @@ void Emitter::faces(const Mesh &m)
     for (int32_t g : m.face_material)
         if (g >= 0 && std::find(order.begin(), order.end(), g) == order.end())
             order.push_back(g);
+    // Lists kept as stored (irregular ones) are written so while they still give face_material.
+    const auto &kept = m.stored.group_faces;
+    bool as_stored = !kept.empty() && kept.size() == m.stored.groups.size();
+    if (as_stored) {
+        std::vector<int32_t> from_lists(nf, -1);
+        for (size_t k = 0; k < kept.size(); ++k) {
+            as_stored = as_stored && m.stored.groups[k] >= 0 && size_t(m.stored.groups[k]) < s_.materials.size();
+            for (uint16_t f : kept[k]) {
+                as_stored = as_stored && f < nf;
+                if (f < nf)
+                    from_lists[f] = m.stored.groups[k];
+            }
+        }
+        as_stored = as_stored && from_lists == m.face_material;
+    }
     size_t next_group = 0;
     bool smoothing_done = false;
     std::vector<uint16_t> list;
@@ -811,6 +826,18 @@ void Emitter::faces(const Mesh &m)
         }
         if (c != LIB3DSC_CHUNK_MSH_MAT_GROUP)
             return false;
+        if (as_stored) {
+            if (next_group == kept.size())
+                return false;
+            const size_t k = next_group++;
+            lib3dsc_value gv{};
+            gv.mat_group.name = s_.materials[size_t(m.stored.groups[k])].name.c_str();
+            gv.mat_group.count = uint32_t(kept[k].size());
+            begin(c, &gv);
+            elements(kept[k].data(), gv.mat_group.count, 1);
+            end();
+            return true;
+        }
         while (next_group < order.size()) {
             const int32_t g = order[next_group++];
             if (g < 0 || size_t(g) >= s_.materials.size())
@@ -1034,7 +1061,7 @@ void Emitter::node(const KeyframerNode &n)
             leaf_u16(c, uint16_t(n.id));
             return true;
         case LIB3DSC_CHUNK_NODE_HDR:
-            if (!done.take(c))
+            if ((!stored && !n.stored.order.empty() && n.name.empty()) || !done.take(c))
                 return false;
             v.node_hdr.name = n.name.c_str();
             v.node_hdr.flags1 = n.flags1;

@@ -169,6 +169,9 @@ public:
         put(p + ".stored.mesh", m.stored.mesh);
         put(p + ".stored.faces", m.stored.faces);
         put(p + ".stored.groups", m.stored.groups);
+        put(p + ".stored.group_faces.size", uint64_t(m.stored.group_faces.size()));
+        for (size_t k = 0; k < m.stored.group_faces.size(); ++k)
+            put(p + ".stored.group_faces[" + std::to_string(k) + "]", m.stored.group_faces[k]);
     }
     void put(const std::string &p, const lib3dsc::Light &l)
     {

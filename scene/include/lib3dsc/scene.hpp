@@ -197,9 +197,13 @@ struct Mesh {
     // How it was stored: the object, N_TRI_OBJECT's and FACE_ARRAY's
     // sub-chunks, and the material of each face list (MSH_MAT_GROUP) in
     // file order (write_scene lists each material's faces in rising order).
+    // group_faces: each list's faces as stored, kept only when the lists
+    // are not in that form (faces out of order, or listed twice); written
+    // as they are while they still give face_material.
     struct Form : ObjectForm {
         ChunkForm mesh, faces;
         std::vector<int32_t> groups;
+        std::vector<std::vector<uint16_t>> group_faces;
     } stored;
     size_t vertex_count() const { return points.size() / 3; }
     size_t face_count() const { return faces.size(); }
