@@ -50,6 +50,7 @@ struct Value {
     bool color = true;
     Rgb rgb{{0, 0, 0}};
     float fraction = 0;
+    Rgb default_rgb{{0, 0, 0}};   // what a read gives when the holder has no colour (a light: white)
 };
 
 class Emitter {
@@ -266,8 +267,8 @@ void Emitter::walk(const ChunkForm &f, const std::vector<uint16_t> &canonical, I
     // holder without a value chunk leaves the model's value at 0).
     for (size_t n = 0; n < value_done.size(); ++n) {
         const Value &v = (*values)[n];
-        const bool zero = v.color ? v.rgb == Rgb{{0, 0, 0}} : v.fraction == 0;
-        if (!value_done[n] && (f.order.empty() || n < h->values.size() || !zero))
+        const bool at_default = v.color ? v.rgb == v.default_rgb : v.fraction == 0;
+        if (!value_done[n] && (f.order.empty() || n < h->values.size() || !at_default))
             value(v, n < h->values.size() ? &h->values[n] : nullptr);
     }
     for (uint16_t id : canonical)
@@ -343,7 +344,9 @@ void Emitter::root()
             leaf_u32(c, s_.version);
             return true;
         case LIB3DSC_CHUNK_MDATA:
-            if (library || !done.take(c))
+            if (library || (!stored && !s_.stored.root.order.empty() && s_.stored.mdata.order.empty() &&
+                            objects_.empty() && s_.materials.empty()) ||
+                !done.take(c))
                 return false;
             mdata();
             return true;
@@ -904,7 +907,7 @@ void Emitter::light(const Light &l)
     std::copy(l.position.begin(), l.position.end(), v.light.pos);
     begin(LIB3DSC_CHUNK_N_DIRECT_LIGHT, &v);
     Done done;
-    std::vector<Value> values{Value{true, l.color, 0}};
+    std::vector<Value> values{Value{true, l.color, 0, {{1, 1, 1}}}};
     size_t next_exclude = 0;
     auto item = [&](uint16_t c, bool stored) {
         if (c == LIB3DSC_CHUNK_DL_SPOTLIGHT) {
