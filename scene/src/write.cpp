@@ -50,7 +50,9 @@ struct Value {
     bool color = true;
     Rgb rgb{{0, 0, 0}};
     float fraction = 0;
-    Rgb default_rgb{{0, 0, 0}};   // what a read gives when the holder has no colour (a light: white)
+    // what a read gives when the holder has none (a light: white; a map's amount: 1)
+    Rgb default_rgb{{0, 0, 0}};
+    float default_fraction = 0;
 };
 
 class Emitter {
@@ -267,7 +269,7 @@ void Emitter::walk(const ChunkForm &f, const std::vector<uint16_t> &canonical, I
     // holder without a value chunk leaves the model's value at 0).
     for (size_t n = 0; n < value_done.size(); ++n) {
         const Value &v = (*values)[n];
-        const bool at_default = v.color ? v.rgb == v.default_rgb : v.fraction == 0;
+        const bool at_default = v.color ? v.rgb == v.default_rgb : v.fraction == v.default_fraction;
         if (!value_done[n] && (f.order.empty() || n < h->values.size() || !at_default))
             value(v, n < h->values.size() ? &h->values[n] : nullptr);
     }
@@ -647,7 +649,7 @@ void Emitter::map(const MapInfo &m)
         default: return false;
         }
     };
-    std::vector<Value> values{Value{false, {{0, 0, 0}}, m.amount}};
+    std::vector<Value> values{Value{false, {{0, 0, 0}}, m.amount, {{0, 0, 0}}, 1.0f}};
     walk(m.stored.chunks,
          {LIB3DSC_CHUNK_MAT_MAPNAME, LIB3DSC_CHUNK_MAT_MAP_TILING, LIB3DSC_CHUNK_MAT_MAP_TEXBLUR,
           LIB3DSC_CHUNK_MAT_MAP_USCALE, LIB3DSC_CHUNK_MAT_MAP_VSCALE, LIB3DSC_CHUNK_MAT_MAP_UOFFSET,
