@@ -8,6 +8,7 @@
 
 #include <fstream>
 #include <iterator>
+#include <random>
 
 namespace {
 
@@ -67,6 +68,44 @@ void round_trip(const std::string &data_dir, const std::string &file, int &same_
     }
 }
 
+// Damaged copies of the data files (a few bytes changed, a fixed seed):
+// whatever a lenient read keeps writes and reads back as the same model,
+// and a copy the strict parser still takes comes back byte for byte.
+void mutated(const std::vector<std::string> &paths, int rounds)
+{
+    std::mt19937 rng(1);
+    int read = 0, strict = 0, same = 0, same_bytes = 0;
+    for (int round = 0; round < rounds; ++round)
+        for (const std::string &path : paths) {
+            std::vector<uint8_t> b = file_bytes(path);
+            if (b.empty() || b.size() > 60000)
+                continue;
+            for (unsigned k = 0, flips = 1 + rng() % 4; k < flips; ++k)
+                b[rng() % b.size()] = uint8_t(rng());
+            lib3dsc::Scene first;
+            if (!lib3dsc::read_buffer(b.data(), b.size(), first))
+                continue;
+            ++read;
+            std::vector<uint8_t> out;
+            lib3dsc::WriteResult w = lib3dsc::write_buffer(first, out);
+            lib3dsc::Scene second, strict_read;
+            const bool back = w.ok && lib3dsc::read_buffer(out.data(), out.size(), second).ok;
+            const std::string diff = back ? t3::first_difference(first, second, false) : w.message;
+            if (t3::check(back && diff.empty(), path + " damaged (round " + std::to_string(round) + "): " + diff))
+                ++same;
+            lib3dsc::ReadOptions so;
+            so.strict = true;
+            if (lib3dsc::read_buffer(b.data(), b.size(), strict_read, so)) {
+                ++strict;
+                if (t3::check(out == b, path + " damaged, still strict-valid: its bytes back"))
+                    ++same_bytes;
+            }
+        }
+    std::printf("damaged copies: %d read, %d the same model; %d strict-valid, %d byte-identical\n", read, same,
+                strict, same_bytes);
+    t3::check(read > 0 && strict > 0, "damaged copies were read");
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -84,6 +123,11 @@ int main(int argc, char **argv)
         round_trip(data, row.file(), same_scene, same_bytes, strict_files);
     }
     t3::check(files >= 40, "data/expected.jsonl lists the data files");
+    std::vector<std::string> paths;
+    for (const t3::Expected &row : t3::read_expected(data))
+        if (row.file().rfind("invalid/", 0) != 0)
+            paths.push_back(data + "/" + row.file());
+    mutated(paths, 10);
     std::printf("round trip: %d files, %d the same scene; %d strict-valid, %d byte-identical\n", files, same_scene,
                 strict_files, same_bytes);
     return t3::finish("test_write");
