@@ -666,7 +666,7 @@ void Emitter::objects_in_order()
     switch (r.kind) {
     case 0: {
         const Mesh &m = s_.meshes[r.index];
-        if (m.vertex_count() > 0xFFFF || m.face_count() > 0xFFFF)
+        if (m.vertex_count() > 0xFFFF || m.face_count() > 0xFFFF || !m.wide_corners.empty())
             big_mesh(m);
         else
             object(m.name, m.hidden, m.object, m.stored.object, LIB3DSC_CHUNK_N_TRI_OBJECT, [&] { mesh(m); });
@@ -872,10 +872,13 @@ void Emitter::big_mesh(const Mesh &m)
 {
     std::vector<uint32_t> corners;
     std::vector<uint16_t> flags, mats;
+    const bool wide = m.wide_corners.size() == m.faces.size() * 3;
     for (const Face &f : m.faces) {
-        corners.insert(corners.end(), {f.a, f.b, f.c});
+        if (!wide)
+            corners.insert(corners.end(), {f.a, f.b, f.c});
         flags.push_back(f.flags);
     }
+    const std::vector<uint32_t> &faces = wide ? m.wide_corners : corners;
     std::vector<const char *> names;
     for (const Material &mat : s_.materials)
         names.push_back(mat.name.c_str());
@@ -887,7 +890,7 @@ void Emitter::big_mesh(const Mesh &m)
     in.vertices = m.points.data();
     in.uvs = m.uvs.size() == m.points.size() / 3 * 2 && !m.uvs.empty() ? m.uvs.data() : nullptr;
     in.face_count = uint32_t(m.face_count());
-    in.faces = corners.data();
+    in.faces = faces.data();
     in.face_flags = flags.data();
     in.smoothing = m.has_smoothing ? m.smoothing.data() : nullptr;
     in.face_materials = mats.data();

@@ -155,6 +155,7 @@ public:
         put(p + ".points", m.points);
         put(p + ".uvs", m.uvs);
         put(p + ".faces", m.faces);
+        put(p + ".wide_corners", m.wide_corners);
         put(p + ".smoothing", m.smoothing);
         put(p + ".face_material", m.face_material);
         put(p + ".has_smoothing", m.has_smoothing);

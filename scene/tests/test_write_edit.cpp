@@ -10,6 +10,7 @@
 #include "scene_fields.hpp"
 #include "test_support.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -328,9 +329,14 @@ void big_mesh()
             g.points.insert(g.points.end(), {float(x), float(y), 0});
             g.uvs.insert(g.uvs.end(), {float(x) / side, float(y) / side});
         }
-    // a strip of faces that all fit 16-bit indices, plus lone vertices past 65535
-    for (uint16_t i = 0; i + 2 < 60000; i += 3)
-        g.faces.push_back(lib3dsc::Face{i, uint16_t(i + 1), uint16_t(i + 2), 7});
+    // a grid of two triangles per cell over every vertex: 32-bit corners
+    for (uint32_t y = 0; y + 1 < side; ++y)
+        for (uint32_t x = 0; x + 1 < side; ++x) {
+            const uint32_t v = y * side + x;
+            g.wide_corners.insert(g.wide_corners.end(), {v, v + 1, v + side + 1, v, v + side + 1, v + side});
+            g.faces.push_back(lib3dsc::Face{0, 0, 0, 3});
+            g.faces.push_back(lib3dsc::Face{0, 0, 0, 6});
+        }
     g.smoothing.assign(g.faces.size(), 4);
     g.has_smoothing = true;
     g.face_material.assign(g.faces.size(), 0);
@@ -342,18 +348,29 @@ void big_mesh()
     Scene back;
     t3::check(lib3dsc::read_buffer(bytes.data(), bytes.size(), back).ok, "and reads");
     size_t vertices = 0, faces = 0;
-    bool names = true, kept = true;
+    bool names = true, kept = true, geometry = true;
+    std::vector<uint8_t> seen(side * side, 0);
     for (size_t i = 0; i < back.meshes.size(); ++i) {
         const lib3dsc::Mesh &p = back.meshes[i];
         names = names && p.name == "Ground." + std::to_string(i + 1);
         vertices += p.vertex_count();
         faces += p.face_count();
         for (size_t f = 0; f < p.face_count(); ++f)
-            kept = kept && p.smoothing[f] == 4 && p.face_material[f] == 0;
+            kept = kept && p.smoothing[f] == 4 && p.face_material[f] == 0 && (p.faces[f].flags == 3 || p.faces[f].flags == 6);
         kept = kept && p.uvs.size() == p.points.size() / 3 * 2;
+        // each written vertex is a grid vertex with its own UV (seams kept: a copy carries its UV)
+        for (size_t v = 0; v < p.vertex_count(); ++v) {
+            const uint32_t x = uint32_t(p.points[v * 3]), y = uint32_t(p.points[v * 3 + 1]);
+            geometry = geometry && x < side && y < side && p.uvs[v * 2] == float(x) / side &&
+                       p.uvs[v * 2 + 1] == float(y) / side;
+            if (x < side && y < side)
+                seen[y * side + x] = 1;
+        }
     }
+    t3::check(geometry, "every part's vertices are grid vertices with their UVs");
+    t3::check(std::find(seen.begin(), seen.end(), 0) == seen.end(), "every one of the 90000 vertices is in a part");
     t3::check(back.meshes.size() >= 2 && names, "written as parts Ground.1, Ground.2, ...");
-    t3::check(vertices >= 90000, "every vertex written: " + std::to_string(vertices));
+    t3::check(vertices >= 90000, "at least 90000 vertices written (shared ones in each part): " + std::to_string(vertices));
     t3::check_eq(faces, g.faces.size(), "every face written once");
     t3::check(kept, "each part keeps its UVs, smoothing groups and material");
 }

@@ -183,6 +183,11 @@ struct Mesh {
     std::vector<float> points;   // x y z per vertex (POINT_ARRAY, 0x4110)
     std::vector<float> uvs;      // u v per vertex (TEX_VERTS, 0x4140), or empty
     std::vector<Face> faces;     // FACE_ARRAY (0x4120)
+    // For a mesh built with more than 65536 vertices (never from a read: a
+    // file's indices are 16-bit): a b c per face as 32-bit indices, which
+    // then replace the faces' a b c (Face::flags still apply).  write_scene
+    // writes such a mesh as parts (names.hpp).
+    std::vector<uint32_t> wide_corners;
     std::vector<uint32_t> smoothing;     // one mask per face (0 when the file has none)
     std::vector<int32_t> face_material;  // one per face: index into Scene::materials, -1 none
     bool has_smoothing = false;  // the file has a SMOOTH_GROUP chunk (0x4150)
