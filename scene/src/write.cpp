@@ -172,6 +172,7 @@ private:
 
     void chunk(const Chunk &k);
     void value(const Value &v, const ValueForm *form);
+    bool follows_value(const Chunk &k, const HolderForm *h, const std::vector<Value> *values);
     // A container's sub-chunks: the stored order (value slots, then the
     // model's items, then the kept Chunks), then what is left.
     template <class Item>
@@ -245,6 +246,32 @@ void Emitter::chunk(const Chunk &k)
     end();
 }
 
+// A colour chunk beside a holder's edited colour that held the same colour
+// (writers store the linear form equal to the edited one) takes the new
+// colour, in its own form; written here, true.
+bool Emitter::follows_value(const Chunk &k, const HolderForm *h, const std::vector<Value> *values)
+{
+    if (!h || !values || values->size() != 1 || h->values.size() != 1 || !(*values)[0].color ||
+        !k.has_value || !is_color_chunk(k.id))
+        return false;
+    const ValueForm &vf = h->values[0];
+    lib3dsc_value was{};
+    for (int c = 0; c < 3; ++c) {
+        was.color_f[c] = float(vf.stored[c]);
+        was.color_24[c] = uint8_t(vf.stored[c]);
+    }
+    const Rgb stored = is_float_color(vf.chunk_id) ? Rgb{{was.color_f[0], was.color_f[1], was.color_f[2]}}
+                                                   : Rgb{{was.color_24[0] / 255.0f, was.color_24[1] / 255.0f,
+                                                          was.color_24[2] / 255.0f}};
+    if ((*values)[0].rgb == stored || to_rgb(k.id, k.value) != stored)
+        return false;
+    ValueForm own;
+    own.chunk_id = k.id;
+    own.stored = stored_value(k.id, k.value);
+    value((*values)[0], &own);
+    return true;
+}
+
 template <class Item>
 void Emitter::walk(const ChunkForm &f, const std::vector<uint16_t> &canonical, Item item, const HolderForm *h,
                    const std::vector<Value> *values)
@@ -262,8 +289,11 @@ void Emitter::walk(const ChunkForm &f, const std::vector<uint16_t> &canonical, I
                 }
         if (slot || item(id, true))
             continue;
-        if (extra < f.extras.size() && f.extras[extra].id == id)
-            chunk(f.extras[extra++]);
+        if (extra < f.extras.size() && f.extras[extra].id == id) {
+            const Chunk &k = f.extras[extra++];
+            if (!follows_value(k, h, values))
+                chunk(k);
+        }
     }
     // A value the holder did not store: a new holder's, or one set since (a read
     // holder without a value chunk leaves the model's value at 0).

@@ -222,6 +222,27 @@ void single_value_edits(const std::string &data)
     }
 }
 
+// A colour stored twice (as edited and linear, the same value): an edit changes both.
+void linear_companion(const std::string &data)
+{
+    const std::vector<uint8_t> input = file_bytes(data + "/irrlicht/media/sphere.3ds");
+    Scene s;
+    if (!t3::check(bool(lib3dsc::read_buffer(input.data(), input.size(), s)), "sphere.3ds reads"))
+        return;
+    const lib3dsc::HolderForm &h = s.materials[0].stored.diffuse;
+    t3::check(h.values.size() == 1 && h.chunks.extras.size() == 1 && h.chunks.extras[0].id == LIB3DSC_CHUNK_LIN_COLOR_24,
+              "sphere.3ds: a diffuse COLOR_24 with its LIN_COLOR_24 beside it");
+    s.materials[0].diffuse = {{0.2f, 0.4f, 0.6f}};
+    const std::vector<uint8_t> out = written(s);
+    const std::set<std::string> got = chunk_diff(input, out);
+    const std::set<std::string> want{"4D4D/3D3D#0/AFFF#0/A020#0/0011#0 data", "4D4D/3D3D#0/AFFF#0/A020#0/0012#0 data"};
+    t3::check(got == want, "both colour forms change: {" + joined(got) + "}");
+    Scene back;
+    lib3dsc::read_buffer(out.data(), out.size(), back);
+    t3::check(back.materials[0].diffuse == lib3dsc::Rgb{{51 / 255.0f, 102 / 255.0f, 153 / 255.0f}},
+              "read back: the new colour, rounded to 24 bits");
+}
+
 void structural_edits(const std::string &data)
 {
     const std::string file = data + "/secondreality/3DS/PASKA2.3DS";
@@ -407,6 +428,7 @@ int main(int argc, char **argv)
     }
     single_value_edits(argv[1]);
     structural_edits(argv[1]);
+    linear_companion(argv[1]);
     from_nothing();
     big_mesh();
     name_rules();

@@ -28,7 +28,9 @@
 // it differs from its default (each field's comment says which).  Colours
 // and percentages keep the chunk they were read from (ValueForm); new ones
 // are written as COLOR_F and FLOAT_PERCENTAGE (0..1), which read back
-// exactly.  So an unedited read scene of a well-formed file writes its
+// exactly.  A colour chunk beside the edited one that held the same colour
+// (the linear form writers store equal to it) takes the new colour too.
+// So an unedited read scene of a well-formed file writes its
 // input's bytes back, and an edited one differs in the edited chunks and
 // their ancestors' lengths.
 //
