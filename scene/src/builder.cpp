@@ -69,6 +69,8 @@ lib3dsc_action SceneBuilder::handle(const lib3dsc_event &ev)
 
 void SceneBuilder::begin(const lib3dsc_chunk &c)
 {
+    if (!c.info && c.depth > 0)
+        return;   // unknown, or known where it may not stand: kept whole (forms.cpp), not modelled
     switch (c.id) {
     case LIB3DSC_CHUNK_M3DMAGIC: case LIB3DSC_CHUNK_CMAGIC: case LIB3DSC_CHUNK_MLIBMAGIC:
         if (c.depth == 0)
@@ -174,6 +176,8 @@ void SceneBuilder::begin(const lib3dsc_chunk &c)
 
 void SceneBuilder::end(const lib3dsc_chunk &c)
 {
+    if (!c.info && c.depth > 0)
+        return;
     switch (c.id) {
     case LIB3DSC_CHUNK_NAMED_OBJECT:
         if (c.parent_id == LIB3DSC_CHUNK_MDATA)
