@@ -184,6 +184,8 @@ private:
     bool mdata_item(uint16_t id, bool stored, Done &done);
     void material(const Material &m);
     void holder(uint16_t id, const HolderForm &h, const Value &v);
+    void setting(uint16_t id, const lib3dsc_value &v, const ChunkForm &f, const HolderForm *h,
+                 const std::vector<Value> &values, uint16_t flag_id, bool flag_on);
     void map(const MapInfo &m);
     void objects_in_order();
     void object(const std::string &name, bool hidden, const ObjectFlags &flags, const ChunkForm &form,
@@ -479,12 +481,10 @@ bool Emitter::mdata_item(uint16_t c, bool stored, Done &done)
             return false;
         lib3dsc_value v{};
         v.gradient = bg.gradient_position;
-        begin(c, &v);
         std::vector<Value> values;
         for (const Rgb &rgb : bg.gradient)
             values.push_back(Value{true, rgb, 0});
-        walk(s_.stored.gradient.chunks, {}, [](uint16_t, bool) { return false; }, &s_.stored.gradient, &values);
-        end();
+        setting(c, v, s_.stored.gradient.chunks, &s_.stored.gradient, values, 0, false);
         return true;
     }
     case LIB3DSC_CHUNK_USE_V_GRADIENT: return flag(bg.use_gradient);
@@ -493,16 +493,8 @@ bool Emitter::mdata_item(uint16_t c, bool stored, Done &done)
             return false;
         lib3dsc_value v{};
         v.fog = {at.fog_near_plane, at.fog_near_density, at.fog_far_plane, at.fog_far_density};
-        begin(c, &v);
-        std::vector<Value> values{Value{true, at.fog_color, 0}};
-        Done inner;
-        walk(s_.stored.fog.chunks, {LIB3DSC_CHUNK_FOG_BGND}, [&](uint16_t i, bool) {
-            if (i != LIB3DSC_CHUNK_FOG_BGND || !at.fog_background || !inner.take(i))
-                return false;
-            leaf(i);
-            return true;
-        }, &s_.stored.fog, &values);
-        end();
+        setting(c, v, s_.stored.fog.chunks, &s_.stored.fog, {Value{true, at.fog_color, 0}}, LIB3DSC_CHUNK_FOG_BGND,
+                at.fog_background);
         return true;
     }
     case LIB3DSC_CHUNK_USE_FOG: return flag(at.use_fog);
@@ -511,10 +503,7 @@ bool Emitter::mdata_item(uint16_t c, bool stored, Done &done)
             return false;
         lib3dsc_value v{};
         v.layer_fog = {at.layer_near_y, at.layer_far_y, at.layer_density, at.layer_flags};
-        begin(c, &v);
-        std::vector<Value> values{Value{true, at.layer_color, 0}};
-        walk(s_.stored.layer_fog.chunks, {}, [](uint16_t, bool) { return false; }, &s_.stored.layer_fog, &values);
-        end();
+        setting(c, v, s_.stored.layer_fog.chunks, &s_.stored.layer_fog, {Value{true, at.layer_color, 0}}, 0, false);
         return true;
     }
     case LIB3DSC_CHUNK_USE_LAYER_FOG: return flag(at.use_layer_fog);
@@ -523,15 +512,7 @@ bool Emitter::mdata_item(uint16_t c, bool stored, Done &done)
             return false;
         lib3dsc_value v{};
         v.dcue = {at.cue_near_plane, at.cue_near_dim, at.cue_far_plane, at.cue_far_dim};
-        begin(c, &v);
-        Done inner;
-        walk(s_.stored.distance_cue, {LIB3DSC_CHUNK_DCUE_BGND}, [&](uint16_t i, bool) {
-            if (i != LIB3DSC_CHUNK_DCUE_BGND || !at.cue_background || !inner.take(i))
-                return false;
-            leaf(i);
-            return true;
-        });
-        end();
+        setting(c, v, s_.stored.distance_cue, nullptr, {}, LIB3DSC_CHUNK_DCUE_BGND, at.cue_background);
         return true;
     }
     case LIB3DSC_CHUNK_USE_DISTANCE_CUE: return flag(at.use_distance_cue);
@@ -550,6 +531,18 @@ bool Emitter::mdata_item(uint16_t c, bool stored, Done &done)
     default:
         return false;
     }
+}
+
+// A settings chunk (gradient, fog, layered fog, distance cue): its fields, its
+// colours, and its background flag (flag_id 0: none).
+void Emitter::setting(uint16_t id, const lib3dsc_value &v, const ChunkForm &f, const HolderForm *h,
+                      const std::vector<Value> &values, uint16_t flag_id, bool flag_on)
+{
+    begin(id, &v);
+    Done done;
+    walk(f, {flag_id}, [&](uint16_t c, bool) { return flag_id && c == flag_id && flag_item(c, flag_on, done); },
+         h, &values);
+    end();
 }
 
 void Emitter::holder(uint16_t id, const HolderForm &h, const Value &v)
