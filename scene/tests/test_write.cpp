@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <random>
+#include <sstream>
 
 namespace {
 
@@ -65,6 +66,12 @@ void round_trip(const std::string &data_dir, const std::string &file, int &same_
         std::vector<uint8_t> piped;
         lib3dsc::WriteResult p = write_pipe(first, piped);
         t3::check(p.ok && piped == input, file + ": planned lengths into a pipe give the same bytes");
+        // a stream, after bytes already in it (lengths patched from its position)
+        std::ostringstream out;
+        out << "head";
+        lib3dsc::WriteResult st = lib3dsc::write_stream(out, first);
+        t3::check(st.ok && out.str() == "head" + std::string(input.begin(), input.end()),
+                  file + ": write_stream from the stream's position gives the same bytes");
     }
 }
 
