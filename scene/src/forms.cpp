@@ -406,6 +406,7 @@ void SceneBuilder::finish_object()
         o.position = object_form_.position;
         o.chunk.id = LIB3DSC_CHUNK_NAMED_OBJECT;
         o.chunk.has_value = true;
+        std::memset(&o.chunk.value, 0, sizeof o.chunk.value);   // its one field is the name, in strings
         o.chunk.strings.push_back(object_name_);
         size_t extra = 0;
         for (uint16_t id : object_form_.object.order) {
