@@ -13,7 +13,8 @@
 //
 // This header is a public, installed API, versioned with the project: it
 // is extended, not broken.  It includes only the standard library, the
-// core's lib3dsc/lib3dsc.h and the keyframer model (lib3dsc/keyframer.hpp).
+// core's lib3dsc/lib3dsc.h and the keyframer model (lib3dsc/keyframer.hpp,
+// which includes lib3dsc/chunk.hpp).
 //
 // Keyframer.  Scene::keyframer holds the whole keyframer section: every node
 // with its tracks and keys, KFSEG and KFCURTIME (keyframer.hpp evaluates it;
@@ -50,6 +51,16 @@
 // An exception thrown by a callback (or std::bad_alloc) stops the parse
 // and propagates out of the read function as it was thrown; the Scene then
 // holds what was read so far.
+//
+// The whole file.  Besides what the adapters draw, the Scene holds every
+// field the core decodes (settings, flags, light, camera, material and map
+// parameters), the chunks it does not name as Chunks where they stood
+// (viewports, default views, unknown ids: chunk.hpp), and how each
+// container was stored (the `stored` members: chunk order, colour and
+// percent forms), so write_scene (write.hpp) writes an unedited scene of a
+// well-formed file back byte-identical.  A known chunk where it may not
+// stand (raw to the core) starts no mesh, node or material; it is kept as a
+// Chunk.  The write rules for names are in names.hpp.
 //
 // Threads.  No global state: separate calls on separate Scenes may run at
 // the same time.
