@@ -334,7 +334,7 @@ void Emitter::value(const Value &v, const ValueForm *form)
         }
     } else if (id == LIB3DSC_CHUNK_INT_PERCENTAGE) {
         bool kept = same_form && percent_fraction(id, form->stored[0]) == v.fraction;
-        out.u16 = uint16_t(kept ? form->stored[0] : std::round(std::max(0.0f, v.fraction) * 100.0));
+        out.u16 = uint16_t(kept ? form->stored[0] : std::round(std::min(655.35f, std::max(0.0f, v.fraction)) * 100.0));
     } else {
         // DOUBLE_PERCENTAGE is not written (the writer refuses it): FLOAT instead
         double stored = form ? form->stored[0] : 0.0;
