@@ -372,8 +372,8 @@ void Emitter::root()
     Done done;
     auto item = [&](uint16_t c, bool stored) {
         switch (c) {
-        case LIB3DSC_CHUNK_M3D_VERSION:
-            if (library || !done.take(c) || (!stored && !s_.version))
+        case LIB3DSC_CHUNK_M3D_VERSION:   // a .3ds root's only (a project's is kept as a Chunk)
+            if (id != LIB3DSC_CHUNK_M3DMAGIC || !done.take(c) || (!stored && !s_.version))
                 return false;
             leaf_u32(c, s_.version);
             return true;
@@ -810,7 +810,7 @@ void Emitter::faces(const Mesh &m)
     lib3dsc_value v{};
     v.count = nf;
     begin(LIB3DSC_CHUNK_FACE_ARRAY, &v);
-    elements(&m.faces.data()->a, nf, 4);
+    elements(m.faces.empty() ? nullptr : &m.faces[0].a, nf, 4);
     // Materials in the order of the stored lists, then the others by first use.
     std::vector<int32_t> order;
     for (int32_t g : m.stored.groups)

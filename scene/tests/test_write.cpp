@@ -117,8 +117,8 @@ void mutated(const std::vector<std::string> &paths, int rounds)
 
 int main(int argc, char **argv)
 {
-    if (argc < 2) {
-        std::fprintf(stderr, "usage: test_write DATA_DIR\n");
+    if (argc < 3) {
+        std::fprintf(stderr, "usage: test_write DATA_DIR REGRESSIONS_DIR\n");
         return 2;
     }
     const std::string data = argv[1];
@@ -135,6 +135,16 @@ int main(int argc, char **argv)
         if (row.file().rfind("invalid/", 0) != 0)
             paths.push_back(data + "/" + row.file());
     mutated(paths, 10);
+    // what the scene round-trip fuzz runs found (scene/tests/write_regressions): the same model back
+    for (const char *name : {"project-version-misplaced.prj"}) {
+        const std::string path = std::string(argv[2]) + "/" + name;
+        const std::vector<uint8_t> b = file_bytes(path);
+        lib3dsc::Scene first, second;
+        std::vector<uint8_t> out;
+        const bool ok = !b.empty() && lib3dsc::read_buffer(b.data(), b.size(), first).ok &&
+                        lib3dsc::write_buffer(first, out).ok && lib3dsc::read_buffer(out.data(), out.size(), second).ok;
+        t3::check(ok && t3::first_difference(first, second, false).empty(), path + ": the same model back");
+    }
     std::printf("round trip: %d files, %d the same scene; %d strict-valid, %d byte-identical\n", files, same_scene,
                 strict_files, same_bytes);
     return t3::finish("test_write");
