@@ -154,7 +154,15 @@ private:
         }
     }
 
-    // A flag chunk, written when set; a float chunk, when stored or off its default; each once.
+    // A flag chunk, written when set; a float chunk, when stored or off its
+    // default; a string chunk, when stored or not empty; each once.
+    bool string_item(uint16_t c, const std::string &text, bool stored, Done &done)
+    {
+        if ((!stored && text.empty()) || !done.take(c))
+            return false;
+        leaf_str(c, text);
+        return true;
+    }
     bool flag_item(uint16_t c, bool on, Done &done)
     {
         if (!on || !done.take(c))
@@ -464,11 +472,7 @@ bool Emitter::mdata_item(uint16_t c, bool stored, Done &done)
             return false;
         holder(c, s_.stored.ambient, Value{true, s_.ambient, 0});
         return true;
-    case LIB3DSC_CHUNK_BIT_MAP:
-        if ((!stored && bg.bitmap.empty()) || !done.take(c))
-            return false;
-        leaf_str(c, bg.bitmap);
-        return true;
+    case LIB3DSC_CHUNK_BIT_MAP: return string_item(c, bg.bitmap, stored, done);
     case LIB3DSC_CHUNK_USE_BIT_MAP: return flag(bg.use_bitmap);
     case LIB3DSC_CHUNK_SOLID_BGND:
         if (!bg.has_solid || !done.take(c))
@@ -996,11 +1000,7 @@ bool Emitter::light_item(const Light &l, uint16_t c, bool stored, Done &done)
         leaf(c, &v);
         return true;
     }
-    case LIB3DSC_CHUNK_DL_SPOT_PROJECTOR:
-        if ((!stored && l.projector.empty()) || !done.take(c))
-            return false;
-        leaf_str(c, l.projector);
-        return true;
+    case LIB3DSC_CHUNK_DL_SPOT_PROJECTOR: return string_item(c, l.projector, stored, done);
     case LIB3DSC_CHUNK_DL_SPOT_ROLL: return f32(l.spot_roll, 0);
     case LIB3DSC_CHUNK_DL_SPOT_ASPECT: return f32(l.spot_aspect, 0);
     case LIB3DSC_CHUNK_DL_RAY_BIAS: return f32(l.ray_bias, 0);
@@ -1100,11 +1100,7 @@ void Emitter::node(const KeyframerNode &n)
             v.node_hdr.parent = n.parent;
             leaf(c, &v);
             return true;
-        case LIB3DSC_CHUNK_INSTANCE_NAME:
-            if ((!stored && n.instance.empty()) || !done.take(c))
-                return false;
-            leaf_str(c, n.instance);
-            return true;
+        case LIB3DSC_CHUNK_INSTANCE_NAME: return string_item(c, n.instance, stored, done);
         case LIB3DSC_CHUNK_PIVOT:
             if ((!stored && n.pivot == std::array<float, 3>{{0, 0, 0}}) || !done.take(c))
                 return false;
