@@ -6,11 +6,13 @@ enable_language(CXX)
 # keyframer (tracks and their splines; the node tree and matrices), placement and the
 # posing of cameras and lights;
 # reading a share: the seekable file, the index pass, rank assignment, decoding chosen objects;
-# the string rule and the texture lookup rule every adapter follows; the AVX2 check.
-add_library(lib3dsc_cxx STATIC src/scene.cpp src/builder.cpp src/sources.cpp src/normals.cpp
+# the string rule and the texture lookup rule every adapter follows; the AVX2 check;
+# writing: the whole scene through the core's writer (write.cpp, the stored forms
+# the builder records in forms.cpp) and the write rules (names.cpp).
+add_library(lib3dsc_cxx STATIC src/scene.cpp src/builder.cpp src/forms.cpp src/sources.cpp src/normals.cpp
   src/keyframer.cpp src/keyframer_tracks.cpp src/placement.cpp src/posing.cpp
   src/seekable_file.cpp src/index.cpp src/ranks.cpp src/objects.cpp
-  src/text.cpp src/texture.cpp src/cpu.cpp)
+  src/text.cpp src/texture.cpp src/cpu.cpp src/write.cpp src/names.cpp)
 add_library(lib3dsc::cxx ALIAS lib3dsc_cxx)
 target_include_directories(lib3dsc_cxx PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -71,12 +73,19 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   # The keyframer against lib3ds 1.3's evaluation (the peer probe of tests/peers).
   if(LIB3DSC_HAVE_PEERS)
     lib3dsc_cxx_test(keyframer_lib3ds test_keyframer_peer $<TARGET_FILE:probe_lib3ds_eval> ${scene_data})
-    set_tests_properties(cxx:keyframer_lib3ds PROPERTIES LABELS peer)
+    # what lib3ds and assimp read of files write_scene wrote
+    lib3dsc_cxx_test(write_peers test_write_peers $<TARGET_FILE:probe_lib3ds> $<TARGET_FILE:probe_assimp>
+                     ${scene_data} ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(cxx:keyframer_lib3ds cxx:write_peers PROPERTIES LABELS peer)
   else()
     lib3dsc_peer_missing(cxx:keyframer_lib3ds "${LIB3DSC_PEERS_WHAT}")
+    lib3dsc_peer_missing(cxx:write_peers "${LIB3DSC_PEERS_WHAT}")
   endif()
   # The public header compiles with nothing before it.
   add_library(scene_header_alone OBJECT tests/header_alone.cpp)
   target_link_libraries(scene_header_alone PRIVATE lib3dsc::cxx)
   target_compile_options(scene_header_alone PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+  # write_scene: every data file read, written and read back (bytes too), edits.
+  lib3dsc_cxx_test(write test_write ${scene_data} ${CMAKE_CURRENT_SOURCE_DIR}/tests/write_regressions)
+  lib3dsc_cxx_test(write_edit test_write_edit ${scene_data})
 endif()

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <exception>
 #include <string>
+#include <vector>
 
 namespace lib3dsc::detail {
 
@@ -47,9 +48,33 @@ private:
     void start_mesh();
     void finish_mesh();
     void recycle_mesh();
+    void keep_irregular_groups(Mesh &m);
     void finish_node();
     int32_t material_index(const char *name);
     void commit_material();
+
+    // How the file stored what the model holds (forms.cpp): the order of
+    // each modelled container's sub-chunks, the Chunks it does not name,
+    // and which colour or percent chunk each value came from.
+    struct Frame {
+        uint16_t id = 0;
+        ChunkForm *form = nullptr;     // a modelled container's form
+        HolderForm *holder = nullptr;  // ... that also holds colours or percents
+        Chunk *capture = nullptr;      // inside a chunk kept whole
+    };
+    void form_begin(const lib3dsc_chunk &c);
+    void form_event(const lib3dsc_event &ev);
+    void form_end(const lib3dsc_chunk &c);
+    void open_container(const lib3dsc_chunk &c, Frame &f);
+    void settle(uint16_t id, HolderForm &h);
+    void finish_object();
+    template <class T>
+    void adopt_object(T &held);
+    std::vector<Frame> frames_;
+    ObjectFlags object_flags_;
+    ObjectForm object_form_;
+    uint32_t objects_seen_ = 0;
+    enum class Made { none, mesh, light, camera } object_made_ = Made::none;
 
     Scene &scene_;
     const ReadOptions &opt_;
@@ -61,6 +86,7 @@ private:
     Mesh mesh_;
     size_t points_filled_ = 0, uvs_filled_ = 0, faces_filled_ = 0;
     int32_t group_material_ = -1;
+    std::vector<std::vector<uint16_t>> group_faces_;   // the open mesh's face lists as stored
     bool edited_color_ = false;
     bool in_material_ = false, in_map_ = false;
     Material material_;
