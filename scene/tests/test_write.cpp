@@ -147,5 +147,5 @@ int main(int argc, char **argv)
     }
     std::printf("round trip: %d files, %d the same scene; %d strict-valid, %d byte-identical\n", files, same_scene,
                 strict_files, same_bytes);
-    return t3::finish("test_write");
+    return tk_finish("test_write");
 }

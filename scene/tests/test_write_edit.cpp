@@ -432,5 +432,5 @@ int main(int argc, char **argv)
     from_nothing();
     big_mesh();
     name_rules();
-    return t3::finish("test_write_edit");
+    return tk_finish("test_write_edit");
 }

@@ -103,5 +103,5 @@ int main(int argc, char **argv)
         s.meshes.pop_back();
         check_peers(s, out + "/edited.3ds", lib3ds, assimp, "PASKA2 edited");
     }
-    return t3::finish("test_write_peers");
+    return tk_finish("test_write_peers");
 }
