@@ -5,6 +5,7 @@
 #include "vtk3DSWriterNames.h"
 
 #include "lib3dsc/lib3dsc.h"
+#include "lib3dsc/names.hpp" // part_suffix_room: the scene layer's rule
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -434,7 +435,7 @@ bool Gather(vtkDataObject* input, const GatherOptions& options, OutScene& out, s
   for (OutObject& o : out.objects)
   {
     const size_t limit = options.longNames ? LongNameLimit : ObjectNameLimit;
-    o.name = objectNames.Take(o.name, limit - PartSuffixRoom(o.points.size() / 3, o.triangles.size() / 3));
+    o.name = objectNames.Take(o.name, limit - lib3dsc::part_suffix_room(o.points.size() / 3, o.triangles.size() / 3));
   }
   return true;
 }

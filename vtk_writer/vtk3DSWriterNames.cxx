@@ -73,22 +73,4 @@ bool IsDos83(const std::string& fileName)
     (dot == std::string::npos || fileName.find('.', dot + 1) == std::string::npos);
 }
 
-size_t PartSuffixRoom(size_t vertices, size_t faces)
-{
-  constexpr size_t partMax = 65535;
-  if (vertices <= partMax && faces <= partMax)
-  {
-    return 0;
-  }
-  // A part closes when its faces or their vertices reach 65535: it holds at least
-  // 65535 / 3 faces, or 65535 vertices no face uses.
-  const size_t parts = faces / (partMax / 3) + vertices / partMax + 2;
-  size_t digits = 1;
-  for (size_t p = parts; p >= 10; p /= 10)
-  {
-    ++digits;
-  }
-  return 1 + digits;
-}
-
 } // namespace vtk3dsw

@@ -35,10 +35,6 @@ private:
 // given (they name files) and warns about the others.
 bool IsDos83(const std::string& fileName);
 
-// Room a mesh's name must leave for lib3dsc_write_mesh's ".k" part suffixes
-// (0 when it is not split): faces * 3 + vertices bounds the parts' count.
-size_t PartSuffixRoom(size_t vertices, size_t faces);
-
 } // namespace vtk3dsw
 
 #endif
