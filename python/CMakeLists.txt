@@ -18,7 +18,7 @@ endif()
 find_package(nanobind CONFIG REQUIRED)
 
 nanobind_add_module(lib3dsc_python NB_STATIC
-  src/module.cpp src/read.cpp src/drawn_scene.cpp src/inspect.cpp src/write.cpp src/textures.cpp src/keyframer.cpp)
+  src/module.cpp src/read.cpp src/drawn_scene.cpp src/inspect.cpp src/write.cpp src/scene_items.cpp src/textures.cpp src/keyframer.cpp)
 set_target_properties(lib3dsc_python PROPERTIES OUTPUT_NAME _lib3dsc CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_link_libraries(lib3dsc_python PRIVATE lib3dsc::cxx lib3dsc::core)
 target_compile_options(lib3dsc_python PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${LIB3DSC_CXX_WARNINGS}>)

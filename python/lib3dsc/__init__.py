@@ -24,14 +24,34 @@ from typing import Any, BinaryIO, Iterator, Optional, Sequence, Union
 import numpy as np
 
 from . import _lib3dsc
-from ._scene import (Camera, Error, Light, Map, Material, Mesh, Node, ParseWarning, Scene, Track,
-                     scene_from_dict)
+from ._scene import (Camera, Error, Light, Map, Material, Mesh, Node, ParseWarning, Scene, Track, item_dict,
+                     node_dict, scene_from_dict)
 from .keyframer import Keyframer
 from .shading import smooth_normals, uv_transform
 
 __all__ = ["read", "info", "iter_chunks", "write", "find_texture", "Error", "ParseWarning", "Scene",
-           "Mesh", "Material", "Map", "Light", "Camera", "Node", "Track", "Keyframer", "smooth_normals", "uv_transform"]
+           "Mesh", "Material", "Map", "Light", "Camera", "Node", "Track", "Keyframer", "smooth_normals", "uv_transform"] + sorted(_lib3dsc._CHUNK_IDS) + ["MAP_KINDS"]
 __version__: str = _lib3dsc.__version__  # lib3dsc.h's LIB3DSC_VERSION_*
+
+# Node kinds and track kinds (chunk ids, from the core's chunks.h): Node.chunk_id, Track.chunk_id.
+AMBIENT_NODE: int = _lib3dsc._CHUNK_IDS["AMBIENT_NODE"]
+OBJECT_NODE: int = _lib3dsc._CHUNK_IDS["OBJECT_NODE"]
+CAMERA_NODE: int = _lib3dsc._CHUNK_IDS["CAMERA_NODE"]
+CAMERA_TARGET_NODE: int = _lib3dsc._CHUNK_IDS["CAMERA_TARGET_NODE"]
+LIGHT_NODE: int = _lib3dsc._CHUNK_IDS["LIGHT_NODE"]
+LIGHT_TARGET_NODE: int = _lib3dsc._CHUNK_IDS["LIGHT_TARGET_NODE"]
+SPOTLIGHT_NODE: int = _lib3dsc._CHUNK_IDS["SPOTLIGHT_NODE"]
+POSITION_TRACK: int = _lib3dsc._CHUNK_IDS["POSITION_TRACK"]
+ROTATION_TRACK: int = _lib3dsc._CHUNK_IDS["ROTATION_TRACK"]
+SCALE_TRACK: int = _lib3dsc._CHUNK_IDS["SCALE_TRACK"]
+FOV_TRACK: int = _lib3dsc._CHUNK_IDS["FOV_TRACK"]
+ROLL_TRACK: int = _lib3dsc._CHUNK_IDS["ROLL_TRACK"]
+COLOR_TRACK: int = _lib3dsc._CHUNK_IDS["COLOR_TRACK"]
+MORPH_TRACK: int = _lib3dsc._CHUNK_IDS["MORPH_TRACK"]
+HOTSPOT_TRACK: int = _lib3dsc._CHUNK_IDS["HOTSPOT_TRACK"]
+FALLOFF_TRACK: int = _lib3dsc._CHUNK_IDS["FALLOFF_TRACK"]
+HIDE_TRACK: int = _lib3dsc._CHUNK_IDS["HIDE_TRACK"]
+MAP_KINDS: dict = dict(_lib3dsc._MAP_KINDS)   # map chunk id -> kind ("texture1", ...)
 
 Source = Union[str, "os.PathLike[str]", bytes, bytearray, memoryview, BinaryIO]
 _PIECE = 1 << 16
@@ -127,59 +147,101 @@ def iter_chunks(source: Source, *, strict: bool = False) -> Iterator[dict]:
             f.close()
 
 
-def _mesh_arrays(name: str, points: Any, faces: Any, uv: Any = None, face_material: Any = None,
-                 smoothing: Any = None, edge_flags: Any = None, matrix: Any = None) -> dict:
-    pts = np.ascontiguousarray(points, dtype=np.float32).reshape(-1, 3)
-    tri = np.asarray(faces)
+def _mesh_dict(m: Mesh, n_materials: int, stored_matrix: bool = True) -> dict:
+    """A mesh's fields as the native writer takes them (arrays checked, of its types)."""
+    name = m.name
+    pts = np.ascontiguousarray(m.points, dtype=np.float32).reshape(-1, 3)
+    tri = np.asarray(m.faces)
     if tri.size and (tri.min() < 0 or tri.max() >= len(pts)):
         raise Error(f"mesh {name!r}: a face index is not below the vertex count {len(pts)}", -10)
-    d = dict(name=name, points=pts, faces=np.ascontiguousarray(tri, dtype=np.uint32).reshape(-1, 3))
+    d = dict(name=name, points=pts, faces=np.ascontiguousarray(tri, dtype=np.uint32).reshape(-1, 3),
+             hidden=bool(m.hidden), origin=m._origin)
     n = len(d["faces"])
-    d["uv"] = None if uv is None else np.ascontiguousarray(uv, dtype=np.float32).reshape(-1, 2)
+    d["uv"] = None if m.uv is None else np.ascontiguousarray(m.uv, dtype=np.float32).reshape(-1, 2)
     if d["uv"] is not None and len(d["uv"]) != len(pts):
         raise Error(f"mesh {name!r}: {len(d['uv'])} uv rows for {len(pts)} points", -8)
-    for key, value, dtype in (("face_material", face_material, np.int32), ("smoothing", smoothing, np.uint32),
-                              ("edge_flags", edge_flags, np.uint16)):
-        arr = None if value is None else np.ascontiguousarray(value, dtype=dtype).reshape(-1)
-        if arr is not None and len(arr) != n:
+    for key, dtype, fill in (("face_material", np.int32, -1), ("smoothing", np.uint32, 0),
+                             ("edge_flags", np.uint16, 7)):
+        value = getattr(m, key)
+        arr = np.full(n, fill, dtype) if value is None else np.ascontiguousarray(value, dtype=dtype).reshape(-1)
+        if len(arr) != n:
             raise Error(f"mesh {name!r}: {len(arr)} {key} entries for {n} faces", -8)
         d[key] = arr
-    d["matrix"] = None if matrix is None else np.ascontiguousarray(matrix, dtype=np.float32).reshape(12)
+    fm = d["face_material"]
+    if len(fm) and (fm.max() >= n_materials or fm.min() < -1):
+        raise Error(f"mesh {name!r}: face material {int(fm.max())} of {n_materials} materials", -10)
+    d["matrix"] = _stored_matrix(np.asarray(m.matrix, dtype=np.float64).reshape(4, 4)) if stored_matrix else None
     return d
 
 
 def _stored_matrix(m4: np.ndarray) -> np.ndarray:
     """A 4x4 (points as columns) as MESH_MATRIX's 3 axes then origin."""
-    return np.concatenate([m4[:3, 0], m4[:3, 1], m4[:3, 2], m4[:3, 3]])
+    return np.concatenate([m4[:3, 0], m4[:3, 1], m4[:3, 2], m4[:3, 3]]).astype(np.float32)
 
 
-def write(target: Union[str, "os.PathLike[str]", BinaryIO], scene_or_arrays: Any = None, **arrays: Any) -> None:
-    """Write a .3ds file.
+def _scene_dict(scene: Scene, flatten: bool) -> dict:
+    placed = scene.placement == "keyframer" and scene._native is not None
+    nm = len(scene.materials)
+    if placed and not flatten:
+        edited = [m.name for m in scene.meshes if m.__dict__.get("_edited")]
+        if edited:
+            raise Error(f"mesh {edited[0]!r} of a keyframer-placed scene was edited: its meshes are views of "
+                        "the stored ones; read with placement=\"as_stored\" to edit them, or write with "
+                        "flatten=True to write the placed geometry without keyframer", -10)
+        kept = {m.mesh_index for m in scene.meshes if m.__dict__.get("_view")}
+        removed = scene._drawn - kept   # a stored mesh goes when all its drawings were removed
+        stored = [i for i in range(_lib3dsc._native_mesh_count(scene._native)) if i not in removed]
+        meshes = [_mesh_dict(m, nm) for m in scene.meshes if not m.__dict__.get("_view")]
+    else:
+        stored = []
+        # placed geometry (flattened, or a scene built with placement "keyframer") has no mesh matrix
+        meshes = [dict(_mesh_dict(m, nm, stored_matrix=not placed and scene.placement == "as_stored"),
+                       origin=-1 if placed else m._origin) for m in scene.meshes]
+    return dict(
+        version=scene.version, mesh_version=scene.mesh_version, master_scale=scene.master_scale,
+        materials=[item_dict(m, maps=[item_dict(x) for x in m.maps]) for m in scene.materials],
+        stored_meshes=stored, meshes=meshes,
+        lights=[item_dict(x) for x in scene.lights], cameras=[item_dict(c) for c in scene.cameras],
+        keyframer=not flatten,
+        nodes=[node_dict(n) for n in scene.nodes],
+        frames=scene.frames, current_frame=scene.current_frame)
 
-    scene_or_arrays: a Scene (its meshes as they are: a keyframer-placed scene
-    is written as placed, without keyframer; materials with colours,
-    shininess, transparency and maps), or a mapping with points, faces and
-    optionally uv, face_material (with material_names), smoothing,
-    edge_flags and name for one mesh; the same may be given as keywords.
-    Meshes over 65535 vertices or faces are split into parts "name.1", ...
-    as the core's writer does.  Raises lib3dsc.Error if the writer refuses.
+
+def write(target: Union[str, "os.PathLike[str]", BinaryIO], scene_or_arrays: Any = None, *,
+          flatten: bool = False, **arrays: Any) -> None:
+    """Write a .3ds file through the scene layer's writer (write_scene).
+
+    scene_or_arrays: a Scene: all of it (meshes, materials, cameras, lights,
+    the keyframer's nodes and tracks, the settings).  Items read from a file
+    are written from their stored form (an unedited scene of a well-formed
+    file gives its bytes back); new ones from their fields.  A scene read
+    with placement="keyframer" writes its stored meshes and its keyframer
+    (placement is a view; editing a drawn mesh then raises lib3dsc.Error);
+    flatten=True writes the meshes as they are (placed) and no keyframer.
+    Or a mapping with points, faces and optionally uv, face_material (with
+    material_names), smoothing, edge_flags and name for one mesh; the same
+    may be given as keywords.  Names follow the scene layer's rules (10
+    bytes, "~2" where taken; meshes over 65535 vertices or faces become
+    parts "name.1", ...).  Raises lib3dsc.Error if the writer refuses.
     """
     if isinstance(scene_or_arrays, Scene):
         scene = scene_or_arrays
-        keep_matrix = scene.placement == "as_stored"
-        meshes = [_mesh_arrays(m.name, m.points, m.faces, m.uv, m.face_material, m.smoothing, m.edge_flags,
-                               _stored_matrix(m.matrix) if keep_matrix else None) for m in scene.meshes]
-        materials = [dict(vars(m), maps=[vars(x) for x in m.maps]) for m in scene.materials]
     else:
         spec = dict(scene_or_arrays or {}, **arrays)
         names = spec.pop("material_names", None) or []
-        meshes = [_mesh_arrays(spec.pop("name", "mesh"), **spec)]
-        materials = [vars(Material.plain(n)) for n in names]
-    for m in meshes:
-        fm = m["face_material"]
-        if fm is not None and len(fm) and fm.max() >= len(materials):
-            raise Error(f"mesh {m['name']!r}: face material {int(fm.max())} of {len(materials)} materials", -10)
-    out = _lib3dsc._write(meshes, materials)
+        matrix = spec.pop("matrix", None)
+        mesh = Mesh(name=spec.pop("name", "mesh"), **spec)
+        scene = Scene(meshes=[mesh], materials=[Material.plain(n) for n in names])
+        d = _scene_dict(scene, False)
+        if matrix is None:
+            d["meshes"][0]["matrix"] = None   # no MESH_MATRIX unless given
+        else:
+            d["meshes"][0]["matrix"] = _stored_matrix(np.asarray(matrix, dtype=np.float64).reshape(4, 4))
+        return _write_bytes(target, _lib3dsc._write_scene(None, d))
+    _write_bytes(target, _lib3dsc._write_scene(scene._native, _scene_dict(scene, flatten)))
+
+
+def _write_bytes(target: Any, out: Any) -> None:
     if isinstance(out, dict):
         raise Error.from_dict(out)
     if _is_path(target):

@@ -15,7 +15,7 @@ from typing import Iterable, List, Optional, Tuple, Union
 import numpy as np
 
 from . import _lib3dsc
-from ._scene import Scene
+from ._scene import Scene, item_dict, node_dict
 
 Frames = Union[float, Iterable[float]]
 
@@ -83,17 +83,6 @@ def _frames(frames: Frames) -> List[float]:
     return [float(f) for f in frames]  # type: ignore[union-attr]
 
 
-def _track(t) -> dict:
-    return dict(chunk_id=t.chunk_id, flags=t.flags, frames=t.frames.tolist(), values=t.values.ravel().tolist(),
-                spline_flags=t.spline_flags.tolist(), tcb=t.tcb.ravel().tolist(), ease=t.ease.ravel().tolist(),
-                morph_names=list(t.morph_names))
-
-
-def _node(n) -> dict:
-    return dict(chunk_id=n.chunk_id, id=n.id, parent=n.parent, name=n.name, instance=n.instance, flags1=n.flags1,
-                flags2=n.flags2, pivot=list(n.pivot), tracks=[_track(t) for t in n.tracks])
-
-
 class Keyframer:
     """The scene layer's keyframer over a Scene's nodes, tracks, cameras and
     lights (and, for a Scene read with placement="as_stored", its meshes):
@@ -105,9 +94,9 @@ class Keyframer:
         meshes = [dict(name=m.name, vertex_count=len(m.points),
                        matrix=np.concatenate([m.matrix[:3, c] for c in range(4)]).tolist())
                   for m in scene.meshes] if self._stored else []
-        cams = [vars(c) for c in scene.cameras]
-        lights = [dict(vars(x), color=list(x.color)) for x in scene.lights]
-        self._kf = _lib3dsc._Keyframer([_node(n) for n in scene.nodes], scene.frames, meshes, cams, lights)
+        cams = [item_dict(c) for c in scene.cameras]
+        lights = [item_dict(x) for x in scene.lights]
+        self._kf = _lib3dsc._Keyframer([node_dict(n) for n in scene.nodes], scene.frames, meshes, cams, lights)
         t = self._kf.tree()
         self.object_nodes: np.ndarray = t["object_nodes"].astype(bool)   # (N,) an object node (meshes, dummies)
         self.dummies: np.ndarray = t["dummies"].astype(bool)   # (N,) a $$$DUMMY node (draws nothing)

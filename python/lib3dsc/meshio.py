@@ -65,12 +65,8 @@ def write(filename, mesh: "_meshio.Mesh", **kwargs) -> None:
         fm = mesh.cell_data["material"][i] if "material" in mesh.cell_data else None
         sm = mesh.cell_data["smoothing"][i] if "smoothing" in mesh.cell_data else None
         meshes.append(lib3dsc.Mesh(name=f"object{k}", points=points[used], faces=faces.reshape(-1, 3),
-                                   uv=mesh_uv, face_material=fm, smoothing=sm, edge_flags=None,
-                                   matrix=np.eye(4)))
-    scene = lib3dsc.Scene(meshes=meshes, materials=[lib3dsc.Material.plain(f"material{j}") for j in range(material_count)],
-                          cameras=[], lights=[], nodes=[], frames=None, current_frame=None, frame=0.0,
-                          placement="keyframer", version=3, mesh_version=3, master_scale=1.0, warnings=[],
-                          warning_count=0)
+                                   uv=mesh_uv, face_material=fm, smoothing=sm))
+    scene = lib3dsc.Scene(meshes=meshes, materials=[lib3dsc.Material.plain(f"material{j}") for j in range(material_count)])
     _write(filename, scene)
 
 

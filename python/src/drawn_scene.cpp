@@ -13,7 +13,7 @@ std::array<double, 16> mesh_matrix(const lib3dsc::Mesh &m)
     return {{a[0], a[3], a[6], a[9], a[1], a[4], a[7], a[10], a[2], a[5], a[8], a[11], 0, 0, 0, 1}};
 }
 
-// Copies or moves (when `last`) the per-vertex and per-face data of src.
+// Copies or moves (when `last`; an as_stored read keeps the emptied Mesh for its forms) the per-vertex and per-face data of src.
 void fill(lib3dsc::Mesh &src, bool last, bool mirrored, OutMesh &out)
 {
     out.name = src.name;
@@ -65,17 +65,12 @@ void placed(DrawnScene &d, const ReadRequest &req)
     d.placement_warnings = at.warnings;
     for (const std::string &w : placer.warnings())
         d.placement_warnings.push_back(w);
-    // The last drawing of each mesh may take its vectors instead of copying.
-    std::vector<size_t> uses(meshes.size(), 0);
-    for (const lib3dsc::DrawnInstance &di : at.drawn)
-        if (!di.hidden)
-            ++uses[di.mesh];
     const lib3dsc::Mat4 identity = lib3dsc::mat4_identity();
+    // The stored meshes stay whole (a write without flatten writes them): every drawing copies.
     for (const lib3dsc::DrawnInstance &di : at.drawn) {
         if (di.hidden)
             continue;
         lib3dsc::Mesh &src = meshes[di.mesh];
-        const bool last = --uses[di.mesh] == 0;
         d.meshes.emplace_back();
         OutMesh &o = d.meshes.back();
         o.mesh_index = di.mesh;
@@ -83,13 +78,11 @@ void placed(DrawnScene &d, const ReadRequest &req)
         o.instance = di.instance;
         o.mirrored = di.mirrors;
         o.matrix = di.transform;
-        if (last && di.transform == identity)
-            o.points = std::move(src.points);
+        if (di.transform == identity)
+            o.points = src.points;
         else
             lib3dsc::place_points(src, di.transform, o.points);
-        fill(src, last, di.mirrors, o);
-        if (last)
-            std::vector<float>().swap(src.points);
+        fill(src, false, di.mirrors, o);
     }
     // a morph can make a mesh's name differ from the node's own mesh: keep the node's
     for (OutMesh &o : d.meshes)
@@ -99,12 +92,12 @@ void placed(DrawnScene &d, const ReadRequest &req)
 
 void finish(const ReadRequest &req, DrawnScene &d)
 {
+    for (const lib3dsc::Mesh &m : d.scene.meshes)
+        d.vertex_counts.push_back(m.vertex_count());
     if (req.keyframer)
         placed(d, req);
     else
         as_stored(d);
-    d.scene.meshes.clear();
-    d.scene.meshes.shrink_to_fit();
 }
 
 lib3dsc::ReadOptions options(const ReadRequest &req)

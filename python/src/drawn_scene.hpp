@@ -41,9 +41,10 @@ struct ReadRequest {
 };
 
 struct DrawnScene {
-    lib3dsc::Scene scene;              // its meshes moved out into `meshes`
+    lib3dsc::Scene scene;              // as_stored: its meshes' vectors moved out into `meshes`
     lib3dsc::ReadResult result;
     std::vector<OutMesh> meshes;
+    std::vector<size_t> vertex_counts; // of scene.meshes, as read
     double frame = 0;                  // the time placed at (keyframer)
     std::vector<std::string> placement_warnings;
 };

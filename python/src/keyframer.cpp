@@ -22,112 +22,12 @@
 #include "lib3dsc/placement.hpp"
 #include "lib3dsc/posing.hpp"
 #include "lib3dsc/scene.hpp"
+#include "scene_items.hpp"
 
 namespace nb = nanobind;
 
 namespace lib3dsc_py {
 namespace {
-
-template <class T>
-T get(nb::handle d, const char *key)
-{
-    return nb::cast<T>(d[key]);
-}
-
-template <size_t N>
-std::array<float, N> floats(nb::handle d, const char *key)
-{
-    const std::vector<float> v = get<std::vector<float>>(d, key);
-    if (v.size() != N)
-        throw nb::value_error((std::string(key) + ": wrong length").c_str());
-    std::array<float, N> a{};
-    for (size_t i = 0; i < N; ++i)
-        a[i] = v[i];
-    return a;
-}
-
-lib3dsc::Track track_of(nb::handle d)
-{
-    lib3dsc::Track t;
-    t.chunk_id = get<uint16_t>(d, "chunk_id");
-    t.flags = get<uint16_t>(d, "flags");
-    const auto frames = get<std::vector<uint32_t>>(d, "frames");
-    const auto values = get<std::vector<float>>(d, "values");
-    const auto flags = get<std::vector<uint16_t>>(d, "spline_flags");
-    const auto tcb = get<std::vector<float>>(d, "tcb");
-    const auto ease = get<std::vector<float>>(d, "ease");
-    const auto morph = get<std::vector<std::string>>(d, "morph_names");
-    const size_t n = frames.size();
-    if (values.size() != 4 * n || flags.size() != n || tcb.size() != 3 * n || ease.size() != 2 * n ||
-        (t.chunk_id == LIB3DSC_CHUNK_MORPH_TRACK_TAG && morph.size() != n))
-        throw nb::value_error("a track's arrays disagree on its key count");
-    for (size_t i = 0; i < n; ++i) {
-        lib3dsc::Key k;
-        k.frame = frames[i];
-        k.spline_flags = flags[i];
-        k.tension = tcb[3 * i];
-        k.continuity = tcb[3 * i + 1];
-        k.bias = tcb[3 * i + 2];
-        k.ease_to = ease[2 * i];
-        k.ease_from = ease[2 * i + 1];
-        for (size_t c = 0; c < 4; ++c)
-            k.value[c] = values[4 * i + c];
-        if (t.chunk_id == LIB3DSC_CHUNK_MORPH_TRACK_TAG)
-            k.morph_name = morph[i];
-        t.keys.push_back(std::move(k));
-    }
-    return t;
-}
-
-lib3dsc::KeyframerNode node_of(nb::handle d)
-{
-    lib3dsc::KeyframerNode n;
-    n.chunk_id = get<uint16_t>(d, "chunk_id");
-    n.id = get<int32_t>(d, "id");
-    const int parent = get<int>(d, "parent");
-    n.parent = parent < 0 ? uint16_t(0xFFFF) : uint16_t(parent);
-    n.name = get<std::string>(d, "name");
-    n.instance = get<std::string>(d, "instance");
-    n.flags1 = get<uint16_t>(d, "flags1");
-    n.flags2 = get<uint16_t>(d, "flags2");
-    n.pivot = floats<3>(d, "pivot");
-    for (nb::handle t : nb::cast<nb::list>(d["tracks"]))
-        n.tracks.push_back(track_of(t));
-    return n;
-}
-
-// What cameras and lights have alike: a name, a position and a target.
-template <class T>
-T placed_view(nb::handle d)
-{
-    T v;
-    v.name = get<std::string>(d, "name");
-    v.position = floats<3>(d, "position");
-    v.target = floats<3>(d, "target");
-    return v;
-}
-
-lib3dsc::Camera camera_of(nb::handle d)
-{
-    auto c = placed_view<lib3dsc::Camera>(d);
-    c.roll = get<float>(d, "roll");
-    c.lens = get<float>(d, "lens");
-    c.near_range = get<float>(d, "near_range");
-    c.far_range = get<float>(d, "far_range");
-    return c;
-}
-
-lib3dsc::Light light_of(nb::handle d)
-{
-    auto l = placed_view<lib3dsc::Light>(d);
-    l.color = floats<3>(d, "color");
-    l.multiplier = get<float>(d, "multiplier");
-    l.off = get<bool>(d, "off");
-    l.spot = get<bool>(d, "spot");
-    l.hotspot = get<float>(d, "hotspot");
-    l.falloff = get<float>(d, "falloff");
-    return l;
-}
 
 void append(std::vector<double> &out, const lib3dsc::Mat4 &m)
 {
@@ -143,7 +43,7 @@ public:
     {
         lib3dsc::Keyframer &kf = scene_.keyframer;
         for (nb::handle n : nodes)
-            kf.nodes.push_back(node_of(n));
+            kf.nodes.push_back(node_of(n, {}));
         kf.has_segment = segment.has_value();
         if (segment) {
             kf.segment_start = segment->first;
@@ -159,9 +59,9 @@ public:
         }
         meshes_ = refs;
         for (nb::handle c : cameras)
-            scene_.cameras.push_back(camera_of(c));
+            scene_.cameras.push_back(camera_of(c, {}));
         for (nb::handle l : lights)
-            scene_.lights.push_back(light_of(l));
+            scene_.lights.push_back(light_of(l, {}));
         tree_.emplace(kf);
         placer_.emplace(kf, std::move(refs));
         views_ = lib3dsc::camera_light_nodes(scene_);

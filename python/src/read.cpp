@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // _read_path / _read_bytes: a DrawnScene (drawn_scene.cpp, GIL released)
 // as plain dicts and numpy arrays; python/lib3dsc/_scene.py makes them
-// objects.  Arrays take over the vectors: no element is copied here.
+// objects.  The Scene itself goes along as a _NativeScene (native_scene.hpp).  Arrays take over the vectors: no element is copied here.
 #include <utility>
 
 #include <nanobind/ndarray.h>
@@ -11,6 +11,7 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "drawn_scene.hpp"
+#include "native_scene.hpp"
 
 namespace nb = nanobind;
 
@@ -98,6 +99,10 @@ nb::dict light_dict(const lib3dsc::Light &l)
     d["target"] = rgb(l.target);
     d["hotspot"] = l.hotspot;
     d["falloff"] = l.falloff;
+    d["attenuate"] = l.attenuate;
+    d["inner_range"] = l.inner_range;
+    d["outer_range"] = l.outer_range;
+    d["hidden"] = l.hidden;
     return d;
 }
 
@@ -111,6 +116,7 @@ nb::dict camera_dict(const lib3dsc::Camera &c)
     d["lens"] = c.lens;
     d["near_range"] = c.near_range;
     d["far_range"] = c.far_range;
+    d["hidden"] = c.hidden;
     return d;
 }
 
@@ -196,6 +202,8 @@ nb::dict scene_dict(DrawnScene &ds)
     d["warnings"] = str_list(s.warnings);
     d["warning_count"] = s.warning_count;
     d["placement_warnings"] = str_list(ds.placement_warnings);
+    // last: the rest of the dict was made from it
+    d["native"] = nb::cast(new NativeScene{std::move(ds.scene), std::move(ds.vertex_counts)}, nb::rv_policy::take_ownership);
     return d;
 }
 

@@ -139,12 +139,13 @@ def test_names_are_str_and_materials_decoded():
 
 def test_names_by_the_string_rule(tmp_path):
     # stored bytes that are not UTF-8 are Windows-1252: 0x80 the euro sign, 0xE9 e-acute
-    s = lib3dsc.read(data_path("assimp/models/3DS/test1.3ds"))
-    s.meshes[0].name = "BOXAA"
+    s = lib3dsc.read(data_path("assimp/models/3DS/test1.3ds"), placement="as_stored")
+    linked = sum(n.name == s.meshes[0].name for n in s.nodes)
+    s.meshes[0].name = "BOXAA"   # and the nodes naming it
     out = tmp_path / "names.3ds"
     lib3dsc.write(out, s)
     raw = out.read_bytes()
-    assert raw.count(b"BOXAA\0") == 1
+    assert raw.count(b"BOXAA\0") == 1 + linked
     out.write_bytes(raw.replace(b"BOXAA\0", b"BOX\x80\xe9\0"))
     assert lib3dsc.read(out).meshes[0].name == "BOX\u20ac\u00e9"
     out.write_bytes(raw.replace(b"BOXAA\0", b"BOX\xc3\xa9\0"))  # valid UTF-8 is kept

@@ -1,60 +1,60 @@
 """lib3dsc.write: read -> write -> read gives the same scene; arrays for one
 mesh; meshes over 65535 vertices split as the core's writer does."""
 import io
-import warnings
-
 import numpy as np
 import pytest
 
 import lib3dsc
-from conftest import EXPECTED, by_file, data_path
+from conftest import by_file, data_path
+from scenes import assert_same_scene, read_quiet
 
 
-def read_quiet(source, **kw):
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", lib3dsc.ParseWarning)
-        return lib3dsc.read(source, **kw)
-
-
-def same_geometry(a, b):
-    assert [m.name for m in a.meshes] == [m.name for m in b.meshes]
-    for x, y in zip(a.meshes, b.meshes):
-        assert np.array_equal(x.points, y.points)
-        assert np.array_equal(x.faces, y.faces)
-        assert np.array_equal(x.smoothing, y.smoothing)
-        assert np.array_equal(x.edge_flags, y.edge_flags)
-        assert (x.uv is None) == (y.uv is None)
-        if x.uv is not None:
-            assert np.array_equal(x.uv, y.uv)
-        names_x = [a.materials[i].name if i >= 0 else None for i in x.face_material]
-        names_y = [b.materials[i].name if i >= 0 else None for i in y.face_material]
-        assert names_x == names_y
+def strict_valid(path):
+    try:
+        lib3dsc.read(path, strict=True, placement="as_stored")
+        return True
+    except lib3dsc.Error:
+        return False
 
 
 @by_file()
-@pytest.mark.parametrize("placement", ["as_stored", "keyframer"])
-def test_round_trip(row, placement, tmp_path):
-    s = read_quiet(data_path(row["file"]), placement=placement)
-    assert all(len(m.points) <= 65535 and len(m.faces) <= 65535 for m in s.meshes)   # written unsplit
-    # instances drawn by the keyframer share names: written they are separate meshes
-    names = [m.name for m in s.meshes]
-    if len(set(names)) != len(names):
-        for k, m in enumerate(s.meshes):
-            m.name = f"{m.name[:50]}#{k}"
+def test_round_trip(row, tmp_path):
+    """read -> write -> read: the same scene, every field and key; a file the strict parser takes comes
+    back byte for byte (from an as_stored read and from a keyframer-placed one, which writes its stored
+    meshes and keyframer)."""
+    path = data_path(row["file"])
+    s = read_quiet(path, placement="as_stored")
+    buf = io.BytesIO()
+    lib3dsc.write(buf, s)
+    out = buf.getvalue()
+    assert_same_scene(s, read_quiet(out, placement="as_stored"))
+    placed = read_quiet(path)
+    buf = io.BytesIO()
+    lib3dsc.write(buf, placed)
+    assert buf.getvalue() == out
+    if strict_valid(path):
+        assert out == open(path, "rb").read()
+
+
+@by_file()
+def test_flatten_writes_the_drawn_meshes(row, tmp_path):
+    """flatten=True: the placed geometry as it is, no keyframer (the old write of a placed scene)."""
+    s = read_quiet(data_path(row["file"]))
     out = tmp_path / "x.3ds"
-    lib3dsc.write(out, s)
+    lib3dsc.write(out, s, flatten=True)
     back = lib3dsc.read(out, strict=True, placement="as_stored")
-    same_geometry(s, back)
-    if placement == "as_stored":
-        for x, y in zip(s.meshes, back.meshes):
-            assert np.array_equal(x.matrix.astype(np.float32), y.matrix.astype(np.float32))
-    defined = [m for m in s.materials if m.defined]
-    for m in defined:
-        got = next(x for x in back.materials if x.name == m.name)
-        assert (got.diffuse, got.ambient, got.specular) == (m.diffuse, m.ambient, m.specular)
-        assert (got.shininess, got.transparency, got.two_sided) == (m.shininess, m.transparency, m.two_sided)
-        assert [(x.kind, x.file_name, x.u_scale, x.v_offset, x.rotation) for x in got.maps] == \
-               [(x.kind, x.file_name, x.u_scale, x.v_offset, x.rotation) for x in m.maps]
+    assert back.nodes == [] and back.frames is None
+    assert len(back.meshes) == len(s.meshes)
+    for x, y in zip(s.meshes, back.meshes):
+        assert np.array_equal(x.points, y.points) and np.array_equal(x.faces, y.faces)
+        assert np.array_equal(x.smoothing, y.smoothing) and np.array_equal(x.edge_flags, y.edge_flags)
+        assert (x.uv is None) == (y.uv is None) and (x.uv is None or np.array_equal(x.uv, y.uv))
+        names_x = [s.materials[i].name if i >= 0 else None for i in x.face_material]
+        names_y = [back.materials[i].name if i >= 0 else None for i in y.face_material]
+        assert names_x == names_y
+    # drawn instances share a name: the writer makes them unique (names.hpp)
+    names = [m.name for m in back.meshes]
+    assert len({n.upper() for n in names}) == len(names)
 
 
 def test_arrays_to_file_object():
@@ -93,5 +93,18 @@ def test_bad_arrays_raise_error():
     with pytest.raises(lib3dsc.Error):
         lib3dsc.write(io.BytesIO(), points=pts, faces=[[0, 1, 2]], smoothing=[1, 2])
     with pytest.raises(lib3dsc.Error) as e:
-        lib3dsc.write(io.BytesIO(), points=pts, faces=[[0, 1, 2]], name="x" * 400)
+        lib3dsc.write(io.BytesIO(), points=pts, faces=[[0, 1, 2]], face_material=[1], material_names=["a"])
     assert e.value.code < 0
+    with pytest.raises(lib3dsc.Error) as e:   # the core's writer refuses a string over LIB3DSC_WRITER_STRING_MAX
+        lib3dsc.write(io.BytesIO(), points=pts, faces=[[0, 1, 2]], face_material=[0], material_names=["m" * 400])
+    assert e.value.code < 0 and e.value.chunk_path[:2] == (0x4D4D, 0x3D3D)
+
+
+def test_names_follow_the_scene_layer():
+    """Object names as names.hpp says: 10 bytes, "~2" where taken (without case)."""
+    pts = np.zeros((3, 3), np.float32)
+    s = lib3dsc.Scene(meshes=[lib3dsc.Mesh(name="x" * 400, points=pts, faces=[[0, 1, 2]]),
+                              lib3dsc.Mesh(name="XXXXXXXXXXXX", points=pts, faces=[[0, 1, 2]])])
+    buf = io.BytesIO()
+    lib3dsc.write(buf, s)
+    assert [m.name for m in lib3dsc.read(buf.getvalue(), strict=True).meshes] == ["xxxxxxxxxx", "XXXXXXXX~2"]

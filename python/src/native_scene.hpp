@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// _NativeScene: the scene layer's Scene of one read, held behind a Python
+// Scene (its `_native`), so a write starts from every item's stored form,
+// raw chunks and unexposed fields.  For an as_stored read its meshes' big
+// vectors were moved into numpy (the forms, names and flags stay); for a
+// keyframer-placed read its stored meshes are kept whole (they are what a
+// write without flatten writes).
+#ifndef LIB3DSC_PY_NATIVE_SCENE_HPP
+#define LIB3DSC_PY_NATIVE_SCENE_HPP
+
+#include <cstddef>
+#include <vector>
+
+#include "lib3dsc/scene.hpp"
+
+namespace lib3dsc_py {
+
+struct NativeScene {
+    lib3dsc::Scene scene;
+    // each stored mesh's vertex count as read (an as_stored read emptied its points): a
+    // mesh that keeps it keeps its point flags, even where they do not match it
+    std::vector<size_t> vertex_counts;
+};
+
+}  // namespace lib3dsc_py
+
+#endif
