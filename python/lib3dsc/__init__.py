@@ -25,7 +25,7 @@ import numpy as np
 
 from . import _lib3dsc
 from ._scene import (Camera, Error, Light, Map, Material, Mesh, Node, ParseWarning, Scene, Track, item_dict,
-                     node_dict, scene_from_dict)
+                     node_dict, origin_in, scene_from_dict)
 from .keyframer import Keyframer
 from .shading import smooth_normals, uv_transform
 
@@ -71,8 +71,9 @@ def read(source: Source, *, strict: bool = False, placement: str = "keyframer",
         Scene.warnings).
     placement: "keyframer" (default): meshes as the keyframer draws them at
         `frame` (default the segment start), one per drawing node, instances
-        included, hidden ones left out; "as_stored": each mesh once, its
-        vertices as the file stores them.
+        included, hidden ones left out (views: their arrays are read-only,
+        see lib3dsc.write); "as_stored": each mesh once, its vertices as the
+        file stores them (editable).
     The GIL is released while the file is parsed.  Raises lib3dsc.Error
     (with code, offset, chunk_path) for a file that cannot be read; in
     lenient mode its `scene` is what was read before the damage.
@@ -147,7 +148,7 @@ def iter_chunks(source: Source, *, strict: bool = False) -> Iterator[dict]:
             f.close()
 
 
-def _mesh_dict(m: Mesh, n_materials: int, stored_matrix: bool = True) -> dict:
+def _mesh_dict(m: Mesh, n_materials: int, read: Optional[tuple], stored_matrix: bool = True) -> dict:
     """A mesh's fields as the native writer takes them (arrays checked, of its types)."""
     name = m.name
     pts = np.ascontiguousarray(m.points, dtype=np.float32).reshape(-1, 3)
@@ -155,7 +156,7 @@ def _mesh_dict(m: Mesh, n_materials: int, stored_matrix: bool = True) -> dict:
     if tri.size and (tri.min() < 0 or tri.max() >= len(pts)):
         raise Error(f"mesh {name!r}: a face index is not below the vertex count {len(pts)}", -10)
     d = dict(name=name, points=pts, faces=np.ascontiguousarray(tri, dtype=np.uint32).reshape(-1, 3),
-             hidden=bool(m.hidden), origin=m._origin)
+             hidden=bool(m.hidden), origin=origin_in(m, read))
     n = len(d["faces"])
     d["uv"] = None if m.uv is None else np.ascontiguousarray(m.uv, dtype=np.float32).reshape(-1, 2)
     if d["uv"] is not None and len(d["uv"]) != len(pts):
@@ -180,30 +181,34 @@ def _stored_matrix(m4: np.ndarray) -> np.ndarray:
 
 
 def _scene_dict(scene: Scene, flatten: bool) -> dict:
-    placed = scene.placement == "keyframer" and scene._native is not None
+    read = (scene._native,) if scene._native is not None else None
+    placed = scene.placement == "keyframer" and read is not None
     nm = len(scene.materials)
+
+    def view(m: Mesh) -> bool:   # a drawing of this scene's stored meshes
+        return placed and m.__dict__.get("_view") is scene._native
+
     if placed and not flatten:
-        edited = [m.name for m in scene.meshes if m.__dict__.get("_edited")]
+        edited = [m.name for m in scene.meshes if view(m) and m.__dict__.get("_edited")]
         if edited:
             raise Error(f"mesh {edited[0]!r} of a keyframer-placed scene was edited: its meshes are views of "
                         "the stored ones; read with placement=\"as_stored\" to edit them, or write with "
                         "flatten=True to write the placed geometry without keyframer", -10)
-        kept = {m.mesh_index for m in scene.meshes if m.__dict__.get("_view")}
-        removed = scene._drawn - kept   # a stored mesh goes when all its drawings were removed
+        removed = scene._drawn - {m.mesh_index for m in scene.meshes if view(m)}   # all its drawings removed
         stored = [i for i in range(_lib3dsc._native_mesh_count(scene._native)) if i not in removed]
-        meshes = [_mesh_dict(m, nm) for m in scene.meshes if not m.__dict__.get("_view")]
+        meshes = [_mesh_dict(m, nm, read) for m in scene.meshes if not view(m)]
     else:
         stored = []
-        # placed geometry (flattened, or a scene built with placement "keyframer") has no mesh matrix
-        meshes = [dict(_mesh_dict(m, nm, stored_matrix=not placed and scene.placement == "as_stored"),
-                       origin=-1 if placed else m._origin) for m in scene.meshes]
+        # drawn meshes (flattened) have no mesh matrix: their points are placed
+        meshes = [_mesh_dict(m, nm, read, stored_matrix=not view(m)) for m in scene.meshes]
     return dict(
         version=scene.version, mesh_version=scene.mesh_version, master_scale=scene.master_scale,
-        materials=[item_dict(m, maps=[item_dict(x) for x in m.maps]) for m in scene.materials],
+        materials=[item_dict(m, read, maps=[item_dict(x, m._origin if origin_in(m, read) >= 0 else None)
+                                            for x in m.maps]) for m in scene.materials],
         stored_meshes=stored, meshes=meshes,
-        lights=[item_dict(x) for x in scene.lights], cameras=[item_dict(c) for c in scene.cameras],
+        lights=[item_dict(x, read) for x in scene.lights], cameras=[item_dict(c, read) for c in scene.cameras],
         keyframer=not flatten,
-        nodes=[node_dict(n) for n in scene.nodes],
+        nodes=[node_dict(n, read) for n in scene.nodes],
         frames=scene.frames, current_frame=scene.current_frame)
 
 
@@ -232,7 +237,7 @@ def write(target: Union[str, "os.PathLike[str]", BinaryIO], scene_or_arrays: Any
         matrix = spec.pop("matrix", None)
         mesh = Mesh(name=spec.pop("name", "mesh"), **spec)
         scene = Scene(meshes=[mesh], materials=[Material.plain(n) for n in names])
-        d = _scene_dict(scene, False)
+        d = _scene_dict(scene, False)   # no matrix given: no MESH_MATRIX (as before)
         if matrix is None:
             d["meshes"][0]["matrix"] = None   # no MESH_MATRIX unless given
         else:

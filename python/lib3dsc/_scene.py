@@ -1,9 +1,11 @@
 """The objects lib3dsc.read returns (made from the native module's dicts) and
 lib3dsc.write takes: plain, editable dataclasses.  Every field has a default,
 so a scene can be built from nothing.  An item read from a file remembers its
-place in the read (`_origin`), so lib3dsc.write starts from that item as the
-file stored it (the scene layer's forms, raw chunks and unexposed fields,
-held by Scene._native) and takes the fields shown here from Python."""
+place in the read (`_origin`: the read's native scene, then the indices of
+its parent and of itself), so lib3dsc.write starts from that item as the file
+stored it (the scene layer's forms, raw chunks and unexposed fields, held by
+Scene._native) and takes the fields shown here from Python.  An item put into
+another scene than its read's is written as a new one."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -69,7 +71,7 @@ class Mesh:
     instance: str = ""          # the node's INSTANCE_NAME
     mirrored: bool = False      # the transform mirrors: faces were rewound
     hidden: bool = False        # OBJ_HIDDEN set on the stored mesh
-    _origin: int = field(default=-1, repr=False, compare=False)
+    _origin: Optional[tuple] = field(default=None, repr=False, compare=False)
 
     def __post_init__(self):
         # arrays of the read already have these types: nothing is copied for them
@@ -85,7 +87,7 @@ class Mesh:
 
     def __setattr__(self, name, value):
         # a drawn mesh (keyframer placement) notes an edit: write then needs flatten=True
-        if name in _VIEW_FIELDS and self.__dict__.get("_view"):
+        if name in _VIEW_FIELDS and self.__dict__.get("_view") is not None:
             self.__dict__["_edited"] = True
         object.__setattr__(self, name, value)
 
@@ -108,7 +110,7 @@ class Map:
     v_offset: float = 0.0
     rotation: float = 0.0       # degrees
     tiling: int = 0             # MAT_MAP_TILING flags as stored
-    _origin: int = field(default=-1, repr=False, compare=False)
+    _origin: Optional[tuple] = field(default=None, repr=False, compare=False)
 
     def __post_init__(self):
         from . import _lib3dsc
@@ -137,7 +139,7 @@ class Material:
     two_sided: bool = False
     shading: int = 3            # 0 wire, 1 flat, 2 Gouraud, 3 Phong, 4 metal
     maps: List[Map] = field(default_factory=list)
-    _origin: int = field(default=-1, repr=False, compare=False)
+    _origin: Optional[tuple] = field(default=None, repr=False, compare=False)
 
     @classmethod
     def plain(cls, name: str) -> "Material":
@@ -160,7 +162,7 @@ class Light:
     inner_range: float = 0.0    # DL_INNER_RANGE
     outer_range: float = 0.0    # DL_OUTER_RANGE
     hidden: bool = False        # OBJ_HIDDEN
-    _origin: int = field(default=-1, repr=False, compare=False)
+    _origin: Optional[tuple] = field(default=None, repr=False, compare=False)
 
 
 @dataclass
@@ -173,7 +175,7 @@ class Camera:
     near_range: float = 0.0     # CAM_RANGES
     far_range: float = 0.0
     hidden: bool = False        # OBJ_HIDDEN
-    _origin: int = field(default=-1, repr=False, compare=False)
+    _origin: Optional[tuple] = field(default=None, repr=False, compare=False)
 
 
 @dataclass
@@ -192,7 +194,7 @@ class Track:
     spline_flags: np.ndarray = field(default_factory=lambda: np.zeros(0, np.uint16))   # (K,) uint16
     tcb: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), np.float32))      # (K, 3) float32
     ease: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.float32))     # (K, 2) float32
-    _origin: int = field(default=-1, repr=False, compare=False)
+    _origin: Optional[tuple] = field(default=None, repr=False, compare=False)
 
     def __post_init__(self):
         self.frames = np.ascontiguousarray(self.frames, dtype=np.uint32).reshape(-1)
@@ -224,7 +226,7 @@ class Node:
     pivot: Tuple[float, float, float] = (0.0, 0.0, 0.0)
     bbox: Optional[Tuple[float, ...]] = None    # min xyz, max xyz
     tracks: List[Track] = field(default_factory=list)
-    _origin: int = field(default=-1, repr=False, compare=False)
+    _origin: Optional[tuple] = field(default=None, repr=False, compare=False)
 
 
 @dataclass
@@ -255,43 +257,56 @@ class Scene:
                 f"{len(self.nodes)} nodes, {len(self.warnings)} warnings>")
 
 
-def item_dict(obj: Any, **extra: Any) -> dict:
-    """An item's public fields and its origin, as the native module takes them."""
+def origin_in(obj: Any, parent: Optional[tuple]) -> int:
+    """The item's index in the read's list, when parent is where it was read from (the scene's native
+    handle as a 1-tuple, or the parent item's origin); else -1 (an item made in Python, or read elsewhere)."""
+    o = obj._origin
+    if o is None or parent is None or len(o) != len(parent) + 1 or o[0] is not parent[0] or o[1:-1] != parent[1:]:
+        return -1
+    return o[-1]
+
+
+def item_dict(obj: Any, parent: Optional[tuple] = None, **extra: Any) -> dict:
+    """An item's public fields and its origin (origin_in), as the native module takes them."""
     d = {k: v for k, v in vars(obj).items() if not k.startswith("_")}
-    d["origin"] = obj._origin
+    d["origin"] = origin_in(obj, parent)
     d.update(extra)
     return d
 
 
-def node_dict(n: Node) -> dict:
+def node_dict(n: "Node", parent: Optional[tuple] = None) -> dict:
     """A node with its tracks, their arrays of the native types."""
     c = np.ascontiguousarray
-    return item_dict(n, tracks=[item_dict(
-        t, frames=c(t.frames, np.uint32).reshape(-1), values=c(t.values, np.float32).reshape(-1, 4),
+    own = n._origin if origin_in(n, parent) >= 0 else None
+    return item_dict(n, parent, tracks=[item_dict(
+        t, own, frames=c(t.frames, np.uint32).reshape(-1), values=c(t.values, np.float32).reshape(-1, 4),
         spline_flags=c(t.spline_flags, np.uint16).reshape(-1), tcb=c(t.tcb, np.float32).reshape(-1, 3),
         ease=c(t.ease, np.float32).reshape(-1, 2), morph_names=list(t.morph_names)) for t in n.tracks])
 
 
-def _listed(cls, items, **extra):
-    return [cls(**it, **extra, _origin=i) for i, it in enumerate(items)]
+def _listed(cls, items, parent):
+    return [cls(**it, _origin=parent + (i,)) for i, it in enumerate(items)]
 
 
 def scene_from_dict(d: dict, placement: str) -> Scene:
     placed = placement == "keyframer"
-    meshes = [Mesh(**m, _origin=-1 if placed else i) for i, m in enumerate(d["meshes"])]
+    native = (d["native"],)
+    meshes = [Mesh(**m, _origin=None if placed else native + (i,)) for i, m in enumerate(d["meshes"])]
     if placed:
         # views of the stored meshes: read-only arrays, and field assignments noted
         for m in meshes:
             for a in (m.points, m.faces, m.uv, m.face_material, m.smoothing, m.edge_flags, m.matrix):
                 if a is not None:
                     a.flags.writeable = False
-            m.__dict__["_view"] = True
+            m.__dict__["_view"] = d["native"]   # a view of this read's stored meshes
     return Scene(
         meshes=meshes,
-        materials=[Material(**{**m, "maps": _listed(Map, m["maps"])}, _origin=i) for i, m in enumerate(d["materials"])],
-        cameras=_listed(Camera, d["cameras"]),
-        lights=_listed(Light, d["lights"]),
-        nodes=[Node(**{**n, "tracks": _listed(Track, n["tracks"])}, _origin=i) for i, n in enumerate(d["nodes"])],
+        materials=[Material(**{**m, "maps": _listed(Map, m["maps"], native + (i,))}, _origin=native + (i,))
+                   for i, m in enumerate(d["materials"])],
+        cameras=_listed(Camera, d["cameras"], native),
+        lights=_listed(Light, d["lights"], native),
+        nodes=[Node(**{**n, "tracks": _listed(Track, n["tracks"], native + (i,))}, _origin=native + (i,))
+               for i, n in enumerate(d["nodes"])],
         frames=d["frames"], current_frame=d["current_frame"], frame=d["frame"], placement=placement,
         version=d["version"], mesh_version=d["mesh_version"], master_scale=d["master_scale"],
         warnings=list(d["warnings"]) + list(d["placement_warnings"]), warning_count=d["warning_count"],

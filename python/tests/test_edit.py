@@ -194,6 +194,21 @@ def test_structural_edits(tmp_path):
     assert len(again.nodes[0].tracks[0].frames) == len(s.nodes[0].tracks[0].frames) - 1
 
 
+def test_items_moved_between_scenes_are_new_there():
+    """An item read from one file and put into another scene is written from its fields (not from a form of
+    the other scene's read)."""
+    ship = read_quiet(data_path(SHIP), placement="as_stored")
+    paska = read_quiet(data_path(PASKA), placement="as_stored")
+    s = lib3dsc.Scene(materials=paska.materials[:2], meshes=[ship.meshes[0]], cameras=paska.cameras,
+                      lights=ship.lights, nodes=ship.nodes[:1])
+    s.meshes[0].face_material = np.full(len(s.meshes[0].faces), 1, np.int32)
+    back = read_quiet(written(s), placement="as_stored")
+    assert_same_scene(s, back)
+    paska.meshes.append(ship.meshes[1])   # beside PASKA2's own meshes, in PASKA2's read
+    paska.meshes[-1].face_material = np.full(len(paska.meshes[-1].faces), -1, np.int32)
+    assert_same_scene(paska, read_quiet(written(paska), placement="as_stored"))
+
+
 def test_placed_scene_is_a_view():
     """A keyframer-placed scene writes its stored meshes and keyframer; its drawn arrays are read-only,
     and a write after assigning to a drawn mesh needs flatten=True."""
