@@ -193,7 +193,7 @@ def _scene_dict(scene: Scene, flatten: bool) -> dict:
         if edited:
             raise Error(f"mesh {edited[0]!r} of a keyframer-placed scene was edited: its meshes are views of "
                         "the stored ones; read with placement=\"as_stored\" to edit them, or write with "
-                        "flatten=True to write the placed geometry without keyframer", -10)
+                        "flatten=True to write the placed geometry without keyframer", -1)
         removed = scene._drawn - {m.mesh_index for m in scene.meshes if view(m)}   # all its drawings removed
         stored = [i for i in range(_lib3dsc._native_mesh_count(scene._native)) if i not in removed]
         meshes = [_mesh_dict(m, nm, read) for m in scene.meshes if not view(m)]
@@ -242,8 +242,15 @@ def write(target: Union[str, "os.PathLike[str]", BinaryIO], scene_or_arrays: Any
             d["meshes"][0]["matrix"] = None   # no MESH_MATRIX unless given
         else:
             d["meshes"][0]["matrix"] = _stored_matrix(np.asarray(matrix, dtype=np.float64).reshape(4, 4))
-        return _write_bytes(target, _lib3dsc._write_scene(None, d))
-    _write_bytes(target, _lib3dsc._write_scene(scene._native, _scene_dict(scene, flatten)))
+        return _write_bytes(target, _native_write(None, d))
+    _write_bytes(target, _native_write(scene._native, _scene_dict(scene, flatten)))
+
+
+def _native_write(native: Any, d: dict) -> Any:
+    try:
+        return _lib3dsc._write_scene(native, d)
+    except (ValueError, TypeError, RuntimeError) as e:   # a field the native types do not take
+        raise Error(f"cannot write the scene: {e}", -1) from e
 
 
 def _write_bytes(target: Any, out: Any) -> None:

@@ -139,6 +139,9 @@ class Material:
     two_sided: bool = False
     shading: int = 3            # 0 wire, 1 flat, 2 Gouraud, 3 Phong, 4 metal
     maps: List[Map] = field(default_factory=list)
+    shininess_3: float = 0.0            # MAT_SHIN3PCT
+    transparency_falloff: float = 0.0   # MAT_XPFALL
+    reflection_blur: float = 0.0        # MAT_REFBLUR
     _origin: Optional[tuple] = field(default=None, repr=False, compare=False)
 
     @classmethod
@@ -178,6 +181,16 @@ class Camera:
     _origin: Optional[tuple] = field(default=None, repr=False, compare=False)
 
 
+def _key_values(values, k: int) -> np.ndarray:
+    """(K, 4) float32 from K rows of up to 4 values (the rest 0)."""
+    v = np.asarray(values, dtype=np.float32)
+    if v.ndim == 1 and k:
+        v = v.reshape(k, -1)
+    if v.ndim == 2 and v.shape[1] < 4:
+        v = np.hstack([v, np.zeros((len(v), 4 - v.shape[1]), np.float32)])
+    return np.ascontiguousarray(v, dtype=np.float32).reshape(-1, 4)
+
+
 @dataclass
 class Track:
     """One track: K keys.  values per key as the file stores them (the
@@ -199,12 +212,7 @@ class Track:
     def __post_init__(self):
         self.frames = np.ascontiguousarray(self.frames, dtype=np.uint32).reshape(-1)
         k = len(self.frames)
-        v = np.asarray(self.values, dtype=np.float32)
-        if v.ndim == 1 and k:
-            v = v.reshape(k, -1)
-        if v.ndim == 2 and v.shape[1] < 4:
-            v = np.hstack([v, np.zeros((len(v), 4 - v.shape[1]), np.float32)])
-        self.values = np.ascontiguousarray(v, dtype=np.float32).reshape(-1, 4)
+        self.values = _key_values(self.values, k)
         for name, cols, dtype in (("spline_flags", 0, np.uint16), ("tcb", 3, np.float32), ("ease", 2, np.float32)):
             a = np.asarray(getattr(self, name))
             if a.size == 0 and k:
@@ -279,7 +287,7 @@ def node_dict(n: "Node", parent: Optional[tuple] = None) -> dict:
     c = np.ascontiguousarray
     own = n._origin if origin_in(n, parent) >= 0 else None
     return item_dict(n, parent, tracks=[item_dict(
-        t, own, frames=c(t.frames, np.uint32).reshape(-1), values=c(t.values, np.float32).reshape(-1, 4),
+        t, own, frames=c(t.frames, np.uint32).reshape(-1), values=_key_values(t.values, len(t.frames)),
         spline_flags=c(t.spline_flags, np.uint16).reshape(-1), tcb=c(t.tcb, np.float32).reshape(-1, 3),
         ease=c(t.ease, np.float32).reshape(-1, 2), morph_names=list(t.morph_names)) for t in n.tracks])
 

@@ -78,6 +78,9 @@ nb::dict material_dict(const lib3dsc::Material &mat)
     d["shininess_strength"] = mat.shininess_strength;
     d["transparency"] = mat.transparency;
     d["self_illum"] = mat.self_illum;
+    d["shininess_3"] = mat.shininess_3;
+    d["transparency_falloff"] = mat.transparency_falloff;
+    d["reflection_blur"] = mat.reflection_blur;
     d["two_sided"] = mat.two_sided;
     d["shading"] = mat.shading;
     nb::list maps;

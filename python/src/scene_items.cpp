@@ -79,6 +79,8 @@ lib3dsc::KeyframerNode node_of(nb::handle d, lib3dsc::KeyframerNode base)
     n.chunk_id = get<uint16_t>(d, "chunk_id");
     n.id = get<int32_t>(d, "id");
     const int parent = get<int>(d, "parent");
+    if (n.id < -1 || n.id > 0xFFFF || parent < -1 || parent >= 0xFFFF)
+        throw nb::value_error(("node " + std::to_string(n.id) + ": id or parent out of range").c_str());
     n.parent = parent < 0 ? uint16_t(0xFFFF) : uint16_t(parent);
     n.name = get<std::string>(d, "name");
     n.instance = get<std::string>(d, "instance");

@@ -58,6 +58,9 @@ lib3dsc::Material material_of(nb::handle d, const std::vector<lib3dsc::Material>
     m.shininess_strength = get<float>(d, "shininess_strength");
     m.transparency = get<float>(d, "transparency");
     m.self_illum = get<float>(d, "self_illum");
+    m.shininess_3 = get<float>(d, "shininess_3");
+    m.transparency_falloff = get<float>(d, "transparency_falloff");
+    m.reflection_blur = get<float>(d, "reflection_blur");
     m.two_sided = get<bool>(d, "two_sided");
     m.shading = get<uint16_t>(d, "shading");
     m.maps.clear();

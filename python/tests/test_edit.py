@@ -103,6 +103,8 @@ def test_camera_light_keyframer_survives_edit():
     (lambda s: s.nodes[0].tracks[0].values.__setitem__((0, 1), 7.0), 0xB020),
     (lambda s: setattr(s.lights[0], "color", (0.5, 1.0, 0.25)), 0x0010),
     (lambda s: setattr(s.cameras[0], "lens", 85.0), 0x4700),
+    (lambda s: setattr(s.materials[1], "shininess", 0.75), "percent"),
+    (lambda s: setattr(s.nodes[0], "pivot", (1.0, 2.0, 3.0)), 0xB013),   # an object node: PIVOT stored
 ])
 def test_one_edit_changes_one_chunk(edit, chunk):
     s = read_quiet(data_path(PASKA), placement="as_stored")
@@ -112,6 +114,8 @@ def test_one_edit_changes_one_chunk(edit, chunk):
     content, length = changed_chunks(before, written(s))
     if chunk == "diffuse":   # MAT_DIFFUSE's colour chunk (and a linear copy of it, which takes the new colour)
         assert content and set(content) <= {0x0010, 0x0011, 0x0012, 0x0013}
+    elif chunk == "percent":   # MAT_SHININESS's percent chunk, in its form
+        assert len(content) == 1 and content[0] in (0x0030, 0x0031)
     else:
         assert content == [chunk]
     assert length == []   # the same sizes: no ancestor length changes either
@@ -255,3 +259,26 @@ def test_box_edit_vertex_only_point_array():
     s.meshes[0].points[3] = (9, 8, 7)
     content, length = changed_chunks(before, written(s))
     assert content == [0x4110] and length == []
+
+
+def test_refusals_are_errors():
+    """What the writer cannot take is a lib3dsc.Error, not a crash."""
+    s = milestone_scene()
+    s.nodes[0].tracks[0].tcb = np.zeros((5, 3), np.float32)   # 2 keys
+    with pytest.raises(lib3dsc.Error, match="key count"):
+        written(s)
+    s = milestone_scene()
+    s.nodes[0].parent = 70000
+    with pytest.raises(lib3dsc.Error, match="out of range"):
+        written(s)
+    s = milestone_scene()
+    s.meshes[0].face_material = np.full(len(s.meshes[0].faces), 3, np.int32)   # one material
+    with pytest.raises(lib3dsc.Error) as e:
+        written(s)
+    assert e.value.code == -10
+    s = milestone_scene()
+    s.nodes[0].tracks[0].values = [[0, 0, 0], [1, 2, 3]]   # fewer columns: padded
+    assert lib3dsc.read(written(s), strict=True, placement="as_stored").nodes[0].tracks[0].values[1].tolist() == \
+        [1, 2, 3, 0]
+    with pytest.raises(ValueError):
+        lib3dsc.Map(kind="no-such-map")

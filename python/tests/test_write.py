@@ -32,6 +32,7 @@ def test_round_trip(row, tmp_path):
     buf = io.BytesIO()
     lib3dsc.write(buf, placed)
     assert buf.getvalue() == out
+    assert_same_scene(placed, read_quiet(out))   # and read placed again, the same drawings
     if strict_valid(path):
         assert out == open(path, "rb").read()
 
