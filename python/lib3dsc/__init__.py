@@ -224,8 +224,8 @@ def write(target: Union[str, "os.PathLike[str]", BinaryIO], scene_or_arrays: Any
     (placement is a view; editing a drawn mesh then raises lib3dsc.Error);
     flatten=True writes the meshes as they are (placed) and no keyframer.
     Or a mapping with points, faces and optionally uv, face_material (with
-    material_names), smoothing, edge_flags and name for one mesh; the same
-    may be given as keywords.  Names follow the scene layer's rules (10
+    material_names), smoothing, edge_flags, matrix (4x4) and name for one
+    mesh; the same may be given as keywords.  Names follow the scene layer's rules (10
     bytes, "~2" where taken; meshes over 65535 vertices or faces become
     parts "name.1", ...).  Raises lib3dsc.Error if the writer refuses.
     """
@@ -237,11 +237,13 @@ def write(target: Union[str, "os.PathLike[str]", BinaryIO], scene_or_arrays: Any
         matrix = spec.pop("matrix", None)
         mesh = Mesh(name=spec.pop("name", "mesh"), **spec)
         scene = Scene(meshes=[mesh], materials=[Material.plain(n) for n in names])
-        d = _scene_dict(scene, False)   # no matrix given: no MESH_MATRIX (as before)
+        d = _scene_dict(scene, False)
         if matrix is None:
             d["meshes"][0]["matrix"] = None   # no MESH_MATRIX unless given
         else:
-            d["meshes"][0]["matrix"] = _stored_matrix(np.asarray(matrix, dtype=np.float64).reshape(4, 4))
+            m = np.asarray(matrix, dtype=np.float64)
+            d["meshes"][0]["matrix"] = (m.reshape(12).astype(np.float32) if m.size == 12   # MESH_MATRIX's own layout
+                                        else _stored_matrix(m.reshape(4, 4)))
         return _write_bytes(target, _native_write(None, d))
     _write_bytes(target, _native_write(scene._native, _scene_dict(scene, flatten)))
 

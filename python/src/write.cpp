@@ -71,29 +71,26 @@ lib3dsc::Material material_of(nb::handle d, const std::vector<lib3dsc::Material>
 
 void mesh_of(nb::handle d, lib3dsc::Mesh &m, size_t read_vertices, const std::vector<int32_t> &material_at)
 {
-    const std::vector<float> points = array<float>(d, "points");
-    const std::vector<uint32_t> faces = array<uint32_t>(d, "faces");
+    m.points = array<float>(d, "points");
+    std::vector<uint32_t> faces = array<uint32_t>(d, "faces");
     std::vector<uint16_t> edges = array<uint16_t>(d, "edge_flags");
-    const size_t nv = points.size() / 3, nf = faces.size() / 3;
+    const size_t nv = m.points.size() / 3, nf = faces.size() / 3;
+    const bool wide = nv > 0xFFFF;   // corners past 16 bits: written as parts
     m.name = get<std::string>(d, "name");
     m.hidden = get<bool>(d, "hidden");
-    m.points = points;
     m.uvs = array<float>(d, "uv");
     m.face_material = array<int32_t>(d, "face_material");
     m.smoothing = array<uint32_t>(d, "smoothing");
     edges.resize(nf, 7);
     m.faces.resize(nf);
-    m.wide_corners.clear();
-    if (nv > 0xFFFF)
-        m.wide_corners = faces;
     for (size_t i = 0; i < nf; ++i) {
         lib3dsc::Face &f = m.faces[i];
-        const bool wide = nv > 0xFFFF;
         f.a = wide ? 0 : uint16_t(faces[3 * i]);
         f.b = wide ? 0 : uint16_t(faces[3 * i + 1]);
         f.c = wide ? 0 : uint16_t(faces[3 * i + 2]);
         f.flags = edges[i];
     }
+    m.wide_corners = wide ? std::move(faces) : std::vector<uint32_t>();
     m.has_smoothing = m.has_smoothing ||
                       std::any_of(m.smoothing.begin(), m.smoothing.end(), [](uint32_t s) { return s != 0; });
     nb::object matrix = d["matrix"];
@@ -176,7 +173,9 @@ void name_objects(lib3dsc::Scene &out, const std::vector<std::string> &mesh_read
     for (size_t i = 0; i < out.cameras.size(); ++i)
         if (camera_read[i].empty() || out.cameras[i].name != camera_read[i])
             cross_name(links, names, out.cameras[i].name, camera_read[i], lib3dsc::object_name_max);
-    links.erase(std::remove_if(links.begin(), links.end(), [](const auto &l) { return l.first == l.second; }),
+    // an empty name links nothing (an unnamed new object; empty morph names stay)
+    links.erase(std::remove_if(links.begin(), links.end(),
+                               [](const auto &l) { return l.first == l.second || l.first.empty(); }),
                 links.end());
     relink(out, links);
 }

@@ -198,6 +198,22 @@ def test_structural_edits(tmp_path):
     assert len(again.nodes[0].tracks[0].frames) == len(s.nodes[0].tracks[0].frames) - 1
 
 
+def test_remove_a_material():
+    """Removing a material: faces that used it get -1 (no material), the others follow its index."""
+    s = read_quiet(data_path(PASKA), placement="as_stored")
+    used = {int(i) for m in s.meshes for i in m.face_material}
+    k = min(used - {-1})
+    gone = s.materials.pop(k).name
+    for m in s.meshes:
+        fm = m.face_material.copy()
+        fm[fm == k] = -1
+        fm[fm > k] -= 1
+        m.face_material = fm
+    back = read_quiet(written(s), placement="as_stored")
+    assert gone not in [x.name for x in back.materials]
+    assert_same_scene(s, back)
+
+
 def test_items_moved_between_scenes_are_new_there():
     """An item read from one file and put into another scene is written from its fields (not from a form of
     the other scene's read)."""
