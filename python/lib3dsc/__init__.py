@@ -24,13 +24,13 @@ from typing import Any, BinaryIO, Iterator, Optional, Sequence, Union
 import numpy as np
 
 from . import _lib3dsc
-from ._scene import (Camera, Error, Light, Map, Material, Mesh, Node, ParseWarning, Scene, Track, item_dict,
-                     node_dict, origin_in, scene_from_dict)
+from ._scene import (OBJECT_FLAGS, Camera, Error, Light, Map, Material, Mesh, Node, ParseWarning, Scene, Track,
+                     item_dict, node_dict, origin_in, scene_from_dict)
 from .keyframer import Keyframer
 from .shading import smooth_normals, uv_transform
 
 __all__ = ["read", "info", "iter_chunks", "write", "find_texture", "Error", "ParseWarning", "Scene",
-           "Mesh", "Material", "Map", "Light", "Camera", "Node", "Track", "Keyframer", "smooth_normals", "uv_transform"] + sorted(_lib3dsc._CHUNK_IDS) + ["MAP_KINDS"]
+           "Mesh", "Material", "Map", "Light", "Camera", "Node", "Track", "Keyframer", "smooth_normals", "uv_transform"] + sorted(_lib3dsc._CHUNK_IDS) + ["MAP_KINDS", "OBJECT_FLAGS"]
 __version__: str = _lib3dsc.__version__  # lib3dsc.h's LIB3DSC_VERSION_*
 
 # Node kinds and track kinds (chunk ids, from the core's chunks.h): Node.chunk_id, Track.chunk_id.
@@ -156,7 +156,7 @@ def _mesh_dict(m: Mesh, n_materials: int, read: Optional[tuple], stored_matrix: 
     if tri.size and (tri.min() < 0 or tri.max() >= len(pts)):
         raise Error(f"mesh {name!r}: a face index is not below the vertex count {len(pts)}", -10)
     d = dict(name=name, points=pts, faces=np.ascontiguousarray(tri, dtype=np.uint32).reshape(-1, 3),
-             hidden=bool(m.hidden), origin=origin_in(m, read))
+             hidden=bool(m.hidden), object_flags=list(m.object_flags), origin=origin_in(m, read))
     n = len(d["faces"])
     d["uv"] = None if m.uv is None else np.ascontiguousarray(m.uv, dtype=np.float32).reshape(-1, 2)
     if d["uv"] is not None and len(d["uv"]) != len(pts):

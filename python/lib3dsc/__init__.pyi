@@ -42,3 +42,4 @@ HOTSPOT_TRACK: int         # 0xB027: degrees in value[0]
 FALLOFF_TRACK: int         # 0xB028: degrees in value[0]
 HIDE_TRACK: int            # 0xB029: no value; each key toggles
 MAP_KINDS: dict            # map block chunk id -> Map.kind
+OBJECT_FLAGS: frozenset    # the names Mesh/Light/Camera.object_flags may hold

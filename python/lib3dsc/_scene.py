@@ -9,7 +9,7 @@ another scene than its read's is written as a new one."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, List, Optional, Tuple
+from typing import Any, FrozenSet, List, Optional, Tuple
 
 import numpy as np
 
@@ -51,7 +51,10 @@ def _per_face(a, n, dtype, fill):
 
 # fields of a keyframer-placed mesh that a write without flatten cannot take
 _VIEW_FIELDS = frozenset(("name", "points", "faces", "uv", "face_material", "smoothing", "edge_flags",
-                          "matrix", "hidden"))
+                          "matrix", "hidden", "object_flags"))
+
+# The flag chunks of a mesh's, light's or camera's NAMED_OBJECT besides OBJ_HIDDEN (0x4011..0x4017).
+OBJECT_FLAGS = frozenset(("lofter_visible", "no_cast", "matte", "fast", "procedural", "frozen", "no_receive"))
 
 
 @dataclass
@@ -71,6 +74,7 @@ class Mesh:
     instance: str = ""          # the node's INSTANCE_NAME
     mirrored: bool = False      # the transform mirrors: faces were rewound
     hidden: bool = False        # OBJ_HIDDEN set on the stored mesh
+    object_flags: FrozenSet[str] = frozenset()   # the object's other flags: OBJECT_FLAGS
     _origin: Optional[tuple] = field(default=None, repr=False, compare=False)
 
     def __post_init__(self):
@@ -165,6 +169,7 @@ class Light:
     inner_range: float = 0.0    # DL_INNER_RANGE
     outer_range: float = 0.0    # DL_OUTER_RANGE
     hidden: bool = False        # OBJ_HIDDEN
+    object_flags: FrozenSet[str] = frozenset()   # OBJECT_FLAGS
     _origin: Optional[tuple] = field(default=None, repr=False, compare=False)
 
 
@@ -178,6 +183,7 @@ class Camera:
     near_range: float = 0.0     # CAM_RANGES
     far_range: float = 0.0
     hidden: bool = False        # OBJ_HIDDEN
+    object_flags: FrozenSet[str] = frozenset()   # OBJECT_FLAGS
     _origin: Optional[tuple] = field(default=None, repr=False, compare=False)
 
 

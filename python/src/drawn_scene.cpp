@@ -18,6 +18,7 @@ void fill(lib3dsc::Mesh &src, bool last, bool mirrored, OutMesh &out)
 {
     out.name = src.name;
     out.hidden = src.hidden;
+    out.object = src.object;
     out.has_uv = !src.uvs.empty();
     const size_t n = src.faces.size();
     out.faces.resize(n * 3);

@@ -24,6 +24,7 @@ struct OutMesh {
     std::string instance;         // the node's INSTANCE_NAME
     bool mirrored = false;        // the transform mirrors (winding reversed)
     bool hidden = false;          // OBJ_HIDDEN on the stored mesh
+    lib3dsc::ObjectFlags object;  // its object's other flags
     std::vector<float> points;    // x y z per vertex
     std::vector<float> uv;        // u v per vertex, or empty
     bool has_uv = false;

@@ -12,6 +12,7 @@
 #include "bindings.hpp"
 #include "drawn_scene.hpp"
 #include "native_scene.hpp"
+#include "scene_items.hpp"
 
 namespace nb = nanobind;
 
@@ -35,6 +36,7 @@ nb::dict mesh_dict(OutMesh &m)
     d["instance"] = to_str(m.instance);
     d["mirrored"] = m.mirrored;
     d["hidden"] = m.hidden;
+    d["object_flags"] = object_flag_names(m.object);
     d["points"] = array_of(std::move(m.points), 3);
     d["faces"] = array_of(std::move(m.faces), 3);
     d["uv"] = m.has_uv ? array_of(std::move(m.uv), 2) : nb::none();
@@ -106,6 +108,7 @@ nb::dict light_dict(const lib3dsc::Light &l)
     d["inner_range"] = l.inner_range;
     d["outer_range"] = l.outer_range;
     d["hidden"] = l.hidden;
+    d["object_flags"] = object_flag_names(l.object);
     return d;
 }
 
@@ -120,6 +123,7 @@ nb::dict camera_dict(const lib3dsc::Camera &c)
     d["near_range"] = c.near_range;
     d["far_range"] = c.far_range;
     d["hidden"] = c.hidden;
+    d["object_flags"] = object_flag_names(c.object);
     return d;
 }
 

@@ -2,12 +2,46 @@
 #include "scene_items.hpp"
 
 #include <algorithm>
+#include <iterator>
+#include <utility>
 
 #include "lib3dsc/chunks.h"
 
 namespace nb = nanobind;
 
 namespace lib3dsc_py {
+namespace {
+
+const std::pair<const char *, bool lib3dsc::ObjectFlags::*> object_flags[] = {
+    {"lofter_visible", &lib3dsc::ObjectFlags::lofter_visible}, {"no_cast", &lib3dsc::ObjectFlags::no_cast},
+    {"matte", &lib3dsc::ObjectFlags::matte},                   {"fast", &lib3dsc::ObjectFlags::fast},
+    {"procedural", &lib3dsc::ObjectFlags::procedural},         {"frozen", &lib3dsc::ObjectFlags::frozen},
+    {"no_receive", &lib3dsc::ObjectFlags::no_receive}};
+
+}  // namespace
+
+nb::object object_flag_names(const lib3dsc::ObjectFlags &flags)
+{
+    nb::list names;
+    for (const auto &f : object_flags)
+        if (flags.*f.second)
+            names.append(nb::str(f.first));
+    return nb::module_::import_("builtins").attr("frozenset")(names);
+}
+
+lib3dsc::ObjectFlags object_flags_of(nb::handle d)
+{
+    lib3dsc::ObjectFlags out;
+    for (nb::handle h : nb::iter(d["object_flags"])) {
+        const std::string name = nb::cast<std::string>(h);
+        const auto *f = std::find_if(std::begin(object_flags), std::end(object_flags),
+                                     [&](const auto &e) { return name == e.first; });
+        if (f == std::end(object_flags))
+            throw nb::value_error(("unknown object flag \"" + name + "\"").c_str());
+        out.*f->second = true;
+    }
+    return out;
+}
 
 lib3dsc::Light light_of(nb::handle d, lib3dsc::Light l)
 {
@@ -24,6 +58,7 @@ lib3dsc::Light light_of(nb::handle d, lib3dsc::Light l)
     l.inner_range = get<float>(d, "inner_range");
     l.outer_range = get<float>(d, "outer_range");
     l.hidden = get<bool>(d, "hidden");
+    l.object = object_flags_of(d);
     return l;
 }
 
@@ -38,6 +73,7 @@ lib3dsc::Camera camera_of(nb::handle d, lib3dsc::Camera c)
     c.far_range = get<float>(d, "far_range");
     c.has_ranges = c.has_ranges || c.near_range != 0 || c.far_range != 0;
     c.hidden = get<bool>(d, "hidden");
+    c.object = object_flags_of(d);
     return c;
 }
 

@@ -63,6 +63,13 @@ T start(const std::vector<T> *read, int origin)
     return T{};
 }
 
+// An object's flag chunks (ObjectFlags) as the names Python uses, a frozenset
+// of "lofter_visible", "no_cast", "matte", "fast", "procedural", "frozen",
+// "no_receive"; and back from the item's "object_flags" (an unknown name
+// raises ValueError).
+nanobind::object object_flag_names(const lib3dsc::ObjectFlags &flags);
+lib3dsc::ObjectFlags object_flags_of(nanobind::handle d);
+
 lib3dsc::Track track_of(nanobind::handle d, lib3dsc::Track base);
 lib3dsc::KeyframerNode node_of(nanobind::handle d, lib3dsc::KeyframerNode base);   // tracks from base's
 lib3dsc::Light light_of(nanobind::handle d, lib3dsc::Light base);

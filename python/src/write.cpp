@@ -78,6 +78,7 @@ void mesh_of(nb::handle d, lib3dsc::Mesh &m, size_t read_vertices, const std::ve
     const bool wide = nv > 0xFFFF;   // corners past 16 bits: written as parts
     m.name = get<std::string>(d, "name");
     m.hidden = get<bool>(d, "hidden");
+    m.object = object_flags_of(d);
     m.uvs = array<float>(d, "uv");
     m.face_material = array<int32_t>(d, "face_material");
     m.smoothing = array<uint32_t>(d, "smoothing");

@@ -298,3 +298,16 @@ def test_refusals_are_errors():
         [1, 2, 3, 0]
     with pytest.raises(ValueError):
         lib3dsc.Map(kind="no-such-map")
+
+
+def test_object_flags():
+    s = milestone_scene()
+    s.meshes[0].object_flags = frozenset({"no_cast", "matte"})
+    s.lights[0].object_flags = frozenset({"frozen"})
+    back = lib3dsc.read(written(s), strict=True, placement="as_stored")
+    assert back.meshes[0].object_flags == {"no_cast", "matte"} and back.lights[0].object_flags == {"frozen"}
+    assert {0x4012, 0x4013, 0x4016} <= {c["id"] for c in lib3dsc.iter_chunks(written(s))}
+    assert lib3dsc.OBJECT_FLAGS >= back.meshes[0].object_flags
+    s.cameras[0].object_flags = {"no_such_flag"}
+    with pytest.raises(lib3dsc.Error, match="no_such_flag"):
+        written(s)
