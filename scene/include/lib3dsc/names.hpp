@@ -20,6 +20,9 @@
 //
 // Colour-only materials (a face colour without a named material) are named
 // color_RRGGBB (each channel clamped to 0..1, rounded to 0..255, upper-case hex).
+// Material names are made unique within a file by an ObjectNames of their
+// own with limit material_name_max (two colours that round alike:
+// color_1A334D, color_1A334D~2).
 //
 // Texture names.  3D Studio (DOS) opens 8.3 file names only: dos_file_name
 // gives an 8.3 form of a map's file name (directories dropped, the stem and
@@ -37,6 +40,7 @@
 namespace lib3dsc {
 
 inline constexpr size_t object_name_max = 10;   // 3D Studio's limit
+inline constexpr size_t material_name_max = 16; // 3D Studio's limit for MAT_NAME
 
 std::string clean_object_name(const std::string &wanted, size_t limit = object_name_max);
 
