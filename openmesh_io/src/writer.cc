@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The .3ds writer: an OpenMesh BaseExporter's mesh, gathered into the core's
-// lib3dsc_mesh (triangles, UVs, smoothing groups, materials) and written by
-// lib3dsc_write_mesh, which splits it at 65535 vertices or faces.
+// The .3ds writer: an OpenMesh BaseExporter's mesh, gathered into a
+// lib3dsc::Scene (one mesh of triangles, UVs, smoothing groups and face
+// materials; a material per face colour) and written by the scene layer's
+// write_scene, which splits a mesh over 65535 vertices or faces into parts.
 #include "format.hpp"
 #include "lib3dsc/openmesh.hpp"
 
 #include "lib3dsc/lib3dsc.h"
+#include "lib3dsc/names.hpp"
+#include "lib3dsc/write.hpp"
 
 #include <OpenMesh/Core/IO/exporter/BaseExporter.hh>
 #include <OpenMesh/Core/System/omstream.hh>
@@ -34,43 +37,14 @@ using OpenMesh::IO::Options;
 
 const char log_prefix[] = "[3DSWriter] : ";
 constexpr size_t max_part = 65535;       // vertices or faces in one 3DS object
-constexpr size_t object_name_max = 10;   // 3D Studio's own limit
 constexpr unsigned smoothing_bits = 32;
 constexpr double pi = 3.14159265358979323846;
 
-// Everything lib3dsc_mesh points at, and what the log reports.
-struct Gathered {
-    std::string name;
-    std::vector<float> points, uvs;
-    std::vector<uint32_t> triangles, smoothing;
-    std::vector<uint16_t> edge_flags, face_materials;
-    std::vector<std::string> material_names;
-    std::vector<std::array<float, 3>> material_colors;
-    std::vector<const char*> material_name_ptrs;
+// What the log reports besides the scene.
+struct Notes {
     size_t polygons_fanned = 0;     // faces of more than 3 sides
     size_t faces_dropped = 0;       // fewer than 3 vertices
     size_t patches_flat = 0;        // smoothing patches left in group 0: no bit was free
-
-    lib3dsc_mesh mesh()
-    {
-        material_name_ptrs.clear();
-        for (const std::string& n : material_names)
-            material_name_ptrs.push_back(n.c_str());
-        lib3dsc_mesh m;
-        std::memset(&m, 0, sizeof m);
-        m.name = name.c_str();
-        m.vertex_count = uint32_t(points.size() / 3);
-        m.vertices = points.data();
-        m.uvs = uvs.empty() ? nullptr : uvs.data();
-        m.face_count = uint32_t(triangles.size() / 3);
-        m.faces = triangles.data();
-        m.face_flags = edge_flags.data();
-        m.smoothing = smoothing.empty() ? nullptr : smoothing.data();
-        m.face_materials = face_materials.empty() ? nullptr : face_materials.data();
-        m.material_names = material_name_ptrs.empty() ? nullptr : material_name_ptrs.data();
-        m.material_count = uint32_t(material_names.size());
-        return m;
-    }
 };
 
 // One face of the exporter that is written (not deleted, 3 or more sides).
@@ -215,29 +189,15 @@ std::vector<uint32_t> smoothing_masks(const std::vector<Polygon>& polygons,
 
 // ---- gathering --------------------------------------------------------------
 
-std::string object_name(const std::string& filename)
+// The file's stem, the wanted object name (names.hpp cleans and cuts it).
+std::string file_stem(const std::string& filename)
 {
     const std::string::size_type slash = filename.find_last_of("/\\");
     std::string stem = slash == std::string::npos ? filename : filename.substr(slash + 1);
     const std::string::size_type dot = stem.rfind('.');
     if (dot != std::string::npos)
         stem.resize(dot);
-    if (stem.size() > object_name_max)
-        stem.resize(object_name_max);
-    for (char& c : stem)
-        if (!std::isgraph(static_cast<unsigned char>(c)))
-            c = '_';
-    return stem.empty() ? "mesh" : stem;
-}
-
-std::string color_name(const std::array<float, 3>& c)
-{
-    char buf[16];
-    auto byte = [](float v) {
-        return unsigned(std::lround(std::min(1.0f, std::max(0.0f, v)) * 255.0f));
-    };
-    std::snprintf(buf, sizeof buf, "color_%02X%02X%02X", byte(c[0]), byte(c[1]), byte(c[2]));
-    return buf;
+    return stem;
 }
 
 class Gatherer {
@@ -245,36 +205,49 @@ public:
     Gatherer(BaseExporter& be, const Options& opt, double crease)
         : be_(be), opt_(opt), crease_(crease) {}
 
-    // False with a message when the mesh cannot be written.
-    bool gather(Gathered& g, std::string& error)
+    // The mesh into scene (empty mesh: no object); false with a message
+    // when it cannot be written.
+    bool gather(const std::string& stem, lib3dsc::Scene& scene, Notes& notes, std::string& error)
     {
         const size_t nv = be_.n_vertices();
         if (nv > size_t(UINT32_MAX)) {
             error = "more than 2^32 vertices";
             return false;
         }
-        g.points.resize(3 * nv);
+        scene.version = 3;
+        scene.mesh_version = 3;
+        // MASTER_SCALE 1 (the default) is written as 3D Studio writes it: as if stored
+        scene.stored.mdata.order = {LIB3DSC_CHUNK_MESH_VERSION, LIB3DSC_CHUNK_MASTER_SCALE};
+        lib3dsc::Mesh m;
+        m.has_matrix = true;   // identity, as 3D Studio writes every mesh's
+        m.points.resize(3 * nv);
         for (size_t v = 0; v < nv; ++v) {
             const Vec3f p = be_.point(VertexHandle(int(v)));
             for (int k = 0; k < 3; ++k)
-                g.points[3 * v + size_t(k)] = p[k];
+                m.points[3 * v + size_t(k)] = p[k];
         }
         if (opt_.check(Options::VertexTexCoord)) {
-            g.uvs.resize(2 * nv);
+            m.uvs.resize(2 * nv);
             for (size_t v = 0; v < nv; ++v) {
                 const OpenMesh::Vec2f t = be_.texcoord(VertexHandle(int(v)));
-                g.uvs[2 * v] = t[0], g.uvs[2 * v + 1] = t[1];
+                m.uvs[2 * v] = t[0], m.uvs[2 * v + 1] = t[1];
             }
         }
-        collect_polygons(g);
-        if (!colors(g, error))
+        collect_polygons(notes);
+        if (!colors(scene, error))
             return false;
-        fan(g);
+        fan(m, notes);
+        if (nv == 0)
+            return true;
+        lib3dsc::ObjectNames names;
+        m.name = names.take(stem, lib3dsc::object_name_max - lib3dsc::part_suffix_room(nv, m.faces.size()));
+        scene.meshes.push_back(std::move(m));
+        scene.mesh_count = 1;
         return true;
     }
 
 private:
-    void collect_polygons(Gathered& g)
+    void collect_polygons(Notes& notes)
     {
         const bool status = be_.has_face_status();
         std::vector<VertexHandle> vh;
@@ -284,7 +257,7 @@ private:
                 continue;
             be_.get_vhandles(fh, vh);
             if (vh.size() < 3) {
-                ++g.faces_dropped;
+                ++notes.faces_dropped;
                 continue;
             }
             polygons_.push_back({uint32_t(corners_.size()), uint32_t(vh.size())});
@@ -294,75 +267,80 @@ private:
         }
     }
 
-    bool colors(Gathered& g, std::string& error)
+    // One colour-only material per distinct colour (names.hpp's names).
+    bool colors(lib3dsc::Scene& scene, std::string& error)
     {
         if (!opt_.check(Options::FaceColor))
             return true;
-        std::map<std::array<float, 3>, uint16_t> index;
-        std::map<std::string, unsigned> names_used;
+        std::map<std::array<float, 3>, int32_t> index;
+        lib3dsc::ObjectNames names;
         polygon_material_.resize(polygons_.size());
         for (size_t p = 0; p < polygons_.size(); ++p) {
             const Vec3f c = be_.colorf(faces_[p]);
-            const std::array<float, 3> rgb{{c[0], c[1], c[2]}};
+            const lib3dsc::Rgb rgb{{c[0], c[1], c[2]}};
             auto it = index.find(rgb);
             if (it == index.end()) {
                 if (index.size() >= LIB3DSC_NO_MATERIAL) {
                     error = "more than 65535 distinct face colours (one material each)";
                     return false;
                 }
-                std::string name = color_name(rgb);
-                // Float colours that round to the same bytes: color_RRGGBB.2, ...
-                const unsigned seen = names_used[name]++;
-                if (seen > 0)
-                    name += "." + std::to_string(seen + 1);
-                it = index.emplace(rgb, uint16_t(index.size())).first;
-                g.material_names.push_back(name);
-                g.material_colors.push_back(rgb);
+                lib3dsc::Material mat;
+                // Float colours that round to the same bytes get the one uniqueness rule's ~2, ...
+                mat.name = names.take(lib3dsc::color_material_name(rgb), lib3dsc::material_name_max);
+                mat.defined = true;
+                mat.ambient = mat.diffuse = rgb;
+                it = index.emplace(rgb, int32_t(scene.materials.size())).first;
+                scene.materials.push_back(std::move(mat));
             }
             polygon_material_[p] = it->second;
         }
         return true;
     }
 
-    std::vector<Vec3f> polygon_normals(const Gathered& g) const
+    std::vector<Vec3f> polygon_normals(const std::vector<float>& points) const
     {
         std::vector<Vec3f> normals(polygons_.size());
         const bool given = opt_.check(Options::FaceNormal);
         for (size_t p = 0; p < polygons_.size(); ++p)
             normals[p] = given ? be_.normal(faces_[p])
-                               : polygon_normal(g.points, &corners_[polygons_[p].first], polygons_[p].count);
+                               : polygon_normal(points, &corners_[polygons_[p].first], polygons_[p].count);
         return normals;
     }
 
     // Polygon (v0 v1 ... vn-1) becomes (v0 vi vi+1): its own edges stay
-    // visible, the fan's diagonals are hidden edges.
-    void fan(Gathered& g)
+    // visible, the fan's diagonals are hidden edges.  Over 65535 vertices the
+    // corners go into wide_corners (Mesh's 32-bit indices).
+    void fan(lib3dsc::Mesh& m, Notes& notes)
     {
         std::vector<uint32_t> masks;
         if (opt_.check(Options::VertexNormal) || opt_.check(Options::FaceNormal))
-            masks = smoothing_masks(polygons_, corners_, polygon_normals(g), crease_, g.patches_flat);
+            masks = smoothing_masks(polygons_, corners_, polygon_normals(m.points), crease_, notes.patches_flat);
         size_t triangles = 0;
         for (const Polygon& p : polygons_)
             triangles += p.count - 2;
-        g.triangles.reserve(3 * triangles);
-        g.edge_flags.reserve(triangles);
-        if (!masks.empty())
-            g.smoothing.reserve(triangles);
-        if (!polygon_material_.empty())
-            g.face_materials.reserve(triangles);
+        const bool wide = m.vertex_count() > max_part;
+        m.faces.reserve(triangles);
+        if (wide)
+            m.wide_corners.reserve(3 * triangles);
+        m.has_smoothing = !masks.empty();
+        m.smoothing.reserve(triangles);
+        m.face_material.reserve(triangles);
         for (size_t p = 0; p < polygons_.size(); ++p) {
             const uint32_t* c = &corners_[polygons_[p].first];
             const uint32_t n = polygons_[p].count;
             if (n > 3)
-                ++g.polygons_fanned;
+                ++notes.polygons_fanned;
             for (uint32_t k = 0; k + 2 < n; ++k) {
-                g.triangles.insert(g.triangles.end(), {c[0], c[k + 1], c[k + 2]});
                 const bool ab = k == 0, ca = k + 3 == n;
-                g.edge_flags.push_back(uint16_t((ca ? 1u : 0u) | 2u | (ab ? 4u : 0u)));
-                if (!masks.empty())
-                    g.smoothing.push_back(masks[p]);
-                if (!polygon_material_.empty())
-                    g.face_materials.push_back(polygon_material_[p]);
+                const uint16_t flags = uint16_t((ca ? 1u : 0u) | 2u | (ab ? 4u : 0u));
+                if (wide) {
+                    m.wide_corners.insert(m.wide_corners.end(), {c[0], c[k + 1], c[k + 2]});
+                    m.faces.push_back({0, 0, 0, flags});
+                } else {
+                    m.faces.push_back({uint16_t(c[0]), uint16_t(c[k + 1]), uint16_t(c[k + 2]), flags});
+                }
+                m.smoothing.push_back(masks.empty() ? 0u : masks[p]);
+                m.face_material.push_back(polygon_material_.empty() ? -1 : polygon_material_[p]);
             }
         }
     }
@@ -373,140 +351,10 @@ private:
     std::vector<Polygon> polygons_;
     std::vector<FaceHandle> faces_;           // per polygon
     std::vector<uint32_t> corners_;           // vertex indices, polygon after polygon
-    std::vector<uint16_t> polygon_material_;  // per polygon, when colours are written
+    std::vector<int32_t> polygon_material_;   // per polygon, when colours are written
 };
 
 // ---- writing ----------------------------------------------------------------
-
-void begin(lib3dsc_writer& w, uint16_t id)
-{
-    lib3dsc_write_begin(&w, id, LIB3DSC_LENGTH_PATCH);
-}
-
-void put_u32(lib3dsc_writer& w, uint16_t id, uint32_t x)
-{
-    lib3dsc_value v;
-    v.u32 = x;
-    lib3dsc_write_chunk(&w, id, &v);
-}
-
-void put_color(lib3dsc_writer& w, uint16_t id, const std::array<float, 3>& rgb)
-{
-    lib3dsc_value v;
-    std::copy(rgb.begin(), rgb.end(), v.color_f);
-    begin(w, id);
-    lib3dsc_write_chunk(&w, LIB3DSC_CHUNK_COLOR_F, &v);
-    lib3dsc_write_end(&w);
-}
-
-// Chunks begun with LIB3DSC_LENGTH_PATCH: the ones the plan holds.
-uint32_t patched_chunks(const Gathered& g)
-{
-    return uint32_t(2 + 4 * g.material_names.size());
-}
-
-// The whole file.  Errors are sticky in the writer: the caller checks once.
-void write_file(lib3dsc_writer& w, Gathered& g, std::vector<uint32_t>& scratch)
-{
-    begin(w, LIB3DSC_CHUNK_M3DMAGIC);
-    put_u32(w, LIB3DSC_CHUNK_M3D_VERSION, 3);
-    begin(w, LIB3DSC_CHUNK_MDATA);
-    put_u32(w, LIB3DSC_CHUNK_MESH_VERSION, 3);
-    lib3dsc_value v;
-    v.f32 = 1.0f;
-    lib3dsc_write_chunk(&w, LIB3DSC_CHUNK_MASTER_SCALE, &v);
-    static const std::array<float, 3> black{{0, 0, 0}};
-    for (size_t i = 0; i < g.material_names.size(); ++i) {
-        begin(w, LIB3DSC_CHUNK_MAT_ENTRY);
-        v.str = g.material_names[i].c_str();
-        lib3dsc_write_chunk(&w, LIB3DSC_CHUNK_MAT_NAME, &v);
-        put_color(w, LIB3DSC_CHUNK_MAT_AMBIENT, g.material_colors[i]);
-        put_color(w, LIB3DSC_CHUNK_MAT_DIFFUSE, g.material_colors[i]);
-        put_color(w, LIB3DSC_CHUNK_MAT_SPECULAR, black);
-        lib3dsc_write_end(&w);
-    }
-    if (!g.points.empty()) {
-        const lib3dsc_mesh m = g.mesh();
-        const size_t bytes = lib3dsc_mesh_scratch_size(&m);
-        scratch.resize((bytes + 3) / 4);
-        lib3dsc_write_mesh(&w, &m, scratch.data(), bytes);
-    }
-    lib3dsc_write_end(&w);
-    lib3dsc_write_end(&w);
-}
-
-std::string writer_message(const lib3dsc_writer& w)
-{
-    char buf[256];
-    lib3dsc_format_error(lib3dsc_writer_error(&w), buf, sizeof buf);
-    return buf;
-}
-
-bool failed(const lib3dsc_writer& w)
-{
-    return lib3dsc_writer_error(&w)->code != LIB3DSC_OK;
-}
-
-struct StreamSink {
-    std::ostream& out;
-    std::streamoff start;  // where the file begins in the stream
-};
-
-int sink_write(void* ctx, const void* data, size_t n)
-{
-    auto* s = static_cast<StreamSink*>(ctx);
-    s->out.write(static_cast<const char*>(data), std::streamsize(n));
-    return s->out ? 0 : -1;
-}
-
-int sink_seek(void* ctx, uint64_t offset)
-{
-    auto* s = static_cast<StreamSink*>(ctx);
-    s->out.seekp(s->start + std::streamoff(offset));
-    return s->out ? 0 : -1;
-}
-
-int discard(void*, const void*, size_t)
-{
-    return 0;
-}
-
-// Into a seekable file: one pass, lengths patched.
-bool write_seekable(std::ostream& out, Gathered& g, std::string& error)
-{
-    StreamSink sink{out, std::streamoff(out.tellp())};
-    lib3dsc_writer w;
-    std::vector<uint32_t> scratch;
-    lib3dsc_writer_init(&w, sink_write, sink_seek, &sink);
-    write_file(w, g, scratch);
-    if (failed(w)) {
-        error = writer_message(w);
-        return false;
-    }
-    return true;
-}
-
-// Into any stream, never seeking: a length plan recorded into nothing, then
-// replayed into the stream.
-bool write_unseekable(std::ostream& out, Gathered& g, std::string& error)
-{
-    std::vector<uint32_t> plan(patched_chunks(g)), scratch;
-    lib3dsc_writer w;
-    lib3dsc_writer_init(&w, discard, nullptr, nullptr);
-    lib3dsc_writer_plan(&w, LIB3DSC_PLAN_RECORD, plan.data(), uint32_t(plan.size()));
-    write_file(w, g, scratch);
-    if (!failed(w)) {
-        StreamSink sink{out, 0};
-        lib3dsc_writer_init(&w, sink_write, nullptr, &sink);
-        lib3dsc_writer_plan(&w, LIB3DSC_PLAN_REPLAY, plan.data(), uint32_t(plan.size()));
-        write_file(w, g, scratch);
-    }
-    if (failed(w)) {
-        error = writer_message(w);
-        return false;
-    }
-    return true;
-}
 
 // What OpenMesh's BaseWriter::check tests, with the reason spelled out.
 bool requested_present(BaseExporter& be, const Options& opt, std::string& missing)
@@ -546,25 +394,28 @@ void log_unsupported(const Options& opt)
             omlog() << log_prefix << u.what << " are not written (.3ds has no place for them)\n";
 }
 
-void log_written(const Gathered& g)
+void log_written(const lib3dsc::Scene& scene, const Notes& notes)
 {
-    const size_t nv = g.points.size() / 3, nt = g.triangles.size() / 3;
-    if (g.polygons_fanned)
-        omlog() << log_prefix << g.polygons_fanned
+    if (notes.polygons_fanned)
+        omlog() << log_prefix << notes.polygons_fanned
                 << " polygons of more than 3 sides were written as fans of triangles\n";
-    if (g.faces_dropped)
-        omlog() << log_prefix << g.faces_dropped << " faces of fewer than 3 vertices were not written\n";
-    if (g.patches_flat)
-        omlog() << log_prefix << g.patches_flat
+    if (notes.faces_dropped)
+        omlog() << log_prefix << notes.faces_dropped << " faces of fewer than 3 vertices were not written\n";
+    if (notes.patches_flat)
+        omlog() << log_prefix << notes.patches_flat
                 << " smooth patches found all 32 smoothing groups taken around them and were written flat\n";
+    if (scene.meshes.empty())
+        return;
+    const lib3dsc::Mesh& m = scene.meshes[0];
+    const size_t nv = m.vertex_count(), nt = m.face_count();
     if (nv > max_part || nt > max_part)
         omlog() << log_prefix << nv << " vertices and " << nt << " triangles: written as objects "
-                << g.name << ".1, " << g.name << ".2, ... of at most 65535 vertices and faces each\n";
+                << m.name << ".1, " << m.name << ".2, ... of at most 65535 vertices and faces each\n";
 }
 
-// The shared body of both write() overloads.
-bool write_to(std::ostream& out, bool seekable, const std::string& filename,
-              BaseExporter& be, const Options& opt, double crease)
+// The shared body of both write() overloads: out is null for a file.
+bool write_to(std::ostream* out, const std::string& filename, BaseExporter& be, const Options& opt,
+              double crease)
 {
     const std::string where = filename.empty() ? std::string() : filename + ": ";
     std::string error;
@@ -573,21 +424,30 @@ bool write_to(std::ostream& out, bool seekable, const std::string& filename,
         return false;
     }
     log_unsupported(opt);
-    Gathered g;
-    g.name = object_name(filename);
+    lib3dsc::Scene scene;
+    Notes notes;
     Gatherer gatherer(be, opt, crease);
-    const bool ok = gatherer.gather(g, error) &&
-                    (seekable ? write_seekable(out, g, error) : write_unseekable(out, g, error));
-    if (!ok) {
+    if (!gatherer.gather(file_stem(filename), scene, notes, error)) {
         omerr() << log_prefix << where << error << "\n";
         return false;
     }
-    out.flush();
-    if (!out) {
-        omerr() << log_prefix << where << "cannot write the output\n";
+    // A stream is never sought, not even asked its position (it may be a
+    // pipe): a sink without seek, so write_scene plans the lengths.
+    lib3dsc::WriteSink sink;
+    sink.write = [out](const void* data, size_t n) {
+        out->write(static_cast<const char*>(data), std::streamsize(n));
+        return bool(*out);
+    };
+    const lib3dsc::WriteResult r = out ? lib3dsc::write_scene(scene, sink) : lib3dsc::write_path(filename, scene);
+    if (!r) {
+        omerr() << log_prefix << where << r.message << "\n";
         return false;
     }
-    log_written(g);
+    if (out && !out->flush()) {
+        omerr() << log_prefix << "cannot write the output\n";
+        return false;
+    }
+    log_written(scene, notes);
     return true;
 }
 
@@ -601,14 +461,8 @@ bool Writer3DS::can_u_write(const std::string& filename) const { return has_3ds_
 bool Writer3DS::write(const std::string& filename, BaseExporter& exporter, Options opt,
                       std::streamsize) const
 {
-    std::ofstream out(filename, std::ios::out | std::ios::binary | std::ios::trunc);
-    if (!out) {
-        omerr() << log_prefix << "cannot open " << filename << " for writing\n";
-        return false;
-    }
-    if (write_to(out, true, filename, exporter, opt, crease_degrees_))
+    if (write_to(nullptr, filename, exporter, opt, crease_degrees_))
         return true;
-    out.close();
     std::remove(filename.c_str());  // no half-written file is left behind
     return false;
 }
@@ -620,7 +474,7 @@ bool Writer3DS::write(std::ostream& out, BaseExporter& exporter, Options opt,
         omerr() << log_prefix << "cannot write to the stream\n";
         return false;
     }
-    return write_to(out, false, std::string(), exporter, opt, crease_degrees_);
+    return write_to(&out, std::string(), exporter, opt, crease_degrees_);
 }
 
 }  // namespace lib3dsc::openmesh

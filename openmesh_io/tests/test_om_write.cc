@@ -293,13 +293,13 @@ void check_trimesh(const std::string& work)
     CHECK(ref.meshes.empty() || ref.meshes[0].smoothing.empty());  // no normals asked for
 
     // A stream that cannot seek gets the bytes of a file of the same name
-    // ("mesh"), through a length plan.
+    // ("object", names.hpp's name for no name), through a length plan.
     PipeBuf pipe;
     std::ostream out(&pipe);
     CHECK(OpenMesh::IO::write_mesh(mesh, out, "3ds", attributes));
     CHECK_EQ_INT(pipe.seeks, 0);
-    CHECK(write_ok(mesh, work + "/mesh.3ds", attributes));
-    CHECK(pipe.bytes == as_string(om_test::read_bytes(work + "/mesh.3ds")));
+    CHECK(write_ok(mesh, work + "/object.3ds", attributes));
+    CHECK(pipe.bytes == as_string(om_test::read_bytes(work + "/object.3ds")));
     std::istringstream in(pipe.bytes);
     TriMesh from_stream;
     request_attributes(from_stream);
@@ -364,7 +364,7 @@ void check_float_colors(const std::string& work)
     const std::string path = work + "/float.3ds";
     CHECK(write_ok(mesh, path, Options::FaceColor));
     const RefFile ref = om_test::parse_reference(om_test::read_bytes(path));
-    CHECK(ref.diffuse.count("color_1A334D") && ref.diffuse.count("color_1A334D.2"));
+    CHECK(ref.diffuse.count("color_1A334D") && ref.diffuse.count("color_1A334D~2"));
     FloatTriMesh back;
     back.request_face_colors();
     Options opt = Options::FaceColor;
@@ -547,7 +547,7 @@ void check_options_and_errors(const std::string& work)
         CHECK(err.has("[3DSWriter] : cannot write to the stream"));
         Capture err2(omerr());
         CHECK(!OpenMesh::IO::write_mesh(bare, work + "/no/such/dir/x.3ds"));
-        CHECK(err2.has("cannot open " + work + "/no/such/dir/x.3ds for writing"));
+        CHECK(err2.has("cannot create '" + work + "/no/such/dir/x.3ds': No such file or directory"));
     }
     {
         // Deleted faces are not written; an empty mesh is a file without objects.
