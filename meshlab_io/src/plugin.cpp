@@ -12,6 +12,7 @@ namespace {
 
 const char layer_parameter[] = "MeshLab::IO::3DS::OneLayerPerObject";
 const char stored_parameter[] = "MeshLab::IO::3DS::VerticesAsStored";
+const char dos_names_parameter[] = "DosTextureNames";
 
 bool is_3ds(const QString &format)
 {
@@ -81,6 +82,14 @@ void Lib3dscIOPlugin::initGlobalParameterSet(QAction *, RichParameterList &globa
                                   "start, instances included)"));
 }
 
+void Lib3dscIOPlugin::initSaveParameter(const QString &format, MeshModel &, RichParameterList &par)
+{
+    if (is_3ds(format) && !par.hasParameter(dos_names_parameter))
+        par.addParam(RichBool(dos_names_parameter, false, "8.3 texture names",
+                              "Write texture file names in their DOS 8.3 form (IMAGE1.JPG), the only "
+                              "kind 3D Studio for DOS opens (default: as the mesh holds them)"));
+}
+
 bool Lib3dscIOPlugin::open(const QString &format, const QString &fileName, MeshModel &m, int &mask,
                            const RichParameterList &par, vcg::CallBackPos *cb, QWidget *)
 {
@@ -125,15 +134,16 @@ bool Lib3dscIOPlugin::open(const QString &format, const QString &fileName, MeshM
 }
 
 bool Lib3dscIOPlugin::save(const QString &format, const QString &fileName, MeshModel &m, const int mask,
-                           const RichParameterList &, vcg::CallBackPos *, QWidget *)
+                           const RichParameterList &par, vcg::CallBackPos *, QWidget *)
 {
     errorMessage.clear();
     if (!is_3ds(format)) {
         errorMessage = "lib3dsc plugin: cannot write format " + format;
         return false;
     }
+    const bool dos_names = par.hasParameter(dos_names_parameter) && par.getBool(dos_names_parameter);
     const lib3dsc::meshlab::ExportResult r =
-        lib3dsc::meshlab::export_3ds(QFile::encodeName(fileName).toStdString(), m.cm, mask);
+        lib3dsc::meshlab::export_3ds(QFile::encodeName(fileName).toStdString(), m.cm, mask, dos_names);
     if (!r.ok) {
         errorMessage = "lib3dsc: " + QString::fromStdString(r.error) + "\n";
         tell(fileName, errorMessage);

@@ -22,6 +22,8 @@ public:
     // The one choice: one layer per object, a persistent setting
     // (Tools > Options) rather than a question at each open.
     void initGlobalParameterSet(QAction *, RichParameterList &globals) override;
+    // The save parameter: texture file names in their 8.3 form.
+    void initSaveParameter(const QString &format, MeshModel &m, RichParameterList &par) override;
     bool open(const QString &format, const QString &fileName, MeshModel &m, int &mask,
               const RichParameterList &par, vcg::CallBackPos *cb = nullptr, QWidget *parent = nullptr) override;
     bool save(const QString &format, const QString &fileName, MeshModel &m, const int mask,

@@ -6,16 +6,33 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(LIB3DSC_MESHLABSERVER meshlabserver REQUIRED)
 find_program(LIB3DSC_XVFB Xvfb REQUIRED)
 
+# A test program that loads the built plugin: MeshLab's headers and library.
+function(ml_test_program name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE lib3dsc::cxx lib3dsc_meshlab_sdk lib3dsc_test_support)
+  set_target_properties(${name} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
+    BUILD_RPATH "${LIB3DSC_MESHLAB_LIBDIR}")
+  target_compile_options(${name} PRIVATE ${LIB3DSC_CXX_WARNINGS})
+  add_dependencies(${name} lib3dsc_meshlab)
+endfunction()
+
 # The plugin loaded as MeshLab loads it, opening into a MeshDocument: layers,
 # colours, textures, names, a failed open (no X server needed).
-add_executable(test_ml_plugin test_ml_plugin.cpp)
-target_link_libraries(test_ml_plugin PRIVATE lib3dsc::cxx lib3dsc_meshlab_sdk lib3dsc_test_support)
-set_target_properties(test_ml_plugin PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
-  BUILD_RPATH "${LIB3DSC_MESHLAB_LIBDIR}")
-target_compile_options(test_ml_plugin PRIVATE ${LIB3DSC_CXX_WARNINGS})
-add_dependencies(test_ml_plugin lib3dsc_meshlab)
+ml_test_program(test_ml_plugin)
 add_test(NAME meshlab:plugin COMMAND test_ml_plugin $<TARGET_FILE:lib3dsc_meshlab> ${PROJECT_SOURCE_DIR}/data)
 set_tests_properties(meshlab:plugin PROPERTIES TIMEOUT 120 ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
+# The save as MeshLab calls it (its save parameters), read back by lib3dsc,
+# lib3ds 1.3 and assimp (no X server needed).
+if(LIB3DSC_HAVE_PEERS)
+  ml_test_program(test_ml_save)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/save-work)
+  add_test(NAME meshlab:save_peers COMMAND test_ml_save $<TARGET_FILE:lib3dsc_meshlab>
+    ${CMAKE_CURRENT_BINARY_DIR}/save-work $<TARGET_FILE:probe_lib3ds> $<TARGET_FILE:probe_assimp>)
+  set_tests_properties(meshlab:save_peers PROPERTIES TIMEOUT 120 ENVIRONMENT QT_QPA_PLATFORM=offscreen LABELS peer)
+else()
+  lib3dsc_peer_missing(meshlab:save_peers "${LIB3DSC_PEERS_WHAT}")
+endif()
 
 set(ml_xvfb ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/paraview/tests/with_xvfb.py)
 set(ml_args --server ${LIB3DSC_MESHLABSERVER} --plugin $<TARGET_FILE:lib3dsc_meshlab>
