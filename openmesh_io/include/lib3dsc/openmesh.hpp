@@ -73,13 +73,15 @@ private:
     PlaceSettings placement_;
 };
 
-// Writes the mesh as one object (or objects "name.1", "name.2", ... of at
-// most 65535 vertices and faces each, the core's splitter), named after the
-// file (its first 10 characters; "mesh" for a stream).  Polygons become
-// fans of triangles.  Options, each written only when asked for; asking
+// Writes the mesh through the scene layer (a lib3dsc::Scene written by
+// lib3dsc::write_path, or write_scene for a stream) as one object (or
+// objects "name.1", "name.2", ... of at most 65535 vertices and faces each),
+// named after the file by lib3dsc/names.hpp's rules (at most 10 bytes;
+// "object" for a stream).  Polygons become fans of triangles.  Options, each written only when asked for; asking
 // for something the mesh lacks fails, as in OpenMesh's own writers:
 //   VertexTexCoord  texture coordinates (0x4140)
-//   FaceColor       one material per distinct colour, "color_RRGGBB",
+//   FaceColor       one material per distinct colour, "color_RRGGBB"
+//                   (colours that round alike: "color_RRGGBB~2", ...),
 //                   diffuse and ambient = the colour as COLOR_F (exact),
 //                   specular black; faces assigned by 0x4130 lists
 //   VertexNormal    smoothing groups (0x4150): faces whose normals differ
@@ -88,7 +90,7 @@ private:
 //                   they are computed from the positions
 // Positions go out as floats (double meshes are rounded).  A file gets
 // M3D_VERSION 3, MESH_VERSION 3 and MASTER_SCALE 1.  Streams are written
-// without seeking (a length plan: the file is produced twice, the first
+// without seeking (planned lengths: the file is produced twice, the first
 // time into nothing).
 class LIB3DSC_OPENMESH_API Writer3DS : public OpenMesh::IO::BaseWriter {
 public:
