@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "load_plugin.hpp"
 #include "placement_support.hpp"  // lib3ds_holds_last_key
 #include "test_support.hpp"       // data/expected.jsonl
 
@@ -341,12 +342,11 @@ int main(int argc, char **argv)
     }
     QCoreApplication app(argc, argv);
     QPluginLoader loader(argv[1]);
-    CHECK(loader.metaData().value("IID").toString() == "vcg.meshlab.MeshIOInterface/1.0");
-    MeshIOInterface *io = qobject_cast<MeshIOInterface *>(loader.instance());
-    if (!io) {
-        std::fprintf(stderr, "%s: not a MeshLab 2020.09 IO plugin: %s\n", argv[1], qUtf8Printable(loader.errorString()));
+    bool iid_ok = false;
+    MeshIOInterface *io = ml_test::load_plugin(loader, iid_ok);
+    CHECK(iid_ok);
+    if (!io)
         return 1;
-    }
     RichParameterList globals;
     io->initGlobalParameterSet(nullptr, globals);
     CHECK(globals.hasParameter(layer_parameter) && !globals.getBool(layer_parameter));  // merged by default

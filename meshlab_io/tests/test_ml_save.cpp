@@ -13,7 +13,6 @@
 #include "lib3dsc/scene.hpp"
 
 #include <QCoreApplication>
-#include <QPluginLoader>
 
 #include <array>
 #include <cmath>
@@ -21,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "load_plugin.hpp"
 #include "peer_probe.hpp"
 #include "test_support.hpp"
 
@@ -176,11 +176,10 @@ int main(int argc, char **argv)
     }
     QCoreApplication app(argc, argv);
     QPluginLoader loader(argv[1]);
-    MeshIOInterface *io = qobject_cast<MeshIOInterface *>(loader.instance());
-    if (!io) {
-        std::fprintf(stderr, "%s: not a MeshLab 2020.09 IO plugin: %s\n", argv[1], qUtf8Printable(loader.errorString()));
+    bool iid_ok = false;
+    MeshIOInterface *io = ml_test::load_plugin(loader, iid_ok);
+    if (!t3::check(iid_ok && io, "the plugin loads"))
         return 1;
-    }
     check_grid(io, argv[2], argv[3], argv[4]);
     check_textured(io, argv[2], argv[3], argv[4]);
     return tk_finish("test_ml_save");
