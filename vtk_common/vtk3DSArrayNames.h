@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The names of vtk3DSReader's output arrays that other parts read back (the
-// writer takes a file's materials, meshes and matrices from them, the
+// writer takes a file's materials, meshes, matrices, lights and cameras from them, the
 // importer its face materials): one definition, for the reader that makes
 // them and the readers of its output.  vtk3DSReader.h documents every array.
 // Header only.
@@ -41,6 +41,22 @@ constexpr const char* MapUOffset = "MapUOffset";
 constexpr const char* MapVOffset = "MapVOffset";
 constexpr const char* MapRotation = "MapRotation";
 constexpr const char* MapTiling = "MapTiling";
+// the collection's lights and cameras: one tuple per light or camera
+constexpr const char* LightNames = "LightNames";
+constexpr const char* LightPositions = "LightPositions";
+constexpr const char* LightColors = "LightColors";
+constexpr const char* LightMultipliers = "LightMultipliers";
+constexpr const char* LightTargets = "LightTargets";
+constexpr const char* LightHotspots = "LightHotspots";
+constexpr const char* LightFalloffs = "LightFalloffs";
+constexpr const char* LightOff = "LightOff";
+constexpr const char* LightSpot = "LightSpot";
+constexpr const char* CameraNames = "CameraNames";
+constexpr const char* CameraPositions = "CameraPositions";
+constexpr const char* CameraTargets = "CameraTargets";
+constexpr const char* CameraRolls = "CameraRolls";
+constexpr const char* CameraLenses = "CameraLenses";
+constexpr const char* CameraRanges = "CameraRanges";
 } // namespace names
 } // namespace vtk3ds
 

@@ -79,15 +79,15 @@ void AddSceneArrays(vtkFieldData* fd, const lib3dsc::Scene& scene,
 {
   using L = lib3dsc::Light;
   using C = lib3dsc::Camera;
-  fd->AddArray(StringColumn("LightNames", lights, [](const L& l) { return l.name; }));
-  fd->AddArray(FloatColumn("LightPositions", 3, lights, [](const L& l) { return l.position.data(); }));
-  fd->AddArray(FloatColumn("LightColors", 3, lights, [](const L& l) { return l.color.data(); }));
-  fd->AddArray(FloatColumn("LightMultipliers", 1, lights, [](const L& l) { return &l.multiplier; }));
-  fd->AddArray(FloatColumn("LightTargets", 3, lights, [](const L& l) { return l.target.data(); }));
-  fd->AddArray(FloatColumn("LightHotspots", 1, lights, [](const L& l) { return &l.hotspot; }));
-  fd->AddArray(FloatColumn("LightFalloffs", 1, lights, [](const L& l) { return &l.falloff; }));
-  auto off = NewArray<vtkUnsignedCharArray>("LightOff", 1, vtkIdType(lights.size()));
-  auto spot = NewArray<vtkUnsignedCharArray>("LightSpot", 1, vtkIdType(lights.size()));
+  fd->AddArray(StringColumn(vtk3ds::names::LightNames, lights, [](const L& l) { return l.name; }));
+  fd->AddArray(FloatColumn(vtk3ds::names::LightPositions, 3, lights, [](const L& l) { return l.position.data(); }));
+  fd->AddArray(FloatColumn(vtk3ds::names::LightColors, 3, lights, [](const L& l) { return l.color.data(); }));
+  fd->AddArray(FloatColumn(vtk3ds::names::LightMultipliers, 1, lights, [](const L& l) { return &l.multiplier; }));
+  fd->AddArray(FloatColumn(vtk3ds::names::LightTargets, 3, lights, [](const L& l) { return l.target.data(); }));
+  fd->AddArray(FloatColumn(vtk3ds::names::LightHotspots, 1, lights, [](const L& l) { return &l.hotspot; }));
+  fd->AddArray(FloatColumn(vtk3ds::names::LightFalloffs, 1, lights, [](const L& l) { return &l.falloff; }));
+  auto off = NewArray<vtkUnsignedCharArray>(vtk3ds::names::LightOff, 1, vtkIdType(lights.size()));
+  auto spot = NewArray<vtkUnsignedCharArray>(vtk3ds::names::LightSpot, 1, vtkIdType(lights.size()));
   for (size_t i = 0; i < lights.size(); ++i)
   {
     off->SetValue(vtkIdType(i), lights[i].off ? 1 : 0);
@@ -96,12 +96,12 @@ void AddSceneArrays(vtkFieldData* fd, const lib3dsc::Scene& scene,
   fd->AddArray(off);
   fd->AddArray(spot);
 
-  fd->AddArray(StringColumn("CameraNames", cams, [](const C& c) { return c.name; }));
-  fd->AddArray(FloatColumn("CameraPositions", 3, cams, [](const C& c) { return c.position.data(); }));
-  fd->AddArray(FloatColumn("CameraTargets", 3, cams, [](const C& c) { return c.target.data(); }));
-  fd->AddArray(FloatColumn("CameraRolls", 1, cams, [](const C& c) { return &c.roll; }));
-  fd->AddArray(FloatColumn("CameraLenses", 1, cams, [](const C& c) { return &c.lens; }));
-  fd->AddArray(FloatColumn("CameraRanges", 2, cams, [](const C& c) { return &c.near_range; }));
+  fd->AddArray(StringColumn(vtk3ds::names::CameraNames, cams, [](const C& c) { return c.name; }));
+  fd->AddArray(FloatColumn(vtk3ds::names::CameraPositions, 3, cams, [](const C& c) { return c.position.data(); }));
+  fd->AddArray(FloatColumn(vtk3ds::names::CameraTargets, 3, cams, [](const C& c) { return c.target.data(); }));
+  fd->AddArray(FloatColumn(vtk3ds::names::CameraRolls, 1, cams, [](const C& c) { return &c.roll; }));
+  fd->AddArray(FloatColumn(vtk3ds::names::CameraLenses, 1, cams, [](const C& c) { return &c.lens; }));
+  fd->AddArray(FloatColumn(vtk3ds::names::CameraRanges, 2, cams, [](const C& c) { return &c.near_range; }));
 
   if (scene.has_frames)
   {

@@ -5,13 +5,11 @@
 set(_writer_dir "${CMAKE_CURRENT_LIST_DIR}")
 set(LIB3DSC_VTK_WRITER_SOURCES
   "${_writer_dir}/vtk3DSWriter.cxx"
-  "${_writer_dir}/vtk3DSWriterFile.cxx"
   "${_writer_dir}/vtk3DSWriterGather.cxx"
-  "${_writer_dir}/vtk3DSWriterNames.cxx")
+  "${_writer_dir}/vtk3DSWriterLights.cxx")
 set(LIB3DSC_VTK_WRITER_CLASS "${_writer_dir}/vtk3DSWriter.h")
 set(LIB3DSC_VTK_WRITER_PARTS
-  "${_writer_dir}/vtk3DSWriterFile.h"
+  "${_writer_dir}/vtk3DSWriterFields.h"
   "${_writer_dir}/vtk3DSWriterGather.h"
-  "${_writer_dir}/vtk3DSWriterNames.h"
-  "${_writer_dir}/vtk3DSWriterScene.h")
+  "${_writer_dir}/vtk3DSWriterLights.h")
 unset(_writer_dir)

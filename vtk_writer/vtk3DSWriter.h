@@ -12,16 +12,20 @@
  * point data "TCoords" (or the active texture coordinates) as TEX_VERTS,
  * cell data "SmoothingGroups" and "EdgeFlags" (vtk3DSReader's) when present.
  *
+ * The gathered meshes, materials, lights and cameras (the reader's field
+ * data arrays, when the input carries them) go into a lib3dsc::Scene that
+ * the scene layer's lib3dsc::write_path writes (lib3dsc/write.hpp).
+ *
  * Names: the vtkDataAssembly node holding the partition ("label" attribute
  * as vtk3DSReader sets it, else the node name), else the block's NAME
  * metadata, else field data "ObjectName", else object1, object2, ...
- * Characters below 0x20 become '_'.  By default names are cut to 3D
- * Studio's limits (objects 10 bytes, materials 16; never inside a UTF-8
- * sequence); LongNames keeps up to 63 bytes (lib3ds 1.3's buffers).  Names
- * are made unique ignoring ASCII case: a repeated name ends in ~2, ~3, ...
- * within the limit.  A mesh over 65535 vertices or faces is split by
- * lib3dsc_write_mesh into objects "name.1", "name.2", ..., its name cut
- * first so that the parts' names fit the limit too.
+ * They follow the scene layer's one rule (lib3dsc/names.hpp): control
+ * bytes become '_', objects are cut to 10 bytes and materials to 16 (never
+ * inside a UTF-8 sequence), and names are made unique ignoring ASCII case
+ * (a repeated name ends in ~2, ~3, ... within the limit).  LongNames
+ * leaves the 3DS limit for 63 bytes (lib3ds 1.3's buffers).  A mesh over
+ * 65535 vertices or faces is written as objects "name.1", "name.2", ...,
+ * its name cut first so that the parts' names fit the limit too.
  *
  * Materials: a block with vtk3DSReader's material table (field data
  * "MaterialNames" ... and map rows) and cell data "MaterialIndex" keeps
@@ -61,11 +65,24 @@ public:
   ///@{
   /**
    * Keep names up to 63 bytes instead of 3D Studio's 10 (objects) and 16
-   * (materials).  Default off.
+   * (materials): leaves the 3DS limit (3D Studio itself cuts them; lib3ds
+   * 1.3 keeps 63).  Default off.
    */
   vtkSetMacro(LongNames, bool);
   vtkGetMacro(LongNames, bool);
   vtkBooleanMacro(LongNames, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Write map file names (MapFileName) in their DOS 8.3 form, the only one
+   * 3D Studio (DOS) opens: folders dropped, stem and extension cut to 8 and
+   * 3 characters, upper case (lib3dsc::dos_file_name).  Default off: as
+   * given, with a warning for each name that is not 8.3 (unless LongNames).
+   */
+  vtkSetMacro(DosTextureNames, bool);
+  vtkGetMacro(DosTextureNames, bool);
+  vtkBooleanMacro(DosTextureNames, bool);
   ///@}
 
   ///@{
@@ -92,6 +109,7 @@ private:
   char* FileName = nullptr;
   char* ColorArrayName = nullptr;
   bool LongNames = false;
+  bool DosTextureNames = false;
 };
 
 #endif

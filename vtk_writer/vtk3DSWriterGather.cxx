@@ -2,10 +2,11 @@
 #include "vtk3DSWriterGather.h"
 
 #include "vtk3DSArrayNames.h" // vtk_common: the reader's array names
-#include "vtk3DSWriterNames.h"
+#include "vtk3DSWriterFields.h"
+#include "vtk3DSWriterLights.h"
 
 #include "lib3dsc/lib3dsc.h"
-#include "lib3dsc/names.hpp" // part_suffix_room: the scene layer's rule
+#include "lib3dsc/names.hpp" // the write rules for names: the scene layer's
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -21,6 +22,8 @@
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -30,27 +33,6 @@ namespace vtk3dsw
 
 namespace
 {
-
-std::string FieldString(vtkFieldData* fd, const char* name)
-{
-  auto* a = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
-  return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
-}
-
-// Component c of tuple i of a numeric field array, or fallback where the
-// array is missing or too short.
-double FieldValue(vtkFieldData* fd, const char* name, vtkIdType i, int c, double fallback)
-{
-  vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
-  return a && i < a->GetNumberOfTuples() && c < a->GetNumberOfComponents() ? a->GetComponent(i, c)
-                                                                          : fallback;
-}
-
-std::array<float, 3> FieldColour(vtkFieldData* fd, const char* name, vtkIdType i)
-{
-  return { { float(FieldValue(fd, name, i, 0, 0)), float(FieldValue(fd, name, i, 1, 0)),
-    float(FieldValue(fd, name, i, 2, 0)) } };
-}
 
 uint16_t MapChunkId(const std::string& kind)
 {
@@ -62,50 +44,74 @@ uint16_t MapChunkId(const std::string& kind)
   return 0;
 }
 
-// vtk3DSReader's material table (vtk3DSFieldData.cxx), or empty.
-std::vector<OutMaterial> MaterialTable(vtkFieldData* fd)
+// 3D Studio's forms for a material's colours and percentages (COLOR_24, INT_PERCENTAGE),
+// not write_scene's COLOR_F and FLOAT_PERCENTAGE for new values: what 3D Studio and lib3ds
+// 1.3 read in a material.
+lib3dsc::HolderForm Form(uint16_t chunkId)
 {
-  std::vector<OutMaterial> table;
+  lib3dsc::HolderForm h;
+  h.values.resize(1);
+  h.values[0].chunk_id = chunkId;
+  return h;
+}
+
+lib3dsc::Material NewMaterial(const std::string& name, const lib3dsc::Rgb& ambient, const lib3dsc::Rgb& diffuse)
+{
+  lib3dsc::Material m;
+  m.name = name;
+  m.defined = true;
+  m.ambient = ambient;
+  m.diffuse = diffuse;
+  m.stored.ambient = m.stored.diffuse = m.stored.specular = Form(LIB3DSC_CHUNK_COLOR_24);
+  m.stored.shininess = m.stored.shininess_strength = m.stored.transparency = m.stored.self_illum =
+    Form(LIB3DSC_CHUNK_INT_PERCENTAGE);
+  return m;
+}
+
+// vtk3DSReader's material table (vtk3DSFieldData.cxx), or empty.
+std::vector<lib3dsc::Material> MaterialTable(vtkFieldData* fd)
+{
+  std::vector<lib3dsc::Material> table;
   auto* names = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(vtk3ds::names::MaterialNames)) : nullptr;
   if (!names)
   {
     return table;
   }
-  table.resize(size_t(names->GetNumberOfValues()));
   for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i)
   {
-    OutMaterial& m = table[size_t(i)];
-    m.name = names->GetValue(i);
-    m.ambient = FieldColour(fd, vtk3ds::names::MaterialAmbient, i);
-    m.diffuse = FieldColour(fd, vtk3ds::names::MaterialDiffuse, i);
-    m.specular = FieldColour(fd, vtk3ds::names::MaterialSpecular, i);
+    lib3dsc::Material m = NewMaterial(names->GetValue(i), FieldTriple(fd, vtk3ds::names::MaterialAmbient, i),
+      FieldTriple(fd, vtk3ds::names::MaterialDiffuse, i));
+    m.specular = FieldTriple(fd, vtk3ds::names::MaterialSpecular, i);
     m.shininess = float(FieldValue(fd, vtk3ds::names::MaterialShininess, i, 0, 0));
-    m.shininessStrength = float(FieldValue(fd, vtk3ds::names::MaterialShininessStrength, i, 0, 0));
+    m.shininess_strength = float(FieldValue(fd, vtk3ds::names::MaterialShininessStrength, i, 0, 0));
     m.transparency = float(FieldValue(fd, vtk3ds::names::MaterialTransparency, i, 0, 0));
-    m.selfIllum = float(FieldValue(fd, vtk3ds::names::MaterialSelfIllumination, i, 0, 0));
-    m.twoSided = FieldValue(fd, vtk3ds::names::MaterialTwoSided, i, 0, 0) != 0;
+    m.self_illum = float(FieldValue(fd, vtk3ds::names::MaterialSelfIllumination, i, 0, 0));
+    m.two_sided = FieldValue(fd, vtk3ds::names::MaterialTwoSided, i, 0, 0) != 0;
     m.shading = uint16_t(FieldValue(fd, vtk3ds::names::MaterialShading, i, 0, 0));
+    table.push_back(std::move(m));
   }
   auto* kinds = vtkStringArray::SafeDownCast(fd->GetAbstractArray(vtk3ds::names::MapKind));
   auto* files = vtkStringArray::SafeDownCast(fd->GetAbstractArray(vtk3ds::names::MapFileName));
   for (vtkIdType r = 0; kinds && files && r < kinds->GetNumberOfValues() && r < files->GetNumberOfValues(); ++r)
   {
     const double owner = FieldValue(fd, vtk3ds::names::MapMaterial, r, 0, -1);
-    OutMap map;
-    map.chunkId = MapChunkId(kinds->GetValue(r));
-    if (owner < 0 || owner >= double(table.size()) || !map.chunkId)
+    lib3dsc::MapInfo map;
+    map.chunk_id = MapChunkId(kinds->GetValue(r));
+    if (owner < 0 || owner >= double(table.size()) || !map.chunk_id)
     {
       continue;
     }
-    map.fileName = files->GetValue(r);
+    map.kind = kinds->GetValue(r);
+    map.file_name = files->GetValue(r);
     map.amount = float(FieldValue(fd, vtk3ds::names::MapAmount, r, 0, 1));
-    map.uScale = float(FieldValue(fd, vtk3ds::names::MapUScale, r, 0, 1));
-    map.vScale = float(FieldValue(fd, vtk3ds::names::MapVScale, r, 0, 1));
-    map.uOffset = float(FieldValue(fd, vtk3ds::names::MapUOffset, r, 0, 0));
-    map.vOffset = float(FieldValue(fd, vtk3ds::names::MapVOffset, r, 0, 0));
+    map.u_scale = float(FieldValue(fd, vtk3ds::names::MapUScale, r, 0, 1));
+    map.v_scale = float(FieldValue(fd, vtk3ds::names::MapVScale, r, 0, 1));
+    map.u_offset = float(FieldValue(fd, vtk3ds::names::MapUOffset, r, 0, 0));
+    map.v_offset = float(FieldValue(fd, vtk3ds::names::MapVOffset, r, 0, 0));
     map.rotation = float(FieldValue(fd, vtk3ds::names::MapRotation, r, 0, 0));
     map.tiling = uint16_t(FieldValue(fd, vtk3ds::names::MapTiling, r, 0, 0));
-    table[size_t(owner)].maps.push_back(map);
+    map.stored = Form(LIB3DSC_CHUNK_INT_PERCENTAGE);
+    table[size_t(owner)].maps.push_back(std::move(map));
   }
   return table;
 }
@@ -179,12 +185,12 @@ void Triangulate(vtkPolyData* pd, Triangles& t)
 class Materials
 {
 public:
-  explicit Materials(OutScene& out)
+  explicit Materials(lib3dsc::Scene& out)
     : Out(out)
   {
   }
 
-  uint16_t Add(const OutMaterial& m)
+  int32_t Add(const lib3dsc::Material& m)
   {
     auto it = this->ByName.find(m.name);
     if (it != this->ByName.end())
@@ -194,44 +200,32 @@ public:
     if (this->Out.materials.size() >= LIB3DSC_NO_MATERIAL)
     {
       this->TooMany = true;
-      return LIB3DSC_NO_MATERIAL;
+      return -1;
     }
-    const uint16_t index = uint16_t(this->Out.materials.size());
+    const int32_t index = int32_t(this->Out.materials.size());
     this->Out.materials.push_back(m);
     this->ByName.emplace(m.name, index);
     return index;
   }
 
-  uint16_t Colour(const uint8_t rgb[3])
+  // One material per distinct colour, named by the scene layer's rule.
+  int32_t Colour(const uint8_t rgb[3])
   {
-    OutMaterial m;
-    char name[16];
-    std::snprintf(name, sizeof name, "color_%02X%02X%02X", rgb[0], rgb[1], rgb[2]);
-    m.name = name;
-    for (int c = 0; c < 3; ++c)
-    {
-      m.diffuse[size_t(c)] = m.ambient[size_t(c)] = float(rgb[c]) / 255.0f;
-    }
-    return this->Add(m);
+    const lib3dsc::Rgb c{ { float(rgb[0]) / 255.0f, float(rgb[1]) / 255.0f, float(rgb[2]) / 255.0f } };
+    return this->Add(NewMaterial(lib3dsc::color_material_name(c), c, c));
   }
 
-  uint16_t Default()
+  int32_t Default()
   {
-    const uint8_t grey[3] = { 204, 204, 204 };
-    OutMaterial m;
-    m.name = "default";
-    for (int c = 0; c < 3; ++c)
-    {
-      m.diffuse[size_t(c)] = m.ambient[size_t(c)] = float(grey[c]) / 255.0f;
-    }
-    return this->Add(m);
+    const lib3dsc::Rgb grey{ { 204 / 255.0f, 204 / 255.0f, 204 / 255.0f } };
+    return this->Add(NewMaterial("default", grey, grey));
   }
 
   bool TooMany = false;
 
 private:
-  OutScene& Out;
-  std::map<std::string, uint16_t> ByName;
+  lib3dsc::Scene& Out;
+  std::map<std::string, int32_t> ByName;
 };
 
 vtkUnsignedCharArray* ColourArray(vtkPolyData* pd, const std::string& name)
@@ -242,16 +236,16 @@ vtkUnsignedCharArray* ColourArray(vtkPolyData* pd, const std::string& name)
 }
 
 void FaceMaterials(vtkPolyData* pd, const Triangles& t, const GatherOptions& options,
-  Materials& materials, OutObject& o)
+  Materials& materials, lib3dsc::Mesh& o)
 {
   vtkFieldData* fd = pd->GetFieldData();
   vtkDataArray* index = pd->GetCellData()->GetArray(vtk3ds::names::MaterialIndex);
-  const std::vector<OutMaterial> table = MaterialTable(fd);
-  o.faceMaterials.resize(t.cells.size(), LIB3DSC_NO_MATERIAL);
+  o.face_material.assign(t.cells.size(), -1);
   // The reader's faces without a material (-1) stay without one, even where no table has rows.
   if (index && fd->GetAbstractArray(vtk3ds::names::MaterialNames))
   {
-    std::vector<uint16_t> global(table.size(), LIB3DSC_NO_MATERIAL);
+    const std::vector<lib3dsc::Material> table = MaterialTable(fd);
+    std::vector<int32_t> global(table.size(), -1);
     std::vector<bool> added(table.size(), false);
     for (size_t f = 0; f < t.cells.size(); ++f)
     {
@@ -266,7 +260,7 @@ void FaceMaterials(vtkPolyData* pd, const Triangles& t, const GatherOptions& opt
         global[k] = materials.Add(table[k]);
         added[k] = true;
       }
-      o.faceMaterials[f] = global[k];
+      o.face_material[f] = global[k];
     }
     return;
   }
@@ -275,14 +269,13 @@ void FaceMaterials(vtkPolyData* pd, const Triangles& t, const GatherOptions& opt
     const int nc = colours->GetNumberOfComponents();
     for (size_t f = 0; f < t.cells.size(); ++f)
     {
-      const unsigned char* rgb = colours->GetPointer(t.cells[f] * nc);
-      o.faceMaterials[f] = materials.Colour(rgb);
+      o.face_material[f] = materials.Colour(colours->GetPointer(t.cells[f] * nc));
     }
     return;
   }
   if (!t.cells.empty())
   {
-    o.faceMaterials.assign(t.cells.size(), materials.Default());
+    o.face_material.assign(t.cells.size(), materials.Default());
   }
 }
 
@@ -308,7 +301,27 @@ std::string Count(vtkIdType n, const char* what)
   return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
 }
 
-bool Convert(vtkPolyData* pd, const GatherOptions& options, Materials& materials, OutObject& o,
+// The triangles as the mesh's faces.  Its corners go in as 32-bit indices (wide_corners)
+// whatever the mesh's size: write_scene hands such a mesh to the core's lib3dsc_write_mesh,
+// which checks every index against the vertices and splits a mesh over 65535 vertices or
+// faces into parts.  Edge flags: the reader's, else every edge visible (7).
+void Faces(const Triangles& t, const std::vector<uint16_t>& edgeFlags, lib3dsc::Mesh& o)
+{
+  const size_t n = t.cells.size();
+  const bool narrow = o.vertex_count() <= 0xFFFF;
+  o.faces.resize(n);
+  for (size_t f = 0; f < n; ++f)
+  {
+    const uint32_t* abc = &t.corners[3 * f];
+    o.faces[f].a = narrow ? uint16_t(abc[0]) : 0;
+    o.faces[f].b = narrow ? uint16_t(abc[1]) : 0;
+    o.faces[f].c = narrow ? uint16_t(abc[2]) : 0;
+    o.faces[f].flags = edgeFlags.empty() ? uint16_t(7) : edgeFlags[f];
+  }
+  o.wide_corners = t.corners;
+}
+
+bool Convert(vtkPolyData* pd, const GatherOptions& options, Materials& materials, lib3dsc::Mesh& o,
   std::vector<std::string>& warnings, std::string& error)
 {
   const vtkIdType np = pd->GetNumberOfPoints();
@@ -344,7 +357,6 @@ bool Convert(vtkPolyData* pd, const GatherOptions& options, Materials& materials
   }
   Triangles t;
   Triangulate(pd, t);
-  o.triangles = std::move(t.corners);
   if (pd->GetNumberOfVerts() || pd->GetNumberOfLines())
   {
     warnings.push_back(o.name + ": " + Count(pd->GetNumberOfVerts(), "vertex cell") + " and " +
@@ -354,15 +366,18 @@ bool Convert(vtkPolyData* pd, const GatherOptions& options, Materials& materials
   {
     warnings.push_back(o.name + ": " + Count(t.degenerate, "degenerate strip triangle") + " dropped");
   }
+  Faces(t, PerTriangle<uint16_t>(pd, vtk3ds::names::EdgeFlags, t), o);
   FaceMaterials(pd, t, options, materials, o);
   o.smoothing = PerTriangle<uint32_t>(pd, vtk3ds::names::SmoothingGroups, t);
-  o.edgeFlags = PerTriangle<uint16_t>(pd, vtk3ds::names::EdgeFlags, t);
-  // The stored frame (AsStored output); a placed partition's points are no longer in it.
+  o.has_smoothing = !o.smoothing.empty();
+  o.smoothing.resize(o.faces.size(), 0);
+  // The stored frame (AsStored output); a placed partition's points are no longer in it
+  // (written without one: the core's writer gives it the identity).
   vtkFieldData* fd = pd->GetFieldData();
   vtkDataArray* matrix = fd->GetArray(vtk3ds::names::MeshMatrix);
   if (matrix && matrix->GetNumberOfValues() == 12 && !fd->GetArray(vtk3ds::names::NodeMatrix))
   {
-    o.hasMatrix = true;
+    o.has_matrix = true;
     for (vtkIdType k = 0; k < 12; ++k)
     {
       o.matrix[size_t(k)] = float(matrix->GetComponent(k / matrix->GetNumberOfComponents(),
@@ -372,9 +387,73 @@ bool Convert(vtkPolyData* pd, const GatherOptions& options, Materials& materials
   return true;
 }
 
+// Names last, when every one is known, by the scene layer's rules (names.hpp): materials,
+// then the objects in file order (meshes leaving room for their part suffixes, lights,
+// cameras), unique within the file.
+void Name(const GatherOptions& options, lib3dsc::Scene& out, std::vector<std::string>& warnings)
+{
+  lib3dsc::ObjectNames materialNames, objectNames;
+  const size_t materialLimit = options.longNames ? LongNameLimit : lib3dsc::material_name_max;
+  const size_t objectLimit = options.longNames ? LongNameLimit : lib3dsc::object_name_max;
+  for (lib3dsc::Material& m : out.materials)
+  {
+    m.name = materialNames.take(m.name, materialLimit);
+    for (const lib3dsc::MapInfo& map : m.maps)
+    {
+      // DOS folds case: a lower-case 8.3 name opens as well.
+      std::string upper = map.file_name;
+      std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) { return char(std::toupper(c)); });
+      if (!options.longNames && !options.dosTextureNames && !map.file_name.empty() &&
+        !lib3dsc::is_dos_file_name(upper))
+      {
+        warnings.push_back("material " + m.name + ": map file name '" + map.file_name +
+          "' is not a DOS 8.3 name (3D Studio opens only those); written as it is (DosTextureNames writes '" +
+          lib3dsc::dos_file_name(map.file_name) + "')");
+      }
+    }
+  }
+  for (lib3dsc::Mesh& o : out.meshes)
+  {
+    o.name = objectNames.take(o.name, objectLimit - lib3dsc::part_suffix_room(o.vertex_count(), o.face_count()));
+  }
+  for (lib3dsc::Light& l : out.lights)
+  {
+    l.name = objectNames.take(l.name, objectLimit);
+  }
+  for (lib3dsc::Camera& c : out.cameras)
+  {
+    c.name = objectNames.take(c.name, objectLimit);
+  }
+}
+
+// 3D Studio's layout where write_scene's canonical one for a new scene differs: MASTER_SCALE
+// written (after the materials), and each material's self-illumination even when 0.
+void Layout(lib3dsc::Scene& out)
+{
+  lib3dsc::ChunkForm& mdata = out.stored.mdata;
+  mdata.order.assign(1, LIB3DSC_CHUNK_MESH_VERSION);
+  mdata.order.insert(mdata.order.end(), out.materials.size(), LIB3DSC_CHUNK_MAT_ENTRY);
+  mdata.order.push_back(LIB3DSC_CHUNK_MASTER_SCALE);
+  for (lib3dsc::Material& m : out.materials)
+  {
+    m.stored.entry.order = { LIB3DSC_CHUNK_MAT_NAME, LIB3DSC_CHUNK_MAT_AMBIENT, LIB3DSC_CHUNK_MAT_DIFFUSE,
+      LIB3DSC_CHUNK_MAT_SPECULAR, LIB3DSC_CHUNK_MAT_SHININESS, LIB3DSC_CHUNK_MAT_SHIN2PCT,
+      LIB3DSC_CHUNK_MAT_TRANSPARENCY, LIB3DSC_CHUNK_MAT_SELF_ILPCT, LIB3DSC_CHUNK_MAT_TWO_SIDE };
+    if (m.shading)
+    {
+      m.stored.entry.order.push_back(LIB3DSC_CHUNK_MAT_SHADING);
+    }
+    for (const lib3dsc::MapInfo& map : m.maps)
+    {
+      m.stored.entry.order.push_back(map.chunk_id);
+    }
+  }
+}
+
 } // namespace
 
-bool Gather(vtkDataObject* input, const GatherOptions& options, OutScene& out, std::string& error)
+bool Gather(vtkDataObject* input, const GatherOptions& options, lib3dsc::Scene& out,
+  std::vector<std::string>& warnings, std::string& error)
 {
   std::vector<Leaf> leaves;
   if (!input || !Leaves(input, leaves))
@@ -383,6 +462,10 @@ bool Gather(vtkDataObject* input, const GatherOptions& options, OutScene& out, s
       " (vtkPolyData, vtkPartitionedDataSet, vtkPartitionedDataSetCollection or vtkMultiBlockDataSet)";
     return false;
   }
+  out = lib3dsc::Scene();
+  out.root = lib3dsc::RootKind::model;
+  out.version = 3;
+  out.mesh_version = 3;
   Materials materials(out);
   for (const Leaf& leaf : leaves)
   {
@@ -394,49 +477,35 @@ bool Gather(vtkDataObject* input, const GatherOptions& options, OutScene& out, s
     }
     if (name.empty())
     {
-      name = "object" + std::to_string(out.objects.size() + 1);
+      name = "object" + std::to_string(out.meshes.size() + 1);
     }
     if (!pd)
     {
-      out.warnings.push_back(name + ": a " + leaf.data->GetClassName() + ", not polydata: skipped");
+      warnings.push_back(name + ": a " + leaf.data->GetClassName() + ", not polydata: skipped");
       continue;
     }
     if (pd->GetNumberOfPoints() == 0)
     {
       continue; // an empty partition (vtk3DSReader: a hidden node)
     }
-    OutObject o;
+    lib3dsc::Mesh o;
     o.name = name;
-    if (!Convert(pd, options, materials, o, out.warnings, error))
+    o.index = uint32_t(out.meshes.size());
+    if (!Convert(pd, options, materials, o, warnings, error))
     {
       return false;
     }
-    out.objects.push_back(std::move(o));
+    out.meshes.push_back(std::move(o));
   }
+  out.mesh_count = uint32_t(out.meshes.size());
   if (materials.TooMany)
   {
     error = "more than 65535 materials (names of material tables and distinct colours)";
     return false;
   }
-  // Names last, when every one is known: materials, then objects (leaving room for part suffixes).
-  UniqueNames materialNames, objectNames;
-  for (OutMaterial& m : out.materials)
-  {
-    m.name = materialNames.Take(m.name, options.longNames ? LongNameLimit : MaterialNameLimit);
-    for (const OutMap& map : m.maps)
-    {
-      if (!options.longNames && !map.fileName.empty() && !IsDos83(map.fileName))
-      {
-        out.warnings.push_back("material " + m.name + ": map file name '" + map.fileName +
-          "' is not a DOS 8.3 name (3D Studio opens only those); written as it is");
-      }
-    }
-  }
-  for (OutObject& o : out.objects)
-  {
-    const size_t limit = options.longNames ? LongNameLimit : ObjectNameLimit;
-    o.name = objectNames.Take(o.name, limit - lib3dsc::part_suffix_room(o.points.size() / 3, o.triangles.size() / 3));
-  }
+  CamerasAndLights(input->GetFieldData(), out);
+  Name(options, out, warnings);
+  Layout(out);
   return true;
 }
 

@@ -9,7 +9,16 @@
                          default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>
-          Keep names up to 63 bytes instead of 3D Studio's 10 (objects) and 16 (materials).
+          Keep names up to 63 bytes instead of 3D Studio's 10 (objects) and 16 (materials):
+          leaves the 3DS limit (lib3ds 1.3 keeps 63 bytes; 3D Studio cuts them).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="DosTextureNames" command="SetDosTextureNames" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Write texture map file names in DOS 8.3 form (upper case, stem and extension cut to 8
+          and 3 characters, folders dropped), the only names 3D Studio (DOS) opens.
         </Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="ColorArrayName" command="SetColorArrayName"
@@ -39,6 +48,7 @@
         <Proxy name="Writer" proxygroup="internal_writers" proxyname="lib3dscWriterCore" />
         <ExposedProperties>
           <Property name="LongNames" />
+          <Property name="DosTextureNames" />
           <Property name="ColorArrayName" />
         </ExposedProperties>
       </SubProxy>

@@ -12,7 +12,9 @@
 // ObjectNames hands out names unique within one file, compared without case
 // (the DOS-era tools fold it): a name taken already gets "~2", "~3", ...
 // with the name cut to leave room.  A writer that leaves the 3DS limit
-// (VTK's LongNames) passes a larger limit.
+// (VTK's LongNames) passes a larger limit.  Material names: the same
+// cleaning, uniqueness and cut at 3D Studio's material_name_max (an
+// ObjectNames of their own, as they are another name space).
 //
 // Parts.  A mesh of more than 65535 vertices or faces is written as parts
 // (lib3dsc_write_mesh, write_scene) named "name.1", "name.2", ...;
@@ -37,6 +39,7 @@
 namespace lib3dsc {
 
 inline constexpr size_t object_name_max = 10;   // 3D Studio's limit
+inline constexpr size_t material_name_max = 16; // 3D Studio's limit for MAT_NAME
 
 std::string clean_object_name(const std::string &wanted, size_t limit = object_name_max);
 
