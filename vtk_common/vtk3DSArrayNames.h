@@ -57,6 +57,10 @@ constexpr const char* CameraTargets = "CameraTargets";
 constexpr const char* CameraRolls = "CameraRolls";
 constexpr const char* CameraLenses = "CameraLenses";
 constexpr const char* CameraRanges = "CameraRanges";
+// all of them, for what carries a collection's lights and cameras along (ParaView's parallel save)
+constexpr const char* const CameraAndLightArrays[] = { LightNames, LightPositions, LightColors,
+  LightMultipliers, LightTargets, LightHotspots, LightFalloffs, LightOff, LightSpot, CameraNames,
+  CameraPositions, CameraTargets, CameraRolls, CameraLenses, CameraRanges };
 } // namespace names
 } // namespace vtk3ds
 

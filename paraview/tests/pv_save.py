@@ -1,7 +1,8 @@
 # pvbatch pv_save.py PLUGIN|- WORK_DIR FILE...
 # File > Save Data as .3ds: the writer factory lists it, SaveData writes each FILE (read
 # AsStored, then placed by the keyframer) through vtk3DSWriter, and the plugin's reader opens
-# the result: the same objects, names, points (bit for bit, AsStored), triangles and TCoords.
+# the result: the same objects, names, points (bit for bit, AsStored), triangles and TCoords,
+# and the lights and cameras (names, positions).
 import os
 import sys
 
@@ -19,6 +20,17 @@ def mesh_rows(pdc):
 def triangles(pd):
     ids = pd.GetPolys().GetConnectivityArray()
     return [ids.GetValue(k) for k in range(ids.GetNumberOfValues())]
+
+
+def cameras_and_lights(pdc):
+    """(names, positions) of the collection's lights and cameras (field data)."""
+    fd = pdc.GetFieldData()
+    rows = []
+    for kind in ("Light", "Camera"):
+        names, positions = fd.GetAbstractArray(kind + "Names"), fd.GetArray(kind + "Positions")
+        n = names.GetNumberOfValues() if names else 0
+        rows.append(([names.GetValue(k) for k in range(n)], [positions.GetTuple3(k) for k in range(n)]))
+    return rows
 
 
 def save_and_compare(path, work, placement):
@@ -50,6 +62,13 @@ def save_and_compare(path, work, placement):
         check((tx is None) == (ty is None), what + ": TCoords present on both or neither")
         if tx is not None:
             check(all(tx.GetTuple2(k) == ty.GetTuple2(k) for k in range(tx.GetNumberOfTuples())), what + ": TCoords")
+    # The lights and cameras the data carries are saved: as many, the same names, positions as read.
+    for (names, positions), (got_names, got_positions) in zip(cameras_and_lights(pvtest.local_output(reader)),
+                                                              cameras_and_lights(pvtest.local_output(back))):
+        what = "%s (%s)" % (path, placement)
+        check(len(names) == len(got_names), "%s: %d lights or cameras written, %d read back" % (what, len(names), len(got_names)))
+        check(all(x == y for x, y in zip(names, got_names) if len(x) <= 10), "%s: names %s read back as %s" % (what, names, got_names))
+        check(positions == got_positions, "%s: positions" % what)
     simple.Delete(back)
     simple.Delete(reader)
     return len(a)

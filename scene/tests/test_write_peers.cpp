@@ -4,59 +4,10 @@
 // colours written.
 #include "built_scene.hpp"
 #include "lib3dsc/write.hpp"
+#include "peer_probes.hpp"
 #include "test_support.hpp"
 
-#include <memory>
-
 namespace {
-
-std::string run(const std::string &probe, const std::string &file)
-{
-    std::string out;
-    std::unique_ptr<FILE, int (*)(FILE *)> p(popen(("'" + probe + "' '" + file + "'").c_str(), "r"), pclose);
-    if (!p)
-        return out;
-    char buf[4096];
-    size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p.get())) > 0)
-        out.append(buf, n);
-    return out;
-}
-
-// Items of the top-level JSON array `key`.
-long count_items(const std::string &json, const std::string &key)
-{
-    size_t at = json.find("\"" + key + "\": [");
-    if (at == std::string::npos)
-        return -1;
-    at = json.find('[', at);
-    long items = 0;
-    int depth = 0;
-    for (size_t i = at; i < json.size(); ++i) {
-        const char c = json[i];
-        if (c == '[' || c == '{')
-            items += (c == '{' && depth == 1), ++depth;
-        else if ((c == ']' || c == '}') && --depth == 0)
-            break;
-    }
-    return items;
-}
-
-// The diffuse colour the probe gives the material of that name.
-std::vector<double> diffuse_of(const std::string &json, const std::string &name)
-{
-    std::vector<double> rgb;
-    size_t at = json.find("{\"name\": \"" + name + "\", \"diffuse\": [");
-    if (at == std::string::npos)
-        return rgb;
-    const char *p = json.c_str() + json.find('[', at) + 1;
-    for (int i = 0; i < 3; ++i) {
-        char *end;
-        rgb.push_back(std::strtod(p, &end));
-        p = end + 1;
-    }
-    return rgb;
-}
 
 void check_peers(const lib3dsc::Scene &s, const std::string &file, const std::string &lib3ds,
                  const std::string &assimp, const std::string &what)
@@ -64,22 +15,22 @@ void check_peers(const lib3dsc::Scene &s, const std::string &file, const std::st
     lib3dsc::WriteResult r = lib3dsc::write_path(file, s);
     if (!t3::check(r.ok, what + ": written: " + r.message))
         return;
-    const std::string a = run(lib3ds, file), b = run(assimp, file);
+    const std::string a = t3::run_probe(lib3ds, file), b = t3::run_probe(assimp, file);
     size_t defined = 0;
     for (const lib3dsc::Material &m : s.materials)
         defined += m.defined;
-    t3::check_eq(count_items(a, "meshes"), long(s.meshes.size()), what + ": lib3ds meshes");
-    t3::check_eq(count_items(a, "materials"), long(defined), what + ": lib3ds materials");
-    t3::check_eq(count_items(a, "cameras"), long(s.cameras.size()), what + ": lib3ds cameras");
-    t3::check_eq(count_items(a, "lights"), long(s.lights.size()), what + ": lib3ds lights");
-    t3::check_eq(count_items(a, "nodes"), long(s.keyframer.nodes.size()), what + ": lib3ds keyframer nodes");
-    t3::check_eq(count_items(b, "cameras"), long(s.cameras.size()), what + ": assimp cameras");
-    t3::check_eq(count_items(b, "lights"), long(s.lights.size()), what + ": assimp lights");
-    t3::check(count_items(b, "materials") >= long(defined), what + ": assimp has every material");
+    t3::check_eq(t3::probe_items(a, "meshes"), long(s.meshes.size()), what + ": lib3ds meshes");
+    t3::check_eq(t3::probe_items(a, "materials"), long(defined), what + ": lib3ds materials");
+    t3::check_eq(t3::probe_items(a, "cameras"), long(s.cameras.size()), what + ": lib3ds cameras");
+    t3::check_eq(t3::probe_items(a, "lights"), long(s.lights.size()), what + ": lib3ds lights");
+    t3::check_eq(t3::probe_items(a, "nodes"), long(s.keyframer.nodes.size()), what + ": lib3ds keyframer nodes");
+    t3::check_eq(t3::probe_items(b, "cameras"), long(s.cameras.size()), what + ": assimp cameras");
+    t3::check_eq(t3::probe_items(b, "lights"), long(s.lights.size()), what + ": assimp lights");
+    t3::check(t3::probe_items(b, "materials") >= long(defined), what + ": assimp has every material");
     for (const lib3dsc::Material &m : s.materials) {
         if (!m.defined)
             continue;
-        const std::vector<double> x = diffuse_of(a, m.name), y = diffuse_of(b, m.name);
+        const std::vector<double> x = t3::probe_diffuse(a, m.name), y = t3::probe_diffuse(b, m.name);
         bool ok = x.size() == 3 && y.size() == 3;
         for (size_t c = 0; ok && c < 3; ++c)
             ok = std::fabs(x[c] - m.diffuse[c]) <= 0.5 / 255 && std::fabs(y[c] - m.diffuse[c]) <= 0.5 / 255;

@@ -36,6 +36,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include "peer_probes.hpp"
 #include "test_support.hpp"
 
 namespace
@@ -141,20 +142,6 @@ int Run(const std::string& command)
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string Capture(const std::string& command)
-{
-  std::string out;
-  if (std::FILE* p = popen(command.c_str(), "r"))
-  {
-    char buf[4096];
-    size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0)
-      out.append(buf, n);
-    pclose(p);
-  }
-  return out;
-}
-
 // Values of "key": "..." / "key": N in a probe's JSON, in order.
 std::vector<std::string> JsonValues(const std::string& json, const std::string& key)
 {
@@ -188,7 +175,7 @@ void CheckPeers(const std::string& path, vtkPartitionedDataSetCollection* back)
     vertices += size_t(o.second->GetNumberOfPoints());
     faces += size_t(o.second->GetNumberOfCells());
   }
-  const std::string lib3ds = Capture("'" + probeLib3ds + "' '" + path + "'");
+  const std::string lib3ds = t3::run_probe(probeLib3ds, path);
   const std::string meshes = lib3ds.substr(0, lib3ds.find("\"materials\""));
   // lib3ds 1.3 keeps its meshes in a list it prepends to: compared as sets.
   std::vector<std::string> peerNames = JsonValues(meshes, "name");
@@ -215,7 +202,7 @@ void CheckPeers(const std::string& path, vtkPartitionedDataSetCollection* back)
   t3::check(lib3dsMaterials == materials, path + ": lib3ds reads the material names");
   // assimp splits meshes by material and unshares vertices: its faces add up. Without a
   // keyframer it names its nodes 3DSMesh_N, so the object names are lib3ds's check only.
-  const std::string assimp = Capture("'" + probeAssimp + "' '" + path + "' 2>&1");
+  const std::string assimp = t3::run_probe(probeAssimp, path);
   size_t af = 0;
   for (const std::string& s : JsonValues(assimp.substr(0, assimp.find("\"materials\"")), "faces"))
     af += std::stoul(s);
@@ -226,6 +213,63 @@ void CheckPeers(const std::string& path, vtkPartitionedDataSetCollection* back)
   for (const std::string& m : materials)
     all = all && std::find(assimpMaterials.begin(), assimpMaterials.end(), m) != assimpMaterials.end();
   t3::check(all, path + ": assimp reads every material name");
+  // Each material's diffuse colour as lib3ds and assimp read it: the colour read back.
+  vtkFieldData* bfd = back->GetFieldData();
+  auto* table = vtkStringArray::SafeDownCast(bfd->GetAbstractArray("MaterialNames"));
+  bool colours = true;
+  for (vtkIdType m = 0; table && m < table->GetNumberOfValues(); ++m)
+  {
+    const std::vector<double> x = t3::probe_diffuse(lib3ds, table->GetValue(m));
+    const std::vector<double> y = t3::probe_diffuse(assimp, table->GetValue(m));
+    bool ok = x.size() == 3 && y.size() == 3;
+    for (int c = 0; ok && c < 3; ++c)
+    {
+      const double want = bfd->GetArray("MaterialDiffuse")->GetComponent(m, c);
+      ok = std::fabs(x[size_t(c)] - want) <= 1e-6 && std::fabs(y[size_t(c)] - want) <= 1e-6;
+    }
+    if (!ok)
+      std::fprintf(stderr, "%s: material %s: peers' diffuse differs\n", path.c_str(), table->GetValue(m).c_str());
+    colours = colours && ok;
+  }
+  t3::check(colours, path + ": lib3ds and assimp read every material's diffuse colour");
+  // The lights and cameras written, as many as read back.
+  auto count = [bfd](const char* names) {
+    auto* a = vtkStringArray::SafeDownCast(bfd->GetAbstractArray(names));
+    return long(a ? a->GetNumberOfValues() : 0);
+  };
+  t3::check_eq(t3::probe_items(lib3ds, "lights"), count("LightNames"), path + ": lib3ds lights");
+  t3::check_eq(t3::probe_items(lib3ds, "cameras"), count("CameraNames"), path + ": lib3ds cameras");
+  t3::check_eq(t3::probe_items(assimp, "lights"), count("LightNames"), path + ": assimp lights");
+  t3::check_eq(t3::probe_items(assimp, "cameras"), count("CameraNames"), path + ": assimp cameras");
+}
+
+// The lights and cameras of the collection's field data, read back the same (names by the
+// one rule, values bit for bit: floats both ways).
+void CheckCamerasAndLights(const std::string& what, vtkFieldData* x, vtkFieldData* y)
+{
+  for (const char* names : { "LightNames", "CameraNames" })
+  {
+    auto* a = vtkStringArray::SafeDownCast(x->GetAbstractArray(names));
+    auto* b = vtkStringArray::SafeDownCast(y->GetAbstractArray(names));
+    const vtkIdType n = a ? a->GetNumberOfValues() : 0;
+    if (!t3::check_eq(b ? b->GetNumberOfValues() : 0, n, what + ": " + names))
+      continue;
+    for (vtkIdType i = 0; i < n; ++i)
+      if (a->GetValue(i).size() <= 10)
+        t3::check_eq(b->GetValue(i), a->GetValue(i), what + ": " + names + " " + std::to_string(i));
+  }
+  for (const char* values : { "LightPositions", "LightColors", "LightMultipliers", "LightOff", "LightSpot",
+         "CameraPositions", "CameraTargets", "CameraRolls", "CameraLenses", "CameraRanges" })
+  {
+    vtkDataArray* a = x->GetArray(values);
+    vtkDataArray* b = y->GetArray(values);
+    bool same = (a == nullptr) == (b == nullptr);
+    for (vtkIdType k = 0; same && a && k < a->GetNumberOfValues(); ++k)
+      same = a->GetNumberOfValues() == b->GetNumberOfValues() &&
+        a->GetComponent(k / a->GetNumberOfComponents(), int(k % a->GetNumberOfComponents())) ==
+          b->GetComponent(k / b->GetNumberOfComponents(), int(k % b->GetNumberOfComponents()));
+    t3::check(same, what + ": " + values);
+  }
 }
 
 // A quad, a 5-point strip, a vertex cell and a line; TCoords; two cell colours.
@@ -413,6 +457,7 @@ void TestRoundTrip(const std::string& data, const std::string& work)
         smooth = sx->GetComponent(f, 0) == sy->GetComponent(f, 0);
       t3::check(smooth, what + ": smoothing groups");
     }
+    CheckCamerasAndLights(file, first->GetFieldData(), second->GetFieldData());
     CheckPeers(path, second);
   }
   t3::check(files >= 30, "round trip: " + std::to_string(files) + " data files");
@@ -502,10 +547,58 @@ void TestComposites(const std::string& work)
   assembly->SetAttribute(node, "label", "Label One");
   assembly->AddDataSetIndex(node, 1);
   pdc->SetDataAssembly(assembly);
+  // A light named as a mesh (names are unique over the file's objects) and a spot's cone; a camera.
+  auto addStrings = [&pdc](const char* name, const char* value) {
+    vtkNew<vtkStringArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    pdc->GetFieldData()->AddArray(a);
+  };
+  auto addFloats = [&pdc](const char* name, std::vector<float> values) {
+    vtkNew<vtkFloatArray> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(int(values.size()));
+    a->InsertNextTuple(std::vector<double>(values.begin(), values.end()).data());
+    pdc->GetFieldData()->AddArray(a);
+  };
+  addStrings("LightNames", "frommeta");
+  addFloats("LightPositions", { 1.5f, -2.25f, 3 });
+  addFloats("LightColors", { 1, 0.5f, 0.25f });
+  addFloats("LightSpot", { 1 });
+  addFloats("LightTargets", { 0, 0, 0.5f });
+  addFloats("LightHotspots", { 20 });
+  addFloats("LightFalloffs", { 40 });
+  addStrings("CameraNames", "Camera01");
+  addFloats("CameraPositions", { 10, 20, 30 });
+  addFloats("CameraTargets", { 0, 1, 0 });
+  addFloats("CameraLenses", { 35 });
+  addFloats("CameraRolls", { 5 });
   const std::string path = work + "/collection.3ds";
   if (Write(pdc, path))
   {
     auto back = ReadBack(path);
+    vtkFieldData* bfd = back->GetFieldData();
+    auto* lights = vtkStringArray::SafeDownCast(bfd->GetAbstractArray("LightNames"));
+    auto* cameras = vtkStringArray::SafeDownCast(bfd->GetAbstractArray("CameraNames"));
+    t3::check(lights && lights->GetNumberOfValues() == 1 && lights->GetValue(0) == "frommeta~2",
+      "collection: the light, its name unique among the objects ignoring case (frommeta~2)");
+    t3::check(cameras && cameras->GetNumberOfValues() == 1 && cameras->GetValue(0) == "Camera01", "collection: the camera");
+    auto tuple = [bfd](const char* name, int n) {
+      std::vector<double> v;
+      vtkDataArray* a = bfd->GetArray(name);
+      for (int c = 0; a && c < n && a->GetNumberOfTuples() == 1; ++c)
+        v.push_back(a->GetComponent(0, c));
+      return v;
+    };
+    t3::check(tuple("LightPositions", 3) == std::vector<double>{ 1.5, -2.25, 3 }, "collection: light position");
+    t3::check(tuple("LightColors", 3) == std::vector<double>{ 1, 0.5, 0.25 }, "collection: light colour");
+    t3::check(tuple("LightSpot", 1) == std::vector<double>{ 1 } && tuple("LightHotspots", 1) == std::vector<double>{ 20 } &&
+        tuple("LightFalloffs", 1) == std::vector<double>{ 40 } && tuple("LightTargets", 3) == std::vector<double>{ 0, 0, 0.5 },
+      "collection: the spot's target and cone");
+    t3::check(tuple("CameraPositions", 3) == std::vector<double>{ 10, 20, 30 } &&
+        tuple("CameraTargets", 3) == std::vector<double>{ 0, 1, 0 } && tuple("CameraLenses", 1) == std::vector<double>{ 35 } &&
+        tuple("CameraRolls", 1) == std::vector<double>{ 5 },
+      "collection: camera position, target, lens, roll");
     auto objs = Objects(back);
     std::vector<std::string> names;
     for (auto& o : objs)
@@ -604,6 +697,20 @@ void TestMaterialTable(const std::string& work)
     "table: two-sided");
   t3::check_near(bfd->GetArray("MaterialDiffuse")->GetComponent(0, 1), 102 / 255.0, 1e-6, "table: diffuse green");
   CheckPeers(path, back);
+  // DosTextureNames: the map's 8.3 form (lib3dsc::dos_file_name), no warning.
+  const std::string dosPath = work + "/table-dos.3ds";
+  vtkNew<vtk3DSWriter> dos;
+  dos->DosTextureNamesOn();
+  Events evDos(dos);
+  if (!Write(pd, dosPath, 0, dos))
+    return;
+  t3::check_eq(evDos.warnings, 0, "table, DosTextureNames: no warning");
+  auto dosRead = ReadBack(dosPath);
+  auto dosBack = Objects(dosRead);
+  auto* dosTex = dosBack.size() == 1
+    ? vtkStringArray::SafeDownCast(dosBack[0].second->GetFieldData()->GetAbstractArray("MaterialTextureFile"))
+    : nullptr;
+  t3::check(dosTex && dosTex->GetValue(0) == "A_LONG_T.JPE", "table, DosTextureNames: the texture file in 8.3 form");
 }
 
 void TestErrors(const std::string& work)

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtk3DSParallelWriter.h"
 
-#include "vtk3DSLeaves.h" // vtk_common: the input's datasets in writing order
+#include "vtk3DSArrayNames.h" // vtk_common: the reader's light and camera arrays
+#include "vtk3DSLeaves.h"     // vtk_common: the input's datasets in writing order
 
+#include "vtkAbstractArray.h"
 #include "vtkAlgorithm.h"
 #include "vtkDataSet.h"
 #include "vtkFieldData.h"
@@ -32,6 +34,29 @@ Place LeafPlace(vtkDataObject* data)
 {
   auto* a = vtkIdTypeArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(LeafPlaceArray));
   return a && a->GetNumberOfValues() == 2 ? Place(a->GetValue(0), a->GetValue(1)) : Place(-1, -1);
+}
+
+// The collection's lights and cameras (vtk3DSReader's field data arrays) from one field data
+// to another (its own copies), appended to those it holds already.
+void AppendCamerasAndLights(vtkFieldData* from, vtkFieldData* to)
+{
+  for (const char* name : vtk3ds::names::CameraAndLightArrays)
+  {
+    vtkAbstractArray* a = from ? from->GetAbstractArray(name) : nullptr;
+    if (!a)
+    {
+      continue;
+    }
+    if (vtkAbstractArray* held = to->GetAbstractArray(name))
+    {
+      held->InsertTuples(held->GetNumberOfTuples(), a->GetNumberOfTuples(), 0, a);
+      continue;
+    }
+    vtkSmartPointer<vtkAbstractArray> copy;
+    copy.TakeReference(a->NewInstance());
+    copy->DeepCopy(a);
+    to->AddArray(copy);
+  }
 }
 }
 
@@ -64,9 +89,15 @@ protected:
       [](const std::pair<Place, vtkDataObject*>& a, const std::pair<Place, vtkDataObject*>& b)
       { return a.first < b.first; });
     auto* output = vtkPartitionedDataSet::GetData(outputVector, 0);
+    for (const char* name : vtk3ds::names::CameraAndLightArrays)
+    {
+      output->GetFieldData()->RemoveArray(name);
+    }
     for (const auto& part : parts)
     {
       output->SetPartition(output->GetNumberOfPartitions(), part.second);
+      // Each rank's first partition carries that rank's lights and cameras.
+      AppendCamerasAndLights(part.second->GetFieldData(), output->GetFieldData());
     }
     return 1;
   }
@@ -84,7 +115,9 @@ vtk3DSParallelWriter::vtk3DSParallelWriter()
 namespace
 {
 // One partition per non-empty dataset of input, named in field data ObjectName and
-// placed in LeafPlaceArray (a copy of the field data: the input is left as it is).
+// placed in LeafPlaceArray (a copy of the field data: the input is left as it is).  The
+// first also carries the input's lights and cameras (a parallel read's: this rank's share),
+// which the gathering to rank 0 would lose on the input itself.
 vtkSmartPointer<vtkPartitionedDataSet> NamedPartitions(vtkDataObject* input)
 {
   auto out = vtkSmartPointer<vtkPartitionedDataSet>::New();
@@ -117,6 +150,16 @@ vtkSmartPointer<vtkPartitionedDataSet> NamedPartitions(vtkDataObject* input)
     place->InsertNextValue(vtkIdType(leaf.block));
     place->InsertNextValue(vtkIdType(leaf.partition));
     fields->AddArray(place);
+    for (const char* carried : vtk3ds::names::CameraAndLightArrays)
+    {
+      // the input's own (shared, never changed), on the first partition only
+      fields->RemoveArray(carried);
+      vtkAbstractArray* a = input->GetFieldData()->GetAbstractArray(carried);
+      if (a && out->GetNumberOfPartitions() == 0)
+      {
+        fields->AddArray(a);
+      }
+    }
     copy->SetFieldData(fields);
     out->SetPartition(out->GetNumberOfPartitions(), copy);
   }

@@ -12,7 +12,12 @@
  * place among the input's datasets (the same on every rank).  Rank 0 puts
  * the gathered partitions back in that order, and vtk3DSWriter writes them
  * as one file: every rank's objects, in the order of a serial save.  Serial
- * sessions take the same path with one rank.
+ * sessions take the same path with one rank.  The input's lights and
+ * cameras (vtk3DSReader's collection field data) ride along on each rank's
+ * first partition; rank 0 hands the first ones to vtk3DSWriter.  Only
+ * vtk_common's public parts (vtk3DSLeaves.h, vtk3DSArrayNames.h) and the
+ * writer's class are used: naming and writing are vtk3DSWriter's, through
+ * the scene layer's write_scene.
  */
 #ifndef vtk3DSParallelWriter_h
 #define vtk3DSParallelWriter_h
