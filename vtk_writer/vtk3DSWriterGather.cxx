@@ -24,8 +24,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cmath>
-#include <cstdio>
 #include <map>
 
 namespace vtk3dsw

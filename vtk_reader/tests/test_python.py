@@ -121,6 +121,8 @@ def main(data):
         writer = vtk3DSWriter()
         writer.SetFileName(path)
         writer.SetInputData(first)
+        writer.DosTextureNamesOn()
+        check(writer.GetDosTextureNames() == 1 and writer.GetLongNames() == 0, "writer: DosTextureNames, LongNames wrapped")
         check(writer.Write() == 1 and os.path.exists(path), "writer: written")
         _, again = read(path, Placement=vtk3DSReader.PLACEMENT_AS_STORED, ComputeNormals=False)
     n = first.GetNumberOfPartitionedDataSets()
