@@ -100,10 +100,15 @@ add_test(NAME paraview:gui
 set_tests_properties(paraview:gui PROPERTIES
   ENVIRONMENT_MODIFICATION "PV_PLUGIN_PATH=set:$<TARGET_FILE_DIR:lib3dsc>")
 
-# File > Save Data as .3ds (vtk3DSWriter in the plugin), read back through the plugin's reader.
+# File > Save Data as .3ds (vtk3DSWriter in the plugin), read back through the plugin's reader
+# and, with the peers, by lib3ds 1.3 and assimp (their probes are defined later, in tests/).
+set(pv_save_peers "")
+if(LIB3DSC_HAVE_PEERS)
+  set(pv_save_peers --lib3ds $<TARGET_FILE:probe_lib3ds> --assimp $<TARGET_FILE:probe_assimp>)
+endif()
 add_test(NAME paraview:save
   COMMAND "${pv_pvbatch}" "${pv_scripts}/pv_save.py" "${pv_plugin}" "${CMAKE_CURRENT_BINARY_DIR}/save"
-          "${pv_data}/assimp/models/3DS/test1.3ds" "${pv_data}/secondreality/VISU/C/CITY.3DS"
+          ${pv_save_peers} "${pv_data}/assimp/models/3DS/test1.3ds" "${pv_data}/secondreality/VISU/C/CITY.3DS"
           "${pv_data}/assimp/models/3DS/cube_with_diffuse_texture.3DS")
 # ... and on two ranks (oversubscribed), each holding its share: one file on rank 0 with every
 # object once, valid, and read back as the serial save (check_save_mpi.py).
