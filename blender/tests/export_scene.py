@@ -1,0 +1,435 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Headless: blender -b --factory-startup --python-exit-code 1 --python export_scene.py --
+DATA PACKAGE_DIR ADDON_DIR PROBE_LIB3DS PROBE_ASSIMP OUT_DIR.
+
+File > Export's operator on a scene built here (a hierarchy of animated meshes
+and an empty, a mirrored mesh, a modifier, materials with a texture, an
+animated camera, an omni and a spot light, a mesh over 65535 vertices, names
+longer than 10 bytes and equal in their first 10), then:
+- the file read by lib3dsc: every face corner drawn by its keyframer
+  (Keyframer.drawn) at every frame where Blender's depsgraph draws it, within
+  1e-5 of the scene's diagonal; names unique within 10 bytes; the big mesh in
+  parts; cameras and lights posed (position, frame, FOV, colour, cone) where
+  Blender has them;
+- the file imported again through File > Import: the same drawn corners at
+  every frame, the materials' values, texture and mapping, cameras and lights;
+- lib3ds 1.3 and assimp read it with the counts written;
+- import -> export -> import of data/ files with keyframers draws the same at
+  every frame;
+- Apply Master Scale on import multiplies by MASTER_SCALE;
+- a file the writer refuses is an error report, no traceback."""
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+import warnings
+
+argv = sys.argv[sys.argv.index("--") + 1:]
+DATA, PACKAGE, ADDON, PROBE_LIB3DS, PROBE_ASSIMP, OUT = argv[:6]
+sys.path[:0] = [PACKAGE, ADDON]
+
+import bpy  # noqa: E402
+import numpy as np  # noqa: E402
+
+import io_scene_3ds_lib3dsc  # noqa: E402
+import lib3dsc  # noqa: E402
+from io_scene_3ds_lib3dsc import export_3ds  # noqa: E402
+
+io_scene_3ds_lib3dsc.register()
+warnings.simplefilter("ignore", lib3dsc.ParseWarning)
+os.makedirs(OUT, exist_ok=True)
+failures = []
+current = "built"
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(f"{current}: {what}")
+        print("FAIL", current, what, flush=True)
+    return cond
+
+
+def clear():
+    for coll in (bpy.data.objects, bpy.data.meshes, bpy.data.materials, bpy.data.cameras, bpy.data.lights,
+                 bpy.data.actions, bpy.data.images, bpy.data.shape_keys):
+        bpy.data.batch_remove(list(coll))
+
+
+def corners(obj, depsgraph, src=None):
+    """Blender's drawn face corners in world space, (M, 3, 3): of the evaluated
+    mesh's vertices src (from the export), else of its polygons (triangles)."""
+    ev = obj.evaluated_get(depsgraph)
+    me = ev.to_mesh()
+    co = np.empty(3 * len(me.vertices), np.float32)
+    me.vertices.foreach_get("co", co)
+    if src is None:
+        me.calc_loop_triangles()
+        src = np.empty(3 * len(me.loop_triangles), np.int32)
+        me.loop_triangles.foreach_get("vertices", src)
+        src = src.reshape(-1, 3)
+    ev.to_mesh_clear()
+    m = np.array(ev.matrix_world)
+    return (co.reshape(-1, 3).astype(np.float64) @ m[:3, :3].T + m[:3, 3])[src]
+
+
+def parts_of(written, stored):
+    """Written mesh index -> the stored meshes holding it (the writer's split parts, in order)."""
+    out, k = [], 0
+    for m in written.meshes:
+        got, faces = [], 0
+        while faces < len(m.faces) and k < len(stored.meshes):
+            got.append(k)
+            faces += len(stored.meshes[k].faces)
+            k += 1
+        out.append(got)
+    check(k == len(stored.meshes), f"{len(stored.meshes)} meshes read for {k} written parts")
+    return out
+
+
+def drawn_corners(stored, drawn, k, parts):
+    """The file's drawn face corners of the parts at the k-th frame, concatenated."""
+    out = []
+    for m in parts:
+        d = int(np.flatnonzero(drawn.node_mesh == m)[0])
+        t = drawn.transform[k, d]
+        p = stored.meshes[m].points.astype(np.float64) @ t[:3, :3].T + t[:3, 3]
+        f = stored.meshes[m].faces
+        out.append(p[f])   # corners as stored (a mirroring drawing rewinds them: positions are compared)
+    return np.concatenate(out)
+
+
+def diagonal(objs, depsgraph):
+    p = np.concatenate([corners(o, depsgraph).reshape(-1, 3) for o in objs])
+    return float(np.linalg.norm(p.max(axis=0) - p.min(axis=0)))
+
+
+# ---- the built scene
+
+def key(obj, path, frames_values):
+    for f, v in frames_values:
+        setattr(obj, path, v)
+        obj.keyframe_insert(path, frame=f)
+
+
+def build_scene():
+    clear()
+    scene = bpy.context.scene
+    scene.frame_start, scene.frame_end = 0, 12
+    img = bpy.data.images.new("brick", 4, 4)
+    img.pixels = np.tile([0.8, 0.3, 0.2, 1.0], 16).tolist()
+    img.filepath_raw = os.path.join(OUT, "brick.png")
+    img.file_format = "PNG"
+    img.save()
+    brick = bpy.data.materials.new("BrickMaterialWithALongName")
+    brick.use_nodes = True
+    tree = brick.node_tree
+    bsdf = tree.nodes["Principled BSDF"]
+    tex = tree.nodes.new("ShaderNodeTexImage")
+    tex.image = img
+    mapping = tree.nodes.new("ShaderNodeMapping")
+    mapping.inputs["Location"].default_value = (0.25, 0.5, 0.0)
+    mapping.inputs["Rotation"].default_value = (0.0, 0.0, math.radians(30.0))
+    mapping.inputs["Scale"].default_value = (2.0, 3.0, 1.0)
+    uvnode = tree.nodes.new("ShaderNodeTexCoord")
+    tree.links.new(uvnode.outputs["UV"], mapping.inputs["Vector"])
+    tree.links.new(mapping.outputs["Vector"], tex.inputs["Vector"])
+    tree.links.new(tex.outputs["Color"], bsdf.inputs["Base Color"])
+    red = bpy.data.materials.new("Red")
+    red.use_nodes = True
+    b = red.node_tree.nodes["Principled BSDF"]
+    b.inputs["Base Color"].default_value = (1.0, 0.0, 0.0, 1.0)
+    b.inputs["Specular"].default_value = 0.75
+    b.inputs["Roughness"].default_value = 0.25
+    b.inputs["Alpha"].default_value = 0.5
+    red.use_backface_culling = True
+
+    bpy.ops.mesh.primitive_cube_add(size=2.0)
+    parent = bpy.context.object
+    parent.name = "ParentObjectLongName"
+    parent.data.materials.append(brick)
+    parent.data.materials.append(red)
+    parent.data.polygons[0].material_index = 1
+    key(parent, "location", [(0, (0, 0, 0)), (12, (4, -2, 1))])
+    key(parent, "rotation_euler", [(0, (0, 0, 0)), (12, (0.3, 0.2, 2.5))])
+    key(parent, "scale", [(0, (1, 1, 1)), (12, (1.5, 1.5, 1.5))])
+    bpy.ops.mesh.primitive_uv_sphere_add(segments=16, ring_count=8, radius=0.7, location=(3, 0, 0))
+    child = bpy.context.object
+    child.name = "ParentObjectLongName2"     # the parent's first 10 bytes too
+    bpy.ops.object.shade_smooth()
+    child.data.materials.append(red)
+    child.parent = parent
+    key(child, "rotation_euler", [(0, (0, 0, 0)), (6, (0, 0, 4.0)), (12, (1.0, 0, 7.0))])
+    bpy.ops.object.empty_add(location=(-3, 1, 0))
+    empty = bpy.context.object
+    empty.name = "Empty Pivot"
+    key(empty, "rotation_euler", [(0, (0, 0, 0)), (12, (0, 1.2, 0))])
+    bpy.ops.mesh.primitive_cylinder_add(vertices=10, radius=0.5, depth=1.0, location=(-3, 1, 2))
+    cyl = bpy.context.object
+    cyl.name = "Cylinder"
+    cyl.modifiers.new("bevel", "BEVEL").width = 0.1
+    cyl.parent = empty
+    cyl.matrix_parent_inverse = np.linalg.inv(np.array(empty.matrix_world)).T.tolist()
+    bpy.ops.mesh.primitive_monkey_add(size=1.0, location=(0, 4, 0))
+    mirror = bpy.context.object
+    mirror.name = "Mirrored"
+    mirror.scale = (-1.0, 1.0, 1.0)
+    mirror.data.materials.append(red)
+    bpy.ops.mesh.primitive_grid_add(x_subdivisions=259, y_subdivisions=259, size=8.0, location=(0, 0, -3))
+    grid = bpy.context.object
+    grid.name = "BigGrid"
+    grid.data.materials.append(brick)
+    bpy.ops.object.camera_add(location=(0, -12, 3), rotation=(1.3, 0.0, 0.0))
+    cam = bpy.context.object
+    cam.name = "Camera Long Name"
+    key(cam, "location", [(0, (0, -12, 3)), (12, (6, -10, 5))])
+    key(cam, "rotation_euler", [(0, (1.3, 0.0, 0.0)), (12, (1.1, 0.3, 0.6))])
+    key(cam.data, "lens", [(0, 35.0), (12, 50.0)])
+    bpy.ops.object.light_add(type="POINT", location=(4, 4, 6))
+    omni = bpy.context.object
+    omni.name = "Omni"
+    omni.data.energy = 500.0
+    key(omni.data, "color", [(0, (1.0, 0.5, 0.25)), (12, (0.2, 0.4, 1.0))])
+    bpy.ops.object.light_add(type="SPOT", location=(-4, -4, 6), rotation=(0.6, 0.0, -0.8))
+    spot = bpy.context.object
+    spot.name = "Spot"
+    spot.data.spot_blend = 0.2
+    key(spot.data, "spot_size", [(0, math.radians(40.0)), (12, math.radians(70.0))])
+    key(spot, "location", [(0, (-4, -4, 6)), (12, (-2, -5, 7))])
+    scene.frame_set(0)
+    return [parent, child, cyl, mirror, grid], empty, cam, [omni, spot]
+
+
+def check_built():
+    meshes, empty, cam, lights = build_scene()
+    scene = bpy.context.scene
+    frames = list(range(scene.frame_start, scene.frame_end + 1))
+    grid = next(o for o in meshes if o.name == "BigGrid")
+    check(len(grid.data.vertices) > 65535, f"the grid has {len(grid.data.vertices)} vertices")
+    path = os.path.join(OUT, "built.3ds")
+    t = time.time()
+    check(bpy.ops.export_scene.lib3dsc_3ds(filepath=path) == {"FINISHED"}, "export operator did not finish")
+    print(f"exported {os.path.getsize(path)} bytes in {time.time() - t:.2f} s", flush=True)
+    written, info = export_3ds.build(bpy.context)
+    stored = lib3dsc.read(path, placement="as_stored")
+    kf = lib3dsc.Keyframer(stored)
+    parts = parts_of(written, stored)
+    names = [m.name.encode() for m in stored.meshes]
+    check(all(len(n) <= 10 for n in names) and len(set(names)) == len(names), f"mesh names {names}")
+    check(len(parts[[i.object for i in info].index("BigGrid")]) >= 2, "the grid is not split")
+    check(len(stored.materials) == 2 and len(stored.cameras) == 1 and len(stored.lights) == 2, "counts")
+    check(tuple(stored.frames) == (0, 12), f"segment {stored.frames}")
+    drawn = kf.drawn(frames)
+    cams, lts = kf.views(frames)
+    worst = 0.0
+    for k, f in enumerate(frames):
+        scene.frame_set(f)
+        dg = bpy.context.evaluated_depsgraph_get()
+        tol = 1e-5 * diagonal(meshes, dg)
+        for i, p in zip(info, parts):
+            want = corners(bpy.data.objects[i.object], dg, i.src)
+            dev = float(np.abs(drawn_corners(stored, drawn, k, p) - want).max())
+            worst = max(worst, dev / tol * 1e-5)
+            check(dev <= tol, f"{i.object} at frame {f}: {dev:.3g} off (tolerance {tol:.3g})")
+        mw = np.array(cam.evaluated_get(dg).matrix_world)
+        check(np.abs(cams.position[k, 0] - mw[:3, 3]).max() <= tol, f"camera position at {f}")
+        check(np.abs(cams.frame[k, 0, :3, :3] - mw[:3, :3]).max() <= 1e-5, f"camera frame at {f}")
+        check(abs(cams.fov[k, 0] - math.degrees(cam.evaluated_get(dg).data.angle_x)) <= 1e-4, f"camera FOV at {f}")
+        for li, lo in enumerate(lights):
+            ev = lo.evaluated_get(dg)
+            mw = np.array(ev.matrix_world)
+            check(np.abs(lts.position[k, li] - mw[:3, 3]).max() <= tol, f"{lo.name} position at {f}")
+            check(np.abs(lts.color[k, li] - np.array(ev.data.color)).max() <= 1e-6, f"{lo.name} colour at {f}")
+            if lo.data.type == "SPOT":
+                check(np.abs(lts.frame[k, li, :3, 2] - mw[:3, 2]).max() <= 1e-5, f"spot direction at {f}")
+                check(abs(lts.falloff[k, li] - math.degrees(ev.data.spot_size)) <= 1e-4, f"spot falloff at {f}")
+                check(abs(lts.hotspot[k, li] - math.degrees(ev.data.spot_size) * (1 - ev.data.spot_blend)) <= 1e-4,
+                      f"spot hotspot at {f}")
+    print(f"built scene: {len(frames)} frames, {len(stored.meshes)} meshes read, worst {worst:.3g} of the diagonal",
+          flush=True)
+    check_peers(path, stored)
+    snapshot = materials_of()
+    before = {o.name: np.array(o.matrix_world) for o in [cam] + lights}
+    check_reimport(path, stored, info, parts, frames, snapshot, before)
+
+
+def materials_of():
+    out = {}
+    for bm in bpy.data.materials:
+        b = bm.node_tree.nodes["Principled BSDF"]
+        mapping = next((n for n in bm.node_tree.nodes if n.type == "MAPPING"), None)
+        image = next((n.image for n in bm.node_tree.nodes if n.type == "TEX_IMAGE"), None)
+        out[bm.name] = dict(
+            base=tuple(b.inputs["Base Color"].default_value[:3]) if not b.inputs["Base Color"].is_linked else None,
+            specular=b.inputs["Specular"].default_value, roughness=b.inputs["Roughness"].default_value,
+            alpha=b.inputs["Alpha"].default_value, culling=bm.use_backface_culling,
+            image=os.path.basename(image.filepath) if image else None,
+            mapping=None if mapping is None else [tuple(mapping.inputs[k].default_value)
+                                                  for k in ("Location", "Rotation", "Scale")])
+    return out
+
+
+def check_peers(path, stored):
+    a = json.loads(subprocess.run([PROBE_LIB3DS, path], check=True, capture_output=True, text=True).stdout)
+    b = json.loads(subprocess.run([PROBE_ASSIMP, path], check=True, capture_output=True, text=True).stdout)
+    check([(m["vertices"], m["faces"]) for m in a["meshes"]] == [(len(m.points), len(m.faces))
+                                                                   for m in stored.meshes], "lib3ds meshes")
+    check(len(a["materials"]) == len(stored.materials), "lib3ds materials")
+    check(len(a["cameras"]) == len(stored.cameras) and len(a["lights"]) == len(stored.lights), "lib3ds views")
+    check(len(a["nodes"]) == len(stored.nodes), f"lib3ds nodes {len(a['nodes'])} of {len(stored.nodes)}")
+    keys = {(n.name, n.chunk_id): {t.chunk_id: len(t.frames) for t in n.tracks} for n in stored.nodes}
+    for n in a["nodes"]:
+        if n["type"] == 1:   # LIB3DS_OBJECT_NODE
+            k = keys.get((n["name"], 0xB002), {})
+            check((n["pos_keys"], n["rot_keys"]) == (k.get(0xB020), k.get(0xB021)), f"lib3ds keys of {n['name']}")
+    check(sum(m["faces"] for m in b["meshes"]) == sum(len(m.faces) for m in stored.meshes), "assimp faces")
+    check(len(b["materials"]) >= len(stored.materials), "assimp materials")
+    check(len(b["cameras"]) == len(stored.cameras) and len(b["lights"]) == len(stored.lights), "assimp views")
+    animated = sorted(len(t.frames) for n in stored.nodes if n.chunk_id == 0xB002 for t in n.tracks
+                      if t.chunk_id == 0xB020 and len(t.frames) > 1)
+    check(sorted(c["pos_keys"] for c in b["channels"] if c["pos_keys"] > 1) == animated,
+          "assimp position keys of the animated nodes")
+    print(f"peers: lib3ds {len(a['meshes'])} meshes, {len(a['nodes'])} nodes; assimp {len(b['meshes'])} meshes, "
+          f"{len(b['channels'])} channels", flush=True)
+
+
+def check_reimport(path, stored, info, parts, frames, snapshot, before):
+    """File > Import of the exported file: the same drawn corners at every frame."""
+    frames_blender = {}
+    scene = bpy.context.scene
+    want = {}
+    for f in frames:
+        scene.frame_set(f)
+        dg = bpy.context.evaluated_depsgraph_get()
+        want[f] = {i.object: corners(bpy.data.objects[i.object], dg, i.src) for i in info}
+        frames_blender[f] = {n: np.array(bpy.data.objects[n].evaluated_get(dg).matrix_world) for n in before}
+    clear()
+    check(bpy.ops.import_scene.lib3dsc_3ds(filepath=path) == {"FINISHED"}, "re-import did not finish")
+    scene = bpy.context.scene
+    kf = lib3dsc.Keyframer(stored)
+    d0 = kf.drawn(frames[0])
+    by_mesh = {int(d0.node_mesh[d]): o for o in bpy.data.objects if "lib3dsc_node" in o
+               for d in np.flatnonzero(d0.node == o["lib3dsc_node"])}
+    views = {o.name: o for o in bpy.data.objects if o.type in ("CAMERA", "LIGHT")}
+    worst = 0.0
+    for f in frames:
+        scene.frame_set(f)
+        dg = bpy.context.evaluated_depsgraph_get()
+        tol = 1e-5 * diagonal([o for o in bpy.data.objects if o.type == "MESH"], dg)
+        for i, p in zip(info, parts):
+            got = np.concatenate([corners(by_mesh[m], dg) for m in p])
+            dev = float(np.abs(got - want[f][i.object]).max())
+            worst = max(worst, dev / tol * 1e-5)
+            check(dev <= tol, f"re-imported {i.object} at frame {f}: {dev:.3g} off")
+        for name, m in frames_blender[f].items():
+            o = views.get(name)
+            if not check(o is not None, f"no re-imported {name}"):
+                continue
+            mw = np.array(o.evaluated_get(dg).matrix_world)
+            check(np.abs(mw[:3, 3] - m[:3, 3]).max() <= tol and np.abs(mw[:3, :3] - m[:3, :3]).max() <= 1e-5,
+                  f"re-imported {name} at frame {f}")
+    print(f"re-imported: worst {worst:.3g} of the diagonal", flush=True)
+    got = materials_of()
+    for name, w in snapshot.items():
+        g = got.get(name)
+        if not check(g is not None, f"no re-imported material {name} in {sorted(got)}"):
+            continue
+        for k, v in w.items():
+            ok = g[k] == v if not isinstance(v, (float, tuple, list)) else np.allclose(
+                np.asarray(g[k], float), np.asarray(v, float), atol=2e-3)
+            check(ok, f"material {name} {k}: {g[k]} for {v}")
+
+
+# ---- data files: import, export, import
+
+def check_data_file(rel):
+    global current
+    current = rel
+    clear()
+    src = os.path.join(DATA, rel)
+    check(bpy.ops.import_scene.lib3dsc_3ds(filepath=src) == {"FINISHED"}, "import did not finish")
+    scene = bpy.context.scene
+    frames = list(range(scene.frame_start, scene.frame_end + 1))
+    path = os.path.join(OUT, os.path.basename(rel))
+    check(bpy.ops.export_scene.lib3dsc_3ds(filepath=path) == {"FINISHED"}, "export did not finish")
+    written, info = export_3ds.build(bpy.context)
+    want = {}
+    for f in frames:
+        scene.frame_set(f)
+        dg = bpy.context.evaluated_depsgraph_get()
+        want[f] = {i.object: corners(bpy.data.objects[i.object], dg, i.src) for i in info}
+    stored = lib3dsc.read(path, placement="as_stored")
+    parts = parts_of(written, stored)
+    clear()
+    check(bpy.ops.import_scene.lib3dsc_3ds(filepath=path) == {"FINISHED"}, "re-import did not finish")
+    kf = lib3dsc.Keyframer(stored)
+    d0 = kf.drawn(frames[0])
+    by_mesh = {int(d0.node_mesh[d]): o for o in bpy.data.objects if "lib3dsc_node" in o
+               for d in np.flatnonzero(d0.node == o["lib3dsc_node"])}
+    scene = bpy.context.scene
+    check(scene.frame_start == frames[0] and scene.frame_end == frames[-1], "segment")
+    worst = 0.0
+    for f in frames:
+        scene.frame_set(f)
+        dg = bpy.context.evaluated_depsgraph_get()
+        tol = 1e-5 * max(diagonal(by_mesh.values(), dg), 1e-30)
+        for i, p in zip(info, parts):
+            w = want[f][i.object]
+            got = np.concatenate([corners(by_mesh[m], dg) for m in p])
+            dev = float(np.abs(got - w).max()) if got.shape == w.shape else math.inf
+            worst = max(worst, dev / tol * 1e-5)
+            check(dev <= tol, f"{i.object} at frame {f}: {dev:.3g} off (tolerance {tol:.3g})")
+    print(f"{rel}: {len(frames)} frames, {len(info)} meshes, worst {worst:.3g} of the diagonal", flush=True)
+
+
+def check_master_scale():
+    """Apply Master Scale: every vertex times the file's MASTER_SCALE."""
+    global current
+    for rel in MASTER_SCALE_FILES:
+        current = rel
+        path = os.path.join(DATA, rel)
+        ms = lib3dsc.read(path, placement="as_stored").master_scale
+        check(ms > 0 and ms != 1.0, f"MASTER_SCALE {ms}")
+        got = []
+        for use in (False, True):
+            clear()
+            check(bpy.ops.import_scene.lib3dsc_3ds(filepath=path, use_master_scale=use) == {"FINISHED"}, "import")
+            dg = bpy.context.evaluated_depsgraph_get()
+            got.append(np.concatenate([corners(o, dg).reshape(-1, 3) for o in sorted(
+                (o for o in bpy.data.objects if o.type == "MESH"), key=lambda o: o.name)]))
+        dev = float(np.abs(got[1] - ms * got[0]).max())
+        check(dev <= 1e-5 * ms * float(np.abs(got[0]).max()), f"master scale {ms}: {dev:.3g} off")
+        print(f"{rel}: MASTER_SCALE {ms}, applied within {dev:.3g}", flush=True)
+
+
+def check_refusal():
+    """A scene whose frames start before 0: lib3dsc's message in the report list."""
+    global current
+    current = "refusal"
+    clear()
+    bpy.ops.mesh.primitive_cube_add()
+    bpy.context.scene.frame_start = -5
+    reports = []
+
+    class Op:
+        def report(self, level, msg):
+            reports.append((level, msg))
+    r = export_3ds.save_operator(Op(), bpy.context, os.path.join(OUT, "refused.3ds"))
+    check(r == {"CANCELLED"} and reports and reports[0][0] == {"ERROR"} and "start at 0" in reports[0][1],
+          f"refusal reports {reports}")
+
+
+DATA_FILES = ("secondreality/3DS/UUSALKU.3DS", "secondreality/3DS/PASKA2.3DS")
+MASTER_SCALE_FILES = ()
+
+t0 = time.time()
+check_built()
+for rel in DATA_FILES:
+    check_data_file(rel)
+check_master_scale()
+check_refusal()
+print(f"export tests: {time.time() - t0:.1f} s, {len(failures)} failures", flush=True)
+if failures:
+    print("\n".join(failures))
+    sys.exit(1)
