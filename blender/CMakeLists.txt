@@ -14,6 +14,17 @@ add_test(NAME blender:import
   COMMAND ${bl} ${CMAKE_CURRENT_SOURCE_DIR}/tests/import_data.py --
           ${PROJECT_SOURCE_DIR}/data ${CMAKE_BINARY_DIR}/python ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(blender:import PROPERTIES TIMEOUT 900 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+# File > Export on a scene built in Blender and on data/ files: read back by
+# lib3dsc, File > Import, lib3ds 1.3 and assimp (the probes of tests/peers).
+if(LIB3DSC_HAVE_PEERS)
+  add_test(NAME blender:export
+    COMMAND ${bl} ${CMAKE_CURRENT_SOURCE_DIR}/tests/export_scene.py --
+            ${PROJECT_SOURCE_DIR}/data ${CMAKE_BINARY_DIR}/python ${CMAKE_CURRENT_SOURCE_DIR}
+            $<TARGET_FILE:probe_lib3ds> $<TARGET_FILE:probe_assimp> ${CMAKE_CURRENT_BINARY_DIR}/export)
+  set_tests_properties(blender:export PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+else()
+  lib3dsc_peer_missing(blender:export "${LIB3DSC_PEERS_WHAT}")
+endif()
 # install.sh into folders of this build (pip builds the package from the tree:
 # the package registry or pip's cache), then a Blender with those preferences.
 set(user ${CMAKE_CURRENT_BINARY_DIR}/user)

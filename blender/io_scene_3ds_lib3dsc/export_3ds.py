@@ -289,7 +289,7 @@ def build(context, *, use_selection=False, global_scale=1.0, axis_forward="Y", a
     objects = [o for o in context.view_layer.objects if not use_selection or o.select_get()]
     frames = list(range(bscene.frame_start, bscene.frame_end + 1)) if use_animation else [bscene.frame_current]
     if frames[0] < 0:
-        raise lib3dsc.Error(f"the frame range starts at {frames[0]}: 3D Studio frames start at 0")
+        raise lib3dsc.Error(f"frame {frames[0]}: 3D Studio frames start at 0")
     C = global_matrix(global_scale, axis_forward, axis_up)
     depsgraph = context.evaluated_depsgraph_get()
     frame_was = bscene.frame_current

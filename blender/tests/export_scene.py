@@ -384,44 +384,60 @@ def check_data_file(rel):
 
 
 def check_master_scale():
-    """Apply Master Scale: every vertex times the file's MASTER_SCALE."""
+    """Apply Master Scale: every drawn vertex times the file's MASTER_SCALE, at the
+    segment's start and end (a copy of a data file with its MASTER_SCALE set to
+    2.5: no file of data/ has another than 1)."""
     global current
-    for rel in MASTER_SCALE_FILES:
-        current = rel
-        path = os.path.join(DATA, rel)
-        ms = lib3dsc.read(path, placement="as_stored").master_scale
-        check(ms > 0 and ms != 1.0, f"MASTER_SCALE {ms}")
-        got = []
-        for use in (False, True):
-            clear()
-            check(bpy.ops.import_scene.lib3dsc_3ds(filepath=path, use_master_scale=use) == {"FINISHED"}, "import")
+    current = MASTER_SCALE_FILE
+    data = bytearray(open(os.path.join(DATA, MASTER_SCALE_FILE), "rb").read())
+    chunk = next(c for c in lib3dsc.iter_chunks(bytes(data)) if c["name"] == "MASTER_SCALE")
+    data[chunk["offset"] + 6:chunk["offset"] + 10] = np.float32(2.5).tobytes()   # after the 6-byte header
+    path = os.path.join(OUT, "master_scale.3ds")
+    open(path, "wb").write(bytes(data))
+    check(lib3dsc.read(path, placement="as_stored").master_scale == 2.5, "MASTER_SCALE not 2.5 in the copy")
+    got = []
+    for use in (False, True):
+        clear()
+        check(bpy.ops.import_scene.lib3dsc_3ds(filepath=path, use_master_scale=use) == {"FINISHED"}, "import")
+        scene, at = bpy.context.scene, []
+        for f in (scene.frame_start, scene.frame_end):
+            scene.frame_set(f)
             dg = bpy.context.evaluated_depsgraph_get()
-            got.append(np.concatenate([corners(o, dg).reshape(-1, 3) for o in sorted(
-                (o for o in bpy.data.objects if o.type == "MESH"), key=lambda o: o.name)]))
-        dev = float(np.abs(got[1] - ms * got[0]).max())
-        check(dev <= 1e-5 * ms * float(np.abs(got[0]).max()), f"master scale {ms}: {dev:.3g} off")
-        print(f"{rel}: MASTER_SCALE {ms}, applied within {dev:.3g}", flush=True)
+            at += [corners(o, dg).reshape(-1, 3) for o in sorted(
+                (o for o in bpy.data.objects if o.type == "MESH"), key=lambda o: o.name)]
+        got.append(np.concatenate(at))
+    dev = float(np.abs(got[1] - 2.5 * got[0]).max())
+    check(len(got[0]) > 0 and dev <= 1e-5 * 2.5 * float(np.abs(got[0]).max()), f"master scale: {dev:.3g} off")
+    print(f"{MASTER_SCALE_FILE} with MASTER_SCALE 2.5: applied within {dev:.3g}", flush=True)
 
 
 def check_refusal():
-    """A scene whose frames start before 0: lib3dsc's message in the report list."""
+    """The current frame before 0 written alone (Blender's frame range cannot
+    start there), and a folder that does not exist: a
+    message in the report list, no traceback."""
     global current
     current = "refusal"
     clear()
     bpy.ops.mesh.primitive_cube_add()
-    bpy.context.scene.frame_start = -5
-    reports = []
+    bpy.context.preferences.edit.use_negative_frames = True
 
     class Op:
+        def __init__(self):
+            self.reports = []
+
         def report(self, level, msg):
-            reports.append((level, msg))
-    r = export_3ds.save_operator(Op(), bpy.context, os.path.join(OUT, "refused.3ds"))
-    check(r == {"CANCELLED"} and reports and reports[0][0] == {"ERROR"} and "start at 0" in reports[0][1],
-          f"refusal reports {reports}")
+            self.reports.append((level, msg))
+    for frame, path, words in ((-5, os.path.join(OUT, "refused.3ds"), "start at 0"),
+                               (0, os.path.join(OUT, "no such folder", "x.3ds"), "No such file")):
+        bpy.context.scene.frame_current = frame
+        op = Op()
+        r = export_3ds.save_operator(op, bpy.context, path, use_animation=False)
+        check(r == {"CANCELLED"} and op.reports and op.reports[0][0] == {"ERROR"} and words in op.reports[0][1],
+              f"refusal reports {op.reports}")
 
 
 DATA_FILES = ("secondreality/3DS/UUSALKU.3DS", "secondreality/3DS/PASKA2.3DS")
-MASTER_SCALE_FILES = ()
+MASTER_SCALE_FILE = "secondreality/3DS/PASKA2.3DS"
 
 t0 = time.time()
 check_built()
