@@ -100,9 +100,10 @@ def drawn_corners(stored, drawn, k, parts):
     return np.concatenate(out)
 
 
-def diagonal(objs, depsgraph):
-    p = np.concatenate([corners(o, depsgraph).reshape(-1, 3) for o in objs])
-    return float(np.linalg.norm(p.max(axis=0) - p.min(axis=0)))
+def diagonal(arrays):
+    """The diagonal of the bounding box of corner arrays (Blender's, the reference)."""
+    p = np.concatenate([a.reshape(-1, 3) for a in arrays])
+    return max(float(np.linalg.norm(p.max(axis=0) - p.min(axis=0))), 1e-30)
 
 
 # ---- the built scene
@@ -209,9 +210,8 @@ def check_built():
     check(len(grid.data.vertices) > 65535, f"the grid has {len(grid.data.vertices)} vertices")
     path = os.path.join(OUT, "built.3ds")
     t = time.time()
-    check(bpy.ops.export_scene.lib3dsc_3ds(filepath=path) == {"FINISHED"}, "export operator did not finish")
+    written, info = export_3ds.save(bpy.context, path)   # the operator's function (the data files use the operator)
     print(f"exported {os.path.getsize(path)} bytes in {time.time() - t:.2f} s", flush=True)
-    written, info = export_3ds.build(bpy.context)
     stored = lib3dsc.read(path, placement="as_stored")
     kf = lib3dsc.Keyframer(stored)
     parts = parts_of(written, stored)
@@ -222,36 +222,30 @@ def check_built():
     check(tuple(stored.frames) == (0, 12), f"segment {stored.frames}")
     drawn = kf.drawn(frames)
     cams, lts = kf.views(frames)
+    want, views = sample_blender(info, frames)
     worst = 0.0
     for k, f in enumerate(frames):
-        scene.frame_set(f)
-        dg = bpy.context.evaluated_depsgraph_get()
-        tol = 1e-5 * diagonal(meshes, dg)
+        tol = 1e-5 * diagonal(want[f].values())
         for i, p in zip(info, parts):
-            want = corners(bpy.data.objects[i.object], dg, i.src)
-            dev = float(np.abs(drawn_corners(stored, drawn, k, p) - want).max())
+            dev = float(np.abs(drawn_corners(stored, drawn, k, p) - want[f][i.object]).max())
             worst = max(worst, dev / tol * 1e-5)
             check(dev <= tol, f"{i.object} at frame {f}: {dev:.3g} off (tolerance {tol:.3g})")
-        mw = np.array(cam.evaluated_get(dg).matrix_world)
+        mw, (angle_x,) = views[f][cam.name]
         check(np.abs(cams.position[k, 0] - mw[:3, 3]).max() <= tol, f"camera position at {f}")
         check(np.abs(cams.frame[k, 0, :3, :3] - mw[:3, :3]).max() <= 1e-5, f"camera frame at {f}")
-        check(abs(cams.fov[k, 0] - math.degrees(cam.evaluated_get(dg).data.angle_x)) <= 1e-4, f"camera FOV at {f}")
+        check(abs(cams.fov[k, 0] - math.degrees(angle_x)) <= 1e-4, f"camera FOV at {f}")
         for li, lo in enumerate(lights):
-            ev = lo.evaluated_get(dg)
-            mw = np.array(ev.matrix_world)
+            mw, (r, g, b, energy, size, blend) = views[f][lo.name]
             check(np.abs(lts.position[k, li] - mw[:3, 3]).max() <= tol, f"{lo.name} position at {f}")
-            check(np.abs(lts.color[k, li] - np.array(ev.data.color)).max() <= 1e-6, f"{lo.name} colour at {f}")
+            check(np.abs(lts.color[k, li] - (r, g, b)).max() <= 1e-6, f"{lo.name} colour at {f}")
             if lo.data.type == "SPOT":
                 check(np.abs(lts.frame[k, li, :3, 2] - mw[:3, 2]).max() <= 1e-5, f"spot direction at {f}")
-                check(abs(lts.falloff[k, li] - math.degrees(ev.data.spot_size)) <= 1e-4, f"spot falloff at {f}")
-                check(abs(lts.hotspot[k, li] - math.degrees(ev.data.spot_size) * (1 - ev.data.spot_blend)) <= 1e-4,
-                      f"spot hotspot at {f}")
+                check(abs(lts.falloff[k, li] - math.degrees(size)) <= 1e-4, f"spot falloff at {f}")
+                check(abs(lts.hotspot[k, li] - math.degrees(size) * (1 - blend)) <= 1e-4, f"spot hotspot at {f}")
     print(f"built scene: {len(frames)} frames, {len(stored.meshes)} meshes read, worst {worst:.3g} of the diagonal",
           flush=True)
     check_peers(path, stored)
-    snapshot = materials_of()
-    before = {o.name: np.array(o.matrix_world) for o in [cam] + lights}
-    check_reimport(path, stored, info, parts, frames, snapshot, before)
+    check_reimport(path, stored, written, info, parts, frames, materials_of(), want, views)
 
 
 def materials_of():
@@ -273,62 +267,73 @@ def materials_of():
 def check_peers(path, stored):
     a = json.loads(subprocess.run([PROBE_LIB3DS, path], check=True, capture_output=True, text=True).stdout)
     b = json.loads(subprocess.run([PROBE_ASSIMP, path], check=True, capture_output=True, text=True).stdout)
-    check([(m["vertices"], m["faces"]) for m in a["meshes"]] == [(len(m.points), len(m.faces))
-                                                                   for m in stored.meshes], "lib3ds meshes")
+    check(sorted((m["name"], m["vertices"], m["faces"]) for m in a["meshes"]) ==
+          sorted((m.name, len(m.points), len(m.faces)) for m in stored.meshes), "lib3ds meshes")
     check(len(a["materials"]) == len(stored.materials), "lib3ds materials")
     check(len(a["cameras"]) == len(stored.cameras) and len(a["lights"]) == len(stored.lights), "lib3ds views")
     check(len(a["nodes"]) == len(stored.nodes), f"lib3ds nodes {len(a['nodes'])} of {len(stored.nodes)}")
-    keys = {(n.name, n.chunk_id): {t.chunk_id: len(t.frames) for t in n.tracks} for n in stored.nodes}
+    keys = {n.id: {t.chunk_id: len(t.frames) for t in n.tracks} for n in stored.nodes}
     for n in a["nodes"]:
-        if n["type"] == 1:   # LIB3DS_OBJECT_NODE
-            k = keys.get((n["name"], 0xB002), {})
+        k = keys.get(n["id"], {})
+        if n["type"] == 2:   # LIB3DS_OBJECT_NODE
             check((n["pos_keys"], n["rot_keys"]) == (k.get(0xB020), k.get(0xB021)), f"lib3ds keys of {n['name']}")
+        elif n["type"] in (3, 4):   # camera, target
+            check(n["pos_keys"] == k.get(0xB020), f"lib3ds keys of camera {n['name']}")
     check(sum(m["faces"] for m in b["meshes"]) == sum(len(m.faces) for m in stored.meshes), "assimp faces")
     check(len(b["materials"]) >= len(stored.materials), "assimp materials")
     check(len(b["cameras"]) == len(stored.cameras) and len(b["lights"]) == len(stored.lights), "assimp views")
-    animated = sorted(len(t.frames) for n in stored.nodes if n.chunk_id == 0xB002 for t in n.tracks
-                      if t.chunk_id == 0xB020 and len(t.frames) > 1)
-    check(sorted(c["pos_keys"] for c in b["channels"] if c["pos_keys"] > 1) == animated,
-          "assimp position keys of the animated nodes")
+    channels = {c["node"]: (c["pos_keys"], c["rot_keys"], c["scl_keys"]) for c in b["channels"]}
+    for n in stored.nodes:
+        counts = tuple(len(t.frames) for t in sorted(n.tracks, key=lambda t: t.chunk_id) if t.chunk_id in
+                       (0xB020, 0xB021, 0xB022))
+        if n.chunk_id == 0xB002 and max(counts) > 1:   # assimp animates the nodes that move
+            name = n.instance if n.name == "$$$DUMMY" else n.name
+            check(channels.get(name) == counts, f"assimp keys of {name}: {channels.get(name)} for {counts}")
     print(f"peers: lib3ds {len(a['meshes'])} meshes, {len(a['nodes'])} nodes; assimp {len(b['meshes'])} meshes, "
           f"{len(b['channels'])} channels", flush=True)
 
 
-def check_reimport(path, stored, info, parts, frames, snapshot, before):
-    """File > Import of the exported file: the same drawn corners at every frame."""
-    frames_blender = {}
-    scene = bpy.context.scene
-    want = {}
-    for f in frames:
-        scene.frame_set(f)
-        dg = bpy.context.evaluated_depsgraph_get()
-        want[f] = {i.object: corners(bpy.data.objects[i.object], dg, i.src) for i in info}
-        frames_blender[f] = {n: np.array(bpy.data.objects[n].evaluated_get(dg).matrix_world) for n in before}
+def reimported_meshes(d0):
+    """Stored mesh index -> the imported object drawing it (by node, or as stored)."""
+    out = {int(o["lib3dsc_mesh"]): o for o in bpy.data.objects if "lib3dsc_mesh" in o}
+    out.update({int(d0.node_mesh[d]): o for o in bpy.data.objects if "lib3dsc_node" in o and o.type == "MESH"
+                for d in np.flatnonzero(d0.node == o["lib3dsc_node"])})
+    return out
+
+
+def check_reimport(path, stored, written, info, parts, frames, snapshot, want, views):
+    """File > Import of the exported file: the same drawn corners (want), cameras and
+    lights (views) at every frame, the same materials (snapshot)."""
     clear()
     check(bpy.ops.import_scene.lib3dsc_3ds(filepath=path) == {"FINISHED"}, "re-import did not finish")
     scene = bpy.context.scene
     kf = lib3dsc.Keyframer(stored)
     d0 = kf.drawn(frames[0])
-    by_mesh = {int(d0.node_mesh[d]): o for o in bpy.data.objects if "lib3dsc_node" in o
-               for d in np.flatnonzero(d0.node == o["lib3dsc_node"])}
-    views = {o.name: o for o in bpy.data.objects if o.type in ("CAMERA", "LIGHT")}
+    by_mesh = reimported_meshes(d0)
+    # by index: the written names are the writer's (10 bytes)
+    again = {written.cameras[o["lib3dsc_camera"]].name: o for o in bpy.data.objects if "lib3dsc_camera" in o}
+    again.update({written.lights[o["lib3dsc_light"]].name: o for o in bpy.data.objects if "lib3dsc_light" in o})
     worst = 0.0
     for f in frames:
         scene.frame_set(f)
         dg = bpy.context.evaluated_depsgraph_get()
-        tol = 1e-5 * diagonal([o for o in bpy.data.objects if o.type == "MESH"], dg)
+        tol = 1e-5 * diagonal(want[f].values())
         for i, p in zip(info, parts):
             got = np.concatenate([corners(by_mesh[m], dg) for m in p])
             dev = float(np.abs(got - want[f][i.object]).max())
             worst = max(worst, dev / tol * 1e-5)
             check(dev <= tol, f"re-imported {i.object} at frame {f}: {dev:.3g} off")
-        for name, m in frames_blender[f].items():
-            o = views.get(name)
+        now = view_state(dg)
+        for name, (m, extra) in views[f].items():
+            o = again.get(name)
             if not check(o is not None, f"no re-imported {name}"):
                 continue
-            mw = np.array(o.evaluated_get(dg).matrix_world)
-            check(np.abs(mw[:3, 3] - m[:3, 3]).max() <= tol and np.abs(mw[:3, :3] - m[:3, :3]).max() <= 1e-5,
+            mw, got_extra = now[o.name]
+            axes = slice(0, 3) if o.type == "CAMERA" else slice(2, 3)   # a 3DS spot has no roll: its direction
+            check(np.abs(mw[:3, 3] - m[:3, 3]).max() <= tol and np.abs(mw[:3, axes] - m[:3, axes]).max() <= 1e-5,
                   f"re-imported {name} at frame {f}")
+            check(np.abs(got_extra - extra).max() <= 1e-5, f"re-imported {name}'s field of view, colour or cone "
+                  f"at frame {f}: {got_extra} for {extra}")
     print(f"re-imported: worst {worst:.3g} of the diagonal", flush=True)
     got = materials_of()
     for name, w in snapshot.items():
@@ -343,6 +348,40 @@ def check_reimport(path, stored, info, parts, frames, snapshot, before):
 
 # ---- data files: import, export, import
 
+def sample_blender(info, frames):
+    """At each frame: the exported meshes' corners (by the export's src) and view_state."""
+    scene, want, views = bpy.context.scene, {}, {}
+    for f in frames:
+        scene.frame_set(f)
+        dg = bpy.context.evaluated_depsgraph_get()
+        want[f] = {i.object: corners(bpy.data.objects[i.object], dg, i.src) for i in info}
+        views[f] = view_state(dg)
+    return want, views
+
+
+def view_state(dg):
+    """Cameras' and lights' world matrices (axes unit), field of view, colour, energy and cone."""
+    out = {}
+    for o in bpy.data.objects:
+        if o.type in ("CAMERA", "LIGHT"):
+            ev = o.evaluated_get(dg)
+            m = np.array(ev.matrix_world)
+            m[:3, :3] /= np.linalg.norm(m[:3, :3], axis=0)
+            d = ev.data
+            extra = [d.angle_x] if o.type == "CAMERA" else list(d.color) + [d.energy, getattr(d, "spot_size", 0.0),
+                                                                           getattr(d, "spot_blend", 0.0)]
+            out[o.name] = (m, np.array(extra))
+    return out
+
+
+def check_views(want, got, tol, f):
+    check(sorted(want) == sorted(got), f"cameras and lights {sorted(got)} for {sorted(want)}")
+    for name in set(want) & set(got):
+        (wm, we), (gm, ge) = want[name], got[name]
+        check(np.abs(wm[:3, 3] - gm[:3, 3]).max() <= tol and np.abs(wm[:3, :3] - gm[:3, :3]).max() <= 1e-5 and
+              np.abs(we - ge).max() <= 1e-5, f"{name} at frame {f}")
+
+
 def check_data_file(rel):
     global current
     current = rel
@@ -354,32 +393,28 @@ def check_data_file(rel):
     path = os.path.join(OUT, os.path.basename(rel))
     check(bpy.ops.export_scene.lib3dsc_3ds(filepath=path) == {"FINISHED"}, "export did not finish")
     written, info = export_3ds.build(bpy.context)
-    want = {}
-    for f in frames:
-        scene.frame_set(f)
-        dg = bpy.context.evaluated_depsgraph_get()
-        want[f] = {i.object: corners(bpy.data.objects[i.object], dg, i.src) for i in info}
+    want, views = sample_blender(info, frames)
     stored = lib3dsc.read(path, placement="as_stored")
     parts = parts_of(written, stored)
     clear()
     check(bpy.ops.import_scene.lib3dsc_3ds(filepath=path) == {"FINISHED"}, "re-import did not finish")
     kf = lib3dsc.Keyframer(stored)
     d0 = kf.drawn(frames[0])
-    by_mesh = {int(d0.node_mesh[d]): o for o in bpy.data.objects if "lib3dsc_node" in o
-               for d in np.flatnonzero(d0.node == o["lib3dsc_node"])}
+    by_mesh = reimported_meshes(d0)
     scene = bpy.context.scene
     check(scene.frame_start == frames[0] and scene.frame_end == frames[-1], "segment")
     worst = 0.0
     for f in frames:
         scene.frame_set(f)
         dg = bpy.context.evaluated_depsgraph_get()
-        tol = 1e-5 * max(diagonal(by_mesh.values(), dg), 1e-30)
+        tol = 1e-5 * diagonal(want[f].values())
         for i, p in zip(info, parts):
             w = want[f][i.object]
             got = np.concatenate([corners(by_mesh[m], dg) for m in p])
             dev = float(np.abs(got - w).max()) if got.shape == w.shape else math.inf
             worst = max(worst, dev / tol * 1e-5)
             check(dev <= tol, f"{i.object} at frame {f}: {dev:.3g} off (tolerance {tol:.3g})")
+        check_views(views[f], view_state(dg), tol, f)
     print(f"{rel}: {len(frames)} frames, {len(info)} meshes, worst {worst:.3g} of the diagonal", flush=True)
 
 
@@ -440,11 +475,11 @@ DATA_FILES = ("secondreality/3DS/UUSALKU.3DS", "secondreality/3DS/PASKA2.3DS")
 MASTER_SCALE_FILE = "secondreality/3DS/PASKA2.3DS"
 
 t0 = time.time()
-check_built()
-for rel in DATA_FILES:
-    check_data_file(rel)
-check_master_scale()
-check_refusal()
+for step in [check_built] + [lambda rel=rel: check_data_file(rel) for rel in DATA_FILES] + [check_master_scale,
+                                                                                          check_refusal]:
+    t = time.time()
+    step()
+    print(f"  ({time.time() - t:.1f} s)", flush=True)
 print(f"export tests: {time.time() - t0:.1f} s, {len(failures)} failures", flush=True)
 if failures:
     print("\n".join(failures))
