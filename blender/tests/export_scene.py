@@ -301,15 +301,16 @@ def reimported_meshes(d0):
     return out
 
 
-def check_reimport(path, stored, written, info, parts, frames, snapshot, want, views):
+def reimport(path, stored, written, info, parts, frames, want, views):
     """File > Import of the exported file: the same drawn corners (want), cameras and
-    lights (views) at every frame, the same materials (snapshot)."""
+    lights (views) at every frame.  Returns the worst deviation / diagonal."""
     clear()
     check(bpy.ops.import_scene.lib3dsc_3ds(filepath=path) == {"FINISHED"}, "re-import did not finish")
     scene = bpy.context.scene
     kf = lib3dsc.Keyframer(stored)
     d0 = kf.drawn(frames[0])
     by_mesh = reimported_meshes(d0)
+    check(scene.frame_start == frames[0] and scene.frame_end == frames[-1], "re-imported segment")
     # by index: the written names are the writer's (10 bytes)
     again = {written.cameras[o["lib3dsc_camera"]].name: o for o in bpy.data.objects if "lib3dsc_camera" in o}
     again.update({written.lights[o["lib3dsc_light"]].name: o for o in bpy.data.objects if "lib3dsc_light" in o})
@@ -320,7 +321,7 @@ def check_reimport(path, stored, written, info, parts, frames, snapshot, want, v
         tol = 1e-5 * diagonal(want[f].values())
         for i, p in zip(info, parts):
             got = np.concatenate([corners(by_mesh[m], dg) for m in p])
-            dev = float(np.abs(got - want[f][i.object]).max())
+            dev = float(np.abs(got - want[f][i.object]).max()) if got.shape == want[f][i.object].shape else math.inf
             worst = max(worst, dev / tol * 1e-5)
             check(dev <= tol, f"re-imported {i.object} at frame {f}: {dev:.3g} off")
         now = view_state(dg)
@@ -334,6 +335,12 @@ def check_reimport(path, stored, written, info, parts, frames, snapshot, want, v
                   f"re-imported {name} at frame {f}")
             check(np.abs(got_extra - extra).max() <= 1e-5, f"re-imported {name}'s field of view, colour or cone "
                   f"at frame {f}: {got_extra} for {extra}")
+    return worst
+
+
+def check_reimport(path, stored, written, info, parts, frames, snapshot, want, views):
+    """reimport, and the same materials (snapshot)."""
+    worst = reimport(path, stored, written, info, parts, frames, want, views)
     print(f"re-imported: worst {worst:.3g} of the diagonal", flush=True)
     got = materials_of()
     for name, w in snapshot.items():
@@ -374,14 +381,6 @@ def view_state(dg):
     return out
 
 
-def check_views(want, got, tol, f):
-    check(sorted(want) == sorted(got), f"cameras and lights {sorted(got)} for {sorted(want)}")
-    for name in set(want) & set(got):
-        (wm, we), (gm, ge) = want[name], got[name]
-        check(np.abs(wm[:3, 3] - gm[:3, 3]).max() <= tol and np.abs(wm[:3, :3] - gm[:3, :3]).max() <= 1e-5 and
-              np.abs(we - ge).max() <= 1e-5, f"{name} at frame {f}")
-
-
 def check_data_file(rel):
     global current
     current = rel
@@ -396,25 +395,7 @@ def check_data_file(rel):
     want, views = sample_blender(info, frames)
     stored = lib3dsc.read(path, placement="as_stored")
     parts = parts_of(written, stored)
-    clear()
-    check(bpy.ops.import_scene.lib3dsc_3ds(filepath=path) == {"FINISHED"}, "re-import did not finish")
-    kf = lib3dsc.Keyframer(stored)
-    d0 = kf.drawn(frames[0])
-    by_mesh = reimported_meshes(d0)
-    scene = bpy.context.scene
-    check(scene.frame_start == frames[0] and scene.frame_end == frames[-1], "segment")
-    worst = 0.0
-    for f in frames:
-        scene.frame_set(f)
-        dg = bpy.context.evaluated_depsgraph_get()
-        tol = 1e-5 * diagonal(want[f].values())
-        for i, p in zip(info, parts):
-            w = want[f][i.object]
-            got = np.concatenate([corners(by_mesh[m], dg) for m in p])
-            dev = float(np.abs(got - w).max()) if got.shape == w.shape else math.inf
-            worst = max(worst, dev / tol * 1e-5)
-            check(dev <= tol, f"{i.object} at frame {f}: {dev:.3g} off (tolerance {tol:.3g})")
-        check_views(views[f], view_state(dg), tol, f)
+    worst = reimport(path, stored, written, info, parts, frames, want, views)
     print(f"{rel}: {len(frames)} frames, {len(info)} meshes, worst {worst:.3g} of the diagonal", flush=True)
 
 
