@@ -26,36 +26,31 @@ import lib3dsc
 
 from .import_3ds import LIGHT_WATTS, decompose
 
-POS, ROT, SCL, FOV, ROLL, COLOR, HOT, FALL = 0xB020, 0xB021, 0xB022, 0xB023, 0xB024, 0xB025, 0xB027, 0xB028
+POS, ROT, SCL, FOV, ROLL, COLOR, HOT, FALL = (lib3dsc.POSITION_TRACK, lib3dsc.ROTATION_TRACK, lib3dsc.SCALE_TRACK,
+                                              lib3dsc.FOV_TRACK, lib3dsc.ROLL_TRACK, lib3dsc.COLOR_TRACK,
+                                              lib3dsc.HOTSPOT_TRACK, lib3dsc.FALLOFF_TRACK)
 OBJECT_NODE, CAMERA_NODE, CAMERA_TARGET, OMNI_NODE, SPOT_NODE, SPOT_TARGET = (
-    0xB002, 0xB003, 0xB004, 0xB005, 0xB007, 0xB006)   # SPOTLIGHT_NODE_TAG 0xB007, L_TARGET 0xB006
-TEXTURE1 = 0xA200
+    lib3dsc.OBJECT_NODE, lib3dsc.CAMERA_NODE, lib3dsc.CAMERA_TARGET_NODE, lib3dsc.LIGHT_NODE,
+    lib3dsc.SPOTLIGHT_NODE, lib3dsc.LIGHT_TARGET_NODE)
 VIEW_DISTANCE = 10.0    # Blender units from a spot to the target written for it (3DS spots have one)
 GEOMETRY = {"MESH", "CURVE", "SURFACE", "FONT", "META"}
 
 
-# ---- data the package's classes carry (every field given: the dataclasses' own defaults are not relied on)
+# ---- the package's classes (their defaults: default TCB, no ease, pivot 0)
 
 def _track(chunk_id, frames, values):
-    values = np.asarray(values, dtype=np.float32).reshape(len(frames), -1)
-    v4 = np.zeros((len(frames), 4), np.float32)
-    v4[:, :values.shape[1]] = values
-    k = len(frames)   # default TCB, no ease: the spline passes through each key
-    return lib3dsc.Track(chunk_id=chunk_id, flags=0, frames=np.asarray(frames, np.uint32), values=v4,
-                         morph_names=[], spline_flags=np.zeros(k, np.uint16), tcb=np.zeros((k, 3), np.float32),
-                         ease=np.zeros((k, 2), np.float32))
+    return lib3dsc.Track(chunk_id=chunk_id, frames=np.asarray(frames, np.uint32),
+                         values=np.asarray(values, np.float32).reshape(len(frames), -1))
 
 
 def _node(chunk_id, node_id, name, parent=-1, instance="", tracks=()):
-    return lib3dsc.Node(chunk_id=chunk_id, id=node_id, parent=parent, name=name, instance=instance, flags1=0,
-                        flags2=0, pivot=(0.0, 0.0, 0.0), bbox=None, tracks=list(tracks))
+    return lib3dsc.Node(chunk_id=chunk_id, id=node_id, parent=parent, name=name, instance=instance,
+                        tracks=list(tracks))
 
 
 def _scene(meshes=(), materials=(), cameras=(), lights=(), nodes=(), frames=(0, 0)):
     return lib3dsc.Scene(meshes=list(meshes), materials=list(materials), cameras=list(cameras), lights=list(lights),
-                         nodes=list(nodes), frames=tuple(frames), current_frame=None, frame=float(frames[0]),
-                         placement="as_stored", version=3, mesh_version=3, master_scale=1.0, warnings=[],
-                         warning_count=0)
+                         nodes=list(nodes), frames=tuple(frames))
 
 
 def _steps(frames, values):
@@ -223,9 +218,8 @@ def _texture_map(bsdf_input):
     if mapping is not None and mapping.type == "MAPPING":
         loc, r, sc = (mapping.inputs[k].default_value for k in ("Location", "Rotation", "Scale"))
         u_off, v_off, rot, u_sc, v_sc = loc[0], loc[1], math.degrees(r[2]), sc[0], sc[1]
-    return lib3dsc.Map(chunk_id=TEXTURE1, kind="texture1", file_name=os.path.basename(bpy.path.abspath(path)),
-                       amount=amount, u_scale=u_sc, v_scale=v_sc, u_offset=u_off, v_offset=v_off, rotation=rot,
-                       tiling=0)
+    return lib3dsc.Map(kind="texture1", file_name=os.path.basename(bpy.path.abspath(path)), amount=amount,
+                       u_scale=u_sc, v_scale=v_sc, u_offset=u_off, v_offset=v_off, rotation=rot)
 
 
 def make_material(bm):
@@ -246,10 +240,10 @@ def make_material(bm):
         spec, rough = bsdf.inputs["Specular"].default_value, bsdf.inputs["Roughness"].default_value
         alpha, emit = bsdf.inputs["Alpha"].default_value, bsdf.inputs["Emission Strength"].default_value
     clamp = (lambda x: min(max(float(x), 0.0), 1.0))
-    return lib3dsc.Material(name=bm.name, defined=True, ambient=diffuse, diffuse=diffuse, specular=(1.0, 1.0, 1.0),
+    return lib3dsc.Material(name=bm.name, ambient=diffuse, diffuse=diffuse, specular=(1.0, 1.0, 1.0),
                             shininess=clamp(1.0 - rough), shininess_strength=clamp(spec),
                             transparency=clamp(1.0 - alpha), self_illum=clamp(emit),
-                            two_sided=not bm.use_backface_culling, shading=3, maps=[tex] if tex else [])
+                            two_sided=not bm.use_backface_culling, maps=[tex] if tex else [])
 
 
 # ---- the scene
@@ -347,8 +341,7 @@ def build(context, *, use_selection=False, global_scale=1.0, axis_forward="Y", a
         drawn[o.name] = len(meshes)
         meshes.append(lib3dsc.Mesh(name=o.name, points=np.zeros((len(arrays.points), 3), np.float32),
                                    faces=np.ascontiguousarray(faces), uv=arrays.uv,
-                                   face_material=arrays.face_material, smoothing=arrays.smoothing,
-                                   edge_flags=np.full(len(faces), 7, np.uint16), matrix=matrix))
+                                   face_material=arrays.face_material, smoothing=arrays.smoothing, matrix=matrix))
         mesh_info.append(SimpleNamespace(object=o.name, src=np.ascontiguousarray(src), local=arrays.points, w0=w0))
 
     # The scene layer's mesh_local for each mesh matrix (the mirror rule is its).

@@ -276,17 +276,18 @@ def check_peers(path, stored):
     for n in a["nodes"]:
         k = keys.get(n["id"], {})
         if n["type"] == 2:   # LIB3DS_OBJECT_NODE
-            check((n["pos_keys"], n["rot_keys"]) == (k.get(0xB020), k.get(0xB021)), f"lib3ds keys of {n['name']}")
+            check((n["pos_keys"], n["rot_keys"]) == (k.get(lib3dsc.POSITION_TRACK), k.get(lib3dsc.ROTATION_TRACK)),
+                  f"lib3ds keys of {n['name']}")
         elif n["type"] in (3, 4):   # camera, target
-            check(n["pos_keys"] == k.get(0xB020), f"lib3ds keys of camera {n['name']}")
+            check(n["pos_keys"] == k.get(lib3dsc.POSITION_TRACK), f"lib3ds keys of camera {n['name']}")
     check(sum(m["faces"] for m in b["meshes"]) == sum(len(m.faces) for m in stored.meshes), "assimp faces")
     check(len(b["materials"]) >= len(stored.materials), "assimp materials")
     check(len(b["cameras"]) == len(stored.cameras) and len(b["lights"]) == len(stored.lights), "assimp views")
     channels = {c["node"]: (c["pos_keys"], c["rot_keys"], c["scl_keys"]) for c in b["channels"]}
     for n in stored.nodes:
         counts = tuple(len(t.frames) for t in sorted(n.tracks, key=lambda t: t.chunk_id) if t.chunk_id in
-                       (0xB020, 0xB021, 0xB022))
-        if n.chunk_id == 0xB002 and max(counts) > 1:   # assimp animates the nodes that move
+                       (lib3dsc.POSITION_TRACK, lib3dsc.ROTATION_TRACK, lib3dsc.SCALE_TRACK))
+        if n.chunk_id == lib3dsc.OBJECT_NODE and max(counts) > 1:   # assimp animates the nodes that move
             name = n.instance if n.name == "$$$DUMMY" else n.name
             check(channels.get(name) == counts, f"assimp keys of {name}: {channels.get(name)} for {counts}")
     print(f"peers: lib3ds {len(a['meshes'])} meshes, {len(a['nodes'])} nodes; assimp {len(b['meshes'])} meshes, "
