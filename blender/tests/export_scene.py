@@ -428,6 +428,43 @@ def check_master_scale():
     print(f"{MASTER_SCALE_FILE} with MASTER_SCALE 2.5: applied within {dev:.3g}", flush=True)
 
 
+def check_options():
+    """Selection Only (a cylinder whose parent empty is left out, and the omni light),
+    Scale 2 with -Z forward and Y up (Blender's (x, y, z) written as 2 (x, z, -y)),
+    Apply Modifiers off (the cylinder without its bevel), Animation off (the current
+    frame alone): where lib3dsc draws it."""
+    global current
+    current = "options"
+    meshes, empty, cam, lights = build_scene()
+    cyl, omni = bpy.data.objects["Cylinder"], bpy.data.objects["Omni"]
+    for o in bpy.data.objects:
+        o.select_set(o in (cyl, omni))
+    scene = bpy.context.scene
+    scene.frame_set(6)
+    path = os.path.join(OUT, "options.3ds")
+    written, info = export_3ds.save(bpy.context, path, use_selection=True, global_scale=2.0, axis_forward="-Z",
+                                    axis_up="Y", use_mesh_modifiers=False, use_animation=False)
+    stored = lib3dsc.read(path, placement="as_stored")
+    check([m.name for m in stored.meshes] == ["Cylinder"] and len(stored.lights) == 1 and not stored.cameras,
+          f"selection: {[m.name for m in stored.meshes]}, {len(stored.lights)} lights, {len(stored.cameras)} cameras")
+    check(tuple(stored.frames) == (6, 6) and all(len(t.frames) == 1 for n in stored.nodes for t in n.tracks),
+          f"animation off: segment {stored.frames}")
+    cyl.data.calc_loop_triangles()
+    check(len(stored.meshes[0].faces) == len(cyl.data.loop_triangles), "modifiers off: the cylinder's own faces")
+    kf = lib3dsc.Keyframer(stored)
+    drawn = kf.drawn(6)
+    co = np.array([v.co for v in cyl.data.vertices]) @ np.array(cyl.matrix_world)[:3, :3].T + \
+        np.array(cyl.matrix_world)[:3, 3]
+    want = 2.0 * co[:, [0, 2, 1]] * (1, 1, -1)
+    got = drawn_corners(stored, drawn, 0, [0])
+    dev = float(np.abs(got - want[info[0].src]).max())
+    check(dev <= 1e-5 * diagonal([want]), f"scale and axes: {dev:.3g} off")
+    _, lts = kf.views(6)
+    p = np.array(omni.matrix_world)[:3, 3]
+    check(np.abs(lts.position[0, 0] - 2.0 * p[[0, 2, 1]] * (1, 1, -1)).max() <= 1e-5, "the light's position")
+    print(f"options: {dev:.3g} off", flush=True)
+
+
 def check_refusal():
     """The current frame before 0 written alone (Blender's frame range cannot
     start there), and a folder that does not exist: a
@@ -457,8 +494,8 @@ DATA_FILES = ("secondreality/3DS/UUSALKU.3DS", "secondreality/3DS/PASKA2.3DS")
 MASTER_SCALE_FILE = "secondreality/3DS/PASKA2.3DS"
 
 t0 = time.time()
-for step in [check_built] + [lambda rel=rel: check_data_file(rel) for rel in DATA_FILES] + [check_master_scale,
-                                                                                          check_refusal]:
+for step in [check_built] + [lambda rel=rel: check_data_file(rel) for rel in DATA_FILES] + [
+        check_master_scale, check_options, check_refusal]:
     t = time.time()
     step()
     print(f"  ({time.time() - t:.1f} s)", flush=True)
