@@ -32,7 +32,7 @@ POS, ROT, SCL, FOV, ROLL, COLOR, HOT, FALL = (lib3dsc.POSITION_TRACK, lib3dsc.RO
 OBJECT_NODE, CAMERA_NODE, CAMERA_TARGET, OMNI_NODE, SPOT_NODE, SPOT_TARGET = (
     lib3dsc.OBJECT_NODE, lib3dsc.CAMERA_NODE, lib3dsc.CAMERA_TARGET_NODE, lib3dsc.LIGHT_NODE,
     lib3dsc.SPOTLIGHT_NODE, lib3dsc.LIGHT_TARGET_NODE)
-VIEW_DISTANCE = 10.0    # Blender units from a spot to the target written for it (3DS spots have one)
+VIEW_DISTANCE = 10.0    # Blender units to the target written for a spot (a camera: its focus distance)
 GEOMETRY = {"MESH", "CURVE", "SURFACE", "FONT", "META"}
 
 
@@ -86,9 +86,10 @@ def _angle_axis_quat(angle, axis):
 
 def rotation_keys(quats):
     """(K, 4) absolute w x y z -> (K, 4) float32 keys (angle rad, axis), each the
-    delta from the previous key's rotation as rebuilt from its float32 value."""
+    delta from the previous key's rotation as rebuilt from its float32 value, and
+    (K, 4) those rebuilt rotations."""
     keys = np.zeros((len(quats), 4), np.float32)
-    have = np.array((1.0, 0.0, 0.0, 0.0))
+    have, rebuilt = np.array((1.0, 0.0, 0.0, 0.0)), np.empty((len(quats), 4))
     for k, q in enumerate(quats):
         d = _qmul(q, _conj(have))
         if d[0] < 0:
@@ -100,7 +101,8 @@ def rotation_keys(quats):
             keys[k] = (2.0 * math.atan2(s, d[0]), *(-d[1:] / s))
         have = _qmul(_angle_axis_quat(float(keys[k, 0]), keys[k, 1:].astype(np.float64)), have)
         have /= np.linalg.norm(have)
-    return keys
+        rebuilt[k] = have
+    return keys, rebuilt
 
 
 def _trs(pos, quat, scale):
@@ -114,16 +116,6 @@ def _trs(pos, quat, scale):
     return m
 
 
-def _realised_rotations(keys):
-    """The absolute rotations the reader rebuilds from keys (at the keys)."""
-    out, have = [], np.array((1.0, 0.0, 0.0, 0.0))
-    for k in keys:
-        have = _qmul(_angle_axis_quat(float(k[0]), k[1:].astype(np.float64)), have)
-        have /= np.linalg.norm(have)
-        out.append(have)
-    return np.array(out)
-
-
 def object_tracks(frames, local):
     """(F, 4, 4) local matrices -> position, rotation and scale tracks, and the
     (F, 4, 4) local matrices those tracks give at the frames (float32 values)."""
@@ -132,9 +124,8 @@ def object_tracks(frames, local):
     fs, vs = _steps(frames, scale)
     qf = quat.astype(np.float32)
     fr = frames[:1] if np.all(qf == qf[0]) else frames
-    vr = rotation_keys(quat[:len(fr)])
+    vr, rq = rotation_keys(quat[:len(fr)])
     tracks = [_track(POS, fp, vp), _track(ROT, fr, vr), _track(SCL, fs, vs)]
-    rq = _realised_rotations(vr)
     pick = (lambda v: np.broadcast_to(v, (len(frames),) + v.shape[1:]) if len(v) == 1 else v)
     p, r, s = pick(vp.astype(np.float64)), pick(rq), pick(vs.astype(np.float64))
     made = np.array([_trs(p[k], r[k], s[k]) for k in range(len(frames))])
