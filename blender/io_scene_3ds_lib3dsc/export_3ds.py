@@ -143,7 +143,8 @@ def mesh_arrays(me, obj, material_index):
     nt = len(me.loop_triangles)
     if nt == 0:
         return None
-    if me.has_custom_normals or me.use_auto_smooth:
+    split = me.has_custom_normals or me.use_auto_smooth   # else smooth faces smooth across every edge
+    if split:
         me.calc_normals_split()
     tri_loops = np.empty(3 * nt, np.int32)
     me.loop_triangles.foreach_get("loops", tri_loops)
@@ -166,11 +167,12 @@ def mesh_arrays(me, obj, material_index):
         me.uv_layers.active.data.foreach_get("uv", luv)
         uv = luv.reshape(-1, 2)[tri_loops]
         columns.append(uv.astype(np.float64))
-    lnor = np.empty(3 * len(me.loops), np.float32)
-    me.loops.foreach_get("normal", lnor)
-    nor = np.round(lnor.reshape(-1, 3)[tri_loops].astype(np.float64), 4)
-    nor[~np.repeat(smooth[tri_poly], 3)] = 0.0   # flat faces: group 0, their normals are the face's
-    columns.append(nor)
+    if split:
+        lnor = np.empty(3 * len(me.loops), np.float32)
+        me.loops.foreach_get("normal", lnor)
+        nor = np.round(lnor.reshape(-1, 3)[tri_loops].astype(np.float64), 4)
+        nor[~np.repeat(smooth[tri_poly], 3)] = 0.0   # flat faces: group 0, their normals are the face's
+        columns.append(nor)
     key = np.ascontiguousarray(np.hstack(columns))
     _, first, inverse = np.unique(key.view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).ravel(),
                                   return_index=True, return_inverse=True)

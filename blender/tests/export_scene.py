@@ -465,6 +465,43 @@ def check_options():
     print(f"options: {dev:.3g} off", flush=True)
 
 
+def check_smoothing():
+    """Shading splits where Blender's does: a cube with auto smooth at 30 degrees is
+    24 vertices in smoothing group 1 whose normals (the scene layer's) are Blender's
+    split normals; a flat cube is in no group, its vertices shared but at UV seams."""
+    global current
+    current = "smoothing"
+    clear()
+    bpy.ops.mesh.primitive_cube_add(size=2.0)
+    smooth = bpy.context.object
+    smooth.name = "Smooth"
+    bpy.ops.object.shade_smooth()
+    smooth.data.use_auto_smooth = True
+    smooth.data.auto_smooth_angle = math.radians(30.0)
+    bpy.ops.mesh.primitive_cube_add(size=2.0, location=(4, 0, 0))
+    bpy.context.object.name = "Flat"
+    path = os.path.join(OUT, "smoothing.3ds")
+    written, info = export_3ds.save(bpy.context, path)
+    stored = lib3dsc.read(path, placement="as_stored")
+    by = {i.object: stored.meshes[k] for k, i in enumerate(info)}
+    m = by["Smooth"]
+    check(len(m.points) == 24 and (m.smoothing == 1).all(), f"smooth cube: {len(m.points)} vertices, "
+          f"groups {sorted(set(m.smoothing.tolist()))}")
+    sn = lib3dsc.smooth_normals(m)
+    me = smooth.evaluated_get(bpy.context.evaluated_depsgraph_get()).to_mesh()
+    me.calc_normals_split()
+    me.calc_loop_triangles()
+    blender = np.empty(9 * len(me.loop_triangles), np.float32)
+    me.loop_triangles.foreach_get("split_normals", blender)
+    smooth.evaluated_get(bpy.context.evaluated_depsgraph_get()).to_mesh_clear()
+    dev = float(np.abs(sn.normals[sn.corners] - blender.reshape(-1, 3, 3)).max())
+    check(dev <= 1e-5, f"smooth cube's normals {dev:.3g} off Blender's split normals")
+    f = by["Flat"]
+    check(len(f.points) == 14 and (f.smoothing == 0).all(), f"flat cube: {len(f.points)} vertices, "
+          f"groups {sorted(set(f.smoothing.tolist()))}")
+    print(f"smoothing: normals within {dev:.3g}", flush=True)
+
+
 def check_refusal():
     """The current frame before 0 written alone (Blender's frame range cannot
     start there), and a folder that does not exist: a
@@ -495,7 +532,7 @@ MASTER_SCALE_FILE = "secondreality/3DS/PASKA2.3DS"
 
 t0 = time.time()
 for step in [check_built] + [lambda rel=rel: check_data_file(rel) for rel in DATA_FILES] + [
-        check_master_scale, check_options, check_refusal]:
+        check_master_scale, check_options, check_smoothing, check_refusal]:
     t = time.time()
     step()
     print(f"  ({time.time() - t:.1f} s)", flush=True)
