@@ -24,13 +24,13 @@ from typing import Any, BinaryIO, Iterator, Optional, Sequence, Union
 import numpy as np
 
 from . import _lib3dsc
-from ._scene import (Camera, Error, Light, Map, Material, Mesh, Node, ParseWarning, Scene, Track, item_dict,
-                     node_dict, origin_in, scene_from_dict)
+from ._scene import (OBJECT_FLAGS, Camera, Error, Light, Map, Material, Mesh, Node, ParseWarning, Scene, Track,
+                     item_dict, node_dict, origin_in, scene_from_dict)
 from .keyframer import Keyframer
 from .shading import smooth_normals, uv_transform
 
 __all__ = ["read", "info", "iter_chunks", "write", "find_texture", "Error", "ParseWarning", "Scene",
-           "Mesh", "Material", "Map", "Light", "Camera", "Node", "Track", "Keyframer", "smooth_normals", "uv_transform"] + sorted(_lib3dsc._CHUNK_IDS) + ["MAP_KINDS"]
+           "Mesh", "Material", "Map", "Light", "Camera", "Node", "Track", "Keyframer", "smooth_normals", "uv_transform"] + sorted(_lib3dsc._CHUNK_IDS) + ["MAP_KINDS", "OBJECT_FLAGS"]
 __version__: str = _lib3dsc.__version__  # lib3dsc.h's LIB3DSC_VERSION_*
 
 # Node kinds and track kinds (chunk ids, from the core's chunks.h): Node.chunk_id, Track.chunk_id.
@@ -156,7 +156,7 @@ def _mesh_dict(m: Mesh, n_materials: int, read: Optional[tuple], stored_matrix: 
     if tri.size and (tri.min() < 0 or tri.max() >= len(pts)):
         raise Error(f"mesh {name!r}: a face index is not below the vertex count {len(pts)}", -10)
     d = dict(name=name, points=pts, faces=np.ascontiguousarray(tri, dtype=np.uint32).reshape(-1, 3),
-             hidden=bool(m.hidden), origin=origin_in(m, read))
+             hidden=bool(m.hidden), object_flags=list(m.object_flags), origin=origin_in(m, read))
     n = len(d["faces"])
     d["uv"] = None if m.uv is None else np.ascontiguousarray(m.uv, dtype=np.float32).reshape(-1, 2)
     if d["uv"] is not None and len(d["uv"]) != len(pts):
@@ -224,8 +224,8 @@ def write(target: Union[str, "os.PathLike[str]", BinaryIO], scene_or_arrays: Any
     (placement is a view; editing a drawn mesh then raises lib3dsc.Error);
     flatten=True writes the meshes as they are (placed) and no keyframer.
     Or a mapping with points, faces and optionally uv, face_material (with
-    material_names), smoothing, edge_flags and name for one mesh; the same
-    may be given as keywords.  Names follow the scene layer's rules (10
+    material_names), smoothing, edge_flags, matrix (4x4) and name for one
+    mesh; the same may be given as keywords.  Names follow the scene layer's rules (10
     bytes, "~2" where taken; meshes over 65535 vertices or faces become
     parts "name.1", ...).  Raises lib3dsc.Error if the writer refuses.
     """
@@ -237,11 +237,13 @@ def write(target: Union[str, "os.PathLike[str]", BinaryIO], scene_or_arrays: Any
         matrix = spec.pop("matrix", None)
         mesh = Mesh(name=spec.pop("name", "mesh"), **spec)
         scene = Scene(meshes=[mesh], materials=[Material.plain(n) for n in names])
-        d = _scene_dict(scene, False)   # no matrix given: no MESH_MATRIX (as before)
+        d = _scene_dict(scene, False)
         if matrix is None:
             d["meshes"][0]["matrix"] = None   # no MESH_MATRIX unless given
         else:
-            d["meshes"][0]["matrix"] = _stored_matrix(np.asarray(matrix, dtype=np.float64).reshape(4, 4))
+            m = np.asarray(matrix, dtype=np.float64)
+            d["meshes"][0]["matrix"] = (m.reshape(12).astype(np.float32) if m.size == 12   # MESH_MATRIX's own layout
+                                        else _stored_matrix(m.reshape(4, 4)))
         return _write_bytes(target, _native_write(None, d))
     _write_bytes(target, _native_write(scene._native, _scene_dict(scene, flatten)))
 
