@@ -354,10 +354,11 @@ def build(context, *, use_selection=False, global_scale=1.0, axis_forward="Y", a
     for o in order:
         parent = _object_parent(o, kept_set)
         target = mesh_info[drawn[o.name]].node_world if o.name in drawn else world[o.name]
-        if parent is not None:
-            local = np.linalg.inv(realised[parent.name]) @ target
-        else:
-            local = target
+        # a parent scaled to nothing at some frame cannot carry its child: world keys then
+        if parent is not None and np.any(np.abs(np.linalg.det(realised[parent.name][:, :3, :3])) < 1e-30):
+            report("WARNING", f"'{o.name}': its parent '{parent.name}' scales to zero, keyed in world space")
+            parent = None
+        local = target if parent is None else np.linalg.inv(realised[parent.name]) @ target
         tracks, made = object_tracks(frames, local)
         realised[o.name] = made if parent is None else realised[parent.name] @ made
         node_of[o.name] = len(nodes)
