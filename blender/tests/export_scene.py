@@ -220,6 +220,12 @@ def check_built():
     check(len(parts[[i.object for i in info].index("BigGrid")]) >= 2, "the grid is not split")
     check(len(stored.materials) == 2 and len(stored.cameras) == 1 and len(stored.lights) == 2, "counts")
     check(tuple(stored.frames) == (0, 12), f"segment {stored.frames}")
+    # the hierarchy as written (node i is the i-th written; its name is the writer's)
+    ids = {n.instance or n.name: n.id for n in written.nodes}
+    parent_of = {w.instance or w.name: r.parent for w, r in zip(written.nodes, stored.nodes)}
+    check(parent_of.get("ParentObjectLongName2") == ids["ParentObjectLongName"] and
+          parent_of.get("Cylinder") == ids["Empty Pivot"] and parent_of.get("ParentObjectLongName") == -1,
+          f"hierarchy: {parent_of}")
     drawn = kf.drawn(frames)
     cams, lts = kf.views(frames)
     want, views = sample_blender(info, frames)
