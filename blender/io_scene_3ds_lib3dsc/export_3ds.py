@@ -334,7 +334,8 @@ def build(context, *, use_selection=False, global_scale=1.0, axis_forward="Y", a
         drawn[o.name] = len(meshes)
         meshes.append(lib3dsc.Mesh(name=o.name, points=np.zeros((len(arrays.points), 3), np.float32),
                                    faces=np.ascontiguousarray(faces), uv=arrays.uv,
-                                   face_material=arrays.face_material, smoothing=arrays.smoothing, matrix=matrix))
+                                   face_material=arrays.face_material, smoothing=arrays.smoothing, matrix=matrix,
+                                   hidden=o.hide_get()))   # OBJ_HIDDEN: hidden in the viewport
         mesh_info.append(SimpleNamespace(object=o.name, src=np.ascontiguousarray(src), local=arrays.points, w0=w0))
 
     # The scene layer's mesh_local for each mesh matrix (the mirror rule is its).

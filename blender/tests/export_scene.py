@@ -177,6 +177,7 @@ def build_scene():
     mirror.name = "Mirrored"
     mirror.scale = (-1.0, 1.0, 1.0)
     mirror.data.materials.append(red)
+    mirror.hide_set(True)    # OBJ_HIDDEN: drawn all the same
     bpy.ops.mesh.primitive_grid_add(x_subdivisions=259, y_subdivisions=259, size=8.0, location=(0, 0, -3))
     grid = bpy.context.object
     grid.name = "BigGrid"
@@ -220,6 +221,7 @@ def check_built():
     check(len(parts[[i.object for i in info].index("BigGrid")]) >= 2, "the grid is not split")
     check(len(stored.materials) == 2 and len(stored.cameras) == 1 and len(stored.lights) == 2, "counts")
     check(tuple(stored.frames) == (0, 12), f"segment {stored.frames}")
+    check([m.hidden for m in stored.meshes] == [m.name == "Mirrored" for m in stored.meshes], "OBJ_HIDDEN")
     # the hierarchy as written (node i is the i-th written; its name is the writer's)
     ids = {n.instance or n.name: n.id for n in written.nodes}
     parent_of = {w.instance or w.name: r.parent for w, r in zip(written.nodes, stored.nodes)}
