@@ -53,7 +53,19 @@ struct Value {
     // what a read gives when the holder has none (a light: white; a map's amount: 1)
     Rgb default_rgb{{0, 0, 0}};
     float default_fraction = 0;
+    bool at_default() const { return color ? rgb == default_rgb : fraction == default_fraction; }
 };
+
+// The values to write into a holder a read kept (stored) or a new one.  A
+// read holder without a value chunk (none stored, or its fields cut off)
+// gains none while its value is what such a read gives: otherwise its file
+// would read back with a value, and not write the same bytes again.
+std::vector<Value> held(const Value &v, const HolderForm &h, bool stored)
+{
+    if (stored && h.values.empty() && v.at_default())
+        return {};
+    return {v};
+}
 
 class Emitter {
 public:
@@ -191,10 +203,10 @@ private:
     void mdata();
     bool mdata_item(uint16_t id, bool stored, Done &done);
     void material(const Material &m);
-    void holder(uint16_t id, const HolderForm &h, const Value &v);
+    void holder(uint16_t id, const HolderForm &h, const Value &v, bool stored);
     void setting(uint16_t id, const lib3dsc_value &v, const ChunkForm &f, const HolderForm *h,
                  const std::vector<Value> &values, uint16_t flag_id, bool flag_on);
-    void map(const MapInfo &m);
+    void map(const MapInfo &m, bool stored);
     void objects_in_order();
     void object(const std::string &name, bool hidden, const ObjectFlags &flags, const ChunkForm &form,
                 uint16_t body, const std::function<void()> &write_body);
@@ -309,8 +321,7 @@ void Emitter::walk(const ChunkForm &f, const std::vector<uint16_t> &canonical, I
     // holder without a value chunk leaves the model's value at 0).
     for (size_t n = 0; n < value_done.size(); ++n) {
         const Value &v = (*values)[n];
-        const bool at_default = v.color ? v.rgb == v.default_rgb : v.fraction == v.default_fraction;
-        if (!value_done[n] && (f.order.empty() || n < h->values.size() || !at_default))
+        if (!value_done[n] && (f.order.empty() || n < h->values.size() || !v.at_default()))
             value(v, n < h->values.size() ? &h->values[n] : nullptr);
     }
     for (uint16_t id : canonical)
@@ -470,14 +481,14 @@ bool Emitter::mdata_item(uint16_t c, bool stored, Done &done)
     case LIB3DSC_CHUNK_AMBIENT_LIGHT:
         if (!s_.has_ambient || !done.take(c))
             return false;
-        holder(c, s_.stored.ambient, Value{true, s_.ambient, 0});
+        holder(c, s_.stored.ambient, Value{true, s_.ambient, 0}, stored);
         return true;
     case LIB3DSC_CHUNK_BIT_MAP: return string_item(c, bg.bitmap, stored, done);
     case LIB3DSC_CHUNK_USE_BIT_MAP: return flag(bg.use_bitmap);
     case LIB3DSC_CHUNK_SOLID_BGND:
         if (!bg.has_solid || !done.take(c))
             return false;
-        holder(c, s_.stored.solid, Value{true, bg.solid, 0});
+        holder(c, s_.stored.solid, Value{true, bg.solid, 0}, stored);
         return true;
     case LIB3DSC_CHUNK_USE_SOLID_BGND: return flag(bg.use_solid);
     case LIB3DSC_CHUNK_V_GRADIENT: {
@@ -549,10 +560,11 @@ void Emitter::setting(uint16_t id, const lib3dsc_value &v, const ChunkForm &f, c
     end();
 }
 
-void Emitter::holder(uint16_t id, const HolderForm &h, const Value &v)
+// stored: the holder is one a read kept (in its container's order).
+void Emitter::holder(uint16_t id, const HolderForm &h, const Value &v, bool stored)
 {
     begin(id);
-    std::vector<Value> values{v};
+    std::vector<Value> values = held(v, h, stored);
     walk(h.chunks, {}, [](uint16_t, bool) { return false; }, &h, &values);
     end();
 }
@@ -599,7 +611,7 @@ void Emitter::material(const Material &m)
             if ((!stored && !fresh && rgb == Rgb{{0, 0, 0}}) || !done.take(c))
                 return false;
             holder(c, c == LIB3DSC_CHUNK_MAT_AMBIENT ? f.ambient : c == LIB3DSC_CHUNK_MAT_DIFFUSE ? f.diffuse : f.specular,
-                   Value{true, rgb, 0});
+                   Value{true, rgb, 0}, stored);
             return true;
         }
         case LIB3DSC_CHUNK_MAT_WIRE_SIZE: return float_item(c, m.wire_size, 0, stored, done);
@@ -615,14 +627,14 @@ void Emitter::material(const Material &m)
             if (p.id == c) {
                 if ((!stored && !(p.always && fresh) && p.value == 0) || !done.take(c))
                     return false;
-                holder(c, *p.form, Value{false, {{0, 0, 0}}, p.value});
+                holder(c, *p.form, Value{false, {{0, 0, 0}}, p.value}, stored);
                 return true;
             }
         for (const auto &fl : flags)
             if (fl.first == c)
                 return flag_item(c, fl.second, done);
         if (map_kind_name(c) && next_map < m.maps.size()) {
-            map(m.maps[next_map++]);
+            map(m.maps[next_map++], stored);
             return true;
         }
         return false;
@@ -640,7 +652,8 @@ void Emitter::material(const Material &m)
     end();
 }
 
-void Emitter::map(const MapInfo &m)
+// stored: as for holder(); a read map block gains no name nor amount it lacked.
+void Emitter::map(const MapInfo &m, bool stored_block)
 {
     begin(m.chunk_id);
     Done done;
@@ -653,7 +666,8 @@ void Emitter::map(const MapInfo &m)
     auto item = [&](uint16_t c, bool stored) {
         switch (c) {
         case LIB3DSC_CHUNK_MAT_MAPNAME:
-            if ((!stored && !m.stored.chunks.order.empty() && m.file_name.empty()) || !done.take(c))
+            if ((!stored && (stored_block || !m.stored.chunks.order.empty()) && m.file_name.empty()) ||
+                !done.take(c))
                 return false;
             leaf_str(c, opt_.dos_texture_names ? dos_file_name(m.file_name) : m.file_name);
             return true;
@@ -676,7 +690,7 @@ void Emitter::map(const MapInfo &m)
         default: return false;
         }
     };
-    std::vector<Value> values{Value{false, {{0, 0, 0}}, m.amount, {{0, 0, 0}}, 1.0f}};
+    std::vector<Value> values = held(Value{false, {{0, 0, 0}}, m.amount, {{0, 0, 0}}, 1.0f}, m.stored, stored_block);
     walk(m.stored.chunks,
          {LIB3DSC_CHUNK_MAT_MAPNAME, LIB3DSC_CHUNK_MAT_MAP_TILING, LIB3DSC_CHUNK_MAT_MAP_TEXBLUR,
           LIB3DSC_CHUNK_MAT_MAP_USCALE, LIB3DSC_CHUNK_MAT_MAP_VSCALE, LIB3DSC_CHUNK_MAT_MAP_UOFFSET,

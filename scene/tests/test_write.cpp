@@ -135,15 +135,18 @@ int main(int argc, char **argv)
         if (row.file().rfind("invalid/", 0) != 0)
             paths.push_back(data + "/" + row.file());
     mutated(paths, 10);
-    // what the scene round-trip fuzz runs found (scene/tests/write_regressions): the same model back
-    for (const char *name : {"project-version-misplaced.prj"}) {
+    // what the scene round-trip fuzz runs found (scene/tests/write_regressions): the same model back,
+    // and the scene read back writes the same bytes again
+    for (const char *name : {"project-version-misplaced.prj", "holder-value-dropped.3ds", "map-amount-dropped.3ds"}) {
         const std::string path = std::string(argv[2]) + "/" + name;
         const std::vector<uint8_t> b = file_bytes(path);
         lib3dsc::Scene first, second;
-        std::vector<uint8_t> out;
+        std::vector<uint8_t> out, again;
         const bool ok = !b.empty() && lib3dsc::read_buffer(b.data(), b.size(), first).ok &&
                         lib3dsc::write_buffer(first, out).ok && lib3dsc::read_buffer(out.data(), out.size(), second).ok;
         t3::check(ok && t3::first_difference(first, second, false).empty(), path + ": the same model back");
+        t3::check(ok && lib3dsc::write_buffer(second, again).ok && again == out,
+                  path + ": read back, writes the same bytes again");
     }
     std::printf("round trip: %d files, %d the same scene; %d strict-valid, %d byte-identical\n", files, same_scene,
                 strict_files, same_bytes);

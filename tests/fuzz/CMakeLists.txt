@@ -46,6 +46,23 @@ if(BUILD_TESTING)
   endif()
 endif()
 
+# The scene layer's round trip (fuzz_scene.cpp: read, write_scene, read
+# again, the same scene, a fixed point), where the scene layer is built:
+# replayed over the seeds, both minimised corpora and the regressions of the
+# core's targets and of cxx:write (the data files are cxx:write's).
+if(TARGET lib3dsc_cxx)
+  enable_language(CXX)
+  add_executable(fuzz_scene_replay replay_scene.cpp fuzz_scene.cpp)
+  target_link_libraries(fuzz_scene_replay PRIVATE lib3dsc::cxx lib3dsc_test_support)
+  target_compile_options(fuzz_scene_replay PRIVATE ${LIB3DSC_CXX_WARNINGS})
+  if(BUILD_TESTING)
+    add_test(NAME fuzz:scene:corpus COMMAND fuzz_scene_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus
+             ${LIB3DSC_FUZZ_MERGED})
+    add_test(NAME fuzz:scene:regressions COMMAND fuzz_scene_replay ${CMAKE_CURRENT_SOURCE_DIR}/regressions
+             ${PROJECT_SOURCE_DIR}/scene/tests/write_regressions)
+  endif()
+endif()
+
 if(LIB3DSC_BUILD_FUZZ)
   if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "LIB3DSC_BUILD_FUZZ needs clang (libFuzzer): configure a new build "
@@ -91,4 +108,20 @@ if(LIB3DSC_BUILD_FUZZ)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer -Wall -Wextra -Werror)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
+  # fuzz_scene: the scene layer compiled with coverage too, on the instrumented core.
+  if(TARGET lib3dsc_cxx)
+    get_target_property(cxx_dir lib3dsc_cxx SOURCE_DIR)
+    get_target_property(cxx_sources lib3dsc_cxx SOURCES)
+    list(TRANSFORM cxx_sources PREPEND "${cxx_dir}/" REGEX "^[^/]")
+    add_library(lib3dsc_cxx_fuzz STATIC ${cxx_sources})
+    target_include_directories(lib3dsc_cxx_fuzz PUBLIC $<TARGET_PROPERTY:lib3dsc_cxx,INCLUDE_DIRECTORIES>)
+    target_link_libraries(lib3dsc_cxx_fuzz PUBLIC lib3dsc_core_fuzz)
+    target_compile_options(lib3dsc_cxx_fuzz PRIVATE -fsanitize=fuzzer-no-link)
+    set_target_properties(lib3dsc_cxx_fuzz PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+    add_executable(fuzz_scene fuzz_scene.cpp)
+    target_link_libraries(fuzz_scene PRIVATE lib3dsc_cxx_fuzz lib3dsc_test_support)
+    set_target_properties(fuzz_scene PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+    target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer ${LIB3DSC_CXX_WARNINGS})
+    target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
+  endif()
 endif()
