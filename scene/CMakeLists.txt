@@ -88,4 +88,6 @@ if(LIB3DSC_BUILD_TESTS AND BUILD_TESTING)
   # write_scene: every data file read, written and read back (bytes too), edits.
   lib3dsc_cxx_test(write test_write ${scene_data} ${CMAKE_CURRENT_SOURCE_DIR}/tests/write_regressions)
   lib3dsc_cxx_test(write_edit test_write_edit ${scene_data})
+  # drawn at every keyframer frame: the written scene as the read one, and one key edited
+  lib3dsc_cxx_test(write_frames test_write_frames ${scene_data})
 endif()
