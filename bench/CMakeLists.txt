@@ -63,6 +63,11 @@ if(TARGET lib3dsc::cxx)
   target_link_libraries(bench_index PRIVATE lib3dsc::cxx)
   set_target_properties(bench_index PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
   target_compile_options(bench_index PRIVATE ${LIB3DSC_CXX_WARNINGS})
+  # write_scene from memory, against `3dsc copy` (bench/write_scene.sh).
+  add_executable(bench_write_scene bench_write_scene.cc)
+  target_link_libraries(bench_write_scene PRIVATE lib3dsc::cxx)
+  set_target_properties(bench_write_scene PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+  target_compile_options(bench_write_scene PRIVATE ${LIB3DSC_CXX_WARNINGS})
 endif()
 
 # Smoke test: a small generated file, and every reader agrees with the

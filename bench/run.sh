@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Benchmark `3dsc info --json`, the VTK readers, lib3ds 1.3 and assimp against
 # the read floor (dd into a 64 KiB buffer) on generated files, then OpenMesh,
-# placement, ParaView and Python; writes the markdown of RESULTS.md, prints it.
+# placement, write_scene against `3dsc copy`, ParaView and Python; writes the
+# markdown of RESULTS.md, prints it.
 #
 # Usage: bench/run.sh [--quick] [--sizes "40 400"] [--rounds N] [--runs N] [--fast-turns N] [--output FILE]
 #   default: 40 MB and 400 MB files, results in bench/RESULTS.md
@@ -43,7 +44,7 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLIB3DSC_BUILD_BENCH
   -DLIB3DSC_BUILD_OPENMESH=ON -DLIB3DSC_BUILD_VTK=ON -DLIB3DSC_BUILD_PARAVIEW=ON -DLIB3DSC_BUILD_PYTHON=ON >/dev/null
 # only what is measured: the rest of the tree need not build for a benchmark
 cmake --build "$build" --target 3dsc gen3ds bench_readsum bench_lib3ds bench_assimp bench_openmesh \
-  bench_vtk_reader bench_vtk_importer bench_placement lib3dsc_python lib3dsc
+  bench_vtk_reader bench_vtk_importer bench_placement bench_write_scene lib3dsc_python lib3dsc
 
 tool=$PWD/$build/bin/3dsc
 gen=$PWD/$build/bench/gen3ds
@@ -188,6 +189,9 @@ largest=${sizes[0]}
 for mb in "${sizes[@]}"; do [ "$mb" -gt "$largest" ] && largest=$mb; done
 bench/placement.sh "$vtkreader" "$out/bench-${largest}mb.3ds" "$out/placement.md"
 
+echo "==== write_scene from memory against 3dsc copy (bench/write_scene.sh, on the largest file)"
+bench/write_scene.sh "$PWD/$build" "$out/bench-${largest}mb.3ds" "$out/write_scene.md"
+
 echo "==== ParaView open to ready (bench/paraview.sh, on the largest file)"
 bench/paraview.sh "$build" "$out/bench-${largest}mb.3ds" "$out/paraview.md"
 
@@ -199,7 +203,8 @@ build/venv/bin/python bench/bench_python.py --build "$build" --json "$out/python
 
 echo "==== results ($output)"
 python3 bench/report.py --env "$out/env.json" --out "$output" --python "$out/python.json" "${run_files[@]}"
-{ echo; cat "$out/placement.md"; echo; cat "$out/paraview.md"; echo; cat "$out/paraview_mpi.md"; } >> "$output"
+{ echo; cat "$out/placement.md"; echo; cat "$out/write_scene.md"; echo; cat "$out/paraview.md"; echo
+  cat "$out/paraview_mpi.md"; } >> "$output"
 # The READMEs quote the committed results: their figure blocks follow only bench/RESULTS.md.
 if [ "$output" = bench/RESULTS.md ]; then
   python3 bench/report.py --readmes

@@ -835,9 +835,13 @@ void Emitter::faces(const Mesh &m)
         if (std::find(order.begin(), order.end(), g) == order.end())
             order.push_back(g);
     const size_t stored_groups = order.size();
+    int32_t last = -1;   // faces come in runs of one material: look each run up once
     for (int32_t g : m.face_material)
-        if (g >= 0 && std::find(order.begin(), order.end(), g) == order.end())
-            order.push_back(g);
+        if (g >= 0 && g != last) {
+            last = g;
+            if (std::find(order.begin(), order.end(), g) == order.end())
+                order.push_back(g);
+        }
     // Lists kept as stored (irregular ones) are written so while they still give face_material.
     const auto &kept = m.stored.group_faces;
     bool as_stored = !kept.empty() && kept.size() == m.stored.groups.size();
@@ -855,7 +859,35 @@ void Emitter::faces(const Mesh &m)
     }
     size_t next_group = 0;
     bool smoothing_done = false;
-    std::vector<uint16_t> list;
+    // Each material's faces (order's entries), in rising order, in one pass
+    // over the faces when the first list is written.
+    std::vector<std::vector<uint16_t>> lists;
+    bool lists_filled = false;
+    auto fill_lists = [&] {
+        lists_filled = true;
+        std::vector<int32_t> slot(s_.materials.size(), -1);
+        for (size_t k = 0; k < order.size(); ++k)
+            if (order[k] >= 0 && size_t(order[k]) < slot.size())
+                slot[size_t(order[k])] = int32_t(k);
+        const uint32_t n = uint32_t(std::min<size_t>(nf, m.face_material.size()));
+        std::vector<uint32_t> count(order.size(), 0);
+        for (uint32_t f = 0; f < n; ++f) {
+            const int32_t g = m.face_material[f];
+            if (g >= 0 && size_t(g) < slot.size() && slot[size_t(g)] >= 0)
+                ++count[size_t(slot[size_t(g)])];
+        }
+        lists.resize(order.size());
+        for (size_t k = 0; k < order.size(); ++k)
+            lists[k].resize(count[k]);
+        std::fill(count.begin(), count.end(), 0);
+        for (uint32_t f = 0; f < n; ++f) {
+            const int32_t g = m.face_material[f];
+            if (g >= 0 && size_t(g) < slot.size() && slot[size_t(g)] >= 0) {
+                const size_t k = size_t(slot[size_t(g)]);
+                lists[k][count[k]++] = uint16_t(f);
+            }
+        }
+    };
     auto item = [&](uint16_t c, bool stored) {
         if (c == LIB3DSC_CHUNK_SMOOTH_GROUP) {
             if (smoothing_done || (!m.has_smoothing && !stored))
@@ -884,14 +916,14 @@ void Emitter::faces(const Mesh &m)
             end();
             return true;
         }
+        if (!lists_filled)
+            fill_lists();
         while (next_group < order.size()) {
-            const int32_t g = order[next_group++];
+            const size_t k = next_group++;
+            const int32_t g = order[k];
             if (g < 0 || size_t(g) >= s_.materials.size())
                 continue;
-            list.clear();
-            for (uint32_t f = 0; f < nf; ++f)
-                if (m.face_material[f] == g)
-                    list.push_back(uint16_t(f));
+            const std::vector<uint16_t> &list = lists[k];
             if (list.empty() && next_group > stored_groups)
                 continue;
             lib3dsc_value gv{};
@@ -1228,6 +1260,9 @@ WriteResult write_scene(const Scene &scene, const WriteSink &sink, const WriteOp
 
 WriteResult write_path(const std::string &path, const Scene &scene, const WriteOptions &opt)
 {
+    // 1 MiB of buffer (the default, a few KiB, costs a system call every few
+    // KiB); declared before the FILE, so that it outlives the fclose.
+    std::vector<char> buffer(size_t(1) << 20);
     std::unique_ptr<std::FILE, int (*)(std::FILE *)> f(std::fopen(path.c_str(), "wb"), std::fclose);
     if (!f) {
         WriteResult r;
@@ -1235,6 +1270,7 @@ WriteResult write_path(const std::string &path, const Scene &scene, const WriteO
         r.message = "cannot create '" + path + "': " + std::strerror(errno);
         return r;
     }
+    std::setvbuf(f.get(), buffer.data(), _IOFBF, buffer.size());
     WriteSink sink;
     sink.write = [&](const void *data, size_t n) { return std::fwrite(data, 1, n, f.get()) == n; };
     sink.seek = [&](uint64_t offset) { return std::fseek(f.get(), long(offset), SEEK_SET) == 0; };
