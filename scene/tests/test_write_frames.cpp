@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // write_scene keeps the animation: every data file with a keyframer is read,
 // written and read back, and drawn (placement.hpp) at every integer frame of
-// its segment, both ways: the same drawn instances (node, mesh, morph source,
-// hidden, mirrored, instance name) and every drawn point within 1e-6 of the
-// drawn scene's diagonal.  Then one key edited (a position key in the middle
+// its segment (200 of a longer one, spread evenly, start and end included),
+// both ways: the same drawn instances (node, mesh, morph source, hidden,
+// mirrored, instance name) and every drawn point within 1e-6 of the drawn
+// scene's diagonal.  Then one key edited (a position key in the middle
 // of a drawn node's track, moved by a quarter of the diagonal): the edited
 // scene written and read back draws as the edited scene does at every frame;
 // against the unedited one, that node's drawing moves at the key's frame, and
@@ -100,13 +101,24 @@ bool written_and_read(const Scene &in, Scene &out, const std::string &what)
     return t3::check(r.ok, what + ": the written file reads: " + r.message);
 }
 
-// The frames drawn: the segment's integer frames (frame 0 without a segment).
+// The frames drawn: the segment's integer frames (frame 0 without a segment);
+// of a segment longer than max_frames, that many spread evenly over it, its
+// start and end included (valgrind runs this test: every frame of the longest
+// files, 2151 of them, would cost it a minute).
+constexpr size_t max_frames = 200;
+
 std::vector<double> frames_of(const Placer &p)
 {
     const FrameRange r = p.frames();
+    const size_t all = r.end >= r.start ? size_t(r.end - r.start) + 1 : 0;
     std::vector<double> f;
-    for (double t = r.start; t <= r.end; t += 1)
-        f.push_back(t);
+    if (all <= max_frames) {
+        for (double t = r.start; t <= r.end; t += 1)
+            f.push_back(t);
+        return f;
+    }
+    for (size_t i = 0; i < max_frames; ++i)
+        f.push_back(r.start + std::floor(double(i) * double(all - 1) / double(max_frames - 1)));
     return f;
 }
 
