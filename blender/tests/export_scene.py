@@ -222,9 +222,11 @@ def check_built():
     check(len(stored.materials) == 2 and len(stored.cameras) == 1 and len(stored.lights) == 2, "counts")
     check(tuple(stored.frames) == (0, 12), f"segment {stored.frames}")
     check([m.hidden for m in stored.meshes] == [m.name == "Mirrored" for m in stored.meshes], "OBJ_HIDDEN")
-    # the hierarchy as written (node i is the i-th written; its name is the writer's)
+    # the hierarchy as written, by node id (a split mesh's node is written once
+    # per part: the first part keeps the id; names are the writer's)
     ids = {n.instance or n.name: n.id for n in written.nodes}
-    parent_of = {w.instance or w.name: r.parent for w, r in zip(written.nodes, stored.nodes)}
+    stored_parent = {r.id: r.parent for r in stored.nodes}
+    parent_of = {w.instance or w.name: stored_parent.get(w.id) for w in written.nodes}
     check(parent_of.get("ParentObjectLongName2") == ids["ParentObjectLongName"] and
           parent_of.get("Cylinder") == ids["Empty Pivot"] and parent_of.get("ParentObjectLongName") == -1,
           f"hierarchy: {parent_of}")

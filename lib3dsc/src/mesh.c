@@ -205,19 +205,26 @@ static void part_name(char *out, const char *name, uint32_t k)
     out[n] = 0;
 }
 
-static lib3dsc_status check_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m)
+/* A refusal, recorded in w (NULL: only counting parts). */
+static lib3dsc_status refuse(lib3dsc_writer *w, lib3dsc_status code, const char *msg, uint32_t detail)
+{
+    return w ? lib3dsc__writer_fail(w, code, msg, detail) : code;
+}
+
+static lib3dsc_status check_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m, size_t scratch_size)
 {
     size_t f;
     if (!m || !m->name || (m->vertex_count && !m->vertices) || (m->face_count && !m->faces) ||
         (m->material_count && !m->material_names))
-        return lib3dsc__writer_fail(w, LIB3DSC_E_ARG, "mesh lacks a name or an array its counts need", 0);
+        return refuse(w, LIB3DSC_E_ARG, "mesh lacks a name or an array its counts need", 0);
     for (f = 0; f < 3u * (size_t)m->face_count; f++)
         if (m->faces[f] >= m->vertex_count)
-            return lib3dsc__writer_fail(w, LIB3DSC_E_INDEX, "mesh face index beyond its vertex count", m->faces[f]);
+            return refuse(w, LIB3DSC_E_INDEX, "mesh face index beyond its vertex count", m->faces[f]);
     for (f = 0; m->face_materials && f < m->face_count; f++)
         if (m->face_materials[f] != LIB3DSC_NO_MATERIAL && m->face_materials[f] >= m->material_count)
-            return lib3dsc__writer_fail(w, LIB3DSC_E_INDEX, "mesh face material beyond its material count",
-                                        m->face_materials[f]);
+            return refuse(w, LIB3DSC_E_INDEX, "mesh face material beyond its material count", m->face_materials[f]);
+    if (scratch_size < lib3dsc_mesh_scratch_size(m) || lib3dsc_mesh_scratch_size(m) == 0)
+        return refuse(w, LIB3DSC_E_ARG, "mesh scratch smaller than lib3dsc_mesh_scratch_size", 0);
     return LIB3DSC_OK;
 }
 
@@ -249,21 +256,25 @@ static uint32_t add_unused(const lib3dsc_mesh *m, part *p, uint32_t *locals, uin
     return v;
 }
 
-lib3dsc_status lib3dsc_write_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m, void *scratch, size_t scratch_size)
+/* Part k of m: written to w, or (w NULL) only counted. */
+static lib3dsc_status emit(lib3dsc_writer *w, const lib3dsc_mesh *m, part *p, uint32_t k)
 {
-    lib3dsc_status st;
-    uint32_t *words = (uint32_t *)scratch, *locals, i, k = 0, unused = 0;
-    size_t corner;
-    part p;
     char name[LIB3DSC_WRITER_STRING_MAX + 1];
     if (!w)
-        return LIB3DSC_E_ARG;
-    if (w->status_ < 0)
-        return (lib3dsc_status)w->status_;
-    if ((st = check_mesh(w, m)) != LIB3DSC_OK)
-        return st;
-    if (!scratch || scratch_size < lib3dsc_mesh_scratch_size(m) || lib3dsc_mesh_scratch_size(m) == 0)
-        return lib3dsc__writer_fail(w, LIB3DSC_E_ARG, "mesh scratch smaller than lib3dsc_mesh_scratch_size", 0);
+        return LIB3DSC_OK;
+    count_materials(m, p);
+    part_name(name, m->name, k);
+    return write_part(w, m, p, name);
+}
+
+/* The split of a checked mesh; *parts counts the objects it makes.  One
+ * walk for writing and counting, so the count is the writer's. */
+static lib3dsc_status split(lib3dsc_writer *w, const lib3dsc_mesh *m, uint32_t *words, uint32_t *parts)
+{
+    lib3dsc_status st;
+    uint32_t *locals, i, k = 0, unused = 0;
+    size_t corner;
+    part p;
     p.map = words;
     p.material_faces = words + m->vertex_count;
     locals = p.material_faces + m->material_count;
@@ -273,12 +284,14 @@ lib3dsc_status lib3dsc_write_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m, void
         p.face_count = m->face_count;
         p.vertex_count = m->vertex_count;
         p.globals = NULL;
+        *parts = 1;
+        if (!w)
+            return LIB3DSC_OK;
         count_materials(m, &p);
         return write_part(w, m, &p, m->name);
     }
     if (m->face_count == 0)
-        return lib3dsc__writer_fail(w, LIB3DSC_E_COUNT, "over 65535 vertices and no faces to split them by",
-                                    m->vertex_count);
+        return refuse(w, LIB3DSC_E_COUNT, "over 65535 vertices and no faces to split them by", m->vertex_count);
     for (i = 0; i < m->vertex_count; i++)
         p.map[i] = 0;
     for (corner = 0; corner < 3u * (size_t)m->face_count; corner++)
@@ -312,19 +325,44 @@ lib3dsc_status lib3dsc_write_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m, void
         p.face_count = f - p.first_face;
         if (f == m->face_count)
             unused = add_unused(m, &p, locals, 0);
-        count_materials(m, &p);
-        part_name(name, m->name, ++k);
-        if ((st = write_part(w, m, &p, name)) != LIB3DSC_OK)
+        *parts = ++k;
+        if ((st = emit(w, m, &p, k)) != LIB3DSC_OK)
             return st;
         p.first_face = f;
     }
     while (unused < m->vertex_count) { /* parts of unused vertices only */
         p.face_count = p.vertex_count = 0;
         unused = add_unused(m, &p, locals, unused);
-        count_materials(m, &p);
-        part_name(name, m->name, ++k);
-        if ((st = write_part(w, m, &p, name)) != LIB3DSC_OK)
+        *parts = ++k;
+        if ((st = emit(w, m, &p, k)) != LIB3DSC_OK)
             return st;
     }
     return LIB3DSC_OK;
+}
+
+lib3dsc_status lib3dsc_write_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m, void *scratch, size_t scratch_size)
+{
+    lib3dsc_status st;
+    uint32_t parts = 0;
+    if (!w)
+        return LIB3DSC_E_ARG;
+    if (w->status_ < 0)
+        return (lib3dsc_status)w->status_;
+    if ((st = check_mesh(w, m, scratch ? scratch_size : 0)) != LIB3DSC_OK)
+        return st;
+    return split(w, m, (uint32_t *)scratch, &parts);
+}
+
+void lib3dsc_mesh_part_name(char *out, const char *name, uint32_t k)
+{
+    part_name(out, name, k);
+}
+
+uint32_t lib3dsc_mesh_part_count(const lib3dsc_mesh *m, void *scratch, size_t scratch_size)
+{
+    uint32_t parts = 0;
+    if (check_mesh(NULL, m, scratch ? scratch_size : 0) != LIB3DSC_OK ||
+        split(NULL, m, (uint32_t *)scratch, &parts) != LIB3DSC_OK)
+        return 0;
+    return parts;
 }

@@ -67,6 +67,66 @@ std::vector<Value> held(const Value &v, const HolderForm &h, bool stored)
     return {v};
 }
 
+// A mesh as the core's splitter takes it; the vectors hold what `in` points at.
+struct CoreMesh {
+    std::vector<uint32_t> corners;
+    std::vector<uint16_t> flags, mats;
+    std::vector<const char *> names;
+    lib3dsc_mesh in{};
+    std::vector<uint32_t> scratch;
+};
+
+void core_mesh(const Mesh &m, const std::vector<Material> &materials, CoreMesh &c)
+{
+    const bool wide = m.wide_corners.size() == m.faces.size() * 3;
+    for (const Face &f : m.faces) {
+        if (!wide)
+            c.corners.insert(c.corners.end(), {f.a, f.b, f.c});
+        c.flags.push_back(f.flags);
+    }
+    for (const Material &mat : materials)
+        c.names.push_back(mat.name.c_str());
+    for (int32_t g : m.face_material)
+        c.mats.push_back(g < 0 ? uint16_t(LIB3DSC_NO_MATERIAL) : uint16_t(g));
+    lib3dsc_mesh &in = c.in;
+    in.name = m.name.c_str();
+    in.vertex_count = uint32_t(m.vertex_count());
+    in.vertices = m.points.data();
+    in.uvs = m.uvs.size() == m.points.size() / 3 * 2 && !m.uvs.empty() ? m.uvs.data() : nullptr;
+    in.face_count = uint32_t(m.face_count());
+    in.faces = wide ? m.wide_corners.data() : c.corners.data();
+    in.face_flags = c.flags.data();
+    in.smoothing = m.has_smoothing ? m.smoothing.data() : nullptr;
+    in.face_materials = c.mats.data();
+    in.material_names = c.names.data();
+    in.material_count = uint32_t(c.names.size());
+    in.matrix = m.has_matrix ? m.matrix.data() : nullptr;
+    c.scratch.resize((lib3dsc_mesh_scratch_size(&in) + 3) / 4 + 1);
+}
+
+bool is_split(const Mesh &m)
+{
+    return m.vertex_count() > 0xFFFF || m.face_count() > 0xFFFF || !m.wide_corners.empty();
+}
+
+// The object names a mesh is written as: its own, or its parts' (the core's
+// split and part names), so the nodes that name it can name its parts.
+std::vector<std::string> written_names(const Mesh &m, const std::vector<Material> &materials)
+{
+    if (!is_split(m))
+        return {m.name};
+    CoreMesh c;
+    core_mesh(m, materials, c);
+    const uint32_t n = lib3dsc_mesh_part_count(&c.in, c.scratch.data(), c.scratch.size() * 4);
+    std::vector<std::string> out;
+    char name[LIB3DSC_WRITER_STRING_MAX + 1];
+    for (uint32_t k = 1; k == 1 || k <= n; ++k) {   // a mesh the core refuses: the writer reports it
+        lib3dsc_mesh_part_name(name, m.name.c_str(), k);
+        out.push_back(name);
+    }
+    return out;
+}
+
 class Emitter {
 public:
     // counting: no core writer, only the chunks that take a planned length are counted.
@@ -217,6 +277,7 @@ private:
     bool light_item(const Light &l, uint16_t id, bool stored, Done &done);
     void camera(const Camera &c);
     void keyframer();
+    void node_and_parts(const KeyframerNode &n);
     void node(const KeyframerNode &n);
     void track(const Track &t);
 
@@ -233,6 +294,10 @@ private:
     };
     std::vector<ObjectRef> objects_;
     size_t next_object_ = 0, next_material_ = 0, next_node_ = 0;
+    // Split meshes' names and their parts' names, found at the first object node.
+    bool parts_known_ = false;
+    std::vector<std::pair<std::string, std::vector<std::string>>> parts_;
+    int32_t next_id_ = 0;
 };
 
 void Emitter::chunk(const Chunk &k)
@@ -707,7 +772,7 @@ void Emitter::objects_in_order()
     switch (r.kind) {
     case 0: {
         const Mesh &m = s_.meshes[r.index];
-        if (m.vertex_count() > 0xFFFF || m.face_count() > 0xFFFF || !m.wide_corners.empty())
+        if (is_split(m))
             big_mesh(m);
         else
             object(m.name, m.hidden, m.object, m.stored.object, LIB3DSC_CHUNK_N_TRI_OBJECT, [&] { mesh(m); });
@@ -943,40 +1008,14 @@ void Emitter::faces(const Mesh &m)
 // Over 65535 vertices or faces: the core's splitter, in the canonical form.
 void Emitter::big_mesh(const Mesh &m)
 {
-    std::vector<uint32_t> corners;
-    std::vector<uint16_t> flags, mats;
-    const bool wide = m.wide_corners.size() == m.faces.size() * 3;
-    for (const Face &f : m.faces) {
-        if (!wide)
-            corners.insert(corners.end(), {f.a, f.b, f.c});
-        flags.push_back(f.flags);
-    }
-    const std::vector<uint32_t> &faces = wide ? m.wide_corners : corners;
-    std::vector<const char *> names;
-    for (const Material &mat : s_.materials)
-        names.push_back(mat.name.c_str());
-    for (int32_t g : m.face_material)
-        mats.push_back(g < 0 ? uint16_t(LIB3DSC_NO_MATERIAL) : uint16_t(g));
-    lib3dsc_mesh in{};
-    in.name = m.name.c_str();
-    in.vertex_count = uint32_t(m.vertex_count());
-    in.vertices = m.points.data();
-    in.uvs = m.uvs.size() == m.points.size() / 3 * 2 && !m.uvs.empty() ? m.uvs.data() : nullptr;
-    in.face_count = uint32_t(m.face_count());
-    in.faces = faces.data();
-    in.face_flags = flags.data();
-    in.smoothing = m.has_smoothing ? m.smoothing.data() : nullptr;
-    in.face_materials = mats.data();
-    in.material_names = names.data();
-    in.material_count = uint32_t(names.size());
-    in.matrix = m.has_matrix ? m.matrix.data() : nullptr;
+    CoreMesh c;
+    core_mesh(m, s_.materials, c);
     // every part's NAMED_OBJECT, N_TRI_OBJECT, arrays and face lists take planned lengths
-    const size_t parts = (std::max(in.vertex_count, in.face_count) / 0xFFFF + 2) * 2;
-    planned_ += uint32_t(parts * (6 + names.size()) + 8);
+    const size_t parts = (std::max(c.in.vertex_count, c.in.face_count) / 0xFFFF + 2) * 2;
+    planned_ += uint32_t(parts * (6 + c.names.size()) + 8);
     if (!w_)
         return;
-    std::vector<uint32_t> scratch((lib3dsc_mesh_scratch_size(&in) + 3) / 4 + 1);
-    check(lib3dsc_write_mesh(w_, &in, scratch.data(), scratch.size() * 4));
+    check(lib3dsc_write_mesh(w_, &c.in, c.scratch.data(), c.scratch.size() * 4));
 }
 
 void Emitter::light(const Light &l)
@@ -1115,13 +1154,44 @@ void Emitter::keyframer()
             if (!in_range(c, LIB3DSC_CHUNK_AMBIENT_NODE_TAG, LIB3DSC_CHUNK_SPOTLIGHT_NODE_TAG) ||
                 next_node_ == kf.nodes.size())
                 return false;
-            node(kf.nodes[next_node_++]);
+            node_and_parts(kf.nodes[next_node_++]);
             return true;
         }
     };
     walk(kf.stored, {LIB3DSC_CHUNK_KFHDR, LIB3DSC_CHUNK_KFSEG, LIB3DSC_CHUNK_KFCURTIME, LIB3DSC_CHUNK_OBJECT_NODE_TAG},
          item);
     end();
+}
+
+// An object node naming a mesh written as parts names the first; each
+// other part gets a copy of the node (its tracks, pivot and parent, a new
+// id), so the keyframer moves every part as it moved the mesh.
+void Emitter::node_and_parts(const KeyframerNode &n)
+{
+    if (n.chunk_id != LIB3DSC_CHUNK_OBJECT_NODE_TAG) {
+        node(n);
+        return;
+    }
+    if (!parts_known_) {
+        parts_known_ = true;
+        for (const Mesh &m : s_.meshes)
+            if (is_split(m))
+                parts_.emplace_back(m.name, written_names(m, s_.materials));
+        for (const KeyframerNode &k : s_.keyframer.nodes)
+            next_id_ = std::max(next_id_, k.id + 1);
+    }
+    const auto of = std::find_if(parts_.begin(), parts_.end(), [&](const auto &p) { return p.first == n.name; });
+    if (of == parts_.end()) {
+        node(n);
+        return;
+    }
+    KeyframerNode part = n;
+    for (size_t k = 0; k < of->second.size(); ++k) {
+        part.name = of->second[k];
+        if (k > 0)
+            part.id = n.id < 0 || next_id_ > 0xFFFF ? -1 : next_id_++;
+        node(part);
+    }
 }
 
 void Emitter::node(const KeyframerNode &n)

@@ -12,6 +12,10 @@
 // through its keys), nor does any node outside the edited node's subtree at
 // any frame.
 //
+// And a built scene whose animated mesh has more than 65535 vertices: it is
+// written as parts, and each part is drawn where the whole mesh was, at every
+// frame (each part gets a copy of the mesh's node).
+//
 //     test_write_frames DATA_DIR
 #include <lib3dsc/placement.hpp>
 #include <lib3dsc/write.hpp>
@@ -20,6 +24,7 @@
 #include <cmath>
 #include <set>
 
+#include "built_scene.hpp"
 #include "test_support.hpp"
 
 using namespace lib3dsc;
@@ -230,6 +235,72 @@ bool edited_key(const Scene &read, const std::string &file, size_t &frames)
     return true;
 }
 
+// The built scene's Box replaced by a 300 x 300 grid (90,000 vertices, in
+// 32-bit corners), its node animated as before.
+void split_mesh_moves()
+{
+    Scene s = t3::built_scene();
+    Mesh &grid = s.meshes[0];
+    const uint32_t n = 300;
+    grid.points.clear();
+    grid.uvs.clear();
+    grid.faces.clear();
+    grid.wide_corners.clear();
+    for (uint32_t y = 0; y < n; ++y)
+        for (uint32_t x = 0; x < n; ++x)
+            grid.points.insert(grid.points.end(), {float(x), float(y), float((x * y) % 7)});
+    for (uint32_t y = 0; y + 1 < n; ++y)
+        for (uint32_t x = 0; x + 1 < n; ++x) {
+            const uint32_t i = y * n + x;
+            grid.wide_corners.insert(grid.wide_corners.end(), {i, i + 1, i + n + 1, i, i + n + 1, i + n});
+            grid.faces.push_back(Face{0, 0, 0, 7});
+            grid.faces.push_back(Face{0, 0, 0, 7});
+        }
+    grid.smoothing.assign(grid.faces.size(), 1);
+    grid.face_material.assign(grid.faces.size(), 0);
+    Scene back;
+    if (!written_and_read(s, back, "a 90,000-vertex animated mesh"))
+        return;
+    size_t parts = 0, part_nodes = 0, vertices = 0;
+    for (const Mesh &m : back.meshes)
+        if (m.name.rfind("Box.", 0) == 0)
+            ++parts, vertices += m.vertex_count();
+    for (const KeyframerNode &k : back.keyframer.nodes)
+        part_nodes += k.name.rfind("Box.", 0) == 0;
+    t3::check(parts >= 2 && part_nodes == parts, "every part of the split mesh has its node: " +
+                                                     std::to_string(parts) + " parts, " +
+                                                     std::to_string(part_nodes) + " nodes");
+    t3::check(vertices >= n * n, "the parts keep every vertex");
+    Placer before(s), after(back);
+    size_t frames = 0, moved = 0;
+    Mat4 first{};
+    for (double t : frames_of(before)) {
+        const Placement a = before.place([&] { PlaceOptions o; o.frame = t; return o; }());
+        const Placement b = after.place([&] { PlaceOptions o; o.frame = t; return o; }());
+        const auto whole = std::find_if(a.drawn.begin(), a.drawn.end(), [](const DrawnInstance &d) { return d.mesh == 0; });
+        if (!t3::check(whole != a.drawn.end(), "the grid is drawn before writing"))
+            return;
+        size_t same = 0;
+        for (const DrawnInstance &d : b.drawn) {
+            if (back.meshes[d.mesh].name.rfind("Box.", 0) != 0)
+                continue;
+            double err = 0;
+            for (size_t k = 0; k < 16; ++k)
+                err = std::max(err, std::fabs(d.transform[k] - whole->transform[k]));
+            same += err <= 1e-6 * n && d.hidden == whole->hidden;
+        }
+        t3::check(same == parts, "frame " + std::to_string(t) + ": every part drawn where the grid was (" +
+                                     std::to_string(same) + " of " + std::to_string(parts) + ")");
+        if (frames++ == 0)
+            first = whole->transform;
+        else
+            moved += whole->transform != first;
+    }
+    t3::check(moved > 0, "the grid's node moves it");
+    std::printf("a 90,000-vertex animated mesh: %zu parts, each drawn where the mesh was at %zu frames\n", parts,
+                frames);
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -263,5 +334,6 @@ int main(int argc, char **argv)
                 edited);
     t3::check(files >= 20, "the data files with a keyframer");
     t3::check(edited >= 3, "files with a position key edited");
+    split_mesh_moves();
     return tk_finish("test_write_frames");
 }

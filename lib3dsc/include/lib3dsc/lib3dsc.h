@@ -746,6 +746,17 @@ LIB3DSC_API size_t lib3dsc_mesh_scratch_size(const lib3dsc_mesh *m);
 LIB3DSC_API lib3dsc_status lib3dsc_write_mesh(lib3dsc_writer *w, const lib3dsc_mesh *m,
                                               void *scratch, size_t scratch_size);
 
+/* How many named objects lib3dsc_write_mesh writes for m: 1 when it fits,
+ * else its parts ("name.1" ... "name.N"); 0 for a mesh it would refuse.
+ * The same split, nothing written, in the same scratch: a scene writer
+ * learns the part names before it writes what refers to them (the
+ * keyframer nodes that animate the mesh). */
+LIB3DSC_API uint32_t lib3dsc_mesh_part_count(const lib3dsc_mesh *m, void *scratch, size_t scratch_size);
+/* Part k's name (k from 1) as lib3dsc_write_mesh writes it: "name.k", name
+ * cut so that it fits LIB3DSC_WRITER_STRING_MAX bytes.  out: that many
+ * bytes and one for the NUL. */
+LIB3DSC_API void lib3dsc_mesh_part_name(char *out, const char *name, uint32_t k);
+
 /* ======================================================================
  * The summary: what a file holds, in counts (`3dsc info`)
  *

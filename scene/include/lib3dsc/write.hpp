@@ -39,7 +39,10 @@
 // use), each list's faces in rising order.  A mesh of more than 65535
 // vertices or faces is written as parts by lib3dsc_write_mesh (named
 // "name.1", "name.2", ...; every vertex, UV seam, smoothing group and
-// material kept), in the canonical form.  Placeholder materials (defined
+// material kept), in the canonical form; each object node naming it is
+// written once per part (its tracks, pivot and parent; the first keeps its
+// id, the others take new ones), so the keyframer moves every part as it
+// moved the mesh.  Placeholder materials (defined
 // false) are not written.
 //
 // Lengths.  The core's writer states each chunk's length before its
