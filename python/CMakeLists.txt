@@ -41,6 +41,17 @@ else()
       COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/tests")
     set_tests_properties(python:pytest PROPERTIES ENVIRONMENT
       "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;LIB3DSC_DATA=${PROJECT_SOURCE_DIR}/data;LIB3DSC_TOOL=$<TARGET_FILE:3dsc>;LIB3DSC_DIGEST=$<TARGET_FILE:python_scene_digest>")
+    # what lib3ds 1.3 and assimp read of files lib3dsc.write wrote (tests/peers' probes)
+    if(LIB3DSC_HAVE_PEERS)
+      add_test(NAME python:write_peers
+        COMMAND "${Python_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/tests/write_peers.py" "${PROJECT_SOURCE_DIR}/data"
+                $<TARGET_FILE:probe_lib3ds> $<TARGET_FILE:probe_assimp> "${CMAKE_CURRENT_BINARY_DIR}/write_peers")
+      set_tests_properties(python:write_peers PROPERTIES LABELS peer
+        ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+      lib3dsc_python_tests(python:write_peers)
+    else()
+      lib3dsc_peer_missing(python:write_peers "${LIB3DSC_PEERS_WHAT}")
+    endif()
     if(LIB3DSC_BUILD_VTK)
       # Debian's python3 (vtkmodules; its numpy) with both build trees, in both orders.
       set(vtk_tree "${CMAKE_BINARY_DIR}/${lib3dsc_python_dest}")
