@@ -781,6 +781,14 @@ static void test_split(void)
     CHECK_EQ_INT(s.parts_ok, s.objects);
     CHECK_EQ_STR(s.names[0], "terrain.1");
     CHECK_EQ_STR(s.names[3], "terrain.4");
+    /* the count and names a scene writer asks for before writing: the split's */
+    CHECK_EQ_INT(lib3dsc_mesh_part_count(&m, scratch, lib3dsc_mesh_scratch_size(&m)), s.objects);
+    CHECK_EQ_INT(lib3dsc_mesh_part_count(&m, scratch, 16), 0);
+    {
+        char name[LIB3DSC_WRITER_STRING_MAX + 1];
+        lib3dsc_mesh_part_name(name, m.name, 3);
+        CHECK_EQ_STR(name, s.names[2]);
+    }
     CHECK_EQ_INT(s.total_faces, nf);
     CHECK(s.total_vertices >= nv && s.total_vertices < nv + 8 * GRID);
     /* the union, face by face in order: corner positions, UVs, groups, materials */
