@@ -354,8 +354,11 @@ def check_reimport(path, stored, written, info, parts, frames, snapshot, want, v
     worst = reimport(path, stored, written, info, parts, frames, want, views)
     print(f"re-imported: worst {worst:.3g} of the diagonal", flush=True)
     got = materials_of()
+    # the file's material names are the writer's (names.hpp: 16 bytes, "~2" where taken)
+    as_written = {w.name: s.name for w, s in zip(written.materials, stored.materials)}
+    check(all(len(s.name.encode()) <= 16 for s in stored.materials), "material names within 16 bytes")
     for name, w in snapshot.items():
-        g = got.get(name)
+        g = got.get(as_written.get(name, name))
         if not check(g is not None, f"no re-imported material {name} in {sorted(got)}"):
             continue
         for k, v in w.items():

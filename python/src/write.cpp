@@ -5,8 +5,8 @@
 // starts from that item of the read's _NativeScene (its stored forms, raw
 // chunks and the fields Python does not expose) and takes the exposed
 // fields from Python; items without one are built from nothing.  New and
-// renamed objects get their names by names.hpp (ObjectNames), and the
-// keyframer nodes, morph keys and excludes that named a renamed object
+// renamed objects and materials get their names by names.hpp (ObjectNames);
+// the keyframer nodes, morph keys and excludes that named a renamed object
 // follow it (rename_object).
 #include <algorithm>
 #include <cmath>
@@ -181,6 +181,22 @@ void name_objects(lib3dsc::Scene &out, const std::vector<std::string> &mesh_read
     relink(out, links);
 }
 
+// Materials: the same rule in a name space of their own, at
+// material_name_max; names read and kept stay as they are.  Faces name
+// materials by index, so nothing needs relinking.
+void name_materials(lib3dsc::Scene &out, const std::vector<std::string> &read)
+{
+    lib3dsc::ObjectNames names;
+    for (size_t i = 0; i < out.materials.size(); ++i)
+        if (!read[i].empty() && out.materials[i].name == read[i])
+            names.take(read[i], read[i].size() + 1);
+    for (size_t i = 0; i < out.materials.size(); ++i) {
+        lib3dsc::Material &m = out.materials[i];
+        if (read[i].empty() || m.name != read[i])
+            m.name = names.take(m.name, lib3dsc::material_name_max);
+    }
+}
+
 // The read's name of each item with an origin (empty for new ones).
 template <class T>
 std::vector<std::string> read_names(nb::list items, const std::vector<T> *native)
@@ -224,6 +240,7 @@ lib3dsc::Scene build(NativeScene *native, nb::dict d)
             material_at[size_t(o)] = int32_t(out.materials.size());
         out.materials.push_back(material_of(h, in ? &in->materials : nullptr));
     }
+    name_materials(out, read_names(mats, in ? &in->materials : nullptr));
 
     // stored meshes written whole (a keyframer-placed read), then the Python ones
     std::vector<std::string> mesh_read;

@@ -97,8 +97,20 @@ def test_bad_arrays_raise_error():
         lib3dsc.write(io.BytesIO(), points=pts, faces=[[0, 1, 2]], face_material=[1], material_names=["a"])
     assert e.value.code < 0
     with pytest.raises(lib3dsc.Error) as e:   # the core's writer refuses a string over LIB3DSC_WRITER_STRING_MAX
-        lib3dsc.write(io.BytesIO(), points=pts, faces=[[0, 1, 2]], face_material=[0], material_names=["m" * 400])
-    assert e.value.code < 0 and e.value.chunk_path[:2] == (0x4D4D, 0x3D3D)
+        lib3dsc.write(io.BytesIO(), lib3dsc.Scene(materials=[lib3dsc.Material(
+            name="m", maps=[lib3dsc.Map(kind="texture1", file_name="m" * 400)])]))
+    assert e.value.code < 0 and e.value.chunk_path[:4] == (0x4D4D, 0x3D3D, 0xAFFF, 0xA200)
+
+
+def test_material_names_follow_the_scene_layer():
+    """New material names as names.hpp says: 16 bytes (material_name_max), "~2" where taken."""
+    pts = np.zeros((3, 3), np.float32)
+    buf = io.BytesIO()
+    lib3dsc.write(buf, points=pts, faces=[[0, 1, 2]], face_material=[1],
+                  material_names=["BrickMaterialWithALongName", "BrickMaterialWithAShortName"])
+    back = lib3dsc.read(buf.getvalue(), strict=True)
+    assert [m.name for m in back.materials] == ["BrickMaterialWit", "BrickMaterialW~2"]
+    assert back.meshes[0].face_material.tolist() == [1]
 
 
 def test_names_follow_the_scene_layer():
