@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // write_scene keeps the animation: every data file with a keyframer is read,
 // written and read back, and drawn (placement.hpp) at every integer frame of
-// its segment (200 of a longer one, spread evenly, start and end included),
+// its segment (under valgrind 200 of a longer one, spread evenly),
 // both ways: the same drawn instances (node, mesh, morph source, hidden,
 // mirrored, instance name) and every drawn point within 1e-6 of the drawn
 // scene's diagonal.  Then one key edited (a position key in the middle
@@ -23,6 +23,11 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#if defined(__has_include)
+#if __has_include(<valgrind/valgrind.h>)
+#include <valgrind/valgrind.h>
+#endif
+#endif
 
 #include "built_scene.hpp"
 #include "test_support.hpp"
@@ -106,24 +111,35 @@ bool written_and_read(const Scene &in, Scene &out, const std::string &what)
     return t3::check(r.ok, what + ": the written file reads: " + r.message);
 }
 
-// The frames drawn: the segment's integer frames (frame 0 without a segment);
-// of a segment longer than max_frames, that many spread evenly over it, its
-// start and end included (valgrind runs this test: every frame of the longest
-// files, 2151 of them, would cost it a minute).
-constexpr size_t max_frames = 200;
+// The frames drawn: the segment's integer frames, every one (frame 0
+// without a segment).  Under valgrind (the memcheck step runs this test)
+// a segment longer than 200 frames gives 200 spread evenly over it, its
+// start and end included: every frame of the longest files, 2151 of them,
+// would cost it a minute there; the native run is the oracle.
+size_t max_frames()
+{
+#if defined(__has_include)
+#if __has_include(<valgrind/valgrind.h>)
+    if (RUNNING_ON_VALGRIND)
+        return 200;
+#endif
+#endif
+    return size_t(-1);
+}
 
 std::vector<double> frames_of(const Placer &p)
 {
     const FrameRange r = p.frames();
     const size_t all = r.end >= r.start ? size_t(r.end - r.start) + 1 : 0;
+    const size_t cap = max_frames();
     std::vector<double> f;
-    if (all <= max_frames) {
+    if (all <= cap) {
         for (double t = r.start; t <= r.end; t += 1)
             f.push_back(t);
         return f;
     }
-    for (size_t i = 0; i < max_frames; ++i)
-        f.push_back(r.start + std::floor(double(i) * double(all - 1) / double(max_frames - 1)));
+    for (size_t i = 0; i < cap; ++i)
+        f.push_back(r.start + std::floor(double(i) * double(all - 1) / double(cap - 1)));
     return f;
 }
 
