@@ -1174,8 +1174,11 @@ void Emitter::node_and_parts(const KeyframerNode &n)
     }
     if (!parts_known_) {
         parts_known_ = true;
+        // only the split meshes a node names: each costs a walk of the split
         for (const Mesh &m : s_.meshes)
-            if (is_split(m))
+            if (is_split(m) && std::any_of(s_.keyframer.nodes.begin(), s_.keyframer.nodes.end(), [&](const auto &k) {
+                    return k.chunk_id == LIB3DSC_CHUNK_OBJECT_NODE_TAG && k.name == m.name;
+                }))
                 parts_.emplace_back(m.name, written_names(m, s_.materials));
         for (const KeyframerNode &k : s_.keyframer.nodes)
             next_id_ = std::max(next_id_, k.id + 1);
