@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages a build needs, if any is missing.
-# Usage: scripts/deps.sh GROUP...   (groups: core, test, python, bench, gltf, openmesh, paraview, vtk, meshlab, blender, hardening, fresh)
+# Usage: scripts/deps.sh GROUP...   (groups: core, test, import, python, bench, gltf, openmesh, paraview, vtk, meshlab, blender, hardening, fresh)
 set -euo pipefail
 
 pkgs=()
@@ -9,6 +9,8 @@ for group in "$@"; do
     core)  pkgs+=(build-essential cmake ninja-build python3) ;;
     # libclang-rt-14-dev: clang's sanitizer and libFuzzer runtimes, only a Recommends (of libclang-common-14-dev)
     test)  pkgs+=(build-essential cmake ninja-build python3 pkg-config clang libclang-rt-14-dev llvm binutils) ;;
+    # the glTF and OBJ readers `3dsc convert IN OUT.3ds` imports with (gltf/, obj/: built with the scene layer)
+    import) pkgs+=(libtinygltf-dev libtinyobjloader-dev) ;;
     # the Python package's venv (from Debian's python3) and its headers; pip fills the venv
     # git: python:pip-install copies the tracked files, as a clean clone has them
     python) pkgs+=(python3 python3-venv python3-dev git) ;;

@@ -5,6 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
 scripts/deps.sh test bench
+scripts/deps.sh import     # libtinygltf-dev, libtinyobjloader-dev: the glTF and OBJ importers (every scene-layer build)
 scripts/deps.sh openmesh   # the OpenMesh IO module, main build only
 scripts/deps.sh vtk        # vtk3DSReader and 3dsc convert, main build only
 scripts/deps.sh paraview   # the ParaView plugin and its pvbatch/MPI/Xvfb tests, main build only
