@@ -22,7 +22,7 @@ cp gltf/tests/package.json gltf/tests/package-lock.json build/npm/
 # The scripted tests run here directly import the shared check tally.
 export PYTHONPATH="$PWD/tests/support${PYTHONPATH:+:$PYTHONPATH}"
 
-step() { printf '\n==== %s\n' "$*"; }
+step() { printf '\n==== %s (%s, %d s in)\n' "$*" "$(date +%T)" "$SECONDS"; }
 ctest_summaries=()
 # run_ctest NAME DIR CTEST-ARGS...: ctest in DIR; its summary line is repeated at the end.
 # A run that selects no test fails (--no-tests=error): a filter that matches nothing tests nothing.
@@ -72,6 +72,14 @@ wrap() { local out=$1; shift; printf '#!/bin/sh\nexec %s "$@"\n' "$*" >"$out"; c
 #    writer round trip), from the seeds, the merged corpus of the long runs
 #    and the regression files; any invariant broken or memory error fails.
 step "fuzz smoke: reader and writer targets, a fixed seed and run count each"
+# wait_smokes PID:LOG...: each run's statistics (its whole log if it failed); fails if one did.
+wait_smokes() {
+  local entry failed=0
+  for entry in "$@"; do
+    if wait "${entry%%:*}"; then grep -E '^(stat::|Done )' "${entry#*:}"; else cat "${entry#*:}"; failed=1; fi
+  done
+  return $failed
+}
 if command -v clang >/dev/null; then
   CC=clang cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIB3DSC_BUILD_FUZZ=ON \
     -DLIB3DSC_BUILD_TOOLS=OFF -DCMAKE_C_FLAGS="$san -g" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
@@ -87,14 +95,24 @@ if command -v clang >/dev/null; then
     -DLIB3DSC_PROFILE=geometry -DLIB3DSC_BUILD_TOOLS=OFF -DCMAKE_C_FLAGS="$san -g" \
     -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
   cmake --build build/fuzz-geometry -j "$jobs" --target fuzz_reader fuzz_writer
-  for run in "fuzz 750000 fuzz_reader" "fuzz 500000 fuzz_writer" "fuzz-geometry 200000 fuzz_reader" \
-             "fuzz-geometry 120000 fuzz_writer"; do
-    read -r dir runs target <<<"$run"
+  # smoke DIR RUNS TARGET: one run, its output in build/DIR/smoke-TARGET.log.
+  smoke() {
+    local dir=$1 runs=$2 target=$3
     rm -rf "build/$dir/smoke-$target" && mkdir -p "build/$dir/smoke-$target/corpus"
     setarch "$(uname -m)" -R build/$dir/tests/fuzz/$target -seed=1 -runs="$runs" -reload=0 -max_len=8192 -dict=tests/fuzz/3ds.dict \
       -print_final_stats=1 -artifact_prefix="build/$dir/smoke-$target/" "build/$dir/smoke-$target/corpus" \
-      tests/fuzz/corpus build/$dir/tests/fuzz/merged tests/fuzz/regressions
+      tests/fuzz/corpus build/$dir/tests/fuzz/merged tests/fuzz/regressions >"build/$dir/smoke-$target.log" 2>&1
+  }
+  # The runs are single-threaded and each is fixed by its seed and count, so
+  # they run side by side, one per core, and still fuzz the same inputs.
+  pids=()
+  for run in "fuzz 750000 fuzz_reader" "fuzz 500000 fuzz_writer" "fuzz-geometry 200000 fuzz_reader" \
+             "fuzz-geometry 120000 fuzz_writer"; do
+    read -r dir runs target <<<"$run"
+    smoke "$dir" "$runs" "$target" & pids+=("$!:build/$dir/smoke-$target.log")
+    if [ ${#pids[@]} -ge "$jobs" ]; then wait_smokes "${pids[@]}"; pids=(); fi
   done
+  wait_smokes "${pids[@]}"
 else
   echo "clang not found: no fuzz smoke"
 fi

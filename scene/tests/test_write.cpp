@@ -13,6 +13,8 @@
 
 namespace {
 
+int files_tried = 0;   // round_trip's files, those under valgrind's size limit
+
 std::vector<uint8_t> file_bytes(const std::string &path)
 {
     std::ifstream in(path, std::ios::binary);
@@ -35,6 +37,11 @@ void round_trip(const std::string &data_dir, const std::string &file, int &same_
 {
     const std::string path = data_dir + "/" + file;
     const std::vector<uint8_t> input = file_bytes(path);
+    // under valgrind only the files below 64 KiB (the native run takes every
+    // one): the large ones would cost it two minutes there
+    if (t3::under_valgrind() && input.size() > 65536)
+        return;
+    ++files_tried;
     lib3dsc::Scene first;
     if (!t3::check(bool(lib3dsc::read_buffer(input.data(), input.size(), first)), file + ": reads"))
         return;
@@ -130,11 +137,12 @@ int main(int argc, char **argv)
         round_trip(data, row.file(), same_scene, same_bytes, strict_files);
     }
     t3::check(files >= 40, "data/expected.jsonl lists the data files");
+    t3::check(files_tried == files || (t3::under_valgrind() && files_tried >= 25), "the round trip took the files");
     std::vector<std::string> paths;
     for (const t3::Expected &row : t3::read_expected(data))
         if (row.file().rfind("invalid/", 0) != 0)
             paths.push_back(data + "/" + row.file());
-    mutated(paths, 10);
+    mutated(paths, t3::under_valgrind() ? 2 : 10);   // a fifth of the rounds under valgrind
     // what the scene round-trip fuzz runs found (scene/tests/write_regressions): the same model back,
     // and the scene read back writes the same bytes again
     for (const char *name : {"project-version-misplaced.prj", "holder-value-dropped.3ds", "map-amount-dropped.3ds"}) {
@@ -148,7 +156,7 @@ int main(int argc, char **argv)
         t3::check(ok && lib3dsc::write_buffer(second, again).ok && again == out,
                   path + ": read back, writes the same bytes again");
     }
-    std::printf("round trip: %d files, %d the same scene; %d strict-valid, %d byte-identical\n", files, same_scene,
+    std::printf("round trip: %d files (%d taken), %d the same scene; %d strict-valid, %d byte-identical\n", files, files_tried, same_scene,
                 strict_files, same_bytes);
     return tk_finish("test_write");
 }

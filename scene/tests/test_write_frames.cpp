@@ -23,11 +23,6 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
-#if defined(__has_include)
-#if __has_include(<valgrind/valgrind.h>)
-#include <valgrind/valgrind.h>
-#endif
-#endif
 
 #include "built_scene.hpp"
 #include "test_support.hpp"
@@ -118,13 +113,7 @@ bool written_and_read(const Scene &in, Scene &out, const std::string &what)
 // would cost it a minute there; the native run is the oracle.
 size_t max_frames()
 {
-#if defined(__has_include)
-#if __has_include(<valgrind/valgrind.h>)
-    if (RUNNING_ON_VALGRIND)
-        return 200;
-#endif
-#endif
-    return size_t(-1);
+    return t3::under_valgrind() ? 200 : size_t(-1);
 }
 
 std::vector<double> frames_of(const Placer &p)

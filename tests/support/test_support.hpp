@@ -15,9 +15,28 @@
 #include <string>
 #include <vector>
 
+#if defined(__has_include)
+#if __has_include(<valgrind/valgrind.h>)
+#include <valgrind/valgrind.h>
+#define T3_HAVE_VALGRIND_H 1
+#endif
+#endif
+
 #include "testkit.h"
 
 namespace t3 {
+
+// Whether the test runs under valgrind (scripts/test.sh's memcheck step):
+// there a test may do a smaller share of its work, the native run being
+// the full one.
+inline bool under_valgrind()
+{
+#ifdef T3_HAVE_VALGRIND_H
+    return RUNNING_ON_VALGRIND != 0;
+#else
+    return false;
+#endif
+}
 
 // Counts like the testkit's CHECK, with a message built at run time.
 inline bool check(bool ok, const std::string &what)
