@@ -25,9 +25,25 @@ list(FILTER LIB3DSC_GOOD_DATA EXCLUDE REGEX "^invalid/")
 set(LIB3DSC_BAD_DATA ${LIB3DSC_ALL_DATA})
 list(FILTER LIB3DSC_BAD_DATA INCLUDE REGEX "^invalid/")
 
+# The files the feed and partial-parse tests take: every one, except in a
+# cross build (s390x, run under qemu-user at some 50x the native time), where
+# they take the files up to 300 KB.  Byte order is what that build checks and
+# every file below the line exercises it; the four above it are parsed whole
+# there too (scripts/test.sh compares 3dsc info and dump on every data file),
+# and fed and started inside by every native build.
+set(LIB3DSC_FEED_DATA ${LIB3DSC_ALL_DATA})
+if(CMAKE_CROSSCOMPILING)
+  foreach(f ${LIB3DSC_ALL_DATA})
+    file(SIZE ${LIB3DSC_DATA}/${f} size)
+    if(size GREATER 300000)
+      list(REMOVE_ITEM LIB3DSC_FEED_DATA ${f})
+    endif()
+  endforeach()
+endif()
+
 # Feed-size and suspend equivalence, one test per file.
 lib3dsc_core_test(test_feed)
-foreach(f ${LIB3DSC_ALL_DATA})
+foreach(f ${LIB3DSC_FEED_DATA})
   add_test(NAME feed:${f} COMMAND test_feed ${LIB3DSC_DATA}/${f})
 endforeach()
 
@@ -36,7 +52,9 @@ endforeach()
 lib3dsc_core_test(test_partial)
 set(LIB3DSC_ALL_PATHS ${LIB3DSC_ALL_DATA})
 list(TRANSFORM LIB3DSC_ALL_PATHS PREPEND ${LIB3DSC_DATA}/)
-add_test(NAME core:test_partial COMMAND test_partial ${LIB3DSC_ALL_PATHS})
+set(LIB3DSC_FEED_PATHS ${LIB3DSC_FEED_DATA})
+list(TRANSFORM LIB3DSC_FEED_PATHS PREPEND ${LIB3DSC_DATA}/)
+add_test(NAME core:test_partial COMMAND test_partial ${LIB3DSC_FEED_PATHS})
 
 # The writer: refusals, the splitter, and a byte-exact round trip of every
 # well-formed file under each length strategy.
