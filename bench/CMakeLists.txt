@@ -36,6 +36,9 @@ target_link_libraries(bench_lib3ds PRIVATE lib3dsc::peer_lib3ds)
 
 lib3dsc_bench_exe(bench_assimp)
 target_link_libraries(bench_assimp PRIVATE lib3dsc::peer_assimp)
+# the glTF import bench's peer: assimp's 3DS exporter (bench/gltf_import.sh)
+lib3dsc_bench_exe(bench_assimp_export)
+target_link_libraries(bench_assimp_export PRIVATE lib3dsc::peer_assimp)
 
 # OpenMesh reading the same geometry as .3ds (lib3dsc's module), binary PLY
 # and OM (OpenMesh's readers), when the module is built.
