@@ -1,0 +1,80 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The two independent evaluations of the Blender-written glTF files agree:
+Blender's own (NAME.blender.json, written in the session that exported the
+file) and three.js's (gltf_frames.mjs on NAME.glb and on NAME.gltf). Per mesh
+and frame, within 1e-5 of the diagonal; the triangle counts equal; cameras'
+and lights' positions and directions equal. Where Blender's glTF export does
+not hold what Blender draws (APPROXIMATE), the check is that they differ, so a
+change in the exporter is noticed.
+
+    check_oracles.py --dir DIR [--dir DIR2] --node NODE --script gltf_frames.mjs
+                     [--node-modules DIR] [--only NAME,...]"""
+import argparse
+import glob
+import os
+import sys
+import time
+
+import frames
+from checking import Checks
+
+# Scenes whose non-sampled export cannot reproduce Blender's curves: the
+# relative distance Blender -> glTF is expected above the tolerance.
+APPROXIMATE = {
+    "animation_approx": "auto-clamped Bezier handles (not a third of the way in time) and a Bezier Euler "
+                        "rotation: the exporter writes CUBICSPLINE tangents from the handles' slopes and "
+                        "quaternion keys, which glTF interpolates differently",
+}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--dir", action="append", required=True)
+    ap.add_argument("--node", required=True)
+    ap.add_argument("--script", required=True)
+    ap.add_argument("--node-modules")
+    ap.add_argument("--only")
+    args = ap.parse_args()
+    check = Checks()
+    oracles = sorted(p for d in args.dir for p in glob.glob(os.path.join(d, "*.blender.json")))
+    if args.only:
+        oracles = [p for p in oracles if os.path.basename(p)[:-len(".blender.json")] in args.only.split(",")]
+    check.require(bool(oracles), "Blender oracles found", " ".join(args.dir))
+    for path in oracles:
+        name = os.path.basename(path)[:-len(".blender.json")]
+        blender = frames.load(path)
+        for ext in (".glb", ".gltf"):
+            start = time.time()
+            tag = name + ext
+            three = frames.run_three(args.node, args.script, os.path.join(os.path.dirname(path), name + ext),
+                                     args.node_modules)
+            check(three["frames"] == blender["frames"], tag + ": the same frames",
+                  "%s vs %s" % (three["frames"][-1:], blender["frames"][-1:]))
+            check(sorted(three["meshes"]) == sorted(blender["meshes"]), tag + ": the same meshes",
+                  "%s vs %s" % (sorted(three["meshes"]), sorted(blender["meshes"])))
+            common = [m for m in blender["meshes"] if m in three["meshes"]]
+            tris = {m: (blender["meshes"][m]["triangles"], three["meshes"][m]["triangles"]) for m in common}
+            check(all(a == b for a, b in tris.values()), tag + ": triangle counts", str(tris))
+            if three["frames"] != blender["frames"]:
+                continue
+            worst, frame, mesh = frames.compare(three, blender, meshes=common)
+            pos, ang = frames.views_difference(blender, three)
+            if name in APPROXIMATE:
+                check(worst > frames.TOLERANCE, tag + ": Blender's curves differ from the glTF's (as documented)",
+                      "%.3g" % worst)
+            else:
+                check(worst <= frames.TOLERANCE, tag + ": Blender and three.js draw the same",
+                      "%.3g of the diagonal at frame %s, mesh %s" % (worst, frame, mesh))
+            check(sorted(three["views"]) == sorted(blender["views"]), tag + ": the same cameras and lights",
+                  "%s vs %s" % (sorted(three["views"]), sorted(blender["views"])))
+            check(pos <= frames.TOLERANCE and ang <= 1e-5, tag + ": cameras and lights placed alike",
+                  "position %.3g of the diagonal, direction %.3g rad" % (pos, ang))
+            print("%-24s frames %3d meshes %2d triangles %6d  worst %.2e of the diagonal (frame %s, %s)  "
+                  "views %.1e / %.1e rad  %.2f s" % (tag, len(blender["frames"]), len(common),
+                                                      sum(a for a, _ in tris.values()), worst, frame, mesh,
+                                                      pos, ang, time.time() - start), flush=True)
+    return check.finish("gltf:oracles")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

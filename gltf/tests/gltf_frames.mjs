@@ -1,0 +1,185 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The glTF's own evaluation by an independent reader (three.js's GLTFLoader and
+// AnimationMixer): every mesh's world-space vertex positions at each integer
+// frame k, glTF time k / fps, turned from glTF's Y up to 3DS's Z up
+// ((x, y, z) -> (x, -z, y)); cameras' and lights' world position and -Z
+// direction likewise. Prints one JSON object (the format of
+// blender/make_scenes.py's NAME.blender.json) on stdout.
+//
+//   node gltf_frames.mjs FILE.glb|FILE.gltf [--fps 30] [--frames A:B]
+//                        [--animation N|NAME] [--rest] [--node-modules DIR]
+//
+// --frames: default 0 to round(duration * fps) of the animation played (0
+// alone without one). --animation: the glTF animation played, default the
+// first. --rest: nodes animated, but skins and morph targets not applied (the
+// geometry as stored). Meshes are keyed by their glTF node's name (a node's
+// primitives together); images are not decoded (three.js needs a DOM for that).
+import fs from 'node:fs';
+import path from 'node:path';
+import { importThree } from './three_node.mjs';
+
+function usage(msg) {
+  process.stderr.write(`gltf_frames: ${msg}\nusage: node gltf_frames.mjs FILE [--fps N] [--frames A:B] [--animation N|NAME] [--rest]\n`);
+  process.exit(2);
+}
+
+const args = process.argv.slice(2);
+const opts = { fps: 30, frames: null, animation: null, rest: false, file: null };
+for (let i = 0; i < args.length; i++) {
+  const a = args[i];
+  if (a === '--fps') opts.fps = Number(args[++i]);
+  else if (a === '--frames') opts.frames = args[++i];
+  else if (a === '--animation') opts.animation = args[++i];
+  else if (a === '--rest') opts.rest = true;
+  else if (a === '--node-modules') opts.nodeModules = args[++i];
+  else if (a.startsWith('--')) usage(`unknown option ${a}`);
+  else if (opts.file === null) opts.file = a;
+  else usage('one FILE only');
+}
+if (opts.file === null) usage('FILE missing');
+if (!(opts.fps > 0)) usage('--fps must be positive');
+const { THREE, loader: GLTFLoader } = await importThree(opts.nodeModules, 'GLTFLoader');
+
+// .gltf: external buffers inlined as data URIs (node's fetch reads no files).
+function loadInput(file) {
+  const bytes = fs.readFileSync(file);
+  if (bytes.length >= 4 && bytes.toString('latin1', 0, 4) === 'glTF')
+    return bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.length);
+  const json = JSON.parse(bytes.toString('utf8'));
+  for (const buffer of json.buffers || []) {
+    if (buffer.uri && !buffer.uri.startsWith('data:')) {
+      const data = fs.readFileSync(path.join(path.dirname(file), decodeURIComponent(buffer.uri)));
+      buffer.uri = 'data:application/octet-stream;base64,' + data.toString('base64');
+    }
+  }
+  return JSON.stringify(json);
+}
+
+// Textures are not decoded: an empty Texture for each, so materials still load.
+class NoImages {
+  constructor(parser) { this.name = 'lib3dsc_no_images'; this.parser = parser; }
+  loadTexture() { return Promise.resolve(new THREE.Texture()); }
+}
+
+function parse(file) {
+  const loader = new GLTFLoader();
+  loader.register((parser) => new NoImages(parser));
+  return new Promise((resolve, reject) =>
+    loader.parse(loadInput(file), path.dirname(file) + '/', resolve, reject));
+}
+
+// The glTF node an object draws for: the nearest ancestor (or itself) that is
+// one of the parser's node objects (a mesh used by several nodes is cloned, and
+// the clones share one association record, so associations cannot tell them apart).
+let nodeIndex = new Map();
+function nodeName(gltf, object) {
+  for (let o = object; o; o = o.parent) {
+    if (nodeIndex.has(o)) {
+      const i = nodeIndex.get(o), name = gltf.parser.json.nodes[i].name;
+      return name !== undefined ? name : `node${i}`;
+    }
+  }
+  return object.name;
+}
+
+const round = (x) => Math.round(x * 1e7) / 1e7;
+const zUp = (v, out) => { out.push(round(v.x), round(-v.z), round(v.y)); };
+
+// The drawn positions of one three.js mesh, world space: morph targets
+// (relative, as glTF's) and the skin applied unless --rest.
+function meshPoints(mesh, out) {
+  const pos = mesh.geometry.attributes.position;
+  const morphs = mesh.geometry.morphAttributes.position;
+  const weights = mesh.morphTargetInfluences;
+  const v = new THREE.Vector3();
+  for (let i = 0; i < pos.count; i++) {
+    v.fromBufferAttribute(pos, i);
+    if (!opts.rest && morphs && weights) {
+      for (let m = 0; m < morphs.length; m++) {
+        if (weights[m] === 0) continue;
+        const d = morphs[m];
+        if (mesh.geometry.morphTargetsRelative)
+          v.set(v.x + weights[m] * d.getX(i), v.y + weights[m] * d.getY(i), v.z + weights[m] * d.getZ(i));
+        else
+          v.lerp(new THREE.Vector3().fromBufferAttribute(d, i), weights[m]);
+      }
+    }
+    if (!opts.rest && mesh.isSkinnedMesh) mesh.applyBoneTransform(i, v);
+    v.applyMatrix4(mesh.matrixWorld);
+    zUp(v, out);
+  }
+}
+
+function triangles(mesh) {
+  const g = mesh.geometry;
+  const n = g.index ? g.index.count : g.attributes.position.count;
+  return Math.floor(n / 3);
+}
+
+const gltf = await parse(opts.file).catch((e) => { process.stderr.write(`gltf_frames: ${e.message || e}\n`); process.exit(1); });
+const scene = gltf.scene;
+const nodeObjects = await Promise.all((gltf.parser.json.nodes || []).map((_, i) => gltf.parser.getDependency('node', i)));
+nodeIndex = new Map(nodeObjects.map((o, i) => [o, i]));
+const clips = gltf.animations;
+let clip = null;
+if (opts.animation !== null) {
+  const n = Number(opts.animation);
+  clip = Number.isInteger(n) && String(n) === opts.animation ? clips[n] : clips.find((c) => c.name === opts.animation);
+  if (!clip) { process.stderr.write(`gltf_frames: no animation ${opts.animation}\n`); process.exit(1); }
+} else if (clips.length) clip = clips[0];
+
+let first = 0, last = clip ? Math.round(clip.duration * opts.fps) : 0;
+if (opts.frames) {
+  const m = /^(-?\d+):(-?\d+)$/.exec(opts.frames);
+  if (!m) usage('--frames wants A:B');
+  first = Number(m[1]); last = Number(m[2]);
+}
+
+const mixer = new THREE.AnimationMixer(scene);
+if (clip) {
+  const action = mixer.clipAction(clip);
+  action.setLoop(THREE.LoopOnce, 1);
+  action.clampWhenFinished = true;
+  action.play();
+}
+
+const result = {
+  source: `three.js ${THREE.REVISION} GLTFLoader + AnimationMixer`,
+  fps: opts.fps, frames: [], animation: clip ? clip.name : null,
+  animations: clips.map((c) => c.name), rest: opts.rest, meshes: {}, views: {},
+};
+const meshes = [], views = [];
+scene.traverse((o) => {
+  if (o.isMesh) meshes.push(o);
+  else if (o.isCamera || o.isLight) views.push(o);
+});
+for (const mesh of meshes) {
+  const name = nodeName(gltf, mesh);
+  const entry = result.meshes[name] || (result.meshes[name] = { triangles: 0, frames: [] });
+  entry.triangles += triangles(mesh);
+}
+const dir = new THREE.Vector3(), at = new THREE.Vector3();
+for (let k = first; k <= last; k++) {
+  // glTF stores key times as float32: frame k is the float32 nearest k / fps,
+  // so a STEP key written for frame k applies at frame k.
+  mixer.setTime(Math.fround(k / opts.fps));
+  scene.updateMatrixWorld(true);
+  result.frames.push(k);
+  const drawn = {};
+  for (const mesh of meshes) {
+    if (mesh.isSkinnedMesh) mesh.skeleton.update();
+    const name = nodeName(gltf, mesh);
+    meshPoints(mesh, drawn[name] || (drawn[name] = []));
+  }
+  for (const name in drawn) result.meshes[name].frames.push(drawn[name]);
+  for (const o of views) {
+    const name = nodeName(gltf, o);
+    const entry = result.views[name] || (result.views[name] = { kind: o.isCamera ? 'camera' : 'light', frames: [] });
+    at.setFromMatrixPosition(o.matrixWorld);
+    dir.setFromMatrixColumn(o.matrixWorld, 2).negate().normalize();
+    const row = [];
+    zUp(at, row); zUp(dir, row);
+    entry.frames.push(row);
+  }
+}
+process.stdout.write(JSON.stringify(result) + '\n');
