@@ -9,16 +9,18 @@ target_compile_options(test_gltf PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILE
 add_test(NAME gltf:unit COMMAND test_gltf ${PROJECT_SOURCE_DIR}/data)
 set_tests_properties(gltf:unit PROPERTIES LABELS adapter)
 
+# node and the test-only node_modules (gltf-validator, three): scripts/test.sh runs
+# `npm ci` into build/npm.
+set(LIB3DSC_GLTF_NODE_MODULES "${PROJECT_SOURCE_DIR}/build/npm/node_modules" CACHE PATH
+    "node_modules holding gltf-validator and three (scripts/test.sh installs them there)")
+find_program(LIB3DSC_NODE NAMES node nodejs)
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+
 if(NOT LIB3DSC_HAVE_PEERS)
   lib3dsc_peer_missing(gltf:export "${LIB3DSC_PEERS_WHAT}")
 else()
-  find_package(Python3 COMPONENTS Interpreter REQUIRED)
   add_executable(probe_gltf_assimp probe_gltf_assimp.c)
   target_link_libraries(probe_gltf_assimp PRIVATE lib3dsc::peer_assimp)
-  # node and the validator's node_modules: scripts/test.sh runs `npm ci` into build/npm.
-  set(LIB3DSC_GLTF_NODE_MODULES "${PROJECT_SOURCE_DIR}/build/npm/node_modules" CACHE PATH
-      "node_modules holding gltf-validator (scripts/test.sh installs it there)")
-  find_program(LIB3DSC_NODE NAMES node nodejs)
   add_test(NAME gltf:export COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_gltf.py
            --data ${PROJECT_SOURCE_DIR}/data --work ${CMAKE_CURRENT_BINARY_DIR}/work
            --gltf $<TARGET_FILE:3dsc-gltf> --dsc $<TARGET_FILE:3dsc> --facts $<TARGET_FILE:test_gltf>
@@ -26,4 +28,44 @@ else()
            --validate ${CMAKE_CURRENT_SOURCE_DIR}/validate.js --node-modules ${LIB3DSC_GLTF_NODE_MODULES})
   set_tests_properties(gltf:export PROPERTIES LABELS peer)
   lib3dsc_python_tests(gltf:export)
+endif()
+
+# The glTF import's independent inputs and oracles (README.md here): glTF files
+# Blender wrote (data/gltf) with Blender's evaluation, checked against three.js's
+# (gltf:oracles); three.js's TDSLoader against `3dsc info` (gltf:tds_probe); the
+# inputs re-made by Blender, the big mesh made only then (gltf:blender_inputs).
+# check_import.py, the conversion measured with them, is wired with the importer.
+# numpy: the Python of the Python package's tests (build/venv by default).
+if(DEFINED LIB3DSC_PYTHON)
+  set(gltf_numpy_python "${LIB3DSC_PYTHON}")
+else()
+  set(gltf_numpy_python "${PROJECT_SOURCE_DIR}/build/venv/bin/python")
+endif()
+set(gltf_three --node ${LIB3DSC_NODE} --node-modules ${LIB3DSC_GLTF_NODE_MODULES})
+if(NOT LIB3DSC_NODE)
+  lib3dsc_test_skipped(gltf:tds_probe "node not found")
+  lib3dsc_test_skipped(gltf:oracles "node not found")
+else()
+  add_test(NAME gltf:tds_probe COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_tds_probe.py
+           --data ${PROJECT_SOURCE_DIR}/data --dsc $<TARGET_FILE:3dsc> --probe ${CMAKE_CURRENT_SOURCE_DIR}/tds_probe.mjs
+           ${gltf_three})
+  if(EXISTS "${gltf_numpy_python}")
+    add_test(NAME gltf:oracles COMMAND ${gltf_numpy_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_oracles.py
+             --dir ${PROJECT_SOURCE_DIR}/data/gltf --script ${CMAKE_CURRENT_SOURCE_DIR}/gltf_frames.mjs ${gltf_three})
+    find_program(LIB3DSC_BLENDER blender)
+    if(LIB3DSC_BLENDER)
+      add_test(NAME gltf:blender_inputs COMMAND ${gltf_numpy_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_blender_inputs.py
+               --blender ${LIB3DSC_BLENDER} --data ${PROJECT_SOURCE_DIR}/data/gltf
+               --work ${CMAKE_CURRENT_BINARY_DIR}/blender_inputs --python ${gltf_numpy_python}
+               --script ${CMAKE_CURRENT_SOURCE_DIR}/gltf_frames.mjs ${gltf_three})
+      set_tests_properties(gltf:blender_inputs PROPERTIES TIMEOUT 120)
+      lib3dsc_python_tests(gltf:blender_inputs)
+    else()
+      lib3dsc_test_skipped(gltf:blender_inputs "Blender not found (Debian: scripts/deps.sh blender)")
+    endif()
+    lib3dsc_python_tests(gltf:oracles)
+  else()
+    lib3dsc_test_skipped(gltf:oracles "no Python with numpy at ${gltf_numpy_python}")
+  endif()
+  lib3dsc_python_tests(gltf:tds_probe)
 endif()

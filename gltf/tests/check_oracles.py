@@ -40,14 +40,23 @@ def main():
     if args.only:
         oracles = [p for p in oracles if os.path.basename(p)[:-len(".blender.json")] in args.only.split(",")]
     check.require(bool(oracles), "Blender oracles found", " ".join(args.dir))
+    inputs = [os.path.join(os.path.dirname(p), os.path.basename(p)[:-len(".blender.json")] + ext)
+              for p in oracles for ext in (".glb", ".gltf")]
+    inputs = [p for p in inputs if os.path.exists(p)]  # the big mesh is .glb only
+    check.require(bool(inputs), "glTF files found")
+    start = time.time()
+    evaluated = dict(zip(inputs, frames.run_three(args.node, args.script, inputs, args.node_modules)))
+    print("three.js evaluated %d files in %.2f s" % (len(inputs), time.time() - start))
     for path in oracles:
         name = os.path.basename(path)[:-len(".blender.json")]
         blender = frames.load(path)
         for ext in (".glb", ".gltf"):
             start = time.time()
             tag = name + ext
-            three = frames.run_three(args.node, args.script, os.path.join(os.path.dirname(path), name + ext),
-                                     args.node_modules)
+            three = evaluated.get(os.path.join(os.path.dirname(path), name + ext))
+            if three is None:
+                check(ext == ".gltf", tag + ": the .glb of each oracle exists")
+                continue
             check(three["frames"] == blender["frames"], tag + ": the same frames",
                   "%s vs %s" % (three["frames"][-1:], blender["frames"][-1:]))
             check(sorted(three["meshes"]) == sorted(blender["meshes"]), tag + ": the same meshes",

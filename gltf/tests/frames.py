@@ -24,13 +24,18 @@ def load(path):
         return json.load(f)
 
 
-def run_three(node, script, path, node_modules=None, extra=()):
-    """gltf_frames.mjs's evaluation of a glTF file."""
-    cmd = [node, script, path] + list(extra)
+def run_three(node, script, paths, node_modules=None, extra=()):
+    """gltf_frames.mjs's evaluation of each glTF file (one node process), as a
+    list in the order of paths; a path given as a str gives its record alone."""
+    one = isinstance(paths, str)
+    cmd = [node, script] + ([paths] if one else list(paths)) + list(extra)
     if node_modules:
         cmd += ["--node-modules", node_modules]
-    out = subprocess.run(cmd, check=True, capture_output=True, text=True)
-    return json.loads(out.stdout)
+    out = subprocess.run(cmd, capture_output=True, text=True)
+    if out.returncode != 0:
+        raise RuntimeError("gltf_frames.mjs failed: " + out.stderr[-500:])
+    records = [json.loads(line) for line in out.stdout.splitlines() if line.strip()]
+    return records[0] if one else records
 
 
 def points(record, mesh, i):
@@ -107,7 +112,7 @@ def compare(reference, other, per_mesh=True, meshes=None):
     scene. Returns (worst relative distance, frame index, mesh or None)."""
     diag = diagonal(reference)
     cell = TOLERANCE * diag if diag > 0 else TOLERANCE
-    worst = (0.0, 0, None)
+    worst = (-1.0, 0, None)  # below any distance: the first frame and mesh are named
     for i, _ in enumerate(reference["frames"]):
         if per_mesh:
             for name in (meshes or reference["meshes"]):
@@ -117,7 +122,7 @@ def compare(reference, other, per_mesh=True, meshes=None):
             theirs = other(reference["frames"][i]) if callable(other) else scene_points(other, i)
             d = distance(scene_points(reference, i), theirs, cell)
             worst = max(worst, (d / (diag or 1.0), i, None), key=lambda w: w[0])
-    return worst
+    return (max(worst[0], 0.0),) + worst[1:]
 
 
 def views_difference(reference, other):

@@ -4,27 +4,30 @@
 // frame k, glTF time k / fps, turned from glTF's Y up to 3DS's Z up
 // ((x, y, z) -> (x, -z, y)); cameras' and lights' world position and -Z
 // direction likewise. Prints one JSON object (the format of
-// blender/make_scenes.py's NAME.blender.json) on stdout.
+// blender/make_scenes.py's NAME.blender.json) per FILE, one a line, on stdout;
+// exit 1 when a FILE could not be read (its line left out, the error on stderr).
 //
-//   node gltf_frames.mjs FILE.glb|FILE.gltf [--fps 30] [--frames A:B]
+//   node gltf_frames.mjs FILE.glb|FILE.gltf... [--fps 30] [--frames A:B]
 //                        [--animation N|NAME] [--rest] [--node-modules DIR]
 //
 // --frames: default 0 to round(duration * fps) of the animation played (0
 // alone without one). --animation: the glTF animation played, default the
 // first. --rest: nodes animated, but skins and morph targets not applied (the
 // geometry as stored). Meshes are keyed by their glTF node's name (a node's
-// primitives together); images are not decoded (three.js needs a DOM for that).
+// primitives together), with their triangles; also stored_triangles (every
+// glTF mesh once), the materials (has a base-colour texture?) and the
+// lights' types. Images are not decoded (three.js needs a DOM for that).
 import fs from 'node:fs';
 import path from 'node:path';
 import { importThree } from './three_node.mjs';
 
 function usage(msg) {
-  process.stderr.write(`gltf_frames: ${msg}\nusage: node gltf_frames.mjs FILE [--fps N] [--frames A:B] [--animation N|NAME] [--rest]\n`);
+  process.stderr.write(`gltf_frames: ${msg}\nusage: node gltf_frames.mjs FILE... [--fps N] [--frames A:B] [--animation N|NAME] [--rest]\n`);
   process.exit(2);
 }
 
 const args = process.argv.slice(2);
-const opts = { fps: 30, frames: null, animation: null, rest: false, file: null };
+const opts = { fps: 30, frames: null, animation: null, rest: false, files: [] };
 for (let i = 0; i < args.length; i++) {
   const a = args[i];
   if (a === '--fps') opts.fps = Number(args[++i]);
@@ -33,10 +36,9 @@ for (let i = 0; i < args.length; i++) {
   else if (a === '--rest') opts.rest = true;
   else if (a === '--node-modules') opts.nodeModules = args[++i];
   else if (a.startsWith('--')) usage(`unknown option ${a}`);
-  else if (opts.file === null) opts.file = a;
-  else usage('one FILE only');
+  else opts.files.push(a);
 }
-if (opts.file === null) usage('FILE missing');
+if (!opts.files.length) usage('FILE missing');
 if (!(opts.fps > 0)) usage('--fps must be positive');
 const { THREE, loader: GLTFLoader } = await importThree(opts.nodeModules, 'GLTFLoader');
 
@@ -116,70 +118,93 @@ function triangles(mesh) {
   return Math.floor(n / 3);
 }
 
-const gltf = await parse(opts.file).catch((e) => { process.stderr.write(`gltf_frames: ${e.message || e}\n`); process.exit(1); });
-const scene = gltf.scene;
-const nodeObjects = await Promise.all((gltf.parser.json.nodes || []).map((_, i) => gltf.parser.getDependency('node', i)));
-nodeIndex = new Map(nodeObjects.map((o, i) => [o, i]));
-const clips = gltf.animations;
-let clip = null;
-if (opts.animation !== null) {
-  const n = Number(opts.animation);
-  clip = Number.isInteger(n) && String(n) === opts.animation ? clips[n] : clips.find((c) => c.name === opts.animation);
-  if (!clip) { process.stderr.write(`gltf_frames: no animation ${opts.animation}\n`); process.exit(1); }
-} else if (clips.length) clip = clips[0];
+async function evaluate(file) {
+  const gltf = await parse(file);
+  const scene = gltf.scene;
+  const nodeObjects = await Promise.all((gltf.parser.json.nodes || []).map((_, i) => gltf.parser.getDependency('node', i)));
+  nodeIndex = new Map(nodeObjects.map((o, i) => [o, i]));
+  const clips = gltf.animations;
+  let clip = null;
+  if (opts.animation !== null) {
+    const n = Number(opts.animation);
+    clip = Number.isInteger(n) && String(n) === opts.animation ? clips[n] : clips.find((c) => c.name === opts.animation);
+    if (!clip) throw new Error(`no animation ${opts.animation}`);
+  } else if (clips.length) clip = clips[0];
 
-let first = 0, last = clip ? Math.round(clip.duration * opts.fps) : 0;
-if (opts.frames) {
-  const m = /^(-?\d+):(-?\d+)$/.exec(opts.frames);
-  if (!m) usage('--frames wants A:B');
-  first = Number(m[1]); last = Number(m[2]);
-}
+  let first = 0, last = clip ? Math.round(clip.duration * opts.fps) : 0;
+  if (opts.frames) {
+    const m = /^(-?\d+):(-?\d+)$/.exec(opts.frames);
+    if (!m) usage('--frames wants A:B');
+    first = Number(m[1]); last = Number(m[2]);
+  }
 
-const mixer = new THREE.AnimationMixer(scene);
-if (clip) {
-  const action = mixer.clipAction(clip);
-  action.setLoop(THREE.LoopOnce, 1);
-  action.clampWhenFinished = true;
-  action.play();
-}
+  const mixer = new THREE.AnimationMixer(scene);
+  if (clip) {
+    const action = mixer.clipAction(clip);
+    action.setLoop(THREE.LoopOnce, 1);
+    action.clampWhenFinished = true;
+    action.play();
+  }
 
-const result = {
-  source: `three.js ${THREE.REVISION} GLTFLoader + AnimationMixer`,
-  fps: opts.fps, frames: [], animation: clip ? clip.name : null,
-  animations: clips.map((c) => c.name), rest: opts.rest, meshes: {}, views: {},
-};
-const meshes = [], views = [];
-scene.traverse((o) => {
-  if (o.isMesh) meshes.push(o);
-  else if (o.isCamera || o.isLight) views.push(o);
-});
-for (const mesh of meshes) {
-  const name = nodeName(gltf, mesh);
-  const entry = result.meshes[name] || (result.meshes[name] = { triangles: 0, frames: [] });
-  entry.triangles += triangles(mesh);
-}
-const dir = new THREE.Vector3(), at = new THREE.Vector3();
-for (let k = first; k <= last; k++) {
-  // glTF stores key times as float32: frame k is the float32 nearest k / fps,
-  // so a STEP key written for frame k applies at frame k.
-  mixer.setTime(Math.fround(k / opts.fps));
-  scene.updateMatrixWorld(true);
-  result.frames.push(k);
-  const drawn = {};
+  const result = {
+    source: `three.js ${THREE.REVISION} GLTFLoader + AnimationMixer`,
+    fps: opts.fps, frames: [], animation: clip ? clip.name : null,
+    animations: clips.map((c) => c.name), rest: opts.rest, meshes: {}, views: {},
+  };
+  const meshes = [], views = [];
+  scene.traverse((o) => {
+    if (o.isMesh) meshes.push(o);
+    else if (o.isCamera || o.isLight) views.push(o);
+  });
+  // Every glTF mesh once (the clones of a mesh several nodes use share its geometry).
+  result.stored_triangles = [...new Set(meshes.map((m) => m.geometry))]
+    .reduce((n, g) => n + Math.floor((g.index ? g.index.count : g.attributes.position.count) / 3), 0);
+  result.materials = (gltf.parser.json.materials || []).map((m) => ({
+    name: m.name, base_color_texture: !!(m.pbrMetallicRoughness && m.pbrMetallicRoughness.baseColorTexture),
+  }));
   for (const mesh of meshes) {
-    if (mesh.isSkinnedMesh) mesh.skeleton.update();
     const name = nodeName(gltf, mesh);
-    meshPoints(mesh, drawn[name] || (drawn[name] = []));
+    const entry = result.meshes[name] || (result.meshes[name] = { triangles: 0, frames: [] });
+    entry.triangles += triangles(mesh);
   }
-  for (const name in drawn) result.meshes[name].frames.push(drawn[name]);
-  for (const o of views) {
-    const name = nodeName(gltf, o);
-    const entry = result.views[name] || (result.views[name] = { kind: o.isCamera ? 'camera' : 'light', frames: [] });
-    at.setFromMatrixPosition(o.matrixWorld);
-    dir.setFromMatrixColumn(o.matrixWorld, 2).negate().normalize();
-    const row = [];
-    zUp(at, row); zUp(dir, row);
-    entry.frames.push(row);
+  const dir = new THREE.Vector3(), at = new THREE.Vector3();
+  for (let k = first; k <= last; k++) {
+    // glTF stores key times as float32: frame k is the float32 nearest k / fps,
+    // so a STEP key written for frame k applies at frame k.
+    mixer.setTime(Math.fround(k / opts.fps));
+    scene.updateMatrixWorld(true);
+    result.frames.push(k);
+    const drawn = {};
+    for (const mesh of meshes) {
+      if (mesh.isSkinnedMesh) mesh.skeleton.update();
+      const name = nodeName(gltf, mesh);
+      meshPoints(mesh, drawn[name] || (drawn[name] = []));
+    }
+    for (const name in drawn) result.meshes[name].frames.push(drawn[name]);
+    for (const o of views) {
+      const name = nodeName(gltf, o);
+      const type = o.isCamera ? 'camera' : o.isDirectionalLight ? 'directional' : o.isSpotLight ? 'spot' : 'point';
+      const entry = result.views[name] ||
+        (result.views[name] = { kind: o.isCamera ? 'camera' : 'light', type, frames: [] });
+      at.setFromMatrixPosition(o.matrixWorld);
+      dir.setFromMatrixColumn(o.matrixWorld, 2).negate().normalize();
+      const row = [];
+      zUp(at, row); zUp(dir, row);
+      entry.frames.push(row);
+    }
+  }
+  return result;
+}
+
+let status = 0;
+for (const file of opts.files) {
+  try {
+    const line = JSON.stringify(await evaluate(file)) + '\n';
+    await new Promise((done) => process.stdout.write(line, done));
+  } catch (e) {
+    process.stderr.write(`gltf_frames: ${file}: ${e.message || e}\n`);
+    status = 1;
   }
 }
-process.stdout.write(JSON.stringify(result) + '\n');
+// exitCode, not exit(): a pipe's pending output is written first.
+process.exitCode = status;

@@ -5,7 +5,7 @@ io_scene_gltf2), and Blender's own evaluation of each scene as the oracle.
     blender -b --factory-startup --python make_scenes.py -- OUTDIR [--only NAME,...]
 
 For each scene NAME this writes OUTDIR/NAME.glb, OUTDIR/NAME.gltf (with
-NAME.bin and the images beside it) and OUTDIR/NAME.blender.json: every mesh
+NAME.bin and the images beside it; not for the big mesh) and OUTDIR/NAME.blender.json: every mesh
 object's evaluated world-space vertices (the depsgraph: modifiers, shape keys
 and armatures applied) at every integer frame of the scene's range, and every
 camera's and light's world position and -Z direction, in Blender's own Z-up
@@ -314,27 +314,31 @@ def scene_bigmesh():
     empty_scene(0)
     n = 257  # 257 x 257 = 66049 vertices before the splits
     xs = np.linspace(-4.0, 4.0, n)
-    verts = []
-    for j in range(n):
-        for i in range(n):
-            x, y = xs[i], xs[j]
-            verts.append((x, y, 0.3 * math.sin(1.3 * x) * math.cos(0.7 * y) + 0.8 * abs(y)))
-    faces = [(j * n + i, j * n + i + 1, (j + 1) * n + i + 1, (j + 1) * n + i) for j in range(n - 1) for i in range(n - 1)]
+    x, y = np.meshgrid(xs, xs)  # vertex j * n + i at (xs[i], xs[j])
+    z = 0.3 * np.sin(1.3 * x) * np.cos(0.7 * y) + 0.8 * np.abs(y)
+    co = np.stack([x.ravel(), y.ravel(), z.ravel()], 1)
+    i = np.arange(n * n).reshape(n, n)[:-1, :-1].ravel()
+    quads = np.stack([i, i + 1, i + n + 1, i + n], 1)
     mesh = bpy.data.meshes.new("BigGrid")
-    mesh.from_pydata(verts, [], faces)
-    uv = mesh.uv_layers.new(name="UVMap")
-    for poly in mesh.polygons:
-        right = poly.center.x > 0  # the right half is its own UV island: a seam at x = 0
-        for li in poly.loop_indices:
-            co = mesh.vertices[mesh.loops[li].vertex_index].co
-            uv.data[li].uv = ((co.x + 4) / 8 + (0.1 if right else 0.0), (co.y + 4) / 8)
-    for poly in mesh.polygons:
-        poly.use_smooth = True
+    mesh.vertices.add(len(co))
+    mesh.vertices.foreach_set("co", co.astype(np.float32).ravel())
+    mesh.loops.add(quads.size)
+    mesh.loops.foreach_set("vertex_index", quads.astype(np.int32).ravel())
+    mesh.polygons.add(len(quads))
+    mesh.polygons.foreach_set("loop_start", np.arange(0, quads.size, 4, dtype=np.int32))
+    mesh.polygons.foreach_set("loop_total", np.full(len(quads), 4, dtype=np.int32))
+    mesh.update(calc_edges=True)
+    # The right half is its own UV island: a seam at x = 0.
+    corner = co[quads.ravel()]
+    right = np.repeat(co[quads].mean(1)[:, 0] > 0, 4)
+    uvs = np.stack([(corner[:, 0] + 4) / 8 + np.where(right, 0.1, 0.0), (corner[:, 1] + 4) / 8], 1)
+    mesh.uv_layers.new(name="UVMap").data.foreach_set("uv", uvs.astype(np.float32).ravel())
+    mesh.polygons.foreach_set("use_smooth", np.ones(len(quads), dtype=bool))
     mesh.use_auto_smooth = True
     mesh.auto_smooth_angle = math.radians(30)
     mesh.update()
     mesh_object("BigGrid", mesh, (0, 0, 1), deg(0, 0, 15))
-    return dict(sampled=False)
+    return dict(sampled=False, gltf=False)  # .glb only: 3.7 MB, made at test time
 
 
 def scene_deform():
@@ -467,7 +471,8 @@ def main():
             settings = build(work) if name == "materials" else build()
             scene = bpy.context.scene
             export(os.path.join(outdir, name + ".glb"), "GLB", settings["sampled"])
-            export(os.path.join(outdir, name + ".gltf"), "GLTF_SEPARATE", settings["sampled"])
+            if settings.get("gltf", True):
+                export(os.path.join(outdir, name + ".gltf"), "GLTF_SEPARATE", settings["sampled"])
             with open(os.path.join(outdir, name + ".blender.json"), "w") as f:
                 json.dump(oracle(scene), f, separators=(",", ":"))
                 f.write("\n")
