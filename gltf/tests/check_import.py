@@ -3,7 +3,7 @@
 each glTF file of the data folders goes through the importer, and the .3ds
 it writes is read by four 3DS readers and drawn frame by frame.
 
-    check_import.py --importer 3dsc-gltf --data DIR [--data DIR2] --work DIR
+    check_import.py --importer 3dsc-gltf [--data DIR]... [--input FILE]... --work DIR
                     --node NODE --frames gltf_frames.mjs --tds-probe tds_probe.mjs
                     --probe-lib3ds PROBE --probe-assimp PROBE [--node-modules DIR]
                     [--only NAME,...]
@@ -108,7 +108,7 @@ def check_textures(tag, three, out):
     return len(names)
 
 
-def convert(args, path):
+def convert(args, path, three):
     name = os.path.basename(path)
     stem = name.split(".")[0]
     tag = name
@@ -118,8 +118,6 @@ def convert(args, path):
     for old in glob.glob(os.path.join(work, "*")):
         os.remove(old)
     out = os.path.join(work, stem + ".3ds")
-    extra = ["--rest"] if stem in REST else []
-    three = frames.run_three(args.node, args.frames, path, args.node_modules, extra)
     r = run([args.importer, path, out])
     if not check(r.returncode == 0 and os.path.exists(out), tag + ": the importer writes OUT",
                  "exit %d: %s" % (r.returncode, r.stderr[-500:])):
@@ -163,7 +161,8 @@ def convert(args, path):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--importer", required=True)
-    ap.add_argument("--data", action="append", required=True)
+    ap.add_argument("--data", action="append", help="a folder: its .glb and .gltf files")
+    ap.add_argument("--input", action="append", help="one glTF file more")
     ap.add_argument("--work", required=True)
     ap.add_argument("--node", required=True)
     ap.add_argument("--frames", required=True)
@@ -173,12 +172,22 @@ def main():
     ap.add_argument("--node-modules")
     ap.add_argument("--only")
     args = ap.parse_args()
-    inputs = sorted(p for d in args.data for ext in ("*.glb", "*.gltf") for p in glob.glob(os.path.join(d, ext)))
+    inputs = sorted(p for d in args.data or () for ext in ("*.glb", "*.gltf") for p in glob.glob(os.path.join(d, ext)))
+    inputs += args.input or []
     if args.only:
         inputs = [p for p in inputs if os.path.basename(p).split(".")[0] in args.only.split(",")]
-    check.require(bool(inputs), "glTF inputs found", " ".join(args.data))
+    check.require(bool(inputs), "glTF inputs found", " ".join((args.data or []) + (args.input or [])))
+    # three.js's evaluations first, in two runs (as stored, and --rest for REST)
+    rest = [p for p in inputs if os.path.basename(p).split(".")[0] in REST]
+    plain = [p for p in inputs if p not in rest]
+    start = time.time()
+    evaluated = {}
+    for group, extra in ((plain, []), (rest, ["--rest"])):
+        if group:
+            evaluated.update(zip(group, frames.run_three(args.node, args.frames, group, args.node_modules, extra)))
+    print("three.js evaluated %d files in %.2f s" % (len(inputs), time.time() - start))
     for path in inputs:
-        convert(args, path)
+        convert(args, path, evaluated[path])
     return check.finish("gltf:import")
 
 

@@ -4,8 +4,8 @@ Blender's own (NAME.blender.json, written in the session that exported the
 file) and three.js's (gltf_frames.mjs on NAME.glb and on NAME.gltf). Per mesh
 and frame, within 1e-5 of the diagonal; the triangle counts equal; cameras'
 and lights' positions and directions equal. Where Blender's glTF export does
-not hold what Blender draws (APPROXIMATE), the check is that they differ, so a
-change in the exporter is noticed.
+not hold what Blender draws (APPROXIMATE, by mesh), the check is that they
+differ, so a change in the exporter is noticed.
 
     check_oracles.py --dir DIR [--dir DIR2] --node NODE --script gltf_frames.mjs
                      [--node-modules DIR] [--only NAME,...]"""
@@ -18,12 +18,16 @@ import time
 import frames
 from checking import Checks
 
-# Scenes whose non-sampled export cannot reproduce Blender's curves: the
-# relative distance Blender -> glTF is expected above the tolerance.
+# Meshes whose animation Blender's (non-sampled) export cannot reproduce, by
+# scene: Blender -> glTF is expected above the tolerance for these (and within
+# it for the scene's other meshes).
 APPROXIMATE = {
-    "animation_approx": "auto-clamped Bezier handles (not a third of the way in time) and a Bezier Euler "
-                        "rotation: the exporter writes CUBICSPLINE tangents from the handles' slopes and "
-                        "quaternion keys, which glTF interpolates differently",
+    "animation_approx": {
+        # the exporter writes quaternion keys with tangents from the Euler handles
+        "BezierSpin": "a Bezier Euler rotation on two axes",
+        # Blender interpolates the angles, glTF slerps the keys' quaternions
+        "EulerLinear": "LINEAR keys on two Euler angles at once",
+    },
 }
 
 
@@ -66,14 +70,16 @@ def main():
             check(all(a == b for a, b in tris.values()), tag + ": triangle counts", str(tris))
             if three["frames"] != blender["frames"]:
                 continue
-            worst, frame, mesh = frames.compare(three, blender, meshes=common)
+            approx = APPROXIMATE.get(name, {})
+            exact = [m for m in common if m not in approx]
+            worst, frame, mesh = frames.compare(three, blender, meshes=exact)
             pos, ang = frames.views_difference(blender, three)
-            if name in APPROXIMATE:
-                check(worst > frames.TOLERANCE, tag + ": Blender's curves differ from the glTF's (as documented)",
-                      "%.3g" % worst)
-            else:
-                check(worst <= frames.TOLERANCE, tag + ": Blender and three.js draw the same",
-                      "%.3g of the diagonal at frame %s, mesh %s" % (worst, frame, mesh))
+            check(worst <= frames.TOLERANCE, tag + ": Blender and three.js draw the same",
+                  "%.3g of the diagonal at frame %s, mesh %s" % (worst, frame, mesh))
+            for m in sorted(approx):
+                off = frames.compare(three, blender, meshes=[m])[0]
+                check(off > frames.TOLERANCE, "%s: %s: Blender draws otherwise (%s)" % (tag, m, approx[m]), "%.3g" % off)
+                print("%-24s %s: %s: %.2e of the diagonal, as documented" % (tag, m, approx[m], off))
             check(sorted(three["views"]) == sorted(blender["views"]), tag + ": the same cameras and lights",
                   "%s vs %s" % (sorted(three["views"]), sorted(blender["views"])))
             check(pos <= frames.TOLERANCE and ang <= 1e-5, tag + ": cameras and lights placed alike",

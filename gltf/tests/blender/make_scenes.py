@@ -180,12 +180,12 @@ def scene_animation_sampled():
 
 
 def scene_animation_approx():
-    """(c) what glTF holds only approximately: Blender's default auto-clamped
-    Bezier handles (not a third of the way in time), a Bezier Euler rotation
-    (the exporter turns the Euler keys into quaternion keys and tangents) and
-    LINEAR keys on two Euler angles (glTF slerps the keys' quaternions). The
-    non-sampled export differs from Blender's own evaluation; the sampled
-    export of this scene would not."""
+    """(c) Blender curves the exporter writes as keys glTF interpolates
+    otherwise: a Bezier Euler rotation on two axes (the exporter writes the
+    keys as quaternions, their tangents from the Euler handles) and LINEAR keys
+    on two Euler angles at once (glTF slerps the keys' quaternions). Beside
+    them a default auto-clamped Bezier, which the export does hold (Blender's
+    handles lie a third of the way to the neighbouring keys in time)."""
     empty_scene(30)
     auto = mesh_object("AutoBezier", box_mesh("AutoBox", 0.5, 0.5, 0.5))
     keys(auto, "location", [(0, (0, 0, 0)), (4, (1, 2, 0)), (21, (3, 0, 2)), (30, (0, 0, 0))], "BEZIER")
