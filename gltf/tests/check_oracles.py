@@ -18,6 +18,8 @@ import time
 import frames
 from checking import Checks
 
+FORMS = (".glb", ".gltf", ".embedded.gltf")
+
 # Meshes whose animation Blender's (non-sampled) export cannot reproduce, by
 # scene: Blender -> glTF is expected above the tolerance for these (and within
 # it for the scene's other meshes).
@@ -45,8 +47,8 @@ def main():
         oracles = [p for p in oracles if os.path.basename(p)[:-len(".blender.json")] in args.only.split(",")]
     check.require(bool(oracles), "Blender oracles found", " ".join(args.dir))
     inputs = [os.path.join(os.path.dirname(p), os.path.basename(p)[:-len(".blender.json")] + ext)
-              for p in oracles for ext in (".glb", ".gltf")]
-    inputs = [p for p in inputs if os.path.exists(p)]  # the big mesh is .glb only
+              for p in oracles for ext in FORMS]
+    inputs = [p for p in inputs if os.path.exists(p)]  # the big mesh is .glb only, one scene .embedded.gltf
     check.require(bool(inputs), "glTF files found")
     start = time.time()
     evaluated = dict(zip(inputs, frames.run_three(args.node, args.script, inputs, args.node_modules)))
@@ -54,12 +56,12 @@ def main():
     for path in oracles:
         name = os.path.basename(path)[:-len(".blender.json")]
         blender = frames.load(path)
-        for ext in (".glb", ".gltf"):
+        for ext in FORMS:
             start = time.time()
             tag = name + ext
             three = evaluated.get(os.path.join(os.path.dirname(path), name + ext))
             if three is None:
-                check(ext == ".gltf", tag + ": the .glb of each oracle exists")
+                check(ext != ".glb", tag + ": the .glb of each oracle exists")
                 continue
             check(three["frames"] == blender["frames"], tag + ": the same frames",
                   "%s vs %s" % (three["frames"][-1:], blender["frames"][-1:]))

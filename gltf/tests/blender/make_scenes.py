@@ -5,7 +5,9 @@ io_scene_gltf2), and Blender's own evaluation of each scene as the oracle.
     blender -b --factory-startup --python make_scenes.py -- OUTDIR [--only NAME,...]
 
 For each scene NAME this writes OUTDIR/NAME.glb, OUTDIR/NAME.gltf (with
-NAME.bin and the images beside it; not for the big mesh) and OUTDIR/NAME.blender.json: every mesh
+NAME.bin and the images beside it; not for the big mesh), for the materials
+also OUTDIR/NAME.embedded.gltf (buffers and images as data URIs), and
+OUTDIR/NAME.blender.json: every mesh
 object's evaluated world-space vertices (the depsgraph: modifiers, shape keys
 and armatures applied) at every integer frame of the scene's range, and every
 camera's and light's world position and -Z direction, in Blender's own Z-up
@@ -305,7 +307,7 @@ def scene_materials(workdir):
     for poly in mesh.polygons:
         poly.material_index = 0 if poly.index < 3 else 1
     mesh_object("TwoMatCube", mesh, (0, 3, 0))
-    return dict(sampled=False)
+    return dict(sampled=False, embedded=True)
 
 
 def scene_bigmesh():
@@ -473,6 +475,8 @@ def main():
             export(os.path.join(outdir, name + ".glb"), "GLB", settings["sampled"])
             if settings.get("gltf", True):
                 export(os.path.join(outdir, name + ".gltf"), "GLTF_SEPARATE", settings["sampled"])
+            if settings.get("embedded"):  # buffers and images as data URIs
+                export(os.path.join(outdir, name + ".embedded.gltf"), "GLTF_EMBEDDED", settings["sampled"])
             with open(os.path.join(outdir, name + ".blender.json"), "w") as f:
                 json.dump(oracle(scene), f, separators=(",", ":"))
                 f.write("\n")
