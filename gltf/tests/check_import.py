@@ -23,7 +23,10 @@ Per IN (every .glb and .gltf): `IMPORTER IN OUT.3ds` exits 0; then
   directional lights, which 3DS holds as a spot far along the direction),
   direction (towards the target) within 1e-5 radians (not for point lights);
 - every map OUT's materials name is a file beside OUT with an 8.3 name, as
-  many maps as glTF materials with a base-colour texture.
+  many maps as glTF materials with a base-colour texture;
+- OUT's smoothing groups: the share of triangle corners whose re-read normal
+  (the scene layer's smoothing-group normals) is within 1 degree of the
+  glTF's, reported; 100 % required where the glTF is flat shaded.
 Skins and morph targets are not 3DS's: for those files (REST) the importer must
 warn, and the drawing is compared with the glTF's geometry as stored, placed
 by its nodes (gltf_frames.mjs --rest)."""
@@ -94,6 +97,49 @@ def check_views(tag, three, out, diag):
     return pos_worst, ang_worst
 
 
+def unit(v):
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    return np.divide(v, n, out=np.zeros_like(v), where=n > 0)
+
+
+def angle_deg(u, v):
+    """Between unit vectors (the chord's angle: exact near 0)."""
+    return np.degrees(2.0 * np.arcsin(np.clip(np.linalg.norm(u - v, axis=-1) / 2.0, 0.0, 1.0)))
+
+
+def check_smoothing(tag, three, out, diag):
+    """OUT re-read with its smoothing groups (the scene layer's normals) against
+    the glTF's normals, corner by corner at the first frame: the share within
+    1 degree. Corners are matched through their triangles (nearest centroid),
+    then by position. 100 % is required where the glTF is flat shaded (each
+    corner's normal its face's, within 0.01 degree), the case the scene layer's rule reproduces
+    exactly; otherwise the share is reported."""
+    corners = np.concatenate([np.asarray(m["corners"], np.float64).reshape(-1, 6)
+                              for m in three["meshes"].values()] or [np.zeros((0, 6))])
+    gp, gn = corners[:, :3].reshape(-1, 3, 3), corners[:, 3:].reshape(-1, 3, 3)
+    scene = lib3dsc.read(out, strict=True, frame=three["frames"][0])
+    parts = []
+    for m in scene.meshes:
+        if len(m.faces):
+            sn = lib3dsc.smooth_normals(m)
+            parts.append((m.points.astype(np.float64)[m.faces], sn.normals.astype(np.float64)[sn.corners]))
+    if not parts or not len(gp):
+        return None
+    op = np.concatenate([p for p, _ in parts])
+    on = unit(np.concatenate([n for _, n in parts]))
+    _, j = frames.nearest(op.mean(1), gp.mean(1), frames.TOLERANCE * diag, index=True)
+    d = np.linalg.norm(op[:, :, None, :] - gp[j][:, None, :, :], axis=3)  # (faces, ours, theirs)
+    theirs = np.take_along_axis(gn[j], d.argmin(2)[:, :, None], axis=1)
+    share = float(np.mean(angle_deg(on, unit(theirs)) <= 1.0))
+    face = unit(np.cross(gp[:, 1] - gp[:, 0], gp[:, 2] - gp[:, 0]))[:, None, :]
+    # flat: every stored normal is its face's (to float precision, not to 1 degree)
+    flat = bool(np.all(np.minimum(angle_deg(unit(gn), face), angle_deg(unit(gn), -face)) <= 0.01))
+    if flat:
+        check(share == 1.0, tag + ": flat-shaded glTF: every corner's normal within 1 degree after the re-read",
+              "%.4f" % share)
+    return share, flat
+
+
 def check_textures(tag, three, out):
     scene = lib3dsc.read(out, strict=True, placement="as_stored")
     names = sorted({m.file_name for mat in scene.materials for m in mat.maps if m.file_name})
@@ -153,9 +199,11 @@ def convert(args, path, three):
           "%s vs %d" % (sorted(set(counts.values())), drawn))
     pos, ang = check_views(tag, three, out, frames.diagonal(three) or 1.0)
     maps = check_textures(tag, three, out)
+    smooth = check_smoothing(tag, three, out, frames.diagonal(three) or 1.0)
+    smooth = "n/a" if smooth is None else "%.2f %%%s" % (100 * smooth[0], " (flat)" if smooth[1] else "")
     print("%-24s triangles %6d stored / %6d drawn  frames %3d  worst %.2e of the diagonal  views %.1e / %.1e rad  "
-          "maps %d  %.2f s" % (tag, stored, drawn, len(three["frames"]), worst, pos, ang, maps, time.time() - start),
-          flush=True)
+          "maps %d  normals within 1 deg %s  %.2f s" % (tag, stored, drawn, len(three["frames"]), worst, pos, ang,
+                                                        maps, smooth, time.time() - start), flush=True)
 
 
 def main():
@@ -182,12 +230,15 @@ def main():
     plain = [p for p in inputs if p not in rest]
     start = time.time()
     evaluated = {}
-    for group, extra in ((plain, []), (rest, ["--rest"])):
+    for group, extra in ((plain, ["--corners"]), (rest, ["--rest", "--corners"])):
         if group:
             evaluated.update(zip(group, frames.run_three(args.node, args.frames, group, args.node_modules, extra)))
     print("three.js evaluated %d files in %.2f s" % (len(inputs), time.time() - start))
     for path in inputs:
-        convert(args, path, evaluated[path])
+        try:
+            convert(args, path, evaluated[path])
+        except Exception as e:  # a reader refusing OUT: a failure of this file, the others still run
+            check(False, os.path.basename(path) + ": OUT read through", "%s: %s" % (type(e).__name__, e))
     return check.finish("gltf:import")
 
 

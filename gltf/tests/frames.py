@@ -58,15 +58,15 @@ def diagonal(record):
     return float(np.linalg.norm(hi - lo)) if np.all(hi >= lo) else 0.0
 
 
-def nearest(a, b, cell):
-    """For each point of a, the distance to the nearest point of b. Exact: a
-    grid of `cell` finds neighbours within one cell; the rest (points farther
-    than a cell from all of b) are searched against all of b."""
+def nearest(a, b, cell, index=False):
+    """For each point of a, the distance to the nearest point of b (and, with
+    index, that point's index in b). Exact: a grid of `cell` finds neighbours
+    within one cell; the rest (points farther than a cell from all of b) are
+    searched against all of b."""
     a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
-    if len(b) == 0:
-        return np.full(len(a), np.inf)
-    if len(a) == 0:
-        return np.zeros(0)
+    if len(b) == 0 or len(a) == 0:
+        d = np.full(len(a), np.inf)
+        return (d, np.zeros(len(a), np.int64)) if index else d
     cell = max(cell, 1e-12)
     origin = np.minimum(a.min(0), b.min(0)) - 2 * cell
     ka = np.floor((a - origin) / cell).astype(np.int64)
@@ -79,6 +79,7 @@ def nearest(a, b, cell):
     order = np.argsort(pack(kb), kind="stable")
     keys = pack(kb)[order]
     best = np.full(len(a), np.inf)
+    which = np.zeros(len(a), np.int64)
     for dx in (-1, 0, 1):
         for dy in (-1, 0, 1):
             for dz in (-1, 0, 1):
@@ -86,15 +87,17 @@ def nearest(a, b, cell):
                 lo = np.searchsorted(keys, q, "left")
                 count = np.searchsorted(keys, q, "right") - lo
                 for j in range(int(count.max())):
-                    m = count > j
-                    d = np.linalg.norm(a[m] - b[order[lo[m] + j]], axis=1)
-                    best[m] = np.minimum(best[m], d)
+                    m = np.nonzero(count > j)[0]
+                    cand = order[lo[m] + j]
+                    d = np.linalg.norm(a[m] - b[cand], axis=1)
+                    closer = d < best[m]
+                    best[m[closer]], which[m[closer]] = d[closer], cand[closer]
     far = np.nonzero(best > cell)[0]
     for s in range(0, len(far), 256):
         rows = far[s:s + 256]
         d = np.linalg.norm(a[rows, None, :] - b[None, :, :], axis=2)
-        best[rows] = d.min(1)
-    return best
+        best[rows], which[rows] = d.min(1), d.argmin(1)
+    return (best, which) if index else best
 
 
 def distance(a, b, cell):

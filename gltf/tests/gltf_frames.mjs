@@ -8,12 +8,14 @@
 // exit 1 when a FILE could not be read (its line left out, the error on stderr).
 //
 //   node gltf_frames.mjs FILE.glb|FILE.gltf... [--fps 30] [--frames A:B]
-//                        [--animation N|NAME] [--rest] [--node-modules DIR]
+//                        [--animation N|NAME] [--rest] [--corners] [--node-modules DIR]
 //
 // --frames: default 0 to round(duration * fps) of the animation played (0
 // alone without one). --animation: the glTF animation played, default the
 // first. --rest: nodes animated, but skins and morph targets not applied (the
-// geometry as stored). Meshes are keyed by their glTF node's name (a node's
+// geometry as stored). --corners: each mesh's triangle corners at the first
+// frame, world position and unit normal (x, y, z, nx, ny, nz per corner, in
+// triangle order; normals as stored, by the normal matrix). Meshes are keyed by their glTF node's name (a node's
 // primitives together), with their triangles; also stored_triangles (every
 // glTF mesh once), the materials (has a base-colour texture?) and the
 // lights' types. Images are not decoded (three.js needs a DOM for that).
@@ -34,6 +36,7 @@ for (let i = 0; i < args.length; i++) {
   else if (a === '--frames') opts.frames = args[++i];
   else if (a === '--animation') opts.animation = args[++i];
   else if (a === '--rest') opts.rest = true;
+  else if (a === '--corners') opts.corners = true;
   else if (a === '--node-modules') opts.nodeModules = args[++i];
   else if (a.startsWith('--')) usage(`unknown option ${a}`);
   else opts.files.push(a);
@@ -112,6 +115,22 @@ function meshPoints(mesh, out) {
   }
 }
 
+// Triangle corners, world space: position and normal (stored geometry, no skin or morph).
+function meshCorners(mesh, out) {
+  const g = mesh.geometry, pos = g.attributes.position, nrm = g.attributes.normal;
+  const normalMatrix = new THREE.Matrix3().getNormalMatrix(mesh.matrixWorld);
+  const p = new THREE.Vector3(), n = new THREE.Vector3();
+  const count = g.index ? g.index.count : pos.count;
+  for (let c = 0; c < count; c++) {
+    const i = g.index ? g.index.getX(c) : c;
+    p.fromBufferAttribute(pos, i).applyMatrix4(mesh.matrixWorld);
+    zUp(p, out);
+    if (nrm) n.fromBufferAttribute(nrm, i).applyMatrix3(normalMatrix).normalize();
+    else n.set(0, 0, 0);
+    zUp(n, out);
+  }
+}
+
 function triangles(mesh) {
   const g = mesh.geometry;
   const n = g.index ? g.index.count : g.attributes.position.count;
@@ -181,6 +200,12 @@ async function evaluate(file) {
       meshPoints(mesh, drawn[name] || (drawn[name] = []));
     }
     for (const name in drawn) result.meshes[name].frames.push(drawn[name]);
+  if (opts.corners && k === first) {
+    for (const mesh of meshes) {
+      const entry = result.meshes[nodeName(gltf, mesh)];
+      meshCorners(mesh, entry.corners || (entry.corners = []));
+    }
+  }
     for (const o of views) {
       const name = nodeName(gltf, o);
       const type = o.isCamera ? 'camera' : o.isDirectionalLight ? 'directional' : o.isSpotLight ? 'spot' : 'point';

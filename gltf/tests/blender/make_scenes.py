@@ -317,7 +317,10 @@ def scene_bigmesh():
     n = 257  # 257 x 257 = 66049 vertices before the splits
     xs = np.linspace(-4.0, 4.0, n)
     x, y = np.meshgrid(xs, xs)  # vertex j * n + i at (xs[i], xs[j])
-    z = 0.3 * np.sin(1.3 * x) * np.cos(0.7 * y) + 0.8 * np.abs(y)
+    # Curved enough that a smooth normal is degrees from its faces' (about 6
+    # degrees between neighbouring faces, under the 30 of auto smooth), and a
+    # ridge of 77 degrees along y = 0, over it.
+    z = 0.4 * np.sin(3.0 * x) * np.cos(2.0 * y) + 0.8 * np.abs(y)
     co = np.stack([x.ravel(), y.ravel(), z.ravel()], 1)
     i = np.arange(n * n).reshape(n, n)[:-1, :-1].ravel()
     quads = np.stack([i, i + 1, i + n + 1, i + n], 1)
