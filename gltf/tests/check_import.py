@@ -130,14 +130,15 @@ def check_smoothing(tag, three, out, diag):
     _, j = frames.nearest(op.mean(1), gp.mean(1), frames.TOLERANCE * diag, index=True)
     d = np.linalg.norm(op[:, :, None, :] - gp[j][:, None, :, :], axis=3)  # (faces, ours, theirs)
     theirs = np.take_along_axis(gn[j], d.argmin(2)[:, :, None], axis=1)
-    share = float(np.mean(angle_deg(on, unit(theirs)) <= 1.0))
+    off = angle_deg(on, unit(theirs))
+    share = float(np.mean(off <= 1.0))
     face = unit(np.cross(gp[:, 1] - gp[:, 0], gp[:, 2] - gp[:, 0]))[:, None, :]
     # flat: every stored normal is its face's (to float precision, not to 1 degree)
     flat = bool(np.all(np.minimum(angle_deg(unit(gn), face), angle_deg(unit(gn), -face)) <= 0.01))
     if flat:
         check(share == 1.0, tag + ": flat-shaded glTF: every corner's normal within 1 degree after the re-read",
               "%.4f" % share)
-    return share, flat
+    return share, flat, float(off.max())
 
 
 def check_textures(tag, three, out):
@@ -200,7 +201,8 @@ def convert(args, path, three):
     pos, ang = check_views(tag, three, out, frames.diagonal(three) or 1.0)
     maps = check_textures(tag, three, out)
     smooth = check_smoothing(tag, three, out, frames.diagonal(three) or 1.0)
-    smooth = "n/a" if smooth is None else "%.2f %%%s" % (100 * smooth[0], " (flat)" if smooth[1] else "")
+    smooth = "n/a" if smooth is None else "%.2f %% (worst %.2f deg%s)" % (100 * smooth[0], smooth[2],
+                                                                         ", flat" if smooth[1] else "")
     print("%-24s triangles %6d stored / %6d drawn  frames %3d  worst %.2e of the diagonal  views %.1e / %.1e rad  "
           "maps %d  normals within 1 deg %s  %.2f s" % (tag, stored, drawn, len(three["frames"]), worst, pos, ang,
                                                         maps, smooth, time.time() - start), flush=True)

@@ -312,15 +312,16 @@ def scene_materials(workdir):
 
 def scene_bigmesh():
     """(f) a wavy grid over 65535 vertices with a UV seam along x = 0 and a sharp
-    ridge along y = 0 (auto smooth at 30 degrees): glTF splits its vertices there."""
+    ridge along x = 2 (auto smooth at 30 degrees): glTF splits its vertices there."""
     empty_scene(0)
     n = 257  # 257 x 257 = 66049 vertices before the splits
     xs = np.linspace(-4.0, 4.0, n)
     x, y = np.meshgrid(xs, xs)  # vertex j * n + i at (xs[i], xs[j])
     # Curved enough that a smooth normal is degrees from its faces' (about 6
     # degrees between neighbouring faces, under the 30 of auto smooth), and a
-    # ridge of 77 degrees along y = 0, over it.
-    z = 0.4 * np.sin(3.0 * x) * np.cos(2.0 * y) + 0.8 * np.abs(y)
+    # ridge of 77 degrees along x = 2, over it: across the rows, so across the
+    # parts a 3DS writer splits the grid into (whose borders are hard anyway).
+    z = 0.4 * np.sin(3.0 * x) * np.cos(2.0 * y) + 0.8 * np.abs(x - 2.0)
     co = np.stack([x.ravel(), y.ravel(), z.ravel()], 1)
     i = np.arange(n * n).reshape(n, n)[:-1, :-1].ravel()
     quads = np.stack([i, i + 1, i + n + 1, i + n], 1)
