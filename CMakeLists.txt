@@ -27,6 +27,7 @@ option(LIB3DSC_BUILD_PARAVIEW "Build the ParaView 5.11 plugin" OFF)
 option(LIB3DSC_BUILD_OPENMESH "Build the OpenMesh IO module" OFF)
 option(LIB3DSC_BUILD_MESHLAB "Build the MeshLab 2020.09 IO plugin" OFF)
 option(LIB3DSC_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
+option(LIB3DSC_BUILD_OBJ "Build the Wavefront OBJ importer lib3dsc::obj and 3dsc-obj (with the scene layer; needs tinyobjloader)" ON)
 option(LIB3DSC_BUILD_PYTHON "Build the Python module lib3dsc (nanobind) and its tests" OFF)
 option(LIB3DSC_REQUIRE_BLENDER "Fail when Blender is missing for the add-on's tests (with LIB3DSC_BUILD_PYTHON)" OFF)
 option(LIB3DSC_BUILD_BENCH "Build the benchmark generator and peer harnesses" OFF)
@@ -123,6 +124,10 @@ endif()
 # it is; after tests/, whose peer readers (assimp) its tests use.
 if(TARGET lib3dsc_cxx)
   add_subdirectory(gltf)
+endif()
+# OBJ import (lib3dsc::obj, 3dsc-obj): on the scene layer and tinyobjloader; after tests/, as gltf.
+if(TARGET lib3dsc_cxx AND LIB3DSC_BUILD_OBJ)
+  add_subdirectory(obj)
 endif()
 # The programs 3dsc convert runs: after the glTF exporter and the VTK reader they are built on.
 if(TARGET lib3dsc_cxx)

@@ -1,8 +1,11 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
-/* `3dsc convert`: runs 3dsc-gltf (built with the scene layer) for an output
- * ending in .gltf or .glb, else 3dsc-convert (built with the VTK adapter), so
- * that 3dsc itself never depends on C++ or VTK.  The tool is looked up next
- * to the running 3dsc first, then on PATH. */
+/* `3dsc convert`: runs the program for the direction, so that 3dsc itself
+ * never depends on C++, VTK or the importers' libraries.  By OUT's extension:
+ * .gltf or .glb runs 3dsc-gltf (built with the scene layer); .3ds runs the
+ * importer IN's extension names (.gltf or .glb: 3dsc-gltf, .obj: 3dsc-obj,
+ * anything else a usage error); every other OUT runs 3dsc-convert (built
+ * with the VTK adapter).  The program is looked up next to the running 3dsc
+ * first, then on PATH. */
 #define _POSIX_C_SOURCE 200809L
 
 #include <stdio.h>
@@ -18,6 +21,7 @@
 
 #define CONVERT_NAME "3dsc-convert"
 #define GLTF_NAME "3dsc-gltf"
+#define OBJ_NAME "3dsc-obj"
 
 #ifdef LIB3DSC_HAVE_EXEC
 /* The directory of the running program: /proc/self/exe, else argv[0]. */
@@ -59,29 +63,58 @@ static int has_extension(const char *name, const char *ext)
     return 1;
 }
 
-/* The tool for these arguments: 3dsc-gltf when the output is .gltf or .glb.
- * The output is the second argument that is neither an option nor an
- * option's value, else the last such (a value missing: the tool says so). */
+/* Whether name is a glTF file by its extension. */
+static int is_gltf(const char *name)
+{
+    return has_extension(name, ".gltf") || has_extension(name, ".glb");
+}
+
+/* The tool for these arguments, or NULL when OUT is .3ds and IN no input an
+ * importer takes.  IN and OUT are the first two arguments that are neither an
+ * option nor an option's value; with one such, it is OUT (a value missing:
+ * the tool says so). */
 static const char *tool_for(int argc, char **argv)
 {
-    const char *out = NULL;
-    int k, files = 0;
-    for (k = 0; k < argc && files < 2; k++) {
-        if (strcmp(argv[k], "--frame") == 0 || strcmp(argv[k], "--texture-path") == 0) {
+    static const char *const with_value[] = { "--frame", "--texture-path", "--texture-dir", "--up",
+                                              "--fps", "--animation" };
+    const char *files[2] = { NULL, NULL }, *in, *out;
+    int k, n = 0;
+    size_t v;
+    for (k = 0; k < argc && n < 2; k++) {
+        int skip = 0;
+        for (v = 0; v < sizeof with_value / sizeof *with_value; v++)
+            skip = skip || strcmp(argv[k], with_value[v]) == 0;
+        if (skip) {
             k++;
             continue;
         }
         if (argv[k][0] == '-' && argv[k][1] != '\0')
             continue;
-        out = argv[k];
-        files++;
+        files[n++] = argv[k];
     }
-    return out && (has_extension(out, ".gltf") || has_extension(out, ".glb")) ? GLTF_NAME : CONVERT_NAME;
+    in = n == 2 ? files[0] : NULL;
+    out = n == 2 ? files[1] : files[0];
+    if (out && is_gltf(out))
+        return GLTF_NAME;
+    if (out && has_extension(out, ".3ds")) {
+        if (in && is_gltf(in))
+            return GLTF_NAME;
+        if (in && has_extension(in, ".obj"))
+            return OBJ_NAME;
+        return NULL;
+    }
+    return CONVERT_NAME;
 }
 
 int cmd_convert(const char *argv0, int argc, char **argv)
 {
     const char *tool = tool_for(argc, argv);
+    if (!tool) {
+        fputs("3dsc: convert to .3ds reads .obj (3dsc-obj) or .gltf and .glb (3dsc-gltf); "
+              "IN is none of these\n",
+              stderr);
+        return EXIT_USAGE;
+    }
 #ifdef LIB3DSC_HAVE_EXEC
     char path[4096];
     char **args = (char **)calloc((size_t)argc + 2, sizeof *args);
@@ -105,8 +138,13 @@ int cmd_convert(const char *argv0, int argc, char **argv)
     (void)argv;
 #endif
     (void)argv0;
-    if (strcmp(tool, GLTF_NAME) == 0)
-        fputs("3dsc: convert to glTF needs " GLTF_NAME ", which is built with the scene layer "
+    if (strcmp(tool, OBJ_NAME) == 0)
+        fputs("3dsc: convert from OBJ needs " OBJ_NAME ", which is built with the scene layer "
+              "and tinyobjloader (cmake -DLIB3DSC_BUILD_CXX=ON -DLIB3DSC_BUILD_OBJ=ON); it was found "
+              "neither next to 3dsc nor on PATH\n",
+              stderr);
+    else if (strcmp(tool, GLTF_NAME) == 0)
+        fputs("3dsc: convert to or from glTF needs " GLTF_NAME ", which is built with the scene layer "
               "(cmake -DLIB3DSC_BUILD_CXX=ON); it was found neither next to 3dsc nor on PATH\n",
               stderr);
     else

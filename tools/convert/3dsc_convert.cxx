@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // 3dsc-convert: read a .3ds/.prj/.mli with vtk3DSReader and write it with
 // VTK's own writers, chosen by the output's extension.  `3dsc convert` runs it.
+// Exit status: 0 written, 1 an input the reader refuses, 2 usage or an
+// output that cannot be written.
 #include "vtk3DSReader.h"
 
 #include "vtkAppendPolyData.h"
@@ -280,7 +282,8 @@ int main(int argc, char** argv)
   {
     std::fprintf(stderr, "3dsc convert: cannot write %s%s%s\n", out.c_str(),
       messages->Error.empty() ? "" : ": ", messages->Error.c_str());
-    return 1;
+    return 2; // I/O, as the CLI's other commands: 1 is for a bad input
+
   }
   return 0;
 }

@@ -1,6 +1,7 @@
 # The programs `3dsc convert` runs (tools/3dsc/convert_exec.c), beside 3dsc in bin/:
-# 3dsc-gltf on the glTF exporter (built with the scene layer), 3dsc-convert on
-# the VTK reader and VTK's own writers (built with LIB3DSC_BUILD_VTK).
+# 3dsc-gltf on the glTF exporter (built with the scene layer), 3dsc-obj on the
+# OBJ importer (LIB3DSC_BUILD_OBJ), 3dsc-convert on the VTK reader and VTK's own
+# writers (built with LIB3DSC_BUILD_VTK).
 enable_language(CXX)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 
@@ -9,6 +10,13 @@ if(TARGET lib3dsc_gltf)
   target_link_libraries(3dsc-gltf PRIVATE lib3dsc::gltf)
   target_compile_options(3dsc-gltf PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
   install(TARGETS 3dsc-gltf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+if(TARGET lib3dsc_obj)
+  add_executable(3dsc-obj 3dsc_obj.cpp)
+  target_link_libraries(3dsc-obj PRIVATE lib3dsc::obj)
+  target_compile_options(3dsc-obj PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+  install(TARGETS 3dsc-obj RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 if(LIB3DSC_BUILD_VTK)

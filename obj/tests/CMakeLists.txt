@@ -1,0 +1,27 @@
+# The OBJ importer's tests (test_obj.cpp): imports of OBJ/MTL files the test
+# writes, checked on the .3ds read back; the peers' triangle counts; the
+# tools' exit codes and `3dsc convert`'s routing.
+add_executable(test_obj test_obj.cpp)
+target_link_libraries(test_obj PRIVATE lib3dsc::obj lib3dsc_test_support)
+target_compile_options(test_obj PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+set(obj_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+add_test(NAME obj:import COMMAND test_obj import ${obj_work}/import)
+set_tests_properties(obj:import PROPERTIES LABELS adapter)
+
+if(NOT LIB3DSC_HAVE_PEERS)
+  lib3dsc_peer_missing(obj:peers "${LIB3DSC_PEERS_WHAT}")
+else()
+  add_test(NAME obj:peers COMMAND test_obj peers ${obj_work}/peers
+           $<TARGET_FILE:probe_lib3ds> $<TARGET_FILE:probe_assimp>)
+  set_tests_properties(obj:peers PROPERTIES LABELS peer)
+endif()
+
+# 3dsc-obj is defined later (tools/convert); 3dsc before the adapters.
+if(TARGET 3dsc)
+  add_test(NAME obj:cli COMMAND test_obj cli ${obj_work}/cli $<TARGET_FILE:3dsc-obj> $<TARGET_FILE:3dsc>)
+  set_tests_properties(obj:cli PROPERTIES LABELS tool)
+  if(LIB3DSC_BUILD_VTK)
+    add_test(NAME obj:convert_vtk COMMAND test_obj vtk ${obj_work}/vtk $<TARGET_FILE:3dsc> $<TARGET_FILE:3dsc-convert>)
+    set_tests_properties(obj:convert_vtk PROPERTIES LABELS tool)
+  endif()
+endif()
