@@ -18,10 +18,12 @@ endif()
 
 # 3dsc-obj is defined later (tools/convert); 3dsc before the adapters.
 if(TARGET 3dsc)
-  add_test(NAME obj:cli COMMAND test_obj cli ${obj_work}/cli $<TARGET_FILE:3dsc-obj> $<TARGET_FILE:3dsc>)
+  # --gltf: 3dsc-gltf (tools/convert, with lib3dsc::gltf) is beside 3dsc to route .glb to.
+  add_test(NAME obj:cli COMMAND test_obj cli ${obj_work}/cli $<TARGET_FILE:3dsc-obj> $<TARGET_FILE:3dsc>
+           $<$<TARGET_EXISTS:lib3dsc_gltf>:--gltf>)
   set_tests_properties(obj:cli PROPERTIES LABELS tool)
   if(LIB3DSC_BUILD_VTK)
-    add_test(NAME obj:convert_vtk COMMAND test_obj vtk ${obj_work}/vtk $<TARGET_FILE:3dsc> $<TARGET_FILE:3dsc-convert>)
+    add_test(NAME obj:convert_vtk COMMAND test_obj vtk ${obj_work}/vtk $<TARGET_FILE:3dsc>)
     set_tests_properties(obj:convert_vtk PROPERTIES LABELS tool)
   endif()
 endif()

@@ -6,8 +6,8 @@
 //
 //   test_obj import WORK
 //   test_obj peers WORK PROBE_LIB3DS PROBE_ASSIMP
-//   test_obj cli WORK 3DSC_OBJ 3DSC
-//   test_obj vtk WORK 3DSC 3DSC_CONVERT
+//   test_obj cli WORK 3DSC_OBJ 3DSC [--gltf]
+//   test_obj vtk WORK 3DSC
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -436,8 +436,9 @@ int exit_code(const std::string &command, const std::string &err_file = "/dev/nu
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// 3dsc-obj's exit codes and `3dsc convert`'s routing for OUT .3ds.
-void test_cli(const std::string &tool, const std::string &dsc)
+// 3dsc-obj's exit codes and `3dsc convert`'s routing for OUT .3ds (with_gltf:
+// 3dsc-gltf is built beside 3dsc).
+void test_cli(const std::string &tool, const std::string &dsc, bool with_gltf)
 {
     const std::string dir = work + "/cli";
     fs::remove_all(dir);
@@ -478,10 +479,17 @@ void test_cli(const std::string &tool, const std::string &dsc)
     const std::string text = read_text(message);
     t3::check(text.find(".obj") != std::string::npos && text.find(".glb") != std::string::npos,
               "cli: the message names the supported inputs: " + text);
+    if (with_gltf) {
+        // The glTF tool answers for a .glb IN (whatever it then says of a missing file).
+        const int code = exit_code(q + dsc + q + " convert '" + dir + "/absent.GLB' '" + dir + "/out/k.3ds'", message);
+        t3::check(code != 0 && read_text(message).find("3dsc-gltf") != std::string::npos,
+                  "cli: 3dsc convert x.glb y.3ds runs 3dsc-gltf: " + read_text(message));
+    }
 }
 
-// `3dsc convert x.3ds y.foo` still runs VTK's 3dsc-convert, and 3dsc-convert's codes.
-void test_vtk(const std::string &dsc, const std::string &convert)
+// `3dsc convert x.3ds y.obj` and `y.foo` still run VTK's 3dsc-convert (whose
+// exit codes vtk:convert:errors tests).
+void test_vtk(const std::string &dsc)
 {
     const std::string dir = work + "/vtk";
     fs::remove_all(dir);
@@ -503,12 +511,6 @@ void test_vtk(const std::string &dsc, const std::string &convert)
                  "vtk: an unknown OUT is usage, 2");
     t3::check(read_text(message).find("unknown output extension") != std::string::npos,
               "vtk: the message is 3dsc-convert's");
-    write_text(dir + "/bad.3ds", "this is no 3DS file");
-    t3::check_eq(exit_code(q + convert + q + " '" + dir + "/bad.3ds' '" + dir + "/bad.vtp'"), 1,
-                 "vtk: a bad IN is 1");
-    t3::check_eq(exit_code(q + convert + q + " " + in + " '" + dir + "/no/such/t.vtp'"), 2,
-                 "vtk: an unwritable OUT is 2");
-    t3::check_eq(exit_code(q + convert + q + " " + in), 2, "vtk: no OUT is usage, 2");
 }
 
 }  // namespace
@@ -529,10 +531,10 @@ int main(int argc, char **argv)
         test_errors();
     } else if (mode == "peers" && argc == 5) {
         test_peers(argv[3], argv[4]);
-    } else if (mode == "cli" && argc == 5) {
-        test_cli(argv[3], argv[4]);
-    } else if (mode == "vtk" && argc == 5) {
-        test_vtk(argv[3], argv[4]);
+    } else if (mode == "cli" && (argc == 5 || (argc == 6 && std::string(argv[5]) == "--gltf"))) {
+        test_cli(argv[3], argv[4], argc == 6);
+    } else if (mode == "vtk" && argc == 4) {
+        test_vtk(argv[3]);
     } else {
         std::fprintf(stderr, "usage: test_obj import|peers|cli|vtk WORK [TOOLS...]\n");
         return 2;

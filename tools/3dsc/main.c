@@ -25,6 +25,9 @@ static const char usage_text[] =
     "                               write IN as glTF 2.0 (runs 3dsc-gltf, built with\n"
     "                               the scene layer): node tree, instances,\n"
     "                               materials, textures, cameras, lights, animation\n"
+    "  convert [OPTIONS] IN.obj|IN.gltf|IN.glb OUT.3ds\n"
+    "                               make a 3DS file: .obj runs 3dsc-obj, .gltf and\n"
+    "                               .glb 3dsc-gltf (3dsc-obj --help for its options)\n"
     "FILE may be - for standard input.  --chunk-size N sets the size of the\n"
     "pieces fed to the parser (default 65536); the output does not depend on it.\n";
 

@@ -266,7 +266,7 @@ int CheckErrors(const std::string& tool, const std::string& data, const std::str
   r = Command("'" + tool + "' convert '" + work + "/missing.3ds' '" + work + "/x.vtp'");
   t3::check(r.status == 1 && r.output.find("cannot open") != std::string::npos, "missing input: " + r.output);
   r = Command("'" + tool + "' convert '" + data + "/assimp/models/3DS/test1.3ds' '" + work + "/no/such/dir/x.vtp'");
-  t3::check(r.status == 1 && r.output.find("cannot write") != std::string::npos, "unwritable output: " + r.output);
+  t3::check(r.status == 2 && r.output.find("cannot write") != std::string::npos, "unwritable output exits 2: " + r.output);
   r = Command("'" + tool + "' convert");
   t3::check(r.status == 2 && r.output.find("usage: 3dsc convert") != std::string::npos, "usage: " + r.output);
   // A 3dsc with no 3dsc-convert beside it or on PATH says how to get one.
