@@ -413,9 +413,12 @@ void test_peers(const std::string &lib3ds, const std::string &assimp)
     obj << "o Box\nusemtl Red\ns 1\nf 1/1 2/2 3/3 4/4\nusemtl Grey\nf 4/1 3/2 5/3\n";
     obj << "o Pentagon\ns off\nf 1 2 3 5 4\n";   // triangulated into 3
     write_text(dir + "/p.obj", obj.str());
-    write_text(dir + "/p.mtl", "newmtl Red\nKd 1 0 0\nnewmtl Grey\nKd 0.5 0.5 0.5\n");
+    write_text(dir + "/p.mtl", "newmtl Red\nKd 1 0 0\nmap_Kd red brick.png\nnewmtl Grey\nKd 0.5 0.5 0.5\n");
+    write_text(dir + "/red brick.png", "image");
+    ImportOptions opt;
+    opt.texture_dir = work;
     ImportResult r;
-    lib3dsc::Scene s = round_trip(dir + "/p.obj", "peers", r);
+    lib3dsc::Scene s = round_trip(dir + "/p.obj", "peers", r, opt);
     const std::string file = work + "/peers.3ds";
     const std::string a = t3::run_probe(lib3ds, file), b = t3::run_probe(assimp, file);
     t3::check_eq(t3::count_items(a, "meshes"), 2L, "peers: lib3ds meshes");
@@ -427,6 +430,8 @@ void test_peers(const std::string &lib3ds, const std::string &assimp)
         t3::check(x.size() == 3 && y.size() == 3 && std::fabs(x[0] - want) < 1e-3 && std::fabs(y[0] - want) < 1e-3,
                   std::string("peers: ") + m + "'s diffuse in lib3ds and assimp");
     }
+    t3::check_eq(t3::texture_of(a, "Red"), std::string("RED_BRIC.PNG"), "peers: lib3ds's texture name");
+    t3::check_eq(t3::texture_of(b, "Red"), std::string("RED_BRIC.PNG"), "peers: assimp's texture name");
 }
 
 // The command's exit status; its standard error into err_file, or dropped.
