@@ -27,3 +27,15 @@ if(TARGET 3dsc)
     set_tests_properties(obj:convert_vtk PROPERTIES LABELS tool)
   endif()
 endif()
+
+# Blender's own OBJ exporter as an independent writer of the input (blender_obj.py).
+find_program(LIB3DSC_BLENDER blender)
+if(LIB3DSC_BLENDER)
+  add_test(NAME obj:blender COMMAND test_obj blender ${obj_work}/blender ${LIB3DSC_BLENDER}
+           ${CMAKE_CURRENT_SOURCE_DIR}/blender_obj.py)
+  set_tests_properties(obj:blender PROPERTIES TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+elseif(LIB3DSC_REQUIRE_BLENDER)
+  message(FATAL_ERROR "obj:blender: Blender not found (LIB3DSC_REQUIRE_BLENDER is ON; Debian: scripts/deps.sh blender)")
+else()
+  lib3dsc_test_skipped(obj:blender "Blender not found")
+endif()

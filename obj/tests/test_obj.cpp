@@ -8,6 +8,7 @@
 //   test_obj peers WORK PROBE_LIB3DS PROBE_ASSIMP
 //   test_obj cli WORK 3DSC_OBJ 3DSC [--gltf]
 //   test_obj vtk WORK 3DSC
+//   test_obj blender WORK BLENDER blender_obj.py
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -518,6 +519,122 @@ void test_vtk(const std::string &dsc)
               "vtk: the message is 3dsc-convert's");
 }
 
+// Where p (x y z) is within tol of a vertex of m, or npos.
+size_t vertex_near(const lib3dsc::Mesh &m, const double *p, double tol, size_t from = 0)
+{
+    for (size_t v = from; v < m.vertex_count(); ++v)
+        if (std::fabs(m.points[3 * v] - p[0]) <= tol && std::fabs(m.points[3 * v + 1] - p[1]) <= tol &&
+            std::fabs(m.points[3 * v + 2] - p[2]) <= tol)
+            return v;
+    return std::string::npos;
+}
+
+// The faces of m with a corner within tol of a and one within tol of b.
+std::vector<size_t> faces_on_edge(const lib3dsc::Mesh &m, const double *a, const double *b, double tol)
+{
+    std::vector<bool> at_a(m.vertex_count()), at_b(m.vertex_count());
+    for (size_t v = vertex_near(m, a, tol); v != std::string::npos; v = vertex_near(m, a, tol, v + 1))
+        at_a[v] = true;
+    for (size_t v = vertex_near(m, b, tol); v != std::string::npos; v = vertex_near(m, b, tol, v + 1))
+        at_b[v] = true;
+    std::vector<size_t> faces;
+    for (size_t f = 0; f < m.face_count(); ++f) {
+        const uint16_t c[3] = {m.faces[f].a, m.faces[f].b, m.faces[f].c};
+        bool has_a = false, has_b = false;
+        for (uint16_t v : c)
+            has_a = has_a || at_a[v], has_b = has_b || at_b[v];
+        if (has_a && has_b)
+            faces.push_back(f);
+    }
+    return faces;
+}
+
+// Blender's own OBJ export of a scene it built (blender_obj.py), imported and
+// compared with what Blender says of the scene: triangles, world bounds in Z
+// up, smooth and sharp edges, materials and the texture.
+void test_blender(const std::string &blender, const std::string &script)
+{
+    const std::string dir = work + "/blender";
+    fs::remove_all(dir);
+    const std::string log = work + "/blender.log";
+    const int code = exit_code("'" + blender + "' -b --factory-startup --python-exit-code 1 --python '" + script +
+                                   "' -- '" + dir + "'",
+                               log);
+    if (!t3::check_eq(code, 0, "blender: the scene exported (" + read_text(log) + ")"))
+        return;
+    ImportOptions opt;
+    opt.texture_dir = work + "/blender-tex";
+    fs::remove_all(opt.texture_dir);
+    fs::create_directories(opt.texture_dir);
+    ImportResult r;
+    lib3dsc::Scene s = round_trip(dir + "/scene.obj", "blender", r, opt);
+    std::map<std::string, std::string> renamed(r.renames.begin(), r.renames.end());
+    std::istringstream expect(read_text(dir + "/expect.txt"));
+    size_t objects = 0, edges = 0, smooth = 0, materials = 0;
+    for (std::string line; std::getline(expect, line);) {
+        std::istringstream in(line);
+        std::string kind, name;
+        in >> kind >> name;
+        const std::string stored = renamed.count(name) ? renamed[name] : name;
+        const lib3dsc::Mesh *m = mesh_named(s, stored);
+        if (kind == "object") {
+            size_t triangles = 0;
+            double box[6];
+            in >> triangles;
+            for (double &x : box)
+                in >> x;
+            if (!t3::check(m != nullptr, "blender: mesh " + stored + " for " + name))
+                continue;
+            ++objects;
+            t3::check_eq(m->face_count(), triangles, "blender: " + name + "'s triangles");
+            double got[6] = {1e30, 1e30, 1e30, -1e30, -1e30, -1e30};
+            for (size_t v = 0; v < m->vertex_count(); ++v)
+                for (int k = 0; k < 3; ++k) {
+                    got[k] = std::min(got[k], double(m->points[3 * v + k]));
+                    got[k + 3] = std::max(got[k + 3], double(m->points[3 * v + k]));
+                }
+            for (int k = 0; k < 6; ++k)   // both files have 6 decimals
+                t3::check_near(got[k], box[k], 2e-5, "blender: " + name + "'s world bounds in Z up");
+        } else if (kind == "edge" && m) {
+            double a[3], b[3];
+            int blender_smooth = 0;
+            in >> a[0] >> a[1] >> a[2] >> b[0] >> b[1] >> b[2] >> blender_smooth;
+            const std::vector<size_t> faces = faces_on_edge(*m, a, b, 1e-5);
+            if (!t3::check_eq(faces.size(), 2u, "blender: " + name + ": faces on an edge"))
+                continue;
+            ++edges;
+            smooth += blender_smooth;
+            t3::check_eq(int((m->smoothing[faces[0]] & m->smoothing[faces[1]]) != 0), blender_smooth,
+                         "blender: " + name + ": smooth across the edge as in Blender");
+        } else if (kind == "material") {
+            const int i = s.find_material(name);
+            if (!t3::check(i >= 0, "blender: material " + name))
+                continue;
+            ++materials;
+            std::string r0, g0, b0, texture;
+            in >> r0 >> g0 >> b0 >> texture;
+            const lib3dsc::Material &mat = s.materials[size_t(i)];
+            if (r0 != "-") {
+                const double rgb[3] = {std::stod(r0), std::stod(g0), std::stod(b0)};
+                for (int c = 0; c < 3; ++c)
+                    t3::check_near(mat.diffuse[c], rgb[c], 1e-6, "blender: " + name + "'s diffuse");
+            }
+            const lib3dsc::MapInfo *map = mat.find_map(LIB3DSC_CHUNK_MAT_TEXMAP);
+            if (texture == "-") {
+                t3::check(map == nullptr, "blender: " + name + " untextured");
+            } else if (t3::check(map != nullptr, "blender: " + name + " textured")) {
+                t3::check_eq(map->file_name, std::string("CHECKER_.PNG"), "blender: the texture's 8.3 name");
+                t3::check_eq(read_text(opt.texture_dir + "/CHECKER_.PNG"), read_text(dir + "/" + texture),
+                             "blender: the texture copied");
+            }
+        }
+    }
+    t3::check_eq(objects, 2u, "blender: objects compared");
+    t3::check_eq(materials, 3u, "blender: materials compared");
+    t3::check(edges > 100 && smooth > 50 && smooth < edges, "blender: smooth and hard edges compared");
+    t3::check_eq(s.meshes.size(), 2u, "blender: meshes");
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -538,10 +655,12 @@ int main(int argc, char **argv)
         test_peers(argv[3], argv[4]);
     } else if (mode == "cli" && (argc == 5 || (argc == 6 && std::string(argv[5]) == "--gltf"))) {
         test_cli(argv[3], argv[4], argc == 6);
+    } else if (mode == "blender" && argc == 5) {
+        test_blender(argv[3], argv[4]);
     } else if (mode == "vtk" && argc == 4) {
         test_vtk(argv[3]);
     } else {
-        std::fprintf(stderr, "usage: test_obj import|peers|cli|vtk WORK [TOOLS...]\n");
+        std::fprintf(stderr, "usage: test_obj import|peers|cli|vtk|blender WORK [TOOLS...]\n");
         return 2;
     }
     return tk_finish(("test_obj " + mode).c_str());
