@@ -5,6 +5,8 @@
 #include "lib3dsc/obj_import.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -29,12 +31,14 @@ float unit(double x)
     return float(std::min(1.0, std::max(0.0, x)));
 }
 
+// tinyobjloader's messages, a line each (its lines without a letter, such as
+// a lone ".", dropped).
 void add_lines(std::vector<std::string> &to, const std::string &text)
 {
     std::istringstream in(text);
     std::string line;
     while (std::getline(in, line))
-        if (!line.empty())
+        if (std::any_of(line.begin(), line.end(), [](unsigned char c) { return std::isalpha(c); }))
             to.push_back(line);
 }
 
@@ -201,12 +205,19 @@ bool make_mesh(const ShapeGroup &group, const tinyobj::attrib_t &attrib, size_t 
                 const auto v = vertex_of.emplace(key, uint32_t(vertex_of.size()));
                 if (v.second) {
                     const float *p = &attrib.vertices[3 * size_t(ix.vertex_index)];
+                    const float *uv = t >= 0 ? &attrib.texcoords[2 * size_t(t)] : nullptr;
+                    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]) ||
+                        (uv && (!std::isfinite(uv[0]) || !std::isfinite(uv[1])))) {
+                        result.message = "object '" + group.name + "': vertex " + std::to_string(ix.vertex_index + 1) +
+                                         " or its texture coordinate is not a finite number";
+                        return false;
+                    }
                     if (opt.up == ImportOptions::Up::y)
                         mesh.points.insert(mesh.points.end(), {p[0], 0.0f - p[2], p[1]});  // 0 - z: no -0
                     else
                         mesh.points.insert(mesh.points.end(), {p[0], p[1], p[2]});
-                    uvs.push_back(t >= 0 ? attrib.texcoords[2 * size_t(t)] : 0.0f);
-                    uvs.push_back(t >= 0 ? attrib.texcoords[2 * size_t(t) + 1] : 0.0f);
+                    uvs.push_back(uv ? uv[0] : 0.0f);
+                    uvs.push_back(uv ? uv[1] : 0.0f);
                 }
                 corners.push_back(v.first->second);
                 corner_position.push_back(ix.vertex_index);
@@ -249,7 +260,7 @@ ImportResult import_obj(const std::string &path, Scene &scene, const ImportOptio
     tinyobj::ObjReader reader;
     std::error_code ec;
     if (fs::is_directory(path, ec)) {
-        result.message = "'" + path + "' is a folder";
+        result.message = "a folder, not an OBJ file";
         return result;
     }
     const bool parsed = reader.ParseFromFile(path, config);
@@ -292,7 +303,7 @@ ImportResult import_obj(const std::string &path, Scene &scene, const ImportOptio
         built.meshes.push_back(std::move(mesh));
     }
     if (built.meshes.empty()) {
-        result.message = "'" + path + "' holds no faces";
+        result.message = "no faces (3DS meshes hold triangles)";
         return result;
     }
     built.mesh_count = uint32_t(built.meshes.size());

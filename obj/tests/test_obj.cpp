@@ -400,6 +400,10 @@ void test_errors()
     r = lib3dsc::obj::import_obj(work + "/bad-index.obj", s);
     t3::check(!r.ok && r.message.find("vertex 9 of 2") != std::string::npos, "errors: a face past the vertices: " + r.message);
     t3::check(s.meshes.empty(), "errors: the scene left empty");
+    write_text(work + "/infinite.obj", "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n");
+    r = lib3dsc::obj::import_obj(work + "/infinite.obj", s);
+    t3::check(!r.ok && r.message.find("vertex 2 or its texture coordinate is not a finite number") != std::string::npos,
+              "errors: an infinite coordinate: " + r.message);
     write_text(work + "/empty.obj", "# nothing\nv 0 0 0\nl 1 1\n");
     r = lib3dsc::obj::import_obj(work + "/empty.obj", s);
     t3::check(!r.ok && r.message.find("no faces") != std::string::npos, "errors: no faces: " + r.message);

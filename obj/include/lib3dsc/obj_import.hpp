@@ -12,8 +12,8 @@
 //     if (!r) std::cerr << r.message << "\n";
 //     lib3dsc::write_path("out/x.3ds", scene);
 //
-// This header is a public, installed API, versioned with the project: it is
-// extended, not broken.
+// This header is a public API, versioned with the project: it is extended,
+// not broken.
 #ifndef LIB3DSC_OBJ_IMPORT_HPP
 #define LIB3DSC_OBJ_IMPORT_HPP
 
