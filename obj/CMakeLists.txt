@@ -2,7 +2,11 @@
 # Debian's tinyobjloader (libtinyobjloader-dev); the 3dsc-obj tool
 # (tools/convert) that `3dsc convert IN.obj OUT.3ds` runs is built on it.
 enable_language(CXX)
-find_package(tinyobjloader REQUIRED)
+find_package(tinyobjloader QUIET)
+if(NOT tinyobjloader_FOUND)
+  message(FATAL_ERROR "LIB3DSC_BUILD_OBJ needs tinyobjloader (Debian: libtinyobjloader-dev, "
+                      "scripts/deps.sh import); or configure with -DLIB3DSC_BUILD_OBJ=OFF")
+endif()
 
 # By job: the OBJ/MTL mapping into the scene, the texture files' copies.
 add_library(lib3dsc_obj STATIC src/obj_import.cpp src/texture_copy.cpp)
