@@ -169,7 +169,8 @@ std::vector<ShapeGroup> group_shapes(const std::vector<tinyobj::shape_t> &shapes
     return groups;
 }
 
-// Builds one mesh; false with result.message on an index past the file's vertices.
+// Builds one mesh; false with result.message on an index past the file's
+// vertices or a coordinate that is not finite.
 bool make_mesh(const ShapeGroup &group, const tinyobj::attrib_t &attrib, size_t materials,
                const ImportOptions &opt, Mesh &mesh, ImportResult &result)
 {
