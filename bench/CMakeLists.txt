@@ -31,6 +31,12 @@ lib3dsc_bench_exe(bench_readsum)
 # read(), open(): POSIX, not C99
 target_compile_definitions(bench_readsum PRIVATE _POSIX_C_SOURCE=200809L)
 
+# The memory half of a reader's floor: fresh pages written on every core.
+lib3dsc_bench_exe(touch_floor)
+target_compile_definitions(touch_floor PRIVATE _POSIX_C_SOURCE=200809L)
+find_package(Threads REQUIRED)
+target_link_libraries(touch_floor PRIVATE Threads::Threads)
+
 lib3dsc_bench_exe(bench_lib3ds)
 target_link_libraries(bench_lib3ds PRIVATE lib3dsc::peer_lib3ds)
 
@@ -58,6 +64,11 @@ if(TARGET lib3dsc::cxx)
   target_link_libraries(bench_placement PRIVATE lib3dsc::cxx)
   set_target_properties(bench_placement PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
   target_compile_options(bench_placement PRIVATE ${LIB3DSC_CXX_WARNINGS})
+  # The smoothing-group normals alone, ns per face (smooth, faceted, a file's meshes).
+  add_executable(bench_normals bench_normals.cc)
+  target_link_libraries(bench_normals PRIVATE lib3dsc::cxx)
+  set_target_properties(bench_normals PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+  target_compile_options(bench_normals PRIVATE ${LIB3DSC_CXX_WARNINGS})
   # Ranks that read only their share: the index pass, the plan, read_objects.
   add_executable(bench_index bench_index.cc)
   target_link_libraries(bench_index PRIVATE lib3dsc::cxx)
@@ -86,4 +97,18 @@ elseif(TARGET 3dsc)
             --workdir ${CMAKE_CURRENT_BINARY_DIR}/smoke
             --objects 3)
   lib3dsc_python_tests(bench:smoke)
+endif()
+
+# The real profile: deterministic, counted, and shaped like the corpus
+# (bench/shape.py reads through the Python package).
+if(TARGET 3dsc AND TARGET lib3dsc_python)
+  add_test(NAME bench:gen_real
+    COMMAND ${LIB3DSC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_gen_real.py
+            --gen3ds $<TARGET_FILE:gen3ds> --3dsc $<TARGET_FILE:3dsc>
+            --workdir ${CMAKE_CURRENT_BINARY_DIR}/gen_real)
+  set_tests_properties(bench:gen_real PROPERTIES ENVIRONMENT
+    "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  lib3dsc_python_tests(bench:gen_real)
+elseif(TARGET 3dsc)
+  lib3dsc_test_skipped(bench:gen_real "the Python package is not built (LIB3DSC_BUILD_PYTHON)")
 endif()

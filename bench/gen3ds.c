@@ -56,7 +56,10 @@ static const char kf_name[] = "MAXSCENE";
 #define ROT_KEYS 3u
 #define SCL_KEYS 2u
 
+typedef enum profile { TILES, REAL } profile;
+
 typedef struct params {
+    profile profile;
     uint32_t objects;
     uint32_t strips, columns;
     uint32_t seed;
@@ -207,6 +210,36 @@ static void object_name(uint32_t index, char *buf)
 }
 
 
+/* A NAMED_OBJECT (named by object_name into buf) and its N_TRI_OBJECT, open. */
+static void begin_object(out *o, uint32_t index, char *buf)
+{
+    lib3dsc_value v;
+    object_name(index, buf);
+    v.str = buf;
+    begin(o, LIB3DSC_CHUNK_NAMED_OBJECT, &v);
+    begin(o, LIB3DSC_CHUNK_N_TRI_OBJECT, NULL);
+}
+
+/* An array chunk of count elements, open; its elements go through the result. */
+static elements *begin_array(out *o, uint16_t id, uint32_t count, element_type type, unsigned width)
+{
+    lib3dsc_value v;
+    v.count = count;
+    begin(o, id, &v);
+    return elements_of(o, type, width);
+}
+
+/* Quad tl tr / bl br as two faces; edge bits: 4 AB, 2 BC, 1 CA visible, the
+ * diagonal hidden. */
+static void put_quad(elements *e, uint32_t tl, uint32_t tr, uint32_t bl, uint32_t br)
+{
+    uint16_t upper[4], lower[4];
+    upper[0] = (uint16_t)tl, upper[1] = (uint16_t)tr, upper[2] = (uint16_t)br, upper[3] = 6;
+    lower[0] = (uint16_t)tl, lower[1] = (uint16_t)br, lower[2] = (uint16_t)bl, lower[3] = 3;
+    put_u16(e, upper);
+    put_u16(e, lower);
+}
+
 /* ---- geometry ------------------------------------------------------------ */
 
 /* Integer hash of a global grid position: the same vertex of two strips or
@@ -301,14 +334,9 @@ static void write_object(out *o, const params *p, uint32_t index, bbox *box)
     int g;
 
     layout_object(p, index, &ol);
-    object_name(index, name);
-    v.str = name;
-    begin(o, LIB3DSC_CHUNK_NAMED_OBJECT, &v);
-    begin(o, LIB3DSC_CHUNK_N_TRI_OBJECT, NULL);
+    begin_object(o, index, name);
 
-    v.count = ol.vertices;
-    begin(o, LIB3DSC_CHUNK_POINT_ARRAY, &v);
-    e = elements_of(o, F32, 3);
+    e = begin_array(o, LIB3DSC_CHUNK_POINT_ARRAY, ol.vertices, F32, 3);
     for (s = 0; s < R; s++)
         for (r = 0; r < 2u; r++)
             for (c = 0; c < C; c++) {
@@ -323,9 +351,7 @@ static void write_object(out *o, const params *p, uint32_t index, bbox *box)
     elements_flush(e);
     end(o);
 
-    v.count = ol.vertices;
-    begin(o, LIB3DSC_CHUNK_TEX_VERTS, &v);
-    e = elements_of(o, F32, 2);
+    e = begin_array(o, LIB3DSC_CHUNK_TEX_VERTS, ol.vertices, F32, 2);
     for (s = 0; s < R; s++)
         for (r = 0; r < 2u; r++)
             for (c = 0; c < C; c++) {
@@ -340,20 +366,11 @@ static void write_object(out *o, const params *p, uint32_t index, bbox *box)
     memcpy(v.matrix, identity, sizeof identity);
     leaf(o, LIB3DSC_CHUNK_MESH_MATRIX, &v);
 
-    v.count = ol.faces;
-    begin(o, LIB3DSC_CHUNK_FACE_ARRAY, &v);
-    e = elements_of(o, U16, 4);
+    e = begin_array(o, LIB3DSC_CHUNK_FACE_ARRAY, ol.faces, U16, 4);
     for (s = 0; s < R; s++) {
         uint32_t base = s * 2u * C;
-        for (c = 0; c + 1u < C; c++) {
-            uint32_t tl = base + c, tr = tl + 1u, bl = tl + C, br = bl + 1u;
-            /* edge bits: 4 AB, 2 BC, 1 CA visible; the diagonal is hidden */
-            uint16_t upper[4], lower[4];
-            upper[0] = (uint16_t)tl, upper[1] = (uint16_t)tr, upper[2] = (uint16_t)br, upper[3] = 6;
-            lower[0] = (uint16_t)tl, lower[1] = (uint16_t)br, lower[2] = (uint16_t)bl, lower[3] = 3;
-            put_u16(e, upper);
-            put_u16(e, lower);
-        }
+        for (c = 0; c + 1u < C; c++)
+            put_quad(e, base + c, base + c + 1u, base + c + C, base + c + C + 1u);
     }
     elements_flush(e);
     /* material A on even strips, B on odd ones: interleaved face lists */
@@ -373,9 +390,7 @@ static void write_object(out *o, const params *p, uint32_t index, bbox *box)
         elements_flush(e);
         end(o);
     }
-    v.count = ol.faces;
-    begin(o, LIB3DSC_CHUNK_SMOOTH_GROUP, &v);
-    e = elements_of(o, U32, 1);
+    e = begin_array(o, LIB3DSC_CHUNK_SMOOTH_GROUP, ol.faces, U32, 1);
     for (s = 0; s < R; s++)
         for (c = 0; c < 2u * (C - 1u); c++)
             put_u32(e, (s & 1u) ? 0x2u : 0x1u);
@@ -386,20 +401,11 @@ static void write_object(out *o, const params *p, uint32_t index, bbox *box)
     end(o); /* NAMED_OBJECT */
 }
 
-/* A track of count keys (no tension/continuity/bias/ease): key k at
- * frames[k] holds values[k]. */
-static void write_track(out *o, uint16_t id, uint32_t count, const uint32_t *frames,
-                        const float (*values)[4])
+/* A track chunk holding keys[0..count). */
+static void write_keys(out *o, uint16_t id, const lib3dsc_key *keys, uint32_t count)
 {
-    lib3dsc_key keys[3];
     lib3dsc_value v;
     lib3dsc_array a;
-    uint32_t k;
-    memset(keys, 0, sizeof keys);
-    for (k = 0; k < count; k++) {
-        keys[k].frame = frames[k];
-        memcpy(keys[k].value, values[k], sizeof keys[k].value);
-    }
     memset(&v, 0, sizeof v);
     v.track.count = count;
     begin(o, id, &v);
@@ -408,6 +414,21 @@ static void write_track(out *o, uint16_t id, uint32_t count, const uint32_t *fra
     a.data.keys = keys;
     lib3dsc_write_array(&o->w, &a);
     end(o);
+}
+
+/* A track of count keys (no tension/continuity/bias/ease): key k at
+ * frames[k] holds values[k]. */
+static void write_track(out *o, uint16_t id, uint32_t count, const uint32_t *frames,
+                        const float (*values)[4])
+{
+    lib3dsc_key keys[3];
+    uint32_t k;
+    memset(keys, 0, sizeof keys);
+    for (k = 0; k < count; k++) {
+        keys[k].frame = frames[k];
+        memcpy(keys[k].value, values[k], sizeof keys[k].value);
+    }
+    write_keys(o, id, keys, count);
 }
 
 static void write_node(out *o, uint32_t index)
@@ -437,6 +458,397 @@ static void write_node(out *o, uint32_t index)
     end(o);
 }
 
+/* ---- the real profile ------------------------------------------------------- */
+
+/* Meshes drawn from the shape measured over the corpus (bench/shape.py,
+ * bench/shape-corpus.json, the tables in bench/README.md), their sizes scaled
+ * up to the 16-bit limits.  Every choice is a function of (seed, object
+ * index), so an object's bytes are known before it is written (--size-mb).
+ * Shares are drawn along Weyl sequences (index times an irrational step,
+ * from a seeded offset): any run of n objects holds each share to within
+ * about 1/n, so small files have the shape too. */
+#define REAL_MATERIALS 32u
+#define REAL_MIN_VERTICES 2000.0
+#define REAL_MAX_VERTICES 50000.0   /* faces stay below 65536 too */
+#define REAL_PATCH 100.0            /* world units between object centres */
+#define FACETED_SEGMENT 8u          /* quads per private-vertex patch of a faceted mesh */
+
+/* Shares (bench/README.md, "The shape of real files"). */
+#define SHARE_FACETED 0.36        /* meshes, every face mask 0 (of meshes >= 1000 vertices) */
+#define SHARE_UV 0.92             /* meshes with UVs (of meshes >= 1000 vertices) */
+#define SHARE_MULTI_MATERIAL 0.09 /* meshes of 2 or 3 materials */
+#define SHARE_MATRIX 0.87         /* mesh matrix (and first keys) not the identity */
+#define SHARE_ROTATED 0.81        /* first rotation key not zero */
+#define SHARE_NONUNIFORM 0.03
+#define SHARE_MIRROR 0.03
+#define SHARE_PIVOT 0.01
+#define SHARE_INSTANCED 0.16      /* meshes drawn by two nodes, both with instance names */
+#define FACE_SHARE_MASK0 0.05     /* faces of smooth meshes with mask 0 */
+#define FACE_SHARE_BITS 0.02      /* faces of smooth meshes with two bits */
+
+/* Keys per track: (share, keys), the rest 1 key. */
+typedef struct key_share { double share; uint32_t keys; } key_share;
+static const key_share pos_keys[] = { { 0.018, 2 }, { 0.043, 5 }, { 0.009, 30 }, { 0.002, 150 } };
+static const key_share rot_keys[] = { { 0.018, 2 }, { 0.041, 5 }, { 0.007, 30 }, { 0.004, 150 } };
+static const key_share scl_keys[] = { { 0.014, 2 }, { 0.002, 5 } };
+#define MAX_KEYS 150u
+
+enum draw { D_OFFSET, D_FACETED, D_UV, D_MULTI, D_MATRIX, D_ROTATED, D_NONUNIFORM, D_MIRROR, D_PIVOT,
+            D_INSTANCED, D_POS_KEYS, D_ROT_KEYS, D_SCL_KEYS, D_SIZE, D_GROUPS, D_DRAWS };
+
+static uint64_t mix64(uint64_t x)
+{
+    x += 0x9E3779B97F4A7C15ull;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return x ^ (x >> 31);
+}
+
+/* uniform in [0, 1), a pure function of its arguments */
+static double unit(uint32_t seed, uint32_t index, uint32_t what)
+{
+    uint64_t h = mix64(mix64(((uint64_t)seed << 32) | what) ^ index);
+    return (double)(h >> 11) / 9007199254740992.0;
+}
+
+/* the Weyl sequence of draw `what` at object index: uniform, well spread */
+static double spread(uint32_t seed, uint32_t index, enum draw what)
+{
+    /* fractional parts of square roots; faceted (sqrt 7) and size (sqrt 37) chosen
+     * so that the faceted meshes' sizes spread as the others' do (their share of
+     * faces within 0.06 of the share of meshes' weight from 40 objects on) */
+    static const double step[D_DRAWS] = { 0, 0.64575131106, 0.41421356237, 0.23606797750, 0.75487766625,
+                                          0.31662479036, 0.60555127546, 0.12310562562, 0.35889894354,
+                                          0.79583152331, 0.58257569496, 0.61803398875, 0.38516480713,
+                                          0.08276253030, 0.74456264654 };
+    double x = unit(seed, 0, (uint32_t)what) + (double)index * step[what];
+    return x - floor(x);
+}
+
+static int drawn(const params *p, uint32_t index, enum draw what, double share)
+{
+    return spread(p->seed, index, what) < share;
+}
+
+static uint32_t keys_of(const params *p, uint32_t index, enum draw what, const key_share *t, size_t n)
+{
+    double x = spread(p->seed, index, what), acc = 0;
+    size_t k;
+    for (k = 0; k < n; k++) {
+        acc += t[k].share;
+        if (x < acc)
+            return t[k].keys;
+    }
+    return 1;
+}
+
+typedef struct real_layout {
+    int faceted, uv, matrix, rotated, nonuniform, mirror, pivot, instanced;
+    uint32_t columns;         /* vertices per row */
+    uint32_t segment;         /* quads per patch across: columns - 1, or FACETED_SEGMENT */
+    uint32_t bands;           /* bands of quad rows, each with its own vertices */
+    uint32_t rows;            /* quad rows over all bands */
+    uint32_t vertices, faces;
+    uint32_t groups;          /* smoothing groups (smooth meshes) */
+    uint32_t materials, material[3];
+    uint32_t keys[3];         /* position, rotation, scale */
+    double angle;
+} real_layout;
+
+/* quad rows of band b: 1 or 2 in a smooth mesh (a seam at each band's edge:
+ * about 40% of the positions repeat, as measured), 1 in a faceted one */
+static uint32_t band_rows(const params *p, uint32_t index, const real_layout *l, uint32_t b)
+{
+    return l->faceted ? 1u : 1u + (unit(p->seed, index, 1000u + b) < 0.5);
+}
+
+static void real_layout_object(const params *p, uint32_t index, real_layout *l)
+{
+    double v = REAL_MIN_VERTICES * pow(REAL_MAX_VERTICES / REAL_MIN_VERTICES, spread(p->seed, index, D_SIZE));
+    uint32_t k, per_row;
+    memset(l, 0, sizeof *l);
+    l->faceted = drawn(p, index, D_FACETED, SHARE_FACETED);
+    l->uv = drawn(p, index, D_UV, SHARE_UV);
+    l->matrix = drawn(p, index, D_MATRIX, SHARE_MATRIX);
+    l->rotated = l->matrix && drawn(p, index, D_ROTATED, SHARE_ROTATED / SHARE_MATRIX);
+    l->nonuniform = drawn(p, index, D_NONUNIFORM, SHARE_NONUNIFORM);
+    l->mirror = drawn(p, index, D_MIRROR, SHARE_MIRROR);
+    l->pivot = drawn(p, index, D_PIVOT, SHARE_PIVOT);
+    l->instanced = drawn(p, index, D_INSTANCED, SHARE_INSTANCED);
+    l->angle = l->rotated ? (unit(p->seed, index, 2) - 0.5) * 6.0 : 0.0;
+    l->columns = (uint32_t)sqrt(v);
+    if (l->faceted) /* whole segments across */
+        l->columns = 1u + FACETED_SEGMENT * (1u + (l->columns - 1u) / FACETED_SEGMENT);
+    l->segment = l->faceted ? FACETED_SEGMENT : l->columns - 1u;
+    per_row = (l->columns - 1u) / l->segment * (l->segment + 1u); /* vertices per vertex row */
+    for (;;) {
+        uint32_t h = band_rows(p, index, l, l->bands);
+        uint32_t nv = l->vertices + per_row * (h + 1u), nf = l->faces + 2u * (l->columns - 1u) * h;
+        if (l->bands && (nv > v || nv > 0xFFFFu || nf > 0xFFFFu))
+            break;
+        l->vertices = nv;
+        l->faces = nf;
+        l->rows += h;
+        l->bands++;
+    }
+    /* 1-7 groups (7 rarer): with the two-bit faces between them 2g - 1 distinct masks,
+     * 6.4 on average as measured */
+    l->groups = l->faceted ? 0u : 1u + (uint32_t)(spread(p->seed, index, D_GROUPS) * 6.5);
+    l->materials = drawn(p, index, D_MULTI, SHARE_MULTI_MATERIAL) ? 2u + (unit(p->seed, index, 4) < 0.3) : 1u;
+    l->material[0] = (uint32_t)(unit(p->seed, index, 5) * REAL_MATERIALS);
+    for (k = 1; k < l->materials; k++)
+        l->material[k] = (l->material[0] + 11u * k) % REAL_MATERIALS;
+    l->keys[0] = keys_of(p, index, D_POS_KEYS, pos_keys, sizeof pos_keys / sizeof pos_keys[0]);
+    l->keys[1] = keys_of(p, index, D_ROT_KEYS, rot_keys, sizeof rot_keys / sizeof rot_keys[0]);
+    l->keys[2] = keys_of(p, index, D_SCL_KEYS, scl_keys, sizeof scl_keys / sizeof scl_keys[0]);
+}
+
+/* Bands in order: 3 runs per material when a mesh has several (face-material
+ * runs per material measured 1.15 on average, 91% of meshes having one). */
+static uint32_t band_material(const real_layout *l, uint32_t b)
+{
+    return l->material[(uint64_t)b * 3u * l->materials / l->bands % l->materials];
+}
+
+/* Mask of face f (its band b): smooth meshes give each run of bands one
+ * group bit, 2% of faces (but in the last group) the next group's bit too,
+ * 5% mask 0. */
+static uint32_t face_mask(const params *p, uint32_t index, const real_layout *l, uint32_t b, uint32_t f)
+{
+    uint32_t g, base = index % 32u;
+    double x;
+    if (l->faceted)
+        return 0;
+    x = unit(p->seed, index, 0x10000u + f);
+    g = (uint32_t)((uint64_t)b * l->groups / l->bands);
+    if (x < FACE_SHARE_MASK0)
+        return 0;
+    if (x < FACE_SHARE_MASK0 + FACE_SHARE_BITS && g + 1u < l->groups)
+        return (1u << ((g + base) % 32u)) | (1u << ((g + 1u + base) % 32u));
+    return 1u << ((g + base) % 32u);
+}
+
+static const char *real_material_name(uint32_t k, char *buf)
+{
+    sprintf(buf, "Mat%02u", (unsigned)k);
+    return buf;
+}
+
+static void write_real_material(out *o, uint32_t k)
+{
+    material m;
+    char name[16], map[16];
+    m.name = real_material_name(k, name);
+    sprintf(map, "TEX%02u.JPG", (unsigned)k);
+    m.map = map;
+    m.diffuse[0] = (uint8_t)(40u + 7u * k);
+    m.diffuse[1] = (uint8_t)(200u - 5u * k);
+    m.diffuse[2] = (uint8_t)(90u + 3u * k);
+    m.shininess = (uint16_t)(k % 7u * 10u);
+    write_material(o, &m);
+}
+
+/* Counts of what was written to the file (not to the measuring sink). */
+typedef struct real_totals {
+    uint64_t vertices, faces, texcoords, keys, groups;
+    uint32_t nodes;
+} real_totals;
+static real_totals totals;
+
+/* The object frame: rotation about z by the layout's angle, at the patch centre. */
+static void real_frame(const params *p, uint32_t index, const real_layout *l, float m[12])
+{
+    uint32_t across = tiles_across(p->objects);
+    double c = cos(l->angle), s = sin(l->angle);
+    memcpy(m, identity, sizeof identity);
+    if (!l->matrix)
+        return;
+    m[0] = (float)c, m[1] = (float)s;
+    m[3] = (float)-s, m[4] = (float)c;
+    m[9] = (float)((index % across + 0.5) * REAL_PATCH);
+    m[10] = (float)((index / across + 0.5) * REAL_PATCH);
+    m[11] = 0.0f;
+}
+
+static void write_real_object(out *o, const params *p, uint32_t index, bbox *box)
+{
+    real_layout l;
+    char name[16];
+    uint32_t across = tiles_across(p->objects);
+    double x0 = (index % across) * REAL_PATCH, y0 = (index / across) * REAL_PATCH;
+    double dx;
+    float frame[12];
+    lib3dsc_value v;
+    elements *e;
+    uint32_t b, q, r, c, s0, k, row0, first, f;
+
+    real_layout_object(p, index, &l);
+    dx = REAL_PATCH * 0.9 / (double)(l.columns - 1u);
+    begin_object(o, index, name);
+
+    /* vertices: band by band, patch by patch across, row by row */
+    e = begin_array(o, LIB3DSC_CHUNK_POINT_ARRAY, l.vertices, F32, 3);
+    for (b = 0, row0 = 0; b < l.bands; row0 += band_rows(p, index, &l, b), b++)
+        for (s0 = 0; s0 + 1u < l.columns; s0 += l.segment)
+            for (r = 0; r <= band_rows(p, index, &l, b); r++)
+                for (c = s0; c <= s0 + l.segment; c++) {
+                    uint32_t gx = c, gy = row0 + r;
+                    double x = x0 + gx * dx, y = y0 + gy * dx;
+                    float pt[3];
+                    pt[0] = (float)x;
+                    pt[1] = (float)y;
+                    pt[2] = height(p->seed, x, y, gx + index * 1024u, gy);
+                    if (o->f)
+                        bbox_add(box, pt);
+                    put_f32(e, pt);
+                }
+    elements_flush(e);
+    end(o);
+
+    if (l.uv) { /* each band its own strip of the atlas: the seams differ in v */
+        e = begin_array(o, LIB3DSC_CHUNK_TEX_VERTS, l.vertices, F32, 2);
+        for (b = 0; b < l.bands; b++) {
+            uint32_t h = band_rows(p, index, &l, b);
+            for (s0 = 0; s0 + 1u < l.columns; s0 += l.segment)
+                for (r = 0; r <= h; r++)
+                    for (c = s0; c <= s0 + l.segment; c++) {
+                        float uv[2];
+                        uv[0] = (float)c / (float)(l.columns - 1u);
+                        uv[1] = (float)(b + (double)r / h * 0.9) / (float)l.bands;
+                        put_f32(e, uv);
+                    }
+        }
+        elements_flush(e);
+        end(o);
+    }
+
+    real_frame(p, index, &l, frame);
+    memcpy(v.matrix, frame, sizeof frame);
+    leaf(o, LIB3DSC_CHUNK_MESH_MATRIX, &v);
+
+    e = begin_array(o, LIB3DSC_CHUNK_FACE_ARRAY, l.faces, U16, 4);
+    for (b = 0, first = 0; b < l.bands; b++) {
+        uint32_t h = band_rows(p, index, &l, b), w = l.segment + 1u;
+        for (s0 = 0; s0 + 1u < l.columns; s0 += l.segment, first += w * (h + 1u))
+            for (q = 0; q < h; q++)
+                for (c = 0; c < l.segment; c++) {
+                    uint32_t tl = first + q * w + c;
+                    put_quad(e, tl, tl + 1u, tl + w, tl + w + 1u);
+                }
+    }
+    elements_flush(e);
+    /* one face list per material, its bands' faces in rising order */
+    for (k = 0; k < l.materials; k++) {
+        char mname[16];
+        uint32_t count = 0;
+        for (b = 0; b < l.bands; b++)
+            if (band_material(&l, b) == l.material[k])
+                count += 2u * (l.columns - 1u) * band_rows(p, index, &l, b);
+        if (!count)
+            continue;
+        v.mat_group.name = real_material_name(l.material[k], mname);
+        v.mat_group.count = count;
+        begin(o, LIB3DSC_CHUNK_MSH_MAT_GROUP, &v);
+        e = elements_of(o, U16, 1);
+        for (b = 0, f = 0; b < l.bands; b++) {
+            uint32_t n = 2u * (l.columns - 1u) * band_rows(p, index, &l, b), i;
+            if (band_material(&l, b) == l.material[k])
+                for (i = 0; i < n; i++) {
+                    uint16_t face = (uint16_t)(f + i);
+                    put_u16(e, &face);
+                }
+            f += n;
+        }
+        elements_flush(e);
+        end(o);
+        if (o->f)
+            totals.groups++;
+    }
+    e = begin_array(o, LIB3DSC_CHUNK_SMOOTH_GROUP, l.faces, U32, 1);
+    for (b = 0, f = 0; b < l.bands; b++) {
+        uint32_t n = 2u * (l.columns - 1u) * band_rows(p, index, &l, b), i;
+        for (i = 0; i < n; i++, f++)
+            put_u32(e, face_mask(p, index, &l, b, f));
+    }
+    elements_flush(e);
+    end(o);
+    end(o); /* FACE_ARRAY */
+    end(o); /* N_TRI_OBJECT */
+    end(o); /* NAMED_OBJECT */
+    if (o->f) {
+        totals.vertices += l.vertices;
+        totals.faces += l.faces;
+        totals.texcoords += l.uv ? l.vertices : 0u;
+    }
+}
+
+/* count keys spread over the segment: key 0 holds v0, the others drift */
+static void write_real_track(out *o, uint16_t id, uint32_t count, const float v0[4], const float step[4])
+{
+    static lib3dsc_key keys[MAX_KEYS];
+    uint32_t k;
+    int j;
+    memset(keys, 0, sizeof keys);
+    for (k = 0; k < count; k++) {
+        keys[k].frame = count > 1u ? k * FRAMES_END / (count - 1u) : 0u;
+        for (j = 0; j < 4; j++)
+            keys[k].value[j] = k ? step[j] : v0[j];
+    }
+    if (id != LIB3DSC_CHUNK_ROT_TRACK_TAG) /* rotation keys are relative: the rest absolute */
+        for (k = 1; k < count; k++)
+            for (j = 0; j < 4; j++)
+                keys[k].value[j] = v0[j] + (float)k * step[j];
+    write_keys(o, id, keys, count);
+    if (o->f)
+        totals.keys += count;
+}
+
+/* The object's node (id 2 * index) and, for an instanced mesh, a second one
+ * (id 2 * index + 1) drawing it 50 units higher; first keys reproduce the
+ * mesh matrix (so the mesh is drawn where it is stored), but for the scale. */
+static void write_real_nodes(out *o, const params *p, uint32_t index)
+{
+    real_layout l;
+    char name[16], inst[16];
+    float frame[12], pos[4] = { 0, 0, 0, 0 }, rot[4] = { 0, 0, 0, 1 }, scl[4] = { 1, 1, 1, 0 };
+    static const float pos_step[4] = { 0, 0, 2.0f, 0 }, rot_step[4] = { 0.02f, 0, 0, 1 },
+                       scl_step[4] = { 0.01f, 0.01f, 0.01f, 0 };
+    lib3dsc_value v;
+    uint32_t n;
+    real_layout_object(p, index, &l);
+    real_frame(p, index, &l, frame);
+    object_name(index, name);
+    pos[0] = frame[9], pos[1] = frame[10], pos[2] = frame[11];
+    rot[0] = (float)l.angle;
+    if (l.nonuniform)
+        scl[2] = 1.3f;
+    if (l.mirror)
+        scl[0] = -1.0f;
+    for (n = 0; n < 1u + (uint32_t)l.instanced; n++) {
+        begin(o, LIB3DSC_CHUNK_OBJECT_NODE_TAG, NULL);
+        leaf(o, LIB3DSC_CHUNK_NODE_ID, &(lib3dsc_value){ .u16 = (uint16_t)(2u * index + n) });
+        v.node_hdr.name = name;
+        v.node_hdr.flags1 = v.node_hdr.flags2 = 0;
+        v.node_hdr.parent = 0xFFFF;
+        leaf(o, LIB3DSC_CHUNK_NODE_HDR, &v);
+        if (l.instanced) {
+            sprintf(inst, "%s.%u", n ? "B" : "A", (unsigned)index % 100000u);
+            leaf(o, LIB3DSC_CHUNK_INSTANCE_NAME, &(lib3dsc_value){ .str = inst });
+        }
+        memset(&v, 0, sizeof v);
+        if (l.pivot)
+            v.vec[0] = 5.0f, v.vec[1] = -3.0f, v.vec[2] = 1.0f;
+        leaf(o, LIB3DSC_CHUNK_PIVOT, &v);
+        pos[2] = frame[11] + 50.0f * (float)n;
+        write_real_track(o, LIB3DSC_CHUNK_POS_TRACK_TAG, l.keys[0], pos, pos_step);
+        write_real_track(o, LIB3DSC_CHUNK_ROT_TRACK_TAG, l.keys[1], rot, rot_step);
+        write_real_track(o, LIB3DSC_CHUNK_SCL_TRACK_TAG, l.keys[2], scl, scl_step);
+        end(o);
+        if (o->f)
+            totals.nodes++;
+    }
+}
+
 static void write_file(out *o, const params *p, bbox *box)
 {
     uint32_t i;
@@ -446,10 +858,18 @@ static void write_file(out *o, const params *p, bbox *box)
     begin(o, LIB3DSC_CHUNK_MDATA, NULL);
     leaf(o, LIB3DSC_CHUNK_MESH_VERSION, &(lib3dsc_value){ .u32 = 3 });
     leaf(o, LIB3DSC_CHUNK_MASTER_SCALE, &(lib3dsc_value){ .f32 = 1.0f });
-    for (i = 0; i < MATERIAL_COUNT; i++)
-        write_material(o, &materials[i]);
-    for (i = 0; i < p->objects; i++)
-        write_object(o, p, i, box);
+    if (p->profile == REAL)
+        for (i = 0; i < REAL_MATERIALS; i++)
+            write_real_material(o, i);
+    else
+        for (i = 0; i < MATERIAL_COUNT; i++)
+            write_material(o, &materials[i]);
+    for (i = 0; i < p->objects; i++) {
+        if (p->profile == REAL)
+            write_real_object(o, p, i, box);
+        else
+            write_object(o, p, i, box);
+    }
     end(o);
     begin(o, LIB3DSC_CHUNK_KFDATA, NULL);
     v.kfhdr.revision = 5;
@@ -459,8 +879,12 @@ static void write_file(out *o, const params *p, bbox *box)
     v.kfseg.start = 0;
     v.kfseg.end = FRAMES_END;
     leaf(o, LIB3DSC_CHUNK_KFSEG, &v);
-    for (i = 0; i < p->objects; i++)
-        write_node(o, i);
+    for (i = 0; i < p->objects; i++) {
+        if (p->profile == REAL)
+            write_real_nodes(o, p, i);
+        else
+            write_node(o, i);
+    }
     end(o);
     end(o);
 }
@@ -491,12 +915,18 @@ static uint64_t object_bytes(const params *p, uint32_t index)
     begin(&measuring, LIB3DSC_CHUNK_M3DMAGIC, NULL);
     begin(&measuring, LIB3DSC_CHUNK_MDATA, NULL);
     before_object = lib3dsc_writer_offset(&measuring.w);
-    write_object(&measuring, p, index, &box);
+    if (p->profile == REAL)
+        write_real_object(&measuring, p, index, &box);
+    else
+        write_object(&measuring, p, index, &box);
     after_object = lib3dsc_writer_offset(&measuring.w);
     end(&measuring);
     begin(&measuring, LIB3DSC_CHUNK_KFDATA, NULL);
     before_node = lib3dsc_writer_offset(&measuring.w);
-    write_node(&measuring, index);
+    if (p->profile == REAL)
+        write_real_nodes(&measuring, p, index);
+    else
+        write_node(&measuring, index);
     return (after_object - before_object) + (lib3dsc_writer_offset(&measuring.w) - before_node);
 }
 
@@ -504,10 +934,13 @@ static uint64_t object_bytes(const params *p, uint32_t index)
 
 static void usage(void)
 {
-    fputs("usage: gen3ds (--size-mb N | --objects N) [--strips N] [--columns N] [--seed N] OUT\n"
+    fputs("usage: gen3ds (--size-mb N | --objects N) [--profile tiles|real] [--strips N] [--columns N]\n"
+          "              [--seed N] OUT\n"
           "  --size-mb N   pick the object count for about N MB (10^6 bytes)\n"
           "  --objects N   exactly N mesh objects\n"
-          "  --strips N, --columns N  vertex bands per tile and vertices per band row\n"
+          "  --profile P   tiles (default): identical terrain tiles at the 16-bit limits;\n"
+          "                real: meshes drawn from the shape of real files (bench/README.md)\n"
+          "  --strips N, --columns N  tiles: vertex bands per tile and vertices per band row\n"
           "                (default 127 x 258: 65532 vertices, 65278 faces per object)\n"
           "Prints the expected counts as one JSON line.\n", stderr);
 }
@@ -553,6 +986,10 @@ int main(int argc, char **argv)
                 return 2;
             }
             a++;
+        } else if (strcmp(argv[a], "--profile") == 0 && a + 1 < argc &&
+                   (strcmp(argv[a + 1], "tiles") == 0 || strcmp(argv[a + 1], "real") == 0)) {
+            p.profile = strcmp(argv[a + 1], "real") == 0 ? REAL : TILES;
+            a++;
         } else if (argv[a][0] == '-' && argv[a][1]) {
             usage();
             return 2;
@@ -585,8 +1022,8 @@ int main(int argc, char **argv)
         }
         p.objects = q.objects ? q.objects : 1u;
     }
-    if (p.objects > 0xFFFEu) {
-        fprintf(stderr, "gen3ds: at most 65534 objects (node ids are 16-bit)\n");
+    if (p.objects > (p.profile == REAL ? 0x7FFFu : 0xFFFEu)) {
+        fprintf(stderr, "gen3ds: at most %u objects (node ids are 16-bit)\n", p.profile == REAL ? 0x7FFFu : 0xFFFEu);
         return 2;
     }
     total = frame_bytes(&p);
@@ -622,6 +1059,21 @@ int main(int argc, char **argv)
         fprintf(stderr, "gen3ds: internal error: wrote %llu bytes, measured %llu\n",
                 (unsigned long long)lib3dsc_writer_offset(&o.w), (unsigned long long)total);
         return 3;
+    }
+    if (p.profile == REAL) {
+        printf("{\"bytes\": %llu, \"version\": 3, \"mesh_version\": 3, "
+               "\"objects\": %lu, \"meshes\": %lu, \"vertices\": %llu, \"faces\": %llu, "
+               "\"texcoords\": %llu, \"materials\": %u, \"maps\": %u, \"kf_nodes\": %lu, "
+               "\"kf_keys\": %llu, \"frames\": [0, %u], "
+               "\"bbox\": [%.9g, %.9g, %.9g, %.9g, %.9g, %.9g], \"chunks\": %lu, "
+               "\"material_groups\": %llu, \"seed\": %lu, \"profile\": \"real\"}\n",
+               (unsigned long long)total, (unsigned long)p.objects, (unsigned long)p.objects,
+               (unsigned long long)totals.vertices, (unsigned long long)totals.faces,
+               (unsigned long long)totals.texcoords, REAL_MATERIALS, REAL_MATERIALS,
+               (unsigned long)totals.nodes, (unsigned long long)totals.keys, FRAMES_END,
+               box.lo[0], box.lo[1], box.lo[2], box.hi[0], box.hi[1], box.hi[2], o.chunks,
+               (unsigned long long)totals.groups, (unsigned long)p.seed);
+        return 0;
     }
     for (i = 0; i < p.objects; i++) {
         object_layout ol;

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Turn bench/run.sh's measurements into the markdown of bench/RESULTS.md.
 
-report.py --env ENV.json --out RESULTS.md [--python PYTHON.json] RUN.json...
+report.py --env ENV.json --out RESULTS.md [--python PYTHON.json] [--normals NORMALS.jsonl] RUN.json...
 report.py --readmes [--results RESULTS.md]        (rewrite the READMEs' figures)
 report.py --check-readmes [--results RESULTS.md]  (fail if they differ; ctest)
 
@@ -10,7 +10,10 @@ Each RUN.json (written by run.sh) names the file, gen3ds's expected counts,
 the hyperfine export and the peak RSS of each reader.  hyperfine commands
 are named "<reader>#<round>"; the times of all rounds are pooled.
 PYTHON.json is bench_python.py's --json: the Python package against the C++
-scene layer, in its own section and in the targets.
+scene layer, in its own section and in the targets.  NORMALS.jsonl is
+bench_normals' lines (built-in meshes, then files).  Each run names its gen3ds
+profile (tiles when absent); the targets are judged on the largest real run
+when there is one (TARGETS_REAL), else on the largest run.
 
 The READMEs quote RESULTS.md's figures in blocks this script writes, from the
 finished RESULTS.md (run.sh calls --readmes last):
@@ -34,6 +37,7 @@ READERS = [
     ("assimp", "`bench_assimp` (assimp %(assimp)s)"),
     ("vtkreader", "`bench_vtk_reader` (vtk3DSReader, normals + TCoords)"),
     ("vtkimporter", "`bench_vtk_importer` (vtk3DSImporter %(vtk)s, Read + mapper update)"),
+    ("touch", "`touch_floor` (writes as many fresh bytes as vtk3DSReader outputs, all cores)"),
 ]
 
 TARGET_FLOOR = 1.25     # 3dsc within 1.25x of the read floor (dd)
@@ -45,6 +49,13 @@ TARGET_VTK_SPEEDUP = 5.0  # vtk3DSReader at least 5x faster than vtk3DSImporter
 TARGET_VTK_RSS = 1.5      # vtk3DSReader peak RSS at most 1.5x its output data
 TARGET_OPENMESH_PLY = 1.0  # OpenMesh reading 3DS no slower than reading binary PLY
 TARGET_PYTHON = 1.5        # lib3dsc.read at most 1.5x the C++ scene layer building the same meshes
+# Issue 27's targets, on gen3ds --profile real at 400 MB (replacing the ones above there).
+TARGETS_REAL = {
+    "vtk_floor": 2.0,      # vtk3DSReader within 2x of dd + touch_floor (its memory floor)
+    "vtk_speedup": 8.0,    # at least 8x faster than vtk3DSImporter
+    "vtk_rss": 1.1,        # peak RSS at most 1.1x its output
+    "normals_ns": 15.0,    # smoothing-group normals, one core, ns per face (smooth and faceted)
+}
 
 
 def round_medians(hyperfine, reader):
@@ -85,6 +96,9 @@ def section(run, env):
     lines = []
     lines.append("### %s: %s bytes (%.0f MB)" % (run["name"], fmt_int(exp["bytes"]), size_mb))
     lines.append("")
+    lines.append("`gen3ds --profile %s` (bench/README.md, %s)." % (
+        run.get("profile", "tiles"), "\"The shape of real files\"" if run.get("profile") == "real" else "\"The files\""))
+    lines.append("")
     lines.append("%s objects, %s vertices, %s faces, %s texture coordinates, %d materials, "
                  "%d keyframer nodes.  %d rounds x %d runs per reader (after 1 warm-up run "
                  "per round)%s." % (fmt_int(exp["objects"]), fmt_int(exp["vertices"]),
@@ -94,22 +108,30 @@ def section(run, env):
                                     if run.get("fast_turns", 1) > 1 else ""))
     lines.append("")
     floor = med.get("floor")
-    lines.append("| reader | median | min | max | runs | x floor | x 3dsc | x readsum | MB/s | peak RSS |")
-    lines.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    faults = run.get("minflt", {})
+    lines.append("| reader | median | min | max | runs | x floor | x 3dsc | x readsum | MB/s | minor faults | peak RSS |")
+    lines.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for key, label in READERS:
         if key not in med:
             continue
         t = times[key]
-        lines.append("| %s | %s | %s | %s | %d | %s | %.2f | %.2f | %.0f | %.1f MB |" % (
+        lines.append("| %s | %s | %s | %s | %d | %s | %.2f | %.2f | %.0f | %s | %.1f MB |" % (
             label % env, fmt_time(med[key]), fmt_time(min(t)), fmt_time(max(t)), len(t),
             "%.2f" % (med[key] / floor) if floor else "-", med[key] / med["3dsc"], med[key] / med["readsum"], size_mb / med[key],
-            rss[key] * 1024 / 1e6))
+            fmt_int(faults[key]) if key in faults else "-", rss[key] * 1024 / 1e6))
     lines.append("")
     lines.append("3dsc / readsum = **%.2f**; lib3ds / 3dsc = **%.1f**; assimp / 3dsc = **%.1f**; "
                  "3dsc peak RSS **%.1f MB**." % (
                      med["3dsc"] / med["readsum"], med["lib3ds"] / med["3dsc"],
                      med["assimp"] / med["3dsc"], rss["3dsc"] * 1024 / 1e6))
     lines.append("")
+    if "touch" in med and "vtkreader" in med:
+        lines.append("The reader's floor: dd + touch_floor of %.1f MB = %s; vtk3DSReader / that floor = "
+                     "**%.2f**; per round: %s." % (
+                         run["touch_bytes"] / 1e6, fmt_time(med["floor"] + med["touch"]), reader_floor_ratio(med),
+                         ", ".join("%.2f" % (v / (d + t)) for v, d, t in zip(
+                             round_medians(hf, "vtkreader"), round_medians(hf, "floor"), round_medians(hf, "touch")))))
+        lines.append("")
     lines.append("3dsc / readsum in each round (medians of the round): %s; ratio of the "
                  "fastest runs: %.2f." % (", ".join("%.2f" % x for x in per_round),
                                            min(times["3dsc"]) / min(times["readsum"])))
@@ -119,6 +141,11 @@ def section(run, env):
                      "(see the run.sh output).")
         lines.append("")
     return lines, med, rss
+
+
+def reader_floor_ratio(med):
+    """vtk3DSReader over its floor: reading the file (dd) and getting its output's memory (touch_floor)."""
+    return med["vtkreader"] / (med["floor"] + med["touch"])
 
 
 OPENMESH_READERS = [
@@ -191,10 +218,13 @@ def vtk_section(run, med, rss):
                  fmt_time(med["vtkimporter"]), rss["vtkimporter"] * 1024 / 1e6,
                  im["data_kib"] * 1024 / 1e6, rss["vtkimporter"] / max(1, im["data_kib"])), ""]
     note = "" if exp["bytes"] >= 300e6 else " (the targets are defined on the 400 MB file)"
+    real = run.get("profile") == "real"
+    want_speedup = TARGETS_REAL["vtk_speedup"] if real else TARGET_VTK_SPEEDUP
+    want_rss = TARGETS_REAL["vtk_rss"] if real else TARGET_VTK_RSS
     lines.append("vtk3DSImporter / vtk3DSReader = **%.1f** (target at least %.0f: %s); reader "
                  "peak RSS / output data = **%.2f** (target at most %.1f: %s)%s." % (
-                     speedup, TARGET_VTK_SPEEDUP, "met" if speedup >= TARGET_VTK_SPEEDUP else "**NOT met**",
-                     ratio, TARGET_VTK_RSS, "met" if ratio <= TARGET_VTK_RSS else "**NOT met**", note))
+                     speedup, want_speedup, "met" if speedup >= want_speedup else "**NOT met**",
+                     ratio, want_rss, "met" if ratio <= want_rss else "**NOT met**", note))
     if rd["faces"] != exp["faces"] or rd["meshes"] != exp["meshes"] or im["meshes"] != exp["meshes"]:
         lines.append("")
         lines.append("**Warning:** the VTK harnesses' counts differ from the generator's.")
@@ -224,7 +254,19 @@ def python_section(py):
     return lines
 
 
-def targets(run, med, rss, py):
+def normals_section(rows):
+    """bench_normals: the smoothing-group normals alone, one core."""
+    lines = ["Smoothing-group normals alone (`bench_normals`: `smooth_normals` on one core into one reused "
+             "`SmoothNormals`; medians of its repetitions):", "",
+             "| mesh | faces | output points | ns per face | fastest |", "|---|---:|---:|---:|---:|"]
+    for r in rows:
+        lines.append("| %s | %s | %s | %.1f | %.1f |" % (os.path.basename(r["mesh"]), fmt_int(r["faces"]),
+                                                       fmt_int(r["points"]), r["ns_per_face"], r["best_ns_per_face"]))
+    return lines + [""]
+
+
+def targets(run, med, rss, py, normals=None):
+    real = run.get("profile") == "real"
     r_floor = med["3dsc"] / med["floor"] if "floor" in med else None
     r_vtk = med["vtkreader"] / med["floor"] if "floor" in med and "vtkreader" in med else None
     r_sum = med["3dsc"] / med["readsum"]
@@ -236,21 +278,33 @@ def targets(run, med, rss, py):
 
     size_note = "" if run["expected"]["bytes"] >= 300e6 else \
         " (measured on %s; the targets are defined on a 400 MB file)" % run["name"]
+    size_note = " (on %s, `--profile %s`)%s" % (run["name"], run.get("profile", "tiles"), size_note)
     rows = []
     if r_floor is not None:
         rows.append("| 3dsc info within %.2fx of the read floor (dd) | %.2fx | %s |" % (
             TARGET_FLOOR, r_floor, verdict(r_floor <= TARGET_FLOOR)))
-    if r_vtk is not None:
+    if real and "touch" in med and "vtkreader" in med:
+        r = reader_floor_ratio(med)
+        rows.append("| vtk3DSReader within %.0fx of its floor (dd + touch_floor) | %.2fx | %s |" % (
+            TARGETS_REAL["vtk_floor"], r, verdict(r <= TARGETS_REAL["vtk_floor"])))
+    elif r_vtk is not None:
         rows.append("| vtk3DSReader within %.0fx of the read floor | %.1fx | %s |" % (
             TARGET_VTK_FLOOR, r_vtk, verdict(r_vtk <= TARGET_VTK_FLOOR)))
     vtk = run.get("vtk")
     if vtk and "vtkreader" in med and "vtkimporter" in med:
         speedup = med["vtkimporter"] / med["vtkreader"]
         ratio = rss["vtkreader"] / vtk["reader"]["data_kib"]
+        want_speedup = TARGETS_REAL["vtk_speedup"] if real else TARGET_VTK_SPEEDUP
+        want_rss = TARGETS_REAL["vtk_rss"] if real else TARGET_VTK_RSS
         rows.append("| vtk3DSReader at least %.0fx faster than vtk3DSImporter | %.1fx | %s |" % (
-            TARGET_VTK_SPEEDUP, speedup, verdict(speedup >= TARGET_VTK_SPEEDUP)))
+            want_speedup, speedup, verdict(speedup >= want_speedup)))
         rows.append("| vtk3DSReader peak RSS at most %.1fx its output | %.2fx | %s |" % (
-            TARGET_VTK_RSS, ratio, verdict(ratio <= TARGET_VTK_RSS)))
+            want_rss, ratio, verdict(ratio <= want_rss)))
+    for r in normals or []:
+        if r["mesh"] in ("smooth", "faceted"):
+            rows.append("| smoothing-group normals, %s mesh, at most %.0f ns per face (one core) | %.1f ns | %s |" % (
+                r["mesh"], TARGETS_REAL["normals_ns"], r["ns_per_face"],
+                verdict(r["ns_per_face"] <= TARGETS_REAL["normals_ns"])))
     if run.get("openmesh"):
         om = openmesh_medians(run)[1]
         ratio = om["om3ds"] / om["omply"]
@@ -489,6 +543,7 @@ def main():
     ap.add_argument("--env", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--python", help="bench_python.py --json output")
+    ap.add_argument("--normals", help="bench_normals output (JSON lines)")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
     with open(args.env) as f:
@@ -513,14 +568,21 @@ def main():
         out += lines
         out += openmesh_section(run)
         out += vtk_section(run, med, rss)
-        if largest is None or run["expected"]["bytes"] > largest[0]["expected"]["bytes"]:
+        # the targets: on the largest real file, else the largest
+        key = (run.get("profile") == "real", run["expected"]["bytes"])
+        if largest is None or key > (largest[0].get("profile") == "real", largest[0]["expected"]["bytes"]):
             largest = (run, med, rss)
+    normals = None
+    if args.normals:
+        with open(args.normals) as f:
+            normals = [json.loads(line) for line in f if line.strip()]
+        out += normals_section(normals)
     py = None
     if args.python:
         with open(args.python) as f:
             py = json.load(f)
         out += python_section(py)
-    out += targets(*largest, py)
+    out += targets(*largest, py, normals)
     text = "\n".join(out)
     with open(args.out, "w") as f:
         f.write(text)

@@ -4,15 +4,17 @@
 # placement, write_scene against `3dsc copy`, ParaView and Python; writes the
 # markdown of RESULTS.md, prints it.
 #
-# Usage: bench/run.sh [--quick] [--sizes "40 400"] [--rounds N] [--runs N] [--fast-turns N] [--output FILE]
-#   default: 40 MB and 400 MB files, results in bench/RESULTS.md
-#   --quick: one 20 MB file, results in bench/out/RESULTS-quick.md
+# Usage: bench/run.sh [--quick] [--sizes "40 400"] [--profiles "tiles real"] [--rounds N] [--runs N]
+#                     [--fast-turns N] [--output FILE]
+#   default: 40 MB and 400 MB files of both gen3ds profiles, results in bench/RESULTS.md
+#   --quick: one 20 MB file of each profile, results in bench/out/RESULTS-quick.md
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-usage() { sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//' >&2; exit "${1:-2}"; }
+usage() { sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//' >&2; exit "${1:-2}"; }
 
 sizes=(40 400)
+profiles=(tiles real)
 rounds=""
 runs=""
 turns=5
@@ -21,6 +23,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --quick) sizes=(20); output=bench/out/RESULTS-quick.md ;;
     --sizes) [ $# -ge 2 ] || usage; read -r -a sizes <<< "$2"; shift ;;
+    --profiles) [ $# -ge 2 ] || usage; read -r -a profiles <<< "$2"; shift ;;
     --rounds) [ $# -ge 2 ] || usage; rounds=$2; shift ;;
     --runs) [ $# -ge 2 ] || usage; runs=$2; shift ;;
     --fast-turns) [ $# -ge 2 ] || usage; turns=$2; shift ;;
@@ -44,7 +47,8 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLIB3DSC_BUILD_BENCH
   -DLIB3DSC_BUILD_OPENMESH=ON -DLIB3DSC_BUILD_VTK=ON -DLIB3DSC_BUILD_PARAVIEW=ON -DLIB3DSC_BUILD_PYTHON=ON >/dev/null
 # only what is measured: the rest of the tree need not build for a benchmark
 cmake --build "$build" --target 3dsc gen3ds bench_readsum bench_lib3ds bench_assimp bench_openmesh \
-  bench_vtk_reader bench_vtk_importer bench_placement bench_write_scene lib3dsc_python lib3dsc
+  bench_vtk_reader bench_vtk_importer bench_placement bench_write_scene lib3dsc_python lib3dsc \
+  touch_floor bench_normals
 
 tool=$PWD/$build/bin/3dsc
 gen=$PWD/$build/bench/gen3ds
@@ -54,6 +58,8 @@ assimp=$PWD/$build/bench/bench_assimp
 om=$PWD/$build/bench/bench_openmesh
 vtkreader=$PWD/$build/bench/bench_vtk_reader
 vtkimporter=$PWD/$build/bench/bench_vtk_importer
+touchfloor=$PWD/$build/bench/touch_floor
+normals=$PWD/$build/bench/bench_normals
 out=$PWD/bench/out
 mkdir -p "$out"
 
@@ -81,12 +87,17 @@ json.dump({"date": "$(date -u '+%Y-%m-%d %H:%M UTC')", "commit": "$commit", "cpu
 EOF
 
 run_files=()
+for profile in "${profiles[@]}"; do
 for mb in "${sizes[@]}"; do
-  name=bench-${mb}mb
+  # tiles keeps its old file names (the READMEs' figures come from bench-*mb)
+  if [ "$profile" = tiles ]; then name=bench-${mb}mb; else name=$profile-${mb}mb; fi
   file=$out/$name.3ds
-  echo "==== $name: generating"
-  "$gen" --size-mb "$mb" "$file" > "$out/$name.json"
+  echo "==== $name: generating (--profile $profile)"
+  "$gen" --profile "$profile" --size-mb "$mb" "$file" > "$out/$name.json"
   cat "$out/$name.json"
+  # The reader's floor is dd plus touching as many fresh bytes as its output (touch_floor):
+  # that size first, from one run of the reader.
+  out_bytes=$("$vtkreader" "$file" | python3 -c 'import json, sys; print(json.load(sys.stdin)["data_kib"] * 1024)')
 
   echo "==== $name: differential check (3dsc, lib3ds, assimp against gen3ds)"
   diff_ok=true
@@ -110,6 +121,7 @@ for mb in "${sizes[@]}"; do
     cmds+=(-n "lib3ds#$i" "$lib3ds $file"
            -n "assimp#$i" "$assimp $file"
            -n "vtkreader#$i" "$vtkreader $file"
+           -n "touch#$i" "$touchfloor $out_bytes"
            -n "vtkimporter#$i" "$vtkimporter $file")
   done
   echo "==== $name: hyperfine, $r rounds x $k runs per reader ($turns x for dd, 3dsc, readsum)"
@@ -118,7 +130,8 @@ for mb in "${sizes[@]}"; do
 
   echo "==== $name: peak RSS"
   declare -A rss=()
-  for reader in floor 3dsc readsum lib3ds assimp vtkreader vtkimporter; do
+  declare -A faults=()
+  for reader in floor 3dsc readsum lib3ds assimp vtkreader vtkimporter touch; do
     sink=/dev/null
     case $reader in
       floor) cmd=(dd "if=$file" of=/dev/null bs=64k status=none) ;;
@@ -128,19 +141,24 @@ for mb in "${sizes[@]}"; do
       assimp) cmd=("$assimp" "$file") ;;
       vtkreader) cmd=("$vtkreader" "$file"); sink=$out/$name.$reader.json ;;
       vtkimporter) cmd=("$vtkimporter" "$file"); sink=$out/$name.$reader.json ;;
+      touch) cmd=("$touchfloor" "$out_bytes") ;;
     esac
     /usr/bin/time -v -o "$out/$name.$reader.time" "${cmd[@]}" > "$sink"
     rss[$reader]=$(sed -n 's/^[[:space:]]*Maximum resident set size (kbytes): //p' "$out/$name.$reader.time")
-    echo "$reader: ${rss[$reader]} KiB"
+    faults[$reader]=$(sed -n 's/^[[:space:]]*Minor (reclaiming a frame) page faults: //p' "$out/$name.$reader.time")
+    echo "$reader: ${rss[$reader]} KiB, ${faults[$reader]} minor page faults"
   done
   python3 - "$out/$name.run.json" <<EOF
 import json, sys
-json.dump({"name": "$name", "expected": json.load(open("$out/$name.json")),
+json.dump({"name": "$name", "profile": "$profile", "expected": json.load(open("$out/$name.json")),
            "hyperfine": "$out/$name.hyperfine.json", "rounds": $r, "runs": $k, "fast_turns": $turns,
            "diff_ok": $( $diff_ok && echo True || echo False ),
            "rss_kib": {"floor": ${rss[floor]}, "3dsc": ${rss[3dsc]}, "readsum": ${rss[readsum]},
                        "lib3ds": ${rss[lib3ds]}, "assimp": ${rss[assimp]},
-                       "vtkreader": ${rss[vtkreader]}, "vtkimporter": ${rss[vtkimporter]}},
+                       "vtkreader": ${rss[vtkreader]}, "vtkimporter": ${rss[vtkimporter]},
+                       "touch": ${rss[touch]}},
+           "minflt": {k: int(v) for k, v in zip("${!faults[*]}".split(), "${faults[*]}".split())},
+           "touch_bytes": $out_bytes,
            "vtk": {"reader": json.load(open("$out/$name.vtkreader.json")),
                    "importer": json.load(open("$out/$name.vtkimporter.json"))}},
           open(sys.argv[1], "w"))
@@ -180,13 +198,15 @@ run["openmesh"] = {"hyperfine": "$out/$name.openmesh.hyperfine.json", "rounds": 
                    "rss_kib": {"3ds": ${rss[om3ds]}, "ply": ${rss[omply]}, "om": ${rss[omom]}}}
 json.dump(run, open(sys.argv[1], "w"))
 EOF
-  unset rss
+  unset rss faults
   run_files+=("$out/$name.run.json")
+done
 done
 
 echo "==== vtk3DSReader placement (bench/placement.sh, on the largest file)"
 largest=${sizes[0]}
 for mb in "${sizes[@]}"; do [ "$mb" -gt "$largest" ] && largest=$mb; done
+# (placement, write_scene, ParaView and Python below run on the tiles file, as before)
 bench/placement.sh "$vtkreader" "$out/bench-${largest}mb.3ds" "$out/placement.md"
 
 echo "==== write_scene from memory against 3dsc copy (bench/write_scene.sh, on the largest file)"
@@ -201,8 +221,17 @@ bench/paraview_mpi.sh "$build" "$out/bench-${largest}mb.3ds" "$out/paraview_mpi.
 echo "==== Python lib3dsc.read against the C++ scene layer (bench/bench_python.py)"
 build/venv/bin/python bench/bench_python.py --build "$build" --json "$out/python.json"
 
+echo "==== smoothing-group normals alone (bench_normals: built-in meshes, then each largest file's meshes)"
+"$normals" > "$out/normals.jsonl"
+for profile in "${profiles[@]}"; do
+  if [ "$profile" = tiles ]; then name=bench-${largest}mb; else name=$profile-${largest}mb; fi
+  "$normals" --reps 5 "$out/$name.3ds" >> "$out/normals.jsonl"
+done
+cat "$out/normals.jsonl"
+
 echo "==== results ($output)"
-python3 bench/report.py --env "$out/env.json" --out "$output" --python "$out/python.json" "${run_files[@]}"
+python3 bench/report.py --env "$out/env.json" --out "$output" --python "$out/python.json" \
+  --normals "$out/normals.jsonl" "${run_files[@]}"
 { echo; cat "$out/placement.md"; echo; cat "$out/write_scene.md"; echo; cat "$out/paraview.md"; echo
   cat "$out/paraview_mpi.md"; } >> "$output"
 # The READMEs quote the committed results: their figure blocks follow only bench/RESULTS.md.
