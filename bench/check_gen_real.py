@@ -26,7 +26,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 import shape  # noqa: E402 (bench/, beside this script)
 
 COUNTS = ("objects", "meshes", "vertices", "faces", "texcoords", "materials", "maps", "kf_nodes", "kf_keys",
-          "frames", "bbox", "chunks")
+          "frames", "bbox", "chunks", "drawn_faces")
 
 
 def gen(args, out, *opts):
@@ -65,7 +65,7 @@ def main():
             check(info[k] == expected[k], "seed %s: %s" % (seed, k), "3dsc %r, gen3ds %r" % (info[k], expected[k]))
         check(info["warning_count"] == 0, "seed %s: no warnings" % seed, repr(info["warnings"]))
         # the keyframer draws every node: instances are drawn twice
-        check(info["drawn_nodes"] == expected["kf_nodes"], "seed %s: every node drawn" % seed)
+        check(info["drawn_nodes"] == expected["drawn_meshes"] == expected["kf_nodes"], "seed %s: every node drawn" % seed)
         got = shape.summarize([shape.file_shape(path)])
         bad, n = shape.check(got, ref, 0.1)
         check(n > 30 and not bad, "seed %s: the shape of real files (%d figures)" % (seed, n), "; ".join(bad))

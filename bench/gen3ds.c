@@ -651,6 +651,8 @@ static void write_real_material(out *o, uint32_t k)
 /* Counts of what was written to the file (not to the measuring sink). */
 typedef struct real_totals {
     uint64_t vertices, faces, texcoords, keys, groups;
+    uint64_t uv_faces;          /* faces of meshes with UVs */
+    uint64_t drawn_faces;       /* faces over the nodes drawing them */
     uint32_t nodes;
 } real_totals;
 static real_totals totals;
@@ -779,6 +781,8 @@ static void write_real_object(out *o, const params *p, uint32_t index, bbox *box
         totals.vertices += l.vertices;
         totals.faces += l.faces;
         totals.texcoords += l.uv ? l.vertices : 0u;
+        totals.uv_faces += l.uv ? l.faces : 0u;
+        totals.drawn_faces += (1u + (uint32_t)l.instanced) * (uint64_t)l.faces;
     }
 }
 
@@ -1066,13 +1070,15 @@ int main(int argc, char **argv)
                "\"texcoords\": %llu, \"materials\": %u, \"maps\": %u, \"kf_nodes\": %lu, "
                "\"kf_keys\": %llu, \"frames\": [0, %u], "
                "\"bbox\": [%.9g, %.9g, %.9g, %.9g, %.9g, %.9g], \"chunks\": %lu, "
-               "\"material_groups\": %llu, \"seed\": %lu, \"profile\": \"real\"}\n",
+               "\"material_groups\": %llu, \"seed\": %lu, \"profile\": \"real\", "
+               "\"drawn_meshes\": %lu, \"drawn_faces\": %llu, \"uv_faces\": %llu}\n",
                (unsigned long long)total, (unsigned long)p.objects, (unsigned long)p.objects,
                (unsigned long long)totals.vertices, (unsigned long long)totals.faces,
                (unsigned long long)totals.texcoords, REAL_MATERIALS, REAL_MATERIALS,
                (unsigned long)totals.nodes, (unsigned long long)totals.keys, FRAMES_END,
                box.lo[0], box.lo[1], box.lo[2], box.hi[0], box.hi[1], box.hi[2], o.chunks,
-               (unsigned long long)totals.groups, (unsigned long)p.seed);
+               (unsigned long long)totals.groups, (unsigned long)p.seed, (unsigned long)totals.nodes,
+               (unsigned long long)totals.drawn_faces, (unsigned long long)totals.uv_faces);
         return 0;
     }
     for (i = 0; i < p.objects; i++) {

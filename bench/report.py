@@ -225,7 +225,9 @@ def vtk_section(run, med, rss):
                  "peak RSS / output data = **%.2f** (target at most %.1f: %s)%s." % (
                      speedup, want_speedup, "met" if speedup >= want_speedup else "**NOT met**",
                      ratio, want_rss, "met" if ratio <= want_rss else "**NOT met**", note))
-    if rd["faces"] != exp["faces"] or rd["meshes"] != exp["meshes"] or im["meshes"] != exp["meshes"]:
+    # the reader draws by the keyframer: instances twice (gen3ds's drawn_* where they differ)
+    if rd["faces"] != exp.get("drawn_faces", exp["faces"]) or rd["meshes"] != exp.get("drawn_meshes", exp["meshes"]) \
+            or im["meshes"] != exp["meshes"]:
         lines.append("")
         lines.append("**Warning:** the VTK harnesses' counts differ from the generator's.")
     lines.append("")
@@ -276,9 +278,9 @@ def targets(run, med, rss, py, normals=None):
     def verdict(ok):
         return "met" if ok else "**NOT met**"
 
-    size_note = "" if run["expected"]["bytes"] >= 300e6 else \
-        " (measured on %s; the targets are defined on a 400 MB file)" % run["name"]
-    size_note = " (on %s, `--profile %s`)%s" % (run["name"], run.get("profile", "tiles"), size_note)
+    size_note = " (on %s, `--profile %s`%s)" % (
+        run["name"], run.get("profile", "tiles"),
+        "" if run["expected"]["bytes"] >= 300e6 else "; the targets are defined on a 400 MB file")
     rows = []
     if r_floor is not None:
         rows.append("| 3dsc info within %.2fx of the read floor (dd) | %.2fx | %s |" % (
