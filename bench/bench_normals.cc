@@ -9,7 +9,8 @@
 // mesh of the file (read as stored, not timed), as one figure.  Each case runs
 // N times (default 15) into one reused SmoothNormals, as a reader does across
 // meshes; prints one JSON line per case: faces, output points, median and
-// fastest ns per face, and a checksum of the normals.
+// fastest ns per face, and a digest (FNV-1a, 64-bit) of the output's bits
+// (points, normals, corners): the same digest, the same normals bit for bit.
 #include <lib3dsc/scene.hpp>
 
 #include <algorithm>
@@ -79,9 +80,17 @@ Mesh private_faces(uint32_t faces)
     return m;
 }
 
+void digest(uint64_t &h, const void *data, size_t bytes)
+{
+    const unsigned char *b = static_cast<const unsigned char *>(data);
+    for (size_t i = 0; i < bytes; ++i)
+        h = (h ^ b[i]) * 1099511628211ull;
+}
+
 struct Result {
     size_t faces = 0, points = 0;
-    double median_ns = 0, best_ns = 0, checksum = 0;
+    double median_ns = 0, best_ns = 0;
+    uint64_t digest = 14695981039346656037ull;
 };
 
 Result run(const std::vector<const Mesh *> &meshes, int reps)
@@ -97,9 +106,11 @@ Result run(const std::vector<const Mesh *> &meshes, int reps)
         for (const Mesh *m : meshes) {
             lib3dsc::smooth_normals(*m, out);
             points += out.point_source.size();
-            if (i == 0)
-                for (float v : out.normals)
-                    r.checksum += double(v);
+            if (i == 0) {
+                digest(r.digest, out.point_source.data(), out.point_source.size() * sizeof(uint32_t));
+                digest(r.digest, out.normals.data(), out.normals.size() * sizeof(float));
+                digest(r.digest, out.corners.data(), out.corners.size() * sizeof(uint32_t));
+            }
         }
         const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t).count();
         per_face.push_back(ns / double(std::max<size_t>(1, r.faces)));
@@ -114,8 +125,8 @@ Result run(const std::vector<const Mesh *> &meshes, int reps)
 void print(const char *name, const Result &r)
 {
     std::printf("{\"mesh\": \"%s\", \"faces\": %zu, \"points\": %zu, \"ns_per_face\": %.2f, "
-                "\"best_ns_per_face\": %.2f, \"checksum\": %.6g}\n",
-                name, r.faces, r.points, r.median_ns, r.best_ns, r.checksum);
+                "\"best_ns_per_face\": %.2f, \"digest\": \"%016llx\"}\n",
+                name, r.faces, r.points, r.median_ns, r.best_ns, (unsigned long long)r.digest);
 }
 
 }  // namespace

@@ -53,6 +53,76 @@ void set_unit(float *dst, const float *s)
     }
 }
 
+// Twice the area of face fc, as a vector: unnormalised, so larger faces weigh more.
+void face_normal(const float *p, const Face &fc, float *n)
+{
+    const float *a = p + 3 * fc.a, *b = p + 3 * fc.b, *c = p + 3 * fc.c;
+    const float e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const float e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+}
+
+// Every face with mask 0: each corner is a group of its own with its face's
+// normal, so the points follow from the corner counts alone, in the order the
+// grouping in smooth_normals gives them (vertex by vertex, a vertex's corners
+// in face order, the first keeping the vertex's index).  out.point_source,
+// normals (zeros) and corners are sized for the mesh's vertices and faces.
+void faceted_normals(const Mesh &mesh, SmoothNormals &out)
+{
+    const size_t nv = mesh.vertex_count();
+    std::vector<uint32_t> &next = out.work.fill, &count = out.work.start;
+    count.assign(nv, 0);
+    for (const Face &fc : mesh.faces) {
+        if (fc.a >= nv || fc.b >= nv || fc.c >= nv)
+            throw std::invalid_argument("smooth_normals: face index past the vertices");
+        ++count[fc.a];
+        ++count[fc.b];
+        ++count[fc.c];
+    }
+    next.resize(nv);
+    size_t total = nv;
+    for (size_t v = 0; v < nv; ++v) {
+        next[v] = uint32_t(total);   // its next copy; count[v] != 0: its first corner is still to come
+        total += count[v] ? count[v] - 1 : 0;
+    }
+    out.point_source.resize(total);
+    out.normals.resize(3 * total, 0.0f);
+    const float *p = mesh.points.data();
+    for (size_t f = 0; f < mesh.faces.size(); ++f) {
+        const Face &fc = mesh.faces[f];
+        float n[3], unit[3] = {0.0f, 0.0f, 0.0f};
+        face_normal(p, fc, n);
+        set_unit(unit, n);
+        const uint32_t corner[3] = {fc.a, fc.b, fc.c};
+        for (size_t i = 0; i < 3; ++i) {
+            const uint32_t v = corner[i];
+            uint32_t pt = v;
+            if (count[v] != 0) {
+                count[v] = 0;   // the first corner keeps the vertex
+            } else {
+                pt = next[v]++;
+                out.point_source[pt] = v;
+            }
+            float *dst = &out.normals[3 * size_t(pt)];
+            dst[0] = unit[0];
+            dst[1] = unit[1];
+            dst[2] = unit[2];
+            out.corners[3 * f + i] = pt;
+        }
+    }
+}
+
+// A further point at vertex v (another group there), its normal 0 for now.
+uint32_t copy_point(SmoothNormals &out, uint32_t v)
+{
+    const uint32_t pt = uint32_t(out.point_source.size());
+    out.point_source.push_back(v);
+    out.normals.insert(out.normals.end(), 3, 0.0f);
+    return pt;
+}
+
 }  // namespace
 
 void smooth_normals(const Mesh &mesh, SmoothNormals &out)
@@ -65,6 +135,13 @@ void smooth_normals(const Mesh &mesh, SmoothNormals &out)
         out.point_source[v] = uint32_t(v);
     out.normals.assign(nv * 3, 0.0f);
     out.corners.resize(nf * 3);
+    bool faceted = nf > 0;
+    for (size_t f = 0; f < nf && faceted; ++f)
+        faceted = face_mask(mesh, f) == 0;
+    if (faceted) {
+        faceted_normals(mesh, out);
+        return;
+    }
 
     // Unnormalised face normals: twice the area, so larger faces weigh more.
     // A vertex whose faces all have one nonzero mask (most of them) is one
@@ -83,12 +160,7 @@ void smooth_normals(const Mesh &mesh, SmoothNormals &out)
         const Face &fc = mesh.faces[f];
         if (fc.a >= nv || fc.b >= nv || fc.c >= nv)
             throw std::invalid_argument("smooth_normals: face index past the vertices");
-        const float *a = p + 3 * fc.a, *b = p + 3 * fc.b, *c = p + 3 * fc.c;
-        float e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-        float e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-        fn[3 * f + 0] = e1[1] * e2[2] - e1[2] * e2[1];
-        fn[3 * f + 1] = e1[2] * e2[0] - e1[0] * e2[2];
-        fn[3 * f + 2] = e1[0] * e2[1] - e1[1] * e2[0];
+        face_normal(p, fc, &fn[3 * f]);
         const uint32_t m = face_mask(mesh, f);
         for (uint32_t v : {fc.a, fc.b, fc.c}) {
             if (state[v] == unused && m != 0) {
@@ -148,6 +220,17 @@ void smooth_normals(const Mesh &mesh, SmoothNormals &out)
         const uint32_t first = start[v], last = start[v + 1];
         if (state[v] != grouped)
             continue;
+        bool own = true;   // every corner's face has mask 0: each its own group
+        for (uint32_t k = first; k < last && own; ++k)
+            own = face_mask(mesh, by_vertex[k] / 3) == 0;
+        if (own) {
+            for (uint32_t k = first; k < last; ++k) {
+                const uint32_t pt = k == first ? uint32_t(v) : copy_point(out, uint32_t(v));
+                set_unit(&out.normals[3 * size_t(pt)], &fn[3 * size_t(by_vertex[k] / 3)]);
+                out.corners[by_vertex[k]] = pt;
+            }
+            continue;
+        }
         g.mask.clear();
         g.merged.clear();
         g.sum.clear();
@@ -187,12 +270,7 @@ void smooth_normals(const Mesh &mesh, SmoothNormals &out)
             const uint32_t r = g.root(g.of_corner[k - first]);
             if (g.point[r] == UINT32_MAX) {
                 // The first group at a vertex keeps its index; the others are copies.
-                uint32_t pt = uint32_t(v);
-                if (k != first) {
-                    pt = uint32_t(out.point_source.size());
-                    out.point_source.push_back(uint32_t(v));
-                    out.normals.insert(out.normals.end(), 3, 0.0f);
-                }
+                const uint32_t pt = k == first ? uint32_t(v) : copy_point(out, uint32_t(v));
                 g.point[r] = pt;
                 set_unit(&out.normals[3 * size_t(pt)], &g.sum[3 * r]);
             }
