@@ -2,9 +2,11 @@
 /*
  * gen3ds: write a large, realistic .3ds file for the benchmark.
  *
- * The scene is a terrain cut into square tiles, one mesh object per tile,
- * each tile as close to the 16-bit vertex and face limits as a grid allows
- * (the way exporters split big meshes).  Written through the core's writer
+ * --profile tiles (the default): a terrain cut into square tiles, one mesh
+ * object per tile, each tile as close to the 16-bit vertex and face limits as
+ * a grid allows (the way exporters split big meshes).  --profile real: meshes
+ * drawn from the shape measured over real files (bench/shape.py; the real
+ * profile's section below).  Written through the core's writer
  * (lib3dsc_write_*), which patches each chunk's length at its end, so the
  * file goes out through small buffers whatever its size.  Output is a pure
  * function of the options (fixed seed by default).
@@ -465,8 +467,9 @@ static void write_node(out *o, uint32_t index)
  * up to the 16-bit limits.  Every choice is a function of (seed, object
  * index), so an object's bytes are known before it is written (--size-mb).
  * Shares are drawn along Weyl sequences (index times an irrational step,
- * from a seeded offset): any run of n objects holds each share to within
- * about 1/n, so small files have the shape too. */
+ * from a seeded offset): a run of n objects holds each share to within a few
+ * objects rather than the sqrt(n) of independent draws, so small files have
+ * the shape too (bench:gen_real checks 60-object files). */
 #define REAL_MATERIALS 32u
 #define REAL_MIN_VERTICES 2000.0
 #define REAL_MAX_VERTICES 50000.0   /* faces stay below 65536 too */
