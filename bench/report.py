@@ -463,7 +463,32 @@ def readme_figures(text):
     f["py_cxx"] = fig_time(seconds(row(all_lines, "C++ scene layer")[1]))
     py_read = row(all_lines, '`lib3dsc.read(placement="keyframer")`')
     f["py_read"], f["py_x"] = fig_time(seconds(py_read[1])), py_read[2]
+    f["real_rows"] = real_rows(text)
     return f
+
+
+def real_rows(text):
+    """The summary table's rows for the largest real-profile file, when RESULTS.md has one
+    (an empty string otherwise, so that older results give the same READMEs)."""
+    files = re.findall(r"^### real-(\d+)mb: ([\d,]+) bytes", text, re.M)
+    if not files:
+        return ""
+    mb = max(files, key=lambda f: int(f[1].replace(",", "")))[0]
+    big = section_of(text, "### real-%smb:" % mb)
+    lines = big.splitlines()
+    counts = re.search(r"^(\d+) objects, ([\d,]+) vertices, ([\d,]+) faces", big, re.M)
+    what = "%s MB `--profile real` file (%s meshes, %s M vertices)" % (
+        mb, counts.group(1), significant(Decimal(counts.group(2).replace(",", "")) / 10**6, 3))
+    dd, tool, vtk = row(lines, "`dd"), row(lines, "`3dsc info"), row(lines, "`bench_vtk_reader")
+    importer, touch = row(lines, "`bench_vtk_importer"), row(lines, "`touch_floor")
+    floor = seconds(dd[1]) + seconds(touch[1])
+    return ("| on the %s: `3dsc info --json` | %s | `dd`: %s | %sx |\n"
+            "| the same file: `vtk3DSReader` | %s, %s | its floor, `dd` + `touch_floor` of its output: %s; "
+            "`vtk3DSImporter`: %s | %sx the floor; %sx faster |\n" % (
+                what, fig_time(seconds(tool[1])), fig_time(seconds(dd[1])), tool[5],
+                fig_time(seconds(vtk[1])), fig_mb(vtk[-1]), fig_time(floor), fig_time(seconds(importer[1])),
+                significant(seconds(vtk[1]) / floor, 2),
+                fig_ratio(number_after(big, "vtk3DSImporter / vtk3DSReader = "))))
 
 
 README_BLOCKS = {
@@ -483,7 +508,7 @@ and [bench/RESULTS.md](bench/RESULTS.md).
 | the same on 2 MPI ranks (`mpiexec -np 2 pvbatch`) | %(mpi2)s, each rank reading %(mpi2_share)s | 1 rank: %(mpi1)s | %(mpi_x)sx faster |
 | Python `lib3dsc.read` (%(py_file_mb)s MB, %(py_vertices_m)s M vertices) | %(py_read)s | the C++ scene layer building the same meshes: %(py_cxx)s | %(py_x)sx |
 | OpenMesh `read_mesh` into a `TriMesh` | %(openmesh)s | the same mesh as binary PLY: %(ply)s | %(openmesh_x_ply)sx |
-""",
+%(real_rows)s""",
     # vtk_reader/README.md, Keyframer placement
     "placement": """one read %(placement_x)sx
   AsStored's (%(placement_static_x)sx on a static copy), a new time step %(time_step)s, %(time_step_x)s of the first read's
