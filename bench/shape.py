@@ -6,11 +6,12 @@
 
 PATH: .3ds/.prj files or folders (searched recursively).  Read with the
 lib3dsc Python package (PYTHONPATH=<build>/python), each mesh as stored.
-Prints a JSON summary (also to --json OUT); --markdown prints the tables of
-bench/README.md instead.  --check compares the summary's shares and means
-with REF.json (a summary written by this script) and exits 1 where one is
-farther than the tolerance (absolute for shares, relative for means); the
-mesh sizes are not compared (a generator scales them).
+Prints a JSON summary (also to --json OUT), with the same figures over the
+meshes of at least LARGE vertices under "large"; --markdown prints the tables
+of bench/README.md instead.  --check compares the CHECKED figures with
+REF.json (a summary written by this script), prints the ones farther than
+the tolerance (absolute for shares, relative for means) and exits 1 if any;
+the mesh sizes are not compared (a generator scales them).
 
 Definitions (per stored mesh with at least one face; per object node):
 - faceted: every face has smoothing mask 0 (each face its own normal);
@@ -22,8 +23,8 @@ Definitions (per stored mesh with at least one face; per object node):
 - materials per mesh: distinct face materials (none counts as one); runs:
   maximal stretches of consecutive faces with the same material;
 - nodes: at the first key, a rotation by a non-zero angle, a scale whose
-  components differ (non-uniform), a negative scale product or mesh matrix
-  determinant (mirror), a non-zero pivot; keys per position, rotation and
+  components differ (non-uniform), exactly one of a negative scale product
+  and a negative mesh matrix determinant (mirror), a non-zero pivot; keys per position, rotation and
   scale track; instances: object nodes with an instance name, meshes drawn
   by more than one node.
 """
