@@ -172,6 +172,9 @@ add_test(NAME data:dialects
 # data/keyframed/ is what tests/make_keyframed.py makes from its origins.
 add_test(NAME data:keyframed
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_keyframed.py --check ${LIB3DSC_DATA})
+# data/sheared/ is what tests/make_sheared.py makes from its origins.
+add_test(NAME data:sheared
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_sheared.py --check ${LIB3DSC_DATA})
 
 if(LIB3DSC_BUILD_TOOLS)
   # 3dsc copy and repair: byte-identical copies, repairs (read back by lib3ds), refusals.

@@ -2,6 +2,7 @@
 // export_scene: the node tree and the instances' nodes around the meshes,
 // materials, cameras and lights, then the document as JSON.
 #include <filesystem>
+#include <set>
 
 #include "animation.hpp"
 #include "document.hpp"
@@ -17,21 +18,6 @@ namespace lib3dsc {
 namespace gltf {
 
 namespace {
-
-bool is_identity(const Mat4 &m)
-{
-    return m == mat4_identity();
-}
-
-// glTF matrices are column-major; Mat4 is row-major.
-json::Value column_major(const Mat4 &m)
-{
-    json::Value a = json::Value::array();
-    for (size_t col = 0; col < 4; ++col)
-        for (size_t row = 0; row < 4; ++row)
-            a.push(m[row * 4 + col]);
-    return a;
-}
 
 void set_trs(json::Value &node, const Trs &trs)
 {
@@ -56,6 +42,27 @@ std::string node_name(const KeyframerNode &n)
         return to_utf8(n.instance);
     return to_utf8(n.name) + "." + to_utf8(n.instance);
 }
+
+// Node names unique within the file (assimp refuses a file with two nodes
+// of one name): a name taken already gets " #2", " #3", ... and the node keeps
+// the name it would have had in extras.name.
+class NodeNames {
+public:
+    // Names node; returns the name written.
+    std::string name(json::Value &node, const std::string &wanted)
+    {
+        std::string name = wanted;
+        for (unsigned n = 2; !taken_.insert(name).second; ++n)
+            name = wanted + " #" + std::to_string(n);
+        node["name"] = name;
+        if (name != wanted)
+            node["extras"]["name"] = wanted;
+        return name;
+    }
+
+private:
+    std::set<std::string> taken_;
+};
 
 void set_children(json::Value &node, const std::vector<size_t> &children)
 {
@@ -82,7 +89,15 @@ Export export_scene(const Scene &scene, const std::string &model_path, const std
     std::string out_dir = fs::path(out_path).parent_path().string();
     TextureFinder finder = TextureFinder::for_model(model_path, opt.texture_path);
     add_materials(doc, scene, finder, out_dir);
-    std::vector<int> mesh_index = add_meshes(doc, scene);
+    // A mesh the keyframer draws through a shear is written baked (geometry.hpp).
+    std::vector<MeshFrame> frame_of;
+    std::vector<bool> bake(scene.meshes.size(), false);
+    for (const Mesh &m : scene.meshes)
+        frame_of.push_back(mesh_frame(m.matrix));
+    for (const DrawnInstance &d : placed.drawn)
+        if (d.node >= 0 && frame_of[d.mesh].baked)
+            bake[d.mesh] = true;
+    MeshTable meshes(doc, scene, bake);
 
     std::vector<std::vector<size_t>> children(1);   // per glTF node
     auto add_node = [&](json::Value node, size_t parent) {
@@ -92,8 +107,9 @@ Export export_scene(const Scene &scene, const std::string &model_path, const std
             children[parent].push_back(i);
         return i;
     };
+    NodeNames names;
     json::Value root = json::Value::object();
-    root["name"] = "3DS Z up to glTF Y up";
+    names.name(root, "3DS Z up to glTF Y up");
     root["rotation"] = json::Value::numbers({yup_rotation[0], yup_rotation[1], yup_rotation[2], yup_rotation[3]});
     add_node(std::move(root), 0);
 
@@ -101,50 +117,60 @@ Export export_scene(const Scene &scene, const std::string &model_path, const std
     std::vector<Driven> driven;
     const std::vector<KeyframerNode> &kn = scene.keyframer.nodes;
     std::vector<size_t> gltf_of(kn.size());
+    std::vector<std::string> name_of(kn.size());   // as written
     std::vector<size_t> order(tree.roots());
     for (size_t k = 0; k < order.size(); ++k)
         for (size_t c : tree.children(order[k]))
             order.push_back(c);
     for (size_t i : order) {
         json::Value node = json::Value::object();
-        node["name"] = node_name(kn[i]);
+        name_of[i] = names.name(node, node_name(kn[i]));
         size_t parent = tree.parent(i) >= 0 ? gltf_of[size_t(tree.parent(i))] : 0;
         gltf_of[i] = add_node(std::move(node), parent);
         driven.push_back({Driven::Kind::node, i, gltf_of[i]});
     }
 
-    // Each drawing node gets a child with the fixed matrix from stored
-    // vertices to its frame (and a visibility node between when it has a hide track).
-    // A morph target the node names at the frame is drawn there, as placement
-    // does; the morph itself does not animate.
+    // Each drawing node gets a child "NODE (mesh)" with the fixed transform
+    // from stored vertices to its frame, T(-pivot) * A (A: geometry.hpp's
+    // MeshFrame, baked into the mesh where it shears), and a visibility node
+    // between when it has a hide track.  A morph target the node names at the
+    // frame is drawn there, as placement does; the morph itself does not animate.
     for (const DrawnInstance &d : placed.drawn) {
         const Mesh &mesh = scene.meshes[d.mesh];
-        if (mesh_index[d.mesh] < 0)
+        const MeshFrame &mf = frame_of[d.mesh];
+        int gl_mesh = meshes.index(d.mesh, d.node >= 0 && mf.baked);
+        if (gl_mesh < 0)
             continue;
         json::Value node = json::Value::object();
-        node["name"] = to_utf8(mesh.name);
-        node["mesh"] = mesh_index[d.mesh];
         if (d.node < 0) {
+            names.name(node, to_utf8(mesh.name));
+            node["mesh"] = gl_mesh;
             add_node(std::move(node), 0);
             continue;
         }
         size_t n = size_t(d.node), parent = gltf_of[n];
+        names.name(node, name_of[n] + " (mesh)");
+        node["mesh"] = gl_mesh;
         if (tree.curve(n, LIB3DSC_CHUNK_MORPH_TRACK_TAG))
-            doc.warn("node '" + node_name(kn[n]) + "': its morph track is not animated (the mesh it names at frame " +
+            doc.warn("node '" + name_of[n] + "': its morph track is not animated (the mesh it names at frame " +
                      std::to_string(placed.frame) + " is drawn throughout)");
         if (tree.curve(n, LIB3DSC_CHUNK_HIDE_TRACK_TAG)) {
             json::Value vis = json::Value::object();
-            vis["name"] = node_name(kn[n]) + " (visibility)";
+            names.name(vis, name_of[n] + " (visibility)");
             parent = add_node(std::move(vis), parent);
             driven.push_back({Driven::Kind::visibility, n, parent});
         }
-        Mat4 x = mesh_vertex_transform(mat4_identity(), kn[n].pivot, mesh.matrix);
-        if (!is_identity(x))
-            node["matrix"] = column_major(x);
+        Trs trs = mf.trs;
+        for (size_t k = 0; k < 3; ++k)
+            trs.translation[k] -= double(kn[n].pivot[k]);
+        set_trs(node, trs);
         add_node(std::move(node), parent);
     }
 
-    auto add_root_child = [&](json::Value node) { return add_node(std::move(node), 0); };
+    auto add_root_child = [&](json::Value node, const std::string &name) {
+        names.name(node, name);
+        return add_node(std::move(node), 0);
+    };
     add_cameras(doc, scene, poser, placed.frame, driven, add_root_child);
     add_lights(doc, scene, poser, placed.frame, driven, add_root_child);
 

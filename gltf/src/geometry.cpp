@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <utility>
 
 #include "lib3dsc/gltf.hpp"
 #include "lib3dsc/text.hpp"
@@ -91,20 +93,85 @@ json::Value one_mesh(Document &doc, const Mesh &mesh, size_t material_count, Smo
     return out;
 }
 
+double det3(const Mat4 &m)
+{
+    return m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
+           m[2] * (m[4] * m[9] - m[5] * m[8]);
+}
+
+// The mesh with bake applied to its vertices, wound the other way where
+// bake mirrors (glTF turns the winding by the nodes' determinants only).
+Mesh baked_copy(const Mesh &mesh, const Mat4 &bake)
+{
+    Mesh b = mesh;
+    for (size_t i = 0; i + 2 < b.points.size(); i += 3) {
+        std::array<double, 3> p = mat4_apply(bake, {{mesh.points[i], mesh.points[i + 1], mesh.points[i + 2]}});
+        for (size_t k = 0; k < 3; ++k)
+            b.points[i + k] = float(p[k]);
+    }
+    if (det3(bake) < 0)
+        for (Face &f : b.faces)
+            std::swap(f.b, f.c);
+    return b;
+}
+
 }  // namespace
 
-std::vector<int> add_meshes(Document &doc, const Scene &scene)
+MeshFrame mesh_frame(const std::array<float, 12> &mesh_matrix)
 {
-    std::vector<int> index(scene.meshes.size(), -1);
-    SmoothNormals sn;
-    for (size_t i = 0; i < scene.meshes.size(); ++i) {
-        const Mesh &mesh = scene.meshes[i];
-        if (mesh.faces.empty())
-            continue;
-        doc.meshes.push(one_mesh(doc, mesh, scene.materials.size(), sn));
-        index[i] = int(doc.meshes.size() - 1);
+    MeshFrame f;
+    const Mat4 a = mesh_vertex_transform(mat4_identity(), {{0, 0, 0}}, mesh_matrix);
+    // A = T R S: the scales are the column lengths (x negative where A mirrors),
+    // R what is left; it must be a rotation for A to be a TRS.
+    Mat4 r = mat4_identity();
+    double worst = 0;
+    for (size_t c = 0; c < 3; ++c) {
+        double len = std::sqrt(a[c] * a[c] + a[4 + c] * a[4 + c] + a[8 + c] * a[8 + c]);
+        double s = c == 0 && det3(a) < 0 ? -len : len;
+        f.trs.scale[c] = s;
+        for (size_t row = 0; row < 3; ++row)
+            r[row * 4 + c] = s != 0 ? a[row * 4 + c] / s : (row == c);
     }
-    return index;
+    for (size_t i = 0; i < 3; ++i)
+        for (size_t j = 0; j < 3; ++j) {
+            double dot = r[i] * r[j] + r[4 + i] * r[4 + j] + r[8 + i] * r[8 + j];
+            worst = std::max(worst, std::fabs(dot - (i == j ? 1.0 : 0.0)));
+        }
+    if (!(worst <= 1e-6) || f.trs.scale[0] == 0 || f.trs.scale[1] == 0 || f.trs.scale[2] == 0) {
+        f.baked = true;
+        f.bake = a;
+        f.trs = Trs();
+        return f;
+    }
+    f.trs.translation = {{a[3], a[7], a[11]}};
+    f.trs.rotation = matrix_rotation(r);
+    return f;
+}
+
+MeshTable::MeshTable(Document &doc, const Scene &scene, const std::vector<bool> &bake_first)
+    : doc_(doc), scene_(scene), index_(scene.meshes.size(), {{-2, -2}})
+{
+    for (size_t i = 0; i < scene.meshes.size(); ++i)
+        index(i, i < bake_first.size() && bake_first[i]);
+}
+
+int MeshTable::index(size_t i, bool baked)
+{
+    int &slot = index_[i][baked ? 1 : 0];
+    if (slot != -2)
+        return slot;
+    const Mesh &mesh = scene_.meshes[i];
+    if (mesh.faces.empty())
+        return slot = -1;
+    if (!baked) {
+        doc_.meshes.push(one_mesh(doc_, mesh, scene_.materials.size(), sn_));
+    } else {
+        json::Value m = one_mesh(doc_, baked_copy(mesh, mesh_frame(mesh.matrix).bake), scene_.materials.size(), sn_);
+        std::vector<double> matrix(mesh.matrix.begin(), mesh.matrix.end());
+        m["extras"]["baked_mesh_matrix"] = json::Value::numbers(matrix.data(), matrix.size());
+        doc_.meshes.push(std::move(m));
+    }
+    return slot = int(doc_.meshes.size() - 1);
 }
 
 }  // namespace gltf

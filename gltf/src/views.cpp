@@ -13,6 +13,12 @@ namespace gltf {
 
 namespace {
 
+double distance(const std::array<double, 3> &a, const std::array<double, 3> &b)
+{
+    double d = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+    return std::isfinite(d) ? d : 0.0;
+}
+
 // A near plane for every camera: 1e-4 of the stored geometry's diagonal.
 double near_plane(const Scene &scene)
 {
@@ -50,9 +56,10 @@ void add_cameras(Document &doc, const Scene &scene, const Poser &poser, double f
         cam["perspective"]["znear"] = znear;
         doc.cameras.push(std::move(cam));
         json::Value node = json::Value::object();
-        node["name"] = to_utf8(scene.cameras[c].name);
         node["camera"] = c;
-        driven.push_back({Driven::Kind::camera, c, add_root_child(std::move(node))});
+        const PosedCamera posed = pose_camera(scene, poser.links(), poses, c);
+        node["extras"]["target_distance"] = distance(posed.position, posed.target);
+        driven.push_back({Driven::Kind::camera, c, add_root_child(std::move(node), to_utf8(scene.cameras[c].name) + " (camera)")});
     }
 }
 
@@ -92,9 +99,12 @@ void add_lights(Document &doc, const Scene &scene, const Poser &poser, double fr
         doc.lights.push(std::move(light));
         doc.use_extension("KHR_lights_punctual");
         json::Value node = json::Value::object();
-        node["name"] = to_utf8(li.name);
         node["extensions"]["KHR_lights_punctual"]["light"] = l;
-        driven.push_back({Driven::Kind::light, l, add_root_child(std::move(node))});
+        if (li.spot) {
+            const PosedLight posed = pose_light(scene, poser.links(), poses, l);
+            node["extras"]["target_distance"] = distance(posed.position, posed.target);
+        }
+        driven.push_back({Driven::Kind::light, l, add_root_child(std::move(node), to_utf8(li.name) + " (light)")});
     }
 }
 

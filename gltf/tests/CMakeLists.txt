@@ -1,7 +1,7 @@
 # The glTF export's tests: unit checks of real values (test_gltf), and every
-# data file's export through Khronos' validator (npm gltf-validator, pinned in
-# package-lock.json, installed by scripts/test.sh into build/npm) and read back
-# by assimp (test-only peer).
+# data file's export through Khronos' validator and three.js's GLTFLoader (npm
+# gltf-validator and three, pinned in package-lock.json, installed by
+# scripts/test.sh into build/npm) and read back by assimp (test-only peer).
 add_executable(test_gltf test_gltf.cpp)
 target_include_directories(test_gltf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 target_link_libraries(test_gltf PRIVATE lib3dsc::gltf lib3dsc_test_support)
@@ -17,12 +17,13 @@ else()
   target_link_libraries(probe_gltf_assimp PRIVATE lib3dsc::peer_assimp)
   # node and the validator's node_modules: scripts/test.sh runs `npm ci` into build/npm.
   set(LIB3DSC_GLTF_NODE_MODULES "${PROJECT_SOURCE_DIR}/build/npm/node_modules" CACHE PATH
-      "node_modules holding gltf-validator (scripts/test.sh installs it there)")
+      "node_modules holding gltf-validator and three (scripts/test.sh installs them there)")
   find_program(LIB3DSC_NODE NAMES node nodejs)
   add_test(NAME gltf:export COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_gltf.py
            --data ${PROJECT_SOURCE_DIR}/data --work ${CMAKE_CURRENT_BINARY_DIR}/work
            --gltf $<TARGET_FILE:3dsc-gltf> --dsc $<TARGET_FILE:3dsc> --facts $<TARGET_FILE:test_gltf>
-           --probe $<TARGET_FILE:probe_gltf_assimp> --node ${LIB3DSC_NODE}
+           --probe $<TARGET_FILE:probe_gltf_assimp> --three ${CMAKE_CURRENT_SOURCE_DIR}/probe_gltf_three.mjs
+           --node ${LIB3DSC_NODE}
            --validate ${CMAKE_CURRENT_SOURCE_DIR}/validate.js --node-modules ${LIB3DSC_GLTF_NODE_MODULES})
   set_tests_properties(gltf:export PROPERTIES LABELS peer)
   lib3dsc_python_tests(gltf:export)

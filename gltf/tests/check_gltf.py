@@ -1,9 +1,13 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The glTF export of every data file the scene layer reads (leniently), as
-.gltf and .glb: Khronos' validator reports no errors, and assimp reads it back
-with lib3dsc's drawn faces (3dsc info --json), placed bounds (test_gltf
---facts, turned Y up), material names and found texture file names.  Files
-the scene layer refuses must make 3dsc-gltf exit 2 with the core's message."""
+.gltf and .glb, checked by three independent readers: Khronos' validator
+reports no errors; assimp (its structure validation on) reads it back with
+lib3dsc's drawn faces (3dsc info --json), placed bounds (test_gltf --facts,
+turned Y up), material names and found texture file names; three.js's
+GLTFLoader builds the nodes, meshes and primitives the scene layer says the
+exporter writes (test_gltf --facts), draws the same faces within the same
+bounds and asks for the found textures.  Files the scene layer refuses must
+make 3dsc-gltf exit 2 with the core's message."""
 import argparse
 import collections
 import json
@@ -26,9 +30,48 @@ def tolerance(bounds):
     return max(1e-5 * extent + 1e-6 * max(abs(x) for x in bounds), 1e-5)
 
 
+def node_run(check, a, script, what, files):
+    """One node run of script over every export (a process per file costs more
+    than the file): its JSON lines, one per file, in order ([] if it failed)."""
+    r = run([a.node, script, a.node_modules] + [str(f) for f, _, _ in files])
+    if not check(r.returncode == 0, "%s ran (%s)" % (what, r.stderr.strip()[-500:])):
+        return []
+    lines = [json.loads(line) for line in r.stdout.splitlines()]
+    check(len(lines) == len(files), "%s read %d of %d files" % (what, len(lines), len(files)))
+    return lines
+
+
+def check_validator(check, a, files, issue_kinds):
+    """Khronos' validator on every export: no errors."""
+    for report, (_, name, _) in zip(node_run(check, a, a.validate, "validator", files), files):
+        errors = [m for m in report["messages"] if m["severity"] == 0]
+        check(report["errors"] == 0, "%s: validator errors %s" % (name, errors[:5]))
+        for m in report["messages"]:
+            issue_kinds[(("error", "warning", "info", "hint")[m["severity"]], m["code"])] += 1
+
+
+def check_three(check, a, files):
+    """three.js's GLTFLoader on every export: the node, mesh and primitive
+    counts, drawn faces and bounds, and the textures asked for."""
+    for got, (_, name, want) in zip(node_run(check, a, a.three, "three.js probe", files), files):
+        if not check("error" not in got, "%s: three.js reads it (%s)" % (name, got.get("error"))):
+            continue
+        for key in ("nodes", "meshes", "primitives"):
+            check(got[key] == want["gltf_" + key],
+                  "%s: three.js's %s %d = the scene layer's %d" % (name, key, got[key], want["gltf_" + key]))
+        check(got["drawn_faces"] == want["drawn_faces"],
+              "%s: three.js's drawn faces %d = lib3dsc's %d" % (name, got["drawn_faces"], want["drawn_faces"]))
+        if want["drawn_faces"]:
+            tol = tolerance(want["bounds"])
+            check(len(got["bounds"]) == 6 and all(abs(g - w) <= tol for g, w in zip(got["bounds"], want["bounds"])),
+                  "%s: three.js's bounds %s = lib3dsc's placed %s" % (name, got["bounds"], want["bounds"]))
+        check(sorted(set(os.path.basename(t) for t in got["images"])) == sorted(set(want["textures"])),
+              "%s: three.js's textures %s = found %s" % (name, got["images"], want["textures"]))
+
+
 def main():
     ap = argparse.ArgumentParser()
-    for name in ("data", "work", "gltf", "dsc", "facts", "probe", "node", "validate", "node-modules"):
+    for name in ("data", "work", "gltf", "dsc", "facts", "probe", "three", "node", "validate", "node-modules"):
         ap.add_argument("--" + name, required=True)
     a = ap.parse_args()
     check = Checks()
@@ -36,6 +79,9 @@ def main():
     work.mkdir(parents=True, exist_ok=True)
     check(os.path.isdir(os.path.join(a.node_modules, "gltf-validator")),
           "gltf-validator installed in %s (scripts/test.sh: npm ci into build/npm)" % a.node_modules)
+    check(os.path.isdir(os.path.join(a.node_modules, "three")),
+          "three installed in %s (scripts/test.sh: npm ci into build/npm)" % a.node_modules)
+    exports = []   # (file, its label, what the scene layer says of it): validator and three.js at the end
     data = pathlib.Path(a.data)
     files = sorted(p for p in data.rglob("*") if p.suffix.lower() in (".3ds", ".prj"))
     issue_kinds = collections.Counter()
@@ -63,14 +109,7 @@ def main():
             r = run([a.gltf, str(src), str(out)])
             if not check(r.returncode == 0, "%s%s: 3dsc-gltf exits 0 (%s)" % (rel, ext, r.stderr.strip())):
                 continue
-            v = run([a.node, a.validate, a.node_modules, str(out)])
-            if not check(v.returncode == 0, "%s%s: validator ran (%s)" % (rel, ext, v.stderr.strip())):
-                continue
-            report = json.loads(v.stdout)
-            errors = [m for m in report["messages"] if m["severity"] == 0]
-            check(report["errors"] == 0, "%s%s: validator errors %s" % (rel, ext, errors[:5]))
-            for m in report["messages"]:
-                issue_kinds[(("error", "warning", "info", "hint")[m["severity"]], m["code"])] += 1
+            exports.append((out, rel + ext, want))
             p = run([a.probe, str(out)])
             if not check(p.returncode == 0, "%s%s: assimp reads it (%s)" % (rel, ext, p.stderr.strip())):
                 continue
@@ -94,13 +133,17 @@ def main():
             at = json.loads(run([a.facts, "--facts", str(src), frame]).stdout)
             out = work / (stem + "-frame.glb")
             r = run([a.gltf, str(src), str(out), "--frame", frame])
-            got = json.loads(run([a.probe, str(out)]).stdout) if r.returncode == 0 else {"drawn_faces": -1, "bounds": []}
+            p = run([a.probe, str(out)]) if r.returncode == 0 else None
+            got = json.loads(p.stdout) if p and p.returncode == 0 else {"drawn_faces": -1, "bounds": []}
+            exports.append((out, "%s at frame %s" % (rel, frame), at))
             check(got["drawn_faces"] == at["drawn_faces"],
                   "%s at frame %s: assimp's drawn faces %d = lib3dsc's %d" % (rel, frame, got["drawn_faces"], at["drawn_faces"]))
             if at["drawn_faces"]:
                 tol = tolerance(at["bounds"])
                 check(len(got["bounds"]) == 6 and all(abs(g - w) <= tol for g, w in zip(got["bounds"], at["bounds"])),
                       "%s at frame %s: bounds %s = lib3dsc's placed %s" % (rel, frame, got["bounds"], at["bounds"]))
+    check_validator(check, a, exports, issue_kinds)
+    check_three(check, a, exports)
     # 3dsc convert runs 3dsc-gltf for .gltf/.glb (any case): the same bytes
     src = data / "assimp/models/3DS/test1.3ds"
     direct = work / "convert-direct.glb"

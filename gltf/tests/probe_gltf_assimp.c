@@ -2,12 +2,15 @@
 /* probe_gltf_assimp FILE: what assimp makes of a glTF file, as JSON: the faces
  * drawn (each node's meshes' faces, over nodes whose world matrix is not
  * singular: a hidden node is scaled to 0), the bounds of their vertices
- * through the world matrices, material names and diffuse texture paths. */
+ * through the world matrices, material names and diffuse texture paths.
+ * assimp's structure validation runs: it refuses, among others, two nodes of
+ * one name. */
 #include <math.h>
 #include <stdio.h>
 
 #include <assimp/cimport.h>
 #include <assimp/material.h>
+#include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 static unsigned long long faces;
@@ -88,7 +91,7 @@ int main(int argc, char **argv)
         fputs("usage: probe_gltf_assimp FILE\n", stderr);
         return 2;
     }
-    if (!(s = aiImportFile(argv[1], 0))) {
+    if (!(s = aiImportFile(argv[1], aiProcess_ValidateDataStructure))) {
         fprintf(stderr, "probe_gltf_assimp: %s: %s\n", argv[1], aiGetErrorString());
         return 1;
     }

@@ -6,12 +6,15 @@
 //     test_gltf DATA_DIR              the checks
 //     test_gltf --facts FILE  what lib3dsc says of FILE, as JSON, for
 //                                     check_gltf.py: placed bounds (Y up), drawn
-//                                     faces, material names, found texture files
+//                                     faces, material names, found texture files,
+//                                     the glTF's node, mesh and primitive counts
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <limits>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -259,6 +262,131 @@ void check_lens_rule(const std::string &data)
                    1e-12, "TargetCameraAnim.3ds: yfov from the 45-degree FOV key");
 }
 
+// The text of the node object named name ({"name":"..." up to its closing brace).
+std::string node_text(const std::string &text, const std::string &name)
+{
+    size_t a = text.find("{\"name\":\"" + name + "\"");
+    if (a == std::string::npos)
+        return std::string();
+    int depth = 0;
+    for (size_t i = a; i < text.size(); ++i) {
+        depth += text[i] == '{' ? 1 : text[i] == '}' ? -1 : 0;
+        if (depth == 0)
+            return text.substr(a, i + 1 - a);
+    }
+    return std::string();
+}
+
+// A node's T * R * S from its JSON text (glTF's defaults where absent).
+Mat4 node_trs(const std::string &node)
+{
+    std::vector<double> t = numbers_after(node, "{", "translation"), r = numbers_after(node, "{", "rotation"),
+                        sc = numbers_after(node, "{", "scale");
+    Quat q;
+    if (r.size() == 4)
+        q.x = r[0], q.y = r[1], q.z = r[2], q.w = r[3];
+    Mat4 m = quat_matrix(q);
+    for (size_t row = 0; row < 3; ++row)
+        for (size_t col = 0; col < 3; ++col)
+            m[row * 4 + col] *= sc.size() == 3 ? sc[col] : 1.0;
+    for (size_t row = 0; row < 3; ++row)
+        m[row * 4 + 3] = t.size() == 3 ? t[row] : 0.0;
+    return m;
+}
+
+// A sheared mesh matrix (no TRS holds its inverse) drawn by two nodes, one
+// an instance, with pivots, a rotation and a non-uniform scale: every node
+// is TRS (no "matrix"), the mesh is written once with the shear baked in,
+// and each node's drawing (its TRS chain times POSITION) is placement's
+// DrawnInstance::transform times the stored vertices, within 1e-5 of the
+// diagonal.  Camera and spot nodes carry the eye-target distance.
+void check_sheared_mesh()
+{
+    Scene s = small_scene();
+    s.keyframer.nodes.clear();
+    Mesh &m = s.meshes[0];
+    m.name = "Box";
+    m.points.clear();
+    for (int i = 0; i < 8; ++i)
+        m.points.insert(m.points.end(), {float(i & 1) * 4 + 1, float(i >> 1 & 1) * 3 - 2, float(i >> 2) * 5 + 0.5f});
+    m.uvs.clear();
+    m.faces = {{0, 1, 3, 7}, {0, 3, 2, 7}, {4, 7, 5, 7}, {4, 6, 7, 7}, {0, 4, 5, 7}, {0, 5, 1, 7}};
+    m.smoothing = std::vector<uint32_t>(6, 1);
+    m.face_material = std::vector<int32_t>(6, 0);
+    m.matrix = {{2, 0, 0, 0.5f, 1, 0, 0, 0.3f, 1.5f, 1, 2, 3}};   // Y leans on X, Z on Y
+    m.has_matrix = true;
+    auto object_node = [&](const char *instance, std::array<float, 3> pivot, std::array<float, 3> pos) {
+        KeyframerNode n;
+        n.chunk_id = LIB3DSC_CHUNK_OBJECT_NODE_TAG;
+        n.name = "Box";
+        n.instance = instance;
+        n.pivot = pivot;
+        Track t;
+        t.chunk_id = LIB3DSC_CHUNK_POS_TRACK_TAG;
+        t.keys = {key_at(0, pos[0], pos[1], pos[2])};
+        n.tracks.push_back(t);
+        t.chunk_id = LIB3DSC_CHUNK_ROT_TRACK_TAG;
+        t.keys = {key_at(0, 0.7f, 0.2f, 0.3f, 0.9f)};
+        n.tracks.push_back(t);
+        t.chunk_id = LIB3DSC_CHUNK_SCL_TRACK_TAG;
+        t.keys = {key_at(0, 1, 2, 0.5f)};
+        n.tracks.push_back(t);
+        s.keyframer.nodes.push_back(n);
+    };
+    object_node("", {{0.5f, 0, 1}}, {{10, 0, 0}});
+    object_node("b2", {{0, 1, 0}}, {{-5, 3, 2}});
+    gltf::ExportOptions opt;
+    opt.frame = 0;
+    gltf::Export e = gltf::export_scene(s, "mem/none.3ds", "out.gltf", opt);
+    t3::check(e.json.find("\"matrix\"") == std::string::npos, "sheared mesh: no node matrix");
+    t3::check(e.json.find("\"baked_mesh_matrix\":[2,0,0,0.5,1,0,0,0.30") != std::string::npos,
+              "the baked mesh keeps its mesh matrix in extras");
+    t3::check(e.json.find("\"mesh\":1") == std::string::npos, "both nodes share one glTF mesh");
+    Placement placed = Placer(s).place(PlaceOptions());
+    if (!t3::check_eq(placed.drawn.size(), size_t(2), "two drawn instances"))
+        return;
+    // POSITION is the first accessor, at the buffer's start: the 8 stored
+    // vertices first (the smoothing split's extra points after them).
+    std::vector<float> pos(24);
+    if (!t3::check(e.bin.size() >= pos.size() * 4, "buffer holds the positions"))
+        return;
+    std::memcpy(pos.data(), e.bin.data(), pos.size() * 4);
+    double lo = 1e300, hi = -1e300, worst = 0;
+    std::vector<std::array<double, 3>> want;
+    for (const DrawnInstance &d : placed.drawn)
+        for (size_t v = 0; v < 8; ++v) {
+            want.push_back(mat4_apply(d.transform, {{m.points[v * 3], m.points[v * 3 + 1], m.points[v * 3 + 2]}}));
+            for (double x : want.back())
+                lo = std::min(lo, x), hi = std::max(hi, x);
+        }
+    const double diag = std::sqrt(3.0) * (hi - lo);
+    const char *names[2] = {"Box", "Box.b2"};
+    for (size_t i = 0; i < 2; ++i) {
+        std::string node = node_text(e.json, names[i]), child = node_text(e.json, std::string(names[i]) + " (mesh)");
+        if (!t3::check(!node.empty() && !child.empty(), std::string(names[i]) + " and its mesh child written"))
+            continue;
+        Mat4 world = mat4_multiply(node_trs(node), node_trs(child));
+        for (size_t v = 0; v < 8; ++v) {
+            std::array<double, 3> got = mat4_apply(world, {{pos[v * 3], pos[v * 3 + 1], pos[v * 3 + 2]}});
+            for (size_t k = 0; k < 3; ++k)
+                worst = std::max(worst, std::fabs(got[k] - want[i * 8 + v][k]));
+        }
+    }
+    t3::check(worst <= 1e-5 * diag, "sheared mesh drawn where placement draws it (worst " + std::to_string(worst) +
+                                        ", diagonal " + std::to_string(diag) + ")");
+    // The unsheared matrix of the same mesh: not baked, the node holds it.
+    s.meshes[0].matrix = {{0, 2, 0, -2, 0, 0, 0, 0, 3, 1, 2, 3}};
+    e = gltf::export_scene(s, "mem/none.3ds", "out.gltf", opt);
+    t3::check(e.json.find("baked_mesh_matrix") == std::string::npos, "a rotation and scale is not baked");
+    t3::check(numbers_after(node_text(e.json, "Box (mesh)"), "{", "scale").size() == 3, "its node holds the scale");
+
+    // extras.target_distance: camera (0,-10,0) -> its target (0,0,0); the spot
+    // at (0,0,10) -> its target (0,0,0).
+    t3::check_near(number_after(e.json, "\"camera\":0,", "target_distance"), 10, 1e-12, "camera target distance");
+    t3::check_near(number_after(e.json, "\"KHR_lights_punctual\":{\"light\":0}", "target_distance"), 10, 1e-12,
+                   "spot target distance");
+}
+
 // --facts: lib3dsc's own view of FILE for check_gltf.py.
 int facts(const std::string &file, const char *frame)
 {
@@ -296,7 +424,32 @@ int facts(const std::string &file, const char *frame)
             }
         }
     }
-    std::string out = "{\"drawn_faces\": " + std::to_string(faces) + ", \"morphed\": " + std::to_string(morphed) +
+    // The glTF the exporter means to write: the root, every keyframer node, a
+    // mesh child per drawing node (and a visibility node where it has a hide
+    // track), a node per mesh no node draws, per camera and per light; one
+    // mesh per drawn mesh with faces (a reader builds those a node uses), one
+    // primitive per material its faces use.
+    KeyframerTree tree(s.keyframer);
+    size_t nodes = 1 + s.keyframer.nodes.size() + s.cameras.size() + s.lights.size(), meshes = 0, primitives = 0;
+    std::set<uint32_t> drawn_meshes;
+    for (const DrawnInstance &d : placed.drawn)
+        if (!s.meshes[d.mesh].faces.empty()) {
+            nodes += 1 + (d.node >= 0 && tree.curve(size_t(d.node), LIB3DSC_CHUNK_HIDE_TRACK_TAG) ? 1 : 0);
+            drawn_meshes.insert(d.mesh);
+        }
+    for (uint32_t i : drawn_meshes) {
+        const Mesh &m = s.meshes[i];
+        ++meshes;
+        std::set<int> groups;
+        for (size_t f = 0; f < m.faces.size(); ++f) {
+            int g = f < m.face_material.size() ? m.face_material[f] : -1;
+            groups.insert(g >= 0 && size_t(g) < s.materials.size() ? g : -1);
+        }
+        primitives += groups.size();
+    }
+    std::string out = "{\"drawn_faces\": " + std::to_string(faces) + ", \"gltf_nodes\": " + std::to_string(nodes) +
+                      ", \"gltf_meshes\": " + std::to_string(meshes) + ", \"gltf_primitives\": " +
+                      std::to_string(primitives) + ", \"morphed\": " + std::to_string(morphed) +
                       ", \"animated\": " + (placer.is_animated() ? "true" : "false") + ", \"segment\": [" +
                       std::to_string(placer.frames().start) + ", " + std::to_string(placer.frames().end) + "], \"bounds\": [";
     char buf[64];
@@ -346,6 +499,7 @@ int main(int argc, char **argv)
     check_mappings();
     check_small_scene();
     check_lensless_cameras();
+    check_sheared_mesh();
     check_data_file(argv[1]);
     check_lens_rule(argv[1]);
     return tk_finish("gltf");
