@@ -59,7 +59,8 @@ void add_cameras(Document &doc, const Scene &scene, const Poser &poser, double f
         node["camera"] = c;
         const PosedCamera posed = pose_camera(scene, poser.links(), poses, c);
         node["extras"]["target_distance"] = distance(posed.position, posed.target);
-        driven.push_back({Driven::Kind::camera, c, add_root_child(std::move(node), to_utf8(scene.cameras[c].name) + " (camera)")});
+        size_t at = add_root_child(std::move(node), to_utf8(scene.cameras[c].name) + " (camera)");
+        driven.push_back({Driven::Kind::camera, c, at});
     }
 }
 

@@ -387,6 +387,43 @@ void check_sheared_mesh()
                    "spot target distance");
 }
 
+// Node names are unique (assimp refuses two nodes of one name): two object
+// nodes of one name, a camera with its keyframer node and target, a spot.
+void check_node_names()
+{
+    Scene s = small_scene();
+    s.keyframer.nodes.push_back(s.keyframer.nodes[0]);   // "tri" twice, no instance name
+    KeyframerNode cam;
+    cam.chunk_id = LIB3DSC_CHUNK_CAMERA_NODE_TAG;
+    cam.name = "Cam01";
+    s.keyframer.nodes.push_back(cam);
+    cam.chunk_id = LIB3DSC_CHUNK_TARGET_NODE_TAG;
+    s.keyframer.nodes.push_back(cam);
+    gltf::Export e = gltf::export_scene(s, "mem/none.3ds", "out.gltf");
+    // The nodes' own names: "name" members one level inside the nodes array's
+    // objects (extras.name is one deeper; the names here hold no braces), in
+    // the top-level nodes array (not scenes[0].nodes).
+    std::vector<std::string> names;
+    int depth = 0;
+    for (size_t i = e.json.find("\"nodes\":[{") + 9; i < e.json.size() && depth >= 0; ++i) {
+        char c = e.json[i];
+        depth += c == '{' || c == '[' ? 1 : c == '}' || c == ']' ? -1 : 0;
+        if (depth == 1 && e.json.compare(i, 8, "\"name\":\"") == 0) {
+            size_t from = i + 8;
+            names.push_back(e.json.substr(from, e.json.find('"', from) - from));
+            i = from + names.back().size();
+        }
+    }
+    std::set<std::string> unique(names.begin(), names.end());
+    t3::check_eq(unique.size(), names.size(), "every node name is unique");
+    for (const char *want : {"3DS Z up to glTF Y up", "tri", "tri #2", "tri (mesh)", "tri #2 (mesh)", "Cam01",
+                             "Cam01.target", "Cam01 (camera)", "Spot01 (light)"})
+        t3::check(unique.count(want) == 1, std::string("a node named '") + want + "'");
+    t3::check_eq(names.size(), size_t(9), "nine nodes");
+    t3::check(node_text(e.json, "tri #2").find("\"extras\":{\"name\":\"tri\"}") != std::string::npos,
+              "the renamed node keeps its name in extras.name");
+}
+
 // --facts: lib3dsc's own view of FILE for check_gltf.py.
 int facts(const std::string &file, const char *frame)
 {
@@ -500,6 +537,7 @@ int main(int argc, char **argv)
     check_small_scene();
     check_lensless_cameras();
     check_sheared_mesh();
+    check_node_names();
     check_data_file(argv[1]);
     check_lens_rule(argv[1]);
     return tk_finish("gltf");
