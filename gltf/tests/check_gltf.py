@@ -13,8 +13,10 @@ import collections
 import json
 import os
 import pathlib
+import struct
 import subprocess
 import sys
+import urllib.parse
 
 from checking import Checks
 
@@ -28,6 +30,74 @@ def tolerance(bounds):
     coordinate (ship.3ds sits 32800 units out), plus 1e-5 of the extent."""
     extent = max(hi - lo for lo, hi in zip(bounds[:3], bounds[3:]))
     return max(1e-5 * extent + 1e-6 * max(abs(x) for x in bounds), 1e-5)
+
+
+def trs_matrix(node):
+    """A glTF node's local matrix, row-major 4x4: its matrix (column-major in
+    glTF), else T * R * S (glTF's defaults where absent)."""
+    if "matrix" in node:
+        m = node["matrix"]
+        return [[m[col * 4 + row] for col in range(4)] for row in range(4)]
+    x, y, z, w = node.get("rotation", [0, 0, 0, 1])
+    r = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+         [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+         [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+    s = node.get("scale", [1, 1, 1])
+    t = node.get("translation", [0, 0, 0])
+    return [[r[i][0] * s[0], r[i][1] * s[1], r[i][2] * s[2], t[i]] for i in range(3)] + [[0, 0, 0, 1]]
+
+
+def multiply(a, b):
+    return [[sum(a[i][k] * b[k][j] for k in range(4)) for j in range(4)] for i in range(4)]
+
+
+def instance_bounds(path):
+    """Each mesh node's world bounds of its POSITION, in node order (the
+    exporter writes them in placement's drawn order), None where its world
+    matrix is singular (hidden).  Our own reading of a .gltf and its .bin."""
+    g = json.loads(path.read_text())
+    blob = (path.parent / urllib.parse.unquote(g["buffers"][0]["uri"])).read_bytes()
+    parent = {c: i for i, n in enumerate(g["nodes"]) for c in n.get("children", [])}
+    worlds = {}
+
+    def world(i):
+        if i not in worlds:
+            m = trs_matrix(g["nodes"][i])
+            worlds[i] = multiply(world(parent[i]), m) if i in parent else m
+        return worlds[i]
+
+    out = []
+    for i, node in enumerate(g["nodes"]):
+        if "mesh" not in node:
+            continue
+        w = world(i)
+        det = (w[0][0] * (w[1][1] * w[2][2] - w[1][2] * w[2][1]) - w[0][1] * (w[1][0] * w[2][2] - w[1][2] * w[2][0]) +
+               w[0][2] * (w[1][0] * w[2][1] - w[1][1] * w[2][0]))
+        if det == 0:
+            out.append(None)
+            continue
+        acc = g["accessors"][g["meshes"][node["mesh"]]["primitives"][0]["attributes"]["POSITION"]]
+        view = g["bufferViews"][acc["bufferView"]]
+        p = struct.unpack_from("<%df" % (3 * acc["count"]), blob, view.get("byteOffset", 0) + acc.get("byteOffset", 0))
+        lo, hi = [1e300] * 3, [-1e300] * 3
+        for v in range(acc["count"]):
+            x, y, z = p[3 * v:3 * v + 3]
+            for k in range(3):
+                c = w[k][0] * x + w[k][1] * y + w[k][2] * z + w[k][3]
+                lo[k], hi[k] = min(lo[k], c), max(hi[k], c)
+        out.append(lo + hi)
+    return out
+
+
+def check_instances(check, out, name, want):
+    """Each drawn instance where placement draws it: its bounds, one by one."""
+    got = instance_bounds(out)
+    if not check(len(got) == len(want["instances"]),
+                 "%s: %d mesh nodes = placement's %d drawn instances" % (name, len(got), len(want["instances"]))):
+        return
+    bad = [(i, g, w) for i, (g, w) in enumerate(zip(got, want["instances"]))
+           if (g is None) != (w is None) or (w is not None and any(abs(x - y) > tolerance(w) for x, y in zip(g, w)))]
+    check(not bad, "%s: every instance's bounds = placement's (first that differ: %s)" % (name, bad[:2]))
 
 
 def node_run(check, a, script, what, files):
@@ -110,6 +180,8 @@ def main():
             if not check(r.returncode == 0, "%s%s: 3dsc-gltf exits 0 (%s)" % (rel, ext, r.stderr.strip())):
                 continue
             exports.append((out, rel + ext, want))
+            if ext == ".gltf":
+                check_instances(check, out, rel + ext, want)
             p = run([a.probe, str(out)])
             if not check(p.returncode == 0, "%s%s: assimp reads it (%s)" % (rel, ext, p.stderr.strip())):
                 continue

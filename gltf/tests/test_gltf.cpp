@@ -7,7 +7,8 @@
 //     test_gltf --facts FILE  what lib3dsc says of FILE, as JSON, for
 //                                     check_gltf.py: placed bounds (Y up), drawn
 //                                     faces, material names, found texture files,
-//                                     the glTF's node, mesh and primitive counts
+//                                     the glTF's node, mesh and primitive counts,
+//                                     each drawn instance's placed bounds
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -443,22 +444,37 @@ int facts(const std::string &file, const char *frame)
     std::vector<float> xyz;
     std::vector<bool> used(s.materials.size(), false);
     size_t morphed = 0;
+    std::string instances;   // per drawn instance with faces, in order: its placed bounds, null when hidden
     for (const DrawnInstance &d : placed.drawn) {
         const Mesh &m = s.meshes[d.mesh];
         morphed += d.mesh != d.node_mesh;
         for (int32_t f : m.face_material)
             if (f >= 0 && size_t(f) < used.size())
                 used[size_t(f)] = true;
-        if (d.hidden || m.faces.empty())
+        if (m.faces.empty())
             continue;
+        instances += instances.empty() ? "" : ", ";
+        if (d.hidden) {
+            instances += "null";
+            continue;
+        }
         faces += m.faces.size();
         place_points(m, d.transform, xyz);
+        double ilo[3] = {1e300, 1e300, 1e300}, ihi[3] = {-1e300, -1e300, -1e300};
         for (size_t i = 0; i + 2 < xyz.size(); i += 3) {
             double p[3] = {xyz[i], xyz[i + 2], -double(xyz[i + 1])};   // Z up -> Y up
             for (int k = 0; k < 3; ++k) {
-                lo[k] = std::min(lo[k], p[k]);
-                hi[k] = std::max(hi[k], p[k]);
+                ilo[k] = std::min(ilo[k], p[k]);
+                ihi[k] = std::max(ihi[k], p[k]);
             }
+        }
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "[%.9g, %.9g, %.9g, %.9g, %.9g, %.9g]", ilo[0], ilo[1], ilo[2], ihi[0], ihi[1],
+                      ihi[2]);
+        instances += buf;
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], ilo[k]);
+            hi[k] = std::max(hi[k], ihi[k]);
         }
     }
     // The glTF the exporter means to write: the root, every keyframer node, a
@@ -494,7 +510,7 @@ int facts(const std::string &file, const char *frame)
         std::snprintf(buf, sizeof buf, "%s%.9g", k ? ", " : "", k < 3 ? lo[k] : hi[k - 3]);
         out += buf;
     }
-    out += "], \"materials\": [";
+    out += "], \"instances\": [" + instances + "], \"materials\": [";
     std::string text;
     bool first = true;
     for (size_t i = 0; i < s.materials.size(); ++i) {
