@@ -8,12 +8,10 @@
 // the file must exist beside FILE); buffers are read from disk.
 import fs from 'fs';
 import path from 'path';
-import { pathToFileURL } from 'url';
+import { importThree } from './three_node.mjs';
 
 const [modules, ...files] = process.argv.slice(2);
-const url = (p) => pathToFileURL(path.join(modules, p)).href;
-const THREE = await import(url('three/build/three.module.js'));
-const { GLTFLoader } = await import(url('three/examples/jsm/loaders/GLTFLoader.js'));
+const { THREE, loader: GLTFLoader } = await importThree(modules, 'GLTFLoader');
 
 function probe(file) {
   const dir = path.dirname(file);
