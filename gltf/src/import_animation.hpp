@@ -33,6 +33,15 @@ struct ImportedNode {
     // world transform.
     bool z_up = false;
     double target_distance = 1;  // camera_target and light_target: along the node's -Z
+    int visibility_node = -1;  // a glTF node whose scale 0 / 1 channel is this node's hide track
+    // camera and light roles (import_views): index into Scene::cameras or
+    // Scene::lights, whose stored position, target and roll the animation
+    // sets to its segment start; -1 for none.
+    int object = -1;
+    // light and light_target of a KHR_lights_punctual directional light: a
+    // spot far back along its direction, aimed at the scene's centre
+    // (import_views.hpp).
+    bool directional = false;
 };
 
 // Fills the tracks of nodes (every node gets at least one key at the

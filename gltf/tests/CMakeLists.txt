@@ -9,6 +9,16 @@ target_compile_options(test_gltf PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILE
 add_test(NAME gltf:unit COMMAND test_gltf ${PROJECT_SOURCE_DIR}/data)
 set_tests_properties(gltf:unit PROPERTIES LABELS adapter)
 
+# Import: cameras, lights and animation, on glTF files the test writes.
+add_executable(test_gltf_import_anim test_gltf_import_anim.cpp)
+target_include_directories(test_gltf_import_anim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+target_link_libraries(test_gltf_import_anim PRIVATE lib3dsc::gltf TinyGLTF::TinyGLTF lib3dsc_test_support)
+target_compile_options(test_gltf_import_anim PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+foreach(part tracks views)
+  add_test(NAME gltf:import:anim:${part} COMMAND test_gltf_import_anim ${part} ${CMAKE_CURRENT_BINARY_DIR}/import_anim)
+  set_tests_properties(gltf:import:anim:${part} PROPERTIES LABELS adapter)
+endforeach()
+
 if(NOT LIB3DSC_HAVE_PEERS)
   lib3dsc_peer_missing(gltf:export "${LIB3DSC_PEERS_WHAT}")
 else()

@@ -407,4 +407,30 @@ const std::string &TrackCurve::morph(double t) const
     return keys_[i == 0 ? 0 : i - 1].morph_name;
 }
 
+std::vector<std::array<double, 4>> rotation_keys(const std::vector<Quat> &absolute)
+{
+    std::vector<std::array<double, 4>> out;
+    out.reserve(absolute.size());
+    Quat have;   // what the keys so far give, as stored
+    for (const Quat &a : absolute) {
+        double n = std::sqrt(a.w * a.w + a.x * a.x + a.y * a.y + a.z * a.z);
+        Quat q = n > 0 && std::isfinite(n) ? Quat{a.w / n, a.x / n, a.y / n, a.z / n} : Quat{};
+        Quat d = quat_multiply(q, conjugate(have));
+        if (d.w < 0)
+            d = Quat{-d.w, -d.x, -d.y, -d.z};   // the same rotation, turning the short way
+        double s = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+        // key_delta(k) is q(axis, -angle): angle 2 atan2(s, w) about -v / s.
+        std::array<double, 4> v = s < 1e-12 ? std::array<double, 4>{{0, 0, 0, 1}}
+                                            : std::array<double, 4>{{2 * std::atan2(s, d.w), -d.x / s, -d.y / s, -d.z / s}};
+        out.push_back(v);
+        Key stored;
+        for (size_t c = 0; c < 4; ++c)
+            stored.value[c] = float(v[c]);
+        have = quat_multiply(key_delta(stored), have);
+        double hn = std::sqrt(have.w * have.w + have.x * have.x + have.y * have.y + have.z * have.z);
+        have = Quat{have.w / hn, have.x / hn, have.y / hn, have.z / hn};
+    }
+    return out;
+}
+
 }  // namespace lib3dsc

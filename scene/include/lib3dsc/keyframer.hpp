@@ -214,6 +214,13 @@ private:
     std::vector<std::string> warnings_;
 };
 
+// Absolute rotations, one per key, as 3DS rotation keys' values (angle in radians, axis x y z): each key the turn from the previous one, the short way.
+// Each turn is taken from the rotation the previous keys give once stored as
+// floats (Key::value), so rounding does not accumulate along the track; the
+// first key turns from the identity.  An absolute rotation that is the
+// previous one again gives angle 0 about +Z.
+std::vector<std::array<double, 4>> rotation_keys(const std::vector<Quat> &absolute);
+
 // Where a node draws the mesh it names: world * T(-pivot) * inverse(M), M the
 // mesh matrix (scene.hpp Mesh::matrix: X, Y, Z axes, origin).  When det(M) < 0
 // lib3ds mirrors the stored vertices at load (v' = M * S(-1,1,1) * M^-1 * v);

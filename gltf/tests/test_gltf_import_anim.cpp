@@ -1,0 +1,542 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// glTF import, the animated half: glTF files written here (JSON with a
+// data-URI buffer) with every interpolation kind, on- and off-grid keys, a
+// turn over 180 degrees between keys, cameras and every light kind; the
+// Scene that import_views / import_animation build is evaluated by
+// KeyframerTree at every integer frame (and again after write_path and
+// read_path) against closed-form values of the glTF worked out here.
+//
+//     test_gltf_import_anim tracks|views WORK_DIR
+#include <tiny_gltf.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "import_animation.hpp"
+#include "import_motion.hpp"
+#include "import_views.hpp"
+#include "lib3dsc/gltf.hpp"
+#include "lib3dsc/posing.hpp"
+#include "lib3dsc/write.hpp"
+#include "test_support.hpp"
+
+using namespace lib3dsc;
+using gltf::ImportedNode;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+// ---- a glTF file in JSON, its buffer a data URI ----
+
+std::string base64(const std::vector<uint8_t> &b)
+{
+    static const char *abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string s;
+    for (size_t i = 0; i < b.size(); i += 3) {
+        uint32_t v = uint32_t(b[i]) << 16 | (i + 1 < b.size() ? uint32_t(b[i + 1]) << 8 : 0) |
+                     (i + 2 < b.size() ? b[i + 2] : 0);
+        s += abc[v >> 18 & 63];
+        s += abc[v >> 12 & 63];
+        s += i + 1 < b.size() ? abc[v >> 6 & 63] : '=';
+        s += i + 2 < b.size() ? abc[v & 63] : '=';
+    }
+    return s;
+}
+
+struct Doc {
+    std::vector<uint8_t> bin;
+    std::vector<std::string> accessors, views, nodes, samplers, channels;
+    std::string extra;   // more top-level members, each with a trailing comma
+
+    int floats(const std::vector<float> &v, const char *type)
+    {
+        size_t at = bin.size();
+        bin.resize(at + v.size() * 4);
+        std::memcpy(bin.data() + at, v.data(), v.size() * 4);
+        size_t width = std::string(type) == "SCALAR" ? 1 : std::string(type) == "VEC3" ? 3 : 4;
+        views.push_back("{\"buffer\":0,\"byteOffset\":" + std::to_string(at) + ",\"byteLength\":" +
+                        std::to_string(v.size() * 4) + "}");
+        std::ostringstream a;
+        a << "{\"bufferView\":" << views.size() - 1 << ",\"componentType\":5126,\"count\":" << v.size() / width
+          << ",\"type\":\"" << type << "\"";
+        if (width == 1) {
+            float lo = v[0], hi = v[0];
+            for (float x : v)
+                lo = std::min(lo, x), hi = std::max(hi, x);
+            a << ",\"min\":[" << lo << "],\"max\":[" << hi << "]";
+        }
+        a << "}";
+        accessors.push_back(a.str());
+        return int(accessors.size()) - 1;
+    }
+    int node(const std::string &json)
+    {
+        nodes.push_back(json);
+        return int(nodes.size()) - 1;
+    }
+    void channel(int node, const char *path, const char *interp, const std::vector<float> &times,
+                 const std::vector<float> &values, const char *type)
+    {
+        int in = floats(times, "SCALAR"), out = floats(values, type);
+        samplers.push_back("{\"input\":" + std::to_string(in) + ",\"output\":" + std::to_string(out) +
+                           ",\"interpolation\":\"" + interp + "\"}");
+        channels.push_back("{\"sampler\":" + std::to_string(samplers.size() - 1) + ",\"target\":{\"node\":" +
+                           std::to_string(node) + ",\"path\":\"" + path + "\"}}");
+    }
+    static std::string list(const std::vector<std::string> &v)
+    {
+        std::string s;
+        for (size_t i = 0; i < v.size(); ++i)
+            s += (i ? "," : "") + v[i];
+        return s;
+    }
+    std::string json(const std::string &scene_nodes) const
+    {
+        while (bin.size() % 4)
+            const_cast<std::vector<uint8_t> &>(bin).push_back(0);
+        std::string s = "{\"asset\":{\"version\":\"2.0\",\"extras\":{\"ambient_light\":[0.1,0.2,0.3]}}," + extra +
+                        "\"scene\":0,\"scenes\":[{\"nodes\":[" + scene_nodes + "]}],\"nodes\":[" + list(nodes) + "],";
+        if (!channels.empty())
+            s += "\"animations\":[{\"name\":\"take\",\"samplers\":[" + list(samplers) + "],\"channels\":[" +
+                 list(channels) + "]}],";
+        s += "\"accessors\":[" + list(accessors) + "],\"bufferViews\":[" + list(views) + "],\"buffers\":[{\"byteLength\":" +
+             std::to_string(bin.size()) + ",\"uri\":\"data:application/octet-stream;base64," + base64(bin) + "\"}]}";
+        return s;
+    }
+};
+
+bool load(const std::string &json, tinygltf::Model &model)
+{
+    tinygltf::TinyGLTF loader;
+    std::string err, warn;
+    bool ok = loader.LoadASCIIFromString(&model, &err, &warn, json.c_str(), unsigned(json.size()), "");
+    return t3::check(ok, "tinygltf reads the test's glTF: " + err + warn);
+}
+
+// ---- 3DS side ----
+
+Mat4 translate(double x, double y, double z)
+{
+    Mat4 m = mat4_identity();
+    m[3] = x, m[7] = y, m[11] = z;
+    return m;
+}
+Mat4 rot_z(double a)
+{
+    Mat4 m = mat4_identity();
+    m[0] = std::cos(a), m[1] = -std::sin(a), m[4] = std::sin(a), m[5] = std::cos(a);
+    return m;
+}
+Mat4 rot_y(double a)
+{
+    Mat4 m = mat4_identity();
+    m[0] = std::cos(a), m[2] = std::sin(a), m[8] = -std::sin(a), m[10] = std::cos(a);
+    return m;
+}
+Mat4 scale(double s)
+{
+    Mat4 m = mat4_identity();
+    m[0] = m[5] = m[10] = s;
+    return m;
+}
+// glTF Y up -> 3DS Z up: (x, y, z) -> (x, -z, y).
+Mat4 z_up()
+{
+    Mat4 m = mat4_identity();
+    m[5] = 0, m[6] = -1, m[9] = 1, m[10] = 0;
+    return m;
+}
+
+// How far two world matrices are, in lengths: translations directly, the
+// linear part as its effect on a diagonal-long lever.
+double matrix_error(const Mat4 &a, const Mat4 &b, double diagonal)
+{
+    double e = 0;
+    for (size_t r = 0; r < 3; ++r)
+        for (size_t c = 0; c < 4; ++c)
+            e = std::max(e, std::fabs(a[r * 4 + c] - b[r * 4 + c]) * (c == 3 ? 1 : diagonal));
+    return e;
+}
+
+Mesh box_mesh(double half)
+{
+    Mesh m;
+    m.name = "box";
+    for (int i = 0; i < 8; ++i)
+        for (int k = 0; k < 3; ++k)
+            m.points.push_back(float((i >> k & 1) ? half : -half));
+    m.faces.push_back(Face{0, 1, 2, 7});
+    m.smoothing.push_back(0);
+    m.face_material.push_back(-1);
+    return m;
+}
+
+KeyframerNode object_node(const std::string &name, int parent_index, const std::array<double, 3> &pos)
+{
+    KeyframerNode n;
+    n.chunk_id = LIB3DSC_CHUNK_OBJECT_NODE_TAG;
+    n.name = name;
+    n.parent = parent_index < 0 ? 0xFFFF : uint16_t(parent_index);
+    n.tracks.push_back(gltf::linear_track(LIB3DSC_CHUNK_POS_TRACK_TAG, {0}, {{{pos[0], pos[1], pos[2], 0}}}));
+    n.tracks.push_back(gltf::linear_track(LIB3DSC_CHUNK_ROT_TRACK_TAG, {0}, {{{0, 0, 0, 1}}}));
+    n.tracks.push_back(gltf::linear_track(LIB3DSC_CHUNK_SCL_TRACK_TAG, {0}, {{{1, 1, 1, 0}}}));
+    return n;
+}
+
+size_t keys_of(const KeyframerNode &n, uint16_t id)
+{
+    const Track *t = n.track(id);
+    return t ? t->keys.size() : 0;
+}
+
+bool has_warning(const gltf::ImportResult &r, const std::string &part)
+{
+    for (const std::string &w : r.warnings)
+        if (w.find(part) != std::string::npos)
+            return true;
+    return false;
+}
+
+// Written and read back: the same keyframer as far as the checks go.
+bool round_trip(const Scene &scene, const std::string &path, Scene &back)
+{
+    WriteResult w = write_path(path, scene);
+    if (!t3::check(w.ok, "write_path " + path + ": " + w.message))
+        return false;
+    ReadResult r = read_path(path, back);
+    return t3::check(r.ok, "read_path " + path + ": " + r.message);
+}
+
+// ---- animation tracks ----
+
+void check_tracks(const std::string &work)
+{
+    Doc d;
+    // Nodes: 0 lin, 1 child, 2 step, 3 cubic, 4 offgrid, 5 spin, 6 zup, 7 lin's visibility, 8 stepoff.
+    d.node("{\"name\":\"lin\",\"children\":[1,7]}");
+    d.node("{\"name\":\"child\",\"translation\":[1,0,0]}");
+    d.node("{\"name\":\"step\"}");
+    d.node("{\"name\":\"cubic\"}");
+    d.node("{\"name\":\"offgrid\"}");
+    d.node("{\"name\":\"spin\"}");
+    d.node("{\"name\":\"zup\"}");
+    d.node("{\"name\":\"lin (visibility)\"}");
+    d.node("{\"name\":\"stepoff\"}");
+    d.channel(0, "translation", "LINEAR", {0, 1}, {0, 0, 0, 3, 0, 0}, "VEC3");
+    d.channel(1, "scale", "LINEAR", {0, 1}, {1, 1, 1, 2, 2, 2}, "VEC3");
+    d.channel(2, "translation", "STEP", {0, 0.5f, 1}, {0, 0, 0, 1, 0, 0, 2, 0, 0}, "VEC3");
+    // in-tangent, value, out-tangent per key: zero tangents, smoothstep
+    d.channel(3, "translation", "CUBICSPLINE", {0, 1}, {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0}, "VEC3");
+    d.channel(4, "translation", "LINEAR", {0, 0.51f}, {0, 0, 0, 0, 5.1f, 0}, "VEC3");
+    auto qz = [](double deg) {
+        double h = deg * pi / 360;
+        return std::vector<float>{0, 0, float(std::sin(h)), float(std::cos(h))};
+    };
+    std::vector<float> spin = qz(0), q200 = qz(200), q40 = qz(40);
+    spin.insert(spin.end(), q200.begin(), q200.end());
+    spin.insert(spin.end(), q40.begin(), q40.end());
+    d.channel(5, "rotation", "LINEAR", {0, 1, 2}, spin, "VEC4");
+    d.channel(6, "translation", "LINEAR", {0, 1}, {0, 0, 0, 0, 3, 0}, "VEC3");
+    float h = float(std::sqrt(0.5));
+    d.channel(6, "rotation", "STEP", {0, 0.5f}, {0, 0, 0, 1, 0, h, 0, h}, "VEC4");
+    d.channel(7, "scale", "STEP", {0, 0.4f, 0.8f}, {1, 1, 1, 0, 0, 0, 1, 1, 1}, "VEC3");
+    d.channel(8, "translation", "STEP", {0, 0.41f}, {0, 0, 0, 0, 0, 1}, "VEC3");
+    d.channel(3, "weights", "LINEAR", {0, 1}, {0, 1}, "SCALAR");
+    tinygltf::Model model;
+    if (!load(d.json("0,2,3,4,5,6,8"), model))
+        return;
+
+    // The Scene the static importer would give: a box for the size, one
+    // object node per animated glTF node with its rest key.
+    Scene scene;
+    scene.meshes.push_back(box_mesh(1));
+    const double diagonal = 2 * std::sqrt(3.0), tol = 1e-5 * diagonal;
+    std::vector<ImportedNode> nodes;
+    const int gltf_of[] = {0, 1, 2, 3, 4, 5, 6, 8};
+    for (int g : gltf_of) {
+        ImportedNode in;
+        in.gltf_node = g;
+        in.kf_node = scene.keyframer.nodes.size();
+        in.z_up = g == 6;
+        if (g == 0)
+            in.visibility_node = 7;
+        std::array<double, 3> rest{{g == 1 ? 1.0 : 0.0, 0, 0}};
+        scene.keyframer.nodes.push_back(object_node(model.nodes[size_t(g)].name, g == 1 ? 0 : -1, rest));
+        nodes.push_back(in);
+    }
+    for (size_t i = 0; i < scene.keyframer.nodes.size(); ++i)
+        scene.keyframer.nodes[i].id = int32_t(i);
+
+    gltf::ImportOptions opt;
+    gltf::ImportResult result;
+    result.ok = true;
+    gltf::import_animation(model, nodes, opt, scene, result);
+    t3::check(result.ok, "import_animation: " + result.message);
+    const Keyframer &kf = scene.keyframer;
+    t3::check(kf.has_segment && kf.segment_start == 0, "a segment from 0");
+    t3::check_eq(kf.segment_end, 60u, "KFSEG ends at ceil(2 s * 30)");
+
+    // Keys: sparse where the glTF is linear on the grid or steps.
+    t3::check_eq(keys_of(kf.nodes[0], LIB3DSC_CHUNK_POS_TRACK_TAG), 2u, "lin: LINEAR on grid, 2 keys");
+    t3::check_eq(keys_of(kf.nodes[1], LIB3DSC_CHUNK_SCL_TRACK_TAG), 2u, "child: LINEAR scale, 2 keys");
+    t3::check_eq(keys_of(kf.nodes[1], LIB3DSC_CHUNK_POS_TRACK_TAG), 1u, "child: its rest position kept");
+    t3::check_eq(keys_of(kf.nodes[2], LIB3DSC_CHUNK_POS_TRACK_TAG), 5u, "step: 3 STEP keys as 5 (pairs a frame apart)");
+    t3::check_eq(keys_of(kf.nodes[3], LIB3DSC_CHUNK_POS_TRACK_TAG), 31u, "cubic: resampled at frames 0..30");
+    t3::check_eq(keys_of(kf.nodes[4], LIB3DSC_CHUNK_POS_TRACK_TAG), 17u, "offgrid: resampled at frames 0..16");
+    t3::check_eq(keys_of(kf.nodes[5], LIB3DSC_CHUNK_ROT_TRACK_TAG), 3u, "spin: 3 rotation keys");
+    t3::check_eq(keys_of(kf.nodes[6], LIB3DSC_CHUNK_POS_TRACK_TAG), 2u, "zup: 2 position keys");
+    t3::check_eq(keys_of(kf.nodes[6], LIB3DSC_CHUNK_ROT_TRACK_TAG), 3u, "zup: STEP rotation as 3 keys");
+    t3::check_eq(keys_of(kf.nodes[7], LIB3DSC_CHUNK_POS_TRACK_TAG), 3u, "stepoff: off-grid STEP as 3 keys");
+    t3::check_eq(keys_of(kf.nodes[0], LIB3DSC_CHUNK_HIDE_TRACK_TAG), 2u, "lin: hidden once, 2 hide keys");
+    if (const Track *hide = kf.nodes[0].track(LIB3DSC_CHUNK_HIDE_TRACK_TAG); hide && hide->keys.size() == 2) {
+        t3::check_eq(hide->keys[0].frame, 12u, "hidden from frame 12 (0.4 s)");
+        t3::check_eq(hide->keys[1].frame, 24u, "shown again at frame 24 (0.8 s)");
+    }
+    // The spin's second key turns -160 degrees (the short way to 200), stored as 160 about -Z.
+    if (const Track *r = kf.nodes[5].track(LIB3DSC_CHUNK_ROT_TRACK_TAG); r && r->keys.size() == 3) {
+        t3::check_near(r->keys[1].value[0], 160 * pi / 180, 1e-6, "spin key 1: 160 degrees");
+        t3::check_near(r->keys[1].value[3], 1, 1e-6, "spin key 1: about +Z (angle negated: a -160 degree turn)");
+    }
+    t3::check(has_warning(result, "CUBICSPLINE"), "a warning names the CUBICSPLINE resampling");
+    t3::check(has_warning(result, "off the frame grid"), "a warning names the off-grid resampling");
+    t3::check(has_warning(result, "weights"), "a warning says weights are not imported");
+
+    // Every frame, against the closed form of the glTF.
+    auto expected = [&](size_t node, int k) -> Mat4 {
+        double u = std::min(k, 30) / 30.0;
+        Mat4 lin = translate(0.3 * std::min(k, 30) / 3.0, 0, 0);   // (0.1 k, 0, 0)
+        switch (node) {
+        case 0: return lin;
+        case 1: return mat4_multiply(lin, mat4_multiply(translate(1, 0, 0), scale(1 + u)));
+        case 2: return translate(k < 15 ? 0 : k < 30 ? 1 : 2, 0, 0);
+        case 3: return translate(3 * u * u - 2 * u * u * u, 0, 0);
+        case 4: return translate(0, k <= 15 ? k / 3.0 : double(5.1f), 0);
+        case 5: return rot_z((k <= 30 ? -160.0 * k / 30 : 200 - 160.0 * (std::min(k, 60) - 30) / 30) * pi / 180);
+        case 6: return mat4_multiply(z_up(), mat4_multiply(translate(0, 3 * u, 0), k < 15 ? mat4_identity() : rot_y(pi / 2)));
+        default: return translate(0, 0, k < 13 ? 0 : 1);
+        }
+    };
+    auto check_all = [&](const Scene &s, const std::string &what) {
+        KeyframerTree tree(s.keyframer);
+        double worst = 0;
+        int bad_hidden = 0;
+        for (int k = 0; k <= 66; ++k) {   // past the segment too: tracks hold
+            std::vector<NodePose> poses = tree.evaluate(k);
+            for (size_t n = 0; n < poses.size(); ++n)
+                worst = std::max(worst, matrix_error(poses[n].world, expected(n, k), diagonal));
+            bad_hidden += poses[0].hidden != (k >= 12 && k < 24);
+        }
+        t3::check(worst <= tol, what + ": every frame within 1e-5 of the diagonal (worst " + std::to_string(worst) + ")");
+        t3::check_eq(bad_hidden, 0, what + ": frames hidden where the visibility scale is 0");
+        // Linear between the sparse keys, fractional frames too.
+        std::vector<NodePose> p = tree.evaluate(12.25);
+        t3::check_near(p[0].position[0], 1.225, 1e-6, what + ": lin at frame 12.25 (a straight segment)");
+        t3::check_near(p[1].scale[0], 1 + 12.25 / 30, 1e-6, what + ": child's scale at frame 12.25");
+        p = tree.evaluate(13.5);
+        t3::check_near(p[2].position[0], 0, 1e-6, what + ": step holds 0 until frame 14");
+        p = tree.evaluate(14.5);
+        t3::check_near(p[2].position[0], 0.5, 1e-6, what + ": step ramps over the one frame before its jump");
+    };
+    check_all(scene, "built");
+    Scene back;
+    if (round_trip(scene, work + "/tracks.3ds", back))
+        check_all(back, "written and read");
+
+    // Errors: a named animation the file lacks, an index past the end.
+    for (const char *name : {"missing", "3"}) {
+        Scene s2 = scene;
+        gltf::ImportResult r;
+        r.ok = true;
+        opt.animation = name;
+        gltf::import_animation(model, nodes, opt, s2, r);
+        t3::check(!r.ok && !r.message.empty(), std::string("animation '") + name + "' is an error: " + r.message);
+    }
+    opt.animation = "take";
+    gltf::ImportResult r;
+    r.ok = true;
+    Scene s3 = scene;
+    gltf::import_animation(model, nodes, opt, s3, r);
+    t3::check(r.ok, "the animation by name");
+    // --fps 60: the same 2 s are 120 frames; lin's keys at 0 and 60.
+    opt.fps = 60;
+    Scene s4 = scene;
+    gltf::import_animation(model, nodes, opt, s4, r);
+    t3::check_eq(s4.keyframer.segment_end, 120u, "at 60 fps the segment is 120 frames");
+    if (const Track *t = s4.keyframer.nodes[0].track(LIB3DSC_CHUNK_POS_TRACK_TAG); t && t->keys.size() == 2)
+        t3::check_eq(t->keys[1].frame, 60u, "at 60 fps lin's last key is frame 60");
+}
+
+// ---- cameras and lights ----
+
+std::string matrix_rotation_json(const Mat4 &m)
+{
+    Quat q = gltf::matrix_rotation(m);
+    std::ostringstream s;
+    s.precision(17);
+    s << "[" << q.x << "," << q.y << "," << q.z << "," << q.w << "]";
+    return s.str();
+}
+
+std::string vec_json(const std::array<double, 3> &v)
+{
+    std::ostringstream s;
+    s.precision(17);
+    s << "[" << v[0] << "," << v[1] << "," << v[2] << "]";
+    return s.str();
+}
+
+void check_views(const std::string &work)
+{
+    Doc d;
+    const std::array<double, 3> eye{{1, 2, 3}}, look{{4, 6, 3}}, eye2{{0, -10, 0}}, spot_at{{0, 0, 10}};
+    const std::array<double, 3> sun_dir{{1, 1, -1}};
+    d.extra = "\"extensionsUsed\":[\"KHR_lights_punctual\"],\"extensions\":{\"KHR_lights_punctual\":{\"lights\":["
+              "{\"name\":\"Lamp\",\"type\":\"point\",\"color\":[1,0.5,0.25],\"intensity\":2,\"range\":10},"
+              "{\"name\":\"Spot\",\"type\":\"spot\",\"intensity\":0,\"spot\":{\"innerConeAngle\":0.2,\"outerConeAngle\":0.4}},"
+              "{\"name\":\"Sun\",\"type\":\"directional\"}]}},"
+              "\"cameras\":[{\"name\":\"Cam\",\"type\":\"perspective\",\"perspective\":{\"yfov\":0.8,\"aspectRatio\":1.5,\"znear\":0.1,\"zfar\":100}},"
+              "{\"name\":\"Cam2\",\"type\":\"perspective\",\"perspective\":{\"yfov\":0.6,\"znear\":0.1}},"
+              "{\"name\":\"Ortho\",\"type\":\"orthographic\",\"orthographic\":{\"xmag\":1,\"ymag\":1,\"znear\":0.1,\"zfar\":10}},"
+              "{\"name\":\"CamY\",\"type\":\"perspective\",\"perspective\":{\"yfov\":0.5,\"znear\":0.1}},"
+              "{\"name\":\"Unseen\",\"type\":\"perspective\",\"perspective\":{\"yfov\":0.5,\"znear\":0.1}}],";
+    // Our exporter's root, Z up to Y up, above nodes in 3DS coordinates.
+    d.node("{\"name\":\"3DS Z up to glTF Y up\",\"rotation\":[-0.70710678118654752,0,0,0.70710678118654752],"
+           "\"children\":[1,2,3,4,5,6]}");
+    d.node("{\"name\":\"Cam\",\"camera\":0,\"translation\":" + vec_json(eye) + ",\"rotation\":" +
+           matrix_rotation_json(gltf::look_at(eye, look, 30)) + ",\"extras\":{\"target_distance\":5}}");
+    d.node("{\"name\":\"Cam2\",\"camera\":1,\"translation\":" + vec_json(eye2) + ",\"rotation\":" +
+           matrix_rotation_json(gltf::look_at(eye2, {{0, 0, 0}}, 0)) + "}");
+    d.node("{\"name\":\"Ortho\",\"camera\":2}");
+    d.node("{\"name\":\"LampNode\",\"translation\":[5,5,5],\"extensions\":{\"KHR_lights_punctual\":{\"light\":0}}}");
+    d.node("{\"name\":\"Spot\",\"translation\":" + vec_json(spot_at) + ",\"rotation\":" +
+           matrix_rotation_json(gltf::look_at(spot_at, {{0, 0, 0}}, 0)) +
+           ",\"extras\":{\"target_distance\":10},\"extensions\":{\"KHR_lights_punctual\":{\"light\":1}}}");
+    d.node("{\"name\":\"Sun\",\"rotation\":" + matrix_rotation_json(gltf::look_at({{0, 0, 0}}, sun_dir, 0)) +
+           ",\"extensions\":{\"KHR_lights_punctual\":{\"light\":2}}}");
+    // Outside our root: glTF's Y up, at glTF (0, 1, 0) looking down glTF's -Z.
+    d.node("{\"name\":\"CamY\",\"camera\":3,\"translation\":[0,1,0]}");
+    d.node("{\"name\":\"Unseen\",\"camera\":4}");   // in no scene
+    d.channel(2, "translation", "LINEAR", {0, 1}, {0, -10, 0, 3, -10, 0}, "VEC3");
+    tinygltf::Model model;
+    if (!load(d.json("0,7"), model))
+        return;
+
+    Scene scene;
+    scene.meshes.push_back(box_mesh(20));   // holds every node: the size is the box's
+    const double diagonal = 40 * std::sqrt(3.0), tol = 1e-5 * diagonal;
+    gltf::ImportOptions opt;
+    gltf::ImportResult result;
+    result.ok = true;
+    std::vector<ImportedNode> nodes;
+    gltf::import_views(model, opt, scene, nodes, result);
+    gltf::import_animation(model, nodes, opt, scene, result);
+    t3::check(result.ok, "import_views and import_animation: " + result.message);
+    t3::check_eq(scene.cameras.size(), 4u, "4 cameras (the one in no scene left out)");
+    t3::check_eq(scene.lights.size(), 3u, "3 lights");
+    // camera + target per camera, omni, spot + target twice
+    t3::check_eq(scene.keyframer.nodes.size(), 13u, "13 keyframer nodes");
+    t3::check_eq(nodes.size(), 13u, "an ImportedNode per keyframer node");
+    t3::check(has_warning(result, "orthographic"), "a warning for the orthographic camera");
+    t3::check(has_warning(result, "directional"), "a warning for the directional light");
+    t3::check(has_warning(result, "range"), "a note that the range is dropped");
+    t3::check(scene.has_ambient && std::fabs(scene.ambient[1] - 0.2f) < 1e-7, "ambient from asset.extras.ambient_light");
+
+    auto check_scene = [&](const Scene &s, const std::string &what) {
+        if (!t3::check(s.cameras.size() == 4 && s.lights.size() == 3, what + ": the cameras and lights"))
+            return;
+        KeyframerTree tree(s.keyframer);
+        CameraLightNodes links = camera_light_nodes(s);
+        std::vector<NodePose> poses = tree.evaluate(0);
+        // Cam: FOV from yfov 0.8 at aspect 1.5, lens by the 2400 / FOV rule.
+        double hfov = 2 * std::atan(std::tan(0.4) * 1.5) * 180 / pi;
+        PosedCamera cam = pose_camera(s, links, poses, 0);
+        t3::check_near(s.cameras[0].lens, 2400 / hfov, 1e-4, what + ": Cam's lens");
+        t3::check_near(cam.fov, hfov, 1e-4, what + ": Cam's FOV");
+        t3::check_near(cam.roll, 30, 1e-4, what + ": Cam's roll");
+        for (size_t k = 0; k < 3; ++k) {
+            t3::check_near(cam.position[k], eye[k], 1e-5, what + ": Cam's position");
+            t3::check_near(cam.target[k], look[k], 1e-5, what + ": Cam's target (target_distance 5 ahead)");
+        }
+        t3::check(matrix_error(gltf::look_at(cam.position, cam.target, cam.roll), gltf::look_at(eye, look, 30), 1) < 1e-5,
+                  what + ": look_at(position, target, roll) gives the node's rotation back");
+        // Ortho: 45 degrees.
+        t3::check_near(s.cameras[2].lens, 2400 / 45.0, 1e-4, what + ": Ortho's lens (45 degrees)");
+        // CamY: glTF (0, 1, 0) is 3DS (0, 0, 1); glTF's -Z is 3DS's +Y; default distance one diagonal.
+        PosedCamera camy = pose_camera(s, links, poses, 3);
+        t3::check(matrix_error(translate(camy.position[0], camy.position[1], camy.position[2]), translate(0, 0, 1), 1) < 1e-5 &&
+                      matrix_error(translate(camy.target[0], camy.target[1], camy.target[2]), translate(0, diagonal, 1), 1) < 1e-4,
+                  what + ": CamY turned Z up, its target a diagonal ahead");
+        t3::check_near(camy.roll, 0, 1e-6, what + ": CamY's roll");
+        t3::check_near(s.cameras[3].lens, 2400 / (2 * std::atan(std::tan(0.25) * 4 / 3) * 180 / pi), 1e-4,
+                       what + ": CamY's lens at the default 4:3");
+        // Lamp: an omni light.
+        const Light &lamp = s.lights[0];
+        t3::check(!lamp.spot && !lamp.off && std::fabs(lamp.multiplier - 2) < 1e-6, what + ": Lamp is an omni, multiplier 2");
+        t3::check(lamp.color[1] == 0.5f && lamp.color[2] == 0.25f, what + ": Lamp's colour");
+        t3::check(std::fabs(lamp.position[0] - 5) < 1e-5 && std::fabs(lamp.position[2] - 5) < 1e-5, what + ": Lamp's position");
+        // Spot: hotspot 2 * 0.2 rad, falloff 2 * 0.4 rad; intensity 0: off.
+        const Light &spot = s.lights[1];
+        t3::check(spot.spot && spot.off, what + ": Spot is a spot, off");
+        t3::check_near(spot.hotspot, 0.4 * 180 / pi, 1e-4, what + ": Spot's hotspot");
+        t3::check_near(spot.falloff, 0.8 * 180 / pi, 1e-4, what + ": Spot's falloff");
+        PosedLight sp = pose_light(s, links, poses, 1);
+        t3::check(matrix_error(translate(sp.target[0], sp.target[1], sp.target[2]), mat4_identity(), 1) < 1e-5,
+                  what + ": Spot's target 10 below it");
+        // Sun: a spot 10 diagonals back from the centre along its direction.
+        const Light &sun = s.lights[2];
+        PosedLight su = pose_light(s, links, poses, 2);
+        double far = 10 * diagonal / std::sqrt(3.0);
+        t3::check(sun.spot && sun.overshoot, what + ": Sun is a spot with overshoot");
+        t3::check(matrix_error(translate(su.position[0], su.position[1], su.position[2]), translate(-far, -far, far), 1) < 1e-3 &&
+                      matrix_error(translate(su.target[0], su.target[1], su.target[2]), mat4_identity(), 1) < 1e-5,
+                  what + ": Sun far back along (1, 1, -1), aimed at the centre");
+        t3::check_near(sun.hotspot, 2 * std::atan(0.05) * 180 / pi, 1e-4, what + ": Sun's cone holds the scene");
+        // Cam2 moves with its node: (0.1 k, -10, 0), target a diagonal ahead along +Y.
+        double worst = 0;
+        for (int k = 0; k <= 35; ++k) {
+            std::vector<NodePose> p = tree.evaluate(k);
+            PosedCamera c2 = pose_camera(s, links, p, 1);
+            double x = 0.1 * std::min(k, 30);
+            worst = std::max(worst, matrix_error(translate(c2.position[0], c2.position[1], c2.position[2]),
+                                                 translate(x, -10, 0), 1));
+            worst = std::max(worst, matrix_error(translate(c2.target[0], c2.target[1], c2.target[2]),
+                                                 translate(x, -10 + diagonal, 0), 1));
+            worst = std::max(worst, std::fabs(c2.roll) * pi / 180 * diagonal);
+        }
+        t3::check(worst <= tol, what + ": Cam2 at every frame within 1e-5 of the diagonal (worst " + std::to_string(worst) + ")");
+    };
+    check_scene(scene, "built");
+    // Cam2's node is the third keyframer node (Cam, Cam.target, Cam2): linear, so 2 keys.
+    t3::check_eq(keys_of(scene.keyframer.nodes[2], LIB3DSC_CHUNK_POS_TRACK_TAG), 2u, "Cam2's position: 2 keys");
+    t3::check_eq(keys_of(scene.keyframer.nodes[3], LIB3DSC_CHUNK_POS_TRACK_TAG), 2u, "Cam2's target: 2 keys");
+    t3::check_eq(keys_of(scene.keyframer.nodes[0], LIB3DSC_CHUNK_POS_TRACK_TAG), 1u, "Cam (still): 1 key");
+    Scene back;
+    if (round_trip(scene, work + "/views.3ds", back))
+        check_scene(back, "written and read");
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc != 3) {
+        std::fprintf(stderr, "usage: test_gltf_import_anim tracks|views WORK_DIR\n");
+        return 2;
+    }
+    std::string part = argv[1], work = argv[2];
+    std::filesystem::create_directories(work);
+    if (part == "tracks")
+        check_tracks(work);
+    else if (part == "views")
+        check_views(work);
+    else
+        return 2;
+    std::printf("%lu checks, %d failed\n", tk_checks, tk_failures);
+    return tk_failures ? 1 : 0;
+}
