@@ -238,6 +238,14 @@ void thin(const std::vector<V4> &v, double slack, std::vector<uint32_t> &frames,
         kept.push_back(v[b]);
         a = b;
     }
+    bool still = kept.size() == 2;
+    for (size_t j = 0; j < n && still; ++j)
+        for (size_t d = 0; d < 4; ++d)
+            still = still && std::fabs(v[j][d] - v[0][d]) <= slack;
+    if (still) {   // one key
+        frames.pop_back();
+        kept.pop_back();
+    }
 }
 
 // A camera's, light's or target's world track, sampled at every frame.

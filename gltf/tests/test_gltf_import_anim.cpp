@@ -213,6 +213,50 @@ bool round_trip(const Scene &scene, const std::string &path, Scene &back)
     return t3::check(r.ok, "read_path " + path + ": " + r.message);
 }
 
+// ---- rotation_keys (scene layer) against KeyframerTree ----
+
+void check_rotation_keys()
+{
+    // Absolute rotations with turns of 0, 90, 200 (taken as -160), 179 and
+    // 359 (as -1) degrees between keys, about changing axes, and q and -q.
+    std::vector<Quat> abs;
+    Quat q;
+    const double turns[][4] = {{0, 0, 0, 1}, {90, 1, 0, 0}, {200, 0, 0, 1}, {179, 0, 1, 1}, {359, 1, 2, 3}, {0, 0, 0, 1}};
+    for (const auto &t : turns) {
+        double n = std::sqrt(t[1] * t[1] + t[2] * t[2] + t[3] * t[3]), h = t[0] * pi / 360;
+        q = quat_multiply(Quat{std::cos(h), std::sin(h) * t[1] / n, std::sin(h) * t[2] / n, std::sin(h) * t[3] / n}, q);
+        abs.push_back(q);
+    }
+    abs[3] = Quat{-abs[3].w, -abs[3].x, -abs[3].y, -abs[3].z};   // the same rotation
+    std::vector<std::array<double, 4>> keys = rotation_keys(abs);
+    Keyframer kf;
+    KeyframerNode n;
+    n.chunk_id = LIB3DSC_CHUNK_OBJECT_NODE_TAG;
+    n.name = "r";
+    std::vector<uint32_t> frames;
+    for (size_t i = 0; i < keys.size(); ++i)
+        frames.push_back(uint32_t(10 * i));
+    n.tracks.push_back(gltf::linear_track(LIB3DSC_CHUNK_ROT_TRACK_TAG, frames, keys));
+    kf.nodes.push_back(n);
+    KeyframerTree tree(kf);
+    double worst = 0, biggest = 0;
+    for (size_t i = 0; i < abs.size(); ++i) {
+        Quat got = tree.evaluate(10.0 * i)[0].rotation;
+        double d = std::fabs(got.w * abs[i].w + got.x * abs[i].x + got.y * abs[i].y + got.z * abs[i].z);
+        worst = std::max(worst, 2 * std::acos(std::min(1.0, d)));
+        biggest = std::max(biggest, keys[i][0]);
+    }
+    t3::check(worst < 1e-6, "rotation_keys: KeyframerTree gives every absolute rotation back (worst " +
+                                std::to_string(worst) + " rad)");
+    t3::check(biggest <= pi + 1e-12, "rotation_keys: every key turns the short way (at most 180 degrees)");
+    t3::check_near(keys[2][0], 160 * pi / 180, 1e-9, "rotation_keys: 200 degrees taken as a 160-degree turn");
+    t3::check_near(keys[5][0], 0, 1e-9, "rotation_keys: the same rotation again turns by 0");
+    // Half way between keys 1 and 2 the track has turned 80 degrees back about Z.
+    Quat mid = tree.evaluate(15)[0].rotation, want = quat_multiply(Quat{std::cos(-80 * pi / 360), 0, 0, std::sin(-80 * pi / 360)}, abs[1]);
+    double d = std::fabs(mid.w * want.w + mid.x * want.x + mid.y * want.y + mid.z * want.z);
+    t3::check(2 * std::acos(std::min(1.0, d)) < 1e-6, "rotation_keys: a continuity -1 segment is glTF's short slerp");
+}
+
 // ---- animation tracks ----
 
 void check_tracks(const std::string &work)
@@ -423,6 +467,13 @@ void check_views(const std::string &work)
     d.node("{\"name\":\"CamY\",\"camera\":3,\"translation\":[0,1,0]}");
     d.node("{\"name\":\"Unseen\",\"camera\":4}");   // in no scene
     d.channel(2, "translation", "LINEAR", {0, 1}, {0, -10, 0, 3, -10, 0}, "VEC3");
+    // Cam rolls from 30 to 90 degrees about its view axis in the first second.
+    std::vector<float> rolls;
+    for (double roll : {30.0, 90.0}) {
+        Quat q = gltf::matrix_rotation(gltf::look_at(eye, look, roll));
+        rolls.insert(rolls.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
+    }
+    d.channel(1, "rotation", "LINEAR", {0, 1}, rolls, "VEC4");
     tinygltf::Model model;
     if (!load(d.json("0,7"), model))
         return;
@@ -508,14 +559,21 @@ void check_views(const std::string &work)
             worst = std::max(worst, matrix_error(translate(c2.target[0], c2.target[1], c2.target[2]),
                                                  translate(x, -10 + diagonal, 0), 1));
             worst = std::max(worst, std::fabs(c2.roll) * pi / 180 * diagonal);
+            PosedCamera c1 = pose_camera(s, links, p, 0);
+            worst = std::max(worst, std::fabs(c1.roll - (30 + 60 * std::min(k, 30) / 30.0)) * pi / 180 * diagonal);
+            worst = std::max(worst, matrix_error(translate(c1.target[0], c1.target[1], c1.target[2]),
+                                                 translate(look[0], look[1], look[2]), 1));
         }
-        t3::check(worst <= tol, what + ": Cam2 at every frame within 1e-5 of the diagonal (worst " + std::to_string(worst) + ")");
+        t3::check(worst <= tol, what + ": Cam2 and Cam's roll at every frame within 1e-5 of the diagonal (worst " +
+                                    std::to_string(worst) + ")");
     };
     check_scene(scene, "built");
     // Cam2's node is the third keyframer node (Cam, Cam.target, Cam2): linear, so 2 keys.
     t3::check_eq(keys_of(scene.keyframer.nodes[2], LIB3DSC_CHUNK_POS_TRACK_TAG), 2u, "Cam2's position: 2 keys");
     t3::check_eq(keys_of(scene.keyframer.nodes[3], LIB3DSC_CHUNK_POS_TRACK_TAG), 2u, "Cam2's target: 2 keys");
-    t3::check_eq(keys_of(scene.keyframer.nodes[0], LIB3DSC_CHUNK_POS_TRACK_TAG), 1u, "Cam (still): 1 key");
+    t3::check_eq(keys_of(scene.keyframer.nodes[0], LIB3DSC_CHUNK_POS_TRACK_TAG), 1u, "Cam's position (still): 1 key");
+    t3::check_eq(keys_of(scene.keyframer.nodes[0], LIB3DSC_CHUNK_ROLL_TRACK_TAG), 2u, "Cam's roll (30 to 90): 2 keys");
+    t3::check_eq(keys_of(scene.keyframer.nodes[1], LIB3DSC_CHUNK_POS_TRACK_TAG), 1u, "Cam's target (still): 1 key");
     Scene back;
     if (round_trip(scene, work + "/views.3ds", back))
         check_scene(back, "written and read");
@@ -531,8 +589,10 @@ int main(int argc, char **argv)
     }
     std::string part = argv[1], work = argv[2];
     std::filesystem::create_directories(work);
-    if (part == "tracks")
+    if (part == "tracks") {
+        check_rotation_keys();
         check_tracks(work);
+    }
     else if (part == "views")
         check_views(work);
     else
