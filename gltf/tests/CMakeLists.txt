@@ -18,6 +18,9 @@ foreach(part tracks views)
   add_test(NAME gltf:import:anim:${part} COMMAND test_gltf_import_anim ${part} ${CMAKE_CURRENT_BINARY_DIR}/import_anim)
   set_tests_properties(gltf:import:anim:${part} PROPERTIES LABELS adapter)
 endforeach()
+add_test(NAME gltf:import:anim:roundtrip COMMAND test_gltf_import_anim roundtrip ${CMAKE_CURRENT_BINARY_DIR}/import_anim
+         ${PROJECT_SOURCE_DIR}/data)
+set_tests_properties(gltf:import:anim:roundtrip PROPERTIES LABELS adapter)
 
 if(NOT LIB3DSC_HAVE_PEERS)
   lib3dsc_peer_missing(gltf:export "${LIB3DSC_PEERS_WHAT}")

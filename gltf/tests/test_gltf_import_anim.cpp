@@ -7,10 +7,13 @@
 // read_path) against closed-form values of the glTF worked out here.
 //
 //     test_gltf_import_anim tracks|views WORK_DIR
+//     test_gltf_import_anim roundtrip WORK_DIR DATA_DIR   data files' cameras and
+//                                     lights through our exporter and back
 #include <tiny_gltf.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
@@ -579,12 +582,105 @@ void check_views(const std::string &work)
         check_scene(back, "written and read");
 }
 
+// ---- 3ds -> glb (our exporter) -> 3ds: the cameras and lights come back ----
+
+bool no_images(tinygltf::Image *, const int, std::string *, std::string *, int, int, const unsigned char *, int, void *)
+{
+    return true;   // the views need no pixels
+}
+
+void check_round_trip(const std::string &data, const std::string &work)
+{
+    const char *files[] = {"assimp/models/3DS/CameraRollAnim.3ds", "assimp/models/3DS/TargetCameraAnim.3ds",
+                           "keyframed/PXLSHIP-animated.3DS", "secondreality/VISU/C/SCENE2.3DS"};
+    for (const char *f : files) {
+        const std::string path = data + "/" + f;
+        Scene in;
+        if (!t3::check(read_path(path, in).ok, std::string("read ") + f))
+            continue;
+        gltf::Export e = gltf::export_scene(in, path, work + "/rt.glb");
+        std::vector<uint8_t> glb = gltf::glb_bytes(e);
+        tinygltf::Model model;
+        tinygltf::TinyGLTF loader;
+        loader.SetImageLoader(no_images, nullptr);
+        std::string err, warn;
+        if (!t3::check(loader.LoadBinaryFromMemory(&model, &err, &warn, glb.data(), unsigned(glb.size()), work),
+                       std::string(f) + ": tinygltf reads our export: " + err))
+            continue;
+        Scene out;
+        out.meshes = in.meshes;   // the same size
+        std::vector<ImportedNode> nodes;
+        gltf::ImportOptions opt;
+        gltf::ImportResult r;
+        r.ok = true;
+        gltf::import_views(model, opt, out, nodes, r);
+        gltf::import_animation(model, nodes, opt, out, r);
+        if (!t3::check(r.ok, std::string(f) + ": imported: " + r.message) ||
+            !t3::check(out.cameras.size() == in.cameras.size() && out.lights.size() == in.lights.size(),
+                       std::string(f) + ": as many cameras and lights"))
+            continue;
+        Scene back;
+        if (!round_trip(out, work + "/rt.3ds", back))
+            continue;
+        const double diagonal = gltf::scene_box(in, gltf::Motion(model, -1, 30, r.warnings)).diagonal;
+        const double tol = 1e-5 * diagonal;
+        KeyframerTree t_in(in.keyframer), t_back(back.keyframer);
+        CameraLightNodes l_in = camera_light_nodes(in), l_back = camera_light_nodes(back);
+        const uint32_t start = in.keyframer.segment_start, frames = in.keyframer.segment_end - start;
+        t3::check_eq(back.keyframer.segment_end, frames, std::string(f) + ": the segment's length");
+        double worst = 0, worst_fov = 0;
+        auto dir = [](const std::array<double, 3> &a, const std::array<double, 3> &b) {
+            std::array<double, 3> d{{b[0] - a[0], b[1] - a[1], b[2] - a[2]}};
+            double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            return std::array<double, 3>{{d[0] / n, d[1] / n, d[2] / n}};
+        };
+        auto far = [&](const std::array<double, 3> &a, const std::array<double, 3> &b, double lever) {
+            return lever * std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+        };
+        for (uint32_t k = 0; k <= frames; ++k) {
+            std::vector<NodePose> p_in = t_in.evaluate(start + k), p_back = t_back.evaluate(k);
+            for (size_t c = 0; c < in.cameras.size(); ++c) {
+                PosedCamera a = pose_camera(in, l_in, p_in, c), b = pose_camera(back, l_back, p_back, c);
+                worst = std::max({worst, far(a.position, b.position, 1),
+                                  far(dir(a.position, a.target), dir(b.position, b.target), diagonal),
+                                  std::fabs(std::remainder(a.roll - b.roll, 360.0)) * pi / 180 * diagonal});
+                worst_fov = std::max(worst_fov, std::fabs(a.fov - b.fov));
+            }
+            for (size_t l = 0; l < in.lights.size(); ++l) {
+                PosedLight a = pose_light(in, l_in, p_in, l), b = pose_light(back, l_back, p_back, l);
+                worst = std::max(worst, far(a.position, b.position, 1));
+                if (in.lights[l].spot)
+                    worst = std::max(worst, far(dir(a.position, a.target), dir(b.position, b.target), diagonal));
+            }
+        }
+        char worst_text[32];
+        std::snprintf(worst_text, sizeof worst_text, "%.3g", worst / diagonal);
+        t3::check(worst <= tol, std::string(f) + ": cameras and lights at " + std::to_string(frames + 1) +
+                                    " frames within 1e-5 of the diagonal (worst " + worst_text + " diagonals)");
+        if (std::getenv("LIB3DSC_TEST_VERBOSE"))
+            std::printf("%s: %u frames, worst %s diagonals\n", f, frames + 1, worst_text);
+        t3::check(worst_fov < 1e-3, std::string(f) + ": the FOV at the export frame (worst " + std::to_string(worst_fov) +
+                                        " degrees)");
+        for (size_t l = 0; l < in.lights.size(); ++l) {
+            t3::check(back.lights[l].spot == in.lights[l].spot && back.lights[l].off == in.lights[l].off,
+                      std::string(f) + ": light kind and on/off");
+            t3::check_near(back.lights[l].multiplier, in.lights[l].off ? 1.0 : double(in.lights[l].multiplier), 1e-6,
+                           std::string(f) + ": light multiplier");
+            if (in.lights[l].spot && in.lights[l].falloff < 180) {
+                t3::check_near(back.lights[l].falloff, in.lights[l].falloff, 1e-3, std::string(f) + ": spot falloff");
+                t3::check_near(back.lights[l].hotspot, std::min(in.lights[l].hotspot, 0.999f * in.lights[l].falloff), 1e-3,
+                               std::string(f) + ": spot hotspot");
+            }
+        }
+    }
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    if (argc != 3) {
-        std::fprintf(stderr, "usage: test_gltf_import_anim tracks|views WORK_DIR\n");
+    if (argc != 3 && argc != 4) {
+        std::fprintf(stderr, "usage: test_gltf_import_anim tracks|views WORK_DIR | roundtrip WORK_DIR DATA_DIR\n");
         return 2;
     }
     std::string part = argv[1], work = argv[2];
@@ -595,6 +691,8 @@ int main(int argc, char **argv)
     }
     else if (part == "views")
         check_views(work);
+    else if (part == "roundtrip" && argc == 4)
+        check_round_trip(argv[3], work);
     else
         return 2;
     std::printf("%lu checks, %d failed\n", tk_checks, tk_failures);
