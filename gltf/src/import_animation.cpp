@@ -372,8 +372,9 @@ void import_animation(const tinygltf::Model &model, const std::vector<ImportedNo
             }
             if (ch.target_node >= 0 && size_t(ch.target_node) < taken.size() && !taken[size_t(ch.target_node)]) {
                 taken[size_t(ch.target_node)] = true;
-                if (!motion.animated(ch.target_node))
-                    continue;
+                const tinygltf::Node &g = model.nodes[size_t(ch.target_node)];
+                if (!motion.animated(ch.target_node) || (g.mesh < 0 && g.children.empty()))
+                    continue;   // an empty leaf moves nothing (our exporter's keyframer view nodes)
                 bool below = false;   // its motion still reaches the views below it
                 for (const ImportedNode &in : nodes)
                     for (int p = in.gltf_node; p >= 0 && !below; p = motion.parent(p))

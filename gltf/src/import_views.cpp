@@ -203,8 +203,8 @@ void import_views(const tinygltf::Model &model, const ImportOptions &opt, Scene 
                                       "': directional, made a spot with overshoot " +
                                       std::to_string(directional_distance) + " scene diagonals back along its direction");
         } else {
-            light.hotspot = float(degrees(2 * gl.spot.innerConeAngle));
             light.falloff = float(degrees(2 * gl.spot.outerConeAngle));
+            light.hotspot = std::min(light.falloff, float(degrees(2 * gl.spot.innerConeAngle)));   // 3DS: within
         }
         scene.lights.push_back(light);
         add_node(ImportedNode::Role::light, n,
