@@ -217,7 +217,7 @@ void thin(const std::vector<V4> &v, double slack, std::vector<uint32_t> &frames,
     const size_t n = v.size();
     frames.assign(1, 0);
     kept.assign(1, v[0]);
-    const size_t max_span = 4096;   // keeps the scan linear in practice
+    const size_t max_span = 1024;   // keeps the scan linear in practice
     size_t a = 0;
     while (a + 1 < n) {
         size_t b = a + 1;
@@ -350,7 +350,8 @@ void import_animation(const tinygltf::Model &model, const std::vector<ImportedNo
                          std::to_string(max_frames) + " taken";
         return;
     }
-    SceneBox box = scene_box(scene, motion);
+    std::vector<std::string> again;   // the rest pose's warnings were import_views's
+    SceneBox box = scene_box(scene, Motion(model, -1, opt.fps, again));   // the size import_views took
     Run run{motion, box, opt.fps, uint32_t(std::max(0.0, std::ceil(last - grid_slack))), 1e-5 * box.diagonal,
             result.warnings};
 
