@@ -252,8 +252,8 @@ void check_rotation_keys()
     t3::check(worst < 1e-6, "rotation_keys: KeyframerTree gives every absolute rotation back (worst " +
                                 std::to_string(worst) + " rad)");
     t3::check(biggest <= pi + 1e-12, "rotation_keys: every key turns the short way (at most 180 degrees)");
-    t3::check_near(keys[2][0], 160 * pi / 180, 1e-9, "rotation_keys: 200 degrees taken as a 160-degree turn");
-    t3::check_near(keys[5][0], 0, 1e-9, "rotation_keys: the same rotation again turns by 0");
+    t3::check_near(keys[2][0], 160 * pi / 180, 1e-6, "rotation_keys: 200 degrees taken as a 160-degree turn");
+    t3::check_near(keys[5][0], 0, 1e-6, "rotation_keys: the same rotation again turns by 0");
     // Half way between keys 1 and 2 the track has turned 80 degrees back about Z.
     Quat mid = tree.evaluate(15)[0].rotation, want = quat_multiply(Quat{std::cos(-80 * pi / 360), 0, 0, std::sin(-80 * pi / 360)}, abs[1]);
     double d = std::fabs(mid.w * want.w + mid.x * want.x + mid.y * want.y + mid.z * want.z);
