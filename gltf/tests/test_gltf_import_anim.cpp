@@ -295,6 +295,7 @@ void check_tracks(const std::string &work)
     d.channel(7, "scale", "STEP", {0, 0.4f, 0.8f}, {1, 1, 1, 0, 0, 0, 1, 1, 1}, "VEC3");
     d.channel(8, "translation", "STEP", {0, 0.41f}, {0, 0, 0, 0, 0, 1}, "VEC3");
     d.channel(3, "weights", "LINEAR", {0, 1}, {0, 1}, "SCALAR");
+    d.channel(8, "scale", "LINEAR", {0, 1}, {2, 2, 2}, "VEC3");   // one output for two times: left out
     tinygltf::Model model;
     if (!load(d.json("0,2,3,4,5,6,8"), model))
         return;
@@ -353,6 +354,8 @@ void check_tracks(const std::string &work)
     t3::check(has_warning(result, "CUBICSPLINE"), "a warning names the CUBICSPLINE resampling");
     t3::check(has_warning(result, "off the frame grid"), "a warning names the off-grid resampling");
     t3::check(has_warning(result, "weights"), "a warning says weights are not imported");
+    t3::check(has_warning(result, "do not match"), "a warning for the sampler with too few outputs");
+    t3::check_eq(keys_of(kf.nodes[7], LIB3DSC_CHUNK_SCL_TRACK_TAG), 1u, "stepoff: the bad scale channel left out");
 
     // Every frame, against the closed form of the glTF.
     auto expected = [&](size_t node, int k) -> Mat4 {
@@ -403,6 +406,15 @@ void check_tracks(const std::string &work)
         opt.animation = name;
         gltf::import_animation(model, nodes, opt, s2, r);
         t3::check(!r.ok && !r.message.empty(), std::string("animation '") + name + "' is an error: " + r.message);
+    }
+    {
+        Scene s2 = scene;
+        gltf::ImportResult r;
+        r.ok = true;
+        gltf::ImportOptions bad;
+        bad.fps = 0;
+        gltf::import_animation(model, nodes, bad, s2, r);
+        t3::check(!r.ok && r.message.find("frames per second") != std::string::npos, "fps 0 is an error: " + r.message);
     }
     opt.animation = "take";
     gltf::ImportResult r;
