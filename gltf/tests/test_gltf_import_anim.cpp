@@ -8,7 +8,8 @@
 //
 //     test_gltf_import_anim tracks|views WORK_DIR
 //     test_gltf_import_anim roundtrip WORK_DIR DATA_DIR   data files' cameras and
-//                                     lights through our exporter and back
+//                                     lights through our exporter and back, and
+//                                     Blender's camera_lights.glb against Blender
 #include <tiny_gltf.h>
 
 #include <cmath>
@@ -16,6 +17,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -687,6 +689,105 @@ void check_round_trip(const std::string &data, const std::string &work)
     }
 }
 
+// ---- a file Blender wrote, against Blender's own evaluation ----
+
+// The rows of the "frames" array of view `name` in a NAME.blender.json
+// record (gltf/tests/README.md): px py pz dx dy dz per frame, Blender's Z up.
+std::vector<std::vector<double>> view_frames(const std::string &json, const std::string &name)
+{
+    std::vector<std::vector<double>> rows;
+    size_t at = json.find("\"views\"");
+    at = at == std::string::npos ? at : json.find("\"" + name + "\"", at);
+    at = at == std::string::npos ? at : json.find("\"frames\"", at);
+    if (at == std::string::npos)
+        return rows;
+    const char *p = json.c_str() + json.find('[', at) + 1;
+    while (*p && *p != ']') {
+        while (*p == ' ' || *p == ',')
+            ++p;
+        if (*p != '[')
+            break;
+        ++p;
+        std::vector<double> row;
+        while (*p && *p != ']') {
+            char *end = nullptr;
+            row.push_back(std::strtod(p, &end));
+            p = end;
+            while (*p == ' ' || *p == ',')
+                ++p;
+        }
+        rows.push_back(row);
+        ++p;
+    }
+    return rows;
+}
+
+void check_blender(const std::string &data)
+{
+    const std::string glb = data + "/gltf/camera_lights.glb";
+    std::ifstream f(data + "/gltf/camera_lights.blender.json");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    const std::string oracle = ss.str();
+    tinygltf::Model model;
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(no_images, nullptr);
+    std::string err, warn;
+    if (!t3::check(loader.LoadBinaryFromFile(&model, &err, &warn, glb), "tinygltf reads " + glb + ": " + err))
+        return;
+    Scene scene;
+    std::vector<ImportedNode> nodes;
+    gltf::ImportOptions opt;
+    gltf::ImportResult r;
+    r.ok = true;
+    gltf::import_views(model, opt, scene, nodes, r);
+    gltf::import_animation(model, nodes, opt, scene, r);
+    if (!t3::check(r.ok && scene.cameras.size() == 1 && scene.lights.size() == 3, "camera_lights: 1 camera, 3 lights"))
+        return;
+    // 35 mm on Blender's 36 mm sensor: 2 atan(18 / 35) across, 3DS's lens 2400 / that in degrees.
+    t3::check_near(scene.cameras[0].lens, 2400 / (2 * std::atan(18.0 / 35) * 180 / pi), 1e-3,
+                   "camera_lights: the lens by the 2400 / FOV rule");
+    KeyframerTree tree(scene.keyframer);
+    CameraLightNodes links = camera_light_nodes(scene);
+    const double diagonal = 20;   // the scene's reach (the camera moves from (0, -10, 4) to (8, 0, 6))
+    double worst = 0;
+    size_t compared = 0;
+    auto unit = [](const std::array<double, 3> &a, const std::array<double, 3> &b) {
+        std::array<double, 3> d{{b[0] - a[0], b[1] - a[1], b[2] - a[2]}};
+        double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        return std::array<double, 3>{{d[0] / n, d[1] / n, d[2] / n}};
+    };
+    auto off = [](const std::array<double, 3> &a, const std::vector<double> &row, size_t from) {
+        return std::sqrt((a[0] - row[from]) * (a[0] - row[from]) + (a[1] - row[from + 1]) * (a[1] - row[from + 1]) +
+                         (a[2] - row[from + 2]) * (a[2] - row[from + 2]));
+    };
+    const char *lights[] = {"PointLamp", "SpotLamp", "SunLamp"};
+    std::vector<std::vector<double>> cam = view_frames(oracle, "Camera");
+    for (size_t k = 0; k < cam.size(); ++k) {
+        std::vector<NodePose> poses = tree.evaluate(double(k));
+        PosedCamera c = pose_camera(scene, links, poses, 0);
+        if (cam[k].size() == 6)
+            worst = std::max({worst, off(c.position, cam[k], 0), off(unit(c.position, c.target), cam[k], 3) * diagonal});
+        for (size_t l = 0; l < 3; ++l) {
+            std::vector<std::vector<double>> rows = view_frames(oracle, lights[l]);
+            if (k >= rows.size() || rows[k].size() != 6)
+                continue;
+            PosedLight pl = pose_light(scene, links, poses, l);
+            if (l < 2)
+                worst = std::max(worst, off(pl.position, rows[k], 0));
+            if (l > 0)
+                worst = std::max(worst, off(unit(pl.position, pl.target), rows[k], 3) * diagonal);
+            ++compared;
+        }
+    }
+    t3::check(cam.size() == 25 && compared == 75, "camera_lights: 25 frames of the camera and 3 lights compared");
+    t3::check(worst <= 1e-5 * diagonal, "camera_lights: the camera and lights at every frame as Blender puts them (worst " +
+                                            std::to_string(worst) + ")");
+    if (std::getenv("LIB3DSC_TEST_VERBOSE"))
+        std::printf("camera_lights.glb against Blender: %zu frames, worst %.3g (%.3g of %g)\n", cam.size(), worst,
+                    worst / diagonal, diagonal);
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -703,8 +804,10 @@ int main(int argc, char **argv)
     }
     else if (part == "views")
         check_views(work);
-    else if (part == "roundtrip" && argc == 4)
+    else if (part == "roundtrip" && argc == 4) {
         check_round_trip(argv[3], work);
+        check_blender(argv[3]);
+    }
     else
         return 2;
     std::printf("%lu checks, %d failed\n", tk_checks, tk_failures);
