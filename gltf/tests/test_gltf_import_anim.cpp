@@ -603,6 +603,18 @@ bool no_images(tinygltf::Image *, const int, std::string *, std::string *, int, 
     return true;   // the views need no pixels
 }
 
+// The half of the import this branch holds, with the default options.
+gltf::ImportResult import_views_and_animation(const tinygltf::Model &model, Scene &scene)
+{
+    std::vector<ImportedNode> nodes;
+    gltf::ImportOptions opt;
+    gltf::ImportResult r;
+    r.ok = true;
+    gltf::import_views(model, opt, scene, nodes, r);
+    gltf::import_animation(model, nodes, opt, scene, r);
+    return r;
+}
+
 void check_round_trip(const std::string &data, const std::string &work)
 {
     const char *files[] = {"assimp/models/3DS/CameraRollAnim.3ds", "assimp/models/3DS/TargetCameraAnim.3ds",
@@ -623,12 +635,7 @@ void check_round_trip(const std::string &data, const std::string &work)
             continue;
         Scene out;
         out.meshes = in.meshes;   // the same size
-        std::vector<ImportedNode> nodes;
-        gltf::ImportOptions opt;
-        gltf::ImportResult r;
-        r.ok = true;
-        gltf::import_views(model, opt, out, nodes, r);
-        gltf::import_animation(model, nodes, opt, out, r);
+        gltf::ImportResult r = import_views_and_animation(model, out);
         if (!t3::check(r.ok, std::string(f) + ": imported: " + r.message) ||
             !t3::check(out.cameras.size() == in.cameras.size() && out.lights.size() == in.lights.size(),
                        std::string(f) + ": as many cameras and lights"))
@@ -736,12 +743,7 @@ void check_blender(const std::string &data)
     if (!t3::check(loader.LoadBinaryFromFile(&model, &err, &warn, glb), "tinygltf reads " + glb + ": " + err))
         return;
     Scene scene;
-    std::vector<ImportedNode> nodes;
-    gltf::ImportOptions opt;
-    gltf::ImportResult r;
-    r.ok = true;
-    gltf::import_views(model, opt, scene, nodes, r);
-    gltf::import_animation(model, nodes, opt, scene, r);
+    gltf::ImportResult r = import_views_and_animation(model, scene);
     if (!t3::check(r.ok && scene.cameras.size() == 1 && scene.lights.size() == 3, "camera_lights: 1 camera, 3 lights"))
         return;
     // 35 mm on Blender's 36 mm sensor: 2 atan(18 / 35) across, 3DS's lens 2400 / that in degrees.
