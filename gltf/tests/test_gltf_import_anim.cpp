@@ -700,10 +700,11 @@ void check_round_trip(const std::string &data, const std::string &work)
 
 // The rows of the "frames" array of view `name` in a NAME.blender.json
 // record (gltf/tests/README.md): px py pz dx dy dz per frame, Blender's Z up.
-std::vector<std::vector<double>> view_frames(const std::string &json, const std::string &name)
+std::vector<std::vector<double>> view_frames(const std::string &json, const std::string &name,
+                                             const char *section = "\"views\"")
 {
     std::vector<std::vector<double>> rows;
-    size_t at = json.find("\"views\"");
+    size_t at = json.find(section);
     at = at == std::string::npos ? at : json.find("\"" + name + "\"", at);
     at = at == std::string::npos ? at : json.find("\"frames\"", at);
     if (at == std::string::npos)
@@ -790,6 +791,129 @@ void check_blender(const std::string &data)
                     worst / diagonal, diagonal);
 }
 
+// A float VEC3 accessor's elements (the test's inputs are tight float arrays).
+std::vector<std::array<double, 3>> vec3s(const tinygltf::Model &m, int accessor)
+{
+    std::vector<std::array<double, 3>> out;
+    const tinygltf::Accessor &a = m.accessors[size_t(accessor)];
+    const tinygltf::BufferView &v = m.bufferViews[size_t(a.bufferView)];
+    size_t stride = v.byteStride ? v.byteStride : 12;
+    for (size_t i = 0; i < a.count; ++i) {
+        float f[3];
+        std::memcpy(f, m.buffers[size_t(v.buffer)].data.data() + v.byteOffset + a.byteOffset + i * stride, 12);
+        out.push_back({{f[0], f[1], f[2]}});
+    }
+    return out;
+}
+
+// Blender's animation.glb: every object node's tracks, built from its glTF
+// node as the static importer would give them (rest keys, parents, Z up at
+// the roots), drawing the glTF's vertices at every frame as Blender drew them
+// (the points compared as sets both ways, within 1e-5 of the diagonal of
+// Blender's points over every frame).
+void check_blender_animation(const std::string &data, const std::string &stem)
+{
+    const std::string glb = data + "/gltf/" + stem + ".glb";
+    std::ifstream f(data + "/gltf/" + stem + ".blender.json");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    const std::string oracle = ss.str();
+    tinygltf::Model model;
+    tinygltf::TinyGLTF loader;
+    std::string err, warn;
+    if (!t3::check(loader.LoadBinaryFromFile(&model, &err, &warn, glb), "tinygltf reads " + glb + ": " + err))
+        return;
+    std::vector<std::string> ignored;
+    gltf::Motion rest(model, -1, 30, ignored);
+    Scene scene;
+    std::vector<ImportedNode> nodes;
+    std::vector<int> kf_of(model.nodes.size(), -1);
+    std::vector<int> order(model.scenes[0].nodes.begin(), model.scenes[0].nodes.end());
+    for (size_t k = 0; k < order.size(); ++k)
+        for (int c : model.nodes[size_t(order[k])].children)
+            order.push_back(c);
+    for (int g : order) {
+        gltf::NodeTrs t = rest.local(g, 0);
+        bool root = rest.parent(g) < 0;
+        std::array<double, 3> p = root ? gltf::z_up(t.t) : t.t;
+        Quat q = root ? quat_multiply(gltf::z_up_rotation(), t.r) : t.r;
+        KeyframerNode n = object_node(model.nodes[size_t(g)].name, root ? -1 : kf_of[size_t(rest.parent(g))], p);
+        n.id = int32_t(scene.keyframer.nodes.size());
+        gltf::set_track(n, gltf::linear_track(LIB3DSC_CHUNK_ROT_TRACK_TAG, {0}, rotation_keys({q})));
+        gltf::set_track(n, gltf::linear_track(LIB3DSC_CHUNK_SCL_TRACK_TAG, {0}, {{{t.s[0], t.s[1], t.s[2], 0}}}));
+        ImportedNode in;
+        in.gltf_node = g;
+        in.kf_node = scene.keyframer.nodes.size();
+        in.z_up = root;
+        kf_of[size_t(g)] = int(in.kf_node);
+        scene.keyframer.nodes.push_back(n);
+        nodes.push_back(in);
+    }
+    gltf::ImportOptions opt;
+    gltf::ImportResult r;
+    r.ok = true;
+    gltf::import_animation(model, nodes, opt, scene, r);
+    if (!t3::check(r.ok, stem + ": imported: " + r.message))
+        return;
+    size_t keys = 0;
+    for (const KeyframerNode &n : scene.keyframer.nodes)
+        for (const Track &t : n.tracks)
+            keys += t.keys.size();
+    KeyframerTree tree(scene.keyframer);
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    std::vector<std::pair<int, std::vector<std::vector<double>>>> want;
+    for (size_t g = 0; g < model.nodes.size(); ++g)
+        if (model.nodes[g].mesh >= 0) {
+            want.emplace_back(int(g), view_frames(oracle, model.nodes[g].name, "\"meshes\""));
+            for (const auto &row : want.back().second)
+                for (size_t i = 0; i + 2 < row.size(); i += 3)
+                    for (size_t c = 0; c < 3; ++c)
+                        lo[c] = std::min(lo[c], row[i + c]), hi[c] = std::max(hi[c], row[i + c]);
+        }
+    const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                      (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    double worst = 0;
+    size_t frames = 0;
+    for (const auto &w : want) {
+        const tinygltf::Node &gn = model.nodes[size_t(w.first)];
+        std::vector<std::array<double, 3>> local;
+        for (const tinygltf::Primitive &prim : model.meshes[size_t(gn.mesh)].primitives) {
+            std::vector<std::array<double, 3>> v = vec3s(model, prim.attributes.at("POSITION"));
+            local.insert(local.end(), v.begin(), v.end());
+        }
+        for (size_t k = 0; k < w.second.size(); ++k, ++frames) {
+            Mat4 world = tree.evaluate(double(k))[size_t(kf_of[size_t(w.first)])].world;
+            std::vector<std::array<double, 3>> mine;
+            for (const auto &p : local)
+                mine.push_back(mat4_apply(world, p));
+            const std::vector<double> &row = w.second[k];
+            auto nearest = [](const std::array<double, 3> &p, const std::vector<std::array<double, 3>> &set) {
+                double best = 1e300;
+                for (const auto &q : set)
+                    best = std::min(best, std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                                                    (p[2] - q[2]) * (p[2] - q[2])));
+                return best;
+            };
+            std::vector<std::array<double, 3>> theirs;
+            for (size_t i = 0; i + 2 < row.size(); i += 3)
+                theirs.push_back({{row[i], row[i + 1], row[i + 2]}});
+            for (const auto &p : theirs)
+                worst = std::max(worst, nearest(p, mine));
+            for (const auto &p : mine)
+                worst = std::max(worst, nearest(p, theirs));
+        }
+    }
+    t3::check(want.size() == 5 && frames == 5 * 31, stem + ": 5 meshes at 31 frames compared");
+    t3::check(worst <= 1e-5 * diagonal, stem + ": every mesh at every frame where Blender draws it (worst " +
+                                            std::to_string(worst / diagonal) + " of the diagonal)");
+    if (std::getenv("LIB3DSC_TEST_VERBOSE")) {
+        std::printf("%s against Blender: %zu mesh frames, worst %.3g of the diagonal %g; %zu keys\n", stem.c_str(),
+                    frames, worst / diagonal, diagonal, keys);
+        for (const std::string &w : r.warnings)
+            std::printf("  %s\n", w.c_str());
+    }
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -809,6 +933,8 @@ int main(int argc, char **argv)
     else if (part == "roundtrip" && argc == 4) {
         check_round_trip(argv[3], work);
         check_blender(argv[3]);
+        check_blender_animation(argv[3], "animation");
+        check_blender_animation(argv[3], "animation_sampled");
     }
     else
         return 2;
