@@ -22,6 +22,7 @@ option(LIB3DSC_BUILD_TESTS "Build the tests (ctest)" ON)
 option(LIB3DSC_BUILD_EXAMPLES "Build the examples" ON)
 option(LIB3DSC_REQUIRE_PEERS "Fail when lib3ds or assimp (peer test readers) are missing" OFF)
 option(LIB3DSC_BUILD_CXX "Build and install the C++17 scene layer lib3dsc::cxx (on with any adapter)" OFF)
+option(LIB3DSC_BUILD_GLTF "Build the glTF export and import (lib3dsc::gltf, 3dsc-gltf; import needs tinygltf) with the scene layer" ON)
 option(LIB3DSC_BUILD_VTK "Build vtk3DSReader against the system VTK 9" OFF)
 option(LIB3DSC_BUILD_PARAVIEW "Build the ParaView 5.11 plugin" OFF)
 option(LIB3DSC_BUILD_OPENMESH "Build the OpenMesh IO module" OFF)
@@ -121,7 +122,7 @@ endif()
 
 # glTF export (lib3dsc::gltf, 3dsc-gltf): on the scene layer only, so built whenever
 # it is; after tests/, whose peer readers (assimp) its tests use.
-if(TARGET lib3dsc_cxx)
+if(TARGET lib3dsc_cxx AND LIB3DSC_BUILD_GLTF)
   add_subdirectory(gltf)
 endif()
 # The programs 3dsc convert runs: after the glTF exporter and the VTK reader they are built on.

@@ -12,7 +12,7 @@ enable_language(CXX)
 add_library(lib3dsc_cxx STATIC src/scene.cpp src/builder.cpp src/forms.cpp src/sources.cpp src/normals.cpp
   src/keyframer.cpp src/keyframer_tracks.cpp src/placement.cpp src/posing.cpp
   src/seekable_file.cpp src/index.cpp src/ranks.cpp src/objects.cpp
-  src/text.cpp src/texture.cpp src/cpu.cpp src/write.cpp src/names.cpp)
+  src/text.cpp src/texture.cpp src/cpu.cpp src/write.cpp src/names.cpp src/smoothing.cpp)
 add_library(lib3dsc::cxx ALIAS lib3dsc_cxx)
 target_include_directories(lib3dsc_cxx PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

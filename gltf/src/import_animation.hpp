@@ -33,6 +33,10 @@ struct ImportedNode {
     // world transform.
     bool z_up = false;
     double target_distance = 1;  // camera_target and light_target: along the node's -Z
+    // object nodes made from our own exporter's "name (visibility)" node
+    // (gltf/README.md): that glTF node's index, whose scale (0 hidden, 1
+    // shown) becomes the node's hide track; -1 for none.
+    int visibility_node = -1;
 };
 
 // Fills the tracks of nodes (every node gets at least one key at the

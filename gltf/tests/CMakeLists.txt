@@ -27,3 +27,12 @@ else()
   set_tests_properties(gltf:export PROPERTIES LABELS peer)
   lib3dsc_python_tests(gltf:export)
 endif()
+
+# The import (gltf:import:*): 3ds -> glb -> 3ds over the data files, hand-made
+# glTF edge cases (read back by lib3ds and assimp where they are), smoothing groups.
+add_executable(test_gltf_import test_gltf_import.cpp)
+target_link_libraries(test_gltf_import PRIVATE lib3dsc::gltf lib3dsc_test_support)
+target_compile_options(test_gltf_import PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+add_test(NAME gltf:import:roundtrip COMMAND test_gltf_import roundtrip ${PROJECT_SOURCE_DIR}/data
+         ${CMAKE_CURRENT_BINARY_DIR}/import-roundtrip)
+set_tests_properties(gltf:import:roundtrip PROPERTIES LABELS adapter)

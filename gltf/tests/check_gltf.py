@@ -3,7 +3,7 @@
 .gltf and .glb: Khronos' validator reports no errors, and assimp reads it back
 with lib3dsc's drawn faces (3dsc info --json), placed bounds (test_gltf
 --facts, turned Y up), material names and found texture file names.  Files
-the scene layer refuses must make 3dsc-gltf exit 2 with the core's message."""
+the scene layer refuses must make 3dsc-gltf exit 1 (a bad input) with the core's message."""
 import argparse
 import collections
 import json
@@ -48,8 +48,8 @@ def main():
             # the scene layer refuses it: so must the tool, with the core's message
             refused += 1
             r = run([a.gltf, str(src), str(work / (stem + ".glb"))])
-            check(r.returncode == 2 and facts.stderr.strip() in r.stderr,
-                  "%s: refused with exit 2 and the core's message (%d: %s)" % (rel, r.returncode, r.stderr.strip()))
+            check(r.returncode == 1 and facts.stderr.strip() in r.stderr,
+                  "%s: refused with exit 1 and the core's message (%d: %s)" % (rel, r.returncode, r.stderr.strip()))
             continue
         want = json.loads(facts.stdout)
         info = json.loads(run([a.dsc, "info", "--json", str(src)]).stdout)
@@ -121,8 +121,8 @@ def main():
     check(r.returncode == 0 and "warning: offset 788 (0x314): 4D4D/3D3D/4000/4100/4130" in r.stderr,
           "a damaged file is exported leniently with its warning (%d: %s)" % (r.returncode, r.stderr.strip()))
     r = run([a.gltf, "--strict", str(dialect), str(work / "strict.glb")])
-    check(r.returncode == 2 and "offset 788 (0x314): 4D4D/3D3D/4000/4100/4130" in r.stderr and
-          not (work / "strict.glb").exists(), "--strict refuses it with exit 2 (%d: %s)" % (r.returncode, r.stderr.strip()))
+    check(r.returncode == 1 and "offset 788 (0x314): 4D4D/3D3D/4000/4100/4130" in r.stderr and
+          not (work / "strict.glb").exists(), "--strict refuses it with exit 1 (%d: %s)" % (r.returncode, r.stderr.strip()))
     # a texture found through --texture-path: its uri is the file relative to OUT
     lonely = work / "texture-path" / "cube.3DS"
     lonely.parent.mkdir(exist_ok=True)

@@ -64,6 +64,32 @@ Mat4 quat_matrix(const Quat &q)
                  0, 0, 0, 1}};
 }
 
+std::vector<std::array<double, 4>> rotation_keys(const std::vector<Quat> &rotations)
+{
+    std::vector<std::array<double, 4>> keys;
+    keys.reserve(rotations.size());
+    Quat have;   // the previous key's rotation as a reader rebuilds it
+    for (const Quat &q : rotations) {
+        Quat conj{have.w, -have.x, -have.y, -have.z};
+        Quat d = quat_multiply(q, conj);
+        if (d.w < 0)
+            d = Quat{-d.w, -d.x, -d.y, -d.z};   // the short way
+        double s = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+        std::array<float, 4> k{{0.0f, 0.0f, 0.0f, 1.0f}};
+        if (s >= 1e-12)   // q(axis, -angle) = d: angle 2 atan2(s, w), axis -v / s
+            k = {{float(2.0 * std::atan2(s, d.w)), float(-d.x / s), float(-d.y / s), float(-d.z / s)}};
+        keys.push_back({{k[0], k[1], k[2], k[3]}});
+        double n = std::sqrt(double(k[1]) * k[1] + double(k[2]) * k[2] + double(k[3]) * k[3]);
+        if (n > 0 && k[0] != 0) {
+            double h = -0.5 * double(k[0]), sh = std::sin(h) / n;
+            have = quat_multiply(Quat{std::cos(h), k[1] * sh, k[2] * sh, k[3] * sh}, have);
+            double len = std::sqrt(have.w * have.w + have.x * have.x + have.y * have.y + have.z * have.z);
+            have = Quat{have.w / len, have.x / len, have.y / len, have.z / len};
+        }
+    }
+    return keys;
+}
+
 namespace {
 
 // S(sx, sy, sz) followed by T(tx, ty, tz).

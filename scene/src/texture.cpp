@@ -3,10 +3,15 @@
 #include "lib3dsc/texture.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 #include <utility>
 
+#include "lib3dsc/names.hpp"
 #include "lib3dsc/text.hpp"
 
 namespace lib3dsc {
@@ -105,6 +110,39 @@ std::string TextureFinder::find(const std::string &stored, std::string *warning)
         *warning = "texture '" + utf8 + "' not found in " + where;
     }
     return "";
+}
+
+std::string TextureWriter::take_name(const std::string &wanted)
+{
+    const std::string dos = dos_file_name(wanted);
+    const size_t dot = dos.rfind('.');
+    const std::string stem = dos.substr(0, dot), ext = dot == std::string::npos ? "" : dos.substr(dot);
+    std::string name = dos;
+    for (unsigned n = 2; taken_.count(name); ++n) {
+        std::string suffix = "~" + std::to_string(n);
+        name = stem.substr(0, 8 - std::min<size_t>(8, suffix.size())) + suffix + ext;
+    }
+    taken_.insert(name);   // dos_file_name is upper case already
+    return name;
+}
+
+std::string TextureWriter::write(const std::string &wanted, const void *data, size_t size, std::string *error)
+{
+    const std::string name = take_name(wanted);
+    const std::string path = (std::filesystem::path(dir_.empty() ? "." : dir_) / name).string();
+    std::FILE *f = std::fopen(path.c_str(), "wb");
+    bool ok = f && std::fwrite(data, 1, size, f) == size;
+    int err = errno;
+    if (f && std::fclose(f) != 0 && ok) {
+        ok = false;
+        err = errno;
+    }
+    if (!ok) {
+        if (error)
+            *error = "cannot write '" + path + "': " + std::strerror(err);
+        return "";
+    }
+    return name;
 }
 
 }  // namespace lib3dsc

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "lib3dsc/gltf.hpp"
 #include "lib3dsc/scene.hpp"
 
 namespace lib3dsc {
@@ -46,6 +47,18 @@ struct ImportResult {
 // cannot take (not glTF 2.0, a required extension it lacks, Draco or meshopt
 // compressed meshes) is an error naming the reason, never a partial scene.
 ImportResult import_gltf(const std::string &path, Scene &scene, const ImportOptions &opt = {});
+
+// ---- the mapping decisions of the import (gltf/README.md, "Import") ----
+
+// A map's U/V scale, offset and rotation (degrees) from KHR_texture_transform:
+// the inverse of texture_transform (gltf.hpp), V flip included, so
+// texture_transform(map_of_texture_transform(t)) == t.  Only those five
+// MapInfo fields are set.
+MapInfo map_of_texture_transform(const TextureTransform &t);
+
+// glTF's Y up to 3DS's Z up, (x, y, z) -> (x, -z, y): +90 degrees about X,
+// applied to the scene's root nodes (the inverse of gltf.hpp's yup_rotation).
+constexpr double zup_rotation[4] = {0.70710678118654752, 0, 0, 0.70710678118654752};   // x y z w
 
 }  // namespace gltf
 }  // namespace lib3dsc

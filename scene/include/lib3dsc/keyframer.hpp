@@ -74,6 +74,16 @@ struct Quat {
 Quat quat_multiply(const Quat &a, const Quat &b);      // a * b (b applied first)
 Mat4 quat_matrix(const Quat &q);
 
+// Absolute rotations (one per key, in key order) as ROT_TRACK_TAG key values:
+// (angle in radians, axis x, y, z), each the delta from the previous key's
+// rotation, q_k = q(axis_k, -angle_k) * q_(k-1) as TrackCurve reads them (the
+// first from the identity).  Each delta is taken the short way (angle 0..pi)
+// and from the previous rotation as rebuilt from the float key values, so
+// float rounding does not accumulate along a track.  A zero delta is
+// (0, 0, 0, 1).  The one conversion for every writer of rotation keys (the
+// glTF import, Blender's export_3ds.rotation_keys does the same in Python).
+std::vector<std::array<double, 4>> rotation_keys(const std::vector<Quat> &rotations);
+
 // One track chunk (0xB020 POS_TRACK_TAG .. 0xB029 HIDE_TRACK_TAG).
 struct Track {
     uint16_t chunk_id = 0;       // LIB3DSC_CHUNK_POS_TRACK_TAG ...

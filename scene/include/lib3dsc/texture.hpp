@@ -23,8 +23,11 @@
 #ifndef LIB3DSC_TEXTURE_HPP
 #define LIB3DSC_TEXTURE_HPP
 
+#include <cstddef>
 #include <map>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace lib3dsc {
@@ -54,6 +57,27 @@ private:
     const std::vector<std::string> &listing(size_t folder);
     std::vector<std::string> folders_;
     std::map<size_t, std::vector<std::string>> listings_;  // by folder index, sorted names
+};
+
+// An importer's texture files: each image written into one folder (beside
+// the output .3ds) under a unique 8.3 name, which is what the map names then
+// hold (3D Studio opens 8.3 names only).  The name is dos_file_name (names.hpp)
+// of the wanted one, made unique among this writer's names ignoring case:
+// "STEM~2.EXT", "STEM~3.EXT", ... (the stem cut to leave room).  A file of
+// that name already in the folder is replaced.  Not safe to share between
+// threads.
+class TextureWriter {
+public:
+    explicit TextureWriter(std::string dir) : dir_(std::move(dir)) {}
+    // The name the next write of `wanted` would take (and takes it).
+    std::string take_name(const std::string &wanted);
+    // Writes size bytes as dir/NAME; returns NAME, or "" with *error (when
+    // given) set to one line ("cannot write 'dir/NAME': reason").
+    std::string write(const std::string &wanted, const void *data, size_t size, std::string *error = nullptr);
+
+private:
+    std::string dir_;
+    std::set<std::string> taken_;   // upper case
 };
 
 }  // namespace lib3dsc

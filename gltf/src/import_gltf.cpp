@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// glTF import, the driver: the file read by tinygltf, what this importer
+// refuses, then materials, the node tree with its meshes, views and animation.
+
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+#include "import_internal.hpp"
+
+namespace lib3dsc {
+namespace gltf {
+
+std::string ImportState::object_name(const std::string &wanted)
+{
+    std::string name = object_names.take(wanted);
+    if (name != wanted)
+        result.renames.push_back({wanted, name});
+    return name;
+}
+
+std::string ImportState::material_name(const std::string &wanted)
+{
+    std::string name = material_names.take(wanted, material_name_max);
+    if (name != wanted)
+        result.renames.push_back({wanted, name});
+    return name;
+}
+
+namespace {
+
+// Images are kept as their file's bytes (written out as they are), never decoded.
+bool keep_image_bytes(tinygltf::Image *image, const int, std::string *, std::string *, int, int,
+                      const unsigned char *bytes, int size, void *)
+{
+    image->image.assign(bytes, bytes + std::max(0, size));
+    image->as_is = true;
+    return true;
+}
+
+bool is_glb(const std::string &path)
+{
+    std::FILE *f = std::fopen(path.c_str(), "rb");
+    if (!f)
+        return false;
+    char magic[4] = {0, 0, 0, 0};
+    size_t got = std::fread(magic, 1, 4, f);
+    std::fclose(f);
+    return got == 4 && magic[0] == 'g' && magic[1] == 'l' && magic[2] == 'T' && magic[3] == 'F';
+}
+
+// The extensions this importer reads (or may ignore without changing the drawing).
+const std::set<std::string> supported = {"KHR_texture_transform", "KHR_lights_punctual", "KHR_mesh_quantization",
+                                         "KHR_materials_emissive_strength"};
+const std::set<std::string> compressed = {"KHR_draco_mesh_compression", "EXT_meshopt_compression",
+                                          "KHR_meshopt_compression"};
+
+}  // namespace
+
+ImportResult import_gltf(const std::string &path, Scene &scene, const ImportOptions &opt)
+{
+    ImportResult result;
+    scene = Scene();
+    tinygltf::Model model;
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(keep_image_bytes, nullptr);
+    std::string err, warn;
+    std::FILE *probe = std::fopen(path.c_str(), "rb");
+    if (!probe) {
+        result.message = "cannot open '" + path + "'";
+        return result;
+    }
+    std::fclose(probe);
+    bool ok = is_glb(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+                           : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    if (!ok) {
+        while (!err.empty() && (err.back() == '\n' || err.back() == '\r'))
+            err.pop_back();
+        result.message = "not a readable glTF file: " + (err.empty() ? std::string("tinygltf refused it") : err);
+        return result;
+    }
+    for (size_t a = 0, b; a < warn.size(); a = b + 1) {
+        b = warn.find('\n', a);
+        if (b == std::string::npos)
+            b = warn.size();
+        if (b > a)
+            result.warnings.push_back(warn.substr(a, b - a));
+    }
+    if (model.asset.version.compare(0, 2, "2.") != 0) {
+        result.message = "glTF version '" + model.asset.version + "': only glTF 2.0 is read";
+        return result;
+    }
+    for (const std::string &e : model.extensionsRequired) {
+        if (compressed.count(e)) {
+            result.message = "the file requires " + e + " (compressed meshes), which this importer does not decode";
+            return result;
+        }
+        if (!supported.count(e)) {
+            result.message = "the file requires the extension " + e + ", which this importer does not read";
+            return result;
+        }
+    }
+    for (const std::string &e : model.extensionsUsed)
+        if (compressed.count(e))
+            result.warnings.push_back(e + " is used but not required: the uncompressed fallback is read");
+    if (!model.skins.empty())
+        result.warnings.push_back("skins are not imported: the geometry is the rest pose");
+
+    ImportState st{model, opt, scene, result, {}, {}, {}, {}, {}};
+    scene.root = RootKind::model;
+    scene.version = 3;
+    scene.mesh_version = 3;
+    import_materials(st);
+    std::vector<ImportedNode> nodes;
+    import_tree(st, nodes);
+
+    // ---- the lead adds here, after merging the views and animation step:
+    //   import_views(...);                                     (cameras, lights)
+    //   import_animation(model, nodes, opt, scene, result);    (tracks, segment)
+    //   if (!result.message.empty()) return result;
+    // ----
+
+    scene.mesh_count = uint32_t(scene.meshes.size());
+    result.ok = true;
+    return result;
+}
+
+}  // namespace gltf
+}  // namespace lib3dsc
