@@ -36,3 +36,15 @@ target_compile_options(test_gltf_import PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_
 add_test(NAME gltf:import:roundtrip COMMAND test_gltf_import roundtrip ${PROJECT_SOURCE_DIR}/data
          ${CMAKE_CURRENT_BINARY_DIR}/import-roundtrip)
 set_tests_properties(gltf:import:roundtrip PROPERTIES LABELS adapter)
+add_test(NAME gltf:import:smoothing COMMAND test_gltf_import smoothing ${CMAKE_CURRENT_BINARY_DIR}/import-smoothing)
+set_tests_properties(gltf:import:smoothing PROPERTIES LABELS adapter)
+# The edge cases' written files are also read by lib3ds 1.3 and assimp (test-only peers).
+if(LIB3DSC_HAVE_PEERS)
+  add_test(NAME gltf:import:edge COMMAND test_gltf_import edge ${CMAKE_CURRENT_BINARY_DIR}/import-edge
+           $<TARGET_FILE:3dsc-gltf> $<TARGET_FILE:probe_lib3ds> $<TARGET_FILE:probe_assimp>)
+else()
+  add_test(NAME gltf:import:edge COMMAND test_gltf_import edge ${CMAKE_CURRENT_BINARY_DIR}/import-edge
+           $<TARGET_FILE:3dsc-gltf>)
+  lib3dsc_peer_missing(gltf:import:peers "${LIB3DSC_PEERS_WHAT}")
+endif()
+set_tests_properties(gltf:import:edge PROPERTIES LABELS adapter)
