@@ -723,6 +723,38 @@ int edge(const std::string &work, const std::string &tool, const std::string &li
             peers(work + "/big.3ds", big_faces, lib3ds, assimp, "big");
         }
     }
+    {   // (6) KHR_mesh_quantization: int16 positions in a strided view with a sparse substitution,
+        //     normalized ubyte UVs, ubyte indices, a triangle strip
+        Builder b;
+        std::vector<int16_t> p16 = {0, 0, 0, 0, 10, 0, 0, 0, 0, 10, 0, 0, 10, 10, 0, 0};   // stride 8
+        std::vector<uint8_t> uv8 = {0, 0, 0, 0, 255, 0, 0, 0, 0, 255, 0, 0, 255, 255, 0, 0};  // stride 4
+        std::vector<uint8_t> strip = {0, 1, 2, 3}, sparse_index = {3};
+        std::vector<int16_t> sparse_value = {20, 20, 0};
+        int pv = b.view(p16.data(), p16.size() * 2), uvv = b.view(uv8.data(), uv8.size());
+        b.views[size_t(pv)].insert(b.views[size_t(pv)].size() - 1, ",\"byteStride\":8");
+        b.views[size_t(uvv)].insert(b.views[size_t(uvv)].size() - 1, ",\"byteStride\":4");
+        int iv = b.view(strip.data(), strip.size()), siv = b.view(sparse_index.data(), 1),
+            svv = b.view(sparse_value.data(), sparse_value.size() * 2);
+        b.accessors.push_back("{\"bufferView\":" + std::to_string(pv) + ",\"componentType\":5122,\"count\":4,\"type\":\"VEC3\","
+                              "\"min\":[0,0,0],\"max\":[20,20,0],\"sparse\":{\"count\":1,\"indices\":{\"bufferView\":" +
+                              std::to_string(siv) + ",\"componentType\":5121},\"values\":{\"bufferView\":" + std::to_string(svv) + "}}}");
+        b.accessors.push_back("{\"bufferView\":" + std::to_string(uvv) + ",\"componentType\":5121,\"normalized\":true,\"count\":4,\"type\":\"VEC2\"}");
+        b.accessors.push_back("{\"bufferView\":" + std::to_string(iv) + ",\"componentType\":5121,\"count\":4,\"type\":\"SCALAR\"}");
+        std::string body = "\"extensionsUsed\":[\"KHR_mesh_quantization\"],\"extensionsRequired\":[\"KHR_mesh_quantization\"],"
+                           "\"meshes\":[{\"name\":\"Q\",\"primitives\":[{\"attributes\":{\"POSITION\":0,\"TEXCOORD_0\":1},"
+                           "\"indices\":2,\"mode\":5}]}],\"nodes\":[{\"name\":\"Q\",\"mesh\":0,\"scale\":[0.1,0.1,0.1]}],"
+                           "\"scenes\":[{\"nodes\":[0]}]";
+        put_file(work + "/quantized.glb", glb(b.json(body, ""), b.bin));
+        Imported im;
+        if (import_case(work + "/quantized.glb", work, im, "quantized")) {
+            std::vector<Tri> want;
+            expect_triangles(want, {0, 0, 0, 10, 0, 0, 0, 10, 0, 20, 20, 0}, {0, 1, 2, 2, 1, 3},
+                             trs({{0, 0, 0}}, {}, {{0.1, 0.1, 0.1}}));
+            check_drawn(im.back, want, "quantized");
+            const std::vector<float> &uv = im.back.meshes.empty() ? std::vector<float>() : im.back.meshes[0].uvs;
+            t3::check(uv == std::vector<float>{0, 1, 1, 1, 0, 0, 1, 0}, "quantized: normalized UVs, V flipped");
+        }
+    }
     {   // (5) refusals: Draco required, not glTF 2.0, a truncated .glb (the tool exits 1)
         put_file(work + "/draco.gltf", "{\"asset\":{\"version\":\"2.0\"},\"extensionsUsed\":[\"KHR_draco_mesh_compression\"],"
                                        "\"extensionsRequired\":[\"KHR_draco_mesh_compression\"]}");
