@@ -28,6 +28,9 @@ struct ImportedNode {
     // object and dummy nodes: the keyframer node's parent is the glTF parent's
     // node, and its tracks are the glTF node's local TRS; a root's (z_up) are
     // first turned from glTF's Y up to 3DS's Z up (x, y, z) -> (x, -z, y).
+    // The children of our own exporter's root ("3DS Z up to glTF Y up", not
+    // made a node) have no parent and z_up false: that root's turn and ours
+    // cancel, so their TRS is taken as it is.
     // camera, light and their targets: no parent; the tracks are world
     // positions (and a camera's roll, a spot's target) from the glTF node's
     // world transform.

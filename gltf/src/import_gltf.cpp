@@ -109,7 +109,7 @@ ImportResult import_gltf(const std::string &path, Scene &scene, const ImportOpti
     if (!model.skins.empty())
         result.warnings.push_back("skins are not imported: the geometry is the rest pose");
 
-    ImportState st{model, opt, scene, result, {}, {}, {}, {}, {}};
+    ImportState st{model, opt, scene, result, {}, {}, {}, {}};
     scene.root = RootKind::model;
     scene.version = 3;
     scene.mesh_version = 3;

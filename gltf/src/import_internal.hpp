@@ -40,7 +40,7 @@ struct ImportState {
     const ImportOptions &opt;
     Scene &scene;
     ImportResult &result;
-    ObjectNames object_names, material_names, instance_names;
+    ObjectNames object_names, material_names;
     std::vector<int> material_of;   // glTF material -> Scene::materials index
     std::map<std::string, bool> warned;
 

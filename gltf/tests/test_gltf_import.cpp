@@ -628,6 +628,12 @@ int edge(const std::string &work, const std::string &tool, const std::string &li
                     ss << f.rdbuf();
                     t3::check(ss.str() == png, "primitives: the image written beside the output, its bytes as they were");
                     t3::check_eq(map->tiling & 0x10, 0x10, "primitives: CLAMP_TO_EDGE -> no tiling");
+                    lib3dsc::MapInfo m3;   // and the other way: a 3DS transform through glTF and back
+                    m3.u_scale = 2, m3.v_scale = 0.5f, m3.u_offset = 0.1f, m3.v_offset = 0.2f, m3.rotation = 30;
+                    lib3dsc::MapInfo m4 = lib3dsc::gltf::map_of_texture_transform(lib3dsc::gltf::texture_transform(m3));
+                    t3::check(std::fabs(m4.u_scale - 2) < 1e-6 && std::fabs(m4.v_scale - 0.5) < 1e-6 && std::fabs(m4.u_offset - 0.1) < 1e-6 &&
+                                  std::fabs(m4.v_offset - 0.2) < 1e-6 && std::fabs(m4.rotation - 30) < 1e-4,
+                              "map transform -> KHR_texture_transform -> the same map transform");
                     lib3dsc::gltf::TextureTransform x = lib3dsc::gltf::texture_transform(*map);
                     t3::check(std::fabs(x.offset[0] - 0.25) < 1e-6 && std::fabs(x.offset[1] - 0.5) < 1e-6 &&
                                   std::fabs(x.rotation - 0.5) < 1e-6 && std::fabs(x.scale[0] - 2) < 1e-6 && std::fabs(x.scale[1] - 3) < 1e-6,
@@ -664,6 +670,7 @@ int edge(const std::string &work, const std::string &tool, const std::string &li
             M4 w = lib3dsc::mat4_multiply(trs({{0, 0, 0}}, {h, h, 0, 0}, {{1, 1, 1}}), trs({{2, 0, 0}}, {}, {{-1, 1, 0.5}}));
             expect_triangles(want, pos, idx, w);
             check_drawn(im.back, want, "mirror");
+            peers(work + "/mirror.3ds", 12, lib3ds, assimp, "mirror");
         }
     }
     {   // rotation_keys: absolute rotations -> relative angle-axis keys -> the reader's rotations
@@ -751,6 +758,7 @@ int edge(const std::string &work, const std::string &tool, const std::string &li
             expect_triangles(want, {0, 0, 0, 10, 0, 0, 0, 10, 0, 20, 20, 0}, {0, 1, 2, 2, 1, 3},
                              trs({{0, 0, 0}}, {}, {{0.1, 0.1, 0.1}}));
             check_drawn(im.back, want, "quantized");
+            peers(work + "/quantized.3ds", 2, lib3ds, assimp, "quantized");
             const std::vector<float> &uv = im.back.meshes.empty() ? std::vector<float>() : im.back.meshes[0].uvs;
             t3::check(uv == std::vector<float>{0, 1, 1, 1, 0, 0, 1, 0}, "quantized: normalized UVs, V flipped");
         }
@@ -782,6 +790,7 @@ int edge(const std::string &work, const std::string &tool, const std::string &li
         t3::check_eq(run_tool(tool, "'" + work + "/instances.gltf' '" + work + "/x.3ds' --fps", err), 2, "usage: exit 2");
         t3::check_eq(run_tool(tool, "'" + work + "/external.gltf' '" + work + "/cli.3ds' --verbose", err), 0, "3dsc-gltf IN.gltf OUT.3ds");
         t3::check(fs::is_regular_file(work + "/WOOD_GRA.PNG"), "3dsc-gltf: the texture written beside OUT by default");
+        peers(work + "/cli.3ds", 2, lib3ds, assimp, "primitives");
     }
     return tk_failures ? 1 : 0;
 }
