@@ -5,6 +5,7 @@
 #include <tiny_gltf.h>
 
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <set>
 
@@ -143,6 +144,15 @@ std::array<float, 12> mesh_matrix_of(const Mat4 &w)
 
 enum class Kind { skip, node, mesh_child, visibility, unnoded, folded_root };
 
+// The name our exporter meant: it makes node names unique with " #2", ...
+// and keeps the name it would have written in extras.name.
+std::string meant_name(const tinygltf::Node &n)
+{
+    if (n.extras.IsObject() && n.extras.Has("name") && n.extras.Get("name").IsString())
+        return n.extras.Get("name").Get<std::string>();
+    return n.name;
+}
+
 }  // namespace
 
 void import_tree(ImportState &st, std::vector<ImportedNode> &made)
@@ -168,6 +178,7 @@ void import_tree(ImportState &st, std::vector<ImportedNode> &made)
     std::vector<int> parent(count, -1), order;
     std::vector<bool> seen(count, false);
     std::vector<Kind> kind(count, Kind::node);
+    std::vector<std::string> name(count);   // the node's name (under our exporter's root: the one it meant)
     std::vector<Mat4> world(count, mat4_identity());   // 3DS world (Z up) of the glTF node
     const Mat4 zup = quat_matrix(quat_of(zup_rotation));
     // Our exporter writes the keyframer's camera, light, target and ambient
@@ -176,8 +187,12 @@ void import_tree(ImportState &st, std::vector<ImportedNode> &made)
     std::set<std::string> view_names = {"$AMBIENT$"};
     for (const tinygltf::Node &g : model.nodes)
         if (g.camera >= 0 || has_light(g)) {
-            view_names.insert(g.name);
-            view_names.insert(g.name + ".target");
+            std::string v = meant_name(g);
+            for (const char *tail : {" (camera)", " (light)"})   // how the exporter may tell them apart
+                if (ends_with(v, tail))
+                    v.erase(v.size() - std::strlen(tail));
+            view_names.insert(v);
+            view_names.insert(v + ".target");
         }
     std::function<void(int, int)> walk = [&](int n, int up) {
         if (n < 0 || size_t(n) >= count || seen[size_t(n)]) {
@@ -197,11 +212,12 @@ void import_tree(ImportState &st, std::vector<ImportedNode> &made)
                                         return true;
                                 return false;
                             }();
+        name[i] = folded ? meant_name(g) : g.name;
         if (up < 0 && is_exporter_root(g))
             kind[i] = Kind::folded_root;
         else if (g.mesh < 0 && g.children.empty() && (g.camera >= 0 || has_light(g)))
             kind[i] = Kind::skip;   // import_views makes it
-        else if (folded && g.mesh < 0 && g.children.empty() && view_names.count(g.name))
+        else if (folded && g.mesh < 0 && g.children.empty() && view_names.count(name[i]))
             kind[i] = Kind::skip;
         else if (folded && g.mesh >= 0 && g.children.empty() && g.camera < 0 && !has_light(g)) {
             const Kind pk = kind[size_t(up)];
@@ -210,7 +226,7 @@ void import_tree(ImportState &st, std::vector<ImportedNode> &made)
                 kind[i] = is_identity_node(g) ? Kind::unnoded : Kind::node;
             else if (pk == Kind::visibility || (pk == Kind::node && pg.mesh < 0))
                 kind[i] = Kind::mesh_child;
-        } else if (folded && g.mesh < 0 && g.camera < 0 && ends_with(g.name, visibility_suffix) &&
+        } else if (folded && g.mesh < 0 && g.camera < 0 && ends_with(name[i], visibility_suffix) &&
                    g.children.size() == 1 && g.children[0] >= 0 && size_t(g.children[0]) < count &&
                    model.nodes[size_t(g.children[0])].mesh >= 0 && model.nodes[size_t(g.children[0])].children.empty())
             kind[i] = Kind::visibility;
@@ -337,12 +353,12 @@ void import_tree(ImportState &st, std::vector<ImportedNode> &made)
             break;
         }
         const tinygltf::Mesh &gm = model.meshes[size_t(mesh)];
-        const tinygltf::Node &gn = model.nodes[size_t(n)];
         const bool folded = h != n;
         if (!use) {
             const MeshGeometry &g = geometry_of(mesh);
-            std::string wanted = folded || users_of_mesh[mesh] > 1 ? (gm.name.empty() ? gn.name : gm.name)
-                                                                    : (gn.name.empty() ? gm.name : gn.name);
+            const std::string &nn = name[size_t(n)];
+            std::string wanted = folded || users_of_mesh[mesh] > 1 ? (gm.name.empty() ? nn : gm.name)
+                                                                    : (nn.empty() ? gm.name : nn);
             if (wanted.empty())
                 wanted = "Object";
             const std::array<float, 12> matrix = mesh_matrix_of(w);
@@ -364,17 +380,17 @@ void import_tree(ImportState &st, std::vector<ImportedNode> &made)
     for (auto &entry : stored)
         for (Stored &s : entry.second)
             for (size_t m : s.users) {
-                const tinygltf::Node &gn = model.nodes[size_t(made[m].gltf_node)];
+                const std::string &gn = name[size_t(made[m].gltf_node)];
                 const std::string &mesh_name = model.meshes[size_t(entry.first)].name;
                 KeyframerNode &k = kf.nodes[made[m].kf_node];
                 std::string wanted;
                 if (holder[size_t(made[m].gltf_node)] != made[m].gltf_node) {
-                    if (gn.name.size() > mesh_name.size() + 1 && gn.name.compare(0, mesh_name.size() + 1, mesh_name + ".") == 0)
-                        wanted = gn.name.substr(mesh_name.size() + 1);
-                    else if (s.users.size() > 1 && gn.name != mesh_name)
-                        wanted = gn.name;
+                    if (gn.size() > mesh_name.size() + 1 && gn.compare(0, mesh_name.size() + 1, mesh_name + ".") == 0)
+                        wanted = gn.substr(mesh_name.size() + 1);
+                    else if (s.users.size() > 1 && gn != mesh_name)
+                        wanted = gn;
                 } else if (s.users.size() > 1) {
-                    wanted = gn.name;
+                    wanted = gn;
                 }
                 if (!wanted.empty()) {
                     k.instance = instance_names[k.name].take(wanted);
@@ -384,11 +400,11 @@ void import_tree(ImportState &st, std::vector<ImportedNode> &made)
             }
     for (ImportedNode &im : made) {
         KeyframerNode &k = kf.nodes[im.kf_node];
-        const std::string &name = model.nodes[size_t(im.gltf_node)].name;
-        if (k.is_dummy() && !name.empty() && name != "$$$DUMMY") {
-            k.instance = instance_names["$$$DUMMY"].take(name);
-            if (k.instance != name)
-                st.result.renames.push_back({name, k.instance});
+        const std::string &given = name[size_t(im.gltf_node)];
+        if (k.is_dummy() && !given.empty() && given != "$$$DUMMY") {
+            k.instance = instance_names["$$$DUMMY"].take(given);
+            if (k.instance != given)
+                st.result.renames.push_back({given, k.instance});
         }
     }
     // Meshes no node draws (our exporter's children of its root).

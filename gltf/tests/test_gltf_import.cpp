@@ -165,6 +165,8 @@ Match match_triangles(const std::vector<Tri> &want, const std::vector<Tri> &got,
     return m;
 }
 
+int run_tool(const std::string &tool, const std::string &args, std::string &err);
+
 bool read_file(const std::string &path, Scene &s, bool strict = false)
 {
     lib3dsc::ReadOptions ro;
@@ -207,7 +209,9 @@ std::multiset<std::string> object_tree(const Scene &s, const std::set<std::strin
     };
     for (size_t i = 0; i < s.keyframer.nodes.size(); ++i) {
         const lib3dsc::KeyframerNode &k = s.keyframer.nodes[i];
-        if (view(k) || morphs.count(k.name) || morphs.count(k.instance))
+        // a view dummy without children should not have been made: listed, so the trees differ
+        if ((view(k) && (k.chunk_id != LIB3DSC_CHUNK_OBJECT_NODE_TAG || !tree.children(i).empty())) ||
+            morphs.count(k.name) || morphs.count(k.instance))
             continue;
         int p = tree.parent(i);
         out.insert(label(i) + " <- " + (p >= 0 ? label(size_t(p)) : std::string("root")));
@@ -221,7 +225,8 @@ std::string texture1(const lib3dsc::Material &m)
     return map ? map->file_name : "";
 }
 
-int roundtrip(const std::string &data, const std::string &work)
+// exporter: a 3dsc-gltf program to export with, else the library's export_scene.
+int roundtrip(const std::string &data, const std::string &work, const std::string &exporter)
 {
     fs::create_directories(work);
     std::vector<fs::path> files;
@@ -241,10 +246,15 @@ int roundtrip(const std::string &data, const std::string &work)
         std::string stem = rel;
         std::replace(stem.begin(), stem.end(), '/', '_');
         const std::string glb = work + "/" + stem + ".glb";
-        lib3dsc::gltf::Export e = lib3dsc::gltf::export_scene(orig, src.string(), glb);
         std::string error;
-        if (!t3::check(lib3dsc::gltf::write_output(e, glb, &error), rel + ": exported (" + error + ")"))
-            continue;
+        if (!exporter.empty()) {
+            if (!t3::check(run_tool(exporter, "'" + src.string() + "' '" + glb + "'", error) == 0, rel + ": exported (" + error + ")"))
+                continue;
+        } else {
+            lib3dsc::gltf::Export e = lib3dsc::gltf::export_scene(orig, src.string(), glb);
+            if (!t3::check(lib3dsc::gltf::write_output(e, glb, &error), rel + ": exported (" + error + ")"))
+                continue;
+        }
         Scene imported, back;
         lib3dsc::gltf::ImportOptions opt;
         opt.texture_dir = work + "/" + stem + ".tex";
@@ -884,8 +894,8 @@ int main(int argc, char **argv)
     struct Tally {
         ~Tally() { std::printf("%lu checks, %lu failed\n", (unsigned long)tk_checks, (unsigned long)tk_failures); }
     } tally;
-    if (mode == "roundtrip" && argc == 4)
-        return roundtrip(argv[2], argv[3]);
+    if (mode == "roundtrip" && (argc == 4 || argc == 5))
+        return roundtrip(argv[2], argv[3], argc == 5 ? argv[4] : "");
     if (mode == "smoothing" && argc == 3)
         return smoothing(argv[2]);
     if (mode == "edge" && (argc == 4 || argc == 6))
