@@ -168,8 +168,12 @@ void import_materials(ImportState &st)
         m.shininess_strength = m.shininess > 0 ? 1.0f : 0.0f;
         // emissive = diffuse * self_illum: the brightest diffuse channel's ratio.
         std::array<double, 3> e{{0, 0, 0}};
+        double strength = 1;   // KHR_materials_emissive_strength scales the factor
+        auto es = g.extensions.find("KHR_materials_emissive_strength");
+        if (es != g.extensions.end() && es->second.Has("emissiveStrength") && es->second.Get("emissiveStrength").IsNumber())
+            strength = es->second.Get("emissiveStrength").GetNumberAsDouble();
         for (size_t c = 0; c < 3 && c < g.emissiveFactor.size(); ++c)
-            e[c] = g.emissiveFactor[c];
+            e[c] = g.emissiveFactor[c] * strength;
         size_t k = size_t(std::max_element(m.diffuse.begin(), m.diffuse.end()) - m.diffuse.begin());
         double emax = std::max(e[0], std::max(e[1], e[2]));
         m.self_illum = m.diffuse[k] > 0 ? clamp01(e[k] / m.diffuse[k]) : clamp01(emax);

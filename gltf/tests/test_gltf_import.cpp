@@ -589,11 +589,12 @@ int edge(const std::string &work, const std::string &tool, const std::string &li
         int p = b.floats(p4, 3), t = b.floats(uv, 2);
         int i1 = b.indices({0, 1, 2}, false), i2 = b.indices({0, 2, 3}, false), il = b.indices({0, 1}, false);
         std::string body =
-            "\"extensionsUsed\":[\"KHR_texture_transform\"],"
+            "\"extensionsUsed\":[\"KHR_texture_transform\",\"KHR_materials_emissive_strength\"],"
             "\"images\":[{\"uri\":\"wood%20grain.png\"}],\"textures\":[{\"source\":0,\"sampler\":0}],"
             "\"samplers\":[{\"wrapS\":33071,\"wrapT\":33071}],"
             "\"materials\":[{\"name\":\"Red\",\"pbrMetallicRoughness\":{\"baseColorFactor\":[1,0,0,0.75],\"metallicFactor\":0,"
-            "\"roughnessFactor\":0.25},\"alphaMode\":\"BLEND\",\"doubleSided\":true,\"emissiveFactor\":[0.5,0,0]},"
+            "\"roughnessFactor\":0.25},\"alphaMode\":\"BLEND\",\"doubleSided\":true,\"emissiveFactor\":[0.5,0,0],"
+            "\"extensions\":{\"KHR_materials_emissive_strength\":{\"emissiveStrength\":1.5}}},"
             "{\"name\":\"a material name too long for 3DS\",\"pbrMetallicRoughness\":{\"baseColorFactor\":[0,0,1,1],"
             "\"baseColorTexture\":{\"index\":0,\"extensions\":{\"KHR_texture_transform\":{\"offset\":[0.25,0.5],"
             "\"rotation\":0.5,\"scale\":[2,3]}}}}}],"
@@ -627,7 +628,7 @@ int edge(const std::string &work, const std::string &tool, const std::string &li
                 t3::check(r.name == "Red" && r.diffuse == lib3dsc::Rgb{{1, 0, 0}}, "primitives: base colour -> diffuse");
                 t3::check_near(r.transparency, 0.25, 1e-6, "primitives: alpha 0.75 (BLEND) -> transparency");
                 t3::check_near(r.shininess, 0.75, 1e-6, "primitives: roughness 0.25 -> shininess");
-                t3::check_near(r.self_illum, 0.5, 1e-6, "primitives: emissive 0.5 of red -> self-illumination");
+                t3::check_near(r.self_illum, 0.75, 1e-6, "primitives: emissive 0.5 x strength 1.5 of red -> self-illumination");
                 t3::check(r.two_sided, "primitives: doubleSided -> two-sided");
                 t3::check_eq(bl.name, std::string("a material name "), "primitives: material named by the 16-byte rule");
                 const lib3dsc::MapInfo *map = bl.find_map(LIB3DSC_CHUNK_MAT_TEXMAP);
