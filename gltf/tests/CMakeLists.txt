@@ -48,3 +48,16 @@ else()
   lib3dsc_peer_missing(gltf:import:peers "${LIB3DSC_PEERS_WHAT}")
 endif()
 set_tests_properties(gltf:import:edge PROPERTIES LABELS adapter)
+# A glTF file from an independent writer: Blender's own exporter, on a scene its
+# script builds; Blender's world-space triangles are the oracle.  Not labelled
+# adapter (no valgrind over Blender).
+find_program(LIB3DSC_BLENDER blender)
+if(LIB3DSC_BLENDER)
+  add_test(NAME gltf:import:blender COMMAND test_gltf_import blender ${LIB3DSC_BLENDER}
+           ${CMAKE_CURRENT_SOURCE_DIR}/blender_scene.py ${CMAKE_CURRENT_BINARY_DIR}/import-blender
+           $<$<BOOL:${LIB3DSC_HAVE_PEERS}>:$<TARGET_FILE:probe_lib3ds>>
+           $<$<BOOL:${LIB3DSC_HAVE_PEERS}>:$<TARGET_FILE:probe_assimp>>)
+  set_tests_properties(gltf:import:blender PROPERTIES LABELS peer)
+else()
+  lib3dsc_test_skipped(gltf:import:blender "Blender not found (scripts/deps.sh blender)")
+endif()

@@ -7,6 +7,8 @@
 //                         a mirror, > 65535 vertices, data URIs, external files,
 //                         refusals; the written files read by lib3ds and assimp
 //   smoothing WORK        normals -> smoothing groups -> normals, measured
+//   blender BLENDER SCRIPT WORK [LIB3DS ASSIMP]  a scene Blender builds and exports
+//                         (blender_scene.py), drawn where Blender draws it
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -887,6 +889,53 @@ int smoothing(const std::string &work)
     return tk_failures ? 1 : 0;
 }
 
+// Blender's scene (blender_scene.py): its export imported, written, read back,
+// drawn where Blender draws it (its world space is Z up, as 3DS's).
+int blender(const std::string &program, const std::string &script, const std::string &work, const std::string &lib3ds,
+            const std::string &assimp)
+{
+    fs::remove_all(work);
+    fs::create_directories(work);
+    const std::string glb_path = work + "/blender.glb", json_path = work + "/blender.json";
+    std::string err;
+    int rc = run_tool(program, "-b --factory-startup --python-exit-code 1 --python '" + script + "' -- '" + glb_path + "' '" +
+                                   json_path + "'", err);
+    if (!t3::check(rc == 0 && fs::is_regular_file(glb_path), "Blender made the scene (" + err.substr(0, 400) + ")"))
+        return 1;
+    std::ifstream in(json_path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string j = ss.str();
+    std::vector<double> v;   // every number after "triangles"
+    size_t at = j.find("\"triangles\"");
+    size_t end = j.find("]]]", at);
+    for (const char *p = j.c_str() + j.find('[', at); p < j.c_str() + end;) {
+        char *next;
+        double x = std::strtod(p, &next);
+        if (next == p) {
+            ++p;
+            continue;
+        }
+        v.push_back(x);
+        p = next;
+    }
+    std::vector<Tri> want;
+    for (size_t i = 0; i + 8 < v.size(); i += 9) {
+        Tri t{};
+        for (int k = 0; k < 3; ++k)
+            t.p[size_t(k)] = {{v[i + size_t(k) * 3], v[i + size_t(k) * 3 + 1], v[i + size_t(k) * 3 + 2]}};
+        want.push_back(t);
+    }
+    Imported im;
+    if (!import_case(glb_path, work, im, "blender"))
+        return 1;
+    t3::check_eq(want.size(), size_t(12 + 2 * 224 + 12), "blender: Blender's triangles (a cube, two balls, a mirrored cube)");
+    t3::check_eq(im.scene.meshes.size(), size_t(2), "blender: the linked duplicates share their stored meshes");
+    check_drawn(im.back, want, "blender");
+    peers(work + "/blender.3ds", 12 + 224, lib3ds, assimp, "blender");
+    return tk_failures ? 1 : 0;
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -897,10 +946,12 @@ int main(int argc, char **argv)
     } tally;
     if (mode == "roundtrip" && (argc == 4 || argc == 5))
         return roundtrip(argv[2], argv[3], argc == 5 ? argv[4] : "");
+    if (mode == "blender" && (argc == 5 || argc == 7))
+        return blender(argv[2], argv[3], argv[4], argc == 7 ? argv[5] : "", argc == 7 ? argv[6] : "");
     if (mode == "smoothing" && argc == 3)
         return smoothing(argv[2]);
     if (mode == "edge" && (argc == 4 || argc == 6))
         return edge(argv[2], argv[3], argc == 6 ? argv[4] : "", argc == 6 ? argv[5] : "");
-    std::fprintf(stderr, "usage: test_gltf_import roundtrip DATA WORK | edge WORK TOOL [LIB3DS ASSIMP] | smoothing WORK\n");
+    std::fprintf(stderr, "usage: test_gltf_import roundtrip DATA WORK | edge WORK TOOL [LIB3DS ASSIMP] | smoothing WORK | blender BLENDER SCRIPT WORK [LIB3DS ASSIMP]\n");
     return 2;
 }
