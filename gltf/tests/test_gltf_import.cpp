@@ -23,6 +23,13 @@
 #include <string>
 #include <vector>
 
+#if defined(__has_include)
+#if __has_include(<valgrind/valgrind.h>)
+#include <valgrind/valgrind.h>
+#define LIB3DSC_HAVE_VALGRIND_H 1
+#endif
+#endif
+
 #include "lib3dsc/gltf.hpp"
 #include "lib3dsc/gltf_import.hpp"
 #include "lib3dsc/names.hpp"
@@ -227,6 +234,18 @@ std::string texture1(const lib3dsc::Material &m)
     return map ? map->file_name : "";
 }
 
+// The memcheck step runs the adapter tests under valgrind (x40-x160): there
+// the round trip takes the data files under 16 KiB only, as that step's
+// other whole-file tests do; the native run covers every file.
+bool under_valgrind()
+{
+#ifdef LIB3DSC_HAVE_VALGRIND_H
+    return RUNNING_ON_VALGRIND != 0;
+#else
+    return false;
+#endif
+}
+
 // exporter: a 3dsc-gltf program to export with, else the library's export_scene.
 int roundtrip(const std::string &data, const std::string &work, const std::string &exporter)
 {
@@ -235,7 +254,7 @@ int roundtrip(const std::string &data, const std::string &work, const std::strin
     for (const auto &e : fs::recursive_directory_iterator(data)) {
         std::string ext = e.path().extension().string();
         std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-        if (e.is_regular_file() && (ext == ".3ds" || ext == ".prj"))
+        if (e.is_regular_file() && (ext == ".3ds" || ext == ".prj") && (!under_valgrind() || e.file_size() < 16384))
             files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());
@@ -327,7 +346,7 @@ int roundtrip(const std::string &data, const std::string &work, const std::strin
     }
     std::printf("round trip: %zu files, %zu triangles; smoothing: %zu of %zu corners (%.3f%%) within 1 degree of the glTF's normals\n",
                 done, triangles, within, corners, corners ? 100.0 * double(within) / double(corners) : 0.0);
-    t3::check(done >= 30, "round trip covers the data files (" + std::to_string(done) + ")");
+    t3::check(done >= (under_valgrind() ? 5u : 30u), "round trip covers the data files (" + std::to_string(done) + ")");
     return tk_failures ? 1 : 0;
 }
 
