@@ -31,6 +31,19 @@ mirror = bpy.data.objects.new("Mirror", base.data)
 mirror.location = (-4, 0, 0)
 mirror.scale = (-1, 1, 1)
 scene.collection.objects.link(mirror)
+# a textured material on the sphere: an 8 x 8 image Blender embeds in the .glb
+image = bpy.data.images.new("Checker", 8, 8)
+image.pixels = [float((x + y) % 2) if c < 3 else 1.0 for y in range(8) for x in range(8) for c in range(4)]
+image.file_format = 'PNG'
+image.pack()
+mat = bpy.data.materials.new("Checkered")
+mat.use_nodes = True
+tex = mat.node_tree.nodes.new("ShaderNodeTexImage")
+tex.image = image
+bsdf = mat.node_tree.nodes["Principled BSDF"]
+mat.node_tree.links.new(tex.outputs["Color"], bsdf.inputs["Base Color"])
+bsdf.inputs["Roughness"].default_value = 0.25
+ball.data.materials.append(mat)
 bpy.context.view_layer.update()
 triangles = []
 depsgraph = bpy.context.evaluated_depsgraph_get()

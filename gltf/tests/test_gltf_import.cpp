@@ -951,6 +951,21 @@ int blender(const std::string &program, const std::string &script, const std::st
     t3::check_eq(want.size(), size_t(12 + 2 * 224 + 12), "blender: Blender's triangles (a cube, two balls, a mirrored cube)");
     t3::check_eq(im.scene.meshes.size(), size_t(2), "blender: the linked duplicates share their stored meshes");
     check_drawn(im.back, want, "blender");
+    int m = im.back.find_material("Checkered");
+    if (t3::check(m >= 0, "blender: its material")) {
+        const lib3dsc::Material &mat = im.back.materials[size_t(m)];
+        t3::check_near(mat.shininess, 0.75, 1e-6, "blender: roughness 0.25 -> shininess");
+        const lib3dsc::MapInfo *map = mat.find_map(LIB3DSC_CHUNK_MAT_TEXMAP);
+        std::string png;
+        if (map) {
+            std::ifstream f(work + "/" + map->file_name, std::ios::binary);
+            std::stringstream b;
+            b << f.rdbuf();
+            png = b.str();
+        }
+        t3::check(map && lib3dsc::is_dos_file_name(map->file_name) && png.compare(0, 4, "\x89PNG") == 0,
+                  "blender: the embedded image written beside the output as an 8.3 PNG the texture1 map names");
+    }
     peers(work + "/blender.3ds", 12 + 224, lib3ds, assimp, "blender");
     return tk_failures ? 1 : 0;
 }
