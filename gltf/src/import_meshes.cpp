@@ -205,7 +205,7 @@ Mesh scene_mesh(ImportState &st, const MeshGeometry &g, const std::string &name,
             m.smoothing[f] = g.has_normal[f] ? s.masks[f] : 0u;
         if (s.shared)
             st.result.warnings.push_back("object '" + name + "': " + std::to_string(s.regions) +
-                                         " smooth regions need more than 32 smoothing groups; " +
+                                         " smooth clusters need more than 32 smoothing groups; " +
                                          std::to_string(s.shared) + " share a group with a neighbour");
     }
     m.matrix = matrix;

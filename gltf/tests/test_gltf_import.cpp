@@ -292,6 +292,8 @@ int roundtrip(const std::string &data, const std::string &work, const std::strin
         Match m = match_triangles(want, got, tol);
         t3::check_eq(m.unmatched, size_t(0), rel + ": original triangles with no equal drawn one");
         corners += m.corners, within += m.within, triangles += want.size();
+        if (m.within < m.corners)
+            std::printf("%s: %zu of %zu corners within 1 degree\n", rel.c_str(), m.within, m.corners);
         // the same materials: colours and texture1 map names
         for (const lib3dsc::Material &om : orig.materials) {
             if (!om.defined)
@@ -891,20 +893,26 @@ int smoothing(const std::string &work)
     Match bad = match_triangles(want, drawn_triangles(one, 0), 1e-5 * diagonal(want));
     std::printf("one group for everything: %zu of %zu corners within 1 degree\n", bad.within, bad.corners);
     t3::check(bad.within < bad.corners, "smoothing: one group for everything fails the measure");
-    // Past 32 groups: 40 faces around one vertex, each with its own normal there.
+    // Past 32 groups: 80 faces around one vertex, smooth there in pairs, each pair
+    // with its own normal: 40 clusters that must all differ.
     std::vector<uint32_t> corners;
     std::vector<float> normals;
-    for (uint32_t f = 0; f < 40; ++f) {
-        corners.insert(corners.end(), {0, 1 + f, 1 + (f + 1) % 40});
-        float a = float(f) * 0.15f;
+    for (uint32_t f = 0; f < 80; ++f) {
+        corners.insert(corners.end(), {0, 1 + f, 1 + (f + 1) % 80});
+        float a = float(f / 2) * 0.15f;
         for (int k = 0; k < 3; ++k)
-            normals.insert(normals.end(), {std::cos(a), std::sin(a), k == 0 ? 0.0f : 5.0f});
+            normals.insert(normals.end(), {std::cos(a), std::sin(a), 5.0f});
     }
-    lib3dsc::SmoothingGroups sg = lib3dsc::smoothing_from_normals(41, corners, normals);
-    t3::check_eq(sg.regions, size_t(40), "40 faces, hard at the centre: 40 regions");
-    t3::check_eq(sg.shared, size_t(8), "past 32 groups: 8 regions share a group");
-    std::set<uint32_t> first32(sg.masks.begin(), sg.masks.begin() + 32);
-    t3::check_eq(first32.size(), size_t(32), "the first 32 regions take the 32 groups");
+    lib3dsc::SmoothingGroups sg = lib3dsc::smoothing_from_normals(81, corners, normals);
+    t3::check_eq(sg.regions, size_t(40), "80 faces smooth in pairs (at the centre and the rim): 40 smooth pairs");
+    t3::check_eq(sg.shared, size_t(8), "past 32 groups: 8 clusters share a group");
+    std::set<uint32_t> first32;
+    for (size_t f = 0; f < 64; f += 2)
+        first32.insert(sg.masks[f] & sg.masks[f + 1]);
+    t3::check_eq(first32.size(), size_t(32), "the first 32 pairs share 32 different groups");
+    // A face alone at each of its corners needs no group: faceted.
+    lib3dsc::SmoothingGroups lone = lib3dsc::smoothing_from_normals(3, {0, 1, 2}, std::vector<float>(9, 1.0f));
+    t3::check_eq(lone.masks[0], 0u, "a lone face is faceted (mask 0)");
     return tk_failures ? 1 : 0;
 }
 

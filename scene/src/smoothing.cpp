@@ -5,29 +5,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numeric>
+#include <map>
 #include <stdexcept>
 
 namespace lib3dsc {
 
 namespace {
-
-struct Union {
-    std::vector<uint32_t> up;
-    explicit Union(size_t n) : up(n) { std::iota(up.begin(), up.end(), 0u); }
-    uint32_t root(uint32_t a)
-    {
-        while (up[a] != a)
-            a = up[a] = up[up[a]];
-        return a;
-    }
-    void join(uint32_t a, uint32_t b)
-    {
-        a = root(a), b = root(b);
-        if (a != b)
-            up[std::max(a, b)] = std::min(a, b);   // the root is the region's first face
-    }
-};
 
 void unit(const float *n, double out[3])
 {
@@ -59,82 +42,93 @@ SmoothingGroups smoothing_from_normals(size_t vertex_count, const std::vector<ui
     for (size_t k = 0; k < corners.size(); ++k)
         by_vertex[fill[corners[k]]++] = uint32_t(k);
 
-    // At each vertex, the corners' normals in clusters; a cluster's faces are one region.
-    Union regions(nf);
-    std::vector<uint32_t> cluster_of(corners.size());
-    std::vector<std::array<double, 3>> cluster_normal;
-    std::vector<uint32_t> cluster_face;
-    auto cluster_vertex = [&](size_t v) {
-        cluster_normal.clear();
-        cluster_face.clear();
+    // At each vertex, the corners' normals in clusters: the faces of one
+    // cluster are smooth there and need a common bit.
+    std::vector<uint32_t> cluster_of(corners.size());   // global cluster of each corner
+    std::vector<uint32_t> cluster_size;
+    std::vector<std::array<double, 3>> here_normal;
+    std::vector<uint32_t> here_id;
+    for (size_t v = 0; v < vertex_count; ++v) {
+        here_normal.clear();
+        here_id.clear();
         for (uint32_t i = start[v]; i < start[v + 1]; ++i) {
             uint32_t k = by_vertex[i];
             double n[3];
             unit(&normals[size_t(k) * 3], n);
             size_t c = 0;
-            for (; c < cluster_normal.size(); ++c) {
-                const auto &m = cluster_normal[c];
+            for (; c < here_normal.size(); ++c) {
+                const auto &m = here_normal[c];
                 if (n[0] * m[0] + n[1] * m[1] + n[2] * m[2] >= cos_tol)
                     break;
             }
-            if (c == cluster_normal.size()) {
-                cluster_normal.push_back({{n[0], n[1], n[2]}});
-                cluster_face.push_back(k / 3);
+            if (c == here_normal.size()) {
+                here_normal.push_back({{n[0], n[1], n[2]}});
+                here_id.push_back(uint32_t(cluster_size.size()));
+                cluster_size.push_back(0);
             }
-            cluster_of[k] = uint32_t(c);
-        }
-    };
-    for (size_t v = 0; v < vertex_count; ++v) {
-        cluster_vertex(v);
-        for (uint32_t i = start[v]; i < start[v + 1]; ++i) {
-            uint32_t k = by_vertex[i];
-            regions.join(k / 3, cluster_face[cluster_of[k]]);
+            cluster_of[k] = here_id[c];
+            ++cluster_size[here_id[c]];
         }
     }
+    // Clusters of the same faces (a quad's two triangles at both ends of its
+    // diagonal, say) are one smoothing relation: one bit for all of them.
+    {
+        std::vector<std::vector<uint32_t>> faces_of(cluster_size.size());
+        for (size_t k = 0; k < corners.size(); ++k)
+            if (cluster_size[cluster_of[k]] > 1)
+                faces_of[cluster_of[k]].push_back(uint32_t(k / 3));
+        std::map<std::vector<uint32_t>, uint32_t> first;
+        std::vector<uint32_t> same(cluster_size.size());
+        for (size_t c = 0; c < faces_of.size(); ++c) {
+            std::sort(faces_of[c].begin(), faces_of[c].end());
+            same[c] = faces_of[c].empty() ? uint32_t(c) : first.emplace(faces_of[c], uint32_t(c)).first->second;
+        }
+        for (uint32_t &c : cluster_of)
+            c = same[c];
+    }
+    const size_t nc = cluster_size.size();
 
-    // Hard-edge neighbours: regions of different clusters at a vertex.
+    // Faces of different clusters at a vertex may share no bit: every cluster
+    // of the one conflicts with every cluster of the other.  A cluster with
+    // one corner needs no bit of its own.
     SmoothingGroups out;
-    std::vector<uint32_t> region(nf);
-    for (size_t f = 0; f < nf; ++f) {
-        region[f] = regions.root(uint32_t(f));
-        if (region[f] == f)
-            ++out.regions;
-    }
-    std::vector<std::vector<uint32_t>> hard(nf);
-    std::vector<std::pair<uint32_t, uint32_t>> here;   // (cluster, region)
+    std::vector<std::vector<uint32_t>> conflict(nc);
+    std::vector<bool> live(nc, false);   // clusters still named by a corner
+    for (uint32_t c : cluster_of)
+        live[c] = true;
+    for (size_t c = 0; c < nc; ++c)
+        out.regions += live[c] && cluster_size[c] > 1;
     for (size_t v = 0; v < vertex_count; ++v) {
-        cluster_vertex(v);
-        here.clear();
-        for (uint32_t i = start[v]; i < start[v + 1]; ++i) {
-            uint32_t k = by_vertex[i];
-            here.push_back({cluster_of[k], region[k / 3]});
-        }
-        std::sort(here.begin(), here.end());
-        here.erase(std::unique(here.begin(), here.end()), here.end());
         bool self = false;
-        for (size_t a = 0; a < here.size(); ++a)
-            for (size_t b = a + 1; b < here.size(); ++b) {
-                if (here[a].first == here[b].first)
+        for (uint32_t i = start[v]; i < start[v + 1]; ++i)
+            for (uint32_t j = i + 1; j < start[v + 1]; ++j) {
+                uint32_t k1 = by_vertex[i], k2 = by_vertex[j];
+                if (cluster_of[k1] == cluster_of[k2] || k1 / 3 == k2 / 3)
                     continue;
-                if (here[a].second == here[b].second) {
-                    self = true;
-                    continue;
-                }
-                hard[here[a].second].push_back(here[b].second);
-                hard[here[b].second].push_back(here[a].second);
+                for (uint32_t a = 0; a < 3; ++a)
+                    for (uint32_t b = 0; b < 3; ++b) {
+                        uint32_t ca = cluster_of[k1 / 3 * 3 + a], cb = cluster_of[k2 / 3 * 3 + b];
+                        if (cluster_size[ca] < 2 || cluster_size[cb] < 2)
+                            continue;
+                        if (ca == cb) {   // smooth elsewhere, hard here: one bit cannot say both
+                            self = true;
+                            continue;
+                        }
+                        conflict[ca].push_back(cb);
+                        conflict[cb].push_back(ca);
+                    }
             }
         if (self)
             ++out.self_hard;
     }
 
-    // Greedy colouring in order of the regions' first faces.
-    std::vector<int> colour(nf, -1);
-    out.masks.assign(nf, 0);
-    for (size_t r = 0; r < nf; ++r) {
-        if (region[r] != r)
+    // Greedy colouring in cluster order.
+    std::vector<int> colour(nc, -1);
+    for (size_t c = 0; c < nc; ++c) {
+        if (cluster_size[c] < 2 || !live[c])
             continue;
         uint32_t used_count[32] = {};
-        for (uint32_t n : hard[r])
+        for (uint32_t n : conflict[c])
             if (colour[n] >= 0)
                 ++used_count[colour[n]];
         int pick = -1;
@@ -145,10 +139,12 @@ SmoothingGroups smoothing_from_normals(size_t vertex_count, const std::vector<ui
             pick = int(std::min_element(used_count, used_count + 32) - used_count);
             ++out.shared;
         }
-        colour[r] = pick;
+        colour[c] = pick;
     }
-    for (size_t f = 0; f < nf; ++f)
-        out.masks[f] = 1u << colour[region[f]];
+    out.masks.assign(nf, 0);
+    for (size_t k = 0; k < corners.size(); ++k)
+        if (colour[cluster_of[k]] >= 0)
+            out.masks[k / 3] |= 1u << colour[cluster_of[k]];
     return out;
 }
 

@@ -7,18 +7,22 @@
 // per corner, where the vertices are shared between faces wherever the
 // surface is continuous (a format that splits vertices at hard edges, as
 // glTF does, is welded by position and UV first).  At each vertex the corners
-// whose normals agree (within `tolerance_deg`) say their faces are smooth
-// there: those faces are joined into one region; faces meeting at a vertex
-// with different normals are a hard edge.  Each region gets one smoothing
-// bit, coloured greedily (regions in order of their first face, each the
-// lowest bit none of its hard-edge neighbours has), so smooth faces share a
-// bit and faces across a hard edge share none.
+// whose normals agree (within `tolerance_deg`) form a cluster: its faces are
+// smooth there and get a common bit.  Faces of different clusters at a vertex
+// meet at a hard edge and may share no bit, so every cluster of the one
+// conflicts with every cluster of the other.  Clusters of the same faces are
+// one (one bit); a cluster of one face needs none (a face alone at each
+// corner is faceted, mask 0).  The clusters are coloured greedily with the
+// 32 bits, in order of their first corner (vertex order), each the lowest bit
+// no conflicting cluster has; a face's mask is the OR of its clusters' bits.
+// So smooth_normals (scene.hpp) of the result gives each corner the mean of
+// its cluster's faces.
 //
-// Limits.  3DS has 32 bits: a region whose neighbours already use all 32
-// takes the bit fewest of them use (`shared` counts those regions: some of
-// their hard edges then smooth).  A region that meets itself across a hard
-// edge (a ring of faces smooth face to face but hard where it closes) cannot
-// be told apart by one bit: `self_hard` counts such vertices; they smooth.
+// Limits.  3DS has 32 bits: a cluster whose conflicts already use all 32
+// takes the bit fewest of them use (`shared` counts those clusters: some of
+// their hard edges then smooth).  Two faces smooth at one vertex and hard at
+// another cannot be told apart by bits (3DS smooths by shared bits,
+// whatever the vertex): `self_hard` counts such vertices; they smooth.
 // A mesh without normals has none to follow: its faces get mask 0
 // (faceted), as glTF draws a primitive without NORMAL flat.
 #ifndef LIB3DSC_SMOOTHING_HPP
@@ -31,10 +35,10 @@
 namespace lib3dsc {
 
 struct SmoothingGroups {
-    std::vector<uint32_t> masks;   // one per face, a single bit each
-    size_t regions = 0;            // smooth regions found
-    size_t shared = 0;             // regions that had to share a bit with a neighbour
-    size_t self_hard = 0;          // vertices where a region meets itself across a hard edge
+    std::vector<uint32_t> masks;   // one per face
+    size_t regions = 0;            // smooth clusters (of two faces or more) given a bit
+    size_t shared = 0;             // clusters that had to take a bit a conflicting one has
+    size_t self_hard = 0;          // vertices where faces smooth elsewhere meet at a hard edge
 };
 
 // corners: 3 per face, each below vertex_count; normals: 9 floats per face
