@@ -910,6 +910,17 @@ int smoothing(const std::string &work)
     for (size_t f = 0; f < 64; f += 2)
         first32.insert(sg.masks[f] & sg.masks[f + 1]);
     t3::check_eq(first32.size(), size_t(32), "the first 32 pairs share 32 different groups");
+    // 600 pairs at one vertex: past 256 clusters that vertex is not told apart (bounded work).
+    corners.clear();
+    normals.clear();
+    for (uint32_t f = 0; f < 1200; ++f) {
+        corners.insert(corners.end(), {0, 1 + f, 1 + (f + 1) % 1200});
+        float a = float(f / 2) * 0.01f;
+        for (int k = 0; k < 3; ++k)
+            normals.insert(normals.end(), {std::cos(a), std::sin(a), 5.0f});
+    }
+    sg = lib3dsc::smoothing_from_normals(1201, corners, normals);
+    t3::check_eq(sg.self_hard, size_t(1), "600 clusters at one vertex: counted, not separated");
     // A face alone at each of its corners needs no group: faceted.
     lib3dsc::SmoothingGroups lone = lib3dsc::smoothing_from_normals(3, {0, 1, 2}, std::vector<float>(9, 1.0f));
     t3::check_eq(lone.masks[0], 0u, "a lone face is faceted (mask 0)");

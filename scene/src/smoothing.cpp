@@ -12,6 +12,10 @@ namespace lib3dsc {
 
 namespace {
 
+// Hard edges are told apart among at most this many smooth clusters meeting
+// at one vertex (beyond, that vertex smooths: counted in self_hard).
+constexpr size_t max_clusters_at_vertex = 256;
+
 void unit(const float *n, double out[3])
 {
     double l = std::sqrt(double(n[0]) * n[0] + double(n[1]) * n[1] + double(n[2]) * n[2]);
@@ -98,28 +102,50 @@ SmoothingGroups smoothing_from_normals(size_t vertex_count, const std::vector<ui
         live[c] = true;
     for (size_t c = 0; c < nc; ++c)
         out.regions += live[c] && cluster_size[c] > 1;
+    // Per vertex: each local cluster's faces' clusters (deduplicated), so the
+    // work is clusters x clusters there, not corners x corners.
+    std::vector<std::pair<uint32_t, uint32_t>> local;   // (local cluster, a cluster of one of its faces)
+    std::vector<uint32_t> group_start;
     for (size_t v = 0; v < vertex_count; ++v) {
+        local.clear();
+        for (uint32_t i = start[v]; i < start[v + 1]; ++i) {
+            uint32_t k = by_vertex[i];
+            for (uint32_t a = 0; a < 3; ++a) {
+                uint32_t c = cluster_of[k / 3 * 3 + a];
+                if (cluster_size[c] > 1)
+                    local.push_back({cluster_of[k], c});
+            }
+        }
+        std::sort(local.begin(), local.end());
+        local.erase(std::unique(local.begin(), local.end()), local.end());
+        group_start.clear();
+        for (size_t i = 0; i < local.size(); ++i)
+            if (i == 0 || local[i].first != local[i - 1].first)
+                group_start.push_back(uint32_t(i));
+        group_start.push_back(uint32_t(local.size()));
         bool self = false;
-        for (uint32_t i = start[v]; i < start[v + 1]; ++i)
-            for (uint32_t j = i + 1; j < start[v + 1]; ++j) {
-                uint32_t k1 = by_vertex[i], k2 = by_vertex[j];
-                if (cluster_of[k1] == cluster_of[k2] || k1 / 3 == k2 / 3)
-                    continue;
-                for (uint32_t a = 0; a < 3; ++a)
-                    for (uint32_t b = 0; b < 3; ++b) {
-                        uint32_t ca = cluster_of[k1 / 3 * 3 + a], cb = cluster_of[k2 / 3 * 3 + b];
-                        if (cluster_size[ca] < 2 || cluster_size[cb] < 2)
-                            continue;
-                        if (ca == cb) {   // smooth elsewhere, hard here: one bit cannot say both
+        if (group_start.size() > max_clusters_at_vertex + 1) {   // bounded work on any input
+            ++out.self_hard;
+            continue;
+        }
+        for (size_t g = 0; g + 1 < group_start.size(); ++g)
+            for (size_t h = g + 1; h + 1 < group_start.size(); ++h)
+                for (uint32_t i = group_start[g]; i < group_start[g + 1]; ++i)
+                    for (uint32_t j = group_start[h]; j < group_start[h + 1]; ++j) {
+                        uint32_t ca = local[i].second, cb = local[j].second;
+                        if (ca == cb) {   // smooth elsewhere, hard here: bits cannot say both
                             self = true;
                             continue;
                         }
                         conflict[ca].push_back(cb);
                         conflict[cb].push_back(ca);
                     }
-            }
         if (self)
             ++out.self_hard;
+    }
+    for (std::vector<uint32_t> &c : conflict) {
+        std::sort(c.begin(), c.end());
+        c.erase(std::unique(c.begin(), c.end()), c.end());
     }
 
     // Greedy colouring in cluster order.

@@ -23,6 +23,8 @@
 // their hard edges then smooth).  Two faces smooth at one vertex and hard at
 // another cannot be told apart by bits (3DS smooths by shared bits,
 // whatever the vertex): `self_hard` counts such vertices; they smooth.
+// So do vertices where more than 256 smooth clusters meet (counted there too),
+// which keeps the work bounded on any input.
 // A mesh without normals has none to follow: its faces get mask 0
 // (faceted), as glTF draws a primitive without NORMAL flat.
 #ifndef LIB3DSC_SMOOTHING_HPP
