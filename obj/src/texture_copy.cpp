@@ -12,20 +12,6 @@ namespace fs = std::filesystem;
 namespace lib3dsc {
 namespace obj {
 
-std::string unique_dos_name(const std::string &file_name, std::set<std::string> &taken)
-{
-    const std::string dos = dos_file_name(file_name);
-    const size_t dot = dos.find('.');
-    const std::string stem = dos.substr(0, dot), ext = dot == std::string::npos ? "" : dos.substr(dot);
-    std::string name = dos;
-    for (unsigned n = 2; taken.count(name); ++n) {
-        const std::string suffix = "~" + std::to_string(n);
-        name = stem.substr(0, 8 - suffix.size()) + suffix + ext;
-    }
-    taken.insert(name);
-    return name;
-}
-
 std::string TextureCopies::place(const std::string &source, std::string *warning)
 {
     std::error_code ec;

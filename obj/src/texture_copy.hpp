@@ -12,11 +12,8 @@
 namespace lib3dsc {
 namespace obj {
 
-// The 8.3 form of file_name (names.hpp's dos_file_name), made unique among
-// `taken` (upper case, as dos_file_name gives) with "~2", "~3", ... at the
-// end of the stem, cut to keep 8 characters; the result is added to taken.
-std::string unique_dos_name(const std::string &file_name, std::set<std::string> &taken);
-
+// Names: names.hpp's unique_dos_name, the scene layer's one rule for
+// importers' texture files.
 class TextureCopies {
 public:
     // dir "": nothing copied, names still handed out.

@@ -96,6 +96,20 @@ std::string dos_file_name(const std::string &file_name)
     return ext.empty() ? stem : stem + "." + ext;
 }
 
+std::string unique_dos_name(const std::string &file_name, std::set<std::string> &taken)
+{
+    const std::string dos = dos_file_name(file_name);
+    const size_t dot = dos.rfind('.');
+    const std::string stem = dos.substr(0, dot), ext = dot == std::string::npos ? "" : dos.substr(dot);
+    std::string name = dos;
+    for (unsigned n = 2; taken.count(name); ++n) {
+        const std::string suffix = "~" + std::to_string(n);
+        name = stem.substr(0, 8 - std::min<size_t>(8, suffix.size())) + suffix + ext;
+    }
+    taken.insert(name);
+    return name;
+}
+
 size_t rename_object(Scene &scene, const std::string &from, const std::string &to)
 {
     size_t changed = 0;

@@ -3,7 +3,6 @@
 #include "lib3dsc/texture.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -114,16 +113,7 @@ std::string TextureFinder::find(const std::string &stored, std::string *warning)
 
 std::string TextureWriter::take_name(const std::string &wanted)
 {
-    const std::string dos = dos_file_name(wanted);
-    const size_t dot = dos.rfind('.');
-    const std::string stem = dos.substr(0, dot), ext = dot == std::string::npos ? "" : dos.substr(dot);
-    std::string name = dos;
-    for (unsigned n = 2; taken_.count(name); ++n) {
-        std::string suffix = "~" + std::to_string(n);
-        name = stem.substr(0, 8 - std::min<size_t>(8, suffix.size())) + suffix + ext;
-    }
-    taken_.insert(name);   // dos_file_name is upper case already
-    return name;
+    return unique_dos_name(wanted, taken_);
 }
 
 std::string TextureWriter::write(const std::string &wanted, const void *data, size_t size, std::string *error)

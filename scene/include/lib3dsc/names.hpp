@@ -62,6 +62,10 @@ std::string color_material_name(const Rgb &color);
 
 bool is_dos_file_name(const std::string &file_name);   // already 8.3, no directory
 std::string dos_file_name(const std::string &file_name);
+// dos_file_name made unique among `taken` (upper case 8.3 names, which it
+// joins): "STEM~2.EXT", "STEM~3.EXT", ... with the stem cut to leave room.
+// The importers' texture files (texture.hpp's TextureWriter).
+std::string unique_dos_name(const std::string &file_name, std::set<std::string> &taken);
 
 // Rename the mesh, light or camera named `from` (every one of that name) to
 // `to`, and relink what names it: the keyframer nodes whose NODE_HDR name is

@@ -61,8 +61,8 @@ private:
 
 // An importer's texture files: each image written into one folder (beside
 // the output .3ds) under a unique 8.3 name, which is what the map names then
-// hold (3D Studio opens 8.3 names only).  The name is dos_file_name (names.hpp)
-// of the wanted one, made unique among this writer's names ignoring case:
+// hold (3D Studio opens 8.3 names only).  The name is unique_dos_name
+// (names.hpp) of the wanted one among this writer's names:
 // "STEM~2.EXT", "STEM~3.EXT", ... (the stem cut to leave room).  A file of
 // that name already in the folder is replaced.  Not safe to share between
 // threads.
