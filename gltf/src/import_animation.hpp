@@ -28,12 +28,18 @@ struct ImportedNode {
     // object and dummy nodes: the keyframer node's parent is the glTF parent's
     // node, and its tracks are the glTF node's local TRS; a root's (z_up) are
     // first turned from glTF's Y up to 3DS's Z up (x, y, z) -> (x, -z, y).
+    // The children of our own exporter's root ("3DS Z up to glTF Y up", not
+    // made a node) have no parent and z_up false: that root's turn and ours
+    // cancel, so their TRS is taken as it is.
     // camera, light and their targets: no parent; the tracks are world
     // positions (and a camera's roll, a spot's target) from the glTF node's
     // world transform.
     bool z_up = false;
     double target_distance = 1;  // camera_target and light_target: along the node's -Z
-    int visibility_node = -1;  // a glTF node whose scale 0 / 1 channel is this node's hide track
+    // object nodes made from our own exporter's "name (visibility)" node
+    // (gltf/README.md): that glTF node's index, whose scale (0 hidden, 1
+    // shown) becomes the node's hide track; -1 for none.
+    int visibility_node = -1;
     // camera and light roles (import_views): index into Scene::cameras or
     // Scene::lights, whose stored position, target and roll the animation
     // sets to its segment start; -1 for none.

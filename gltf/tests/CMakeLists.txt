@@ -44,6 +44,40 @@ else()
   lib3dsc_python_tests(gltf:export)
 endif()
 
+# The import (gltf:import:*): 3ds -> glb -> 3ds over the data files, hand-made
+# glTF edge cases (read back by lib3ds and assimp where they are), smoothing groups.
+add_executable(test_gltf_import test_gltf_import.cpp)
+target_link_libraries(test_gltf_import PRIVATE lib3dsc::gltf lib3dsc_test_support)
+target_compile_options(test_gltf_import PRIVATE ${LIB3DSC_CXX_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-pedantic>)
+add_test(NAME gltf:import:roundtrip COMMAND test_gltf_import roundtrip ${PROJECT_SOURCE_DIR}/data
+         ${CMAKE_CURRENT_BINARY_DIR}/import-roundtrip)
+set_tests_properties(gltf:import:roundtrip PROPERTIES LABELS adapter)
+add_test(NAME gltf:import:smoothing COMMAND test_gltf_import smoothing ${CMAKE_CURRENT_BINARY_DIR}/import-smoothing)
+set_tests_properties(gltf:import:smoothing PROPERTIES LABELS adapter)
+# The edge cases' written files are also read by lib3ds 1.3 and assimp (test-only peers).
+if(LIB3DSC_HAVE_PEERS)
+  add_test(NAME gltf:import:edge COMMAND test_gltf_import edge ${CMAKE_CURRENT_BINARY_DIR}/import-edge
+           $<TARGET_FILE:3dsc-gltf> $<TARGET_FILE:probe_lib3ds> $<TARGET_FILE:probe_assimp>)
+else()
+  add_test(NAME gltf:import:edge COMMAND test_gltf_import edge ${CMAKE_CURRENT_BINARY_DIR}/import-edge
+           $<TARGET_FILE:3dsc-gltf>)
+  lib3dsc_peer_missing(gltf:import:peers "${LIB3DSC_PEERS_WHAT}")
+endif()
+set_tests_properties(gltf:import:edge PROPERTIES LABELS adapter)
+# A glTF file from an independent writer: Blender's own exporter, on a scene its
+# script builds; Blender's world-space triangles are the oracle.  Not labelled
+# adapter (no valgrind over Blender).
+find_program(LIB3DSC_BLENDER blender)
+if(LIB3DSC_BLENDER)
+  add_test(NAME gltf:import:blender COMMAND test_gltf_import blender ${LIB3DSC_BLENDER}
+           ${CMAKE_CURRENT_SOURCE_DIR}/blender_scene.py ${CMAKE_CURRENT_BINARY_DIR}/import-blender
+           $<$<BOOL:${LIB3DSC_HAVE_PEERS}>:$<TARGET_FILE:probe_lib3ds>>
+           $<$<BOOL:${LIB3DSC_HAVE_PEERS}>:$<TARGET_FILE:probe_assimp>>)
+  set_tests_properties(gltf:import:blender PROPERTIES LABELS peer)
+else()
+  lib3dsc_test_skipped(gltf:import:blender "Blender not found (scripts/deps.sh blender)")
+endif()
+
 # The glTF import's independent inputs and oracles (README.md here): glTF files
 # Blender wrote (data/gltf) with Blender's evaluation, checked against three.js's
 # (gltf:oracles); three.js's TDSLoader against `3dsc info` (gltf:tds_probe); the

@@ -3,10 +3,14 @@
 #include "lib3dsc/texture.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 #include <utility>
 
+#include "lib3dsc/names.hpp"
 #include "lib3dsc/text.hpp"
 
 namespace lib3dsc {
@@ -105,6 +109,30 @@ std::string TextureFinder::find(const std::string &stored, std::string *warning)
         *warning = "texture '" + utf8 + "' not found in " + where;
     }
     return "";
+}
+
+std::string TextureWriter::take_name(const std::string &wanted)
+{
+    return unique_dos_name(wanted, taken_);
+}
+
+std::string TextureWriter::write(const std::string &wanted, const void *data, size_t size, std::string *error)
+{
+    const std::string name = take_name(wanted);
+    const std::string path = (std::filesystem::path(dir_.empty() ? "." : dir_) / name).string();
+    std::FILE *f = std::fopen(path.c_str(), "wb");
+    bool ok = f && std::fwrite(data, 1, size, f) == size;
+    int err = errno;
+    if (f && std::fclose(f) != 0 && ok) {
+        ok = false;
+        err = errno;
+    }
+    if (!ok) {
+        if (error)
+            *error = "cannot write '" + path + "': " + std::strerror(err);
+        return "";
+    }
+    return name;
 }
 
 }  // namespace lib3dsc
