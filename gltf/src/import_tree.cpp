@@ -10,6 +10,7 @@
 #include <set>
 
 #include "import_internal.hpp"
+#include "import_views.hpp"
 
 namespace lib3dsc {
 namespace gltf {
@@ -187,10 +188,7 @@ void import_tree(ImportState &st, std::vector<ImportedNode> &made)
     std::set<std::string> view_names = {"$AMBIENT$"};
     for (const tinygltf::Node &g : model.nodes)
         if (g.camera >= 0 || has_light(g)) {
-            std::string v = meant_name(g);
-            for (const char *tail : {" (camera)", " (light)"})   // how the exporter may tell them apart
-                if (ends_with(v, tail))
-                    v.erase(v.size() - std::strlen(tail));
+            std::string v = view_name(g, "");
             view_names.insert(v);
             view_names.insert(v + ".target");
         }

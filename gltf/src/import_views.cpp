@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <set>
 
 #include "import_motion.hpp"
@@ -71,6 +72,18 @@ const tinygltf::Value *member(const tinygltf::Value &v, const char *key)
 
 }  // namespace
 
+std::string view_name(const tinygltf::Node &node, const std::string &own)
+{
+    std::string v = node.name;
+    if (const tinygltf::Value *meant = member(node.extras, "name"))
+        if (meant->IsString())
+            v = meant->Get<std::string>();
+    for (const char *tail : {" (camera)", " (light)"})
+        if (v.size() > std::strlen(tail) && v.compare(v.size() - std::strlen(tail), std::string::npos, tail) == 0)
+            v.erase(v.size() - std::strlen(tail));
+    return v.empty() ? own : v;
+}
+
 void import_views(const tinygltf::Model &model, const ImportOptions &opt, Scene &scene, std::vector<ImportedNode> &nodes,
                   ImportResult &result)
 {
@@ -84,8 +97,8 @@ void import_views(const tinygltf::Model &model, const ImportOptions &opt, Scene 
         names.take(c.name);
     for (const Light &l : scene.lights)
         names.take(l.name);
-    auto name_of = [&](const std::string &own, const std::string &node, const char *fallback) {
-        std::string wanted = !own.empty() ? own : !node.empty() ? node : fallback;
+    auto name_of = [&](const std::string &own, const char *fallback) {
+        std::string wanted = !own.empty() ? own : fallback;
         std::string got = names.take(wanted);
         if (got != wanted)
             result.renames.emplace_back(wanted, got);
@@ -115,7 +128,7 @@ void import_views(const tinygltf::Model &model, const ImportOptions &opt, Scene 
         if (node.camera >= 0 && size_t(node.camera) < model.cameras.size()) {
             const tinygltf::Camera &gc = model.cameras[size_t(node.camera)];
             Camera cam;
-            cam.name = name_of(gc.name, node.name, "Camera");
+            cam.name = name_of(view_name(node, gc.name), "Camera");
             double hfov = orthographic_hfov_deg;
             if (gc.type == "perspective" && gc.perspective.yfov > 0) {
                 double aspect = gc.perspective.aspectRatio > 0 ? gc.perspective.aspectRatio : camera_aspect;
@@ -159,7 +172,7 @@ void import_views(const tinygltf::Model &model, const ImportOptions &opt, Scene 
         }
         const tinygltf::Light &gl = model.lights[size_t(li)];
         Light light;
-        light.name = name_of(gl.name, node.name, "Light");
+        light.name = name_of(view_name(node, gl.name), "Light");
         if (gl.color.size() == 3)
             for (size_t c = 0; c < 3; ++c)
                 light.color[c] = float(std::isfinite(gl.color[c]) ? std::min(1.0, std::max(0.0, gl.color[c])) : 1.0);

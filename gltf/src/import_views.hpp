@@ -10,8 +10,18 @@
 
 #include "import_animation.hpp"
 
+namespace tinygltf {
+class Node;
+}
+
 namespace lib3dsc {
 namespace gltf {
+
+// The name a node's camera or light takes: the node's, as our exporter meant
+// it (extras.name before its " #2" suffixes) without its " (camera)" or
+// " (light)" tail; else the glTF camera's or light's own name.  import_tree
+// passes over the keyframer nodes our exporter wrote for them by this name.
+std::string view_name(const tinygltf::Node &node, const std::string &own);
 
 // Appends to Scene::cameras and Scene::lights one camera or light per glTF
 // node of the default scene holding one (a node holding both gives both), and

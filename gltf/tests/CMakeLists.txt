@@ -82,7 +82,6 @@ endif()
 # Blender wrote (data/gltf) with Blender's evaluation, checked against three.js's
 # (gltf:oracles); three.js's TDSLoader against `3dsc info` (gltf:tds_probe); the
 # inputs re-made by Blender, the big mesh made only then (gltf:blender_inputs).
-# check_import.py, the conversion measured with them, is wired with the importer.
 # numpy: the Python of the Python package's tests (build/venv by default).
 if(DEFINED LIB3DSC_PYTHON)
   set(gltf_numpy_python "${LIB3DSC_PYTHON}")
@@ -108,6 +107,21 @@ else()
                --script ${CMAKE_CURRENT_SOURCE_DIR}/gltf_frames.mjs ${gltf_three})
       set_tests_properties(gltf:blender_inputs PROPERTIES TIMEOUT 120)
       lib3dsc_python_tests(gltf:blender_inputs)
+      # The conversion measured: every Blender-written input through 3dsc-gltf, the
+      # output read by our reader (the Python package), lib3ds, assimp and TDSLoader,
+      # drawn at every frame against three.js's evaluation of the glTF.
+      if(TARGET lib3dsc_python AND LIB3DSC_HAVE_PEERS)
+        add_test(NAME gltf:import COMMAND ${gltf_numpy_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_import.py
+                 --importer $<TARGET_FILE:3dsc-gltf> --data ${PROJECT_SOURCE_DIR}/data/gltf
+                 --input ${CMAKE_CURRENT_BINARY_DIR}/blender_inputs/bigmesh.glb --work ${CMAKE_CURRENT_BINARY_DIR}/import
+                 --frames ${CMAKE_CURRENT_SOURCE_DIR}/gltf_frames.mjs --tds-probe ${CMAKE_CURRENT_SOURCE_DIR}/tds_probe.mjs
+                 --probe-lib3ds $<TARGET_FILE:probe_lib3ds> --probe-assimp $<TARGET_FILE:probe_assimp> ${gltf_three})
+        set_tests_properties(gltf:import PROPERTIES DEPENDS gltf:blender_inputs TIMEOUT 300
+          ENVIRONMENT_MODIFICATION "PYTHONPATH=path_list_append:${CMAKE_BINARY_DIR}/python")
+        lib3dsc_python_tests(gltf:import)
+      else()
+        lib3dsc_test_skipped(gltf:import "needs the Python package (LIB3DSC_BUILD_PYTHON) and the peers")
+      endif()
     else()
       lib3dsc_test_skipped(gltf:blender_inputs "Blender not found (Debian: scripts/deps.sh blender)")
     endif()
