@@ -30,6 +30,7 @@
 #endif
 #endif
 
+#include "base64.hpp"
 #include "lib3dsc/gltf.hpp"
 #include "lib3dsc/gltf_import.hpp"
 #include "lib3dsc/names.hpp"
@@ -355,20 +356,6 @@ int roundtrip(const std::string &data, const std::string &work, const std::strin
 
 // ---- hand-made glTF files ----
 
-std::string b64(const std::vector<uint8_t> &d)
-{
-    static const char t[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string o;
-    for (size_t i = 0; i < d.size(); i += 3) {
-        uint32_t v = uint32_t(d[i]) << 16 | (i + 1 < d.size() ? uint32_t(d[i + 1]) << 8 : 0) | (i + 2 < d.size() ? d[i + 2] : 0);
-        o += t[v >> 18 & 63];
-        o += t[v >> 12 & 63];
-        o += i + 1 < d.size() ? t[v >> 6 & 63] : '=';
-        o += i + 2 < d.size() ? t[v & 63] : '=';
-    }
-    return o;
-}
-
 // Buffer views and accessors over one binary buffer.
 struct Builder {
     std::vector<uint8_t> bin;
@@ -571,7 +558,7 @@ int edge(const std::string &work, const std::string &tool, const std::string &li
                            "{\"name\":\"B\",\"mesh\":0,\"rotation\":[0," + std::to_string(h) + ",0," + std::to_string(h) +
                            "],\"scale\":[2,2,2],\"children\":[2]},{\"name\":\"C\",\"mesh\":0,\"translation\":[0,0,3]}],"
                            "\"scenes\":[{\"nodes\":[0,1]}],\"scene\":0";
-        put_file(work + "/instances.gltf", b.json(body, "data:application/octet-stream;base64," + b64(b.bin)));
+        put_file(work + "/instances.gltf", b.json(body, "data:application/octet-stream;base64," + base64(b.bin)));
         Imported im;
         if (import_case(work + "/instances.gltf", work, im, "instances")) {
             t3::check_eq(im.scene.meshes.size(), size_t(1), "instances: one stored mesh");

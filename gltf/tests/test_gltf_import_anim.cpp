@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "base64.hpp"
 #include "import_animation.hpp"
 #include "import_motion.hpp"
 #include "import_views.hpp"
@@ -38,21 +39,6 @@ namespace {
 constexpr double pi = 3.14159265358979323846;
 
 // ---- a glTF file in JSON, its buffer a data URI ----
-
-std::string base64(const std::vector<uint8_t> &b)
-{
-    static const char *abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string s;
-    for (size_t i = 0; i < b.size(); i += 3) {
-        uint32_t v = uint32_t(b[i]) << 16 | (i + 1 < b.size() ? uint32_t(b[i + 1]) << 8 : 0) |
-                     (i + 2 < b.size() ? b[i + 2] : 0);
-        s += abc[v >> 18 & 63];
-        s += abc[v >> 12 & 63];
-        s += i + 1 < b.size() ? abc[v >> 6 & 63] : '=';
-        s += i + 2 < b.size() ? abc[v & 63] : '=';
-    }
-    return s;
-}
 
 struct Doc {
     std::vector<uint8_t> bin;
