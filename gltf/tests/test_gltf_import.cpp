@@ -259,7 +259,7 @@ int roundtrip(const std::string &data, const std::string &work, const std::strin
             files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());
-    size_t done = 0, corners = 0, within = 0, triangles = 0;
+    size_t done = 0, corners = 0, within = 0, triangles = 0, animated_frames = 0;
     for (const fs::path &src : files) {
         Scene orig;
         if (!read_file(src.string(), orig))
@@ -346,7 +346,38 @@ int roundtrip(const std::string &data, const std::string &work, const std::strin
             }
             t3::check(same, rel + ": the import draws the same at every frame of the segment");
         }
+        // An animated file: the drawing at the integer frames of its segment (every one up to
+        // 61, else 61 spread evenly, its start and end included), the import's frame f - start
+        // being the original's f.  The export draws a morph track's mesh at the frame but does
+        // not animate it (README.md), so a file with one is compared at the start only.
+        if (placer.is_animated() && morphs.empty()) {
+            const double end = placer.frames().end;
+            const size_t all = size_t(end - start) + 1, cap = under_valgrind() ? 5 : 61;
+            size_t bad = 0, tried = 0;
+            for (size_t i = 0; i < std::min(all, cap); ++i) {
+                const double f = all <= cap ? start + double(i) : start + std::round(double(i) * (end - start) / double(cap - 1));
+                std::vector<Tri> w = drawn_triangles(orig, f, false), g = drawn_triangles(back, f - start, false);
+                ++tried;
+                // 1e-5 of the diagonal, or two float32 steps of the largest coordinate where the
+                // scene has moved that far from the origin (both files store float32: ship.3ds
+                // flies 18,000 units, 300 diagonals, where a step is 0.002)
+                double far = 0;
+                for (const Tri &t : w)
+                    for (const auto &p : t.p)
+                        for (double x : p)
+                            far = std::max(far, std::fabs(x));
+                const double tol_f = std::max(tol, far * std::ldexp(1.0, -22));
+                const size_t unmatched = w.size() == g.size() ? match_triangles(w, g, tol_f).unmatched : w.size();
+                if (unmatched != 0 && bad++ == 0)
+                    std::fprintf(stderr, "%s: frame %g: %zu of %zu triangles drawn elsewhere (%zu drawn)\n", rel.c_str(), f,
+                                 unmatched, w.size(), g.size());
+            }
+            animated_frames += tried;
+            t3::check(bad == 0, rel + ": drawn as the original at each of " + std::to_string(tried) + " frames (" +
+                                    std::to_string(bad) + " differ)");
+        }
     }
+    std::printf("round trip: %zu animated frames compared\n", animated_frames);
     std::printf("round trip: %zu files, %zu triangles; smoothing: %zu of %zu corners (%.3f%%) within 1 degree of the glTF's normals\n",
                 done, triangles, within, corners, corners ? 100.0 * double(within) / double(corners) : 0.0);
     t3::check(done >= (under_valgrind() ? 5u : 30u), "round trip covers the data files (" + std::to_string(done) + ")");
