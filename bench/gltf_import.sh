@@ -9,16 +9,16 @@
 #
 # Usage: bench/gltf_import.sh BUILD SIZE_MB OUT.md [ROUNDS] [GEN3DS-ARGS...]
 #   BUILD: the build directory (bin/3dsc-gltf, bench/gen3ds, bench/bench_assimp_export)
-#   SIZE_MB: about this many MB (10^6 bytes) of .glb; ROUNDS default 3.
+#   SIZE_MB: gen3ds's .3ds of about this many MB (10^6 bytes), before its export as .glb (its
+#   size is reported: about 1.1x for tiles, 1.5x for --profile real); ROUNDS default 3.
 set -euo pipefail
-[ $# -ge 3 ] || { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+[ $# -ge 3 ] || { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 build=$1 size=$2 md=$3 rounds=${4:-3}
 shift $(( $# >= 4 ? 4 : 3 ))
 work=$(mktemp -d "$(dirname "$md")/gltf_import.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 
-# gen3ds's files grow by about 1.12x as glTF (normals added, 16-bit indices kept)
-"$build/bench/gen3ds" --size-mb "$(( size * 100 / 112 ))" "$@" "$work/scene.3ds" >/dev/null
+"$build/bench/gen3ds" --size-mb "$size" "$@" "$work/scene.3ds" >/dev/null
 "$build/bin/3dsc-gltf" "$work/scene.3ds" "$work/scene.glb" 2>/dev/null
 rm "$work/scene.3ds"
 

@@ -218,6 +218,12 @@ bench/paraview.sh "$build" "$out/bench-${largest}mb.3ds" "$out/paraview.md"
 echo "==== ParaView on 1 and 2 ranks, and client/server (bench/paraview_mpi.sh, on the largest file)"
 bench/paraview_mpi.sh "$build" "$out/bench-${largest}mb.3ds" "$out/paraview_mpi.md"
 
+echo "==== glTF into .3ds against assimp's 3DS exporter (bench/gltf_import.sh, --profile real, a glTF of about 1 GB)"
+# 650 MB of --profile real is a .glb of about 1.16 GB (--quick: a tenth)
+gltf_mb=650
+[ "$output" = bench/out/RESULTS-quick.md ] && gltf_mb=65
+bench/gltf_import.sh "$build" "$gltf_mb" "$out/gltf_import.md" 3 --profile real
+
 echo "==== Python lib3dsc.read against the C++ scene layer (bench/bench_python.py)"
 build/venv/bin/python bench/bench_python.py --build "$build" --json "$out/python.json"
 
@@ -233,7 +239,7 @@ echo "==== results ($output)"
 python3 bench/report.py --env "$out/env.json" --out "$output" --python "$out/python.json" \
   --normals "$out/normals.jsonl" "${run_files[@]}"
 { echo; cat "$out/placement.md"; echo; cat "$out/write_scene.md"; echo; cat "$out/paraview.md"; echo
-  cat "$out/paraview_mpi.md"; } >> "$output"
+  cat "$out/paraview_mpi.md"; echo; cat "$out/gltf_import.md"; } >> "$output"
 # The READMEs quote the committed results: their figure blocks follow only bench/RESULTS.md.
 if [ "$output" = bench/RESULTS.md ]; then
   python3 bench/report.py --readmes
