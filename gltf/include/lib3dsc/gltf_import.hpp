@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "lib3dsc/gltf.hpp"
+#include "lib3dsc/import.hpp"
 #include "lib3dsc/scene.hpp"
 
 namespace lib3dsc {
@@ -35,13 +36,7 @@ struct ImportOptions {
     std::string texture_dir;         // where images are written ("" : none written)
 };
 
-struct ImportResult {
-    bool ok = false;
-    std::string message;                                   // why not ok
-    std::vector<std::string> warnings;                     // what was changed or left out
-    std::vector<std::pair<std::string, std::string>> renames;  // glTF name -> 3DS name
-    explicit operator bool() const { return ok; }
-};
+using ImportResult = lib3dsc::ImportResult;   // import.hpp; renames: glTF name -> 3DS name
 
 // Read path into scene (which should be empty).  An input this importer
 // cannot take (not glTF 2.0, a required extension it lacks, Draco or meshopt

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "lib3dsc/import.hpp"
 #include "lib3dsc/scene.hpp"
 
 namespace lib3dsc {
@@ -37,13 +38,7 @@ struct ImportOptions {
     std::string texture_dir;
 };
 
-struct ImportResult {
-    bool ok = false;
-    std::string message;                                   // why not ok
-    std::vector<std::string> warnings;                     // what was changed or left out
-    std::vector<std::pair<std::string, std::string>> renames;  // OBJ name -> 3DS name
-    explicit operator bool() const { return ok; }
-};
+using ImportResult = lib3dsc::ImportResult;   // import.hpp; renames: OBJ name -> 3DS name
 
 // Read path (and the .mtl files it names) into scene, which is reset first.
 // An OBJ that cannot be read is an error with tinyobjloader's message and
