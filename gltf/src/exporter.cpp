@@ -13,6 +13,7 @@
 #include "materials.hpp"
 #include "pose.hpp"
 #include "views.hpp"
+#include "node_names.hpp"
 
 namespace lib3dsc {
 namespace gltf {
@@ -109,7 +110,7 @@ Export export_scene(const Scene &scene, const std::string &model_path, const std
     };
     NodeNames names;
     json::Value root = json::Value::object();
-    names.name(root, "3DS Z up to glTF Y up");
+    names.name(root, root_node_name);
     root["rotation"] = json::Value::numbers({yup_rotation[0], yup_rotation[1], yup_rotation[2], yup_rotation[3]});
     add_node(std::move(root), 0);
 
@@ -149,14 +150,14 @@ Export export_scene(const Scene &scene, const std::string &model_path, const std
             continue;
         }
         size_t n = size_t(d.node), parent = gltf_of[n];
-        names.name(node, name_of[n] + " (mesh)");
+        names.name(node, name_of[n] + mesh_node_suffix);
         node["mesh"] = gl_mesh;
         if (tree.curve(n, LIB3DSC_CHUNK_MORPH_TRACK_TAG))
             doc.warn("node '" + name_of[n] + "': its morph track is not animated (the mesh it names at frame " +
                      std::to_string(placed.frame) + " is drawn throughout)");
         if (tree.curve(n, LIB3DSC_CHUNK_HIDE_TRACK_TAG)) {
             json::Value vis = json::Value::object();
-            names.name(vis, name_of[n] + " (visibility)");
+            names.name(vis, name_of[n] + visibility_node_suffix);
             parent = add_node(std::move(vis), parent);
             driven.push_back({Driven::Kind::visibility, n, parent});
         }

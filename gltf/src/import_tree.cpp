@@ -11,6 +11,7 @@
 
 #include "import_internal.hpp"
 #include "import_views.hpp"
+#include "node_names.hpp"
 
 namespace lib3dsc {
 namespace gltf {
@@ -18,9 +19,6 @@ namespace gltf {
 namespace {
 
 using V3 = std::array<double, 3>;
-
-const char exporter_root_name[] = "3DS Z up to glTF Y up";
-const char visibility_suffix[] = " (visibility)";
 
 Quat quat_of(const double xyzw[4]) { return Quat{xyzw[3], xyzw[0], xyzw[1], xyzw[2]}; }
 
@@ -115,7 +113,7 @@ bool is_identity_node(const tinygltf::Node &n)
 // Our exporter's root: its name and the -90 degree turn about X, nothing else.
 bool is_exporter_root(const tinygltf::Node &n)
 {
-    if (n.name != exporter_root_name || n.mesh >= 0 || n.camera >= 0 || !n.matrix.empty())
+    if (n.name != root_node_name || n.mesh >= 0 || n.camera >= 0 || !n.matrix.empty())
         return false;
     if (n.translation.size() == 3 && (n.translation[0] != 0 || n.translation[1] != 0 || n.translation[2] != 0))
         return false;
@@ -224,7 +222,7 @@ void import_tree(ImportState &st, std::vector<ImportedNode> &made)
                 kind[i] = is_identity_node(g) ? Kind::unnoded : Kind::node;
             else if (pk == Kind::visibility || (pk == Kind::node && pg.mesh < 0))
                 kind[i] = Kind::mesh_child;
-        } else if (folded && g.mesh < 0 && g.camera < 0 && ends_with(name[i], visibility_suffix) &&
+        } else if (folded && g.mesh < 0 && g.camera < 0 && ends_with(name[i], visibility_node_suffix) &&
                    g.children.size() == 1 && g.children[0] >= 0 && size_t(g.children[0]) < count &&
                    model.nodes[size_t(g.children[0])].mesh >= 0 && model.nodes[size_t(g.children[0])].children.empty())
             kind[i] = Kind::visibility;

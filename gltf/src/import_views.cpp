@@ -11,6 +11,7 @@
 #include "import_motion.hpp"
 #include "lib3dsc/gltf.hpp"
 #include "lib3dsc/names.hpp"
+#include "node_names.hpp"
 
 namespace lib3dsc {
 namespace gltf {
@@ -78,7 +79,7 @@ std::string view_name(const tinygltf::Node &node, const std::string &own)
     if (const tinygltf::Value *meant = member(node.extras, "name"))
         if (meant->IsString())
             v = meant->Get<std::string>();
-    for (const char *tail : {" (camera)", " (light)"})
+    for (const char *tail : {camera_node_suffix, light_node_suffix})
         if (v.size() > std::strlen(tail) && v.compare(v.size() - std::strlen(tail), std::string::npos, tail) == 0)
             v.erase(v.size() - std::strlen(tail));
     return v.empty() ? own : v;

@@ -7,6 +7,7 @@
 
 #include "lib3dsc/gltf.hpp"
 #include "lib3dsc/text.hpp"
+#include "node_names.hpp"
 
 namespace lib3dsc {
 namespace gltf {
@@ -59,7 +60,7 @@ void add_cameras(Document &doc, const Scene &scene, const Poser &poser, double f
         node["camera"] = c;
         const PosedCamera posed = pose_camera(scene, poser.links(), poses, c);
         node["extras"]["target_distance"] = distance(posed.position, posed.target);
-        size_t at = add_root_child(std::move(node), to_utf8(scene.cameras[c].name) + " (camera)");
+        size_t at = add_root_child(std::move(node), to_utf8(scene.cameras[c].name) + camera_node_suffix);
         driven.push_back({Driven::Kind::camera, c, at});
     }
 }
@@ -105,7 +106,7 @@ void add_lights(Document &doc, const Scene &scene, const Poser &poser, double fr
             const PosedLight posed = pose_light(scene, poser.links(), poses, l);
             node["extras"]["target_distance"] = distance(posed.position, posed.target);
         }
-        driven.push_back({Driven::Kind::light, l, add_root_child(std::move(node), to_utf8(li.name) + " (light)")});
+        driven.push_back({Driven::Kind::light, l, add_root_child(std::move(node), to_utf8(li.name) + light_node_suffix)});
     }
 }
 
