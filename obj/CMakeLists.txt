@@ -9,7 +9,7 @@ if(NOT tinyobjloader_FOUND)
 endif()
 
 # By job: the OBJ/MTL mapping into the scene, the texture files' copies.
-add_library(lib3dsc_obj STATIC src/obj_import.cpp src/texture_copy.cpp)
+add_library(lib3dsc_obj STATIC src/obj_import.cpp)
 add_library(lib3dsc::obj ALIAS lib3dsc_obj)
 target_include_directories(lib3dsc_obj PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(lib3dsc_obj PUBLIC lib3dsc::cxx PRIVATE tinyobjloader::tinyobjloader)

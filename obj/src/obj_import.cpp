@@ -18,7 +18,6 @@
 
 #include "lib3dsc/names.hpp"
 #include "lib3dsc/texture.hpp"
-#include "texture_copy.hpp"
 
 namespace fs = std::filesystem;
 
@@ -63,7 +62,7 @@ struct MapSource {
 };
 
 Material make_material(const tinyobj::material_t &m, ObjectNames &names, const fs::path &obj_dir,
-                       TextureFinder &finder, TextureCopies &copies, ImportResult &result)
+                       TextureFinder &finder, TextureWriter &copies, ImportResult &result)
 {
     Material out;
     out.name = names.take(m.name, material_name_max);
@@ -88,7 +87,7 @@ Material make_material(const tinyobj::material_t &m, ObjectNames &names, const f
             continue;
         std::string warning;
         const std::string source = find_texture(*s.name, obj_dir, finder, &warning);
-        const std::string file = source.empty() ? std::string() : copies.place(source, &warning);
+        const std::string file = source.empty() ? std::string() : copies.copy(source, &warning);
         if (file.empty()) {
             result.warnings.push_back("material '" + m.name + "': " + warning + "; the map is left out");
             continue;
@@ -276,7 +275,7 @@ ImportResult import_obj(const std::string &path, Scene &scene, const ImportOptio
     }
     const fs::path obj_dir = fs::path(path).parent_path();
     TextureFinder finder(obj_dir.string());
-    TextureCopies copies(opt.texture_dir);
+    TextureWriter copies(opt.texture_dir);
     ObjectNames material_names, object_names;
     Scene built;
     built.root = RootKind::model;

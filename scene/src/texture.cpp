@@ -135,4 +135,29 @@ std::string TextureWriter::write(const std::string &wanted, const void *data, si
     return name;
 }
 
+std::string TextureWriter::copy(const std::string &source, std::string *error)
+{
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::path from = fs::weakly_canonical(fs::path(source), ec);
+    if (ec)
+        from = fs::path(source);
+    const auto known = copied_.find(from.string());
+    if (known != copied_.end())
+        return known->second;
+    const std::string name = take_name(from.filename().string());
+    if (!dir_.empty()) {
+        const fs::path to = fs::path(dir_) / name;
+        // the folder may be the source's own, the file already there under that name
+        if (!fs::equivalent(from, to, ec) && !fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec)) {
+            if (error)
+                *error = "texture '" + source + "' not copied to '" + to.string() + "': " + ec.message();
+            taken_.erase(name);
+            return std::string();
+        }
+    }
+    copied_[from.string()] = name;
+    return name;
+}
+
 }  // namespace lib3dsc

@@ -74,10 +74,16 @@ public:
     // Writes size bytes as dir/NAME; returns NAME, or "" with *error (when
     // given) set to one line ("cannot write 'dir/NAME': reason").
     std::string write(const std::string &wanted, const void *data, size_t size, std::string *error = nullptr);
+    // Copies the file at source into the folder under the name its file name
+    // takes; the same file again gives its name again, copied once.  A folder
+    // of "" copies nothing (the names are still handed out); the copy
+    // replaces a file of that name unless it is the source itself.  Returns the name, or "" with *error set.
+    std::string copy(const std::string &source, std::string *error = nullptr);
 
 private:
     std::string dir_;
     std::set<std::string> taken_;   // upper case
+    std::map<std::string, std::string> copied_;   // source file -> its name
 };
 
 }  // namespace lib3dsc
