@@ -3,9 +3,14 @@
 // refuses, then materials, the node tree with its meshes, views and animation.
 
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <tiny_gltf.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <set>
 
@@ -54,6 +59,78 @@ bool is_glb(const std::string &path)
     return got == 4 && magic[0] == 'g' && magic[1] == 'l' && magic[2] == 'T' && magic[3] == 'F';
 }
 
+uint32_t le32(const unsigned char *p)
+{
+    return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+}
+
+bool read_at(int fd, unsigned char *to, size_t n, off_t at)
+{
+    while (n > 0) {
+        ssize_t got = ::pread(fd, to, n, at);
+        if (got <= 0)
+            return false;
+        to += got;
+        n -= size_t(got);
+        at += got;
+    }
+    return true;
+}
+
+// A .glb with one copy of its BIN chunk in memory, not two.  tinygltf's own
+// file loader keeps the whole file while it copies the BIN chunk into
+// Buffer::data.  Here it gets the file's header and JSON chunk followed by
+// untouched anonymous pages (which read as zeros and take no memory), checks
+// and parses it all as usual, and Buffer::data is then filled from the file;
+// images kept from the BIN chunk are taken again from the real bytes.
+bool load_glb(tinygltf::TinyGLTF &loader, tinygltf::Model &model, std::string &err, std::string &warn,
+              const std::string &path)
+{
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    struct stat info;
+    unsigned char head[28];
+    if (fd < 0 || ::fstat(fd, &info) != 0 || info.st_size < 28 || uint64_t(info.st_size) > 0xffffffffu ||
+        !read_at(fd, head, sizeof head, 0)) {
+        if (fd >= 0)
+            ::close(fd);
+        return loader.LoadBinaryFromFile(&model, &err, &warn, path);   // its own message for these
+    }
+    const size_t size = size_t(info.st_size);
+    const uint64_t json_end = 20ull + le32(head + 12);
+    // The header, the JSON chunk and the BIN chunk's header, when there is one.
+    const size_t prefix = size_t(std::min<uint64_t>(json_end + 8 <= size ? json_end + 8 : json_end, size));
+    void *pages = ::mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (pages == MAP_FAILED) {
+        ::close(fd);
+        return loader.LoadBinaryFromFile(&model, &err, &warn, path);
+    }
+    auto *bytes = static_cast<unsigned char *>(pages);
+    bool ok = read_at(fd, bytes, prefix, 0);
+    if (!ok)
+        err = "cannot read '" + path + "'";
+    const size_t slash = path.find_last_of('/');
+    const std::string base_dir = slash == std::string::npos ? std::string() : path.substr(0, slash);
+    ok = ok && loader.LoadBinaryFromMemory(&model, &err, &warn, bytes, unsigned(size), base_dir);
+    ::munmap(pages, size);
+    for (tinygltf::Buffer &b : model.buffers)
+        if (ok && b.uri.empty() && !b.data.empty() && !read_at(fd, b.data.data(), b.data.size(), off_t(json_end + 8))) {
+            err = "cannot read the BIN chunk of '" + path + "'";
+            ok = false;
+        }
+    ::close(fd);
+    for (tinygltf::Image &im : model.images) {
+        if (!ok || im.bufferView < 0 || size_t(im.bufferView) >= model.bufferViews.size())
+            continue;
+        const tinygltf::BufferView &v = model.bufferViews[size_t(im.bufferView)];
+        if (v.buffer < 0 || size_t(v.buffer) >= model.buffers.size() || !model.buffers[size_t(v.buffer)].uri.empty())
+            continue;
+        const std::vector<unsigned char> &d = model.buffers[size_t(v.buffer)].data;
+        if (v.byteOffset <= d.size() && v.byteLength <= d.size() - v.byteOffset)
+            im.image.assign(d.begin() + std::ptrdiff_t(v.byteOffset), d.begin() + std::ptrdiff_t(v.byteOffset + v.byteLength));
+    }
+    return ok;
+}
+
 // The extensions this importer reads (or may ignore without changing the drawing).
 const std::set<std::string> supported = {"KHR_texture_transform", "KHR_lights_punctual", "KHR_mesh_quantization",
                                          "KHR_materials_emissive_strength"};
@@ -76,7 +153,7 @@ ImportResult import_gltf(const std::string &path, Scene &scene, const ImportOpti
         return result;
     }
     std::fclose(probe);
-    bool ok = is_glb(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+    bool ok = is_glb(path) ? load_glb(loader, model, err, warn, path)
                            : loader.LoadASCIIFromFile(&model, &err, &warn, path);
     if (!ok) {
         while (!err.empty() && (err.back() == '\n' || err.back() == '\r'))

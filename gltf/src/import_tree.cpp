@@ -311,11 +311,22 @@ void import_tree(ImportState &st, std::vector<ImportedNode> &made)
     for (size_t m = 0; m < made.size(); ++m)
         if (holder[size_t(made[m].gltf_node)] >= 0)
             ++users_of_mesh[model.nodes[size_t(holder[size_t(made[m].gltf_node)])].mesh];
+    // Each mesh's geometry is kept until its last user is done with it:
+    // held for all meshes at once it would outweigh the file.
+    std::map<int, size_t> pending = users_of_mesh;
+    for (int n : order)
+        if (kind[size_t(n)] == Kind::unnoded)
+            ++pending[model.nodes[size_t(n)].mesh];
     auto geometry_of = [&](int mesh) -> const MeshGeometry & {
         auto it = geometry.find(mesh);
         if (it == geometry.end())
             it = geometry.emplace(mesh, mesh_geometry(st, mesh)).first;
         return it->second;
+    };
+    auto done_with = [&](int mesh) {
+        auto it = pending.find(mesh);
+        if (it != pending.end() && --it->second == 0)
+            geometry.erase(mesh);
     };
     for (size_t m = 0; m < made.size(); ++m) {
         const int n = made[m].gltf_node, h = holder[size_t(n)];
@@ -369,6 +380,7 @@ void import_tree(ImportState &st, std::vector<ImportedNode> &made)
         use->users.push_back(m);
         k.name = st.scene.meshes[use->mesh].name;
         made[m].role = ImportedNode::Role::object;
+        done_with(mesh);
     }
     // Instance names: our exporter's "mesh.instance", else the node's own name
     // where several nodes draw one mesh.
@@ -415,6 +427,7 @@ void import_tree(ImportState &st, std::vector<ImportedNode> &made)
                                              world[size_t(n)], mesh_matrix_of(mat4_identity()), false));
         st.scene.meshes.back().has_matrix = true;
         st.scene.meshes.back().index = uint32_t(st.scene.meshes.size() - 1);
+        done_with(mesh);
     }
 }
 

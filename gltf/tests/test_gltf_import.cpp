@@ -844,6 +844,65 @@ int edge(const std::string &work, const std::string &tool, const std::string &li
         t3::check(fs::is_regular_file(work + "/WOOD_GRA.PNG"), "3dsc-gltf: the texture written beside OUT by default");
         peers(work + "/cli.3ds", 2, lib3ds, assimp, "primitives");
     }
+    {   // (6) a .glb with its image in the BIN chunk: the texture beside OUT is the image's
+        //     bytes (the loader fills the buffer from the file itself); then the file cut
+        //     short at 40 places and its length fields damaged, each refused with a message
+        Builder b;
+        std::vector<float> p4 = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, uv = {0, 0, 1, 0, 1, 1, 0, 1};
+        int p = b.floats(p4, 3), t = b.floats(uv, 2), i = b.indices({0, 1, 2, 0, 2, 3}, false);
+        std::string png = std::string("\x89PNG\r\n\x1a\n", 8);
+        for (int k = 0; k < 300; ++k)
+            png += char(k * 7 + 3);
+        int iv = b.view(png.data(), png.size());
+        std::string body = "\"images\":[{\"name\":\"inside\",\"bufferView\":" + std::to_string(iv) +
+                           ",\"mimeType\":\"image/png\"}],\"textures\":[{\"source\":0}],"
+                           "\"materials\":[{\"name\":\"M\",\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0}}}],"
+                           "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(p) +
+                           ",\"TEXCOORD_0\":" + std::to_string(t) + "},\"indices\":" + std::to_string(i) +
+                           ",\"material\":0}]}],\"nodes\":[{\"name\":\"Q\",\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]";
+        const std::string bytes = glb(b.json(body, ""), b.bin);
+        fs::create_directories(work + "/embedded");
+        put_file(work + "/embedded/image.glb", bytes);
+        Imported im;
+        if (import_case(work + "/embedded/image.glb", work + "/embedded", im, "embedded image")) {
+            std::vector<Tri> want;
+            expect_triangles(want, p4, {0, 1, 2, 0, 2, 3}, trs({{0, 0, 0}}, {}, {{1, 1, 1}}));
+            check_drawn(im.back, want, "embedded image");
+            const lib3dsc::MapInfo *map = im.back.materials.empty() ? nullptr
+                                                                    : im.back.materials[0].find_map(LIB3DSC_CHUNK_MAT_TEXMAP);
+            if (t3::check(map != nullptr, "embedded image: a texture map")) {
+                std::ifstream f(work + "/embedded/" + map->file_name, std::ios::binary);
+                std::stringstream got;
+                got << f.rdbuf();
+                t3::check(got.str() == png, "embedded image: " + map->file_name + " holds the image's bytes");
+            }
+        }
+        const size_t json_end = 20 + (size_t(uint8_t(bytes[12])) | size_t(uint8_t(bytes[13])) << 8);
+        std::vector<std::pair<std::string, std::string>> damaged;
+        for (size_t k = 0; k < 40; ++k) {
+            size_t cut = k < 8 ? k * 4 : bytes.size() * k / 40;
+            damaged.push_back({"cut at " + std::to_string(cut), bytes.substr(0, cut)});
+        }
+        auto with_u32 = [&](size_t at, uint32_t v) {
+            std::string d = bytes;
+            for (int k = 0; k < 4; ++k)
+                d[at + size_t(k)] = char(v >> (8 * k));
+            return d;
+        };
+        const uint32_t size = uint32_t(bytes.size()), bin = uint32_t(bytes.size() - json_end - 8);
+        damaged.push_back({"length past the file", with_u32(8, size + 4)});
+        damaged.push_back({"JSON length 4 GB", with_u32(12, 0xfffffff0u)});
+        damaged.push_back({"JSON length past the file", with_u32(12, size)});
+        damaged.push_back({"BIN length past the file", with_u32(json_end, bin + 12)});
+        damaged.push_back({"BIN shorter than its buffer", with_u32(json_end, 4)});
+        damaged.push_back({"BIN chunk of another type", with_u32(json_end + 4, 0x4e4f534a)});
+        for (const auto &d : damaged) {
+            put_file(work + "/embedded/damaged.glb", d.second);
+            Scene s;
+            lib3dsc::gltf::ImportResult r = lib3dsc::gltf::import_gltf(work + "/embedded/damaged.glb", s);
+            t3::check(!r && !r.message.empty(), "damaged .glb, " + d.first + ": refused (" + r.message + ")");
+        }
+    }
     return tk_failures ? 1 : 0;
 }
 
