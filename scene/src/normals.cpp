@@ -43,7 +43,7 @@ uint32_t face_mask(const Mesh &m, size_t face)
 }
 
 // dst = s / |s|, or left 0 for a degenerate sum.
-void set_unit(float *dst, const float *s)
+inline void set_unit(float *dst, const float *s)
 {
     float len = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
     if (len > 0.0f) {
@@ -54,7 +54,7 @@ void set_unit(float *dst, const float *s)
 }
 
 // Twice the area of face fc, as a vector: unnormalised, so larger faces weigh more.
-void face_normal(const float *p, const Face &fc, float *n)
+inline void face_normal(const float *p, const Face &fc, float *n)
 {
     const float *a = p + 3 * fc.a, *b = p + 3 * fc.b, *c = p + 3 * fc.c;
     const float e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
@@ -67,11 +67,11 @@ void face_normal(const float *p, const Face &fc, float *n)
 // Every face with mask 0: each corner is a group of its own with its face's
 // normal, so the points follow from the corner counts alone, in the order the
 // grouping in smooth_normals gives them (vertex by vertex, a vertex's corners
-// in face order, the first keeping the vertex's index).  out.point_source,
-// normals (zeros) and corners are sized for the mesh's vertices and faces.
+// in face order, the first keeping the vertex's index).  Sizes out itself and
+// writes every element once: no zero fill first (a fifth of its time).
 void faceted_normals(const Mesh &mesh, SmoothNormals &out)
 {
-    const size_t nv = mesh.vertex_count();
+    const size_t nv = mesh.vertex_count(), nf = mesh.faces.size();
     std::vector<uint32_t> &next = out.work.fill, &count = out.work.start;
     count.assign(nv, 0);
     for (const Face &fc : mesh.faces) {
@@ -88,9 +88,17 @@ void faceted_normals(const Mesh &mesh, SmoothNormals &out)
         total += count[v] ? count[v] - 1 : 0;
     }
     out.point_source.resize(total);
-    out.normals.resize(3 * total, 0.0f);
+    out.normals.resize(3 * total);
+    out.corners.resize(3 * nf);
+    uint32_t *source = out.point_source.data(), *corners = out.corners.data();
+    float *normals = out.normals.data();
+    for (size_t v = 0; v < nv; ++v) {
+        source[v] = uint32_t(v);
+        if (count[v] == 0)   // unused: no face writes it
+            normals[3 * v] = normals[3 * v + 1] = normals[3 * v + 2] = 0.0f;
+    }
     const float *p = mesh.points.data();
-    for (size_t f = 0; f < mesh.faces.size(); ++f) {
+    for (size_t f = 0; f < nf; ++f) {
         const Face &fc = mesh.faces[f];
         float n[3], unit[3] = {0.0f, 0.0f, 0.0f};
         face_normal(p, fc, n);
@@ -103,13 +111,13 @@ void faceted_normals(const Mesh &mesh, SmoothNormals &out)
                 count[v] = 0;   // the first corner keeps the vertex
             } else {
                 pt = next[v]++;
-                out.point_source[pt] = v;
+                source[pt] = v;
             }
-            float *dst = &out.normals[3 * size_t(pt)];
+            float *dst = normals + 3 * size_t(pt);
             dst[0] = unit[0];
             dst[1] = unit[1];
             dst[2] = unit[2];
-            out.corners[3 * f + i] = pt;
+            corners[3 * f + i] = pt;
         }
     }
 }
@@ -130,11 +138,6 @@ void smooth_normals(const Mesh &mesh, SmoothNormals &out)
     const size_t nv = mesh.vertex_count();
     const size_t nf = mesh.faces.size();
     const float *p = mesh.points.data();
-    out.point_source.resize(nv);
-    for (size_t v = 0; v < nv; ++v)
-        out.point_source[v] = uint32_t(v);
-    out.normals.assign(nv * 3, 0.0f);
-    out.corners.resize(nf * 3);
     bool faceted = nf > 0;
     for (size_t f = 0; f < nf && faceted; ++f)
         faceted = face_mask(mesh, f) == 0;
@@ -142,6 +145,11 @@ void smooth_normals(const Mesh &mesh, SmoothNormals &out)
         faceted_normals(mesh, out);
         return;
     }
+    out.point_source.resize(nv);
+    for (size_t v = 0; v < nv; ++v)
+        out.point_source[v] = uint32_t(v);
+    out.normals.assign(nv * 3, 0.0f);
+    out.corners.resize(nf * 3);
 
     // Unnormalised face normals: twice the area, so larger faces weigh more.
     // A vertex whose faces all have one nonzero mask (most of them) is one
