@@ -62,49 +62,6 @@ def _steps(frames, values):
     return frames, values
 
 
-# ---- rotations: absolute quaternions to 3DS's relative angle-axis keys
-
-def _qmul(a, b):
-    w1, x1, y1, z1 = a
-    w2, x2, y2, z2 = b
-    return np.array((w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2))
-
-
-def _conj(q):
-    return np.array((q[0], -q[1], -q[2], -q[3]))
-
-
-def _angle_axis_quat(angle, axis):
-    """q(axis, -angle): the delta the reader makes of a stored key (keyframer.hpp)."""
-    n = np.linalg.norm(axis)
-    if n == 0 or angle == 0:
-        return np.array((1.0, 0.0, 0.0, 0.0))
-    h = -0.5 * angle
-    return np.concatenate(([math.cos(h)], np.asarray(axis, np.float64) / n * math.sin(h)))
-
-
-def rotation_keys(quats):
-    """(K, 4) absolute w x y z -> (K, 4) float32 keys (angle rad, axis), each the
-    delta from the previous key's rotation as rebuilt from its float32 value, and
-    (K, 4) those rebuilt rotations."""
-    keys = np.zeros((len(quats), 4), np.float32)
-    have, rebuilt = np.array((1.0, 0.0, 0.0, 0.0)), np.empty((len(quats), 4))
-    for k, q in enumerate(quats):
-        d = _qmul(q, _conj(have))
-        if d[0] < 0:
-            d = -d                       # the short way: each key turns by its own angle
-        s = np.linalg.norm(d[1:])
-        if s < 1e-12:
-            keys[k] = (0.0, 0.0, 0.0, 1.0)
-        else:                            # q(axis, -angle) = d: angle 2 atan2(s, w), axis -v / s
-            keys[k] = (2.0 * math.atan2(s, d[0]), *(-d[1:] / s))
-        have = _qmul(_angle_axis_quat(float(keys[k, 0]), keys[k, 1:].astype(np.float64)), have)
-        have /= np.linalg.norm(have)
-        rebuilt[k] = have
-    return keys, rebuilt
-
-
 def _trs(pos, quat, scale):
     w, x, y, z = quat
     r = np.array(((1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)),
@@ -124,7 +81,7 @@ def object_tracks(frames, local):
     fs, vs = _steps(frames, scale)
     qf = quat.astype(np.float32)
     fr = frames[:1] if np.all(qf == qf[0]) else frames
-    vr, rq = rotation_keys(quat[:len(fr)])
+    vr, rq = lib3dsc.rotation_keys(quat[:len(fr)])   # the scene layer's conversion
     tracks = [_track(POS, fp, vp), _track(ROT, fr, vr), _track(SCL, fs, vs)]
     pick = (lambda v: np.broadcast_to(v, (len(frames),) + v.shape[1:]) if len(v) == 1 else v)
     p, r, s = pick(vp.astype(np.float64)), pick(rq), pick(vs.astype(np.float64))

@@ -26,11 +26,11 @@ import numpy as np
 from . import _lib3dsc
 from ._scene import (OBJECT_FLAGS, Camera, Error, Light, Map, Material, Mesh, Node, ParseWarning, Scene, Track,
                      item_dict, node_dict, origin_in, scene_from_dict)
-from .keyframer import Keyframer
+from .keyframer import Keyframer, rotation_keys
 from .shading import smooth_normals, uv_transform
 
 __all__ = ["read", "info", "iter_chunks", "write", "find_texture", "Error", "ParseWarning", "Scene",
-           "Mesh", "Material", "Map", "Light", "Camera", "Node", "Track", "Keyframer", "smooth_normals", "uv_transform"] + sorted(_lib3dsc._CHUNK_IDS) + ["MAP_KINDS", "OBJECT_FLAGS"]
+           "Mesh", "Material", "Map", "Light", "Camera", "Node", "Track", "Keyframer", "rotation_keys", "smooth_normals", "uv_transform"] + sorted(_lib3dsc._CHUNK_IDS) + ["MAP_KINDS", "OBJECT_FLAGS"]
 __version__: str = _lib3dsc.__version__  # lib3dsc.h's LIB3DSC_VERSION_*
 
 # Node kinds and track kinds (chunk ids, from the core's chunks.h): Node.chunk_id, Track.chunk_id.

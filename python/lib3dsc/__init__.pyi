@@ -5,7 +5,7 @@ from typing import Any, BinaryIO, Iterator, Mapping, Optional, Sequence, Union
 
 from ._scene import (Camera as Camera, Error as Error, Light as Light, Map as Map, Material as Material,
                      Mesh as Mesh, Node as Node, ParseWarning as ParseWarning, Scene as Scene, Track as Track)
-from .keyframer import Keyframer as Keyframer
+from .keyframer import Keyframer as Keyframer, rotation_keys as rotation_keys
 from .shading import smooth_normals as smooth_normals, uv_transform as uv_transform
 
 __version__: str

@@ -140,3 +140,13 @@ class Keyframer:
         """The cameras and lights as posed at each of frames."""
         d = self._kf.views(_frames(frames), ease)
         return CameraSamples(**d["cameras"]), LightSamples(**d["lights"])
+
+
+def rotation_keys(rotations) -> Tuple[np.ndarray, np.ndarray]:
+    """Absolute rotations, one per key ((K, 4) w x y z), as ROT_TRACK_TAG key values:
+    (K, 4) float32 (angle in radians, axis x y z), each the short-way turn from the
+    previous key's rotation as a reader rebuilds it from the stored floats, so rounding
+    does not accumulate along the track; and (K, 4) float64, the rotation the stored keys
+    give at each key (w x y z). The scene layer's one conversion (keyframer.hpp)."""
+    q = np.ascontiguousarray(rotations, np.float64).reshape(-1, 4)
+    return _lib3dsc._rotation_keys(q)

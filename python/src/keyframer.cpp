@@ -4,7 +4,8 @@
 // Python samples any frame without reading the file again.  Built from the
 // plain lists python/lib3dsc/keyframer.py makes of a Scene's nodes, tracks,
 // meshes, cameras and lights; every rule stays in the scene layer.  Also
-// _smooth_normals and _map_uv_transform (python/lib3dsc/shading.py).
+// _rotation_keys (python/lib3dsc/keyframer.py), _smooth_normals and
+// _map_uv_transform (python/lib3dsc/shading.py).
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -301,6 +302,29 @@ nb::dict smooth_normals(Points points, Faces faces, Masks smoothing)
     return d;
 }
 
+// Absolute rotations (K, 4: w x y z) as ROT_TRACK_TAG key values (keyframer.hpp
+// rotation_keys): the keys as stored (float32) and the rotation each gives.
+using Rotations = nb::ndarray<const double, nb::shape<-1, 4>, nb::c_contig, nb::device::cpu>;
+
+nb::tuple rotation_keys(Rotations rotations)
+{
+    std::vector<lib3dsc::Quat> q(rotations.shape(0));
+    const double *r = rotations.data();
+    for (size_t k = 0; k < q.size(); ++k)
+        q[k] = {r[4 * k], r[4 * k + 1], r[4 * k + 2], r[4 * k + 3]};
+    std::vector<lib3dsc::Quat> rebuilt;
+    const std::vector<std::array<double, 4>> keys = lib3dsc::rotation_keys(q, rebuilt);
+    std::vector<float> stored(4 * keys.size());
+    std::vector<double> have(4 * keys.size());
+    for (size_t k = 0; k < keys.size(); ++k) {
+        for (size_t c = 0; c < 4; ++c)
+            stored[4 * k + c] = float(keys[k][c]);
+        const lib3dsc::Quat &h = rebuilt[k];
+        have[4 * k] = h.w, have[4 * k + 1] = h.x, have[4 * k + 2] = h.y, have[4 * k + 3] = h.z;
+    }
+    return nb::make_tuple(array_of(std::move(stored), 4), array_of(std::move(have), 4));
+}
+
 }  // namespace
 
 void add_keyframer(nb::module_ &m)
@@ -315,6 +339,7 @@ void add_keyframer(nb::module_ &m)
         .def("drawn", &Keyframer::drawn, nb::arg("frames"), nb::arg("ease"))
         .def("views", &Keyframer::views, nb::arg("frames"), nb::arg("ease"));
     m.def("_smooth_normals", &smooth_normals, nb::arg("points"), nb::arg("faces"), nb::arg("smoothing"));
+    m.def("_rotation_keys", &rotation_keys, nb::arg("rotations"));
     m.def(
         "_map_uv_transform",
         [](float u_scale, float v_scale, float u_offset, float v_offset, float rotation) {

@@ -205,3 +205,34 @@ def test_camera_roll_turns_up_to_the_left():
         assert np.dot(up, -right0) == pytest.approx(np.sin(roll), abs=1e-9)
         rolled += abs(roll) > 1
     assert rolled >= 4
+
+
+def _quat_mul(a, b):
+    w1, x1, y1, z1 = a
+    w2, x2, y2, z2 = b
+    return np.array((w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2))
+
+
+def test_rotation_keys_rebuild_the_rotations():
+    rng = np.random.default_rng(7)
+    q = rng.normal(size=(200, 4))
+    q /= np.linalg.norm(q, axis=1)[:, None]
+    q[50] = q[49]                       # no turn but the float keys' rounding
+    q[80] = -q[79]                      # the same rotation, other sign
+    keys, rebuilt = lib3dsc.rotation_keys(q)
+    assert keys.dtype == np.float32 and keys.shape == (200, 4) and rebuilt.shape == (200, 4)
+    assert np.all((keys[:, 0] >= 0) & (keys[:, 0] <= np.float32(np.pi)))   # the short way
+    assert keys[50, 0] < 1e-6 and keys[80, 0] < 1e-6
+    assert tuple(lib3dsc.rotation_keys([(1.0, 0.0, 0.0, 0.0)])[0][0]) == (0, 0, 0, 1)   # no turn at all
+    # an oracle of its own: each stored key is q(axis, -angle) applied after the previous
+    have = np.array((1.0, 0.0, 0.0, 0.0))
+    for k in range(len(q)):
+        angle, axis = float(keys[k, 0]), keys[k, 1:].astype(np.float64)
+        n = np.linalg.norm(axis)
+        if n > 0 and angle != 0:
+            delta = np.concatenate(([np.cos(-angle / 2)], axis / n * np.sin(-angle / 2)))
+            have = _quat_mul(delta, have)
+            have /= np.linalg.norm(have)
+        assert np.allclose(rebuilt[k], have, atol=1e-12)
+        assert abs(abs(np.dot(have, q[k])) - 1) < 1e-6      # the rotation asked, up to sign

@@ -409,8 +409,16 @@ const std::string &TrackCurve::morph(double t) const
 
 std::vector<std::array<double, 4>> rotation_keys(const std::vector<Quat> &absolute)
 {
+    std::vector<Quat> rebuilt;
+    return rotation_keys(absolute, rebuilt);
+}
+
+std::vector<std::array<double, 4>> rotation_keys(const std::vector<Quat> &absolute, std::vector<Quat> &rebuilt)
+{
     std::vector<std::array<double, 4>> out;
     out.reserve(absolute.size());
+    rebuilt.clear();
+    rebuilt.reserve(absolute.size());
     Quat have;   // what the keys so far give, as stored
     for (const Quat &a : absolute) {
         double n = std::sqrt(a.w * a.w + a.x * a.x + a.y * a.y + a.z * a.z);
@@ -429,6 +437,7 @@ std::vector<std::array<double, 4>> rotation_keys(const std::vector<Quat> &absolu
         have = quat_multiply(key_delta(stored), have);
         double hn = std::sqrt(have.w * have.w + have.x * have.x + have.y * have.y + have.z * have.z);
         have = Quat{have.w / hn, have.x / hn, have.y / hn, have.z / hn};
+        rebuilt.push_back(have);
     }
     return out;
 }

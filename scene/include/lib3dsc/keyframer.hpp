@@ -81,9 +81,12 @@ Mat4 quat_matrix(const Quat &q);
 // and from the previous rotation as rebuilt from the float key values, so
 // float rounding does not accumulate along a track.  A zero delta is
 // (0, 0, 0, 1); a rotation that is not unit is normalised first.  The one
-// conversion for every writer of rotation keys (the
-// glTF import, Blender's export_3ds.rotation_keys does the same in Python).
+// conversion for every writer of rotation keys (the glTF import, Python's
+// lib3dsc.rotation_keys and through it Blender's export).
 std::vector<std::array<double, 4>> rotation_keys(const std::vector<Quat> &rotations);
+// The same, with rebuilt set to the rotation the stored (float) keys give at
+// each key, as the reader evaluates them: what a writer places children by.
+std::vector<std::array<double, 4>> rotation_keys(const std::vector<Quat> &rotations, std::vector<Quat> &rebuilt);
 
 // One track chunk (0xB020 POS_TRACK_TAG .. 0xB029 HIDE_TRACK_TAG).
 struct Track {
