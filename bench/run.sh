@@ -48,7 +48,7 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLIB3DSC_BUILD_BENCH
 # only what is measured: the rest of the tree need not build for a benchmark
 cmake --build "$build" --target 3dsc gen3ds bench_readsum bench_lib3ds bench_assimp bench_openmesh \
   bench_vtk_reader bench_vtk_importer bench_placement bench_write_scene lib3dsc_python lib3dsc \
-  touch_floor bench_normals
+  touch_floor bench_normals 3dsc-gltf bench_assimp_export
 
 tool=$PWD/$build/bin/3dsc
 gen=$PWD/$build/bench/gen3ds
