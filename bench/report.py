@@ -55,6 +55,8 @@ TARGETS_REAL = {
     "vtk_speedup": 8.0,    # at least 8x faster than vtk3DSImporter
     "vtk_rss": 1.1,        # peak RSS at most 1.1x its output
     "normals_ns": 15.0,    # smoothing-group normals, one core, ns per face (smooth and faceted)
+    "openmesh_ply": 0.7,   # OpenMesh read_mesh of the 3DS at most 0.7x the binary PLY's
+    "python": 1.1,         # lib3dsc.read at most 1.1x the C++ scene layer
 }
 
 
@@ -182,8 +184,13 @@ def openmesh_section(run):
             len(t), med[key] / med["omply"], om["rss_kib"][ext] * 1024 / 1e6))
     lines.append("")
     ratio = med["om3ds"] / med["omply"]
-    lines.append("3DS / binary PLY = **%.2f**: target (no slower than binary PLY) %s." % (
-        ratio, "met" if ratio <= 1.0 else "**NOT met**"))
+    if run.get("profile") == "real":
+        want = TARGETS_REAL["openmesh_ply"]
+        lines.append("3DS / binary PLY = **%.2f**: target (at most %.1fx binary PLY) %s." % (
+            ratio, want, "met" if ratio <= want else "**NOT met**"))
+    else:
+        lines.append("3DS / binary PLY = **%.2f**: target (no slower than binary PLY) %s." % (
+            ratio, "met" if ratio <= TARGET_OPENMESH_PLY else "**NOT met**"))
     if not om["same_counts"] or counts["vertices"] != exp["vertices"] or counts["faces"] != exp["faces"]:
         lines.append("")
         lines.append("**Warning:** OpenMesh's counts differ between the formats or from the "
@@ -310,14 +317,19 @@ def targets(run, med, rss, py, normals=None):
     if run.get("openmesh"):
         om = openmesh_medians(run)[1]
         ratio = om["om3ds"] / om["omply"]
-        rows.append("| OpenMesh: 3DS no slower than binary PLY | %.2fx | %s |" % (
-            ratio, verdict(ratio <= TARGET_OPENMESH_PLY)))
+        if real:
+            rows.append("| OpenMesh: 3DS at most %.1fx binary PLY | %.2fx | %s |" % (
+                TARGETS_REAL["openmesh_ply"], ratio, verdict(ratio <= TARGETS_REAL["openmesh_ply"])))
+        else:
+            rows.append("| OpenMesh: 3DS no slower than binary PLY | %.2fx | %s |" % (
+                ratio, verdict(ratio <= TARGET_OPENMESH_PLY)))
     if py:
+        want = TARGETS_REAL["python"] if real else TARGET_PYTHON
         for key in ("keyframer", "as_stored"):
             r = py[key]["ratio"]
             rows.append('| Python `lib3dsc.read(placement="%s")` at most %.1fx the C++ scene layer '
-                        '(%.0f MB file) | %.2fx | %s |' % (key, TARGET_PYTHON, py["bytes"] / 1e6, r,
-                                                          verdict(r <= TARGET_PYTHON)))
+                        '(%.0f MB file, `--profile tiles`) | %.2fx | %s |' % (key, want, py["bytes"] / 1e6, r,
+                                                                             verdict(r <= want)))
     return [
         "Targets%s:" % size_note,
         "",
