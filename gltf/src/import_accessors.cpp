@@ -44,11 +44,11 @@ double decode(const unsigned char *p, int type, bool normalized)
         return normalized ? v / 65535.0 : v;
     }
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-        uint32_t v = uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+        const uint32_t v = le32(p);
         return normalized ? v / 4294967295.0 : double(v);
     }
     default: {   // float, little-endian
-        uint32_t b = uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+        const uint32_t b = le32(p);
         float f;
         std::memcpy(&f, &b, 4);
         return double(f);

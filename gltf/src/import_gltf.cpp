@@ -39,13 +39,30 @@ std::string ImportState::material_name(const std::string &wanted)
 
 namespace {
 
-// Images are kept as their file's bytes (written out as they are), never decoded.
+// Images are kept as their file's bytes (written out as they are), never
+// decoded.  One in a bufferView is taken from its buffer after the load
+// (take_view_images): a .glb's BIN chunk is only filled in then (load_glb).
 bool keep_image_bytes(tinygltf::Image *image, const int, std::string *, std::string *, int, int,
                       const unsigned char *bytes, int size, void *)
 {
-    image->image.assign(bytes, bytes + std::max(0, size));
+    if (image->bufferView < 0)
+        image->image.assign(bytes, bytes + std::max(0, size));
     image->as_is = true;
     return true;
+}
+
+void take_view_images(tinygltf::Model &model)
+{
+    for (tinygltf::Image &im : model.images) {
+        if (im.bufferView < 0 || size_t(im.bufferView) >= model.bufferViews.size())
+            continue;
+        const tinygltf::BufferView &v = model.bufferViews[size_t(im.bufferView)];
+        if (v.buffer < 0 || size_t(v.buffer) >= model.buffers.size())
+            continue;
+        const std::vector<unsigned char> &d = model.buffers[size_t(v.buffer)].data;
+        if (v.byteOffset <= d.size() && v.byteLength <= d.size() - v.byteOffset)
+            im.image.assign(d.begin() + std::ptrdiff_t(v.byteOffset), d.begin() + std::ptrdiff_t(v.byteOffset + v.byteLength));
+    }
 }
 
 bool is_glb(const std::string &path)
@@ -57,11 +74,6 @@ bool is_glb(const std::string &path)
     size_t got = std::fread(magic, 1, 4, f);
     std::fclose(f);
     return got == 4 && magic[0] == 'g' && magic[1] == 'l' && magic[2] == 'T' && magic[3] == 'F';
-}
-
-uint32_t le32(const unsigned char *p)
-{
-    return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
 }
 
 bool read_at(int fd, unsigned char *to, size_t n, off_t at)
@@ -81,15 +93,14 @@ bool read_at(int fd, unsigned char *to, size_t n, off_t at)
 // file loader keeps the whole file while it copies the BIN chunk into
 // Buffer::data.  Here it gets the file's header and JSON chunk followed by
 // untouched anonymous pages (which read as zeros and take no memory), checks
-// and parses it all as usual, and Buffer::data is then filled from the file;
-// images kept from the BIN chunk are taken again from the real bytes.
+// and parses it all as usual, and Buffer::data is then filled from the file.
 bool load_glb(tinygltf::TinyGLTF &loader, tinygltf::Model &model, std::string &err, std::string &warn,
               const std::string &path)
 {
     int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     struct stat info;
-    unsigned char head[28];
-    if (fd < 0 || ::fstat(fd, &info) != 0 || info.st_size < 28 || uint64_t(info.st_size) > 0xffffffffu ||
+    unsigned char head[20];   // magic, version, length; the JSON chunk's length and type
+    if (fd < 0 || ::fstat(fd, &info) != 0 || info.st_size < 20 || uint64_t(info.st_size) > 0xffffffffu ||
         !read_at(fd, head, sizeof head, 0)) {
         if (fd >= 0)
             ::close(fd);
@@ -118,16 +129,6 @@ bool load_glb(tinygltf::TinyGLTF &loader, tinygltf::Model &model, std::string &e
             ok = false;
         }
     ::close(fd);
-    for (tinygltf::Image &im : model.images) {
-        if (!ok || im.bufferView < 0 || size_t(im.bufferView) >= model.bufferViews.size())
-            continue;
-        const tinygltf::BufferView &v = model.bufferViews[size_t(im.bufferView)];
-        if (v.buffer < 0 || size_t(v.buffer) >= model.buffers.size() || !model.buffers[size_t(v.buffer)].uri.empty())
-            continue;
-        const std::vector<unsigned char> &d = model.buffers[size_t(v.buffer)].data;
-        if (v.byteOffset <= d.size() && v.byteLength <= d.size() - v.byteOffset)
-            im.image.assign(d.begin() + std::ptrdiff_t(v.byteOffset), d.begin() + std::ptrdiff_t(v.byteOffset + v.byteLength));
-    }
     return ok;
 }
 
@@ -155,6 +156,8 @@ ImportResult import_gltf(const std::string &path, Scene &scene, const ImportOpti
     std::fclose(probe);
     bool ok = is_glb(path) ? load_glb(loader, model, err, warn, path)
                            : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    if (ok)
+        take_view_images(model);
     if (!ok) {
         while (!err.empty() && (err.back() == '\n' || err.back() == '\r'))
             err.pop_back();

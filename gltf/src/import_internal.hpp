@@ -34,6 +34,12 @@ bool read_accessor(const tinygltf::Model &model, int index, std::vector<double> 
 // An index accessor (unsigned byte, short or int scalars).
 bool read_indices(const tinygltf::Model &model, int index, std::vector<uint32_t> &out, std::string &error);
 
+// A little-endian 32-bit word (glTF's buffers and the .glb header).
+inline uint32_t le32(const unsigned char *p)
+{
+    return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+}
+
 // What the import parts share.
 struct ImportState {
     const tinygltf::Model &model;
