@@ -2,8 +2,9 @@
 // bench_vtk_reader [--as-stored] [--paraview] [--threads N] [--steps N] FILE: vtk3DSReader to a
 // complete collection (smoothing-group normals and TCoords on), then prints counts,
 // bounds and the output's size.  --as-stored reads the file's vertices (as
-// VTK's importer does); the default places by the keyframer.  --steps N then
-// asks for N new time steps (fractional frames across the segment) and adds
+// VTK's importer does); the default places by the keyframer.  --steps N makes the
+// first update ask for the segment start, as ParaView's does (a time step: the reader
+// keeps the file), then asks for N new time steps (fractional frames across the segment) and adds
 // the first update's and the median step's wall and user time, and how often
 // the file was read.  --paraview also turns on what the ParaView plugin turns on
 // (MaterialColors, ResolveTextures): the reader as ParaView runs it.
@@ -90,8 +91,20 @@ int main(int argc, char** argv)
     reader->MaterialColorsOn();
     reader->ResolveTexturesOn();
   }
+  // With --steps the first update asks for the segment start, as ParaView's
+  // does, so the reader keeps the file for the steps; without, a script's
+  // Update(), which keeps nothing.
   const Clock start = Clock::Now();
-  reader->Update();
+  if (steps > 0)
+  {
+    reader->UpdateInformation();
+    const double* range = reader->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+    reader->UpdateTimeStep(range ? range[0] : 0.0);
+  }
+  else
+  {
+    reader->Update();
+  }
   const Clock first = Clock::Now() - start;
   if (reader->GetErrorCode() != 0)
     return 1;

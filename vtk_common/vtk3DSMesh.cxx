@@ -114,11 +114,14 @@ vtkSmartPointer<vtkPolyData> MeshToPolyData(
   return poly;
 }
 
-vtkSmartPointer<vtkPolyData> MeshCollector::Convert(const lib3dsc::Mesh& m)
+vtkSmartPointer<vtkPolyData> MeshCollector::Convert(const lib3dsc::Mesh& m, bool rangeCaches)
 {
   static thread_local lib3dsc::SmoothNormals scratch;
   vtkSmartPointer<vtkPolyData> pd = MeshToPolyData(m, this->WithNormals, scratch, &this->Memory);
-  FillRangeCaches(pd, false); // serial: the caller is one of the read's threads
+  if (rangeCaches)
+  {
+    FillRangeCaches(pd, false); // serial: the caller is one of the read's threads
+  }
   return pd;
 }
 

@@ -36,8 +36,11 @@ public:
   }
   // m as polydata (MeshToPolyData with the calling thread's own scratch,
   // its large arrays from this read's memory), its range caches filled while
-  // its arrays are still in the cache.  Safe from several threads at once.
-  vtkSmartPointer<vtkPolyData> Convert(const lib3dsc::Mesh& m);
+  // its arrays are still in the cache unless the caller changes them first
+  // (rangeCaches false: then it fills them).  Safe from several threads at once.
+  vtkSmartPointer<vtkPolyData> Convert(const lib3dsc::Mesh& m, bool rangeCaches = true);
+  // This read's memory, for more arrays of the same read.
+  ArrayMemory& Arrays() { return this->Memory; }
   // pd (null: a mesh this read does not keep) as mesh index's.
   void Store(uint32_t index, vtkSmartPointer<vtkPolyData> pd);
   // What was stored: per mesh index, null where nothing was.

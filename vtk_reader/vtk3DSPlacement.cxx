@@ -4,6 +4,7 @@
 #include "vtk3DSArrayNames.h"
 #include "vtk3DSArrays.h"
 #include "vtk3DSPoints.h"
+#include "vtk3DSRangeCache.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkIntArray.h"
@@ -70,11 +71,9 @@ void PlaceInParallel(const std::vector<PlaceSlice>& slices)
 }
 
 // Each triangle's corners in the other order (for mirroring transforms).
-vtkSmartPointer<vtkCellArray> ReversedTriangles(vtkCellArray* polys)
+void ReverseTriangles(vtkCellArray* polys)
 {
-  auto reversed = vtkSmartPointer<vtkCellArray>::New();
-  reversed->DeepCopy(polys);
-  auto* conn = vtkTypeInt32Array::SafeDownCast(reversed->GetConnectivityArray());
+  auto* conn = vtkTypeInt32Array::SafeDownCast(polys->GetConnectivityArray());
   if (conn)
   {
     int32_t* c = conn->GetPointer(0);
@@ -82,8 +81,52 @@ vtkSmartPointer<vtkCellArray> ReversedTriangles(vtkCellArray* polys)
     {
       std::swap(c[k + 1], c[k + 2]);
     }
+    conn->Modified();
   }
+}
+
+// The same, on a copy.
+vtkSmartPointer<vtkCellArray> ReversedTriangles(vtkCellArray* polys)
+{
+  auto reversed = vtkSmartPointer<vtkCellArray>::New();
+  reversed->DeepCopy(polys);
+  ReverseTriangles(reversed);
   return reversed;
+}
+
+// The partition's name: its node's (".instance" added), the mesh's where
+// no node draws it or the file has no keyframer nodes.
+std::string PartName(
+  const lib3dsc::DrawnInstance& d, const lib3dsc::Scene& scene, const std::vector<lib3dsc::MeshRef>& refs)
+{
+  const std::string meshName = d.mesh < refs.size() ? refs[d.mesh].name : "";
+  if (scene.keyframer.nodes.empty())
+  {
+    return lib3dsc::to_utf8(meshName);
+  }
+  std::string label = d.node >= 0 ? scene.keyframer.nodes[size_t(d.node)].name : meshName;
+  if (!d.instance.empty())
+  {
+    label += "." + d.instance;
+  }
+  return lib3dsc::to_utf8(label);
+}
+
+// NodeName, NodeInstance, NodeIndex and NodeMatrix of a placed partition.
+void AddNodeArrays(vtkFieldData* fd, const lib3dsc::DrawnInstance& d, const lib3dsc::Scene& scene)
+{
+  auto node = NewStrings("NodeName", 1);
+  node->SetValue(0, lib3dsc::to_utf8(d.node >= 0 ? scene.keyframer.nodes[size_t(d.node)].name : std::string()));
+  fd->AddArray(node);
+  auto instance = NewStrings("NodeInstance", 1);
+  instance->SetValue(0, lib3dsc::to_utf8(d.instance));
+  fd->AddArray(instance);
+  auto index = NewArray<vtkIntArray>("NodeIndex", 1, 1);
+  index->SetValue(0, d.node);
+  fd->AddArray(index);
+  auto matrix = NewArray<vtkDoubleArray>(vtk3ds::names::NodeMatrix, 16, 1);
+  std::copy(d.transform.begin(), d.transform.end(), matrix->GetPointer(0));
+  fd->AddArray(matrix);
 }
 
 } // namespace
@@ -102,13 +145,7 @@ void PlacePartitions(SceneCache& c, const lib3dsc::Placement& at, int piece, int
       out.byNode[size_t(d.node)].push_back(unsigned(k));
     }
     vtkPolyData* base = c.meshes[d.mesh]; // null: another piece's mesh
-    const std::string meshName = d.mesh < c.share.refs.size() ? c.share.refs[d.mesh].name : "";
-    std::string label = d.node >= 0 ? c.scene.keyframer.nodes[size_t(d.node)].name : meshName;
-    if (!d.instance.empty())
-    {
-      label += "." + d.instance;
-    }
-    out.names.push_back(lib3dsc::to_utf8(stored ? meshName : label));
+    out.names.push_back(PartName(d, c.scene, c.share.refs));
     // a drawing goes with its mesh: on the piece the share plan gave it
     const bool mine = pieces <= 1 || (d.mesh < c.share.meshPiece.size() && c.share.meshPiece[d.mesh] == piece);
     if (!mine || !base || d.hidden)
@@ -176,22 +213,156 @@ void PlacePartitions(SceneCache& c, const lib3dsc::Placement& at, int piece, int
         pd->SetPolys(c.reversed[d.mesh]);
       }
     }
-    vtkFieldData* fd = pd->GetFieldData();
-    auto node = NewStrings("NodeName", 1);
-    node->SetValue(0, lib3dsc::to_utf8(d.node >= 0 ? c.scene.keyframer.nodes[size_t(d.node)].name : std::string()));
-    fd->AddArray(node);
-    auto instance = NewStrings("NodeInstance", 1);
-    instance->SetValue(0, lib3dsc::to_utf8(d.instance));
-    fd->AddArray(instance);
-    auto index = NewArray<vtkIntArray>("NodeIndex", 1, 1);
-    index->SetValue(0, d.node);
-    fd->AddArray(index);
-    auto matrix = NewArray<vtkDoubleArray>(vtk3ds::names::NodeMatrix, 16, 1);
-    std::copy(d.transform.begin(), d.transform.end(), matrix->GetPointer(0));
-    fd->AddArray(matrix);
+    AddNodeArrays(pd->GetFieldData(), d, c.scene);
     out.parts.push_back(pd);
   }
   PlaceInParallel(slices);
+}
+
+} // namespace vtk3ds
+
+namespace vtk3ds
+{
+
+StreamedPlacement::StreamedPlacement(const lib3dsc::Placement& at, bool withNormals, bool stored)
+  : At(at)
+  , Stored(stored)
+  , Collect(withNormals)
+  , Parts(at.drawn.size())
+{
+  for (size_t k = 0; k < at.drawn.size(); ++k)
+  {
+    const lib3dsc::DrawnInstance& d = at.drawn[k];
+    if (!d.hidden)
+    {
+      if (this->DrawingsOf.size() <= d.mesh)
+      {
+        this->DrawingsOf.resize(size_t(d.mesh) + 1);
+      }
+      this->DrawingsOf[d.mesh].push_back(unsigned(k));
+    }
+  }
+}
+
+void StreamedPlacement::Restart()
+{
+  std::fill(this->Parts.begin(), this->Parts.end(), nullptr);
+}
+
+void StreamedPlacement::OnMesh(const lib3dsc::Mesh& m)
+{
+  const bool stored = this->Stored;
+  if (m.index >= this->DrawingsOf.size() || this->DrawingsOf[m.index].empty())
+  {
+    return; // not drawn at this time
+  }
+  const std::vector<unsigned>& drawings = this->DrawingsOf[m.index];
+  vtkSmartPointer<vtkPolyData> base = this->Collect.Convert(m, false);
+  const lib3dsc::Mat4 identity = lib3dsc::mat4_identity();
+  bool anyStill = stored, allMirror = true, anyMirror = false;
+  for (unsigned k : drawings)
+  {
+    const lib3dsc::DrawnInstance& d = this->At.drawn[k];
+    anyStill = anyStill || d.transform == identity;
+    allMirror = allMirror && d.mirrors;
+    anyMirror = anyMirror || d.mirrors;
+  }
+  // The last drawing that moves the mesh takes its arrays, placed in place,
+  // unless a drawing that leaves it as stored shares them.
+  const unsigned inPlace = anyStill ? unsigned(-1) : drawings.back();
+  vtkSmartPointer<vtkCellArray> reversed;
+  if (!stored && allMirror)
+  {
+    ReverseTriangles(base->GetPolys()); // every drawing mirrors: no copy needed
+  }
+  else if (!stored && anyMirror)
+  {
+    reversed = ReversedTriangles(base->GetPolys());
+  }
+  auto* fromPoints = vtkFloatArray::SafeDownCast(base->GetPoints()->GetData());
+  auto* fromNormals = vtkFloatArray::SafeDownCast(base->GetPointData()->GetNormals());
+  const vtkIdType np = fromPoints->GetNumberOfTuples();
+  for (unsigned k : drawings)
+  {
+    const lib3dsc::DrawnInstance& d = this->At.drawn[k];
+    if (stored || d.transform == identity || k == inPlace)
+    {
+      continue;
+    }
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->ShallowCopy(base);
+    auto xyz = NewArray<vtkFloatArray>("Points", 3, np, &this->Collect.Arrays());
+    lib3dsc::place_points(fromPoints->GetPointer(0), size_t(np), d.transform, xyz->GetPointer(0));
+    auto points = vtkSmartPointer<vtk3DSPoints>::New();
+    points->SetData(xyz);
+    pd->SetPoints(points);
+    if (fromNormals)
+    {
+      const vtkIdType nn = fromNormals->GetNumberOfTuples();
+      auto normals = NewArray<vtkFloatArray>("Normals", 3, nn, &this->Collect.Arrays());
+      lib3dsc::place_normals(fromNormals->GetPointer(0), size_t(nn), d.transform, normals->GetPointer(0));
+      pd->GetPointData()->SetNormals(normals);
+    }
+    if (d.mirrors && reversed)
+    {
+      pd->SetPolys(reversed);
+    }
+    this->Parts[k] = pd;
+  }
+  if (inPlace != unsigned(-1))
+  {
+    const lib3dsc::DrawnInstance& d = this->At.drawn[inPlace];
+    lib3dsc::place_points(fromPoints->GetPointer(0), size_t(np), d.transform, fromPoints->GetPointer(0));
+    fromPoints->Modified();
+    base->GetPoints()->Modified();
+    if (fromNormals)
+    {
+      const size_t nn = size_t(fromNormals->GetNumberOfTuples());
+      lib3dsc::place_normals(fromNormals->GetPointer(0), nn, d.transform, fromNormals->GetPointer(0));
+      fromNormals->Modified();
+    }
+    if (d.mirrors && reversed)
+    {
+      base->SetPolys(reversed);
+    }
+  }
+  for (unsigned k : drawings)
+  {
+    if (!this->Parts[k])
+    {
+      this->Parts[k] = base; // as stored, or placed in place
+    }
+    FillRangeCaches(this->Parts[k], false); // serial: the caller is one of the read's threads
+  }
+}
+
+void StreamedPlacement::Finish(const lib3dsc::Scene& scene, const std::vector<lib3dsc::MeshRef>& refs,
+  vtkFieldData* materials, Partitions& out)
+{
+  out.byNode.assign(scene.nodes.size(), {});
+  for (size_t k = 0; k < this->At.drawn.size(); ++k)
+  {
+    const lib3dsc::DrawnInstance& d = this->At.drawn[k];
+    if (d.node >= 0 && size_t(d.node) < out.byNode.size())
+    {
+      out.byNode[size_t(d.node)].push_back(unsigned(k));
+    }
+    out.names.push_back(PartName(d, scene, refs));
+    vtkPolyData* pd = this->Parts[k];
+    if (pd)
+    {
+      vtkFieldData* fd = pd->GetFieldData();
+      for (int a = 0; a < materials->GetNumberOfArrays(); ++a)
+      {
+        fd->AddArray(materials->GetAbstractArray(a));
+      }
+      if (!this->Stored)
+      {
+        AddNodeArrays(fd, d, scene);
+      }
+    }
+  }
+  out.parts = std::move(this->Parts);
 }
 
 } // namespace vtk3ds

@@ -34,11 +34,14 @@
 #include "vtkStringArray.h"
 #include "vtkTypeUInt64Array.h"
 
+#include <lib3dsc/index.hpp>
 #include <lib3dsc/placement.hpp>
+#include <lib3dsc/posing.hpp>
 #include <lib3dsc/scene.hpp>
 
 #include <algorithm>
 #include <cstdio>
+#include <exception>
 #include <string>
 #include <utility>
 #include <vector>
@@ -135,6 +138,7 @@ int vtk3DSReader::RequestInformation(
   outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  this->Animates = false;
   // Time steps need the keyframer, at the file's end: a read already made
   // has it; otherwise an index pass finds it (chunk headers and the
   // keyframer section only), so that each piece then reads only its share.
@@ -169,6 +173,7 @@ int vtk3DSReader::RequestInformation(
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), steps.data(), int(steps.size()));
   const double timeRange[2] = { steps.front(), steps.back() };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), timeRange, 2);
+  this->Animates = true;
   return 1;
 }
 
@@ -276,9 +281,97 @@ bool vtk3DSReader::ReadAsStored(vtkPartitionedDataSetCollection* output, int pie
   return true;
 }
 
+bool vtk3DSReader::ReadPlacedOnce(int piece, int pieces, Read& read)
+{
+  lib3dsc::FileIndex index;
+  lib3dsc::ReadOptions opt;
+  opt.strict = this->Strict;
+  try
+  {
+    if (!lib3dsc::index_path(this->FileName, index, opt))
+    {
+      return false;
+    }
+  }
+  catch (const std::exception&)
+  {
+    return false;
+  }
+  const std::vector<lib3dsc::MeshRef> refs = vtk3ds::RefsOf(index);
+  const lib3dsc::Placement at = lib3dsc::Placer(index.keyframer, refs).place(); // no time asked: the segment start
+  vtk3ds::StreamedPlacement streamed(at, this->ComputeNormals != 0, index.keyframer.nodes.empty());
+  vtk3ds::Share& share = read.streamedShare;
+  opt.on_mesh = [&](lib3dsc::Mesh& m) {
+    if (pieces == 1 || !share.whole || m.index % unsigned(pieces) == unsigned(piece))
+    {
+      streamed.OnMesh(m);
+    }
+  };
+  ++this->NumberOfFileReads;
+  read.result = vtk3ds::ReadShare(this, this->FileName, piece, pieces, this->NumberOfThreads, read.streamed, opt,
+    share, [&] { streamed.Restart(); });
+  if (!read.result)
+  {
+    return true; // the caller reports it
+  }
+  // The placement came from the index: the read must have found the same
+  // nodes and meshes (a damaged file may read otherwise; the cache then reads it).
+  const lib3dsc::Scene& scene = read.streamed;
+  bool same = scene.keyframer.nodes.size() == index.keyframer.nodes.size() && share.refs.size() == refs.size();
+  for (size_t i = 0; same && i < refs.size(); ++i)
+  {
+    same = share.refs[i].name == refs[i].name && share.refs[i].vertex_count == refs[i].vertex_count;
+  }
+  for (size_t i = 0; same && i < scene.keyframer.nodes.size(); ++i)
+  {
+    same = scene.keyframer.nodes[i].name == index.keyframer.nodes[i].name;
+  }
+  if (!same)
+  {
+    return false;
+  }
+  read.materials = vtk3ds::MaterialTable(scene.materials);
+  vtk3ds::Partitions placed;
+  streamed.Finish(scene, share.refs, read.materials, placed);
+  read.parts = std::move(placed.parts);
+  read.names = std::move(placed.names);
+  if (scene.keyframer.nodes.empty())
+  {
+    read.byNode = vtk3ds::MeshesByNode(scene, read.names);
+    return true;
+  }
+  read.byNode = std::move(placed.byNode);
+  const lib3dsc::KeyframerTree tree(scene.keyframer);
+  read.posed = lib3dsc::pose_cameras_and_lights(scene, lib3dsc::camera_light_nodes(scene), tree.evaluate(at.frame));
+  read.isPosed = true;
+  for (const std::string& w : at.warnings)
+  {
+    vtkWarningMacro(<< this->FileName << ": " << w);
+  }
+  return true;
+}
+
 bool vtk3DSReader::ReadPlaced(vtkInformation* outInfo, vtkPartitionedDataSetCollection* output, int piece,
   int pieces, Read& read)
 {
+  // Only a time step of an animated file keeps the file's meshes, for the
+  // next time step to place without reading again.
+  const vtk3ds::ReadKey key =
+    vtk3ds::KeyOf(this->FileName, this->Strict, this->ComputeNormals, piece, pieces, this->NumberOfThreads);
+  const bool cached = this->Cached && key.size >= 0 && this->Cached->key == key;
+  const bool timeStep = this->Animates && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  if (!cached && !timeStep)
+  {
+    delete this->Cached;
+    this->Cached = nullptr;
+    output->Initialize();
+    if (this->ReadPlacedOnce(piece, pieces, read))
+    {
+      return read.result ? true : this->ReadFailed(output, read);
+    }
+    read.parts.clear(); // what the read gave cannot be placed by the index: the cache reads it again
+    read.streamed = lib3dsc::Scene();
+  }
   this->UpdateCache(piece, pieces);
   read.result = this->Cached->result;
   read.share = &this->Cached->share;

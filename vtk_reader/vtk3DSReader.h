@@ -81,9 +81,13 @@
  * the FOV track's, else 2400 / lens) and "CameraHidden" / "LightHidden" (1
  * where the camera's or light's node is hidden by its hide track, 0xB029,
  * at that time).  These three come with Keyframer placement on a file with
- * keyframer nodes only.  The file is
- * read once and kept (its meshes, the keyframer) while its name, mtime, size,
- * Strict and ComputeNormals stay the same: a new time step only re-places.
+ * keyframer nodes only.  An update that asks for a time step of an animated
+ * file reads the file once and keeps it (its meshes, the keyframer) while
+ * its name, mtime, size, Strict and ComputeNormals stay the same: a new time
+ * step only re-places.  Any other update (no time step asked, as a script's
+ * Update(); or a file that does not animate) keeps nothing: each mesh is
+ * placed as the file streams, into its own arrays where it can be, so the
+ * output is all the memory the read holds; a later time step reads again.
  *
  * A material library (.mli) gives an empty collection with the material table.
  * A file that cannot be read gives vtkErrorMacro with the parser's message
@@ -238,6 +242,9 @@ private:
   bool ReadAsStored(vtkPartitionedDataSetCollection* output, int piece, int pieces, Read& read);
   bool ReadPlaced(vtkInformation* outInfo, vtkPartitionedDataSetCollection* output, int piece, int pieces,
     Read& read);
+  // ReadPlaced's one-shot read (no cache), placing while the file streams;
+  // false when the index pass cannot place it (read is then to be read again).
+  bool ReadPlacedOnce(int piece, int pieces, Read& read);
   bool ReadFailed(vtkPartitionedDataSetCollection* output, const Read& read); // no output, the error
   void AssembleOutput(vtkPartitionedDataSetCollection* output, Read& read);
   vtk3DSReader(const vtk3DSReader&) = delete;
@@ -259,6 +266,7 @@ private:
   int Placement = PLACEMENT_KEYFRAMER;
   int NumberOfThreads = 0;
   int NumberOfFileReads = 0;
+  bool Animates = false; // the last RequestInformation published time steps
 };
 
 #endif

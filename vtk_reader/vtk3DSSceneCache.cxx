@@ -6,7 +6,6 @@
 
 #include "vtkPointData.h"
 
-#include <lib3dsc/index.hpp>
 
 #include <algorithm>
 #include <exception>
@@ -80,6 +79,7 @@ bool Morphs(const lib3dsc::Keyframer& kf)
   }
   return false;
 }
+} // namespace
 
 std::vector<lib3dsc::MeshRef> RefsOf(const lib3dsc::FileIndex& index)
 {
@@ -94,11 +94,11 @@ std::vector<lib3dsc::MeshRef> RefsOf(const lib3dsc::FileIndex& index)
       }
       refs[size_t(o.mesh_index)].name = o.name;
       refs[size_t(o.mesh_index)].vertex_count = o.vertices;
+      refs[size_t(o.mesh_index)].matrix = o.matrix;
     }
   }
   return refs;
 }
-} // namespace
 
 // A whole read split over threads: each decodes its share of the objects
 // (the plan of the index for that many threads) and converts them through

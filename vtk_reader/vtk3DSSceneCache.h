@@ -12,6 +12,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <lib3dsc/index.hpp>
 #include <lib3dsc/placement.hpp>
 #include <lib3dsc/posing.hpp>
 #include <lib3dsc/scene.hpp>
@@ -54,6 +55,9 @@ struct Share
 // threads: vtk3DSReader::NumberOfThreads.
 lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, int pieces, int threads,
   lib3dsc::Scene& scene, lib3dsc::ReadOptions opt, Share& share, const std::function<void()>& restart);
+
+// Per mesh (whole-file index): its name and vertex count, as the index found them.
+std::vector<lib3dsc::MeshRef> RefsOf(const lib3dsc::FileIndex& index);
 
 // The keyframer's frames, from an index pass (headers and the keyframer
 // section only); false when the file does not animate or cannot be indexed.

@@ -6,6 +6,7 @@
 #include "builder.hpp"
 #include "seekable_file.hpp"
 
+#include <algorithm>
 #include <map>
 
 namespace lib3dsc {
@@ -62,6 +63,8 @@ lib3dsc_action IndexPass::handle(const lib3dsc_event &ev)
             IndexedObject &o = index_.objects.back();
             (c->id == LIB3DSC_CHUNK_POINT_ARRAY ? o.vertices : o.faces) = ev.u.value.count;
             return LIB3DSC_SKIP;  // the count is all the index needs
+        } else if (c->id == LIB3DSC_CHUNK_MESH_MATRIX) {
+            std::copy(ev.u.value.matrix, ev.u.value.matrix + 12, index_.objects.back().matrix.begin());
         }
         return LIB3DSC_CONTINUE;
     default: return LIB3DSC_CONTINUE;
@@ -112,7 +115,8 @@ lib3dsc_action IndexPass::begin(const lib3dsc_chunk &c)
             return LIB3DSC_SKIP;
         }
         const bool counted = c.depth == 4 && c.parent_id == LIB3DSC_CHUNK_N_TRI_OBJECT && c.info &&
-                             (c.id == LIB3DSC_CHUNK_POINT_ARRAY || c.id == LIB3DSC_CHUNK_FACE_ARRAY);
+                             (c.id == LIB3DSC_CHUNK_POINT_ARRAY || c.id == LIB3DSC_CHUNK_FACE_ARRAY ||
+                              c.id == LIB3DSC_CHUNK_MESH_MATRIX);
         return counted ? LIB3DSC_CONTINUE : LIB3DSC_SKIP;
     }
     }

@@ -119,10 +119,12 @@ Placement Placer::place(const PlaceOptions &opt) const
 
 namespace {
 
+// p is read whole before out is written: out may be p
 void place_point(const float *p, const Mat4 &t, float *out)
 {
+    const double x = p[0], y = p[1], z = p[2];
     for (size_t r = 0; r < 3; ++r)
-        out[r] = float(t[r * 4 + 0] * p[0] + t[r * 4 + 1] * p[1] + t[r * 4 + 2] * p[2] + t[r * 4 + 3]);
+        out[r] = float(t[r * 4 + 0] * x + t[r * 4 + 1] * y + t[r * 4 + 2] * z + t[r * 4 + 3]);
 }
 
 // inv: the transform's inverse; normals go by its transpose (column r of inv)

@@ -194,6 +194,7 @@ void check_file(const std::string &path, bool damaged)
         t3::check(m.name == o.name, path + ": mesh name " + o.name);
         t3::check_eq(o.vertices, m.vertex_count(), path + ": vertices of " + o.name);
         t3::check_eq(o.faces, m.face_count(), path + ": faces of " + o.name);
+        t3::check(o.matrix == m.matrix, path + ": mesh matrix of " + o.name);
     }
     t3::check_eq(meshes, whole.meshes.size(), path + ": meshes");
     t3::check_eq(index.nodes.size(), whole.nodes.size(), path + ": keyframer nodes");

@@ -179,6 +179,12 @@ void formulas_bit_for_bit()
         }
         place_points(in.data(), count, t, pts.data());
         place_normals(in.data(), count, t, nrm.data());
+        // in place: the same values
+        std::vector<float> pts_here = in, nrm_here = in;
+        place_points(pts_here.data(), count, t, pts_here.data());
+        place_normals(nrm_here.data(), count, t, nrm_here.data());
+        wrong += std::memcmp(pts_here.data(), pts.data(), pts.size() * sizeof(float)) != 0;
+        wrong += std::memcmp(nrm_here.data(), nrm.data(), nrm.size() * sizeof(float)) != 0;
         for (size_t k = 0; k < 3 * count; k += 3) {
             double v[3];
             for (size_t r = 0; r < 3; ++r) {

@@ -659,6 +659,30 @@ bool SameFields(vtkFieldData* a, vtkFieldData* b)
   return true;
 }
 
+// Two outputs, bit for bit: partitions, their names, arrays and cells, the
+// field data and the assembly.
+bool SameOutput(vtkPartitionedDataSetCollection* a, vtkPartitionedDataSetCollection* b)
+{
+  bool same = a->GetNumberOfPartitionedDataSets() == b->GetNumberOfPartitionedDataSets() &&
+    SameFields(a->GetFieldData(), b->GetFieldData()) &&
+    a->GetDataAssembly()->SerializeToXML(vtkIndent()) == b->GetDataAssembly()->SerializeToXML(vtkIndent());
+  for (unsigned i = 0; same && i < a->GetNumberOfPartitionedDataSets(); ++i)
+  {
+    vtkPolyData* x = Partition(a, i);
+    vtkPolyData* y = Partition(b, i);
+    same = Name(a, i) == Name(b, i) && (x == nullptr) == (y == nullptr);
+    if (!same || !x)
+      continue;
+    same = x->GetNumberOfPoints() == y->GetNumberOfPoints() &&
+      SameArray(x->GetPoints()->GetData(), y->GetPoints()->GetData()) &&
+      SameArray(x->GetPolys()->GetConnectivityArray(), y->GetPolys()->GetConnectivityArray()) &&
+      SameArray(x->GetPolys()->GetOffsetsArray(), y->GetPolys()->GetOffsetsArray()) &&
+      SameFields(x->GetPointData(), y->GetPointData()) && SameFields(x->GetCellData(), y->GetCellData()) &&
+      SameFields(x->GetFieldData(), y->GetFieldData());
+  }
+  return same;
+}
+
 // A read over threads gives what one thread gives, bit for bit, on every data
 // file and both placements; on a clean file it did run on the threads (its
 // shared chunks read once per thread: more bytes than the file).
@@ -684,33 +708,65 @@ void CheckThreads(const std::string& data)
       three->SetNumberOfThreads(3);
       one->Update();
       three->Update();
-      vtkPartitionedDataSetCollection* a = one->GetOutput();
-      vtkPartitionedDataSetCollection* b = three->GetOutput();
-      bool same = a->GetNumberOfPartitionedDataSets() == b->GetNumberOfPartitionedDataSets() &&
-        SameFields(a->GetFieldData(), b->GetFieldData()) &&
-        a->GetDataAssembly()->SerializeToXML(vtkIndent()) == b->GetDataAssembly()->SerializeToXML(vtkIndent());
-      for (unsigned i = 0; same && i < a->GetNumberOfPartitionedDataSets(); ++i)
-      {
-        vtkPolyData* x = Partition(a, i);
-        vtkPolyData* y = Partition(b, i);
-        same = Name(a, i) == Name(b, i) && (x == nullptr) == (y == nullptr);
-        if (!same || !x)
-          continue;
-        same = x->GetNumberOfPoints() == y->GetNumberOfPoints() &&
-          SameArray(x->GetPoints()->GetData(), y->GetPoints()->GetData()) &&
-          SameArray(x->GetPolys()->GetConnectivityArray(), y->GetPolys()->GetConnectivityArray()) &&
-          SameFields(x->GetPointData(), y->GetPointData()) && SameFields(x->GetCellData(), y->GetCellData()) &&
-          SameFields(x->GetFieldData(), y->GetFieldData());
-      }
+      const bool same = SameOutput(one->GetOutput(), three->GetOutput());
       t3::check(same, e.file() + ": 3 threads give what 1 gives (" +
           (placement == vtk3DSReader::PLACEMENT_AS_STORED ? "AsStored" : "Keyframer") + ")");
       if (placement == vtk3DSReader::PLACEMENT_AS_STORED && e.num("warning_count") == 0)
-        threaded += BytesRead(b) > BytesRead(a);
+        threaded += BytesRead(three->GetOutput()) > BytesRead(one->GetOutput());
     }
     ++files;
   }
   std::printf("threads: %d files read the same over 3 threads and 1, %d of them on the threads\n", files, threaded);
   t3::check(files >= 40 && threaded >= 25, "threaded reads compared on 40 files, 25 of them threaded");
+}
+
+// Keyframer placement read once (an update without a time step: placed
+// while the file streams, nothing kept) gives what the cache of a time-step
+// update gives at the segment start, bit for bit, on every data file and the
+// sheared ones; the streamed read keeps no cache (a time step reads again).
+void CheckOneShot(const std::string& data)
+{
+  std::vector<std::string> files;
+  for (const t3::Expected& e : t3::read_expected(data))
+    if (e.raw("ok") == "true")
+      files.push_back(data + "/" + e.file());
+  for (const char* f : { "sheared/test1-sheared.3ds", "sheared/CITY-sheared.3DS" })
+    files.push_back(data + "/" + f);
+  int compared = 0, instanced = 0;
+  for (const std::string& path : files)
+  {
+    for (int normals : { 1, 0 })
+    {
+      vtkNew<vtk3DSReader> once, cached;
+      for (vtk3DSReader* r : { once.Get(), cached.Get() })
+      {
+        r->SetFileName(path.c_str());
+        r->SetComputeNormals(normals);
+        r->MaterialColorsOn();
+        r->ResolveTexturesOn();
+      }
+      once->Update();
+      cached->UpdateInformation();
+      const double* range = cached->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+      cached->UpdateTimeStep(range ? range[0] : 0.0);
+      t3::check(SameOutput(once->GetOutput(), cached->GetOutput()),
+        path + ": read once gives what the cache gives" + (normals ? "" : " (no normals)"));
+      ++compared;
+      std::set<std::string> meshes;
+      vtkPartitionedDataSetCollection* out = once->GetOutput();
+      for (unsigned i = 0; i < out->GetNumberOfPartitionedDataSets(); ++i)
+        if (vtkPolyData* pd = Partition(out, i))
+          instanced += !meshes.insert(FieldString(pd->GetFieldData(), "ObjectName", 0)).second;
+      if (range)
+      {
+        once->UpdateTimeStep(range[1]);
+        t3::check_eq(once->GetNumberOfFileReads(), 2, path + ": a time step after a read once reads again");
+      }
+    }
+  }
+  std::printf("read once: %d reads the same as the cache's, %d drawings of a mesh drawn before\n", compared,
+    instanced);
+  t3::check(compared >= 80 && instanced >= 10, "read once compared on 40 files, 10 drawings of a mesh drawn before");
 }
 
 // The keyframer hierarchy as the assembly.
@@ -1385,6 +1441,7 @@ int main(int argc, char** argv)
   CheckLibrary(work);
   CheckPieces(data);
   CheckThreads(data);
+  CheckOneShot(data);
   CheckAssembly(data);
   CheckApi(data, work);
   CheckKeyframerReference(data);

@@ -27,6 +27,7 @@
 #ifndef LIB3DSC_INDEX_HPP
 #define LIB3DSC_INDEX_HPP
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -50,6 +51,10 @@ struct IndexedObject {
     // FACE_ARRAY (0x4120) state (0 when absent).  A count a damaged chunk
     // cannot hold is the one the core recovers from its length.
     uint32_t vertices = 0, faces = 0;
+    // Of its N_TRI_OBJECT: its MESH_MATRIX (0x4160), as Mesh::matrix has it
+    // (the last one where there are several; the identity without one), so
+    // that a Placer can be made from the index (MeshRef) before any mesh is read.
+    std::array<float, 12> matrix{{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}};
     int32_t mesh_index = -1;     // Mesh::index its mesh gets in a whole read; -1: no mesh
     // Keyframer nodes that draw it: indices into FileIndex::nodes of the
     // object nodes (0xB002) whose NODE_HDR names it.

@@ -135,9 +135,10 @@ void place_points(const Mesh &mesh, const Mat4 &transform, std::vector<float> &o
 // Normals (x y z each) through transform's inverse transpose, renormalized
 // (zero stays zero), into out.
 void place_normals(const std::vector<float> &normals, const Mat4 &transform, std::vector<float> &out);
-// The same on count x y z triples the caller owns (in and out must not
-// overlap): for placing into arrays handed out elsewhere (a VTK array reused
-// across time steps) or in slices on several threads.  The vector forms
+// The same on count x y z triples the caller owns (in and out are the same
+// array, placed in place, or do not overlap): for placing into arrays handed
+// out elsewhere (a VTK array reused across time steps, a mesh's own array
+// that no one needs as stored) or in slices on several threads.  The vector forms
 // above are these on the whole vector: the results are the same bit for bit.
 void place_points(const float *in, size_t count, const Mat4 &transform, float *out);
 void place_normals(const float *in, size_t count, const Mat4 &transform, float *out);
