@@ -64,7 +64,7 @@ text = "\n".join([
     "| GUI open + update | %.3f s |" % g_open,
     "| GUI Show + first Render | %.3f s |" % g_render,
     "| GUI process start to first render | %.3f s |" % g_first, "",
-    "pvbatch ready / reader alone: **%.2fx** (target <= 2x; per run %s); against the hot reader %.2fx." % (
+    "pvbatch ready / reader alone: **%.2fx** (target <= 1.5x; per run %s); against the hot reader %.2fx." % (
         ready / reader, ", ".join("%.2f" % (p["ready_s"] * 1e3 / r["first_ms"])
                                   for r, p in zip(rows["reader"], rows["pvbatch"])), ready / reader_hot), ""])
 open(md, "w").write(text)

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# vtk3DSReader's keyframer placement: Keyframer against AsStored on one read (on FILE, whose
-# frame-0 transforms are the identity, and on a static copy of it without its keyframer
-# section), and the cost of a new time step against the first read, with peak memory against
-# the output's size.
+# vtk3DSReader's keyframer placement: Keyframer against AsStored on one read (on FILE and on
+# a static copy of it without its keyframer section), and the cost of a new time step
+# against the first read, with peak memory against the output's size.
 #
 # Usage: bench/placement.sh READER FILE OUT.md [RUNS]
-#   READER: bench_vtk_reader; FILE: a gen3ds file (every mesh drawn by an animated node, the
-#   vertices stored where the nodes put them at frame 0); RUNS (default 5) per measurement.
+#   READER: bench_vtk_reader; FILE: a gen3ds file (every mesh drawn by an animated node; the
+#   tiles profile stores the vertices where the nodes put them at frame 0, the real one does
+#   not); RUNS (default 5) per measurement.
 # Prints the markdown section and writes it to OUT.md (bench/run.sh appends it to RESULTS.md).
 set -euo pipefail
 [ $# -ge 3 ] || { sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }

@@ -206,17 +206,19 @@ done
 echo "==== vtk3DSReader placement (bench/placement.sh, on the largest file)"
 largest=${sizes[0]}
 for mb in "${sizes[@]}"; do [ "$mb" -gt "$largest" ] && largest=$mb; done
-# (placement, write_scene, ParaView and Python below run on the tiles file, as before)
-bench/placement.sh "$vtkreader" "$out/bench-${largest}mb.3ds" "$out/placement.md"
+# placement, write_scene and ParaView run on the real-shaped file (the tiles one without it)
+scene_file=$out/bench-${largest}mb.3ds
+for profile in "${profiles[@]}"; do [ "$profile" = real ] && scene_file=$out/real-${largest}mb.3ds; done
+bench/placement.sh "$vtkreader" "$scene_file" "$out/placement.md"
 
 echo "==== write_scene from memory against 3dsc copy (bench/write_scene.sh, on the largest file)"
-bench/write_scene.sh "$PWD/$build" "$out/bench-${largest}mb.3ds" "$out/write_scene.md"
+bench/write_scene.sh "$PWD/$build" "$scene_file" "$out/write_scene.md"
 
 echo "==== ParaView open to ready (bench/paraview.sh, on the largest file)"
-bench/paraview.sh "$build" "$out/bench-${largest}mb.3ds" "$out/paraview.md"
+bench/paraview.sh "$build" "$scene_file" "$out/paraview.md"
 
 echo "==== ParaView on 1 and 2 ranks, and client/server (bench/paraview_mpi.sh, on the largest file)"
-bench/paraview_mpi.sh "$build" "$out/bench-${largest}mb.3ds" "$out/paraview_mpi.md"
+bench/paraview_mpi.sh "$build" "$scene_file" "$out/paraview_mpi.md"
 
 echo "==== glTF into .3ds against assimp's 3DS exporter (bench/gltf_import.sh, --profile real, a glTF of about 1 GB)"
 # 650 MB of --profile real is a .glb of about 1.16 GB (--quick: a tenth)
