@@ -47,7 +47,7 @@ reader, reader_hot = med("reader", "first_ms") / 1e3, med("reader_hot", "first_m
 ou, info, ready = med("pvbatch", "open_update_s"), med("pvbatch", "info_s"), med("pvbatch", "ready_s")
 g_open, g_render, g_first = med("gui", "open_update_s"), med("gui", "render_s"), med("gui", "first_render_since_start_s")
 text = "\n".join([
-    "## ParaView open to ready (%.0f MB file)" % (os.path.getsize(path) / 1e6), "",
+    "## ParaView open to ready (%.0f MB file, %s)" % (os.path.getsize(path) / 1e6, os.path.basename(path)), "",
     "`bench/paraview.sh`: medians of %s runs (the GUI: %s), each in a fresh process; the reader alone is "
     "`bench_vtk_reader --paraview`'s first update (Keyframer placement, normals, TCoords, material "
     "colours and texture lookup, as the ParaView plugin reads it).  Each timed process starts after "

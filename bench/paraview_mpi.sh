@@ -66,7 +66,7 @@ for kind, label, ranks in (("np1", "mpiexec -np 1 pvbatch", 1), ("np2", "mpiexec
     rows.append((label, med("open_update_s"), med("info_s"), med("ready_s"),
                  ", ".join("%.1f MB (%.0f%%)" % (b / 1e6, 100.0 * b / size) for b in read),
                  max(work_of) / (sum(work_of) / ranks), max(read) / (sum(read) / ranks)))
-text = ["## ParaView on several ranks (%.0f MB file)" % (size / 1e6), "",
+text = ["## ParaView on several ranks (%.0f MB file, %s)" % (size / 1e6, os.path.basename(path)), "",
         "`bench/paraview_mpi.sh`: medians of %d runs, each in fresh processes, on 2 cores; the "
         "client/server run talks over the loopback address.  Balance: the largest rank's share "
         "over the ideal 1/N, by vertices + faces held and by bytes read." % runs, "",

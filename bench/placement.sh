@@ -64,7 +64,7 @@ row = lambda label, k, steps: "| %s | %.0f ms (%s; user %.0f) | %s | %d | %.0f M
     "%.0f ms (%s; user %.0f)" % (med(k, "step_ms"), span(k, "step_ms"), med(k, "step_user_ms")) if steps else "",
     max(r["file_reads"] for r in rows[k]), mb(med(k, "peak_rss_kib")), mb(med(k, "data_kib")))
 text = "\n".join([
-    "## vtk3DSReader placement (%.0f MB file)" % (os.path.getsize(path) / 1e6), "",
+    "## vtk3DSReader placement (%.0f MB file, %s)" % (os.path.getsize(path) / 1e6, os.path.basename(path)), "",
     "`bench/placement.sh`: medians of %s runs each, min-max in parentheses (wall; user CPU is "
     "every thread's).  Keyframer places every drawn instance (normals and TCoords on); a new "
     "time step is the median of 9 fractional frames across the segment, every vertex moved.  "

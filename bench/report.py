@@ -448,6 +448,9 @@ def readme_figures(text):
     f["openmesh"], f["ply"], f["openmesh_x_ply"] = fig_time(seconds(om[2])), fig_time(seconds(ply[2])), om[6]
 
     placement = section_of(text, "## vtk3DSReader placement")
+    # which file the placement and ParaView sections ran on (older results do not say)
+    named = re.search(r"^## vtk3DSReader placement \(\d+ MB file, ([^)]+)\.3ds\)", text, re.M)
+    f["scene_file"] = "; on %s" % named.group(1) if named else ""
     keyframer = row(placement.splitlines(), "Keyframer")
     f["first_update"], f["time_step"] = fig_time(seconds(keyframer[1])), fig_time(seconds(keyframer[2]))
     f["time_step_x"] = number_after(placement, "New time step / first update: ")
@@ -494,11 +497,13 @@ def real_rows(text):
     dd, tool, vtk = row(lines, "`dd"), row(lines, "`3dsc info"), row(lines, "`bench_vtk_reader")
     importer, touch = row(lines, "`bench_vtk_importer"), row(lines, "`touch_floor")
     floor = seconds(dd[1]) + seconds(touch[1])
+    vtk_table = row(lines, "vtk3DSReader")
     return ("| on the %s: `3dsc info --json` | %s | `dd`: %s | %sx |\n"
-            "| the same file: `vtk3DSReader` | %s, %s | its floor, `dd` + `touch_floor` of its output: %s; "
+            "| the same file: `vtk3DSReader` | %s, %s (%sx its output) | its floor, `dd` + `touch_floor` of its output: %s; "
             "`vtk3DSImporter`: %s | %sx the floor; %sx faster |\n" % (
                 what, fig_time(seconds(tool[1])), fig_time(seconds(dd[1])), tool[5],
-                fig_time(seconds(vtk[1])), fig_mb(vtk[-1]), fig_time(floor), fig_time(seconds(importer[1])),
+                fig_time(seconds(vtk[1])), fig_mb(vtk[-1]), vtk_table[4], fig_time(floor),
+                fig_time(seconds(importer[1])),
                 significant(seconds(vtk[1]) / floor, 2),
                 fig_ratio(number_after(big, "vtk3DSImporter / vtk3DSReader = "))))
 
@@ -515,16 +520,16 @@ and [bench/RESULTS.md](bench/RESULTS.md).
 | `3dsc info --json` (decodes every vertex) | %(tool)s, %(tool_rss)s | read and sum every byte: %(readsum)s; `dd` (the read floor): %(dd)s | %(tool_x_readsum)sx; %(tool_x_floor)sx |
 | the same | | lib3ds 1.3: %(lib3ds)s, %(lib3ds_rss)s; assimp %(assimp_version)s: %(assimp)s | %(lib3ds_x)sx, %(assimp_x)sx faster |
 | `vtk3DSReader`, normals and TCoords (both cores) | %(vtk)s, %(vtk_rss)s | `dd`: %(dd)s; VTK's `vtk3DSImporter`: %(importer)s | %(vtk_x_floor)sx the floor; %(importer_x)sx faster |
-| a new time step (every vertex moved) | %(time_step)s | the first update: %(first_update)s | %(time_step_x)sx |
-| ParaView ready (pvbatch open, update, `GetDataInformation()`) | %(pv_ready)s | the reader alone (as the plugin runs it), both on fresh memory: %(pv_alone)s (%(pv_alone_hot)s on recycled memory) | %(pv_x)sx |
-| the same on 2 MPI ranks (`mpiexec -np 2 pvbatch`) | %(mpi2)s, each rank reading %(mpi2_share)s | 1 rank: %(mpi1)s | %(mpi_x)sx faster |
+| a new time step (every vertex moved%(scene_file)s) | %(time_step)s | the first update: %(first_update)s | %(time_step_x)sx |
+| ParaView ready (pvbatch open, update, `GetDataInformation()`%(scene_file)s) | %(pv_ready)s | the reader alone (as the plugin runs it), both on fresh memory: %(pv_alone)s (%(pv_alone_hot)s on recycled memory) | %(pv_x)sx |
+| the same on 2 MPI ranks (`mpiexec -np 2 pvbatch`%(scene_file)s) | %(mpi2)s, each rank reading %(mpi2_share)s | 1 rank: %(mpi1)s | %(mpi_x)sx faster |
 | Python `lib3dsc.read` (%(py_file_mb)s MB, %(py_vertices_m)s M vertices) | %(py_read)s | the C++ scene layer building the same meshes: %(py_cxx)s | %(py_x)sx |
 | OpenMesh `read_mesh` into a `TriMesh` | %(openmesh)s | the same mesh as binary PLY: %(ply)s | %(openmesh_x_ply)sx |
 %(real_rows)s""",
     # vtk_reader/README.md, Keyframer placement
     "placement": """one read %(placement_x)sx
   AsStored's (%(placement_static_x)sx on a static copy), a new time step %(time_step)s, %(time_step_x)s of the first read's
-  wall time (every vertex moved), peak RSS %(placement_rss_x)sx the output.""",
+  wall time (every vertex moved), peak RSS %(placement_rss_x)sx the output with the file kept for the steps.""",
     # vtk_reader/README.md, performance
     "vtk_reader": """On the benchmark's %(file_mb)s MB file (`bench/RESULTS.md`: %(meshes)s meshes, %(vertices_m)s M vertices, %(faces_m)s M
 faces) the reader builds the complete collection, normals and TCoords included, in %(vtk)s
