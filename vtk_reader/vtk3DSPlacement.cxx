@@ -259,17 +259,22 @@ void StreamedPlacement::OnMesh(const lib3dsc::Mesh& m)
   const std::vector<unsigned>& drawings = this->DrawingsOf[m.index];
   vtkSmartPointer<vtkPolyData> base = this->Collect.Convert(m, false);
   const lib3dsc::Mat4 identity = lib3dsc::mat4_identity();
-  bool anyStill = stored, allMirror = true, anyMirror = false;
+  // One drawing owns base: the last that leaves it as stored, if one does
+  // (the others that do share its points and normals), else the last, placed
+  // in place.  The others are partitions of their own.
+  unsigned owner = drawings.back();
+  bool allMirror = true, anyMirror = false;
   for (unsigned k : drawings)
   {
     const lib3dsc::DrawnInstance& d = this->At.drawn[k];
-    anyStill = anyStill || d.transform == identity;
+    if (stored || d.transform == identity)
+    {
+      owner = k;
+    }
     allMirror = allMirror && d.mirrors;
     anyMirror = anyMirror || d.mirrors;
   }
-  // The last drawing that moves the mesh takes its arrays, placed in place,
-  // unless a drawing that leaves it as stored shares them.
-  const unsigned inPlace = anyStill ? unsigned(-1) : drawings.back();
+  const bool inPlace = !stored && this->At.drawn[owner].transform != identity;
   vtkSmartPointer<vtkCellArray> reversed;
   if (!stored && allMirror)
   {
@@ -285,12 +290,17 @@ void StreamedPlacement::OnMesh(const lib3dsc::Mesh& m)
   for (unsigned k : drawings)
   {
     const lib3dsc::DrawnInstance& d = this->At.drawn[k];
-    if (stored || d.transform == identity || k == inPlace)
+    if (k == owner)
     {
       continue;
     }
     auto pd = vtkSmartPointer<vtkPolyData>::New();
     pd->ShallowCopy(base);
+    this->Parts[k] = pd;
+    if (stored || d.transform == identity)
+    {
+      continue; // shares base's points and normals
+    }
     auto xyz = NewArray<vtkFloatArray>("Points", 3, np, &this->Collect.Arrays());
     lib3dsc::place_points(fromPoints->GetPointer(0), size_t(np), d.transform, xyz->GetPointer(0));
     auto points = vtkSmartPointer<vtk3DSPoints>::New();
@@ -307,11 +317,10 @@ void StreamedPlacement::OnMesh(const lib3dsc::Mesh& m)
     {
       pd->SetPolys(reversed);
     }
-    this->Parts[k] = pd;
   }
-  if (inPlace != unsigned(-1))
+  if (inPlace)
   {
-    const lib3dsc::DrawnInstance& d = this->At.drawn[inPlace];
+    const lib3dsc::DrawnInstance& d = this->At.drawn[owner];
     lib3dsc::place_points(fromPoints->GetPointer(0), size_t(np), d.transform, fromPoints->GetPointer(0));
     fromPoints->Modified();
     base->GetPoints()->Modified();
@@ -326,12 +335,9 @@ void StreamedPlacement::OnMesh(const lib3dsc::Mesh& m)
       base->SetPolys(reversed);
     }
   }
+  this->Parts[owner] = base; // as stored, or placed in place
   for (unsigned k : drawings)
   {
-    if (!this->Parts[k])
-    {
-      this->Parts[k] = base; // as stored, or placed in place
-    }
     FillRangeCaches(this->Parts[k], false); // serial: the caller is one of the read's threads
   }
 }

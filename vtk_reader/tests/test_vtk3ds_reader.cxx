@@ -723,8 +723,8 @@ void CheckThreads(const std::string& data)
 // Keyframer placement read once (an update without a time step: placed
 // while the file streams, nothing kept) gives what the cache of a time-step
 // update gives at the segment start, bit for bit, on every data file and the
-// sheared ones; the streamed read keeps no cache (a time step reads again).
-void CheckOneShot(const std::string& data)
+// sheared ones and a hand-made one; the streamed read keeps no cache (a time step reads again).
+void CheckOneShot(const std::string& data, const std::string& work)
 {
   std::vector<std::string> files;
   for (const t3::Expected& e : t3::read_expected(data))
@@ -732,6 +732,7 @@ void CheckOneShot(const std::string& data)
       files.push_back(data + "/" + e.file());
   for (const char* f : { "sheared/test1-sheared.3ds", "sheared/CITY-sheared.3DS" })
     files.push_back(data + "/" + f);
+  files.push_back(work + "/hand_keyframer.3ds"); // CheckKeyframerHand's: two drawings of A at the identity
   int compared = 0, instanced = 0;
   for (const std::string& path : files)
   {
@@ -1441,11 +1442,11 @@ int main(int argc, char** argv)
   CheckLibrary(work);
   CheckPieces(data);
   CheckThreads(data);
-  CheckOneShot(data);
   CheckAssembly(data);
   CheckApi(data, work);
   CheckKeyframerReference(data);
   CheckKeyframerHand(work);
+  CheckOneShot(data, work);
   CheckKeyframerTime(data);
   CheckKeyframerReuse(data);
   CheckCamerasAndLights(data, work);
