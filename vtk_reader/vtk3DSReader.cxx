@@ -309,7 +309,7 @@ bool vtk3DSReader::ReadPlacedOnce(int piece, int pieces, Read& read)
   };
   ++this->NumberOfFileReads;
   read.result = vtk3ds::ReadShare(this, this->FileName, piece, pieces, this->NumberOfThreads, read.streamed, opt,
-    share, [&] { streamed.Restart(); });
+    share, [&] { streamed.Restart(); }, &index);
   if (!read.result)
   {
     return true; // the caller reports it

@@ -219,10 +219,20 @@ unsigned ThreadsFor(const char* path, int pieces, int requested)
 }
 
 lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, int pieces, int requested,
-  lib3dsc::Scene& scene, lib3dsc::ReadOptions opt, Share& share, const std::function<void()>& restart)
+  lib3dsc::Scene& scene, lib3dsc::ReadOptions opt, Share& share, const std::function<void()>& restart,
+  const lib3dsc::FileIndex* known)
 {
   share = Share();
   lib3dsc::FileIndex index;
+  // The index, made here unless known; false when the file cannot be indexed.
+  auto indexed = [&](const lib3dsc::ReadOptions& io) -> bool {
+    if (known)
+    {
+      index = *known;
+      return true;
+    }
+    return bool(lib3dsc::index_path(path, index, io));
+  };
   const std::function<void(lib3dsc::Mesh&)> onMesh = opt.on_mesh;
   if (pieces > 1)
   {
@@ -230,7 +240,7 @@ lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, i
     io.strict = opt.strict;
     try
     {
-      share.whole = !lib3dsc::index_path(path, index, io) || Morphs(index.keyframer);
+      share.whole = !indexed(io) || Morphs(index.keyframer);
     }
     catch (const std::exception&)
     {
@@ -259,7 +269,7 @@ lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, i
     lib3dsc::ReadResult r;
     const unsigned threads = ThreadsFor(path, pieces, requested);
     bool done = false;
-    if (threads > 1 && lib3dsc::index_path(path, index, lib3dsc::ReadOptions{}) && !Morphs(index.keyframer))
+    if (threads > 1 && indexed(lib3dsc::ReadOptions{}) && !Morphs(index.keyframer))
     {
       // meshes come in share order: references by whole-file index
       share.refs = RefsOf(index);

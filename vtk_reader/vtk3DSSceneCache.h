@@ -52,9 +52,11 @@ struct Share
 // several threads at once, in no set order (Mesh::index says which mesh);
 // if that attempt fails, restart (may be empty) is called and the file is
 // read again in one thread, on_mesh getting every mesh again.
-// threads: vtk3DSReader::NumberOfThreads.
+// threads: vtk3DSReader::NumberOfThreads.  known: the file's index when the
+// caller has made it (else this makes it where it needs one).
 lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, int pieces, int threads,
-  lib3dsc::Scene& scene, lib3dsc::ReadOptions opt, Share& share, const std::function<void()>& restart);
+  lib3dsc::Scene& scene, lib3dsc::ReadOptions opt, Share& share, const std::function<void()>& restart,
+  const lib3dsc::FileIndex* known = nullptr);
 
 // Per mesh (whole-file index): its name and vertex count, as the index found them.
 std::vector<lib3dsc::MeshRef> RefsOf(const lib3dsc::FileIndex& index);
