@@ -215,13 +215,19 @@ lib3dsc::Scene build(NativeScene *native, nb::dict d)
     lib3dsc::Scene out;
     const lib3dsc::Scene *in = native ? &native->scene : nullptr;
     if (in) {
-        // everything but the lists (copied one by one below)
-        lib3dsc::Scene &src = native->scene;
-        std::vector<lib3dsc::Mesh> meshes = std::move(src.meshes);
-        std::vector<lib3dsc::KeyframerNode> nodes = std::move(src.keyframer.nodes);
-        out = src;
-        src.meshes = std::move(meshes);
-        src.keyframer.nodes = std::move(nodes);
+        // everything but the lists (copied one by one below); the lists go
+        // back even when the copy throws: drawn meshes' arrays view the meshes
+        struct ListsAside {
+            lib3dsc::Scene &src;
+            std::vector<lib3dsc::Mesh> meshes = std::move(src.meshes);
+            std::vector<lib3dsc::KeyframerNode> nodes = std::move(src.keyframer.nodes);
+            ~ListsAside()
+            {
+                src.meshes = std::move(meshes);
+                src.keyframer.nodes = std::move(nodes);
+            }
+        } aside{native->scene};
+        out = native->scene;
         out.materials.clear();
         out.lights.clear();
         out.cameras.clear();
