@@ -71,9 +71,10 @@ def read(source: Source, *, strict: bool = False, placement: str = "keyframer",
         Scene.warnings).
     placement: "keyframer" (default): meshes as the keyframer draws them at
         `frame` (default the segment start), one per drawing node, instances
-        included, hidden ones left out (views: their arrays are read-only,
-        see lib3dsc.write); "as_stored": each mesh once, its vertices as the
-        file stores them (editable).
+        included, hidden ones left out (views: their arrays are read-only for
+        good, some sharing the stored meshes' memory; assign new arrays, see
+        lib3dsc.write); "as_stored": each mesh once, its vertices as the file
+        stores them (editable).
     The GIL is released while the file is parsed.  Raises lib3dsc.Error
     (with code, offset, chunk_path) for a file that cannot be read; in
     lenient mode its `scene` is what was read before the damage.

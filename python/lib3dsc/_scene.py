@@ -307,11 +307,9 @@ def scene_from_dict(d: dict, placement: str) -> Scene:
     native = (d["native"],)
     meshes = [Mesh(**m, _origin=None if placed else native + (i,)) for i, m in enumerate(d["meshes"])]
     if placed:
-        # views of the stored meshes: read-only arrays, and field assignments noted
+        # views of the stored meshes: the native read made their arrays read-only for good
+        # (some share the stored meshes' memory); field assignments are noted
         for m in meshes:
-            for a in (m.points, m.faces, m.uv, m.face_material, m.smoothing, m.edge_flags, m.matrix):
-                if a is not None:
-                    a.flags.writeable = False
             m.__dict__["_view"] = d["native"]   # a view of this read's stored meshes
     return Scene(
         meshes=meshes,

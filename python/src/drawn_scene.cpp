@@ -13,13 +13,18 @@ std::array<double, 16> mesh_matrix(const lib3dsc::Mesh &m)
     return {{a[0], a[3], a[6], a[9], a[1], a[4], a[7], a[10], a[2], a[5], a[8], a[11], 0, 0, 0, 1}};
 }
 
-// Copies or moves (when `last`; an as_stored read keeps the emptied Mesh for its forms) the per-vertex and per-face data of src.
-void fill(lib3dsc::Mesh &src, bool last, bool mirrored, OutMesh &out)
+// The object's name and flags, and whether it has UVs.
+void take_object(const lib3dsc::Mesh &src, OutMesh &out)
 {
     out.name = src.name;
     out.hidden = src.hidden;
     out.object = src.object;
     out.has_uv = !src.uvs.empty();
+}
+
+// The faces as uint32 a b c (b and c swapped where mirrored), their flags apart.
+void convert_faces(const lib3dsc::Mesh &src, bool mirrored, OutMesh &out)
+{
     const size_t n = src.faces.size();
     out.faces.resize(n * 3);
     out.edge_flags.resize(n);
@@ -30,28 +35,25 @@ void fill(lib3dsc::Mesh &src, bool last, bool mirrored, OutMesh &out)
         out.faces[i * 3 + 2] = mirrored ? f.b : f.c;
         out.edge_flags[i] = f.flags;
     }
-    if (last) {
-        out.uv = std::move(src.uvs);
-        out.smoothing = std::move(src.smoothing);
-        out.face_material = std::move(src.face_material);
-        std::vector<lib3dsc::Face>().swap(src.faces);
-    } else {
-        out.uv = src.uvs;
-        out.smoothing = src.smoothing;
-        out.face_material = src.face_material;
-    }
 }
 
+// Each mesh's vectors moved out (the emptied Mesh keeps its forms for a write).
 void as_stored(DrawnScene &d)
 {
     auto &meshes = d.scene.meshes;
     d.meshes.resize(meshes.size());
     for (size_t i = 0; i < meshes.size(); ++i) {
+        lib3dsc::Mesh &src = meshes[i];
         OutMesh &o = d.meshes[i];
         o.mesh_index = static_cast<uint32_t>(i);
-        o.matrix = mesh_matrix(meshes[i]);
-        fill(meshes[i], true, false, o);
-        o.points = std::move(meshes[i].points);
+        o.matrix = mesh_matrix(src);
+        take_object(src, o);
+        convert_faces(src, false, o);
+        std::vector<lib3dsc::Face>().swap(src.faces);
+        o.uv = std::move(src.uvs);
+        o.smoothing = std::move(src.smoothing);
+        o.face_material = std::move(src.face_material);
+        o.points = std::move(src.points);
     }
 }
 
@@ -67,7 +69,8 @@ void placed(DrawnScene &d, const ReadRequest &req)
     for (const std::string &w : placer.warnings())
         d.placement_warnings.push_back(w);
     const lib3dsc::Mat4 identity = lib3dsc::mat4_identity();
-    // The stored meshes stay whole (a write without flatten writes them): every drawing copies.
+    // The stored meshes stay whole (a write without flatten writes them): what a
+    // drawing shares with its stored mesh is left there for read-only views.
     for (const lib3dsc::DrawnInstance &di : at.drawn) {
         if (di.hidden)
             continue;
@@ -79,11 +82,12 @@ void placed(DrawnScene &d, const ReadRequest &req)
         o.instance = di.instance;
         o.mirrored = di.mirrors;
         o.matrix = di.transform;
-        if (di.transform == identity)
-            o.points = src.points;
-        else
+        o.stored_points = di.transform == identity;
+        if (!o.stored_points)
             lib3dsc::place_points(src, di.transform, o.points);
-        fill(src, false, di.mirrors, o);
+        take_object(src, o);
+        convert_faces(src, di.mirrors, o);
+        o.stored_arrays = true;
     }
     // a morph can make a mesh's name differ from the node's own mesh: keep the node's
     for (OutMesh &o : d.meshes)

@@ -2,7 +2,9 @@
 // The Python module's read step, without Python: a Scene read by the scene
 // layer, its meshes as stored or as the keyframer draws them (Placer), each
 // in the arrays the module hands to numpy (faces widened to uint32, the
-// edge flags apart).  Runs with the GIL released.
+// edge flags apart), or, for a drawn mesh's arrays that equal the stored
+// ones, left in the stored mesh (the module views them).  Runs with the
+// GIL released.
 #ifndef LIB3DSC_PY_DRAWN_SCENE_HPP
 #define LIB3DSC_PY_DRAWN_SCENE_HPP
 
@@ -28,6 +30,10 @@ struct OutMesh {
     std::vector<float> points;    // x y z per vertex
     std::vector<float> uv;        // u v per vertex, or empty
     bool has_uv = false;
+    // keyframer: points (an identity transform), and uv, smoothing and
+    // face_material, are the stored mesh's (Scene::meshes[mesh_index]), not in here
+    bool stored_points = false;
+    bool stored_arrays = false;
     std::vector<uint32_t> faces;  // a b c per face
     std::vector<uint16_t> edge_flags;
     std::vector<uint32_t> smoothing;

@@ -4,7 +4,8 @@
 // raw chunks and unexposed fields.  For an as_stored read its meshes' big
 // vectors were moved into numpy (the forms, names and flags stay); for a
 // keyframer-placed read its stored meshes are kept whole (they are what a
-// write without flatten writes).
+// write without flatten writes) and unchanged: the drawn meshes' read-only
+// arrays view some of their vectors, each array keeping this alive.
 #ifndef LIB3DSC_PY_NATIVE_SCENE_HPP
 #define LIB3DSC_PY_NATIVE_SCENE_HPP
 

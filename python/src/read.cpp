@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // _read_path / _read_bytes: a DrawnScene (drawn_scene.cpp, GIL released)
 // as plain dicts and numpy arrays; python/lib3dsc/_scene.py makes them
-// objects.  The Scene itself goes along as a _NativeScene (native_scene.hpp).  Arrays take over the vectors: no element is copied here.
+// objects.  The Scene itself goes along as a _NativeScene (native_scene.hpp).
+// Arrays take over the vectors or view the native Scene's: no element is
+// copied here.
 #include <utility>
 
 #include <nanobind/ndarray.h>
@@ -27,7 +29,28 @@ nb::list str_list(const std::vector<std::string> &v)
     return out;
 }
 
-nb::dict mesh_dict(OutMesh &m)
+// A drawn mesh's arrays (keyframer) are read-only for good: those equal to the
+// stored mesh's view it (native keeps it alive and a write without flatten
+// writes it), so no edit in place may reach it, nor be lost from a copy.
+template <Access access>
+void mesh_arrays(OutMesh &m, const lib3dsc::Mesh &stored, nb::handle native, nb::dict &d)
+{
+    d["points"] = m.stored_points ? view_of(stored.points, 3, native) : array_of<access>(std::move(m.points), 3);
+    d["faces"] = array_of<access>(std::move(m.faces), 3);
+    d["edge_flags"] = array_of<access>(std::move(m.edge_flags), 0);
+    if (m.stored_arrays) {
+        d["uv"] = m.has_uv ? view_of(stored.uvs, 2, native) : nb::none();
+        d["face_material"] = view_of(stored.face_material, 0, native);
+        d["smoothing"] = view_of(stored.smoothing, 0, native);
+    } else {
+        d["uv"] = m.has_uv ? array_of<access>(std::move(m.uv), 2) : nb::none();
+        d["face_material"] = array_of<access>(std::move(m.face_material), 0);
+        d["smoothing"] = array_of<access>(std::move(m.smoothing), 0);
+    }
+    d["matrix"] = array_copy<access>(m.matrix, 4);
+}
+
+nb::dict mesh_dict(OutMesh &m, bool drawn, const lib3dsc::Mesh &stored, nb::handle native)
 {
     nb::dict d;
     d["name"] = to_str(m.name);
@@ -37,13 +60,10 @@ nb::dict mesh_dict(OutMesh &m)
     d["mirrored"] = m.mirrored;
     d["hidden"] = m.hidden;
     d["object_flags"] = object_flag_names(m.object);
-    d["points"] = array_of(std::move(m.points), 3);
-    d["faces"] = array_of(std::move(m.faces), 3);
-    d["uv"] = m.has_uv ? array_of(std::move(m.uv), 2) : nb::none();
-    d["face_material"] = array_of(std::move(m.face_material), 0);
-    d["smoothing"] = array_of(std::move(m.smoothing), 0);
-    d["edge_flags"] = array_of(std::move(m.edge_flags), 0);
-    d["matrix"] = array_copy(m.matrix, 4);
+    if (drawn)
+        mesh_arrays<Access::read_only>(m, stored, native, d);
+    else
+        mesh_arrays<Access::writable>(m, stored, native, d);
     return d;
 }
 
@@ -176,9 +196,12 @@ nb::dict node_dict(const lib3dsc::KeyframerNode &n)
     return d;
 }
 
-nb::dict scene_dict(DrawnScene &ds)
+nb::dict scene_dict(DrawnScene &ds, bool drawn)
 {
-    const lib3dsc::Scene &s = ds.scene;
+    // first: the drawn meshes' arrays view its meshes (moving the Scene keeps their buffers)
+    auto *owned = new NativeScene{std::move(ds.scene), std::move(ds.vertex_counts)};
+    nb::object native = nb::cast(owned, nb::rv_policy::take_ownership);
+    const lib3dsc::Scene &s = owned->scene;
     nb::dict d;
     d["ok"] = ds.result.ok;
     d["error"] = ds.result.ok ? nb::object(nb::none()) : nb::object(error_dict(ds.result.error, ds.result.message));
@@ -187,7 +210,7 @@ nb::dict scene_dict(DrawnScene &ds)
     d["master_scale"] = s.master_scale;
     nb::list meshes, materials, lights, cameras, nodes;
     for (OutMesh &m : ds.meshes)
-        meshes.append(mesh_dict(m));
+        meshes.append(mesh_dict(m, drawn, s.meshes[m.mesh_index], native));
     ds.meshes.clear();
     for (const lib3dsc::Material &mat : s.materials)
         materials.append(material_dict(mat));
@@ -209,8 +232,7 @@ nb::dict scene_dict(DrawnScene &ds)
     d["warnings"] = str_list(s.warnings);
     d["warning_count"] = s.warning_count;
     d["placement_warnings"] = str_list(ds.placement_warnings);
-    // last: the rest of the dict was made from it
-    d["native"] = nb::cast(new NativeScene{std::move(ds.scene), std::move(ds.vertex_counts)}, nb::rv_policy::take_ownership);
+    d["native"] = native;
     return d;
 }
 
@@ -243,7 +265,7 @@ void add_read(nb::module_ &m)
                 nb::gil_scoped_release unlocked;
                 read_path(path, req, ds);
             }
-            return scene_dict(ds);
+            return scene_dict(ds, req.keyframer);
         },
         nb::arg("path"), nb::arg("strict"), nb::arg("placement"), nb::arg("frame").none());
     m.def(
@@ -256,7 +278,7 @@ void add_read(nb::module_ &m)
                 nb::gil_scoped_release unlocked;
                 read_buffer(data.c_str(), data.size(), req, ds);
             }
-            return scene_dict(ds);
+            return scene_dict(ds, req.keyframer);
         },
         nb::arg("data"), nb::arg("strict"), nb::arg("placement"), nb::arg("frame").none());
 }

@@ -254,6 +254,69 @@ def test_placed_scene_is_a_view():
     assert len(back.nodes) == len(stored.nodes)
 
 
+DRAWN_ARRAYS = ("points", "faces", "uv", "face_material", "smoothing", "edge_flags", "matrix")
+
+
+def test_drawn_arrays_equal_the_stored_ones_and_stay_read_only():
+    """A keyframer read's arrays are the stored meshes' values exactly (faces rewound where mirrored); the
+    ones equal to the stored arrays share their memory (two drawings of one mesh share it), and none can
+    be made writeable, so no edit in place can reach the stored meshes a write writes, nor be lost."""
+    placed = read_quiet(data_path(SHIP))
+    stored = read_quiet(data_path(SHIP), placement="as_stored")
+    assert sorted({m.mesh_index for m in placed.meshes}) == [1, 2, 3, 5, 6]
+    for m in placed.meshes:
+        s = stored.meshes[m.mesh_index]
+        for key in ("face_material", "smoothing", "edge_flags"):
+            assert getattr(m, key).dtype == getattr(s, key).dtype
+            assert np.array_equal(getattr(m, key), getattr(s, key))
+        assert np.array_equal(m.faces, s.faces[:, [0, 2, 1]] if m.mirrored else s.faces)
+        identity = np.array_equal(m.matrix, np.eye(4))
+        assert identity == (m.name == "ohjaamo")
+        if identity:
+            assert np.array_equal(m.points, s.points)
+        for key in DRAWN_ARRAYS:
+            a = getattr(m, key)
+            if a is None:
+                continue
+            assert not a.flags.writeable
+            with pytest.raises(ValueError):
+                a.flags.writeable = True
+            with pytest.raises(ValueError):
+                a.reshape(-1)[0] = 1
+    twice = [m for m in placed.meshes if m.mesh_index == 2]
+    assert [m.name for m in twice] == ["Object", "Object01"]
+    assert np.shares_memory(twice[0].smoothing, twice[1].smoothing)
+    assert np.shares_memory(twice[0].face_material, twice[1].face_material)
+    assert not np.shares_memory(twice[0].points, twice[1].points)   # placed apart
+    assert not np.shares_memory(twice[0].faces, twice[1].faces)
+    assert written(placed) == original(SHIP)
+    # the views keep the read alive after the scene is gone
+    smoothing, expected = twice[0].smoothing, stored.meshes[2].smoothing.copy()
+    del placed, twice
+    assert np.array_equal(smoothing, expected)
+
+
+def test_drawn_uv_edited_on_a_copy():
+    """Editing a keyframer read's uv goes through a copy: assigned, the write refuses without flatten and
+    writes the edited values with it; a copy edited but not assigned leaves the write byte-exact."""
+    placed = read_quiet(data_path(BOX))
+    box = placed.meshes[0]
+    assert box.uv is not None and np.array_equal(box.matrix, np.eye(4))
+    stored = read_quiet(data_path(BOX), placement="as_stored").meshes[0]
+    assert np.array_equal(box.uv, stored.uv) and np.array_equal(box.points, stored.points)
+    loose = np.array(box.uv)
+    loose[:] = 0.5
+    assert written(placed) == original(BOX)
+    edited = box.uv.copy()
+    edited[0] = (0.25, 0.75)
+    box.uv = edited
+    with pytest.raises(lib3dsc.Error, match="flatten=True"):
+        written(placed)
+    back = read_quiet(written(placed, flatten=True), placement="as_stored").meshes[0]
+    assert back.uv[0].tolist() == [0.25, 0.75]
+    assert np.array_equal(back.uv[1:], stored.uv[1:])
+
+
 def test_arrays_form_through_the_scene_writer():
     """write(points=..., faces=...) with a matrix writes MESH_MATRIX; without, none (as before)."""
     pts = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], np.float32)
