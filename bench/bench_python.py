@@ -3,7 +3,10 @@
 scene layer building the same meshes (bench_placement placed: read with the
 meshes kept, Placer, every drawn mesh placed once).
 
-    bench/bench_python.py --build build/bench-py [--objects 153] [--runs 5] [--json OUT]
+    bench/bench_python.py --build build/bench-py [--file F | --objects 153] [--runs 5] [--json OUT]
+
+--file reads F (bench/run.sh: its largest --profile real file); without it a tiles file of
+--objects meshes is generated.
 
 Needs a tree configured with -DLIB3DSC_BUILD_BENCH=ON -DLIB3DSC_BUILD_PYTHON=ON and
 run with the venv's python (build/venv/bin/python).  Each measurement is its own
@@ -52,13 +55,14 @@ def cxx_run(build, path):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", required=True)
+    ap.add_argument("--file", help="the .3ds to read (default: a generated tiles file)")
     ap.add_argument("--objects", type=int, default=153)   # 153 x 65532 = 10.03 M vertices
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--json", help="write the medians and ratios here")
     a = ap.parse_args()
     os.makedirs("bench/out", exist_ok=True)
-    path = f"bench/out/python-{a.objects}.3ds"
-    if not os.path.exists(path):
+    path = a.file or f"bench/out/python-{a.objects}.3ds"
+    if not a.file and not os.path.exists(path):
         subprocess.run([os.path.join(a.build, "bench", "gen3ds"), "--objects", str(a.objects), path],
                        check=True, stdout=subprocess.DEVNULL)
     python_run(a.build, path, "keyframer")   # warm the page cache

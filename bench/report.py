@@ -328,8 +328,8 @@ def targets(run, med, rss, py, normals=None):
         for key in ("keyframer", "as_stored"):
             r = py[key]["ratio"]
             rows.append('| Python `lib3dsc.read(placement="%s")` at most %.1fx the C++ scene layer '
-                        '(%.0f MB file, `--profile tiles`) | %.2fx | %s |' % (key, want, py["bytes"] / 1e6, r,
-                                                                             verdict(r <= want)))
+                        '(%.0f MB file, `%s`) | %.2fx | %s |' % (key, want, py["bytes"] / 1e6,
+                                                                os.path.basename(py["file"]), r, verdict(r <= want)))
     return [
         "Targets%s:" % size_note,
         "",

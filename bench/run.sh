@@ -227,7 +227,7 @@ gltf_mb=650
 bench/gltf_import.sh "$build" "$gltf_mb" "$out/gltf_import.md" 3 --profile real
 
 echo "==== Python lib3dsc.read against the C++ scene layer (bench/bench_python.py)"
-build/venv/bin/python bench/bench_python.py --build "$build" --json "$out/python.json"
+build/venv/bin/python bench/bench_python.py --build "$build" --file "$scene_file" --json "$out/python.json"
 
 echo "==== smoothing-group normals alone (bench_normals: built-in meshes, then each largest file's meshes)"
 "$normals" > "$out/normals.jsonl"
