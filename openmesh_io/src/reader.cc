@@ -80,8 +80,14 @@ public:
                 normals_.normals.swap(placed_normals_);
             }
         }
+        // A face that does not fit the topology goes onto three new copies of
+        // its vertices; only the attributes make each copy worth spotting.
+        const bool copies_need_attributes = uv || want_normals_;
+        const size_t vertices = base + nv;
         for (size_t f = 0; f < nf; ++f)
-            add_face(mesh, f, base, uv);
+            add_face(mesh, f, base, uv, copies_need_attributes);
+        if (!copies_need_attributes)
+            non_manifold += (importer_.n_vertices() - vertices) / 3;
         if (want_normals_ && nf > 0)
             set_vertex_normals(nv, base);
     }
@@ -132,7 +138,7 @@ private:
         return OpenMesh::Vec3f(n[0], n[1], n[2]);
     }
 
-    void add_face(const Mesh& mesh, size_t f, size_t base, bool uv)
+    void add_face(const Mesh& mesh, size_t f, size_t base, bool uv, bool copies_need_attributes)
     {
         const Face& face = mesh.faces[f];
         const uint16_t idx[3] = {face.a, face.b, face.c};
@@ -148,19 +154,20 @@ private:
             if (want_normals_)
                 importer_.set_normal(corner_[size_t(k)], corner_normal(f, c));
         }
-        const size_t vertices_before = importer_.n_vertices();
+        const size_t vertices_before = copies_need_attributes ? importer_.n_vertices() : 0;
         const FaceHandle fh = importer_.add_face(corner_);
         if (!fh.is_valid()) {
             ++degenerate;
             return;
         }
-        if (importer_.n_vertices() != vertices_before)
+        if (copies_need_attributes && importer_.n_vertices() != vertices_before)
             copied_face(mesh, f, vertices_before, uv);
         color_face(mesh, f, fh);
     }
 
     // The importer adds a face that does not fit the mesh's topology on new
     // copies of its three vertices: give them the corners' attributes.
+    // Counted here when there are attributes, else from the vertices added.
     void copied_face(const Mesh& mesh, size_t f, size_t first_copy, bool uv)
     {
         ++non_manifold;
