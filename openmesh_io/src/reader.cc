@@ -2,6 +2,7 @@
 // The .3ds reader: the scene layer's meshes, one at a time, into OpenMesh's
 // BaseImporter.
 #include "format.hpp"
+#include "lib3dsc/index.hpp"
 #include "lib3dsc/openmesh.hpp"
 #include "lib3dsc/placement.hpp"
 #include "lib3dsc/scene.hpp"
@@ -9,11 +10,20 @@
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
+#if defined(__unix__) || defined(__APPLE__)
+#  define LIB3DSC_OM_MMAP 1
+#  include <fcntl.h>
+#  include <sys/mman.h>
+#  include <sys/stat.h>
+#  include <unistd.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <functional>
 #include <istream>
 #include <sstream>
 #include <utility>
@@ -90,6 +100,13 @@ public:
             non_manifold += (importer_.n_vertices() - vertices) / 3;
         if (want_normals_ && nf > 0)
             set_vertex_normals(nv, base);
+    }
+
+    // The whole read's totals, known up front: one reserve.
+    void reserve_total(size_t nv, size_t nf)
+    {
+        // room for the copies of a few non-manifold faces
+        reserve_exactly(nv + nv / 64, nf);
     }
 
     // Faces whose material was only defined after them get their colour now.
@@ -218,10 +235,11 @@ private:
         normals_read_ = true;
     }
 
-    // Reserve the whole mesh's arrays once where possible: the counts so far
-    // scaled by the bytes still to come (the file's size is known).  Without
-    // that, or when the guess falls short, grow by half: reserving each
-    // object's exact total would copy every array once per object.
+    // Without reserve_total (a stream): reserve the whole mesh's arrays once
+    // where possible, the counts so far scaled by the bytes still to come
+    // (the stream's size is known).  Without that, or when the guess or the
+    // totals fall short, grow by half: reserving each object's exact total
+    // would copy every array once per object.
     void reserve(size_t nv, size_t nf)
     {
         const size_t want_v = importer_.n_vertices() + nv;
@@ -234,8 +252,13 @@ private:
             next_v = std::max(next_v, size_t(double(want_v) * rest));
             next_f = std::max(next_f, size_t(double(want_f) * rest));
         }
-        reserved_v_ = std::max(want_v, next_v);
-        reserved_f_ = std::max(want_f, next_f);
+        reserve_exactly(std::max(want_v, next_v), std::max(want_f, next_f));
+    }
+
+    void reserve_exactly(size_t nv, size_t nf)
+    {
+        reserved_v_ = nv;
+        reserved_f_ = nf;
         // edges: V + F - 2 on a closed mesh of genus 0
         importer_.reserve(unsigned(reserved_v_), unsigned(reserved_v_ + reserved_f_),
                           unsigned(reserved_f_));
@@ -274,9 +297,89 @@ void log_faces(const MeshSink& sink)
                 << " non-manifold faces were added on copies of their vertices\n";
 }
 
-// The shared body of both read() overloads; name prefixes the messages.
-bool read_from(std::istream& in, const std::string& name, BaseImporter& importer,
-               Options& opt, const PlaceSettings& place)
+// The whole file's vertices and faces from its chunk headers (the index
+// pass seeks over the arrays), for one reserve; false if it cannot tell.
+bool file_totals(const std::string& filename, size_t& vertices, size_t& faces)
+{
+    FileIndex index;
+    if (!index_path(filename, index))
+        return false;  // the read reports it
+    vertices = faces = 0;
+    for (const IndexedObject& o : index.objects) {
+        vertices += o.vertices;
+        faces += o.faces;
+    }
+    return true;
+}
+
+// A file mapped read-only: the parser reads the page cache in place, where
+// a stream would copy every byte into its buffer first.  No data() where
+// there is no mmap.
+class MappedFile {
+public:
+#ifdef LIB3DSC_OM_MMAP
+    explicit MappedFile(const std::string& filename)
+    {
+        const int fd = ::open(filename.c_str(), O_RDONLY);
+        if (fd < 0)
+            return;
+        struct stat st;
+        if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+            void* p = ::mmap(nullptr, size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+            if (p != MAP_FAILED) {
+                data_ = p;
+                size_ = size_t(st.st_size);
+                ::madvise(p, size_, MADV_SEQUENTIAL);
+            }
+        }
+        ::close(fd);
+    }
+    ~MappedFile()
+    {
+        if (data_)
+            ::munmap(data_, size_);
+    }
+
+    // The pages before offset done, parsed, leave the process's resident
+    // set (a later touch maps them again from the page cache): the mapping
+    // then costs no more memory than a stream's buffer.
+    void release_before(uint64_t done)
+    {
+        const uint64_t page = uint64_t(::sysconf(_SC_PAGESIZE));
+        const size_t end = size_t(std::min<uint64_t>(done, size_) / page * page);
+        if (end > released_) {
+            ::madvise(static_cast<char*>(data_) + released_, end - released_, MADV_DONTNEED);
+            released_ = end;
+        }
+    }
+#else
+    explicit MappedFile(const std::string&) {}
+    void release_before(uint64_t) {}
+#endif
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+
+    const void* data() const { return data_; }
+    size_t size() const { return size_; }
+
+private:
+    void* data_ = nullptr;
+    size_t size_ = 0, released_ = 0;
+};
+
+using ReadFn = std::function<ReadResult(Scene&, const ReadOptions&)>;
+
+ReadFn from_stream(std::istream& in)
+{
+    return [&in](Scene& scene, const ReadOptions& ro) { return read_stream(in, scene, ro); };
+}
+
+// The shared body of both read() overloads: read runs the scene layer's
+// read; name prefixes the messages; totals (vertices, faces), when known,
+// are reserved up front.
+bool read_from(const ReadFn& read, const std::string& name, BaseImporter& importer,
+               Options& opt, const PlaceSettings& place,
+               const std::pair<size_t, size_t>* totals = nullptr)
 {
     const Options wanted = opt;
     opt.clear();
@@ -285,10 +388,13 @@ bool read_from(std::istream& in, const std::string& name, BaseImporter& importer
     MeshSink sink(importer, wanted, scene);
     ReadOptions ro;
     // Placement needs the keyframer, at the file's end: keep the meshes.
-    if (!place.by_keyframer)
+    if (!place.by_keyframer) {
         ro.on_mesh = [&sink](Mesh& mesh) { sink.add(mesh); };
+        if (totals)
+            sink.reserve_total(totals->first, totals->second);
+    }
     ro.on_progress = [&sink](uint64_t done, uint64_t total) { sink.progress(done, total); };
-    const ReadResult result = read_stream(in, scene, ro);
+    const ReadResult result = read(scene, ro);
     if (!result) {
         omerr() << log_prefix << name << result.message << "\n";
         return false;
@@ -321,18 +427,38 @@ bool Reader3DS::can_u_read(const std::string& filename) const { return has_3ds_e
 
 bool Reader3DS::read(const std::string& filename, BaseImporter& importer, Options& opt)
 {
+    const std::string name = filename + ": ";
+    MappedFile map(filename);
+    if (map.data()) {
+        // The index pass's totals reserve the mesh once (a placed read adds
+        // the drawn meshes, not the file's).  Progress comes per MiB from a
+        // buffer, too coarse for the stream's guess from bytes read.
+        std::pair<size_t, size_t> totals;
+        const bool counted =
+            !placement_.by_keyframer && file_totals(filename, totals.first, totals.second);
+        const ReadFn read = [&map](Scene& scene, const ReadOptions& ro) {
+            ReadOptions releasing = ro;
+            releasing.on_progress = [&map, &ro](uint64_t done, uint64_t total) {
+                ro.on_progress(done, total);
+                map.release_before(done);
+            };
+            return read_buffer(map.data(), map.size(), scene, releasing);
+        };
+        return read_from(read, name, importer, opt, placement_, counted ? &totals : nullptr);
+    }
+    // Not mappable (empty, not a regular file): read it as a stream, once.
     std::ifstream in(filename, std::ios::in | std::ios::binary);
     if (!in) {
         omerr() << log_prefix << "cannot open " << filename << "\n";
         opt.clear();
         return false;
     }
-    return read_from(in, filename + ": ", importer, opt, placement_);
+    return read_from(from_stream(in), name, importer, opt, placement_);
 }
 
 bool Reader3DS::read(std::istream& in, BaseImporter& importer, Options& opt)
 {
-    return read_from(in, std::string(), importer, opt, placement_);
+    return read_from(from_stream(in), std::string(), importer, opt, placement_);
 }
 
 }  // namespace lib3dsc::openmesh
