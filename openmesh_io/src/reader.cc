@@ -22,6 +22,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <fstream>
 #include <functional>
 #include <istream>
@@ -302,8 +303,12 @@ void log_faces(const MeshSink& sink)
 bool file_totals(const std::string& filename, size_t& vertices, size_t& faces)
 {
     FileIndex index;
-    if (!index_path(filename, index))
+    try {
+        if (!index_path(filename, index))
+            return false;  // the read reports it
+    } catch (const std::exception&) {
         return false;  // the read reports it
+    }
     vertices = faces = 0;
     for (const IndexedObject& o : index.objects) {
         vertices += o.vertices;
