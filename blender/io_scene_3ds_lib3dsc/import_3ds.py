@@ -151,61 +151,83 @@ def make_material(mat, model_dir, search_path, report):
 def make_mesh(name, mesh, local, materials, default_material, smoothing="NORMALS"):
     """A mesh datablock: the stored vertices through `local` (4x4), triangles with
     two or three equal corners left out (Blender polygons need distinct
-    vertices), UVs, material slots and the smoothing groups as custom split
-    normals ("NORMALS": the 3D Studio normals exactly) or as sharp edges
-    ("SHARP_EDGES": Blender's own angle-weighted normals between them, about
-    a second less per 65536-vertex mesh).  Returns (datablock, faces kept)."""
+    vertices), UVs, material slots and the smoothing groups.  Faces in no group
+    (mask 0) are flat, as 3D Studio shades them: Blender's flat shading gives
+    their face normal, so a mesh of flat faces alone takes no custom normals.
+    The smoothed faces take custom split normals ("NORMALS": the 3D Studio
+    normals exactly) or sharp edges ("SHARP_EDGES": Blender's own angle-weighted
+    normals between them, faster on large meshes).  Returns (datablock, faces kept)."""
     pts = mesh.points.astype(np.float64) @ local[:3, :3].T + local[:3, 3]
     faces = mesh.faces
     keep = (faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) & (faces[:, 0] != faces[:, 2])
-    f = np.ascontiguousarray(faces[keep])
+    whole = bool(keep.all())
+    # uint32: Blender 3.4's foreach_set copies these indices in one piece, int32 item by item
+    f = np.ascontiguousarray(faces if whole else faces[keep], dtype=np.uint32)
     me = bpy.data.meshes.new(name)
     me.vertices.add(len(pts))
     me.vertices.foreach_set("co", pts.astype(np.float32).ravel())
     nf = len(f)
     me.loops.add(3 * nf)
-    me.loops.foreach_set("vertex_index", f.astype(np.int32).ravel())
+    me.loops.foreach_set("vertex_index", f.ravel())
     me.polygons.add(nf)
-    me.polygons.foreach_set("loop_start", np.arange(0, 3 * nf, 3, dtype=np.int32))
-    me.polygons.foreach_set("loop_total", np.full(nf, 3, dtype=np.int32))
+    me.polygons.foreach_set("loop_start", np.arange(0, 3 * nf, 3, dtype=np.uint32))
+    me.polygons.foreach_set("loop_total", np.full(nf, 3, dtype=np.uint32))
     if mesh.uv is not None and nf:
         layer = me.uv_layers.new(name="UVMap")
-        layer.data.foreach_set("uv", mesh.uv[f].astype(np.float32).ravel())
-    fm = mesh.face_material[keep]
+        layer.data.foreach_set("uv", mesh.uv[f].astype(np.float32, copy=False).ravel())
+    fm = mesh.face_material if whole else mesh.face_material[keep]
     used = sorted(set(fm.tolist()))
     for m in used:
         me.materials.append(materials[m] if m >= 0 else default_material())
     if len(used) > 1:
-        slot = np.searchsorted(np.asarray(used), fm).astype(np.int32)
+        slot = np.searchsorted(np.asarray(used), fm).astype(np.uint32)
         me.polygons.foreach_set("material_index", slot)
     me.update(calc_edges=True)
-    if nf and smoothing == "SHARP_EDGES":
-        sharp = lib3dsc.shading.sharp_face_edges(mesh)[keep]
+    # flat faces shade with their winding's normal, the 3D Studio face normal through the
+    # inverse transpose: mesh_local's determinant is positive (keyframer.hpp)
+    smooth = (mesh.smoothing if whole else mesh.smoothing[keep]) != 0
+    if smoothing == "SHARP_EDGES" and nf:
+        sharp = lib3dsc.shading.sharp_face_edges(mesh)
+        sharp = sharp if whole else sharp[keep]
         if sharp.any():
-            loop_edge = np.empty(3 * nf, dtype=np.int32)
+            loop_edge = np.empty(3 * nf, dtype=np.uint32)
             me.loops.foreach_get("edge_index", loop_edge)
             flags = np.zeros(len(me.edges), dtype=bool)
             flags[loop_edge] = sharp.ravel()
             me.edges.foreach_set("use_edge_sharp", flags)
-        me.polygons.foreach_set("use_smooth", np.ones(nf, dtype=bool))
-        me.use_auto_smooth = True
-        me.auto_smooth_angle = math.pi
-    elif nf:
-        sn = lib3dsc.smooth_normals(mesh)
-        # one normal per vertex when no vertex splits: Blender takes those at half the cost
-        per_vertex = len(sn.normals) == len(pts)
-        normals = (sn.normals if per_vertex else sn.normals[sn.corners[keep]].reshape(-1, 3)).astype(np.float64)
-        normals = normals @ np.linalg.inv(local[:3, :3])   # inverse transpose, row vectors
+    if not smooth.any():
+        return me, nf      # polygons are flat as added
+    me.polygons.foreach_set("use_smooth", smooth)
+    me.use_auto_smooth = True
+    me.auto_smooth_angle = math.pi
+    if smoothing != "SHARP_EDGES":
+        set_custom_normals(me, mesh, local, f, keep if not whole else None, smooth)
+    return me, nf
+
+
+def set_custom_normals(me, mesh, local, f, keep, smooth):
+    """The smoothing-group normals (lib3dsc.smooth_normals, through the inverse
+    transpose of `local`) as me's custom split normals; flat faces' corners zero,
+    which keeps Blender's own normal there: the face normal, as smooth_normals has it."""
+    sn = lib3dsc.smooth_normals(mesh)
+    normals = sn.normals
+    m3 = local[:3, :3]
+    if not np.array_equal(m3, np.eye(3)):
+        normals = normals @ np.linalg.inv(m3).astype(np.float32)   # inverse transpose, row vectors
         length = np.linalg.norm(normals, axis=1)
         normals[length > 0] /= length[length > 0, None]
-        me.polygons.foreach_set("use_smooth", np.ones(nf, dtype=bool))
-        me.use_auto_smooth = True
-        me.auto_smooth_angle = math.pi
-        if per_vertex:
-            me.normals_split_custom_set_from_vertices(normals.astype(np.float32))
-        else:
-            me.normals_split_custom_set(normals.astype(np.float32))
-    return me, int(keep.sum())
+    corners = sn.corners if keep is None else sn.corners[keep]
+    if smooth.all():
+        # one normal per vertex when no vertex takes two: Blender takes those at about half the cost
+        point = np.zeros(len(me.vertices), dtype=np.int64)
+        point[f.ravel()] = corners.ravel()
+        if np.array_equal(point[f], corners):
+            me.normals_split_custom_set_from_vertices(normals[point])
+            return
+    # (from vertices, a zero normal would be the vertex's, not a flat face's own)
+    loop_n = normals[corners]
+    loop_n[~smooth] = 0.0
+    me.normals_split_custom_set(loop_n.reshape(-1, 3))
 
 
 # ---- animation

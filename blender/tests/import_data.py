@@ -284,8 +284,15 @@ with tempfile.TemporaryDirectory() as alone:
 
 # Custom Normals: each datablock's split normals are the package's smoothing normals
 # within 0.02: Blender merges the custom normals of a fan that differ by less than
-# acos(1 - 1e-4) = 0.014 rad (LNOR_SPACE_TRIGO_THRESHOLD); fels.3ds splits vertices, room.3ds not
-for current in ("assimp/models/3DS/fels.3ds", "irrlicht/media/room.3ds"):
+# acos(1 - 1e-4) = 0.014 rad (LNOR_SPACE_TRIGO_THRESHOLD); fels.3ds is faceted (every
+# face in no smoothing group), room.3ds smooth without split vertices, FLY.3DS and
+# SCENE.3DS have a faceted mesh and meshes mixing flat and smooth faces, U2E.PRJ all
+# three (katdetai03's flat faces on vertices of their own).  Faces in no group are flat
+# (use_smooth off): their loop normals are their face normals within float32 rounding,
+# and a mesh of those alone takes no custom normals.
+flat_seen = {"faceted": 0, "mixed": 0}
+for current in ("assimp/models/3DS/fels.3ds", "irrlicht/media/room.3ds", "secondreality/VISU/C/FLY.3DS",
+                "secondreality/VISU/C/SCENE.3DS", "secondreality/VISU/C/SCENE/U2E.PRJ"):
     clear()
     path = os.path.join(DATA, current)
     import_3ds.load(bpy.context, path)
@@ -305,11 +312,28 @@ for current in ("assimp/models/3DS/fels.3ds", "irrlicht/media/room.3ds"):
         o.data.calc_normals_split()
         got = np.empty(3 * len(o.data.loops), dtype=np.float32)
         o.data.loops.foreach_get("normal", got)
-        check(o.data.has_custom_normals and len(got) == want.size, f"{o.name}: custom normals")
+        f = mesh.faces
+        smooth = mesh.smoothing[(f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])] != 0
+        check(o.data.has_custom_normals == bool(smooth.any()) and len(got) == want.size, f"{o.name}: custom normals")
         if len(got) == want.size:
             check(np.abs(got.reshape(-1, 3) - want).max() < 0.02, f"{o.name}: normals off by "
                   f"{np.abs(got.reshape(-1, 3) - want).max():.3g}")
+        use_smooth = np.empty(len(o.data.polygons), dtype=bool)
+        o.data.polygons.foreach_get("use_smooth", use_smooth)
+        check(np.array_equal(use_smooth, smooth),
+              f"{o.name}: {int(use_smooth.sum())} smooth faces, want {int(smooth.sum())}")
+        if not smooth.all() and len(got) == want.size:
+            flat_loops = np.repeat(~smooth, 3)   # triangles: three loops each; want: a mask-0 face's normal
+            dev = float(np.abs(got.reshape(-1, 3)[flat_loops] - want[flat_loops]).max())
+            check(dev < 1e-5, f"{o.name}: flat faces' loop normals {dev:.3g} off their face normals")
+            kind = "mixed" if smooth.any() else "faceted"
+            flat_seen[kind] += 1
+            if kind == "faceted":
+                check(not o.data.use_auto_smooth, f"{o.name}: faceted with auto smooth")
     print(f"{current}: custom normals checked", flush=True)
+current = "flat faces"
+check(flat_seen == {"faceted": 21, "mixed": 11}, f"meshes with flat faces checked: {flat_seen}")
+print(f"flat faces: {flat_seen['faceted']} faceted and {flat_seen['mixed']} mixed meshes checked", flush=True)
 
 # Smoothing: Sharp Edges: each mesh's sharp edges are the package's
 current = "assimp/models/3DS/fels.3ds"
