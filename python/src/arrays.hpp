@@ -38,23 +38,24 @@ struct Rows {
 
 // A numpy array owning the vector's buffer, of the given shape (its product
 // must be v.size()).
-template <Access access = Access::writable, class T>
-nanobind::object array_shaped(std::vector<T> &&v, const size_t *shape, size_t ndim)
+template <Access access = Access::writable, class T, class A>
+nanobind::object array_shaped(std::vector<T, A> &&v, const size_t *shape, size_t ndim)
 {
-    auto *held = new std::vector<T>(std::move(v));
-    nanobind::capsule owner(held, [](void *p) noexcept { delete static_cast<std::vector<T> *>(p); });
+    using Held = std::vector<T, A>;
+    auto *held = new Held(std::move(v));
+    nanobind::capsule owner(held, [](void *p) noexcept { delete static_cast<Held *>(p); });
     return numpy_over<access>(held->data(), shape, ndim, owner);
 }
 
-template <Access access = Access::writable, class T>
-nanobind::object array_shaped(std::vector<T> &&v, std::initializer_list<size_t> shape)
+template <Access access = Access::writable, class T, class A>
+nanobind::object array_shaped(std::vector<T, A> &&v, std::initializer_list<size_t> shape)
 {
     return array_shaped<access>(std::move(v), shape.begin(), shape.size());
 }
 
 // rows x cols (cols 0: a 1-D array of all elements).
-template <Access access = Access::writable, class T>
-nanobind::object array_of(std::vector<T> &&v, size_t cols)
+template <Access access = Access::writable, class T, class A>
+nanobind::object array_of(std::vector<T, A> &&v, size_t cols)
 {
     const Rows r(v.size(), cols);
     return array_shaped<access>(std::move(v), r.shape, r.ndim);

@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "drawn_scene.hpp"
 
+#include <new>
 #include <utility>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace lib3dsc_py {
 namespace {
@@ -22,20 +27,43 @@ void take_object(const lib3dsc::Mesh &src, OutMesh &out)
     out.has_uv = !src.uvs.empty();
 }
 
-// The faces as uint32 a b c (b and c swapped where mirrored), their flags apart.
-void convert_faces(const lib3dsc::Mesh &src, bool mirrored, OutMesh &out)
+// The faces as uint32 a b c (b and c swapped where mirrored), into out[3 * faces].
+void convert_faces(const lib3dsc::Mesh &src, bool mirrored, uint32_t *out)
 {
-    const size_t n = src.faces.size();
-    out.faces.resize(n * 3);
-    out.edge_flags.resize(n);
-    for (size_t i = 0; i < n; ++i) {
-        const lib3dsc::Face &f = src.faces[i];
-        out.faces[i * 3] = f.a;
-        out.faces[i * 3 + 1] = mirrored ? f.c : f.b;
-        out.faces[i * 3 + 2] = mirrored ? f.b : f.c;
-        out.edge_flags[i] = f.flags;
+    for (const lib3dsc::Face &f : src.faces) {
+        *out++ = f.a;
+        *out++ = mirrored ? f.c : f.b;
+        *out++ = mirrored ? f.b : f.c;
     }
 }
+
+void copy_edge_flags(const lib3dsc::Mesh &src, uint16_t *out)
+{
+    for (const lib3dsc::Face &f : src.faces)
+        *out++ = f.flags;
+}
+
+}  // namespace
+
+Block::Block(size_t bytes)
+{
+    if (bytes == 0)
+        return;
+    constexpr size_t huge = size_t(2) << 20;
+    bytes = (bytes + huge - 1) & ~(huge - 1);
+    data_ = static_cast<char *>(::operator new(bytes, std::align_val_t(huge)));
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    madvise(data_, bytes, MADV_HUGEPAGE);   // a hint: without it, 4 KiB pages
+#endif
+}
+
+Block::~Block()
+{
+    if (data_)
+        ::operator delete(data_, std::align_val_t(size_t(2) << 20));
+}
+
+namespace {
 
 // Each mesh's vectors moved out (the emptied Mesh keeps its forms for a write).
 void as_stored(DrawnScene &d)
@@ -48,7 +76,10 @@ void as_stored(DrawnScene &d)
         o.mesh_index = static_cast<uint32_t>(i);
         o.matrix = mesh_matrix(src);
         take_object(src, o);
-        convert_faces(src, false, o);
+        o.faces.resize(src.faces.size() * 3);
+        convert_faces(src, false, o.faces.data());
+        o.edge_flags.resize(src.faces.size());
+        copy_edge_flags(src, o.edge_flags.data());
         std::vector<lib3dsc::Face>().swap(src.faces);
         o.uv = std::move(src.uvs);
         o.smoothing = std::move(src.smoothing);
@@ -71,10 +102,22 @@ void placed(DrawnScene &d, const ReadRequest &req)
     const lib3dsc::Mat4 identity = lib3dsc::mat4_identity();
     // The stored meshes stay whole (a write without flatten writes them): what a
     // drawing shares with its stored mesh is left there for read-only views.
+    // Drawings of one mesh share its edge flags, and its faces where wound alike.
+    struct Shared {
+        bool wanted[2] = {false, false};   // [mirrored]
+        size_t faces[2] = {0, 0};          // their offsets in the block
+        size_t edge_flags = 0;
+    };
+    std::vector<Shared> shared(meshes.size());
+    struct Placing {
+        OutMesh *drawing;
+        size_t at;
+    };
+    std::vector<Placing> placing;
+    d.meshes.reserve(at.drawn.size());
     for (const lib3dsc::DrawnInstance &di : at.drawn) {
         if (di.hidden)
             continue;
-        lib3dsc::Mesh &src = meshes[di.mesh];
         d.meshes.emplace_back();
         OutMesh &o = d.meshes.back();
         o.mesh_index = di.mesh;
@@ -83,11 +126,50 @@ void placed(DrawnScene &d, const ReadRequest &req)
         o.mirrored = di.mirrors;
         o.matrix = di.transform;
         o.stored_points = di.transform == identity;
-        if (!o.stored_points)
-            lib3dsc::place_points(src, di.transform, o.points);
-        take_object(src, o);
-        convert_faces(src, di.mirrors, o);
+        take_object(meshes[di.mesh], o);
         o.stored_arrays = true;
+        shared[di.mesh].wanted[o.mirrored] = true;
+    }
+    // Where each array goes in the one block (64-byte aligned, as malloc's would be at least).
+    size_t bytes = 0;
+    auto take = [&bytes](size_t n) {
+        const size_t at = bytes;
+        bytes += (n + 63) & ~size_t(63);
+        return at;
+    };
+    for (OutMesh &o : d.meshes)
+        if (!o.stored_points)
+            placing.push_back({&o, take(meshes[o.mesh_index].points.size() / 3 * 3 * sizeof(float))});
+    for (size_t m = 0; m < shared.size(); ++m) {
+        Shared &sh = shared[m];
+        const size_t nf = meshes[m].faces.size();
+        for (int w = 0; w < 2; ++w)
+            if (sh.wanted[w])
+                sh.faces[w] = take(nf * 3 * sizeof(uint32_t));
+        if (sh.wanted[0] || sh.wanted[1])
+            sh.edge_flags = take(nf * sizeof(uint16_t));
+    }
+    d.block = std::make_unique<Block>(bytes);
+    char *base = d.block->data();
+    // (on two threads these copies measured no faster: the fresh pages are what costs)
+    for (const Placing &p : placing) {
+        const lib3dsc::Mesh &src = meshes[p.drawing->mesh_index];
+        float *out = reinterpret_cast<float *>(base + p.at);
+        lib3dsc::place_points(src.points.data(), src.points.size() / 3, p.drawing->matrix, out);
+        p.drawing->drawn_points = out;
+    }
+    for (size_t m = 0; m < shared.size(); ++m) {
+        const Shared &sh = shared[m];
+        for (int w = 0; w < 2; ++w)
+            if (sh.wanted[w])
+                convert_faces(meshes[m], w == 1, reinterpret_cast<uint32_t *>(base + sh.faces[w]));
+        if (sh.wanted[0] || sh.wanted[1])
+            copy_edge_flags(meshes[m], reinterpret_cast<uint16_t *>(base + sh.edge_flags));
+    }
+    for (OutMesh &o : d.meshes) {
+        const Shared &sh = shared[o.mesh_index];
+        o.drawn_faces = reinterpret_cast<const uint32_t *>(base + sh.faces[o.mirrored]);
+        o.drawn_edge_flags = reinterpret_cast<const uint16_t *>(base + sh.edge_flags);
     }
     // a morph can make a mesh's name differ from the node's own mesh: keep the node's
     for (OutMesh &o : d.meshes)

@@ -10,14 +10,36 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <new>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lib3dsc/placement.hpp"
 #include "lib3dsc/scene.hpp"
 
 namespace lib3dsc_py {
+
+// A vector whose resize leaves new elements uninitialized: for arrays written whole
+// (zero-filling them first would touch every fresh page twice).
+template <class T>
+struct NoInit : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = NoInit<U>;
+    };
+    NoInit() = default;
+    template <class U>
+    NoInit(const NoInit<U> &) noexcept {}
+    template <class U>
+    void construct(U *p) noexcept { ::new (static_cast<void *>(p)) U; }
+    template <class U, class... Args>
+    void construct(U *p, Args &&...args) { ::new (static_cast<void *>(p)) U(std::forward<Args>(args)...); }
+};
+template <class T>
+using Buffer = std::vector<T, NoInit<T>>;
 
 struct OutMesh {
     std::string name;
@@ -34,8 +56,14 @@ struct OutMesh {
     // face_material, are the stored mesh's (Scene::meshes[mesh_index]), not in here
     bool stored_points = false;
     bool stored_arrays = false;
-    std::vector<uint32_t> faces;  // a b c per face
-    std::vector<uint16_t> edge_flags;
+    Buffer<uint32_t> faces;       // a b c per face (as stored)
+    Buffer<uint16_t> edge_flags;  // (as stored)
+    // keyframer: the placed points, faces and edge flags are in DrawnScene::block,
+    // the stored mesh's counts (drawings of a mesh share its edge flags, and its
+    // faces where wound alike)
+    const float *drawn_points = nullptr;
+    const uint32_t *drawn_faces = nullptr;
+    const uint16_t *drawn_edge_flags = nullptr;
     std::vector<uint32_t> smoothing;
     std::vector<int32_t> face_material;
     std::array<double, 16> matrix{};   // row-major 4x4
@@ -47,6 +75,20 @@ struct ReadRequest {
     std::optional<double> frame;       // keyframer only; default the segment start
 };
 
+// One allocation for the arrays of every drawing of a read, on huge pages where
+// the kernel gives them: a fresh 4 KiB page costs about as much as filling it.
+class Block {
+public:
+    explicit Block(size_t bytes);
+    ~Block();
+    Block(const Block &) = delete;
+    Block &operator=(const Block &) = delete;
+    char *data() { return data_; }
+
+private:
+    char *data_ = nullptr;
+};
+
 struct DrawnScene {
     lib3dsc::Scene scene;              // as_stored: its meshes' vectors moved out into `meshes`
     lib3dsc::ReadResult result;
@@ -54,6 +96,7 @@ struct DrawnScene {
     std::vector<size_t> vertex_counts; // of scene.meshes, as read
     double frame = 0;                  // the time placed at (keyframer)
     std::vector<std::string> placement_warnings;
+    std::unique_ptr<Block> block;      // keyframer: the drawings' arrays
 };
 
 // Read from a path or a buffer, then place.  Never throws for bad input

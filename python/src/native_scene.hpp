@@ -5,13 +5,16 @@
 // vectors were moved into numpy (the forms, names and flags stay); for a
 // keyframer-placed read its stored meshes are kept whole (they are what a
 // write without flatten writes) and unchanged: the drawn meshes' read-only
-// arrays view some of their vectors, each array keeping this alive.
+// arrays view some of their vectors, each array keeping this alive, and the
+// block of the arrays the drawings do not share with them.
 #ifndef LIB3DSC_PY_NATIVE_SCENE_HPP
 #define LIB3DSC_PY_NATIVE_SCENE_HPP
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
+#include "drawn_scene.hpp"
 #include "lib3dsc/scene.hpp"
 
 namespace lib3dsc_py {
@@ -21,6 +24,8 @@ struct NativeScene {
     // each stored mesh's vertex count as read (an as_stored read emptied its points): a
     // mesh that keeps it keeps its point flags, even where they do not match it
     std::vector<size_t> vertex_counts;
+    // keyframer: the drawings' placed points, faces and edge flags (their arrays view it)
+    std::unique_ptr<Block> block;
 };
 
 }  // namespace lib3dsc_py

@@ -31,18 +31,25 @@ nb::list str_list(const std::vector<std::string> &v)
 
 // A drawn mesh's arrays (keyframer) are read-only for good: those equal to the
 // stored mesh's view it (native keeps it alive and a write without flatten
-// writes it), so no edit in place may reach it, nor be lost from a copy.
+// writes it), the others native's block (faces and edge flags maybe another
+// drawing's too), so no edit in place may reach them, nor be lost from a copy.
 template <Access access>
 void mesh_arrays(OutMesh &m, const lib3dsc::Mesh &stored, nb::handle native, nb::dict &d)
 {
-    d["points"] = m.stored_points ? view_of(stored.points, 3, native) : array_of<access>(std::move(m.points), 3);
-    d["faces"] = array_of<access>(std::move(m.faces), 3);
-    d["edge_flags"] = array_of<access>(std::move(m.edge_flags), 0);
     if (m.stored_arrays) {
+        const size_t nv = stored.points.size() / 3, nf = stored.faces.size();
+        const size_t points_shape[2] = {nv, 3}, faces_shape[2] = {nf, 3};
+        d["points"] = m.stored_points ? view_of(stored.points, 3, native)
+                                      : numpy_over<Access::read_only>(m.drawn_points, points_shape, 2, native);
+        d["faces"] = numpy_over<Access::read_only>(m.drawn_faces, faces_shape, 2, native);
+        d["edge_flags"] = numpy_over<Access::read_only>(m.drawn_edge_flags, &nf, 1, native);
         d["uv"] = m.has_uv ? view_of(stored.uvs, 2, native) : nb::none();
         d["face_material"] = view_of(stored.face_material, 0, native);
         d["smoothing"] = view_of(stored.smoothing, 0, native);
-    } else {
+    } else {   // as stored: the mesh's own arrays
+        d["points"] = array_of<access>(std::move(m.points), 3);
+        d["faces"] = array_of<access>(std::move(m.faces), 3);
+        d["edge_flags"] = array_of<access>(std::move(m.edge_flags), 0);
         d["uv"] = m.has_uv ? array_of<access>(std::move(m.uv), 2) : nb::none();
         d["face_material"] = array_of<access>(std::move(m.face_material), 0);
         d["smoothing"] = array_of<access>(std::move(m.smoothing), 0);
@@ -199,7 +206,7 @@ nb::dict node_dict(const lib3dsc::KeyframerNode &n)
 nb::dict scene_dict(DrawnScene &ds, bool drawn)
 {
     // first: the drawn meshes' arrays view its meshes (moving the Scene keeps their buffers)
-    auto *owned = new NativeScene{std::move(ds.scene), std::move(ds.vertex_counts)};
+    auto *owned = new NativeScene{std::move(ds.scene), std::move(ds.vertex_counts), std::move(ds.block)};
     nb::object native = nb::cast(owned, nb::rv_policy::take_ownership);
     const lib3dsc::Scene &s = owned->scene;
     nb::dict d;

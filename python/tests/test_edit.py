@@ -288,12 +288,49 @@ def test_drawn_arrays_equal_the_stored_ones_and_stay_read_only():
     assert np.shares_memory(twice[0].smoothing, twice[1].smoothing)
     assert np.shares_memory(twice[0].face_material, twice[1].face_material)
     assert not np.shares_memory(twice[0].points, twice[1].points)   # placed apart
-    assert not np.shares_memory(twice[0].faces, twice[1].faces)
+    assert twice[0].mirrored == twice[1].mirrored
+    assert np.shares_memory(twice[0].faces, twice[1].faces)   # wound alike
+    assert np.shares_memory(twice[0].edge_flags, twice[1].edge_flags)
     assert written(placed) == original(SHIP)
     # the views keep the read alive after the scene is gone
     smoothing, expected = twice[0].smoothing, stored.meshes[2].smoothing.copy()
     del placed, twice
     assert np.array_equal(smoothing, expected)
+
+
+def test_drawings_share_faces_of_their_winding():
+    """Three drawings of one mesh, one mirrored: the two wound alike share one faces array, the mirrored
+    one has its own (b and c swapped); all share the edge flags; the values are as_stored's."""
+    pts = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], np.float32)
+    s = lib3dsc.Scene()
+    s.meshes.append(lib3dsc.Mesh(name="Quad", points=pts, faces=[[0, 1, 2], [0, 2, 3]],
+                                 edge_flags=np.array([3, 6], np.uint16)))
+
+    def node(i, instance, position, scale):
+        return lib3dsc.Node(name="Quad", id=i, instance=instance, tracks=[
+            lib3dsc.Track(chunk_id=lib3dsc.POSITION_TRACK, frames=[0], values=[position]),
+            lib3dsc.Track(chunk_id=lib3dsc.SCALE_TRACK, frames=[0], values=[scale])])
+
+    s.nodes = [node(0, "a", [0, 0, 0], [1, 1, 1]), node(1, "b", [5, 0, 0], [1, 1, 1]),
+               node(2, "c", [0, 5, 0], [-1, 1, 1])]
+    data = written(s)
+    stored = read_quiet(data, placement="as_stored").meshes[0]
+    a, b, c = read_quiet(data).meshes
+    assert [m.instance for m in (a, b, c)] == ["a", "b", "c"]
+    assert [m.mirrored for m in (a, b, c)] == [False, False, True]
+    assert a.faces.tolist() == b.faces.tolist() == stored.faces.tolist() == [[0, 1, 2], [0, 2, 3]]
+    assert c.faces.tolist() == [[0, 2, 1], [0, 3, 2]]
+    assert np.shares_memory(a.faces, b.faces) and not np.shares_memory(a.faces, c.faces)
+    for m in (a, b, c):
+        assert m.edge_flags.tolist() == stored.edge_flags.tolist() == [3, 6]
+        assert np.shares_memory(m.edge_flags, a.edge_flags)
+        assert not m.faces.flags.writeable and not m.edge_flags.flags.writeable
+    assert b.points.tolist() == (pts + [5, 0, 0]).tolist()
+    assert c.points[:, 0].tolist() == [0, -1, -1, 0]
+    # a shared array outlives the scene and the other drawings
+    faces = b.faces
+    del a, b, c
+    assert faces.tolist() == [[0, 1, 2], [0, 2, 3]]
 
 
 def test_drawn_uv_edited_on_a_copy():
