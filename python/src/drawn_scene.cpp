@@ -75,16 +75,28 @@ void as_stored(DrawnScene &d)
 {
     auto &meshes = d.scene.meshes;
     d.meshes.resize(meshes.size());
+    // every mesh's faces and edge flags in one block, as a keyframer read's (fresh pages cost)
+    BlockPlan plan;
+    std::vector<std::pair<size_t, size_t>> at(meshes.size());
+    for (size_t i = 0; i < meshes.size(); ++i) {
+        const size_t nf = meshes[i].faces.size();
+        at[i] = {plan.take(nf * 3 * sizeof(uint32_t)), plan.take(nf * sizeof(uint16_t))};
+    }
+    d.block = std::make_unique<Block>(plan.bytes);
+    char *base = d.block->data();
     for (size_t i = 0; i < meshes.size(); ++i) {
         lib3dsc::Mesh &src = meshes[i];
         OutMesh &o = d.meshes[i];
         o.mesh_index = static_cast<uint32_t>(i);
         o.matrix = mesh_matrix(src);
         take_object(src, o);
-        o.faces.resize(src.faces.size() * 3);
-        convert_faces(src, false, o.faces.data());
-        o.edge_flags.resize(src.faces.size());
-        copy_edge_flags(src, o.edge_flags.data());
+        auto *faces = reinterpret_cast<uint32_t *>(base + at[i].first);
+        auto *flags = reinterpret_cast<uint16_t *>(base + at[i].second);
+        convert_faces(src, false, faces);
+        copy_edge_flags(src, flags);
+        o.drawn_faces = faces;
+        o.drawn_edge_flags = flags;
+        o.face_count = src.faces.size();
         std::vector<lib3dsc::Face>().swap(src.faces);
         o.uv = std::move(src.uvs);
         o.smoothing = std::move(src.smoothing);
@@ -135,13 +147,8 @@ void placed(DrawnScene &d, const ReadRequest &req)
         o.stored_arrays = true;
         shared[di.mesh].wanted[o.mirrored] = true;
     }
-    // Where each array goes in the one block (64-byte aligned, as malloc's would be at least).
-    size_t bytes = 0;
-    auto take = [&bytes](size_t n) {
-        const size_t at = bytes;
-        bytes += (n + 63) & ~size_t(63);
-        return at;
-    };
+    BlockPlan plan;
+    auto take = [&plan](size_t n) { return plan.take(n); };
     for (OutMesh &o : d.meshes)
         if (!o.stored_points)
             placing.push_back({&o, take(meshes[o.mesh_index].points.size() / 3 * 3 * sizeof(float))});
@@ -154,7 +161,7 @@ void placed(DrawnScene &d, const ReadRequest &req)
         if (sh.wanted[0] || sh.wanted[1])
             sh.edge_flags = take(nf * sizeof(uint16_t));
     }
-    d.block = std::make_unique<Block>(bytes);
+    d.block = std::make_unique<Block>(plan.bytes);
     char *base = d.block->data();
     // (on two threads these copies measured no faster: the fresh pages are what costs)
     for (const Placing &p : placing) {

@@ -11,35 +11,14 @@
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <new>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "lib3dsc/placement.hpp"
 #include "lib3dsc/scene.hpp"
 
 namespace lib3dsc_py {
-
-// A vector whose resize leaves new elements uninitialized: for arrays written whole
-// (zero-filling them first would touch every fresh page twice).
-template <class T>
-struct NoInit : std::allocator<T> {
-    template <class U>
-    struct rebind {
-        using other = NoInit<U>;
-    };
-    NoInit() = default;
-    template <class U>
-    NoInit(const NoInit<U> &) noexcept {}
-    template <class U>
-    void construct(U *p) noexcept { ::new (static_cast<void *>(p)) U; }
-    template <class U, class... Args>
-    void construct(U *p, Args &&...args) { ::new (static_cast<void *>(p)) U(std::forward<Args>(args)...); }
-};
-template <class T>
-using Buffer = std::vector<T, NoInit<T>>;
 
 struct OutMesh {
     std::string name;
@@ -56,11 +35,11 @@ struct OutMesh {
     // face_material, are the stored mesh's (Scene::meshes[mesh_index]), not in here
     bool stored_points = false;
     bool stored_arrays = false;
-    Buffer<uint32_t> faces;       // a b c per face (as stored)
-    Buffer<uint16_t> edge_flags;  // (as stored)
-    // keyframer: the placed points, faces and edge flags are in DrawnScene::block,
-    // the stored mesh's counts (drawings of a mesh share its edge flags, and its
-    // faces where wound alike)
+    // The faces and edge flags are in DrawnScene::block (as stored: face_count
+    // of them, each mesh its own; keyframer: the stored mesh's count, drawings of
+    // a mesh sharing its edge flags, and its faces where wound alike), and so
+    // are a keyframer read's placed points
+    size_t face_count = 0;
     const float *drawn_points = nullptr;
     const uint32_t *drawn_faces = nullptr;
     const uint16_t *drawn_edge_flags = nullptr;
@@ -73,6 +52,17 @@ struct ReadRequest {
     bool strict = false;
     bool keyframer = true;             // false: as stored
     std::optional<double> frame;       // keyframer only; default the segment start
+};
+
+// Where each array goes in a Block: 64-byte aligned, as malloc's would be at least.
+struct BlockPlan {
+    size_t bytes = 0;
+    size_t take(size_t n)
+    {
+        const size_t at = bytes;
+        bytes += (n + 63) & ~size_t(63);
+        return at;
+    }
 };
 
 // One allocation for the arrays of every drawing of a read, on huge pages where

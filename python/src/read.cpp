@@ -46,10 +46,11 @@ void mesh_arrays(OutMesh &m, const lib3dsc::Mesh &stored, nb::handle native, nb:
         d["uv"] = m.has_uv ? view_of(stored.uvs, 2, native) : nb::none();
         d["face_material"] = view_of(stored.face_material, 0, native);
         d["smoothing"] = view_of(stored.smoothing, 0, native);
-    } else {   // as stored: the mesh's own arrays
+    } else {   // as stored: the mesh's own arrays (faces and edge flags its own part of native's block)
+        const size_t nf = m.face_count, faces_shape[2] = {nf, 3};
         d["points"] = array_of<access>(std::move(m.points), 3);
-        d["faces"] = array_of<access>(std::move(m.faces), 3);
-        d["edge_flags"] = array_of<access>(std::move(m.edge_flags), 0);
+        d["faces"] = numpy_over<access>(m.drawn_faces, faces_shape, 2, native);
+        d["edge_flags"] = numpy_over<access>(m.drawn_edge_flags, &nf, 1, native);
         d["uv"] = m.has_uv ? array_of<access>(std::move(m.uv), 2) : nb::none();
         d["face_material"] = array_of<access>(std::move(m.face_material), 0);
         d["smoothing"] = array_of<access>(std::move(m.smoothing), 0);
