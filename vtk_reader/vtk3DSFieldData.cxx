@@ -12,6 +12,14 @@
 namespace vtk3ds
 {
 
+void AddMaterialTable(vtkFieldData* fd, vtkFieldData* table)
+{
+  for (int a = 0; a < table->GetNumberOfArrays(); ++a)
+  {
+    fd->AddArray(table->GetAbstractArray(a));
+  }
+}
+
 vtkSmartPointer<vtkFieldData> MaterialTable(const std::vector<lib3dsc::Material>& mats)
 {
   auto fd = vtkSmartPointer<vtkFieldData>::New();

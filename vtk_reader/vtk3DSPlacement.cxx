@@ -3,6 +3,7 @@
 
 #include "vtk3DSArrayNames.h"
 #include "vtk3DSArrays.h"
+#include "vtk3DSFieldData.h"
 #include "vtk3DSPoints.h"
 #include "vtk3DSRangeCache.h"
 
@@ -358,10 +359,7 @@ void StreamedPlacement::Finish(const lib3dsc::Scene& scene, const std::vector<li
     if (pd)
     {
       vtkFieldData* fd = pd->GetFieldData();
-      for (int a = 0; a < materials->GetNumberOfArrays(); ++a)
-      {
-        fd->AddArray(materials->GetAbstractArray(a));
-      }
+      AddMaterialTable(fd, materials);
       if (!this->Stored)
       {
         AddNodeArrays(fd, d, scene);

@@ -85,6 +85,13 @@ struct vtk3DSReader::Cache : vtk3ds::SceneCache
 {
 };
 
+// An index pass and the file it is of (name, mtime, size, Strict).
+struct vtk3DSReader::KeptIndex
+{
+  vtk3ds::ReadKey key;
+  lib3dsc::FileIndex index;
+};
+
 vtk3DSReader::vtk3DSReader()
   : MaterialTextureFiles(vtkStringArray::New())
 {
@@ -95,6 +102,7 @@ vtk3DSReader::~vtk3DSReader()
 {
   this->SetFileName(nullptr);
   delete this->Cached;
+  delete this->LastIndex;
   this->MaterialTextureFiles->Delete();
 }
 
@@ -157,9 +165,21 @@ int vtk3DSReader::RequestInformation(
     }
     range = this->Cached->placer->frames();
   }
-  else if (!vtk3ds::AnimatedFrames(this->FileName, this->Strict != 0, range))
+  else
   {
-    return 1;
+    delete this->LastIndex;
+    this->LastIndex = new KeptIndex;
+    this->LastIndex->key = key;
+    if (!vtk3ds::IndexFile(this->FileName, this->Strict != 0, this->LastIndex->index))
+    {
+      delete this->LastIndex; // the read says what is wrong
+      this->LastIndex = nullptr;
+      return 1;
+    }
+    if (!vtk3ds::AnimatedFrames(this->LastIndex->index, range))
+    {
+      return 1;
+    }
   }
   std::vector<double> steps;
   for (double f = range.start; f <= range.end; f += 1.0)
@@ -284,19 +304,20 @@ bool vtk3DSReader::ReadAsStored(vtkPartitionedDataSetCollection* output, int pie
 bool vtk3DSReader::ReadPlacedOnce(int piece, int pieces, Read& read)
 {
   lib3dsc::FileIndex index;
-  lib3dsc::ReadOptions opt;
-  opt.strict = this->Strict;
-  try
+  const vtk3ds::ReadKey key = vtk3ds::KeyOf(this->FileName, this->Strict, this->ComputeNormals, 0, 1, 0);
+  const bool kept = this->LastIndex && key.size >= 0 && this->LastIndex->key == key;
+  if (kept)
   {
-    if (!lib3dsc::index_path(this->FileName, index, opt))
-    {
-      return false;
-    }
+    index = std::move(this->LastIndex->index); // RequestInformation's pass of this very file
   }
-  catch (const std::exception&)
+  delete this->LastIndex;
+  this->LastIndex = nullptr;
+  if (!kept && !vtk3ds::IndexFile(this->FileName, this->Strict != 0, index))
   {
     return false;
   }
+  lib3dsc::ReadOptions opt;
+  opt.strict = this->Strict;
   const std::vector<lib3dsc::MeshRef> refs = vtk3ds::RefsOf(index);
   const lib3dsc::Placement at = lib3dsc::Placer(index.keyframer, refs).place(); // no time asked: the segment start
   vtk3ds::StreamedPlacement streamed(at, this->ComputeNormals != 0, index.keyframer.nodes.empty());
@@ -441,11 +462,7 @@ void vtk3DSReader::AssembleOutput(vtkPartitionedDataSetCollection* output, Read&
     {
       if (this->Placement == PLACEMENT_AS_STORED) // the cache's meshes have it already
       {
-        vtkFieldData* fd = parts[i]->GetFieldData();
-        for (int a = 0; a < read.materials->GetNumberOfArrays(); ++a)
-        {
-          fd->AddArray(read.materials->GetAbstractArray(a));
-        }
+        vtk3ds::AddMaterialTable(parts[i]->GetFieldData(), read.materials);
       }
       pds->SetPartition(0, parts[i]);
     }

@@ -250,6 +250,9 @@ private:
   vtk3DSReader(const vtk3DSReader&) = delete;
   void operator=(const vtk3DSReader&) = delete;
 
+  struct KeptIndex;
+  // RequestInformation's index pass, for the read that follows (once), or null.
+  KeptIndex* LastIndex = nullptr;
   struct Cache;
   // The file as read for Keyframer placement, or null; kept across time steps.
   Cache* Cached = nullptr;

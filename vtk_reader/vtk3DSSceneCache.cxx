@@ -327,25 +327,25 @@ lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, i
   return result;
 }
 
-bool AnimatedFrames(const char* path, bool strict, lib3dsc::FrameRange& frames)
+bool IndexFile(const char* path, bool strict, lib3dsc::FileIndex& index)
 {
-  lib3dsc::FileIndex index;
   lib3dsc::ReadOptions opt;
   opt.strict = strict;
   try
   {
-    if (!lib3dsc::index_path(path, index, opt))
-    {
-      return false;
-    }
-    const lib3dsc::Placer placer(index.keyframer, RefsOf(index));
-    frames = placer.frames();
-    return placer.is_animated();
+    return bool(lib3dsc::index_path(path, index, opt));
   }
   catch (const std::exception&)
   {
     return false;
   }
+}
+
+bool AnimatedFrames(const lib3dsc::FileIndex& index, lib3dsc::FrameRange& frames)
+{
+  const lib3dsc::Placer placer(index.keyframer, RefsOf(index));
+  frames = placer.frames();
+  return placer.is_animated();
 }
 
 ReadKey KeyOf(const char* path, bool strict, bool withNormals, int piece, int pieces, int threads)
@@ -392,9 +392,9 @@ bool SceneCache::Read(const ReadKey& readKey, vtkAlgorithm* self)
   c->materials = MaterialTable(c->scene.materials);
   for (vtkPolyData* pd : c->meshes)
   {
-    for (int a = 0; pd && a < c->materials->GetNumberOfArrays(); ++a)
+    if (pd)
     {
-      pd->GetFieldData()->AddArray(c->materials->GetAbstractArray(a));
+      AddMaterialTable(pd->GetFieldData(), c->materials);
     }
   }
   c->placer.reset(new lib3dsc::Placer(c->scene.keyframer, c->share.refs));

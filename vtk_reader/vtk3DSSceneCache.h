@@ -61,9 +61,12 @@ lib3dsc::ReadResult ReadShare(vtkAlgorithm* self, const char* path, int piece, i
 // Per mesh (whole-file index): its name and vertex count, as the index found them.
 std::vector<lib3dsc::MeshRef> RefsOf(const lib3dsc::FileIndex& index);
 
-// The keyframer's frames, from an index pass (headers and the keyframer
-// section only); false when the file does not animate or cannot be indexed.
-bool AnimatedFrames(const char* path, bool strict, lib3dsc::FrameRange& frames);
+// An index pass (chunk headers, each mesh's matrix, the keyframer section);
+// false when the file cannot be indexed.
+bool IndexFile(const char* path, bool strict, lib3dsc::FileIndex& index);
+
+// The keyframer's frames, from an index; false when the file does not animate.
+bool AnimatedFrames(const lib3dsc::FileIndex& index, lib3dsc::FrameRange& frames);
 
 // What keys a read: a changed file (mtime, size), Strict or ComputeNormals reads again.
 struct ReadKey
