@@ -148,18 +148,17 @@ void placed(DrawnScene &d, const ReadRequest &req)
         shared[di.mesh].wanted[o.mirrored] = true;
     }
     BlockPlan plan;
-    auto take = [&plan](size_t n) { return plan.take(n); };
     for (OutMesh &o : d.meshes)
         if (!o.stored_points)
-            placing.push_back({&o, take(meshes[o.mesh_index].points.size() / 3 * 3 * sizeof(float))});
+            placing.push_back({&o, plan.take(meshes[o.mesh_index].points.size() / 3 * 3 * sizeof(float))});
     for (size_t m = 0; m < shared.size(); ++m) {
         Shared &sh = shared[m];
         const size_t nf = meshes[m].faces.size();
         for (int w = 0; w < 2; ++w)
             if (sh.wanted[w])
-                sh.faces[w] = take(nf * 3 * sizeof(uint32_t));
+                sh.faces[w] = plan.take(nf * 3 * sizeof(uint32_t));
         if (sh.wanted[0] || sh.wanted[1])
-            sh.edge_flags = take(nf * sizeof(uint16_t));
+            sh.edge_flags = plan.take(nf * sizeof(uint16_t));
     }
     d.block = std::make_unique<Block>(plan.bytes);
     char *base = d.block->data();
