@@ -7,7 +7,8 @@
 // keeps the file), then asks for N new time steps (fractional frames across the segment) and adds
 // the first update's and the median step's wall and user time, and how often
 // the file was read.  --paraview also turns on what the ParaView plugin turns on
-// (MaterialColors, ResolveTextures): the reader as ParaView runs it.
+// (MaterialColors, ResolveTextures) and off what it turns off (MaterialTableInPartitions):
+// the reader as ParaView runs it.
 #include "vtk3DSReader.h"
 
 #include "vtkInformation.h"
@@ -90,6 +91,7 @@ int main(int argc, char** argv)
   {
     reader->MaterialColorsOn();
     reader->ResolveTexturesOn();
+    reader->MaterialTableInPartitionsOff();
   }
   // With --steps the first update asks for the segment start, as ParaView's
   // does, so the reader keeps the file for the steps; without, a script's

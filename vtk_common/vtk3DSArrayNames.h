@@ -41,6 +41,11 @@ constexpr const char* MapUOffset = "MapUOffset";
 constexpr const char* MapVOffset = "MapVOffset";
 constexpr const char* MapRotation = "MapRotation";
 constexpr const char* MapTiling = "MapTiling";
+// the table's arrays that vtk3DSWriter reads back (all but MaterialTextureFile)
+constexpr const char* const MaterialTableArrays[] = { MaterialNames, MaterialAmbient, MaterialDiffuse,
+  MaterialSpecular, MaterialShininess, MaterialShininessStrength, MaterialTransparency,
+  MaterialSelfIllumination, MaterialTwoSided, MaterialShading, MapMaterial, MapKind, MapFileName,
+  MapAmount, MapUScale, MapVScale, MapUOffset, MapVOffset, MapRotation, MapTiling };
 // the collection's lights and cameras: one tuple per light or camera
 constexpr const char* LightNames = "LightNames";
 constexpr const char* LightPositions = "LightPositions";

@@ -20,6 +20,14 @@ void AddMaterialTable(vtkFieldData* fd, vtkFieldData* table)
   }
 }
 
+void RemoveMaterialTable(vtkFieldData* fd, vtkFieldData* table)
+{
+  for (int a = 0; a < table->GetNumberOfArrays(); ++a)
+  {
+    fd->RemoveArray(table->GetArrayName(a));
+  }
+}
+
 vtkSmartPointer<vtkFieldData> MaterialTable(const std::vector<lib3dsc::Material>& mats)
 {
   auto fd = vtkSmartPointer<vtkFieldData>::New();

@@ -22,6 +22,9 @@ vtkSmartPointer<vtkFieldData> MaterialTable(const std::vector<lib3dsc::Material>
 // table's arrays (MaterialTable's, shared, not copied) added to a part's field data.
 void AddMaterialTable(vtkFieldData* fd, vtkFieldData* table);
 
+// The arrays of table's names taken out of a part's field data.
+void RemoveMaterialTable(vtkFieldData* fd, vtkFieldData* table);
+
 // The lights, cameras, frame range and warnings: lights and cams are the
 // scene's, or posed by the keyframer at a time (lib3dsc/posing.hpp).
 void AddSceneArrays(vtkFieldData* fd, const lib3dsc::Scene& scene,

@@ -3,11 +3,11 @@
 
 #include "vtk3DSArrayNames.h"
 #include "vtk3DSArrays.h"
-#include "vtk3DSFieldData.h"
 #include "vtk3DSPoints.h"
 #include "vtk3DSRangeCache.h"
 
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
@@ -343,8 +343,8 @@ void StreamedPlacement::OnMesh(const lib3dsc::Mesh& m)
   }
 }
 
-void StreamedPlacement::Finish(const lib3dsc::Scene& scene, const std::vector<lib3dsc::MeshRef>& refs,
-  vtkFieldData* materials, Partitions& out)
+void StreamedPlacement::Finish(
+  const lib3dsc::Scene& scene, const std::vector<lib3dsc::MeshRef>& refs, Partitions& out)
 {
   out.byNode.assign(scene.nodes.size(), {});
   for (size_t k = 0; k < this->At.drawn.size(); ++k)
@@ -356,14 +356,9 @@ void StreamedPlacement::Finish(const lib3dsc::Scene& scene, const std::vector<li
     }
     out.names.push_back(PartName(d, scene, refs));
     vtkPolyData* pd = this->Parts[k];
-    if (pd)
+    if (pd && !this->Stored)
     {
-      vtkFieldData* fd = pd->GetFieldData();
-      AddMaterialTable(fd, materials);
-      if (!this->Stored)
-      {
-        AddNodeArrays(fd, d, scene);
-      }
+      AddNodeArrays(pd->GetFieldData(), d, scene);
     }
   }
   out.parts = std::move(this->Parts);

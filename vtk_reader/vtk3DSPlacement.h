@@ -47,9 +47,8 @@ public:
   // Forgets every partition: the read delivers every mesh again.
   void Restart();
   // The partitions, names and each node's partitions, from the finished
-  // read's scene (nodes, mesh names in refs); the material table goes on every partition.
-  void Finish(const lib3dsc::Scene& scene, const std::vector<lib3dsc::MeshRef>& refs, vtkFieldData* materials,
-    Partitions& out);
+  // read's scene (nodes, mesh names in refs).
+  void Finish(const lib3dsc::Scene& scene, const std::vector<lib3dsc::MeshRef>& refs, Partitions& out);
 
 private:
   const lib3dsc::Placement& At;

@@ -353,7 +353,7 @@ bool vtk3DSReader::ReadPlacedOnce(int piece, int pieces, Read& read)
   }
   read.materials = vtk3ds::MaterialTable(scene.materials);
   vtk3ds::Partitions placed;
-  streamed.Finish(scene, share.refs, read.materials, placed);
+  streamed.Finish(scene, share.refs, placed);
   read.parts = std::move(placed.parts);
   read.names = std::move(placed.names);
   if (scene.keyframer.nodes.empty())
@@ -460,9 +460,15 @@ void vtk3DSReader::AssembleOutput(vtkPartitionedDataSetCollection* output, Read&
     vtkNew<vtkPartitionedDataSet> pds;
     if (parts[i])
     {
-      if (this->Placement == PLACEMENT_AS_STORED) // the cache's meshes have it already
+      // Both ways: a part may be a kept mesh itself (the cache's, of a file without nodes)
+      // that an earlier update gave the table.
+      if (this->MaterialTableInPartitions)
       {
         vtk3ds::AddMaterialTable(parts[i]->GetFieldData(), read.materials);
+      }
+      else
+      {
+        vtk3ds::RemoveMaterialTable(parts[i]->GetFieldData(), read.materials);
       }
       pds->SetPartition(0, parts[i]);
     }
@@ -538,6 +544,7 @@ void vtk3DSReader::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "MaterialColors: " << (this->MaterialColors ? "On" : "Off") << "\n";
+  os << indent << "MaterialTableInPartitions: " << (this->MaterialTableInPartitions ? "On" : "Off") << "\n";
   os << indent << "ResolveTextures: " << (this->ResolveTextures ? "On" : "Off") << "\n";
   for (const std::string& folder : this->TextureSearchPaths)
   {

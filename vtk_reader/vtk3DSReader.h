@@ -24,10 +24,10 @@
  * - field data "ObjectName", "MeshMatrix" (12 floats: X, Y, Z axes, origin)
  *   and the material table.
  *
- * The material table, in the field data of every polydata and of the
- * collection: "MaterialNames", "MaterialAmbient", "MaterialDiffuse",
- * "MaterialSpecular" (RGB 0..1), "MaterialShininess",
- * "MaterialShininessStrength", "MaterialTransparency",
+ * The material table, in the field data of the collection and (unless
+ * MaterialTableInPartitions is off) of every polydata: "MaterialNames",
+ * "MaterialAmbient", "MaterialDiffuse", "MaterialSpecular" (RGB 0..1),
+ * "MaterialShininess", "MaterialShininessStrength", "MaterialTransparency",
  * "MaterialSelfIllumination" (0..1), "MaterialTwoSided", "MaterialShading",
  * "MaterialTextureFile" (the first texture map's file name, or empty); and
  * one row per map: "MapMaterial" (material index), "MapKind" ("texture1",
@@ -185,6 +185,21 @@ public:
 
   ///@{
   /**
+   * The material table in every partition's field data as well as in the
+   * collection's.  Default on; off in the ParaView plugin, whose data
+   * information otherwise counts the table's 21 arrays once per partition
+   * (a third of pvbatch's time to ready on a file of 900 drawings).  Off,
+   * a partition's "MaterialIndex" refers to the collection's table, where
+   * vtk3DSWriter finds it; a filter that keeps only partition field data
+   * (Merge Blocks) then drops it.
+   */
+  vtkSetMacro(MaterialTableInPartitions, bool);
+  vtkGetMacro(MaterialTableInPartitions, bool);
+  vtkBooleanMacro(MaterialTableInPartitions, bool);
+  ///@}
+
+  ///@{
+  /**
    * Field data "TextureFile" and "TextureMaterial" per partition: the
    * texture file found on disk for the partition's (first textured)
    * material.  Default off.
@@ -260,6 +275,7 @@ private:
 
   char* FileName = nullptr;
   bool MaterialColors = false;
+  bool MaterialTableInPartitions = true;
   bool ResolveTextures = false;
   std::vector<std::string> TextureSearchPaths;
   vtkStringArray* MaterialTextureFiles;

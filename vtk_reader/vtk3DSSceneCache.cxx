@@ -390,13 +390,6 @@ bool SceneCache::Read(const ReadKey& readKey, vtkAlgorithm* self)
   }
   c->reversed.resize(c->meshes.size());
   c->materials = MaterialTable(c->scene.materials);
-  for (vtkPolyData* pd : c->meshes)
-  {
-    if (pd)
-    {
-      AddMaterialTable(pd->GetFieldData(), c->materials);
-    }
-  }
   c->placer.reset(new lib3dsc::Placer(c->scene.keyframer, c->share.refs));
   c->tree.reset(new lib3dsc::KeyframerTree(c->scene.keyframer));
   c->cameraLightNodes = lib3dsc::camera_light_nodes(c->scene);

@@ -93,7 +93,7 @@ struct SceneCache
   Share share;          // which meshes this piece holds
   std::vector<vtkSmartPointer<vtkPolyData>> meshes; // per mesh; null where another piece's
   std::vector<vtkSmartPointer<vtkCellArray>> reversed; // per mesh, made when a mirror needs it
-  vtkSmartPointer<vtkFieldData> materials; // the material table, on every mesh too
+  vtkSmartPointer<vtkFieldData> materials; // the material table
   std::unique_ptr<lib3dsc::Placer> placer;
   std::unique_ptr<lib3dsc::KeyframerTree> tree;
   lib3dsc::CameraLightNodes cameraLightNodes; // which nodes move the cameras and lights

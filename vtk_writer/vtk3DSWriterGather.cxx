@@ -233,16 +233,40 @@ vtkUnsignedCharArray* ColourArray(vtkPolyData* pd, const std::string& name)
   return a && (a->GetNumberOfComponents() == 3 || a->GetNumberOfComponents() == 4) ? a : nullptr;
 }
 
-void FaceMaterials(vtkPolyData* pd, const Triangles& t, const GatherOptions& options,
+// The input's own material table (its field data's, vtk3DSReader's collection), parsed once.
+struct InputTable
+{
+  vtkFieldData* fd = nullptr; // null: the input has none
+  std::vector<lib3dsc::Material> table;
+
+  // Whether a part's field data holds this very table (the reader's parts share its arrays).
+  bool SharedBy(vtkFieldData* part) const
+  {
+    for (const char* name : vtk3ds::names::MaterialTableArrays)
+    {
+      if (!fd || part->GetAbstractArray(name) != fd->GetAbstractArray(name))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+};
+
+// MaterialIndex indexes the partition's table, else (vtk3DSReader with
+// MaterialTableInPartitions off) the input's.
+void FaceMaterials(vtkPolyData* pd, const Triangles& t, const GatherOptions& options, const InputTable& input,
   Materials& materials, lib3dsc::Mesh& o)
 {
   vtkFieldData* fd = pd->GetFieldData();
   vtkDataArray* index = pd->GetCellData()->GetArray(vtk3ds::names::MaterialIndex);
+  const bool own = fd->GetAbstractArray(vtk3ds::names::MaterialNames) && !input.SharedBy(fd);
   o.face_material.assign(t.cells.size(), -1);
   // The reader's faces without a material (-1) stay without one, even where no table has rows.
-  if (index && fd->GetAbstractArray(vtk3ds::names::MaterialNames))
+  if (index && (own || input.fd))
   {
-    const std::vector<lib3dsc::Material> table = MaterialTable(fd);
+    const std::vector<lib3dsc::Material> parsed = own ? MaterialTable(fd) : std::vector<lib3dsc::Material>();
+    const std::vector<lib3dsc::Material>& table = own ? parsed : input.table;
     std::vector<int32_t> global(table.size(), -1);
     std::vector<bool> added(table.size(), false);
     for (size_t f = 0; f < t.cells.size(); ++f)
@@ -319,7 +343,8 @@ void Faces(const Triangles& t, const std::vector<uint16_t>& edgeFlags, lib3dsc::
   o.wide_corners = t.corners;
 }
 
-bool Convert(vtkPolyData* pd, const GatherOptions& options, Materials& materials, lib3dsc::Mesh& o,
+bool Convert(vtkPolyData* pd, const GatherOptions& options, const InputTable& input, Materials& materials,
+  lib3dsc::Mesh& o,
   std::vector<std::string>& warnings, std::string& error)
 {
   const vtkIdType np = pd->GetNumberOfPoints();
@@ -365,7 +390,7 @@ bool Convert(vtkPolyData* pd, const GatherOptions& options, Materials& materials
     warnings.push_back(o.name + ": " + Count(t.degenerate, "degenerate strip triangle") + " dropped");
   }
   Faces(t, PerTriangle<uint16_t>(pd, vtk3ds::names::EdgeFlags, t), o);
-  FaceMaterials(pd, t, options, materials, o);
+  FaceMaterials(pd, t, options, input, materials, o);
   o.smoothing = PerTriangle<uint32_t>(pd, vtk3ds::names::SmoothingGroups, t);
   o.has_smoothing = !o.smoothing.empty();
   o.smoothing.resize(o.faces.size(), 0);
@@ -465,6 +490,13 @@ bool Gather(vtkDataObject* input, const GatherOptions& options, lib3dsc::Scene& 
   out.version = 3;
   out.mesh_version = 3;
   Materials materials(out);
+  InputTable table;
+  vtkFieldData* inputFields = input->GetFieldData();
+  if (inputFields && inputFields->GetAbstractArray(vtk3ds::names::MaterialNames))
+  {
+    table.fd = inputFields;
+    table.table = MaterialTable(inputFields);
+  }
   for (const Leaf& leaf : leaves)
   {
     auto* pd = vtkPolyData::SafeDownCast(leaf.data);
@@ -489,7 +521,7 @@ bool Gather(vtkDataObject* input, const GatherOptions& options, lib3dsc::Scene& 
     lib3dsc::Mesh o;
     o.name = name;
     o.index = uint32_t(out.meshes.size());
-    if (!Convert(pd, options, materials, o, warnings, error))
+    if (!Convert(pd, options, table, materials, o, warnings, error))
     {
       return false;
     }

@@ -42,6 +42,16 @@
           materials.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MaterialTableInPartitions" command="SetMaterialTableInPartitions"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          The material table in every partition's field data too, not only in the collection's.
+          Off (the default here) keeps the Information panel and every representation from
+          counting its arrays once per partition; turn it on before a filter that keeps only
+          partition field data (Merge Blocks) when the table is to travel with the meshes.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ResolveTextures" command="SetResolveTextures" number_of_elements="1"
                          default_values="1">
         <BooleanDomain name="bool" />

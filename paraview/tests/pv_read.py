@@ -71,9 +71,35 @@ def check_default(path, want):
     materials = pdc.GetFieldData().GetAbstractArray("MaterialNames")
     count = materials.GetNumberOfValues() if materials is not None else 0
     check(count >= want["materials"], "%s: %d materials, expected %d" % (path, count, want["materials"]))
+    check_table_in_partitions(reader, path, count)
     print("%s: %d meshes %s, %d points, %d cells, %d with UVs, %d/%d unit normals, %d materials"
           % (path, len(parts), names[:4] + (["..."] if len(names) > 4 else []), points, cells,
              uv_points, unit_normals, used_points, count), flush=True)
+
+
+def check_table_in_partitions(reader, path, count):
+    """The plugin's default keeps the material table in the collection only; every face's
+    MaterialIndex is a row of it.  MaterialTableInPartitions=1 puts the same table on every
+    partition, and 0 takes it off again."""
+    def tables(pdc):
+        return [pd.GetFieldData().GetAbstractArray("MaterialNames") for _, pd in polydata_of(pdc)]
+    pdc = pvtest.local_output(reader)
+    check(all(t is None for t in tables(pdc)), "%s: a partition has the material table by default" % path)
+    for _, pd in polydata_of(pdc):
+        index = pd.GetCellData().GetArray("MaterialIndex")
+        top = index.GetRange()[1] if index is not None and index.GetNumberOfTuples() else -1
+        check(top < count, "%s: MaterialIndex %d beyond the collection's %d materials" % (path, top, count))
+    reader.MaterialTableInPartitions = 1
+    reader.UpdatePipeline()
+    pdc = pvtest.local_output(reader)
+    names = [pdc.GetFieldData().GetAbstractArray("MaterialNames").GetValue(k) for k in range(count)]
+    for t in tables(pdc):
+        check(t is not None and [t.GetValue(k) for k in range(t.GetNumberOfValues())] == names,
+              "%s: MaterialTableInPartitions=1 gives a partition another table" % path)
+    reader.MaterialTableInPartitions = 0
+    reader.UpdatePipeline()
+    check(all(t is None for t in tables(pvtest.local_output(reader))),
+          "%s: MaterialTableInPartitions=0 leaves a partition's table" % path)
 
 
 def check_file_vertices(path, want):

@@ -78,7 +78,8 @@ def save_and_compare(path, work, placement, probes):
     simple.SaveData(out, proxy=reader)
     check(os.path.exists(out) and not os.path.exists(out + ".part"), "%s: SaveData wrote %s" % (path, out))
     back = pvtest.open_3ds(out, Placement="AsStored", ComputeNormals=0)
-    a, b = mesh_rows(pvtest.local_output(reader)), mesh_rows(pvtest.local_output(back))
+    pa, pb = pvtest.local_output(reader), pvtest.local_output(back)
+    a, b = mesh_rows(pa), mesh_rows(pb)
     check(len(a) == len(b), "%s (%s): %d objects written, %d read back" % (path, placement, len(a), len(b)))
     for (name, x), (got, y) in zip(a, b):
         what = "%s (%s) %s" % (path, placement, name)
@@ -88,6 +89,8 @@ def save_and_compare(path, work, placement, probes):
         # float32 in both: the same values
         check(all(x.GetPoint(k) == y.GetPoint(k) for k in range(x.GetNumberOfPoints())), what + ": coordinates")
         check(triangles(x) == triangles(y), what + ": triangles")
+        # the collection's material table (the plugin's default) reaches the file: each face's material
+        check(pvtest.face_materials(pa, x) == pvtest.face_materials(pb, y), what + ": face materials")
         tx, ty = x.GetPointData().GetTCoords(), y.GetPointData().GetTCoords()
         check((tx is None) == (ty is None), what + ": TCoords present on both or neither")
         if tx is not None:

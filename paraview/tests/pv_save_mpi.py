@@ -44,18 +44,16 @@ def save(out_dir, files):
 def objects(path):
     """name -> (points, triangles, tcoords, face material names) of each object read back."""
     reader = pvtest.open_3ds(path, Placement="AsStored", ComputeNormals=0)
+    pdc = pvtest.local_output(reader)
     rows = {}
-    for _, name, parts in pvtest.partitions(pvtest.local_output(reader)):
+    for _, name, parts in pvtest.partitions(pdc):
         for pd in parts:
             if not pd.GetNumberOfPoints():
                 continue
             check(name not in rows, "%s: object %s twice" % (path, name))
             ids = pd.GetPolys().GetConnectivityArray()
             tc = pd.GetPointData().GetTCoords()
-            index = pd.GetCellData().GetArray("MaterialIndex")
-            names = pd.GetFieldData().GetAbstractArray("MaterialNames")
-            materials = [names.GetValue(int(index.GetValue(k))) if index.GetValue(k) >= 0 else None
-                         for k in range(index.GetNumberOfTuples())] if index and names else None
+            materials = pvtest.face_materials(pdc, pd)
             rows[name] = ([pd.GetPoint(k) for k in range(pd.GetNumberOfPoints())],
                           [ids.GetValue(k) for k in range(ids.GetNumberOfValues())],
                           [tc.GetTuple2(k) for k in range(tc.GetNumberOfTuples())] if tc else None,
@@ -67,7 +65,7 @@ def objects(path):
 def compare(out_dir, ranks, files):
     reports = [json.load(open(os.path.join(out_dir, "save-rank%d-np%d.json" % (r, ranks))))
                for r in range(ranks)]
-    shared = 0
+    shared = materialled = 0
     for path in files:
         for placement in PLACEMENTS:
             key = "%s %s" % (path, placement)
@@ -79,12 +77,14 @@ def compare(out_dir, ranks, files):
             shared += all(kept)
             check(sorted(parallel) == sorted(serial),
                   "%s: %d ranks saved objects %s, serially %s" % (key, ranks, sorted(parallel), sorted(serial)))
+            materialled += sum(1 for row in serial.values() if row[3] and any(row[3]))
             for name, want in serial.items():
                 got = parallel[name]
                 for what, a, b in zip(("points", "triangles", "TCoords", "face materials"), want, got):
                     check(a == b, "%s %s: %s differ from the serial save" % (key, name, what))
             print("%s: %d objects (per rank %s), as the serial save" % (key, len(serial), kept))
     check(shared > 0, "no file had objects on every rank: the gathering was not exercised")
+    check(materialled > 0, "no saved object has face materials: the material tables were not compared")
     print("pv_save_mpi: %d saves on %d ranks read back as the serial ones" % (len(files) * len(PLACEMENTS), ranks))
 
 

@@ -60,6 +60,17 @@ def partitions(pdc):
     return result
 
 
+def face_materials(pdc, pd):
+    """Each face's material name (None: no material) by MaterialIndex, in the partition's own
+    material table, else the collection's (the plugin's default); None without either."""
+    index = pd.GetCellData().GetArray("MaterialIndex")
+    names = pd.GetFieldData().GetAbstractArray("MaterialNames") or pdc.GetFieldData().GetAbstractArray("MaterialNames")
+    if index is None or names is None:
+        return None
+    return [names.GetValue(int(index.GetValue(k))) if index.GetValue(k) >= 0 else None
+            for k in range(index.GetNumberOfTuples())]
+
+
 def pixels(png):
     """The PNG's pixels as (r, g, b), row by row from the bottom (VTK's image order)."""
     from vtkmodules.vtkIOImage import vtkPNGReader

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -123,6 +124,13 @@ inline std::vector<uint8_t> take_bytes(tk_buf &b)
     std::vector<uint8_t> bytes(b.data, b.data + b.len);
     tk_free(&b);
     return bytes;
+}
+
+// A file's bytes (empty when it cannot be read).
+inline std::vector<uint8_t> file_bytes(const std::string &path)
+{
+    std::ifstream in(path, std::ios::binary);
+    return std::vector<uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 // A unit cube of 8 shared vertices and 12 faces, two per side.  smooth_by_side

@@ -228,6 +228,59 @@ void CheckMaterials(const std::string& data)
   t3::check_eq(FieldString(ufd, "MapFileName", 0), std::string("UVTRANSF.PNG"), "map file");
 }
 
+// MaterialTableInPartitions off: the material table in the collection's field data only, for
+// each read (AsStored, Keyframer read once, Keyframer through the time-step cache); on again,
+// every partition has the collection's very arrays; off again, none (a kept mesh loses it).
+void CheckTableInPartitions(const std::string& data)
+{
+  const char* const table[] = { "MaterialNames", "MaterialDiffuse", "MaterialTextureFile", "MapKind",
+    "MapFileName" };
+  const std::string file = data + "/secondreality/VISU/C/CITY.3DS"; // 5 materials, animated
+  for (int mode = 0; mode < 3; ++mode)
+  {
+    const std::string what = std::string(mode == 0 ? "AsStored" : mode == 1 ? "Keyframer, once" : "Keyframer, cached") +
+      ": material table";
+    vtkNew<vtk3DSReader> reader;
+    reader->SetFileName(file.c_str());
+    if (mode == 0)
+      reader->SetPlacementToAsStored();
+    auto update = [&](bool inPartitions) {
+      reader->SetMaterialTableInPartitions(inPartitions);
+      if (mode == 2)
+        reader->UpdateTimeStep(inPartitions ? 20 : 10);
+      else
+        reader->Update();
+    };
+    for (bool inPartitions : { false, true, false })
+    {
+      update(inPartitions);
+      vtkPartitionedDataSetCollection* out = reader->GetOutput();
+      vtkAbstractArray* names = out->GetFieldData()->GetAbstractArray("MaterialNames");
+      if (!t3::check(names && names->GetNumberOfValues() > 0, what + " in the collection"))
+        continue;
+      int parts = 0, right = 0;
+      for (unsigned i = 0; i < out->GetNumberOfPartitionedDataSets(); ++i)
+      {
+        vtkPolyData* pd = Partition(out, i);
+        if (!pd || !pd->GetNumberOfPoints())
+          continue;
+        ++parts;
+        bool ok = true;
+        for (const char* name : table)
+        {
+          vtkAbstractArray* a = pd->GetFieldData()->GetAbstractArray(name);
+          ok = ok && (inPartitions ? a == out->GetFieldData()->GetAbstractArray(name) : a == nullptr);
+        }
+        right += ok;
+      }
+      t3::check(parts > 0 && right == parts,
+        what + (inPartitions ? ": every partition shares the collection's" : ": no partition has it") + " (" +
+          std::to_string(right) + " of " + std::to_string(parts) + ")");
+    }
+    t3::check_eq(reader->GetNumberOfFileReads(), mode == 2 ? 1 : 3, what + ": file reads");
+  }
+}
+
 // MaterialColors and ResolveTextures: each face's diffuse colour as the file
 // stores it (3dsc dump of cubes_with_alpha.3DS: COLOR_24 under MAT_DIFFUSE),
 // 150 grey without a material, the texture file found next to the model or
@@ -1436,6 +1489,7 @@ int main(int argc, char** argv)
   const std::string data = argv[1], work = argv[2];
   CheckReference(data);
   CheckMaterials(data);
+  CheckTableInPartitions(data);
   CheckAppearance(data, work);
   CheckNormals(data, work);
   CheckDialects(data);

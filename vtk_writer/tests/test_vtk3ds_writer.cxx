@@ -69,13 +69,15 @@ struct Events
   }
 };
 
-vtkSmartPointer<vtkPartitionedDataSetCollection> ReadBack(const std::string& path, bool strict = true)
+vtkSmartPointer<vtkPartitionedDataSetCollection> ReadBack(
+  const std::string& path, bool strict = true, bool tableInPartitions = true)
 {
   vtkNew<vtk3DSReader> reader;
   reader->SetFileName(path.c_str());
   reader->SetPlacementToAsStored();
   reader->ComputeNormalsOff();
   reader->SetStrict(strict);
+  reader->SetMaterialTableInPartitions(tableInPartitions);
   Events ev(reader);
   reader->Update();
   t3::check(ev.errors == 0, path + ": read back without errors (" + ev.last + ")");
@@ -369,7 +371,7 @@ void TestBuilt(const std::string& work)
 // Expected names: 10 bytes, unique; only checked where the source's name already obeys.
 void TestRoundTrip(const std::string& data, const std::string& work)
 {
-  int files = 0;
+  int files = 0, collectionTables = 0;
   for (const t3::Expected& row : t3::read_expected(data))
   {
     const std::string file = row.file();
@@ -384,6 +386,14 @@ void TestRoundTrip(const std::string& data, const std::string& work)
     if (!Write(first, path))
       continue;
     ++files;
+    // The reader's table in the collection only (ParaView's default): the writer finds it
+    // there, and writes the same file.
+    const std::string collectionPath = work + "/rt_collection_" + flat;
+    if (Write(ReadBack(data + "/" + file, false, false), collectionPath))
+    {
+      collectionTables += t3::check(t3::file_bytes(collectionPath) == t3::file_bytes(path),
+        file + ": written from the collection's material table: the same bytes");
+    }
     auto second = ReadBack(path);
     auto a = Objects(first), b = Objects(second);
     std::map<std::string, int> seen;
@@ -461,6 +471,7 @@ void TestRoundTrip(const std::string& data, const std::string& work)
     CheckPeers(path, second);
   }
   t3::check(files >= 30, "round trip: " + std::to_string(files) + " data files");
+  t3::check_eq(collectionTables, files, "round trip: files written the same from the collection's table");
 }
 
 // 450 x 450 grid points (202500), 403202 triangles: split by lib3dsc_write_mesh.

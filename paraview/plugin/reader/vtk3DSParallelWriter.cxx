@@ -117,7 +117,8 @@ namespace
 // One partition per non-empty dataset of input, named in field data ObjectName and
 // placed in LeafPlaceArray (a copy of the field data: the input is left as it is).  The
 // first also carries the input's lights and cameras (a parallel read's: this rank's share),
-// which the gathering to rank 0 would lose on the input itself.
+// which the gathering to rank 0 would lose on the input itself; each one without a material
+// table of its own carries the input's (the reader's with MaterialTableInPartitions off).
 vtkSmartPointer<vtkPartitionedDataSet> NamedPartitions(vtkDataObject* input)
 {
   auto out = vtkSmartPointer<vtkPartitionedDataSet>::New();
@@ -144,6 +145,18 @@ vtkSmartPointer<vtkPartitionedDataSet> NamedPartitions(vtkDataObject* input)
       name->SetName("ObjectName");
       name->InsertNextValue(leaf.name);
       fields->AddArray(name);
+    }
+    vtkFieldData* inputFields = input->GetFieldData();
+    if (!fields->GetAbstractArray(vtk3ds::names::MaterialNames) && inputFields &&
+      inputFields->GetAbstractArray(vtk3ds::names::MaterialNames))
+    {
+      for (const char* name : vtk3ds::names::MaterialTableArrays)
+      {
+        if (vtkAbstractArray* a = inputFields->GetAbstractArray(name))
+        {
+          fields->AddArray(a); // shared, never changed
+        }
+      }
     }
     vtkNew<vtkIdTypeArray> place;
     place->SetName(LeafPlaceArray);
