@@ -187,8 +187,8 @@ public:
   /**
    * The material table in every partition's field data as well as in the
    * collection's.  Default on; off in the ParaView plugin, whose data
-   * information otherwise counts the table's 21 arrays once per partition
-   * (a third of pvbatch's time to ready on a file of 900 drawings).  Off,
+   * information otherwise looks at the table's 21 arrays once per partition
+   * (half of pvbatch's GetDataInformation() on a file of 908 drawings).  Off,
    * a partition's "MaterialIndex" refers to the collection's table, where
    * vtk3DSWriter finds it; a filter that keeps only partition field data
    * (Merge Blocks) then drops it.
