@@ -12,11 +12,9 @@ add_executable(3dsc
   feed.c
   json.c)
 target_link_libraries(3dsc PRIVATE lib3dsc::core)
-# feed.c: on Linux a second thread maps the next window's pages while the parser reads
-find_package(Threads)
-if(Threads_FOUND)
-  target_link_libraries(3dsc PRIVATE Threads::Threads)
-endif()
+# feed.c: a second thread reads a regular file ahead of the parser
+find_package(Threads REQUIRED)
+target_link_libraries(3dsc PRIVATE Threads::Threads)
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(3dsc PRIVATE ${LIB3DSC_CORE_WARNINGS})
 endif()

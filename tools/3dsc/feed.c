@@ -1,18 +1,16 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /* Files into the parser, problems into text.  Streams: memory does not
  * grow with the file. */
-#define _POSIX_C_SOURCE 200809L /* fileno, mmap, sigsetjmp */
-#define _DEFAULT_SOURCE         /* madvise, MADV_POPULATE_READ (Linux) */
+#define _POSIX_C_SOURCE 200809L /* fileno, read */
 
 #include <errno.h>
-#include <setjmp.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <sys/mman.h>
+#include <pthread.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "feed.h"
 
@@ -54,7 +52,7 @@ static int stopped(lib3dsc_status status)
 }
 
 /* Feeds what fread gives until the end, an error or a stop.  Returns 0,
- * -1 on a read error, -2 on the tap's (feed_mapped: -3 as well). */
+ * -1 on a read error, -2 on the tap's. */
 static int feed_stream(const feed_options *opt, FILE *f, unsigned char *buf, lib3dsc_parser *p,
                        lib3dsc_status *status)
 {
@@ -68,170 +66,140 @@ static int feed_stream(const feed_options *opt, FILE *f, unsigned char *buf, lib
     }
 }
 
-/* A regular file is read through windows mapped in turn: the parser reads
- * the page cache itself, without read()'s copy, in about the floor's time,
- * and memory stays at two windows.  Mapping the pages is most of what is
- * left (kernel time): on Linux a second thread populates the next window's
- * page tables (MADV_POPULATE_READ, which fails rather than raising SIGBUS)
- * while the parser reads this one.  A file cut short while mapped raises
- * SIGBUS in the parser's thread: that ends the feed (-3). */
-#define WINDOW ((size_t)2 << 20)
+/* A regular file is read ahead by a second thread into a ring of slots
+ * while the parser reads the slot before: the copy out of the page cache
+ * (the floor's cost) and the parse overlap, and memory stays at the ring.
+ * Mapping the file instead costs more than the copy on some hosts (page
+ * table work per 4 KiB page), and a file cut short while mapped raises
+ * SIGBUS; read() just ends early. */
+#define RING_SLOTS 8
+#define RING_SLOT ((size_t)128 << 10)
+#define RING_SPINS 2000
 
-static sigjmp_buf *window_gone;
-
-static void on_sigbus(int sig)
-{
-    (void)sig;
-    siglongjmp(*window_gone, 1);
-}
-
-#if defined(__linux__) && defined(MADV_POPULATE_READ)
-#include <pthread.h>
-#define HAVE_PREFAULT 1
-
-/* The populating thread's jobs: the newest window given, or quit.  The
- * parser does not wait for it: a window it reaches first it maps itself by
- * faulting, and the two share the work. */
 typedef struct {
     pthread_mutex_t lock;
     pthread_cond_t changed;
-    void *addr;          /* the window to populate next, NULL when none */
-    size_t size;
-    int busy;            /* populating a window taken */
+    int fd;
+    unsigned char *slots;        /* RING_SLOTS x RING_SLOT */
+    size_t len[RING_SLOTS];
+    unsigned long filled;        /* slots the reader has filled, in all */
+    unsigned long released;      /* slots the parser is done with */
+    int ended;                   /* no slot comes after `filled` */
+    int read_error;
     int quit;
-} prefault;
+} ring;
 
-static void *prefault_main(void *arg)
+static int ring_blocked(const ring *r, int reader, unsigned long next)
 {
-    prefault *pf = (prefault *)arg;
-    pthread_mutex_lock(&pf->lock);
+    return reader ? r->filled - r->released == RING_SLOTS && !r->quit : r->filled == next && !r->ended;
+}
+
+/* With r->lock held, until the reader (reader nonzero) has a free slot or
+ * the parser a filled one past `next`.  Spins a while before sleeping:
+ * the other side is usually a copy or a parse of one slot away, and a
+ * sleep and wake per slot would cost more than the wait. */
+static void ring_wait(ring *r, int reader, unsigned long next)
+{
+    int spins;
+    for (spins = 0; spins < RING_SPINS && ring_blocked(r, reader, next); spins++) {
+        pthread_mutex_unlock(&r->lock);
+        pthread_mutex_lock(&r->lock);
+    }
+    while (ring_blocked(r, reader, next))
+        pthread_cond_wait(&r->changed, &r->lock);
+}
+
+/* Fills slot after slot until the end of the file, an error or quit. */
+static void *ring_reader(void *arg)
+{
+    ring *r = (ring *)arg;
     for (;;) {
-        while (!pf->addr && !pf->quit)
-            pthread_cond_wait(&pf->changed, &pf->lock);
-        if (pf->quit)
-            break;
-        {
-            void *addr = pf->addr;
-            size_t size = pf->size;
-            pf->addr = NULL;
-            pf->busy = 1;
-            pthread_mutex_unlock(&pf->lock);
-            /* A failure only costs speed; so does a window unmapped meanwhile
-             * (ENOMEM), or the address mapped again to the next one. */
-            (void)madvise(addr, size, MADV_POPULATE_READ);
-            pthread_mutex_lock(&pf->lock);
-            pf->busy = 0;
+        unsigned long slot;
+        size_t have = 0;
+        int error = 0;
+        pthread_mutex_lock(&r->lock);
+        ring_wait(r, 1, 0);
+        slot = r->filled % RING_SLOTS;
+        if (r->quit) {
+            pthread_mutex_unlock(&r->lock);
+            return NULL;
         }
-        pthread_cond_broadcast(&pf->changed);
-    }
-    pthread_mutex_unlock(&pf->lock);
-    return NULL;
-}
-
-/* Waits until the thread is idle. */
-static void prefault_wait(prefault *pf)
-{
-    pthread_mutex_lock(&pf->lock);
-    pf->addr = NULL;
-    while (pf->busy)
-        pthread_cond_wait(&pf->changed, &pf->lock);
-    pthread_mutex_unlock(&pf->lock);
-}
-
-static void prefault_give(prefault *pf, void *addr, size_t size)
-{
-    pthread_mutex_lock(&pf->lock);
-    pf->addr = addr;
-    pf->size = size;
-    pthread_cond_broadcast(&pf->changed);
-    pthread_mutex_unlock(&pf->lock);
-}
-#endif
-
-/* The window at `at`, or NULL (errno set). */
-static unsigned char *map_window(int fd, off_t size, off_t at, size_t *n)
-{
-    void *w;
-    *n = (size_t)(size - at) < WINDOW ? (size_t)(size - at) : WINDOW;
-    w = mmap(NULL, *n, PROT_READ, MAP_PRIVATE, fd, at);
-    if (w == MAP_FAILED)
-        return NULL;
-    posix_madvise(w, *n, POSIX_MADV_SEQUENTIAL);
-    return (unsigned char *)w;
-}
-
-static int feed_mapped(const feed_options *opt, int fd, off_t size, lib3dsc_parser *p, lib3dsc_status *status)
-{
-    sigjmp_buf jump;
-    struct sigaction bus, old_bus;
-    /* this window and the next, kept for the unmapping after a SIGBUS */
-    unsigned char *volatile window = NULL, *volatile next = NULL;
-    volatile size_t mapped = 0, next_mapped = 0;
-    volatile off_t at = 0;
-    volatile int rc = 0;
-#ifdef HAVE_PREFAULT
-    prefault pf;
-    pthread_t thread;
-    int threaded;
-    memset(&pf, 0, sizeof pf);
-    pthread_mutex_init(&pf.lock, NULL);
-    pthread_cond_init(&pf.changed, NULL);
-    threaded = size > (off_t)WINDOW && pthread_create(&thread, NULL, prefault_main, &pf) == 0;
-#endif
-    memset(&bus, 0, sizeof bus);
-    bus.sa_handler = on_sigbus;
-    sigemptyset(&bus.sa_mask);
-    if (sigaction(SIGBUS, &bus, &old_bus) != 0)
-        return -1;
-    window_gone = &jump;
-    if (sigsetjmp(jump, 1) != 0) {
-        rc = -3;
-    } else {
-        size_t n;
-        window = map_window(fd, size, 0, &n);
-        mapped = n;
-        if (!window)
-            rc = -1;
-        while (window && rc == 0 && !stopped(*status)) {
-            size_t piece;
-            if (at + (off_t)mapped < size) {
-                next = map_window(fd, size, at + (off_t)mapped, &n);
-                next_mapped = n;
-                if (!next)
-                    rc = -1;
-#ifdef HAVE_PREFAULT
-                else if (threaded)
-                    prefault_give(&pf, next, n);
-#endif
+        pthread_mutex_unlock(&r->lock);
+        while (have < RING_SLOT) {
+            ssize_t got = read(r->fd, r->slots + slot * RING_SLOT + have, RING_SLOT - have);
+            if (got < 0 && errno == EINTR)
+                continue;
+            if (got <= 0) {
+                error = got < 0;
+                break;
             }
-            for (piece = 0; piece < mapped && rc == 0 && !stopped(*status); piece += opt->chunk_size)
-                rc = feed_piece(opt, window + piece,
-                                mapped - piece < opt->chunk_size ? mapped - piece : opt->chunk_size, p, status);
-            munmap(window, mapped);
-            at += (off_t)mapped;
-            window = next;
-            mapped = next_mapped;
-            next = NULL;
+            have += (size_t)got;
         }
+        pthread_mutex_lock(&r->lock);
+        if (have > 0) {
+            r->len[slot] = have;
+            r->filled++;
+        }
+        if (have < RING_SLOT) {
+            r->ended = 1;
+            r->read_error = error;
+        }
+        pthread_cond_broadcast(&r->changed);
+        pthread_mutex_unlock(&r->lock);
+        if (have < RING_SLOT)
+            return NULL;
     }
-#ifdef HAVE_PREFAULT
-    if (threaded) {
-        prefault_wait(&pf);
-        pthread_mutex_lock(&pf.lock);
-        pf.quit = 1;
-        pthread_cond_broadcast(&pf.changed);
-        pthread_mutex_unlock(&pf.lock);
-        pthread_join(thread, NULL);
+}
+
+/* Returns 0, -1 on a read error, -2 on the tap's, or 1 when no thread
+ * could be started (nothing read: the caller streams instead). */
+static int feed_ring(const feed_options *opt, int fd, lib3dsc_parser *p, lib3dsc_status *status)
+{
+    ring r;
+    pthread_t thread;
+    unsigned long next = 0;
+    int rc = 0;
+    memset(&r, 0, sizeof r);
+    r.fd = fd;
+    if (!(r.slots = (unsigned char *)malloc(RING_SLOTS * RING_SLOT)))
+        return 1;
+    pthread_mutex_init(&r.lock, NULL);
+    pthread_cond_init(&r.changed, NULL);
+    if (pthread_create(&thread, NULL, ring_reader, &r) != 0) {
+        pthread_cond_destroy(&r.changed);
+        pthread_mutex_destroy(&r.lock);
+        free(r.slots);
+        return 1;
     }
-    pthread_cond_destroy(&pf.changed);
-    pthread_mutex_destroy(&pf.lock);
-#endif
-    if (window)
-        munmap(window, mapped);
-    if (next)
-        munmap(next, next_mapped);
-    sigaction(SIGBUS, &old_bus, NULL);
-    window_gone = NULL;
+    while (rc == 0 && !stopped(*status)) {
+        const unsigned char *slot;
+        size_t len, piece;
+        pthread_mutex_lock(&r.lock);
+        ring_wait(&r, 0, next);
+        if (r.filled == next) {
+            rc = r.read_error ? -1 : 0;
+            pthread_mutex_unlock(&r.lock);
+            break;
+        }
+        slot = r.slots + (next % RING_SLOTS) * RING_SLOT;
+        len = r.len[next % RING_SLOTS];
+        pthread_mutex_unlock(&r.lock);
+        for (piece = 0; piece < len && rc == 0 && !stopped(*status); piece += opt->chunk_size)
+            rc = feed_piece(opt, slot + piece, len - piece < opt->chunk_size ? len - piece : opt->chunk_size,
+                            p, status);
+        pthread_mutex_lock(&r.lock);
+        r.released = ++next;
+        pthread_cond_broadcast(&r.changed);
+        pthread_mutex_unlock(&r.lock);
+    }
+    pthread_mutex_lock(&r.lock);
+    r.quit = 1;
+    pthread_cond_broadcast(&r.changed);
+    pthread_mutex_unlock(&r.lock);
+    pthread_join(thread, NULL);
+    pthread_cond_destroy(&r.changed);
+    pthread_mutex_destroy(&r.lock);
+    free(r.slots);
     return rc;
 }
 
@@ -255,9 +223,12 @@ int feed_path(const feed_options *opt, const char *path, lib3dsc_event_fn fn, vo
     }
     lib3dsc_init(p, &po, fn, user);
     *status = LIB3DSC_NEED_MORE;
-    if (f != stdin && fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
-        io_error = feed_mapped(opt, fileno(f), st.st_size, p, status);
-    } else {
+    /* a small file is not worth a thread */
+    if (f != stdin && fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && (size_t)st.st_size > RING_SLOT)
+        io_error = feed_ring(opt, fileno(f), p, status);
+    else
+        io_error = 1;
+    if (io_error == 1) {
         buf = (unsigned char *)malloc(opt->chunk_size);
         if (!buf) {
             fprintf(stderr, "3dsc: out of memory\n");
@@ -270,7 +241,7 @@ int feed_path(const feed_options *opt, const char *path, lib3dsc_event_fn fn, vo
     }
     if (io_error)
         fprintf(stderr, "3dsc: %s: %s\n", path,
-                io_error == -1 ? "read error" : io_error == -2 ? "write error" : "file cut short while it was read");
+                io_error == -1 ? "read error" : "write error");
     else if (*status >= 0)
         *status = lib3dsc_finish(p);
     if (f != stdin)
