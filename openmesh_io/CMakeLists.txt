@@ -22,6 +22,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 # Sources and settings shared by the module and the static test variant.
+find_package(Threads REQUIRED)
 set(LIB3DSC_OM_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 function(lib3dsc_om_library name type)
   add_library(${name} ${type} ${LIB3DSC_OM_DIR}/src/reader.cc ${LIB3DSC_OM_DIR}/src/writer.cc
@@ -29,7 +30,8 @@ function(lib3dsc_om_library name type)
   target_include_directories(${name} PUBLIC
     $<BUILD_INTERFACE:${LIB3DSC_OM_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_link_libraries(${name} PUBLIC OpenMeshCore PRIVATE lib3dsc::cxx lib3dsc::core)
+  # Threads: the read's parse runs on a second thread (reader.cc, read_ahead)
+  target_link_libraries(${name} PUBLIC OpenMeshCore PRIVATE lib3dsc::cxx lib3dsc::core Threads::Threads)
   set_target_properties(${name} PROPERTIES
     CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -21,12 +21,16 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <condition_variable>
 #include <cstdint>
+#include <deque>
 #include <exception>
 #include <fstream>
 #include <functional>
 #include <istream>
+#include <mutex>
 #include <sstream>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -128,6 +132,10 @@ public:
         bytes_done_ = done;
         bytes_total_ = total;
     }
+
+    // Whether add() reads the Scene (the materials, for face colours): then
+    // it must not run while a read still adds to it.
+    bool reads_scene() const { return want_color_; }
 
     Options read_options() const
     {
@@ -374,6 +382,113 @@ private:
 
 using ReadFn = std::function<ReadResult(Scene&, const ReadOptions&)>;
 
+// The meshes of a read on another thread, handed over in file order: the
+// parse overlaps OpenMesh building the mesh (most of the time), whose
+// importer is only called from the reader's own thread.
+class MeshQueue {
+public:
+    struct Item {
+        Mesh mesh;
+        uint64_t done = 0, total = 0;  // progress when the mesh ended
+    };
+
+    struct Abandoned {};
+
+    // The reading thread's on_mesh: waits while the queue is full; throws
+    // Abandoned, which ends the read, once the consumer has failed.
+    void push(Mesh& mesh)
+    {
+        std::unique_lock<std::mutex> lock(lock_);
+        changed_.wait(lock, [this] { return items_.size() < capacity || abandoned_; });
+        if (abandoned_)
+            throw Abandoned{};
+        items_.push_back(Item{std::move(mesh), done_, total_});
+        changed_.notify_all();
+    }
+
+    void progress(uint64_t done, uint64_t total)
+    {
+        std::lock_guard<std::mutex> lock(lock_);
+        done_ = done;
+        total_ = total;
+    }
+
+    void finish()
+    {
+        std::lock_guard<std::mutex> lock(lock_);
+        finished_ = true;
+        changed_.notify_all();
+    }
+
+    // The next mesh, or false once the read has finished and none is left.
+    bool pop(Item& out)
+    {
+        std::unique_lock<std::mutex> lock(lock_);
+        changed_.wait(lock, [this] { return !items_.empty() || finished_; });
+        if (items_.empty())
+            return false;
+        out = std::move(items_.front());
+        items_.pop_front();
+        changed_.notify_all();
+        return true;
+    }
+
+    // The consumer has failed: the read ends at its next mesh.
+    void abandon()
+    {
+        std::lock_guard<std::mutex> lock(lock_);
+        abandoned_ = true;
+        items_.clear();
+        changed_.notify_all();
+    }
+
+private:
+    static constexpr size_t capacity = 4;
+    std::mutex lock_;
+    std::condition_variable changed_;
+    std::deque<Item> items_;
+    uint64_t done_ = 0, total_ = 0;
+    bool finished_ = false, abandoned_ = false;
+};
+
+// read with each mesh into sink as it ends, the read on a second thread.
+ReadResult read_ahead(const ReadFn& read, Scene& scene, ReadOptions ro, MeshSink& sink)
+{
+    MeshQueue queue;
+    ReadResult result;
+    std::exception_ptr failed;
+    const auto on_progress = ro.on_progress;
+    ro.on_mesh = [&queue](Mesh& mesh) { queue.push(mesh); };
+    ro.on_progress = [&queue, &on_progress](uint64_t done, uint64_t total) {
+        queue.progress(done, total);
+        if (on_progress)
+            on_progress(done, total);
+    };
+    std::thread reader([&] {
+        try {
+            result = read(scene, ro);
+        } catch (...) {
+            failed = std::current_exception();
+        }
+        queue.finish();
+    });
+    try {
+        MeshQueue::Item item;
+        while (queue.pop(item)) {
+            sink.progress(item.done, item.total);
+            sink.add(item.mesh);
+        }
+    } catch (...) {
+        queue.abandon();
+        reader.join();
+        throw;
+    }
+    reader.join();
+    if (failed)
+        std::rethrow_exception(failed);
+    return result;
+}
+
 ReadFn from_stream(std::istream& in)
 {
     return [&in](Scene& scene, const ReadOptions& ro) { return read_stream(in, scene, ro); };
@@ -392,14 +507,18 @@ bool read_from(const ReadFn& read, const std::string& name, BaseImporter& import
     Scene scene;
     MeshSink sink(importer, wanted, scene);
     ReadOptions ro;
+    ReadResult result;
     // Placement needs the keyframer, at the file's end: keep the meshes.
-    if (!place.by_keyframer) {
-        ro.on_mesh = [&sink](Mesh& mesh) { sink.add(mesh); };
-        if (totals)
-            sink.reserve_total(totals->first, totals->second);
+    if (!place.by_keyframer && totals)
+        sink.reserve_total(totals->first, totals->second);
+    if (!place.by_keyframer && !sink.reads_scene()) {
+        result = read_ahead(read, scene, ro, sink);
+    } else {
+        if (!place.by_keyframer)
+            ro.on_mesh = [&sink](Mesh& mesh) { sink.add(mesh); };
+        ro.on_progress = [&sink](uint64_t done, uint64_t total) { sink.progress(done, total); };
+        result = read(scene, ro);
     }
-    ro.on_progress = [&sink](uint64_t done, uint64_t total) { sink.progress(done, total); };
-    const ReadResult result = read(scene, ro);
     if (!result) {
         omerr() << log_prefix << name << result.message << "\n";
         return false;
