@@ -52,6 +52,23 @@ OpenMesh::Vec3f unit_rgb(const Rgb& c)
     return OpenMesh::Vec3f(clamp01(c[0]), clamp01(c[1]), clamp01(c[2]));
 }
 
+// Each material's face colour as the Scene had it when a mesh ended (a
+// copy: the read may still be adding materials on its own thread).
+struct MaterialColour {
+    bool defined;
+    Rgb diffuse;
+};
+using MaterialColours = std::vector<MaterialColour>;
+
+MaterialColours material_colours(const Scene& scene)
+{
+    MaterialColours out;
+    out.reserve(scene.materials.size());
+    for (const Material& m : scene.materials)
+        out.push_back(MaterialColour{m.defined, m.diffuse});
+    return out;
+}
+
 // Feeds the meshes of one file into the importer as the scene layer
 // completes them, and keeps the tallies the log and the Options report.
 class MeshSink {
@@ -65,9 +82,12 @@ public:
     }
 
     // The mesh as stored, or (transform given) placed by it, the winding
-    // reversed where it mirrors.
-    void add(const Mesh& mesh, const Mat4* transform = nullptr, bool mirrors = false)
+    // reversed where it mirrors; colours: the materials when it ended
+    // (read only when face colours are wanted).
+    void add(const Mesh& mesh, const MaterialColours& colours, const Mat4* transform = nullptr,
+             bool mirrors = false)
     {
+        colours_ = &colours;
         const size_t nv = mesh.vertex_count();
         const size_t nf = mesh.face_count();
         reserve(nv, nf);
@@ -133,9 +153,8 @@ public:
         bytes_total_ = total;
     }
 
-    // Whether add() reads the Scene (the materials, for face colours): then
-    // it must not run while a read still adds to it.
-    bool reads_scene() const { return want_color_; }
+    // Whether add() reads its MaterialColours.
+    bool wants_colours() const { return want_color_; }
 
     Options read_options() const
     {
@@ -214,9 +233,9 @@ private:
         if (!want_color_ || f >= mesh.face_material.size())
             return;
         const int32_t material = mesh.face_material[f];
-        if (material < 0 || size_t(material) >= scene_.materials.size())
+        if (material < 0 || size_t(material) >= colours_->size())
             return;
-        const Material& m = scene_.materials[size_t(material)];
+        const MaterialColour& m = (*colours_)[size_t(material)];
         if (m.defined) {
             importer_.set_color(fh, unit_rgb(m.diffuse));
             color_read_ = true;
@@ -277,6 +296,7 @@ private:
     const Scene& scene_;
     const bool want_uv_, want_color_, want_normals_;
     bool uv_read_ = false, color_read_ = false, normals_read_ = false;
+    const MaterialColours* colours_ = nullptr;  // add()'s
     BaseImporter::VHandles corner_;
     SmoothNormals normals_;
     std::vector<float> sums_;
@@ -389,6 +409,7 @@ class MeshQueue {
 public:
     struct Item {
         Mesh mesh;
+        MaterialColours colours;       // when the mesh ended
         uint64_t done = 0, total = 0;  // progress when the mesh ended
     };
 
@@ -396,13 +417,13 @@ public:
 
     // The reading thread's on_mesh: waits while the queue is full; throws
     // Abandoned, which ends the read, once the consumer has failed.
-    void push(Mesh& mesh)
+    void push(Mesh& mesh, MaterialColours colours)
     {
         std::unique_lock<std::mutex> lock(lock_);
         changed_.wait(lock, [this] { return items_.size() < capacity || abandoned_; });
         if (abandoned_)
             throw Abandoned{};
-        items_.push_back(Item{std::move(mesh), done_, total_});
+        items_.push_back(Item{std::move(mesh), std::move(colours), done_, total_});
         changed_.notify_all();
     }
 
@@ -452,18 +473,16 @@ private:
 };
 
 // read with each mesh into sink as it ends, the read on a second thread.
+// sink's only shared state is the wanted options, read on both.
 ReadResult read_ahead(const ReadFn& read, Scene& scene, ReadOptions ro, MeshSink& sink)
 {
     MeshQueue queue;
     ReadResult result;
     std::exception_ptr failed;
-    const auto on_progress = ro.on_progress;
-    ro.on_mesh = [&queue](Mesh& mesh) { queue.push(mesh); };
-    ro.on_progress = [&queue, &on_progress](uint64_t done, uint64_t total) {
-        queue.progress(done, total);
-        if (on_progress)
-            on_progress(done, total);
+    ro.on_mesh = [&queue, &scene, &sink](Mesh& mesh) {
+        queue.push(mesh, sink.wants_colours() ? material_colours(scene) : MaterialColours());
     };
+    ro.on_progress = [&queue](uint64_t done, uint64_t total) { queue.progress(done, total); };
     std::thread reader([&] {
         try {
             result = read(scene, ro);
@@ -476,7 +495,7 @@ ReadResult read_ahead(const ReadFn& read, Scene& scene, ReadOptions ro, MeshSink
         MeshQueue::Item item;
         while (queue.pop(item)) {
             sink.progress(item.done, item.total);
-            sink.add(item.mesh);
+            sink.add(item.mesh, item.colours);
         }
     } catch (...) {
         queue.abandon();
@@ -509,13 +528,11 @@ bool read_from(const ReadFn& read, const std::string& name, BaseImporter& import
     ReadOptions ro;
     ReadResult result;
     // Placement needs the keyframer, at the file's end: keep the meshes.
-    if (!place.by_keyframer && totals)
-        sink.reserve_total(totals->first, totals->second);
-    if (!place.by_keyframer && !sink.reads_scene()) {
+    if (!place.by_keyframer) {
+        if (totals)
+            sink.reserve_total(totals->first, totals->second);
         result = read_ahead(read, scene, ro, sink);
     } else {
-        if (!place.by_keyframer)
-            ro.on_mesh = [&sink](Mesh& mesh) { sink.add(mesh); };
         ro.on_progress = [&sink](uint64_t done, uint64_t total) { sink.progress(done, total); };
         result = read(scene, ro);
     }
@@ -528,9 +545,10 @@ bool read_from(const ReadFn& read, const std::string& name, BaseImporter& import
         po.frame = place.frame;
         po.ease = place.ease;
         const Placement at = Placer(scene).place(po);
+        const MaterialColours colours = sink.wants_colours() ? material_colours(scene) : MaterialColours();
         for (const DrawnInstance& d : at.drawn)
             if (!d.hidden)
-                sink.add(scene.meshes[d.mesh], &d.transform, d.mirrors);
+                sink.add(scene.meshes[d.mesh], colours, &d.transform, d.mirrors);
         for (const std::string& w : at.warnings)
             omlog() << log_prefix << "warning: " << w << "\n";
     }
