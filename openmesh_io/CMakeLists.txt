@@ -26,7 +26,8 @@ find_package(Threads REQUIRED)
 set(LIB3DSC_OM_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 function(lib3dsc_om_library name type)
   add_library(${name} ${type} ${LIB3DSC_OM_DIR}/src/reader.cc ${LIB3DSC_OM_DIR}/src/writer.cc
-    ${LIB3DSC_OM_DIR}/src/format.cc ${LIB3DSC_OM_DIR}/src/register.cc)
+    ${LIB3DSC_OM_DIR}/src/format.cc ${LIB3DSC_OM_DIR}/src/register.cc
+    ${LIB3DSC_OM_DIR}/src/halfedges.cc)
   target_include_directories(${name} PUBLIC
     $<BUILD_INTERFACE:${LIB3DSC_OM_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -2,6 +2,7 @@
 // The .3ds reader: the scene layer's meshes, one at a time, into OpenMesh's
 // BaseImporter.
 #include "format.hpp"
+#include "halfedges.hpp"
 #include "lib3dsc/index.hpp"
 #include "lib3dsc/openmesh.hpp"
 #include "lib3dsc/placement.hpp"
@@ -76,7 +77,8 @@ public:
     MeshSink(BaseImporter& importer, const Options& wanted, const Scene& scene)
         : importer_(importer), scene_(scene),
           want_uv_(wanted.vertex_has_texcoord()), want_color_(wanted.face_has_color()),
-          want_normals_(wanted.vertex_has_normal())
+          want_normals_(wanted.vertex_has_normal()),
+          halfedge_normals_(want_normals_ && may_have_halfedge_normals(importer))
     {
         corner_.resize(3);
     }
@@ -115,14 +117,35 @@ public:
                 normals_.normals.swap(placed_normals_);
             }
         }
-        // A face that does not fit the topology goes onto three new copies of
-        // its vertices; only the attributes make each copy worth spotting.
-        const bool copies_need_attributes = uv || want_normals_;
-        const size_t vertices = base + nv;
-        for (size_t f = 0; f < nf; ++f)
-            add_face(mesh, f, base, uv, copies_need_attributes);
-        if (!copies_need_attributes)
-            non_manifold += (importer_.n_vertices() - vertices) / 3;
+        // The faces OpenMesh can take, their corners in the order added.
+        triangles_.clear();
+        source_face_.clear();
+        for (size_t f = 0; f < nf; ++f) {
+            const Face& face = mesh.faces[f];
+            const uint32_t idx[3] = {face.a, face.b, face.c};
+            // The scene layer has dropped faces that point past the vertices.
+            if (idx[0] == idx[1] || idx[1] == idx[2] || idx[0] == idx[2]) {
+                ++degenerate;
+                continue;
+            }
+            triangles_.push_back(Triangle{{idx[order_[0]], idx[order_[1]], idx[order_[2]]}});
+            source_face_.push_back(uint32_t(f));
+        }
+        if (!halfedge_normals_ && halfedges_.build(triangles_, nv)) {
+            const size_t first = halfedges_.emit(importer_, base);
+            for (size_t i = 0; i < source_face_.size(); ++i)
+                color_face(mesh, source_face_[i], FaceHandle(int(first + i)));
+        } else {
+            // A face that does not fit the topology goes onto three new
+            // copies of its vertices; only the attributes make each copy
+            // worth spotting.
+            const bool copies_need_attributes = uv || want_normals_;
+            const size_t vertices = base + nv;
+            for (size_t i = 0; i < triangles_.size(); ++i)
+                add_face(mesh, source_face_[i], triangles_[i], base, uv, copies_need_attributes);
+            if (!copies_need_attributes)
+                non_manifold += (importer_.n_vertices() - vertices) / 3;
+        }
         if (want_normals_ && nf > 0)
             set_vertex_normals(nv, base);
     }
@@ -172,6 +195,14 @@ public:
     size_t non_manifold = 0;  // added on their own copies of their vertices
 
 private:
+    // Whether the target mesh keeps halfedge normals (OpenMesh's name for
+    // the property); an importer without a kernel may.
+    static bool may_have_halfedge_normals(BaseImporter& importer)
+    {
+        OpenMesh::BaseKernel* kernel = importer.kernel();
+        return !kernel || kernel->_get_hprop("h:normals") != nullptr;
+    }
+
     static OpenMesh::Vec2f uv_of(const Mesh& mesh, size_t i)
     {
         return OpenMesh::Vec2f(mesh.uvs[2 * i], mesh.uvs[2 * i + 1]);
@@ -183,21 +214,16 @@ private:
         return OpenMesh::Vec3f(n[0], n[1], n[2]);
     }
 
-    void add_face(const Mesh& mesh, size_t f, size_t base, bool uv, bool copies_need_attributes)
+    // One face through the importer's add_face, which checks it against the
+    // mesh so far and copies its vertices where it does not fit.
+    void add_face(const Mesh& mesh, size_t f, const Triangle& t, size_t base, bool uv,
+                  bool copies_need_attributes)
     {
-        const Face& face = mesh.faces[f];
-        const uint16_t idx[3] = {face.a, face.b, face.c};
-        // The scene layer has dropped faces that point past the vertices.
-        if (idx[0] == idx[1] || idx[1] == idx[2] || idx[0] == idx[2]) {
-            ++degenerate;
-            return;
-        }
         for (int k = 0; k < 3; ++k) {
-            const int c = order_[size_t(k)];
-            corner_[size_t(k)] = VertexHandle(int(base + idx[c]));
+            corner_[size_t(k)] = VertexHandle(int(base + t.v[k]));
             // Before add_face: the importer hands these to the face's halfedges.
             if (want_normals_)
-                importer_.set_normal(corner_[size_t(k)], corner_normal(f, c));
+                importer_.set_normal(corner_[size_t(k)], corner_normal(f, order_[size_t(k)]));
         }
         const size_t vertices_before = copies_need_attributes ? importer_.n_vertices() : 0;
         const FaceHandle fh = importer_.add_face(corner_);
@@ -295,11 +321,17 @@ private:
     BaseImporter& importer_;
     const Scene& scene_;
     const bool want_uv_, want_color_, want_normals_;
+    // The smoothing groups' normals go onto halfedges: only the importer's
+    // add_face sets those, face by face.
+    const bool halfedge_normals_;
     bool uv_read_ = false, color_read_ = false, normals_read_ = false;
     const MaterialColours* colours_ = nullptr;  // add()'s
     BaseImporter::VHandles corner_;
     SmoothNormals normals_;
     std::vector<float> sums_;
+    std::vector<Triangle> triangles_;      // this mesh's faces OpenMesh can take
+    std::vector<uint32_t> source_face_;    // per triangle: its face in the mesh
+    HalfedgeBuilder halfedges_;
     std::vector<float> placed_, placed_normals_;   // this mesh placed (keyframer placement)
     std::array<int, 3> order_{{0, 1, 2}};          // corner order: {0, 2, 1} reverses the winding
     std::vector<std::pair<FaceHandle, int32_t>> late_colors_;

@@ -13,7 +13,9 @@
 
 #include "lib3dsc/openmesh.hpp"
 
+#include <OpenMesh/Core/IO/importer/ImporterT.hh>
 #include <OpenMesh/Core/Utils/color_cast.hh>
+#include <OpenMesh/Tools/Utils/MeshCheckerT.hh>
 
 #include <algorithm>
 #include <cmath>
@@ -148,6 +150,50 @@ template <class M> Layout<M> layout_of(const M& mesh, const RefFile& ref)
     L.complete = matched && next == mesh.n_faces() && base == mesh.n_vertices();
     CHECK(L.complete);
     return L;
+}
+
+// OpenMesh's own importer given the reference's lists in the reader's
+// order (each object's vertices, then its faces): the connectivity the
+// reader must give, halfedge for halfedge.
+template <class M> M importer_mesh(const RefFile& ref)
+{
+    M out;
+    OpenMesh::IO::ImporterT<M> importer(out);
+    for (const RefMesh& m : ref.meshes) {
+        const size_t base = out.n_vertices();
+        for (size_t v = 0; v < m.vertex_count(); ++v)
+            importer.add_vertex(raw_point(m, v));
+        for (size_t f = 0; f < m.faces.size(); ++f) {
+            if (RefFile::skipped(m, f))
+                continue;
+            OpenMesh::IO::BaseImporter::VHandles corners;
+            for (size_t k = 0; k < 3; ++k)
+                corners.emplace_back(int(base + m.faces[f][k]));
+            importer.add_face(corners);
+        }
+    }
+    return out;
+}
+
+// How many handles differ between two meshes' connectivity (every
+// halfedge's vertex, next, previous and face; every vertex's and face's
+// halfedge), or the count of all if the sizes differ.
+template <class M> size_t connectivity_differences(const M& a, const M& b)
+{
+    if (a.n_vertices() != b.n_vertices() || a.n_edges() != b.n_edges() || a.n_faces() != b.n_faces())
+        return a.n_halfedges() + b.n_halfedges() + 1;
+    size_t differ = 0;
+    for (auto h : a.halfedges()) {
+        differ += a.to_vertex_handle(h) != b.to_vertex_handle(h);
+        differ += a.next_halfedge_handle(h) != b.next_halfedge_handle(h);
+        differ += a.prev_halfedge_handle(h) != b.prev_halfedge_handle(h);
+        differ += a.face_handle(h) != b.face_handle(h);
+    }
+    for (auto v : a.vertices())
+        differ += a.halfedge_handle(v) != b.halfedge_handle(v);
+    for (auto f : a.faces())
+        differ += a.halfedge_handle(f) != b.halfedge_handle(f);
+    return differ;
 }
 
 // Positions as stored, texture coordinates and face colours as the file has them.
@@ -318,6 +364,8 @@ void check_file(const char* kind, const std::string& path, const RefFile& ref,
     Options got = attributes;
     CHECK(OpenMesh::IO::read_mesh(mesh, path, got));
     check_against_file(mesh, ref, got);
+    const M oracle = importer_mesh<M>(ref);
+    CHECK_EQ_INT(connectivity_differences(mesh, oracle), 0);
 
     Options obj_got = attributes;
     CHECK(OpenMesh::IO::read_mesh(obj, obj_path, obj_got));
@@ -327,6 +375,21 @@ void check_file(const char* kind, const std::string& path, const RefFile& ref,
     CHECK(OpenMesh::IO::read_mesh(normals, path, normals_got));
     CHECK_EQ_INT(normals_got.vertex_has_normal(), normals.n_faces() > 0);
     check_normals(normals, ref);
+    CHECK_EQ_INT(connectivity_differences(normals, oracle), 0);
+
+    // Vertex normals without halfedge normals: the same mesh, the same normals.
+    M vertex_normals;
+    vertex_normals.request_vertex_normals();
+    Options vertex_normals_got = with_normals;
+    CHECK(OpenMesh::IO::read_mesh(vertex_normals, path, vertex_normals_got));
+    CHECK(vertex_normals_got == normals_got);
+    CHECK_EQ_INT(connectivity_differences(vertex_normals, oracle), 0);
+    if (vertex_normals.n_vertices() == normals.n_vertices()) {
+        size_t other_normal = 0;
+        for (auto vh : normals.vertices())
+            other_normal += vertex_normals.normal(vh) != normals.normal(vh);
+        CHECK_EQ_INT(other_normal, 0);
+    }
 
     std::ifstream in(path, std::ios::binary);
     Options stream_got = with_normals;
@@ -608,6 +671,85 @@ void check_refused(const std::string& work)
     CASE_END("refused faces");
 }
 
+// A grid of n x n squares, two triangles each, wound alike.
+HandObject grid(unsigned n)
+{
+    HandObject o;
+    for (unsigned y = 0; y <= n; ++y)
+        for (unsigned x = 0; x <= n; ++x)
+            o.points.emplace_back(float(x), float(y), 0.0f);
+    for (unsigned y = 0; y < n; ++y)
+        for (unsigned x = 0; x < n; ++x) {
+            const unsigned a = y * (n + 1) + x, b = a + 1, c = a + n + 1, d = c + 1;
+            o.faces.push_back({a, b, d, 1});
+            o.faces.push_back({a, d, c, 1});
+        }
+    return o;
+}
+
+// The faces in an order drawn from seed, the first keep of them kept.
+HandObject shuffled(HandObject o, uint32_t seed, size_t keep)
+{
+    for (size_t i = o.faces.size(); i > 1; --i) {
+        seed = seed * 1664525u + 1013904223u;
+        std::swap(o.faces[i - 1], o.faces[(seed >> 8) % i]);
+    }
+    o.faces.resize(std::min(keep, o.faces.size()));
+    return o;
+}
+
+// Faces in orders that make OpenMesh relink boundary patches around a
+// vertex (several fans meeting, then joined), closed shapes closed by
+// their last face, and faces it refuses (a third face on an edge, a face
+// on a closed vertex): each file read as OpenMesh's importer builds it.
+void check_face_orders(const std::string& work)
+{
+    CASE_BEGIN;
+    HandObject octahedron;
+    octahedron.points = {Vec3f(1, 0, 0), Vec3f(-1, 0, 0), Vec3f(0, 1, 0),
+                         Vec3f(0, -1, 0), Vec3f(0, 0, 1), Vec3f(0, 0, -1)};
+    octahedron.faces = {{0, 2, 4, 1}, {2, 1, 4, 1}, {1, 3, 4, 1}, {3, 0, 4, 1},
+                        {2, 0, 5, 1}, {1, 2, 5, 1}, {3, 1, 5, 1}, {0, 3, 5, 1}};
+    HandObject crowded = octahedron;  // a face on the closed vertex 4
+    crowded.points.emplace_back(0.0f, 0.0f, 2.0f);
+    crowded.points.emplace_back(1.0f, 0.0f, 2.0f);
+    crowded.faces.push_back({4, 6, 7, 1});
+    HandObject fins = grid(2);  // a third face on an inner edge
+    fins.points.emplace_back(1.0f, 1.0f, 1.0f);
+    fins.faces.push_back({0, 4, 9, 1});
+
+    std::vector<std::vector<HandObject>> files;
+    for (uint32_t seed = 1; seed <= 24; ++seed) {
+        const HandObject g = grid(3 + seed % 5);
+        files.push_back({shuffled(g, seed, g.faces.size()), shuffled(g, seed * 7, g.faces.size() * 2 / 3),
+                         shuffled(octahedron, seed, 8), shuffled(g, seed * 13, g.faces.size() / 3)});
+    }
+    files.push_back({crowded, fins, shuffled(crowded, 5, 9), shuffled(fins, 3, 9), octahedron});
+
+    size_t faces = 0, copies = 0;
+    for (size_t i = 0; i < files.size(); ++i) {
+        const std::string path = hand_file(work + "/orders.3ds", files[i]);
+        const RefFile ref = om_test::parse_reference(om_test::read_bytes(path));
+        CHECK(ref.ok);
+        const TriMesh oracle = importer_mesh<TriMesh>(ref);
+        TriMesh mesh;
+        Options opt;
+        CHECK(OpenMesh::IO::read_mesh(mesh, path, opt));
+        CHECK(OpenMesh::Utils::MeshCheckerT<TriMesh>(mesh).check());
+        const size_t differ = connectivity_differences(mesh, oracle);
+        if (differ)
+            std::printf("  file %zu: %zu handles differ\n", i, differ);
+        CHECK_EQ_INT(differ, 0);
+        faces += mesh.n_faces();
+        copies += mesh.n_vertices() - ref.vertex_count();
+    }
+    // the last file's refused faces: one per crowded and fins object
+    CHECK(copies >= 3 * 4);
+    std::printf("  %zu files, %zu faces, %zu vertex copies: as OpenMesh's importer\n", files.size(), faces,
+                copies);
+    CASE_END("face orders: the importer's connectivity");
+}
+
 // Colours from a material defined after the faces that use it, from the
 // linear colour when it is the only one; no colour without a material.
 void check_materials(const std::string& work)
@@ -717,6 +859,7 @@ int run_api(const std::string& options_file, const std::string& work)
     check_registration();
     check_fold(work);
     check_refused(work);
+    check_face_orders(work);
     check_materials(work);
     check_options(options_file);
     return tk_finish("openmesh api");
