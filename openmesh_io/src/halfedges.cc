@@ -20,6 +20,7 @@ void HalfedgeBuilder::number_edges(const std::vector<Triangle>& faces, size_t ve
         bucket_start_[v + 1] += bucket_start_[v];
     bucket_size_.assign(vertex_count, 0);
     bucket_edges_.resize(3 * faces.size());
+    bucket_upper_.resize(3 * faces.size());
     edge_from_.clear();
     edge_to_.clear();
     corner_halfedge_.resize(3 * faces.size());
@@ -29,12 +30,11 @@ void HalfedgeBuilder::number_edges(const std::vector<Triangle>& faces, size_t ve
         for (int k = 0; k < 3; ++k) {
             const uint32_t a = faces[f].v[k], b = faces[f].v[(k + 1) % 3];
             const uint32_t lo = a < b ? a : b, hi = a ^ b ^ lo;
-            const uint32_t* first = &bucket_edges_[bucket_start_[lo]];
-            const uint32_t count = bucket_size_[lo];
+            const uint32_t first = bucket_start_[lo], count = bucket_size_[lo];
             uint32_t e = none;
-            for (uint32_t i = 0; i < count; ++i)
-                if ((edge_from_[first[i]] ^ edge_to_[first[i]] ^ lo) == hi) {
-                    e = first[i];
+            for (uint32_t i = first; i < first + count; ++i)
+                if (bucket_upper_[i] == hi) {
+                    e = bucket_edges_[i];
                     break;
                 }
             uint32_t& h = corner_halfedge_[3 * f + size_t(k)];
@@ -42,7 +42,8 @@ void HalfedgeBuilder::number_edges(const std::vector<Triangle>& faces, size_t ve
                 e = uint32_t(edge_from_.size());
                 edge_from_.push_back(a);
                 edge_to_.push_back(b);
-                bucket_edges_[bucket_start_[lo] + count] = e;
+                bucket_edges_[first + count] = e;
+                bucket_upper_[first + count] = hi;
                 ++bucket_size_[lo];
                 h = 2 * e;
                 corner_new_[f] = uint8_t(corner_new_[f] | (1u << k));
