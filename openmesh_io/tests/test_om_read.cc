@@ -912,6 +912,8 @@ int run_placed(const std::string& data, const std::string& file)
     CHECK(OpenMesh::IO::read_mesh(mesh, data + "/" + file, opt));
     reader.set_placement(lib3dsc::openmesh::PlaceSettings());
     CHECK_EQ_INT(mesh.n_faces(), json_number(row, "drawn_faces"));
+    // mirrored nodes' meshes wound the other way round: still one valid mesh
+    CHECK(OpenMesh::Utils::MeshCheckerT<TriMesh>(mesh).check());
     // the drawn vertices, plus 3 copies per non-manifold face (the log says how many)
     const long copies = long(mesh.n_vertices()) - long(json_number(row, "drawn_vertices"));
     CHECK(copies >= 0 && copies % 3 == 0);
