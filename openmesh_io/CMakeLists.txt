@@ -27,11 +27,11 @@ set(LIB3DSC_OM_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 function(lib3dsc_om_library name type)
   add_library(${name} ${type} ${LIB3DSC_OM_DIR}/src/reader.cc ${LIB3DSC_OM_DIR}/src/writer.cc
     ${LIB3DSC_OM_DIR}/src/format.cc ${LIB3DSC_OM_DIR}/src/register.cc
-    ${LIB3DSC_OM_DIR}/src/halfedges.cc)
+    ${LIB3DSC_OM_DIR}/src/halfedges.cc ${LIB3DSC_OM_DIR}/src/read_ahead.cc)
   target_include_directories(${name} PUBLIC
     $<BUILD_INTERFACE:${LIB3DSC_OM_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  # Threads: the read's parse runs on a second thread (reader.cc, read_ahead)
+  # Threads: the read's parse runs on a second thread (src/read_ahead.cc)
   target_link_libraries(${name} PUBLIC OpenMeshCore PRIVATE lib3dsc::cxx lib3dsc::core Threads::Threads)
   set_target_properties(${name} PROPERTIES
     CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF
