@@ -19,8 +19,7 @@ void HalfedgeBuilder::number_edges(const std::vector<Triangle>& faces, size_t ve
     for (size_t v = 0; v < vertex_count; ++v)
         bucket_start_[v + 1] += bucket_start_[v];
     bucket_size_.assign(vertex_count, 0);
-    bucket_edges_.resize(3 * faces.size());
-    bucket_upper_.resize(3 * faces.size());
+    buckets_.resize(3 * faces.size());
     edge_from_.clear();
     edge_to_.clear();
     corner_halfedge_.resize(3 * faces.size());
@@ -31,24 +30,20 @@ void HalfedgeBuilder::number_edges(const std::vector<Triangle>& faces, size_t ve
             const uint32_t a = faces[f].v[k], b = faces[f].v[(k + 1) % 3];
             const uint32_t lo = a < b ? a : b, hi = a ^ b ^ lo;
             const uint32_t first = bucket_start_[lo], count = bucket_size_[lo];
-            uint32_t e = none;
-            for (uint32_t i = first; i < first + count; ++i)
-                if (bucket_upper_[i] == hi) {
-                    e = bucket_edges_[i];
-                    break;
-                }
             uint32_t& h = corner_halfedge_[3 * f + size_t(k)];
-            if (e == none) {
-                e = uint32_t(edge_from_.size());
+            uint32_t i = first;
+            while (i < first + count && buckets_[i].upper != hi)
+                ++i;
+            if (i < first + count) {
+                h = a == lo ? buckets_[i].halfedge : buckets_[i].halfedge ^ 1u;
+            } else {
+                const uint32_t e = uint32_t(edge_from_.size());
                 edge_from_.push_back(a);
                 edge_to_.push_back(b);
-                bucket_edges_[first + count] = e;
-                bucket_upper_[first + count] = hi;
-                ++bucket_size_[lo];
                 h = 2 * e;
+                buckets_[i] = BucketEntry{hi, a == lo ? h : h ^ 1u};
+                ++bucket_size_[lo];
                 corner_new_[f] = uint8_t(corner_new_[f] | (1u << k));
-            } else {
-                h = 2 * e + (edge_from_[e] == a ? 0u : 1u);
             }
         }
 }

@@ -46,8 +46,13 @@ private:
     // Edges numbered as add_face creates them: in face order, the halfedge
     // 2e from the first face's corner to the next, 2e + 1 back.
     std::vector<uint32_t> edge_from_, edge_to_;
-    // Edges by their lower vertex: per bucket, each edge and its upper vertex.
-    std::vector<uint32_t> bucket_start_, bucket_size_, bucket_edges_, bucket_upper_;
+    // Edges by their lower vertex: per bucket, each edge's upper vertex and
+    // its halfedge from the lower vertex to the upper.
+    struct BucketEntry {
+        uint32_t upper, halfedge;
+    };
+    std::vector<uint32_t> bucket_start_, bucket_size_;
+    std::vector<BucketEntry> buckets_;
     std::vector<uint32_t> corner_halfedge_;  // 3 per face: from corner k to corner k + 1
     std::vector<uint8_t> corner_new_;        // per face, bit k: corner k's edge starts here
     // The mesh so far: per halfedge, its next and previous and whether a

@@ -209,25 +209,22 @@ private:
             return;
         }
         if (copies_need_attributes && importer_.n_vertices() != vertices_before)
-            copied_face(mesh, f, vertices_before, uv);
+            copied_face(mesh, f, t, vertices_before, uv);
         color_face(mesh, f, fh);
     }
 
     // The importer adds a face that does not fit the mesh's topology on new
     // copies of its three vertices: give them the corners' attributes.
     // Counted here when there are attributes, else from the vertices added.
-    void copied_face(const Mesh& mesh, size_t f, size_t first_copy, bool uv)
+    void copied_face(const Mesh& mesh, size_t f, const Triangle& t, size_t first_copy, bool uv)
     {
         ++non_manifold;
-        const Face& face = mesh.faces[f];
-        const uint16_t idx[3] = {face.a, face.b, face.c};
         for (int k = 0; k < 3; ++k) {
-            const int c = order_[size_t(k)];
             const VertexHandle copy(int(first_copy + size_t(k)));
             if (uv)
-                importer_.set_texcoord(copy, uv_of(mesh, idx[c]));
+                importer_.set_texcoord(copy, uv_of(mesh, t.v[k]));
             if (want_normals_)
-                importer_.set_normal(copy, corner_normal(f, c));
+                importer_.set_normal(copy, corner_normal(f, order_[size_t(k)]));
         }
     }
 
