@@ -743,8 +743,9 @@ void check_face_orders(const std::string& work)
         faces += mesh.n_faces();
         copies += mesh.n_vertices() - ref.vertex_count();
     }
-    // the last file's refused faces: one per crowded and fins object
-    CHECK(copies >= 3 * 4);
+    // one refused face in each of the last file's four crowded and fins
+    // objects (shuffled or not), none elsewhere
+    CHECK_EQ_INT(copies, 3 * 4);
     std::printf("  %zu files, %zu faces, %zu vertex copies: as OpenMesh's importer\n", files.size(), faces,
                 copies);
     CASE_END("face orders: the importer's connectivity");
